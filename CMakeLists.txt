@@ -1,0 +1,28 @@
+# SeaState: spectrum-based Gerstner ocean waves (core library, VTK layer, CLI and GUI).
+cmake_minimum_required(VERSION 3.25)
+project(SeaState VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Wind-driven ocean waves as a sum of spectrum-based Gerstner waves")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SEASTATE_WERROR "Treat compiler warnings as errors" OFF)
+option(SEASTATE_NATIVE "Optimise for the building machine (-march=native) instead of x86-64-v3" OFF)
+option(SEASTATE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SEASTATE_BUILD_BENCHMARKS "Build the Google Benchmark targets (ctest label bench)" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(SeaStateTarget)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(SEASTATE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,14 @@
+// The subcommands of `seastate`. Each registers itself on the top-level CLI11 app; its callback
+// builds the whole output in memory and prints it only when everything succeeded.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace seastate::app {
+
+void addSummaryCommand(CLI::App& app);
+void addSpectrumCommand(CLI::App& app);
+void addComponentsCommand(CLI::App& app);
+void addProbeCommand(CLI::App& app);
+
+} // namespace seastate::app

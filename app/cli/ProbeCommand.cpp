@@ -1,0 +1,87 @@
+// `seastate probe`: the displacement of one rest point over time.
+#include "Commands.h"
+#include "ModelOptions.h"
+#include "TextOutput.h"
+#include "UsageError.h"
+
+#include <seastate/core/ReferenceEvaluator.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace seastate::app {
+namespace {
+
+struct ProbeOptions {
+    ModelOptions model;
+    double x0 = 0.0, z0 = 0.0; ///< rest point (m)
+    double t0 = 0.0;           ///< first time (s)
+    double duration = 60.0;    ///< (s)
+    double dt = 0.1;           ///< (s)
+    std::string format;
+};
+
+constexpr double kMaxSamples = 1e7;
+
+void run(const ProbeOptions& o) {
+    const core::ComponentSet set = core::buildComponents(o.model.toSeaParams());
+    for (const auto& [name, value] : {std::pair{"--x0", o.x0}, {"--z0", o.z0}, {"--t0", o.t0}}) {
+        if (!std::isfinite(value) || std::abs(value) > 1e9) {
+            throw UsageError(std::string(name) + " must be a finite number in [-1e9, 1e9] (got " +
+                             formatNumber(value) + ")");
+        }
+    }
+    if (!std::isfinite(o.duration) || o.duration < 0.0) {
+        throw UsageError("--duration must be a finite number >= 0 s (got " + formatNumber(o.duration) + ")");
+    }
+    if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
+        throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
+    }
+    const double steps = std::floor(o.duration / o.dt * (1.0 + 1e-12));
+    if (steps + 1.0 > kMaxSamples) {
+        throw UsageError("--duration / --dt gives " + formatNumber(steps + 1.0) +
+                         " samples; at most 1e7 are allowed");
+    }
+    std::vector<double> t, dx, dy, dz;
+    for (long long i = 0; i <= static_cast<long long>(steps); ++i) {
+        const double time = o.t0 + static_cast<double>(i) * o.dt;
+        const core::SurfaceSample s = core::evaluateReference(set.components, o.x0, o.z0, time);
+        t.push_back(time);
+        dx.push_back(s.dx);
+        dy.push_back(s.dy);
+        dz.push_back(s.dz);
+    }
+    std::ostringstream out;
+    if (parseFormat(o.format) == Format::Json) {
+        out << nlohmann::json{{"x0", o.x0}, {"z0", o.z0}, {"t", t}, {"dx", dx}, {"dy", dy}, {"dz", dz}}
+                   .dump(2)
+            << '\n';
+    } else {
+        NumberTable table({"t", "dx", "dy", "dz"});
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            table.addRow({t[i], dx[i], dy[i], dz[i]});
+        }
+        table.writeCsv(out);
+    }
+    std::cout << out.str();
+}
+
+} // namespace
+
+void addProbeCommand(CLI::App& app) {
+    auto options = std::make_shared<ProbeOptions>();
+    CLI::App* command = app.add_subcommand(
+        "probe", "Displacement (dx, dy, dz) of one rest point over time (m), CSV header t,dx,dy,dz");
+    options->model.addModelOptions(*command);
+    command->add_option("--x0", options->x0, "Rest point x (m)")->capture_default_str();
+    command->add_option("--z0", options->z0, "Rest point z (m)")->capture_default_str();
+    command->add_option("--t0", options->t0, "First time (s)")->capture_default_str();
+    command->add_option("--duration", options->duration, "Time span (s)")->capture_default_str();
+    command->add_option("--dt", options->dt, "Time step (s), > 0")->capture_default_str();
+    addFormatOption(*command, options->format, {"csv", "json"});
+    command->callback([options] { run(*options); });
+}
+
+} // namespace seastate::app

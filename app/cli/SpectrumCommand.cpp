@@ -1,0 +1,88 @@
+// `seastate spectrum`: S(w) of a wind over a frequency range.
+#include "Commands.h"
+#include "ModelOptions.h"
+#include "TextOutput.h"
+#include "UsageError.h"
+
+#include <seastate/core/SeaStateTable.h>
+#include <seastate/core/Spectrum.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace seastate::app {
+namespace {
+
+struct SpectrumOptions {
+    ModelOptions model;
+    double from = -1.0; ///< (rad/s); < 0 = the class band's lower edge
+    double to = -1.0;   ///< (rad/s); < 0 = the class band's upper edge
+    long long samples = 200;
+    std::string format;
+};
+
+constexpr long long kMaxSamples = 10'000'000;
+
+void run(const SpectrumOptions& o) {
+    const core::SpectrumParams params = o.model.toSpectrumParams();
+    const auto spectrum = core::makeSpectrum(params);
+    const core::SeaStateClass& seaClass = core::SeaStateTable::builtin().lookup(params.windSpeed);
+    const double from = o.from >= 0.0 ? o.from : seaClass.band.wMin;
+    const double to = o.to >= 0.0 ? o.to : seaClass.band.wMax;
+    if (!std::isfinite(from) || !std::isfinite(to) || !(from < to)) {
+        throw UsageError("--from must be below --to, both finite (got " + formatNumber(from) +
+                         " and " + formatNumber(to) + " rad/s)");
+    }
+    if (o.samples < 2 || o.samples > kMaxSamples) {
+        throw UsageError("--samples must be in [2, " + std::to_string(kMaxSamples) + "] (got " +
+                         std::to_string(o.samples) + ")");
+    }
+    std::vector<double> w(static_cast<std::size_t>(o.samples));
+    std::vector<double> s(w.size());
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        w[i] = from + (to - from) * static_cast<double>(i) / static_cast<double>(w.size() - 1);
+        s[i] = spectrum->density(w[i]);
+    }
+    std::ostringstream out;
+    if (parseFormat(o.format) == Format::Json) {
+        nlohmann::json j = {{"spectrum", spectrum->name()},
+                            {"wind_speed", params.windSpeed},
+                            {"gravity", params.gravity},
+                            {"w_peak", spectrum->peakFrequency()},
+                            {"hs_full", 4.0 * std::sqrt(spectrum->moment(0))},
+                            {"class", seaClass.number},
+                            {"band", bandJson(seaClass.band)},
+                            {"w", w},
+                            {"S", s}};
+        if (params.model == core::SpectrumModel::Jonswap) {
+            j["fetch"] = params.fetch;
+        }
+        out << j.dump(2) << '\n';
+    } else {
+        NumberTable table({"w", "S"});
+        for (std::size_t i = 0; i < w.size(); ++i) {
+            table.addRow({w[i], s[i]});
+        }
+        table.write(out, parseFormat(o.format));
+    }
+    std::cout << out.str();
+}
+
+} // namespace
+
+void addSpectrumCommand(CLI::App& app) {
+    auto options = std::make_shared<SpectrumOptions>();
+    CLI::App* command = app.add_subcommand(
+        "spectrum", "Tabulate the frequency spectrum S(w) (m^2 s/rad) of a wind");
+    options->model.addSpectrumOptions(*command);
+    command->add_option("--from", options->from, "First frequency (rad/s); default: the class band's w_min");
+    command->add_option("--to", options->to, "Last frequency (rad/s); default: the class band's w_max");
+    command->add_option("--samples", options->samples, "Number of frequencies, 2 to 1e7")
+        ->capture_default_str();
+    addFormatOption(*command, options->format, {"table", "csv", "json"});
+    command->callback([options] { run(*options); });
+}
+
+} // namespace seastate::app

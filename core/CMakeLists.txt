@@ -1,0 +1,22 @@
+# seastate_core: the physics of SeaState. Depends on the C++ standard library and Eigen only.
+seastate_embed_text("${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
+                    "${PROJECT_SOURCE_DIR}/data/sea_states.csv" seaStatesCsv)
+
+add_library(seastate_core
+  src/ComponentSet.cpp
+  src/Diagnostics.cpp
+  src/Dispersion.cpp
+  src/Quadrature.cpp
+  src/ReferenceEvaluator.cpp
+  src/SeaParams.cpp
+  src/SeaStateTable.cpp
+  src/Spectrum.cpp
+  src/Spreading.cpp
+  src/WaveComponent.cpp
+  "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
+)
+add_library(SeaState::core ALIAS seastate_core)
+target_include_directories(seastate_core PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
+target_link_libraries(seastate_core PUBLIC Eigen3::Eigen Threads::Threads)
+seastate_configure_target(seastate_core)

@@ -1,0 +1,34 @@
+// Everything that defines a steady sea: wind, spectrum, spreading, discretisation, depth, seed.
+#pragma once
+
+#include <seastate/core/Dispersion.h>
+#include <seastate/core/SeaStateTable.h>
+#include <seastate/core/Spectrum.h>
+#include <seastate/core/Spreading.h>
+
+#include <cstdint>
+#include <optional>
+
+namespace seastate::core {
+
+/// Parameters of a steady sea state. Plain values with defaults; validate() checks them.
+struct SeaParams {
+    double windSpeed = 10.0;   ///< wind speed at 19.5 m (m/s), >= 0; 0 is a calm sea
+    double direction = 0.0;    ///< direction the wind blows toward, from +x toward +z (rad)
+    SpectrumModel spectrum = SpectrumModel::PiersonMoskowitz;
+    double fetch = 100.0e3;    ///< JONSWAP fetch (m), > 0
+    SpreadingParams spreading; ///< model and cos-2s parameter
+    int directions = 16;       ///< number of direction bins m over the half-plane, 1..1024
+    double gravity = 9.8;      ///< g (m/s^2), in (0, 100]
+    double depth = kDeepWater; ///< water depth (m), > 0 or kDeepWater
+    std::uint64_t seed = 1;    ///< seed of the initial phases
+    /// Frequency band override; when empty the sea-state table's band for the wind is used.
+    std::optional<FrequencyBand> band;
+
+    /// Throws std::invalid_argument naming the first parameter that is out of range.
+    void validate() const;
+    /// Spectrum parameters for this sea.
+    SpectrumParams spectrumParams() const { return {spectrum, windSpeed, gravity, fetch}; }
+};
+
+} // namespace seastate::core

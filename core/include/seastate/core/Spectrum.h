@@ -1,0 +1,122 @@
+// Frequency spectra of wind seas: the interface and the two models SeaState ships
+// (Pierson-Moskowitz, the seed paper's eq. 1, and fetch-limited JONSWAP).
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace seastate::core {
+
+/// A one-sided frequency spectrum S(w) of surface elevation (m^2 s/rad) for w > 0 (rad/s).
+/// Implementations are immutable; every method is const and thread-safe.
+class Spectrum {
+public:
+    virtual ~Spectrum() = default;
+
+    /// Short model name as used on the command line and in files ("pm", "jonswap").
+    virtual std::string name() const = 0;
+    /// Spectral density S(w) (m^2 s/rad) at angular frequency w (rad/s); 0 for w <= 0.
+    virtual double density(double w) const = 0;
+    /// Angular frequency of the maximum of S (rad/s); +infinity for a calm sea (no wind).
+    virtual double peakFrequency() const = 0;
+    /// Spectral moment m_n = integral of w^n S(w) dw over (0, inf), n in {0, 1, 2}
+    /// (units m^2 (rad/s)^n). Throws std::invalid_argument for other n.
+    virtual double moment(int n) const = 0;
+    /// Variance in the band [wLo, wHi] (m^2): integral of S(w) dw. Requires wLo <= wHi.
+    virtual double bandVariance(double wLo, double wHi) const;
+
+    /// Wind speed the spectrum was built for (m/s).
+    double windSpeed() const { return m_windSpeed; }
+    /// Gravitational acceleration (m/s^2).
+    double gravity() const { return m_gravity; }
+
+protected:
+    Spectrum(double windSpeed, double gravity);
+
+private:
+    double m_windSpeed;
+    double m_gravity;
+};
+
+/// Pierson-Moskowitz (1964), seed paper eq. 1:
+///   S(w) = alpha g^2 / w^5 exp(-beta (g / (u w))^4),
+/// with u the wind speed at 19.5 m above the sea. Fully developed sea, valid for u >= 0.
+struct PiersonMoskowitzParams {
+    double windSpeed = 10.0; ///< u at 19.5 m (m/s), >= 0
+    double gravity = 9.8;    ///< g (m/s^2), > 0
+    double alpha = 8.1e-3;   ///< Phillips constant (dimensionless), > 0
+    double beta = 0.74;      ///< shape constant (dimensionless), > 0
+};
+
+class PiersonMoskowitz final : public Spectrum {
+public:
+    /// Throws std::invalid_argument naming the parameter when one is out of range or not finite.
+    explicit PiersonMoskowitz(const PiersonMoskowitzParams& params);
+
+    std::string name() const override { return "pm"; }
+    double density(double w) const override;
+    /// w_p = (4 beta / 5)^(1/4) g / u (from dS/dw = 0; 8.596/u for g = 9.8, the paper prints 8.656/u).
+    double peakFrequency() const override;
+    /// Closed form: m_n = alpha g^2 Gamma((4 - n)/4) / (4 B^((4 - n)/4)), B = beta (g/u)^4;
+    /// m0 = alpha u^4 / (4 beta g^2).
+    double moment(int n) const override;
+    /// Closed form: alpha g^2 / (4 B) [exp(-B / wHi^4) - exp(-B / wLo^4)].
+    double bandVariance(double wLo, double wHi) const override;
+
+private:
+    PiersonMoskowitzParams m_params;
+    double m_b; ///< B = beta (g / u)^4 (rad/s)^4
+};
+
+/// JONSWAP (Hasselmann et al. 1973), fetch-limited growing sea:
+///   S(w) = alpha g^2 / w^5 exp(-5/4 (w_p / w)^4) gamma^r,  r = exp(-(w - w_p)^2 / (2 sigma^2 w_p^2)),
+///   alpha = 0.076 (U^2 / (F g))^0.22,  w_p = 22 (g^2 / (U F))^(1/3),
+/// sigma = sigmaLow for w <= w_p and sigmaHigh above. Hasselmann's fits use the wind at 10 m; SeaState
+/// passes its wind speed unchanged (no height conversion). Moments by adaptive quadrature.
+struct JonswapParams {
+    double windSpeed = 10.0;  ///< U (m/s), >= 0
+    double fetch = 100.0e3;   ///< F (m), > 0
+    double gravity = 9.8;     ///< g (m/s^2), > 0
+    double gamma = 3.3;       ///< peak enhancement (dimensionless), >= 1
+    double sigmaLow = 0.07;   ///< peak width below w_p (dimensionless), > 0
+    double sigmaHigh = 0.09;  ///< peak width above w_p (dimensionless), > 0
+};
+
+class Jonswap final : public Spectrum {
+public:
+    /// Throws std::invalid_argument naming the parameter when one is out of range or not finite.
+    explicit Jonswap(const JonswapParams& params);
+
+    std::string name() const override { return "jonswap"; }
+    double density(double w) const override;
+    /// w_p = 22 (g^2 / (U F))^(1/3) (the peak enhancement keeps the maximum at w_p).
+    double peakFrequency() const override;
+    double moment(int n) const override;
+
+    /// Phillips parameter alpha = 0.076 (U^2 / (F g))^0.22 (dimensionless).
+    double alpha() const { return m_alpha; }
+
+private:
+    JonswapParams m_params;
+    double m_alpha;
+    double m_peak;
+};
+
+/// Which spectrum a sea uses, with every model's parameters (only the chosen one's are read).
+enum class SpectrumModel { PiersonMoskowitz, Jonswap };
+
+struct SpectrumParams {
+    SpectrumModel model = SpectrumModel::PiersonMoskowitz;
+    double windSpeed = 10.0; ///< (m/s)
+    double gravity = 9.8;    ///< (m/s^2)
+    double fetch = 100.0e3;  ///< JONSWAP fetch (m)
+};
+
+/// Builds the chosen spectrum. Throws std::invalid_argument for out-of-range parameters.
+std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params);
+
+/// "pm" / "jonswap" for a model, and back; parse throws std::invalid_argument for other names.
+std::string toString(SpectrumModel model);
+SpectrumModel parseSpectrumModel(const std::string& name);
+
+} // namespace seastate::core

@@ -1,0 +1,47 @@
+// Integral properties of a sea.
+#include <seastate/core/Angles.h>
+#include <seastate/core/Diagnostics.h>
+
+#include <cmath>
+
+namespace seastate::core {
+
+double componentVariance(const std::vector<WaveComponent>& components) {
+    double sum = 0.0;
+    for (const WaveComponent& c : components) {
+        sum += 0.5 * c.amplitude * c.amplitude;
+    }
+    return sum;
+}
+
+double significantHeight(double variance) { return 4.0 * std::sqrt(variance); }
+
+double steepnessSum(const std::vector<WaveComponent>& components) {
+    double sum = 0.0;
+    for (const WaveComponent& c : components) {
+        sum += c.amplitude * c.k;
+    }
+    return sum;
+}
+
+SeaDiagnostics diagnose(const ComponentSet& set) {
+    const auto spectrum = makeSpectrum(set.params.spectrumParams());
+    SeaDiagnostics d;
+    const double m0 = spectrum->moment(0);
+    d.hsFull = significantHeight(m0);
+    d.hsBand = significantHeight(spectrum->bandVariance(set.band.wMin, set.band.wMax));
+    d.variance = componentVariance(set.components);
+    d.hsComponents = significantHeight(d.variance);
+    d.peakFrequency = spectrum->peakFrequency();
+    if (m0 > 0.0) {
+        d.tp = kTwoPi / d.peakFrequency;
+        d.tm01 = kTwoPi * m0 / spectrum->moment(1);
+        d.tm02 = kTwoPi * std::sqrt(m0 / spectrum->moment(2));
+    }
+    d.energy = kSeaWaterDensity * set.params.gravity * d.variance;
+    d.steepness = steepnessSum(set.components);
+    d.componentCount = static_cast<int>(set.components.size());
+    return d;
+}
+
+} // namespace seastate::core

@@ -1,0 +1,166 @@
+// Pierson-Moskowitz and JONSWAP spectra (see Spectrum.h for the formulas and sources).
+#include <seastate/core/Quadrature.h>
+#include <seastate/core/Spectrum.h>
+
+#include "Validate.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace seastate::core {
+
+Spectrum::Spectrum(double windSpeed, double gravity) : m_windSpeed(windSpeed), m_gravity(gravity) {
+    detail::requireNonNegative("wind speed (m/s)", windSpeed);
+    detail::requireInRange("gravity (m/s^2)", gravity, 1e-6, 100.0, "in (0, 100]");
+}
+
+double Spectrum::bandVariance(double wLo, double wHi) const {
+    if (!(wLo <= wHi)) {
+        throw std::invalid_argument("bandVariance: wLo must not exceed wHi");
+    }
+    return integrate([this](double w) { return density(w); }, wLo, wHi, 1e-12);
+}
+
+namespace {
+void requireMomentOrder(int n) {
+    if (n < 0 || n > 2) {
+        throw std::invalid_argument("spectral moment order must be 0, 1 or 2 (got " +
+                                    std::to_string(n) + ")");
+    }
+}
+} // namespace
+
+// ---- Pierson-Moskowitz --------------------------------------------------------------------
+
+PiersonMoskowitz::PiersonMoskowitz(const PiersonMoskowitzParams& params)
+    : Spectrum(params.windSpeed, params.gravity), m_params(params), m_b(0.0) {
+    detail::requirePositive("Pierson-Moskowitz alpha", params.alpha);
+    detail::requirePositive("Pierson-Moskowitz beta", params.beta);
+    if (params.windSpeed > 0.0) {
+        m_b = params.beta * std::pow(params.gravity / params.windSpeed, 4);
+    }
+}
+
+double PiersonMoskowitz::density(double w) const {
+    if (w <= 0.0 || m_params.windSpeed == 0.0) {
+        return 0.0;
+    }
+    const double g = m_params.gravity;
+    return m_params.alpha * g * g / std::pow(w, 5) * std::exp(-m_b / std::pow(w, 4));
+}
+
+double PiersonMoskowitz::peakFrequency() const {
+    if (m_params.windSpeed == 0.0) {
+        return std::numeric_limits<double>::infinity();
+    }
+    return std::pow(0.8 * m_params.beta, 0.25) * m_params.gravity / m_params.windSpeed;
+}
+
+double PiersonMoskowitz::moment(int n) const {
+    requireMomentOrder(n);
+    if (m_params.windSpeed == 0.0) {
+        return 0.0;
+    }
+    // Substituting x = B / w^4 turns integral w^(n-5) exp(-B / w^4) dw into
+    // Gamma((4 - n)/4) / (4 B^((4 - n)/4)).
+    const double g = m_params.gravity;
+    const double order = (4.0 - n) / 4.0;
+    return m_params.alpha * g * g * std::tgamma(order) / (4.0 * std::pow(m_b, order));
+}
+
+double PiersonMoskowitz::bandVariance(double wLo, double wHi) const {
+    if (!(wLo <= wHi)) {
+        throw std::invalid_argument("bandVariance: wLo must not exceed wHi");
+    }
+    if (m_params.windSpeed == 0.0 || wHi <= 0.0) {
+        return 0.0;
+    }
+    // d/dw exp(-B / w^4) = 4 B w^-5 exp(-B / w^4), so the antiderivative of S is
+    // alpha g^2 / (4 B) exp(-B / w^4).
+    const double g = m_params.gravity;
+    const auto primitive = [this](double w) { return w <= 0.0 ? 0.0 : std::exp(-m_b / std::pow(w, 4)); };
+    return m_params.alpha * g * g / (4.0 * m_b) * (primitive(wHi) - primitive(wLo));
+}
+
+// ---- JONSWAP --------------------------------------------------------------------------------
+
+Jonswap::Jonswap(const JonswapParams& params)
+    : Spectrum(params.windSpeed, params.gravity), m_params(params), m_alpha(0.0),
+      m_peak(std::numeric_limits<double>::infinity()) {
+    detail::requireInRange("JONSWAP fetch (m)", params.fetch, 1.0, 1e8, "in [1, 1e8]");
+    detail::requireInRange("JONSWAP gamma", params.gamma, 1.0, 20.0, "in [1, 20]");
+    detail::requireInRange("JONSWAP sigma below the peak", params.sigmaLow, 1e-3, 1.0, "in [0.001, 1]");
+    detail::requireInRange("JONSWAP sigma above the peak", params.sigmaHigh, 1e-3, 1.0, "in [0.001, 1]");
+    if (params.windSpeed > 0.0) {
+        const double g = params.gravity;
+        const double u = params.windSpeed;
+        m_alpha = 0.076 * std::pow(u * u / (params.fetch * g), 0.22);
+        m_peak = 22.0 * std::cbrt(g * g / (u * params.fetch));
+    }
+}
+
+double Jonswap::density(double w) const {
+    if (w <= 0.0 || m_params.windSpeed == 0.0) {
+        return 0.0;
+    }
+    const double g = m_params.gravity;
+    const double sigma = w <= m_peak ? m_params.sigmaLow : m_params.sigmaHigh;
+    const double r = std::exp(-std::pow(w - m_peak, 2) / (2.0 * sigma * sigma * m_peak * m_peak));
+    return m_alpha * g * g / std::pow(w, 5) * std::exp(-1.25 * std::pow(m_peak / w, 4)) *
+           std::pow(m_params.gamma, r);
+}
+
+double Jonswap::peakFrequency() const { return m_peak; }
+
+double Jonswap::moment(int n) const {
+    requireMomentOrder(n);
+    if (m_params.windSpeed == 0.0) {
+        return 0.0;
+    }
+    // Below w_p / 4 the factor exp(-1.25 (w_p/w)^4) is below e^-320: nothing to integrate.
+    // Above 40 w_p the peak factor is 1 to double precision and exp(-1.25 (w_p/w)^4) differs
+    // from 1 by < 5e-7, so the tail is alpha g^2 W^(n-4) / (4 - n) times that factor.
+    const double lo = 0.25 * m_peak;
+    const double hi = 40.0 * m_peak;
+    const double body = integrate([this, n](double w) { return std::pow(w, n) * density(w); }, lo,
+                                  hi, 1e-13);
+    const double g = m_params.gravity;
+    const double tail = m_alpha * g * g * std::pow(hi, n - 4) / (4.0 - n) *
+                        std::exp(-1.25 * std::pow(m_peak / hi, 4));
+    return body + tail;
+}
+
+// ---- factory --------------------------------------------------------------------------------
+
+std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params) {
+    switch (params.model) {
+    case SpectrumModel::PiersonMoskowitz:
+        return std::make_unique<PiersonMoskowitz>(
+            PiersonMoskowitzParams{params.windSpeed, params.gravity, 8.1e-3, 0.74});
+    case SpectrumModel::Jonswap: {
+        JonswapParams jonswap;
+        jonswap.windSpeed = params.windSpeed;
+        jonswap.gravity = params.gravity;
+        jonswap.fetch = params.fetch;
+        return std::make_unique<Jonswap>(jonswap);
+    }
+    }
+    throw std::invalid_argument("unknown spectrum model");
+}
+
+std::string toString(SpectrumModel model) {
+    return model == SpectrumModel::Jonswap ? "jonswap" : "pm";
+}
+
+SpectrumModel parseSpectrumModel(const std::string& name) {
+    if (name == "pm") {
+        return SpectrumModel::PiersonMoskowitz;
+    }
+    if (name == "jonswap") {
+        return SpectrumModel::Jonswap;
+    }
+    throw std::invalid_argument("spectrum must be one of pm, jonswap (got \"" + name + "\")");
+}
+
+} // namespace seastate::core

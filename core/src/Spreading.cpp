@@ -1,0 +1,75 @@
+// Directional spreading models (see Spreading.h for the formulas and sources).
+#include <seastate/core/Angles.h>
+#include <seastate/core/Spreading.h>
+
+#include "Validate.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace seastate::core {
+
+double IttcSpreading::density(double theta) const {
+    const double t = wrapAngle(theta);
+    if (std::abs(t) > 0.5 * kPi) {
+        return 0.0;
+    }
+    const double c = std::cos(t);
+    return (2.0 / kPi) * c * c;
+}
+
+double PaperLiteralSpreading::density(double theta) const {
+    const double c = std::cos(0.5 * wrapAngle(theta));
+    return (2.0 / kPi) * c * c;
+}
+
+Cos2sSpreading::Cos2sSpreading(double s) : m_s(s), m_norm(0.0) {
+    detail::requireInRange("cos-2s parameter s", s, 1e-9, 1000.0, "in (0, 1000]");
+    // C(s) = 2^(2s-1) Gamma(s+1)^2 / (pi Gamma(2s+1)), through lgamma to stay finite for large s.
+    m_norm = std::exp((2.0 * s - 1.0) * std::log(2.0) + 2.0 * std::lgamma(s + 1.0) -
+                      std::log(kPi) - std::lgamma(2.0 * s + 1.0));
+}
+
+double Cos2sSpreading::density(double theta) const {
+    return m_norm * std::pow(std::abs(std::cos(0.5 * wrapAngle(theta))), 2.0 * m_s);
+}
+
+std::unique_ptr<Spreading> makeSpreading(const SpreadingParams& params) {
+    switch (params.model) {
+    case SpreadingModel::Ittc:
+        return std::make_unique<IttcSpreading>();
+    case SpreadingModel::PaperLiteral:
+        return std::make_unique<PaperLiteralSpreading>();
+    case SpreadingModel::Cos2s:
+        return std::make_unique<Cos2sSpreading>(params.s);
+    }
+    throw std::invalid_argument("unknown spreading model");
+}
+
+std::string toString(SpreadingModel model) {
+    switch (model) {
+    case SpreadingModel::Ittc:
+        return "ittc";
+    case SpreadingModel::PaperLiteral:
+        return "paper-literal";
+    case SpreadingModel::Cos2s:
+        return "cos2s";
+    }
+    return "ittc";
+}
+
+SpreadingModel parseSpreadingModel(const std::string& name) {
+    if (name == "ittc") {
+        return SpreadingModel::Ittc;
+    }
+    if (name == "paper-literal") {
+        return SpreadingModel::PaperLiteral;
+    }
+    if (name == "cos2s") {
+        return SpreadingModel::Cos2s;
+    }
+    throw std::invalid_argument("spreading must be one of ittc, paper-literal, cos2s (got \"" +
+                                name + "\")");
+}
+
+} // namespace seastate::core

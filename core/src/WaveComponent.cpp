@@ -1,0 +1,15 @@
+// Deterministic phase source.
+#include <seastate/core/Angles.h>
+#include <seastate/core/WaveComponent.h>
+
+namespace seastate::core {
+
+double PhaseSource::next() {
+    // Top 53 bits of the 64-bit output give a double in [0, 1) exactly, on every platform.
+    const std::uint64_t raw = m_engine();
+    const double unit = static_cast<double>(raw >> 11U) * 0x1.0p-53;
+    const double phase = unit * kTwoPi;
+    return phase < kTwoPi ? phase : 0.0; // rounding may reach 2 pi, which is 0
+}
+
+} // namespace seastate::core

@@ -1,0 +1,6 @@
+# SeaState's test suites: one GoogleTest executable per layer, plus command-line tests.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(core)
+add_subdirectory(cli)

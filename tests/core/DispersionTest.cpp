@@ -1,0 +1,42 @@
+// The dispersion relation in its deep and shallow limits and at intermediate depth.
+#include <seastate/core/Dispersion.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace seastate::core;
+
+TEST(Dispersion, DeepWaterIsWSquaredOverG) {
+    EXPECT_DOUBLE_EQ(waveNumber(1.0, 9.8), 1.0 / 9.8);
+    EXPECT_DOUBLE_EQ(waveNumber(2.0, 9.81, kDeepWater), 4.0 / 9.81);
+    // A depth of many wavelengths gives the deep value: tanh(k D) = 1 to double precision.
+    EXPECT_NEAR(waveNumber(2.0, 9.8, 1000.0), 4.0 / 9.8, 1e-15);
+}
+
+TEST(Dispersion, ShallowWaterTendsToWOverSqrtGD) {
+    // k D << 1: w = k sqrt(g D) (1 - (kD)^2/6 + ...); for kD ~ 1e-3 the correction is ~2e-7.
+    const double depth = 1.0;
+    const double w = 1e-3 * std::sqrt(9.8 / depth);
+    const double k = waveNumber(w, 9.8, depth);
+    EXPECT_NEAR(k, w / std::sqrt(9.8 * depth), 1e-6 * k);
+}
+
+TEST(Dispersion, NewtonSolutionSatisfiesTheRelationTo1e12) {
+    for (double depth : {0.5, 3.0, 10.0, 40.0}) {
+        for (double w : {0.2, 0.6, 1.0, 2.5, 6.0}) {
+            const double k = waveNumber(w, 9.8, depth);
+            const double residual = 9.8 * k * std::tanh(k * depth) - w * w;
+            EXPECT_LE(std::abs(residual), 1e-12 * w * w) << "depth " << depth << ", w " << w;
+            EXPECT_GE(k, w * w / 9.8); // finite depth shortens waves
+        }
+    }
+}
+
+TEST(Dispersion, RejectsBadInput) {
+    EXPECT_THROW(waveNumber(-1.0, 9.8), std::invalid_argument);
+    EXPECT_THROW(waveNumber(1.0, 0.0), std::invalid_argument);
+    EXPECT_THROW(waveNumber(1.0, 9.8, 0.0), std::invalid_argument);
+    EXPECT_THROW(waveNumber(1.0, 9.8, -5.0), std::invalid_argument);
+    EXPECT_EQ(waveNumber(0.0, 9.8, 10.0), 0.0);
+}
