@@ -42,8 +42,9 @@ void ModelOptions::addSpectrumOptions(CLI::App& command) {
 
 void ModelOptions::addModelOptions(CLI::App& command) {
     addSpectrumOptions(command);
-    command.add_option("--direction", directionDeg,
-                       "Direction the wind blows toward (deg, from +x toward +z)")
+    command
+        .add_option("--direction", directionDeg,
+                    "Direction the wind blows toward (deg, from +x toward +z)")
         ->capture_default_str();
     command.add_option("--directions", directions, "Number of directions m, 1 to 1024")
         ->capture_default_str();
@@ -80,7 +81,8 @@ core::SeaParams ModelOptions::toSeaParams() const {
     requireRange("--direction", directionDeg, -1e6, 1e6, "a finite angle in [-1e6, 1e6] deg");
     params.direction = core::wrapAngle(core::degToRad(directionDeg));
     if (directions < 1 || directions > 1024) {
-        throw UsageError("--directions must be in [1, 1024] (got " + std::to_string(directions) + ")");
+        throw UsageError("--directions must be in [1, 1024] (got " + std::to_string(directions) +
+                         ")");
     }
     params.directions = directions;
     params.spreading.model = core::parseSpreadingModel(spreading);
@@ -88,7 +90,8 @@ core::SeaParams ModelOptions::toSeaParams() const {
     params.spreading.s = s;
     if (m_command != nullptr && m_command->count("--depth") > 0) {
         if (!(depth > 0.0) || std::isnan(depth)) {
-            throw UsageError("--depth must be > 0 m (got " + show(depth) + "); omit it for deep water");
+            throw UsageError("--depth must be > 0 m (got " + show(depth) +
+                             "); omit it for deep water");
         }
         params.depth = depth;
     }
@@ -115,7 +118,8 @@ core::SeaParams ModelOptions::toSeaParams() const {
     return params;
 }
 
-void addFormatOption(CLI::App& command, std::string& value, const std::vector<std::string>& choices) {
+void addFormatOption(CLI::App& command, std::string& value,
+                     const std::vector<std::string>& choices) {
     value = choices.front();
     std::string joined;
     for (const auto& choice : choices) {

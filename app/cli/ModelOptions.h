@@ -12,15 +12,15 @@
 namespace seastate::app {
 
 struct ModelOptions {
-    double wind = 10.0;         ///< (m/s)
-    double directionDeg = 0.0;  ///< (deg)
+    double wind = 10.0;        ///< (m/s)
+    double directionDeg = 0.0; ///< (deg)
     int directions = 16;
     std::string spectrum = "pm";
-    double fetch = 100.0e3;     ///< (m)
+    double fetch = 100.0e3; ///< (m)
     std::string spreading = "ittc";
     double s = 10.0;
-    double depth = 0.0;         ///< (m); 0 = not given = deep water
-    double gravity = 9.8;       ///< (m/s^2)
+    double depth = 0.0;   ///< (m); 0 = not given = deep water
+    double gravity = 9.8; ///< (m/s^2)
     std::uint64_t seed = 1;
     double wMin = -1.0, wMax = -1.0, dw = -1.0; ///< band override (rad/s); < 0 = not given
 
@@ -40,7 +40,8 @@ private:
 /// Output formats a command may offer.
 enum class Format { Table, Csv, Json };
 /// Registers --format with the given choices (the first is the default).
-void addFormatOption(CLI::App& command, std::string& value, const std::vector<std::string>& choices);
+void addFormatOption(CLI::App& command, std::string& value,
+                     const std::vector<std::string>& choices);
 Format parseFormat(const std::string& value);
 
 } // namespace seastate::app

@@ -34,7 +34,8 @@ void run(const ProbeOptions& o) {
         }
     }
     if (!std::isfinite(o.duration) || o.duration < 0.0) {
-        throw UsageError("--duration must be a finite number >= 0 s (got " + formatNumber(o.duration) + ")");
+        throw UsageError("--duration must be a finite number >= 0 s (got " +
+                         formatNumber(o.duration) + ")");
     }
     if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
         throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
@@ -55,7 +56,8 @@ void run(const ProbeOptions& o) {
     }
     std::ostringstream out;
     if (parseFormat(o.format) == Format::Json) {
-        out << nlohmann::json{{"x0", o.x0}, {"z0", o.z0}, {"t", t}, {"dx", dx}, {"dy", dy}, {"dz", dz}}
+        out << nlohmann::json{{"x0", o.x0}, {"z0", o.z0}, {"t", t},
+                              {"dx", dx},   {"dy", dy},   {"dz", dz}}
                    .dump(2)
             << '\n';
     } else {
@@ -73,7 +75,8 @@ void run(const ProbeOptions& o) {
 void addProbeCommand(CLI::App& app) {
     auto options = std::make_shared<ProbeOptions>();
     CLI::App* command = app.add_subcommand(
-        "probe", "Displacement (dx, dy, dz) of one rest point over time (m), CSV header t,dx,dy,dz");
+        "probe",
+        "Displacement (dx, dy, dz) of one rest point over time (m), CSV header t,dx,dy,dz");
     options->model.addModelOptions(*command);
     command->add_option("--x0", options->x0, "Rest point x (m)")->capture_default_str();
     command->add_option("--z0", options->z0, "Rest point z (m)")->capture_default_str();

@@ -42,7 +42,10 @@ void run(const SpectrumOptions& o) {
     std::vector<double> w(static_cast<std::size_t>(o.samples));
     std::vector<double> s(w.size());
     for (std::size_t i = 0; i < w.size(); ++i) {
-        w[i] = from + (to - from) * static_cast<double>(i) / static_cast<double>(w.size() - 1);
+        // The last sample is `to` exactly, not a rounded from + (to - from).
+        w[i] = i + 1 == w.size() ? to
+                                 : from + (to - from) * static_cast<double>(i) /
+                                              static_cast<double>(w.size() - 1);
         s[i] = spectrum->density(w[i]);
     }
     std::ostringstream out;
@@ -77,8 +80,10 @@ void addSpectrumCommand(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "spectrum", "Tabulate the frequency spectrum S(w) (m^2 s/rad) of a wind");
     options->model.addSpectrumOptions(*command);
-    command->add_option("--from", options->from, "First frequency (rad/s); default: the class band's w_min");
-    command->add_option("--to", options->to, "Last frequency (rad/s); default: the class band's w_max");
+    command->add_option("--from", options->from,
+                        "First frequency (rad/s); default: the class band's w_min");
+    command->add_option("--to", options->to,
+                        "Last frequency (rad/s); default: the class band's w_max");
     command->add_option("--samples", options->samples, "Number of frequencies, 2 to 1e7")
         ->capture_default_str();
     addFormatOption(*command, options->format, {"table", "csv", "json"});

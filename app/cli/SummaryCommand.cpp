@@ -13,7 +13,8 @@ namespace seastate::app {
 
 void addSummaryCommand(CLI::App& app) {
     auto options = std::make_shared<ModelOptions>();
-    CLI::App* command = app.add_subcommand("summary", "Print the sea state for a wind (default 10 m/s)");
+    CLI::App* command =
+        app.add_subcommand("summary", "Print the sea state for a wind (default 10 m/s)");
     options->addModelOptions(*command);
     command->callback([options] {
         const core::ComponentSet set = core::buildComponents(options->toSeaParams());

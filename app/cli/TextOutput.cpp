@@ -81,16 +81,18 @@ void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
         << "  wind                " << formatNumber(p.windSpeed) << " m/s toward "
         << formatNumber(core::radToDeg(p.direction)) << " deg\n"
         << "  spectrum            " << core::toString(p.spectrum)
-        << (p.spectrum == core::SpectrumModel::Jonswap ? ", fetch " + formatNumber(p.fetch) + " m" : "")
+        << (p.spectrum == core::SpectrumModel::Jonswap ? ", fetch " + formatNumber(p.fetch) + " m"
+                                                       : "")
         << ", g = " << formatNumber(p.gravity) << " m/s^2\n"
         << "  sea-state class     " << set.seaStateClass << " (" << seaClass.name << ")\n"
         << "  band                " << formatNumber(set.band.wMin) << " to "
         << formatNumber(set.band.wMax) << " rad/s, dw = " << formatNumber(set.band.dw)
         << " rad/s, n = " << set.band.count << (p.band ? " (overridden)" : "") << '\n'
-        << "  directions          m = " << p.directions << ", spreading " << core::toString(p.spreading.model)
-        << '\n'
+        << "  directions          m = " << p.directions << ", spreading "
+        << core::toString(p.spreading.model) << '\n'
         << "  components          K = " << d.componentCount << ", seed " << p.seed << '\n'
-        << "  depth               " << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m") << '\n'
+        << "  depth               "
+        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m") << '\n'
         << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
         << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
         << formatNumber(d.tm02) << " s\n"

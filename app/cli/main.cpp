@@ -8,11 +8,14 @@
 #include <exception>
 #include <iostream>
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
     using namespace seastate::app;
-    CLI::App app{"SeaState: wind-driven ocean waves as a sum of spectrum-based Gerstner waves.\n"
-                 "All quantities are SI: m, s, rad/s, m/s; directions on the command line in degrees.",
-                 "seastate"};
+    CLI::App app{
+        "SeaState: wind-driven ocean waves as a sum of spectrum-based Gerstner waves.\n"
+        "All quantities are SI: m, s, rad/s, m/s; directions on the command line in degrees.",
+        "seastate"};
     app.set_version_flag("--version", std::string("seastate ") + SEASTATE_VERSION);
     app.require_subcommand(1);
     app.fallthrough(false);
@@ -21,6 +24,21 @@ int main(int argc, char** argv) {
     addComponentsCommand(app);
     addProbeCommand(app);
     try {
+        // CLI11 reports a missing subcommand before an unknown first word; name the word instead.
+        if (argc > 1) {
+            const std::string first = argv[1];
+            std::string commands;
+            bool known = first == "--help" || first == "-h" || first == "--version";
+            for (const CLI::App* command :
+                 app.get_subcommands([](const CLI::App*) { return true; })) {
+                known = known || command->check_name(first);
+                commands += (commands.empty() ? "" : ", ") + command->get_name();
+            }
+            if (!known) {
+                throw UsageError("unknown command or option '" + first +
+                                 "' (commands: " + commands + "; see seastate --help)");
+            }
+        }
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& help) {
         return app.exit(help);
@@ -42,4 +60,15 @@ int main(int argc, char** argv) {
         return kExitFailure;
     }
     return kExitOk;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (...) {
+        std::cerr << "seastate: internal error\n"; // anything run() did not map to a status
+        return seastate::app::kExitFailure;
+    }
 }

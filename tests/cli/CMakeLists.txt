@@ -1,3 +1,15 @@
 # Command-line tests: run the seastate executable and check its output and exit status.
-add_test(NAME cli.smoke COMMAND seastate summary)
-set_tests_properties(cli.smoke PROPERTIES LABELS cli)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_executable(seastate_cli_tests
+  BadInputTest.cpp
+  CliRunner.cpp
+  ModelCommandsTest.cpp
+)
+target_link_libraries(seastate_cli_tests PRIVATE SeaState::core nlohmann_json::nlohmann_json
+                                                 GTest::gtest_main)
+target_compile_definitions(seastate_cli_tests PRIVATE
+  SEASTATE_EXECUTABLE="$<TARGET_FILE:seastate>")
+add_dependencies(seastate_cli_tests seastate)
+seastate_configure_target(seastate_cli_tests)
+gtest_discover_tests(seastate_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

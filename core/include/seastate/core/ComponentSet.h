@@ -11,10 +11,10 @@ namespace seastate::core {
 
 /// Discrete direction bins of eq. 7 around a wind direction, with their normalised weights.
 struct DirectionBins {
-    double dtheta = 0.0;             ///< pi / m (rad)
-    std::vector<double> relative;    ///< theta_j - W = -pi/2 + dtheta (j - 0.5), j = 1..m (rad)
-    std::vector<double> weights;     ///< D(theta_j) dtheta times the normalisation factor
-    double normalisation = 1.0;      ///< factor applied so that sum(weights) = 1 (1 if not normalised)
+    double dtheta = 0.0;          ///< pi / m (rad)
+    std::vector<double> relative; ///< theta_j - W = -pi/2 + dtheta (j - 0.5), j = 1..m (rad)
+    std::vector<double> weights;  ///< D(theta_j) dtheta times the normalisation factor
+    double normalisation = 1.0;   ///< factor applied so that sum(weights) = 1 (1 if not normalised)
 };
 
 /// Direction bins for m directions under a spreading model: weights D(theta_j) dtheta, rescaled to
@@ -29,7 +29,8 @@ double componentAmplitude(const Spectrum& spectrum, double w, double dw, double 
 /// component i * m + j has frequency bin i and direction bin j).
 struct ComponentSet {
     SeaParams params;
-    int seaStateClass = 0; ///< class number of the table for the wind (also when the band is overridden)
+    int seaStateClass =
+        0; ///< class number of the table for the wind (also when the band is overridden)
     FrequencyBand band;
     std::vector<WaveComponent> components;
 };

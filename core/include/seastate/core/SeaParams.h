@@ -13,8 +13,8 @@ namespace seastate::core {
 
 /// Parameters of a steady sea state. Plain values with defaults; validate() checks them.
 struct SeaParams {
-    double windSpeed = 10.0;   ///< wind speed at 19.5 m (m/s), >= 0; 0 is a calm sea
-    double direction = 0.0;    ///< direction the wind blows toward, from +x toward +z (rad)
+    double windSpeed = 10.0; ///< wind speed at 19.5 m (m/s), >= 0; 0 is a calm sea
+    double direction = 0.0;  ///< direction the wind blows toward, from +x toward +z (rad)
     SpectrumModel spectrum = SpectrumModel::PiersonMoskowitz;
     double fetch = 100.0e3;    ///< JONSWAP fetch (m), > 0
     SpreadingParams spreading; ///< model and cos-2s parameter

@@ -28,10 +28,10 @@ struct FrequencyBand {
 
 /// One row of the table: a class of wind speeds [uLo, uHi) (m/s) and its band.
 struct SeaStateClass {
-    int number = 0;       ///< 1..6 in the paper
-    std::string name;     ///< e.g. "moderate"
-    double uLo = 0.0;     ///< lowest wind speed of the class (m/s), inclusive
-    double uHi = 0.0;     ///< upper bound (m/s), exclusive; +inf for the last class
+    int number = 0;   ///< 1..6 in the paper
+    std::string name; ///< e.g. "moderate"
+    double uLo = 0.0; ///< lowest wind speed of the class (m/s), inclusive
+    double uHi = 0.0; ///< upper bound (m/s), exclusive; +inf for the last class
     FrequencyBand band;
 };
 

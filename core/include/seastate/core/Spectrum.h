@@ -55,7 +55,8 @@ public:
 
     std::string name() const override { return "pm"; }
     double density(double w) const override;
-    /// w_p = (4 beta / 5)^(1/4) g / u (from dS/dw = 0; 8.596/u for g = 9.8, the paper prints 8.656/u).
+    /// w_p = (4 beta / 5)^(1/4) g / u (from dS/dw = 0; 8.596/u for g = 9.8, the paper
+    /// prints 8.656/u).
     double peakFrequency() const override;
     /// Closed form: m_n = alpha g^2 Gamma((4 - n)/4) / (4 B^((4 - n)/4)), B = beta (g/u)^4;
     /// m0 = alpha u^4 / (4 beta g^2).
@@ -65,21 +66,21 @@ public:
 
 private:
     PiersonMoskowitzParams m_params;
-    double m_b; ///< B = beta (g / u)^4 (rad/s)^4
+    double m_b = 0.0; ///< B = beta (g / u)^4 (rad/s)^4
 };
 
 /// JONSWAP (Hasselmann et al. 1973), fetch-limited growing sea:
-///   S(w) = alpha g^2 / w^5 exp(-5/4 (w_p / w)^4) gamma^r,  r = exp(-(w - w_p)^2 / (2 sigma^2 w_p^2)),
-///   alpha = 0.076 (U^2 / (F g))^0.22,  w_p = 22 (g^2 / (U F))^(1/3),
-/// sigma = sigmaLow for w <= w_p and sigmaHigh above. Hasselmann's fits use the wind at 10 m; SeaState
-/// passes its wind speed unchanged (no height conversion). Moments by adaptive quadrature.
+///   S(w) = alpha g^2 / w^5 exp(-5/4 (w_p / w)^4) gamma^r,  r = exp(-(w - w_p)^2 / (2 sigma^2
+///   w_p^2)), alpha = 0.076 (U^2 / (F g))^0.22,  w_p = 22 (g^2 / (U F))^(1/3),
+/// sigma = sigmaLow for w <= w_p and sigmaHigh above. Hasselmann's fits use the wind at 10 m;
+/// SeaState passes its wind speed unchanged (no height conversion). Moments by adaptive quadrature.
 struct JonswapParams {
-    double windSpeed = 10.0;  ///< U (m/s), >= 0
-    double fetch = 100.0e3;   ///< F (m), > 0
-    double gravity = 9.8;     ///< g (m/s^2), > 0
-    double gamma = 3.3;       ///< peak enhancement (dimensionless), >= 1
-    double sigmaLow = 0.07;   ///< peak width below w_p (dimensionless), > 0
-    double sigmaHigh = 0.09;  ///< peak width above w_p (dimensionless), > 0
+    double windSpeed = 10.0; ///< U (m/s), >= 0
+    double fetch = 100.0e3;  ///< F (m), > 0
+    double gravity = 9.8;    ///< g (m/s^2), > 0
+    double gamma = 3.3;      ///< peak enhancement (dimensionless), >= 1
+    double sigmaLow = 0.07;  ///< peak width below w_p (dimensionless), > 0
+    double sigmaHigh = 0.09; ///< peak width above w_p (dimensionless), > 0
 };
 
 class Jonswap final : public Spectrum {
@@ -98,8 +99,8 @@ public:
 
 private:
     JonswapParams m_params;
-    double m_alpha;
-    double m_peak;
+    double m_alpha = 0.0;
+    double m_peak; ///< +inf for a calm sea
 };
 
 /// Which spectrum a sea uses, with every model's parameters (only the chosen one's are read).

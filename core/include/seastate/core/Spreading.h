@@ -29,7 +29,8 @@ public:
 };
 
 /// The paper's eq. 2 exactly as printed: D(theta) = (2/pi) cos^2(theta / 2). Over the simulated
-/// half-plane it integrates to 1 + 2/pi (energy overstated by 64 %); kept unnormalised, for comparison.
+/// half-plane it integrates to 1 + 2/pi (energy overstated by 64 %); kept unnormalised, for
+/// comparison.
 class PaperLiteralSpreading final : public Spreading {
 public:
     std::string name() const override { return "paper-literal"; }
@@ -51,7 +52,7 @@ public:
 
 private:
     double m_s;
-    double m_norm; ///< C(s) (1/rad)
+    double m_norm = 0.0; ///< C(s) (1/rad)
 };
 
 enum class SpreadingModel { Ittc, PaperLiteral, Cos2s };

@@ -51,7 +51,8 @@ public:
                       unsigned fields, const SurfaceOutput& out);
 
     /// Fills `out` for `count` arbitrary rest points (x0[i], z0[i]) (m) at time t (s), with every
-    /// component (no level filtering). Phases are taken relative to `origin` (m) so float stays exact.
+    /// component (no level filtering). Phases are taken relative to `origin` (m) so float stays
+    /// exact.
     void evaluatePoints(const std::vector<WaveComponent>& components, const double* x0,
                         const double* z0, std::size_t count, double t, unsigned fields,
                         const SurfaceOutput& out);
