@@ -12,6 +12,7 @@ option(SEASTATE_WERROR "Treat compiler warnings as errors" OFF)
 option(SEASTATE_NATIVE "Optimise for the building machine (-march=native) instead of x86-64-v3" OFF)
 option(SEASTATE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEASTATE_BUILD_BENCHMARKS "Build the Google Benchmark targets (ctest label bench)" ON)
+option(SEASTATE_BUILD_GUI "Build the Qt GUI seastate-gui" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SeaStateTarget)
