@@ -12,6 +12,7 @@ add_library(seastate_core
   src/SeaStateTable.cpp
   src/Spectrum.cpp
   src/Spreading.cpp
+  src/ViewGrid.cpp
   src/WaveComponent.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 )

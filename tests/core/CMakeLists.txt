@@ -8,6 +8,7 @@ add_executable(seastate_core_tests
   SeaStateTableTest.cpp
   SpectrumTest.cpp
   SpreadingTest.cpp
+  ViewGridTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
 seastate_configure_target(seastate_core_tests)

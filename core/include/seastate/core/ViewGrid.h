@@ -1,5 +1,6 @@
 // The viewer-centred multi-resolution grid (seed paper section 4): nested square levels around
 // the viewpoint, level i with spacing d 2^i, each a ring around the finer one (a geometry clipmap).
+// Formulas (counts, extent, snapping, fade) are derived in docs/grid.md.
 #pragma once
 
 #include <cstddef>
@@ -12,19 +13,30 @@ namespace seastate::core {
 struct ViewGridParams {
     int cellsPerLevel = 128; ///< M, cells along each side of a level; even, in [8, 4096]
     int levels = 3;          ///< L, in [1, 16]
-    double spacing = 0.0;    ///< finest spacing d (m); 0 = automatic (see automaticSpacing)
-    double viewX = 0.0;      ///< viewpoint x (m)
-    double viewZ = 0.0;      ///< viewpoint z (m)
+    double spacing =
+        0.0;            ///< finest spacing d (m), in [1e-3, 1e4]; 0 = automatic (automaticSpacing)
+    double viewX = 0.0; ///< viewpoint x (m), |viewX| <= 1e9
+    double viewZ = 0.0; ///< viewpoint z (m), |viewZ| <= 1e9
 };
 
-/// The default finest spacing for a sea whose highest simulated frequency is wMax (rad/s):
-/// a documented fraction of the shortest simulated wavelength 2 pi g / wMax^2, clamped to a
-/// documented range (m).
+/// Fraction of the shortest simulated wavelength used as the automatic finest spacing: 1/8 gives
+/// the shortest wave 8 vertices per wavelength on level 0 (4 times the Nyquist limit of 2).
+constexpr double kAutoSpacingFraction = 1.0 / 8.0;
+/// Range the automatic spacing is clamped to (m): below 5 cm the finest level of a 128-cell grid
+/// covers less than 6.4 m; above 10 m even a calm swell is drawn by a handful of vertices.
+constexpr double kAutoSpacingMin = 0.05;
+constexpr double kAutoSpacingMax = 10.0;
+
+/// The default finest spacing d (m) for a sea whose highest simulated frequency is wMax (rad/s):
+/// kAutoSpacingFraction times the shortest deep-water wavelength 2 pi g / wMax^2 (k = w^2 / g),
+/// clamped to [kAutoSpacingMin, kAutoSpacingMax]. gravity in m/s^2.
+/// Throws std::invalid_argument when wMax or gravity is not a finite number > 0.
 double automaticSpacing(double wMax, double gravity);
 
 /// An axis-aligned regular lattice of grid vertices: vertex (ix, iz), 0 <= ix < nx, 0 <= iz < nz,
 /// rests at (originX + ix spacing, originZ + iz spacing) and has index firstVertex + iz nx + ix in
-/// the grid's vertex arrays. The blocks of a grid cover every vertex exactly once.
+/// the grid's vertex arrays. The blocks of a grid cover every vertex exactly once, in order: block
+/// b + 1 starts where block b ends. Level 0 is one (M+1) x (M+1) block; each ring is four blocks.
 struct GridBlock {
     int level = 0;               ///< 0 = finest
     double originX = 0.0;        ///< (m)
@@ -36,10 +48,36 @@ struct GridBlock {
 };
 
 /// A built grid for one viewpoint: rest positions, triangles, blocks and per-vertex fade weights.
-/// Immutable; rebuild (cheaply) when the viewpoint moves to another snapped position.
+///
+/// Geometry: level i (spacing s_i = d 2^i) is the square of M x M cells whose lower corner is
+/// the multiple of 2 s_i nearest to view - (M/2) s_i; level 0 is that full square, level i >= 1
+/// the square minus the (closed) square of level i - 1, which lies on level i's lattice and may sit
+/// one cell of level i off-centre. Every vertex exists once; vertices on a seam belong to the finer
+/// level. Coarse cells along a seam are split into 3 triangles that include the fine level's odd
+/// border vertex, so the mesh has no cracks and no T-junctions.
+///   vertices  V = (M+1)^2 + (L-1) (3 M^2 / 4 + M)
+///   triangles T = 2 M^2 + (L-1) (3 M^2 / 2 + 2 M)
+///   extent    the outermost square, side M d 2^(L-1)
+/// Rest positions are exact multiples of d computed as (integer) * d, so a world point has
+/// bit-identical coordinates in every grid that contains it: moving the viewpoint never moves a
+/// rest point that stays in view (no swimming).
+///
+/// Anti-aliasing contract with the evaluator: a component of wave number k (wavelength 2 pi / k)
+/// contributes at level i only if its wavelength is at least two spacings, k s_i <= pi (the
+/// Nyquist limit of the level's lattice). A component that level i keeps and level i + 1 drops
+/// (2 s_i <= wavelength < 2 s_(i+1)) is multiplied at level-i vertices by fade(). The fade is 1
+/// inside a level and falls by a smoothstep over its outer fadeBandCells() cells to exactly 0 on
+/// its outer border; the outermost level has fade 1 everywhere. Seam vertices belong to the finer
+/// level, where the fade is 0, so each component's weight is continuous over the whole sea.
+/// levelsKept() applies the rule.
+///
+/// Immutable; rebuild (cheaply, well under a millisecond for 128 x 3) when isCurrentFor() says the
+/// viewpoint has moved to another snapped position.
 class ViewGrid {
 public:
-    /// Throws std::invalid_argument naming the parameter when one is out of range.
+    /// wMax (rad/s) and gravity (m/s^2) give the automatic spacing when params.spacing is 0 and
+    /// are not used otherwise. Throws std::invalid_argument naming the parameter when one is out
+    /// of range.
     ViewGrid(const ViewGridParams& params, double wMax, double gravity);
 
     const ViewGridParams& params() const { return m_params; }
@@ -47,6 +85,23 @@ public:
     double spacing() const { return m_spacing; }
     /// Spacing of level i (m): spacing() * 2^i.
     double levelSpacing(int level) const;
+    /// Lower corner (m) and side (m) of level i's full square (M levelSpacing(i)).
+    double levelMinX(int level) const;
+    double levelMinZ(int level) const;
+    double levelSize(int level) const;
+
+    /// Number of fine levels a component of wave number k (rad/m) contributes to: it contributes
+    /// at levels 0 .. n-1 (k s_i <= pi, to 1e-12 relative so that a wave of exactly two spacings
+    /// is kept whatever the rounding) and not at the coarser ones; when 0 < n < levels it is
+    /// multiplied by fade() at level n-1. 0 means it is dropped everywhere.
+    int levelsKept(double waveNumber) const;
+    /// Width of the fade band, in cells of the level: max(1, floor(M / 8)). Proven to lie within
+    /// each ring's own vertices (docs/grid.md).
+    int fadeBandCells() const { return m_fadeBand; }
+
+    /// Whether a grid built for the viewpoint (viewX, viewZ) (m) would equal this one (same snapped
+    /// origins on every level); rebuild when it returns false.
+    bool isCurrentFor(double viewX, double viewZ) const;
 
     std::size_t vertexCount() const { return m_restX.size(); }
     std::size_t triangleCount() const { return m_triangles.size() / 3; }
@@ -56,9 +111,10 @@ public:
     /// Level of each vertex.
     const std::vector<std::uint8_t>& vertexLevel() const { return m_vertexLevel; }
     /// Fade weight in [0, 1] of each vertex for the components its level drops at the next coarser
-    /// level (see SurfaceEvaluator): 1 inside a level, falling to 0 at its outer border.
+    /// level (see the class comment): 1 inside a level, falling to 0 at its outer border.
     const std::vector<float>& fade() const { return m_fade; }
-    /// Triangle vertex indices, three per triangle, counter-clockwise seen from above (+y).
+    /// Triangle vertex indices, three per triangle, counter-clockwise seen from above (+y):
+    /// (b - a) x (c - a) has a positive y component.
     const std::vector<std::uint32_t>& triangles() const { return m_triangles; }
     /// The blocks covering all vertices, for separable evaluation.
     const std::vector<GridBlock>& blocks() const { return m_blocks; }
@@ -72,6 +128,9 @@ public:
 private:
     ViewGridParams m_params;
     double m_spacing = 0.0;
+    int m_fadeBand = 1;
+    // Lower corner of each level in units of that level's spacing (always even).
+    std::vector<std::int64_t> m_originX, m_originZ;
     std::vector<double> m_restX, m_restZ;
     std::vector<std::uint8_t> m_vertexLevel;
     std::vector<float> m_fade;
