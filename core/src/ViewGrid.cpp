@@ -104,7 +104,12 @@ double automaticSpacing(double wMax, double gravity) {
     return std::clamp(kAutoSpacingFraction * shortest, kAutoSpacingMin, kAutoSpacingMax);
 }
 
-ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : m_params(params) {
+ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) {
+    rebuild(params, wMax, gravity);
+}
+
+void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity) {
+    // Validate everything before touching the grid, so a throw leaves it as it was.
     const int cells = params.cellsPerLevel;
     if (cells < 8 || cells > 4096 || cells % 2 != 0) {
         detail::fail("cellsPerLevel", "an even integer in [8, 4096]", cells);
@@ -117,7 +122,9 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : 
     detail::requireInRange("viewX (m)", params.viewX, -kMaxView, kMaxView, "in [-1e9, 1e9]");
     detail::requireInRange("viewZ (m)", params.viewZ, -kMaxView, kMaxView, "in [-1e9, 1e9]");
 
-    m_spacing = params.spacing != 0.0 ? params.spacing : automaticSpacing(wMax, gravity);
+    const double spacing = params.spacing != 0.0 ? params.spacing : automaticSpacing(wMax, gravity);
+    m_params = params;
+    m_spacing = spacing;
     m_fadeBand = std::max(1, cells / 8);
     const int levels = params.levels;
     const int half = cells / 2;
@@ -137,8 +144,15 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : 
     m_restZ.resize(vertexTotal);
     m_vertexLevel.resize(vertexTotal);
     m_fade.resize(vertexTotal);
-    m_triangles.reserve(3 * triangleTotal);
-    m_blocks.reserve(static_cast<std::size_t>(1 + 4 * (levels - 1)));
+    m_triangles.resize(3 * triangleTotal);
+    m_blocks.clear();
+    std::uint32_t* out = m_triangles.data();
+    auto triangle = [&out](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        out[0] = a;
+        out[1] = b;
+        out[2] = c;
+        out += 3;
+    };
 
     // Fade weights of one level by local position: smoothstep of the distance (in cells) to the
     // level's outer border over the band; the outermost level keeps every component it has.
@@ -203,7 +217,8 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : 
         for (int ix = 0; ix < cells; ++ix) {
             const auto p00 = static_cast<std::uint32_t>(iz * row + ix);
             const std::uint32_t p01 = p00 + static_cast<std::uint32_t>(row);
-            m_triangles.insert(m_triangles.end(), {p00, p01, p01 + 1, p00, p01 + 1, p00 + 1});
+            triangle(p00, p01, p01 + 1);
+            triangle(p00, p01 + 1, p00 + 1);
         }
     }
 
@@ -244,10 +259,12 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : 
                     seam = false;
                 }
                 if (seam) {
-                    m_triangles.insert(m_triangles.end(),
-                                       {m, fan[0], fan[1], m, fan[1], fan[2], m, fan[2], fan[3]});
+                    triangle(m, fan[0], fan[1]);
+                    triangle(m, fan[1], fan[2]);
+                    triangle(m, fan[2], fan[3]);
                 } else {
-                    m_triangles.insert(m_triangles.end(), {p00, p01, p11, p00, p11, p10});
+                    triangle(p00, p01, p11);
+                    triangle(p00, p11, p10);
                 }
             }
         }

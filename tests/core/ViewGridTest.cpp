@@ -11,6 +11,7 @@
 #include <limits>
 #include <numeric>
 #include <ostream>
+#include <tuple>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
@@ -508,6 +509,41 @@ TEST(ViewGrid, IsCurrentWithinASnapStep) {
     EXPECT_FALSE(g.isCurrentFor(1.0, 0.0));
     EXPECT_FALSE(g.isCurrentFor(0.0, -1.001));
     EXPECT_FALSE(g.isCurrentFor(std::nan(""), 0.0));
+}
+
+TEST(ViewGrid, RebuildEqualsAFreshGrid) {
+    ViewGridParams p;
+    p.cellsPerLevel = 16;
+    p.levels = 3;
+    p.spacing = 0.5;
+    ViewGrid g(p, 0.0, 0.0);
+    for (const auto& [cells, levels, x] : std::vector<std::tuple<int, int, double>>{
+             {16, 3, 3.7}, {16, 3, -1e6}, {24, 2, 0.2}, {8, 5, 17.0}}) {
+        p.cellsPerLevel = cells;
+        p.levels = levels;
+        p.viewX = x;
+        g.rebuild(p, 0.0, 0.0);
+        const ViewGrid fresh(p, 0.0, 0.0);
+        EXPECT_EQ(g.restX(), fresh.restX());
+        EXPECT_EQ(g.restZ(), fresh.restZ());
+        EXPECT_EQ(g.triangles(), fresh.triangles());
+        EXPECT_EQ(g.fade(), fresh.fade());
+        EXPECT_EQ(g.vertexLevel(), fresh.vertexLevel());
+        ASSERT_EQ(g.blocks().size(), fresh.blocks().size());
+        for (std::size_t b = 0; b < g.blocks().size(); ++b) {
+            EXPECT_EQ(g.blocks()[b].firstVertex, fresh.blocks()[b].firstVertex);
+            EXPECT_EQ(g.blocks()[b].originX, fresh.blocks()[b].originX);
+            EXPECT_EQ(g.blocks()[b].nx, fresh.blocks()[b].nx);
+        }
+        EXPECT_EQ(g.maxZ(), fresh.maxZ());
+    }
+    // A rejected rebuild leaves the grid untouched.
+    const std::vector<double> before = g.restX();
+    ViewGridParams bad = p;
+    bad.cellsPerLevel = 9;
+    EXPECT_THROW(g.rebuild(bad, 0.0, 0.0), std::invalid_argument);
+    EXPECT_EQ(g.restX(), before);
+    EXPECT_EQ(g.params().cellsPerLevel, p.cellsPerLevel);
 }
 
 TEST(ViewGrid, RejectsBadParameters) {

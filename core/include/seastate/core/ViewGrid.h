@@ -71,14 +71,20 @@ struct GridBlock {
 /// level, where the fade is 0, so each component's weight is continuous over the whole sea.
 /// levelsKept() applies the rule.
 ///
-/// Immutable; rebuild (cheaply, well under a millisecond for 128 x 3) when isCurrentFor() says the
-/// viewpoint has moved to another snapped position.
+/// Rebuild when isCurrentFor() says the viewpoint has moved to another snapped position; only
+/// rebuild() changes a grid. Building 128 x 3 costs about 0.3 ms when rebuild() reuses the arrays;
+/// a fresh grid also pays for first-touching ~2 MB of new pages (docs/grid.md).
 class ViewGrid {
 public:
     /// wMax (rad/s) and gravity (m/s^2) give the automatic spacing when params.spacing is 0 and
     /// are not used otherwise. Throws std::invalid_argument naming the parameter when one is out
     /// of range.
     ViewGrid(const ViewGridParams& params, double wMax, double gravity);
+
+    /// Makes this grid equal to ViewGrid(params, wMax, gravity), reusing its arrays' storage (no
+    /// allocation when M and L are unchanged). Throws like the constructor, leaving the grid as
+    /// it was.
+    void rebuild(const ViewGridParams& params, double wMax, double gravity);
 
     const ViewGridParams& params() const { return m_params; }
     /// The finest spacing actually used (m).
