@@ -137,7 +137,8 @@ void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity
     const std::size_t ringVertices = static_cast<std::size_t>(half) * (3 * half + 2);
     const std::size_t vertexTotal =
         static_cast<std::size_t>(row) * row + static_cast<std::size_t>(levels - 1) * ringVertices;
-    const std::size_t ringTriangles = 6 * static_cast<std::size_t>(half) * half + 4 * half;
+    const auto halfCells = static_cast<std::size_t>(half);
+    const std::size_t ringTriangles = 6 * halfCells * halfCells + 4 * halfCells;
     const std::size_t triangleTotal = 2 * static_cast<std::size_t>(cells) * cells +
                                       static_cast<std::size_t>(levels - 1) * ringTriangles;
     m_restX.resize(vertexTotal);

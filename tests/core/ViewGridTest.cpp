@@ -43,15 +43,20 @@ ViewGrid build(const GridCase& c) {
     p.spacing = c.spacing;
     p.viewX = c.viewX;
     p.viewZ = c.viewZ;
-    return ViewGrid(p, 2.5, 9.8);
+    return {p, 2.5, 9.8};
 }
 
-std::size_t expectedVertices(int m, int l) {
-    return static_cast<std::size_t>((m + 1) * (m + 1) + (l - 1) * (3 * m * m / 4 + m));
+// The documented formulas, written independently of the implementation.
+std::size_t expectedVertices(int cells, int levels) {
+    const auto m = static_cast<std::size_t>(cells);
+    const auto l = static_cast<std::size_t>(levels);
+    return (m + 1) * (m + 1) + (l - 1) * (3 * m * m / 4 + m);
 }
 
-std::size_t expectedTriangles(int m, int l) {
-    return static_cast<std::size_t>(2 * m * m + (l - 1) * (3 * m * m / 2 + 2 * m));
+std::size_t expectedTriangles(int cells, int levels) {
+    const auto m = static_cast<std::size_t>(cells);
+    const auto l = static_cast<std::size_t>(levels);
+    return 2 * m * m + (l - 1) * (3 * m * m / 2 + 2 * m);
 }
 
 // Exact integer lattice coordinates of every vertex in units of the finest spacing d.
