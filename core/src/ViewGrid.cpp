@@ -14,6 +14,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxView = 1e9; // (m); keeps lattice indices far inside double's exact integers
+constexpr double kMaxVertices = 33554432.0; // 2^25: about 0.7 GB of vertex and index arrays
 
 // Lower corner, in units of the level's spacing s, of the M-cell square centred on the viewpoint
 // coordinate v (m) and snapped to a multiple of 2 s: 2 round((v / s - M/2) / 2). The viewpoint
@@ -115,6 +116,13 @@ void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity
         detail::fail("cellsPerLevel", "an even integer in [8, 4096]", cells);
     }
     detail::requireInRange("levels", params.levels, 1, 16, "an integer in [1, 16]");
+    // V = (M+1)^2 + (L-1)(3 M^2/4 + M) (docs/grid.md), capped so a typo cannot ask for gigabytes.
+    const double vertices =
+        (cells + 1.0) * (cells + 1.0) + (params.levels - 1.0) * (0.75 * cells * cells + cells);
+    if (vertices > kMaxVertices) {
+        detail::fail("cellsPerLevel and levels", "such that the grid has at most 2^25 vertices",
+                     vertices);
+    }
     if (params.spacing != 0.0) {
         detail::requireInRange("spacing (m)", params.spacing, 1e-3, 1e4,
                                "0 (automatic) or in [1e-3, 1e4]");

@@ -567,6 +567,8 @@ TEST(ViewGrid, RejectsBadParameters) {
     EXPECT_THROW(make(4098, 3, 1.0, 0.0, 0.0), std::invalid_argument);
     EXPECT_THROW(make(128, 0, 1.0, 0.0, 0.0), std::invalid_argument);
     EXPECT_THROW(make(128, 17, 1.0, 0.0, 0.0), std::invalid_argument);
+    EXPECT_THROW(make(4096, 3, 1.0, 0.0, 0.0), std::invalid_argument); // 42 million vertices
+    EXPECT_THROW(make(2048, 16, 1.0, 0.0, 0.0), std::invalid_argument);
     EXPECT_THROW(make(128, 3, -1.0, 0.0, 0.0), std::invalid_argument);
     EXPECT_THROW(make(128, 3, 1e-4, 0.0, 0.0), std::invalid_argument);
     EXPECT_THROW(make(128, 3, 1.0, std::nan(""), 0.0), std::invalid_argument);

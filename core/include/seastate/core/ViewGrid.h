@@ -12,7 +12,7 @@ namespace seastate::core {
 /// Parameters of the view grid. Plain values; ViewGrid's constructor validates them.
 struct ViewGridParams {
     int cellsPerLevel = 128; ///< M, cells along each side of a level; even, in [8, 4096]
-    int levels = 3;          ///< L, in [1, 16]
+    int levels = 3;          ///< L, in [1, 16]; M and L together give at most 2^25 vertices
     double spacing =
         0.0;            ///< finest spacing d (m), in [1e-3, 1e4]; 0 = automatic (automaticSpacing)
     double viewX = 0.0; ///< viewpoint x (m), |viewX| <= 1e9
