@@ -1,8 +1,8 @@
 // Construction of the view grid: snapped level squares, their vertex blocks, the crack-free
 // triangulation of the rings and the anti-aliasing fade (docs/grid.md derives every formula).
-#include "Validate.h"
-
 #include <seastate/core/ViewGrid.h>
+
+#include "Validate.h"
 
 #include <algorithm>
 #include <array>
@@ -24,25 +24,28 @@ std::int64_t snappedOrigin(double v, double s, int cells) {
     return 2 * static_cast<std::int64_t>(std::floor(half + 0.5));
 }
 
-// Snapped origins of every level, coarser levels adjusted (never needed in exact arithmetic, see
-// docs/grid.md) so that level i-1 sits at least `band` cells of level i inside level i.
-void snapLevels(double view, double spacing, int cells, int levels, int band,
+// Snapped origin of level i >= 1 given level i-1's, adjusted (never needed in exact arithmetic,
+// see docs/grid.md) so that level i-1 sits at least `band` cells of level i inside level i.
+std::int64_t snappedOrigin(double v, double s, int cells, int band, std::int64_t finer) {
+    std::int64_t a = snappedOrigin(v, s, cells);
+    const std::int64_t fineCorner = finer / 2; // finer is even: exact
+    while (fineCorner - a < band) {
+        a -= 2;
+    }
+    while (fineCorner - a > cells / 2 - band) {
+        a += 2;
+    }
+    return a;
+}
+
+// Snapped origins of every level for the viewpoint coordinate v (m).
+void snapLevels(double v, double spacing, int cells, int levels, int band,
                 std::vector<std::int64_t>& origin) {
     origin.resize(static_cast<std::size_t>(levels));
-    for (int i = 0; i < levels; ++i) {
-        const double s = std::ldexp(spacing, i);
-        std::int64_t a = snappedOrigin(view, s, cells);
-        if (i > 0) {
-            const std::int64_t fineCorner = origin[static_cast<std::size_t>(i - 1)] / 2;
-            const std::int64_t half = cells / 2;
-            while (fineCorner - a < band) {
-                a -= 2;
-            }
-            while (fineCorner - a > half - band) {
-                a += 2;
-            }
-        }
-        origin[static_cast<std::size_t>(i)] = a;
+    origin[0] = snappedOrigin(v, spacing, cells);
+    for (int i = 1; i < levels; ++i) {
+        const auto li = static_cast<std::size_t>(i);
+        origin[li] = snappedOrigin(v, std::ldexp(spacing, i), cells, band, origin[li - 1]);
     }
 }
 
@@ -326,11 +329,21 @@ bool ViewGrid::isCurrentFor(double viewX, double viewZ) const {
         std::abs(viewZ) > kMaxView) {
         return false;
     }
-    std::vector<std::int64_t> x;
-    std::vector<std::int64_t> z;
-    snapLevels(viewX, m_spacing, m_params.cellsPerLevel, m_params.levels, m_fadeBand, x);
-    snapLevels(viewZ, m_spacing, m_params.cellsPerLevel, m_params.levels, m_fadeBand, z);
-    return x == m_originX && z == m_originZ;
+    // Level by level as snapLevels does, without allocating (this runs every frame).
+    const int cells = m_params.cellsPerLevel;
+    std::int64_t x = snappedOrigin(viewX, m_spacing, cells);
+    std::int64_t z = snappedOrigin(viewZ, m_spacing, cells);
+    for (std::size_t i = 0;; ++i) {
+        if (x != m_originX[i] || z != m_originZ[i]) {
+            return false;
+        }
+        if (i + 1 == m_originX.size()) {
+            return true;
+        }
+        const double s = std::ldexp(m_spacing, static_cast<int>(i + 1));
+        x = snappedOrigin(viewX, s, cells, m_fadeBand, x);
+        z = snappedOrigin(viewZ, s, cells, m_fadeBand, z);
+    }
 }
 
 } // namespace seastate::core

@@ -106,7 +106,8 @@ public:
     int fadeBandCells() const { return m_fadeBand; }
 
     /// Whether a grid built for the viewpoint (viewX, viewZ) (m) would equal this one (same snapped
-    /// origins on every level); rebuild when it returns false.
+    /// origins on every level); rebuild when it returns false. Allocation-free: call it every
+    /// frame. False for a viewpoint the constructor would reject.
     bool isCurrentFor(double viewX, double viewZ) const;
 
     std::size_t vertexCount() const { return m_restX.size(); }
