@@ -72,8 +72,8 @@ struct GridBlock {
 /// levelsKept() applies the rule.
 ///
 /// Rebuild when isCurrentFor() says the viewpoint has moved to another snapped position; only
-/// rebuild() changes a grid. Building 128 x 3 costs about 0.3 ms when rebuild() reuses the arrays;
-/// a fresh grid also pays for first-touching ~2 MB of new pages (docs/grid.md).
+/// rebuild() changes a grid. Building 128 x 3 costs 0.2-0.4 ms when rebuild() reuses the arrays;
+/// a fresh grid may also pay for first-touching ~2 MB of new pages (docs/grid.md).
 class ViewGrid {
 public:
     /// wMax (rad/s) and gravity (m/s^2) give the automatic spacing when params.spacing is 0 and
