@@ -1,0 +1,125 @@
+// A scenario: everything a SeaState run needs (DESIGN.md section 6) as plain values: the sea, the
+// wind schedule, the transition model, the view grid, the viewpoint and what to export. Reading and
+// writing files is the application's job (app/scenario); core only holds and checks the values.
+#pragma once
+
+#include <seastate/core/Dispersion.h>
+#include <seastate/core/SeaParams.h>
+#include <seastate/core/Spectrum.h>
+#include <seastate/core/Spreading.h>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace seastate::core {
+
+/// How the wind reaches a schedule point from the previous one.
+enum class WindChange {
+    Step, ///< jumps to the point's values at its time
+    Ramp, ///< speed and direction vary linearly from the previous point to this one
+};
+
+/// One point of the wind schedule.
+struct WindPoint {
+    double time = 0.0;         ///< (s), >= 0, strictly increasing along the schedule
+    double speed = 10.0;       ///< wind speed at 19.5 m (m/s), in [0, 100]
+    double directionDeg = 0.0; ///< direction the wind blows toward, from +x toward +z (deg)
+    WindChange change = WindChange::Step; ///< the first point must be a step
+};
+
+/// How component amplitudes move toward their targets after a wind change (see WindModel.h).
+enum class TransitionMode {
+    Paper,        ///< seed paper eqs. 8 and 9: growth/approach at |u2 - u1| da0, decay at da0
+    Synchronized, ///< every component arrives at the same moment as the paper's slowest one
+};
+
+/// The paper's da0 default (m/s of amplitude per second per m/s of wind change): makes an
+/// 8 -> 14 m/s change take about 40 s with 16 directions (docs/wind-model.md says why).
+inline constexpr double kDefaultTransitionRate = 1.0e-3;
+
+struct TransitionParams {
+    TransitionMode mode = TransitionMode::Paper;
+    double rate = kDefaultTransitionRate; ///< da0 ((m/s) / (m/s)), finite and > 0
+};
+
+/// View grid settings of a scenario (see ViewGrid.h for their meaning).
+struct GridSettings {
+    int cells = 128;      ///< cells along a level's side; even, in [8, 4096]
+    int levels = 3;       ///< in [1, 16]
+    double spacing = 0.0; ///< finest spacing (m), >= 0; 0 = automatic
+};
+
+/// A point of the viewpoint path.
+struct ViewpointKey {
+    double time = 0.0; ///< (s), > 0, strictly increasing along the path
+    double x = 0.0;    ///< (m)
+    double z = 0.0;    ///< (m)
+};
+
+/// The viewpoint: where it is at time 0 and, optionally, where it is at later times.
+/// Between keys (and between time 0 and the first key) it moves linearly; after the last key it
+/// stays there.
+struct ViewpointSettings {
+    double startX = 0.0; ///< position at time 0 (m)
+    double startZ = 0.0; ///< (m)
+    std::vector<ViewpointKey> path;
+
+    /// Position at time t (s): {x, z} (m).
+    struct Position {
+        double x = 0.0;
+        double z = 0.0;
+    };
+    Position at(double t) const;
+};
+
+/// Compression of exported VTK XML files.
+enum class Compression { Zlib, Lz4, None };
+
+/// The point arrays an export may write.
+inline const std::vector<std::string>& knownOutputArrays() {
+    static const std::vector<std::string> names{"Displacement", "Height", "Jacobian", "Normals"};
+    return names;
+}
+
+struct OutputSettings {
+    std::vector<std::string> arrays = knownOutputArrays(); ///< names from knownOutputArrays()
+    double fps = 10.0;      ///< frames per second of simulated time (1/s), in (0, 1000]
+    double duration = 60.0; ///< simulated time to export (s), finite and > 0
+    Compression compression = Compression::Zlib;
+};
+
+/// A whole scenario. Plain values with defaults; validate() checks them.
+struct Scenario {
+    std::uint64_t seed = 1; ///< seed of every component phase
+    double gravity = 9.8;   ///< g (m/s^2), in (0, 100]
+    SpectrumModel spectrum = SpectrumModel::PiersonMoskowitz;
+    double fetch = 100.0e3;    ///< JONSWAP fetch (m), in [1, 1e8]
+    SpreadingParams spreading; ///< model and cos-2s parameter s
+    int directions = 16;       ///< direction bins m over the half-plane, in [1, 1024]
+    double depth = kDeepWater; ///< water depth (m), > 0 or kDeepWater
+    std::vector<WindPoint> wind{WindPoint{}}; ///< at least one point
+    TransitionParams transition;
+    GridSettings grid;
+    ViewpointSettings viewpoint;
+    OutputSettings output;
+
+    /// Throws std::invalid_argument naming the first value out of range (for example
+    /// "wind[2].time must be greater than wind[1].time (got 3)").
+    void validate() const;
+
+    /// The steady sea of this scenario under a wind (speed (m/s), direction (rad)).
+    SeaParams seaParams(double windSpeed, double direction) const;
+};
+
+std::string toString(TransitionMode mode);
+/// "paper" / "synchronized"; throws std::invalid_argument otherwise.
+TransitionMode parseTransitionMode(const std::string& name);
+std::string toString(WindChange change);
+/// "step" / "ramp"; throws std::invalid_argument otherwise.
+WindChange parseWindChange(const std::string& name);
+std::string toString(Compression compression);
+/// "zlib" / "lz4" / "none"; throws std::invalid_argument otherwise.
+Compression parseCompression(const std::string& name);
+
+} // namespace seastate::core
