@@ -2,6 +2,14 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
+# Scenario files (JSON) into core::Scenario; shared by the CLI and the GUI.
+add_library(seastate_scenario STATIC
+  scenario/ScenarioJson.cpp
+)
+target_include_directories(seastate_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(seastate_scenario PUBLIC SeaState::core PRIVATE nlohmann_json::nlohmann_json)
+seastate_configure_target(seastate_scenario)
+
 add_executable(seastate
   cli/main.cpp
   cli/ModelOptions.cpp
@@ -11,6 +19,6 @@ add_executable(seastate
   cli/ProbeCommand.cpp
   cli/SummaryCommand.cpp
 )
-target_link_libraries(seastate PRIVATE SeaState::core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(seastate PRIVATE SeaState::core seastate_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(seastate PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 seastate_configure_target(seastate)

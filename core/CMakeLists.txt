@@ -7,6 +7,7 @@ add_library(seastate_core
   src/Diagnostics.cpp
   src/Dispersion.cpp
   src/Quadrature.cpp
+  src/Scenario.cpp
   src/ReferenceEvaluator.cpp
   src/SeaParams.cpp
   src/SeaStateTable.cpp

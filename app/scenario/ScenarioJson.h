@@ -15,7 +15,8 @@ using Scenario = core::Scenario;
 /// "FILE: KEY.PATH: expected WHAT, found WHAT" (the key path is left out for file-level errors).
 class ScenarioError : public std::runtime_error {
 public:
-    ScenarioError(const std::string& source, const std::string& keyPath, const std::string& message);
+    ScenarioError(const std::string& source, const std::string& keyPath,
+                  const std::string& message);
     /// The file name (or the source name given to parseScenarioText).
     const std::string& source() const { return m_source; }
     /// The key path of the offending value, e.g. "wind[2].speed"; empty for the whole document.

@@ -9,10 +9,29 @@
 #include <seastate/core/Spreading.h>
 
 #include <cstdint>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace seastate::core {
+
+/// A scenario value out of range. keyPath() names it as in a scenario file ("wind[2].speed").
+class ScenarioValueError : public std::invalid_argument {
+public:
+    ScenarioValueError(std::string keyPath, std::string expected, std::string found)
+        : std::invalid_argument(keyPath + ": expected " + expected + ", found " + found),
+          m_keyPath(std::move(keyPath)), m_expected(std::move(expected)),
+          m_found(std::move(found)) {}
+    const std::string& keyPath() const { return m_keyPath; }
+    const std::string& expected() const { return m_expected; }
+    const std::string& found() const { return m_found; }
+
+private:
+    std::string m_keyPath;
+    std::string m_expected;
+    std::string m_found;
+};
 
 /// How the wind reaches a schedule point from the previous one.
 enum class WindChange {
@@ -91,8 +110,9 @@ struct OutputSettings {
 
 /// A whole scenario. Plain values with defaults; validate() checks them.
 struct Scenario {
-    std::uint64_t seed = 1; ///< seed of every component phase
-    double gravity = 9.8;   ///< g (m/s^2), in (0, 100]
+    std::string description; ///< free text for people, not used by the model
+    std::uint64_t seed = 1;  ///< seed of every component phase
+    double gravity = 9.8;    ///< g (m/s^2), in (0, 100]
     SpectrumModel spectrum = SpectrumModel::PiersonMoskowitz;
     double fetch = 100.0e3;    ///< JONSWAP fetch (m), in [1, 1e8]
     SpreadingParams spreading; ///< model and cos-2s parameter s
@@ -104,8 +124,9 @@ struct Scenario {
     ViewpointSettings viewpoint;
     OutputSettings output;
 
-    /// Throws std::invalid_argument naming the first value out of range (for example
-    /// "wind[2].time must be greater than wind[1].time (got 3)").
+    /// Throws ScenarioValueError (a std::invalid_argument) for the first value out of range,
+    /// naming it by its key path in a scenario file, e.g. "wind[2].time: expected a time greater
+    /// than wind[1].time (5), found 3".
     void validate() const;
 
     /// The steady sea of this scenario under a wind (speed (m/s), direction (rad)).
