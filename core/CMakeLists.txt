@@ -6,6 +6,7 @@ add_library(seastate_core
   src/ComponentSet.cpp
   src/Diagnostics.cpp
   src/Dispersion.cpp
+  src/EffectiveSpectrum.cpp
   src/Quadrature.cpp
   src/Scenario.cpp
   src/ReferenceEvaluator.cpp
@@ -14,6 +15,9 @@ add_library(seastate_core
   src/Spectrum.cpp
   src/Spreading.cpp
   src/WaveComponent.cpp
+  src/WindModel.cpp
+  src/WindSchedule.cpp
+  src/WindSimulation.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 )
 add_library(SeaState::core ALIAS seastate_core)

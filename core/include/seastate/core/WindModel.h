@@ -1,0 +1,93 @@
+// The wind model of seed paper section 3.2: a pool of wave components whose amplitudes move toward
+// the amplitudes a new wind asks for, with new components growing from zero and unneeded ones
+// decaying and being removed.
+#pragma once
+
+#include <seastate/core/Scenario.h>
+#include <seastate/core/SeaParams.h>
+#include <seastate/core/WaveComponent.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace seastate::core {
+
+/// One live component: its identity, its wave (wave.amplitude is the current a) and where it goes.
+struct LiveComponent {
+    std::uint64_t id = 0; ///< unique within a model, increasing in order of creation
+    WaveComponent wave;   ///< w, theta, k, phase, dw, dtheta and the current amplitude a (m)
+    double target = 0.0;  ///< a', the amplitude the current wind asks for (m)
+    double rate = 0.0;    ///< |da/dt| while a differs from the target (m/s)
+    bool dying = false;   ///< outside the current wind's band or directions: removed once a = 0
+};
+
+/// Integral state of the pool at one moment.
+struct WindModelDiagnostics {
+    double time = 0.0;           ///< (s)
+    double windSpeed = 0.0;      ///< current wind (m/s)
+    double direction = 0.0;      ///< current wind direction (rad)
+    double variance = 0.0;       ///< sum a^2 / 2 (m^2)
+    double targetVariance = 0.0; ///< sum a'^2 / 2 (m^2)
+    double hs = 0.0;             ///< 4 sqrt(variance) (m)
+    double hsTarget = 0.0;       ///< 4 sqrt(targetVariance) (m)
+    double energy = 0.0;         ///< rho g variance (J/m^2), rho = kSeaWaterDensity
+    double targetEnergy = 0.0;   ///< rho g targetVariance (J/m^2)
+    int componentCount = 0;      ///< live components, dying ones included
+    int dyingCount = 0;          ///< components decaying toward removal
+    bool settled = false;        ///< every amplitude equals its target and none is dying
+};
+
+/// The component pool. Starts in the steady state of a sea (buildComponents); setWind() retargets
+/// (paper section 3.2, cases 1 to 3, extended to direction changes), step() advances amplitudes.
+///
+/// On setWind(u2, W2): a component whose w lies in u2's band [w_min, w_max) and whose direction is
+/// within +-pi/2 of W2 keeps its identity and phase and gets the target of eq. 6 under u2 at its
+/// own (w, theta, dw, dtheta); every other one gets target 0 and is removed once it reaches 0; each
+/// cell of u2's own grid (table band, eq. 7 directions) whose centre lies inside no kept
+/// component's cell [w +- dw/2) x [theta +- dtheta/2) is created with a = 0 and a phase drawn from
+/// the seed. Rates:
+///  - Paper (eqs. 8, 9, with magnitudes): kept and new components move at
+///    max(|u2 - u1|, 1 m/s) da0, dying ones decay at da0 (1 m/s of wind change per unit).
+///    The floor of 1 m/s gives a pure direction change (|u2 - u1| = 0) a finite duration.
+///  - Synchronized: the same duration as the paper's slowest component, but every component moves
+///    at |a' - a| / duration, so all arrive together.
+/// Amplitudes move linearly, never overshoot the target and never go below 0.
+class WindModel {
+public:
+    /// Starts steady in `sea` (its wind, band, directions, seed). Throws std::invalid_argument for
+    /// invalid sea or transition parameters (rate must be finite and > 0).
+    WindModel(const SeaParams& sea, const TransitionParams& transition);
+
+    /// Retargets to the wind (speed (m/s) in [0, 100], direction (rad)) from the current state.
+    /// speedChange (m/s) is the |u2 - u1| the paper's rates use; by default the difference from the
+    /// current speed. Throws std::invalid_argument for an out-of-range speed.
+    void setWind(double speed, double direction);
+    void setWind(double speed, double direction, double speedChange);
+
+    /// Advances every amplitude by dt (s), dt >= 0 and finite, and removes dead components.
+    void step(double dt);
+
+    double time() const { return m_time; }
+    double windSpeed() const { return m_speed; }
+    double direction() const { return m_direction; }
+    const TransitionParams& transition() const { return m_transition; }
+    /// The sea parameters of the current wind (the steady state the pool tends to).
+    SeaParams currentSea() const;
+
+    const std::vector<LiveComponent>& components() const { return m_components; }
+    /// The live components as plain waves (for evaluators and the effective spectrum).
+    std::vector<WaveComponent> waves() const;
+    WindModelDiagnostics diagnostics() const;
+
+private:
+    SeaParams m_sea; ///< everything but the wind stays fixed
+    TransitionParams m_transition;
+    PhaseSource m_phases;
+    std::uint64_t m_nextId = 0;
+    double m_time = 0.0;
+    double m_speed = 0.0;
+    double m_direction = 0.0;
+    std::vector<LiveComponent> m_components;
+};
+
+} // namespace seastate::core

@@ -1,0 +1,169 @@
+// The component pool of the wind model (seed paper section 3.2; see WindModel.h).
+#include "Validate.h"
+
+#include <seastate/core/Angles.h>
+#include <seastate/core/ComponentSet.h>
+#include <seastate/core/Diagnostics.h>
+#include <seastate/core/WindModel.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace seastate::core {
+
+WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
+    : m_sea(sea), m_transition(transition), m_phases(sea.seed) {
+    detail::requirePositive("transition rate da0", transition.rate);
+    const ComponentSet set = buildComponents(sea); // validates sea
+    m_speed = sea.windSpeed;
+    m_direction = wrapAngle(sea.direction);
+    m_components.reserve(set.components.size());
+    for (const WaveComponent& wave : set.components) {
+        m_phases.next(); // keep the source in step with the phases buildComponents drew
+        LiveComponent c;
+        c.id = m_nextId++;
+        c.wave = wave;
+        c.target = wave.amplitude;
+        m_components.push_back(c);
+    }
+}
+
+SeaParams WindModel::currentSea() const {
+    SeaParams p = m_sea;
+    p.windSpeed = m_speed;
+    p.direction = m_direction;
+    return p;
+}
+
+void WindModel::setWind(double speed, double direction) {
+    setWind(speed, direction, std::abs(speed - m_speed));
+}
+
+void WindModel::setWind(double speed, double direction, double speedChange) {
+    detail::requireInRange("wind speed (m/s)", speed, 0.0, 100.0, "in [0, 100]");
+    detail::requireFinite("wind direction (rad)", direction);
+    detail::requireNonNegative("wind speed change (m/s)", speedChange);
+    m_speed = speed;
+    m_direction = wrapAngle(direction);
+    const SeaParams sea = currentSea();
+    const FrequencyBand band = sea.band ? *sea.band : SeaStateTable::builtin().lookup(speed).band;
+    const auto spectrum = makeSpectrum(sea.spectrumParams());
+    const auto spreading = makeSpreading(sea.spreading);
+    const DirectionBins bins = directionBins(*spreading, sea.directions);
+
+    // Paper eqs. 8 and 9 with |u2 - u1|, floored at 1 m/s so a pure turn has a finite duration.
+    const double approachRate = std::max(speedChange, 1.0) * m_transition.rate;
+    const double decayRate = m_transition.rate;
+
+    // Case 3 (and case 2): keep what the new wind feeds, let the rest die.
+    std::vector<std::size_t> kept;
+    for (std::size_t n = 0; n < m_components.size(); ++n) {
+        LiveComponent& c = m_components[n];
+        const double relative = wrapAngle(c.wave.theta - m_direction);
+        if (band.contains(c.wave.w) && std::abs(relative) <= 0.5 * kPi) {
+            const double weight = spreading->density(relative) * c.wave.dtheta * bins.normalisation;
+            c.target = componentAmplitude(*spectrum, c.wave.w, c.wave.dw, weight); // eq. 6
+            c.rate = approachRate;
+            c.dying = false;
+            kept.push_back(n);
+        } else {
+            c.target = 0.0;
+            c.rate = decayRate;
+            c.dying = true;
+        }
+    }
+
+    // Case 1, extended to directions: create the cells of u2's grid that no kept cell covers.
+    for (int i = 0; i < band.count; ++i) {
+        const double w = band.centre(i);
+        double k = -1.0; // computed once per frequency, when needed
+        for (int j = 0; j < sea.directions; ++j) {
+            const double theta = wrapAngle(m_direction + bins.relative[j]);
+            const bool covered = std::any_of(kept.begin(), kept.end(), [&](std::size_t n) {
+                const WaveComponent& c = m_components[n].wave;
+                const double dTheta = wrapAngle(theta - c.theta);
+                return w >= c.w - 0.5 * c.dw && w < c.w + 0.5 * c.dw && dTheta >= -0.5 * c.dtheta &&
+                       dTheta < 0.5 * c.dtheta;
+            });
+            if (covered) {
+                continue;
+            }
+            if (k < 0.0) {
+                k = waveNumber(w, sea.gravity, sea.depth);
+            }
+            LiveComponent c;
+            c.id = m_nextId++;
+            c.wave.w = w;
+            c.wave.theta = theta;
+            c.wave.k = k;
+            c.wave.phase = m_phases.next();
+            c.wave.amplitude = 0.0;
+            c.wave.dw = band.dw;
+            c.wave.dtheta = bins.dtheta;
+            c.target = componentAmplitude(*spectrum, w, band.dw, bins.weights[j]); // eq. 6
+            c.rate = approachRate;
+            m_components.push_back(c);
+        }
+    }
+
+    if (m_transition.mode == TransitionMode::Synchronized) {
+        // Everyone arrives when the paper's slowest component would.
+        double duration = 0.0;
+        for (const LiveComponent& c : m_components) {
+            duration = std::max(duration, std::abs(c.target - c.wave.amplitude) / c.rate);
+        }
+        for (LiveComponent& c : m_components) {
+            if (duration > 0.0) {
+                c.rate = std::abs(c.target - c.wave.amplitude) / duration;
+            }
+        }
+    }
+}
+
+void WindModel::step(double dt) {
+    if (!(dt >= 0.0) || !std::isfinite(dt)) {
+        detail::fail("time step dt (s)", "a finite number >= 0", dt);
+    }
+    for (LiveComponent& c : m_components) {
+        double& a = c.wave.amplitude;
+        const double change = c.rate * dt;
+        // Linear approach, clamped at the target: no overshoot, and never below 0 (targets >= 0).
+        a = a < c.target ? std::min(a + change, c.target) : std::max(a - change, c.target);
+    }
+    m_components.erase(
+        std::remove_if(m_components.begin(), m_components.end(),
+                       [](const LiveComponent& c) { return c.dying && c.wave.amplitude <= 0.0; }),
+        m_components.end());
+    m_time += dt;
+}
+
+std::vector<WaveComponent> WindModel::waves() const {
+    std::vector<WaveComponent> out;
+    out.reserve(m_components.size());
+    for (const LiveComponent& c : m_components) {
+        out.push_back(c.wave);
+    }
+    return out;
+}
+
+WindModelDiagnostics WindModel::diagnostics() const {
+    WindModelDiagnostics d;
+    d.time = m_time;
+    d.windSpeed = m_speed;
+    d.direction = m_direction;
+    d.settled = true;
+    for (const LiveComponent& c : m_components) {
+        d.variance += 0.5 * c.wave.amplitude * c.wave.amplitude;
+        d.targetVariance += 0.5 * c.target * c.target;
+        d.dyingCount += c.dying ? 1 : 0;
+        d.settled = d.settled && !c.dying && c.wave.amplitude == c.target;
+    }
+    d.hs = significantHeight(d.variance);
+    d.hsTarget = significantHeight(d.targetVariance);
+    d.energy = kSeaWaterDensity * m_sea.gravity * d.variance;
+    d.targetEnergy = kSeaWaterDensity * m_sea.gravity * d.targetVariance;
+    d.componentCount = static_cast<int>(m_components.size());
+    return d;
+}
+
+} // namespace seastate::core
