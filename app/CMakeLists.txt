@@ -18,6 +18,7 @@ add_executable(seastate
   cli/ComponentsCommand.cpp
   cli/ProbeCommand.cpp
   cli/SummaryCommand.cpp
+  cli/TransitionCommand.cpp
 )
 target_link_libraries(seastate PRIVATE SeaState::core seastate_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(seastate PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")

@@ -10,5 +10,6 @@ void addSummaryCommand(CLI::App& app);
 void addSpectrumCommand(CLI::App& app);
 void addComponentsCommand(CLI::App& app);
 void addProbeCommand(CLI::App& app);
+void addTransitionCommand(CLI::App& app);
 
 } // namespace seastate::app

@@ -1,13 +1,17 @@
-// `seastate components`: the steady-state component set of a sea.
+// `seastate components`: the steady-state component set of a sea, or the live component set of a
+// scenario at a given time.
 #include "Commands.h"
 #include "ModelOptions.h"
 #include "TextOutput.h"
+#include "UsageError.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
+#include <seastate/core/WindSimulation.h>
 
 #include <iostream>
 #include <memory>
+#include <scenario/ScenarioJson.h>
 #include <sstream>
 
 namespace seastate::app {
@@ -16,7 +20,15 @@ namespace {
 struct ComponentsOptions {
     ModelOptions model;
     std::string format;
+    std::string scenario; ///< empty = build a steady sea from the model options
+    double at = 0.0;      ///< scenario time (s)
+    double dt = 0.1;      ///< scenario time step (s)
 };
+
+/// Options that describe a steady sea and so cannot be combined with --scenario.
+const std::vector<std::string> kModelOptionNames{
+    "--wind", "--spectrum", "--fetch", "--gravity", "--direction", "--directions", "--spreading",
+    "--s",    "--depth",    "--seed",  "--w-min",   "--w-max",     "--dw"};
 
 nlohmann::json componentsJson(const core::ComponentSet& set, const core::SeaDiagnostics& d) {
     nlohmann::json list = nlohmann::json::array();
@@ -47,7 +59,74 @@ nlohmann::json componentsJson(const core::ComponentSet& set, const core::SeaDiag
             {"components", list}};
 }
 
-void run(const ComponentsOptions& o) {
+/// The live set of a scenario at o.at, in the JSON shape of the steady set plus time, id and
+/// target.
+void runScenario(const ComponentsOptions& o) {
+    const core::Scenario scenario = loadScenarioFile(o.scenario);
+    if (!std::isfinite(o.at) || o.at < 0.0 || o.at > 1e7) {
+        throw UsageError("--at must be a time in [0, 1e7] s (got " + formatNumber(o.at) + ")");
+    }
+    if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
+        throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
+    }
+    if (o.at / o.dt > 1e8) {
+        throw UsageError("--at / --dt gives more than 1e8 steps; raise --dt");
+    }
+    core::WindSimulation sim(scenario);
+    sim.advanceTo(o.at, o.dt);
+    const core::WindModel& model = sim.model();
+    // The steady set of the current wind gives the band, class and spectrum diagnostics.
+    const core::ComponentSet steady = core::buildComponents(model.currentSea());
+    const core::SeaDiagnostics d = core::diagnose(steady);
+    const core::WindModelDiagnostics live = model.diagnostics();
+    std::ostringstream out;
+    const Format format = parseFormat(o.format);
+    if (format == Format::Json) {
+        nlohmann::json list = nlohmann::json::array();
+        for (const core::LiveComponent& c : model.components()) {
+            list.push_back({{"id", c.id},
+                            {"w", c.wave.w},
+                            {"theta", c.wave.theta},
+                            {"k", c.wave.k},
+                            {"amplitude", c.wave.amplitude},
+                            {"target", c.target},
+                            {"phase", c.wave.phase},
+                            {"dw", c.wave.dw},
+                            {"dtheta", c.wave.dtheta}});
+        }
+        nlohmann::json doc = componentsJson(steady, d);
+        doc["scenario"] = o.scenario;
+        doc["time"] = sim.time();
+        doc["hs_components"] = live.hs;
+        doc["hs_target"] = live.hsTarget;
+        doc["components"] = list;
+        out << doc.dump(2) << '\n';
+    } else {
+        NumberTable table(
+            {"id", "w", "theta", "k", "amplitude", "target", "phase", "dw", "dtheta"});
+        for (const core::LiveComponent& c : model.components()) {
+            table.addRow({static_cast<double>(c.id), c.wave.w, c.wave.theta, c.wave.k,
+                          c.wave.amplitude, c.target, c.wave.phase, c.wave.dw, c.wave.dtheta});
+        }
+        table.write(out, format);
+    }
+    std::cout << out.str();
+}
+
+void run(const ComponentsOptions& o, const CLI::App& command) {
+    if (!o.scenario.empty()) {
+        for (const std::string& name : kModelOptionNames) {
+            if (command.count(name) > 0) {
+                throw UsageError(name +
+                                 " cannot be combined with --scenario (the scenario sets the sea)");
+            }
+        }
+        runScenario(o);
+        return;
+    }
+    if (command.count("--at") > 0) {
+        throw UsageError("--at needs --scenario");
+    }
     const core::ComponentSet set = core::buildComponents(o.model.toSeaParams());
     const core::SeaDiagnostics d = core::diagnose(set);
     std::ostringstream out;
@@ -79,7 +158,11 @@ void addComponentsCommand(CLI::App& app) {
         "components", "List the wave components (w, theta, k, amplitude, phase) of a sea");
     options->model.addModelOptions(*command);
     addFormatOption(*command, options->format, {"table", "csv", "json"});
-    command->callback([options] { run(*options); });
+    command->add_option("--scenario", options->scenario,
+                        "Scenario file (JSON): list its live components at --at instead");
+    command->add_option("--at", options->at, "Scenario time (s), >= 0")->capture_default_str();
+    command->add_option("--dt", options->dt, "Scenario time step (s), > 0")->capture_default_str();
+    command->callback([options, command] { run(*options, *command); });
 }
 
 } // namespace seastate::app

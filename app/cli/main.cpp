@@ -7,12 +7,14 @@
 
 #include <exception>
 #include <iostream>
+#include <scenario/ScenarioJson.h>
 
 int main(int argc, char** argv) {
     using namespace seastate::app;
-    CLI::App app{"SeaState: wind-driven ocean waves as a sum of spectrum-based Gerstner waves.\n"
-                 "All quantities are SI: m, s, rad/s, m/s; directions on the command line in degrees.",
-                 "seastate"};
+    CLI::App app{
+        "SeaState: wind-driven ocean waves as a sum of spectrum-based Gerstner waves.\n"
+        "All quantities are SI: m, s, rad/s, m/s; directions on the command line in degrees.",
+        "seastate"};
     app.set_version_flag("--version", std::string("seastate ") + SEASTATE_VERSION);
     app.require_subcommand(1);
     app.fallthrough(false);
@@ -20,6 +22,7 @@ int main(int argc, char** argv) {
     addSpectrumCommand(app);
     addComponentsCommand(app);
     addProbeCommand(app);
+    addTransitionCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& help) {
@@ -30,6 +33,9 @@ int main(int argc, char** argv) {
         return app.exit(version);
     } catch (const CLI::ParseError& error) {
         std::cerr << "seastate: " << error.what() << " (see seastate --help)\n";
+        return kExitUsage;
+    } catch (const ScenarioError& error) {
+        std::cerr << "seastate: " << error.what() << '\n';
         return kExitUsage;
     } catch (const UsageError& error) {
         std::cerr << "seastate: " << error.what() << '\n';

@@ -143,11 +143,11 @@ public:
     }
 
     long long integer(const json& value, const std::string& path) const {
-        if (!value.is_number_integer() || value.is_number_unsigned()) {
-            if (value.is_number_unsigned()) {
-                fail(path, "an integer of sensible size", value);
-            }
+        if (!value.is_number_integer()) {
             fail(path, "an integer", value);
+        }
+        if (value.is_number_unsigned() && value.get<std::uint64_t>() > 1000000000ULL) {
+            return 1000000001LL; // out of every range; validate() names the key
         }
         return value.get<long long>();
     }

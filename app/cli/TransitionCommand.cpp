@@ -1,0 +1,144 @@
+// `seastate transition`: the time series of a scenario's wind transition, per component
+// (amplitude and target) or as totals (Hs, energy, component count).
+#include "Commands.h"
+#include "TextOutput.h"
+#include "UsageError.h"
+
+#include <seastate/core/Angles.h>
+#include <seastate/core/WindSimulation.h>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <scenario/ScenarioJson.h>
+#include <sstream>
+
+namespace seastate::app {
+namespace {
+
+struct TransitionOptions {
+    std::string scenario;
+    double dt = 0.1;        ///< (s)
+    double duration = -1.0; ///< (s); < 0 = the scenario's output.duration
+    int every = 10;
+    std::string format = "csv";
+    bool totals = false;
+};
+
+constexpr double kMaxSteps = 1e7;
+constexpr double kMaxRows = 2e7;
+
+nlohmann::json stepJson(const core::WindSimulation& sim, bool totals) {
+    const core::WindModelDiagnostics d = sim.model().diagnostics();
+    nlohmann::json step = {{"t", sim.time()},
+                           {"wind_speed", d.windSpeed},
+                           {"direction_deg", core::radToDeg(d.direction)},
+                           {"hs", d.hs},
+                           {"hs_target", d.hsTarget},
+                           {"energy", d.energy},
+                           {"components", d.componentCount}};
+    if (!totals) {
+        nlohmann::json list = nlohmann::json::array();
+        for (const core::LiveComponent& c : sim.model().components()) {
+            list.push_back({{"id", c.id},
+                            {"w", c.wave.w},
+                            {"theta", c.wave.theta},
+                            {"amplitude", c.wave.amplitude},
+                            {"target", c.target}});
+        }
+        step["amplitudes"] = list;
+    }
+    return step;
+}
+
+void run(const TransitionOptions& o) {
+    const core::Scenario scenario = loadScenarioFile(o.scenario);
+    const double duration = o.duration < 0.0 ? scenario.output.duration : o.duration;
+    if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
+        throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
+    }
+    if (!std::isfinite(duration)) {
+        throw UsageError("--duration must be a finite number >= 0 s (got " +
+                         formatNumber(duration) + ")");
+    }
+    if (o.every < 1) {
+        throw UsageError("--every must be an integer >= 1 (got " + std::to_string(o.every) + ")");
+    }
+    const double steps = std::floor(duration / o.dt * (1.0 + 1e-12));
+    if (steps > kMaxSteps) {
+        throw UsageError("--duration / --dt gives " + formatNumber(steps) +
+                         " steps; at most 1e7 are allowed");
+    }
+    core::WindSimulation sim(scenario);
+    const bool json = o.format == "json";
+    NumberTable components({"t", "id", "w", "theta", "amplitude", "target"});
+    NumberTable totals(
+        {"t", "wind_speed", "direction_deg", "hs", "hs_target", "energy", "components"});
+    nlohmann::json series = nlohmann::json::array();
+    double rows = 0.0;
+    const auto n = static_cast<long long>(steps);
+    for (long long i = 0; i <= n; ++i) {
+        if (i > 0) {
+            sim.advanceTo(static_cast<double>(i) * o.dt, o.dt);
+        }
+        if (i % o.every != 0) {
+            continue;
+        }
+        rows += o.totals ? 1.0 : static_cast<double>(sim.model().components().size());
+        if (rows > kMaxRows) {
+            throw UsageError(
+                "the output would exceed 2e7 rows; raise --every or --dt, or use --totals");
+        }
+        if (json) {
+            series.push_back(stepJson(sim, o.totals));
+        } else if (o.totals) {
+            const core::WindModelDiagnostics d = sim.model().diagnostics();
+            totals.addRow({sim.time(), d.windSpeed, core::radToDeg(d.direction), d.hs, d.hsTarget,
+                           d.energy, static_cast<double>(d.componentCount)});
+        } else {
+            for (const core::LiveComponent& c : sim.model().components()) {
+                components.addRow({sim.time(), static_cast<double>(c.id), c.wave.w, c.wave.theta,
+                                   c.wave.amplitude, c.target});
+            }
+        }
+    }
+    std::ostringstream out;
+    if (json) {
+        out << nlohmann::json{{"scenario", o.scenario},
+                              {"dt", o.dt},
+                              {"mode", core::toString(scenario.transition.mode)},
+                              {"rate", scenario.transition.rate},
+                              {"steps", series}}
+                   .dump(2)
+            << '\n';
+    } else if (o.totals) {
+        totals.writeCsv(out);
+    } else {
+        components.writeCsv(out);
+    }
+    std::cout << out.str();
+}
+
+} // namespace
+
+void addTransitionCommand(CLI::App& app) {
+    auto options = std::make_shared<TransitionOptions>();
+    CLI::App* command = app.add_subcommand(
+        "transition", "Time series of a scenario's wind transition: each component's amplitude "
+                      "and target, or totals (Hs, energy, component count)");
+    command->add_option("--scenario", options->scenario, "Scenario file (JSON)")->required();
+    command->add_option("--dt", options->dt, "Time step (s), > 0")->capture_default_str();
+    command->add_option("--duration", options->duration,
+                        "Simulated time (s); default: the scenario's output.duration");
+    command->add_option("--every", options->every, "Print every N-th step, N >= 1")
+        ->capture_default_str();
+    command->add_option("--format", options->format, "Output format: csv|json")
+        ->check(CLI::IsMember({"csv", "json"}))
+        ->capture_default_str();
+    command->add_flag("--totals", options->totals,
+                      "Print t,wind_speed,direction_deg,hs,hs_target,energy,components per step "
+                      "instead of one row per component");
+    command->callback([options] { run(*options); });
+}
+
+} // namespace seastate::app
