@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <set>
 #include <sstream>
+#include <vector>
 
 namespace seastate::app {
 namespace {
@@ -399,6 +401,12 @@ private:
     std::string m_source;
 };
 
+/// nlohmann's message without its "[json.exception.x.n] " prefix.
+std::string withoutPrefix(const std::string& what) {
+    const std::size_t cut = what.find("] ");
+    return cut == std::string::npos ? what : what.substr(cut + 2);
+}
+
 } // namespace
 
 ScenarioError::ScenarioError(const std::string& source, const std::string& keyPath,
@@ -415,16 +423,34 @@ Scenario parseScenarioText(const std::string& text, const std::string& sourceNam
                                 (isNul ? "binary data (a NUL byte)" : "invalid UTF-8") +
                                 " at byte " + std::to_string(bad));
     }
+    // JSON allows repeated keys and keeps the last; in a scenario a repeat is a mistake.
+    std::vector<std::set<std::string>> keys;
+    std::string duplicate;
+    const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
+        if (event == json::parse_event_t::object_start) {
+            keys.emplace_back();
+        } else if (event == json::parse_event_t::object_end && !keys.empty()) {
+            keys.pop_back();
+        } else if (event == json::parse_event_t::key && !keys.empty() &&
+                   !keys.back().insert(parsed.get<std::string>()).second && duplicate.empty()) {
+            duplicate = parsed.get<std::string>();
+        }
+        return true;
+    };
     json root;
     try {
-        root = json::parse(text);
+        root = json::parse(text, callback);
     } catch (const json::parse_error& error) {
-        std::string what = error.what();
-        const std::size_t cut = what.find("] ");
-        if (cut != std::string::npos) {
-            what = what.substr(cut + 2);
-        }
-        throw ScenarioError(sourceName, "", "expected JSON, found a " + what);
+        throw ScenarioError(sourceName, "",
+                            "expected JSON, found a " + withoutPrefix(error.what()));
+    } catch (const json::exception& error) {
+        throw ScenarioError(sourceName, "",
+                            "expected JSON with finite numbers, found a " +
+                                withoutPrefix(error.what()));
+    }
+    if (!duplicate.empty()) {
+        throw ScenarioError(sourceName, duplicate,
+                            "expected each key once per object, found it repeated");
     }
     return Reader(sourceName).read(root);
 }

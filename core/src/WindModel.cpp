@@ -79,15 +79,27 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
         double k = -1.0; // computed once per frequency, when needed
         for (int j = 0; j < sea.directions; ++j) {
             const double theta = wrapAngle(m_direction + bins.relative[j]);
-            const bool covered = std::any_of(kept.begin(), kept.end(), [&](std::size_t n) {
+            // A cell whose centre lies in a kept cell exists already; one that kept cells only
+            // partly overlap gets the energy of its uncovered part (else the overlap would count
+            // twice after a turn or a change of grid).
+            double overlap = 0.0;
+            bool covered = false;
+            for (const std::size_t n : kept) {
                 const WaveComponent& c = m_components[n].wave;
                 const double dTheta = wrapAngle(theta - c.theta);
-                return w >= c.w - 0.5 * c.dw && w < c.w + 0.5 * c.dw && dTheta >= -0.5 * c.dtheta &&
-                       dTheta < 0.5 * c.dtheta;
-            });
+                covered = covered || (w >= c.w - 0.5 * c.dw && w < c.w + 0.5 * c.dw &&
+                                      dTheta >= -0.5 * c.dtheta && dTheta < 0.5 * c.dtheta);
+                const double ow = 0.5 * (band.dw + c.dw) - std::abs(w - c.w);
+                const double ot = 0.5 * (bins.dtheta + c.dtheta) - std::abs(dTheta);
+                if (ow > 0.0 && ot > 0.0) {
+                    overlap +=
+                        std::min({ow, band.dw, c.dw}) * std::min({ot, bins.dtheta, c.dtheta});
+                }
+            }
             if (covered) {
                 continue;
             }
+            const double uncovered = std::max(0.0, 1.0 - overlap / (band.dw * bins.dtheta));
             if (k < 0.0) {
                 k = waveNumber(w, sea.gravity, sea.depth);
             }
@@ -100,7 +112,8 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
             c.wave.amplitude = 0.0;
             c.wave.dw = band.dw;
             c.wave.dtheta = bins.dtheta;
-            c.target = componentAmplitude(*spectrum, w, band.dw, bins.weights[j]); // eq. 6
+            c.target =
+                componentAmplitude(*spectrum, w, band.dw, bins.weights[j] * uncovered); // eq. 6
             c.rate = approachRate;
             m_components.push_back(c);
         }

@@ -3,11 +3,15 @@ add_executable(seastate_core_tests
   ComponentSetTest.cpp
   DiagnosticsTest.cpp
   DispersionTest.cpp
+  EffectiveSpectrumTest.cpp
   QuadratureTest.cpp
   ReferenceEvaluatorTest.cpp
+  ScenarioTest.cpp
   SeaStateTableTest.cpp
   SpectrumTest.cpp
   SpreadingTest.cpp
+  WindModelTest.cpp
+  WindScheduleTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
 seastate_configure_target(seastate_core_tests)

@@ -1,0 +1,103 @@
+// Wind schedules (steps and ramps) and the scenario loop that drives the wind model with them.
+#include <seastate/core/Angles.h>
+#include <seastate/core/WindSchedule.h>
+#include <seastate/core/WindSimulation.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+using namespace seastate::core;
+
+namespace {
+std::vector<WindPoint> schedule() {
+    return {{0.0, 8.0, 0.0, WindChange::Step},
+            {10.0, 14.0, 0.0, WindChange::Step},
+            {20.0, 14.0, 0.0, WindChange::Step},
+            {30.0, 10.0, 90.0, WindChange::Ramp}};
+}
+} // namespace
+
+TEST(WindSchedule, StepsAndRamps) {
+    const WindSchedule s(schedule());
+    EXPECT_EQ(s.at(-1.0).speed, 8.0);
+    EXPECT_EQ(s.at(9.999).speed, 8.0);
+    EXPECT_EQ(s.at(10.0).speed, 14.0);
+    EXPECT_EQ(s.at(20.0).speed, 14.0);
+    EXPECT_NEAR(s.at(25.0).speed, 12.0, 1e-12);
+    EXPECT_NEAR(s.at(25.0).direction, degToRad(45.0), 1e-12);
+    EXPECT_EQ(s.at(30.0).speed, 10.0);
+    EXPECT_EQ(s.at(1e6).speed, 10.0);
+    EXPECT_EQ(s.speedChangeAt(5.0), 0.0);
+    EXPECT_EQ(s.speedChangeAt(15.0), 6.0);
+    EXPECT_EQ(s.speedChangeAt(20.0), 0.0); // the step into point 2 changed nothing
+    EXPECT_EQ(s.speedChangeAt(25.0), 4.0);
+    EXPECT_EQ(s.breakpoints(), (std::vector<double>{10.0, 20.0, 30.0}));
+}
+
+TEST(WindSchedule, RampDirectionFollowsTheNumbersGiven) {
+    const WindSchedule s(
+        {{0.0, 10.0, 350.0, WindChange::Step}, {10.0, 10.0, 370.0, WindChange::Ramp}});
+    EXPECT_NEAR(wrapAngle(s.at(5.0).direction), 0.0, 1e-12); // through 0, not through 180
+}
+
+TEST(WindSchedule, RejectsBadSchedules) {
+    EXPECT_THROW(WindSchedule({}), std::invalid_argument);
+    EXPECT_THROW(WindSchedule({{0.0, 10.0, 0.0, WindChange::Ramp}}), ScenarioValueError);
+    EXPECT_THROW(
+        WindSchedule({{5.0, 10.0, 0.0, WindChange::Step}, {5.0, 11.0, 0.0, WindChange::Step}}),
+        ScenarioValueError);
+}
+
+TEST(WindSimulation, ChangesHappenAtTheirTimeWhateverTheStep) {
+    // The step at 10.05 s falls between 0.1 s steps; splitting there makes both runs identical to
+    // rounding (amplitudes move linearly between changes).
+    Scenario scenario;
+    scenario.wind = {{0.0, 8.0, 0.0, WindChange::Step}, {10.05, 14.0, 20.0, WindChange::Step}};
+    WindSimulation fine(scenario);
+    WindSimulation coarse(scenario);
+    fine.advanceTo(40.0, 0.01);
+    coarse.advanceTo(40.0, 0.1);
+    EXPECT_EQ(fine.time(), 40.0);
+    ASSERT_EQ(fine.model().components().size(), coarse.model().components().size());
+    for (std::size_t n = 0; n < fine.model().components().size(); ++n) {
+        EXPECT_NEAR(fine.model().components()[n].wave.amplitude,
+                    coarse.model().components()[n].wave.amplitude, 1e-9);
+    }
+}
+
+TEST(WindSimulation, RampsDependOnTheStepOnlyThroughTheTargetLag) {
+    // During a ramp the targets are sampled at step ends. A component following a moving target
+    // lags by at most one step's target change, and the class change at 11.5 m/s creates the new
+    // cells at most one coarse step apart (at most rate x 0.1 s of growth): the runs differ by at
+    // most the sum of the two.
+    Scenario scenario;
+    scenario.directions = 8; // keeps the 3000 retargets of the fine run quick
+    scenario.wind = {{0.0, 9.0, 0.0, WindChange::Step}, {30.0, 13.0, 0.0, WindChange::Ramp}};
+    WindSimulation fine(scenario);
+    WindSimulation coarse(scenario);
+    double largestTargetStep = 0.0;
+    for (int s = 1; s <= 600; ++s) {
+        std::map<std::uint64_t, double> before;
+        for (const auto& c : coarse.model().components()) {
+            before[c.id] = c.target;
+        }
+        coarse.advanceTo(0.1 * s, 0.1);
+        fine.advanceTo(0.1 * s, 0.01);
+        for (const auto& c : coarse.model().components()) {
+            if (before.count(c.id) != 0) {
+                largestTargetStep = std::max(largestTargetStep, std::abs(c.target - before[c.id]));
+            }
+        }
+    }
+    const double rate = 4.0 * scenario.transition.rate; // |u2 - u1| da0 of the ramp
+    EXPECT_EQ(coarse.model().windSpeed(), 13.0);
+    ASSERT_EQ(fine.model().components().size(), coarse.model().components().size());
+    for (std::size_t n = 0; n < fine.model().components().size(); ++n) {
+        EXPECT_EQ(fine.model().components()[n].id, coarse.model().components()[n].id);
+        EXPECT_NEAR(fine.model().components()[n].wave.amplitude,
+                    coarse.model().components()[n].wave.amplitude,
+                    largestTargetStep + rate * 0.1 + 1e-12);
+    }
+}
