@@ -1,0 +1,163 @@
+// Scenario files: every shipped scenario parses, writing and reading back gives the same
+// scenario, and each kind of bad file gives a message naming the file, the key and the problem.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <scenario/ScenarioJson.h>
+
+using namespace seastate;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string writeFile(const std::string& name, const std::string& content) {
+    const fs::path path = fs::path(testing::TempDir()) / name;
+    std::ofstream(path, std::ios::binary) << content;
+    return path.string();
+}
+
+/// The message parseScenarioText gives for text, or "" when it parses.
+std::string errorOf(const std::string& text) {
+    try {
+        app::parseScenarioText(text, "bad.json");
+    } catch (const app::ScenarioError& error) {
+        return error.what();
+    }
+    return "";
+}
+
+const std::string kWind = R"("wind": [{"time": 0, "speed": 8, "direction": 0}])";
+
+} // namespace
+
+TEST(ScenarioJson, EveryShippedScenarioParses) {
+    int count = 0;
+    for (const auto& entry : fs::directory_iterator(SEASTATE_SCENARIO_DIR)) {
+        if (entry.path().extension() != ".json") {
+            continue;
+        }
+        SCOPED_TRACE(entry.path().string());
+        EXPECT_NO_THROW({
+            const core::Scenario s = app::loadScenarioFile(entry.path().string());
+            EXPECT_FALSE(s.description.empty());
+            EXPECT_FALSE(s.wind.empty());
+        });
+        ++count;
+    }
+    EXPECT_GE(count, 4);
+    for (const char* name :
+         {"calm-to-gale.json", "gale-drops.json", "wind-turns-90.json", "moving-viewpoint.json"}) {
+        EXPECT_TRUE(fs::exists(fs::path(SEASTATE_SCENARIO_DIR) / name)) << name;
+    }
+}
+
+TEST(ScenarioJson, ReadsEveryPart) {
+    const core::Scenario s =
+        app::loadScenarioFile(std::string(SEASTATE_SCENARIO_DIR) + "/moving-viewpoint.json");
+    EXPECT_EQ(s.seed, 5U);
+    EXPECT_EQ(s.transition.mode, core::TransitionMode::Synchronized);
+    ASSERT_EQ(s.wind.size(), 2U);
+    EXPECT_EQ(s.wind[1].time, 20.0);
+    EXPECT_EQ(s.wind[1].speed, 13.0);
+    EXPECT_EQ(s.wind[1].directionDeg, 30.0);
+    ASSERT_EQ(s.viewpoint.path.size(), 2U);
+    EXPECT_EQ(s.viewpoint.path[1].z, 100.0);
+    EXPECT_EQ(s.output.compression, core::Compression::Zlib);
+    EXPECT_EQ(s.output.arrays.size(), 4U);
+    EXPECT_TRUE(std::isinf(s.depth));
+    EXPECT_EQ(s.grid.cells, 128);
+}
+
+TEST(ScenarioJson, WritesWhatItReads) {
+    core::Scenario s;
+    s.description = "round trip \xC3\xA9";
+    s.seed = 18446744073709551615ULL;
+    s.spectrum = core::SpectrumModel::Jonswap;
+    s.fetch = 12345.678;
+    s.spreading.model = core::SpreadingModel::Cos2s;
+    s.spreading.s = 7.25;
+    s.directions = 9;
+    s.depth = 33.3;
+    s.wind = {{0.0, 3.3, -10.0, core::WindChange::Step}, {0.1, 17.7, 95.5, core::WindChange::Ramp}};
+    s.transition = {core::TransitionMode::Synchronized, 0.0123};
+    s.grid = {64, 2, 0.37};
+    s.viewpoint.startX = -1.5;
+    s.viewpoint.path = {{1.0, 2.0, 3.0}};
+    s.output.arrays = {"Height"};
+    s.output.compression = core::Compression::Lz4;
+    const std::string text = app::scenarioToJson(s);
+    const core::Scenario back = app::parseScenarioText(text, "roundtrip");
+    EXPECT_EQ(app::scenarioToJson(back), text);
+    EXPECT_EQ(back.wind[1].speed, 17.7);
+    EXPECT_EQ(back.seed, s.seed);
+    EXPECT_EQ(back.depth, 33.3);
+}
+
+TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {
+    struct Case {
+        std::string text;
+        std::string message;
+    };
+    const std::vector<Case> cases{
+        {R"({"sead": 1, )" + kWind + "}", "bad.json: sead: unknown key"},
+        {R"({"wind": [{"time": 0, "speed": 8, "direction": 0}, {"time": 5, "sped": 9}]})",
+         "bad.json: wind[1].sped: unknown key"},
+        {R"({"wind": [{"time": 0, "speed": "8"}]})",
+         "bad.json: wind[0].speed: expected a number, found the string \"8\""},
+        {R"({"wind": [{"time": 0, "speed": 8}, {"time": 1, "speed": 8}, {"time": 2, "speed": -3}]})",
+         "bad.json: wind[2].speed: expected a wind speed in [0, 100] m/s, found -3"},
+        {R"({"wind": [{"time": 0, "speed": 8}, {"time": 5, "speed": 9}, {"time": 5, "speed": 9}]})",
+         "bad.json: wind[2].time: expected a time greater than wind[1].time (5 s), found 5"},
+        {R"({"wind": []})",
+         "bad.json: wind: expected at least one wind point, found an empty schedule"},
+        {R"({"seed": 1})", "bad.json: wind: missing"},
+        {R"({"wind": [{"time": 0, "speed": 1e999}]})",
+         "bad.json: expected JSON with finite numbers"},
+        {R"({"gravity": -9.8, )" + kWind + "}", "bad.json: gravity: expected a number in (0, 100]"},
+        {R"({"spreading": {"directions": 2.5}, )" + kWind + "}",
+         "bad.json: spreading.directions: expected an integer, found the number 2.5"},
+        {R"({"spectrum": {"model": "bretschneider"}, )" + kWind + "}",
+         "bad.json: spectrum.model: expected one of \"pm\", \"jonswap\""},
+        {R"({"transition": {"mode": "paper", "rate": 0}, )" + kWind + "}",
+         "bad.json: transition.rate: expected a finite number > 0, found 0"},
+        {R"({"output": {"arrays": ["Height", 3]}, )" + kWind + "}",
+         "bad.json: output.arrays[1]: expected a string, found the number 3"},
+        {R"({"viewpoint": {"start": [0]}, )" + kWind + "}",
+         "bad.json: viewpoint.start: expected an array [x, z]"},
+        {R"({"wind": [{"time": 0, "speed": 8, "speed": 9}]})",
+         "bad.json: speed: expected each key once"},
+        {R"({"wind": [{"time": 0, "speed": 8}])",
+         "bad.json: expected JSON, found a parse error at line 1"},
+        {"[1, 2]", "bad.json: expected an object, found an array"},
+        {"{\"description\": \"\xC3\x28\"}",
+         "bad.json: expected UTF-8 JSON text, found invalid UTF-8 at byte 17"},
+        {std::string("{\"a\0b\": 1}", 10), "bad.json: expected UTF-8 JSON text, found binary data"},
+    };
+    for (const Case& c : cases) {
+        const std::string message = errorOf(c.text);
+        EXPECT_EQ(message.rfind(c.message, 0), 0U)
+            << "input: " << c.text << "\n got: " << message << "\n want: " << c.message << "...";
+    }
+}
+
+TEST(ScenarioJson, FileErrorsNameTheFile) {
+    const std::string missing = (fs::path(testing::TempDir()) / "no-such-scenario.json").string();
+    const auto messageOf = [](const std::string& path) {
+        try {
+            app::loadScenarioFile(path);
+        } catch (const app::ScenarioError& error) {
+            EXPECT_EQ(error.source(), path);
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    EXPECT_EQ(messageOf(missing), missing + ": expected a scenario file, found no such file");
+    EXPECT_EQ(messageOf(testing::TempDir()),
+              testing::TempDir() + ": expected a scenario file, found a directory");
+    const std::string binary = writeFile("binary.json", std::string("\x89PNG\r\n\x1a\n\0\0", 10));
+    EXPECT_EQ(messageOf(binary).rfind(binary + ": expected UTF-8 JSON text", 0), 0U);
+    const std::string good = writeFile("good.json", "{" + kWind + "}");
+    EXPECT_NO_THROW(app::loadScenarioFile(good));
+}
