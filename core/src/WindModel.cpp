@@ -24,6 +24,8 @@ WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
         c.id = m_nextId++;
         c.wave = wave;
         c.target = wave.amplitude;
+        c.ownedLow = -0.5 * wave.dtheta;
+        c.ownedHigh = 0.5 * wave.dtheta;
         m_components.push_back(c);
     }
 }
@@ -38,6 +40,19 @@ SeaParams WindModel::currentSea() const {
 void WindModel::setWind(double speed, double direction) {
     setWind(speed, direction, std::abs(speed - m_speed));
 }
+
+namespace {
+
+/// Sets a new target and rate. A change during a transition never slows a component that keeps
+/// moving the same way (a ramp right after a step would otherwise drop the step's rate).
+void retarget(LiveComponent& c, double target, double rate) {
+    const double a = c.wave.amplitude;
+    const bool sameWay = (c.target - a) * (target - a) > 0.0;
+    c.rate = sameWay ? std::max(c.rate, rate) : rate;
+    c.target = target;
+}
+
+} // namespace
 
 void WindModel::setWind(double speed, double direction, double speedChange) {
     detail::requireInRange("wind speed (m/s)", speed, 0.0, 100.0, "in [0, 100]");
@@ -61,45 +76,56 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
         LiveComponent& c = m_components[n];
         const double relative = wrapAngle(c.wave.theta - m_direction);
         if (band.contains(c.wave.w) && std::abs(relative) <= 0.5 * kPi) {
-            const double weight = spreading->density(relative) * c.wave.dtheta * bins.normalisation;
-            c.target = componentAmplitude(*spectrum, c.wave.w, c.wave.dw, weight); // eq. 6
-            c.rate = approachRate;
+            // Eq. 6 over the direction interval the component represents (its whole cell unless
+            // it was created next to kept cells), midpoint rule as for a steady set.
+            const double middle = 0.5 * (c.ownedLow + c.ownedHigh);
+            const double weight = spreading->density(relative + middle) *
+                                  (c.ownedHigh - c.ownedLow) * bins.normalisation;
+            retarget(c, componentAmplitude(*spectrum, c.wave.w, c.wave.dw, weight), approachRate);
             c.dying = false;
             kept.push_back(n);
         } else {
-            c.target = 0.0;
-            c.rate = decayRate;
+            retarget(c, 0.0, decayRate);
             c.dying = true;
         }
     }
 
-    // Case 1, extended to directions: create the cells of u2's grid that no kept cell covers.
+    // Case 1, extended to directions: create the cells of u2's grid whose centre no kept cell
+    // covers. Where kept cells overlap a new cell's sides, the new one represents only the
+    // uncovered interval around its centre, so no direction is counted twice.
     for (int i = 0; i < band.count; ++i) {
         const double w = band.centre(i);
         double k = -1.0; // computed once per frequency, when needed
         for (int j = 0; j < sea.directions; ++j) {
             const double theta = wrapAngle(m_direction + bins.relative[j]);
-            // A cell whose centre lies in a kept cell exists already; one that kept cells only
-            // partly overlap gets the energy of its uncovered part (else the overlap would count
-            // twice after a turn or a change of grid).
-            double overlap = 0.0;
+            double low = -0.5 * bins.dtheta;
+            double high = 0.5 * bins.dtheta;
             bool covered = false;
             for (const std::size_t n : kept) {
-                const WaveComponent& c = m_components[n].wave;
-                const double dTheta = wrapAngle(theta - c.theta);
-                covered = covered || (w >= c.w - 0.5 * c.dw && w < c.w + 0.5 * c.dw &&
-                                      dTheta >= -0.5 * c.dtheta && dTheta < 0.5 * c.dtheta);
-                const double ow = 0.5 * (band.dw + c.dw) - std::abs(w - c.w);
-                const double ot = 0.5 * (bins.dtheta + c.dtheta) - std::abs(dTheta);
-                if (ow > 0.0 && ot > 0.0) {
-                    overlap +=
-                        std::min({ow, band.dw, c.dw}) * std::min({ot, bins.dtheta, c.dtheta});
+                const LiveComponent& c = m_components[n];
+                if (std::abs(w - c.wave.w) >= 0.5 * (band.dw + c.wave.dw)) {
+                    continue; // no overlap in frequency (the table's grids nest)
+                }
+                const double offset = wrapAngle(c.wave.theta - theta);
+                const double keptLow = offset + c.ownedLow;
+                const double keptHigh = offset + c.ownedHigh;
+                // Centres of a coarser grid fall on the edges of a finer one: allow for their
+                // rounding.
+                const bool inFrequency = std::abs(w - c.wave.w) <= 0.5 * c.wave.dw * (1.0 + 1e-9);
+                if (keptHigh <= 0.0) {
+                    low = std::max(low, keptHigh);
+                } else if (keptLow > 0.0) {
+                    high = std::min(high, keptLow);
+                } else if (inFrequency) {
+                    covered = true; // the centre lies in this kept cell
+                    break;
                 }
             }
-            if (covered) {
+            // A centre on a kept cell's edge may fall outside it by rounding; a sliver of a
+            // cell is not worth a component.
+            if (covered || high - low < 1e-9 * bins.dtheta) {
                 continue;
             }
-            const double uncovered = std::max(0.0, 1.0 - overlap / (band.dw * bins.dtheta));
             if (k < 0.0) {
                 k = waveNumber(w, sea.gravity, sea.depth);
             }
@@ -112,8 +138,11 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
             c.wave.amplitude = 0.0;
             c.wave.dw = band.dw;
             c.wave.dtheta = bins.dtheta;
-            c.target =
-                componentAmplitude(*spectrum, w, band.dw, bins.weights[j] * uncovered); // eq. 6
+            c.ownedLow = low;
+            c.ownedHigh = high;
+            const double weight = spreading->density(bins.relative[j] + 0.5 * (low + high)) *
+                                  (high - low) * bins.normalisation;
+            c.target = componentAmplitude(*spectrum, w, band.dw, weight); // eq. 6
             c.rate = approachRate;
             m_components.push_back(c);
         }

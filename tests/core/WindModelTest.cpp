@@ -41,10 +41,12 @@ double settle(WindModel& model, double dt, double maxTime = 20000.0) {
     return model.diagnostics().settled ? maxTime : -1.0;
 }
 
-/// Whether (w, theta) lies in the cell [w +- dw/2) x [theta +- dtheta/2) of a component.
+/// Whether (w, theta) lies in the cell [w +- dw/2) x [theta +- dtheta/2) of a component. The
+/// centres of a coarser grid lie on the edges of a finer one, so the frequency test allows for
+/// rounding (1e-9 of a bin).
 bool inCell(const WaveComponent& c, double w, double theta) {
     const double d = wrapAngle(theta - c.theta);
-    return w >= c.w - 0.5 * c.dw && w < c.w + 0.5 * c.dw && d >= -0.5 * c.dtheta &&
+    return std::abs(w - c.w) <= 0.5 * c.dw * (1.0 + 1e-9) && d >= -0.5 * c.dtheta &&
            d < 0.5 * c.dtheta;
 }
 

@@ -1,5 +1,7 @@
 // Wind schedules (steps and ramps) and the scenario loop that drives the wind model with them.
 #include <seastate/core/Angles.h>
+#include <seastate/core/ComponentSet.h>
+#include <seastate/core/Diagnostics.h>
 #include <seastate/core/WindSchedule.h>
 #include <seastate/core/WindSimulation.h>
 
@@ -100,4 +102,20 @@ TEST(WindSimulation, RampsDependOnTheStepOnlyThroughTheTargetLag) {
                     coarse.model().components()[n].wave.amplitude,
                     largestTargetStep + rate * 0.1 + 1e-12);
     }
+}
+
+TEST(WindSimulation, SlowTurnEndsInTheNewSteadyState) {
+    // A direction ramp retargets every step and creates cells wherever the grid has moved to;
+    // cells created next to kept ones represent only their uncovered directions, so the turn
+    // counts no direction twice and ends within the 2 % of any finished transition.
+    Scenario scenario;
+    scenario.wind = {{0.0, 8.0, 0.0, WindChange::Step},
+                     {10.0, 14.0, 0.0, WindChange::Step},
+                     {70.0, 14.0, 45.0, WindChange::Ramp}};
+    WindSimulation sim(scenario);
+    sim.advanceTo(1000.0, 0.1);
+    ASSERT_TRUE(sim.model().diagnostics().settled);
+    const ComponentSet steady = buildComponents(scenario.seaParams(14.0, degToRad(45.0)));
+    const double hsSteady = significantHeight(componentVariance(steady.components));
+    EXPECT_NEAR(sim.model().diagnostics().hs, hsSteady, 0.02 * hsSteady);
 }

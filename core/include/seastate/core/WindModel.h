@@ -19,6 +19,10 @@ struct LiveComponent {
     double target = 0.0;  ///< a', the amplitude the current wind asks for (m)
     double rate = 0.0;    ///< |da/dt| while a differs from the target (m/s)
     bool dying = false;   ///< outside the current wind's band or directions: removed once a = 0
+    /// The direction interval it represents, relative to theta (rad): its cell
+    /// [-dtheta/2, dtheta/2), or less for a cell created next to kept cells that overlap it.
+    double ownedLow = 0.0;
+    double ownedHigh = 0.0;
 };
 
 /// Integral state of the pool at one moment.
