@@ -302,13 +302,17 @@ private:
 
     void readTransition(const json& value, core::Scenario& s) const {
         object(value, "transition");
-        requireKeys(value, "transition", {"mode", "rate"});
+        requireKeys(value, "transition", {"mode", "rate", "speedup"});
         if (value.contains("mode")) {
-            s.transition.mode = named(value["mode"], "transition.mode",
-                                      "\"paper\", \"synchronized\"", core::parseTransitionMode);
+            s.transition.mode =
+                named(value["mode"], "transition.mode",
+                      "\"paper\", \"synchronized\", \"relaxation\"", core::parseTransitionMode);
         }
         if (value.contains("rate")) {
             s.transition.rate = number(value["rate"], "transition.rate");
+        }
+        if (value.contains("speedup")) {
+            s.transition.speedup = number(value["speedup"], "transition.speedup");
         }
     }
 
@@ -500,7 +504,9 @@ std::string scenarioToJson(const core::Scenario& s) {
                          {"s", s.spreading.s}};
     root["depth"] = std::isinf(s.depth) ? json(nullptr) : json(s.depth);
     root["wind"] = wind;
-    root["transition"] = {{"mode", core::toString(s.transition.mode)}, {"rate", s.transition.rate}};
+    root["transition"] = {{"mode", core::toString(s.transition.mode)},
+                          {"rate", s.transition.rate},
+                          {"speedup", s.transition.speedup}};
     root["grid"] = {
         {"cells", s.grid.cells}, {"levels", s.grid.levels}, {"spacing", s.grid.spacing}};
     root["viewpoint"] = {{"start", {s.viewpoint.startX, s.viewpoint.startZ}}, {"path", path}};

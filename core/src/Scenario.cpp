@@ -82,6 +82,7 @@ void Scenario::validate() const {
     if (!(transition.rate > 0.0) || !std::isfinite(transition.rate)) {
         throw ScenarioValueError("transition.rate", "a finite number > 0", show(transition.rate));
     }
+    requireRange("transition.speedup", transition.speedup, 1e-12, 1e9, "a factor in (0, 1e9]");
     if (grid.cells < 8 || grid.cells > 4096 || grid.cells % 2 != 0) {
         throw ScenarioValueError("grid.cells", "an even integer in [8, 4096]",
                                  std::to_string(grid.cells));
@@ -150,7 +151,15 @@ ViewpointSettings::Position ViewpointSettings::at(double t) const {
 }
 
 std::string toString(TransitionMode mode) {
-    return mode == TransitionMode::Synchronized ? "synchronized" : "paper";
+    switch (mode) {
+    case TransitionMode::Paper:
+        return "paper";
+    case TransitionMode::Synchronized:
+        return "synchronized";
+    case TransitionMode::Relaxation:
+        return "relaxation";
+    }
+    return "paper";
 }
 
 TransitionMode parseTransitionMode(const std::string& name) {
@@ -160,7 +169,11 @@ TransitionMode parseTransitionMode(const std::string& name) {
     if (name == "synchronized") {
         return TransitionMode::Synchronized;
     }
-    throw std::invalid_argument("transition mode must be paper or synchronized (got " + name + ")");
+    if (name == "relaxation") {
+        return TransitionMode::Relaxation;
+    }
+    throw std::invalid_argument("transition mode must be paper, synchronized or relaxation (got " +
+                                name + ")");
 }
 
 std::string toString(WindChange change) {

@@ -14,6 +14,7 @@ namespace seastate::core {
 WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
     : m_sea(sea), m_transition(transition), m_phases(sea.seed) {
     detail::requirePositive("transition rate da0", transition.rate);
+    detail::requireInRange("transition speedup", transition.speedup, 1e-12, 1e9, "in (0, 1e9]");
     const ComponentSet set = buildComponents(sea); // validates sea
     m_speed = sea.windSpeed;
     m_direction = wrapAngle(sea.direction);
@@ -39,6 +40,14 @@ SeaParams WindModel::currentSea() const {
 
 void WindModel::setWind(double speed, double direction) {
     setWind(speed, direction, std::abs(speed - m_speed));
+}
+
+double windInputRate(double windSpeed, double w, double k) {
+    const double dragCoefficient = windSpeed < 11.0 ? 1.2e-3 : (0.49 + 0.065 * windSpeed) * 1e-3;
+    const double frictionVelocity = std::sqrt(dragCoefficient) * windSpeed; // Large & Pond 1981
+    const double phaseSpeed = w / k;
+    const double ratio = frictionVelocity / phaseSpeed;
+    return 0.04 * ratio * ratio * w; // Plant 1982
 }
 
 namespace {
@@ -148,6 +157,14 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
         }
     }
 
+    if (m_transition.mode == TransitionMode::Relaxation) {
+        // Amplitude ~ sqrt(energy): it relaxes at half the energy rate. The wind is floored at
+        // 1 m/s so that a calm does not freeze the sea.
+        const double wind = std::max(speed, 1.0);
+        for (LiveComponent& c : m_components) {
+            c.relaxationRate = m_transition.speedup * 0.5 * windInputRate(wind, c.wave.w, c.wave.k);
+        }
+    }
     if (m_transition.mode == TransitionMode::Synchronized) {
         // Everyone arrives when the paper's slowest component would.
         double duration = 0.0;
@@ -166,8 +183,17 @@ void WindModel::step(double dt) {
     if (!(dt >= 0.0) || !std::isfinite(dt)) {
         detail::fail("time step dt (s)", "a finite number >= 0", dt);
     }
+    const bool relax = m_transition.mode == TransitionMode::Relaxation;
     for (LiveComponent& c : m_components) {
         double& a = c.wave.amplitude;
+        if (relax) {
+            // Exact solution of da/dt = -(a - a') / tau over dt, so the step size does not matter.
+            a = c.target + (a - c.target) * std::exp(-c.relaxationRate * dt);
+            if (std::abs(a - c.target) <= kSettleTolerance) {
+                a = c.target;
+            }
+            continue;
+        }
         const double change = c.rate * dt;
         // Linear approach, clamped at the target: no overshoot, and never below 0 (targets >= 0).
         a = a < c.target ? std::min(a + change, c.target) : std::max(a - change, c.target);

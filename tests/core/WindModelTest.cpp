@@ -240,9 +240,11 @@ TEST(WindModel, SynchronizedComponentsArriveTogether) {
 TEST(WindModel, ResultsDoNotDependOnTheStep) {
     // Amplitudes move linearly between retargets, so 0.01 s and 0.1 s steps agree to rounding
     // (1e4 additions of ~1e-5 m: far below 1e-9 m).
-    for (TransitionMode mode : {TransitionMode::Paper, TransitionMode::Synchronized}) {
-        WindModel fine(sea(8, 0), {mode, 3e-3});
-        WindModel coarse(sea(8, 0), {mode, 3e-3});
+    // Relaxation integrates exactly (products of exponentials), and snaps within 1e-10 m.
+    for (TransitionMode mode :
+         {TransitionMode::Paper, TransitionMode::Synchronized, TransitionMode::Relaxation}) {
+        WindModel fine(sea(8, 0), {mode, 3e-3, 300.0});
+        WindModel coarse(sea(8, 0), {mode, 3e-3, 300.0});
         fine.setWind(14, degToRad(30));
         coarse.setWind(14, degToRad(30));
         for (int s = 0; s < 300; ++s) {
@@ -314,13 +316,14 @@ TEST(WindModel, SoakOfRandomWindChanges) {
     // their value at the last change and their target, so nothing can become NaN or negative.
     // In synchronized mode the variance is a convex combination of the start and the target
     // (a_j = (1 - s) a0_j + s a'_j), so it never exceeds the largest target variance seen; in paper
-    // mode old components may still be decaying while new ones have grown, so the bound there is
-    // per component: sum of max(a0_j, a'_j)^2 / 2 at the last change.
-    for (TransitionMode mode : {TransitionMode::Synchronized, TransitionMode::Paper}) {
+    // and relaxation modes old components may still be decaying while new ones have grown, so the
+    // bound there is per component: sum of max(a0_j, a'_j)^2 / 2 at the last change.
+    for (TransitionMode mode :
+         {TransitionMode::Synchronized, TransitionMode::Paper, TransitionMode::Relaxation}) {
         SCOPED_TRACE(toString(mode));
         std::mt19937_64 random(42);
         const auto uniform = [&random] { return static_cast<double>(random() >> 11U) * 0x1.0p-53; };
-        WindModel model(sea(10, 0, 8), {mode, 5e-3});
+        WindModel model(sea(10, 0, 8), {mode, 5e-3, 1000.0});
         double largestTarget = model.diagnostics().targetVariance;
         double bound = model.diagnostics().variance;
         long long nextChange = 0;
@@ -368,4 +371,49 @@ TEST(WindModel, RejectsBadArguments) {
     EXPECT_THROW(model.setWind(-1.0, 0.0), std::invalid_argument);
     EXPECT_THROW(model.setWind(10.0, std::nan("")), std::invalid_argument);
     EXPECT_THROW(model.step(-0.1), std::invalid_argument);
+}
+
+TEST(WindModel, WindInputRateFollowsPlant1982) {
+    // U = 10 m/s: C_D = 1.2e-3, u* = 0.34641 m/s; w = 1 rad/s in deep water: c = g / w = 9.8 m/s,
+    // gamma = 0.04 (u*/c)^2 w = 0.04 * 1.2e-3 * 100 / 96.04 = 4.99792e-5 1/s.
+    EXPECT_NEAR(windInputRate(10.0, 1.0, 1.0 / 9.8), 0.04 * 1.2e-3 * 100.0 / 96.04, 1e-18);
+    // Deep water: (u*/c)^2 w = u*^2 w^3 / g^2, so doubling w multiplies gamma by 8.
+    EXPECT_NEAR(windInputRate(14.0, 1.2, 1.44 / 9.8) / windInputRate(14.0, 0.6, 0.36 / 9.8), 8.0,
+                1e-12);
+    // Above 11 m/s the drag coefficient grows: C_D(20) = (0.49 + 1.3) 1e-3.
+    EXPECT_NEAR(windInputRate(20.0, 1.0, 1.0 / 9.8), 0.04 * 1.79e-3 * 400.0 / 96.04, 1e-17);
+}
+
+TEST(WindModel, RelaxationIsExponentialWithTheWindInputTimeScale) {
+    const double speedup = 500.0;
+    WindModel model(sea(8, 0), {TransitionMode::Relaxation, kDefaultTransitionRate, speedup});
+    model.setWind(14, 0);
+    std::map<std::uint64_t, LiveComponent> start;
+    for (const LiveComponent& c : model.components()) {
+        start[c.id] = c;
+        EXPECT_NEAR(c.relaxationRate, speedup * 0.5 * windInputRate(14.0, c.wave.w, c.wave.k),
+                    1e-15);
+    }
+    const double t = 20.0;
+    for (int s = 0; s < 200; ++s) {
+        model.step(0.1);
+    }
+    int checked = 0;
+    for (const LiveComponent& c : model.components()) {
+        const LiveComponent& c0 = start[c.id];
+        // a(t) = a' + (a0 - a') exp(-t / tau); 200 products of exponentials round to ~1e-14.
+        const double expected =
+            c0.target + (c0.wave.amplitude - c0.target) * std::exp(-c0.relaxationRate * t);
+        if (std::abs(expected - c0.target) > kSettleTolerance) {
+            EXPECT_NEAR(c.wave.amplitude, expected, 1e-13) << "id " << c.id;
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 100);
+    // High frequencies answer first: tau ~ w^-3 in deep water.
+    ASSERT_GE(settle(model, 1.0, 1e6), 0.0);
+    const ComponentSet steady = buildComponents(sea(14, 0));
+    const double hsSteady = significantHeight(componentVariance(steady.components));
+    EXPECT_NEAR(model.diagnostics().hs, hsSteady, 0.02 * hsSteady);
+    EXPECT_EQ(model.diagnostics().dyingCount, 0);
 }

@@ -51,6 +51,7 @@ struct WindPoint {
 enum class TransitionMode {
     Paper,        ///< seed paper eqs. 8 and 9: growth/approach at |u2 - u1| da0, decay at da0
     Synchronized, ///< every component arrives at the same moment as the paper's slowest one
+    Relaxation,   ///< exponential approach with the wind-input time scale of each frequency
 };
 
 /// The paper's da0 default (m/s of amplitude per second per m/s of wind change): makes an
@@ -60,6 +61,9 @@ inline constexpr double kDefaultTransitionRate = 1.0e-3;
 struct TransitionParams {
     TransitionMode mode = TransitionMode::Paper;
     double rate = kDefaultTransitionRate; ///< da0 ((m/s) / (m/s)), finite and > 0
+    /// Relaxation mode only: factor on the physical growth rate (dimensionless), in (0, 1e9].
+    /// 1 is nature's pace (hours at the spectral peak); 100 to 10000 makes it watchable.
+    double speedup = 1.0;
 };
 
 /// View grid settings of a scenario (see ViewGrid.h for their meaning).
@@ -134,7 +138,7 @@ struct Scenario {
 };
 
 std::string toString(TransitionMode mode);
-/// "paper" / "synchronized"; throws std::invalid_argument otherwise.
+/// "paper" / "synchronized" / "relaxation"; throws std::invalid_argument otherwise.
 TransitionMode parseTransitionMode(const std::string& name);
 std::string toString(WindChange change);
 /// "step" / "ramp"; throws std::invalid_argument otherwise.

@@ -17,8 +17,9 @@ struct LiveComponent {
     std::uint64_t id = 0; ///< unique within a model, increasing in order of creation
     WaveComponent wave;   ///< w, theta, k, phase, dw, dtheta and the current amplitude a (m)
     double target = 0.0;  ///< a', the amplitude the current wind asks for (m)
-    double rate = 0.0;    ///< |da/dt| while a differs from the target (m/s)
-    bool dying = false;   ///< outside the current wind's band or directions: removed once a = 0
+    double rate = 0.0;    ///< paper, synchronized: |da/dt| while a differs from the target (m/s)
+    double relaxationRate = 0.0; ///< relaxation: 1 / tau, a - a' decays as exp(-t / tau) (1/s)
+    bool dying = false; ///< outside the current wind's band or directions: removed once a = 0
     /// The direction interval it represents, relative to theta (rad): its cell
     /// [-dtheta/2, dtheta/2), or less for a cell created next to kept cells that overlap it.
     double ownedLow = 0.0;
@@ -55,7 +56,21 @@ struct WindModelDiagnostics {
 ///    The floor of 1 m/s gives a pure direction change (|u2 - u1| = 0) a finite duration.
 ///  - Synchronized: the same duration as the paper's slowest component, but every component moves
 ///    at |a' - a| / duration, so all arrive together.
-/// Amplitudes move linearly, never overshoot the target and never go below 0.
+///  - Relaxation: a - a' decays as exp(-t / tau) with 1 / tau = speedup gamma / 2, gamma the wind
+///    input rate of windInputRate() for the new wind (at least 1 m/s) at the component's
+///    frequency: high frequencies respond in minutes, the peak in hours (at speedup 1). Within
+///    kSettleTolerance of the target an amplitude takes the target.
+/// Amplitudes never overshoot the target and never go below 0 (linearly in the first two modes).
+/// Distance from the target (m) below which a relaxing amplitude takes its target.
+inline constexpr double kSettleTolerance = 1e-10;
+
+/// Energy growth rate of a wave component under wind (1/s), Plant (1982), J. Geophys. Res. 87(C3)
+/// 1961-1967: gamma = beta (u* / c)^2 w with beta = 0.04, c = w / k the phase speed, and the
+/// friction velocity u* = sqrt(C_D) U from the drag coefficient of Large and Pond (1981),
+/// C_D = 1.2e-3 for U < 11 m/s and (0.49 + 0.065 U) 1e-3 above (fitted for U up to 25 m/s; SeaState
+/// extrapolates). windSpeed U (m/s) >= 0, w (rad/s) > 0, k (rad/m) > 0.
+double windInputRate(double windSpeed, double w, double k);
+
 class WindModel {
 public:
     /// Starts steady in `sea` (its wind, band, directions, seed). Throws std::invalid_argument for
