@@ -8,8 +8,8 @@ add_library(seastate_core
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
   src/Quadrature.cpp
-  src/Scenario.cpp
   src/ReferenceEvaluator.cpp
+  src/Scenario.cpp
   src/SeaParams.cpp
   src/SeaStateTable.cpp
   src/Spectrum.cpp

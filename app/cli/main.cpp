@@ -3,18 +3,18 @@
 #include "Commands.h"
 #include "UsageError.h"
 
+#include <scenario/ScenarioJson.h>
+
 #include <CLI/CLI.hpp>
 
 #include <exception>
 #include <iostream>
-#include <scenario/ScenarioJson.h>
 
 int main(int argc, char** argv) {
     using namespace seastate::app;
-    CLI::App app{
-        "SeaState: wind-driven ocean waves as a sum of spectrum-based Gerstner waves.\n"
-        "All quantities are SI: m, s, rad/s, m/s; directions on the command line in degrees.",
-        "seastate"};
+    CLI::App app{"SeaState: wind-driven ocean waves as a sum of spectrum-based Gerstner waves.\n"
+                 "All quantities are SI: m, s, rad/s, m/s; directions on the command line in degrees.",
+                 "seastate"};
     app.set_version_flag("--version", std::string("seastate ") + SEASTATE_VERSION);
     app.require_subcommand(1);
     app.fallthrough(false);
