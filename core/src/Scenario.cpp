@@ -109,7 +109,7 @@ void Scenario::validate() const {
         requireFinite(key + ".x", k.x);
         requireFinite(key + ".z", k.z);
     }
-    const auto& known = knownOutputArrays();
+    const std::vector<std::string> known = knownOutputArrays();
     for (std::size_t i = 0; i < output.arrays.size(); ++i) {
         if (std::find(known.begin(), known.end(), output.arrays[i]) == known.end()) {
             throw ScenarioValueError(indexed("output.arrays", i),

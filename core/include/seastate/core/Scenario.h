@@ -100,9 +100,8 @@ struct ViewpointSettings {
 enum class Compression { Zlib, Lz4, None };
 
 /// The point arrays an export may write.
-inline const std::vector<std::string>& knownOutputArrays() {
-    static const std::vector<std::string> names{"Displacement", "Height", "Jacobian", "Normals"};
-    return names;
+inline std::vector<std::string> knownOutputArrays() {
+    return {"Displacement", "Height", "Jacobian", "Normals"};
 }
 
 struct OutputSettings {

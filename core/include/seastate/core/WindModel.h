@@ -42,25 +42,6 @@ struct WindModelDiagnostics {
     bool settled = false;        ///< every amplitude equals its target and none is dying
 };
 
-/// The component pool. Starts in the steady state of a sea (buildComponents); setWind() retargets
-/// (paper section 3.2, cases 1 to 3, extended to direction changes), step() advances amplitudes.
-///
-/// On setWind(u2, W2): a component whose w lies in u2's band [w_min, w_max) and whose direction is
-/// within +-pi/2 of W2 keeps its identity and phase and gets the target of eq. 6 under u2 at its
-/// own (w, theta, dw, dtheta); every other one gets target 0 and is removed once it reaches 0; each
-/// cell of u2's own grid (table band, eq. 7 directions) whose centre lies inside no kept
-/// component's cell [w +- dw/2) x [theta +- dtheta/2) is created with a = 0 and a phase drawn from
-/// the seed. Rates:
-///  - Paper (eqs. 8, 9, with magnitudes): kept and new components move at
-///    max(|u2 - u1|, 1 m/s) da0, dying ones decay at da0 (1 m/s of wind change per unit).
-///    The floor of 1 m/s gives a pure direction change (|u2 - u1| = 0) a finite duration.
-///  - Synchronized: the same duration as the paper's slowest component, but every component moves
-///    at |a' - a| / duration, so all arrive together.
-///  - Relaxation: a - a' decays as exp(-t / tau) with 1 / tau = speedup gamma / 2, gamma the wind
-///    input rate of windInputRate() for the new wind (at least 1 m/s) at the component's
-///    frequency: high frequencies respond in minutes, the peak in hours (at speedup 1). Within
-///    kSettleTolerance of the target an amplitude takes the target.
-/// Amplitudes never overshoot the target and never go below 0 (linearly in the first two modes).
 /// Distance from the target (m) below which a relaxing amplitude takes its target.
 inline constexpr double kSettleTolerance = 1e-10;
 
@@ -71,6 +52,28 @@ inline constexpr double kSettleTolerance = 1e-10;
 /// extrapolates). windSpeed U (m/s) >= 0, w (rad/s) > 0, k (rad/m) > 0.
 double windInputRate(double windSpeed, double w, double k);
 
+/// The component pool. Starts in the steady state of a sea (buildComponents); setWind() retargets
+/// (paper section 3.2, cases 1 to 3, extended to direction changes), step() advances amplitudes.
+///
+/// On setWind(u2, W2): a component whose w lies in u2's band [w_min, w_max) and whose direction is
+/// within +-pi/2 of W2 keeps its identity and phase and gets the target of eq. 6 under u2 at its
+/// own (w, theta, dw) over the direction interval it represents; every other one gets target 0 and
+/// is removed once it reaches 0; each cell of u2's own grid (table band, eq. 7 directions) whose
+/// centre lies inside no kept component's cell (the part it represents) is created with a = 0 and
+/// a phase drawn from the
+/// seed, representing the directions of its cell that kept cells leave uncovered (so that no
+/// direction counts twice after a turn). A retarget never slows a component that keeps moving the
+/// same way: its rate becomes the larger of the old and the new. Rates:
+///  - Paper (eqs. 8, 9, with magnitudes): kept and new components move at
+///    max(|u2 - u1|, 1 m/s) da0, dying ones decay at da0 (1 m/s of wind change per unit).
+///    The floor of 1 m/s gives a pure direction change (|u2 - u1| = 0) a finite duration.
+///  - Synchronized: the same duration as the paper's slowest component, but every component moves
+///    at |a' - a| / duration, so all arrive together.
+///  - Relaxation: a - a' decays as exp(-t / tau) with 1 / tau = speedup gamma / 2, gamma the wind
+///    input rate of windInputRate() for the new wind (at least 1 m/s) at the component's
+///    frequency: high frequencies respond in minutes, the peak in hours (at speedup 1). Within
+///    kSettleTolerance of the target an amplitude takes the target.
+/// Amplitudes never overshoot the target and never go below 0 (linearly in the first two modes).
 class WindModel {
 public:
     /// Starts steady in `sea` (its wind, band, directions, seed). Throws std::invalid_argument for
