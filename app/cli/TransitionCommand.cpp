@@ -18,8 +18,9 @@ namespace {
 
 struct TransitionOptions {
     std::string scenario;
-    double dt = 0.1;        ///< (s)
-    double duration = -1.0; ///< (s); < 0 = the scenario's output.duration
+    double dt = 0.1;            ///< (s)
+    double duration = 0.0;      ///< (s), used when durationGiven
+    bool durationGiven = false; ///< else the scenario's output.duration
     int every = 10;
     std::string format = "csv";
     bool totals = false;
@@ -53,11 +54,11 @@ nlohmann::json stepJson(const core::WindSimulation& sim, bool totals) {
 
 void run(const TransitionOptions& o) {
     const core::Scenario scenario = loadScenarioFile(o.scenario);
-    const double duration = o.duration < 0.0 ? scenario.output.duration : o.duration;
+    const double duration = o.durationGiven ? o.duration : scenario.output.duration;
     if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
         throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
     }
-    if (!std::isfinite(duration)) {
+    if (!std::isfinite(duration) || duration < 0.0) {
         throw UsageError("--duration must be a finite number >= 0 s (got " +
                          formatNumber(duration) + ")");
     }
@@ -138,7 +139,10 @@ void addTransitionCommand(CLI::App& app) {
     command->add_flag("--totals", options->totals,
                       "Print t,wind_speed,direction_deg,hs,hs_target,energy,components per step "
                       "instead of one row per component");
-    command->callback([options] { run(*options); });
+    command->callback([options, command] {
+        options->durationGiven = command->count("--duration") > 0;
+        run(*options);
+    });
 }
 
 } // namespace seastate::app
