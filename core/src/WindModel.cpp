@@ -99,62 +99,121 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
         }
     }
 
-    // Case 1, extended to directions: create the cells of u2's grid whose centre no kept cell
-    // covers. Where kept cells overlap a new cell's sides, the new one represents only the
-    // uncovered interval around its centre, so no direction is counted twice.
+    // Case 1, extended to directions: the parts of u2's grid that kept cells do not cover. A cell
+    // whose centre is free becomes a component at its centre representing the free interval
+    // around it. A free interval beside a covered centre (a turn by an angle that is not a multiple
+    // of dtheta leaves one at the edge of the kept range) widens the neighbouring kept component,
+    // up to one cell width, or else becomes a component at that interval's middle. So each
+    // direction of u2's range is represented once, without slivers during a direction ramp.
+    struct Taken {
+        double low, high; ///< relative to the new cell's centre (rad)
+        std::size_t index;
+    };
+    const double half = 0.5 * bins.dtheta;
+    std::vector<Taken> taken;
+    std::vector<std::size_t> widened;
+    const auto widen = [&](std::size_t n, double offset, double low, double high) {
+        LiveComponent& c = m_components[n];
+        const double newLow = std::min(c.ownedLow, low - offset);
+        const double newHigh = std::max(c.ownedHigh, high - offset);
+        if (newHigh - newLow > c.wave.dtheta * (1.0 + 1e-9)) {
+            return false;
+        }
+        c.ownedLow = newLow;
+        c.ownedHigh = newHigh;
+        widened.push_back(n);
+        return true;
+    };
     for (int i = 0; i < band.count; ++i) {
         const double w = band.centre(i);
-        double k = -1.0; // computed once per frequency, when needed
+        const double k = waveNumber(w, sea.gravity, sea.depth);
         for (int j = 0; j < sea.directions; ++j) {
             const double theta = wrapAngle(m_direction + bins.relative[j]);
-            double low = -0.5 * bins.dtheta;
-            double high = 0.5 * bins.dtheta;
-            bool covered = false;
+            taken.clear();
             for (const std::size_t n : kept) {
                 const LiveComponent& c = m_components[n];
-                if (std::abs(w - c.wave.w) >= 0.5 * (band.dw + c.wave.dw)) {
-                    continue; // no overlap in frequency (the table's grids nest)
+                // Cells that only touch in frequency do not overlap (allowing for rounding of the
+                // edges, 1e-9 of a bin); the table's grids nest, so others overlap fully.
+                if (std::abs(w - c.wave.w) >= 0.5 * (band.dw + c.wave.dw) * (1.0 - 1e-9)) {
+                    continue;
                 }
                 const double offset = wrapAngle(c.wave.theta - theta);
-                const double keptLow = offset + c.ownedLow;
-                const double keptHigh = offset + c.ownedHigh;
-                // Centres of a coarser grid fall on the edges of a finer one: allow for their
-                // rounding.
-                const bool inFrequency = std::abs(w - c.wave.w) <= 0.5 * c.wave.dw * (1.0 + 1e-9);
-                if (keptHigh <= 0.0) {
-                    low = std::max(low, keptHigh);
-                } else if (keptLow > 0.0) {
-                    high = std::min(high, keptLow);
-                } else if (inFrequency) {
-                    covered = true; // the centre lies in this kept cell
+                const double low = offset + c.ownedLow;
+                const double high = offset + c.ownedHigh;
+                if (high > -half && low < half) {
+                    taken.push_back({low, high, n});
+                }
+            }
+            std::sort(taken.begin(), taken.end(),
+                      [](const Taken& x, const Taken& y) { return x.low < y.low; });
+            const auto create = [&](double low, double high) {
+                const double middle = 0.5 * (low + high);
+                const bool centred = low <= 0.0 && high > 0.0;
+                LiveComponent c;
+                c.id = m_nextId++;
+                c.wave.w = w;
+                c.wave.theta = centred ? theta : wrapAngle(theta + middle);
+                c.wave.k = k;
+                c.wave.phase = m_phases.next();
+                c.wave.amplitude = 0.0;
+                c.wave.dw = band.dw;
+                c.wave.dtheta = bins.dtheta;
+                c.ownedLow = centred ? low : low - middle;
+                c.ownedHigh = centred ? high : high - middle;
+                const double weight = spreading->density(bins.relative[j] + middle) * (high - low) *
+                                      bins.normalisation;
+                c.target = componentAmplitude(*spectrum, w, band.dw, weight); // eq. 6
+                c.rate = approachRate;
+                m_components.push_back(c);
+            };
+            // Fill the free interval [low, high] between the taken ones before and after it.
+            const auto fill = [&](double low, double high, const Taken* before,
+                                  const Taken* after) {
+                if (high - low < 1e-9 * bins.dtheta) {
+                    return; // rounding at coinciding edges, not a gap
+                }
+                if (low <= 0.0 && high > 0.0) {
+                    create(low, high);
+                    return;
+                }
+                const auto offsetOf = [&](const Taken* t) {
+                    return wrapAngle(m_components[t->index].wave.theta - theta);
+                };
+                if (before != nullptr && widen(before->index, offsetOf(before), low, high)) {
+                    return;
+                }
+                if (after != nullptr && widen(after->index, offsetOf(after), low, high)) {
+                    return;
+                }
+                create(low, high);
+            };
+            double from = -half;
+            const Taken* previous = nullptr;
+            for (const Taken& t : taken) {
+                if (t.low > from) {
+                    fill(from, std::min(t.low, half), previous, &t);
+                }
+                if (t.high > from) {
+                    from = t.high;
+                    previous = &t;
+                }
+                if (from >= half) {
                     break;
                 }
             }
-            // A centre on a kept cell's edge may fall outside it by rounding; a sliver of a
-            // cell is not worth a component.
-            if (covered || high - low < 1e-9 * bins.dtheta) {
-                continue;
+            if (from < half) {
+                fill(from, half, previous, nullptr);
             }
-            if (k < 0.0) {
-                k = waveNumber(w, sea.gravity, sea.depth);
-            }
-            LiveComponent c;
-            c.id = m_nextId++;
-            c.wave.w = w;
-            c.wave.theta = theta;
-            c.wave.k = k;
-            c.wave.phase = m_phases.next();
-            c.wave.amplitude = 0.0;
-            c.wave.dw = band.dw;
-            c.wave.dtheta = bins.dtheta;
-            c.ownedLow = low;
-            c.ownedHigh = high;
-            const double weight = spreading->density(bins.relative[j] + 0.5 * (low + high)) *
-                                  (high - low) * bins.normalisation;
-            c.target = componentAmplitude(*spectrum, w, band.dw, weight); // eq. 6
-            c.rate = approachRate;
-            m_components.push_back(c);
         }
+    }
+    // Widened components carry the energy of their whole interval.
+    for (const std::size_t n : widened) {
+        LiveComponent& c = m_components[n];
+        const double relative = wrapAngle(c.wave.theta - m_direction);
+        const double middle = 0.5 * (c.ownedLow + c.ownedHigh);
+        const double weight =
+            spreading->density(relative + middle) * (c.ownedHigh - c.ownedLow) * bins.normalisation;
+        c.target = componentAmplitude(*spectrum, c.wave.w, c.wave.dw, weight); // eq. 6
     }
 
     if (m_transition.mode == TransitionMode::Relaxation) {
