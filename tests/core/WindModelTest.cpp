@@ -123,6 +123,26 @@ TEST(WindModel, FinishedTransitionIsTheNewSteadyState) {
     }
 }
 
+TEST(WindModel, RandomChangesEndNearTheNewSteadyState) {
+    // 100 random changes (speeds 1 to 30 m/s, any directions): the finished pool mixes the old and
+    // the new grid, so Hs is a midpoint sum over other cells than the steady set's; with 16
+    // directions it stays within the 2 % the specification asks for.
+    std::mt19937_64 random(7);
+    const auto uniform = [&random] { return static_cast<double>(random() >> 11U) * 0x1.0p-53; };
+    for (int n = 0; n < 100; ++n) {
+        const double u1 = 1.0 + 29.0 * uniform(), d1 = 360.0 * uniform();
+        const double u2 = 1.0 + 29.0 * uniform(), d2 = 360.0 * uniform();
+        SCOPED_TRACE(testing::Message()
+                     << u1 << " m/s " << d1 << " deg -> " << u2 << " m/s " << d2 << " deg");
+        WindModel model(sea(u1, d1), paper(0.05));
+        model.setWind(u2, degToRad(d2));
+        ASSERT_GE(settle(model, 0.5), 0.0);
+        const double hsSteady =
+            significantHeight(componentVariance(buildComponents(sea(u2, d2)).components));
+        EXPECT_NEAR(model.diagnostics().hs, hsSteady, 0.02 * hsSteady);
+    }
+}
+
 TEST(WindModel, ApproachIsMonotoneWithoutOvershootAndDeadComponentsGo) {
     for (const Change& ch : {Change{8, 0, 14, 0}, Change{20, 0, 8, 0}, Change{12, 0, 12, 90}}) {
         WindModel model(sea(ch.u1, ch.dir1), paper(0.01));
@@ -312,7 +332,8 @@ TEST(WindModel, NinetyDegreeTurnEndsCentredOnTheNewDirection) {
 }
 
 TEST(WindModel, SoakOfRandomWindChanges) {
-    // 1e6 steps with a random wind change every 2000 steps on average. Amplitudes stay between
+    // 1e6 steps (2e5 in relaxation mode, whose exp() per component costs most) with a random wind
+    // change every 2000 steps on average. Amplitudes stay between
     // their value at the last change and their target, so nothing can become NaN or negative.
     // In synchronized mode the variance is a convex combination of the start and the target
     // (a_j = (1 - s) a0_j + s a'_j), so it never exceeds the largest target variance seen; in paper
@@ -329,7 +350,8 @@ TEST(WindModel, SoakOfRandomWindChanges) {
         long long nextChange = 0;
         bool finite = true;
         double worst = 0.0, worstBound = 0.0;
-        for (long long step = 0; step < 1000000; ++step) {
+        const long long steps = mode == TransitionMode::Relaxation ? 200000 : 1000000;
+        for (long long step = 0; step < steps; ++step) {
             if (step == nextChange) {
                 model.setWind(30.0 * uniform(), kTwoPi * uniform());
                 nextChange = step + 1 + static_cast<long long>(4000.0 * uniform());

@@ -118,4 +118,7 @@ TEST(WindSimulation, SlowTurnEndsInTheNewSteadyState) {
     const ComponentSet steady = buildComponents(scenario.seaParams(14.0, degToRad(45.0)));
     const double hsSteady = significantHeight(componentVariance(steady.components));
     EXPECT_NEAR(sim.model().diagnostics().hs, hsSteady, 0.02 * hsSteady);
+    // Free intervals at the leading edge widen their neighbour instead of adding a sliver per
+    // step (600 steps x 22 frequencies): the pool stays below the size of the steady grid.
+    EXPECT_LE(sim.model().components().size(), steady.components.size());
 }
