@@ -6,14 +6,19 @@ add_library(seastate_core
   src/ComponentSet.cpp
   src/Diagnostics.cpp
   src/Dispersion.cpp
+  src/EffectiveSpectrum.cpp
   src/Quadrature.cpp
   src/ReferenceEvaluator.cpp
+  src/Scenario.cpp
   src/SeaParams.cpp
   src/SeaStateTable.cpp
   src/Spectrum.cpp
   src/Spreading.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
+  src/WindModel.cpp
+  src/WindSchedule.cpp
+  src/WindSimulation.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 )
 add_library(SeaState::core ALIAS seastate_core)

@@ -4,6 +4,7 @@ include(GoogleTest)
 
 add_subdirectory(core)
 add_subdirectory(cli)
+add_subdirectory(app)
 if(SEASTATE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()

@@ -3,6 +3,8 @@
 #include "Commands.h"
 #include "UsageError.h"
 
+#include <scenario/ScenarioJson.h>
+
 #include <CLI/CLI.hpp>
 
 #include <exception>
@@ -23,6 +25,7 @@ int run(int argc, char** argv) {
     addSpectrumCommand(app);
     addComponentsCommand(app);
     addProbeCommand(app);
+    addTransitionCommand(app);
     try {
         // CLI11 reports a missing subcommand before an unknown first word; name the word instead.
         if (argc > 1) {
@@ -48,6 +51,9 @@ int run(int argc, char** argv) {
         return app.exit(version);
     } catch (const CLI::ParseError& error) {
         std::cerr << "seastate: " << error.what() << " (see seastate --help)\n";
+        return kExitUsage;
+    } catch (const ScenarioError& error) {
+        std::cerr << "seastate: " << error.what() << '\n';
         return kExitUsage;
     } catch (const UsageError& error) {
         std::cerr << "seastate: " << error.what() << '\n';
