@@ -6,9 +6,13 @@ add_executable(seastate_core_tests
   QuadratureTest.cpp
   ReferenceEvaluatorTest.cpp
   SeaStateTableTest.cpp
+  SincosTest.cpp
   SpectrumTest.cpp
   SpreadingTest.cpp
+  SurfaceEvaluatorTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
+# SincosTest checks an internal header of the evaluator.
+target_include_directories(seastate_core_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 seastate_configure_target(seastate_core_tests)
 gtest_discover_tests(seastate_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -1,11 +1,12 @@
 // The fast evaluator of seed paper eq. 5 on the whole view grid (separable matrix products, see
-// DESIGN.md section 5) and at arbitrary points.
+// DESIGN.md section 5 and docs/evaluator.md) and at arbitrary points.
 #pragma once
 
 #include <seastate/core/ViewGrid.h>
 #include <seastate/core/WaveComponent.h>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace seastate::core {
@@ -31,34 +32,64 @@ struct SurfaceOutput {
 };
 
 struct EvaluatorParams {
-    int threads = 0;         ///< worker threads; 0 = std::thread::hardware_concurrency()
+    int threads = 0; ///< worker threads, in [0, 256]; 0 = std::thread::hardware_concurrency()
     double choppiness = 1.0; ///< lambda on the horizontal terms, in [0, 10]
 };
 
-/// Evaluates a component set on a view grid. Keeps its work buffers between calls.
+/// The anti-aliasing rule shared by the evaluator and its tests: the weight of a component of
+/// wave number k (rad/m) at a vertex of `level` whose fade weight is `fade`, for a grid whose level
+/// spacings (m) are `levelSpacings` (finest first). A component contributes at level i only if
+/// its wavelength 2 pi / k is at least 2 s_i (Nyquist); one the next coarser level drops is
+/// weighted by `fade`; on the outermost level every kept component has weight 1.
+double componentLevelWeight(double k, int level, const std::vector<double>& levelSpacings,
+                            float fade);
+
+/// Evaluates a component set on a view grid or at arbitrary points. Keeps its work buffers
+/// between calls, so repeated calls with the same sizes allocate nothing.
+///
+/// Precision: phases are split into a per-component part (time, w t mod 2 pi, k . origin), kept
+/// in double, and small origin-relative per-point parts; per-point sums are float. The result
+/// matches evaluateReference to about 1e-6 m for any t and any viewpoint (see docs/evaluator.md).
 class SurfaceEvaluator {
 public:
-    /// Throws std::invalid_argument for bad parameters.
+    /// Throws std::invalid_argument naming the parameter when one is out of range.
     explicit SurfaceEvaluator(const EvaluatorParams& params = {});
     ~SurfaceEvaluator();
     SurfaceEvaluator(const SurfaceEvaluator&) = delete;
     SurfaceEvaluator& operator=(const SurfaceEvaluator&) = delete;
+    SurfaceEvaluator(SurfaceEvaluator&&) noexcept;
+    SurfaceEvaluator& operator=(SurfaceEvaluator&&) noexcept;
+
+    /// The number of worker threads used.
+    int threads() const;
 
     /// Fills `out` for every vertex of `grid` at time t (s). Components whose wavelength is below
     /// two spacings of a level do not contribute there; those a level keeps but the next coarser
-    /// one drops are weighted by grid.fade(), so the surface is continuous across seams.
+    /// one drops are weighted by grid.fade(), so the surface is continuous across seams
+    /// (componentLevelWeight). Throws std::invalid_argument when a requested output is null.
     void evaluateGrid(const std::vector<WaveComponent>& components, const ViewGrid& grid, double t,
                       unsigned fields, const SurfaceOutput& out);
 
+    /// The core of evaluateGrid for any set of blocks: `fade` holds one weight per vertex index
+    /// (may be null when there is one level), `levelSpacings` the spacing (m) of each level, finest
+    /// first; block.spacing must equal levelSpacings[block.level]. Throws std::invalid_argument
+    /// for inconsistent blocks or a null requested output.
+    void evaluateBlocks(const std::vector<WaveComponent>& components,
+                        const std::vector<GridBlock>& blocks, const float* fade,
+                        const std::vector<double>& levelSpacings, double t, unsigned fields,
+                        const SurfaceOutput& out);
+
     /// Fills `out` for `count` arbitrary rest points (x0[i], z0[i]) (m) at time t (s), with every
-    /// component (no level filtering). Phases are taken relative to `origin` (m) so float stays exact.
+    /// component (no level filtering). Phases are taken relative to the centre of the points'
+    /// bounding box, with k . centre and w t reduced in double, so the result stays exact for
+    /// large coordinates and large t. Throws std::invalid_argument when a requested output is null.
     void evaluatePoints(const std::vector<WaveComponent>& components, const double* x0,
                         const double* z0, std::size_t count, double t, unsigned fields,
                         const SurfaceOutput& out);
 
 private:
     struct Impl;
-    Impl* m_impl; // owned; pimpl keeps Eigen work buffers out of the header
+    std::unique_ptr<Impl> m_impl; // pimpl keeps the work buffers and kernels out of the header
 };
 
 } // namespace seastate::core

@@ -1,0 +1,291 @@
+// The fast evaluator against evaluateReference: grid blocks with per-level component weights,
+// arbitrary points, large times and far viewpoints, field selection and argument checks.
+#include "NestedBlocks.h"
+
+#include <seastate/core/ComponentSet.h>
+#include <seastate/core/ReferenceEvaluator.h>
+#include <seastate/core/SurfaceEvaluator.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <tuple>
+
+using namespace seastate::core;
+using seastate::test::NestedBlocks;
+
+namespace {
+
+// Tolerances (the accuracy contract): the float tables and sums err by a few float ulps of each
+// term, about 4 * 6e-8 * sum(a) ~ 1e-6 m for this sea (sum(a) ~ 4 m), and slopes by the same
+// relative amount of sum(a k) ~ 1; the per-component phases are double, so neither grows with t
+// or with the distance from the origin. The bounds leave a factor of ten over that.
+constexpr double kDisplacementTolerance = 1e-5; // (m)
+constexpr double kNormalTolerance = 1e-4;       // (rad)
+constexpr double kJacobianTolerance = 1e-4;
+
+struct Fields {
+    std::vector<float> dx, dy, dz, nx, ny, nz, j;
+    explicit Fields(std::size_t n) : dx(n), dy(n), dz(n), nx(n), ny(n), nz(n), j(n) {}
+    SurfaceOutput output() {
+        return {dx.data(), dy.data(), dz.data(), nx.data(), ny.data(), nz.data(), j.data()};
+    }
+};
+
+double angleBetween(const std::array<double, 3>& a, const Fields& f, std::size_t i) {
+    const double b[3] = {f.nx[i], f.ny[i], f.nz[i]};
+    const double cross[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                             a[0] * b[1] - a[1] * b[0]};
+    const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    return std::atan2(std::hypot(cross[0], cross[1], cross[2]), dot);
+}
+
+struct MaxError {
+    double displacement = 0.0, normal = 0.0, jacobian = 0.0;
+    void add(const SurfaceSample& ref, const Fields& f, std::size_t i) {
+        displacement = std::max({displacement, std::abs(ref.dx - f.dx[i]),
+                                 std::abs(ref.dy - f.dy[i]), std::abs(ref.dz - f.dz[i])});
+        normal = std::max(normal, angleBetween(ref.normal, f, i));
+        jacobian = std::max(jacobian, std::abs(ref.jacobian - f.j[i]));
+    }
+};
+
+std::vector<WaveComponent> weighted(const std::vector<WaveComponent>& components, int level,
+                                    const std::vector<double>& spacings, float fade) {
+    std::vector<WaveComponent> out;
+    for (WaveComponent c : components) {
+        c.amplitude *= componentLevelWeight(c.k, level, spacings, fade);
+        out.push_back(c);
+    }
+    return out;
+}
+
+ComponentSet tenMetreSea() {
+    SeaParams p;
+    p.windSpeed = 10.0;
+    p.directions = 16;
+    return buildComponents(p);
+}
+
+// Finest spacing for the hand-made default-shaped grid: every level then has components that
+// fade (level 0 drops w > 2.27 rad/s at level 1, level 1 drops w > 1.6 rad/s at level 2).
+constexpr double kSpacing = 3.0; // (m)
+
+} // namespace
+
+TEST(SurfaceEvaluator, GridMatchesReferenceWithLevelWeights) {
+    const ComponentSet set = tenMetreSea();
+    SurfaceEvaluator evaluator;
+    for (const auto& [viewX, viewZ] : {std::pair{0.0, 0.0}, {1e6, -1e6}}) {
+        const NestedBlocks grid(128, 3, kSpacing, viewX, viewZ);
+        const std::size_t n = grid.restX.size();
+        // Every 13th vertex (about 3000) and all seam vertices.
+        std::vector<std::size_t> samples(grid.seam);
+        for (std::size_t v = 0; v < n; v += 13) {
+            samples.push_back(v);
+        }
+        for (double t : {0.0, 1e4, 1e6}) {
+            Fields f(n);
+            evaluator.evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings,
+                                     t, kAllFields, f.output());
+            MaxError error;
+            for (std::size_t v : samples) {
+                const auto waves =
+                    weighted(set.components, grid.level[v], grid.spacings, grid.fade[v]);
+                error.add(evaluateReference(waves, grid.restX[v], grid.restZ[v], t), f, v);
+            }
+            SCOPED_TRACE(::testing::Message()
+                         << "view (" << viewX << ", " << viewZ << "), t " << t);
+            EXPECT_LE(error.displacement, kDisplacementTolerance);
+            EXPECT_LE(error.normal, kNormalTolerance);
+            EXPECT_LE(error.jacobian, kJacobianTolerance);
+            std::cout << "grid view (" << viewX << ", " << viewZ << ") t " << t
+                      << ": max errors displacement " << error.displacement << " m, normal "
+                      << error.normal << " rad, J " << error.jacobian << '\n';
+        }
+    }
+}
+
+TEST(SurfaceEvaluator, PointsMatchReference) {
+    const ComponentSet set = tenMetreSea();
+    SurfaceEvaluator evaluator;
+    for (const auto& [viewX, viewZ] : {std::pair{0.0, 0.0}, {1e6, -1e6}}) {
+        const NestedBlocks grid(128, 3, kSpacing, viewX, viewZ);
+        std::vector<double> x, z;
+        for (std::size_t v = 0; v < grid.restX.size(); v += 17) {
+            x.push_back(grid.restX[v]);
+            z.push_back(grid.restZ[v]);
+        }
+        for (double t : {0.0, 1e4, 1e6}) {
+            Fields f(x.size());
+            evaluator.evaluatePoints(set.components, x.data(), z.data(), x.size(), t, kAllFields,
+                                     f.output());
+            MaxError error;
+            for (std::size_t i = 0; i < x.size(); ++i) {
+                error.add(evaluateReference(set.components, x[i], z[i], t), f, i);
+            }
+            SCOPED_TRACE(::testing::Message()
+                         << "view (" << viewX << ", " << viewZ << "), t " << t);
+            EXPECT_LE(error.displacement, kDisplacementTolerance);
+            EXPECT_LE(error.normal, kNormalTolerance);
+            EXPECT_LE(error.jacobian, kJacobianTolerance);
+            std::cout << "points view (" << viewX << ", " << viewZ << ") t " << t
+                      << ": max errors displacement " << error.displacement << " m, normal "
+                      << error.normal << " rad, J " << error.jacobian << '\n';
+        }
+    }
+}
+
+TEST(SurfaceEvaluator, SeamVerticesAgreeWithTheCoarserLevel) {
+    // At a level's outer border the fade is 0, so the vertex carries exactly the components of
+    // the next coarser level, with the coarse level's weights: evaluate the border vertex as if
+    // it belonged to the coarser level (fade 1 there) and compare.
+    const ComponentSet set = tenMetreSea();
+    const NestedBlocks grid(64, 3, kSpacing, 0.0, 0.0);
+    SurfaceEvaluator evaluator;
+    Fields f(grid.restX.size());
+    evaluator.evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 100.0,
+                             kAllFields, f.output());
+    int checked = 0;
+    for (std::size_t v : grid.seam) {
+        if (grid.level[v] + 1 >= 3 || grid.fade[v] != 0.0F) {
+            continue;
+        }
+        const auto coarse = weighted(set.components, grid.level[v] + 1, grid.spacings, 1.0F);
+        const SurfaceSample s = evaluateReference(coarse, grid.restX[v], grid.restZ[v], 100.0);
+        EXPECT_NEAR(f.dy[v], s.dy, kDisplacementTolerance);
+        EXPECT_NEAR(f.dx[v], s.dx, kDisplacementTolerance);
+        ++checked;
+    }
+    EXPECT_GT(checked, 100);
+}
+
+TEST(SurfaceEvaluator, FieldSelectionWritesOnlyWhatIsAsked) {
+    const ComponentSet set = tenMetreSea();
+    const NestedBlocks grid(16, 2, kSpacing, 0.0, 0.0);
+    const std::size_t n = grid.restX.size();
+    SurfaceEvaluator evaluator(EvaluatorParams{1, 1.0});
+    Fields all(n);
+    evaluator.evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 5.0,
+                             kAllFields, all.output());
+    for (unsigned fields : {unsigned{kDisplacement}, unsigned{kNormals}, unsigned{kJacobian},
+                            unsigned{kNormals | kJacobian}}) {
+        Fields one(n);
+        std::fill(one.dx.begin(), one.dx.end(), 7.0F);
+        SurfaceOutput out;
+        if ((fields & kDisplacement) != 0U) {
+            out.dx = one.dx.data();
+            out.dy = one.dy.data();
+            out.dz = one.dz.data();
+        }
+        if ((fields & kNormals) != 0U) {
+            out.nx = one.nx.data();
+            out.ny = one.ny.data();
+            out.nz = one.nz.data();
+        }
+        if ((fields & kJacobian) != 0U) {
+            out.jacobian = one.j.data();
+        }
+        evaluator.evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 5.0,
+                                 fields, out);
+        // The same products in the same order: equal to the float bit except for the order of
+        // Eigen's accumulation over a different column count, so compare to float rounding.
+        for (std::size_t v = 0; v < n; ++v) {
+            if ((fields & kDisplacement) != 0U) {
+                EXPECT_NEAR(one.dy[v], all.dy[v], 1e-6);
+            } else {
+                EXPECT_EQ(one.dx[v], 7.0F);
+            }
+            if ((fields & kNormals) != 0U) {
+                EXPECT_NEAR(one.ny[v], all.ny[v], 1e-6);
+            }
+            if ((fields & kJacobian) != 0U) {
+                EXPECT_NEAR(one.j[v], all.j[v], 1e-6);
+            }
+        }
+    }
+}
+
+TEST(SurfaceEvaluator, ThreadCountDoesNotChangeTheResult) {
+    const ComponentSet set = tenMetreSea();
+    const NestedBlocks grid(32, 3, kSpacing, 250.0, -40.0);
+    const std::size_t n = grid.restX.size();
+    Fields one(n), three(n);
+    SurfaceEvaluator(EvaluatorParams{1, 0.7})
+        .evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 12.0,
+                        kAllFields, one.output());
+    SurfaceEvaluator(EvaluatorParams{3, 0.7})
+        .evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 12.0,
+                        kAllFields, three.output());
+    // Each item is computed by one thread with the same operations: bit-identical.
+    EXPECT_EQ(one.dy, three.dy);
+    EXPECT_EQ(one.nx, three.nx);
+    EXPECT_EQ(one.j, three.j);
+}
+
+TEST(SurfaceEvaluator, ChoppinessScalesTheHorizontalTerms) {
+    const ComponentSet set = tenMetreSea();
+    const double x[] = {3.0, -50.0, 1234.5};
+    const double z[] = {0.0, 20.0, -7.25};
+    for (double lambda : {0.0, 0.5, 2.0}) {
+        SurfaceEvaluator evaluator(EvaluatorParams{1, lambda});
+        Fields f(3);
+        evaluator.evaluatePoints(set.components, x, z, 3, 40.0, kAllFields, f.output());
+        for (std::size_t i = 0; i < 3; ++i) {
+            const SurfaceSample s = evaluateReference(set.components, x[i], z[i], 40.0, lambda);
+            EXPECT_NEAR(f.dx[i], s.dx, kDisplacementTolerance);
+            EXPECT_NEAR(f.dz[i], s.dz, kDisplacementTolerance);
+            EXPECT_NEAR(f.j[i], s.jacobian, kJacobianTolerance);
+        }
+    }
+}
+
+TEST(SurfaceEvaluator, NoComponentsGivesTheFlatSurface) {
+    const NestedBlocks grid(8, 2, kSpacing, 0.0, 0.0);
+    Fields f(grid.restX.size());
+    SurfaceEvaluator evaluator;
+    evaluator.evaluateBlocks({}, grid.blocks, grid.fade.data(), grid.spacings, 0.0, kAllFields,
+                             f.output());
+    for (std::size_t v = 0; v < grid.restX.size(); ++v) {
+        EXPECT_EQ(f.dy[v], 0.0F);
+        EXPECT_EQ(f.ny[v], 1.0F);
+        EXPECT_EQ(f.j[v], 1.0F);
+    }
+}
+
+TEST(SurfaceEvaluator, LevelWeightsFollowTheNyquistRuleAndTheFade) {
+    const std::vector<double> spacings{1.0, 2.0, 4.0};
+    const double pi = 3.14159265358979323846;
+    // Wavelength 2 pi / k against 2 s: 3 m is below 2 s_1 = 4 m, above 2 s_0 = 2 m.
+    EXPECT_EQ(componentLevelWeight(2 * pi / 3.0, 0, spacings, 0.25F), 0.25);
+    EXPECT_EQ(componentLevelWeight(2 * pi / 3.0, 1, spacings, 0.25F), 0.0);
+    EXPECT_EQ(componentLevelWeight(2 * pi / 5.0, 0, spacings, 0.25F), 1.0);
+    EXPECT_EQ(componentLevelWeight(2 * pi / 5.0, 1, spacings, 0.25F), 0.25);
+    // Outermost level: every kept component has weight 1.
+    EXPECT_EQ(componentLevelWeight(2 * pi / 9.0, 2, spacings, 0.0F), 1.0);
+    EXPECT_EQ(componentLevelWeight(2 * pi / 7.0, 2, spacings, 1.0F), 0.0);
+    EXPECT_THROW(componentLevelWeight(1.0, 3, spacings, 1.0F), std::invalid_argument);
+}
+
+TEST(SurfaceEvaluator, RejectsBadArguments) {
+    EXPECT_THROW(SurfaceEvaluator(EvaluatorParams{-1, 1.0}), std::invalid_argument);
+    EXPECT_THROW(SurfaceEvaluator(EvaluatorParams{0, 11.0}), std::invalid_argument);
+    SurfaceEvaluator evaluator;
+    const NestedBlocks grid(8, 2, kSpacing, 0.0, 0.0);
+    Fields f(grid.restX.size());
+    SurfaceOutput missing = f.output();
+    missing.ny = nullptr;
+    EXPECT_THROW(evaluator.evaluateBlocks({}, grid.blocks, grid.fade.data(), grid.spacings, 0.0,
+                                          kAllFields, missing),
+                 std::invalid_argument);
+    EXPECT_THROW(evaluator.evaluateBlocks({}, grid.blocks, nullptr, grid.spacings, 0.0,
+                                          kDisplacement, f.output()),
+                 std::invalid_argument);
+    std::vector<double> wrong = grid.spacings;
+    wrong[1] *= 1.5;
+    EXPECT_THROW(evaluator.evaluateBlocks({}, grid.blocks, grid.fade.data(), wrong, 0.0,
+                                          kDisplacement, f.output()),
+                 std::invalid_argument);
+}
