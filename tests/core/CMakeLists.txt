@@ -10,6 +10,7 @@ add_executable(seastate_core_tests
   SpectrumTest.cpp
   SpreadingTest.cpp
   SurfaceEvaluatorTest.cpp
+  ViewGridTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
 # SincosTest checks an internal header of the evaluator.
