@@ -28,9 +28,10 @@ using detail::kSineField;
 
 namespace {
 
-// Nyquist on a lattice of spacing s (m): the wavelength 2 pi / k must be at least 2 s.
+// Nyquist on a lattice of spacing s (m): the wavelength 2 pi / k must be at least 2 s, k s <= pi.
+// The 1e-12 is ViewGrid::levelsKept's: a wave of exactly two spacings stays kept.
 bool keptAtSpacing(double k, double spacing) {
-    return kTwoPi / k >= 2.0 * spacing;
+    return k * spacing <= kPi * (1.0 + 1e-12);
 }
 
 int threadIndex() {
@@ -343,7 +344,7 @@ void SurfaceEvaluator::evaluateGrid(const std::vector<WaveComponent>& components
     std::vector<double>& spacings = m_impl->gridSpacings;
     spacings.resize(grid.params().levels);
     for (int level = 0; level < grid.params().levels; ++level) {
-        spacings[level] = grid.spacing() * static_cast<double>(1U << static_cast<unsigned>(level));
+        spacings[level] = grid.levelSpacing(level);
     }
     evaluateBlocks(components, grid.blocks(), grid.fade().empty() ? nullptr : grid.fade().data(),
                    spacings, t, fields, out);

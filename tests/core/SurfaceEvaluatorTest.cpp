@@ -1,7 +1,5 @@
 // The fast evaluator against evaluateReference: grid blocks with per-level component weights,
 // arbitrary points, large times and far viewpoints, field selection and argument checks.
-#include "NestedBlocks.h"
-
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/ReferenceEvaluator.h>
 #include <seastate/core/SurfaceEvaluator.h>
@@ -14,7 +12,6 @@
 #include <tuple>
 
 using namespace seastate::core;
-using seastate::test::NestedBlocks;
 
 namespace {
 
@@ -69,41 +66,79 @@ ComponentSet tenMetreSea() {
     return buildComponents(p);
 }
 
-// Finest spacing for the hand-made default-shaped grid: every level then has components that
-// fade (level 0 drops w > 2.27 rad/s at level 1, level 1 drops w > 1.6 rad/s at level 2).
-constexpr double kSpacing = 3.0; // (m)
+// A grid's level spacings, finest first (m).
+std::vector<double> spacingsOf(const ViewGrid& grid) {
+    std::vector<double> s;
+    for (int level = 0; level < grid.params().levels; ++level) {
+        s.push_back(grid.levelSpacing(level));
+    }
+    return s;
+}
+
+// The grid for the sea at a viewpoint: M cells, L levels, finest spacing d (0 = automatic).
+ViewGrid gridFor(const ComponentSet& set, int m, int levels, double d, double viewX, double viewZ) {
+    return ViewGrid({m, levels, d, viewX, viewZ}, set.band.wMax, set.params.gravity);
+}
+
+// Vertices of triangles that join two levels: the seam vertices and their neighbours.
+std::vector<std::size_t> seamVertices(const ViewGrid& grid) {
+    std::vector<bool> seam(grid.vertexCount(), false);
+    const auto& tri = grid.triangles();
+    const auto& level = grid.vertexLevel();
+    for (std::size_t i = 0; i < tri.size(); i += 3) {
+        if (level[tri[i]] != level[tri[i + 1]] || level[tri[i]] != level[tri[i + 2]]) {
+            seam[tri[i]] = seam[tri[i + 1]] = seam[tri[i + 2]] = true;
+        }
+    }
+    std::vector<std::size_t> out;
+    for (std::size_t v = 0; v < seam.size(); ++v) {
+        if (seam[v]) {
+            out.push_back(v);
+        }
+    }
+    return out;
+}
+
+// A finest spacing (m) with which every level of the 10 m/s sea has components that fade
+// (level 0 drops w > 2.27 rad/s at level 1, level 1 drops w > 1.6 rad/s at level 2); the
+// automatic spacing keeps all 336 components on all three levels.
+constexpr double kFadingSpacing = 3.0;
 
 } // namespace
 
 TEST(SurfaceEvaluator, GridMatchesReferenceWithLevelWeights) {
     const ComponentSet set = tenMetreSea();
     SurfaceEvaluator evaluator;
-    for (const auto& [viewX, viewZ] : {std::pair{0.0, 0.0}, {1e6, -1e6}}) {
-        const NestedBlocks grid(128, 3, kSpacing, viewX, viewZ);
-        const std::size_t n = grid.restX.size();
-        // Every 13th vertex (about 3000) and all seam vertices.
-        std::vector<std::size_t> samples(grid.seam);
-        for (std::size_t v = 0; v < n; v += 13) {
+    // The default grid (M = 128, L = 3, automatic spacing) and one whose levels fade.
+    for (const auto& [d, viewX, viewZ] : {std::tuple{0.0, 0.0, 0.0},
+                                          {0.0, 1e6, -1e6},
+                                          {kFadingSpacing, 0.0, 0.0},
+                                          {kFadingSpacing, 1e6, -1e6}}) {
+        const ViewGrid grid = gridFor(set, 128, 3, d, viewX, viewZ);
+        const std::vector<double> spacings = spacingsOf(grid);
+        const std::size_t n = grid.vertexCount();
+        // Every 29th vertex (about 1400), all seam vertices and their neighbours.
+        std::vector<std::size_t> samples = seamVertices(grid);
+        for (std::size_t v = 0; v < n; v += 29) {
             samples.push_back(v);
         }
         for (double t : {0.0, 1e4, 1e6}) {
             Fields f(n);
-            evaluator.evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings,
-                                     t, kAllFields, f.output());
+            evaluator.evaluateGrid(set.components, grid, t, kAllFields, f.output());
             MaxError error;
             for (std::size_t v : samples) {
                 const auto waves =
-                    weighted(set.components, grid.level[v], grid.spacings, grid.fade[v]);
-                error.add(evaluateReference(waves, grid.restX[v], grid.restZ[v], t), f, v);
+                    weighted(set.components, grid.vertexLevel()[v], spacings, grid.fade()[v]);
+                error.add(evaluateReference(waves, grid.restX()[v], grid.restZ()[v], t), f, v);
             }
             SCOPED_TRACE(::testing::Message()
-                         << "view (" << viewX << ", " << viewZ << "), t " << t);
+                         << "d " << d << ", view (" << viewX << ", " << viewZ << "), t " << t);
             EXPECT_LE(error.displacement, kDisplacementTolerance);
             EXPECT_LE(error.normal, kNormalTolerance);
             EXPECT_LE(error.jacobian, kJacobianTolerance);
-            std::cout << "grid view (" << viewX << ", " << viewZ << ") t " << t
-                      << ": max errors displacement " << error.displacement << " m, normal "
-                      << error.normal << " rad, J " << error.jacobian << '\n';
+            std::cout << "grid d " << grid.spacing() << " m, view (" << viewX << ", " << viewZ
+                      << "), t " << t << " s: max errors displacement " << error.displacement
+                      << " m, normal " << error.normal << " rad, J " << error.jacobian << '\n';
         }
     }
 }
@@ -112,11 +147,11 @@ TEST(SurfaceEvaluator, PointsMatchReference) {
     const ComponentSet set = tenMetreSea();
     SurfaceEvaluator evaluator;
     for (const auto& [viewX, viewZ] : {std::pair{0.0, 0.0}, {1e6, -1e6}}) {
-        const NestedBlocks grid(128, 3, kSpacing, viewX, viewZ);
+        const ViewGrid grid = gridFor(set, 128, 3, 0.0, viewX, viewZ);
         std::vector<double> x, z;
-        for (std::size_t v = 0; v < grid.restX.size(); v += 17) {
-            x.push_back(grid.restX[v]);
-            z.push_back(grid.restZ[v]);
+        for (std::size_t v = 0; v < grid.vertexCount(); v += 17) {
+            x.push_back(grid.restX()[v]);
+            z.push_back(grid.restZ()[v]);
         }
         for (double t : {0.0, 1e4, 1e6}) {
             Fields f(x.size());
@@ -131,8 +166,8 @@ TEST(SurfaceEvaluator, PointsMatchReference) {
             EXPECT_LE(error.displacement, kDisplacementTolerance);
             EXPECT_LE(error.normal, kNormalTolerance);
             EXPECT_LE(error.jacobian, kJacobianTolerance);
-            std::cout << "points view (" << viewX << ", " << viewZ << ") t " << t
-                      << ": max errors displacement " << error.displacement << " m, normal "
+            std::cout << "points view (" << viewX << ", " << viewZ << "), t " << t
+                      << " s: max errors displacement " << error.displacement << " m, normal "
                       << error.normal << " rad, J " << error.jacobian << '\n';
         }
     }
@@ -143,18 +178,19 @@ TEST(SurfaceEvaluator, SeamVerticesAgreeWithTheCoarserLevel) {
     // the next coarser level, with the coarse level's weights: evaluate the border vertex as if
     // it belonged to the coarser level (fade 1 there) and compare.
     const ComponentSet set = tenMetreSea();
-    const NestedBlocks grid(64, 3, kSpacing, 0.0, 0.0);
+    const ViewGrid grid = gridFor(set, 64, 3, kFadingSpacing, 0.0, 0.0);
+    const std::vector<double> spacings = spacingsOf(grid);
     SurfaceEvaluator evaluator;
-    Fields f(grid.restX.size());
-    evaluator.evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 100.0,
-                             kAllFields, f.output());
+    Fields f(grid.vertexCount());
+    evaluator.evaluateGrid(set.components, grid, 100.0, kAllFields, f.output());
     int checked = 0;
-    for (std::size_t v : grid.seam) {
-        if (grid.level[v] + 1 >= 3 || grid.fade[v] != 0.0F) {
+    for (std::size_t v : seamVertices(grid)) {
+        const int level = grid.vertexLevel()[v];
+        if (level + 1 >= 3 || grid.fade()[v] != 0.0F) {
             continue;
         }
-        const auto coarse = weighted(set.components, grid.level[v] + 1, grid.spacings, 1.0F);
-        const SurfaceSample s = evaluateReference(coarse, grid.restX[v], grid.restZ[v], 100.0);
+        const auto coarse = weighted(set.components, level + 1, spacings, 1.0F);
+        const SurfaceSample s = evaluateReference(coarse, grid.restX()[v], grid.restZ()[v], 100.0);
         EXPECT_NEAR(f.dy[v], s.dy, kDisplacementTolerance);
         EXPECT_NEAR(f.dx[v], s.dx, kDisplacementTolerance);
         ++checked;
@@ -164,12 +200,11 @@ TEST(SurfaceEvaluator, SeamVerticesAgreeWithTheCoarserLevel) {
 
 TEST(SurfaceEvaluator, FieldSelectionWritesOnlyWhatIsAsked) {
     const ComponentSet set = tenMetreSea();
-    const NestedBlocks grid(16, 2, kSpacing, 0.0, 0.0);
-    const std::size_t n = grid.restX.size();
+    const ViewGrid grid = gridFor(set, 16, 2, kFadingSpacing, 0.0, 0.0);
+    const std::size_t n = grid.vertexCount();
     SurfaceEvaluator evaluator(EvaluatorParams{1, 1.0});
     Fields all(n);
-    evaluator.evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 5.0,
-                             kAllFields, all.output());
+    evaluator.evaluateGrid(set.components, grid, 5.0, kAllFields, all.output());
     for (unsigned fields : {unsigned{kDisplacement}, unsigned{kNormals}, unsigned{kJacobian},
                             unsigned{kNormals | kJacobian}}) {
         Fields one(n);
@@ -188,10 +223,8 @@ TEST(SurfaceEvaluator, FieldSelectionWritesOnlyWhatIsAsked) {
         if ((fields & kJacobian) != 0U) {
             out.jacobian = one.j.data();
         }
-        evaluator.evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 5.0,
-                                 fields, out);
-        // The same products in the same order: equal to the float bit except for the order of
-        // Eigen's accumulation over a different column count, so compare to float rounding.
+        evaluator.evaluateGrid(set.components, grid, 5.0, fields, out);
+        // The same sums, split into products of another column count: equal to float rounding.
         for (std::size_t v = 0; v < n; ++v) {
             if ((fields & kDisplacement) != 0U) {
                 EXPECT_NEAR(one.dy[v], all.dy[v], 1e-6);
@@ -210,15 +243,13 @@ TEST(SurfaceEvaluator, FieldSelectionWritesOnlyWhatIsAsked) {
 
 TEST(SurfaceEvaluator, ThreadCountDoesNotChangeTheResult) {
     const ComponentSet set = tenMetreSea();
-    const NestedBlocks grid(32, 3, kSpacing, 250.0, -40.0);
-    const std::size_t n = grid.restX.size();
+    const ViewGrid grid = gridFor(set, 32, 3, kFadingSpacing, 250.0, -40.0);
+    const std::size_t n = grid.vertexCount();
     Fields one(n), three(n);
     SurfaceEvaluator(EvaluatorParams{1, 0.7})
-        .evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 12.0,
-                        kAllFields, one.output());
+        .evaluateGrid(set.components, grid, 12.0, kAllFields, one.output());
     SurfaceEvaluator(EvaluatorParams{3, 0.7})
-        .evaluateBlocks(set.components, grid.blocks, grid.fade.data(), grid.spacings, 12.0,
-                        kAllFields, three.output());
+        .evaluateGrid(set.components, grid, 12.0, kAllFields, three.output());
     // Each item is computed by one thread with the same operations: bit-identical.
     EXPECT_EQ(one.dy, three.dy);
     EXPECT_EQ(one.nx, three.nx);
@@ -243,12 +274,11 @@ TEST(SurfaceEvaluator, ChoppinessScalesTheHorizontalTerms) {
 }
 
 TEST(SurfaceEvaluator, NoComponentsGivesTheFlatSurface) {
-    const NestedBlocks grid(8, 2, kSpacing, 0.0, 0.0);
-    Fields f(grid.restX.size());
+    const ViewGrid grid({8, 2, 1.0, 0.0, 0.0}, 1.0, 9.8);
+    Fields f(grid.vertexCount());
     SurfaceEvaluator evaluator;
-    evaluator.evaluateBlocks({}, grid.blocks, grid.fade.data(), grid.spacings, 0.0, kAllFields,
-                             f.output());
-    for (std::size_t v = 0; v < grid.restX.size(); ++v) {
+    evaluator.evaluateGrid({}, grid, 0.0, kAllFields, f.output());
+    for (std::size_t v = 0; v < grid.vertexCount(); ++v) {
         EXPECT_EQ(f.dy[v], 0.0F);
         EXPECT_EQ(f.ny[v], 1.0F);
         EXPECT_EQ(f.j[v], 1.0F);
@@ -273,19 +303,18 @@ TEST(SurfaceEvaluator, RejectsBadArguments) {
     EXPECT_THROW(SurfaceEvaluator(EvaluatorParams{-1, 1.0}), std::invalid_argument);
     EXPECT_THROW(SurfaceEvaluator(EvaluatorParams{0, 11.0}), std::invalid_argument);
     SurfaceEvaluator evaluator;
-    const NestedBlocks grid(8, 2, kSpacing, 0.0, 0.0);
-    Fields f(grid.restX.size());
+    const ViewGrid grid({8, 2, 1.0, 0.0, 0.0}, 1.0, 9.8);
+    Fields f(grid.vertexCount());
     SurfaceOutput missing = f.output();
     missing.ny = nullptr;
-    EXPECT_THROW(evaluator.evaluateBlocks({}, grid.blocks, grid.fade.data(), grid.spacings, 0.0,
-                                          kAllFields, missing),
+    EXPECT_THROW(evaluator.evaluateGrid({}, grid, 0.0, kAllFields, missing), std::invalid_argument);
+    const std::vector<double> spacings = spacingsOf(grid);
+    EXPECT_THROW(evaluator.evaluateBlocks({}, grid.blocks(), nullptr, spacings, 0.0, kDisplacement,
+                                          f.output()),
                  std::invalid_argument);
-    EXPECT_THROW(evaluator.evaluateBlocks({}, grid.blocks, nullptr, grid.spacings, 0.0,
-                                          kDisplacement, f.output()),
-                 std::invalid_argument);
-    std::vector<double> wrong = grid.spacings;
+    std::vector<double> wrong = spacings;
     wrong[1] *= 1.5;
-    EXPECT_THROW(evaluator.evaluateBlocks({}, grid.blocks, grid.fade.data(), wrong, 0.0,
+    EXPECT_THROW(evaluator.evaluateBlocks({}, grid.blocks(), grid.fade().data(), wrong, 0.0,
                                           kDisplacement, f.output()),
                  std::invalid_argument);
 }

@@ -39,8 +39,10 @@ struct EvaluatorParams {
 /// The anti-aliasing rule shared by the evaluator and its tests: the weight of a component of
 /// wave number k (rad/m) at a vertex of `level` whose fade weight is `fade`, for a grid whose level
 /// spacings (m) are `levelSpacings` (finest first). A component contributes at level i only if
-/// its wavelength 2 pi / k is at least 2 s_i (Nyquist); one the next coarser level drops is
-/// weighted by `fade`; on the outermost level every kept component has weight 1.
+/// its wavelength 2 pi / k is at least 2 s_i (Nyquist: k s_i <= pi, to 1e-12 relative as in
+/// ViewGrid::levelsKept); one the next coarser level drops is weighted by `fade`; on the
+/// outermost level every kept component has weight 1. Throws std::invalid_argument for a level
+/// outside levelSpacings.
 double componentLevelWeight(double k, int level, const std::vector<double>& levelSpacings,
                             float fade);
 
