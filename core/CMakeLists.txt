@@ -15,6 +15,7 @@ add_library(seastate_core
   src/SurfaceEvaluator.cpp
   src/SurfaceFields.cpp
   src/PointKernel.cpp
+  src/ProductKernel.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"

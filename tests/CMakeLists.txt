@@ -4,3 +4,6 @@ include(GoogleTest)
 
 add_subdirectory(core)
 add_subdirectory(cli)
+if(SEASTATE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -9,7 +9,8 @@ namespace seastate::core {
 
 DirectionBins directionBins(const Spreading& spreading, int directions) {
     if (directions < 1) {
-        throw std::invalid_argument("directions must be >= 1 (got " + std::to_string(directions) + ")");
+        throw std::invalid_argument("directions must be >= 1 (got " + std::to_string(directions) +
+                                    ")");
     }
     DirectionBins bins;
     bins.dtheta = kPi / directions; // eq. 7

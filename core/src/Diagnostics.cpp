@@ -14,7 +14,9 @@ double componentVariance(const std::vector<WaveComponent>& components) {
     return sum;
 }
 
-double significantHeight(double variance) { return 4.0 * std::sqrt(variance); }
+double significantHeight(double variance) {
+    return 4.0 * std::sqrt(variance);
+}
 
 double steepnessSum(const std::vector<WaveComponent>& components) {
     double sum = 0.0;

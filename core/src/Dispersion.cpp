@@ -1,7 +1,7 @@
 // Linear dispersion relation w^2 = g k tanh(k D), solved for k.
-#include <seastate/core/Dispersion.h>
-
 #include "Validate.h"
+
+#include <seastate/core/Dispersion.h>
 
 #include <cmath>
 #include <stdexcept>

@@ -5,8 +5,8 @@
 
 namespace seastate::core {
 
-SurfaceSample evaluateReference(const std::vector<WaveComponent>& components, double x0,
-                                double z0, double t, double choppiness) {
+SurfaceSample evaluateReference(const std::vector<WaveComponent>& components, double x0, double z0,
+                                double t, double choppiness) {
     SurfaceSample s;
     for (const WaveComponent& c : components) {
         const double cosTheta = std::cos(c.theta);

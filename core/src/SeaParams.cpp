@@ -1,7 +1,7 @@
 // Validation of steady sea parameters.
-#include <seastate/core/SeaParams.h>
-
 #include "Validate.h"
+
+#include <seastate/core/SeaParams.h>
 
 #include <stdexcept>
 #include <string>
@@ -32,8 +32,9 @@ void SeaParams::validate() const {
             throw std::invalid_argument("band count must equal (w_max - w_min) / dw");
         }
         if (static_cast<long long>(band->count) * directions > 1000000) {
-            throw std::invalid_argument("frequencies x directions must be at most 1000000 (got " +
-                                        std::to_string(static_cast<long long>(band->count) * directions) + ")");
+            throw std::invalid_argument(
+                "frequencies x directions must be at most 1000000 (got " +
+                std::to_string(static_cast<long long>(band->count) * directions) + ")");
         }
     }
 }

@@ -1,7 +1,7 @@
 // The sea-state table: CSV parsing, validation and lookup by wind speed.
-#include <seastate/core/SeaStateTable.h>
-
 #include "Validate.h"
+
+#include <seastate/core/SeaStateTable.h>
 
 #include <cmath>
 #include <limits>

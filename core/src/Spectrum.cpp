@@ -1,8 +1,8 @@
 // Pierson-Moskowitz and JONSWAP spectra (see Spectrum.h for the formulas and sources).
+#include "Validate.h"
+
 #include <seastate/core/Quadrature.h>
 #include <seastate/core/Spectrum.h>
-
-#include "Validate.h"
 
 #include <cmath>
 #include <limits>
@@ -79,7 +79,9 @@ double PiersonMoskowitz::bandVariance(double wLo, double wHi) const {
     // d/dw exp(-B / w^4) = 4 B w^-5 exp(-B / w^4), so the antiderivative of S is
     // alpha g^2 / (4 B) exp(-B / w^4).
     const double g = m_params.gravity;
-    const auto primitive = [this](double w) { return w <= 0.0 ? 0.0 : std::exp(-m_b / std::pow(w, 4)); };
+    const auto primitive = [this](double w) {
+        return w <= 0.0 ? 0.0 : std::exp(-m_b / std::pow(w, 4));
+    };
     return m_params.alpha * g * g / (4.0 * m_b) * (primitive(wHi) - primitive(wLo));
 }
 
@@ -90,8 +92,10 @@ Jonswap::Jonswap(const JonswapParams& params)
       m_peak(std::numeric_limits<double>::infinity()) {
     detail::requireInRange("JONSWAP fetch (m)", params.fetch, 1.0, 1e8, "in [1, 1e8]");
     detail::requireInRange("JONSWAP gamma", params.gamma, 1.0, 20.0, "in [1, 20]");
-    detail::requireInRange("JONSWAP sigma below the peak", params.sigmaLow, 1e-3, 1.0, "in [0.001, 1]");
-    detail::requireInRange("JONSWAP sigma above the peak", params.sigmaHigh, 1e-3, 1.0, "in [0.001, 1]");
+    detail::requireInRange("JONSWAP sigma below the peak", params.sigmaLow, 1e-3, 1.0,
+                           "in [0.001, 1]");
+    detail::requireInRange("JONSWAP sigma above the peak", params.sigmaHigh, 1e-3, 1.0,
+                           "in [0.001, 1]");
     if (params.windSpeed > 0.0) {
         const double g = params.gravity;
         const double u = params.windSpeed;
@@ -111,7 +115,9 @@ double Jonswap::density(double w) const {
            std::pow(m_params.gamma, r);
 }
 
-double Jonswap::peakFrequency() const { return m_peak; }
+double Jonswap::peakFrequency() const {
+    return m_peak;
+}
 
 double Jonswap::moment(int n) const {
     requireMomentOrder(n);
@@ -123,8 +129,8 @@ double Jonswap::moment(int n) const {
     // from 1 by < 5e-7, so the tail is alpha g^2 W^(n-4) / (4 - n) times that factor.
     const double lo = 0.25 * m_peak;
     const double hi = 40.0 * m_peak;
-    const double body = integrate([this, n](double w) { return std::pow(w, n) * density(w); }, lo,
-                                  hi, 1e-13);
+    const double body =
+        integrate([this, n](double w) { return std::pow(w, n) * density(w); }, lo, hi, 1e-13);
     const double g = m_params.gravity;
     const double tail = m_alpha * g * g * std::pow(hi, n - 4) / (4.0 - n) *
                         std::exp(-1.25 * std::pow(m_peak / hi, 4));

@@ -1,8 +1,8 @@
 // Directional spreading models (see Spreading.h for the formulas and sources).
+#include "Validate.h"
+
 #include <seastate/core/Angles.h>
 #include <seastate/core/Spreading.h>
-
-#include "Validate.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -26,8 +26,8 @@ double PaperLiteralSpreading::density(double theta) const {
 Cos2sSpreading::Cos2sSpreading(double s) : m_s(s), m_norm(0.0) {
     detail::requireInRange("cos-2s parameter s", s, 1e-9, 1000.0, "in (0, 1000]");
     // C(s) = 2^(2s-1) Gamma(s+1)^2 / (pi Gamma(2s+1)), through lgamma to stay finite for large s.
-    m_norm = std::exp((2.0 * s - 1.0) * std::log(2.0) + 2.0 * std::lgamma(s + 1.0) -
-                      std::log(kPi) - std::lgamma(2.0 * s + 1.0));
+    m_norm = std::exp((2.0 * s - 1.0) * std::log(2.0) + 2.0 * std::lgamma(s + 1.0) - std::log(kPi) -
+                      std::lgamma(2.0 * s + 1.0));
 }
 
 double Cos2sSpreading::density(double theta) const {

@@ -1,6 +1,7 @@
 // The fast evaluator: separable matrix products on the grid blocks (DESIGN.md section 5,
 // docs/evaluator.md), the anti-aliasing weights per level, and the point path's entry.
 #include "PointKernel.h"
+#include "ProductKernel.h"
 #include "Sincos.h"
 #include "SurfaceFields.h"
 #include "Validate.h"
@@ -8,10 +9,8 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/SurfaceEvaluator.h>
 
-#include <Eigen/Core>
-
 #include <algorithm>
-#include <cstring>
+#include <numeric>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -42,12 +41,71 @@ int threadIndex() {
 #endif
 }
 
-// Target size of one item's right-hand matrices (floats): Eigen's product then keeps its packed
-// blocks on the stack (below EIGEN_STACK_ALLOCATION_LIMIT), so a frame allocates nothing.
-constexpr std::size_t kItemRhsFloats = 24 * 1024;
+// Columns per item: enough for long product runs, few enough that two threads balance.
+constexpr int kItemColumns = 32;
 
-using MatrixMap = Eigen::Map<Eigen::MatrixXf>;
-using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXf>;
+// Sum of x[0..n) in eight interleaved partial sums, so the compiler can use vector adds (a
+// single running sum is one long chain of dependent additions).
+float sumFloats(const float* x, int n) {
+    float part[8] = {};
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+        for (int l = 0; l < 8; ++l) {
+            part[l] += x[i + l];
+        }
+    }
+    for (; i < n; ++i) {
+        part[0] += x[i];
+    }
+    return ((part[0] + part[1]) + (part[2] + part[3])) +
+           ((part[4] + part[5]) + (part[6] + part[7]));
+}
+
+std::size_t roundUp8(std::size_t n) {
+    return (n + 7) / 8 * 8;
+}
+
+// Writes the outputs of `count` vertices first + r step (step may be negative) from field sums
+// f[id][r] (only the requested fields' rows are read).
+void writeRun(const float* const* f, int count, std::size_t first, std::ptrdiff_t step,
+              unsigned fields, const SurfaceOutput& out) {
+    using detail::kFieldDx, detail::kFieldDy, detail::kFieldDz, detail::kFieldXx, detail::kFieldXz,
+        detail::kFieldZz, detail::kFieldYx, detail::kFieldYz;
+    const auto at = [&](int r) { return static_cast<std::size_t>(first + r * step); };
+    if ((fields & kDisplacement) != 0U) {
+        for (int r = 0; r < count; ++r) {
+            out.dx[at(r)] = f[kFieldDx][r];
+            out.dy[at(r)] = f[kFieldDy][r];
+            out.dz[at(r)] = f[kFieldDz][r];
+        }
+    }
+    if ((fields & kJacobian) != 0U) {
+        for (int r = 0; r < count; ++r) {
+            const float xx = 1.0F + f[kFieldXx][r];
+            const float zz = 1.0F + f[kFieldZz][r];
+            const float xz = f[kFieldXz][r];
+            out.jacobian[at(r)] = xx * zz - xz * xz;
+        }
+    }
+    if ((fields & kNormals) != 0U) {
+        // As detail::writeOutputs: n = tz x tx, tx = (1 + Xx, Yx, Xz), tz = (Xz, Yz, 1 + Zz).
+        for (int r = 0; r < count; ++r) {
+            const float xx = 1.0F + f[kFieldXx][r];
+            const float zz = 1.0F + f[kFieldZz][r];
+            const float xz = f[kFieldXz][r];
+            const float yx = f[kFieldYx][r];
+            const float yz = f[kFieldYz][r];
+            const float n0 = yz * xz - zz * yx;
+            const float n1 = xx * zz - xz * xz;
+            const float n2 = xz * yx - yz * xx;
+            const float length2 = n0 * n0 + n1 * n1 + n2 * n2;
+            const float inv = length2 > 0.0F ? 1.0F / std::sqrt(length2) : 0.0F;
+            out.nx[at(r)] = n0 * inv;
+            out.ny[at(r)] = length2 > 0.0F ? n1 * inv : 1.0F;
+            out.nz[at(r)] = n2 * inv;
+        }
+    }
+}
 
 } // namespace
 
@@ -67,18 +125,33 @@ double componentLevelWeight(double k, int level, const std::vector<double>& leve
     return fade;
 }
 
+/// The cos/sin tables of one block shape along its mirrored axis u: cos(ku u_r), sin(ku u_r)
+/// for the lower rows u_r = (r - (nu - 1)/2) s < 0, r < nu/2, padded with zero rows to a
+/// multiple of 8, column-major (rows x kAll). They do not depend on time or on the block's
+/// position, so they are kept until the components' k or theta change.
+struct UTable {
+    bool uIsX = true;
+    int nu = 0;
+    double spacing = 0.0;
+    int kAll = 0;
+    std::size_t rows = 0;
+    std::size_t offset = 0;
+    bool built = false;
+};
+
 /// One block as the kernels see it: the mirrored axis u (rows of the products) is the longer
 /// side; v (columns) is the other. Coordinates are relative to the block centre (uc, vc).
 struct BlockPlan {
     std::size_t first = 0;
     bool uIsX = true;
-    int nu = 0, nv = 0, half = 0;            // half = ceil(nu / 2) rows
+    int nu = 0, nv = 0;
+    int low = 0;                             // rows below the centre, nu / 2
+    bool centre = false;                     // nu odd: the row u = 0 is its own mirror
     std::ptrdiff_t strideU = 1, strideV = 1; // vertex index steps along u and v
     double uc = 0.0, vc = 0.0, spacing = 0.0;
     int kAll = 0;  // components this level keeps (a prefix of the sorted order)
     int kKeep = 0; // of which the next coarser level keeps too (weight 1); the rest fade
-    std::size_t tableOffset = 0; // into the cos/sin u-tables (half x kAll, column-major)
-    std::size_t phaseOffset = 0; // into the per-block phases (kAll)
+    int table = 0; // index into tables
 };
 
 struct Item {
@@ -88,35 +161,48 @@ struct Item {
 
 // Per-thread buffers of one item.
 struct Workspace {
-    std::vector<double> zeta;
+    std::vector<double> phase, cosZ, sinZ, cosStep, sinStep, scratch;
     std::vector<float> cosV, sinV;
     std::vector<float> aKeep, bKeep, aFade, bFade; // right-hand matrices, k x columns
-    std::vector<float> pKeep, qKeep, pFade, qFade; // products, half x columns
-    std::vector<float> low, high;                  // combined field values of one column
+    std::vector<float> pKeep, qKeep, pFade, qFade; // products, rows x columns
+    std::vector<float> centreKeep, centreFade;     // the centre row: column sums of A
+    std::vector<float> low, high, fadeLow, fadeHigh;
 };
 
 struct SurfaceEvaluator::Impl {
     int threads = 1;
     double choppiness = 1.0;
+    bool eigenProducts = false;
     detail::PreparedComponents prep;
     detail::PointScratch points;
     std::vector<BlockPlan> plans;
     std::vector<Item> items;
+    std::vector<UTable> tables;
+    std::size_t tableGeneration = 0;
     std::vector<float> cosU, sinU;
-    std::vector<double> blockPhase;
     std::vector<Workspace> workspaces;
     std::vector<double> gridSpacings; // evaluateGrid's level spacings
     std::vector<int> kept;
 
     void plan(const std::vector<GridBlock>& blocks, const std::vector<double>& levelSpacings,
               int fieldCount);
-    void buildTables(const BlockPlan& b);
+    void buildTable(const UTable& table);
     void evaluateItem(const Item& item, const FieldSet& set, const float* fade, unsigned fields,
                       const SurfaceOutput& out, Workspace& ws);
+    void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
+                  std::size_t ldc, int rows, int cols, int depth) const {
+        if (eigenProducts) {
+            detail::multiplyEigen(a, lda, b, ldb, c, ldc, rows, cols, depth);
+        } else {
+            detail::multiply(a, lda, b, ldb, c, ldc, rows, cols, depth);
+        }
+    }
 };
 
 void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
                                   const std::vector<double>& levelSpacings, int fieldCount) {
+    // Item widths whose column count (fields x width) fills the kernel's 6-column blocks.
+    const int multiple = 6 / std::gcd(fieldCount, 6);
     const std::size_t n = prep.size();
     const auto levels = static_cast<int>(levelSpacings.size());
     // Components kept per level: a prefix of the order of increasing k.
@@ -129,9 +215,12 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
         }
         kept[level] = count;
     }
+    if (prep.generation() != tableGeneration) {
+        tables.clear();
+        tableGeneration = prep.generation();
+    }
     plans.resize(blocks.size());
     items.clear();
-    std::size_t tableSize = 0, phaseSize = 0;
     for (std::size_t i = 0; i < blocks.size(); ++i) {
         const GridBlock& g = blocks[i];
         if (g.level < 0 || g.level >= levels) {
@@ -150,7 +239,8 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
         b.uIsX = g.nx >= g.nz;
         b.nu = b.uIsX ? g.nx : g.nz;
         b.nv = b.uIsX ? g.nz : g.nx;
-        b.half = (b.nu + 1) / 2;
+        b.low = b.nu / 2;
+        b.centre = b.nu % 2 == 1;
         b.strideU = b.uIsX ? 1 : g.nx;
         b.strideV = b.uIsX ? g.nx : 1;
         const double cx = g.originX + 0.5 * (g.nx - 1) * g.spacing;
@@ -160,41 +250,55 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
         b.spacing = g.spacing;
         b.kAll = kept[g.level];
         b.kKeep = g.level + 1 < levels ? kept[g.level + 1] : b.kAll;
-        b.tableOffset = tableSize;
-        b.phaseOffset = phaseSize;
-        tableSize += static_cast<std::size_t>(b.half) * b.kAll;
-        phaseSize += b.kAll;
-        // Split the columns so an item's right-hand matrices stay near kItemRhsFloats.
-        const std::size_t perColumn = std::max<std::size_t>(1, std::size_t(b.kAll) * fieldCount);
-        const int columns = std::max(1, static_cast<int>(kItemRhsFloats / perColumn));
-        for (int v0 = 0; v0 < b.nv; v0 += columns) {
-            items.push_back({static_cast<int>(i), v0, std::min(b.nv, v0 + columns)});
+        // Blocks of the same shape share one table (a ring's opposite sides, frame after frame).
+        const auto same = [&](const UTable& t) {
+            return t.uIsX == b.uIsX && t.nu == b.nu && t.spacing == b.spacing && t.kAll == b.kAll;
+        };
+        const auto found = std::find_if(tables.begin(), tables.end(), same);
+        if (found != tables.end()) {
+            b.table = static_cast<int>(found - tables.begin());
+        } else {
+            UTable t;
+            t.uIsX = b.uIsX;
+            t.nu = b.nu;
+            t.spacing = b.spacing;
+            t.kAll = b.kAll;
+            t.rows = roundUp8(static_cast<std::size_t>(b.low));
+            t.offset =
+                tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
+            b.table = static_cast<int>(tables.size());
+            tables.push_back(t);
+        }
+        // Split the columns into equal items of at most kItemColumns.
+        const int parts = std::max(1, (b.nv + kItemColumns - 1) / kItemColumns);
+        const int width =
+            std::min(b.nv, ((b.nv + parts - 1) / parts + multiple - 1) / multiple * multiple);
+        for (int v0 = 0; v0 < b.nv; v0 += width) {
+            items.push_back({static_cast<int>(i), v0, std::min(b.nv, v0 + width)});
         }
     }
-    cosU.resize(tableSize);
-    sinU.resize(tableSize);
-    blockPhase.resize(phaseSize);
+    const std::size_t size =
+        tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
+    cosU.resize(size);
+    sinU.resize(size);
 }
 
-// Per block: psi_c = k . centre + phi - w t mod 2 pi (double), and the tables
-// cos(ku u_r), sin(ku u_r) of the lower half of the rows, u_r = (r - (nu - 1)/2) s <= 0.
-void SurfaceEvaluator::Impl::buildTables(const BlockPlan& b) {
-    const double* ku = b.uIsX ? prep.kx().data() : prep.kz().data();
-    const double* kv = b.uIsX ? prep.kz().data() : prep.kx().data();
-    double* phase = blockPhase.data() + b.phaseOffset;
+void SurfaceEvaluator::Impl::buildTable(const UTable& t) {
+    const double* ku = t.uIsX ? prep.kx().data() : prep.kz().data();
+    const int low = t.nu / 2;
     double arg[64];
-    for (int c = 0; c < b.kAll; ++c) {
-        phase[c] = detail::reduceTwoPi(detail::productModTwoPi(ku[c], b.uc) +
-                                       detail::productModTwoPi(kv[c], b.vc) + prep.phaseAtT()[c]);
-        float* cu = cosU.data() + b.tableOffset + static_cast<std::size_t>(c) * b.half;
-        float* su = sinU.data() + b.tableOffset + static_cast<std::size_t>(c) * b.half;
-        for (int r0 = 0; r0 < b.half; r0 += 64) {
-            const int count = std::min(64, b.half - r0);
+    for (int c = 0; c < t.kAll; ++c) {
+        float* cu = cosU.data() + t.offset + static_cast<std::size_t>(c) * t.rows;
+        float* su = sinU.data() + t.offset + static_cast<std::size_t>(c) * t.rows;
+        for (int r0 = 0; r0 < low; r0 += 64) {
+            const int count = std::min(64, low - r0);
             for (int r = 0; r < count; ++r) {
-                arg[r] = ku[c] * ((r0 + r - 0.5 * (b.nu - 1)) * b.spacing);
+                arg[r] = ku[c] * ((r0 + r - 0.5 * (t.nu - 1)) * t.spacing);
             }
             detail::sincosToFloat(arg, static_cast<std::size_t>(count), su + r0, cu + r0);
         }
+        std::fill(cu + low, cu + t.rows, 0.0F);
+        std::fill(su + low, su + t.rows, 0.0F);
     }
 }
 
@@ -202,41 +306,69 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
                                           unsigned fields, const SurfaceOutput& out,
                                           Workspace& ws) {
     const BlockPlan& b = plans[item.block];
+    const UTable& table = tables[b.table];
     const int columns = item.v1 - item.v0;
     const int nf = set.count;
     const int kAll = b.kAll, kKeep = b.kKeep, kFade = b.kAll - b.kKeep;
     const std::size_t n = prep.size();
     const std::size_t cols = static_cast<std::size_t>(nf) * columns;
+    const std::size_t rows = table.rows;
+    const double* ku = b.uIsX ? prep.kx().data() : prep.kz().data();
     const double* kv = b.uIsX ? prep.kz().data() : prep.kx().data();
-    const double* phase = blockPhase.data() + b.phaseOffset;
-    const double* weight = prep.weight().data();
+    const float* weight = prep.weightFloat().data();
 
-    ws.zeta.resize(kAll);
+    ws.phase.resize(kAll);
+    ws.cosZ.resize(kAll);
+    ws.sinZ.resize(kAll);
+    ws.cosStep.resize(kAll);
+    ws.sinStep.resize(kAll);
+    ws.scratch.resize(kAll);
     ws.cosV.resize(kAll);
     ws.sinV.resize(kAll);
     ws.aKeep.resize(kKeep * cols);
     ws.bKeep.resize(kKeep * cols);
     ws.aFade.resize(kFade * cols);
     ws.bFade.resize(kFade * cols);
-    ws.pKeep.resize(b.half * cols);
-    ws.qKeep.resize(b.half * cols);
-    ws.pFade.resize(b.half * cols);
-    ws.qFade.resize(b.half * cols);
-    ws.low.resize(static_cast<std::size_t>(kFieldCount) * b.half);
-    ws.high.resize(static_cast<std::size_t>(kFieldCount) * b.half);
+    ws.pKeep.resize(rows * cols);
+    ws.qKeep.resize(rows * cols);
+    ws.pFade.resize(rows * cols);
+    ws.qFade.resize(rows * cols);
+    ws.centreKeep.resize(cols);
+    ws.centreFade.resize(cols);
+    ws.low.resize(static_cast<std::size_t>(kFieldCount) * b.low);
+    ws.high.resize(static_cast<std::size_t>(kFieldCount) * b.low);
+    ws.fadeLow.resize(b.low);
+    ws.fadeHigh.resize(b.low);
 
-    // Right-hand matrices: with zeta = kv v + psi, a cosine field has columns w cos(zeta) and
-    // w sin(zeta), a sine field w sin(zeta) and -w cos(zeta); then for u = +-|u_r|
-    // field(-|u_r|) = P - Q and field(+|u_r|) = P + Q with P = cos(ku u_r) A, Q = sin(ku u_r) B.
+    // Per component: psi = k . centre + phi - w t mod 2 pi in double (DESIGN.md section 5), the
+    // angle zeta = kv v + psi of the first column and its step kv s per column. Columns advance
+    // by rotation in double: after at most kItemColumns steps the error is ~1e-14 rad.
+    const double v0 = (item.v0 - 0.5 * (b.nv - 1)) * b.spacing;
+    for (int c = 0; c < kAll; ++c) {
+        ws.phase[c] =
+            detail::reduceTwoPi(detail::productModTwoPi(ku[c], b.uc) +
+                                detail::productModTwoPi(kv[c], b.vc) + prep.phaseAtT()[c]);
+        ws.scratch[c] = kv[c] * v0 + ws.phase[c];
+    }
+    for (int c = 0; c < kAll; ++c) {
+        detail::sincos(ws.scratch[c], ws.sinZ[c], ws.cosZ[c]);
+        detail::sincos(kv[c] * b.spacing, ws.sinStep[c], ws.cosStep[c]);
+    }
+
+    // Right-hand matrices: with zeta = kv v + psi, a cosine field has rows w cos(zeta) (A) and
+    // w sin(zeta) (B), a sine field w sin(zeta) and -w cos(zeta); then for u = -+|u_r|
+    // field = P -+ Q with P = cos(ku u_r) A, Q = sin(ku u_r) B (u_r < 0 in the tables).
     for (int j = 0; j < columns; ++j) {
-        const double v = (item.v0 + j - 0.5 * (b.nv - 1)) * b.spacing;
         for (int c = 0; c < kAll; ++c) {
-            ws.zeta[c] = kv[c] * v + phase[c];
+            ws.cosV[c] = static_cast<float>(ws.cosZ[c]);
+            ws.sinV[c] = static_cast<float>(ws.sinZ[c]);
+            const double cz = ws.cosZ[c] * ws.cosStep[c] - ws.sinZ[c] * ws.sinStep[c];
+            ws.sinZ[c] = ws.sinZ[c] * ws.cosStep[c] + ws.cosZ[c] * ws.sinStep[c];
+            ws.cosZ[c] = cz;
         }
-        detail::sincosToFloat(ws.zeta.data(), kAll, ws.sinV.data(), ws.cosV.data());
         for (int s = 0; s < nf; ++s) {
             const int id = set.ids[s];
-            const double* w = weight + id * n;
+            const float* w = weight + id * n;
             const float* first = kSineField[id] ? ws.sinV.data() : ws.cosV.data();
             const float* second = kSineField[id] ? ws.cosV.data() : ws.sinV.data();
             const float sign = kSineField[id] ? -1.0F : 1.0F;
@@ -244,76 +376,79 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
             float* ak = ws.aKeep.data() + col * kKeep;
             float* bk = ws.bKeep.data() + col * kKeep;
             for (int c = 0; c < kKeep; ++c) {
-                const auto wc = static_cast<float>(w[c]);
-                ak[c] = wc * first[c];
-                bk[c] = sign * wc * second[c];
+                ak[c] = w[c] * first[c];
+                bk[c] = sign * w[c] * second[c];
             }
+            ws.centreKeep[col] = b.centre ? sumFloats(ak, kKeep) : 0.0F;
             float* af = ws.aFade.data() + col * kFade;
             float* bf = ws.bFade.data() + col * kFade;
             for (int c = 0; c < kFade; ++c) {
-                const auto wc = static_cast<float>(w[kKeep + c]);
-                af[c] = wc * first[kKeep + c];
-                bf[c] = sign * wc * second[kKeep + c];
+                af[c] = w[kKeep + c] * first[kKeep + c];
+                bf[c] = sign * w[kKeep + c] * second[kKeep + c];
             }
+            ws.centreFade[col] = b.centre ? sumFloats(af, kFade) : 0.0F;
         }
     }
 
-    const auto rows = static_cast<Eigen::Index>(b.half);
-    const auto ecols = static_cast<Eigen::Index>(cols);
-    const ConstMatrixMap cu(cosU.data() + b.tableOffset, rows, kAll);
-    const ConstMatrixMap su(sinU.data() + b.tableOffset, rows, kAll);
-    MatrixMap pk(ws.pKeep.data(), rows, ecols), qk(ws.qKeep.data(), rows, ecols);
-    MatrixMap pf(ws.pFade.data(), rows, ecols), qf(ws.qFade.data(), rows, ecols);
-    if (kKeep > 0) {
-        pk.noalias() = cu.leftCols(kKeep) * ConstMatrixMap(ws.aKeep.data(), kKeep, ecols);
-        qk.noalias() = su.leftCols(kKeep) * ConstMatrixMap(ws.bKeep.data(), kKeep, ecols);
-    } else {
-        pk.setZero();
-        qk.setZero();
-    }
+    const float* cu = cosU.data() + table.offset;
+    const float* su = sinU.data() + table.offset;
+    const auto irows = static_cast<int>(rows);
+    const auto icols = static_cast<int>(cols);
+    multiply(cu, rows, ws.aKeep.data(), kKeep, ws.pKeep.data(), rows, irows, icols, kKeep);
+    multiply(su, rows, ws.bKeep.data(), kKeep, ws.qKeep.data(), rows, irows, icols, kKeep);
     if (kFade > 0) {
-        pf.noalias() = cu.middleCols(kKeep, kFade) * ConstMatrixMap(ws.aFade.data(), kFade, ecols);
-        qf.noalias() = su.middleCols(kKeep, kFade) * ConstMatrixMap(ws.bFade.data(), kFade, ecols);
+        multiply(cu + rows * kKeep, rows, ws.aFade.data(), kFade, ws.pFade.data(), rows, irows,
+                 icols, kFade);
+        multiply(su + rows * kKeep, rows, ws.bFade.data(), kFade, ws.qFade.data(), rows, irows,
+                 icols, kFade);
     }
 
-    // Combine the halves (and the faded part) and write each vertex.
-    const int half = b.half;
+    // Combine the halves (and the faded part) and write each column's vertices.
+    const int low = b.low;
+    const std::ptrdiff_t su_ = b.strideU;
     for (int j = 0; j < columns; ++j) {
         const std::size_t base = b.first + static_cast<std::size_t>(item.v0 + j) * b.strideV;
-        for (int s = 0; s < nf; ++s) {
-            const std::size_t offset = (static_cast<std::size_t>(s) * columns + j) * half;
-            const float* p = ws.pKeep.data() + offset;
-            const float* q = ws.qKeep.data() + offset;
-            float* low = ws.low.data() + static_cast<std::size_t>(set.ids[s]) * half;
-            float* high = ws.high.data() + static_cast<std::size_t>(set.ids[s]) * half;
-            for (int r = 0; r < half; ++r) {
-                low[r] = p[r] - q[r];
-                high[r] = p[r] + q[r];
-            }
-            if (kFade > 0) {
-                const float* pfa = ws.pFade.data() + offset;
-                const float* qfa = ws.qFade.data() + offset;
-                for (int r = 0; r < half; ++r) {
-                    const float fadeLow = fade[base + r * b.strideU];
-                    const float fadeHigh = fade[base + (b.nu - 1 - r) * b.strideU];
-                    low[r] += fadeLow * (pfa[r] - qfa[r]);
-                    high[r] += fadeHigh * (pfa[r] + qfa[r]);
-                }
+        const std::size_t top = base + static_cast<std::size_t>(b.nu - 1) * su_;
+        if (kFade > 0) {
+            for (int r = 0; r < low; ++r) {
+                ws.fadeLow[r] = fade[base + r * su_];
+                ws.fadeHigh[r] = fade[top - r * su_];
             }
         }
-        float f[kFieldCount] = {};
-        for (int r = 0; r < half; ++r) {
-            for (int s = 0; s < nf; ++s) {
-                f[set.ids[s]] = ws.low[static_cast<std::size_t>(set.ids[s]) * half + r];
-            }
-            detail::writeOutputs(f, base + r * b.strideU, fields, out);
-            const int mirror = b.nu - 1 - r;
-            if (mirror != r) {
-                for (int s = 0; s < nf; ++s) {
-                    f[set.ids[s]] = ws.high[static_cast<std::size_t>(set.ids[s]) * half + r];
+        const float* lowRows[kFieldCount] = {};
+        const float* highRows[kFieldCount] = {};
+        float centre[kFieldCount] = {};
+        for (int s = 0; s < nf; ++s) {
+            const int id = set.ids[s];
+            const std::size_t col = static_cast<std::size_t>(s) * columns + j;
+            const float* p = ws.pKeep.data() + col * rows;
+            const float* q = ws.qKeep.data() + col * rows;
+            float* lo = ws.low.data() + static_cast<std::size_t>(id) * low;
+            float* hi = ws.high.data() + static_cast<std::size_t>(id) * low;
+            if (kFade > 0) {
+                const float* pf = ws.pFade.data() + col * rows;
+                const float* qf = ws.qFade.data() + col * rows;
+                for (int r = 0; r < low; ++r) {
+                    lo[r] = p[r] - q[r] + ws.fadeLow[r] * (pf[r] - qf[r]);
+                    hi[r] = p[r] + q[r] + ws.fadeHigh[r] * (pf[r] + qf[r]);
                 }
-                detail::writeOutputs(f, base + mirror * b.strideU, fields, out);
+            } else {
+                for (int r = 0; r < low; ++r) {
+                    lo[r] = p[r] - q[r];
+                    hi[r] = p[r] + q[r];
+                }
             }
+            lowRows[id] = lo;
+            highRows[id] = hi;
+            centre[id] = ws.centreKeep[col];
+            if (kFade > 0 && b.centre) {
+                centre[id] += fade[base + low * su_] * ws.centreFade[col];
+            }
+        }
+        writeRun(lowRows, low, base, su_, fields, out);
+        writeRun(highRows, low, top, -su_, fields, out);
+        if (b.centre) {
+            detail::writeOutputs(centre, base + low * su_, fields, out);
         }
     }
 }
@@ -327,6 +462,7 @@ SurfaceEvaluator::SurfaceEvaluator(const EvaluatorParams& params)
     m_impl->threads =
         params.threads > 0 ? params.threads : static_cast<int>(std::max(1U, hardware));
     m_impl->choppiness = params.choppiness;
+    m_impl->eigenProducts = params.eigenProducts;
     m_impl->workspaces.resize(m_impl->threads);
 }
 
@@ -369,14 +505,17 @@ void SurfaceEvaluator::evaluateBlocks(const std::vector<WaveComponent>& componen
     Impl& impl = *m_impl;
     impl.prep.prepare(components, t, impl.choppiness);
     impl.plan(blocks, levelSpacings, set.count);
-    const auto blockCount = static_cast<long>(impl.plans.size());
+    const auto tableCount = static_cast<long>(impl.tables.size());
     const auto itemCount = static_cast<long>(impl.items.size());
 #pragma omp parallel num_threads(impl.threads)
     {
         Workspace& ws = impl.workspaces[threadIndex()];
 #pragma omp for schedule(dynamic, 1)
-        for (long i = 0; i < blockCount; ++i) {
-            impl.buildTables(impl.plans[i]);
+        for (long i = 0; i < tableCount; ++i) {
+            if (!impl.tables[i].built) {
+                impl.buildTable(impl.tables[i]);
+                impl.tables[i].built = true;
+            }
         }
 #pragma omp for schedule(dynamic, 1)
         for (long i = 0; i < itemCount; ++i) {

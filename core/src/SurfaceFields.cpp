@@ -43,6 +43,7 @@ void PreparedComponents::prepare(const std::vector<WaveComponent>& components, d
     }
     if (!same) {
         // Wind changes add and remove components; the angles and the order only change then.
+        ++m_generation;
         m_lastK.resize(n);
         m_lastTheta.resize(n);
         m_cos.resize(n);
@@ -85,6 +86,7 @@ void PreparedComponents::prepare(const std::vector<WaveComponent>& components, d
         w[kFieldYx * n] = -a * kx;
         w[kFieldYz * n] = -a * kz;
     }
+    m_weightFloat.assign(m_weight.begin(), m_weight.end());
 }
 
 } // namespace seastate::core::detail

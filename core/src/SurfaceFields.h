@@ -68,6 +68,8 @@ public:
     void prepare(const std::vector<WaveComponent>& components, double t, double choppiness);
 
     std::size_t size() const { return m_k.size(); }
+    /// Changes whenever the order or the angles change (tables built from kx, kz are stale).
+    std::size_t generation() const { return m_generation; }
     const std::vector<double>& k() const { return m_k; }   ///< (rad/m)
     const std::vector<double>& kx() const { return m_kx; } ///< k cos(theta) (rad/m)
     const std::vector<double>& kz() const { return m_kz; } ///< k sin(theta) (rad/m)
@@ -75,12 +77,16 @@ public:
     const std::vector<double>& phaseAtT() const { return m_phaseAtT; }
     /// Weight w_c of field id for component c: weight()[id * size() + c].
     const std::vector<double>& weight() const { return m_weight; }
+    /// The same weights rounded to float, for the grid's float tables.
+    const std::vector<float>& weightFloat() const { return m_weightFloat; }
 
 private:
     std::vector<double> m_lastK, m_lastTheta; // inputs of the cached order and angles
+    std::size_t m_generation = 0;
     std::vector<int> m_order;
     std::vector<double> m_cos, m_sin; // per input component
     std::vector<double> m_k, m_kx, m_kz, m_phaseAtT, m_weight;
+    std::vector<float> m_weightFloat;
 };
 
 /// Writes the requested outputs of vertex or point i from its field sums f (indexed by FieldId).

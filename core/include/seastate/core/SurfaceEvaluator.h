@@ -34,6 +34,9 @@ struct SurfaceOutput {
 struct EvaluatorParams {
     int threads = 0; ///< worker threads, in [0, 256]; 0 = std::thread::hardware_concurrency()
     double choppiness = 1.0; ///< lambda on the horizontal terms, in [0, 10]
+    /// Use Eigen's matrix product instead of the built-in AVX2 kernel on the grid (slower here;
+    /// kept for comparison, see docs/evaluator.md). Builds without AVX2 always use Eigen.
+    bool eigenProducts = false;
 };
 
 /// The anti-aliasing rule shared by the evaluator and its tests: the weight of a component of

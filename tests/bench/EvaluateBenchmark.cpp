@@ -1,0 +1,271 @@
+// bench_evaluate: the fast evaluator on the default view grid (10 m/s, 16 directions, M = 128,
+// L = 3) and at arbitrary points, against the reference evaluator timed in the same run and
+// against the float FMA peak of this machine (also measured here).
+//
+// Counters: ms_frame (wall time per call), comp_pts_s (component-point evaluations per second),
+// x_reference (reference time for the same work / fast time; the reference runs on one thread
+// over a subset and is scaled), pct_fma_peak (achieved float FLOP/s over the FMA loop's on the
+// same thread count; a grid field costs one FMA = 2 flops per component-point).
+#include <seastate/core/ComponentSet.h>
+#include <seastate/core/ReferenceEvaluator.h>
+#include <seastate/core/SurfaceEvaluator.h>
+#include <seastate/core/ViewGrid.h>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <immintrin.h>
+#include <map>
+#include <thread>
+#include <vector>
+
+using namespace seastate::core;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// ---- float FMA peak ----------------------------------------------------------------------
+
+// 2 * 12 independent chains of vector FMAs: enough to cover the FMA latency on two pipes.
+float fmaLoop(long iterations, float seed) {
+#if defined(__AVX512F__)
+    using V = __m512;
+    const auto set1 = [](float v) { return _mm512_set1_ps(v); };
+    const auto fma = [](V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); };
+    constexpr int kWidth = 16;
+#else
+    using V = __m256;
+    const auto set1 = [](float v) { return _mm256_set1_ps(v); };
+    const auto fma = [](V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); };
+    constexpr int kWidth = 8;
+#endif
+    V acc[12];
+    for (int i = 0; i < 12; ++i) {
+        acc[i] = set1(seed + static_cast<float>(i));
+    }
+    const V a = set1(0.999999F), b = set1(1e-7F);
+    for (long n = 0; n < iterations; ++n) {
+        for (V& x : acc) {
+            x = fma(x, a, b);
+        }
+    }
+    float out[kWidth];
+    V sum = acc[0];
+    for (int i = 1; i < 12; ++i) {
+        sum = fma(sum, a, acc[i]);
+    }
+#if defined(__AVX512F__)
+    _mm512_storeu_ps(out, sum);
+#else
+    _mm256_storeu_ps(out, sum);
+#endif
+    return out[0];
+}
+
+#if defined(__AVX512F__)
+constexpr double kFlopsPerLoop = 12.0 * 16 * 2;
+#else
+constexpr double kFlopsPerLoop = 12.0 * 8 * 2;
+#endif
+
+std::map<int, double>& peakFlops() { // GFLOP/s per thread count, filled by BM_FmaPeak
+    static std::map<int, double> peak;
+    return peak;
+}
+
+void BM_FmaPeak(benchmark::State& state) {
+    const int threads = static_cast<int>(state.range(0));
+    constexpr long kLoops = 2'000'000;
+    double best = 0.0;
+    for (auto _ : state) {
+        const auto start = Clock::now();
+        std::vector<std::thread> pool;
+        std::vector<float> sink(threads);
+        for (int i = 0; i < threads; ++i) {
+            pool.emplace_back([&, i] { sink[i] = fmaLoop(kLoops, static_cast<float>(i)); });
+        }
+        for (std::thread& t : pool) {
+            t.join();
+        }
+        benchmark::DoNotOptimize(sink.data());
+        const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+        best = std::max(best, kFlopsPerLoop * kLoops * threads / seconds * 1e-9);
+    }
+    double& stored = peakFlops()[threads];
+    stored = std::max(stored, best);
+    state.counters["GFLOPs"] = best;
+}
+BENCHMARK(BM_FmaPeak)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// ---- scene -------------------------------------------------------------------------------
+
+struct Scene {
+    ComponentSet set;
+    ViewGrid grid;
+    std::vector<std::vector<WaveComponent>> kept; // per level: the components it keeps
+    double componentPoints = 0.0;                 // per frame
+    double referenceFrameSeconds = 0.0;           // the reference for the same frame, one thread
+    std::vector<double> px, pz;                   // points for the point path
+    double referencePointSeconds = 0.0;           // per point, all components
+
+    Scene() : set(buildComponents(seaParams())), grid({}, set.band.wMax, set.params.gravity) {
+        const int levels = grid.params().levels;
+        kept.resize(levels);
+        for (const WaveComponent& c : set.components) {
+            for (int level = 0; level < grid.levelsKept(c.k); ++level) {
+                kept[level].push_back(c);
+            }
+        }
+        for (std::uint8_t level : grid.vertexLevel()) {
+            componentPoints += static_cast<double>(kept[level].size());
+        }
+        // Reference on every 97th vertex, best of three passes, scaled to the whole grid.
+        double best = 1e30;
+        for (int pass = 0; pass < 3; ++pass) {
+            std::size_t count = 0;
+            const auto start = Clock::now();
+            for (std::size_t v = 0; v < grid.vertexCount(); v += 97, ++count) {
+                benchmark::DoNotOptimize(evaluateReference(kept[grid.vertexLevel()[v]],
+                                                           grid.restX()[v], grid.restZ()[v], 7.0));
+            }
+            best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count() /
+                                      static_cast<double>(count));
+        }
+        referenceFrameSeconds = best * static_cast<double>(grid.vertexCount());
+        for (std::size_t v = 0; v < grid.vertexCount(); v += 10) {
+            px.push_back(grid.restX()[v] + 1e6);
+            pz.push_back(grid.restZ()[v] - 1e6);
+        }
+        best = 1e30;
+        for (int pass = 0; pass < 3; ++pass) {
+            const auto start = Clock::now();
+            for (std::size_t i = 0; i < px.size(); i += 10) {
+                benchmark::DoNotOptimize(evaluateReference(set.components, px[i], pz[i], 7.0));
+            }
+            best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count() /
+                                      static_cast<double>((px.size() + 9) / 10));
+        }
+        referencePointSeconds = best;
+    }
+
+    static SeaParams seaParams() {
+        SeaParams p;
+        p.windSpeed = 10.0;
+        p.directions = 16;
+        return p;
+    }
+};
+
+const Scene& scene() {
+    static const Scene s;
+    return s;
+}
+
+struct Buffers {
+    std::vector<float> dx, dy, dz, nx, ny, nz, j;
+    explicit Buffers(std::size_t n) : dx(n), dy(n), dz(n), nx(n), ny(n), nz(n), j(n) {}
+    SurfaceOutput output() {
+        return {dx.data(), dy.data(), dz.data(), nx.data(), ny.data(), nz.data(), j.data()};
+    }
+};
+
+// Grid fields a request computes (docs/evaluator.md): 3 for displacement, 8 for everything.
+int fieldCount(unsigned fields) {
+    return fields == kAllFields ? 8 : 3;
+}
+
+void report(benchmark::State& state, int threads, double seconds, double frames,
+            double componentPoints, double referenceSeconds, double flopsPerFrame) {
+    const double perFrame = seconds / frames;
+    state.counters["ms_frame"] = perFrame * 1e3;
+    state.counters["comp_pts_s"] = componentPoints / perFrame;
+    state.counters["x_reference"] = referenceSeconds / perFrame;
+    const auto peak = peakFlops().find(threads);
+    if (peak != peakFlops().end() && flopsPerFrame > 0.0) {
+        state.counters["pct_fma_peak"] = 100.0 * flopsPerFrame / perFrame * 1e-9 / peak->second;
+    }
+}
+
+// ---- grid path ---------------------------------------------------------------------------
+
+void BM_Grid(benchmark::State& state) {
+    const Scene& s = scene();
+    const auto fields = static_cast<unsigned>(state.range(0));
+    const int threads = static_cast<int>(state.range(1));
+    SurfaceEvaluator evaluator(EvaluatorParams{threads, 1.0, state.range(2) != 0});
+    Buffers out(s.grid.vertexCount());
+    double t = 0.0, seconds = 0.0, frames = 0.0;
+    evaluator.evaluateGrid(s.set.components, s.grid, t, fields, out.output()); // sizes buffers
+    for (auto _ : state) {
+        const auto start = Clock::now();
+        evaluator.evaluateGrid(s.set.components, s.grid, t, fields, out.output());
+        seconds += std::chrono::duration<double>(Clock::now() - start).count();
+        frames += 1.0;
+        t += 1.0 / 60.0;
+        benchmark::DoNotOptimize(out.dy.data());
+    }
+    report(state, threads, seconds, frames, s.componentPoints, s.referenceFrameSeconds,
+           s.componentPoints * 2.0 * fieldCount(fields));
+}
+BENCHMARK(BM_Grid)
+    ->ArgNames({"fields", "threads", "eigen"})
+    ->Args({kDisplacement, 1, 0})
+    ->Args({kDisplacement, 2, 0})
+    ->Args({kAllFields, 1, 0})
+    ->Args({kAllFields, 2, 0})
+    ->Args({kDisplacement, 1, 1})
+    ->Args({kDisplacement, 2, 1})
+    ->Args({kAllFields, 1, 1})
+    ->Args({kAllFields, 2, 1})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// ---- point path --------------------------------------------------------------------------
+
+void BM_Points(benchmark::State& state) {
+    const Scene& s = scene();
+    const auto fields = static_cast<unsigned>(state.range(0));
+    const int threads = static_cast<int>(state.range(1));
+    SurfaceEvaluator evaluator(EvaluatorParams{threads, 1.0});
+    Buffers out(s.px.size());
+    double t = 1e6, seconds = 0.0, frames = 0.0;
+    for (auto _ : state) {
+        const auto start = Clock::now();
+        evaluator.evaluatePoints(s.set.components, s.px.data(), s.pz.data(), s.px.size(), t, fields,
+                                 out.output());
+        seconds += std::chrono::duration<double>(Clock::now() - start).count();
+        frames += 1.0;
+        t += 1.0 / 60.0;
+        benchmark::DoNotOptimize(out.dy.data());
+    }
+    const double n = static_cast<double>(s.px.size());
+    report(state, threads, seconds, frames, n * static_cast<double>(s.set.components.size()),
+           s.referencePointSeconds * n, 0.0);
+}
+BENCHMARK(BM_Points)
+    ->ArgNames({"fields", "threads"})
+    ->Args({kDisplacement, 1})
+    ->Args({kDisplacement, 2})
+    ->Args({kAllFields, 1})
+    ->Args({kAllFields, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// ---- the reference itself ----------------------------------------------------------------
+
+void BM_ReferenceFrame(benchmark::State& state) {
+    const Scene& s = scene();
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(s.referenceFrameSeconds);
+    }
+    state.counters["ms_frame"] = s.referenceFrameSeconds * 1e3;
+    state.counters["comp_pts_s"] = s.componentPoints / s.referenceFrameSeconds;
+    state.counters["vertices"] = static_cast<double>(s.grid.vertexCount());
+    state.counters["components"] = static_cast<double>(s.set.components.size());
+}
+BENCHMARK(BM_ReferenceFrame)->Iterations(1);
+
+} // namespace
+
+BENCHMARK_MAIN();
