@@ -16,6 +16,7 @@ add_library(seastate_core
   src/SurfaceFields.cpp
   src/PointKernel.cpp
   src/ProductKernel.cpp
+  src/WorkerPool.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
@@ -24,11 +25,6 @@ add_library(SeaState::core ALIAS seastate_core)
 target_include_directories(seastate_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(seastate_core PUBLIC Eigen3::Eigen Threads::Threads)
-# The evaluator's threads; without OpenMP it runs on one thread. Eigen must not start its own
-# threads inside ours.
-find_package(OpenMP COMPONENTS CXX)
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(seastate_core PRIVATE OpenMP::OpenMP_CXX)
-endif()
+# The evaluator runs its own threads (WorkerPool); Eigen must not start any inside them.
 target_compile_definitions(seastate_core PRIVATE EIGEN_DONT_PARALLELIZE)
 seastate_configure_target(seastate_core)

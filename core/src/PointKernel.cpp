@@ -91,32 +91,34 @@ void evaluateFour(const PreparedComponents& prep, const double* psi, const doubl
 }
 #endif
 
+// Points per pool item: 16 vectors, enough to make the claim negligible.
+constexpr std::size_t kItemPoints = 64;
+
 template <unsigned Mask>
 void evaluateRange(const PreparedComponents& prep, const PointScratch& scratch, std::size_t count,
-                   unsigned fields, int threads, const SurfaceOutput& out) {
-    const auto groups = static_cast<long>((count + kLanes - 1) / kLanes);
-    // Small requests (a probe's single point) are not worth waking the other threads.
-    const bool parallel = threads > 1 && count * prep.size() >= 65536;
-#pragma omp parallel for schedule(static) num_threads(threads) if (parallel)
-    for (long g = 0; g < groups; ++g) {
-        const std::size_t first = static_cast<std::size_t>(g) * kLanes;
-        double f[kFieldCount][kLanes];
-        evaluateFour<Mask>(prep, scratch.phase.data(), scratch.x.data() + first,
-                           scratch.z.data() + first, f);
-        for (std::size_t l = 0; l < kLanes && first + l < count; ++l) {
-            double v[kFieldCount];
-            for (int id = 0; id < kFieldCount; ++id) {
-                v[id] = f[id][l];
+                   unsigned fields, WorkerPool& pool, const SurfaceOutput& out) {
+    auto task = [&](std::size_t item, int) {
+        const std::size_t end = std::min(count, (item + 1) * kItemPoints);
+        for (std::size_t first = item * kItemPoints; first < end; first += kLanes) {
+            double f[kFieldCount][kLanes];
+            evaluateFour<Mask>(prep, scratch.phase.data(), scratch.x.data() + first,
+                               scratch.z.data() + first, f);
+            for (std::size_t l = 0; l < kLanes && first + l < count; ++l) {
+                double v[kFieldCount];
+                for (int id = 0; id < kFieldCount; ++id) {
+                    v[id] = f[id][l];
+                }
+                writeOutputs(v, first + l, fields, out);
             }
-            writeOutputs(v, first + l, fields, out);
         }
-    }
+    };
+    pool.run((count + kItemPoints - 1) / kItemPoints, task);
 }
 
 } // namespace
 
 void evaluatePointsKernel(const PreparedComponents& prep, PointScratch& scratch, const double* x0,
-                          const double* z0, std::size_t count, unsigned fields, int threads,
+                          const double* z0, std::size_t count, unsigned fields, WorkerPool& pool,
                           const SurfaceOutput& out) {
     if (count == 0) {
         return;
@@ -140,19 +142,19 @@ void evaluatePointsKernel(const PreparedComponents& prep, PointScratch& scratch,
     }
     switch (fieldMask(activeFields(fields))) {
     case kMaskDisplacement:
-        evaluateRange<kMaskDisplacement>(prep, scratch, count, fields, threads, out);
+        evaluateRange<kMaskDisplacement>(prep, scratch, count, fields, pool, out);
         break;
     case kMaskJacobian:
-        evaluateRange<kMaskJacobian>(prep, scratch, count, fields, threads, out);
+        evaluateRange<kMaskJacobian>(prep, scratch, count, fields, pool, out);
         break;
     case kMaskNormals:
-        evaluateRange<kMaskNormals>(prep, scratch, count, fields, threads, out);
+        evaluateRange<kMaskNormals>(prep, scratch, count, fields, pool, out);
         break;
     case kMaskDisplacementJacobian:
-        evaluateRange<kMaskDisplacementJacobian>(prep, scratch, count, fields, threads, out);
+        evaluateRange<kMaskDisplacementJacobian>(prep, scratch, count, fields, pool, out);
         break;
     case kMaskAll:
-        evaluateRange<kMaskAll>(prep, scratch, count, fields, threads, out);
+        evaluateRange<kMaskAll>(prep, scratch, count, fields, pool, out);
         break;
     default: // no field requested
         break;

@@ -5,6 +5,7 @@
 #include "Sincos.h"
 #include "SurfaceFields.h"
 #include "Validate.h"
+#include "WorkerPool.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/SurfaceEvaluator.h>
@@ -14,10 +15,6 @@
 #include <stdexcept>
 #include <string>
 #include <thread>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace seastate::core {
 
@@ -31,14 +28,6 @@ namespace {
 // The 1e-12 is ViewGrid::levelsKept's: a wave of exactly two spacings stays kept.
 bool keptAtSpacing(double k, double spacing) {
     return k * spacing <= kPi * (1.0 + 1e-12);
-}
-
-int threadIndex() {
-#ifdef _OPENMP
-    return omp_get_thread_num();
-#else
-    return 0;
-#endif
 }
 
 // Columns per item: enough for long product runs, few enough that two threads balance.
@@ -173,6 +162,7 @@ struct SurfaceEvaluator::Impl {
     int threads = 1;
     double choppiness = 1.0;
     bool eigenProducts = false;
+    std::unique_ptr<detail::WorkerPool> pool;
     detail::PreparedComponents prep;
     detail::PointScratch points;
     std::vector<BlockPlan> plans;
@@ -464,6 +454,7 @@ SurfaceEvaluator::SurfaceEvaluator(const EvaluatorParams& params)
     m_impl->choppiness = params.choppiness;
     m_impl->eigenProducts = params.eigenProducts;
     m_impl->workspaces.resize(m_impl->threads);
+    m_impl->pool = std::make_unique<detail::WorkerPool>(m_impl->threads);
 }
 
 SurfaceEvaluator::~SurfaceEvaluator() = default;
@@ -505,23 +496,23 @@ void SurfaceEvaluator::evaluateBlocks(const std::vector<WaveComponent>& componen
     Impl& impl = *m_impl;
     impl.prep.prepare(components, t, impl.choppiness);
     impl.plan(blocks, levelSpacings, set.count);
-    const auto tableCount = static_cast<long>(impl.tables.size());
-    const auto itemCount = static_cast<long>(impl.items.size());
-#pragma omp parallel num_threads(impl.threads)
-    {
-        Workspace& ws = impl.workspaces[threadIndex()];
-#pragma omp for schedule(dynamic, 1)
-        for (long i = 0; i < tableCount; ++i) {
+    // Tables only change with the components' k and theta (a wind change), not per frame.
+    if (std::any_of(impl.tables.begin(), impl.tables.end(),
+                    [](const UTable& table) { return !table.built; })) {
+        auto build = [&impl](std::size_t i, int) {
             if (!impl.tables[i].built) {
                 impl.buildTable(impl.tables[i]);
-                impl.tables[i].built = true;
             }
-        }
-#pragma omp for schedule(dynamic, 1)
-        for (long i = 0; i < itemCount; ++i) {
-            impl.evaluateItem(impl.items[i], set, fade, fields, out, ws);
+        };
+        impl.pool->run(impl.tables.size(), build);
+        for (UTable& table : impl.tables) {
+            table.built = true;
         }
     }
+    auto evaluate = [&](std::size_t i, int slot) {
+        impl.evaluateItem(impl.items[i], set, fade, fields, out, impl.workspaces[slot]);
+    };
+    impl.pool->run(impl.items.size(), evaluate);
 }
 
 void SurfaceEvaluator::evaluatePoints(const std::vector<WaveComponent>& components,
@@ -534,7 +525,7 @@ void SurfaceEvaluator::evaluatePoints(const std::vector<WaveComponent>& componen
     }
     Impl& impl = *m_impl;
     impl.prep.prepare(components, t, impl.choppiness);
-    detail::evaluatePointsKernel(impl.prep, impl.points, x0, z0, count, fields, impl.threads, out);
+    detail::evaluatePointsKernel(impl.prep, impl.points, x0, z0, count, fields, *impl.pool, out);
 }
 
 } // namespace seastate::core

@@ -2,10 +2,12 @@
 // L = 3) and at arbitrary points, against the reference evaluator timed in the same run and
 // against the float FMA peak of this machine (also measured here).
 //
-// Counters: ms_frame (wall time per call), comp_pts_s (component-point evaluations per second),
+// Counters: ms_min and ms_median (wall time per call: the machine is shared, the minimum is the
+// least disturbed call), and from ms_min: comp_pts_s (component-point evaluations per second),
 // x_reference (reference time for the same work / fast time; the reference runs on one thread
-// over a subset and is scaled), pct_fma_peak (achieved float FLOP/s over the FMA loop's on the
-// same thread count; a grid field costs one FMA = 2 flops per component-point).
+// over a subset, best of three passes, scaled), pct_fma_peak (achieved float FLOP/s over the
+// FMA loop's on the same thread count; a grid field costs one FMA = 2 flops per
+// component-point).
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/ReferenceEvaluator.h>
 #include <seastate/core/SurfaceEvaluator.h>
@@ -175,15 +177,27 @@ int fieldCount(unsigned fields) {
     return fields == kAllFields ? 8 : 3;
 }
 
-void report(benchmark::State& state, int threads, double seconds, double frames,
-            double componentPoints, double referenceSeconds, double flopsPerFrame) {
-    const double perFrame = seconds / frames;
-    state.counters["ms_frame"] = perFrame * 1e3;
-    state.counters["comp_pts_s"] = componentPoints / perFrame;
-    state.counters["x_reference"] = referenceSeconds / perFrame;
+// Per-call wall times; the machine is shared, so the minimum (least disturbed) call is the
+// figure of merit and the median is reported beside it.
+struct Timings {
+    std::vector<double> seconds;
+    double min() const { return *std::min_element(seconds.begin(), seconds.end()); }
+    double median() {
+        std::sort(seconds.begin(), seconds.end());
+        return seconds[seconds.size() / 2];
+    }
+};
+
+void report(benchmark::State& state, int threads, Timings& timings, double componentPoints,
+            double referenceSeconds, double flopsPerFrame) {
+    const double best = timings.min();
+    state.counters["ms_min"] = best * 1e3;
+    state.counters["ms_median"] = timings.median() * 1e3;
+    state.counters["comp_pts_s"] = componentPoints / best;
+    state.counters["x_reference"] = referenceSeconds / best;
     const auto peak = peakFlops().find(threads);
     if (peak != peakFlops().end() && flopsPerFrame > 0.0) {
-        state.counters["pct_fma_peak"] = 100.0 * flopsPerFrame / perFrame * 1e-9 / peak->second;
+        state.counters["pct_fma_peak"] = 100.0 * flopsPerFrame / best * 1e-9 / peak->second;
     }
 }
 
@@ -195,17 +209,17 @@ void BM_Grid(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(1));
     SurfaceEvaluator evaluator(EvaluatorParams{threads, 1.0, state.range(2) != 0});
     Buffers out(s.grid.vertexCount());
-    double t = 0.0, seconds = 0.0, frames = 0.0;
+    double t = 0.0;
+    Timings timings;
     evaluator.evaluateGrid(s.set.components, s.grid, t, fields, out.output()); // sizes buffers
     for (auto _ : state) {
         const auto start = Clock::now();
         evaluator.evaluateGrid(s.set.components, s.grid, t, fields, out.output());
-        seconds += std::chrono::duration<double>(Clock::now() - start).count();
-        frames += 1.0;
+        timings.seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
         t += 1.0 / 60.0;
         benchmark::DoNotOptimize(out.dy.data());
     }
-    report(state, threads, seconds, frames, s.componentPoints, s.referenceFrameSeconds,
+    report(state, threads, timings, s.componentPoints, s.referenceFrameSeconds,
            s.componentPoints * 2.0 * fieldCount(fields));
 }
 BENCHMARK(BM_Grid)
@@ -229,18 +243,18 @@ void BM_Points(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(1));
     SurfaceEvaluator evaluator(EvaluatorParams{threads, 1.0});
     Buffers out(s.px.size());
-    double t = 1e6, seconds = 0.0, frames = 0.0;
+    double t = 1e6;
+    Timings timings;
     for (auto _ : state) {
         const auto start = Clock::now();
         evaluator.evaluatePoints(s.set.components, s.px.data(), s.pz.data(), s.px.size(), t, fields,
                                  out.output());
-        seconds += std::chrono::duration<double>(Clock::now() - start).count();
-        frames += 1.0;
+        timings.seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
         t += 1.0 / 60.0;
         benchmark::DoNotOptimize(out.dy.data());
     }
     const double n = static_cast<double>(s.px.size());
-    report(state, threads, seconds, frames, n * static_cast<double>(s.set.components.size()),
+    report(state, threads, timings, n * static_cast<double>(s.set.components.size()),
            s.referencePointSeconds * n, 0.0);
 }
 BENCHMARK(BM_Points)
@@ -259,7 +273,7 @@ void BM_ReferenceFrame(benchmark::State& state) {
     for (auto _ : state) {
         benchmark::DoNotOptimize(s.referenceFrameSeconds);
     }
-    state.counters["ms_frame"] = s.referenceFrameSeconds * 1e3;
+    state.counters["ms_min"] = s.referenceFrameSeconds * 1e3;
     state.counters["comp_pts_s"] = s.componentPoints / s.referenceFrameSeconds;
     state.counters["vertices"] = static_cast<double>(s.grid.vertexCount());
     state.counters["components"] = static_cast<double>(s.set.components.size());
