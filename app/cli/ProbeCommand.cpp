@@ -1,15 +1,19 @@
-// `seastate probe`: the displacement of one rest point over time.
+// `seastate probe`: the displacement of one rest point over time, by the fast point evaluator
+// (or the reference evaluator with --reference; --check-reference compares the two).
 #include "Commands.h"
 #include "ModelOptions.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 
 #include <seastate/core/ReferenceEvaluator.h>
+#include <seastate/core/SurfaceEvaluator.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 namespace seastate::app {
 namespace {
@@ -21,7 +25,12 @@ struct ProbeOptions {
     double duration = 60.0;    ///< (s)
     double dt = 0.1;           ///< (s)
     std::string format;
+    bool reference = false;      ///< evaluate with the reference evaluator
+    bool checkReference = false; ///< evaluate with both and fail when they differ
 };
+
+// The fast path's accuracy contract against the reference (docs/evaluator.md): 1e-5 m.
+constexpr double kAgreement = 1e-5;
 
 constexpr double kMaxSamples = 1e7;
 
@@ -34,7 +43,8 @@ void run(const ProbeOptions& o) {
         }
     }
     if (!std::isfinite(o.duration) || o.duration < 0.0) {
-        throw UsageError("--duration must be a finite number >= 0 s (got " + formatNumber(o.duration) + ")");
+        throw UsageError("--duration must be a finite number >= 0 s (got " +
+                         formatNumber(o.duration) + ")");
     }
     if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
         throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
@@ -45,17 +55,39 @@ void run(const ProbeOptions& o) {
                          " samples; at most 1e7 are allowed");
     }
     std::vector<double> t, dx, dy, dz;
+    core::SurfaceEvaluator evaluator(core::EvaluatorParams{1, 1.0});
+    double largest = 0.0; // largest |fast - reference| (m) with --check-reference
     for (long long i = 0; i <= static_cast<long long>(steps); ++i) {
         const double time = o.t0 + static_cast<double>(i) * o.dt;
-        const core::SurfaceSample s = core::evaluateReference(set.components, o.x0, o.z0, time);
+        double sample[3] = {};
+        if (o.reference || o.checkReference) {
+            const core::SurfaceSample s = core::evaluateReference(set.components, o.x0, o.z0, time);
+            sample[0] = s.dx;
+            sample[1] = s.dy;
+            sample[2] = s.dz;
+        }
+        if (!o.reference) {
+            float f[3] = {};
+            evaluator.evaluatePoints(set.components, &o.x0, &o.z0, 1, time, core::kDisplacement,
+                                     core::SurfaceOutput{&f[0], &f[1], &f[2]});
+            for (int j = 0; j < 3; ++j) {
+                largest = std::max(largest, std::abs(f[j] - sample[j]));
+                sample[j] = f[j];
+            }
+        }
         t.push_back(time);
-        dx.push_back(s.dx);
-        dy.push_back(s.dy);
-        dz.push_back(s.dz);
+        dx.push_back(sample[0]);
+        dy.push_back(sample[1]);
+        dz.push_back(sample[2]);
+    }
+    if (o.checkReference && !(largest <= kAgreement)) {
+        throw std::runtime_error("the fast evaluator differs from the reference by " +
+                                 formatNumber(largest) + " m (more than 1e-5 m)");
     }
     std::ostringstream out;
     if (parseFormat(o.format) == Format::Json) {
-        out << nlohmann::json{{"x0", o.x0}, {"z0", o.z0}, {"t", t}, {"dx", dx}, {"dy", dy}, {"dz", dz}}
+        out << nlohmann::json{{"x0", o.x0}, {"z0", o.z0}, {"t", t},
+                              {"dx", dx},   {"dy", dy},   {"dz", dz}}
                    .dump(2)
             << '\n';
     } else {
@@ -73,13 +105,19 @@ void run(const ProbeOptions& o) {
 void addProbeCommand(CLI::App& app) {
     auto options = std::make_shared<ProbeOptions>();
     CLI::App* command = app.add_subcommand(
-        "probe", "Displacement (dx, dy, dz) of one rest point over time (m), CSV header t,dx,dy,dz");
+        "probe",
+        "Displacement (dx, dy, dz) of one rest point over time (m), CSV header t,dx,dy,dz");
     options->model.addModelOptions(*command);
     command->add_option("--x0", options->x0, "Rest point x (m)")->capture_default_str();
     command->add_option("--z0", options->z0, "Rest point z (m)")->capture_default_str();
     command->add_option("--t0", options->t0, "First time (s)")->capture_default_str();
     command->add_option("--duration", options->duration, "Time span (s)")->capture_default_str();
     command->add_option("--dt", options->dt, "Time step (s), > 0")->capture_default_str();
+    command->add_flag("--reference", options->reference,
+                      "Evaluate with the plain double-precision reference evaluator");
+    command->add_flag("--check-reference", options->checkReference,
+                      "Also evaluate with the reference; fail (exit 1) when any value differs by "
+                      "more than 1e-5 m");
     addFormatOption(*command, options->format, {"csv", "json"});
     command->callback([options] { run(*options); });
 }
