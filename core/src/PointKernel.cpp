@@ -1,6 +1,6 @@
 // The arbitrary-point path: per point and component, p = kx x + kz z + psi_c in double with
-// origin-relative x, z, sin/cos by the vectorised Cody-Waite + polynomial sincos (Sincos.h), and
-// the field sums accumulated in double, four points per AVX2 vector.
+// origin-relative x, z, reduced by pi/2 in double (Sincos.h), sin/cos polynomials and the field
+// sums in float, eight points per AVX2 vector.
 #include "PointKernel.h"
 
 #include "Sincos.h"
@@ -10,7 +10,7 @@
 namespace seastate::core::detail {
 namespace {
 
-constexpr std::size_t kLanes = 4;
+constexpr std::size_t kLanes = 8;
 
 // Field masks (bit = FieldId) of the five distinct requests.
 constexpr unsigned kMaskDisplacement = 0x07U;
@@ -29,33 +29,39 @@ unsigned fieldMask(const FieldSet& set) {
 
 #ifdef SEASTATE_HAVE_AVX2
 template <unsigned Mask, int F>
-inline void accumulate(__m256d* acc, const double* w, std::size_t n, std::size_t c, __m256d s,
-                       __m256d co) {
+inline void accumulate(__m256* acc, const float* w, std::size_t n, std::size_t c, __m256 s,
+                       __m256 co) {
     if constexpr (((Mask >> F) & 1U) != 0U) {
-        acc[F] = _mm256_fmadd_pd(_mm256_set1_pd(w[F * n + c]), kSineField[F] ? s : co, acc[F]);
+        acc[F] =
+            _mm256_fmadd_ps(_mm256_broadcast_ss(w + F * n + c), kSineField[F] ? s : co, acc[F]);
     }
 }
 
-// Field sums of four points (lanes of xr, zr) into f[field][lane].
+// Field sums of eight points (lanes of xr, zr) into f[field][lane]: phases and their reduction
+// in double, sin/cos and the sums in float (the sums err by ~1e-6 m, as on the grid).
 template <unsigned Mask>
-void evaluateFour(const PreparedComponents& prep, const double* psi, const double* xr,
-                  const double* zr, double f[kFieldCount][kLanes]) {
+void evaluateLanes(const PreparedComponents& prep, const double* psi, const double* xr,
+                   const double* zr, float f[kFieldCount][kLanes]) {
     const std::size_t n = prep.size();
     const double* kx = prep.kx().data();
     const double* kz = prep.kz().data();
-    const double* w = prep.weight().data();
-    const __m256d x = _mm256_loadu_pd(xr);
-    const __m256d z = _mm256_loadu_pd(zr);
-    __m256d acc[kFieldCount];
-    for (__m256d& a : acc) {
-        a = _mm256_setzero_pd();
+    const float* w = prep.weightFloat().data();
+    const __m256d xLo = _mm256_loadu_pd(xr);
+    const __m256d xHi = _mm256_loadu_pd(xr + 4);
+    const __m256d zLo = _mm256_loadu_pd(zr);
+    const __m256d zHi = _mm256_loadu_pd(zr + 4);
+    __m256 acc[kFieldCount];
+    for (__m256& a : acc) {
+        a = _mm256_setzero_ps();
     }
     for (std::size_t c = 0; c < n; ++c) {
-        const __m256d p =
-            _mm256_fmadd_pd(_mm256_set1_pd(kx[c]), x,
-                            _mm256_fmadd_pd(_mm256_set1_pd(kz[c]), z, _mm256_set1_pd(psi[c])));
-        __m256d s, co;
-        sincos4(p, s, co);
+        const __m256d kxc = _mm256_set1_pd(kx[c]);
+        const __m256d kzc = _mm256_set1_pd(kz[c]);
+        const __m256d psic = _mm256_set1_pd(psi[c]);
+        const __m256d pLo = _mm256_fmadd_pd(kxc, xLo, _mm256_fmadd_pd(kzc, zLo, psic));
+        const __m256d pHi = _mm256_fmadd_pd(kxc, xHi, _mm256_fmadd_pd(kzc, zHi, psic));
+        __m256 s, co;
+        sincos8f(pLo, pHi, s, co);
         accumulate<Mask, 0>(acc, w, n, c, s, co);
         accumulate<Mask, 1>(acc, w, n, c, s, co);
         accumulate<Mask, 2>(acc, w, n, c, s, co);
@@ -66,16 +72,16 @@ void evaluateFour(const PreparedComponents& prep, const double* psi, const doubl
         accumulate<Mask, 7>(acc, w, n, c, s, co);
     }
     for (int id = 0; id < kFieldCount; ++id) {
-        _mm256_storeu_pd(f[id], acc[id]);
+        _mm256_storeu_ps(f[id], acc[id]);
     }
 }
 #else
 template <unsigned Mask>
-void evaluateFour(const PreparedComponents& prep, const double* psi, const double* xr,
-                  const double* zr, double f[kFieldCount][kLanes]) {
+void evaluateLanes(const PreparedComponents& prep, const double* psi, const double* xr,
+                   const double* zr, float f[kFieldCount][kLanes]) {
     const std::size_t n = prep.size();
     for (int id = 0; id < kFieldCount; ++id) {
-        std::fill(f[id], f[id] + kLanes, 0.0);
+        std::fill(f[id], f[id] + kLanes, 0.0F);
     }
     for (std::size_t c = 0; c < n; ++c) {
         for (std::size_t l = 0; l < kLanes; ++l) {
@@ -83,7 +89,8 @@ void evaluateFour(const PreparedComponents& prep, const double* psi, const doubl
             sincos(prep.kx()[c] * xr[l] + prep.kz()[c] * zr[l] + psi[c], s, co);
             for (int id = 0; id < kFieldCount; ++id) {
                 if (((Mask >> id) & 1U) != 0U) {
-                    f[id][l] += prep.weight()[id * n + c] * (kSineField[id] ? s : co);
+                    f[id][l] +=
+                        static_cast<float>(prep.weight()[id * n + c] * (kSineField[id] ? s : co));
                 }
             }
         }
@@ -91,7 +98,7 @@ void evaluateFour(const PreparedComponents& prep, const double* psi, const doubl
 }
 #endif
 
-// Points per pool item: 16 vectors, enough to make the claim negligible.
+// Points per pool item: 8 vectors, enough to make the claim negligible.
 constexpr std::size_t kItemPoints = 64;
 
 template <unsigned Mask>
@@ -100,11 +107,11 @@ void evaluateRange(const PreparedComponents& prep, const PointScratch& scratch, 
     auto task = [&](std::size_t item, int) {
         const std::size_t end = std::min(count, (item + 1) * kItemPoints);
         for (std::size_t first = item * kItemPoints; first < end; first += kLanes) {
-            double f[kFieldCount][kLanes];
-            evaluateFour<Mask>(prep, scratch.phase.data(), scratch.x.data() + first,
-                               scratch.z.data() + first, f);
+            float f[kFieldCount][kLanes];
+            evaluateLanes<Mask>(prep, scratch.phase.data(), scratch.x.data() + first,
+                                scratch.z.data() + first, f);
             for (std::size_t l = 0; l < kLanes && first + l < count; ++l) {
-                double v[kFieldCount];
+                float v[kFieldCount];
                 for (int id = 0; id < kFieldCount; ++id) {
                     v[id] = f[id][l];
                 }

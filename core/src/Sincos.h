@@ -107,6 +107,44 @@ inline void sincos4(__m256d x, __m256d& s, __m256d& c) {
     s = _mm256_xor_pd(sq, _mm256_and_pd(sinNeg, signBit));
     c = _mm256_xor_pd(cq, _mm256_and_pd(cosNeg, signBit));
 }
+
+/// Eight sines and cosines in float of the angles lo (lanes 0-3) and hi (lanes 4-7) (rad): the
+/// reduction by pi/2 in double as in sincos4, then the cephes sinf/cosf polynomials in float on
+/// |r| <= pi/4 (error about 1 float ulp). |x| must be below 2^31 pi/2.
+inline void sincos8f(__m256d lo, __m256d hi, __m256& s, __m256& c) {
+    const __m256d twoOverPi = _mm256_set1_pd(kTwoOverPi);
+    const __m256d nLo = _mm256_round_pd(_mm256_mul_pd(lo, twoOverPi),
+                                        _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    const __m256d nHi = _mm256_round_pd(_mm256_mul_pd(hi, twoOverPi),
+                                        _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    const __m256d pio2Hi = _mm256_set1_pd(kPio2Hi);
+    const __m256d pio2Lo = _mm256_set1_pd(kPio2Lo);
+    const __m256d rLo = _mm256_fnmadd_pd(nLo, pio2Lo, _mm256_fnmadd_pd(nLo, pio2Hi, lo));
+    const __m256d rHi = _mm256_fnmadd_pd(nHi, pio2Lo, _mm256_fnmadd_pd(nHi, pio2Hi, hi));
+    const __m256 r = _mm256_set_m128(_mm256_cvtpd_ps(rHi), _mm256_cvtpd_ps(rLo));
+    const __m256i q = _mm256_set_m128i(_mm256_cvtpd_epi32(nHi), _mm256_cvtpd_epi32(nLo));
+    const __m256 z = _mm256_mul_ps(r, r);
+    __m256 ps =
+        _mm256_fmadd_ps(z, _mm256_set1_ps(-1.9515295891e-4F), _mm256_set1_ps(8.3321608736e-3F));
+    ps = _mm256_fmadd_ps(z, ps, _mm256_set1_ps(-1.6666654611e-1F));
+    const __m256 sr = _mm256_fmadd_ps(_mm256_mul_ps(r, z), ps, r);
+    __m256 pc = _mm256_fmadd_ps(z, _mm256_set1_ps(2.443315711809948e-5F),
+                                _mm256_set1_ps(-1.388731625493765e-3F));
+    pc = _mm256_fmadd_ps(z, pc, _mm256_set1_ps(4.166664568298827e-2F));
+    const __m256 cr = _mm256_fmadd_ps(
+        _mm256_mul_ps(z, z), pc, _mm256_fnmadd_ps(_mm256_set1_ps(0.5F), z, _mm256_set1_ps(1.0F)));
+    const __m256i one = _mm256_set1_epi32(1);
+    const __m256i two = _mm256_set1_epi32(2);
+    const __m256 swap = _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(q, one), one));
+    const __m256 sinNeg = _mm256_castsi256_ps(_mm256_cmpeq_epi32(_mm256_and_si256(q, two), two));
+    const __m256 cosNeg = _mm256_castsi256_ps(
+        _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_add_epi32(q, one), two), two));
+    const __m256 signBit = _mm256_set1_ps(-0.0F);
+    const __m256 sq = _mm256_blendv_ps(sr, cr, swap);
+    const __m256 cq = _mm256_blendv_ps(cr, sr, swap);
+    s = _mm256_xor_ps(sq, _mm256_and_ps(sinNeg, signBit));
+    c = _mm256_xor_ps(cq, _mm256_and_ps(cosNeg, signBit));
+}
 #endif
 
 /// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n, rounded to float.

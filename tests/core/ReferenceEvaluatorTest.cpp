@@ -47,7 +47,8 @@ TEST(ReferenceEvaluator, AnalyticDerivativesMatchCentralDifferences) {
     // Central differences with h = 1e-3 m: truncation h^2/6 sum a k^3 < 1e-9 here, rounding
     // 1e-16 * |d| / h < 1e-12; 1e-8 leaves room for both.
     const double h = 1e-3;
-    for (const auto& [x0, z0, t] : {std::tuple{0.0, 0.0, 0.0}, {37.5, -12.0, 4.2}, {-250.0, 80.0, 1e3}}) {
+    for (const auto& [x0, z0, t] :
+         {std::tuple{0.0, 0.0, 0.0}, {37.5, -12.0, 4.2}, {-250.0, 80.0, 1e3}}) {
         const SurfaceSample s = evaluateReference(set.components, x0, z0, t);
         const SurfaceSample xp = evaluateReference(set.components, x0 + h, z0, t);
         const SurfaceSample xm = evaluateReference(set.components, x0 - h, z0, t);

@@ -56,8 +56,10 @@ TEST(SeaStateTable, MalformedCsvIsRejectedWithTheLine) {
     } catch (const std::invalid_argument& e) {
         EXPECT_NE(std::string(e.what()).find("line 2"), std::string::npos) << e.what();
     }
-    EXPECT_THROW(SeaStateTable::fromCsv(header + "1,a,0,5,1.2,6.0,0.2,24\n"), std::invalid_argument);
-    EXPECT_THROW(SeaStateTable::fromCsv(header + "1,a,0,inf,1.2,x,0.2,24\n"), std::invalid_argument);
+    EXPECT_THROW(SeaStateTable::fromCsv(header + "1,a,0,5,1.2,6.0,0.2,24\n"),
+                 std::invalid_argument);
+    EXPECT_THROW(SeaStateTable::fromCsv(header + "1,a,0,inf,1.2,x,0.2,24\n"),
+                 std::invalid_argument);
     EXPECT_THROW(SeaStateTable::fromCsv("u,v\n"), std::invalid_argument);
     EXPECT_NO_THROW(SeaStateTable::fromCsv("# comment\n" + header + "1,a,0,inf,1.2,6.0,0.2,24\n"));
 }

@@ -60,3 +60,29 @@ TEST(Sincos, ReductionsKeepTheAngle) {
     const double split = reduceTwoPi(productModTwoPi(a, t1) + productModTwoPi(a, t2));
     EXPECT_NEAR(std::sin(exact), std::sin(split), 1e-15);
 }
+
+#ifdef SEASTATE_HAVE_AVX2
+TEST(Sincos, EightFloatLanesMatchTheLibrary) {
+    // Reduction in double (exact to 1e-16), cephes float polynomials on |r| <= pi/4 (about one
+    // float ulp, 6e-8) and the rounding of r to float (3e-8 relative): 2e-7 bounds it.
+    std::mt19937_64 engine(11);
+    for (double range : {1.0, 1e3, 1e6}) {
+        std::uniform_real_distribution<double> uniform(-range, range);
+        for (int trial = 0; trial < 200; ++trial) {
+            double x[8];
+            for (double& v : x) {
+                v = uniform(engine);
+            }
+            __m256 s, c;
+            sincos8f(_mm256_loadu_pd(x), _mm256_loadu_pd(x + 4), s, c);
+            float sv[8], cv[8];
+            _mm256_storeu_ps(sv, s);
+            _mm256_storeu_ps(cv, c);
+            for (int l = 0; l < 8; ++l) {
+                EXPECT_NEAR(sv[l], std::sin(x[l]), 2e-7) << x[l];
+                EXPECT_NEAR(cv[l], std::cos(x[l]), 2e-7) << x[l];
+            }
+        }
+    }
+}
+#endif

@@ -15,7 +15,9 @@ namespace {
 double integral(const Spreading& d, double lo, double hi) {
     return integrate([&](double t) { return d.density(t); }, lo, hi, 1e-14);
 }
-double sum(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+double sum(const std::vector<double>& v) {
+    return std::accumulate(v.begin(), v.end(), 0.0);
+}
 } // namespace
 
 TEST(Spreading, IttcIntegratesToOneAndVanishesBehindTheWind) {

@@ -15,10 +15,11 @@ using namespace seastate::core;
 
 namespace {
 
-// Tolerances (the accuracy contract): the float tables and sums err by a few float ulps of each
-// term, about 4 * 6e-8 * sum(a) ~ 1e-6 m for this sea (sum(a) ~ 4 m), and slopes by the same
-// relative amount of sum(a k) ~ 1; the per-component phases are double, so neither grows with t
-// or with the distance from the origin. The bounds leave a factor of ten over that.
+// Tolerances (the accuracy contract of the fast paths). The float tables, sin/cos and sums err
+// by a few float ulps (6e-8) of each term: sum over 336 components of a ~ 4 m gives a bound of
+// ~4 * 6e-8 * 4 = 1e-6 m, and the slopes the same relative amount of sum(a k) ~ 1. The
+// per-component phases are double, so neither grows with t or with the distance from the
+// origin. Measured: at most 2e-6 m, 2e-7 rad, 3e-7 (printed below); the bounds are the spec's.
 constexpr double kDisplacementTolerance = 1e-5; // (m)
 constexpr double kNormalTolerance = 1e-4;       // (rad)
 constexpr double kJacobianTolerance = 1e-4;
