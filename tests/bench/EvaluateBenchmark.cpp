@@ -5,7 +5,7 @@
 // Counters: ms_min and ms_median (wall time per call: the machine is shared, the minimum is the
 // least disturbed call), and from ms_min: comp_pts_s (component-point evaluations per second),
 // x_reference (reference time for the same work / fast time; the reference runs on one thread
-// over a subset, best of three passes, scaled), pct_fma_peak (achieved float FLOP/s over the
+// over a subset, best of seven passes, scaled), pct_fma_peak (achieved float FLOP/s over the
 // FMA loop's on the same thread count; a grid field costs one FMA = 2 flops per
 // component-point).
 #include <seastate/core/ComponentSet.h>
@@ -122,9 +122,9 @@ struct Scene {
         for (std::uint8_t level : grid.vertexLevel()) {
             componentPoints += static_cast<double>(kept[level].size());
         }
-        // Reference on every 97th vertex, best of three passes, scaled to the whole grid.
+        // Reference on every 97th vertex, best of seven passes, scaled to the whole grid.
         double best = 1e30;
-        for (int pass = 0; pass < 3; ++pass) {
+        for (int pass = 0; pass < 7; ++pass) {
             std::size_t count = 0;
             const auto start = Clock::now();
             for (std::size_t v = 0; v < grid.vertexCount(); v += 97, ++count) {
@@ -140,7 +140,7 @@ struct Scene {
             pz.push_back(grid.restZ()[v] - 1e6);
         }
         best = 1e30;
-        for (int pass = 0; pass < 3; ++pass) {
+        for (int pass = 0; pass < 7; ++pass) {
             const auto start = Clock::now();
             for (std::size_t i = 0; i < px.size(); i += 10) {
                 benchmark::DoNotOptimize(evaluateReference(set.components, px[i], pz[i], 7.0));

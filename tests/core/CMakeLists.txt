@@ -11,9 +11,10 @@ add_executable(seastate_core_tests
   SpreadingTest.cpp
   SurfaceEvaluatorTest.cpp
   ViewGridTest.cpp
+  WorkerPoolTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
-# SincosTest checks an internal header of the evaluator.
+# SincosTest and WorkerPoolTest check internal headers of the evaluator.
 target_include_directories(seastate_core_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 seastate_configure_target(seastate_core_tests)
 gtest_discover_tests(seastate_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -257,6 +257,47 @@ TEST(SurfaceEvaluator, ThreadCountDoesNotChangeTheResult) {
     EXPECT_EQ(one.j, three.j);
 }
 
+TEST(SurfaceEvaluator, CachedTablesFollowChangedComponents) {
+    // The cos/sin tables are kept while k and theta stay the same: a changed sea (other wind
+    // direction, same component count; then another wind speed) must give what a fresh
+    // evaluator gives, bit for bit.
+    const ViewGrid grid = gridFor(tenMetreSea(), 32, 3, kFadingSpacing, 0.0, 0.0);
+    const std::size_t n = grid.vertexCount();
+    SurfaceEvaluator reused(EvaluatorParams{2, 1.0});
+    Fields scratch(n);
+    reused.evaluateGrid(tenMetreSea().components, grid, 1.0, kAllFields, scratch.output());
+    for (const auto& [speed, direction] : {std::pair{10.0, 0.6}, {13.0, 0.6}}) {
+        SeaParams p;
+        p.windSpeed = speed;
+        p.direction = direction;
+        const ComponentSet set = buildComponents(p);
+        Fields again(n), fresh(n);
+        reused.evaluateGrid(set.components, grid, 2.0, kAllFields, again.output());
+        SurfaceEvaluator(EvaluatorParams{2, 1.0})
+            .evaluateGrid(set.components, grid, 2.0, kAllFields, fresh.output());
+        EXPECT_EQ(again.dy, fresh.dy);
+        EXPECT_EQ(again.nx, fresh.nx);
+    }
+}
+
+TEST(SurfaceEvaluator, EigenProductsGiveTheSameSurface) {
+    const ComponentSet set = tenMetreSea();
+    const ViewGrid grid = gridFor(set, 32, 3, kFadingSpacing, -75.0, 410.0);
+    const std::size_t n = grid.vertexCount();
+    Fields hand(n), eigen(n);
+    SurfaceEvaluator(EvaluatorParams{2, 1.0, false})
+        .evaluateGrid(set.components, grid, 3e5, kAllFields, hand.output());
+    SurfaceEvaluator(EvaluatorParams{2, 1.0, true})
+        .evaluateGrid(set.components, grid, 3e5, kAllFields, eigen.output());
+    // The same float products summed in another order: within the float sum error (~1e-6).
+    for (std::size_t v = 0; v < n; ++v) {
+        EXPECT_NEAR(hand.dy[v], eigen.dy[v], 2e-6);
+        EXPECT_NEAR(hand.dx[v], eigen.dx[v], 2e-6);
+        EXPECT_NEAR(hand.nx[v], eigen.nx[v], 1e-6);
+        EXPECT_NEAR(hand.j[v], eigen.j[v], 1e-6);
+    }
+}
+
 TEST(SurfaceEvaluator, ChoppinessScalesTheHorizontalTerms) {
     const ComponentSet set = tenMetreSea();
     const double x[] = {3.0, -50.0, 1234.5};
