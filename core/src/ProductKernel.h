@@ -7,8 +7,17 @@
 
 namespace seastate::core::detail {
 
-/// C = A B. rows must be a multiple of 8; lda, ldc >= rows, ldb >= depth (floats). depth 0 gives
-/// C = 0. Uses the AVX2 kernel when the build has AVX2 and FMA, Eigen's product otherwise.
+/// Row counts passed to multiply must be multiples of this: the vector width in floats (16 with
+/// AVX-512 in -march=native builds, 8 otherwise).
+#if defined(__AVX512F__)
+inline constexpr int kProductRowMultiple = 16;
+#else
+inline constexpr int kProductRowMultiple = 8;
+#endif
+
+/// C = A B. rows must be a multiple of kProductRowMultiple; lda, ldc >= rows, ldb >= depth
+/// (floats). depth 0 gives C = 0. Uses the AVX-512 or AVX2 kernel when the build has it, Eigen's
+/// product otherwise.
 void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
               std::size_t ldc, int rows, int cols, int depth);
 

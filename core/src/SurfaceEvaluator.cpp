@@ -33,25 +33,29 @@ bool keptAtSpacing(double k, double spacing) {
 // Columns per item: enough for long product runs, few enough that two threads balance.
 constexpr int kItemColumns = 32;
 
-// Sum of x[0..n) in eight interleaved partial sums, so the compiler can use vector adds (a
-// single running sum is one long chain of dependent additions).
+// Sum of x[0..n) in eight interleaved partial sums (one vector), so the additions do not form
+// one long dependent chain.
 float sumFloats(const float* x, int n) {
-    float part[8] = {};
     int i = 0;
+    float sum = 0.0F;
+#ifdef SEASTATE_HAVE_AVX2
+    __m256 acc = _mm256_setzero_ps();
     for (; i + 8 <= n; i += 8) {
-        for (int l = 0; l < 8; ++l) {
-            part[l] += x[i + l];
-        }
+        acc = _mm256_add_ps(acc, _mm256_loadu_ps(x + i));
     }
+    float part[8];
+    _mm256_storeu_ps(part, acc);
+    sum = ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+#endif
     for (; i < n; ++i) {
-        part[0] += x[i];
+        sum += x[i];
     }
-    return ((part[0] + part[1]) + (part[2] + part[3])) +
-           ((part[4] + part[5]) + (part[6] + part[7]));
+    return sum;
 }
 
-std::size_t roundUp8(std::size_t n) {
-    return (n + 7) / 8 * 8;
+std::size_t roundUpRows(std::size_t n) {
+    const auto m = static_cast<std::size_t>(detail::kProductRowMultiple);
+    return (n + m - 1) / m * m;
 }
 
 // Writes the outputs of `count` vertices first + r step (step may be negative) from field sums
@@ -116,8 +120,8 @@ double componentLevelWeight(double k, int level, const std::vector<double>& leve
 
 /// The cos/sin tables of one block shape along its mirrored axis u: cos(ku u_r), sin(ku u_r)
 /// for the lower rows u_r = (r - (nu - 1)/2) s < 0, r < nu/2, padded with zero rows to a
-/// multiple of 8, column-major (rows x kAll). They do not depend on time or on the block's
-/// position, so they are kept until the components' k or theta change.
+/// multiple of kProductRowMultiple, column-major (rows x kAll). They do not depend on time or on
+/// the block's position, so they are kept until the components' k or theta change.
 struct UTable {
     bool uIsX = true;
     int nu = 0;
@@ -253,7 +257,7 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
             t.nu = b.nu;
             t.spacing = b.spacing;
             t.kAll = b.kAll;
-            t.rows = roundUp8(static_cast<std::size_t>(b.low));
+            t.rows = roundUpRows(static_cast<std::size_t>(b.low));
             t.offset =
                 tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
             b.table = static_cast<int>(tables.size());
