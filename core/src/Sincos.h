@@ -147,6 +147,22 @@ inline void sincos8f(__m256d lo, __m256d hi, __m256& s, __m256& c) {
 }
 #endif
 
+/// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n, in double.
+inline void sincosArray(const double* x, std::size_t n, double* s, double* c) {
+    std::size_t i = 0;
+#ifdef SEASTATE_HAVE_AVX2
+    for (; i + 4 <= n; i += 4) {
+        __m256d sv, cv;
+        sincos4(_mm256_loadu_pd(x + i), sv, cv);
+        _mm256_storeu_pd(s + i, sv);
+        _mm256_storeu_pd(c + i, cv);
+    }
+#endif
+    for (; i < n; ++i) {
+        sincos(x[i], s[i], c[i]);
+    }
+}
+
 /// s[i] = sin(x[i]), c[i] = cos(x[i]) for i < n, rounded to float.
 inline void sincosToFloat(const double* x, std::size_t n, float* s, float* c) {
     std::size_t i = 0;

@@ -344,10 +344,11 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
                                 detail::productModTwoPi(kv[c], b.vc) + prep.phaseAtT()[c]);
         ws.scratch[c] = kv[c] * v0 + ws.phase[c];
     }
+    detail::sincosArray(ws.scratch.data(), kAll, ws.sinZ.data(), ws.cosZ.data());
     for (int c = 0; c < kAll; ++c) {
-        detail::sincos(ws.scratch[c], ws.sinZ[c], ws.cosZ[c]);
-        detail::sincos(kv[c] * b.spacing, ws.sinStep[c], ws.cosStep[c]);
+        ws.scratch[c] = kv[c] * b.spacing;
     }
+    detail::sincosArray(ws.scratch.data(), kAll, ws.sinStep.data(), ws.cosStep.data());
 
     // Right-hand matrices: with zeta = kv v + psi, a cosine field has rows w cos(zeta) (A) and
     // w sin(zeta) (B), a sine field w sin(zeta) and -w cos(zeta); then for u = -+|u_r|
