@@ -4,9 +4,9 @@
 //
 // Counters: ms_min and ms_median (wall time per call: the machine is shared, the minimum is the
 // least disturbed call), and from ms_min: comp_pts_s (component-point evaluations per second),
-// x_reference (reference time for the same work / fast time; the reference runs on one thread
-// over a subset, best of seven passes, scaled), pct_fma_peak (achieved float FLOP/s over the
-// FMA loop's on the same thread count; a grid field costs one FMA = 2 flops per
+// x_reference (reference time for the same work / fast time; the reference runs on one thread,
+// one vertex at a time over a subset: median per-vertex time, scaled), pct_fma_peak (achieved float
+// FLOP/s over the FMA loop's on the same thread count; a grid field costs one FMA = 2 flops per
 // component-point).
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/ReferenceEvaluator.h>
@@ -122,33 +122,36 @@ struct Scene {
         for (std::uint8_t level : grid.vertexLevel()) {
             componentPoints += static_cast<double>(kept[level].size());
         }
-        // Reference on every 97th vertex, best of seven passes, scaled to the whole grid.
-        double best = 1e30;
-        for (int pass = 0; pass < 7; ++pass) {
-            std::size_t count = 0;
-            const auto start = Clock::now();
-            for (std::size_t v = 0; v < grid.vertexCount(); v += 97, ++count) {
+        // The reference, one vertex at a time (about 17 us each, short enough that few calls are
+        // preempted on the shared machine): the median per-vertex time times the vertex count.
+        std::vector<double> times;
+        for (int pass = 0; pass < 3; ++pass) {
+            for (std::size_t v = 0; v < grid.vertexCount(); v += 97) {
+                const auto start = Clock::now();
                 benchmark::DoNotOptimize(evaluateReference(kept[grid.vertexLevel()[v]],
                                                            grid.restX()[v], grid.restZ()[v], 7.0));
+                times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
             }
-            best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count() /
-                                      static_cast<double>(count));
         }
-        referenceFrameSeconds = best * static_cast<double>(grid.vertexCount());
+        referenceFrameSeconds = median(times) * static_cast<double>(grid.vertexCount());
         for (std::size_t v = 0; v < grid.vertexCount(); v += 10) {
             px.push_back(grid.restX()[v] + 1e6);
             pz.push_back(grid.restZ()[v] - 1e6);
         }
-        best = 1e30;
-        for (int pass = 0; pass < 7; ++pass) {
-            const auto start = Clock::now();
+        times.clear();
+        for (int pass = 0; pass < 3; ++pass) {
             for (std::size_t i = 0; i < px.size(); i += 10) {
+                const auto start = Clock::now();
                 benchmark::DoNotOptimize(evaluateReference(set.components, px[i], pz[i], 7.0));
+                times.push_back(std::chrono::duration<double>(Clock::now() - start).count());
             }
-            best = std::min(best, std::chrono::duration<double>(Clock::now() - start).count() /
-                                      static_cast<double>((px.size() + 9) / 10));
         }
-        referencePointSeconds = best;
+        referencePointSeconds = median(times);
+    }
+
+    static double median(std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return v[v.size() / 2];
     }
 
     static SeaParams seaParams() {

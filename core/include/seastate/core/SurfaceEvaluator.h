@@ -49,8 +49,9 @@ struct EvaluatorParams {
 double componentLevelWeight(double k, int level, const std::vector<double>& levelSpacings,
                             float fade);
 
-/// Evaluates a component set on a view grid or at arbitrary points. Keeps its work buffers
-/// between calls, so repeated calls with the same sizes allocate nothing.
+/// Evaluates a component set on a view grid or at arbitrary points. Keeps its work buffers and
+/// threads between calls, so repeated calls with the same sizes allocate nothing. One call at a
+/// time per evaluator (use one evaluator per calling thread).
 ///
 /// Precision: phases are split into a per-component part (time, w t mod 2 pi, k . origin), kept
 /// in double, and small origin-relative per-point parts; per-point sums are float. The result
