@@ -14,6 +14,11 @@ add_library(seastate_core
   src/SeaStateTable.cpp
   src/Spectrum.cpp
   src/Spreading.cpp
+  src/SurfaceEvaluator.cpp
+  src/SurfaceFields.cpp
+  src/PointKernel.cpp
+  src/ProductKernel.cpp
+  src/WorkerPool.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
   src/WindModel.cpp
@@ -25,4 +30,6 @@ add_library(SeaState::core ALIAS seastate_core)
 target_include_directories(seastate_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(seastate_core PUBLIC Eigen3::Eigen Threads::Threads)
+# The evaluator runs its own threads (WorkerPool); Eigen must not start any inside them.
+target_compile_definitions(seastate_core PRIVATE EIGEN_DONT_PARALLELIZE)
 seastate_configure_target(seastate_core)

@@ -7,3 +7,10 @@ seastate_configure_target(bench_grid)
 add_test(NAME bench_grid COMMAND bench_grid --benchmark_repetitions=5
                                             --benchmark_report_aggregates_only=true)
 set_tests_properties(bench_grid PROPERTIES LABELS bench)
+
+add_executable(bench_evaluate EvaluateBenchmark.cpp)
+target_link_libraries(bench_evaluate PRIVATE SeaState::core benchmark::benchmark Threads::Threads)
+seastate_configure_target(bench_evaluate)
+add_test(NAME bench.evaluate COMMAND bench_evaluate --benchmark_repetitions=3
+                                     --benchmark_report_aggregates_only=true)
+set_tests_properties(bench.evaluate PROPERTIES LABELS bench)

@@ -8,12 +8,17 @@ add_executable(seastate_core_tests
   ReferenceEvaluatorTest.cpp
   ScenarioTest.cpp
   SeaStateTableTest.cpp
+  SincosTest.cpp
   SpectrumTest.cpp
   SpreadingTest.cpp
+  SurfaceEvaluatorTest.cpp
   ViewGridTest.cpp
   WindModelTest.cpp
   WindScheduleTest.cpp
+  WorkerPoolTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
+# SincosTest and WorkerPoolTest check internal headers of the evaluator.
+target_include_directories(seastate_core_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
 seastate_configure_target(seastate_core_tests)
 gtest_discover_tests(seastate_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,536 @@
+// The fast evaluator: separable matrix products on the grid blocks (DESIGN.md section 5,
+// docs/evaluator.md), the anti-aliasing weights per level, and the point path's entry.
+#include "PointKernel.h"
+#include "ProductKernel.h"
+#include "Sincos.h"
+#include "SurfaceFields.h"
+#include "Validate.h"
+#include "WorkerPool.h"
+
+#include <seastate/core/Angles.h>
+#include <seastate/core/SurfaceEvaluator.h>
+
+#include <algorithm>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+#include <thread>
+
+namespace seastate::core {
+
+using detail::FieldSet;
+using detail::kFieldCount;
+using detail::kSineField;
+
+namespace {
+
+// Nyquist on a lattice of spacing s (m): the wavelength 2 pi / k must be at least 2 s, k s <= pi.
+// The 1e-12 is ViewGrid::levelsKept's: a wave of exactly two spacings stays kept.
+bool keptAtSpacing(double k, double spacing) {
+    return k * spacing <= kPi * (1.0 + 1e-12);
+}
+
+// Columns per item: enough for long product runs, few enough that two threads balance.
+constexpr int kItemColumns = 32;
+
+// Sum of x[0..n) in eight interleaved partial sums (one vector), so the additions do not form
+// one long dependent chain.
+float sumFloats(const float* x, int n) {
+    int i = 0;
+    float sum = 0.0F;
+#ifdef SEASTATE_HAVE_AVX2
+    __m256 acc = _mm256_setzero_ps();
+    for (; i + 8 <= n; i += 8) {
+        acc = _mm256_add_ps(acc, _mm256_loadu_ps(x + i));
+    }
+    float part[8];
+    _mm256_storeu_ps(part, acc);
+    sum = ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+#endif
+    for (; i < n; ++i) {
+        sum += x[i];
+    }
+    return sum;
+}
+
+std::size_t roundUpRows(std::size_t n) {
+    const auto m = static_cast<std::size_t>(detail::kProductRowMultiple);
+    return (n + m - 1) / m * m;
+}
+
+// Writes the outputs of `count` vertices first + r step (step may be negative) from field sums
+// f[id][r] (only the requested fields' rows are read).
+void writeRun(const float* const* f, int count, std::size_t first, std::ptrdiff_t step,
+              unsigned fields, const SurfaceOutput& out) {
+    using detail::kFieldDx, detail::kFieldDy, detail::kFieldDz, detail::kFieldXx, detail::kFieldXz,
+        detail::kFieldZz, detail::kFieldYx, detail::kFieldYz;
+    const auto at = [&](int r) { return static_cast<std::size_t>(first + r * step); };
+    if ((fields & kDisplacement) != 0U) {
+        for (int r = 0; r < count; ++r) {
+            out.dx[at(r)] = f[kFieldDx][r];
+            out.dy[at(r)] = f[kFieldDy][r];
+            out.dz[at(r)] = f[kFieldDz][r];
+        }
+    }
+    if ((fields & kJacobian) != 0U) {
+        for (int r = 0; r < count; ++r) {
+            const float xx = 1.0F + f[kFieldXx][r];
+            const float zz = 1.0F + f[kFieldZz][r];
+            const float xz = f[kFieldXz][r];
+            out.jacobian[at(r)] = xx * zz - xz * xz;
+        }
+    }
+    if ((fields & kNormals) != 0U) {
+        // As detail::writeOutputs: n = tz x tx, tx = (1 + Xx, Yx, Xz), tz = (Xz, Yz, 1 + Zz).
+        for (int r = 0; r < count; ++r) {
+            const float xx = 1.0F + f[kFieldXx][r];
+            const float zz = 1.0F + f[kFieldZz][r];
+            const float xz = f[kFieldXz][r];
+            const float yx = f[kFieldYx][r];
+            const float yz = f[kFieldYz][r];
+            const float n0 = yz * xz - zz * yx;
+            const float n1 = xx * zz - xz * xz;
+            const float n2 = xz * yx - yz * xx;
+            const float length2 = n0 * n0 + n1 * n1 + n2 * n2;
+            const float inv = length2 > 0.0F ? 1.0F / std::sqrt(length2) : 0.0F;
+            out.nx[at(r)] = n0 * inv;
+            out.ny[at(r)] = length2 > 0.0F ? n1 * inv : 1.0F;
+            out.nz[at(r)] = n2 * inv;
+        }
+    }
+}
+
+} // namespace
+
+double componentLevelWeight(double k, int level, const std::vector<double>& levelSpacings,
+                            float fade) {
+    const auto levels = static_cast<int>(levelSpacings.size());
+    if (level < 0 || level >= levels) {
+        throw std::invalid_argument("level must be in [0, " + std::to_string(levels - 1) +
+                                    "] (got " + std::to_string(level) + ")");
+    }
+    if (!keptAtSpacing(k, levelSpacings[level])) {
+        return 0.0;
+    }
+    if (level + 1 == levels || keptAtSpacing(k, levelSpacings[level + 1])) {
+        return 1.0;
+    }
+    return fade;
+}
+
+/// The cos/sin tables of one block shape along its mirrored axis u: cos(ku u_r), sin(ku u_r)
+/// for the lower rows u_r = (r - (nu - 1)/2) s < 0, r < nu/2, padded with zero rows to a
+/// multiple of kProductRowMultiple, column-major (rows x kAll). They do not depend on time or on
+/// the block's position, so they are kept until the components' k or theta change.
+struct UTable {
+    bool uIsX = true;
+    int nu = 0;
+    double spacing = 0.0;
+    int kAll = 0;
+    std::size_t rows = 0;
+    std::size_t offset = 0;
+    bool built = false;
+};
+
+/// One block as the kernels see it: the mirrored axis u (rows of the products) is the longer
+/// side; v (columns) is the other. Coordinates are relative to the block centre (uc, vc).
+struct BlockPlan {
+    std::size_t first = 0;
+    bool uIsX = true;
+    int nu = 0, nv = 0;
+    int low = 0;                             // rows below the centre, nu / 2
+    bool centre = false;                     // nu odd: the row u = 0 is its own mirror
+    std::ptrdiff_t strideU = 1, strideV = 1; // vertex index steps along u and v
+    double uc = 0.0, vc = 0.0, spacing = 0.0;
+    int kAll = 0;  // components this level keeps (a prefix of the sorted order)
+    int kKeep = 0; // of which the next coarser level keeps too (weight 1); the rest fade
+    int table = 0; // index into tables
+};
+
+struct Item {
+    int block = 0;
+    int v0 = 0, v1 = 0; // column range [v0, v1)
+};
+
+// Per-thread buffers of one item.
+struct Workspace {
+    std::vector<double> phase, cosZ, sinZ, cosStep, sinStep, scratch;
+    std::vector<float> cosV, sinV;
+    std::vector<float> aKeep, bKeep, aFade, bFade; // right-hand matrices, k x columns
+    std::vector<float> pKeep, qKeep, pFade, qFade; // products, rows x columns
+    std::vector<float> centreKeep, centreFade;     // the centre row: column sums of A
+    std::vector<float> low, high, fadeLow, fadeHigh;
+};
+
+struct SurfaceEvaluator::Impl {
+    int threads = 1;
+    double choppiness = 1.0;
+    bool eigenProducts = false;
+    std::unique_ptr<detail::WorkerPool> pool;
+    detail::PreparedComponents prep;
+    detail::PointScratch points;
+    std::vector<BlockPlan> plans;
+    std::vector<Item> items;
+    std::vector<UTable> tables;
+    std::size_t tableGeneration = 0;
+    std::vector<float> cosU, sinU;
+    std::vector<Workspace> workspaces;
+    std::vector<double> gridSpacings; // evaluateGrid's level spacings
+    std::vector<int> kept;
+
+    void plan(const std::vector<GridBlock>& blocks, const std::vector<double>& levelSpacings,
+              int fieldCount);
+    void buildTable(const UTable& table);
+    void evaluateItem(const Item& item, const FieldSet& set, const float* fade, unsigned fields,
+                      const SurfaceOutput& out, Workspace& ws);
+    void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
+                  std::size_t ldc, int rows, int cols, int depth) const {
+        if (eigenProducts) {
+            detail::multiplyEigen(a, lda, b, ldb, c, ldc, rows, cols, depth);
+        } else {
+            detail::multiply(a, lda, b, ldb, c, ldc, rows, cols, depth);
+        }
+    }
+};
+
+void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
+                                  const std::vector<double>& levelSpacings, int fieldCount) {
+    // Item widths whose column count (fields x width) fills the kernel's 6-column blocks.
+    const int multiple = 6 / std::gcd(fieldCount, 6);
+    const std::size_t n = prep.size();
+    const auto levels = static_cast<int>(levelSpacings.size());
+    // Components kept per level: a prefix of the order of increasing k.
+    kept.assign(static_cast<std::size_t>(levels), 0);
+    for (int level = 0; level < levels; ++level) {
+        int count = 0;
+        while (count < static_cast<int>(n) &&
+               keptAtSpacing(prep.k()[count], levelSpacings[level])) {
+            ++count;
+        }
+        kept[level] = count;
+    }
+    if (prep.generation() != tableGeneration) {
+        tables.clear();
+        tableGeneration = prep.generation();
+    }
+    plans.resize(blocks.size());
+    items.clear();
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+        const GridBlock& g = blocks[i];
+        if (g.level < 0 || g.level >= levels) {
+            throw std::invalid_argument("GridBlock::level must be in [0, " +
+                                        std::to_string(levels - 1) + "] (got " +
+                                        std::to_string(g.level) + ")");
+        }
+        if (g.nx < 0 || g.nz < 0) {
+            throw std::invalid_argument("GridBlock::nx and nz must be >= 0");
+        }
+        if (g.spacing != levelSpacings[g.level]) {
+            detail::fail("GridBlock::spacing", "the spacing of its level", g.spacing);
+        }
+        BlockPlan& b = plans[i];
+        b.first = g.firstVertex;
+        b.uIsX = g.nx >= g.nz;
+        b.nu = b.uIsX ? g.nx : g.nz;
+        b.nv = b.uIsX ? g.nz : g.nx;
+        b.low = b.nu / 2;
+        b.centre = b.nu % 2 == 1;
+        b.strideU = b.uIsX ? 1 : g.nx;
+        b.strideV = b.uIsX ? g.nx : 1;
+        const double cx = g.originX + 0.5 * (g.nx - 1) * g.spacing;
+        const double cz = g.originZ + 0.5 * (g.nz - 1) * g.spacing;
+        b.uc = b.uIsX ? cx : cz;
+        b.vc = b.uIsX ? cz : cx;
+        b.spacing = g.spacing;
+        b.kAll = kept[g.level];
+        b.kKeep = g.level + 1 < levels ? kept[g.level + 1] : b.kAll;
+        // Blocks of the same shape share one table (a ring's opposite sides, frame after frame).
+        const auto same = [&](const UTable& t) {
+            return t.uIsX == b.uIsX && t.nu == b.nu && t.spacing == b.spacing && t.kAll == b.kAll;
+        };
+        const auto found = std::find_if(tables.begin(), tables.end(), same);
+        if (found != tables.end()) {
+            b.table = static_cast<int>(found - tables.begin());
+        } else {
+            UTable t;
+            t.uIsX = b.uIsX;
+            t.nu = b.nu;
+            t.spacing = b.spacing;
+            t.kAll = b.kAll;
+            t.rows = roundUpRows(static_cast<std::size_t>(b.low));
+            t.offset =
+                tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
+            b.table = static_cast<int>(tables.size());
+            tables.push_back(t);
+        }
+        // Split the columns into equal items of at most kItemColumns.
+        const int parts = std::max(1, (b.nv + kItemColumns - 1) / kItemColumns);
+        const int width =
+            std::min(b.nv, ((b.nv + parts - 1) / parts + multiple - 1) / multiple * multiple);
+        for (int v0 = 0; v0 < b.nv; v0 += width) {
+            items.push_back({static_cast<int>(i), v0, std::min(b.nv, v0 + width)});
+        }
+    }
+    const std::size_t size =
+        tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
+    cosU.resize(size);
+    sinU.resize(size);
+}
+
+void SurfaceEvaluator::Impl::buildTable(const UTable& t) {
+    const double* ku = t.uIsX ? prep.kx().data() : prep.kz().data();
+    const int low = t.nu / 2;
+    double arg[64];
+    for (int c = 0; c < t.kAll; ++c) {
+        float* cu = cosU.data() + t.offset + static_cast<std::size_t>(c) * t.rows;
+        float* su = sinU.data() + t.offset + static_cast<std::size_t>(c) * t.rows;
+        for (int r0 = 0; r0 < low; r0 += 64) {
+            const int count = std::min(64, low - r0);
+            for (int r = 0; r < count; ++r) {
+                arg[r] = ku[c] * ((r0 + r - 0.5 * (t.nu - 1)) * t.spacing);
+            }
+            detail::sincosToFloat(arg, static_cast<std::size_t>(count), su + r0, cu + r0);
+        }
+        std::fill(cu + low, cu + t.rows, 0.0F);
+        std::fill(su + low, su + t.rows, 0.0F);
+    }
+}
+
+void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set, const float* fade,
+                                          unsigned fields, const SurfaceOutput& out,
+                                          Workspace& ws) {
+    const BlockPlan& b = plans[item.block];
+    const UTable& table = tables[b.table];
+    const int columns = item.v1 - item.v0;
+    const int nf = set.count;
+    const int kAll = b.kAll, kKeep = b.kKeep, kFade = b.kAll - b.kKeep;
+    const std::size_t n = prep.size();
+    const std::size_t cols = static_cast<std::size_t>(nf) * columns;
+    const std::size_t rows = table.rows;
+    const double* ku = b.uIsX ? prep.kx().data() : prep.kz().data();
+    const double* kv = b.uIsX ? prep.kz().data() : prep.kx().data();
+    const float* weight = prep.weightFloat().data();
+
+    ws.phase.resize(kAll);
+    ws.cosZ.resize(kAll);
+    ws.sinZ.resize(kAll);
+    ws.cosStep.resize(kAll);
+    ws.sinStep.resize(kAll);
+    ws.scratch.resize(kAll);
+    ws.cosV.resize(kAll);
+    ws.sinV.resize(kAll);
+    ws.aKeep.resize(kKeep * cols);
+    ws.bKeep.resize(kKeep * cols);
+    ws.aFade.resize(kFade * cols);
+    ws.bFade.resize(kFade * cols);
+    ws.pKeep.resize(rows * cols);
+    ws.qKeep.resize(rows * cols);
+    ws.pFade.resize(rows * cols);
+    ws.qFade.resize(rows * cols);
+    ws.centreKeep.resize(cols);
+    ws.centreFade.resize(cols);
+    ws.low.resize(static_cast<std::size_t>(kFieldCount) * b.low);
+    ws.high.resize(static_cast<std::size_t>(kFieldCount) * b.low);
+    ws.fadeLow.resize(b.low);
+    ws.fadeHigh.resize(b.low);
+
+    // Per component: psi = k . centre + phi - w t mod 2 pi in double (DESIGN.md section 5), the
+    // angle zeta = kv v + psi of the first column and its step kv s per column. Columns advance
+    // by rotation in double: after at most kItemColumns steps the error is ~1e-14 rad.
+    const double v0 = (item.v0 - 0.5 * (b.nv - 1)) * b.spacing;
+    for (int c = 0; c < kAll; ++c) {
+        ws.phase[c] =
+            detail::reduceTwoPi(detail::productModTwoPi(ku[c], b.uc) +
+                                detail::productModTwoPi(kv[c], b.vc) + prep.phaseAtT()[c]);
+        ws.scratch[c] = kv[c] * v0 + ws.phase[c];
+    }
+    detail::sincosArray(ws.scratch.data(), kAll, ws.sinZ.data(), ws.cosZ.data());
+    for (int c = 0; c < kAll; ++c) {
+        ws.scratch[c] = kv[c] * b.spacing;
+    }
+    detail::sincosArray(ws.scratch.data(), kAll, ws.sinStep.data(), ws.cosStep.data());
+
+    // Right-hand matrices: with zeta = kv v + psi, a cosine field has rows w cos(zeta) (A) and
+    // w sin(zeta) (B), a sine field w sin(zeta) and -w cos(zeta); then for u = -+|u_r|
+    // field = P -+ Q with P = cos(ku u_r) A, Q = sin(ku u_r) B (u_r < 0 in the tables).
+    for (int j = 0; j < columns; ++j) {
+        for (int c = 0; c < kAll; ++c) {
+            ws.cosV[c] = static_cast<float>(ws.cosZ[c]);
+            ws.sinV[c] = static_cast<float>(ws.sinZ[c]);
+            const double cz = ws.cosZ[c] * ws.cosStep[c] - ws.sinZ[c] * ws.sinStep[c];
+            ws.sinZ[c] = ws.sinZ[c] * ws.cosStep[c] + ws.cosZ[c] * ws.sinStep[c];
+            ws.cosZ[c] = cz;
+        }
+        for (int s = 0; s < nf; ++s) {
+            const int id = set.ids[s];
+            const float* w = weight + id * n;
+            const float* first = kSineField[id] ? ws.sinV.data() : ws.cosV.data();
+            const float* second = kSineField[id] ? ws.cosV.data() : ws.sinV.data();
+            const float sign = kSineField[id] ? -1.0F : 1.0F;
+            const std::size_t col = static_cast<std::size_t>(s) * columns + j;
+            float* ak = ws.aKeep.data() + col * kKeep;
+            float* bk = ws.bKeep.data() + col * kKeep;
+            for (int c = 0; c < kKeep; ++c) {
+                ak[c] = w[c] * first[c];
+                bk[c] = sign * w[c] * second[c];
+            }
+            ws.centreKeep[col] = b.centre ? sumFloats(ak, kKeep) : 0.0F;
+            float* af = ws.aFade.data() + col * kFade;
+            float* bf = ws.bFade.data() + col * kFade;
+            for (int c = 0; c < kFade; ++c) {
+                af[c] = w[kKeep + c] * first[kKeep + c];
+                bf[c] = sign * w[kKeep + c] * second[kKeep + c];
+            }
+            ws.centreFade[col] = b.centre ? sumFloats(af, kFade) : 0.0F;
+        }
+    }
+
+    const float* cu = cosU.data() + table.offset;
+    const float* su = sinU.data() + table.offset;
+    const auto irows = static_cast<int>(rows);
+    const auto icols = static_cast<int>(cols);
+    multiply(cu, rows, ws.aKeep.data(), kKeep, ws.pKeep.data(), rows, irows, icols, kKeep);
+    multiply(su, rows, ws.bKeep.data(), kKeep, ws.qKeep.data(), rows, irows, icols, kKeep);
+    if (kFade > 0) {
+        multiply(cu + rows * kKeep, rows, ws.aFade.data(), kFade, ws.pFade.data(), rows, irows,
+                 icols, kFade);
+        multiply(su + rows * kKeep, rows, ws.bFade.data(), kFade, ws.qFade.data(), rows, irows,
+                 icols, kFade);
+    }
+
+    // Combine the halves (and the faded part) and write each column's vertices.
+    const int low = b.low;
+    const std::ptrdiff_t su_ = b.strideU;
+    for (int j = 0; j < columns; ++j) {
+        const std::size_t base = b.first + static_cast<std::size_t>(item.v0 + j) * b.strideV;
+        const std::size_t top = base + static_cast<std::size_t>(b.nu - 1) * su_;
+        if (kFade > 0) {
+            for (int r = 0; r < low; ++r) {
+                ws.fadeLow[r] = fade[base + r * su_];
+                ws.fadeHigh[r] = fade[top - r * su_];
+            }
+        }
+        const float* lowRows[kFieldCount] = {};
+        const float* highRows[kFieldCount] = {};
+        float centre[kFieldCount] = {};
+        for (int s = 0; s < nf; ++s) {
+            const int id = set.ids[s];
+            const std::size_t col = static_cast<std::size_t>(s) * columns + j;
+            const float* p = ws.pKeep.data() + col * rows;
+            const float* q = ws.qKeep.data() + col * rows;
+            float* lo = ws.low.data() + static_cast<std::size_t>(id) * low;
+            float* hi = ws.high.data() + static_cast<std::size_t>(id) * low;
+            if (kFade > 0) {
+                const float* pf = ws.pFade.data() + col * rows;
+                const float* qf = ws.qFade.data() + col * rows;
+                for (int r = 0; r < low; ++r) {
+                    lo[r] = p[r] - q[r] + ws.fadeLow[r] * (pf[r] - qf[r]);
+                    hi[r] = p[r] + q[r] + ws.fadeHigh[r] * (pf[r] + qf[r]);
+                }
+            } else {
+                for (int r = 0; r < low; ++r) {
+                    lo[r] = p[r] - q[r];
+                    hi[r] = p[r] + q[r];
+                }
+            }
+            lowRows[id] = lo;
+            highRows[id] = hi;
+            centre[id] = ws.centreKeep[col];
+            if (kFade > 0 && b.centre) {
+                centre[id] += fade[base + low * su_] * ws.centreFade[col];
+            }
+        }
+        writeRun(lowRows, low, base, su_, fields, out);
+        writeRun(highRows, low, top, -su_, fields, out);
+        if (b.centre) {
+            detail::writeOutputs(centre, base + low * su_, fields, out);
+        }
+    }
+}
+
+SurfaceEvaluator::SurfaceEvaluator(const EvaluatorParams& params)
+    : m_impl(std::make_unique<Impl>()) {
+    detail::requireInRange("EvaluatorParams::threads", params.threads, 0.0, 256.0, "in [0, 256]");
+    detail::requireInRange("EvaluatorParams::choppiness", params.choppiness, 0.0, 10.0,
+                           "in [0, 10]");
+    const unsigned hardware = std::thread::hardware_concurrency();
+    m_impl->threads =
+        params.threads > 0 ? params.threads : static_cast<int>(std::max(1U, hardware));
+    m_impl->choppiness = params.choppiness;
+    m_impl->eigenProducts = params.eigenProducts;
+    m_impl->workspaces.resize(m_impl->threads);
+    m_impl->pool = std::make_unique<detail::WorkerPool>(m_impl->threads);
+}
+
+SurfaceEvaluator::~SurfaceEvaluator() = default;
+SurfaceEvaluator::SurfaceEvaluator(SurfaceEvaluator&&) noexcept = default;
+SurfaceEvaluator& SurfaceEvaluator::operator=(SurfaceEvaluator&&) noexcept = default;
+
+int SurfaceEvaluator::threads() const {
+    return m_impl->threads;
+}
+
+void SurfaceEvaluator::evaluateGrid(const std::vector<WaveComponent>& components,
+                                    const ViewGrid& grid, double t, unsigned fields,
+                                    const SurfaceOutput& out) {
+    std::vector<double>& spacings = m_impl->gridSpacings;
+    spacings.resize(grid.params().levels);
+    for (int level = 0; level < grid.params().levels; ++level) {
+        spacings[level] = grid.levelSpacing(level);
+    }
+    evaluateBlocks(components, grid.blocks(), grid.fade().empty() ? nullptr : grid.fade().data(),
+                   spacings, t, fields, out);
+}
+
+void SurfaceEvaluator::evaluateBlocks(const std::vector<WaveComponent>& components,
+                                      const std::vector<GridBlock>& blocks, const float* fade,
+                                      const std::vector<double>& levelSpacings, double t,
+                                      unsigned fields, const SurfaceOutput& out) {
+    detail::checkOutput(fields, out);
+    detail::requireFinite("t", t);
+    if (levelSpacings.empty()) {
+        throw std::invalid_argument("levelSpacings must hold at least one level");
+    }
+    if (fade == nullptr && levelSpacings.size() > 1) {
+        throw std::invalid_argument("fade must not be null when there is more than one level");
+    }
+    const FieldSet set = detail::activeFields(fields);
+    if (set.count == 0) {
+        return;
+    }
+    Impl& impl = *m_impl;
+    impl.prep.prepare(components, t, impl.choppiness);
+    impl.plan(blocks, levelSpacings, set.count);
+    // Tables only change with the components' k and theta (a wind change), not per frame.
+    if (std::any_of(impl.tables.begin(), impl.tables.end(),
+                    [](const UTable& table) { return !table.built; })) {
+        auto build = [&impl](std::size_t i, int) {
+            if (!impl.tables[i].built) {
+                impl.buildTable(impl.tables[i]);
+            }
+        };
+        impl.pool->run(impl.tables.size(), build);
+        for (UTable& table : impl.tables) {
+            table.built = true;
+        }
+    }
+    auto evaluate = [&](std::size_t i, int slot) {
+        impl.evaluateItem(impl.items[i], set, fade, fields, out, impl.workspaces[slot]);
+    };
+    impl.pool->run(impl.items.size(), evaluate);
+}
+
+void SurfaceEvaluator::evaluatePoints(const std::vector<WaveComponent>& components,
+                                      const double* x0, const double* z0, std::size_t count,
+                                      double t, unsigned fields, const SurfaceOutput& out) {
+    detail::checkOutput(fields, out);
+    detail::requireFinite("t", t);
+    if (count > 0 && (x0 == nullptr || z0 == nullptr)) {
+        throw std::invalid_argument("x0 and z0 must not be null when count > 0");
+    }
+    Impl& impl = *m_impl;
+    impl.prep.prepare(components, t, impl.choppiness);
+    detail::evaluatePointsKernel(impl.prep, impl.points, x0, z0, count, fields, *impl.pool, out);
+}
+
+} // namespace seastate::core
