@@ -105,7 +105,7 @@ TEST(SpectrumCommand, JonswapAndCalmSea) {
 TEST(ProbeCommand, CsvMatchesTheReferenceEvaluator) {
     const test::CliResult r =
         runCli(seastateExecutable(), {"probe", "--wind", "9", "--x0", "12", "--z0", "-3", "--t0",
-                                      "100", "--duration", "2", "--dt", "0.5"});
+                                      "100", "--duration", "2", "--dt", "0.5", "--reference"});
     ASSERT_EQ(r.status, 0) << r.err;
     core::SeaParams p;
     p.windSpeed = 9.0;
