@@ -128,7 +128,7 @@ public:
 
     const json& object(const json& value, const std::string& path) const {
         if (!value.is_object()) {
-            fail(path.empty() ? std::string() : path, "an object", value);
+            fail(path, "an object", value);
         }
         return value;
     }
@@ -190,9 +190,7 @@ public:
         }
         if (root.contains("seed")) {
             const json& seed = root["seed"];
-            if (!seed.is_number_integer() ||
-                (seed.is_number_integer() && !seed.is_number_unsigned() &&
-                 seed.get<long long>() < 0)) {
+            if (!seed.is_number_unsigned()) { // JSON integers >= 0 parse as unsigned
                 fail("seed", "an integer in [0, 18446744073709551615]", seed);
             }
             s.seed = seed.get<std::uint64_t>();
