@@ -152,8 +152,50 @@ struct Item {
     int v0 = 0, v1 = 0; // column range [v0, v1)
 };
 
+// Buffer sizes one item needs (floats or doubles).
+struct ItemSize {
+    std::size_t components = 0, keep = 0, fade = 0, products = 0, columns = 0, low = 0;
+    void maximise(const ItemSize& o) {
+        components = std::max(components, o.components);
+        keep = std::max(keep, o.keep);
+        fade = std::max(fade, o.fade);
+        products = std::max(products, o.products);
+        columns = std::max(columns, o.columns);
+        low = std::max(low, o.low);
+    }
+};
+
 // Per-thread buffers of one item.
 struct Workspace {
+    // Grows the buffers to `size`; called for the largest item before a frame's items run, so
+    // no thread allocates while the frame runs.
+    void fit(const ItemSize& size) {
+        for (auto* v : {&phase, &cosZ, &sinZ, &cosStep, &sinStep, &scratch}) {
+            v->resize(std::max(v->size(), size.components));
+        }
+        for (auto* v : {&cosV, &sinV}) {
+            v->resize(std::max(v->size(), size.components));
+        }
+        for (auto* v : {&aKeep, &bKeep}) {
+            v->resize(std::max(v->size(), size.keep));
+        }
+        for (auto* v : {&aFade, &bFade}) {
+            v->resize(std::max(v->size(), size.fade));
+        }
+        for (auto* v : {&pKeep, &qKeep, &pFade, &qFade}) {
+            v->resize(std::max(v->size(), size.products));
+        }
+        for (auto* v : {&centreKeep, &centreFade}) {
+            v->resize(std::max(v->size(), size.columns));
+        }
+        for (auto* v : {&low, &high}) {
+            v->resize(std::max(v->size(), kFieldCount * size.low));
+        }
+        for (auto* v : {&fadeLow, &fadeHigh}) {
+            v->resize(std::max(v->size(), size.low));
+        }
+    }
+
     std::vector<double> phase, cosZ, sinZ, cosStep, sinStep, scratch;
     std::vector<float> cosV, sinV;
     std::vector<float> aKeep, bKeep, aFade, bFade; // right-hand matrices, k x columns
@@ -181,6 +223,7 @@ struct SurfaceEvaluator::Impl {
     void plan(const std::vector<GridBlock>& blocks, const std::vector<double>& levelSpacings,
               int fieldCount);
     void buildTable(const UTable& table);
+    ItemSize itemSize(const Item& item, int fieldCount) const;
     void evaluateItem(const Item& item, const FieldSet& set, const float* fade, unsigned fields,
                       const SurfaceOutput& out, Workspace& ws);
     void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
@@ -277,6 +320,19 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
     sinU.resize(size);
 }
 
+ItemSize SurfaceEvaluator::Impl::itemSize(const Item& item, int fieldCount) const {
+    const BlockPlan& b = plans[item.block];
+    const std::size_t cols = static_cast<std::size_t>(fieldCount) * (item.v1 - item.v0);
+    ItemSize size;
+    size.components = b.kAll;
+    size.keep = b.kKeep * cols;
+    size.fade = (b.kAll - b.kKeep) * cols;
+    size.products = tables[b.table].rows * cols;
+    size.columns = cols;
+    size.low = b.low;
+    return size;
+}
+
 void SurfaceEvaluator::Impl::buildTable(const UTable& t) {
     const double* ku = t.uIsX ? prep.kx().data() : prep.kz().data();
     const int low = t.nu / 2;
@@ -311,28 +367,7 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
     const double* kv = b.uIsX ? prep.kz().data() : prep.kx().data();
     const float* weight = prep.weightFloat().data();
 
-    ws.phase.resize(kAll);
-    ws.cosZ.resize(kAll);
-    ws.sinZ.resize(kAll);
-    ws.cosStep.resize(kAll);
-    ws.sinStep.resize(kAll);
-    ws.scratch.resize(kAll);
-    ws.cosV.resize(kAll);
-    ws.sinV.resize(kAll);
-    ws.aKeep.resize(kKeep * cols);
-    ws.bKeep.resize(kKeep * cols);
-    ws.aFade.resize(kFade * cols);
-    ws.bFade.resize(kFade * cols);
-    ws.pKeep.resize(rows * cols);
-    ws.qKeep.resize(rows * cols);
-    ws.pFade.resize(rows * cols);
-    ws.qFade.resize(rows * cols);
-    ws.centreKeep.resize(cols);
-    ws.centreFade.resize(cols);
-    ws.low.resize(static_cast<std::size_t>(kFieldCount) * b.low);
-    ws.high.resize(static_cast<std::size_t>(kFieldCount) * b.low);
-    ws.fadeLow.resize(b.low);
-    ws.fadeHigh.resize(b.low);
+    ws.fit(itemSize(item, nf));
 
     // Per component: psi = k . centre + phi - w t mod 2 pi in double (DESIGN.md section 5), the
     // angle zeta = kv v + psi of the first column and its step kv s per column. Columns advance
@@ -513,6 +548,13 @@ void SurfaceEvaluator::evaluateBlocks(const std::vector<WaveComponent>& componen
         for (UTable& table : impl.tables) {
             table.built = true;
         }
+    }
+    ItemSize largest;
+    for (const Item& item : impl.items) {
+        largest.maximise(impl.itemSize(item, set.count));
+    }
+    for (Workspace& ws : impl.workspaces) {
+        ws.fit(largest);
     }
     auto evaluate = [&](std::size_t i, int slot) {
         impl.evaluateItem(impl.items[i], set, fade, fields, out, impl.workspaces[slot]);
