@@ -316,6 +316,17 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
     }
     const std::size_t size =
         tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
+    // Largest items first, so the last items the threads pick up are small ones and they finish
+    // together (longest-processing-time-first).
+    // (std::sort, not stable_sort: the latter may allocate a buffer; ties go by position.)
+    const auto work = [&](const Item& i) {
+        const BlockPlan& p = plans[i.block];
+        return static_cast<long>(p.low + 1) * p.kAll * (i.v1 - i.v0);
+    };
+    std::sort(items.begin(), items.end(), [&](const Item& a, const Item& b) {
+        const long wa = work(a), wb = work(b);
+        return wa != wb ? wa > wb : (a.block != b.block ? a.block < b.block : a.v0 < b.v0);
+    });
     cosU.resize(size);
     sinU.resize(size);
 }
