@@ -12,7 +12,7 @@ namespace seastate::core {
 /// Parameters of the view grid. Plain values; ViewGrid's constructor validates them.
 struct ViewGridParams {
     int cellsPerLevel = 128; ///< M, cells along each side of a level; even, in [8, 4096]
-    int levels = 3;          ///< L, in [1, 16]
+    int levels = 3;          ///< L, in [1, 16]; M and L together give at most 2^25 vertices
     double spacing =
         0.0;            ///< finest spacing d (m), in [1e-3, 1e4]; 0 = automatic (automaticSpacing)
     double viewX = 0.0; ///< viewpoint x (m), |viewX| <= 1e9
@@ -71,14 +71,20 @@ struct GridBlock {
 /// level, where the fade is 0, so each component's weight is continuous over the whole sea.
 /// levelsKept() applies the rule.
 ///
-/// Immutable; rebuild (cheaply, well under a millisecond for 128 x 3) when isCurrentFor() says the
-/// viewpoint has moved to another snapped position.
+/// Rebuild when isCurrentFor() says the viewpoint has moved to another snapped position; only
+/// rebuild() changes a grid. Building 128 x 3 costs 0.2-0.4 ms when rebuild() reuses the arrays;
+/// a fresh grid may also pay for first-touching ~2 MB of new pages (docs/grid.md).
 class ViewGrid {
 public:
     /// wMax (rad/s) and gravity (m/s^2) give the automatic spacing when params.spacing is 0 and
     /// are not used otherwise. Throws std::invalid_argument naming the parameter when one is out
     /// of range.
     ViewGrid(const ViewGridParams& params, double wMax, double gravity);
+
+    /// Makes this grid equal to ViewGrid(params, wMax, gravity), reusing its arrays' storage (no
+    /// allocation when M and L are unchanged). Throws like the constructor, leaving the grid as
+    /// it was.
+    void rebuild(const ViewGridParams& params, double wMax, double gravity);
 
     const ViewGridParams& params() const { return m_params; }
     /// The finest spacing actually used (m).
@@ -100,7 +106,8 @@ public:
     int fadeBandCells() const { return m_fadeBand; }
 
     /// Whether a grid built for the viewpoint (viewX, viewZ) (m) would equal this one (same snapped
-    /// origins on every level); rebuild when it returns false.
+    /// origins on every level); rebuild when it returns false. Allocation-free: call it every
+    /// frame. False for a viewpoint the constructor would reject.
     bool isCurrentFor(double viewX, double viewZ) const;
 
     std::size_t vertexCount() const { return m_restX.size(); }
