@@ -55,7 +55,7 @@ double componentLevelWeight(double k, int level, const std::vector<double>& leve
 ///
 /// Precision: phases are split into a per-component part (time, w t mod 2 pi, k . origin), kept
 /// in double, and small origin-relative per-point parts; per-point sums are float. The result
-/// matches evaluateReference to about 1e-6 m for any t and any viewpoint (see docs/evaluator.md).
+/// matches evaluateReference to a few 1e-6 m for any t and any viewpoint (docs/evaluator.md).
 class SurfaceEvaluator {
 public:
     /// Throws std::invalid_argument naming the parameter when one is out of range.
