@@ -58,45 +58,76 @@ std::size_t roundUpRows(std::size_t n) {
     return (n + m - 1) / m * m;
 }
 
-// Writes the outputs of `count` vertices first + r step (step may be negative) from field sums
-// f[id][r] (only the requested fields' rows are read).
-void writeRun(const float* const* f, int count, std::size_t first, std::ptrdiff_t step,
-              unsigned fields, const SurfaceOutput& out) {
+// Writes the outputs of `count` vertices at(r) from field sums f[id][r] (only the requested
+// fields' rows are read). A template on the index map so that the contiguous runs (at(r) =
+// first +- r) compile to vector loops.
+template <typename At>
+void writeRunAt(const float* const* f, int count, At at, unsigned fields,
+                const SurfaceOutput& out) {
     using detail::kFieldDx, detail::kFieldDy, detail::kFieldDz, detail::kFieldXx, detail::kFieldXz,
         detail::kFieldZz, detail::kFieldYx, detail::kFieldYz;
-    const auto at = [&](int r) { return static_cast<std::size_t>(first + r * step); };
     if ((fields & kDisplacement) != 0U) {
+        float* __restrict dx = out.dx;
+        float* __restrict dy = out.dy;
+        float* __restrict dz = out.dz;
+        const float* fx = f[kFieldDx];
+        const float* fy = f[kFieldDy];
+        const float* fz = f[kFieldDz];
         for (int r = 0; r < count; ++r) {
-            out.dx[at(r)] = f[kFieldDx][r];
-            out.dy[at(r)] = f[kFieldDy][r];
-            out.dz[at(r)] = f[kFieldDz][r];
+            dx[at(r)] = fx[r];
+            dy[at(r)] = fy[r];
+            dz[at(r)] = fz[r];
         }
     }
+    if ((fields & (kNormals | kJacobian)) == 0U) {
+        return;
+    }
+    const float* fxx = f[kFieldXx];
+    const float* fzz = f[kFieldZz];
+    const float* fxz = f[kFieldXz];
     if ((fields & kJacobian) != 0U) {
+        float* __restrict jacobian = out.jacobian;
         for (int r = 0; r < count; ++r) {
-            const float xx = 1.0F + f[kFieldXx][r];
-            const float zz = 1.0F + f[kFieldZz][r];
-            const float xz = f[kFieldXz][r];
-            out.jacobian[at(r)] = xx * zz - xz * xz;
+            const float xx = 1.0F + fxx[r];
+            const float zz = 1.0F + fzz[r];
+            jacobian[at(r)] = xx * zz - fxz[r] * fxz[r];
         }
     }
     if ((fields & kNormals) != 0U) {
         // As detail::writeOutputs: n = tz x tx, tx = (1 + Xx, Yx, Xz), tz = (Xz, Yz, 1 + Zz).
+        const float* fyx = f[kFieldYx];
+        const float* fyz = f[kFieldYz];
+        float* __restrict nx = out.nx;
+        float* __restrict ny = out.ny;
+        float* __restrict nz = out.nz;
         for (int r = 0; r < count; ++r) {
-            const float xx = 1.0F + f[kFieldXx][r];
-            const float zz = 1.0F + f[kFieldZz][r];
-            const float xz = f[kFieldXz][r];
-            const float yx = f[kFieldYx][r];
-            const float yz = f[kFieldYz][r];
-            const float n0 = yz * xz - zz * yx;
+            const float xx = 1.0F + fxx[r];
+            const float zz = 1.0F + fzz[r];
+            const float xz = fxz[r];
+            const float n0 = fyz[r] * xz - zz * fyx[r];
             const float n1 = xx * zz - xz * xz;
-            const float n2 = xz * yx - yz * xx;
+            const float n2 = xz * fyx[r] - fyz[r] * xx;
             const float length2 = n0 * n0 + n1 * n1 + n2 * n2;
             const float inv = length2 > 0.0F ? 1.0F / std::sqrt(length2) : 0.0F;
-            out.nx[at(r)] = n0 * inv;
-            out.ny[at(r)] = length2 > 0.0F ? n1 * inv : 1.0F;
-            out.nz[at(r)] = n2 * inv;
+            nx[at(r)] = n0 * inv;
+            ny[at(r)] = length2 > 0.0F ? n1 * inv : 1.0F;
+            nz[at(r)] = n2 * inv;
         }
+    }
+}
+
+// Writes the outputs of `count` vertices first + r step (step may be negative).
+void writeRun(const float* const* f, int count, std::size_t first, std::ptrdiff_t step,
+              unsigned fields, const SurfaceOutput& out) {
+    if (step == 1) {
+        writeRunAt(
+            f, count, [first](int r) { return first + r; }, fields, out);
+    } else if (step == -1) {
+        writeRunAt(
+            f, count, [first](int r) { return first - r; }, fields, out);
+    } else {
+        writeRunAt(
+            f, count, [first, step](int r) { return first + r * step; }, fields, out);
     }
 }
 
