@@ -1,0 +1,22 @@
+# seastate_vis: VTK data sets of SeaState's sea (surface poly data, component points) and the
+# ParaView export (.vtp/.pvd series, CSV tables). Depends on core and VTK; no Qt.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  CommonCore
+  CommonDataModel
+  CommonExecutionModel
+  IOCore
+  IOXML
+  IOXMLParser
+)
+
+add_library(seastate_vis
+  src/SurfaceArrays.cpp
+  src/SurfacePolyData.cpp
+)
+add_library(SeaState::vis ALIAS seastate_vis)
+target_include_directories(seastate_vis PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
+target_link_libraries(seastate_vis PUBLIC SeaState::core ${VTK_LIBRARIES})
+target_compile_definitions(seastate_vis PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
+vtk_module_autoinit(TARGETS seastate_vis MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_vis)
