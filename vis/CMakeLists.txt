@@ -10,6 +10,13 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 )
 
 add_library(seastate_vis
+  src/AtomicFile.cpp
+  src/ComponentPoints.cpp
+  src/Compression.cpp
+  src/CsvAppender.cpp
+  src/ExportWriter.cpp
+  src/PolyDataFile.cpp
+  src/PvdSeries.cpp
   src/SurfaceArrays.cpp
   src/SurfacePolyData.cpp
 )

@@ -1,0 +1,78 @@
+// The ParaView export of a run: a folder with surface.pvd + one .vtp per frame, components.pvd +
+// one .vtp per frame, spectrum.csv and components.csv (docs/export.md describes every file).
+#pragma once
+
+#include <seastate/vis/Compression.h>
+#include <seastate/vis/FrameInfo.h>
+#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/vis/WriteError.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace seastate::vis {
+
+/// What and how to export.
+struct ExportOptions {
+    std::string directory;                       ///< output folder; created when missing
+    Compression compression = Compression::Zlib; ///< of the .vtp data blocks
+    bool force = false;  ///< accept a non-empty folder; SeaState's series files in it are replaced
+    bool durable = true; ///< fsync each file before renaming it (survives a power loss)
+};
+
+/// The folder exists and holds files, and ExportOptions::force is off.
+class DirectoryNotEmpty : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+/// Wall-clock seconds spent per part of the export, summed over the frames written.
+struct ExportTimings {
+    double surface = 0.0;    ///< surface .vtp (VTK serialisation, compression, write, sync)
+    double components = 0.0; ///< component .vtp
+    double tables = 0.0;     ///< CSV rows
+    double index = 0.0;      ///< rewriting the two .pvd files
+};
+
+/// Writes frames in order. Each file goes to "<name>.tmp" first and is renamed when complete; the
+/// .pvd files are rewritten atomically after each frame, so at any moment the folder is a valid
+/// series of the complete frames. The CSV tables grow under their temporary names and are renamed
+/// by finish() (or the destructor), cut back to the last complete frame after a write error.
+class ExportWriter {
+public:
+    /// Prepares the folder and writes empty series. Throws DirectoryNotEmpty (folder in use and no
+    /// force), WriteError (cannot create or write the folder).
+    explicit ExportWriter(const ExportOptions& options);
+    /// Calls finish() if it was not called, ignoring errors.
+    ~ExportWriter();
+    ExportWriter(const ExportWriter&) = delete;
+    ExportWriter& operator=(const ExportWriter&) = delete;
+
+    /// Writes one frame: surface, components, table rows, then the updated .pvd files. Throws
+    /// WriteError; the files of the failed frame are removed and the series stay as they were.
+    void writeFrame(const FrameInfo& info, const SurfacePolyData& surface,
+                    const std::vector<ComponentRow>& components,
+                    const std::vector<SpectrumRow>& spectrum);
+    /// Closes and renames the tables. Throws WriteError. Later calls do nothing.
+    void finish();
+
+    std::size_t frameCount() const;
+    /// Bytes of the committed files (frames, tables, current .pvd files).
+    std::uint64_t bytesWritten() const;
+    const ExportTimings& timings() const;
+    const std::string& directory() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+/// The file name of frame `index` of a series, e.g. frameFileName("surface", 12) =
+/// "surface_000012.vtp".
+std::string frameFileName(const std::string& series, std::size_t index);
+
+} // namespace seastate::vis

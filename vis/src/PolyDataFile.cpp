@@ -1,0 +1,86 @@
+// vtkXMLPolyDataWriter set up for SeaState's export, with VTK errors turned into exceptions.
+#include "PolyDataFile.h"
+
+#include "AtomicFile.h"
+
+#include <seastate/vis/WriteError.h>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkErrorCode.h>
+#include <vtkPolyData.h>
+
+#include <cerrno>
+
+namespace seastate::vis::detail {
+namespace {
+
+void captureError(vtkObject* /*caller*/, unsigned long /*event*/, void* clientData,
+                  void* callData) {
+    auto* message = static_cast<std::string*>(clientData);
+    if (message->empty() && callData != nullptr) {
+        *message = static_cast<const char*>(callData);
+    }
+}
+
+} // namespace
+
+PolyDataFile::PolyDataFile(Compression compression) {
+    m_writer->SetDataModeToBinary();
+    m_writer->SetIdTypeToInt32();
+    m_writer->SetHeaderTypeToUInt32();
+    switch (compression) {
+    case Compression::Zlib:
+        m_writer->SetCompressorTypeToZLib();
+        break;
+    case Compression::Lz4:
+        m_writer->SetCompressorTypeToLZ4();
+        break;
+    case Compression::None:
+        m_writer->SetCompressorTypeToNone();
+        break;
+    }
+    // An observer keeps VTK from printing its own error text; the message goes into WriteError.
+    vtkNew<vtkCallbackCommand> observer;
+    observer->SetCallback(captureError);
+    observer->SetClientData(&m_error);
+    m_writer->AddObserver(vtkCommand::ErrorEvent, observer);
+}
+
+void PolyDataFile::write(vtkPolyData* data, const std::string& path, bool durable) {
+    const std::string temporary = temporaryPath(path);
+    m_error.clear();
+    m_writer->SetInputData(data);
+    m_writer->SetFileName(temporary.c_str());
+    errno = 0;
+    const int ok = m_writer->Write();
+    const int error = errno;
+    m_writer->SetInputData(nullptr);
+    if (ok != 1 || m_writer->GetErrorCode() != vtkErrorCode::NoError) {
+        removeQuietly(temporary);
+        std::string reason;
+        if (m_writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError) {
+            reason = error != 0 ? describeError("cannot write", path, error)
+                                : "cannot write " + path + ": no space left on device";
+        } else if (error != 0) {
+            reason = describeError("cannot write", path, error);
+        } else {
+            reason = "cannot write " + path + ": " +
+                     (m_error.empty() ? vtkErrorCode::GetStringFromErrorCode(
+                                            static_cast<int>(m_writer->GetErrorCode()))
+                                      : m_error);
+        }
+        throw WriteError(reason);
+    }
+    try {
+        if (durable) {
+            syncFile(temporary);
+        }
+        commitFile(temporary, path);
+    } catch (...) {
+        removeQuietly(temporary);
+        throw;
+    }
+}
+
+} // namespace seastate::vis::detail

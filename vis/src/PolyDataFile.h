@@ -1,0 +1,29 @@
+// Writes vtkPolyData to .vtp files (inline binary, compressed) through a temporary name.
+#pragma once
+
+#include <seastate/vis/Compression.h>
+
+#include <vtkNew.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <string>
+
+class vtkPolyData;
+
+namespace seastate::vis::detail {
+
+/// A reusable vtkXMLPolyDataWriter in inline binary mode (not appended: ParaView 5.11 on Debian 12
+/// cannot read appended data, DESIGN.md section 7) whose errors become WriteError exceptions.
+class PolyDataFile {
+public:
+    explicit PolyDataFile(Compression compression);
+    /// Writes `data` to `path` via its temporary (fsync when `durable`, then rename). Throws
+    /// WriteError naming the file and the reason; the temporary is removed then.
+    void write(vtkPolyData* data, const std::string& path, bool durable);
+
+private:
+    vtkNew<vtkXMLPolyDataWriter> m_writer;
+    std::string m_error; // message of VTK's last ErrorEvent
+};
+
+} // namespace seastate::vis::detail
