@@ -3,4 +3,5 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(core)
+add_subdirectory(vis)
 add_subdirectory(cli)

@@ -3,6 +3,7 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore
   CommonDataModel
+  CommonMisc
   CommonExecutionModel
   IOCore
   IOXML

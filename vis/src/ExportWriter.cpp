@@ -25,7 +25,7 @@ constexpr const char* kComponentsHeader = "t,id,w,theta,kx,kz,amplitude,target";
 /// Files of a SeaState series (and their temporaries), the ones --force replaces.
 bool isSeriesFile(const std::string& name) {
     static const std::regex pattern(
-        R"((surface|components)(\.pvd|_[0-9]+\.vtp)|spectrum\.csv|components\.csv)(\.tmp)?)");
+        R"(((surface|components)(\.pvd|_[0-9]+\.vtp)|spectrum\.csv|components\.csv)(\.tmp)?)");
     return std::regex_match(name, pattern);
 }
 

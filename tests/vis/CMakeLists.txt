@@ -1,0 +1,12 @@
+# vis tests: the surface poly data and the export files, read back with VTK's own readers.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLParser)
+
+add_executable(seastate_vis_tests
+  ExportWriterTest.cpp
+  SurfaceArraysTest.cpp
+  SurfacePolyDataTest.cpp
+)
+target_link_libraries(seastate_vis_tests PRIVATE SeaState::vis ${VTK_LIBRARIES} GTest::gtest_main)
+vtk_module_autoinit(TARGETS seastate_vis_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_vis_tests)
+gtest_discover_tests(seastate_vis_tests PROPERTIES LABELS vis DISCOVERY_TIMEOUT 60)

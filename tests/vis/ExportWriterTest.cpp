@@ -1,0 +1,241 @@
+// Tests the export folder: frames read back with VTK's XML readers, the .pvd lists every frame with
+// its time, the tables hold one block of rows per frame, and failures leave a valid series.
+#include "ExportTestUtil.h"
+#include "TestMesh.h"
+
+#include <seastate/vis/ExportWriter.h>
+
+#include <gtest/gtest.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace seastate::vis {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<ComponentRow> componentRows(double t) {
+    std::vector<ComponentRow> rows;
+    for (int i = 0; i < 5; ++i) {
+        ComponentRow row;
+        row.id = 10 + i;
+        row.w = 0.5 + 0.1 * i;
+        row.theta = -0.5 + 0.25 * i;
+        row.kx = row.w * row.w / 9.8 * std::cos(row.theta);
+        row.kz = row.w * row.w / 9.8 * std::sin(row.theta);
+        row.amplitude = 0.1 * (i + 1) + 0.01 * t;
+        row.target = 0.1 * (i + 1);
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+std::vector<SpectrumRow> spectrumRows(double t) {
+    return {{0.5, 1.0, 0.9 + t}, {0.6, 0.8, 0.7 + t}, {0.7, 0.5, 0.5}};
+}
+
+/// Writes `frames` frames at t = 0.25 i to `dir`.
+void writeRun(const std::string& dir, int frames, Compression compression,
+              const test::Lattice& mesh, bool force = false) {
+    ExportOptions options;
+    options.directory = dir;
+    options.compression = compression;
+    options.force = force;
+    ExportWriter writer(options);
+    SurfacePolyData surface;
+    surface.setMesh(mesh.restX, mesh.restZ, mesh.triangles);
+    for (int i = 0; i < frames; ++i) {
+        const double t = 0.25 * i;
+        test::fillOutput(surface.output(), mesh, t);
+        FrameInfo info;
+        info.time = t;
+        info.windSpeed = 10.0;
+        surface.update(info);
+        writer.writeFrame(info, surface, componentRows(t), spectrumRows(t));
+    }
+    writer.finish();
+    EXPECT_EQ(writer.frameCount(), static_cast<std::size_t>(frames));
+}
+
+vtkSmartPointer<vtkPolyData> readVtp(const fs::path& path) {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path.string().c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetErrorCode(), 0UL) << path;
+    vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
+    return data;
+}
+
+class ExportWriterCompression : public ::testing::TestWithParam<Compression> {};
+
+TEST_P(ExportWriterCompression, FramesReadBackExactly) {
+    test::ScratchDir dir;
+    const test::Lattice mesh = test::makeLattice(9, 7, 1.5);
+    writeRun(dir.str(), 3, GetParam(), mesh);
+
+    const auto entries = test::readPvd(dir.path() / "surface.pvd");
+    ASSERT_EQ(entries.size(), 3U);
+    for (std::size_t f = 0; f < entries.size(); ++f) {
+        const double t = 0.25 * static_cast<double>(f);
+        EXPECT_EQ(entries[f].first, t);
+        EXPECT_EQ(entries[f].second, frameFileName("surface", f));
+        auto data = readVtp(dir.path() / entries[f].second);
+        ASSERT_EQ(data->GetNumberOfPoints(), 63);
+        ASSERT_EQ(data->GetNumberOfPolys(), 96);
+        // The expected values are recomputed the way the writer got them: float buffers.
+        SurfacePolyData expected;
+        expected.setMesh(mesh.restX, mesh.restZ, mesh.triangles);
+        test::fillOutput(expected.output(), mesh, t);
+        expected.update(FrameInfo{});
+        for (const char* name : {"Displacement", "Height", "HorizontalDisplacement", "Jacobian",
+                                 "Normals", "RestPosition"}) {
+            vtkDataArray* read = data->GetPointData()->GetArray(name);
+            vtkDataArray* want = expected.polyData()->GetPointData()->GetArray(name);
+            ASSERT_NE(read, nullptr) << name;
+            ASSERT_EQ(read->GetNumberOfComponents(), want->GetNumberOfComponents()) << name;
+            for (vtkIdType i = 0; i < 63; ++i) {
+                for (int c = 0; c < read->GetNumberOfComponents(); ++c) {
+                    // Binary float blocks are lossless: the same bits come back.
+                    ASSERT_EQ(read->GetComponent(i, c), want->GetComponent(i, c)) << name << i;
+                }
+            }
+        }
+        EXPECT_EQ(data->GetFieldData()->GetArray("Time")->GetTuple1(0), t);
+    }
+    EXPECT_TRUE(test::temporaries(dir.path()).empty());
+
+    const auto components = test::readPvd(dir.path() / "components.pvd");
+    ASSERT_EQ(components.size(), 3U);
+    auto points = readVtp(dir.path() / components[2].second);
+    ASSERT_EQ(points->GetNumberOfPoints(), 5);
+    EXPECT_EQ(points->GetNumberOfVerts(), 5);
+    const auto rows = componentRows(0.5);
+    for (vtkIdType i = 0; i < 5; ++i) {
+        const ComponentRow& row = rows[static_cast<std::size_t>(i)];
+        EXPECT_EQ(points->GetPoint(i)[0], row.kx);
+        EXPECT_EQ(points->GetPoint(i)[2], row.kz);
+        EXPECT_EQ(points->GetPointData()->GetArray("Amplitude")->GetTuple1(i), row.amplitude);
+        EXPECT_EQ(points->GetPointData()->GetArray("TargetAmplitude")->GetTuple1(i), row.target);
+        EXPECT_EQ(points->GetPointData()->GetArray("Frequency")->GetTuple1(i), row.w);
+        EXPECT_EQ(points->GetPointData()->GetArray("Direction")->GetTuple1(i), row.theta);
+        EXPECT_EQ(points->GetPointData()->GetArray("Id")->GetTuple1(i),
+                  static_cast<double>(row.id));
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCompressions, ExportWriterCompression,
+                         ::testing::Values(Compression::Zlib, Compression::Lz4, Compression::None));
+
+TEST(ExportWriter, TablesHoldOneBlockOfRowsPerFrame) {
+    test::ScratchDir dir;
+    writeRun(dir.str(), 4, Compression::Lz4, test::makeLattice(3, 3, 1.0));
+    const auto spectrum = test::readLines(dir.path() / "spectrum.csv");
+    ASSERT_EQ(spectrum.size(), 1U + 4U * 3U);
+    EXPECT_EQ(spectrum[0], "t,w,S_target,S_effective");
+    const auto row = test::parseRow(spectrum[1 + 3 * 2 + 1]); // frame 2, second frequency
+    ASSERT_EQ(row.size(), 4U);
+    EXPECT_EQ(row[0], 0.5);
+    EXPECT_EQ(row[1], 0.6);
+    EXPECT_EQ(row[2], 0.8);
+    EXPECT_NEAR(row[3], 1.2, 1e-12); // printed with 12 significant digits
+
+    const auto components = test::readLines(dir.path() / "components.csv");
+    ASSERT_EQ(components.size(), 1U + 4U * 5U);
+    EXPECT_EQ(components[0], "t,id,w,theta,kx,kz,amplitude,target");
+    const auto c = test::parseRow(components[1 + 5 * 3 + 4]); // frame 3, last component
+    const ComponentRow want = componentRows(0.75)[4];
+    ASSERT_EQ(c.size(), 8U);
+    EXPECT_EQ(c[0], 0.75);
+    EXPECT_EQ(c[1], 14.0);
+    // 12 significant digits: relative error below 5e-12.
+    for (const auto& [got, expected] : {std::pair{c[2], want.w},
+                                        {c[3], want.theta},
+                                        {c[4], want.kx},
+                                        {c[5], want.kz},
+                                        {c[6], want.amplitude},
+                                        {c[7], want.target}}) {
+        EXPECT_NEAR(got, expected, 5e-12 * std::abs(expected));
+    }
+}
+
+TEST(ExportWriter, RefusesANonEmptyFolderUnlessForced) {
+    test::ScratchDir dir;
+    { std::ofstream(dir.path() / "notes.txt") << "keep me\n"; }
+    const test::Lattice mesh = test::makeLattice(3, 3, 1.0);
+    ExportOptions options;
+    options.directory = dir.str();
+    EXPECT_THROW(ExportWriter{options}, DirectoryNotEmpty);
+
+    writeRun(dir.str(), 5, Compression::Zlib, mesh, true);
+    writeRun(dir.str(), 2, Compression::Zlib, mesh, true);
+    // The second run replaced the first one's frames; other files stay.
+    EXPECT_TRUE(fs::exists(dir.path() / "notes.txt"));
+    EXPECT_EQ(test::readPvd(dir.path() / "surface.pvd").size(), 2U);
+    EXPECT_FALSE(fs::exists(dir.path() / frameFileName("surface", 2)));
+    EXPECT_FALSE(fs::exists(dir.path() / frameFileName("components", 4)));
+}
+
+TEST(ExportWriter, CreatesMissingFoldersAndRejectsFiles) {
+    test::ScratchDir dir;
+    writeRun((dir.path() / "a" / "b").string(), 1, Compression::None, test::makeLattice(2, 2, 1.0));
+    EXPECT_EQ(test::readPvd(dir.path() / "a" / "b" / "surface.pvd").size(), 1U);
+    { std::ofstream(dir.path() / "file") << "x"; }
+    ExportOptions options;
+    options.directory = (dir.path() / "file").string();
+    EXPECT_THROW(ExportWriter{options}, WriteError);
+    options.directory = (dir.path() / "file" / "sub").string();
+    EXPECT_THROW(ExportWriter{options}, WriteError);
+}
+
+// A file-size limit makes every write past it fail (EFBIG), like a full disk. The run happens in a
+// child process so the limit does not touch the test runner.
+TEST(ExportWriter, AFullDiskLeavesAValidSeriesAndNoTemporaries) {
+    test::ScratchDir dir;
+    const test::Lattice mesh = test::makeLattice(10, 10, 1.0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);
+        // A frame file is about 10 kB; components.csv grows by about 400 bytes a frame and reaches
+        // the limit after some 60 frames.
+        const rlimit limit{24 * 1024, 24 * 1024};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        try {
+            writeRun(dir.str(), 100000, Compression::None, mesh);
+        } catch (const WriteError& error) {
+            std::fprintf(stderr, "%s\n", error.what());
+            std::_Exit(3);
+        }
+        std::_Exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 3);
+
+    EXPECT_TRUE(test::temporaries(dir.path()).empty());
+    const auto entries = test::readPvd(dir.path() / "surface.pvd");
+    ASSERT_GT(entries.size(), 0U);
+    for (const auto& [time, file] : entries) {
+        auto data = readVtp(dir.path() / file);
+        EXPECT_EQ(data->GetNumberOfPoints(), 100) << file;
+    }
+    // No frame file beyond the listed ones, and tables of whole frames only.
+    EXPECT_FALSE(fs::exists(dir.path() / frameFileName("surface", entries.size())));
+    const auto spectrum = test::readLines(dir.path() / "spectrum.csv");
+    EXPECT_EQ((spectrum.size() - 1) % 3, 0U);
+    EXPECT_GE((spectrum.size() - 1) / 3, entries.size());
+}
+
+} // namespace
+} // namespace seastate::vis
