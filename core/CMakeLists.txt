@@ -14,6 +14,7 @@ add_library(seastate_core
   src/SeaStateTable.cpp
   src/Spectrum.cpp
   src/Spreading.cpp
+  src/ViewGrid.cpp
   src/WaveComponent.cpp
   src/WindModel.cpp
   src/WindSchedule.cpp
