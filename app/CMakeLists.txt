@@ -19,7 +19,12 @@ add_executable(seastate
   cli/ProbeCommand.cpp
   cli/SummaryCommand.cpp
   cli/TransitionCommand.cpp
+  cli/RunCommand.cpp
+  cli/SeaRun.cpp
 )
-target_link_libraries(seastate PRIVATE SeaState::core seastate_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(seastate PRIVATE SeaState::core SeaState::vis seastate_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(seastate PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
+# The VTK modules seastate uses through seastate_vis, for VTK's object-factory initialisation.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
+vtk_module_autoinit(TARGETS seastate MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate)

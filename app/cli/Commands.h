@@ -11,5 +11,6 @@ void addSpectrumCommand(CLI::App& app);
 void addComponentsCommand(CLI::App& app);
 void addProbeCommand(CLI::App& app);
 void addTransitionCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
 
 } // namespace seastate::app

@@ -12,6 +12,18 @@ public:
     using std::runtime_error::runtime_error;
 };
 
+/// Ends the program with `status` after the command has reported what happened itself (for
+/// example 130 after SIGINT, or 1 after a write error it has explained).
+class ExitStatus : public std::exception {
+public:
+    explicit ExitStatus(int status) : m_status(status) {}
+    int status() const { return m_status; }
+    const char* what() const noexcept override { return "exit status"; }
+
+private:
+    int m_status;
+};
+
 /// Exit statuses of the seastate command.
 inline constexpr int kExitOk = 0;
 inline constexpr int kExitFailure = 1; ///< the work failed (for example a write error)

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     addComponentsCommand(app);
     addProbeCommand(app);
     addTransitionCommand(app);
+    addRunCommand(app);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& help) {
@@ -34,6 +35,8 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& error) {
         std::cerr << "seastate: " << error.what() << " (see seastate --help)\n";
         return kExitUsage;
+    } catch (const ExitStatus& status) {
+        return status.status();
     } catch (const ScenarioError& error) {
         std::cerr << "seastate: " << error.what() << '\n';
         return kExitUsage;

@@ -1,0 +1,363 @@
+// `seastate run`: simulates a scenario and writes the ParaView export folder (docs/export.md).
+// Evaluation of frame n+1 overlaps the writing of frame n; SIGINT/SIGTERM stop after the frames
+// in flight, leaving a valid series.
+#include "Commands.h"
+#include "SeaRun.h"
+#include "TextOutput.h"
+#include "UsageError.h"
+
+#include <seastate/vis/ExportWriter.h>
+#include <seastate/vis/SurfaceArrays.h>
+
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
+#include <deque>
+#include <exception>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <scenario/ScenarioJson.h>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+namespace seastate::app {
+namespace {
+
+struct RunOptions {
+    std::string scenario;
+    std::string out;
+    double duration = -1.0; ///< (s); < 0 = the scenario's output.duration
+    long long frames = -1;  ///< < 0 = from the duration
+    double fps = -1.0;      ///< (1/s); < 0 = the scenario's output.fps
+    std::string arrays;     ///< empty = the scenario's output.arrays
+    std::string compression;
+    bool force = false;
+};
+
+constexpr long long kMaxFrames = 10'000'000;
+
+volatile std::sig_atomic_t g_stopSignal = 0; // the signal that asked the run to stop, or 0
+
+extern "C" void requestStop(int signal) {
+    g_stopSignal = signal;
+}
+
+/// Installs the stop handlers (and ignores SIGXFSZ, so a file-size limit is a write error, not a
+/// kill) for the lifetime of the object, restoring the previous ones afterwards.
+class StopSignals {
+public:
+    StopSignals() {
+        g_stopSignal = 0;
+        struct sigaction action {};
+        action.sa_handler = requestStop;
+        sigemptyset(&action.sa_mask);
+        action.sa_flags = SA_RESTART; // interrupted writes resume instead of failing
+        sigaction(SIGINT, &action, &m_oldInt);
+        sigaction(SIGTERM, &action, &m_oldTerm);
+        struct sigaction ignore {};
+        ignore.sa_handler = SIG_IGN;
+        sigemptyset(&ignore.sa_mask);
+        sigaction(SIGXFSZ, &ignore, &m_oldXfsz);
+    }
+    ~StopSignals() {
+        sigaction(SIGINT, &m_oldInt, nullptr);
+        sigaction(SIGTERM, &m_oldTerm, nullptr);
+        sigaction(SIGXFSZ, &m_oldXfsz, nullptr);
+    }
+    StopSignals(const StopSignals&) = delete;
+    StopSignals& operator=(const StopSignals&) = delete;
+
+private:
+    struct sigaction m_oldInt {};
+    struct sigaction m_oldTerm {};
+    struct sigaction m_oldXfsz {};
+};
+
+/// "frame 12/601 [#####.....]  2% 18.3 fps ETA 0:31" on one rewritten stderr line.
+class ProgressBar {
+public:
+    ProgressBar(long long total, bool enabled) : m_total(total), m_enabled(enabled) {}
+    void show(long long done, double seconds) {
+        if (!m_enabled || (seconds - m_lastShown < 0.1 && done < m_total)) {
+            return;
+        }
+        m_lastShown = seconds;
+        const double fraction = static_cast<double>(done) / static_cast<double>(m_total);
+        const double rate = seconds > 0.0 ? static_cast<double>(done) / seconds : 0.0;
+        const double eta = rate > 0.0 ? static_cast<double>(m_total - done) / rate : 0.0;
+        constexpr int kWidth = 30;
+        const int filled = static_cast<int>(fraction * kWidth);
+        std::string bar(static_cast<std::size_t>(filled), '#');
+        bar.resize(kWidth, '.');
+        const auto etaSeconds = static_cast<long long>(std::lround(eta));
+        std::fprintf(stderr, "\rframe %lld/%lld [%s] %3d%% %5.1f fps ETA %lld:%02lld ", done,
+                     m_total, bar.c_str(), static_cast<int>(fraction * 100.0), rate,
+                     etaSeconds / 60, etaSeconds % 60);
+        std::fflush(stderr);
+        m_drawn = true;
+    }
+    void end() {
+        if (m_drawn) {
+            std::fputc('\n', stderr);
+            m_drawn = false;
+        }
+    }
+
+private:
+    long long m_total;
+    bool m_enabled;
+    bool m_drawn = false;
+    double m_lastShown = -1.0;
+};
+
+/// Surface arrays from --arrays, else from the scenario's output.arrays.
+unsigned selectArrays(const RunOptions& o, const core::Scenario& scenario) {
+    try {
+        if (!o.arrays.empty()) {
+            return vis::parseSurfaceArrays(o.arrays);
+        }
+        std::string list;
+        for (const std::string& name : scenario.output.arrays) {
+            list += name + ",";
+        }
+        return list.empty() ? 0U : vis::parseSurfaceArrays(list);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(std::string("--arrays: ") + error.what());
+    }
+}
+
+vis::Compression selectCompression(const RunOptions& o, const core::Scenario& scenario) {
+    if (!o.compression.empty()) {
+        return vis::parseCompression(o.compression);
+    }
+    return vis::parseCompression(core::toString(scenario.output.compression));
+}
+
+long long frameCount(const RunOptions& o, double duration, double fps) {
+    if (o.frames >= 0) {
+        if (o.frames < 1 || o.frames > kMaxFrames) {
+            throw UsageError("--frames must be an integer in [1, 1e7] (got " +
+                             std::to_string(o.frames) + ")");
+        }
+        return o.frames;
+    }
+    if (!std::isfinite(duration) || duration < 0.0) {
+        throw UsageError("--duration must be a finite number >= 0 s (got " +
+                         formatNumber(duration) + ")");
+    }
+    // Frames at t = 0, 1/fps, ... up to and including the duration (as `seastate transition`).
+    const double frames = std::floor(duration * fps * (1.0 + 1e-12)) + 1.0;
+    if (frames > static_cast<double>(kMaxFrames)) {
+        throw UsageError("--duration * --fps gives " + formatNumber(frames) +
+                         " frames; at most 1e7 are allowed");
+    }
+    return static_cast<long long>(frames);
+}
+
+/// A frame being evaluated, waiting to be written, or being written.
+struct Slot {
+    explicit Slot(unsigned arrays) : surface(arrays) {}
+    vis::SurfacePolyData surface;
+    FrameData data;
+};
+
+/// Writes frames on a worker thread in the order they are queued, so that the next frame can be
+/// evaluated meanwhile. The first write error stops the worker and is rethrown by wait()/finish().
+class FrameWriter {
+public:
+    explicit FrameWriter(vis::ExportWriter& writer)
+        : m_writer(writer), m_thread([this] { work(); }) {}
+    ~FrameWriter() { close(); }
+    FrameWriter(const FrameWriter&) = delete;
+    FrameWriter& operator=(const FrameWriter&) = delete;
+
+    /// Blocks until `slot` is neither queued nor being written. Rethrows a write error.
+    void waitFor(const Slot* slot) {
+        std::unique_lock lock(m_mutex);
+        m_changed.wait(lock, [&] { return m_error || !busy(slot); });
+        if (m_error) {
+            std::rethrow_exception(m_error);
+        }
+    }
+    void push(const Slot* slot) {
+        {
+            std::lock_guard lock(m_mutex);
+            m_queue.push_back(slot);
+        }
+        m_changed.notify_all();
+    }
+    /// Writes what is queued, stops the worker, rethrows a write error.
+    void finish() {
+        close();
+        if (m_error) {
+            std::rethrow_exception(m_error);
+        }
+    }
+
+private:
+    bool busy(const Slot* slot) const {
+        return m_current == slot ||
+               std::find(m_queue.begin(), m_queue.end(), slot) != m_queue.end();
+    }
+    void close() {
+        {
+            std::lock_guard lock(m_mutex);
+            m_closing = true;
+        }
+        m_changed.notify_all();
+        if (m_thread.joinable()) {
+            m_thread.join();
+        }
+    }
+    void work() {
+        std::unique_lock lock(m_mutex);
+        for (;;) {
+            m_changed.wait(lock, [&] { return m_closing || !m_queue.empty(); });
+            if (m_queue.empty() || m_error) {
+                return;
+            }
+            m_current = m_queue.front();
+            m_queue.pop_front();
+            lock.unlock();
+            std::exception_ptr error;
+            try {
+                m_writer.writeFrame(m_current->data.info, m_current->surface,
+                                    m_current->data.components, m_current->data.spectrum);
+            } catch (...) {
+                error = std::current_exception();
+            }
+            lock.lock();
+            m_current = nullptr;
+            if (error) {
+                m_error = error;
+                m_queue.clear();
+            }
+            m_changed.notify_all();
+        }
+    }
+
+    vis::ExportWriter& m_writer;
+    std::mutex m_mutex;
+    std::condition_variable m_changed;
+    std::deque<const Slot*> m_queue;
+    const Slot* m_current = nullptr;
+    bool m_closing = false;
+    std::exception_ptr m_error;
+    std::thread m_thread; // last: starts after the members it uses
+};
+
+std::string summaryLine(const vis::ExportWriter& writer, double simulated, double seconds) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "seastate run: %zu frames (%s s simulated) in %.1f s, %.1f MB written to %s",
+                  writer.frameCount(), formatNumber(simulated).c_str(), seconds,
+                  static_cast<double>(writer.bytesWritten()) / 1.0e6, writer.directory().c_str());
+    return line;
+}
+
+void run(const RunOptions& o) {
+    const core::Scenario scenario = loadScenarioFile(o.scenario);
+    const double fps = o.fps < 0.0 ? scenario.output.fps : o.fps;
+    if (!std::isfinite(fps) || !(fps > 0.0) || fps > 1000.0) {
+        throw UsageError("--fps must be a number in (0, 1000] (got " + formatNumber(fps) + ")");
+    }
+    const double duration = o.duration < 0.0 ? scenario.output.duration : o.duration;
+    const long long frames = frameCount(o, duration, fps);
+    const unsigned arrays = selectArrays(o, scenario);
+    vis::ExportOptions exportOptions;
+    exportOptions.directory = o.out;
+    exportOptions.compression = selectCompression(o, scenario);
+    exportOptions.force = o.force;
+
+    SeaRun sea(scenario, fps);
+    const StopSignals signals;
+    std::unique_ptr<vis::ExportWriter> writer;
+    try {
+        writer = std::make_unique<vis::ExportWriter>(exportOptions);
+    } catch (const vis::DirectoryNotEmpty& error) {
+        throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
+    }
+
+    const auto start = std::chrono::steady_clock::now();
+    auto elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    ProgressBar progress(frames, ::isatty(STDERR_FILENO) == 1);
+    std::array<std::unique_ptr<Slot>, 2> slots{std::make_unique<Slot>(arrays),
+                                               std::make_unique<Slot>(arrays)};
+    std::string failure;
+    {
+        FrameWriter frameWriter(*writer);
+        try {
+            for (long long i = 0; i < frames && g_stopSignal == 0; ++i) {
+                Slot& slot = *slots[static_cast<std::size_t>(i % 2)];
+                frameWriter.waitFor(&slot);
+                sea.frame(i, slot.surface, slot.data);
+                frameWriter.push(&slot);
+                progress.show(static_cast<long long>(writer->frameCount()), elapsed());
+            }
+            frameWriter.finish();
+        } catch (const vis::WriteError& error) {
+            failure = error.what();
+        }
+    }
+    progress.show(static_cast<long long>(writer->frameCount()), elapsed());
+    progress.end();
+    try {
+        writer->finish();
+    } catch (const vis::WriteError& error) {
+        if (failure.empty()) {
+            failure = error.what();
+        }
+    }
+    const double simulated = writer->frameCount() > 0
+                                 ? sea.frameTime(static_cast<long long>(writer->frameCount()) - 1)
+                                 : 0.0;
+    std::cout << summaryLine(*writer, simulated, elapsed()) << std::endl;
+    if (!failure.empty()) {
+        std::cerr << "seastate: error: " << failure << " (" << o.out << " holds the "
+                  << writer->frameCount() << " complete frames written before)\n";
+        throw ExitStatus(kExitFailure);
+    }
+    if (g_stopSignal != 0) {
+        const int signal = g_stopSignal;
+        std::cerr << "seastate: stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
+                  << " after " << writer->frameCount() << " complete frames\n";
+        throw ExitStatus(128 + signal);
+    }
+}
+
+} // namespace
+
+void addRunCommand(CLI::App& app) {
+    auto options = std::make_shared<RunOptions>();
+    CLI::App* command = app.add_subcommand(
+        "run", "Simulate a scenario and write a ParaView time series folder: surface.pvd with one "
+               ".vtp per frame, components.pvd, spectrum.csv and components.csv");
+    command->add_option("--scenario", options->scenario, "Scenario file (JSON)")->required();
+    command->add_option("--out", options->out, "Output folder (created if missing)")->required();
+    auto* duration = command->add_option(
+        "--duration", options->duration,
+        "Simulated time (s); frames at 0, 1/fps, ... up to it; default: the scenario's");
+    command->add_option("--frames", options->frames, "Number of frames, >= 1")->excludes(duration);
+    command->add_option("--fps", options->fps,
+                        "Frames per second of simulated time (1/s); default: the scenario's");
+    command->add_option("--arrays", options->arrays,
+                        "Comma-separated point arrays: Displacement, Height, "
+                        "HorizontalDisplacement, Jacobian, Normals, RestPosition, all or none; "
+                        "default: the scenario's");
+    command
+        ->add_option("--compression", options->compression,
+                     "Compression of the .vtp files: zlib|lz4|none; default: the scenario's")
+        ->check(CLI::IsMember({"zlib", "lz4", "none"}));
+    command->add_flag("--force", options->force,
+                      "Write into a non-empty folder, replacing the series files there");
+    command->callback([options] { run(*options); });
+}
+
+} // namespace seastate::app
