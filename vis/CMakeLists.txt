@@ -20,6 +20,7 @@ add_library(seastate_vis
   src/PvdSeries.cpp
   src/SurfaceArrays.cpp
   src/SurfacePolyData.cpp
+  src/vtkBufferedBase64OutputStream.cpp
 )
 add_library(SeaState::vis ALIAS seastate_vis)
 target_include_directories(seastate_vis PUBLIC

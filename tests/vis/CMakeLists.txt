@@ -2,11 +2,24 @@
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLParser)
 
 add_executable(seastate_vis_tests
+  BufferedBase64Test.cpp
   ExportWriterTest.cpp
   SurfaceArraysTest.cpp
   SurfacePolyDataTest.cpp
 )
+# White-box tests of vis internals include their private headers.
+target_include_directories(seastate_vis_tests PRIVATE "${PROJECT_SOURCE_DIR}/vis/src")
 target_link_libraries(seastate_vis_tests PRIVATE SeaState::vis ${VTK_LIBRARIES} GTest::gtest_main)
 vtk_module_autoinit(TARGETS seastate_vis_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_vis_tests)
 gtest_discover_tests(seastate_vis_tests PROPERTIES LABELS vis DISCOVERY_TIMEOUT 60)
+
+if(SEASTATE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_export ExportBenchmark.cpp)
+  target_link_libraries(bench_export PRIVATE SeaState::vis benchmark::benchmark)
+  vtk_module_autoinit(TARGETS bench_export MODULES ${VTK_LIBRARIES})
+  seastate_configure_target(bench_export)
+  add_test(NAME bench.export COMMAND bench_export --benchmark_repetitions=3)
+  set_tests_properties(bench.export PROPERTIES LABELS bench)
+endif()

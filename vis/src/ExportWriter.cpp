@@ -102,8 +102,9 @@ struct ExportWriter::Impl {
     std::string spectrumChunk, componentChunk; // reused row buffers
 
     explicit Impl(const ExportOptions& o)
-        : options(o), surfaceFile(o.compression), componentFile(o.compression),
-          surfaceSeries(path("surface.pvd")), componentSeries(path("components.pvd")) {}
+        : options(o), surfaceFile(o.compression, o.compressionLevel),
+          componentFile(o.compression, o.compressionLevel), surfaceSeries(path("surface.pvd")),
+          componentSeries(path("components.pvd")) {}
 
     std::string path(const std::string& name) const {
         return (fs::path(options.directory) / name).string();

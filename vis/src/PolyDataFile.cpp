@@ -25,8 +25,10 @@ void captureError(vtkObject* /*caller*/, unsigned long /*event*/, void* clientDa
 
 } // namespace
 
-PolyDataFile::PolyDataFile(Compression compression) {
+PolyDataFile::PolyDataFile(Compression compression, int level) {
     m_writer->SetDataModeToBinary();
+    vtkNew<vtkBufferedBase64OutputStream> stream; // same bytes as VTK's own, far fewer writes
+    m_writer->SetDataStream(stream);
     m_writer->SetIdTypeToInt32();
     m_writer->SetHeaderTypeToUInt32();
     switch (compression) {
@@ -40,6 +42,7 @@ PolyDataFile::PolyDataFile(Compression compression) {
         m_writer->SetCompressorTypeToNone();
         break;
     }
+    m_writer->SetCompressionLevel(level);
     // An observer keeps VTK from printing its own error text; the message goes into WriteError.
     vtkNew<vtkCallbackCommand> observer;
     observer->SetCallback(captureError);

@@ -1,10 +1,11 @@
 // Writes vtkPolyData to .vtp files (inline binary, compressed) through a temporary name.
 #pragma once
 
+#include "vtkBufferedBase64OutputStream.h"
+
 #include <seastate/vis/Compression.h>
 
 #include <vtkNew.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <string>
 
@@ -16,13 +17,13 @@ namespace seastate::vis::detail {
 /// cannot read appended data, DESIGN.md section 7) whose errors become WriteError exceptions.
 class PolyDataFile {
 public:
-    explicit PolyDataFile(Compression compression);
+    PolyDataFile(Compression compression, int level);
     /// Writes `data` to `path` via its temporary (fsync when `durable`, then rename). Throws
     /// WriteError naming the file and the reason; the temporary is removed then.
     void write(vtkPolyData* data, const std::string& path, bool durable);
 
 private:
-    vtkNew<vtkXMLPolyDataWriter> m_writer;
+    vtkNew<vtkStreamablePolyDataWriter> m_writer;
     std::string m_error; // message of VTK's last ErrorEvent
 };
 

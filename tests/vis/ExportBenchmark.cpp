@@ -1,0 +1,107 @@
+// bench_export: frames per second written by the export for the default view grid (128 cells,
+// 3 levels) and a steady 10 m/s sea, per compression, with and without fsync; counters split the
+// time between evaluation, the surface file, the component file, the tables and the .pvd index.
+#include <seastate/core/ComponentSet.h>
+#include <seastate/core/SeaStateTable.h>
+#include <seastate/core/SurfaceEvaluator.h>
+#include <seastate/core/ViewGrid.h>
+#include <seastate/vis/ExportWriter.h>
+
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <unistd.h>
+
+namespace {
+
+using namespace seastate;
+namespace fs = std::filesystem;
+
+double seconds(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+void exportFrames(benchmark::State& state) {
+    const auto compression = static_cast<vis::Compression>(state.range(0));
+    const bool durable = state.range(1) != 0;
+    const int level = static_cast<int>(state.range(2));
+    const int threads = static_cast<int>(state.range(3));
+
+    core::SeaParams sea;
+    sea.windSpeed = 10.0;
+    const core::ComponentSet set = core::buildComponents(sea);
+    const core::ViewGrid grid(core::ViewGridParams{}, set.band.wMax, sea.gravity);
+    core::SurfaceEvaluator evaluator(core::EvaluatorParams{threads, 1.0});
+    vis::SurfacePolyData surface;
+    surface.setGrid(grid);
+
+    std::vector<vis::ComponentRow> components;
+    std::uint64_t id = 0;
+    for (const core::WaveComponent& c : set.components) {
+        components.push_back({static_cast<long long>(id++), c.w, c.theta, c.k * std::cos(c.theta),
+                              c.k * std::sin(c.theta), c.amplitude, c.amplitude});
+    }
+    std::vector<vis::SpectrumRow> spectrum;
+    for (int i = 0; i < set.band.count; ++i) {
+        spectrum.push_back({set.band.centre(i), 1.0, 1.0});
+    }
+
+    const fs::path dir =
+        fs::temp_directory_path() / ("seastate-bench-export-" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    double evaluation = 0.0;
+    std::uint64_t bytes = 0;
+    vis::ExportTimings timings;
+    {
+        vis::ExportOptions options;
+        options.directory = dir.string();
+        options.compression = compression;
+        options.durable = durable;
+        options.compressionLevel = level;
+        vis::ExportWriter writer(options);
+        vis::FrameInfo info;
+        info.windSpeed = sea.windSpeed;
+        info.seaStateClass = set.seaStateClass;
+        info.componentCount = static_cast<int>(set.components.size());
+        long long frame = 0;
+        for (auto _ : state) {
+            info.time = 0.1 * static_cast<double>(frame++);
+            const auto start = std::chrono::steady_clock::now();
+            evaluator.evaluateGrid(set.components, grid, info.time, surface.evaluatorFields(),
+                                   surface.output());
+            surface.update(info);
+            evaluation += seconds(start);
+            writer.writeFrame(info, surface, components, spectrum);
+        }
+        writer.finish();
+        bytes = writer.bytesWritten();
+        timings = writer.timings();
+    }
+    fs::remove_all(dir);
+
+    const auto frames = static_cast<double>(state.iterations());
+    state.SetItemsProcessed(state.iterations()); // items/s = frames written per second
+    state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
+    state.counters["MB_per_frame"] = static_cast<double>(bytes) / 1e6 / frames;
+    state.counters["ms_evaluate"] = 1e3 * evaluation / frames;
+    state.counters["ms_surface"] = 1e3 * timings.surface / frames;
+    state.counters["ms_components"] = 1e3 * timings.components / frames;
+    state.counters["ms_tables"] = 1e3 * timings.tables / frames;
+    state.counters["ms_index"] = 1e3 * timings.index / frames;
+    state.counters["vertices"] = static_cast<double>(grid.vertexCount());
+}
+
+// Arguments: compression (0 zlib, 1 lz4, 2 none), fsync (1) or not (0). A fixed frame count keeps
+// the disk use bounded (about 4 MB a frame).
+BENCHMARK(exportFrames)
+    ->ArgNames({"compression", "fsync", "level", "threads"})
+    ->ArgsProduct({{0, 1, 2}, {0, 1}, {1, 5}, {1, 2}})
+    ->Iterations(40)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+} // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,54 @@
+// A base64 vtkOutputStream that encodes into a large buffer and hands the text to the ostream in
+// big writes. VTK's vtkBase64OutputStream writes every 4 output characters separately, which made
+// the iostream calls the largest cost of writing a surface frame.
+#pragma once
+
+#include <vtkOutputStream.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+/// Drop-in replacement for vtkBase64OutputStream (same output bytes: standard base64 with '='
+/// padding at EndWriting), for vtkXMLWriter::SetDataStream in inline binary mode.
+class vtkBufferedBase64OutputStream : public vtkOutputStream {
+public:
+    static vtkBufferedBase64OutputStream* New();
+    vtkTypeMacro(vtkBufferedBase64OutputStream, vtkOutputStream)
+
+        int StartWriting() override;
+    int Write(void const* data, size_t length) override;
+    int EndWriting() override;
+
+protected:
+    vtkBufferedBase64OutputStream();
+    ~vtkBufferedBase64OutputStream() override = default;
+
+private:
+    vtkBufferedBase64OutputStream(const vtkBufferedBase64OutputStream&) = delete;
+    void operator=(const vtkBufferedBase64OutputStream&) = delete;
+
+    bool flush();
+
+    std::array<unsigned char, 2> m_pending{}; // input bytes not yet a full triplet
+    std::size_t m_pendingCount = 0;
+    std::vector<char> m_text; // encoded output not yet written
+    std::size_t m_textSize = 0;
+};
+
+/// vtkXMLPolyDataWriter whose data stream can be replaced (VTK keeps SetDataStream protected).
+class vtkStreamablePolyDataWriter : public vtkXMLPolyDataWriter {
+public:
+    static vtkStreamablePolyDataWriter* New();
+    vtkTypeMacro(vtkStreamablePolyDataWriter,
+                 vtkXMLPolyDataWriter) using vtkXMLWriter::SetDataStream;
+
+protected:
+    vtkStreamablePolyDataWriter() = default;
+    ~vtkStreamablePolyDataWriter() override = default;
+
+private:
+    vtkStreamablePolyDataWriter(const vtkStreamablePolyDataWriter&) = delete;
+    void operator=(const vtkStreamablePolyDataWriter&) = delete;
+};
