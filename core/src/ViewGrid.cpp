@@ -1,8 +1,8 @@
 // Construction of the view grid: snapped level squares, their vertex blocks, the crack-free
 // triangulation of the rings and the anti-aliasing fade (docs/grid.md derives every formula).
-#include "Validate.h"
-
 #include <seastate/core/ViewGrid.h>
+
+#include "Validate.h"
 
 #include <algorithm>
 #include <array>
@@ -14,6 +14,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxView = 1e9; // (m); keeps lattice indices far inside double's exact integers
+constexpr double kMaxVertices = 33554432.0; // 2^25: about 0.7 GB of vertex and index arrays
 
 // Lower corner, in units of the level's spacing s, of the M-cell square centred on the viewpoint
 // coordinate v (m) and snapped to a multiple of 2 s: 2 round((v / s - M/2) / 2). The viewpoint
@@ -23,25 +24,28 @@ std::int64_t snappedOrigin(double v, double s, int cells) {
     return 2 * static_cast<std::int64_t>(std::floor(half + 0.5));
 }
 
-// Snapped origins of every level, coarser levels adjusted (never needed in exact arithmetic, see
-// docs/grid.md) so that level i-1 sits at least `band` cells of level i inside level i.
-void snapLevels(double view, double spacing, int cells, int levels, int band,
+// Snapped origin of level i >= 1 given level i-1's, adjusted (never needed in exact arithmetic,
+// see docs/grid.md) so that level i-1 sits at least `band` cells of level i inside level i.
+std::int64_t snappedOrigin(double v, double s, int cells, int band, std::int64_t finer) {
+    std::int64_t a = snappedOrigin(v, s, cells);
+    const std::int64_t fineCorner = finer / 2; // finer is even: exact
+    while (fineCorner - a < band) {
+        a -= 2;
+    }
+    while (fineCorner - a > cells / 2 - band) {
+        a += 2;
+    }
+    return a;
+}
+
+// Snapped origins of every level for the viewpoint coordinate v (m).
+void snapLevels(double v, double spacing, int cells, int levels, int band,
                 std::vector<std::int64_t>& origin) {
     origin.resize(static_cast<std::size_t>(levels));
-    for (int i = 0; i < levels; ++i) {
-        const double s = std::ldexp(spacing, i);
-        std::int64_t a = snappedOrigin(view, s, cells);
-        if (i > 0) {
-            const std::int64_t fineCorner = origin[static_cast<std::size_t>(i - 1)] / 2;
-            const std::int64_t half = cells / 2;
-            while (fineCorner - a < band) {
-                a -= 2;
-            }
-            while (fineCorner - a > half - band) {
-                a += 2;
-            }
-        }
-        origin[static_cast<std::size_t>(i)] = a;
+    origin[0] = snappedOrigin(v, spacing, cells);
+    for (int i = 1; i < levels; ++i) {
+        const auto li = static_cast<std::size_t>(i);
+        origin[li] = snappedOrigin(v, std::ldexp(spacing, i), cells, band, origin[li - 1]);
     }
 }
 
@@ -104,12 +108,24 @@ double automaticSpacing(double wMax, double gravity) {
     return std::clamp(kAutoSpacingFraction * shortest, kAutoSpacingMin, kAutoSpacingMax);
 }
 
-ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : m_params(params) {
+ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) {
+    rebuild(params, wMax, gravity);
+}
+
+void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity) {
+    // Validate everything before touching the grid, so a throw leaves it as it was.
     const int cells = params.cellsPerLevel;
     if (cells < 8 || cells > 4096 || cells % 2 != 0) {
         detail::fail("cellsPerLevel", "an even integer in [8, 4096]", cells);
     }
     detail::requireInRange("levels", params.levels, 1, 16, "an integer in [1, 16]");
+    // V = (M+1)^2 + (L-1)(3 M^2/4 + M) (docs/grid.md), capped so a typo cannot ask for gigabytes.
+    const double vertices =
+        (cells + 1.0) * (cells + 1.0) + (params.levels - 1.0) * (0.75 * cells * cells + cells);
+    if (vertices > kMaxVertices) {
+        detail::fail("cellsPerLevel and levels", "such that the grid has at most 2^25 vertices",
+                     vertices);
+    }
     if (params.spacing != 0.0) {
         detail::requireInRange("spacing (m)", params.spacing, 1e-3, 1e4,
                                "0 (automatic) or in [1e-3, 1e4]");
@@ -117,7 +133,9 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : 
     detail::requireInRange("viewX (m)", params.viewX, -kMaxView, kMaxView, "in [-1e9, 1e9]");
     detail::requireInRange("viewZ (m)", params.viewZ, -kMaxView, kMaxView, "in [-1e9, 1e9]");
 
-    m_spacing = params.spacing != 0.0 ? params.spacing : automaticSpacing(wMax, gravity);
+    const double spacing = params.spacing != 0.0 ? params.spacing : automaticSpacing(wMax, gravity);
+    m_params = params;
+    m_spacing = spacing;
     m_fadeBand = std::max(1, cells / 8);
     const int levels = params.levels;
     const int half = cells / 2;
@@ -130,15 +148,23 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : 
     const std::size_t ringVertices = static_cast<std::size_t>(half) * (3 * half + 2);
     const std::size_t vertexTotal =
         static_cast<std::size_t>(row) * row + static_cast<std::size_t>(levels - 1) * ringVertices;
-    const std::size_t ringTriangles = 6 * static_cast<std::size_t>(half) * half + 4 * half;
+    const auto halfCells = static_cast<std::size_t>(half);
+    const std::size_t ringTriangles = 6 * halfCells * halfCells + 4 * halfCells;
     const std::size_t triangleTotal = 2 * static_cast<std::size_t>(cells) * cells +
                                       static_cast<std::size_t>(levels - 1) * ringTriangles;
     m_restX.resize(vertexTotal);
     m_restZ.resize(vertexTotal);
     m_vertexLevel.resize(vertexTotal);
     m_fade.resize(vertexTotal);
-    m_triangles.reserve(3 * triangleTotal);
-    m_blocks.reserve(static_cast<std::size_t>(1 + 4 * (levels - 1)));
+    m_triangles.resize(3 * triangleTotal);
+    m_blocks.clear();
+    std::uint32_t* out = m_triangles.data();
+    auto triangle = [&out](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+        out[0] = a;
+        out[1] = b;
+        out[2] = c;
+        out += 3;
+    };
 
     // Fade weights of one level by local position: smoothstep of the distance (in cells) to the
     // level's outer border over the band; the outermost level keeps every component it has.
@@ -203,7 +229,8 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : 
         for (int ix = 0; ix < cells; ++ix) {
             const auto p00 = static_cast<std::uint32_t>(iz * row + ix);
             const std::uint32_t p01 = p00 + static_cast<std::uint32_t>(row);
-            m_triangles.insert(m_triangles.end(), {p00, p01, p01 + 1, p00, p01 + 1, p00 + 1});
+            triangle(p00, p01, p01 + 1);
+            triangle(p00, p01 + 1, p00 + 1);
         }
     }
 
@@ -244,10 +271,12 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) : 
                     seam = false;
                 }
                 if (seam) {
-                    m_triangles.insert(m_triangles.end(),
-                                       {m, fan[0], fan[1], m, fan[1], fan[2], m, fan[2], fan[3]});
+                    triangle(m, fan[0], fan[1]);
+                    triangle(m, fan[1], fan[2]);
+                    triangle(m, fan[2], fan[3]);
                 } else {
-                    m_triangles.insert(m_triangles.end(), {p00, p01, p11, p00, p11, p10});
+                    triangle(p00, p01, p11);
+                    triangle(p00, p11, p10);
                 }
             }
         }
@@ -300,11 +329,21 @@ bool ViewGrid::isCurrentFor(double viewX, double viewZ) const {
         std::abs(viewZ) > kMaxView) {
         return false;
     }
-    std::vector<std::int64_t> x;
-    std::vector<std::int64_t> z;
-    snapLevels(viewX, m_spacing, m_params.cellsPerLevel, m_params.levels, m_fadeBand, x);
-    snapLevels(viewZ, m_spacing, m_params.cellsPerLevel, m_params.levels, m_fadeBand, z);
-    return x == m_originX && z == m_originZ;
+    // Level by level as snapLevels does, without allocating (this runs every frame).
+    const int cells = m_params.cellsPerLevel;
+    std::int64_t x = snappedOrigin(viewX, m_spacing, cells);
+    std::int64_t z = snappedOrigin(viewZ, m_spacing, cells);
+    for (std::size_t i = 0;; ++i) {
+        if (x != m_originX[i] || z != m_originZ[i]) {
+            return false;
+        }
+        if (i + 1 == m_originX.size()) {
+            return true;
+        }
+        const double s = std::ldexp(m_spacing, static_cast<int>(i + 1));
+        x = snappedOrigin(viewX, s, cells, m_fadeBand, x);
+        z = snappedOrigin(viewZ, s, cells, m_fadeBand, z);
+    }
 }
 
 } // namespace seastate::core
