@@ -10,8 +10,6 @@
 #include <vtkErrorCode.h>
 #include <vtkPolyData.h>
 
-#include <cerrno>
-
 namespace seastate::vis::detail {
 namespace {
 
@@ -27,6 +25,7 @@ void captureError(vtkObject* /*caller*/, unsigned long /*event*/, void* clientDa
 
 PolyDataFile::PolyDataFile(Compression compression, int level) {
     m_writer->SetDataModeToBinary();
+    m_writer->SetWriteToOutputString(true);
     vtkNew<vtkBufferedBase64OutputStream> stream; // same bytes as VTK's own, far fewer writes
     m_writer->SetDataStream(stream);
     m_writer->SetIdTypeToInt32();
@@ -51,39 +50,20 @@ PolyDataFile::PolyDataFile(Compression compression, int level) {
 }
 
 void PolyDataFile::write(vtkPolyData* data, const std::string& path, bool durable) {
-    const std::string temporary = temporaryPath(path);
+    // VTK serialises into memory and we write the file: VTK 9.1's inline writer frees
+    // uninitialised pointers when its own file write fails (DeletePositionArrays after an
+    // OutOfDiskSpaceError), and one large write() is also faster than many small ones.
     m_error.clear();
     m_writer->SetInputData(data);
-    m_writer->SetFileName(temporary.c_str());
-    errno = 0;
     const int ok = m_writer->Write();
-    const int error = errno;
     m_writer->SetInputData(nullptr);
     if (ok != 1 || m_writer->GetErrorCode() != vtkErrorCode::NoError) {
-        removeQuietly(temporary);
-        std::string reason;
-        if (m_writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError) {
-            reason = error != 0 ? describeError("cannot write", path, error)
-                                : "cannot write " + path + ": no space left on device";
-        } else if (error != 0) {
-            reason = describeError("cannot write", path, error);
-        } else {
-            reason = "cannot write " + path + ": " +
-                     (m_error.empty() ? vtkErrorCode::GetStringFromErrorCode(
-                                            static_cast<int>(m_writer->GetErrorCode()))
-                                      : m_error);
-        }
-        throw WriteError(reason);
+        throw WriteError("cannot write " + path + ": " +
+                         (m_error.empty() ? vtkErrorCode::GetStringFromErrorCode(
+                                                static_cast<int>(m_writer->GetErrorCode()))
+                                          : m_error));
     }
-    try {
-        if (durable) {
-            syncFile(temporary);
-        }
-        commitFile(temporary, path);
-    } catch (...) {
-        removeQuietly(temporary);
-        throw;
-    }
+    writeFileAtomically(path, m_writer->GetOutputStringReference(), durable);
 }
 
 } // namespace seastate::vis::detail

@@ -8,16 +8,19 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 /// Drop-in replacement for vtkBase64OutputStream (same output bytes: standard base64 with '='
 /// padding at EndWriting), for vtkXMLWriter::SetDataStream in inline binary mode.
+// VTK's type macros end without a semicolon, which clang-format misreads.
+// clang-format off
 class vtkBufferedBase64OutputStream : public vtkOutputStream {
 public:
     static vtkBufferedBase64OutputStream* New();
     vtkTypeMacro(vtkBufferedBase64OutputStream, vtkOutputStream)
 
-        int StartWriting() override;
+    int StartWriting() override;
     int Write(void const* data, size_t length) override;
     int EndWriting() override;
 
@@ -37,12 +40,15 @@ private:
     std::size_t m_textSize = 0;
 };
 
-/// vtkXMLPolyDataWriter whose data stream can be replaced (VTK keeps SetDataStream protected).
+/// vtkXMLPolyDataWriter whose data stream can be replaced (VTK keeps SetDataStream protected) and
+/// whose output string can be read without a copy.
 class vtkStreamablePolyDataWriter : public vtkXMLPolyDataWriter {
 public:
     static vtkStreamablePolyDataWriter* New();
-    vtkTypeMacro(vtkStreamablePolyDataWriter,
-                 vtkXMLPolyDataWriter) using vtkXMLWriter::SetDataStream;
+    vtkTypeMacro(vtkStreamablePolyDataWriter, vtkXMLPolyDataWriter)
+    using vtkXMLWriter::SetDataStream;
+    /// The text of the last Write() with WriteToOutputString on.
+    const std::string& GetOutputStringReference() const { return this->OutputString; }
 
 protected:
     vtkStreamablePolyDataWriter() = default;
@@ -52,3 +58,4 @@ private:
     vtkStreamablePolyDataWriter(const vtkStreamablePolyDataWriter&) = delete;
     void operator=(const vtkStreamablePolyDataWriter&) = delete;
 };
+// clang-format on

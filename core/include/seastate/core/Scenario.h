@@ -95,14 +95,22 @@ struct ViewpointSettings {
 /// Compression of exported VTK XML files.
 enum class Compression { Zlib, Lz4, None };
 
-/// The point arrays an export may write.
+/// The point arrays an export may write (docs/export.md).
 inline const std::vector<std::string>& knownOutputArrays() {
+    static const std::vector<std::string> names{"Displacement", "Height",
+                                                "HorizontalDisplacement", "Jacobian",
+                                                "Normals", "RestPosition"};
+    return names;
+}
+
+/// The point arrays an export writes unless told otherwise.
+inline const std::vector<std::string>& defaultOutputArrays() {
     static const std::vector<std::string> names{"Displacement", "Height", "Jacobian", "Normals"};
     return names;
 }
 
 struct OutputSettings {
-    std::vector<std::string> arrays = knownOutputArrays(); ///< names from knownOutputArrays()
+    std::vector<std::string> arrays = defaultOutputArrays(); ///< names from knownOutputArrays()
     double fps = 10.0;      ///< frames per second of simulated time (1/s), in (0, 1000]
     double duration = 60.0; ///< simulated time to export (s), finite and > 0
     Compression compression = Compression::Zlib;
