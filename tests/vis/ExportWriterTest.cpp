@@ -44,9 +44,9 @@ std::vector<SpectrumRow> spectrumRows(double t) {
     return {{0.5, 1.0, 0.9 + t}, {0.6, 0.8, 0.7 + t}, {0.7, 0.5, 0.5}};
 }
 
-/// Writes `frames` frames at t = 0.25 i to `dir`.
+/// Writes `frames` frames at t = 0.25 i to `dir`; without `rows` the tables get no rows.
 void writeRun(const std::string& dir, int frames, Compression compression,
-              const test::Lattice& mesh, bool force = false) {
+              const test::Lattice& mesh, bool force = false, bool rows = true) {
     ExportOptions options;
     options.directory = dir;
     options.compression = compression;
@@ -61,7 +61,8 @@ void writeRun(const std::string& dir, int frames, Compression compression,
         info.time = t;
         info.windSpeed = 10.0;
         surface.update(info);
-        writer.writeFrame(info, surface, componentRows(t), spectrumRows(t));
+        writer.writeFrame(info, surface, rows ? componentRows(t) : std::vector<ComponentRow>{},
+                          rows ? spectrumRows(t) : std::vector<SpectrumRow>{});
     }
     writer.finish();
     EXPECT_EQ(writer.frameCount(), static_cast<std::size_t>(frames));
@@ -235,6 +236,40 @@ TEST(ExportWriter, AFullDiskLeavesAValidSeriesAndNoTemporaries) {
     const auto spectrum = test::readLines(dir.path() / "spectrum.csv");
     EXPECT_EQ((spectrum.size() - 1) % 3, 0U);
     EXPECT_GE((spectrum.size() - 1) / 3, entries.size());
+}
+
+// Without table rows only the .pvd files grow (about 100 bytes a frame): the limit makes the index
+// rewrite fail, on the syncer thread, after some 70 frames (a frame file is below 8 kB).
+TEST(ExportWriter, AFailedIndexWriteKeepsTheLastIndexAndRemovesUnlistedFrames) {
+    test::ScratchDir dir;
+    const test::Lattice mesh = test::makeLattice(4, 4, 1.0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{10 * 1024, 10 * 1024};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        try {
+            writeRun(dir.str(), 100000, Compression::None, mesh, false, false);
+        } catch (const WriteError& error) {
+            std::fprintf(stderr, "%s\n", error.what());
+            std::_Exit(3);
+        }
+        std::_Exit(0);
+    }
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_EQ(WEXITSTATUS(status), 3);
+    EXPECT_TRUE(test::temporaries(dir.path()).empty());
+    const auto entries = test::readPvd(dir.path() / "surface.pvd");
+    ASSERT_GT(entries.size(), 10U);
+    EXPECT_EQ(test::readPvd(dir.path() / "components.pvd").size(), entries.size());
+    for (const auto& [time, file] : entries) {
+        ASSERT_TRUE(fs::exists(dir.path() / file)) << file;
+    }
+    EXPECT_FALSE(fs::exists(dir.path() / frameFileName("surface", entries.size())));
+    EXPECT_FALSE(fs::exists(dir.path() / frameFileName("components", entries.size())));
 }
 
 } // namespace

@@ -7,12 +7,18 @@
 
 #include <seastate/vis/ExportWriter.h>
 
+#include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <exception>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <regex>
 #include <system_error>
+#include <thread>
 
 namespace seastate::vis {
 namespace fs = std::filesystem;
@@ -87,19 +93,44 @@ std::string frameFileName(const std::string& series, std::size_t index) {
     return series + buffer;
 }
 
+/// A frame whose files are written and renamed but not yet listed in the .pvd files.
+struct PendingFrame {
+    std::size_t index = 0;
+    double time = 0.0;
+    std::string surfacePath, componentPath;
+    std::uint64_t spectrumSizeBefore = 0, componentSizeBefore = 0; ///< table sizes before its rows
+    std::uint64_t bytes = 0;                                       ///< size of its two files
+};
+
 struct ExportWriter::Impl {
     ExportOptions options;
     detail::PolyDataFile surfaceFile;
     detail::PolyDataFile componentFile;
-    detail::PvdSeries surfaceSeries;
-    detail::PvdSeries componentSeries;
+    detail::PvdSeries surfaceSeries;   // touched by the syncer only while it runs
+    detail::PvdSeries componentSeries; // likewise
     detail::ComponentPoints componentPoints;
     std::optional<detail::CsvAppender> spectrumTable;
     std::optional<detail::CsvAppender> componentTable;
     std::uint64_t frameBytes = 0;
     ExportTimings timings;
     bool finished = false;
+    std::size_t nextIndex = 0;
     std::string spectrumChunk, componentChunk; // reused row buffers
+
+    // With durable output, a syncer thread fsyncs each frame's files and only then lists the frame
+    // in the .pvd files (fsynced too), so a power loss never leaves an index naming lost data,
+    // while the next frame is already being written.
+    std::mutex mutex;
+    std::condition_variable changed;
+    std::deque<PendingFrame> pending;
+    bool syncing = false;
+    bool stopping = false;
+    std::exception_ptr syncError;
+    std::optional<PendingFrame> failedFrame; // the first frame the syncer could not commit
+    std::atomic<std::size_t> committed{0};
+    std::atomic<std::uint64_t> indexBytes{0};
+    double indexSeconds = 0.0; // syncer time, added to timings.index at finish
+    std::thread syncer;
 
     explicit Impl(const ExportOptions& o)
         : options(o), surfaceFile(o.compression, o.compressionLevel),
@@ -108,6 +139,102 @@ struct ExportWriter::Impl {
 
     std::string path(const std::string& name) const {
         return (fs::path(options.directory) / name).string();
+    }
+
+    /// Lists `frames` in both .pvd files and rewrites them. Throws WriteError, leaving the
+    /// in-memory series as they were.
+    void commit(const std::vector<PendingFrame>& frames) {
+        for (const PendingFrame& frame : frames) {
+            componentSeries.add(frame.time, fs::path(frame.componentPath).filename().string());
+            surfaceSeries.add(frame.time, fs::path(frame.surfacePath).filename().string());
+        }
+        try {
+            componentSeries.write(options.durable);
+            surfaceSeries.write(options.durable);
+        } catch (...) {
+            for (std::size_t i = 0; i < frames.size(); ++i) {
+                componentSeries.removeLast();
+                surfaceSeries.removeLast();
+            }
+            throw;
+        }
+        committed = surfaceSeries.size();
+        indexBytes = fileSize(surfaceSeries.path()) + fileSize(componentSeries.path());
+    }
+
+    void syncLoop() {
+        std::unique_lock lock(mutex);
+        for (;;) {
+            changed.wait(lock, [&] { return stopping || !pending.empty(); });
+            if (pending.empty() || syncError) {
+                return;
+            }
+            std::vector<PendingFrame> batch(pending.begin(), pending.end());
+            syncing = true;
+            lock.unlock();
+            const auto start = std::chrono::steady_clock::now();
+            std::exception_ptr error;
+            try {
+                for (const PendingFrame& frame : batch) {
+                    detail::syncFile(frame.surfacePath);
+                    detail::syncFile(frame.componentPath);
+                }
+                commit(batch);
+            } catch (...) {
+                error = std::current_exception();
+            }
+            const double seconds = secondsSince(start);
+            lock.lock();
+            indexSeconds += seconds;
+            syncing = false;
+            if (error) {
+                syncError = error;
+                failedFrame = batch.front();
+            } else {
+                pending.erase(pending.begin(),
+                              pending.begin() + static_cast<std::ptrdiff_t>(batch.size()));
+            }
+            changed.notify_all();
+            if (error) {
+                return;
+            }
+        }
+    }
+
+    /// Waits until the syncer has listed every pending frame (or failed), then stops it.
+    void stopSyncer() {
+        if (!syncer.joinable()) {
+            return;
+        }
+        {
+            std::lock_guard lock(mutex);
+            stopping = true;
+        }
+        changed.notify_all();
+        syncer.join();
+    }
+
+    /// After a syncer failure: removes the files of every frame it did not list and cuts the
+    /// tables back to the rows of the listed frames.
+    void discardUncommitted() {
+        if (!failedFrame) {
+            return;
+        }
+        for (const PendingFrame& frame : pending) {
+            detail::removeQuietly(frame.surfacePath);
+            detail::removeQuietly(frame.componentPath);
+            frameBytes -= frame.bytes;
+        }
+        spectrumTable->truncate(failedFrame->spectrumSizeBefore);
+        componentTable->truncate(failedFrame->componentSizeBefore);
+        pending.clear();
+    }
+
+    void rethrowSyncError() {
+        std::lock_guard lock(mutex);
+        if (syncError) {
+            std::rethrow_exception(syncError);
+        }
     }
 };
 
@@ -121,6 +248,7 @@ ExportWriter::ExportWriter(const ExportOptions& options) {
     d.componentTable.emplace(d.path("components.csv"), kComponentsHeader);
     if (options.durable) {
         detail::syncDirectory(options.directory);
+        d.syncer = std::thread([&d] { d.syncLoop(); });
     }
 }
 
@@ -131,6 +259,9 @@ ExportWriter::~ExportWriter() {
         } catch (...) { // NOLINT(bugprone-empty-catch): a destructor must not throw
         }
     }
+    if (m_impl) {
+        m_impl->stopSyncer();
+    }
 }
 
 void ExportWriter::writeFrame(const FrameInfo& info, const SurfacePolyData& surface,
@@ -140,20 +271,23 @@ void ExportWriter::writeFrame(const FrameInfo& info, const SurfacePolyData& surf
     if (d.finished) {
         throw WriteError("cannot write a frame to " + d.options.directory + ": export finished");
     }
-    const std::size_t index = d.surfaceSeries.size();
-    const std::string surfaceName = frameFileName("surface", index);
-    const std::string componentName = frameFileName("components", index);
-    const std::string surfacePath = d.path(surfaceName);
-    const std::string componentPath = d.path(componentName);
-    const bool durable = d.options.durable;
+    d.rethrowSyncError();
+    PendingFrame frame;
+    frame.index = d.nextIndex;
+    frame.time = info.time;
+    frame.surfacePath = d.path(frameFileName("surface", frame.index));
+    frame.componentPath = d.path(frameFileName("components", frame.index));
+    frame.spectrumSizeBefore = d.spectrumTable->size();
+    frame.componentSizeBefore = d.componentTable->size();
 
+    // Durable output syncs in the syncer thread, so the files themselves are written unsynced.
     auto start = std::chrono::steady_clock::now();
-    d.surfaceFile.write(surface.polyData(), surfacePath, durable);
+    d.surfaceFile.write(surface.polyData(), frame.surfacePath, false);
     d.timings.surface += secondsSince(start);
     try {
         start = std::chrono::steady_clock::now();
         d.componentPoints.update(info.time, components);
-        d.componentFile.write(d.componentPoints.polyData(), componentPath, durable);
+        d.componentFile.write(d.componentPoints.polyData(), frame.componentPath, false);
         d.timings.components += secondsSince(start);
 
         start = std::chrono::steady_clock::now();
@@ -177,34 +311,37 @@ void ExportWriter::writeFrame(const FrameInfo& info, const SurfacePolyData& surf
             }
             d.componentChunk += '\n';
         }
-        const std::uint64_t spectrumSize = d.spectrumTable->size();
         d.spectrumTable->append(d.spectrumChunk);
         try {
             d.componentTable->append(d.componentChunk);
         } catch (...) {
-            d.spectrumTable->truncate(spectrumSize); // both tables end at the same frame
+            d.spectrumTable->truncate(frame.spectrumSizeBefore); // both tables end at one frame
             throw;
         }
         d.timings.tables += secondsSince(start);
 
-        start = std::chrono::steady_clock::now();
-        d.componentSeries.add(info.time, componentName);
-        d.surfaceSeries.add(info.time, surfaceName);
-        try {
-            d.componentSeries.write(durable);
-            d.surfaceSeries.write(durable);
-        } catch (...) {
-            d.componentSeries.removeLast();
-            d.surfaceSeries.removeLast();
-            throw;
+        frame.bytes = fileSize(frame.surfacePath) + fileSize(frame.componentPath);
+        d.frameBytes += frame.bytes;
+        if (d.options.durable) {
+            {
+                std::lock_guard lock(d.mutex);
+                d.pending.push_back(frame);
+            }
+            d.changed.notify_all();
+        } else {
+            start = std::chrono::steady_clock::now();
+            d.commit({frame});
+            d.timings.index += secondsSince(start);
         }
-        d.timings.index += secondsSince(start);
     } catch (...) {
-        detail::removeQuietly(surfacePath);
-        detail::removeQuietly(componentPath);
+        detail::removeQuietly(frame.surfacePath);
+        detail::removeQuietly(frame.componentPath);
+        d.spectrumTable->truncate(frame.spectrumSizeBefore);
+        d.componentTable->truncate(frame.componentSizeBefore);
+        d.frameBytes -= frame.bytes;
         throw;
     }
-    d.frameBytes += fileSize(surfacePath) + fileSize(componentPath);
+    ++d.nextIndex;
 }
 
 void ExportWriter::finish() {
@@ -213,7 +350,19 @@ void ExportWriter::finish() {
         return;
     }
     d.finished = true;
+    d.stopSyncer();
+    d.timings.index += d.indexSeconds;
     std::optional<WriteError> failure;
+    if (d.syncError) {
+        d.discardUncommitted();
+        try {
+            std::rethrow_exception(d.syncError);
+        } catch (const WriteError& error) {
+            failure = error;
+        } catch (const std::exception& error) {
+            failure = WriteError(error.what());
+        }
+    }
     for (auto* table : {&d.spectrumTable, &d.componentTable}) {
         if (table->has_value()) {
             try {
@@ -234,7 +383,7 @@ void ExportWriter::finish() {
 }
 
 std::size_t ExportWriter::frameCount() const {
-    return m_impl->surfaceSeries.size();
+    return m_impl->committed;
 }
 
 std::uint64_t ExportWriter::bytesWritten() const {
@@ -245,7 +394,7 @@ std::uint64_t ExportWriter::bytesWritten() const {
             bytes += (*table)->size();
         }
     }
-    return bytes + fileSize(d.surfaceSeries.path()) + fileSize(d.componentSeries.path());
+    return bytes + d.indexBytes;
 }
 
 const ExportTimings& ExportWriter::timings() const {

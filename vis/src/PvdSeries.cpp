@@ -7,6 +7,7 @@
 #include <vtkXMLUtilities.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 #include <utility>
 
@@ -28,9 +29,14 @@ PvdSeries::PvdSeries(std::string path)
 }
 
 void PvdSeries::add(double time, const std::string& file) {
-    // 17 significant digits: the time reads back as the same double.
+    // The shortest of 15, 16, 17 significant digits that reads back as the same double.
     char timestep[32];
-    std::snprintf(timestep, sizeof timestep, "%.17g", time);
+    for (int digits = 15; digits <= 17; ++digits) {
+        std::snprintf(timestep, sizeof timestep, "%.*g", digits, time);
+        if (std::strtod(timestep, nullptr) == time) {
+            break;
+        }
+    }
     auto dataSet = vtkSmartPointer<vtkXMLDataElement>::New();
     dataSet->SetName("DataSet");
     dataSet->SetAttribute("timestep", timestep);
@@ -55,7 +61,7 @@ std::string PvdSeries::text() const {
     std::ostringstream out;
     out << "<?xml version=\"1.0\"?>\n";
     vtkIndent indent;
-    vtkXMLUtilities::FlattenElement(m_root, out, &indent);
+    vtkXMLUtilities::FlattenElement(m_root, out, &indent, 0);
     return out.str();
 }
 

@@ -36,7 +36,8 @@ struct ExportTimings {
     double surface = 0.0;    ///< surface .vtp (VTK serialisation, compression, write, sync)
     double components = 0.0; ///< component .vtp
     double tables = 0.0;     ///< CSV rows
-    double index = 0.0;      ///< rewriting the two .pvd files
+    double index = 0.0; ///< rewriting the two .pvd files (with durable output: syncing the frames
+                        ///< and the index, on the syncer thread, overlapping the rest)
 };
 
 /// Writes frames in order. Each file goes to "<name>.tmp" first and is renamed when complete; the
@@ -61,6 +62,7 @@ public:
     /// Closes and renames the tables. Throws WriteError. Later calls do nothing.
     void finish();
 
+    /// Frames listed in the .pvd files so far (thread-safe).
     std::size_t frameCount() const;
     /// Bytes of the committed files (frames, tables, current .pvd files).
     std::uint64_t bytesWritten() const;
