@@ -16,6 +16,7 @@ add_library(seastate_vis
   src/Compression.cpp
   src/CsvAppender.cpp
   src/ExportWriter.cpp
+  src/FileStreamBuf.cpp
   src/PolyDataFile.cpp
   src/PvdSeries.cpp
   src/SurfaceArrays.cpp

@@ -10,6 +10,8 @@
 #include <vtkErrorCode.h>
 #include <vtkPolyData.h>
 
+#include <ostream>
+
 namespace seastate::vis::detail {
 namespace {
 
@@ -25,7 +27,6 @@ void captureError(vtkObject* /*caller*/, unsigned long /*event*/, void* clientDa
 
 PolyDataFile::PolyDataFile(Compression compression, int level) {
     m_writer->SetDataModeToBinary();
-    m_writer->SetWriteToOutputString(true);
     vtkNew<vtkBufferedBase64OutputStream> stream; // same bytes as VTK's own, far fewer writes
     m_writer->SetDataStream(stream);
     m_writer->SetIdTypeToInt32();
@@ -50,20 +51,33 @@ PolyDataFile::PolyDataFile(Compression compression, int level) {
 }
 
 void PolyDataFile::write(vtkPolyData* data, const std::string& path, bool durable) {
-    // VTK serialises into memory and we write the file: VTK 9.1's inline writer frees
-    // uninitialised pointers when its own file write fails (DeletePositionArrays after an
-    // OutOfDiskSpaceError), and one large write() is also faster than many small ones.
+    // VTK writes into our stream buffer, which records write errors instead of failing the
+    // stream: VTK 9.1's inline writer frees uninitialised pointers when its own stream fails
+    // (DeletePositionArrays after an OutOfDiskSpaceError). The buffer also passes the base64
+    // blocks to write() without copying them.
+    const std::string temporary = temporaryPath(path);
+    if (!m_file.open(temporary)) {
+        throw WriteError(describeError("cannot create", temporary, m_file.error()));
+    }
+    std::ostream stream(&m_file);
     m_error.clear();
     m_writer->SetInputData(data);
+    m_writer->SetUserStream(&stream);
     const int ok = m_writer->Write();
+    m_writer->SetUserStream(nullptr);
     m_writer->SetInputData(nullptr);
-    if (ok != 1 || m_writer->GetErrorCode() != vtkErrorCode::NoError) {
+    const int error = m_file.close(durable);
+    if (ok != 1 || m_writer->GetErrorCode() != vtkErrorCode::NoError || error != 0) {
+        removeQuietly(temporary);
+        if (error != 0) {
+            throw WriteError(describeError("cannot write", path, error));
+        }
         throw WriteError("cannot write " + path + ": " +
                          (m_error.empty() ? vtkErrorCode::GetStringFromErrorCode(
                                                 static_cast<int>(m_writer->GetErrorCode()))
                                           : m_error));
     }
-    writeFileAtomically(path, m_writer->GetOutputStringReference(), durable);
+    commitFile(temporary, path);
 }
 
 } // namespace seastate::vis::detail

@@ -1,6 +1,7 @@
 // Writes vtkPolyData to .vtp files (inline binary, compressed) through a temporary name.
 #pragma once
 
+#include "FileStreamBuf.h"
 #include "vtkBufferedBase64OutputStream.h"
 
 #include <seastate/vis/Compression.h>
@@ -25,6 +26,7 @@ public:
 private:
     vtkNew<vtkStreamablePolyDataWriter> m_writer;
     std::string m_error; // message of VTK's last ErrorEvent
+    FileStreamBuf m_file;
 };
 
 } // namespace seastate::vis::detail

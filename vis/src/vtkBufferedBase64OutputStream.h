@@ -47,8 +47,8 @@ public:
     static vtkStreamablePolyDataWriter* New();
     vtkTypeMacro(vtkStreamablePolyDataWriter, vtkXMLPolyDataWriter)
     using vtkXMLWriter::SetDataStream;
-    /// The text of the last Write() with WriteToOutputString on.
-    const std::string& GetOutputStringReference() const { return this->OutputString; }
+    /// Writes to `stream` instead of a file (VTK rewinds it to 0 and leaves it open); null to stop.
+    void SetUserStream(ostream* stream) { this->Stream = stream; }
 
 protected:
     vtkStreamablePolyDataWriter() = default;
