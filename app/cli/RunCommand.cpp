@@ -306,15 +306,15 @@ void run(const RunOptions& o) {
             failure = error.what();
         }
     }
-    progress.show(static_cast<long long>(writer->frameCount()), elapsed());
-    progress.end();
     try {
-        writer->finish();
+        writer->finish(); // lists the frames still being synced
     } catch (const vis::WriteError& error) {
         if (failure.empty()) {
             failure = error.what();
         }
     }
+    progress.show(static_cast<long long>(writer->frameCount()), elapsed());
+    progress.end();
     const double simulated = writer->frameCount() > 0
                                  ? sea.frameTime(static_cast<long long>(writer->frameCount()) - 1)
                                  : 0.0;
