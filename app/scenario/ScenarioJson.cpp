@@ -128,7 +128,7 @@ public:
 
     const json& object(const json& value, const std::string& path) const {
         if (!value.is_object()) {
-            fail(path.empty() ? std::string() : path, "an object", value);
+            fail(path, "an object", value);
         }
         return value;
     }
@@ -190,9 +190,7 @@ public:
         }
         if (root.contains("seed")) {
             const json& seed = root["seed"];
-            if (!seed.is_number_integer() ||
-                (seed.is_number_integer() && !seed.is_number_unsigned() &&
-                 seed.get<long long>() < 0)) {
+            if (!seed.is_number_unsigned()) { // JSON integers >= 0 parse as unsigned
                 fail("seed", "an integer in [0, 18446744073709551615]", seed);
             }
             s.seed = seed.get<std::uint64_t>();
@@ -302,13 +300,17 @@ private:
 
     void readTransition(const json& value, core::Scenario& s) const {
         object(value, "transition");
-        requireKeys(value, "transition", {"mode", "rate"});
+        requireKeys(value, "transition", {"mode", "rate", "speedup"});
         if (value.contains("mode")) {
-            s.transition.mode = named(value["mode"], "transition.mode",
-                                      "\"paper\", \"synchronized\"", core::parseTransitionMode);
+            s.transition.mode =
+                named(value["mode"], "transition.mode",
+                      "\"paper\", \"synchronized\", \"relaxation\"", core::parseTransitionMode);
         }
         if (value.contains("rate")) {
             s.transition.rate = number(value["rate"], "transition.rate");
+        }
+        if (value.contains("speedup")) {
+            s.transition.speedup = number(value["speedup"], "transition.speedup");
         }
     }
 
@@ -500,7 +502,9 @@ std::string scenarioToJson(const core::Scenario& s) {
                          {"s", s.spreading.s}};
     root["depth"] = std::isinf(s.depth) ? json(nullptr) : json(s.depth);
     root["wind"] = wind;
-    root["transition"] = {{"mode", core::toString(s.transition.mode)}, {"rate", s.transition.rate}};
+    root["transition"] = {{"mode", core::toString(s.transition.mode)},
+                          {"rate", s.transition.rate},
+                          {"speedup", s.transition.speedup}};
     root["grid"] = {
         {"cells", s.grid.cells}, {"levels", s.grid.levels}, {"spacing", s.grid.spacing}};
     root["viewpoint"] = {{"start", {s.viewpoint.startX, s.viewpoint.startZ}}, {"path", path}};

@@ -15,10 +15,11 @@ using namespace seastate::core;
 
 namespace {
 
-// Tolerances (the accuracy contract): the float tables and sums err by a few float ulps of each
-// term, about 4 * 6e-8 * sum(a) ~ 1e-6 m for this sea (sum(a) ~ 4 m), and slopes by the same
-// relative amount of sum(a k) ~ 1; the per-component phases are double, so neither grows with t
-// or with the distance from the origin. The bounds leave a factor of ten over that.
+// Tolerances (the accuracy contract of the fast paths). The float tables, sin/cos and sums err
+// by a few float ulps (6e-8) of each term: sum over 336 components of a ~ 4 m gives a bound of
+// ~4 * 6e-8 * 4 = 1e-6 m, and the slopes the same relative amount of sum(a k) ~ 1. The
+// per-component phases are double, so neither grows with t or with the distance from the
+// origin. Measured: at most 2e-6 m, 2e-7 rad, 3e-7 (printed below); the bounds are the spec's.
 constexpr double kDisplacementTolerance = 1e-5; // (m)
 constexpr double kNormalTolerance = 1e-4;       // (rad)
 constexpr double kJacobianTolerance = 1e-4;
@@ -254,6 +255,47 @@ TEST(SurfaceEvaluator, ThreadCountDoesNotChangeTheResult) {
     EXPECT_EQ(one.dy, three.dy);
     EXPECT_EQ(one.nx, three.nx);
     EXPECT_EQ(one.j, three.j);
+}
+
+TEST(SurfaceEvaluator, CachedTablesFollowChangedComponents) {
+    // The cos/sin tables are kept while k and theta stay the same: a changed sea (other wind
+    // direction, same component count; then another wind speed) must give what a fresh
+    // evaluator gives, bit for bit.
+    const ViewGrid grid = gridFor(tenMetreSea(), 32, 3, kFadingSpacing, 0.0, 0.0);
+    const std::size_t n = grid.vertexCount();
+    SurfaceEvaluator reused(EvaluatorParams{2, 1.0});
+    Fields scratch(n);
+    reused.evaluateGrid(tenMetreSea().components, grid, 1.0, kAllFields, scratch.output());
+    for (const auto& [speed, direction] : {std::pair{10.0, 0.6}, {13.0, 0.6}}) {
+        SeaParams p;
+        p.windSpeed = speed;
+        p.direction = direction;
+        const ComponentSet set = buildComponents(p);
+        Fields again(n), fresh(n);
+        reused.evaluateGrid(set.components, grid, 2.0, kAllFields, again.output());
+        SurfaceEvaluator(EvaluatorParams{2, 1.0})
+            .evaluateGrid(set.components, grid, 2.0, kAllFields, fresh.output());
+        EXPECT_EQ(again.dy, fresh.dy);
+        EXPECT_EQ(again.nx, fresh.nx);
+    }
+}
+
+TEST(SurfaceEvaluator, EigenProductsGiveTheSameSurface) {
+    const ComponentSet set = tenMetreSea();
+    const ViewGrid grid = gridFor(set, 32, 3, kFadingSpacing, -75.0, 410.0);
+    const std::size_t n = grid.vertexCount();
+    Fields hand(n), eigen(n);
+    SurfaceEvaluator(EvaluatorParams{2, 1.0, false})
+        .evaluateGrid(set.components, grid, 3e5, kAllFields, hand.output());
+    SurfaceEvaluator(EvaluatorParams{2, 1.0, true})
+        .evaluateGrid(set.components, grid, 3e5, kAllFields, eigen.output());
+    // The same float products summed in another order: within the float sum error (~1e-6).
+    for (std::size_t v = 0; v < n; ++v) {
+        EXPECT_NEAR(hand.dy[v], eigen.dy[v], 2e-6);
+        EXPECT_NEAR(hand.dx[v], eigen.dx[v], 2e-6);
+        EXPECT_NEAR(hand.nx[v], eigen.nx[v], 1e-6);
+        EXPECT_NEAR(hand.j[v], eigen.j[v], 1e-6);
+    }
 }
 
 TEST(SurfaceEvaluator, ChoppinessScalesTheHorizontalTerms) {
