@@ -54,6 +54,7 @@ void exportFrames(benchmark::State& state) {
     double evaluation = 0.0;
     std::uint64_t bytes = 0;
     vis::ExportTimings timings;
+    const auto runStart = std::chrono::steady_clock::now();
     {
         vis::ExportOptions options;
         options.directory = dir.string();
@@ -75,15 +76,19 @@ void exportFrames(benchmark::State& state) {
             evaluation += seconds(start);
             writer.writeFrame(info, surface, components, spectrum);
         }
-        writer.finish();
+        writer.finish(); // waits for the syncer: durable output counts until it is on disk
         bytes = writer.bytesWritten();
         timings = writer.timings();
     }
+    const double total = seconds(runStart);
     fs::remove_all(dir);
 
     const auto frames = static_cast<double>(state.iterations());
     state.SetItemsProcessed(state.iterations()); // items/s = frames written per second
     state.SetBytesProcessed(static_cast<std::int64_t>(bytes));
+    // The timed loop ends before finish(); these include it (and the folder setup).
+    state.counters["fps_with_finish"] = frames / total;
+    state.counters["MBps_with_finish"] = static_cast<double>(bytes) / 1e6 / total;
     state.counters["MB_per_frame"] = static_cast<double>(bytes) / 1e6 / frames;
     state.counters["ms_evaluate"] = 1e3 * evaluation / frames;
     state.counters["ms_surface"] = 1e3 * timings.surface / frames;
