@@ -9,6 +9,7 @@
 #include <seastate/vis/ExportWriter.h>
 #include <seastate/vis/SurfaceArrays.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -164,14 +165,24 @@ struct Slot {
     explicit Slot(unsigned arrays) : surface(arrays) {}
     vis::SurfacePolyData surface;
     FrameData data;
+    std::size_t index = 0;
 };
 
-/// Writes frames on a worker thread in the order they are queued, so that the next frame can be
-/// evaluated meanwhile. The first write error stops the worker and is rethrown by wait()/finish().
+/// Writes frames on worker threads, several at once (VTK's compression runs on one thread per
+/// file), while the next frame is evaluated; frames are listed in order. The first write error
+/// stops the workers; frames after it are discarded and the error is rethrown by waitFor/finish.
 class FrameWriter {
 public:
-    explicit FrameWriter(vis::ExportWriter& writer)
-        : m_writer(writer), m_thread([this] { work(); }) {}
+    FrameWriter(vis::ExportWriter& writer, const vis::ExportOptions& options, int threads)
+        : m_writer(writer) {
+        for (int i = 0; i < threads; ++i) {
+            m_workers.push_back(std::make_unique<vis::FrameFileWriter>(options.compression,
+                                                                       options.compressionLevel));
+        }
+        for (int i = 0; i < threads; ++i) {
+            m_threads.emplace_back([this, i] { work(*m_workers[static_cast<std::size_t>(i)]); });
+        }
+    }
     ~FrameWriter() { close(); }
     FrameWriter(const FrameWriter&) = delete;
     FrameWriter& operator=(const FrameWriter&) = delete;
@@ -184,14 +195,14 @@ public:
             std::rethrow_exception(m_error);
         }
     }
-    void push(const Slot* slot) {
+    void push(Slot* slot) {
         {
             std::lock_guard lock(m_mutex);
             m_queue.push_back(slot);
         }
         m_changed.notify_all();
     }
-    /// Writes what is queued, stops the worker, rethrows a write error.
+    /// Writes what is queued, stops the workers, rethrows a write error.
     void finish() {
         close();
         if (m_error) {
@@ -201,7 +212,7 @@ public:
 
 private:
     bool busy(const Slot* slot) const {
-        return m_current == slot ||
+        return std::find(m_active.begin(), m_active.end(), slot) != m_active.end() ||
                std::find(m_queue.begin(), m_queue.end(), slot) != m_queue.end();
     }
     void close() {
@@ -210,45 +221,66 @@ private:
             m_closing = true;
         }
         m_changed.notify_all();
-        if (m_thread.joinable()) {
-            m_thread.join();
+        for (std::thread& thread : m_threads) {
+            if (thread.joinable()) {
+                thread.join();
+            }
         }
     }
-    void work() {
+    void work(vis::FrameFileWriter& worker) {
         std::unique_lock lock(m_mutex);
         for (;;) {
-            m_changed.wait(lock, [&] { return m_closing || !m_queue.empty(); });
+            m_changed.wait(lock, [&] { return m_closing || m_error || !m_queue.empty(); });
             if (m_queue.empty() || m_error) {
                 return;
             }
-            m_current = m_queue.front();
+            Slot* slot = m_queue.front();
             m_queue.pop_front();
+            m_active.push_back(slot);
             lock.unlock();
             std::exception_ptr error;
             try {
-                m_writer.writeFrame(m_current->data.info, m_current->surface,
-                                    m_current->data.components, m_current->data.spectrum);
+                m_writer.writeFrameFiles(worker, slot->index, slot->data.info, slot->surface,
+                                         slot->data.components);
             } catch (...) {
                 error = std::current_exception();
             }
             lock.lock();
-            m_current = nullptr;
-            if (error) {
+            // Frames are listed in order: wait for the earlier ones (or for their failure), also
+            // before reporting this one's failure, so that every frame before it is kept.
+            m_changed.wait(lock, [&] { return m_error || m_nextCommit == slot->index; });
+            if (!error && !m_error) {
+                try {
+                    m_writer.commitFrame(slot->index, slot->data.info, slot->data.components,
+                                         slot->data.spectrum);
+                    ++m_nextCommit;
+                } catch (...) {
+                    error = std::current_exception();
+                }
+            } else if (!error) {
+                m_writer.discardFrameFiles(slot->index); // after a failure of an earlier frame
+            }
+            if (error && !m_error) {
                 m_error = error;
+            }
+            if (m_error) {
                 m_queue.clear();
             }
+            m_active.erase(std::find(m_active.begin(), m_active.end(), slot));
             m_changed.notify_all();
         }
     }
 
     vis::ExportWriter& m_writer;
+    std::vector<std::unique_ptr<vis::FrameFileWriter>> m_workers;
     std::mutex m_mutex;
     std::condition_variable m_changed;
-    std::deque<const Slot*> m_queue;
-    const Slot* m_current = nullptr;
+    std::deque<Slot*> m_queue;
+    std::vector<const Slot*> m_active;
+    std::size_t m_nextCommit = 0;
     bool m_closing = false;
     std::exception_ptr m_error;
-    std::thread m_thread; // last: starts after the members it uses
+    std::vector<std::thread> m_threads; // last: they start after the members they use
 };
 
 std::string summaryLine(const vis::ExportWriter& writer, double simulated, double seconds) {
@@ -288,16 +320,22 @@ void run(const RunOptions& o) {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     };
     ProgressBar progress(frames, ::isatty(STDERR_FILENO) == 1);
-    std::array<std::unique_ptr<Slot>, 2> slots{std::make_unique<Slot>(arrays),
-                                               std::make_unique<Slot>(arrays)};
+    // Two writer threads compress two frames at once on the 2 cores SeaState targets; a third slot
+    // is evaluated meanwhile. Commits stay in frame order.
+    constexpr int kWriterThreads = 2;
+    std::array<std::unique_ptr<Slot>, kWriterThreads + 1> slots;
+    for (auto& slot : slots) {
+        slot = std::make_unique<Slot>(arrays);
+    }
     std::string failure;
     {
-        FrameWriter frameWriter(*writer);
+        FrameWriter frameWriter(*writer, exportOptions, kWriterThreads);
         try {
             for (long long i = 0; i < frames && g_stopSignal == 0; ++i) {
-                Slot& slot = *slots[static_cast<std::size_t>(i % 2)];
+                Slot& slot = *slots[static_cast<std::size_t>(i) % slots.size()];
                 frameWriter.waitFor(&slot);
                 sea.frame(i, slot.surface, slot.data);
+                slot.index = static_cast<std::size_t>(i);
                 frameWriter.push(&slot);
                 progress.show(static_cast<long long>(writer->frameCount()), elapsed());
             }

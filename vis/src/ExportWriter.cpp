@@ -104,11 +104,9 @@ struct PendingFrame {
 
 struct ExportWriter::Impl {
     ExportOptions options;
-    detail::PolyDataFile surfaceFile;
-    detail::PolyDataFile componentFile;
+    FrameFileWriter worker;            // for writeFrame
     detail::PvdSeries surfaceSeries;   // touched by the syncer only while it runs
     detail::PvdSeries componentSeries; // likewise
-    detail::ComponentPoints componentPoints;
     std::optional<detail::CsvAppender> spectrumTable;
     std::optional<detail::CsvAppender> componentTable;
     std::uint64_t frameBytes = 0;
@@ -133,8 +131,7 @@ struct ExportWriter::Impl {
     std::thread syncer;
 
     explicit Impl(const ExportOptions& o)
-        : options(o), surfaceFile(o.compression, o.compressionLevel),
-          componentFile(o.compression, o.compressionLevel), surfaceSeries(path("surface.pvd")),
+        : options(o), worker(o.compression, o.compressionLevel), surfaceSeries(path("surface.pvd")),
           componentSeries(path("components.pvd")) {}
 
     std::string path(const std::string& name) const {
@@ -264,6 +261,51 @@ ExportWriter::~ExportWriter() {
     }
 }
 
+struct FrameFileWriter::Impl {
+    Impl(Compression compression, int level)
+        : surfaceFile(compression, level), componentFile(compression, level) {}
+    detail::PolyDataFile surfaceFile;
+    detail::PolyDataFile componentFile;
+    detail::ComponentPoints componentPoints;
+    double surfaceSeconds = 0.0, componentSeconds = 0.0;
+};
+
+FrameFileWriter::FrameFileWriter(Compression compression, int compressionLevel)
+    : m_impl(std::make_unique<Impl>(compression, compressionLevel)) {}
+
+FrameFileWriter::~FrameFileWriter() = default;
+
+void ExportWriter::writeFrameFiles(FrameFileWriter& worker, std::size_t index,
+                                   const FrameInfo& info, const SurfacePolyData& surface,
+                                   const std::vector<ComponentRow>& components) const {
+    const Impl& d = *m_impl;
+    FrameFileWriter::Impl& w = *worker.m_impl;
+    const std::string surfacePath = d.path(frameFileName("surface", index));
+    const std::string componentPath = d.path(frameFileName("components", index));
+    // Durable output syncs in the syncer thread, so the files themselves are written unsynced.
+    auto start = std::chrono::steady_clock::now();
+    w.surfaceFile.write(surface.polyData(), surfacePath, false);
+    w.surfaceSeconds += secondsSince(start);
+    try {
+        start = std::chrono::steady_clock::now();
+        w.componentPoints.update(info.time, components);
+        w.componentFile.write(w.componentPoints.polyData(), componentPath, false);
+        w.componentSeconds += secondsSince(start);
+    } catch (...) {
+        detail::removeQuietly(surfacePath);
+        throw;
+    }
+}
+
+void ExportWriter::discardFrameFiles(std::size_t index) const {
+    detail::removeQuietly(m_impl->path(frameFileName("surface", index)));
+    detail::removeQuietly(m_impl->path(frameFileName("components", index)));
+}
+
+std::size_t ExportWriter::nextFrameIndex() const {
+    return m_impl->nextIndex;
+}
+
 void ExportWriter::writeFrame(const FrameInfo& info, const SurfacePolyData& surface,
                               const std::vector<ComponentRow>& components,
                               const std::vector<SpectrumRow>& spectrum) {
@@ -272,25 +314,38 @@ void ExportWriter::writeFrame(const FrameInfo& info, const SurfacePolyData& surf
         throw WriteError("cannot write a frame to " + d.options.directory + ": export finished");
     }
     d.rethrowSyncError();
+    writeFrameFiles(d.worker, d.nextIndex, info, surface, components);
+    commitFrame(d.nextIndex, info, components, spectrum);
+}
+
+void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
+                               const std::vector<ComponentRow>& components,
+                               const std::vector<SpectrumRow>& spectrum) {
+    Impl& d = *m_impl;
     PendingFrame frame;
-    frame.index = d.nextIndex;
+    frame.index = index;
     frame.time = info.time;
     frame.surfacePath = d.path(frameFileName("surface", frame.index));
     frame.componentPath = d.path(frameFileName("components", frame.index));
+    try {
+        if (d.finished) {
+            throw WriteError("cannot write a frame to " + d.options.directory +
+                             ": export finished");
+        }
+        if (index != d.nextIndex) {
+            throw WriteError("cannot write frame " + std::to_string(index) + " to " +
+                             d.options.directory + ": frame " + std::to_string(d.nextIndex) +
+                             " comes first");
+        }
+        d.rethrowSyncError();
+    } catch (...) {
+        discardFrameFiles(index);
+        throw;
+    }
     frame.spectrumSizeBefore = d.spectrumTable->size();
     frame.componentSizeBefore = d.componentTable->size();
-
-    // Durable output syncs in the syncer thread, so the files themselves are written unsynced.
-    auto start = std::chrono::steady_clock::now();
-    d.surfaceFile.write(surface.polyData(), frame.surfacePath, false);
-    d.timings.surface += secondsSince(start);
     try {
-        start = std::chrono::steady_clock::now();
-        d.componentPoints.update(info.time, components);
-        d.componentFile.write(d.componentPoints.polyData(), frame.componentPath, false);
-        d.timings.components += secondsSince(start);
-
-        start = std::chrono::steady_clock::now();
+        auto start = std::chrono::steady_clock::now();
         d.spectrumChunk.clear();
         for (const SpectrumRow& row : spectrum) {
             for (const double value : {info.time, row.w, row.target}) {
@@ -352,6 +407,8 @@ void ExportWriter::finish() {
     d.finished = true;
     d.stopSyncer();
     d.timings.index += d.indexSeconds;
+    d.timings.surface = d.worker.m_impl->surfaceSeconds;
+    d.timings.components = d.worker.m_impl->componentSeconds;
     std::optional<WriteError> failure;
     if (d.syncError) {
         d.discardUncommitted();

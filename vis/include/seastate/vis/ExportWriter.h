@@ -40,6 +40,21 @@ struct ExportTimings {
                         ///< and the index, on the syncer thread, overlapping the rest)
 };
 
+/// Writes the two .vtp files of frames; one per thread lets several threads write frames at once
+/// (ExportWriter::writeFrameFiles). Reused between frames.
+class FrameFileWriter {
+public:
+    FrameFileWriter(Compression compression, int compressionLevel);
+    ~FrameFileWriter();
+    FrameFileWriter(const FrameFileWriter&) = delete;
+    FrameFileWriter& operator=(const FrameFileWriter&) = delete;
+
+private:
+    friend class ExportWriter;
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
 /// Writes frames in order. Each file goes to "<name>.tmp" first and is renamed when complete; the
 /// .pvd files are rewritten atomically after each frame, so at any moment the folder is a valid
 /// series of the complete frames. The CSV tables grow under their temporary names and are renamed
@@ -59,6 +74,23 @@ public:
     void writeFrame(const FrameInfo& info, const SurfacePolyData& surface,
                     const std::vector<ComponentRow>& components,
                     const std::vector<SpectrumRow>& spectrum);
+    /// writeFrame in two steps, for writing several frames at once. First step, safe on several
+    /// threads at once for different frames, each thread with its own `worker`: writes frame
+    /// `index`'s .vtp files (renamed, not yet listed). Throws WriteError; the files are removed
+    /// then.
+    void writeFrameFiles(FrameFileWriter& worker, std::size_t index, const FrameInfo& info,
+                         const SurfacePolyData& surface,
+                         const std::vector<ComponentRow>& components) const;
+    /// Second step, in frame order from one thread at a time (index == nextFrameIndex()): appends
+    /// the table rows and lists the frame. Throws WriteError; the frame's files are removed then.
+    void commitFrame(std::size_t index, const FrameInfo& info,
+                     const std::vector<ComponentRow>& components,
+                     const std::vector<SpectrumRow>& spectrum);
+    /// Removes the files of a frame written by writeFrameFiles that will not be committed.
+    void discardFrameFiles(std::size_t index) const;
+    /// The index the next committed frame gets.
+    std::size_t nextFrameIndex() const;
+
     /// Closes and renames the tables. Throws WriteError. Later calls do nothing.
     void finish();
 
