@@ -238,6 +238,48 @@ TEST(ExportWriter, AFullDiskLeavesAValidSeriesAndNoTemporaries) {
     EXPECT_GE((spectrum.size() - 1) / 3, entries.size());
 }
 
+// Two workers write frames 0 and 1 in either order; commits must come in frame order, and a
+// refused commit removes that frame's files.
+TEST(ExportWriter, FramesWrittenByWorkersAreListedInOrder) {
+    test::ScratchDir dir;
+    const test::Lattice mesh = test::makeLattice(5, 5, 1.0);
+    ExportOptions options;
+    options.directory = dir.str();
+    options.compression = Compression::Lz4;
+    ExportWriter writer(options);
+    FrameFileWriter first(options.compression, options.compressionLevel);
+    FrameFileWriter second(options.compression, options.compressionLevel);
+    SurfacePolyData a;
+    SurfacePolyData b;
+    for (SurfacePolyData* surface : {&a, &b}) {
+        surface->setMesh(mesh.restX, mesh.restZ, mesh.triangles);
+    }
+    FrameInfo infoA;
+    FrameInfo infoB;
+    infoA.time = 0.0;
+    infoB.time = 0.5;
+    test::fillOutput(a.output(), mesh, infoA.time);
+    test::fillOutput(b.output(), mesh, infoB.time);
+    a.update(infoA);
+    b.update(infoB);
+    writer.writeFrameFiles(second, 1, infoB, b, componentRows(infoB.time));
+    writer.writeFrameFiles(first, 0, infoA, a, componentRows(infoA.time));
+    EXPECT_THROW(writer.commitFrame(1, infoB, componentRows(infoB.time), spectrumRows(infoB.time)),
+                 WriteError);
+    EXPECT_FALSE(fs::exists(dir.path() / frameFileName("surface", 1)));
+    writer.commitFrame(0, infoA, componentRows(infoA.time), spectrumRows(infoA.time));
+    writer.writeFrameFiles(second, 1, infoB, b, componentRows(infoB.time));
+    writer.commitFrame(1, infoB, componentRows(infoB.time), spectrumRows(infoB.time));
+    writer.finish();
+    const auto entries = test::readPvd(dir.path() / "surface.pvd");
+    ASSERT_EQ(entries.size(), 2U);
+    EXPECT_EQ(entries[1].first, 0.5);
+    EXPECT_EQ(
+        readVtp(dir.path() / entries[1].second)->GetFieldData()->GetArray("Time")->GetTuple1(0),
+        0.5);
+    EXPECT_EQ(test::readLines(dir.path() / "spectrum.csv").size(), 1U + 2U * 3U);
+}
+
 // Without table rows only the .pvd files grow (about 100 bytes a frame): the limit makes the index
 // rewrite fail, on the syncer thread, after some 70 frames (a frame file is below 8 kB).
 TEST(ExportWriter, AFailedIndexWriteKeepsTheLastIndexAndRemovesUnlistedFrames) {
