@@ -3,6 +3,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(core)
+add_subdirectory(vis)
 add_subdirectory(cli)
 add_subdirectory(app)
 if(SEASTATE_BUILD_BENCHMARKS)

@@ -26,6 +26,7 @@ int run(int argc, char** argv) {
     addComponentsCommand(app);
     addProbeCommand(app);
     addTransitionCommand(app);
+    addRunCommand(app);
     try {
         // CLI11 reports a missing subcommand before an unknown first word; name the word instead.
         if (argc > 1) {
@@ -52,6 +53,8 @@ int run(int argc, char** argv) {
     } catch (const CLI::ParseError& error) {
         std::cerr << "seastate: " << error.what() << " (see seastate --help)\n";
         return kExitUsage;
+    } catch (const ExitStatus& status) {
+        return status.status();
     } catch (const ScenarioError& error) {
         std::cerr << "seastate: " << error.what() << '\n';
         return kExitUsage;

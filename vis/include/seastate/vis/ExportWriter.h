@@ -1,0 +1,113 @@
+// The ParaView export of a run: a folder with surface.pvd + one .vtp per frame, components.pvd +
+// one .vtp per frame, spectrum.csv and components.csv (docs/export.md describes every file).
+#pragma once
+
+#include <seastate/vis/Compression.h>
+#include <seastate/vis/FrameInfo.h>
+#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/vis/WriteError.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace seastate::vis {
+
+/// What and how to export.
+struct ExportOptions {
+    std::string directory;                       ///< output folder; created when missing
+    Compression compression = Compression::Zlib; ///< of the .vtp data blocks
+    int compressionLevel = 1;                    ///< 1 (fastest) to 9 (smallest), for zlib and lz4
+    bool force = false;  ///< accept a non-empty folder; SeaState's series files in it are replaced
+    bool durable = true; ///< fsync each file before renaming it (survives a power loss)
+};
+
+/// The folder exists and holds files, and ExportOptions::force is off.
+class DirectoryNotEmpty : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+/// Wall-clock seconds spent per part of the export, summed over the frames written.
+struct ExportTimings {
+    double surface = 0.0;    ///< surface .vtp (VTK serialisation, compression, write, sync)
+    double components = 0.0; ///< component .vtp
+    double tables = 0.0;     ///< CSV rows
+    double index = 0.0; ///< rewriting the two .pvd files (with durable output: syncing the frames
+                        ///< and the index, on the syncer thread, overlapping the rest)
+};
+
+/// Writes the two .vtp files of frames; one per thread lets several threads write frames at once
+/// (ExportWriter::writeFrameFiles). Reused between frames.
+class FrameFileWriter {
+public:
+    FrameFileWriter(Compression compression, int compressionLevel);
+    ~FrameFileWriter();
+    FrameFileWriter(const FrameFileWriter&) = delete;
+    FrameFileWriter& operator=(const FrameFileWriter&) = delete;
+
+private:
+    friend class ExportWriter;
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+/// Writes frames in order. Each file goes to "<name>.tmp" first and is renamed when complete; the
+/// .pvd files are rewritten atomically after each frame, so at any moment the folder is a valid
+/// series of the complete frames. The CSV tables grow under their temporary names and are renamed
+/// by finish() (or the destructor), cut back to the last complete frame after a write error.
+class ExportWriter {
+public:
+    /// Prepares the folder and writes empty series. Throws DirectoryNotEmpty (folder in use and no
+    /// force), WriteError (cannot create or write the folder).
+    explicit ExportWriter(const ExportOptions& options);
+    /// Calls finish() if it was not called, ignoring errors.
+    ~ExportWriter();
+    ExportWriter(const ExportWriter&) = delete;
+    ExportWriter& operator=(const ExportWriter&) = delete;
+
+    /// Writes one frame: surface, components, table rows, then the updated .pvd files. Throws
+    /// WriteError; the files of the failed frame are removed and the series stay as they were.
+    void writeFrame(const FrameInfo& info, const SurfacePolyData& surface,
+                    const std::vector<ComponentRow>& components,
+                    const std::vector<SpectrumRow>& spectrum);
+    /// writeFrame in two steps, for writing several frames at once. First step, safe on several
+    /// threads at once for different frames, each thread with its own `worker`: writes frame
+    /// `index`'s .vtp files (renamed, not yet listed). Throws WriteError; the files are removed
+    /// then.
+    void writeFrameFiles(FrameFileWriter& worker, std::size_t index, const FrameInfo& info,
+                         const SurfacePolyData& surface,
+                         const std::vector<ComponentRow>& components) const;
+    /// Second step, in frame order from one thread at a time (index == nextFrameIndex()): appends
+    /// the table rows and lists the frame. Throws WriteError; the frame's files are removed then.
+    void commitFrame(std::size_t index, const FrameInfo& info,
+                     const std::vector<ComponentRow>& components,
+                     const std::vector<SpectrumRow>& spectrum);
+    /// Removes the files of a frame written by writeFrameFiles that will not be committed.
+    void discardFrameFiles(std::size_t index) const;
+    /// The index the next committed frame gets.
+    std::size_t nextFrameIndex() const;
+
+    /// Closes and renames the tables. Throws WriteError. Later calls do nothing.
+    void finish();
+
+    /// Frames listed in the .pvd files so far (thread-safe).
+    std::size_t frameCount() const;
+    /// Bytes of the committed files (frames, tables, current .pvd files).
+    std::uint64_t bytesWritten() const;
+    const ExportTimings& timings() const;
+    const std::string& directory() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+/// The file name of frame `index` of a series, e.g. frameFileName("surface", 12) =
+/// "surface_000012.vtp".
+std::string frameFileName(const std::string& series, std::size_t index);
+
+} // namespace seastate::vis

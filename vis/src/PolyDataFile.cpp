@@ -1,0 +1,83 @@
+// vtkXMLPolyDataWriter set up for SeaState's export, with VTK errors turned into exceptions.
+#include "PolyDataFile.h"
+
+#include "AtomicFile.h"
+
+#include <seastate/vis/WriteError.h>
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkErrorCode.h>
+#include <vtkPolyData.h>
+
+#include <ostream>
+
+namespace seastate::vis::detail {
+namespace {
+
+void captureError(vtkObject* /*caller*/, unsigned long /*event*/, void* clientData,
+                  void* callData) {
+    auto* message = static_cast<std::string*>(clientData);
+    if (message->empty() && callData != nullptr) {
+        *message = static_cast<const char*>(callData);
+    }
+}
+
+} // namespace
+
+PolyDataFile::PolyDataFile(Compression compression, int level) {
+    m_writer->SetDataModeToBinary();
+    vtkNew<vtkBufferedBase64OutputStream> stream; // same bytes as VTK's own, far fewer writes
+    m_writer->SetDataStream(stream);
+    m_writer->SetIdTypeToInt32();
+    m_writer->SetHeaderTypeToUInt32();
+    switch (compression) {
+    case Compression::Zlib:
+        m_writer->SetCompressorTypeToZLib();
+        break;
+    case Compression::Lz4:
+        m_writer->SetCompressorTypeToLZ4();
+        break;
+    case Compression::None:
+        m_writer->SetCompressorTypeToNone();
+        break;
+    }
+    m_writer->SetCompressionLevel(level);
+    // An observer keeps VTK from printing its own error text; the message goes into WriteError.
+    vtkNew<vtkCallbackCommand> observer;
+    observer->SetCallback(captureError);
+    observer->SetClientData(&m_error);
+    m_writer->AddObserver(vtkCommand::ErrorEvent, observer);
+}
+
+void PolyDataFile::write(vtkPolyData* data, const std::string& path, bool durable) {
+    // VTK writes into our stream buffer, which records write errors instead of failing the
+    // stream: VTK 9.1's inline writer frees uninitialised pointers when its own stream fails
+    // (DeletePositionArrays after an OutOfDiskSpaceError). The buffer also passes the base64
+    // blocks to write() without copying them.
+    const std::string temporary = temporaryPath(path);
+    if (!m_file.open(temporary)) {
+        throw WriteError(describeError("cannot create", temporary, m_file.error()));
+    }
+    std::ostream stream(&m_file);
+    m_error.clear();
+    m_writer->SetInputData(data);
+    m_writer->SetUserStream(&stream);
+    const int ok = m_writer->Write();
+    m_writer->SetUserStream(nullptr);
+    m_writer->SetInputData(nullptr);
+    const int error = m_file.close(durable);
+    if (ok != 1 || m_writer->GetErrorCode() != vtkErrorCode::NoError || error != 0) {
+        removeQuietly(temporary);
+        if (error != 0) {
+            throw WriteError(describeError("cannot write", path, error));
+        }
+        throw WriteError("cannot write " + path + ": " +
+                         (m_error.empty() ? vtkErrorCode::GetStringFromErrorCode(
+                                                static_cast<int>(m_writer->GetErrorCode()))
+                                          : m_error));
+    }
+    commitFile(temporary, path);
+}
+
+} // namespace seastate::vis::detail
