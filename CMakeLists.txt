@@ -20,6 +20,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
 add_subdirectory(core)
+add_subdirectory(vis)
 add_subdirectory(app)
 
 if(SEASTATE_BUILD_TESTS)

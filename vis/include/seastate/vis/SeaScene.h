@@ -1,0 +1,91 @@
+// The 3D scene of the sea: renderer, surface actor coloured by a field, scalar bar, sun light, sky
+// background, a camera that follows the viewpoint, and the chart overlays on a second layer.
+#pragma once
+
+#include <seastate/vis/ChartOverlays.h>
+#include <seastate/vis/Colormaps.h>
+
+#include <vtkSmartPointer.h>
+
+#include <memory>
+
+class vtkActor;
+class vtkLight;
+class vtkLookupTable;
+class vtkPolyData;
+class vtkPolyDataMapper;
+class vtkRenderWindow;
+class vtkRenderer;
+class vtkScalarBarActor;
+
+namespace seastate::vis {
+
+/// How the surface is coloured.
+struct ColoringOptions {
+    ColorField field = ColorField::Height;
+    Colormap colormap = Colormap::Balance;
+    bool automaticRange = true; ///< range from the current frame (symmetric for Balance)
+    double rangeMin = -1.0;     ///< fixed range, used when automaticRange is false (field unit)
+    double rangeMax = 1.0;
+    bool showScalarBar = true;
+};
+
+/// The sea's renderers and actors. Feed it a surface poly data (updated in place by its owner);
+/// call updateColoring() after each update. Not thread-safe: use from the rendering thread.
+class SeaScene {
+public:
+    SeaScene();
+    ~SeaScene();
+    SeaScene(const SeaScene&) = delete;
+    SeaScene& operator=(const SeaScene&) = delete;
+
+    /// Adds the sea renderer (layer 0) and the overlay renderer (layer 1) to a window and sets it
+    /// to two layers. The window must outlive the scene's use of it.
+    void attach(vtkRenderWindow* window);
+
+    /// The surface to draw: points already displaced, point arrays as SurfacePolyData writes them
+    /// (Height, HorizontalDisplacement, Jacobian, Normals). The scene adds a "Slope" array when
+    /// colouring by slope. Not owned beyond a reference count.
+    void setSurface(vtkPolyData* surface);
+
+    /// Changes field, colormap or range. Throws std::invalid_argument for a fixed range that is
+    /// not finite with min < max.
+    void setColoring(const ColoringOptions& options);
+    const ColoringOptions& coloring() const { return m_coloring; }
+    /// The range the lookup table currently spans (field unit).
+    void currentRange(double& lo, double& hi) const;
+
+    /// Recomputes derived arrays and, with an automatic range, the range; call after every
+    /// surface update.
+    void updateColoring();
+
+    /// Moves the camera with the viewpoint: camera and focal point shift by the viewpoint's change,
+    /// so the user's orbit and zoom are kept. (m)
+    void followViewpoint(double viewX, double viewZ);
+    /// Puts the camera at its default place looking at the viewpoint from `distance` (m), from the
+    /// side opposite to `windDirection` (rad) so waves run away from the viewer.
+    void resetCamera(double viewX, double viewZ, double distance, double windDirection);
+
+    ChartOverlays& overlays() { return *m_overlays; }
+    vtkRenderer* renderer() const;
+    vtkActor* surfaceActor() const;
+
+private:
+    void applyLookupTable(double lo, double hi);
+
+    vtkSmartPointer<vtkRenderer> m_renderer;
+    vtkSmartPointer<vtkActor> m_actor;
+    vtkSmartPointer<vtkPolyDataMapper> m_mapper;
+    vtkSmartPointer<vtkScalarBarActor> m_scalarBar;
+    vtkSmartPointer<vtkLight> m_sun;
+    vtkSmartPointer<vtkPolyData> m_surface;
+    vtkSmartPointer<vtkLookupTable> m_table;
+    std::unique_ptr<ChartOverlays> m_overlays;
+    ColoringOptions m_coloring;
+    double m_rangeLo = -1.0;
+    double m_rangeHi = 1.0;
+    double m_viewX = 0.0;
+    double m_viewZ = 0.0;
+};
+
+} // namespace seastate::vis

@@ -1,0 +1,372 @@
+// The spectrum, amplitude and Hs charts of the 3D view, in a vtkContextActor on renderer layer 1.
+#include <seastate/vis/ChartOverlays.h>
+
+#include <vtkAxis.h>
+#include <vtkBrush.h>
+#include <vtkChartLegend.h>
+#include <vtkChartXY.h>
+#include <vtkContextActor.h>
+#include <vtkContextScene.h>
+#include <vtkDoubleArray.h>
+#include <vtkPen.h>
+#include <vtkPlot.h>
+#include <vtkPlotBar.h>
+#include <vtkPlotLine.h>
+#include <vtkPlotPoints.h>
+#include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkTextProperty.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace seastate::vis {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns) {
+    auto table = vtkSmartPointer<vtkTable>::New();
+    for (const char* name : columns) {
+        auto column = vtkSmartPointer<vtkDoubleArray>::New();
+        column->SetName(name);
+        table->AddColumn(column);
+    }
+    return table;
+}
+
+// Resizes every column of `table` to `rows` (keeping the arrays, so nothing is reallocated once
+// the size has been reached).
+void setRows(vtkTable* table, vtkIdType rows) { table->SetNumberOfRows(rows); }
+
+void setValue(vtkTable* table, vtkIdType row, int column, double value) {
+    static_cast<vtkDoubleArray*>(table->GetColumn(column))->SetValue(row, value);
+}
+
+void styleChart(vtkChartXY* chart, const char* title, const char* xTitle, const char* yTitle) {
+    chart->SetAutoSize(false);
+    chart->SetTitle(title);
+    chart->GetTitleProperties()->SetFontSize(13);
+    chart->GetTitleProperties()->SetBold(true);
+    chart->GetBackgroundBrush()->SetColorF(1.0, 1.0, 1.0, 0.78);
+    for (int axisIndex : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
+        vtkAxis* axis = chart->GetAxis(axisIndex);
+        axis->GetLabelProperties()->SetFontSize(11);
+        axis->GetTitleProperties()->SetFontSize(11);
+        axis->GetTitleProperties()->SetBold(false);
+        axis->SetGridVisible(false);
+    }
+    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
+    chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+    chart->SetShowLegend(true);
+    chart->GetLegend()->GetLabelProperties()->SetFontSize(10);
+    chart->GetLegend()->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.6);
+    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+}
+
+void fixRange(vtkAxis* axis, double lo, double hi) {
+    axis->SetBehavior(vtkAxis::FIXED);
+    if (!(hi > lo)) {
+        hi = lo + 1.0;
+    }
+    axis->SetRange(lo, hi);
+}
+
+// A "nice" upper axis bound at or above v: 1, 2 or 5 times a power of ten.
+double niceCeil(double v) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+        return 1.0;
+    }
+    const double decade = std::pow(10.0, std::floor(std::log10(v)));
+    for (const double step : {1.0, 2.0, 2.5, 5.0, 10.0}) {
+        if (step * decade >= v) {
+            return step * decade;
+        }
+    }
+    return 10.0 * decade;
+}
+
+constexpr std::array<std::array<unsigned char, 3>, 4> kStateColours{{
+    {{50, 100, 200}}, // steady: blue
+    {{20, 160, 60}},  // growing: green
+    {{235, 150, 20}}, // approaching: orange
+    {{210, 30, 40}},  // dying: red
+}};
+constexpr std::array<const char*, 4> kStateLabels{"steady", "growing", "approaching", "dying"};
+
+} // namespace
+
+ComponentState classifyComponent(double amplitude, double target, double tolerance) {
+    if (target <= 0.0) {
+        return amplitude > 0.0 ? ComponentState::Dying : ComponentState::Steady;
+    }
+    if (std::abs(amplitude - target) <= tolerance) {
+        return ComponentState::Steady;
+    }
+    return amplitude < target ? ComponentState::Growing : ComponentState::Approaching;
+}
+
+ChartOverlays::ChartOverlays()
+    : m_renderer(vtkSmartPointer<vtkRenderer>::New()),
+      m_actor(vtkSmartPointer<vtkContextActor>::New()),
+      m_spectrumChart(vtkSmartPointer<vtkChartXY>::New()),
+      m_amplitudeChart(vtkSmartPointer<vtkChartXY>::New()),
+      m_historyChart(vtkSmartPointer<vtkChartXY>::New()) {
+    m_renderer->SetLayer(1);
+    m_renderer->InteractiveOff();
+    m_renderer->AddActor(m_actor);
+    m_actor->GetScene()->AddItem(m_spectrumChart);
+    m_actor->GetScene()->AddItem(m_amplitudeChart);
+    m_actor->GetScene()->AddItem(m_historyChart);
+    buildSpectrumChart();
+    buildAmplitudeChart();
+    buildHistoryChart();
+    layout(1280, 800);
+}
+
+ChartOverlays::~ChartOverlays() = default;
+
+vtkRenderer* ChartOverlays::renderer() const { return m_renderer; }
+vtkChartXY* ChartOverlays::spectrumChart() const { return m_spectrumChart; }
+vtkChartXY* ChartOverlays::amplitudeChart() const { return m_amplitudeChart; }
+vtkChartXY* ChartOverlays::historyChart() const { return m_historyChart; }
+
+void ChartOverlays::buildSpectrumChart() {
+    styleChart(m_spectrumChart, "Spectrum", "w (rad/s)", "S (m^2 s/rad)");
+    m_curves = makeTable({"w", "target S(w)", "previous S(w)"});
+    m_bars = makeTable({"w_i", "live sum a^2/(2 dw)"});
+    m_bandMarks = makeTable({"x", "simulated band"});
+    m_peakMark = makeTable({"x", "peak w_p"});
+
+    vtkPlot* bars = m_spectrumChart->AddPlot(vtkChart::BAR);
+    bars->SetInputData(m_bars, 0, 1);
+    bars->SetColor(70, 130, 220, 200);
+    bars->SetLabel("live sum a^2/(2 dw)");
+
+    vtkPlot* previous = m_spectrumChart->AddPlot(vtkChart::LINE);
+    previous->SetInputData(m_curves, 0, 2);
+    previous->SetColor(140, 140, 140, 255);
+    previous->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    previous->SetWidth(2.0F);
+    previous->SetLabel("previous wind");
+
+    vtkPlot* target = m_spectrumChart->AddPlot(vtkChart::LINE);
+    target->SetInputData(m_curves, 0, 1);
+    target->SetColor(20, 20, 20, 255);
+    target->SetWidth(2.0F);
+    target->SetLabel("target S(w)");
+
+    vtkPlot* band = m_spectrumChart->AddPlot(vtkChart::LINE);
+    band->SetInputData(m_bandMarks, 0, 1);
+    band->SetColor(30, 150, 70, 255);
+    band->GetPen()->SetLineType(vtkPen::DOT_LINE);
+    band->SetWidth(1.5F);
+    band->SetLabel("simulated band");
+
+    vtkPlot* peak = m_spectrumChart->AddPlot(vtkChart::LINE);
+    peak->SetInputData(m_peakMark, 0, 1);
+    peak->SetColor(220, 40, 40, 255);
+    peak->SetWidth(1.5F);
+    peak->SetLabel("peak w_p");
+}
+
+void ChartOverlays::buildAmplitudeChart() {
+    styleChart(m_amplitudeChart, "Component amplitudes", "w (rad/s), directions spread in bin",
+               "a (m)");
+    m_targets = makeTable({"x", "target"});
+    vtkPlot* targets = m_amplitudeChart->AddPlot(vtkChart::POINTS);
+    targets->SetInputData(m_targets, 0, 1);
+    targets->SetColor(0, 0, 0, 255);
+    targets->SetLabel("target");
+    static_cast<vtkPlotPoints*>(targets)->SetMarkerStyle(vtkPlotPoints::PLUS);
+    static_cast<vtkPlotPoints*>(targets)->SetMarkerSize(7.0F);
+    for (std::size_t s = 0; s < kStateColours.size(); ++s) {
+        auto table = makeTable({"x", kStateLabels[s]});
+        vtkPlot* plot = m_amplitudeChart->AddPlot(vtkChart::POINTS);
+        plot->SetInputData(table, 0, 1);
+        plot->SetColor(kStateColours[s][0], kStateColours[s][1], kStateColours[s][2], 255);
+        plot->SetLabel(kStateLabels[s]);
+        static_cast<vtkPlotPoints*>(plot)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+        static_cast<vtkPlotPoints*>(plot)->SetMarkerSize(5.0F);
+        m_stateTables.push_back(table);
+    }
+}
+
+void ChartOverlays::buildHistoryChart() {
+    styleChart(m_historyChart, "Hs", "t (s)", "Hs (m)");
+    m_history = makeTable({"t", "Hs components", "Hs target"});
+    vtkPlot* target = m_historyChart->AddPlot(vtkChart::LINE);
+    target->SetInputData(m_history, 0, 2);
+    target->SetColor(20, 20, 20, 255);
+    target->GetPen()->SetLineType(vtkPen::DASH_LINE);
+    target->SetWidth(2.0F);
+    target->SetLabel("Hs target");
+    vtkPlot* live = m_historyChart->AddPlot(vtkChart::LINE);
+    live->SetInputData(m_history, 0, 1);
+    live->SetColor(70, 130, 220, 255);
+    live->SetWidth(2.0F);
+    live->SetLabel("Hs components");
+}
+
+void ChartOverlays::layout(int width, int height) {
+    const float w = static_cast<float>(std::max(width, 100));
+    const float h = static_cast<float>(std::max(height, 100));
+    const float margin = 8.0F;
+    const float chartWidth = std::min(0.40F * w, 520.0F);
+    const float chartHeight = std::min(0.36F * h, 300.0F);
+    const float stripHeight = std::min(0.22F * h, 180.0F);
+    // Context coordinates start at the bottom left.
+    m_spectrumChart->SetSize(
+        vtkRectf(margin, h - margin - chartHeight, chartWidth, chartHeight));
+    m_amplitudeChart->SetSize(
+        vtkRectf(w - margin - chartWidth, h - margin - chartHeight, chartWidth, chartHeight));
+    m_historyChart->SetSize(vtkRectf(w - margin - chartWidth,
+                                     h - 2.0F * margin - chartHeight - stripHeight, chartWidth,
+                                     stripHeight));
+}
+
+void ChartOverlays::setSpectrumVisible(bool visible) {
+    m_spectrumVisible = visible;
+    m_spectrumChart->SetVisible(visible);
+}
+
+void ChartOverlays::setAmplitudesVisible(bool visible) {
+    m_amplitudesVisible = visible;
+    m_amplitudeChart->SetVisible(visible);
+    m_historyChart->SetVisible(visible);
+}
+
+void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
+    m_spectrum = data;
+    const auto samples = static_cast<vtkIdType>(data.w.size());
+    setRows(m_curves, samples);
+    double yMax = 0.0;
+    for (vtkIdType i = 0; i < samples; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        const double target = u < data.target.size() ? data.target[u] : 0.0;
+        // Without a transition the previous curve is drawn under the target, hidden by it.
+        const double previous = u < data.previous.size() ? data.previous[u] : target;
+        setValue(m_curves, i, 0, data.w[u]);
+        setValue(m_curves, i, 1, target);
+        setValue(m_curves, i, 2, previous);
+        yMax = std::max({yMax, target, previous});
+    }
+    const auto bins = static_cast<vtkIdType>(std::min(data.binW.size(), data.effective.size()));
+    setRows(m_bars, bins);
+    for (vtkIdType i = 0; i < bins; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        setValue(m_bars, i, 0, data.binW[u]);
+        setValue(m_bars, i, 1, data.effective[u]);
+        yMax = std::max(yMax, data.effective[u]);
+    }
+    const double top = niceCeil(1.1 * yMax);
+    setRows(m_bandMarks, 4);
+    const std::array<double, 4> bandX{data.bandMin, data.bandMin, data.bandMax, data.bandMax};
+    const std::array<double, 4> bandY{0.0, top, top, 0.0};
+    for (vtkIdType i = 0; i < 4; ++i) {
+        setValue(m_bandMarks, i, 0, bandX[static_cast<std::size_t>(i)]);
+        setValue(m_bandMarks, i, 1, bandY[static_cast<std::size_t>(i)]);
+    }
+    setRows(m_peakMark, 2);
+    setValue(m_peakMark, 0, 0, data.peak);
+    setValue(m_peakMark, 0, 1, 0.0);
+    setValue(m_peakMark, 1, 0, data.peak);
+    setValue(m_peakMark, 1, 1, top);
+    for (vtkTable* table : {m_curves.Get(), m_bars.Get(), m_bandMarks.Get(), m_peakMark.Get()}) {
+        table->Modified();
+    }
+    static_cast<vtkPlotBar*>(m_spectrumChart->GetPlot(0))
+        ->SetWidth(static_cast<float>(0.8 * data.barWidth));
+    const double wTop = data.w.empty() ? 1.0 : data.w.back();
+    fixRange(m_spectrumChart->GetAxis(vtkAxis::BOTTOM), 0.0, wTop);
+    fixRange(m_spectrumChart->GetAxis(vtkAxis::LEFT), 0.0, top);
+
+    char title[160];
+    if (data.tp > 0.0) {
+        std::snprintf(title, sizeof title, "Spectrum   Hs %.2f m (target %.2f m)   Tp %.1f s",
+                      data.hs, data.hsTarget, data.tp);
+    } else {
+        std::snprintf(title, sizeof title, "Spectrum   Hs %.2f m (target %.2f m)   calm", data.hs,
+                      data.hsTarget);
+    }
+    m_spectrumChart->SetTitle(title);
+}
+
+void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
+    m_amplitudes = data;
+    const std::size_t n = data.w.size();
+    std::array<vtkIdType, 4> counts{};
+    m_plotOrder.assign(n, 0);
+    m_plotRow.assign(n, 0);
+    double aMax = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+        // 1 % of the target, or 1e-6 m for vanishing ones, counts as arrived: below what the chart
+        // can show.
+        const double tolerance = std::max(1e-6, 0.01 * data.target[c]);
+        const auto state =
+            static_cast<int>(classifyComponent(data.amplitude[c], data.target[c], tolerance));
+        m_plotOrder[c] = state;
+        m_plotRow[c] = static_cast<int>(counts[static_cast<std::size_t>(state)]++);
+        aMax = std::max({aMax, data.amplitude[c], data.target[c]});
+    }
+    for (std::size_t s = 0; s < m_stateTables.size(); ++s) {
+        setRows(m_stateTables[s], counts[s]);
+    }
+    setRows(m_targets, static_cast<vtkIdType>(n));
+    double xMin = 1e300;
+    double xMax = 0.0;
+    for (std::size_t c = 0; c < n; ++c) {
+        // Directions spread across 80 % of the frequency bin, so each component has its own column.
+        const double x = data.w[c] + 0.8 * data.dw[c] * (data.relative[c] / kPi);
+        vtkTable* table = m_stateTables[static_cast<std::size_t>(m_plotOrder[c])];
+        setValue(table, m_plotRow[c], 0, x);
+        setValue(table, m_plotRow[c], 1, data.amplitude[c]);
+        setValue(m_targets, static_cast<vtkIdType>(c), 0, x);
+        setValue(m_targets, static_cast<vtkIdType>(c), 1, data.target[c]);
+        xMin = std::min(xMin, data.w[c] - data.dw[c]);
+        xMax = std::max(xMax, data.w[c] + data.dw[c]);
+    }
+    for (auto& table : m_stateTables) {
+        table->Modified();
+    }
+    m_targets->Modified();
+    if (n == 0) {
+        xMin = 0.0;
+        xMax = 1.0;
+    }
+    fixRange(m_amplitudeChart->GetAxis(vtkAxis::BOTTOM), std::max(0.0, xMin), xMax);
+    fixRange(m_amplitudeChart->GetAxis(vtkAxis::LEFT), 0.0, niceCeil(1.1 * aMax));
+}
+
+std::vector<double> ChartOverlays::plottedAmplitudes() const {
+    std::vector<double> values(m_plotOrder.size());
+    for (std::size_t c = 0; c < values.size(); ++c) {
+        vtkTable* table = m_stateTables[static_cast<std::size_t>(m_plotOrder[c])];
+        values[c] = table->GetValue(m_plotRow[c], 1).ToDouble();
+    }
+    return values;
+}
+
+void ChartOverlays::setHistory(const HsHistoryData& data) {
+    const auto n = static_cast<vtkIdType>(data.t.size());
+    setRows(m_history, n);
+    double yMax = 0.0;
+    for (vtkIdType i = 0; i < n; ++i) {
+        const auto u = static_cast<std::size_t>(i);
+        setValue(m_history, i, 0, data.t[u]);
+        setValue(m_history, i, 1, data.hs[u]);
+        setValue(m_history, i, 2, data.hsTarget[u]);
+        yMax = std::max({yMax, data.hs[u], data.hsTarget[u]});
+    }
+    m_history->Modified();
+    const double t1 = n > 0 ? data.t.back() : 1.0;
+    const double t0 = n > 0 ? data.t.front() : 0.0;
+    fixRange(m_historyChart->GetAxis(vtkAxis::BOTTOM), t0, std::max(t1, t0 + 1.0));
+    fixRange(m_historyChart->GetAxis(vtkAxis::LEFT), 0.0, niceCeil(1.1 * yMax));
+}
+
+} // namespace seastate::vis
