@@ -1,20 +1,46 @@
-# seastate_vis: the VTK layer of SeaState (no Qt): colormaps, charts, the 3D scene, offscreen render.
+# seastate_vis: VTK data sets of SeaState's sea (surface poly data, component points) and the
+# ParaView export (.vtp/.pvd series, CSV tables), and the GUI's 3D scene, colormaps, charts and
+# offscreen rendering. Depends on core and VTK; no Qt.
 find_package(VTK 9.1 REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonColor
-  ChartsCore RenderingContext2D RenderingContextOpenGL2
-  RenderingCore RenderingOpenGL2 RenderingAnnotation RenderingFreeType RenderingUI
-  InteractionStyle IOImage)
+  CommonCore
+  CommonDataModel
+  CommonExecutionModel
+  IOCore
+  IOXML
+  IOXMLParser
+  # The 3D scene, colormaps, charts and offscreen rendering of the GUI:
+  ChartsCore
+  CommonColor
+  IOImage
+  InteractionStyle
+  RenderingAnnotation
+  RenderingContext2D
+  RenderingContextOpenGL2
+  RenderingCore
+  RenderingFreeType
+  RenderingOpenGL2
+  RenderingUI
+)
 
 add_library(seastate_vis
+  src/AtomicFile.cpp
   src/ChartOverlays.cpp
   src/Colormaps.cpp
   src/RenderUtils.cpp
   src/SeaScene.cpp
+  src/ComponentPoints.cpp
+  src/Compression.cpp
+  src/CsvAppender.cpp
+  src/ExportWriter.cpp
+  src/PolyDataFile.cpp
+  src/PvdSeries.cpp
+  src/SurfaceArrays.cpp
+  src/SurfacePolyData.cpp
 )
 add_library(SeaState::vis ALIAS seastate_vis)
 target_include_directories(seastate_vis PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(seastate_vis PUBLIC SeaState::core ${VTK_LIBRARIES})
-# Without the module auto-initialisation render windows render nothing and charts crash.
+target_compile_definitions(seastate_vis PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS seastate_vis MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_vis)
