@@ -22,3 +22,6 @@ add_executable(seastate
 target_link_libraries(seastate PRIVATE SeaState::core seastate_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(seastate PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 seastate_configure_target(seastate)
+
+# The Qt analysis window (seastate-gui).
+add_subdirectory(gui)

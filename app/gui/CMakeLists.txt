@@ -1,0 +1,26 @@
+# seastate-gui: the Qt analysis window. Wiring only: the sea comes from core, the drawing from vis.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
+find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle)
+
+# Everything but main(), so the GUI tests link the same window.
+add_library(seastate_gui STATIC
+  ControlsDock.cpp
+  ExportDialog.cpp
+  ExportJob.cpp
+  InfoPanel.cpp
+  MainWindow.cpp
+  SimulationController.cpp
+)
+set_target_properties(seastate_gui PROPERTIES AUTOMOC ON)
+target_include_directories(seastate_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(seastate_gui PUBLIC SeaState::vis seastate_scenario Qt5::Widgets
+                                          ${VTK_LIBRARIES})
+target_compile_definitions(seastate_gui PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
+vtk_module_autoinit(TARGETS seastate_gui MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_gui)
+
+add_executable(seastate-gui main.cpp)
+target_link_libraries(seastate-gui PRIVATE seastate_gui)
+target_compile_definitions(seastate-gui PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
+vtk_module_autoinit(TARGETS seastate-gui MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate-gui)

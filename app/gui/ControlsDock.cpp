@@ -1,0 +1,354 @@
+// The controls dock's widgets and their wiring to its signals.
+#include "ControlsDock.h"
+
+#include "Beaufort.h"
+
+#include <seastate/core/SeaStateTable.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDial>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+#include <climits>
+#include <cmath>
+
+namespace seastate::app {
+namespace {
+
+// The speed slider works in tenths of m/s up to 40 m/s (the spin box goes to 100 m/s).
+constexpr int kSliderSteps = 400;
+constexpr double kSliderMax = 40.0;
+
+QDoubleSpinBox* doubleBox(double lo, double hi, double step, int decimals, const QString& suffix) {
+    auto* box = new QDoubleSpinBox;
+    box->setRange(lo, hi);
+    box->setSingleStep(step);
+    box->setDecimals(decimals);
+    box->setSuffix(suffix);
+    box->setKeyboardTracking(false);
+    return box;
+}
+
+QSpinBox* intBox(int lo, int hi, int step) {
+    auto* box = new QSpinBox;
+    box->setRange(lo, hi);
+    box->setSingleStep(step);
+    box->setKeyboardTracking(false);
+    return box;
+}
+
+} // namespace
+
+ControlsDock::ControlsDock(QWidget* parent) : QDockWidget(tr("Controls"), parent) {
+    setObjectName("controlsDock");
+    auto* content = new QWidget;
+    auto* layout = new QVBoxLayout(content);
+    layout->addWidget(buildWind());
+    layout->addWidget(buildPlayback());
+    layout->addWidget(buildColoring());
+    layout->addWidget(buildSea());
+    layout->addStretch(1);
+    auto* scroll = new QScrollArea;
+    scroll->setWidget(content);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    setWidget(scroll);
+    // Keys belong to the 3D view; the dock's widgets take focus only when clicked.
+    for (QWidget* child : content->findChildren<QWidget*>()) {
+        child->setFocusPolicy(child->focusPolicy() == Qt::NoFocus ? Qt::NoFocus : Qt::ClickFocus);
+    }
+}
+
+QWidget* ControlsDock::buildWind() {
+    auto* group = new QGroupBox(tr("Wind"));
+    auto* form = new QFormLayout(group);
+    m_speedSlider = new QSlider(Qt::Horizontal);
+    m_speedSlider->setRange(0, kSliderSteps);
+    m_speedBox = doubleBox(0.0, 100.0, 0.5, 1, tr(" m/s"));
+    m_speedBox->setObjectName("windSpeed");
+    auto* speedRow = new QHBoxLayout;
+    speedRow->addWidget(m_speedSlider, 1);
+    speedRow->addWidget(m_speedBox);
+    form->addRow(tr("Speed (19.5 m)"), speedRow);
+    m_beaufort = new QLabel;
+    m_beaufort->setObjectName("beaufort");
+    m_seaClass = new QLabel;
+    m_seaClass->setObjectName("seaClass");
+    form->addRow(tr("Beaufort"), m_beaufort);
+    form->addRow(tr("Sea state"), m_seaClass);
+    m_directionDial = new QDial;
+    m_directionDial->setRange(0, 359);
+    m_directionDial->setWrapping(true);
+    m_directionDial->setNotchesVisible(true);
+    m_directionDial->setFixedSize(72, 72);
+    m_directionBox = intBox(0, 359, 5);
+    m_directionBox->setWrapping(true);
+    m_directionBox->setSuffix(tr(" deg"));
+    m_directionBox->setObjectName("windDirection");
+    auto* directionRow = new QHBoxLayout;
+    directionRow->addWidget(m_directionDial);
+    directionRow->addWidget(m_directionBox);
+    directionRow->addStretch(1);
+    form->addRow(tr("Toward (from +x to +z)"), directionRow);
+
+    connect(m_speedSlider, &QSlider::valueChanged, this, [this](int value) {
+        const double speed = kSliderMax * value / kSliderSteps;
+        {
+            const QSignalBlocker blocker(m_speedBox);
+            m_speedBox->setValue(speed);
+        }
+        updateWindLabels();
+        emit windSpeedEdited(speed);
+    });
+    connect(m_speedBox, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this](double speed) {
+                {
+                    const QSignalBlocker blocker(m_speedSlider);
+                    m_speedSlider->setValue(
+                        static_cast<int>(std::lround(std::min(speed, kSliderMax) / kSliderMax *
+                                                     kSliderSteps)));
+                }
+                updateWindLabels();
+                emit windSpeedEdited(speed);
+            });
+    connect(m_directionDial, &QDial::valueChanged, this, [this](int value) {
+        {
+            const QSignalBlocker blocker(m_directionBox);
+            m_directionBox->setValue(value);
+        }
+        emit windDirectionEdited(value);
+    });
+    connect(m_directionBox, qOverload<int>(&QSpinBox::valueChanged), this, [this](int value) {
+        {
+            const QSignalBlocker blocker(m_directionDial);
+            m_directionDial->setValue(value);
+        }
+        emit windDirectionEdited(value);
+    });
+    return group;
+}
+
+QWidget* ControlsDock::buildPlayback() {
+    auto* group = new QGroupBox(tr("Playback"));
+    auto* form = new QFormLayout(group);
+    m_play = new QPushButton(tr("Pause"));
+    m_play->setCheckable(true);
+    m_play->setChecked(true);
+    m_reset = new QPushButton(tr("Reset"));
+    auto* row = new QHBoxLayout;
+    row->addWidget(m_play);
+    row->addWidget(m_reset);
+    form->addRow(row);
+    m_timeScale = doubleBox(0.0, 100.0, 0.25, 2, tr(" x"));
+    form->addRow(tr("Time scale"), m_timeScale);
+    m_choppiness = doubleBox(0.0, 10.0, 0.1, 2, QString());
+    form->addRow(tr("Choppiness lambda"), m_choppiness);
+    connect(m_play, &QPushButton::toggled, this, [this](bool playing) {
+        m_play->setText(playing ? tr("Pause") : tr("Play"));
+        emit playToggled(playing);
+    });
+    connect(m_reset, &QPushButton::clicked, this, &ControlsDock::resetClicked);
+    connect(m_timeScale, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            &ControlsDock::timeScaleEdited);
+    connect(m_choppiness, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            &ControlsDock::choppinessEdited);
+    return group;
+}
+
+QWidget* ControlsDock::buildColoring() {
+    auto* group = new QGroupBox(tr("Colour"));
+    auto* form = new QFormLayout(group);
+    m_field = new QComboBox;
+    for (const vis::ColorField field : vis::allColorFields()) {
+        m_field->addItem(QString::fromStdString(vis::fieldTitle(field)),
+                         QString::fromStdString(vis::toString(field)));
+    }
+    m_colormap = new QComboBox;
+    for (const vis::Colormap colormap : vis::allColormaps()) {
+        m_colormap->addItem(QString::fromStdString(vis::toString(colormap)),
+                            QString::fromStdString(vis::toString(colormap)));
+    }
+    m_autoRange = new QCheckBox(tr("automatic"));
+    m_rangeMin = doubleBox(-1e4, 1e4, 0.1, 3, QString());
+    m_rangeMax = doubleBox(-1e4, 1e4, 0.1, 3, QString());
+    auto* range = new QHBoxLayout;
+    range->addWidget(m_autoRange);
+    range->addWidget(m_rangeMin);
+    range->addWidget(m_rangeMax);
+    form->addRow(tr("Field"), m_field);
+    form->addRow(tr("Colormap"), m_colormap);
+    form->addRow(tr("Range"), range);
+    connect(m_field, qOverload<int>(&QComboBox::activated), this, [this] {
+        // A new field gets the map that suits it; the user may change it afterwards.
+        const auto field = vis::parseColorField(m_field->currentData().toString().toStdString());
+        m_colormap->setCurrentIndex(
+            m_colormap->findData(QString::fromStdString(vis::toString(vis::defaultColormap(field)))));
+        m_autoRange->setChecked(true);
+        emit coloringEdited();
+    });
+    connect(m_colormap, qOverload<int>(&QComboBox::activated), this,
+            &ControlsDock::coloringEdited);
+    connect(m_autoRange, &QCheckBox::toggled, this, [this](bool automatic) {
+        m_rangeMin->setEnabled(!automatic);
+        m_rangeMax->setEnabled(!automatic);
+        emit coloringEdited();
+    });
+    connect(m_rangeMin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            &ControlsDock::coloringEdited);
+    connect(m_rangeMax, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            &ControlsDock::coloringEdited);
+    return group;
+}
+
+QWidget* ControlsDock::buildSea() {
+    auto* group = new QGroupBox(tr("Sea model (Apply restarts at t = 0)"));
+    auto* form = new QFormLayout(group);
+    m_transitionMode = new QComboBox;
+    m_transitionMode->addItem(tr("paper (eqs. 8, 9)"), "paper");
+    m_transitionMode->addItem(tr("synchronized"), "synchronized");
+    m_transitionRate = doubleBox(1e-5, 1.0, 1e-4, 5, tr(" (m/s)/(m/s)"));
+    m_spectrum = new QComboBox;
+    m_spectrum->addItem(tr("Pierson-Moskowitz"), "pm");
+    m_spectrum->addItem(tr("JONSWAP"), "jonswap");
+    m_spreading = new QComboBox;
+    m_spreading->addItem(tr("ITTC cos^2"), "ittc");
+    m_spreading->addItem(tr("paper-literal cos^2(theta/2)"), "paper-literal");
+    m_spreading->addItem(tr("cos-2s"), "cos2s");
+    m_directions = intBox(1, 1024, 1);
+    m_seed = intBox(0, INT_MAX, 1);
+    m_cells = intBox(8, 1024, 8);
+    m_levels = intBox(1, 8, 1);
+    m_spacing = doubleBox(0.0, 100.0, 0.1, 3, tr(" m"));
+    m_spacing->setSpecialValueText(tr("automatic"));
+    m_apply = new QPushButton(tr("Apply"));
+    m_apply->setObjectName("applySea");
+    form->addRow(tr("Transition"), m_transitionMode);
+    form->addRow(tr("Rate da0"), m_transitionRate);
+    form->addRow(tr("Spectrum"), m_spectrum);
+    form->addRow(tr("Spreading"), m_spreading);
+    form->addRow(tr("Directions m"), m_directions);
+    form->addRow(tr("Seed"), m_seed);
+    form->addRow(tr("Grid cells M"), m_cells);
+    form->addRow(tr("Grid levels L"), m_levels);
+    form->addRow(tr("Finest spacing"), m_spacing);
+    form->addRow(m_apply);
+    connect(m_apply, &QPushButton::clicked, this, &ControlsDock::seaSettingsApplied);
+    return group;
+}
+
+void ControlsDock::updateWindLabels() {
+    const double speed = m_speedBox->value();
+    const BeaufortForce force = beaufortForce(speed);
+    m_beaufort->setText(tr("%1 (%2)").arg(force.number).arg(QString::fromUtf8(force.name)));
+    const core::SeaStateClass& seaClass = core::SeaStateTable::builtin().lookup(speed);
+    m_seaClass->setText(
+        tr("class %1 (%2)").arg(seaClass.number).arg(QString::fromStdString(seaClass.name)));
+}
+
+void ControlsDock::showWind(double speed, double directionDeg) {
+    const QSignalBlocker b1(m_speedSlider);
+    const QSignalBlocker b2(m_speedBox);
+    const QSignalBlocker b3(m_directionDial);
+    const QSignalBlocker b4(m_directionBox);
+    m_speedBox->setValue(speed);
+    m_speedSlider->setValue(
+        static_cast<int>(std::lround(std::min(speed, kSliderMax) / kSliderMax * kSliderSteps)));
+    const int degrees = static_cast<int>(std::lround(std::fmod(std::fmod(directionDeg, 360.0) + 360.0, 360.0))) % 360;
+    m_directionDial->setValue(degrees);
+    m_directionBox->setValue(degrees);
+    updateWindLabels();
+}
+
+void ControlsDock::showSeaSettings(const core::Scenario& scenario) {
+    const QSignalBlocker b1(m_transitionMode);
+    const QSignalBlocker b2(m_transitionRate);
+    m_transitionMode->setCurrentIndex(m_transitionMode->findData(
+        QString::fromStdString(core::toString(scenario.transition.mode))));
+    m_transitionRate->setValue(scenario.transition.rate);
+    m_spectrum->setCurrentIndex(
+        m_spectrum->findData(QString::fromStdString(core::toString(scenario.spectrum))));
+    m_spreading->setCurrentIndex(
+        m_spreading->findData(QString::fromStdString(core::toString(scenario.spreading.model))));
+    m_directions->setValue(scenario.directions);
+    m_shownSeed = scenario.seed;
+    m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(scenario.seed, INT_MAX)));
+    m_cells->setValue(scenario.grid.cells);
+    m_levels->setValue(scenario.grid.levels);
+    m_spacing->setValue(scenario.grid.spacing);
+}
+
+core::Scenario ControlsDock::seaSettings(const core::Scenario& base) const {
+    core::Scenario s = base;
+    s.transition.mode =
+        core::parseTransitionMode(m_transitionMode->currentData().toString().toStdString());
+    s.transition.rate = m_transitionRate->value();
+    s.spectrum = core::parseSpectrumModel(m_spectrum->currentData().toString().toStdString());
+    s.spreading.model =
+        core::parseSpreadingModel(m_spreading->currentData().toString().toStdString());
+    s.directions = m_directions->value();
+    const auto shown = static_cast<int>(std::min<std::uint64_t>(m_shownSeed, INT_MAX));
+    s.seed = m_seed->value() == shown ? m_shownSeed : static_cast<std::uint64_t>(m_seed->value());
+    s.grid.cells = m_cells->value();
+    s.grid.levels = m_levels->value();
+    s.grid.spacing = m_spacing->value();
+    return s;
+}
+
+void ControlsDock::showColoring(const vis::ColoringOptions& options) {
+    const QSignalBlocker b1(m_field);
+    const QSignalBlocker b2(m_colormap);
+    const QSignalBlocker b3(m_autoRange);
+    const QSignalBlocker b4(m_rangeMin);
+    const QSignalBlocker b5(m_rangeMax);
+    m_field->setCurrentIndex(m_field->findData(QString::fromStdString(vis::toString(options.field))));
+    m_colormap->setCurrentIndex(
+        m_colormap->findData(QString::fromStdString(vis::toString(options.colormap))));
+    m_autoRange->setChecked(options.automaticRange);
+    m_rangeMin->setValue(options.rangeMin);
+    m_rangeMax->setValue(options.rangeMax);
+    m_rangeMin->setEnabled(!options.automaticRange);
+    m_rangeMax->setEnabled(!options.automaticRange);
+}
+
+vis::ColoringOptions ControlsDock::coloring() const {
+    vis::ColoringOptions options;
+    options.field = vis::parseColorField(m_field->currentData().toString().toStdString());
+    options.colormap = vis::parseColormap(m_colormap->currentData().toString().toStdString());
+    options.automaticRange = m_autoRange->isChecked();
+    options.rangeMin = m_rangeMin->value();
+    options.rangeMax = m_rangeMax->value();
+    return options;
+}
+
+void ControlsDock::showPaused(bool paused) {
+    const QSignalBlocker blocker(m_play);
+    m_play->setChecked(!paused);
+    m_play->setText(paused ? tr("Play") : tr("Pause"));
+}
+
+void ControlsDock::showChoppiness(double lambda) {
+    const QSignalBlocker blocker(m_choppiness);
+    m_choppiness->setValue(lambda);
+}
+
+void ControlsDock::showTimeScale(double scale) {
+    const QSignalBlocker blocker(m_timeScale);
+    m_timeScale->setValue(scale);
+}
+
+double ControlsDock::windSpeed() const { return m_speedBox->value(); }
+
+double ControlsDock::windDirectionDeg() const { return m_directionBox->value(); }
+
+} // namespace seastate::app

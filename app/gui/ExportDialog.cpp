@@ -1,0 +1,147 @@
+// The export dialog's fields and their checks.
+#include "ExportDialog.h"
+
+#include <seastate/vis/SurfaceArrays.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+
+namespace seastate::app {
+namespace {
+// More frames than this is refused: at ~1 MB per frame it would fill a disk (and take hours).
+constexpr int kMaxFrames = 100000;
+} // namespace
+
+ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder, QWidget* parent)
+    : QDialog(parent), m_scenario(scenario) {
+    setWindowTitle(tr("Export time series"));
+    auto* form = new QFormLayout(this);
+    m_duration = new QDoubleSpinBox;
+    m_duration->setRange(0.0, 1e6);
+    m_duration->setDecimals(2);
+    m_duration->setSuffix(tr(" s"));
+    m_duration->setValue(scenario.output.duration);
+    m_fps = new QDoubleSpinBox;
+    m_fps->setRange(0.0, 1000.0);
+    m_fps->setDecimals(2);
+    m_fps->setSuffix(tr(" frames/s"));
+    m_fps->setValue(scenario.output.fps);
+    form->addRow(tr("Duration (simulated)"), m_duration);
+    form->addRow(tr("Frame rate"), m_fps);
+
+    auto* arrays = new QGridLayout;
+    int column = 0;
+    for (const unsigned flag : {vis::kArrayDisplacement, vis::kArrayHeight,
+                                vis::kArrayHorizontalDisplacement, vis::kArrayJacobian,
+                                vis::kArrayNormals, vis::kArrayRestPosition}) {
+        const std::string name = vis::surfaceArrayName(static_cast<vis::SurfaceArray>(flag));
+        auto* box = new QCheckBox(QString::fromStdString(name));
+        bool wanted = false;
+        for (const std::string& chosen : scenario.output.arrays) {
+            wanted = wanted || chosen == name;
+        }
+        box->setChecked(wanted);
+        arrays->addWidget(box, column / 3, column % 3);
+        m_arrays.emplace_back(flag, box);
+        ++column;
+    }
+    form->addRow(tr("Point arrays"), arrays);
+
+    m_compression = new QComboBox;
+    m_compression->addItem("zlib", static_cast<int>(vis::Compression::Zlib));
+    m_compression->addItem("lz4", static_cast<int>(vis::Compression::Lz4));
+    m_compression->addItem(tr("none"), static_cast<int>(vis::Compression::None));
+    m_compression->setCurrentIndex(
+        m_compression->findData(static_cast<int>(scenario.output.compression)));
+    form->addRow(tr("Compression"), m_compression);
+
+    m_directory = new QLineEdit(folder);
+    auto* browse = new QPushButton(tr("Browse..."));
+    auto* row = new QHBoxLayout;
+    row->addWidget(m_directory, 1);
+    row->addWidget(browse);
+    form->addRow(tr("Folder"), row);
+    m_force = new QCheckBox(tr("Replace the series in a folder that is not empty"));
+    form->addRow(m_force);
+
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+    buttons->button(QDialogButtonBox::Ok)->setText(tr("Export"));
+    form->addRow(buttons);
+    connect(buttons, &QDialogButtonBox::accepted, this, &ExportDialog::accept);
+    connect(buttons, &QDialogButtonBox::rejected, this, &ExportDialog::reject);
+    connect(browse, &QPushButton::clicked, this, [this] {
+        const QString chosen =
+            QFileDialog::getExistingDirectory(this, tr("Export folder"), m_directory->text());
+        if (!chosen.isEmpty()) {
+            m_directory->setText(chosen);
+        }
+    });
+}
+
+ExportRequest ExportDialog::request() const {
+    ExportRequest r;
+    r.scenario = m_scenario;
+    r.directory = m_directory->text().trimmed();
+    r.duration = m_duration->value();
+    r.fps = m_fps->value();
+    for (const auto& [flag, box] : m_arrays) {
+        r.arrays |= box->isChecked() ? flag : 0U;
+    }
+    r.compression = static_cast<vis::Compression>(m_compression->currentData().toInt());
+    r.force = m_force->isChecked();
+    return r;
+}
+
+QString ExportDialog::validationError() const {
+    const ExportRequest r = request();
+    if (!(r.duration > 0.0)) {
+        return tr("The duration must be more than 0 s.");
+    }
+    if (!(r.fps > 0.0)) {
+        return tr("The frame rate must be more than 0 frames/s.");
+    }
+    if (exportFrameCount(r.duration, r.fps) > kMaxFrames) {
+        return tr("%1 frames is more than the %2 an export may write; shorten the duration or "
+                  "lower the frame rate.")
+            .arg(exportFrameCount(r.duration, r.fps))
+            .arg(kMaxFrames);
+    }
+    if (r.directory.isEmpty()) {
+        return tr("Choose a folder to export to.");
+    }
+    const QFileInfo info(r.directory);
+    if (info.exists() && !info.isDir()) {
+        return tr("%1 is a file, not a folder.").arg(r.directory);
+    }
+    if (info.isDir() && !QDir(r.directory).isEmpty() && !r.force) {
+        return tr("%1 is not empty; tick \"Replace\" to overwrite its series.").arg(r.directory);
+    }
+    return {};
+}
+
+void ExportDialog::setDirectory(const QString& directory) { m_directory->setText(directory); }
+void ExportDialog::setDuration(double seconds) { m_duration->setValue(seconds); }
+void ExportDialog::setFps(double fps) { m_fps->setValue(fps); }
+void ExportDialog::setForce(bool force) { m_force->setChecked(force); }
+
+void ExportDialog::accept() {
+    const QString error = validationError();
+    if (!error.isEmpty()) {
+        QMessageBox::warning(this, tr("Export"), error);
+        return;
+    }
+    QDialog::accept();
+}
+
+} // namespace seastate::app

@@ -1,0 +1,53 @@
+// Exporting a scenario's time series (surface, components, tables) on a worker thread, so the
+// view stays live; reports progress and stops cleanly when cancelled.
+#pragma once
+
+#include <seastate/core/Scenario.h>
+#include <seastate/vis/Compression.h>
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+
+namespace seastate::app {
+
+/// What to export: a scenario from t = 0 for `duration` (s) at `fps` frames per simulated second.
+struct ExportRequest {
+    core::Scenario scenario;
+    QString directory;
+    double duration = 10.0; ///< (s), > 0
+    double fps = 10.0;      ///< (1/s), > 0
+    unsigned arrays = 0;    ///< vis::SurfaceArray flags
+    vis::Compression compression = vis::Compression::Zlib;
+    bool force = false;     ///< accept a folder that already holds files
+};
+
+/// Frames an export of `duration` (s) at `fps` (1/s) writes: floor(duration fps) + 1 (t = 0
+/// included).
+int exportFrameCount(double duration, double fps);
+
+/// Runs one export. Move it to a QThread and start run(); cancel() may be called from any thread.
+class ExportJob : public QObject {
+    Q_OBJECT
+public:
+    explicit ExportJob(ExportRequest request);
+    /// Asks the job to stop after the frame it is writing; the series stays valid.
+    void cancel() { m_cancelled.store(true); }
+    bool cancelled() const { return m_cancelled.load(); }
+
+public slots:
+    /// Simulates and writes every frame; emits progress after each and finished at the end.
+    void run();
+
+signals:
+    void progress(int framesWritten, int framesTotal);
+    /// ok is false after an error (message says what); a cancelled export finishes ok.
+    void finished(bool ok, const QString& message);
+
+private:
+    ExportRequest m_request;
+    std::atomic<bool> m_cancelled{false};
+};
+
+} // namespace seastate::app

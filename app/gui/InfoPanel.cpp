@@ -1,0 +1,66 @@
+// The info dock's rows.
+#include "InfoPanel.h"
+
+#include <QFormLayout>
+#include <QLabel>
+#include <QWidget>
+
+namespace seastate::app {
+
+InfoPanel::InfoPanel(QWidget* parent) : QDockWidget(tr("Sea"), parent) {
+    setObjectName("infoDock");
+    auto* content = new QWidget;
+    m_form = new QFormLayout(content);
+    addRow("class", tr("Sea-state class"));
+    addRow("band", tr("Band [w_min, w_max)"));
+    addRow("dw", tr("Step dw"));
+    addRow("nm", tr("n x m"));
+    addRow("K", tr("Live components K"));
+    addRow("hs", tr("Hs components"));
+    addRow("hsTarget", tr("Hs target"));
+    addRow("hsTheory", tr("Hs theory band / full"));
+    addRow("tp", tr("Tp, w_peak"));
+    addRow("transition", tr("Transition"));
+    addRow("vertices", tr("Vertices, spacing"));
+    addRow("ms", tr("ms per frame"));
+    setWidget(content);
+}
+
+QLabel* InfoPanel::addRow(const QString& key, const QString& label) {
+    auto* value = new QLabel(QStringLiteral("-"));
+    value->setObjectName(key);
+    value->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    m_form->addRow(label, value);
+    return value;
+}
+
+void InfoPanel::showInfo(const SeaInfo& info, double simulationMs, double renderMs) {
+    const auto set = [this](const char* key, const QString& text) {
+        if (auto* label = findChild<QLabel*>(QString::fromLatin1(key))) {
+            label->setText(text);
+        }
+    };
+    set("class", tr("%1 (%2)").arg(info.seaStateClass).arg(QString::fromStdString(info.className)));
+    set("band", tr("[%1, %2) rad/s").arg(info.bandMin, 0, 'f', 2).arg(info.bandMax, 0, 'f', 2));
+    set("dw", tr("%1 rad/s").arg(info.dw, 0, 'f', 3));
+    set("nm", tr("%1 x %2 = %3").arg(info.frequencies).arg(info.directions).arg(info.frequencies * info.directions));
+    set("K", QString::number(info.components));
+    set("hs", tr("%1 m").arg(info.hsComponents, 0, 'f', 3));
+    set("hsTarget", tr("%1 m").arg(info.hsTarget, 0, 'f', 3));
+    set("hsTheory", tr("%1 / %2 m").arg(info.hsBand, 0, 'f', 3).arg(info.hsFull, 0, 'f', 3));
+    if (info.tp > 0.0) {
+        set("tp", tr("%1 s, %2 rad/s").arg(info.tp, 0, 'f', 2).arg(info.wPeak, 0, 'f', 3));
+    } else {
+        set("tp", tr("calm"));
+    }
+    set("transition", info.settled ? tr("settled") : tr("running"));
+    set("vertices", tr("%1, %2 m").arg(info.vertices).arg(info.spacing, 0, 'f', 3));
+    set("ms", tr("sim+VTK %1, render %2").arg(simulationMs, 0, 'f', 2).arg(renderMs, 0, 'f', 1));
+}
+
+QString InfoPanel::rowText(const QString& key) const {
+    const auto* label = findChild<QLabel*>(key);
+    return label != nullptr ? label->text() : QString();
+}
+
+} // namespace seastate::app

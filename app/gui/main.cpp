@@ -1,0 +1,172 @@
+// seastate-gui: the analysis window. Parses the command line, sets up the OpenGL format VTK needs,
+// and opens MainWindow (or takes a screenshot / runs a benchmark and exits).
+#include "MainWindow.h"
+#include "scenario/ScenarioJson.h"
+
+#include <seastate/vis/Colormaps.h>
+
+#include <QVTKOpenGLNativeWidget.h>
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+#include <QTimer>
+
+#include <cstdio>
+#include <exception>
+
+namespace {
+
+int usageError(const QString& message) {
+    std::fprintf(stderr, "seastate-gui: %s\n", qPrintable(message));
+    return 2;
+}
+
+void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) {
+    std::printf("%-28s simulation %6.3f ms  VTK update %6.3f ms  render %7.2f ms  %6.2f fps\n",
+                label, r.simulationMs, r.vtkUpdateMs, r.renderMs, r.fps);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    // VTK's widget needs its OpenGL format before the application exists.
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("SeaState");
+    QApplication::setApplicationName("seastate-gui");
+    QApplication::setApplicationVersion(SEASTATE_VERSION);
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription("SeaState: watch a wind-driven sea, its spectrum and its "
+                                     "components (keyboard: Help > Keyboard).");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    const QCommandLineOption scenarioOption("scenario", "Scenario JSON file to open.", "FILE");
+    const QCommandLineOption screenshotOption(
+        "screenshot", "Save a PNG of the window after --after seconds, then exit.", "FILE");
+    const QCommandLineOption afterOption("after", "Seconds before the screenshot (default 2).",
+                                         "SECONDS", "2");
+    const QCommandLineOption benchmarkOption(
+        "benchmark-frames", "Measure N frames (render only, overlays off, overlays on), print "
+                            "ms per frame and fps, then exit.",
+        "N");
+    const QCommandLineOption fieldOption(
+        "field", "Colour field: height, horizontal-displacement, jacobian, slope.", "NAME");
+    const QCommandLineOption colormapOption("colormap", "Colormap: viridis, balance, folding.",
+                                            "NAME");
+    const QCommandLineOption sizeOption("size", "Window size in pixels (default 1280x800).",
+                                        "WxH");
+    parser.addOptions({scenarioOption, screenshotOption, afterOption, benchmarkOption,
+                       fieldOption, colormapOption, sizeOption});
+    if (!parser.parse(QApplication::arguments())) {
+        return usageError(parser.errorText());
+    }
+    if (parser.isSet("help")) {
+        parser.showHelp(0);
+    }
+    if (parser.isSet("version")) {
+        parser.showVersion();
+    }
+
+    seastate::core::Scenario scenario;
+    if (parser.isSet(scenarioOption)) {
+        try {
+            scenario = seastate::app::loadScenarioFile(parser.value(scenarioOption).toStdString());
+        } catch (const std::exception& error) {
+            return usageError(QString::fromStdString(error.what()));
+        }
+    }
+    bool ok = true;
+    const double after = parser.value(afterOption).toDouble(&ok);
+    if (!ok || !(after >= 0.0) || after > 3600.0) {
+        return usageError("--after must be a number of seconds in [0, 3600]");
+    }
+    int benchmarkFrames = 0;
+    if (parser.isSet(benchmarkOption)) {
+        benchmarkFrames = parser.value(benchmarkOption).toInt(&ok);
+        if (!ok || benchmarkFrames < 1 || benchmarkFrames > 100000) {
+            return usageError("--benchmark-frames must be an integer in [1, 100000]");
+        }
+    }
+    int width = 1280;
+    int height = 800;
+    if (parser.isSet(sizeOption)) {
+        const QStringList parts = parser.value(sizeOption).split('x');
+        bool okW = false;
+        bool okH = false;
+        if (parts.size() == 2) {
+            width = parts[0].toInt(&okW);
+            height = parts[1].toInt(&okH);
+        }
+        if (!okW || !okH || width < 320 || height < 240 || width > 8192 || height > 8192) {
+            return usageError("--size must be WxH with W in [320, 8192] and H in [240, 8192]");
+        }
+    }
+
+    std::unique_ptr<seastate::app::MainWindow> window;
+    try {
+        window = std::make_unique<seastate::app::MainWindow>(scenario);
+        if (parser.isSet(fieldOption) || parser.isSet(colormapOption)) {
+            seastate::vis::ColoringOptions options = window->scene().coloring();
+            if (parser.isSet(fieldOption)) {
+                options.field =
+                    seastate::vis::parseColorField(parser.value(fieldOption).toStdString());
+                options.colormap = seastate::vis::defaultColormap(options.field);
+            }
+            if (parser.isSet(colormapOption)) {
+                options.colormap =
+                    seastate::vis::parseColormap(parser.value(colormapOption).toStdString());
+            }
+            options.automaticRange = true;
+            window->applyColoring(options);
+        }
+    } catch (const std::invalid_argument& error) {
+        return usageError(QString::fromStdString(error.what()));
+    }
+    if (parser.isSet(sizeOption) || parser.isSet(screenshotOption) || benchmarkFrames > 0) {
+        window->resize(width, height);
+    }
+    window->show();
+
+    int status = 0;
+    if (benchmarkFrames > 0) {
+        QTimer::singleShot(500, window.get(), [&window, benchmarkFrames] {
+            auto& w = *window;
+            std::printf("benchmark: %d frames each, %zu vertices, %d components, view %dx%d\n",
+                        benchmarkFrames, w.controller().info().vertices,
+                        w.controller().info().components, w.view()->width(), w.view()->height());
+            w.setSpectrumOverlay(false);
+            w.setAmplitudeOverlay(false);
+            w.benchmark(10, true); // warm-up: shaders, buffers
+            const auto renderOnly = w.benchmark(benchmarkFrames, false);
+            const auto plain = w.benchmark(benchmarkFrames, true);
+            w.setSpectrumOverlay(true);
+            w.setAmplitudeOverlay(true);
+            w.benchmark(10, true);
+            const auto overlays = w.benchmark(benchmarkFrames, true);
+            const auto overlaysRenderOnly = w.benchmark(benchmarkFrames, false);
+            printBenchmark("render only, no overlays:", renderOnly);
+            printBenchmark("frames, overlays off:", plain);
+            printBenchmark("frames, overlays on:", overlays);
+            printBenchmark("render only, overlays on:", overlaysRenderOnly);
+            std::printf("simulation + VTK update per frame: %.3f ms (overlays on)\n",
+                        overlays.simulationMs + overlays.vtkUpdateMs);
+            std::printf("overlays-on frame rate / render-only rate: %.1f %%\n",
+                        100.0 * overlays.fps / renderOnly.fps);
+            std::fflush(stdout);
+            QApplication::quit();
+        });
+    } else if (parser.isSet(screenshotOption)) {
+        const QString path = parser.value(screenshotOption);
+        QTimer::singleShot(static_cast<int>(after * 1000.0), window.get(), [&window, path, &status] {
+            if (!window->saveScreenshot(path, false)) {
+                std::fprintf(stderr, "seastate-gui: %s\n", qPrintable(window->lastError()));
+                status = 1;
+            }
+            QApplication::quit();
+        });
+    }
+    const int result = QApplication::exec();
+    return status != 0 ? status : result;
+}
