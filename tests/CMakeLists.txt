@@ -4,6 +4,8 @@ include(GoogleTest)
 
 add_subdirectory(core)
 add_subdirectory(vis)
+add_subdirectory(render)
+add_subdirectory(gui)
 add_subdirectory(cli)
 if(SEASTATE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

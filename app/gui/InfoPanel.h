@@ -6,6 +6,7 @@
 
 #include <QDockWidget>
 
+class QFormLayout;
 class QLabel;
 
 namespace seastate::app {
@@ -22,7 +23,7 @@ public:
 private:
     QLabel* addRow(const QString& key, const QString& label);
 
-    class QFormLayout* m_form = nullptr;
+    QFormLayout* m_form = nullptr;
 };
 
 } // namespace seastate::app

@@ -59,11 +59,11 @@ constexpr double kWindTurnStepDeg = 15.0; // deg per [ ] press
 class SeaInteractorStyle : public vtkInteractorStyleTrackballCamera {
 public:
     static SeaInteractorStyle* New();
-    vtkTypeMacro(SeaInteractorStyle, vtkInteractorStyleTrackballCamera);
+    vtkTypeMacro(SeaInteractorStyle, vtkInteractorStyleTrackballCamera)
     void OnChar() override {}
     void OnKeyPress() override {}
 };
-vtkStandardNewMacro(SeaInteractorStyle);
+vtkStandardNewMacro(SeaInteractorStyle)
 
 const char* kKeyboardHelp = R"(<table cellpadding="3">
 <tr><td><b>W</b> / <b>Up</b></td><td>move the viewpoint forward (the grid follows, snapped)</td></tr>
@@ -106,6 +106,9 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     attachSurface();
     resetView();
     restoreSettings();
+    m_controls->showSeaSettings(m_controller->scenario());
+    m_controls->showChoppiness(m_controller->choppiness());
+    m_controls->showTimeScale(m_controller->timeScale());
     showState();
 
     connect(&m_timer, &QTimer::timeout, this, &MainWindow::frame);
@@ -260,7 +263,9 @@ void MainWindow::attachSurface() {
 
 void MainWindow::resetView() {
     const core::ViewGrid& grid = m_controller->grid();
-    const double distance = 0.6 * (grid.maxX() - grid.minX()) / std::pow(2.0, grid.params().levels - 1);
+    // About half the finest level's width: close enough to see the short waves.
+    const double distance =
+        0.5 * (grid.maxX() - grid.minX()) / std::pow(2.0, grid.params().levels - 1);
     m_scene->resetCamera(m_controller->viewX(), m_controller->viewZ(), std::max(distance, 10.0),
                          m_controller->windDirection());
 }

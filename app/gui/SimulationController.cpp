@@ -174,7 +174,11 @@ void SimulationController::rebuildGrid() {
     params.viewX = m_viewX;
     params.viewZ = m_viewZ;
     m_gridWMax = bandOf(sea).wMax;
-    m_grid = std::make_unique<core::ViewGrid>(params, m_gridWMax, sea.gravity);
+    if (m_grid) {
+        m_grid->rebuild(params, m_gridWMax, sea.gravity); // reuses the arrays' storage
+    } else {
+        m_grid = std::make_unique<core::ViewGrid>(params, m_gridWMax, sea.gravity);
+    }
     m_surface->setGrid(*m_grid);
 }
 

@@ -146,10 +146,18 @@ int main(int argc, char** argv) {
             w.benchmark(10, true);
             const auto overlays = w.benchmark(benchmarkFrames, true);
             const auto overlaysRenderOnly = w.benchmark(benchmarkFrames, false);
+            w.setAmplitudeOverlay(false);
+            const auto spectrumOnly = w.benchmark(benchmarkFrames, false);
+            w.setSpectrumOverlay(false);
+            w.setAmplitudeOverlay(true);
+            const auto amplitudesOnly = w.benchmark(benchmarkFrames, false);
+            w.setSpectrumOverlay(true);
             printBenchmark("render only, no overlays:", renderOnly);
             printBenchmark("frames, overlays off:", plain);
             printBenchmark("frames, overlays on:", overlays);
             printBenchmark("render only, overlays on:", overlaysRenderOnly);
+            printBenchmark("render only, spectrum chart:", spectrumOnly);
+            printBenchmark("render only, amplitude charts:", amplitudesOnly);
             std::printf("simulation + VTK update per frame: %.3f ms (overlays on)\n",
                         overlays.simulationMs + overlays.vtkUpdateMs);
             std::printf("overlays-on frame rate / render-only rate: %.1f %%\n",

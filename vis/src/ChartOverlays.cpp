@@ -2,6 +2,7 @@
 #include <seastate/vis/ChartOverlays.h>
 
 #include <vtkAxis.h>
+#include <vtkBlockItem.h>
 #include <vtkBrush.h>
 #include <vtkChartLegend.h>
 #include <vtkChartXY.h>
@@ -51,7 +52,9 @@ void styleChart(vtkChartXY* chart, const char* title, const char* xTitle, const 
     chart->SetTitle(title);
     chart->GetTitleProperties()->SetFontSize(13);
     chart->GetTitleProperties()->SetBold(true);
-    chart->GetBackgroundBrush()->SetColorF(1.0, 1.0, 1.0, 0.78);
+    // vtkChartXY offsets its own background from the chart's rectangle; a block item behind the
+    // chart (see ChartOverlays::layout) gives the backdrop instead.
+    chart->GetBackgroundBrush()->SetColorF(1.0, 1.0, 1.0, 0.0);
     for (int axisIndex : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
         vtkAxis* axis = chart->GetAxis(axisIndex);
         axis->GetLabelProperties()->SetFontSize(11);
@@ -119,6 +122,13 @@ ChartOverlays::ChartOverlays()
     m_renderer->SetLayer(1);
     m_renderer->InteractiveOff();
     m_renderer->AddActor(m_actor);
+    for (std::size_t i = 0; i < m_backdrops.size(); ++i) {
+        m_backdrops[i] = vtkSmartPointer<vtkBlockItem>::New();
+        m_backdrops[i]->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
+        m_backdrops[i]->GetPen()->SetColorF(0.55, 0.6, 0.7, 1.0);
+        m_backdrops[i]->GetMouseOverBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
+        m_actor->GetScene()->AddItem(m_backdrops[i]);
+    }
     m_actor->GetScene()->AddItem(m_spectrumChart);
     m_actor->GetScene()->AddItem(m_amplitudeChart);
     m_actor->GetScene()->AddItem(m_historyChart);
@@ -220,24 +230,31 @@ void ChartOverlays::layout(int width, int height) {
     const float chartHeight = std::min(0.36F * h, 300.0F);
     const float stripHeight = std::min(0.22F * h, 180.0F);
     // Context coordinates start at the bottom left.
-    m_spectrumChart->SetSize(
-        vtkRectf(margin, h - margin - chartHeight, chartWidth, chartHeight));
-    m_amplitudeChart->SetSize(
-        vtkRectf(w - margin - chartWidth, h - margin - chartHeight, chartWidth, chartHeight));
-    m_historyChart->SetSize(vtkRectf(w - margin - chartWidth,
-                                     h - 2.0F * margin - chartHeight - stripHeight, chartWidth,
-                                     stripHeight));
+    const std::array<vtkRectf, 3> rects{
+        vtkRectf(margin, h - margin - chartHeight, chartWidth, chartHeight),
+        vtkRectf(w - margin - chartWidth, h - margin - chartHeight, chartWidth, chartHeight),
+        vtkRectf(w - margin - chartWidth, h - 2.0F * margin - chartHeight - stripHeight,
+                 chartWidth, stripHeight)};
+    const std::array<vtkChartXY*, 3> charts{m_spectrumChart, m_amplitudeChart, m_historyChart};
+    for (std::size_t i = 0; i < charts.size(); ++i) {
+        charts[i]->SetSize(rects[i]);
+        const vtkRectf& r = rects[i];
+        m_backdrops[i]->SetDimensions(r.GetX(), r.GetY(), r.GetWidth(), r.GetHeight());
+    }
 }
 
 void ChartOverlays::setSpectrumVisible(bool visible) {
     m_spectrumVisible = visible;
     m_spectrumChart->SetVisible(visible);
+    m_backdrops[0]->SetVisible(visible);
 }
 
 void ChartOverlays::setAmplitudesVisible(bool visible) {
     m_amplitudesVisible = visible;
     m_amplitudeChart->SetVisible(visible);
     m_historyChart->SetVisible(visible);
+    m_backdrops[1]->SetVisible(visible);
+    m_backdrops[2]->SetVisible(visible);
 }
 
 void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
@@ -352,11 +369,13 @@ std::vector<double> ChartOverlays::plottedAmplitudes() const {
 }
 
 void ChartOverlays::setHistory(const HsHistoryData& data) {
-    const auto n = static_cast<vtkIdType>(data.t.size());
+    const auto samples = static_cast<vtkIdType>(data.t.size());
+    // A single sample is drawn as a flat segment (a line needs two points).
+    const vtkIdType n = samples == 1 ? 2 : samples;
     setRows(m_history, n);
     double yMax = 0.0;
     for (vtkIdType i = 0; i < n; ++i) {
-        const auto u = static_cast<std::size_t>(i);
+        const auto u = static_cast<std::size_t>(std::min(i, samples - 1));
         setValue(m_history, i, 0, data.t[u]);
         setValue(m_history, i, 1, data.hs[u]);
         setValue(m_history, i, 2, data.hsTarget[u]);

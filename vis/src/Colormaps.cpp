@@ -183,6 +183,7 @@ vtkSmartPointer<vtkLookupTable> makeLookupTable(Colormap colormap, double lo, do
     table->SetTableRange(lo, hi);
     const double halfWidth = std::max(std::abs(lo), std::abs(hi));
     const Rgb foam = foamColor();
+    const double rampLo = std::max(lo, 0.0);
     for (int i = 0; i < entries; ++i) {
         // Value at the centre of entry i: vtkLookupTable maps [lo, hi] onto the entries linearly.
         const double value = lo + (i + 0.5) * (hi - lo) / entries;
@@ -195,7 +196,9 @@ vtkSmartPointer<vtkLookupTable> makeLookupTable(Colormap colormap, double lo, do
             colour = colormapColor(colormap, 0.5 + 0.5 * value / halfWidth);
             break;
         case Colormap::Folding:
-            colour = value <= 0.0 ? foam : colormapColor(colormap, hi > 0.0 ? value / hi : 0.0);
+            // The ramp spans the positive part of the range, so J near 1 keeps its contrast.
+            colour = value <= 0.0 ? foam
+                                  : colormapColor(colormap, (value - rampLo) / (hi - rampLo));
             break;
         }
         table->SetTableValue(i, colour.r, colour.g, colour.b, 1.0);

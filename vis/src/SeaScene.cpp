@@ -87,9 +87,11 @@ SeaScene::SeaScene()
     m_renderer->AddLight(headlight);
 
     m_scalarBar->SetOrientationToHorizontal();
-    m_scalarBar->SetPosition(0.30, 0.02);
+    m_scalarBar->SetPosition(0.30, 0.01);
     m_scalarBar->SetWidth(0.40);
-    m_scalarBar->SetHeight(0.09);
+    m_scalarBar->SetHeight(0.15);
+    m_scalarBar->SetBarRatio(0.25);
+    m_scalarBar->SetTextPositionToPrecedeScalarBar(); // labels under the bar, title above
     m_scalarBar->SetNumberOfLabels(5);
     m_scalarBar->SetLabelFormat("%-#6.3g");
     m_scalarBar->UnconstrainedFontSizeOn();
@@ -231,8 +233,9 @@ void SeaScene::resetCamera(double viewX, double viewZ, double distance, double w
     m_viewX = viewX;
     m_viewZ = viewZ;
     vtkCamera* camera = m_renderer->GetActiveCamera();
-    // Looking downwind from behind and above, 25 degrees below the horizon.
-    const double elevation = 25.0 * 3.14159265358979323846 / 180.0;
+    // Looking downwind from behind and above, 14 degrees below the horizon: with the 40 degree
+    // view angle the upper part of the view shows the sky over the far sea.
+    const double elevation = 14.0 * 3.14159265358979323846 / 180.0;
     const double horizontal = distance * std::cos(elevation);
     camera->SetFocalPoint(viewX, 0.0, viewZ);
     camera->SetPosition(viewX - horizontal * std::cos(windDirection),

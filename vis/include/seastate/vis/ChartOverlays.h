@@ -5,8 +5,10 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <vector>
 
+class vtkBlockItem;
 class vtkChartXY;
 class vtkContextActor;
 class vtkContextScene;
@@ -105,6 +107,7 @@ private:
     vtkSmartPointer<vtkChartXY> m_spectrumChart;
     vtkSmartPointer<vtkChartXY> m_amplitudeChart;
     vtkSmartPointer<vtkChartXY> m_historyChart;
+    std::array<vtkSmartPointer<vtkBlockItem>, 3> m_backdrops; // behind the three charts
     vtkSmartPointer<vtkTable> m_curves;      // w, target, previous
     vtkSmartPointer<vtkTable> m_bars;        // binW, effective
     vtkSmartPointer<vtkTable> m_bandMarks;   // x, y (two vertical lines drawn as one polyline)

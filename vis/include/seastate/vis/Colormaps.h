@@ -57,7 +57,8 @@ Rgb colormapColor(Colormap colormap, double t);
 
 /// A lookup table of `entries` colours for the scalar range [lo, hi] (lo < hi). Balance puts white
 /// at value 0 and saturates symmetrically at max(|lo|, |hi|); Folding gives every entry whose value
-/// is <= 0 the foam colour. Throws std::invalid_argument unless lo < hi, both finite, and
+/// is <= 0 (and values below the range) the foam colour and spreads its blue ramp over
+/// [max(lo, 0), hi]. Throws std::invalid_argument unless lo < hi, both finite, and
 /// entries is in [2, 65536].
 vtkSmartPointer<vtkLookupTable> makeLookupTable(Colormap colormap, double lo, double hi,
                                                 int entries = 1024);

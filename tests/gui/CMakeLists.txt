@@ -1,0 +1,22 @@
+# GUI tests (QTest): the main window driven by key presses and its export, each run under Xvfb
+# (VTK renders through GLX only; the offscreen Qt platform would give black views).
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test Widgets)
+find_program(XVFB_RUN xvfb-run)
+add_executable(seastate_gui_tests MainWindowTest.cpp)
+set_target_properties(seastate_gui_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(seastate_gui_tests PRIVATE seastate_gui Qt5::Test)
+vtk_module_autoinit(TARGETS seastate_gui_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_gui_tests)
+foreach(test_name windowOpens keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
+        amplitudeOverlayFollowsModel malformedScenarioChangesNothing exportDialogRefusesBadValues
+        exportWritesValidSeries exportCancelLeavesValidSeries)
+  if(XVFB_RUN)
+    add_test(NAME gui.${test_name}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                     $<TARGET_FILE:seastate_gui_tests> ${test_name})
+  else()
+    add_test(NAME gui.${test_name} COMMAND seastate_gui_tests ${test_name})
+  endif()
+  set_tests_properties(gui.${test_name} PROPERTIES LABELS gui TIMEOUT 180
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()

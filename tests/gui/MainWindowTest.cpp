@@ -1,0 +1,273 @@
+// GUI tests (QTest): the window opens; keys change wind and viewpoint; the amplitude overlay shows
+// the model's live amplitudes; a malformed scenario changes nothing; the export writes a valid
+// series and cancelling it leaves one.
+#include "ControlsDock.h"
+#include "ExportDialog.h"
+#include "MainWindow.h"
+
+#include <seastate/core/Angles.h>
+#include <seastate/vis/SurfaceArrays.h>
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <QApplication>
+#include <QDir>
+#include <QFile>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QXmlStreamReader>
+
+#include <cmath>
+
+using namespace seastate;
+
+namespace {
+
+// The (time, file) entries of a .pvd collection.
+QList<QPair<double, QString>> readPvd(const QString& path) {
+    QList<QPair<double, QString>> entries;
+    QFile file(path);
+    if (!file.open(QIODevice::ReadOnly)) {
+        return entries;
+    }
+    QXmlStreamReader xml(&file);
+    while (!xml.atEnd()) {
+        if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("DataSet")) {
+            entries.append({xml.attributes().value("timestep").toDouble(),
+                            xml.attributes().value("file").toString()});
+        }
+    }
+    return xml.hasError() ? QList<QPair<double, QString>>{} : entries;
+}
+
+// Every frame of a surface series reads back with points and a Height array.
+void checkSeries(const QString& directory, int expectedFrames) {
+    const auto entries = readPvd(QDir(directory).filePath("surface.pvd"));
+    if (expectedFrames >= 0) {
+        QCOMPARE(entries.size(), expectedFrames);
+    }
+    QVERIFY(!entries.isEmpty());
+    for (const auto& [time, name] : entries) {
+        const QString path = QDir(directory).filePath(name);
+        QVERIFY2(QFile::exists(path), qPrintable(path));
+        auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+        reader->SetFileName(path.toStdString().c_str());
+        reader->Update();
+        QVERIFY(reader->GetOutput()->GetNumberOfPoints() > 0);
+        QVERIFY(reader->GetOutput()->GetPointData()->GetArray("Height") != nullptr);
+        QVERIFY(time >= 0.0);
+    }
+    const QStringList leftovers = QDir(directory).entryList({"*.tmp"}, QDir::Files);
+    QVERIFY2(leftovers.isEmpty(), qPrintable(leftovers.join(' ')));
+}
+
+} // namespace
+
+class MainWindowTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() {
+        m_window = std::make_unique<app::MainWindow>(core::Scenario{});
+        m_window->resize(1024, 700);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window->frame();
+    }
+    void cleanup() { m_window.reset(); }
+
+    void windowOpens() {
+        QVERIFY(m_window->isVisible());
+        QVERIFY(m_window->controller().grid().vertexCount() > 1000);
+        QCOMPARE(m_window->controls()->windSpeed(), 10.0);
+    }
+
+    void keysChangeWindSpeedAndDirection() {
+        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QCOMPARE(m_window->controller().windSpeed(), 12.0);
+        QCOMPARE(m_window->controls()->windSpeed(), 12.0);
+        QTest::keyClick(m_window->view(), Qt::Key_Minus);
+        QCOMPARE(m_window->controller().windSpeed(), 11.0);
+        QCOMPARE(m_window->controls()->windSpeed(), 11.0);
+        QTest::keyClick(m_window->view(), Qt::Key_BracketRight);
+        // 15 degrees in radians; the model stores what it was given, wrapped to (-pi, pi].
+        QVERIFY(std::abs(m_window->controller().windDirection() - core::degToRad(15.0)) < 1e-12);
+        QCOMPARE(m_window->controls()->windDirectionDeg(), 15.0);
+        QTest::keyClick(m_window->view(), Qt::Key_BracketLeft);
+        QTest::keyClick(m_window->view(), Qt::Key_BracketLeft);
+        QVERIFY(std::abs(m_window->controller().windDirection() - core::degToRad(-15.0)) < 1e-12);
+        QCOMPARE(m_window->controls()->windDirectionDeg(), 345.0);
+        QVERIFY(!m_window->controller().followingSchedule());
+    }
+
+    void viewpointMovesGridBySnappedSteps() {
+        const core::ViewGrid before = m_window->controller().grid();
+        const double x0 = m_window->controller().viewX();
+        const double z0 = m_window->controller().viewZ();
+        for (int i = 0; i < 5; ++i) {
+            QTest::keyClick(m_window->view(), Qt::Key_W);
+        }
+        QTest::keyClick(m_window->view(), Qt::Key_D);
+        const core::ViewGrid& after = m_window->controller().grid();
+        const double moved = std::hypot(m_window->controller().viewX() - x0,
+                                        m_window->controller().viewZ() - z0);
+        QVERIFY(moved > 4.0 * m_window->viewpointStep());
+        QCOMPARE(after.vertexCount(), before.vertexCount());
+        // Every level's lattice stays in the world: its vertices' rest positions, and the shift of
+        // its lower corner, are whole multiples of the level's snap step 2 d 2^i (to rounding of
+        // coordinates of a few hundred metres, 1e-9 m).
+        bool shifted = false;
+        for (int level = 0; level < after.params().levels; ++level) {
+            const double snap = 2.0 * after.levelSpacing(level);
+            double minBefore = 1e300;
+            double minAfter = 1e300;
+            for (std::size_t v = 0; v < after.vertexCount(); ++v) {
+                if (after.vertexLevel()[v] == level) {
+                    minAfter = std::min(minAfter, after.restX()[v]);
+                    const double cells = after.restX()[v] / after.levelSpacing(level);
+                    QVERIFY(std::abs(cells - std::round(cells)) < 1e-9);
+                }
+                if (before.vertexLevel()[v] == level) {
+                    minBefore = std::min(minBefore, before.restX()[v]);
+                }
+            }
+            const double steps = (minAfter - minBefore) / snap;
+            QVERIFY2(std::abs(steps - std::round(steps)) < 1e-9, qPrintable(QString::number(steps)));
+            shifted = shifted || std::round(steps) != 0.0;
+        }
+        QVERIFY(shifted);
+    }
+
+    void amplitudeOverlayFollowsModel() {
+        m_window->setAmplitudeOverlay(true);
+        for (int i = 0; i < 5; ++i) {
+            QTest::keyClick(m_window->view(), Qt::Key_Plus); // 10 -> 15 m/s
+        }
+        for (int i = 0; i < 3; ++i) {
+            m_window->frame();
+        }
+        const auto& components = m_window->controller().model().components();
+        const std::vector<double> plotted = m_window->scene().overlays().plottedAmplitudes();
+        QCOMPARE(plotted.size(), components.size());
+        int growing = 0;
+        for (std::size_t c = 0; c < components.size(); ++c) {
+            // The chart holds the model's doubles unchanged.
+            QCOMPARE(plotted[c], components[c].wave.amplitude);
+            QCOMPARE(m_window->scene().overlays().amplitudes().target[c], components[c].target);
+            growing += components[c].wave.amplitude < components[c].target ? 1 : 0;
+        }
+        QVERIFY(growing > 0); // 15 m/s feeds longer waves that start at 0
+    }
+
+    void malformedScenarioChangesNothing() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("bad.json");
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(R"({"seed": 3, "wind": [{"time": 0, "speed": "fast"}]})");
+        file.close();
+        const core::Scenario before = m_window->controller().scenario();
+        const std::size_t components = m_window->controller().model().components().size();
+        const double speed = m_window->controller().windSpeed();
+        QVERIFY(!m_window->loadScenario(path));
+        QVERIFY(m_window->lastError().contains("speed"));
+        auto* box = m_window->findChild<QMessageBox*>("errorMessage");
+        QVERIFY(box != nullptr);
+        QVERIFY(box->isVisible());
+        box->close();
+        QCOMPARE(m_window->controller().scenario().seed, before.seed);
+        QCOMPARE(m_window->controller().windSpeed(), speed);
+        QCOMPARE(m_window->controller().model().components().size(), components);
+        QVERIFY(!m_window->loadScenario(dir.filePath("missing.json")));
+        QCOMPARE(m_window->controller().windSpeed(), speed);
+    }
+
+    void exportDialogRefusesBadValues() {
+        QTemporaryDir dir;
+        app::ExportDialog dialog(core::Scenario{}, dir.filePath("out"));
+        QVERIFY(dialog.validationError().isEmpty());
+        dialog.setDuration(0.0);
+        QVERIFY(!dialog.validationError().isEmpty());
+        dialog.setDuration(2.0);
+        QFile blocker(dir.filePath("full/file.txt"));
+        QDir().mkpath(dir.filePath("full"));
+        QVERIFY(blocker.open(QIODevice::WriteOnly));
+        blocker.close();
+        dialog.setDirectory(dir.filePath("full"));
+        QVERIFY(!dialog.validationError().isEmpty()); // not empty and no "replace"
+        dialog.setForce(true);
+        QVERIFY(dialog.validationError().isEmpty());
+    }
+
+    void exportWritesValidSeries() {
+        QTemporaryDir dir;
+        app::ExportRequest request;
+        request.scenario = core::Scenario{};
+        request.scenario.grid.cells = 32; // small frames keep the test short
+        request.directory = dir.filePath("series");
+        request.duration = 1.0;
+        request.fps = 4.0;
+        request.arrays = vis::kAllSurfaceArrays;
+        app::ExportJob* job = m_window->startExport(request);
+        QVERIFY(job != nullptr);
+        QSignalSpy finished(job, &app::ExportJob::finished);
+        // The view stays live while the worker writes.
+        while (finished.isEmpty()) {
+            m_window->frame();
+            QTest::qWait(20);
+        }
+        QVERIFY2(finished.front().at(0).toBool(), qPrintable(finished.front().at(1).toString()));
+        checkSeries(request.directory, app::exportFrameCount(1.0, 4.0));
+    }
+
+    void exportCancelLeavesValidSeries() {
+        QTemporaryDir dir;
+        app::ExportRequest request;
+        request.scenario = core::Scenario{};
+        request.scenario.grid.cells = 32;
+        request.directory = dir.filePath("series");
+        request.duration = 1000.0;
+        request.fps = 10.0;
+        request.arrays = vis::kArrayHeight | vis::kArrayNormals;
+        app::ExportJob* job = m_window->startExport(request);
+        QVERIFY(job != nullptr);
+        QSignalSpy progress(job, &app::ExportJob::progress);
+        QSignalSpy finished(job, &app::ExportJob::finished);
+        QVERIFY(progress.wait(30000));
+        while (progress.size() < 3) {
+            QVERIFY(progress.wait(30000));
+        }
+        job->cancel();
+        QVERIFY(finished.wait(30000));
+        QVERIFY(finished.front().at(0).toBool());
+        const auto entries = readPvd(QDir(request.directory).filePath("surface.pvd"));
+        QVERIFY(entries.size() >= 3);
+        QVERIFY(entries.size() < app::exportFrameCount(1000.0, 10.0));
+        checkSeries(request.directory, -1);
+    }
+
+private:
+    std::unique_ptr<app::MainWindow> m_window;
+};
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("SeaStateTests");
+    QApplication::setApplicationName("seastate-gui-tests");
+    const QTemporaryDir settings;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+    MainWindowTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "MainWindowTest.moc"

@@ -1,0 +1,18 @@
+# Render regression tests: offscreen renders of a fixed sea compared with data/baselines/. Debian's
+# VTK renders through GLX only, so each test runs under its own Xvfb.
+find_program(XVFB_RUN xvfb-run)
+add_executable(seastate_render_tests RenderRegressionTest.cpp)
+target_link_libraries(seastate_render_tests PRIVATE SeaState::vis GTest::gtest_main)
+target_compile_definitions(seastate_render_tests PRIVATE
+  SEASTATE_BASELINES="${PROJECT_SOURCE_DIR}/data/baselines"
+  SEASTATE_RENDER_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/render-output")
+vtk_module_autoinit(TARGETS seastate_render_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_render_tests)
+if(XVFB_RUN)
+  add_test(NAME render.regression
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                   $<TARGET_FILE:seastate_render_tests>)
+else()
+  add_test(NAME render.regression COMMAND seastate_render_tests)
+endif()
+set_tests_properties(render.regression PROPERTIES LABELS render TIMEOUT 300)

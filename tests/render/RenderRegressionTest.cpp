@@ -1,0 +1,188 @@
+// Render regression: a fixed sea at a fixed time drawn at 640x400 without multisampling, for every
+// field/colormap pair (and once with the chart overlays), compared with data/baselines/.
+#include <seastate/core/ComponentSet.h>
+#include <seastate/core/EffectiveSpectrum.h>
+#include <seastate/core/SeaParams.h>
+#include <seastate/core/Spectrum.h>
+#include <seastate/core/SurfaceEvaluator.h>
+#include <seastate/core/ViewGrid.h>
+#include <seastate/vis/RenderUtils.h>
+#include <seastate/vis/SeaScene.h>
+#include <seastate/vis/SurfacePolyData.h>
+
+#include <gtest/gtest.h>
+#include <vtkImageData.h>
+#include <vtkRenderWindow.h>
+
+#include <filesystem>
+#include <string>
+
+namespace {
+
+using namespace seastate;
+
+constexpr int kWidth = 640;
+constexpr int kHeight = 400;
+// A pixel differs when a channel is off by more than 24 of 255: far above the rounding of one
+// rasteriser run to the next (0 here), below any change of colour a reader would notice.
+constexpr int kChannelThreshold = 24;
+// At most 0.5 % of the pixels may differ (about 1300 of 256000): room for a different Mesa
+// moving a few silhouette and text-edge pixels, not for a changed surface or colormap.
+constexpr double kMaxDifferentFraction = 0.005;
+
+// The fixed scene: a steady 10 m/s sea, 16 directions, seed 7, default grid at the origin, t = 20 s.
+class RenderFixture {
+public:
+    /// choppiness: lambda of the evaluator (6 makes many crests fold at this wind: J min is about 1 - 0.34 lambda).
+    explicit RenderFixture(double choppiness = 1.0)
+        : m_window(vis::makeOffscreenWindow(kWidth, kHeight)) {
+        core::SeaParams params;
+        params.windSpeed = 10.0;
+        params.seed = 7;
+        m_set = core::buildComponents(params);
+        core::ViewGridParams gridParams;
+        m_grid = std::make_unique<core::ViewGrid>(gridParams, m_set.band.wMax, params.gravity);
+        m_surface.setGrid(*m_grid);
+        core::EvaluatorParams evaluatorParams;
+        evaluatorParams.threads = 1;
+        evaluatorParams.choppiness = choppiness;
+        core::SurfaceEvaluator evaluator(evaluatorParams);
+        evaluator.evaluateGrid(m_set.components, *m_grid, 20.0, m_surface.evaluatorFields(),
+                               m_surface.output());
+        m_surface.update(vis::FrameInfo{});
+        m_scene.attach(m_window);
+        m_scene.setSurface(m_surface.polyData());
+        const double finestWidth = (m_grid->maxX() - m_grid->minX()) / 4.0;
+        m_scene.resetCamera(0.0, 0.0, 0.5 * finestWidth, 0.0);
+        m_scene.overlays().layout(kWidth, kHeight);
+        m_scene.overlays().setSpectrumVisible(false);
+        m_scene.overlays().setAmplitudesVisible(false);
+    }
+
+    void showOverlays() {
+        const auto spectrum = core::makeSpectrum(m_set.params.spectrumParams());
+        vis::SpectrumChartData s;
+        for (int i = 1; i <= 200; ++i) {
+            s.w.push_back(i * 0.015);
+            s.target.push_back(spectrum->density(s.w.back()));
+        }
+        for (const auto& p : core::effectiveSpectrum(m_set.components)) {
+            s.binW.push_back(p.w);
+            s.effective.push_back(p.density);
+        }
+        s.barWidth = m_set.band.dw;
+        s.bandMin = m_set.band.wMin;
+        s.bandMax = m_set.band.wMax;
+        s.peak = spectrum->peakFrequency();
+        s.hs = s.hsTarget = 4.0 * std::sqrt(spectrum->bandVariance(s.bandMin, s.bandMax));
+        s.tp = 2.0 * 3.14159265358979323846 / s.peak;
+        vis::AmplitudeChartData a;
+        for (const auto& c : m_set.components) {
+            a.w.push_back(c.w);
+            a.relative.push_back(c.theta - m_set.params.direction);
+            a.dw.push_back(c.dw);
+            a.amplitude.push_back(c.amplitude);
+            a.target.push_back(c.amplitude);
+        }
+        vis::HsHistoryData h{{0.0, 10.0, 20.0}, {s.hs, s.hs, s.hs}, {s.hs, s.hs, s.hs}};
+        m_scene.overlays().setSpectrumVisible(true);
+        m_scene.overlays().setAmplitudesVisible(true);
+        m_scene.overlays().setSpectrum(s);
+        m_scene.overlays().setAmplitudes(a);
+        m_scene.overlays().setHistory(h);
+    }
+
+    vis::SeaScene& scene() { return m_scene; }
+    vtkRenderWindow* window() { return m_window; }
+
+private:
+    vtkSmartPointer<vtkRenderWindow> m_window;
+    core::ComponentSet m_set;
+    std::unique_ptr<core::ViewGrid> m_grid;
+    vis::SurfacePolyData m_surface;
+    vis::SeaScene m_scene;
+};
+
+void compareWithBaseline(vtkRenderWindow* window, const std::string& name) {
+    const vtkSmartPointer<vtkImageData> image = vis::captureImage(window);
+    const std::filesystem::path output =
+        std::filesystem::path(SEASTATE_RENDER_OUTPUT) / (name + ".png");
+    std::filesystem::create_directories(output.parent_path());
+    const std::filesystem::path baseline =
+        std::filesystem::path(SEASTATE_BASELINES) / (name + ".png");
+    const vtkSmartPointer<vtkImageData> expected = vis::readPng(baseline.string());
+    if (expected == nullptr) {
+        vis::writePng(image, output.string());
+        FAIL() << "no baseline " << baseline << "; wrote " << output
+               << " for review (copy it there once it looks right)";
+    }
+    const vis::ImageComparison result = vis::compareImages(image, expected, kChannelThreshold);
+    if (!result.sameSize || result.fractionDifferent > kMaxDifferentFraction) {
+        vis::writePng(image, output.string());
+    }
+    EXPECT_TRUE(result.sameSize) << name;
+    EXPECT_LE(result.fractionDifferent, kMaxDifferentFraction)
+        << name << ": max channel difference " << result.maxDifference << "; wrote " << output;
+}
+
+class FieldColormap : public ::testing::TestWithParam<std::tuple<vis::ColorField, vis::Colormap>> {};
+
+TEST_P(FieldColormap, MatchesBaseline) {
+    const auto [field, colormap] = GetParam();
+    RenderFixture fixture;
+    vis::ColoringOptions options;
+    options.field = field;
+    options.colormap = colormap;
+    fixture.scene().setColoring(options);
+    compareWithBaseline(fixture.window(), vis::toString(field) + "-" + vis::toString(colormap));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    AllPairs, FieldColormap,
+    ::testing::Combine(::testing::ValuesIn(vis::allColorFields()),
+                       ::testing::ValuesIn(vis::allColormaps())),
+    [](const ::testing::TestParamInfo<FieldColormap::ParamType>& param) {
+        std::string name = vis::toString(std::get<0>(param.param)) + "_" +
+                           vis::toString(std::get<1>(param.param));
+        for (char& c : name) {
+            c = c == '-' ? '_' : c;
+        }
+        return name;
+    });
+
+TEST(Overlays, MatchBaseline) {
+    RenderFixture fixture;
+    fixture.showOverlays();
+    compareWithBaseline(fixture.window(), "overlays-height-balance");
+}
+
+// Folding crests (J <= 0) in the foam colour.
+TEST(Folding, MatchesBaseline) {
+    RenderFixture fixture(6.0);
+    vis::ColoringOptions options;
+    options.field = vis::ColorField::Jacobian;
+    options.colormap = vis::Colormap::Folding;
+    fixture.scene().setColoring(options);
+    double lo = 0.0;
+    double hi = 0.0;
+    fixture.scene().currentRange(lo, hi);
+    EXPECT_LT(lo, 0.0) << "the scene must fold for this test to show anything";
+    compareWithBaseline(fixture.window(), "jacobian-folding-choppy");
+}
+
+// A changed colormap must fail the comparison: the threshold is not so loose that anything passes.
+TEST(Comparison, DetectsAChangedColormap) {
+    RenderFixture fixture;
+    vis::ColoringOptions options;
+    options.colormap = vis::Colormap::Balance;
+    fixture.scene().setColoring(options);
+    const auto balance = vis::captureImage(fixture.window());
+    options.colormap = vis::Colormap::Viridis;
+    fixture.scene().setColoring(options);
+    const auto viridis = vis::captureImage(fixture.window());
+    const auto result = vis::compareImages(balance, viridis, kChannelThreshold);
+    EXPECT_GT(result.fractionDifferent, 10 * kMaxDifferentFraction);
+    EXPECT_EQ(vis::compareImages(balance, balance, 0).fractionDifferent, 0.0);
+}
+
+} // namespace
