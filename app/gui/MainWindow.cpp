@@ -17,6 +17,9 @@
 #include <vtkImageData.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
@@ -286,19 +289,19 @@ void MainWindow::setSpectrumOverlay(bool visible) {
     m_scene->overlays().setSpectrumVisible(visible);
     const QSignalBlocker blocker(m_spectrumAction);
     m_spectrumAction->setChecked(visible);
-    updateOverlayData();
+    refreshOverlays();
 }
 
 void MainWindow::setAmplitudeOverlay(bool visible) {
     m_scene->overlays().setAmplitudesVisible(visible);
     const QSignalBlocker blocker(m_amplitudeAction);
     m_amplitudeAction->setChecked(visible);
-    updateOverlayData();
+    refreshOverlays();
 }
 
 void MainWindow::changeWind(double speed, double direction) {
     m_controller->setWind(speed, direction);
-    updateOverlayData();
+    refreshOverlays();
     showState();
 }
 
@@ -370,7 +373,7 @@ bool MainWindow::handleKey(int key) {
         m_controller->reset();
         attachSurface();
         resetView();
-        updateOverlayData();
+        refreshOverlays();
         showState();
         return true;
     case Qt::Key_F: {
@@ -407,7 +410,7 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     return QMainWindow::eventFilter(watched, event);
 }
 
-void MainWindow::updateOverlayData() {
+void MainWindow::refreshOverlays() {
     vis::ChartOverlays& overlays = m_scene->overlays();
     if (overlays.spectrumVisible()) {
         overlays.setSpectrum(m_controller->spectrumChart());
@@ -432,7 +435,10 @@ void MainWindow::frame() {
         m_overlayWidth = width;
         m_overlayHeight = height;
     }
-    updateOverlayData();
+    if (!m_chartClock.isValid() || static_cast<double>(m_chartClock.elapsed()) >= 1000.0 / kChartHz) {
+        refreshOverlays();
+        m_chartClock.restart();
+    }
     m_scene->followViewpoint(m_controller->viewX(), m_controller->viewZ());
     m_simulationMs = m_controller->timings().simulation;
     m_vtkMs = m_controller->timings().vtkUpdate + msSince(update);
@@ -459,11 +465,20 @@ BenchmarkResult MainWindow::benchmark(int frames, bool simulate) {
             m_controller->updateSurface();
             const auto update = Clock::now();
             m_scene->updateColoring();
-            updateOverlayData();
+            if (!m_chartClock.isValid() || static_cast<double>(m_chartClock.elapsed()) >= 1000.0 / kChartHz) {
+                refreshOverlays(); // as often as frame() does
+                m_chartClock.restart();
+            }
             result.simulationMs += m_controller->timings().simulation;
             result.vtkUpdateMs += m_controller->timings().vtkUpdate + msSince(update);
         } else {
-            m_controller->surface().polyData()->Modified(); // re-upload, as a real frame does
+            // Re-upload what a real frame changes: the points and the point arrays.
+            vtkPolyData* surface = m_controller->surface().polyData();
+            surface->GetPoints()->Modified();
+            for (int a = 0; a < surface->GetPointData()->GetNumberOfArrays(); ++a) {
+                surface->GetPointData()->GetArray(a)->Modified();
+            }
+            surface->Modified();
         }
         const auto render = Clock::now();
         m_renderWindow->Render();
@@ -519,7 +534,7 @@ bool MainWindow::loadScenario(const QString& path) {
     m_controls->showSeaSettings(m_controller->scenario());
     attachSurface();
     resetView();
-    updateOverlayData();
+    refreshOverlays();
     showState();
     setWindowTitle(tr("SeaState - %1").arg(QFileInfo(path).fileName()));
     return true;

@@ -67,6 +67,11 @@ public:
     void setSpectrumOverlay(bool visible);
     void setAmplitudeOverlay(bool visible);
     void applyColoring(const vis::ColoringOptions& options);
+    /// Feeds the visible charts the current data now (frames do it at most kChartHz times a second).
+    void refreshOverlays();
+    /// How often frames refresh the charts' data (1/s): each refresh re-lays out the charts, which
+    /// costs about as much rendering time as drawing them.
+    static constexpr double kChartHz = 4.0;
 
     SimulationController& controller() { return *m_controller; }
     vis::SeaScene& scene() { return *m_scene; }
@@ -91,7 +96,6 @@ private:
     void resetView();
     void showError(const QString& title, const QString& text);
     void showState();
-    void updateOverlayData();
     void changeWind(double speed, double direction);
     void moveViewpoint(double forward, double right);
     void openScenarioDialog();
@@ -118,6 +122,7 @@ private:
     QTimer m_timer;
     QElapsedTimer m_clock;
     QElapsedTimer m_statusClock;
+    QElapsedTimer m_chartClock;
     int m_framesSinceStatus = 0;
     double m_fps = 0.0;
     double m_simulationMs = 0.0;

@@ -50,6 +50,7 @@ void SimulationController::start(const core::Scenario& scenario) {
     auto schedule = std::make_unique<core::WindSchedule>(scenario.wind);
     core::EvaluatorParams evaluatorParams;
     evaluatorParams.choppiness = m_choppiness;
+    evaluatorParams.threads = m_threads;
     auto evaluator = std::make_unique<core::SurfaceEvaluator>(evaluatorParams);
     auto surface = std::make_unique<vis::SurfacePolyData>(vis::kAllSurfaceArrays);
     // Everything that can throw is built; from here on nothing does.
@@ -185,8 +186,17 @@ void SimulationController::rebuildGrid() {
 void SimulationController::setChoppiness(double lambda) {
     core::EvaluatorParams params;
     params.choppiness = lambda;
+    params.threads = m_threads;
     m_evaluator = std::make_unique<core::SurfaceEvaluator>(params); // validates lambda
     m_choppiness = lambda;
+}
+
+void SimulationController::setThreads(int threads) {
+    core::EvaluatorParams params;
+    params.choppiness = m_choppiness;
+    params.threads = threads;
+    m_evaluator = std::make_unique<core::SurfaceEvaluator>(params); // validates threads
+    m_threads = threads;
 }
 
 void SimulationController::setTimeScale(double scale) {

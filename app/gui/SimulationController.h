@@ -88,6 +88,9 @@ public:
     /// Choppiness lambda in [0, 10]; throws std::invalid_argument otherwise.
     void setChoppiness(double lambda);
     double choppiness() const { return m_choppiness; }
+    /// Evaluator worker threads, in [0, 256] (0 = one per core); throws std::invalid_argument
+    /// otherwise.
+    void setThreads(int threads);
     /// Simulated seconds per wall-clock second, in [0, 100]; throws std::invalid_argument otherwise.
     void setTimeScale(double scale);
     double timeScale() const { return m_timeScale; }
@@ -130,6 +133,7 @@ private:
     double m_viewZ = 0.0;
     double m_gridWMax = 0.0; ///< band top the grid's automatic spacing was made for (rad/s)
     double m_choppiness = 1.0;
+    int m_threads = 0;
     double m_timeScale = 1.0;
     bool m_paused = false;
     double m_previousSpeed = -1.0; ///< wind before the last change; < 0 when none

@@ -13,6 +13,7 @@
 #include <QTimer>
 
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 
 namespace {
@@ -30,6 +31,9 @@ void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) 
 } // namespace
 
 int main(int argc, char** argv) {
+    // The evaluator's OpenMP threads would spin between frames and take the cores Mesa's llvmpipe
+    // rasterises on; sleeping threads leave them to rendering (set before OpenMP starts).
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
     // VTK's widget needs its OpenGL format before the application exists.
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication application(argc, argv);
@@ -55,10 +59,15 @@ int main(int argc, char** argv) {
         "field", "Colour field: height, horizontal-displacement, jacobian, slope.", "NAME");
     const QCommandLineOption colormapOption("colormap", "Colormap: viridis, balance, folding.",
                                             "NAME");
+    const QCommandLineOption threadsOption(
+        "threads",
+        "Evaluator threads (0 = one per core; default 1: Mesa's software renderer needs the other "
+        "cores, and measured here 1 thread beat 2).",
+        "N", "1");
     const QCommandLineOption sizeOption("size", "Window size in pixels (default 1280x800).",
                                         "WxH");
     parser.addOptions({scenarioOption, screenshotOption, afterOption, benchmarkOption,
-                       fieldOption, colormapOption, sizeOption});
+                       fieldOption, colormapOption, sizeOption, threadsOption});
     if (!parser.parse(QApplication::arguments())) {
         return usageError(parser.errorText());
     }
@@ -89,6 +98,10 @@ int main(int argc, char** argv) {
             return usageError("--benchmark-frames must be an integer in [1, 100000]");
         }
     }
+    const int threads = parser.value(threadsOption).toInt(&ok);
+    if (!ok || threads < 0 || threads > 256) {
+        return usageError("--threads must be an integer in [0, 256]");
+    }
     int width = 1280;
     int height = 800;
     if (parser.isSet(sizeOption)) {
@@ -107,6 +120,7 @@ int main(int argc, char** argv) {
     std::unique_ptr<seastate::app::MainWindow> window;
     try {
         window = std::make_unique<seastate::app::MainWindow>(scenario);
+        window->controller().setThreads(threads);
         if (parser.isSet(fieldOption) || parser.isSet(colormapOption)) {
             seastate::vis::ColoringOptions options = window->scene().coloring();
             if (parser.isSet(fieldOption)) {

@@ -155,6 +155,7 @@ private slots:
         for (int i = 0; i < 3; ++i) {
             m_window->frame();
         }
+        m_window->refreshOverlays(); // frames refresh the charts only a few times a second
         const auto& components = m_window->controller().model().components();
         const std::vector<double> plotted = m_window->scene().overlays().plottedAmplitudes();
         QCOMPARE(plotted.size(), components.size());

@@ -29,6 +29,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// VTK's 2D device caches the textures of 50 strings; more strings on screen than that are
+// re-rendered with FreeType every frame (measured: it doubled the overlays' cost). So the charts
+// keep to about 40 strings: three ticks on value axes, no legend on the Hs strip.
+constexpr int kValueTicks = 3;
+
+
 vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns) {
     auto table = vtkSmartPointer<vtkTable>::New();
     for (const char* name : columns) {
@@ -64,6 +70,7 @@ void styleChart(vtkChartXY* chart, const char* title, const char* xTitle, const 
     }
     chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
     chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+    chart->GetAxis(vtkAxis::LEFT)->SetNumberOfTicks(kValueTicks);
     chart->SetShowLegend(true);
     chart->GetLegend()->GetLabelProperties()->SetFontSize(10);
     chart->GetLegend()->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.6);
@@ -207,7 +214,8 @@ void ChartOverlays::buildAmplitudeChart() {
 }
 
 void ChartOverlays::buildHistoryChart() {
-    styleChart(m_historyChart, "Hs", "t (s)", "Hs (m)");
+    styleChart(m_historyChart, "Hs (m): components (blue), target (dashed)", "t (s)", "");
+    m_historyChart->SetShowLegend(false);
     m_history = makeTable({"t", "Hs components", "Hs target"});
     vtkPlot* target = m_historyChart->AddPlot(vtkChart::LINE);
     target->SetInputData(m_history, 0, 2);
