@@ -12,7 +12,7 @@ namespace seastate::core {
 /// Parameters of the view grid. Plain values; ViewGrid's constructor validates them.
 struct ViewGridParams {
     int cellsPerLevel = 128; ///< M, cells along each side of a level; even, in [8, 4096]
-    int levels = 3;          ///< L, in [1, 16]
+    int levels = 3;          ///< L, in [1, 16]; M and L together give at most 2^25 vertices
     double spacing =
         0.0;            ///< finest spacing d (m), in [1e-3, 1e4]; 0 = automatic (automaticSpacing)
     double viewX = 0.0; ///< viewpoint x (m), |viewX| <= 1e9
@@ -72,8 +72,8 @@ struct GridBlock {
 /// levelsKept() applies the rule.
 ///
 /// Rebuild when isCurrentFor() says the viewpoint has moved to another snapped position; only
-/// rebuild() changes a grid. Building 128 x 3 costs about 0.3 ms when rebuild() reuses the arrays;
-/// a fresh grid also pays for first-touching ~2 MB of new pages (docs/grid.md).
+/// rebuild() changes a grid. Building 128 x 3 costs 0.2-0.4 ms when rebuild() reuses the arrays;
+/// a fresh grid may also pay for first-touching ~2 MB of new pages (docs/grid.md).
 class ViewGrid {
 public:
     /// wMax (rad/s) and gravity (m/s^2) give the automatic spacing when params.spacing is 0 and
@@ -106,7 +106,8 @@ public:
     int fadeBandCells() const { return m_fadeBand; }
 
     /// Whether a grid built for the viewpoint (viewX, viewZ) (m) would equal this one (same snapped
-    /// origins on every level); rebuild when it returns false.
+    /// origins on every level); rebuild when it returns false. Allocation-free: call it every
+    /// frame. False for a viewpoint the constructor would reject.
     bool isCurrentFor(double viewX, double viewZ) const;
 
     std::size_t vertexCount() const { return m_restX.size(); }
