@@ -217,6 +217,7 @@ QWidget* ControlsDock::buildSea() {
     m_transitionMode = new QComboBox;
     m_transitionMode->addItem(tr("paper (eqs. 8, 9)"), "paper");
     m_transitionMode->addItem(tr("synchronized"), "synchronized");
+    m_transitionMode->addItem(tr("relaxation (Plant 1982)"), "relaxation");
     m_transitionRate = doubleBox(1e-5, 1.0, 1e-4, 5, tr(" (m/s)/(m/s)"));
     m_spectrum = new QComboBox;
     m_spectrum->addItem(tr("Pierson-Moskowitz"), "pm");
