@@ -1,5 +1,4 @@
-# Benchmarks (Google Benchmark, ctest label bench, excluded from the default run): the view grid's
-# construction; the fast evaluator against the reference evaluator and the machine's FMA peak.
+# Benchmarks (Google Benchmark), ctest label bench: excluded from the default test run.
 find_package(benchmark REQUIRED)
 
 add_executable(bench_grid ViewGridBench.cpp)
@@ -9,9 +8,20 @@ add_test(NAME bench_grid COMMAND bench_grid --benchmark_repetitions=5
                                             --benchmark_report_aggregates_only=true)
 set_tests_properties(bench_grid PROPERTIES LABELS bench)
 
+# The fast evaluator against the reference evaluator and the machine's float FMA peak.
 add_executable(bench_evaluate EvaluateBenchmark.cpp)
 target_link_libraries(bench_evaluate PRIVATE SeaState::core benchmark::benchmark Threads::Threads)
 seastate_configure_target(bench_evaluate)
 add_test(NAME bench.evaluate COMMAND bench_evaluate --benchmark_repetitions=3
                                      --benchmark_report_aggregates_only=true)
 set_tests_properties(bench.evaluate PROPERTIES LABELS bench)
+
+# The ParaView export: frames per second written per compression, and where the time goes.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
+add_executable(bench_export ExportBenchmark.cpp)
+target_link_libraries(bench_export PRIVATE SeaState::vis benchmark::benchmark)
+vtk_module_autoinit(TARGETS bench_export MODULES ${VTK_LIBRARIES})
+seastate_configure_target(bench_export)
+add_test(NAME bench.export COMMAND bench_export --benchmark_repetitions=3
+                                   --benchmark_report_aggregates_only=true)
+set_tests_properties(bench.export PROPERTIES LABELS bench)
