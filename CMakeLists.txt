@@ -18,6 +18,14 @@ include(SeaStateTarget)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# VTK once for the whole tree, with every module any target uses: its imported targets (and the
+# X11, GLEW and Qt targets they link) are then visible in every subdirectory. Finding VTK again in
+# a sibling folder with fewer modules would re-import targets whose dependencies that folder lacks.
+find_package(VTK 9.1 REQUIRED COMPONENTS
+  ChartsCore CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMisc
+  GUISupportQt IOCore IOImage IOXML IOXMLParser InteractionStyle RenderingAnnotation
+  RenderingContext2D RenderingContextOpenGL2 RenderingCore RenderingFreeType RenderingOpenGL2
+  RenderingUI)
 
 add_subdirectory(core)
 add_subdirectory(vis)

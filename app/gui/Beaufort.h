@@ -18,9 +18,9 @@ inline BeaufortForce beaufortForce(double speed) {
     static constexpr std::array<double, 12> upper{0.5,  1.5,  3.3,  5.5,  7.9,  10.7,
                                                   13.8, 17.1, 20.7, 24.4, 28.4, 32.6};
     static constexpr std::array<const char*, 13> names{
-        "calm",          "light air",   "light breeze", "gentle breeze", "moderate breeze",
-        "fresh breeze",  "strong breeze", "near gale",  "gale",          "strong gale",
-        "storm",         "violent storm", "hurricane force"};
+        "calm",         "light air",     "light breeze",   "gentle breeze", "moderate breeze",
+        "fresh breeze", "strong breeze", "near gale",      "gale",          "strong gale",
+        "storm",        "violent storm", "hurricane force"};
     int force = 0;
     while (force < 12 && speed >= upper[static_cast<std::size_t>(force)]) {
         ++force;

@@ -10,9 +10,12 @@ add_library(seastate_gui STATIC
   InfoPanel.cpp
   MainWindow.cpp
   SimulationController.cpp
+  # The frame loop of `seastate run`, shared so that a GUI export equals the command line's.
+  ../cli/SeaRun.cpp
 )
 set_target_properties(seastate_gui PROPERTIES AUTOMOC ON)
-target_include_directories(seastate_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_include_directories(seastate_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+                                                "${CMAKE_CURRENT_SOURCE_DIR}/..")
 target_link_libraries(seastate_gui PUBLIC SeaState::vis seastate_scenario Qt5::Widgets
                                           ${VTK_LIBRARIES})
 target_compile_definitions(seastate_gui PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")

@@ -19,8 +19,8 @@
 #include <QSlider>
 #include <QSpinBox>
 #include <QVBoxLayout>
-
 #include <climits>
+
 #include <cmath>
 
 namespace seastate::app {
@@ -115,9 +115,8 @@ QWidget* ControlsDock::buildWind() {
             [this](double speed) {
                 {
                     const QSignalBlocker blocker(m_speedSlider);
-                    m_speedSlider->setValue(
-                        static_cast<int>(std::lround(std::min(speed, kSliderMax) / kSliderMax *
-                                                     kSliderSteps)));
+                    m_speedSlider->setValue(static_cast<int>(
+                        std::lround(std::min(speed, kSliderMax) / kSliderMax * kSliderSteps)));
                 }
                 updateWindLabels();
                 emit windSpeedEdited(speed);
@@ -192,13 +191,12 @@ QWidget* ControlsDock::buildColoring() {
     connect(m_field, qOverload<int>(&QComboBox::activated), this, [this] {
         // A new field gets the map that suits it; the user may change it afterwards.
         const auto field = vis::parseColorField(m_field->currentData().toString().toStdString());
-        m_colormap->setCurrentIndex(
-            m_colormap->findData(QString::fromStdString(vis::toString(vis::defaultColormap(field)))));
+        m_colormap->setCurrentIndex(m_colormap->findData(
+            QString::fromStdString(vis::toString(vis::defaultColormap(field)))));
         m_autoRange->setChecked(true);
         emit coloringEdited();
     });
-    connect(m_colormap, qOverload<int>(&QComboBox::activated), this,
-            &ControlsDock::coloringEdited);
+    connect(m_colormap, qOverload<int>(&QComboBox::activated), this, &ControlsDock::coloringEdited);
     connect(m_autoRange, &QCheckBox::toggled, this, [this](bool automatic) {
         m_rangeMin->setEnabled(!automatic);
         m_rangeMax->setEnabled(!automatic);
@@ -265,7 +263,9 @@ void ControlsDock::showWind(double speed, double directionDeg) {
     m_speedBox->setValue(speed);
     m_speedSlider->setValue(
         static_cast<int>(std::lround(std::min(speed, kSliderMax) / kSliderMax * kSliderSteps)));
-    const int degrees = static_cast<int>(std::lround(std::fmod(std::fmod(directionDeg, 360.0) + 360.0, 360.0))) % 360;
+    const int degrees =
+        static_cast<int>(std::lround(std::fmod(std::fmod(directionDeg, 360.0) + 360.0, 360.0))) %
+        360;
     m_directionDial->setValue(degrees);
     m_directionBox->setValue(degrees);
     updateWindLabels();
@@ -312,7 +312,8 @@ void ControlsDock::showColoring(const vis::ColoringOptions& options) {
     const QSignalBlocker b3(m_autoRange);
     const QSignalBlocker b4(m_rangeMin);
     const QSignalBlocker b5(m_rangeMax);
-    m_field->setCurrentIndex(m_field->findData(QString::fromStdString(vis::toString(options.field))));
+    m_field->setCurrentIndex(
+        m_field->findData(QString::fromStdString(vis::toString(options.field))));
     m_colormap->setCurrentIndex(
         m_colormap->findData(QString::fromStdString(vis::toString(options.colormap))));
     m_autoRange->setChecked(options.automaticRange);
@@ -348,8 +349,12 @@ void ControlsDock::showTimeScale(double scale) {
     m_timeScale->setValue(scale);
 }
 
-double ControlsDock::windSpeed() const { return m_speedBox->value(); }
+double ControlsDock::windSpeed() const {
+    return m_speedBox->value();
+}
 
-double ControlsDock::windDirectionDeg() const { return m_directionBox->value(); }
+double ControlsDock::windDirectionDeg() const {
+    return m_directionBox->value();
+}
 
 } // namespace seastate::app

@@ -42,9 +42,9 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
 
     auto* arrays = new QGridLayout;
     int column = 0;
-    for (const unsigned flag : {vis::kArrayDisplacement, vis::kArrayHeight,
-                                vis::kArrayHorizontalDisplacement, vis::kArrayJacobian,
-                                vis::kArrayNormals, vis::kArrayRestPosition}) {
+    for (const unsigned flag :
+         {vis::kArrayDisplacement, vis::kArrayHeight, vis::kArrayHorizontalDisplacement,
+          vis::kArrayJacobian, vis::kArrayNormals, vis::kArrayRestPosition}) {
         const std::string name = vis::surfaceArrayName(static_cast<vis::SurfaceArray>(flag));
         auto* box = new QCheckBox(QString::fromStdString(name));
         bool wanted = false;
@@ -130,10 +130,18 @@ QString ExportDialog::validationError() const {
     return {};
 }
 
-void ExportDialog::setDirectory(const QString& directory) { m_directory->setText(directory); }
-void ExportDialog::setDuration(double seconds) { m_duration->setValue(seconds); }
-void ExportDialog::setFps(double fps) { m_fps->setValue(fps); }
-void ExportDialog::setForce(bool force) { m_force->setChecked(force); }
+void ExportDialog::setDirectory(const QString& directory) {
+    m_directory->setText(directory);
+}
+void ExportDialog::setDuration(double seconds) {
+    m_duration->setValue(seconds);
+}
+void ExportDialog::setFps(double fps) {
+    m_fps->setValue(fps);
+}
+void ExportDialog::setForce(bool force) {
+    m_force->setChecked(force);
+}
 
 void ExportDialog::accept() {
     const QString error = validationError();

@@ -20,7 +20,7 @@ struct ExportRequest {
     double fps = 10.0;      ///< (1/s), > 0
     unsigned arrays = 0;    ///< vis::SurfaceArray flags
     vis::Compression compression = vis::Compression::Zlib;
-    bool force = false;     ///< accept a folder that already holds files
+    bool force = false; ///< accept a folder that already holds files
 };
 
 /// Frames an export of `duration` (s) at `fps` (1/s) writes: floor(duration fps) + 1 (t = 0

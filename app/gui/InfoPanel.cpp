@@ -43,7 +43,10 @@ void InfoPanel::showInfo(const SeaInfo& info, double simulationMs, double render
     set("class", tr("%1 (%2)").arg(info.seaStateClass).arg(QString::fromStdString(info.className)));
     set("band", tr("[%1, %2) rad/s").arg(info.bandMin, 0, 'f', 2).arg(info.bandMax, 0, 'f', 2));
     set("dw", tr("%1 rad/s").arg(info.dw, 0, 'f', 3));
-    set("nm", tr("%1 x %2 = %3").arg(info.frequencies).arg(info.directions).arg(info.frequencies * info.directions));
+    set("nm", tr("%1 x %2 = %3")
+                  .arg(info.frequencies)
+                  .arg(info.directions)
+                  .arg(info.frequencies * info.directions));
     set("K", QString::number(info.components));
     set("hs", tr("%1 m").arg(info.hsComponents, 0, 'f', 3));
     set("hsTarget", tr("%1 m").arg(info.hsTarget, 0, 'f', 3));

@@ -11,19 +11,6 @@
 #include <seastate/vis/SurfaceArrays.h>
 #include <seastate/vis/SurfacePolyData.h>
 
-#include <QVTKOpenGLNativeWidget.h>
-#include <vtkCamera.h>
-#include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkImageData.h>
-#include <vtkInteractorStyleTrackballCamera.h>
-#include <vtkNew.h>
-#include <vtkDataArray.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkRenderWindowInteractor.h>
-#include <vtkRenderer.h>
-
 #include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
@@ -40,6 +27,18 @@
 #include <QStatusBar>
 #include <QTextStream>
 #include <QThread>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkDataArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
 
 #include <chrono>
 #include <cmath>
@@ -54,7 +53,7 @@ double msSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-constexpr double kWindSpeedStep = 1.0;   // m/s per +/- press
+constexpr double kWindSpeedStep = 1.0;    // m/s per +/- press
 constexpr double kWindTurnStepDeg = 15.0; // deg per [ ] press
 
 // The trackball camera without VTK's one-letter keys (w, s, e, q, r, f, p, 3, ...): the window
@@ -62,13 +61,12 @@ constexpr double kWindTurnStepDeg = 15.0; // deg per [ ] press
 class SeaInteractorStyle : public vtkInteractorStyleTrackballCamera {
 public:
     static SeaInteractorStyle* New();
-    vtkTypeMacro(SeaInteractorStyle, vtkInteractorStyleTrackballCamera)
-    void OnChar() override {}
+    vtkTypeMacro(SeaInteractorStyle, vtkInteractorStyleTrackballCamera) void OnChar() override {}
     void OnKeyPress() override {}
 };
 vtkStandardNewMacro(SeaInteractorStyle)
 
-const char* kKeyboardHelp = R"(<table cellpadding="3">
+    const char* kKeyboardHelp = R"(<table cellpadding="3">
 <tr><td><b>W</b> / <b>Up</b></td><td>move the viewpoint forward (the grid follows, snapped)</td></tr>
 <tr><td><b>S</b> / <b>Down</b></td><td>move the viewpoint back</td></tr>
 <tr><td><b>A</b> / <b>Left</b>, <b>D</b> / <b>Right</b></td><td>move the viewpoint left / right</td></tr>
@@ -137,8 +135,9 @@ void MainWindow::buildMenus() {
     file->addSeparator();
     file->addAction(tr("&Export time series..."), this, &MainWindow::exportDialog,
                     QKeySequence(tr("Ctrl+E")));
-    file->addAction(tr("Save screenshot of the &view..."), this,
-                    [this] { screenshotDialog(true); }, QKeySequence(tr("Ctrl+P")));
+    file->addAction(
+        tr("Save screenshot of the &view..."), this, [this] { screenshotDialog(true); },
+        QKeySequence(tr("Ctrl+P")));
     file->addAction(tr("Save screenshot of the &window..."), this,
                     [this] { screenshotDialog(false); });
     file->addSeparator();
@@ -305,7 +304,9 @@ void MainWindow::changeWind(double speed, double direction) {
     showState();
 }
 
-double MainWindow::viewpointStep() const { return 8.0 * m_controller->grid().spacing(); }
+double MainWindow::viewpointStep() const {
+    return 8.0 * m_controller->grid().spacing();
+}
 
 void MainWindow::moveViewpoint(double forward, double right) {
     // Forward is the camera's view direction projected on the sea plane.
@@ -377,8 +378,8 @@ bool MainWindow::handleKey(int key) {
         showState();
         return true;
     case Qt::Key_F: {
-        const bool show = !(m_scene->overlays().spectrumVisible() ||
-                            m_scene->overlays().amplitudesVisible());
+        const bool show =
+            !(m_scene->overlays().spectrumVisible() || m_scene->overlays().amplitudesVisible());
         setSpectrumOverlay(show);
         setAmplitudeOverlay(show);
         return true;
@@ -435,7 +436,8 @@ void MainWindow::frame() {
         m_overlayWidth = width;
         m_overlayHeight = height;
     }
-    if (!m_chartClock.isValid() || static_cast<double>(m_chartClock.elapsed()) >= 1000.0 / kChartHz) {
+    if (!m_chartClock.isValid() ||
+        static_cast<double>(m_chartClock.elapsed()) >= 1000.0 / kChartHz) {
         refreshOverlays();
         m_chartClock.restart();
     }
@@ -465,7 +467,8 @@ BenchmarkResult MainWindow::benchmark(int frames, bool simulate) {
             m_controller->updateSurface();
             const auto update = Clock::now();
             m_scene->updateColoring();
-            if (!m_chartClock.isValid() || static_cast<double>(m_chartClock.elapsed()) >= 1000.0 / kChartHz) {
+            if (!m_chartClock.isValid() ||
+                static_cast<double>(m_chartClock.elapsed()) >= 1000.0 / kChartHz) {
                 refreshOverlays(); // as often as frame() does
                 m_chartClock.restart();
             }
@@ -499,7 +502,9 @@ BenchmarkResult MainWindow::benchmark(int frames, bool simulate) {
 
 void MainWindow::showState() {
     const double t = m_controller->time();
-    m_timeLabel->setText(tr("t = %1 s%2").arg(t, 0, 'f', 1).arg(m_controller->paused() ? tr(" (paused)") : QString()));
+    m_timeLabel->setText(tr("t = %1 s%2")
+                             .arg(t, 0, 'f', 1)
+                             .arg(m_controller->paused() ? tr(" (paused)") : QString()));
     m_fpsLabel->setText(tr("%1 fps").arg(m_fps, 0, 'f', 1));
     m_costLabel->setText(tr("simulation %1 ms  VTK update %2 ms  render %3 ms")
                              .arg(m_simulationMs, 0, 'f', 2)
@@ -700,7 +705,8 @@ void MainWindow::saveSettings() {
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
     settings.setValue("files/lastFolder", m_lastFolder);
-    settings.setValue("view/field", QString::fromStdString(vis::toString(m_scene->coloring().field)));
+    settings.setValue("view/field",
+                      QString::fromStdString(vis::toString(m_scene->coloring().field)));
     settings.setValue("view/colormap",
                       QString::fromStdString(vis::toString(m_scene->coloring().colormap)));
     settings.setValue("view/spectrum", m_scene->overlays().spectrumVisible());

@@ -67,7 +67,8 @@ public:
     void setSpectrumOverlay(bool visible);
     void setAmplitudeOverlay(bool visible);
     void applyColoring(const vis::ColoringOptions& options);
-    /// Feeds the visible charts the current data now (frames do it at most kChartHz times a second).
+    /// Feeds the visible charts the current data now (frames do it at most kChartHz times a
+    /// second).
     void refreshOverlays();
     /// How often frames refresh the charts' data (1/s): each refresh re-lays out the charts, which
     /// costs about as much rendering time as drawing them.

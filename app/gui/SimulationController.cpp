@@ -38,7 +38,9 @@ core::FrequencyBand bandOf(const core::SeaParams& sea) {
 
 } // namespace
 
-SimulationController::SimulationController(const core::Scenario& scenario) { start(scenario); }
+SimulationController::SimulationController(const core::Scenario& scenario) {
+    start(scenario);
+}
 
 SimulationController::~SimulationController() = default;
 
@@ -78,7 +80,9 @@ void SimulationController::load(const core::Scenario& scenario) {
     start(scenario);
 }
 
-void SimulationController::reset() { start(m_scenario); }
+void SimulationController::reset() {
+    start(m_scenario);
+}
 
 void SimulationController::advance(double wallDt) {
     const auto begin = Clock::now();
@@ -201,8 +205,8 @@ void SimulationController::setThreads(int threads) {
 
 void SimulationController::setTimeScale(double scale) {
     if (!std::isfinite(scale) || scale < 0.0 || scale > 100.0) {
-        throw std::invalid_argument("time scale must be in [0, 100] (got " +
-                                    std::to_string(scale) + ")");
+        throw std::invalid_argument("time scale must be in [0, 100] (got " + std::to_string(scale) +
+                                    ")");
     }
     m_timeScale = scale;
 }

@@ -27,21 +27,21 @@ namespace seastate::app {
 struct SeaInfo {
     int seaStateClass = 0;
     std::string className;
-    double bandMin = 0.0;     ///< (rad/s)
-    double bandMax = 0.0;     ///< (rad/s)
-    double dw = 0.0;          ///< (rad/s)
-    int frequencies = 0;      ///< n
-    int directions = 0;       ///< m
-    int components = 0;       ///< K, live components (dying ones included)
-    double hsFull = 0.0;      ///< 4 sqrt(m0) of the current wind's full spectrum (m)
-    double hsBand = 0.0;      ///< 4 sqrt(band integral of S) of the current wind (m)
-    double hsTarget = 0.0;    ///< Hs of the components' targets (m)
+    double bandMin = 0.0;      ///< (rad/s)
+    double bandMax = 0.0;      ///< (rad/s)
+    double dw = 0.0;           ///< (rad/s)
+    int frequencies = 0;       ///< n
+    int directions = 0;        ///< m
+    int components = 0;        ///< K, live components (dying ones included)
+    double hsFull = 0.0;       ///< 4 sqrt(m0) of the current wind's full spectrum (m)
+    double hsBand = 0.0;       ///< 4 sqrt(band integral of S) of the current wind (m)
+    double hsTarget = 0.0;     ///< Hs of the components' targets (m)
     double hsComponents = 0.0; ///< Hs of the live components (m)
-    double tp = 0.0;          ///< peak period (s); 0 for a calm sea
-    double wPeak = 0.0;       ///< peak frequency (rad/s); 0 for a calm sea
+    double tp = 0.0;           ///< peak period (s); 0 for a calm sea
+    double wPeak = 0.0;        ///< peak frequency (rad/s); 0 for a calm sea
     std::size_t vertices = 0;
-    double spacing = 0.0;     ///< finest grid spacing (m)
-    bool settled = true;      ///< no transition running
+    double spacing = 0.0; ///< finest grid spacing (m)
+    bool settled = true;  ///< no transition running
 };
 
 /// Per-frame cost of the last frame (ms).
@@ -91,7 +91,8 @@ public:
     /// Evaluator worker threads, in [0, 256] (0 = one per core); throws std::invalid_argument
     /// otherwise.
     void setThreads(int threads);
-    /// Simulated seconds per wall-clock second, in [0, 100]; throws std::invalid_argument otherwise.
+    /// Simulated seconds per wall-clock second, in [0, 100]; throws std::invalid_argument
+    /// otherwise.
     void setTimeScale(double scale);
     double timeScale() const { return m_timeScale; }
     void setPaused(bool paused) { m_paused = paused; }
@@ -136,7 +137,7 @@ private:
     int m_threads = 0;
     double m_timeScale = 1.0;
     bool m_paused = false;
-    double m_previousSpeed = -1.0; ///< wind before the last change; < 0 when none
+    double m_previousSpeed = -1.0;   ///< wind before the last change; < 0 when none
     vis::SpectrumChartData m_curves; ///< w, target, previous, band and peak of the current wind
     std::deque<double> m_historyT, m_historyHs, m_historyTarget;
     FrameTimings m_timings;

@@ -5,12 +5,11 @@
 
 #include <seastate/vis/Colormaps.h>
 
-#include <QVTKOpenGLNativeWidget.h>
-
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -52,8 +51,9 @@ int main(int argc, char** argv) {
     const QCommandLineOption afterOption("after", "Seconds before the screenshot (default 2).",
                                          "SECONDS", "2");
     const QCommandLineOption benchmarkOption(
-        "benchmark-frames", "Measure N frames (render only, overlays off, overlays on), print "
-                            "ms per frame and fps, then exit.",
+        "benchmark-frames",
+        "Measure N frames (render only, overlays off, overlays on), print "
+        "ms per frame and fps, then exit.",
         "N");
     const QCommandLineOption fieldOption(
         "field", "Colour field: height, horizontal-displacement, jacobian, slope.", "NAME");
@@ -64,10 +64,9 @@ int main(int argc, char** argv) {
         "Evaluator threads (0 = one per core; default 1: Mesa's software renderer needs the other "
         "cores, and measured here 1 thread beat 2).",
         "N", "1");
-    const QCommandLineOption sizeOption("size", "Window size in pixels (default 1280x800).",
-                                        "WxH");
-    parser.addOptions({scenarioOption, screenshotOption, afterOption, benchmarkOption,
-                       fieldOption, colormapOption, sizeOption, threadsOption});
+    const QCommandLineOption sizeOption("size", "Window size in pixels (default 1280x800).", "WxH");
+    parser.addOptions({scenarioOption, screenshotOption, afterOption, benchmarkOption, fieldOption,
+                       colormapOption, sizeOption, threadsOption});
     if (!parser.parse(QApplication::arguments())) {
         return usageError(parser.errorText());
     }
@@ -181,13 +180,14 @@ int main(int argc, char** argv) {
         });
     } else if (parser.isSet(screenshotOption)) {
         const QString path = parser.value(screenshotOption);
-        QTimer::singleShot(static_cast<int>(after * 1000.0), window.get(), [&window, path, &status] {
-            if (!window->saveScreenshot(path, false)) {
-                std::fprintf(stderr, "seastate-gui: %s\n", qPrintable(window->lastError()));
-                status = 1;
-            }
-            QApplication::quit();
-        });
+        QTimer::singleShot(
+            static_cast<int>(after * 1000.0), window.get(), [&window, path, &status] {
+                if (!window->saveScreenshot(path, false)) {
+                    std::fprintf(stderr, "seastate-gui: %s\n", qPrintable(window->lastError()));
+                    status = 1;
+                }
+                QApplication::quit();
+            });
     }
     const int result = QApplication::exec();
     return status != 0 ? status : result;

@@ -1,18 +1,13 @@
 // GUI tests (QTest): the window opens; keys change wind and viewpoint; the amplitude overlay shows
 // the model's live amplitudes; a malformed scenario changes nothing; the export writes a valid
 // series and cancelling it leaves one.
+#include "MainWindow.h"
+
 #include "ControlsDock.h"
 #include "ExportDialog.h"
-#include "MainWindow.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/vis/SurfaceArrays.h>
-
-#include <QVTKOpenGLNativeWidget.h>
-#include <vtkPointData.h>
-#include <vtkPolyData.h>
-#include <vtkSmartPointer.h>
-#include <vtkXMLPolyDataReader.h>
 
 #include <QApplication>
 #include <QDir>
@@ -23,7 +18,12 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
 #include <QXmlStreamReader>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
 
@@ -40,7 +40,8 @@ QList<QPair<double, QString>> readPvd(const QString& path) {
     }
     QXmlStreamReader xml(&file);
     while (!xml.atEnd()) {
-        if (xml.readNext() == QXmlStreamReader::StartElement && xml.name() == QLatin1String("DataSet")) {
+        if (xml.readNext() == QXmlStreamReader::StartElement &&
+            xml.name() == QLatin1String("DataSet")) {
             entries.append({xml.attributes().value("timestep").toDouble(),
                             xml.attributes().value("file").toString()});
         }
@@ -118,8 +119,8 @@ private slots:
         }
         QTest::keyClick(m_window->view(), Qt::Key_D);
         const core::ViewGrid& after = m_window->controller().grid();
-        const double moved = std::hypot(m_window->controller().viewX() - x0,
-                                        m_window->controller().viewZ() - z0);
+        const double moved =
+            std::hypot(m_window->controller().viewX() - x0, m_window->controller().viewZ() - z0);
         QVERIFY(moved > 4.0 * m_window->viewpointStep());
         QCOMPARE(after.vertexCount(), before.vertexCount());
         // Every level's lattice stays in the world: its vertices' rest positions, and the shift of
@@ -141,7 +142,8 @@ private slots:
                 }
             }
             const double steps = (minAfter - minBefore) / snap;
-            QVERIFY2(std::abs(steps - std::round(steps)) < 1e-9, qPrintable(QString::number(steps)));
+            QVERIFY2(std::abs(steps - std::round(steps)) < 1e-9,
+                     qPrintable(QString::number(steps)));
             shifted = shifted || std::round(steps) != 0.0;
         }
         QVERIFY(shifted);

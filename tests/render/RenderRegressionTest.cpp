@@ -30,10 +30,12 @@ constexpr int kChannelThreshold = 24;
 // moving a few silhouette and text-edge pixels, not for a changed surface or colormap.
 constexpr double kMaxDifferentFraction = 0.005;
 
-// The fixed scene: a steady 10 m/s sea, 16 directions, seed 7, default grid at the origin, t = 20 s.
+// The fixed scene: a steady 10 m/s sea, 16 directions, seed 7, default grid at the origin, t = 20
+// s.
 class RenderFixture {
 public:
-    /// choppiness: lambda of the evaluator (6 makes many crests fold at this wind: J min is about 1 - 0.34 lambda).
+    /// choppiness: lambda of the evaluator (6 makes many crests fold at this wind: J min is about 1
+    /// - 0.34 lambda).
     explicit RenderFixture(double choppiness = 1.0)
         : m_window(vis::makeOffscreenWindow(kWidth, kHeight)) {
         core::SeaParams params;
@@ -125,7 +127,8 @@ void compareWithBaseline(vtkRenderWindow* window, const std::string& name) {
         << name << ": max channel difference " << result.maxDifference << "; wrote " << output;
 }
 
-class FieldColormap : public ::testing::TestWithParam<std::tuple<vis::ColorField, vis::Colormap>> {};
+class FieldColormap : public ::testing::TestWithParam<std::tuple<vis::ColorField, vis::Colormap>> {
+};
 
 TEST_P(FieldColormap, MatchesBaseline) {
     const auto [field, colormap] = GetParam();
@@ -137,18 +140,17 @@ TEST_P(FieldColormap, MatchesBaseline) {
     compareWithBaseline(fixture.window(), vis::toString(field) + "-" + vis::toString(colormap));
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    AllPairs, FieldColormap,
-    ::testing::Combine(::testing::ValuesIn(vis::allColorFields()),
-                       ::testing::ValuesIn(vis::allColormaps())),
-    [](const ::testing::TestParamInfo<FieldColormap::ParamType>& param) {
-        std::string name = vis::toString(std::get<0>(param.param)) + "_" +
-                           vis::toString(std::get<1>(param.param));
-        for (char& c : name) {
-            c = c == '-' ? '_' : c;
-        }
-        return name;
-    });
+INSTANTIATE_TEST_SUITE_P(AllPairs, FieldColormap,
+                         ::testing::Combine(::testing::ValuesIn(vis::allColorFields()),
+                                            ::testing::ValuesIn(vis::allColormaps())),
+                         [](const ::testing::TestParamInfo<FieldColormap::ParamType>& param) {
+                             std::string name = vis::toString(std::get<0>(param.param)) + "_" +
+                                                vis::toString(std::get<1>(param.param));
+                             for (char& c : name) {
+                                 c = c == '-' ? '_' : c;
+                             }
+                             return name;
+                         });
 
 TEST(Overlays, MatchBaseline) {
     RenderFixture fixture;

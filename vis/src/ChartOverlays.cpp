@@ -34,7 +34,6 @@ constexpr double kPi = 3.14159265358979323846;
 // keep to about 40 strings: three ticks on value axes, no legend on the Hs strip.
 constexpr int kValueTicks = 3;
 
-
 vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns) {
     auto table = vtkSmartPointer<vtkTable>::New();
     for (const char* name : columns) {
@@ -47,7 +46,9 @@ vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns) 
 
 // Resizes every column of `table` to `rows` (keeping the arrays, so nothing is reallocated once
 // the size has been reached).
-void setRows(vtkTable* table, vtkIdType rows) { table->SetNumberOfRows(rows); }
+void setRows(vtkTable* table, vtkIdType rows) {
+    table->SetNumberOfRows(rows);
+}
 
 void setValue(vtkTable* table, vtkIdType row, int column, double value) {
     static_cast<vtkDoubleArray*>(table->GetColumn(column))->SetValue(row, value);
@@ -147,10 +148,18 @@ ChartOverlays::ChartOverlays()
 
 ChartOverlays::~ChartOverlays() = default;
 
-vtkRenderer* ChartOverlays::renderer() const { return m_renderer; }
-vtkChartXY* ChartOverlays::spectrumChart() const { return m_spectrumChart; }
-vtkChartXY* ChartOverlays::amplitudeChart() const { return m_amplitudeChart; }
-vtkChartXY* ChartOverlays::historyChart() const { return m_historyChart; }
+vtkRenderer* ChartOverlays::renderer() const {
+    return m_renderer;
+}
+vtkChartXY* ChartOverlays::spectrumChart() const {
+    return m_spectrumChart;
+}
+vtkChartXY* ChartOverlays::amplitudeChart() const {
+    return m_amplitudeChart;
+}
+vtkChartXY* ChartOverlays::historyChart() const {
+    return m_historyChart;
+}
 
 void ChartOverlays::buildSpectrumChart() {
     styleChart(m_spectrumChart, "Spectrum", "w (rad/s)", "S (m^2 s/rad)");
@@ -214,7 +223,7 @@ void ChartOverlays::buildAmplitudeChart() {
 }
 
 void ChartOverlays::buildHistoryChart() {
-    styleChart(m_historyChart, "Hs (m): components (blue), target (dashed)", "t (s)", "");
+    styleChart(m_historyChart, "Hs (m), target dashed", "t (s)", "");
     m_historyChart->SetShowLegend(false);
     m_history = makeTable({"t", "Hs components", "Hs target"});
     vtkPlot* target = m_historyChart->AddPlot(vtkChart::LINE);
@@ -241,8 +250,8 @@ void ChartOverlays::layout(int width, int height) {
     const std::array<vtkRectf, 3> rects{
         vtkRectf(margin, h - margin - chartHeight, chartWidth, chartHeight),
         vtkRectf(w - margin - chartWidth, h - margin - chartHeight, chartWidth, chartHeight),
-        vtkRectf(w - margin - chartWidth, h - 2.0F * margin - chartHeight - stripHeight,
-                 chartWidth, stripHeight)};
+        vtkRectf(w - margin - chartWidth, h - 2.0F * margin - chartHeight - stripHeight, chartWidth,
+                 stripHeight)};
     const std::array<vtkChartXY*, 3> charts{m_spectrumChart, m_amplitudeChart, m_historyChart};
     for (std::size_t i = 0; i < charts.size(); ++i) {
         charts[i]->SetSize(rects[i]);

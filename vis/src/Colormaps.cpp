@@ -38,8 +38,11 @@ const Stops& balanceStops() {
 // Positive J: light blue where the surface is compressed (J near 0) to deep blue where it is
 // stretched, so the foam colour of J <= 0 is the only warm colour on the surface.
 const Stops& foldingStops() {
-    static const Stops stops{{0.78, 0.90, 0.97}, {0.42, 0.68, 0.86}, {0.16, 0.42, 0.68},
-                             {0.05, 0.20, 0.44}, {0.02, 0.09, 0.24}};
+    static const Stops stops{{0.78, 0.90, 0.97},
+                             {0.42, 0.68, 0.86},
+                             {0.16, 0.42, 0.68},
+                             {0.05, 0.20, 0.44},
+                             {0.02, 0.09, 0.24}};
     return stops;
 }
 
@@ -96,7 +99,8 @@ Colormap parseColormap(const std::string& name) {
             return colormap;
         }
     }
-    throw std::invalid_argument("colormap must be viridis, balance or folding (got '" + name + "')");
+    throw std::invalid_argument("colormap must be viridis, balance or folding (got '" + name +
+                                "')");
 }
 
 std::string toString(ColorField field) {
@@ -164,9 +168,13 @@ Colormap defaultColormap(ColorField field) {
     return Colormap::Viridis;
 }
 
-Rgb colormapColor(Colormap colormap, double t) { return interpolate(stopsOf(colormap), t); }
+Rgb colormapColor(Colormap colormap, double t) {
+    return interpolate(stopsOf(colormap), t);
+}
 
-Rgb foamColor() { return {1.0, 0.55, 0.05}; }
+Rgb foamColor() {
+    return {1.0, 0.55, 0.05};
+}
 
 vtkSmartPointer<vtkLookupTable> makeLookupTable(Colormap colormap, double lo, double hi,
                                                 int entries) {
@@ -197,8 +205,8 @@ vtkSmartPointer<vtkLookupTable> makeLookupTable(Colormap colormap, double lo, do
             break;
         case Colormap::Folding:
             // The ramp spans the positive part of the range, so J near 1 keeps its contrast.
-            colour = value <= 0.0 ? foam
-                                  : colormapColor(colormap, (value - rampLo) / (hi - rampLo));
+            colour =
+                value <= 0.0 ? foam : colormapColor(colormap, (value - rampLo) / (hi - rampLo));
             break;
         }
         table->SetTableValue(i, colour.r, colour.g, colour.b, 1.0);

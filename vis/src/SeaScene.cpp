@@ -125,9 +125,9 @@ void SeaScene::setSurface(vtkPolyData* surface) {
 }
 
 void SeaScene::setColoring(const ColoringOptions& options) {
-    if (!options.automaticRange && (!std::isfinite(options.rangeMin) ||
-                                    !std::isfinite(options.rangeMax) ||
-                                    !(options.rangeMin < options.rangeMax))) {
+    if (!options.automaticRange &&
+        (!std::isfinite(options.rangeMin) || !std::isfinite(options.rangeMax) ||
+         !(options.rangeMin < options.rangeMax))) {
         throw std::invalid_argument("colour range must be finite with min < max (got [" +
                                     std::to_string(options.rangeMin) + ", " +
                                     std::to_string(options.rangeMax) + "])");
@@ -246,8 +246,12 @@ void SeaScene::resetCamera(double viewX, double viewZ, double distance, double w
     camera->SetClippingRange(0.5, 100.0 * distance);
 }
 
-vtkRenderer* SeaScene::renderer() const { return m_renderer; }
+vtkRenderer* SeaScene::renderer() const {
+    return m_renderer;
+}
 
-vtkActor* SeaScene::surfaceActor() const { return m_actor; }
+vtkActor* SeaScene::surfaceActor() const {
+    return m_actor;
+}
 
 } // namespace seastate::vis

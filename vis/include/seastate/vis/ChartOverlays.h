@@ -19,18 +19,18 @@ namespace seastate::vis {
 
 /// What the spectrum chart shows. Curves share `w`; bars are one per distinct live frequency.
 struct SpectrumChartData {
-    std::vector<double> w;        ///< sample frequencies of the curves (rad/s)
-    std::vector<double> target;   ///< target S(w) of the current wind (m^2 s/rad)
-    std::vector<double> previous; ///< S(w) of the previous wind; empty when no transition runs
-    std::vector<double> binW;     ///< live component frequencies (rad/s), one per bar
+    std::vector<double> w;         ///< sample frequencies of the curves (rad/s)
+    std::vector<double> target;    ///< target S(w) of the current wind (m^2 s/rad)
+    std::vector<double> previous;  ///< S(w) of the previous wind; empty when no transition runs
+    std::vector<double> binW;      ///< live component frequencies (rad/s), one per bar
     std::vector<double> effective; ///< sum_j a^2 / (2 dw) at binW (m^2 s/rad)
-    double barWidth = 0.05;       ///< drawn bar width (rad/s), the narrowest live dw
-    double bandMin = 0.0;         ///< simulated band of the current wind (rad/s)
-    double bandMax = 0.0;         ///< (rad/s)
-    double peak = 0.0;            ///< w_p of the current wind (rad/s); 0 for a calm sea
-    double hs = 0.0;              ///< Hs of the live components (m)
-    double hsTarget = 0.0;        ///< Hs of the target state (m)
-    double tp = 0.0;              ///< peak period of the current wind (s); 0 for a calm sea
+    double barWidth = 0.05;        ///< drawn bar width (rad/s), the narrowest live dw
+    double bandMin = 0.0;          ///< simulated band of the current wind (rad/s)
+    double bandMax = 0.0;          ///< (rad/s)
+    double peak = 0.0;             ///< w_p of the current wind (rad/s); 0 for a calm sea
+    double hs = 0.0;               ///< Hs of the live components (m)
+    double hsTarget = 0.0;         ///< Hs of the target state (m)
+    double tp = 0.0;               ///< peak period of the current wind (s); 0 for a calm sea
 };
 
 /// What a live component is doing, from its amplitude and target.
@@ -47,9 +47,10 @@ ComponentState classifyComponent(double amplitude, double target, double toleran
 
 /// Every live component: its frequency, its direction relative to the wind, amplitude and target.
 struct AmplitudeChartData {
-    std::vector<double> w;         ///< (rad/s)
-    std::vector<double> relative;  ///< direction minus the current wind direction, in (-pi, pi] (rad)
-    std::vector<double> dw;        ///< bin width (rad/s), spreads the directions of a bin
+    std::vector<double> w; ///< (rad/s)
+    std::vector<double>
+        relative;           ///< direction minus the current wind direction, in (-pi, pi] (rad)
+    std::vector<double> dw; ///< bin width (rad/s), spreads the directions of a bin
     std::vector<double> amplitude; ///< a (m)
     std::vector<double> target;    ///< a_target (m)
 };
@@ -108,14 +109,14 @@ private:
     vtkSmartPointer<vtkChartXY> m_amplitudeChart;
     vtkSmartPointer<vtkChartXY> m_historyChart;
     std::array<vtkSmartPointer<vtkBlockItem>, 3> m_backdrops; // behind the three charts
-    vtkSmartPointer<vtkTable> m_curves;      // w, target, previous
-    vtkSmartPointer<vtkTable> m_bars;        // binW, effective
-    vtkSmartPointer<vtkTable> m_bandMarks;   // x, y (two vertical lines drawn as one polyline)
-    vtkSmartPointer<vtkTable> m_peakMark;    // x, y
+    vtkSmartPointer<vtkTable> m_curves;                       // w, target, previous
+    vtkSmartPointer<vtkTable> m_bars;                         // binW, effective
+    vtkSmartPointer<vtkTable> m_bandMarks; // x, y (two vertical lines drawn as one polyline)
+    vtkSmartPointer<vtkTable> m_peakMark;  // x, y
     std::vector<vtkSmartPointer<vtkTable>> m_stateTables; // x, a per ComponentState
-    vtkSmartPointer<vtkTable> m_targets;     // x, target
-    vtkSmartPointer<vtkTable> m_history;     // t, hs, hsTarget
-    std::vector<int> m_plotOrder;            // for each component: state, row within its table
+    vtkSmartPointer<vtkTable> m_targets;                  // x, target
+    vtkSmartPointer<vtkTable> m_history;                  // t, hs, hsTarget
+    std::vector<int> m_plotOrder; // for each component: state, row within its table
     std::vector<int> m_plotRow;
     SpectrumChartData m_spectrum;
     AmplitudeChartData m_amplitudes;
