@@ -274,6 +274,15 @@ void MainWindow::resetView() {
 
 void MainWindow::applyColoring(const vis::ColoringOptions& options) {
     try {
+        // Evaluate J only while it is shown; every other array is cheap or needed for shading.
+        const unsigned arrays =
+            options.field == vis::ColorField::Jacobian
+                ? vis::kAllSurfaceArrays
+                : (vis::kAllSurfaceArrays & ~static_cast<unsigned>(vis::kArrayJacobian));
+        if (arrays != m_controller->surfaceArrays()) {
+            m_controller->setSurfaceArrays(arrays);
+            attachSurface();
+        }
         m_scene->setColoring(options);
     } catch (const std::exception& error) {
         showError(tr("Colour range"), QString::fromStdString(error.what()));

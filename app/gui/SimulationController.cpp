@@ -54,7 +54,7 @@ void SimulationController::start(const core::Scenario& scenario) {
     evaluatorParams.choppiness = m_choppiness;
     evaluatorParams.threads = m_threads;
     auto evaluator = std::make_unique<core::SurfaceEvaluator>(evaluatorParams);
-    auto surface = std::make_unique<vis::SurfacePolyData>(vis::kAllSurfaceArrays);
+    auto surface = std::make_unique<vis::SurfacePolyData>(m_surfaceArrays);
     // Everything that can throw is built; from here on nothing does.
     m_scenario = scenario;
     m_model = std::move(model);
@@ -193,6 +193,17 @@ void SimulationController::setChoppiness(double lambda) {
     params.threads = m_threads;
     m_evaluator = std::make_unique<core::SurfaceEvaluator>(params); // validates lambda
     m_choppiness = lambda;
+}
+
+void SimulationController::setSurfaceArrays(unsigned arrays) {
+    if (arrays == m_surfaceArrays) {
+        return;
+    }
+    auto surface = std::make_unique<vis::SurfacePolyData>(arrays); // validates the flags
+    surface->setGrid(*m_grid);
+    m_surface = std::move(surface);
+    m_surfaceArrays = arrays;
+    updateSurface();
 }
 
 void SimulationController::setThreads(int threads) {

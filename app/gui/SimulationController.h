@@ -88,6 +88,12 @@ public:
     /// Choppiness lambda in [0, 10]; throws std::invalid_argument otherwise.
     void setChoppiness(double lambda);
     double choppiness() const { return m_choppiness; }
+    /// Selects the surface's point arrays (vis::SurfaceArray flags): the evaluator computes only
+    /// what they need (the Jacobian costs a fifth of the evaluation, so it is left out unless
+    /// shown). Replaces surface(): re-attach its poly data. Throws std::invalid_argument for
+    /// unknown bits.
+    void setSurfaceArrays(unsigned arrays);
+    unsigned surfaceArrays() const { return m_surfaceArrays; }
     /// Evaluator worker threads, in [0, 256] (0 = one per core); throws std::invalid_argument
     /// otherwise.
     void setThreads(int threads);
@@ -135,6 +141,7 @@ private:
     double m_gridWMax = 0.0; ///< band top the grid's automatic spacing was made for (rad/s)
     double m_choppiness = 1.0;
     int m_threads = 0;
+    unsigned m_surfaceArrays = 0; ///< vis::SurfaceArray flags; set in the constructor
     double m_timeScale = 1.0;
     bool m_paused = false;
     double m_previousSpeed = -1.0;   ///< wind before the last change; < 0 when none
