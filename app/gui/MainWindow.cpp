@@ -120,9 +120,11 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
 
 MainWindow::~MainWindow() {
     if (m_exportJob != nullptr) {
+        // Stops after the frame being written (the series stays valid), then frees the job.
         m_exportJob->cancel();
         m_exportThread->quit();
         m_exportThread->wait();
+        delete m_exportJob;
     }
 }
 

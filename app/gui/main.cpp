@@ -12,7 +12,6 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 
 namespace {
@@ -30,9 +29,6 @@ void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) 
 } // namespace
 
 int main(int argc, char** argv) {
-    // The evaluator's OpenMP threads would spin between frames and take the cores Mesa's llvmpipe
-    // rasterises on; sleeping threads leave them to rendering (set before OpenMP starts).
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
     // VTK's widget needs its OpenGL format before the application exists.
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication application(argc, argv);
@@ -60,10 +56,7 @@ int main(int argc, char** argv) {
     const QCommandLineOption colormapOption("colormap", "Colormap: viridis, balance, folding.",
                                             "NAME");
     const QCommandLineOption threadsOption(
-        "threads",
-        "Evaluator threads (0 = one per core; default 1: Mesa's software renderer needs the other "
-        "cores, and measured here 1 thread beat 2).",
-        "N", "1");
+        "threads", "Evaluator threads (default 0 = one per core).", "N", "0");
     const QCommandLineOption sizeOption("size", "Window size in pixels (default 1280x800).", "WxH");
     parser.addOptions({scenarioOption, screenshotOption, afterOption, benchmarkOption, fieldOption,
                        colormapOption, sizeOption, threadsOption});
