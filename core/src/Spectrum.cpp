@@ -34,7 +34,7 @@ void requireMomentOrder(int n) {
 // ---- Pierson-Moskowitz --------------------------------------------------------------------
 
 PiersonMoskowitz::PiersonMoskowitz(const PiersonMoskowitzParams& params)
-    : Spectrum(params.windSpeed, params.gravity), m_params(params), m_b(0.0) {
+    : Spectrum(params.windSpeed, params.gravity), m_params(params) {
     detail::requirePositive("Pierson-Moskowitz alpha", params.alpha);
     detail::requirePositive("Pierson-Moskowitz beta", params.beta);
     if (params.windSpeed > 0.0) {
@@ -88,7 +88,7 @@ double PiersonMoskowitz::bandVariance(double wLo, double wHi) const {
 // ---- JONSWAP --------------------------------------------------------------------------------
 
 Jonswap::Jonswap(const JonswapParams& params)
-    : Spectrum(params.windSpeed, params.gravity), m_params(params), m_alpha(0.0),
+    : Spectrum(params.windSpeed, params.gravity), m_params(params),
       m_peak(std::numeric_limits<double>::infinity()) {
     detail::requireInRange("JONSWAP fetch (m)", params.fetch, 1.0, 1e8, "in [1, 1e8]");
     detail::requireInRange("JONSWAP gamma", params.gamma, 1.0, 20.0, "in [1, 20]");

@@ -1,6 +1,19 @@
 # Command-line tests: run the seastate executable and check its output and exit status.
-add_test(NAME cli.smoke COMMAND seastate summary)
-set_tests_properties(cli.smoke PROPERTIES LABELS cli)
+find_package(nlohmann_json 3.10 REQUIRED)
+
+add_executable(seastate_cli_tests
+  BadInputTest.cpp
+  CliRunner.cpp
+  ModelCommandsTest.cpp
+)
+target_link_libraries(seastate_cli_tests PRIVATE SeaState::core nlohmann_json::nlohmann_json
+                                                 GTest::gtest_main)
+target_compile_definitions(seastate_cli_tests PRIVATE
+  SEASTATE_EXECUTABLE="$<TARGET_FILE:seastate>")
+add_dependencies(seastate_cli_tests seastate)
+seastate_configure_target(seastate_cli_tests)
+gtest_discover_tests(seastate_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
+
 # The fast point evaluator agrees with the reference to 1e-5 m, also far out and late.
 add_test(NAME cli.probe.agrees COMMAND seastate probe --check-reference --x0 1e6 --z0 -1e6
                                        --t0 1e6 --duration 20 --dt 0.5)
