@@ -10,7 +10,7 @@
 #include <vtkErrorCode.h>
 #include <vtkPolyData.h>
 
-#include <cerrno>
+#include <ostream>
 
 namespace seastate::vis::detail {
 namespace {
@@ -51,39 +51,33 @@ PolyDataFile::PolyDataFile(Compression compression, int level) {
 }
 
 void PolyDataFile::write(vtkPolyData* data, const std::string& path, bool durable) {
+    // VTK writes into our stream buffer, which records write errors instead of failing the
+    // stream: VTK 9.1's inline writer frees uninitialised pointers when its own stream fails
+    // (DeletePositionArrays after an OutOfDiskSpaceError). The buffer also passes the base64
+    // blocks to write() without copying them.
     const std::string temporary = temporaryPath(path);
+    if (!m_file.open(temporary)) {
+        throw WriteError(describeError("cannot create", temporary, m_file.error()));
+    }
+    std::ostream stream(&m_file);
     m_error.clear();
     m_writer->SetInputData(data);
-    m_writer->SetFileName(temporary.c_str());
-    errno = 0;
+    m_writer->SetUserStream(&stream);
     const int ok = m_writer->Write();
-    const int error = errno;
+    m_writer->SetUserStream(nullptr);
     m_writer->SetInputData(nullptr);
-    if (ok != 1 || m_writer->GetErrorCode() != vtkErrorCode::NoError) {
+    const int error = m_file.close(durable);
+    if (ok != 1 || m_writer->GetErrorCode() != vtkErrorCode::NoError || error != 0) {
         removeQuietly(temporary);
-        std::string reason;
-        if (m_writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError) {
-            reason = error != 0 ? describeError("cannot write", path, error)
-                                : "cannot write " + path + ": no space left on device";
-        } else if (error != 0) {
-            reason = describeError("cannot write", path, error);
-        } else {
-            reason = "cannot write " + path + ": " +
-                     (m_error.empty() ? vtkErrorCode::GetStringFromErrorCode(
-                                            static_cast<int>(m_writer->GetErrorCode()))
-                                      : m_error);
+        if (error != 0) {
+            throw WriteError(describeError("cannot write", path, error));
         }
-        throw WriteError(reason);
+        throw WriteError("cannot write " + path + ": " +
+                         (m_error.empty() ? vtkErrorCode::GetStringFromErrorCode(
+                                                static_cast<int>(m_writer->GetErrorCode()))
+                                          : m_error));
     }
-    try {
-        if (durable) {
-            syncFile(temporary);
-        }
-        commitFile(temporary, path);
-    } catch (...) {
-        removeQuietly(temporary);
-        throw;
-    }
+    commitFile(temporary, path);
 }
 
 } // namespace seastate::vis::detail
