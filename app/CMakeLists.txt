@@ -28,3 +28,6 @@ target_compile_definitions(seastate PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
 vtk_module_autoinit(TARGETS seastate MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate)
+
+# The Qt analysis window (seastate-gui).
+add_subdirectory(gui)

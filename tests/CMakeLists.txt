@@ -4,6 +4,8 @@ include(GoogleTest)
 
 add_subdirectory(core)
 add_subdirectory(vis)
+add_subdirectory(render)
+add_subdirectory(gui)
 add_subdirectory(cli)
 add_subdirectory(app)
 if(SEASTATE_BUILD_BENCHMARKS)
