@@ -30,7 +30,6 @@ add_library(seastate_vis
   src/RenderUtils.cpp
   src/SeaScene.cpp
   src/ComponentPoints.cpp
-  src/Compression.cpp
   src/CsvAppender.cpp
   src/ExportWriter.cpp
   src/FileStreamBuf.cpp

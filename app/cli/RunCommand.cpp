@@ -134,9 +134,9 @@ unsigned selectArrays(const RunOptions& o, const core::Scenario& scenario) {
 
 vis::Compression selectCompression(const RunOptions& o, const core::Scenario& scenario) {
     if (!o.compression.empty()) {
-        return vis::parseCompression(o.compression);
+        return core::parseCompression(o.compression);
     }
-    return vis::parseCompression(core::toString(scenario.output.compression));
+    return scenario.output.compression;
 }
 
 long long frameCount(const RunOptions& o, double duration, double fps) {

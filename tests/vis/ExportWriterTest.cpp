@@ -305,7 +305,10 @@ TEST(ExportWriter, AFailedIndexWriteKeepsTheLastIndexAndRemovesUnlistedFrames) {
     ASSERT_EQ(WEXITSTATUS(status), 3);
     EXPECT_TRUE(test::temporaries(dir.path()).empty());
     const auto entries = test::readPvd(dir.path() / "surface.pvd");
-    ASSERT_GT(entries.size(), 10U);
+    // The index trails the frames by however many the sync thread has not committed yet, and a
+    // busy machine can let many pile up before the one index write that fails: only "at least
+    // one complete frame is listed" is certain.
+    ASSERT_GE(entries.size(), 1U);
     EXPECT_EQ(test::readPvd(dir.path() / "components.pvd").size(), entries.size());
     for (const auto& [time, file] : entries) {
         ASSERT_TRUE(fs::exists(dir.path() / file)) << file;

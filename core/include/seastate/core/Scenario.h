@@ -3,6 +3,7 @@
 // writing files is the application's job (app/scenario); core only holds and checks the values.
 #pragma once
 
+#include <seastate/core/Compression.h>
 #include <seastate/core/Dispersion.h>
 #include <seastate/core/SeaParams.h>
 #include <seastate/core/Spectrum.h>
@@ -96,9 +97,6 @@ struct ViewpointSettings {
     Position at(double t) const;
 };
 
-/// Compression of exported VTK XML files.
-enum class Compression { Zlib, Lz4, None };
-
 /// The point arrays an export may write (docs/export.md).
 inline std::vector<std::string> knownOutputArrays() {
     return {"Displacement", "Height", "HorizontalDisplacement", "Jacobian", "Normals",
@@ -148,8 +146,5 @@ TransitionMode parseTransitionMode(const std::string& name);
 std::string toString(WindChange change);
 /// "step" / "ramp"; throws std::invalid_argument otherwise.
 WindChange parseWindChange(const std::string& name);
-std::string toString(Compression compression);
-/// "zlib" / "lz4" / "none"; throws std::invalid_argument otherwise.
-Compression parseCompression(const std::string& name);
 
 } // namespace seastate::core
