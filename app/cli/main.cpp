@@ -7,6 +7,7 @@
 
 #include <exception>
 #include <iostream>
+#include <scenario/ScenarioJson.h>
 
 namespace {
 
@@ -23,6 +24,8 @@ int run(int argc, char** argv) {
     addSpectrumCommand(app);
     addComponentsCommand(app);
     addProbeCommand(app);
+    addTransitionCommand(app);
+    addRunCommand(app);
     try {
         // CLI11 reports a missing subcommand before an unknown first word; name the word instead.
         if (argc > 1) {
@@ -48,6 +51,11 @@ int run(int argc, char** argv) {
         return app.exit(version);
     } catch (const CLI::ParseError& error) {
         std::cerr << "seastate: " << error.what() << " (see seastate --help)\n";
+        return kExitUsage;
+    } catch (const ExitStatus& status) {
+        return status.status();
+    } catch (const ScenarioError& error) {
+        std::cerr << "seastate: " << error.what() << '\n';
         return kExitUsage;
     } catch (const UsageError& error) {
         std::cerr << "seastate: " << error.what() << '\n';
