@@ -5,6 +5,10 @@ include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(vis)
 add_subdirectory(cli)
+<<<<<<< HEAD
 if(SEASTATE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+=======
+add_subdirectory(app)
+>>>>>>> wind

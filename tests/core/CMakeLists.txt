@@ -3,14 +3,18 @@ add_executable(seastate_core_tests
   ComponentSetTest.cpp
   DiagnosticsTest.cpp
   DispersionTest.cpp
+  EffectiveSpectrumTest.cpp
   QuadratureTest.cpp
   ReferenceEvaluatorTest.cpp
+  ScenarioTest.cpp
   SeaStateTableTest.cpp
   SincosTest.cpp
   SpectrumTest.cpp
   SpreadingTest.cpp
   SurfaceEvaluatorTest.cpp
   ViewGridTest.cpp
+  WindModelTest.cpp
+  WindScheduleTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
 # SincosTest checks an internal header of the evaluator.
