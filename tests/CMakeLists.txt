@@ -5,10 +5,7 @@ include(GoogleTest)
 add_subdirectory(core)
 add_subdirectory(vis)
 add_subdirectory(cli)
-<<<<<<< HEAD
+add_subdirectory(app)
 if(SEASTATE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
-=======
-add_subdirectory(app)
->>>>>>> wind
