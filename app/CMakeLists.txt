@@ -10,8 +10,10 @@ target_include_directories(seastate_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(seastate_scenario PUBLIC SeaState::core PRIVATE nlohmann_json::nlohmann_json)
 seastate_configure_target(seastate_scenario)
 
-add_executable(seastate
-  cli/main.cpp
+# The command line's parsing, subcommands and dispatch (runCli), shared by seastate and the
+# argument fuzzer.
+add_library(seastate_cli STATIC
+  cli/Cli.cpp
   cli/ModelOptions.cpp
   cli/TextOutput.cpp
   cli/SpectrumCommand.cpp
@@ -22,8 +24,14 @@ add_executable(seastate
   cli/RunCommand.cpp
   cli/SeaRun.cpp
 )
-target_link_libraries(seastate PRIVATE SeaState::core SeaState::vis seastate_scenario CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(seastate PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
+target_include_directories(seastate_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cli")
+target_link_libraries(seastate_cli PUBLIC SeaState::core SeaState::vis seastate_scenario CLI11::CLI11
+                                          nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(seastate_cli PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
+seastate_configure_target(seastate_cli)
+
+add_executable(seastate cli/main.cpp)
+target_link_libraries(seastate PRIVATE seastate_cli)
 # The VTK modules seastate uses through seastate_vis, for VTK's object-factory initialisation.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
 vtk_module_autoinit(TARGETS seastate MODULES ${VTK_LIBRARIES})
