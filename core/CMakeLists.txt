@@ -10,6 +10,7 @@ add_library(seastate_core
   src/Quadrature.cpp
   src/Scenario.cpp
   src/ReferenceEvaluator.cpp
+  src/ResourceEstimate.cpp
   src/SeaParams.cpp
   src/SeaStateTable.cpp
   src/Spectrum.cpp

@@ -1,5 +1,6 @@
 // Checks of a scenario's values, the viewpoint path and the names of the scenario enums.
 #include <seastate/core/Angles.h>
+#include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
 
 #include <algorithm>
@@ -118,6 +119,13 @@ void Scenario::validate() const {
     }
     requireRange("output.fps", output.fps, 1e-6, 1000.0, "a frame rate in (0, 1000] 1/s");
     requirePositiveFinite("output.duration", output.duration);
+    // Last: the estimate needs every value in range.
+    try {
+        checkResourceLimits(estimateResources(*this));
+    } catch (const ResourceLimitError& error) {
+        throw ScenarioValueError("grid", "a grid and component count within the resource caps",
+                                 std::string("a scenario that ") + error.what());
+    }
 }
 
 SeaParams Scenario::seaParams(double windSpeed, double direction) const {

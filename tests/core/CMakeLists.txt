@@ -6,6 +6,7 @@ add_executable(seastate_core_tests
   EffectiveSpectrumTest.cpp
   QuadratureTest.cpp
   ReferenceEvaluatorTest.cpp
+  ResourceEstimateTest.cpp
   ScenarioTest.cpp
   SeaStateTableTest.cpp
   SincosTest.cpp

@@ -1,0 +1,50 @@
+// What a scenario will cost before it runs: memory and per-frame work estimated from the grid size
+// and an upper bound of the component count, and the caps (docs/limits.md) that refuse a scenario
+// up front instead of letting it exhaust memory or stall for minutes per frame.
+#pragma once
+
+#include <cstddef>
+#include <stdexcept>
+
+namespace seastate::core {
+
+struct Scenario;
+
+/// Estimates of one run of a scenario (the CLI's `run` and the GUI hold the same data).
+struct ResourceEstimate {
+    double gridPoints = 0.0;       ///< vertices of the view grid, V = (M+1)^2 + (L-1)(3M^2/4 + M)
+    double components = 0.0;       ///< upper bound of the live components during the schedule
+    double bytes = 0.0;            ///< peak memory (bytes): grid, two frame buffers, evaluator
+    double pointEvaluations = 0.0; ///< component-point evaluations per frame, V * components
+};
+
+/// The caps. The defaults are what docs/limits.md documents.
+struct ResourceLimits {
+    double maxBytes = 2.0e9;             ///< (bytes)
+    double maxPointEvaluations = 2.0e10; ///< per frame, about a second on 2 cores
+};
+
+/// An estimate above a cap. what() says the estimate, what it comes from and the cap.
+class ResourceLimitError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
+/// Memory bytes per grid vertex: the grid's rest positions, fade and triangle indices (about
+/// 40 B), two frame buffers of VTK points, cells and point arrays (about 2 x 120 B), and the
+/// evaluator's output fields (about 40 B). Checked against measured peak RSS in docs/limits.md.
+inline constexpr double kBytesPerGridPoint = 320.0;
+/// Bytes per component and grid row: the evaluator's cos/sin tables (2 floats) over every level.
+inline constexpr double kBytesPerComponentRow = 8.0;
+/// What any run holds besides the above: libraries, the component pool, tables (bytes).
+inline constexpr double kBaseBytes = 64.0e6;
+
+/// The estimate for a scenario whose values are in range (call after the range checks).
+ResourceEstimate estimateResources(const Scenario& scenario);
+
+/// Throws ResourceLimitError when an estimate exceeds a cap, with a message like
+/// "needs an estimated 6.9 GB of memory (a 4096-cell, 16-level grid: 2.1e+08 points, up to 768
+/// components); the cap is 2 GB (docs/limits.md)".
+void checkResourceLimits(const ResourceEstimate& estimate, const ResourceLimits& limits = {});
+
+} // namespace seastate::core
