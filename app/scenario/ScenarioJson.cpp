@@ -19,6 +19,9 @@ namespace {
 
 using nlohmann::json;
 
+/// Scenario files are a few kilobytes; anything this big is a mistake (docs/limits.md).
+constexpr std::size_t kMaxScenarioBytes = 16U << 20U;
+
 std::string composeMessage(const std::string& source, const std::string& keyPath,
                            const std::string& message) {
     return source + ": " + (keyPath.empty() ? std::string() : keyPath + ": ") + message;
@@ -469,12 +472,18 @@ Scenario loadScenarioFile(const std::string& path) {
         throw ScenarioError(path, "",
                             std::string("cannot open the file (") + std::strerror(errno) + ")");
     }
-    std::ostringstream content;
-    content << in.rdbuf();
+    // Read at most one byte past the cap, so /dev/zero or a huge file cannot exhaust memory.
+    std::string content(kMaxScenarioBytes + 1, '\0');
+    in.read(content.data(), static_cast<std::streamsize>(content.size()));
     if (in.bad()) {
         throw ScenarioError(path, "", "cannot read the file");
     }
-    return parseScenarioText(content.str(), path);
+    content.resize(static_cast<std::size_t>(in.gcount()));
+    if (content.size() > kMaxScenarioBytes) {
+        throw ScenarioError(path, "",
+                            "expected a scenario file of at most 16 MiB, found a larger one");
+    }
+    return parseScenarioText(content, path);
 }
 
 std::string scenarioToJson(const core::Scenario& s) {
