@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvtk9-dev python3-vtk9
+  clang libclang-rt-14-dev util-linux xvfb xauth
 )
 
 missing=()

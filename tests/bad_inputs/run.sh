@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Bad-input battery: runs seastate once per line of cases.tsv and checks the exit status, that
+# stderr is one line holding the expected text, that stdout is empty, and that nothing was
+# written (the case's folder lists the same files, with the same contents, before and after).
+# Usage: run.sh SEASTATE CASES_TSV REPORT_FILE
+set -uo pipefail
+
+seastate=$(realpath "$1")
+cases=$2
+report=$3
+here=$(cd "$(dirname "$cases")" && pwd)
+tried=0
+passed=0
+failures=()
+
+# Tokens in the argument column: @IN@ the committed bad scenarios, @W@ the case's own folder
+# (made fresh for every case; seastate runs inside it), @OUT@ an output folder in it that must
+# not appear. The case's folder also holds: binary.json (random bytes), huge.json (sparse,
+# 17 MiB), adir.json (a directory), unreadable.json (mode 000; the case runs as nobody, since
+# root reads it anyway), full/ (an earlier export that must stay untouched), file.txt.
+prepare() {
+  local w=$1
+  head -c 4096 /dev/urandom > "$w/binary.json"
+  truncate -s 17M "$w/huge.json"
+  mkdir "$w/adir.json"
+  printf '{"seed": 1}' > "$w/unreadable.json"
+  chmod 000 "$w/unreadable.json"
+  mkdir "$w/full"
+  printf 'an earlier frame\n' > "$w/full/surface_000000.vtp"
+  printf 'not a folder\n' > "$w/file.txt"
+}
+
+snapshot() { # every path below $1 with its size and checksum
+  (cd "$1" && find . -mindepth 1 -printf '%p %y %s\n' | sort && find . -type f -perm -u+r \
+    -exec md5sum {} + 2>/dev/null | sort)
+}
+
+while IFS=$'\t' read -r name status message args; do
+  [[ -z "$name" || "$name" == \#* ]] && continue
+  tried=$((tried + 1))
+  w=$(mktemp -d)
+  chmod 755 "$w"
+  prepare "$w"
+  args=${args//@IN@/$here/scenarios}
+  args=${args//@OUT@/$w/out}
+  args=${args//@W@/$w}
+  read -r -a argv <<< "$args"
+  [[ "$args" == "-" ]] && argv=()
+  before=$(snapshot "$w")
+  runner=()
+  if [[ "$args" == *unreadable.json* ]]; then
+    runner=(setpriv --reuid=nobody --regid=nogroup --clear-groups)
+  fi
+  (cd "$w" && timeout 60 "${runner[@]}" "$seastate" "${argv[@]}" > "$w.stdout" 2> "$w.stderr")
+  got=$?
+  after=$(snapshot "$w")
+  problems=()
+  [[ "$got" == "$status" ]] || problems+=("exit status $got, expected $status")
+  [[ -s "$w.stdout" ]] && problems+=("stdout not empty: $(head -c 200 "$w.stdout")")
+  grep -qF -- "$message" "$w.stderr" || problems+=("stderr lacks '$message'")
+  [[ $(wc -l < "$w.stderr") -eq 1 ]] || problems+=("stderr is not one line")
+  [[ "$before" == "$after" ]] || problems+=("files changed: $(diff <(echo "$before") <(echo "$after") | head -5 | tr '\n' ' ')")
+  if [[ ${#problems[@]} -eq 0 ]]; then
+    passed=$((passed + 1))
+  else
+    failures+=("$name: ${problems[*]} [stderr: $(head -c 300 "$w.stderr")]")
+  fi
+  chmod -R u+rwx "$w"
+  rm -rf "$w" "$w.stdout" "$w.stderr"
+done < "$cases"
+
+for f in "${failures[@]}"; do
+  echo "FAIL $f"
+done
+mkdir -p "$(dirname "$report")"
+echo "bad inputs: $tried tried, $passed passed" | tee "$report"
+[[ $tried -ge 40 && $passed -eq $tried ]]
