@@ -36,3 +36,8 @@ target_link_libraries(seastate PRIVATE seastate_cli)
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
 vtk_module_autoinit(TARGETS seastate MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate)
+
+# The Qt analysis window (seastate-gui).
+if(SEASTATE_BUILD_GUI)
+  add_subdirectory(gui)
+endif()

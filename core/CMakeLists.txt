@@ -8,9 +8,9 @@ add_library(seastate_core
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
   src/Quadrature.cpp
-  src/Scenario.cpp
   src/ReferenceEvaluator.cpp
   src/ResourceEstimate.cpp
+  src/Scenario.cpp
   src/SeaParams.cpp
   src/SeaStateTable.cpp
   src/Spectrum.cpp
@@ -18,6 +18,8 @@ add_library(seastate_core
   src/SurfaceEvaluator.cpp
   src/SurfaceFields.cpp
   src/PointKernel.cpp
+  src/ProductKernel.cpp
+  src/WorkerPool.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
   src/WindModel.cpp
@@ -29,11 +31,6 @@ add_library(SeaState::core ALIAS seastate_core)
 target_include_directories(seastate_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(seastate_core PUBLIC Eigen3::Eigen Threads::Threads)
-# The evaluator's threads; without OpenMP it runs on one thread. Eigen must not start its own
-# threads inside ours.
-find_package(OpenMP COMPONENTS CXX)
-if(OpenMP_CXX_FOUND)
-  target_link_libraries(seastate_core PRIVATE OpenMP::OpenMP_CXX)
-endif()
+# The evaluator runs its own threads (WorkerPool); Eigen must not start any inside them.
 target_compile_definitions(seastate_core PRIVATE EIGEN_DONT_PARALLELIZE)
 seastate_configure_target(seastate_core)

@@ -1,5 +1,6 @@
 # seastate_vis: VTK data sets of SeaState's sea (surface poly data, component points) and the
-# ParaView export (.vtp/.pvd series, CSV tables). Depends on core and VTK; no Qt.
+# ParaView export (.vtp/.pvd series, CSV tables), and the GUI's 3D scene, colormaps, charts and
+# offscreen rendering. Depends on core and VTK; no Qt.
 find_package(VTK 9.1 REQUIRED COMPONENTS
   CommonCore
   CommonDataModel
@@ -8,10 +9,26 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOCore
   IOXML
   IOXMLParser
+  # The 3D scene, colormaps, charts and offscreen rendering of the GUI:
+  ChartsCore
+  CommonColor
+  IOImage
+  InteractionStyle
+  RenderingAnnotation
+  RenderingContext2D
+  RenderingContextOpenGL2
+  RenderingCore
+  RenderingFreeType
+  RenderingOpenGL2
+  RenderingUI
 )
 
 add_library(seastate_vis
   src/AtomicFile.cpp
+  src/ChartOverlays.cpp
+  src/Colormaps.cpp
+  src/RenderUtils.cpp
+  src/SeaScene.cpp
   src/ComponentPoints.cpp
   src/Compression.cpp
   src/CsvAppender.cpp
@@ -20,6 +37,7 @@ add_library(seastate_vis
   src/PvdSeries.cpp
   src/SurfaceArrays.cpp
   src/SurfacePolyData.cpp
+  src/vtkBufferedBase64OutputStream.cpp
 )
 add_library(SeaState::vis ALIAS seastate_vis)
 target_include_directories(seastate_vis PUBLIC
