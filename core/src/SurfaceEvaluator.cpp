@@ -33,25 +33,29 @@ bool keptAtSpacing(double k, double spacing) {
 // Columns per item: enough for long product runs, few enough that two threads balance.
 constexpr int kItemColumns = 32;
 
-// Sum of x[0..n) in eight interleaved partial sums, so the compiler can use vector adds (a
-// single running sum is one long chain of dependent additions).
+// Sum of x[0..n) in eight interleaved partial sums (one vector), so the additions do not form
+// one long dependent chain.
 float sumFloats(const float* x, int n) {
-    float part[8] = {};
     int i = 0;
+    float sum = 0.0F;
+#ifdef SEASTATE_HAVE_AVX2
+    __m256 acc = _mm256_setzero_ps();
     for (; i + 8 <= n; i += 8) {
-        for (int l = 0; l < 8; ++l) {
-            part[l] += x[i + l];
-        }
+        acc = _mm256_add_ps(acc, _mm256_loadu_ps(x + i));
     }
+    float part[8];
+    _mm256_storeu_ps(part, acc);
+    sum = ((part[0] + part[1]) + (part[2] + part[3])) + ((part[4] + part[5]) + (part[6] + part[7]));
+#endif
     for (; i < n; ++i) {
-        part[0] += x[i];
+        sum += x[i];
     }
-    return ((part[0] + part[1]) + (part[2] + part[3])) +
-           ((part[4] + part[5]) + (part[6] + part[7]));
+    return sum;
 }
 
-std::size_t roundUp8(std::size_t n) {
-    return (n + 7) / 8 * 8;
+std::size_t roundUpRows(std::size_t n) {
+    const auto m = static_cast<std::size_t>(detail::kProductRowMultiple);
+    return (n + m - 1) / m * m;
 }
 
 // Writes the outputs of `count` vertices first + r step (step may be negative) from field sums
@@ -116,8 +120,8 @@ double componentLevelWeight(double k, int level, const std::vector<double>& leve
 
 /// The cos/sin tables of one block shape along its mirrored axis u: cos(ku u_r), sin(ku u_r)
 /// for the lower rows u_r = (r - (nu - 1)/2) s < 0, r < nu/2, padded with zero rows to a
-/// multiple of 8, column-major (rows x kAll). They do not depend on time or on the block's
-/// position, so they are kept until the components' k or theta change.
+/// multiple of kProductRowMultiple, column-major (rows x kAll). They do not depend on time or on
+/// the block's position, so they are kept until the components' k or theta change.
 struct UTable {
     bool uIsX = true;
     int nu = 0;
@@ -148,8 +152,50 @@ struct Item {
     int v0 = 0, v1 = 0; // column range [v0, v1)
 };
 
+// Buffer sizes one item needs (floats or doubles).
+struct ItemSize {
+    std::size_t components = 0, keep = 0, fade = 0, products = 0, columns = 0, low = 0;
+    void maximise(const ItemSize& o) {
+        components = std::max(components, o.components);
+        keep = std::max(keep, o.keep);
+        fade = std::max(fade, o.fade);
+        products = std::max(products, o.products);
+        columns = std::max(columns, o.columns);
+        low = std::max(low, o.low);
+    }
+};
+
 // Per-thread buffers of one item.
 struct Workspace {
+    // Grows the buffers to `size`; called for the largest item before a frame's items run, so
+    // no thread allocates while the frame runs.
+    void fit(const ItemSize& size) {
+        for (auto* v : {&phase, &cosZ, &sinZ, &cosStep, &sinStep, &scratch}) {
+            v->resize(std::max(v->size(), size.components));
+        }
+        for (auto* v : {&cosV, &sinV}) {
+            v->resize(std::max(v->size(), size.components));
+        }
+        for (auto* v : {&aKeep, &bKeep}) {
+            v->resize(std::max(v->size(), size.keep));
+        }
+        for (auto* v : {&aFade, &bFade}) {
+            v->resize(std::max(v->size(), size.fade));
+        }
+        for (auto* v : {&pKeep, &qKeep, &pFade, &qFade}) {
+            v->resize(std::max(v->size(), size.products));
+        }
+        for (auto* v : {&centreKeep, &centreFade}) {
+            v->resize(std::max(v->size(), size.columns));
+        }
+        for (auto* v : {&low, &high}) {
+            v->resize(std::max(v->size(), kFieldCount * size.low));
+        }
+        for (auto* v : {&fadeLow, &fadeHigh}) {
+            v->resize(std::max(v->size(), size.low));
+        }
+    }
+
     std::vector<double> phase, cosZ, sinZ, cosStep, sinStep, scratch;
     std::vector<float> cosV, sinV;
     std::vector<float> aKeep, bKeep, aFade, bFade; // right-hand matrices, k x columns
@@ -177,6 +223,7 @@ struct SurfaceEvaluator::Impl {
     void plan(const std::vector<GridBlock>& blocks, const std::vector<double>& levelSpacings,
               int fieldCount);
     void buildTable(const UTable& table);
+    ItemSize itemSize(const Item& item, int fieldCount) const;
     void evaluateItem(const Item& item, const FieldSet& set, const float* fade, unsigned fields,
                       const SurfaceOutput& out, Workspace& ws);
     void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
@@ -253,7 +300,7 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
             t.nu = b.nu;
             t.spacing = b.spacing;
             t.kAll = b.kAll;
-            t.rows = roundUp8(static_cast<std::size_t>(b.low));
+            t.rows = roundUpRows(static_cast<std::size_t>(b.low));
             t.offset =
                 tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
             b.table = static_cast<int>(tables.size());
@@ -269,8 +316,32 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
     }
     const std::size_t size =
         tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
+    // Largest items first, so the last items the threads pick up are small ones and they finish
+    // together (longest-processing-time-first).
+    // (std::sort, not stable_sort: the latter may allocate a buffer; ties go by position.)
+    const auto work = [&](const Item& i) {
+        const BlockPlan& p = plans[i.block];
+        return static_cast<long>(p.low + 1) * p.kAll * (i.v1 - i.v0);
+    };
+    std::sort(items.begin(), items.end(), [&](const Item& a, const Item& b) {
+        const long wa = work(a), wb = work(b);
+        return wa != wb ? wa > wb : (a.block != b.block ? a.block < b.block : a.v0 < b.v0);
+    });
     cosU.resize(size);
     sinU.resize(size);
+}
+
+ItemSize SurfaceEvaluator::Impl::itemSize(const Item& item, int fieldCount) const {
+    const BlockPlan& b = plans[item.block];
+    const std::size_t cols = static_cast<std::size_t>(fieldCount) * (item.v1 - item.v0);
+    ItemSize size;
+    size.components = b.kAll;
+    size.keep = b.kKeep * cols;
+    size.fade = (b.kAll - b.kKeep) * cols;
+    size.products = tables[b.table].rows * cols;
+    size.columns = cols;
+    size.low = b.low;
+    return size;
 }
 
 void SurfaceEvaluator::Impl::buildTable(const UTable& t) {
@@ -307,28 +378,7 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
     const double* kv = b.uIsX ? prep.kz().data() : prep.kx().data();
     const float* weight = prep.weightFloat().data();
 
-    ws.phase.resize(kAll);
-    ws.cosZ.resize(kAll);
-    ws.sinZ.resize(kAll);
-    ws.cosStep.resize(kAll);
-    ws.sinStep.resize(kAll);
-    ws.scratch.resize(kAll);
-    ws.cosV.resize(kAll);
-    ws.sinV.resize(kAll);
-    ws.aKeep.resize(kKeep * cols);
-    ws.bKeep.resize(kKeep * cols);
-    ws.aFade.resize(kFade * cols);
-    ws.bFade.resize(kFade * cols);
-    ws.pKeep.resize(rows * cols);
-    ws.qKeep.resize(rows * cols);
-    ws.pFade.resize(rows * cols);
-    ws.qFade.resize(rows * cols);
-    ws.centreKeep.resize(cols);
-    ws.centreFade.resize(cols);
-    ws.low.resize(static_cast<std::size_t>(kFieldCount) * b.low);
-    ws.high.resize(static_cast<std::size_t>(kFieldCount) * b.low);
-    ws.fadeLow.resize(b.low);
-    ws.fadeHigh.resize(b.low);
+    ws.fit(itemSize(item, nf));
 
     // Per component: psi = k . centre + phi - w t mod 2 pi in double (DESIGN.md section 5), the
     // angle zeta = kv v + psi of the first column and its step kv s per column. Columns advance
@@ -340,10 +390,11 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
                                 detail::productModTwoPi(kv[c], b.vc) + prep.phaseAtT()[c]);
         ws.scratch[c] = kv[c] * v0 + ws.phase[c];
     }
+    detail::sincosArray(ws.scratch.data(), kAll, ws.sinZ.data(), ws.cosZ.data());
     for (int c = 0; c < kAll; ++c) {
-        detail::sincos(ws.scratch[c], ws.sinZ[c], ws.cosZ[c]);
-        detail::sincos(kv[c] * b.spacing, ws.sinStep[c], ws.cosStep[c]);
+        ws.scratch[c] = kv[c] * b.spacing;
     }
+    detail::sincosArray(ws.scratch.data(), kAll, ws.sinStep.data(), ws.cosStep.data());
 
     // Right-hand matrices: with zeta = kv v + psi, a cosine field has rows w cos(zeta) (A) and
     // w sin(zeta) (B), a sine field w sin(zeta) and -w cos(zeta); then for u = -+|u_r|
@@ -508,6 +559,13 @@ void SurfaceEvaluator::evaluateBlocks(const std::vector<WaveComponent>& componen
         for (UTable& table : impl.tables) {
             table.built = true;
         }
+    }
+    ItemSize largest;
+    for (const Item& item : impl.items) {
+        largest.maximise(impl.itemSize(item, set.count));
+    }
+    for (Workspace& ws : impl.workspaces) {
+        ws.fit(largest);
     }
     auto evaluate = [&](std::size_t i, int slot) {
         impl.evaluateItem(impl.items[i], set, fade, fields, out, impl.workspaces[slot]);
