@@ -113,8 +113,11 @@ void Scenario::validate() const {
     const std::vector<std::string> known = knownOutputArrays();
     for (std::size_t i = 0; i < output.arrays.size(); ++i) {
         if (std::find(known.begin(), known.end(), output.arrays[i]) == known.end()) {
-            throw ScenarioValueError(indexed("output.arrays", i),
-                                     "one of Displacement, Height, Jacobian, Normals",
+            std::string names;
+            for (const std::string& name : known) {
+                names += (names.empty() ? "one of " : ", ") + name;
+            }
+            throw ScenarioValueError(indexed("output.arrays", i), names,
                                      "\"" + output.arrays[i] + "\"");
         }
     }

@@ -20,3 +20,20 @@ foreach(test_name windowOpens keysChangeWindSpeedAndDirection viewpointMovesGrid
   set_tests_properties(gui.${test_name} PROPERTIES LABELS gui TIMEOUT 180
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
+
+# GUI soak (label soak): random keys and wind changes for SEASTATE_GUI_SOAK_SECONDS (default 120 s).
+add_executable(seastate_gui_soak GuiSoakTest.cpp)
+set_target_properties(seastate_gui_soak PROPERTIES AUTOMOC ON)
+target_link_libraries(seastate_gui_soak PRIVATE seastate_gui Qt5::Test)
+target_compile_definitions(seastate_gui_soak PRIVATE
+  SEASTATE_REPORT_DIR="${CMAKE_BINARY_DIR}/reports")
+vtk_module_autoinit(TARGETS seastate_gui_soak MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_gui_soak)
+if(XVFB_RUN)
+  add_test(NAME gui.soak COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                                 $<TARGET_FILE:seastate_gui_soak>)
+else()
+  add_test(NAME gui.soak COMMAND seastate_gui_soak)
+endif()
+set_tests_properties(gui.soak PROPERTIES LABELS "gui;soak" TIMEOUT 600
+                     ENVIRONMENT "QT_QPA_PLATFORM=xcb")
