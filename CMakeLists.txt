@@ -20,6 +20,18 @@ include(SeaStateTarget)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+# VTK once for the whole tree, with every module any folder uses: its imported targets are then
+# visible everywhere. Otherwise each folder's find_package(VTK) re-imports all of VTK's targets but
+# finds the dependencies (X11, GLEW, Freetype, Qt5::OpenGL) of its own components only, and a
+# fresh configure fails at generation.
+set(SEASTATE_VTK_COMPONENTS CommonCore CommonDataModel CommonMisc CommonExecutionModel IOCore
+    IOXML IOXMLParser FiltersCore ChartsCore CommonColor IOImage InteractionStyle
+    RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 RenderingCore
+    RenderingFreeType RenderingOpenGL2 RenderingUI)
+if(SEASTATE_BUILD_GUI)
+  list(APPEND SEASTATE_VTK_COMPONENTS GUISupportQt)
+endif()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${SEASTATE_VTK_COMPONENTS})
 
 add_subdirectory(core)
 add_subdirectory(vis)
