@@ -51,17 +51,17 @@ private slots:
         constexpr double kRssGrowthBound = 64.0e6; // (bytes)
         constexpr double kWarmUpSeconds = 10.0;
         // Keys of the keyboard table (Help > Keyboard) that do not open dialogs.
-        const std::array<int, 11> keys{Qt::Key_W,
-                                       Qt::Key_A,
-                                       Qt::Key_S,
-                                       Qt::Key_D,
-                                       Qt::Key_Plus,
-                                       Qt::Key_Minus,
-                                       Qt::Key_BracketLeft,
-                                       Qt::Key_BracketRight,
-                                       Qt::Key_Space,
-                                       Qt::Key_R,
-                                       Qt::Key_F};
+        const std::array<Qt::Key, 11> keys{Qt::Key_W,
+                                           Qt::Key_A,
+                                           Qt::Key_S,
+                                           Qt::Key_D,
+                                           Qt::Key_Plus,
+                                           Qt::Key_Minus,
+                                           Qt::Key_BracketLeft,
+                                           Qt::Key_BracketRight,
+                                           Qt::Key_Space,
+                                           Qt::Key_R,
+                                           Qt::Key_F};
         app::MainWindow window(core::Scenario{});
         window.resize(1024, 700);
         window.show();
@@ -75,7 +75,7 @@ private slots:
         long frames = 0;
         long keyPresses = 0;
         long windChanges = 0;
-        while (clock.elapsed() < seconds * 1000.0) {
+        while (static_cast<double>(clock.elapsed()) < seconds * 1000.0) {
             const auto draw = random() % 8;
             if (draw < 2) {
                 QTest::keyClick(window.view(), keys[random() % keys.size()]);
@@ -93,7 +93,8 @@ private slots:
             const double speed = window.controller().windSpeed();
             QVERIFY2(std::isfinite(speed) && speed >= 0.0 && speed <= 100.0,
                      qPrintable(QString::number(speed)));
-            if (rssAfterWarmUp < 0.0 && clock.elapsed() > kWarmUpSeconds * 1000.0) {
+            if (rssAfterWarmUp < 0.0 &&
+                static_cast<double>(clock.elapsed()) > kWarmUpSeconds * 1000.0) {
                 rssAfterWarmUp = residentBytes();
             }
         }
