@@ -38,7 +38,9 @@ core::FrequencyBand bandOf(const core::SeaParams& sea) {
 
 } // namespace
 
-SimulationController::SimulationController(const core::Scenario& scenario) { start(scenario); }
+SimulationController::SimulationController(const core::Scenario& scenario) {
+    start(scenario);
+}
 
 SimulationController::~SimulationController() = default;
 
@@ -52,7 +54,7 @@ void SimulationController::start(const core::Scenario& scenario) {
     evaluatorParams.choppiness = m_choppiness;
     evaluatorParams.threads = m_threads;
     auto evaluator = std::make_unique<core::SurfaceEvaluator>(evaluatorParams);
-    auto surface = std::make_unique<vis::SurfacePolyData>(vis::kAllSurfaceArrays);
+    auto surface = std::make_unique<vis::SurfacePolyData>(m_surfaceArrays);
     // Everything that can throw is built; from here on nothing does.
     m_scenario = scenario;
     m_model = std::move(model);
@@ -78,7 +80,9 @@ void SimulationController::load(const core::Scenario& scenario) {
     start(scenario);
 }
 
-void SimulationController::reset() { start(m_scenario); }
+void SimulationController::reset() {
+    start(m_scenario);
+}
 
 void SimulationController::advance(double wallDt) {
     const auto begin = Clock::now();
@@ -191,6 +195,17 @@ void SimulationController::setChoppiness(double lambda) {
     m_choppiness = lambda;
 }
 
+void SimulationController::setSurfaceArrays(unsigned arrays) {
+    if (arrays == m_surfaceArrays) {
+        return;
+    }
+    auto surface = std::make_unique<vis::SurfacePolyData>(arrays); // validates the flags
+    surface->setGrid(*m_grid);
+    m_surface = std::move(surface);
+    m_surfaceArrays = arrays;
+    updateSurface();
+}
+
 void SimulationController::setThreads(int threads) {
     core::EvaluatorParams params;
     params.choppiness = m_choppiness;
@@ -201,8 +216,8 @@ void SimulationController::setThreads(int threads) {
 
 void SimulationController::setTimeScale(double scale) {
     if (!std::isfinite(scale) || scale < 0.0 || scale > 100.0) {
-        throw std::invalid_argument("time scale must be in [0, 100] (got " +
-                                    std::to_string(scale) + ")");
+        throw std::invalid_argument("time scale must be in [0, 100] (got " + std::to_string(scale) +
+                                    ")");
     }
     m_timeScale = scale;
 }

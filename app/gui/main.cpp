@@ -5,15 +5,13 @@
 
 #include <seastate/vis/Colormaps.h>
 
-#include <QVTKOpenGLNativeWidget.h>
-
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QSurfaceFormat>
 #include <QTimer>
+#include <QVTKOpenGLNativeWidget.h>
 
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 
 namespace {
@@ -31,9 +29,6 @@ void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) 
 } // namespace
 
 int main(int argc, char** argv) {
-    // The evaluator's OpenMP threads would spin between frames and take the cores Mesa's llvmpipe
-    // rasterises on; sleeping threads leave them to rendering (set before OpenMP starts).
-    setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
     // VTK's widget needs its OpenGL format before the application exists.
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication application(argc, argv);
@@ -52,22 +47,19 @@ int main(int argc, char** argv) {
     const QCommandLineOption afterOption("after", "Seconds before the screenshot (default 2).",
                                          "SECONDS", "2");
     const QCommandLineOption benchmarkOption(
-        "benchmark-frames", "Measure N frames (render only, overlays off, overlays on), print "
-                            "ms per frame and fps, then exit.",
+        "benchmark-frames",
+        "Measure N frames (render only, overlays off, overlays on), print "
+        "ms per frame and fps, then exit.",
         "N");
     const QCommandLineOption fieldOption(
         "field", "Colour field: height, horizontal-displacement, jacobian, slope.", "NAME");
     const QCommandLineOption colormapOption("colormap", "Colormap: viridis, balance, folding.",
                                             "NAME");
     const QCommandLineOption threadsOption(
-        "threads",
-        "Evaluator threads (0 = one per core; default 1: Mesa's software renderer needs the other "
-        "cores, and measured here 1 thread beat 2).",
-        "N", "1");
-    const QCommandLineOption sizeOption("size", "Window size in pixels (default 1280x800).",
-                                        "WxH");
-    parser.addOptions({scenarioOption, screenshotOption, afterOption, benchmarkOption,
-                       fieldOption, colormapOption, sizeOption, threadsOption});
+        "threads", "Evaluator threads (default 0 = one per core).", "N", "0");
+    const QCommandLineOption sizeOption("size", "Window size in pixels (default 1280x800).", "WxH");
+    parser.addOptions({scenarioOption, screenshotOption, afterOption, benchmarkOption, fieldOption,
+                       colormapOption, sizeOption, threadsOption});
     if (!parser.parse(QApplication::arguments())) {
         return usageError(parser.errorText());
     }
@@ -181,13 +173,14 @@ int main(int argc, char** argv) {
         });
     } else if (parser.isSet(screenshotOption)) {
         const QString path = parser.value(screenshotOption);
-        QTimer::singleShot(static_cast<int>(after * 1000.0), window.get(), [&window, path, &status] {
-            if (!window->saveScreenshot(path, false)) {
-                std::fprintf(stderr, "seastate-gui: %s\n", qPrintable(window->lastError()));
-                status = 1;
-            }
-            QApplication::quit();
-        });
+        QTimer::singleShot(
+            static_cast<int>(after * 1000.0), window.get(), [&window, path, &status] {
+                if (!window->saveScreenshot(path, false)) {
+                    std::fprintf(stderr, "seastate-gui: %s\n", qPrintable(window->lastError()));
+                    status = 1;
+                }
+                QApplication::quit();
+            });
     }
     const int result = QApplication::exec();
     return status != 0 ? status : result;

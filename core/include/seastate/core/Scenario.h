@@ -100,17 +100,14 @@ struct ViewpointSettings {
 enum class Compression { Zlib, Lz4, None };
 
 /// The point arrays an export may write (docs/export.md).
-inline const std::vector<std::string>& knownOutputArrays() {
-    static const std::vector<std::string> names{"Displacement", "Height",
-                                                "HorizontalDisplacement", "Jacobian",
-                                                "Normals", "RestPosition"};
-    return names;
+inline std::vector<std::string> knownOutputArrays() {
+    return {"Displacement", "Height", "HorizontalDisplacement", "Jacobian", "Normals",
+            "RestPosition"};
 }
 
 /// The point arrays an export writes unless told otherwise.
-inline const std::vector<std::string>& defaultOutputArrays() {
-    static const std::vector<std::string> names{"Displacement", "Height", "Jacobian", "Normals"};
-    return names;
+inline std::vector<std::string> defaultOutputArrays() {
+    return {"Displacement", "Height", "Jacobian", "Normals"};
 }
 
 struct OutputSettings {
