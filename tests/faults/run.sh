@@ -19,6 +19,7 @@ RANDOM=${SEASTATE_FAULT_SEED:-$$}
 
 cleanup() {
   for m in $(findmnt -rn -o TARGET | grep -F "$work" | sort -r); do umount "$m" 2>/dev/null; done
+  chattr -R -i "$work" 2>/dev/null
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -63,18 +64,25 @@ else
   survives full-fs-rlimit "$work/small/out" 1 $?
 fi
 
-# 2. The folder made read-only mid-run: a read-only bind mount over it (chmod does not stop root).
+# 2. The folder made read-only mid-run (chmod does not stop root).
 injected=$((injected + 1))
 out=$work/ro/out
 mkdir -p "$out"
 "$seastate" run --scenario "$scenario" --out "$out" --force > /dev/null 2> "$work/err" &
 pid=$!
 wait_frames "$out" $((3 + RANDOM % 6)) "$pid"
-mount --bind "$out" "$out" && mount -o remount,bind,ro "$out"
+# The immutable attribute stops root too (no entry can be created or renamed in the folder); where
+# the file system has none, a read-only bind mount over the folder.
+if chattr +i "$out" 2>/dev/null; then
+  how=immutable
+else
+  how=bind
+  mount --bind "$out" "$out" && mount -o remount,bind,ro "$out"
+fi
 wait "$pid"
 got=$?
-umount "$out"
-survives read-only "$out" 1 "$got"
+if [[ $how == immutable ]]; then chattr -i "$out"; else umount "$out"; fi
+survives "read-only ($how)" "$out" 1 "$got"
 
 # 3. Signals at random frames: SIGINT and SIGTERM stop cleanly (128 + signal), SIGKILL leaves what
 # the atomic renames left.
