@@ -13,20 +13,25 @@ option(SEASTATE_NATIVE "Optimise for the building machine (-march=native) instea
 option(SEASTATE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SEASTATE_BUILD_BENCHMARKS "Build the Google Benchmark targets (ctest label bench)" ON)
 option(SEASTATE_BUILD_GUI "Build the Qt GUI seastate-gui" ON)
+option(SEASTATE_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SeaStateTarget)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
-# VTK once for the whole tree, with every module any target uses: its imported targets (and the
-# X11, GLEW and Qt targets they link) are then visible in every subdirectory. Finding VTK again in
-# a sibling folder with fewer modules would re-import targets whose dependencies that folder lacks.
-find_package(VTK 9.1 REQUIRED COMPONENTS
-  ChartsCore CommonColor CommonCore CommonDataModel CommonExecutionModel CommonMisc
-  GUISupportQt IOCore IOImage IOXML IOXMLParser InteractionStyle RenderingAnnotation
-  RenderingContext2D RenderingContextOpenGL2 RenderingCore RenderingFreeType RenderingOpenGL2
-  RenderingUI)
+# VTK once for the whole tree, with every module any folder uses: its imported targets are then
+# visible everywhere. Otherwise each folder's find_package(VTK) re-imports all of VTK's targets but
+# finds the dependencies (X11, GLEW, Freetype, Qt5::OpenGL) of its own components only, and a
+# fresh configure fails at generation.
+set(SEASTATE_VTK_COMPONENTS CommonCore CommonDataModel CommonMisc CommonExecutionModel IOCore
+    IOXML IOXMLParser FiltersCore ChartsCore CommonColor IOImage InteractionStyle
+    RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 RenderingCore
+    RenderingFreeType RenderingOpenGL2 RenderingUI)
+if(SEASTATE_BUILD_GUI)
+  list(APPEND SEASTATE_VTK_COMPONENTS GUISupportQt)
+endif()
+find_package(VTK 9.1 REQUIRED COMPONENTS ${SEASTATE_VTK_COMPONENTS})
 
 add_subdirectory(core)
 add_subdirectory(vis)
@@ -35,4 +40,8 @@ add_subdirectory(app)
 if(SEASTATE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(SEASTATE_BUILD_FUZZERS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

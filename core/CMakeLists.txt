@@ -10,6 +10,7 @@ add_library(seastate_core
   src/EffectiveSpectrum.cpp
   src/Quadrature.cpp
   src/ReferenceEvaluator.cpp
+  src/ResourceEstimate.cpp
   src/Scenario.cpp
   src/SeaParams.cpp
   src/SeaStateTable.cpp

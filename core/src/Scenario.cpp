@@ -1,5 +1,6 @@
 // Checks of a scenario's values, the viewpoint path and the names of the scenario enums.
 #include <seastate/core/Angles.h>
+#include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
 
 #include <algorithm>
@@ -112,13 +113,23 @@ void Scenario::validate() const {
     const std::vector<std::string> known = knownOutputArrays();
     for (std::size_t i = 0; i < output.arrays.size(); ++i) {
         if (std::find(known.begin(), known.end(), output.arrays[i]) == known.end()) {
-            throw ScenarioValueError(indexed("output.arrays", i),
-                                     "one of Displacement, Height, Jacobian, Normals",
+            std::string names;
+            for (const std::string& name : known) {
+                names += (names.empty() ? "one of " : ", ") + name;
+            }
+            throw ScenarioValueError(indexed("output.arrays", i), names,
                                      "\"" + output.arrays[i] + "\"");
         }
     }
     requireRange("output.fps", output.fps, 1e-6, 1000.0, "a frame rate in (0, 1000] 1/s");
     requirePositiveFinite("output.duration", output.duration);
+    // Last: the estimate needs every value in range.
+    try {
+        checkResourceLimits(estimateResources(*this));
+    } catch (const ResourceLimitError& error) {
+        throw ScenarioValueError("grid", "a grid and component count within the resource caps",
+                                 std::string("a scenario that ") + error.what());
+    }
 }
 
 SeaParams Scenario::seaParams(double windSpeed, double direction) const {
