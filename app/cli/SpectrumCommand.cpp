@@ -4,6 +4,7 @@
 #include "TextOutput.h"
 #include "UsageError.h"
 
+#include <seastate/core/Diagnostics.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/Spectrum.h>
 
@@ -54,7 +55,7 @@ void run(const SpectrumOptions& o) {
                             {"wind_speed", params.windSpeed},
                             {"gravity", params.gravity},
                             {"w_peak", spectrum->peakFrequency()},
-                            {"hs_full", 4.0 * std::sqrt(spectrum->moment(0))},
+                            {"hs_full", core::significantHeight(spectrum->moment(0))},
                             {"class", seaClass.number},
                             {"band", bandJson(seaClass.band)},
                             {"w", w},

@@ -2,6 +2,7 @@
 #include "SimulationController.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/Spectrum.h>
@@ -303,8 +304,8 @@ SeaInfo SimulationController::info() const {
     info.frequencies = band.count;
     info.directions = sea.directions;
     info.components = d.componentCount;
-    info.hsFull = 4.0 * std::sqrt(spectrum->moment(0));
-    info.hsBand = 4.0 * std::sqrt(spectrum->bandVariance(band.wMin, band.wMax));
+    info.hsFull = core::significantHeight(spectrum->moment(0));
+    info.hsBand = core::significantHeight(spectrum->bandVariance(band.wMin, band.wMax));
     info.hsTarget = d.hsTarget;
     info.hsComponents = d.hs;
     const double peak = spectrum->peakFrequency();
