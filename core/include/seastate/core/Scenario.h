@@ -99,8 +99,8 @@ struct ViewpointSettings {
 
 /// The point arrays an export may write (docs/export.md).
 inline std::vector<std::string> knownOutputArrays() {
-    return {"Displacement", "Height", "HorizontalDisplacement", "Jacobian", "Normals",
-            "RestPosition"};
+    return {"Displacement", "Height",  "HorizontalDisplacement",
+            "Jacobian",     "Normals", "RestPosition"};
 }
 
 /// The point arrays an export writes unless told otherwise.

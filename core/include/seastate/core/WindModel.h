@@ -61,8 +61,8 @@ double windInputRate(double windSpeed, double w, double k);
 /// is removed once it reaches 0; each cell of u2's own grid (table band, eq. 7 directions) whose
 /// centre lies inside no kept component's cell (the part it represents) is created with a = 0 and
 /// a phase drawn from the seed, representing the directions of its cell that kept cells leave
-/// uncovered (so that no direction counts twice after a turn). A retarget never slows a component that keeps moving the
-/// same way: its rate becomes the larger of the old and the new. Rates:
+/// uncovered (so that no direction counts twice after a turn). A retarget never slows a component
+/// that keeps moving the same way: its rate becomes the larger of the old and the new. Rates:
 ///  - Paper (eqs. 8, 9, with magnitudes): kept and new components move at
 ///    max(|u2 - u1|, 1 m/s) da0, dying ones decay at da0 (1 m/s of wind change per unit).
 ///    The floor of 1 m/s gives a pure direction change (|u2 - u1| = 0) a finite duration.
