@@ -44,17 +44,21 @@ def check_pvd(folder, name):
         raise SystemExit(f"{name}: times do not increase: {times}")
     if name == "surface.pvd" and len(points) > 1:
         raise SystemExit(f"{name}: frames differ in point count: {sorted(points)}")
-    return len(times)
+    return times
 
 
 def main():
     folder = sys.argv[1]
     minimum = int(sys.argv[2]) if len(sys.argv) > 2 else 0
     vtk.vtkObject.GlobalWarningDisplayOff()
-    frames = check_pvd(folder, "surface.pvd")
-    components = check_pvd(folder, "components.pvd")
+    surface_times = check_pvd(folder, "surface.pvd")
+    component_times = check_pvd(folder, "components.pvd")
+    frames, components = len(surface_times), len(component_times)
     # The two indexes are renamed one after the other, so a kill between them leaves one frame
-    # more in one of them; both still list only complete files.
+    # more in one of them; both still list only complete files, of the same instants.
+    common = min(frames, components)
+    if surface_times[:common] != component_times[:common]:
+        raise SystemExit("surface.pvd and components.pvd list different times")
     if abs(components - frames) > 1:
         raise SystemExit(f"surface.pvd lists {frames} frames, components.pvd {components}")
     if frames < minimum:

@@ -121,10 +121,10 @@ struct ExportWriter::Impl {
     std::mutex mutex;
     std::condition_variable changed;
     std::deque<PendingFrame> pending;
-    bool syncing = false;
     bool stopping = false;
     std::exception_ptr syncError;
     std::optional<PendingFrame> failedFrame; // the first frame the syncer could not commit
+    std::optional<std::size_t> partlyListed; // a frame components.pvd names but surface.pvd not
     std::atomic<std::size_t> committed{0};
     std::atomic<std::uint64_t> indexBytes{0};
     double indexSeconds = 0.0; // syncer time, added to timings.index at finish
@@ -138,20 +138,31 @@ struct ExportWriter::Impl {
         return (fs::path(options.directory) / name).string();
     }
 
-    /// Lists `frames` in both .pvd files and rewrites them. Throws WriteError, leaving the
-    /// in-memory series as they were.
-    void commit(const std::vector<PendingFrame>& frames) {
-        for (const PendingFrame& frame : frames) {
-            componentSeries.add(frame.time, fs::path(frame.componentPath).filename().string());
-            surfaceSeries.add(frame.time, fs::path(frame.surfacePath).filename().string());
-        }
+    /// Lists one frame in both .pvd files and rewrites them, one after the other, so that a
+    /// crash leaves the two indexes at most one frame apart. Throws WriteError with the in-memory
+    /// series as they were. If components.pvd already names the frame when surface.pvd fails and
+    /// cannot be restored, the frame is recorded in `partlyListed` and its files must stay.
+    void commit(const PendingFrame& frame) {
+        componentSeries.add(frame.time, fs::path(frame.componentPath).filename().string());
+        surfaceSeries.add(frame.time, fs::path(frame.surfacePath).filename().string());
+        const auto forget = [&] {
+            componentSeries.removeLast();
+            surfaceSeries.removeLast();
+        };
         try {
             componentSeries.write(options.durable);
+        } catch (...) {
+            forget();
+            throw;
+        }
+        try {
             surfaceSeries.write(options.durable);
         } catch (...) {
-            for (std::size_t i = 0; i < frames.size(); ++i) {
-                componentSeries.removeLast();
-                surfaceSeries.removeLast();
+            forget();
+            try {
+                componentSeries.write(options.durable);
+            } catch (...) { // NOLINT(bugprone-empty-catch): the first error is the one reported
+                partlyListed = frame.index;
             }
             throw;
         }
@@ -159,6 +170,16 @@ struct ExportWriter::Impl {
         indexBytes = fileSize(surfaceSeries.path()) + fileSize(componentSeries.path());
     }
 
+    /// Removes the files of a frame that no .pvd file names.
+    void removeUnlisted(const PendingFrame& frame) {
+        if (partlyListed != frame.index) {
+            detail::removeQuietly(frame.surfacePath);
+            detail::removeQuietly(frame.componentPath);
+            frameBytes -= frame.bytes;
+        }
+    }
+
+    /// The syncer: fsyncs the oldest pending frame's files, lists it, and goes on to the next.
     void syncLoop() {
         std::unique_lock lock(mutex);
         for (;;) {
@@ -166,30 +187,25 @@ struct ExportWriter::Impl {
             if (pending.empty() || syncError) {
                 return;
             }
-            std::vector<PendingFrame> batch(pending.begin(), pending.end());
-            syncing = true;
+            const PendingFrame frame = pending.front();
             lock.unlock();
             const auto start = std::chrono::steady_clock::now();
             std::exception_ptr error;
             try {
-                for (const PendingFrame& frame : batch) {
-                    detail::syncFile(frame.surfacePath);
-                    detail::syncFile(frame.componentPath);
-                }
-                commit(batch);
+                detail::syncFile(frame.surfacePath);
+                detail::syncFile(frame.componentPath);
+                commit(frame);
             } catch (...) {
                 error = std::current_exception();
             }
             const double seconds = secondsSince(start);
             lock.lock();
             indexSeconds += seconds;
-            syncing = false;
             if (error) {
                 syncError = error;
-                failedFrame = batch.front();
+                failedFrame = frame;
             } else {
-                pending.erase(pending.begin(),
-                              pending.begin() + static_cast<std::ptrdiff_t>(batch.size()));
+                pending.pop_front();
             }
             changed.notify_all();
             if (error) {
@@ -218,9 +234,7 @@ struct ExportWriter::Impl {
             return;
         }
         for (const PendingFrame& frame : pending) {
-            detail::removeQuietly(frame.surfacePath);
-            detail::removeQuietly(frame.componentPath);
-            frameBytes -= frame.bytes;
+            removeUnlisted(frame);
         }
         spectrumTable->truncate(failedFrame->spectrumSizeBefore);
         componentTable->truncate(failedFrame->componentSizeBefore);
@@ -385,15 +399,13 @@ void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
             d.changed.notify_all();
         } else {
             start = std::chrono::steady_clock::now();
-            d.commit({frame});
+            d.commit(frame);
             d.timings.index += secondsSince(start);
         }
     } catch (...) {
-        detail::removeQuietly(frame.surfacePath);
-        detail::removeQuietly(frame.componentPath);
+        d.removeUnlisted(frame);
         d.spectrumTable->truncate(frame.spectrumSizeBefore);
         d.componentTable->truncate(frame.componentSizeBefore);
-        d.frameBytes -= frame.bytes;
         throw;
     }
     ++d.nextIndex;
