@@ -25,6 +25,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 add_library(seastate_vis
   src/AtomicFile.cpp
+  src/CachedLayerPass.cpp
   src/ChartOverlays.cpp
   src/Colormaps.cpp
   src/RenderUtils.cpp

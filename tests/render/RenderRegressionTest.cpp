@@ -6,6 +6,7 @@
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/core/ViewGrid.h>
+#include <seastate/vis/ChartOverlays.h>
 #include <seastate/vis/RenderUtils.h>
 #include <seastate/vis/SeaScene.h>
 #include <seastate/vis/SurfacePolyData.h>
@@ -156,6 +157,30 @@ TEST(Overlays, MatchBaseline) {
     RenderFixture fixture;
     fixture.showOverlays();
     compareWithBaseline(fixture.window(), "overlays-height-balance");
+}
+
+// The charts are drawn into the overlay layer's texture only when they change; the frames between
+// composite that texture and look the same.
+TEST(Overlays, AreDrawnOnlyWhenTheyChange) {
+    RenderFixture fixture;
+    vis::ChartOverlays& overlays = fixture.scene().overlays();
+    fixture.window()->Render();
+    EXPECT_EQ(overlays.chartRenders(), 0) << "hidden charts are not drawn";
+    fixture.showOverlays();
+    const auto first = vis::captureImage(fixture.window());
+    const int drawn = overlays.chartRenders();
+    EXPECT_GE(drawn, 1);
+    for (int frame = 0; frame < 3; ++frame) {
+        fixture.window()->Render();
+    }
+    const auto cached = vis::captureImage(fixture.window());
+    EXPECT_EQ(overlays.chartRenders(), drawn) << "unchanged charts were drawn again";
+    EXPECT_EQ(vis::compareImages(first, cached, 0).fractionDifferent, 0.0);
+    overlays.setHistory(vis::HsHistoryData{{0.0, 30.0}, {1.0, 2.0}, {2.0, 2.0}});
+    fixture.window()->Render();
+    EXPECT_EQ(overlays.chartRenders(), drawn + 1) << "a changed chart must be drawn again";
+    const auto changed = vis::captureImage(fixture.window());
+    EXPECT_GT(vis::compareImages(first, changed, kChannelThreshold).fractionDifferent, 0.0);
 }
 
 // Folding crests (J <= 0) in the foam colour.

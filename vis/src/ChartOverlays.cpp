@@ -1,4 +1,6 @@
 // The spectrum, amplitude and Hs charts of the 3D view, in a vtkContextActor on renderer layer 1.
+#include "CachedLayerPass.h"
+
 #include <seastate/vis/ChartOverlays.h>
 
 #include <vtkAxis.h>
@@ -8,6 +10,7 @@
 #include <vtkChartXY.h>
 #include <vtkContextActor.h>
 #include <vtkContextScene.h>
+#include <vtkDefaultPass.h>
 #include <vtkDoubleArray.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
@@ -23,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <utility>
 
 namespace seastate::vis {
 namespace {
@@ -123,6 +127,7 @@ ComponentState classifyComponent(double amplitude, double target, double toleran
 
 ChartOverlays::ChartOverlays()
     : m_renderer(vtkSmartPointer<vtkRenderer>::New()),
+      m_pass(vtkSmartPointer<detail::CachedLayerPass>::New()),
       m_actor(vtkSmartPointer<vtkContextActor>::New()),
       m_spectrumChart(vtkSmartPointer<vtkChartXY>::New()),
       m_amplitudeChart(vtkSmartPointer<vtkChartXY>::New()),
@@ -130,6 +135,8 @@ ChartOverlays::ChartOverlays()
     m_renderer->SetLayer(1);
     m_renderer->InteractiveOff();
     m_renderer->AddActor(m_actor);
+    m_pass->setDelegate(vtkSmartPointer<vtkDefaultPass>::New());
+    m_renderer->SetPass(m_pass);
     for (std::size_t i = 0; i < m_backdrops.size(); ++i) {
         m_backdrops[i] = vtkSmartPointer<vtkBlockItem>::New();
         m_backdrops[i]->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
@@ -159,6 +166,35 @@ vtkChartXY* ChartOverlays::amplitudeChart() const {
 }
 vtkChartXY* ChartOverlays::historyChart() const {
     return m_historyChart;
+}
+int ChartOverlays::chartRenders() const {
+    return m_pass->delegateRenders();
+}
+
+void ChartOverlays::chartsChanged() {
+    // Margins for the backdrops' outlines. The charts of the top row share one band across the
+    // whole view, as a title wider than its chart overhangs it. Regions must not overlap (an
+    // overlap would be composited twice).
+    constexpr float kMargin = 3.0F;
+    const auto band = [&](float x0, float y0, float x1, float y1) {
+        const auto x = static_cast<int>(std::floor(x0));
+        const auto y = static_cast<int>(std::floor(y0));
+        return std::array<int, 4>{x, y, static_cast<int>(std::ceil(x1)) - x,
+                                  static_cast<int>(std::ceil(y1)) - y};
+    };
+    std::vector<std::array<int, 4>> regions;
+    if (m_spectrumVisible || m_amplitudesVisible) {
+        const vtkRectf& top = m_rects[0];
+        regions.push_back(band(0.0F, top.GetY() - kMargin, m_viewWidth, m_viewHeight));
+    }
+    if (m_amplitudesVisible) {
+        const vtkRectf& strip = m_rects[2];
+        regions.push_back(band(strip.GetX() - kMargin, strip.GetY() - kMargin,
+                               strip.GetX() + strip.GetWidth() + kMargin,
+                               strip.GetY() + strip.GetHeight() + kMargin));
+    }
+    m_pass->setRegions(std::move(regions));
+    m_pass->invalidate();
 }
 
 void ChartOverlays::buildSpectrumChart() {
@@ -258,12 +294,17 @@ void ChartOverlays::layout(int width, int height) {
         const vtkRectf& r = rects[i];
         m_backdrops[i]->SetDimensions(r.GetX(), r.GetY(), r.GetWidth(), r.GetHeight());
     }
+    m_rects = rects;
+    m_viewWidth = w;
+    m_viewHeight = h;
+    chartsChanged();
 }
 
 void ChartOverlays::setSpectrumVisible(bool visible) {
     m_spectrumVisible = visible;
     m_spectrumChart->SetVisible(visible);
     m_backdrops[0]->SetVisible(visible);
+    chartsChanged();
 }
 
 void ChartOverlays::setAmplitudesVisible(bool visible) {
@@ -272,6 +313,7 @@ void ChartOverlays::setAmplitudesVisible(bool visible) {
     m_historyChart->SetVisible(visible);
     m_backdrops[1]->SetVisible(visible);
     m_backdrops[2]->SetVisible(visible);
+    chartsChanged();
 }
 
 void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
@@ -328,6 +370,7 @@ void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
                       data.hsTarget);
     }
     m_spectrumChart->SetTitle(title);
+    m_pass->invalidate();
 }
 
 void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
@@ -374,6 +417,7 @@ void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
     }
     fixRange(m_amplitudeChart->GetAxis(vtkAxis::BOTTOM), std::max(0.0, xMin), xMax);
     fixRange(m_amplitudeChart->GetAxis(vtkAxis::LEFT), 0.0, niceCeil(1.1 * aMax));
+    m_pass->invalidate();
 }
 
 std::vector<double> ChartOverlays::plottedAmplitudes() const {
@@ -403,6 +447,7 @@ void ChartOverlays::setHistory(const HsHistoryData& data) {
     const double t0 = n > 0 ? data.t.front() : 0.0;
     fixRange(m_historyChart->GetAxis(vtkAxis::BOTTOM), t0, std::max(t1, t0 + 1.0));
     fixRange(m_historyChart->GetAxis(vtkAxis::LEFT), 0.0, niceCeil(1.1 * yMax));
+    m_pass->invalidate();
 }
 
 } // namespace seastate::vis

@@ -1,8 +1,10 @@
 // The analysis charts drawn over the 3D sea (VTK charts in a second renderer layer): the spectrum,
 // every live component's amplitude against its target, and a strip chart of Hs. They take plain
-// data; computing it is the caller's job.
+// data; computing it is the caller's job. The layer is drawn into a texture only when the charts
+// change and composited from it in every other frame.
 #pragma once
 
+#include <vtkRect.h>
 #include <vtkSmartPointer.h>
 
 #include <array>
@@ -16,6 +18,10 @@ class vtkRenderer;
 class vtkTable;
 
 namespace seastate::vis {
+
+namespace detail {
+class CachedLayerPass;
+}
 
 /// What the spectrum chart shows. Curves share `w`; bars are one per distinct live frequency.
 struct SpectrumChartData {
@@ -98,19 +104,29 @@ public:
     vtkChartXY* amplitudeChart() const;
     vtkChartXY* historyChart() const;
 
+    /// How many times the charts have been drawn (into the layer's texture) so far.
+    int chartRenders() const;
+
 private:
     void buildSpectrumChart();
     void buildAmplitudeChart();
     void buildHistoryChart();
+    /// Tells the layer which rectangles to composite (those of the visible charts) and that the
+    /// charts must be drawn again.
+    void chartsChanged();
 
     vtkSmartPointer<vtkRenderer> m_renderer;
+    vtkSmartPointer<detail::CachedLayerPass> m_pass;
     vtkSmartPointer<vtkContextActor> m_actor;
     vtkSmartPointer<vtkChartXY> m_spectrumChart;
     vtkSmartPointer<vtkChartXY> m_amplitudeChart;
     vtkSmartPointer<vtkChartXY> m_historyChart;
     std::array<vtkSmartPointer<vtkBlockItem>, 3> m_backdrops; // behind the three charts
-    vtkSmartPointer<vtkTable> m_curves;                       // w, target, previous
-    vtkSmartPointer<vtkTable> m_bars;                         // binW, effective
+    std::array<vtkRectf, 3> m_rects;                          // of the three charts (pixels)
+    float m_viewWidth = 0.0F;                                 // of the last layout (pixels)
+    float m_viewHeight = 0.0F;
+    vtkSmartPointer<vtkTable> m_curves;    // w, target, previous
+    vtkSmartPointer<vtkTable> m_bars;      // binW, effective
     vtkSmartPointer<vtkTable> m_bandMarks; // x, y (two vertical lines drawn as one polyline)
     vtkSmartPointer<vtkTable> m_peakMark;  // x, y
     std::vector<vtkSmartPointer<vtkTable>> m_stateTables; // x, a per ComponentState
