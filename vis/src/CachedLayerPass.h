@@ -24,9 +24,6 @@ public:
     static CachedLayerPass* New();
     vtkTypeMacro(CachedLayerPass, vtkRenderPass)
 
-    CachedLayerPass(const CachedLayerPass&) = delete;
-    CachedLayerPass& operator=(const CachedLayerPass&) = delete;
-
     /// The pass that draws the layer's props (a vtkDefaultPass for 2D actors).
     void setDelegate(vtkRenderPass* delegate);
     /// The next Render draws the delegate again.
@@ -43,6 +40,8 @@ public:
 protected:
     CachedLayerPass();
     ~CachedLayerPass() override;
+    CachedLayerPass(const CachedLayerPass&) = delete;
+    CachedLayerPass& operator=(const CachedLayerPass&) = delete;
 
 private:
     void renderDelegate(const vtkRenderState* s, vtkOpenGLRenderWindow* window, int width,
