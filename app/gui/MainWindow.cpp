@@ -61,12 +61,13 @@ constexpr double kWindTurnStepDeg = 15.0; // deg per [ ] press
 class SeaInteractorStyle : public vtkInteractorStyleTrackballCamera {
 public:
     static SeaInteractorStyle* New();
-    vtkTypeMacro(SeaInteractorStyle, vtkInteractorStyleTrackballCamera) void OnChar() override {}
+    vtkTypeMacro(SeaInteractorStyle, vtkInteractorStyleTrackballCamera)
+    void OnChar() override {}
     void OnKeyPress() override {}
 };
 vtkStandardNewMacro(SeaInteractorStyle)
 
-    const char* kKeyboardHelp = R"(<table cellpadding="3">
+const char* kKeyboardHelp = R"(<table cellpadding="3">
 <tr><td><b>W</b> / <b>Up</b></td><td>move the viewpoint forward (the grid follows, snapped)</td></tr>
 <tr><td><b>S</b> / <b>Down</b></td><td>move the viewpoint back</td></tr>
 <tr><td><b>A</b> / <b>Left</b>, <b>D</b> / <b>Right</b></td><td>move the viewpoint left / right</td></tr>

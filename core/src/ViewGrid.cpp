@@ -1,8 +1,8 @@
 // Construction of the view grid: snapped level squares, their vertex blocks, the crack-free
 // triangulation of the rings and the anti-aliasing fade (docs/grid.md derives every formula).
-#include <seastate/core/ViewGrid.h>
-
 #include "Validate.h"
+
+#include <seastate/core/ViewGrid.h>
 
 #include <algorithm>
 #include <array>
