@@ -11,8 +11,9 @@ packages=(
   # The GUI (Qt 5 with VTK's Qt widget) and what renders it here: Debian's VTK uses GLX only, so
   # tests and headless runs need Xvfb; Mesa's llvmpipe (libgl1-mesa-dri) is the OpenGL driver.
   qtbase5-dev libvtk9-qt-dev xvfb xauth libgl1-mesa-dri
-  # Fuzzing (libFuzzer with clang) and the fault tests' mounts and immutable folders (util-linux, e2fsprogs).
-  clang libclang-rt-14-dev util-linux e2fsprogs
+  # Fuzzing (libFuzzer with clang), and the fault tests' mounts and immutable folders
+  # (util-linux, mount, e2fsprogs).
+  clang libclang-rt-14-dev util-linux mount e2fsprogs
 )
 
 missing=()
