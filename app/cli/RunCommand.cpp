@@ -313,6 +313,8 @@ void run(const RunOptions& o) {
         writer = std::make_unique<vis::ExportWriter>(exportOptions);
     } catch (const vis::DirectoryNotEmpty& error) {
         throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
+    } catch (const vis::NotAFolder& error) {
+        throw UsageError(error.what());
     }
 
     const auto start = std::chrono::steady_clock::now();

@@ -193,7 +193,7 @@ TEST(ExportWriter, CreatesMissingFoldersAndRejectsFiles) {
     { std::ofstream(dir.path() / "file") << "x"; }
     ExportOptions options;
     options.directory = (dir.path() / "file").string();
-    EXPECT_THROW(ExportWriter{options}, WriteError);
+    EXPECT_THROW(ExportWriter{options}, NotAFolder);
     options.directory = (dir.path() / "file" / "sub").string();
     EXPECT_THROW(ExportWriter{options}, WriteError);
 }

@@ -41,7 +41,7 @@ void prepareDirectory(const ExportOptions& options) {
     const fs::file_status status = fs::status(dir, error);
     if (fs::exists(status)) {
         if (!fs::is_directory(status)) {
-            throw WriteError("cannot write to " + options.directory + ": it is not a folder");
+            throw NotAFolder("cannot write to " + options.directory + ": it is not a folder");
         }
         std::vector<fs::path> files;
         bool other = false;

@@ -31,6 +31,12 @@ public:
     using std::invalid_argument::invalid_argument;
 };
 
+/// The output path names something that is not a folder (a file, say).
+class NotAFolder : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
 /// Wall-clock seconds spent per part of the export, summed over the frames written.
 struct ExportTimings {
     double surface = 0.0;    ///< surface .vtp (VTK serialisation, compression, write, sync)
@@ -62,7 +68,7 @@ private:
 class ExportWriter {
 public:
     /// Prepares the folder and writes empty series. Throws DirectoryNotEmpty (folder in use and no
-    /// force), WriteError (cannot create or write the folder).
+    /// force), NotAFolder, WriteError (cannot create or write the folder).
     explicit ExportWriter(const ExportOptions& options);
     /// Calls finish() if it was not called, ignoring errors.
     ~ExportWriter();
