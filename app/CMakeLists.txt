@@ -10,6 +10,16 @@ target_include_directories(seastate_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(seastate_scenario PUBLIC SeaState::core PRIVATE nlohmann_json::nlohmann_json)
 seastate_configure_target(seastate_scenario)
 
+# A scenario run frame by frame (the frame loop of `seastate run` and of the GUI's export, so both
+# write the same series).
+add_library(seastate_run STATIC
+  run/SeaRun.cpp
+)
+target_include_directories(seastate_run PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(seastate_run PUBLIC SeaState::core SeaState::vis)
+target_compile_definitions(seastate_run PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
+seastate_configure_target(seastate_run)
+
 # The command line's parsing, subcommands and dispatch (runCli), shared by seastate and the
 # argument fuzzer.
 add_library(seastate_cli STATIC
@@ -22,10 +32,10 @@ add_library(seastate_cli STATIC
   cli/SummaryCommand.cpp
   cli/TransitionCommand.cpp
   cli/RunCommand.cpp
-  cli/SeaRun.cpp
 )
 target_include_directories(seastate_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cli")
-target_link_libraries(seastate_cli PUBLIC SeaState::core SeaState::vis seastate_scenario CLI11::CLI11
+target_link_libraries(seastate_cli PUBLIC SeaState::core SeaState::vis seastate_scenario seastate_run
+                                          CLI11::CLI11
                                           nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(seastate_cli PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 seastate_configure_target(seastate_cli)

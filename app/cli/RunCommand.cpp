@@ -2,7 +2,7 @@
 // Evaluation of frame n+1 overlaps the writing of frame n; SIGINT/SIGTERM stop after the frames
 // in flight, leaving a valid series.
 #include "Commands.h"
-#include "SeaRun.h"
+#include "run/SeaRun.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 

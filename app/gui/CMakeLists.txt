@@ -10,13 +10,11 @@ add_library(seastate_gui STATIC
   InfoPanel.cpp
   MainWindow.cpp
   SimulationController.cpp
-  # The frame loop of `seastate run`, shared so that a GUI export equals the command line's.
-  ../cli/SeaRun.cpp
 )
 set_target_properties(seastate_gui PROPERTIES AUTOMOC ON)
 target_include_directories(seastate_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
                                                 "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(seastate_gui PUBLIC SeaState::vis seastate_scenario Qt5::Widgets
+target_link_libraries(seastate_gui PUBLIC SeaState::vis seastate_scenario seastate_run Qt5::Widgets
                                           ${VTK_LIBRARIES})
 target_compile_definitions(seastate_gui PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS seastate_gui MODULES ${VTK_LIBRARIES})

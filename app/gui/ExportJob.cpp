@@ -2,7 +2,7 @@
 // on the job's thread.
 #include "ExportJob.h"
 
-#include "cli/SeaRun.h"
+#include "run/SeaRun.h"
 
 #include <seastate/vis/ExportWriter.h>
 #include <seastate/vis/SurfacePolyData.h>

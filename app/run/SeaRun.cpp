@@ -1,5 +1,5 @@
 // Frame-by-frame wiring of the wind simulation, view grid and evaluator into export data.
-#include "SeaRun.h"
+#include "run/SeaRun.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/EffectiveSpectrum.h>
