@@ -23,6 +23,8 @@ class CachedLayerPass : public vtkRenderPass {
 public:
     static CachedLayerPass* New();
     vtkTypeMacro(CachedLayerPass, vtkRenderPass)
+    CachedLayerPass(const CachedLayerPass&) = delete;
+    CachedLayerPass& operator=(const CachedLayerPass&) = delete;
 
     /// The pass that draws the layer's props (a vtkDefaultPass for 2D actors).
     void setDelegate(vtkRenderPass* delegate);
@@ -40,8 +42,6 @@ public:
 protected:
     CachedLayerPass();
     ~CachedLayerPass() override;
-    CachedLayerPass(const CachedLayerPass&) = delete;
-    CachedLayerPass& operator=(const CachedLayerPass&) = delete;
 
 private:
     void renderDelegate(const vtkRenderState* s, vtkOpenGLRenderWindow* window, int width,

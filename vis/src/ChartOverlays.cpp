@@ -137,12 +137,12 @@ ChartOverlays::ChartOverlays()
     m_renderer->AddActor(m_actor);
     m_pass->setDelegate(vtkSmartPointer<vtkDefaultPass>::New());
     m_renderer->SetPass(m_pass);
-    for (std::size_t i = 0; i < m_backdrops.size(); ++i) {
-        m_backdrops[i] = vtkSmartPointer<vtkBlockItem>::New();
-        m_backdrops[i]->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
-        m_backdrops[i]->GetPen()->SetColorF(0.55, 0.6, 0.7, 1.0);
-        m_backdrops[i]->GetMouseOverBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
-        m_actor->GetScene()->AddItem(m_backdrops[i]);
+    for (auto& backdrop : m_backdrops) {
+        backdrop = vtkSmartPointer<vtkBlockItem>::New();
+        backdrop->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
+        backdrop->GetPen()->SetColorF(0.55, 0.6, 0.7, 1.0);
+        backdrop->GetMouseOverBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
+        m_actor->GetScene()->AddItem(backdrop);
     }
     m_actor->GetScene()->AddItem(m_spectrumChart);
     m_actor->GetScene()->AddItem(m_amplitudeChart);
