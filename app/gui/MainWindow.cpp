@@ -471,6 +471,9 @@ void MainWindow::frame() {
 BenchmarkResult MainWindow::benchmark(int frames, bool simulate) {
     m_timer.stop();
     BenchmarkResult result;
+    const vis::ChartOverlays& overlays = m_scene->overlays();
+    const int drawsBefore = overlays.chartRenders();
+    const double drawSecondsBefore = overlays.chartRenderSeconds();
     const auto begin = Clock::now();
     for (int i = 0; i < frames; ++i) {
         if (simulate) {
@@ -507,6 +510,11 @@ BenchmarkResult MainWindow::benchmark(int frames, bool simulate) {
     result.vtkUpdateMs /= n;
     result.renderMs /= n;
     result.fps = 1000.0 * n / totalMs;
+    result.chartDraws = overlays.chartRenders() - drawsBefore;
+    if (result.chartDraws > 0) {
+        result.chartDrawMs =
+            1000.0 * (overlays.chartRenderSeconds() - drawSecondsBefore) / result.chartDraws;
+    }
     m_clock.restart();
     m_timer.start();
     return result;

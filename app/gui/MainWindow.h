@@ -33,6 +33,8 @@ struct BenchmarkResult {
     double vtkUpdateMs = 0.0;  ///< poly data, colouring and chart data
     double renderMs = 0.0;     ///< rendering the window (to completion)
     double fps = 0.0;          ///< whole frames per second
+    int chartDraws = 0;        ///< times the charts were drawn into the overlay layer's texture
+    double chartDrawMs = 0.0;  ///< mean time of one such drawing (part of renderMs)
 };
 
 class MainWindow : public QMainWindow {

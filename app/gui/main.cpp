@@ -22,8 +22,12 @@ int usageError(const QString& message) {
 }
 
 void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) {
-    std::printf("%-28s simulation %6.3f ms  VTK update %6.3f ms  render %7.2f ms  %6.2f fps\n",
-                label, r.simulationMs, r.vtkUpdateMs, r.renderMs, r.fps);
+    std::printf("%-34s simulation %6.3f ms  VTK update %6.3f ms  render %7.2f ms  %6.2f fps", label,
+                r.simulationMs, r.vtkUpdateMs, r.renderMs, r.fps);
+    if (r.chartDraws > 0) {
+        std::printf("  (charts drawn %d times, %.1f ms each)", r.chartDraws, r.chartDrawMs);
+    }
+    std::printf("\n");
 }
 
 } // namespace
@@ -158,16 +162,23 @@ int main(int argc, char** argv) {
             w.setAmplitudeOverlay(true);
             const auto amplitudesOnly = w.benchmark(benchmarkFrames, false);
             w.setSpectrumOverlay(true);
+            // The worst case for the charts: a wind change, so every refresh has new amplitudes.
+            auto& controller = w.controller();
+            controller.setWind(controller.windSpeed() + 6.0, controller.windDirection());
+            const auto transition = w.benchmark(benchmarkFrames, true);
             printBenchmark("render only, no overlays:", renderOnly);
             printBenchmark("frames, overlays off:", plain);
             printBenchmark("frames, overlays on:", overlays);
             printBenchmark("render only, overlays on:", overlaysRenderOnly);
             printBenchmark("render only, spectrum chart:", spectrumOnly);
             printBenchmark("render only, amplitude charts:", amplitudesOnly);
+            printBenchmark("frames, overlays on, wind change:", transition);
             std::printf("simulation + VTK update per frame: %.3f ms (overlays on)\n",
                         overlays.simulationMs + overlays.vtkUpdateMs);
-            std::printf("overlays-on frame rate / render-only rate: %.1f %%\n",
-                        100.0 * overlays.fps / renderOnly.fps);
+            std::printf("overlays-on frame rate / render-only rate: %.1f %% (steady sea), %.1f %% "
+                        "(wind change)\n",
+                        100.0 * overlays.fps / renderOnly.fps,
+                        100.0 * transition.fps / renderOnly.fps);
             std::fflush(stdout);
             QApplication::quit();
         });

@@ -14,6 +14,7 @@
 #include <vtkTextureObject.h>
 #include <vtk_glew.h>
 
+#include <chrono>
 #include <string>
 #include <utility>
 
@@ -67,6 +68,10 @@ void CachedLayerPass::Render(const vtkRenderState* s) {
 
 void CachedLayerPass::renderDelegate(const vtkRenderState* s, vtkOpenGLRenderWindow* window,
                                      int width, int height) {
+    // The layers drawn before are rasterised first (a software rasteriser does so at the next
+    // framebuffer change anyway), so the time measured is the layer's own.
+    window->WaitForCompletion();
+    const auto start = std::chrono::steady_clock::now();
     vtkOpenGLState* state = window->GetState();
     if (m_texture->GetWidth() != static_cast<unsigned>(width) ||
         m_texture->GetHeight() != static_cast<unsigned>(height)) {
@@ -92,7 +97,10 @@ void CachedLayerPass::renderDelegate(const vtkRenderState* s, vtkOpenGLRenderWin
         NumberOfRenderedProps += m_delegate->GetNumberOfRenderedProps();
     }
     state->PopFramebufferBindings();
+    window->WaitForCompletion();
     ++m_delegateRenders;
+    m_delegateSeconds +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void CachedLayerPass::composite(vtkOpenGLRenderWindow* window, int x, int y, int width,

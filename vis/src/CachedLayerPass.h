@@ -33,8 +33,9 @@ public:
     /// Pixel rectangles {x, y, width, height} of the viewport, origin bottom left, outside which
     /// the layer is transparent. With none the layer draws nothing.
     void setRegions(std::vector<std::array<int, 4>> regions);
-    /// How many times the delegate has drawn the layer so far.
+    /// How many times the delegate has drawn the layer so far, and the wall-clock seconds it took.
     int delegateRenders() const { return m_delegateRenders; }
+    double delegateSeconds() const { return m_delegateSeconds; }
 
     void Render(const vtkRenderState* s) override;
     void ReleaseGraphicsResources(vtkWindow* window) override;
@@ -55,6 +56,7 @@ private:
     std::vector<std::array<int, 4>> m_regions;
     bool m_stale = true;
     int m_delegateRenders = 0;
+    double m_delegateSeconds = 0.0;
 };
 
 } // namespace seastate::vis::detail

@@ -170,6 +170,9 @@ vtkChartXY* ChartOverlays::historyChart() const {
 int ChartOverlays::chartRenders() const {
     return m_pass->delegateRenders();
 }
+double ChartOverlays::chartRenderSeconds() const {
+    return m_pass->delegateSeconds();
+}
 
 void ChartOverlays::chartsChanged() {
     // Margins for the backdrops' outlines. The charts of the top row share one band across the

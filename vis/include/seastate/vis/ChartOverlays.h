@@ -104,8 +104,10 @@ public:
     vtkChartXY* amplitudeChart() const;
     vtkChartXY* historyChart() const;
 
-    /// How many times the charts have been drawn (into the layer's texture) so far.
+    /// How many times the charts have been drawn (into the layer's texture) so far, and the
+    /// wall-clock seconds that took.
     int chartRenders() const;
+    double chartRenderSeconds() const;
 
 private:
     void buildSpectrumChart();
