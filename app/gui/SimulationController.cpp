@@ -1,6 +1,8 @@
 // The GUI's per-frame simulation: wind model, view grid, evaluator and surface poly data.
 #include "SimulationController.h"
 
+#include "run/SeaRun.h"
+
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
@@ -118,17 +120,7 @@ void SimulationController::updateSurface() {
                               m_surface->output());
     const double evaluated = msSince(begin);
     const auto update = Clock::now();
-    const core::WindModelDiagnostics d = m_model->diagnostics();
-    vis::FrameInfo info;
-    info.time = m_model->time();
-    info.windSpeed = d.windSpeed;
-    info.windDirectionDeg = core::radToDeg(d.direction);
-    info.seaStateClass = core::SeaStateTable::builtin().lookup(d.windSpeed).number;
-    info.hsNow = d.hs;
-    info.hsTarget = d.hsTarget;
-    info.seed = m_scenario.seed;
-    info.componentCount = d.componentCount;
-    m_surface->update(info);
+    m_surface->update(describeFrame(m_model->diagnostics(), m_model->time(), m_scenario.seed));
     m_timings.simulation += evaluated;
     m_timings.vtkUpdate = msSince(update);
 }

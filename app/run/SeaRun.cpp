@@ -34,6 +34,20 @@ core::ViewGridParams gridParams(const core::Scenario& scenario, double x, double
 
 } // namespace
 
+vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std::uint64_t seed) {
+    vis::FrameInfo info;
+    info.time = t;
+    info.windSpeed = d.windSpeed;
+    info.windDirectionDeg = core::radToDeg(d.direction);
+    info.seaStateClass = core::SeaStateTable::builtin().lookup(d.windSpeed).number;
+    info.hsNow = d.hs;
+    info.hsTarget = d.hsTarget;
+    info.seed = seed;
+    info.componentCount = d.componentCount;
+    info.version = SEASTATE_VERSION;
+    return info;
+}
+
 SeaRun::SeaRun(const core::Scenario& scenario, double fps)
     : m_scenario(scenario), m_fps(fps), m_gridWMax(highestBandFrequency(scenario)),
       m_simulation(scenario) {
@@ -71,17 +85,8 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
     m_evaluator.evaluateGrid(m_waves, *m_grid, t, surface.evaluatorFields(), surface.output());
 
     const core::WindModelDiagnostics d = model.diagnostics();
-    vis::FrameInfo& info = data.info;
-    info.time = t;
-    info.windSpeed = d.windSpeed;
-    info.windDirectionDeg = core::radToDeg(d.direction);
-    info.seaStateClass = core::SeaStateTable::builtin().lookup(d.windSpeed).number;
-    info.hsNow = d.hs;
-    info.hsTarget = d.hsTarget;
-    info.seed = m_scenario.seed;
-    info.componentCount = d.componentCount;
-    info.version = SEASTATE_VERSION;
-    surface.update(info);
+    data.info = describeFrame(d, t, m_scenario.seed);
+    surface.update(data.info);
 
     data.components.clear();
     for (const core::LiveComponent& c : model.components()) {

@@ -10,6 +10,7 @@
 #include <seastate/vis/FrameInfo.h>
 #include <seastate/vis/SurfacePolyData.h>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -23,6 +24,10 @@ struct FrameData {
     std::vector<vis::ComponentRow> components;
     std::vector<vis::SpectrumRow> spectrum;
 };
+
+/// The description of a frame at time t (s) of a sea in the state `d`, whose phases come from
+/// `seed`: the field data of its surface file.
+vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std::uint64_t seed);
 
 /// Steps a scenario's wind simulation to each frame time and evaluates the surface there. Frame i
 /// is at t = i / fps, reached with steps of at most 1 / fps (as `seastate transition --dt 1/fps`).
