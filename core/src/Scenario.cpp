@@ -1,4 +1,6 @@
 // Checks of a scenario's values, the viewpoint path and the names of the scenario enums.
+#include "Validate.h"
+
 #include <seastate/core/Angles.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
@@ -10,30 +12,23 @@
 namespace seastate::core {
 namespace {
 
-std::string show(double value) {
-    std::ostringstream out;
-    out.precision(17);
-    out << value;
-    return out.str();
-}
-
 /// Throws unless lo <= value <= hi and value is finite.
 void requireRange(const std::string& key, double value, double lo, double hi,
                   const std::string& expected) {
     if (!std::isfinite(value) || value < lo || value > hi) {
-        throw ScenarioValueError(key, expected, show(value));
+        throw ScenarioValueError(key, expected, detail::formatValue(value));
     }
 }
 
 void requirePositiveFinite(const std::string& key, double value) {
     if (!std::isfinite(value) || !(value > 0.0)) {
-        throw ScenarioValueError(key, "a finite number > 0", show(value));
+        throw ScenarioValueError(key, "a finite number > 0", detail::formatValue(value));
     }
 }
 
 void requireFinite(const std::string& key, double value) {
     if (!std::isfinite(value)) {
-        throw ScenarioValueError(key, "a finite number", show(value));
+        throw ScenarioValueError(key, "a finite number", detail::formatValue(value));
     }
 }
 
@@ -57,7 +52,7 @@ void Scenario::validate() const {
     }
     if (!(depth > 0.0)) {
         throw ScenarioValueError("depth", "a depth > 0 m (or no depth for deep water)",
-                                 show(depth));
+                                 detail::formatValue(depth));
     }
     if (wind.empty()) {
         throw ScenarioValueError("wind", "at least one wind point", "an empty schedule");
@@ -69,8 +64,8 @@ void Scenario::validate() const {
         if (i > 0 && !(p.time > wind[i - 1].time)) {
             throw ScenarioValueError(key + ".time",
                                      "a time greater than wind[" + std::to_string(i - 1) +
-                                         "].time (" + show(wind[i - 1].time) + " s)",
-                                     show(p.time));
+                                         "].time (" + detail::formatValue(wind[i - 1].time) + " s)",
+                                     detail::formatValue(p.time));
         }
         requireRange(key + ".speed", p.speed, 0.0, 100.0, "a wind speed in [0, 100] m/s");
         requireRange(key + ".direction", p.directionDeg, -1e6, 1e6,
@@ -81,7 +76,8 @@ void Scenario::validate() const {
         }
     }
     if (!(transition.rate > 0.0) || !std::isfinite(transition.rate)) {
-        throw ScenarioValueError("transition.rate", "a finite number > 0", show(transition.rate));
+        throw ScenarioValueError("transition.rate", "a finite number > 0",
+                                 detail::formatValue(transition.rate));
     }
     requireRange("transition.speedup", transition.speedup, 1e-12, 1e9, "a factor in (0, 1e9]");
     if (grid.cells < 8 || grid.cells > 4096 || grid.cells % 2 != 0) {
@@ -104,8 +100,8 @@ void Scenario::validate() const {
                                      "a finite time greater than " +
                                          (i == 0 ? std::string("0 s (the start)")
                                                  : indexed("viewpoint.path", i - 1) + ".time (" +
-                                                       show(previous) + " s)"),
-                                     show(k.time));
+                                                       detail::formatValue(previous) + " s)"),
+                                     detail::formatValue(k.time));
         }
         requireFinite(key + ".x", k.x);
         requireFinite(key + ".z", k.z);
