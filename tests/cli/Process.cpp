@@ -38,16 +38,22 @@ pid_t startSeastate(const std::vector<std::string>& arguments, const ProcessOpti
         const rlimit limit{options.fileSizeLimit, options.fileSizeLimit};
         ::setrlimit(RLIMIT_FSIZE, &limit);
     }
-    if (options.asNobody && ::geteuid() == 0) {
-        if (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0) {
-            ::_exit(126);
-        }
-    }
     std::vector<char*> raw;
     for (std::string& a : argv) {
         raw.push_back(a.data());
     }
     raw.push_back(nullptr);
+    if (options.asNobody && ::geteuid() == 0) {
+        // The build tree may lie where nobody cannot go (under /root, mode 700): the executable is
+        // opened while still root and run from that descriptor.
+        const int executable = ::open(raw[0], O_RDONLY | O_CLOEXEC);
+        if (executable < 0 || ::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 ||
+            ::setuid(65534) != 0) {
+            ::_exit(126);
+        }
+        ::fexecve(executable, raw.data(), environ);
+        ::_exit(127);
+    }
     ::execv(raw[0], raw.data());
     ::_exit(127);
 }
