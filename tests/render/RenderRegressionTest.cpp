@@ -176,9 +176,13 @@ TEST(Overlays, AreDrawnOnlyWhenTheyChange) {
     const auto cached = vis::captureImage(fixture.window());
     EXPECT_EQ(overlays.chartRenders(), drawn) << "unchanged charts were drawn again";
     EXPECT_EQ(vis::compareImages(first, cached, 0).fractionDifferent, 0.0);
+    fixture.showOverlays(); // the same data again
+    fixture.window()->Render();
+    EXPECT_EQ(overlays.chartRenders(), drawn) << "charts given the same data were drawn again";
     overlays.setHistory(vis::HsHistoryData{{0.0, 30.0}, {1.0, 2.0}, {2.0, 2.0}});
     fixture.window()->Render();
-    EXPECT_EQ(overlays.chartRenders(), drawn + 1) << "a changed chart must be drawn again";
+    EXPECT_EQ(overlays.chartRenders(), drawn + 1)
+        << "only the Hs strip's layer must be drawn again";
     const auto changed = vis::captureImage(fixture.window());
     EXPECT_GT(vis::compareImages(first, changed, kChannelThreshold).fractionDifferent, 0.0);
 }

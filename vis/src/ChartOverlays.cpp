@@ -1,4 +1,5 @@
-// The spectrum, amplitude and Hs charts of the 3D view, in a vtkContextActor on renderer layer 1.
+// The spectrum, amplitude and Hs charts of the 3D view, in vtkContextActors on renderer layers 1
+// and 2.
 #include "CachedLayerPass.h"
 
 #include <seastate/vis/ChartOverlays.h>
@@ -113,6 +114,18 @@ constexpr std::array<std::array<unsigned char, 3>, 4> kStateColours{{
 }};
 constexpr std::array<const char*, 4> kStateLabels{"steady", "growing", "approaching", "dying"};
 
+bool sameData(const SpectrumChartData& a, const SpectrumChartData& b) {
+    return a.w == b.w && a.target == b.target && a.previous == b.previous && a.binW == b.binW &&
+           a.effective == b.effective && a.barWidth == b.barWidth && a.bandMin == b.bandMin &&
+           a.bandMax == b.bandMax && a.peak == b.peak && a.hs == b.hs && a.hsTarget == b.hsTarget &&
+           a.tp == b.tp;
+}
+
+bool sameData(const AmplitudeChartData& a, const AmplitudeChartData& b) {
+    return a.w == b.w && a.relative == b.relative && a.dw == b.dw && a.amplitude == b.amplitude &&
+           a.target == b.target;
+}
+
 } // namespace
 
 ComponentState classifyComponent(double amplitude, double target, double tolerance) {
@@ -126,27 +139,32 @@ ComponentState classifyComponent(double amplitude, double target, double toleran
 }
 
 ChartOverlays::ChartOverlays()
-    : m_renderer(vtkSmartPointer<vtkRenderer>::New()),
-      m_pass(vtkSmartPointer<detail::CachedLayerPass>::New()),
-      m_actor(vtkSmartPointer<vtkContextActor>::New()),
-      m_spectrumChart(vtkSmartPointer<vtkChartXY>::New()),
+    : m_spectrumChart(vtkSmartPointer<vtkChartXY>::New()),
       m_amplitudeChart(vtkSmartPointer<vtkChartXY>::New()),
       m_historyChart(vtkSmartPointer<vtkChartXY>::New()) {
-    m_renderer->SetLayer(1);
-    m_renderer->InteractiveOff();
-    m_renderer->AddActor(m_actor);
-    m_pass->setDelegate(vtkSmartPointer<vtkDefaultPass>::New());
-    m_renderer->SetPass(m_pass);
-    for (auto& backdrop : m_backdrops) {
+    for (std::size_t l = 0; l < m_renderers.size(); ++l) {
+        m_renderers[l] = vtkSmartPointer<vtkRenderer>::New();
+        m_actors[l] = vtkSmartPointer<vtkContextActor>::New();
+        m_passes[l] = vtkSmartPointer<detail::CachedLayerPass>::New();
+        m_renderers[l]->SetLayer(static_cast<int>(l) + 1);
+        m_renderers[l]->InteractiveOff();
+        m_renderers[l]->AddActor(m_actors[l]);
+        m_passes[l]->setDelegate(vtkSmartPointer<vtkDefaultPass>::New());
+        m_renderers[l]->SetPass(m_passes[l]);
+    }
+    const std::array<std::size_t, 3> layerOf{kChartLayer, kChartLayer, kStripLayer};
+    const std::array<vtkChartXY*, 3> charts{m_spectrumChart, m_amplitudeChart, m_historyChart};
+    for (std::size_t i = 0; i < m_backdrops.size(); ++i) {
+        auto& backdrop = m_backdrops[i];
         backdrop = vtkSmartPointer<vtkBlockItem>::New();
         backdrop->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
         backdrop->GetPen()->SetColorF(0.55, 0.6, 0.7, 1.0);
         backdrop->GetMouseOverBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
-        m_actor->GetScene()->AddItem(backdrop);
+        m_actors[layerOf[i]]->GetScene()->AddItem(backdrop);
     }
-    m_actor->GetScene()->AddItem(m_spectrumChart);
-    m_actor->GetScene()->AddItem(m_amplitudeChart);
-    m_actor->GetScene()->AddItem(m_historyChart);
+    for (std::size_t i = 0; i < charts.size(); ++i) {
+        m_actors[layerOf[i]]->GetScene()->AddItem(charts[i]);
+    }
     buildSpectrumChart();
     buildAmplitudeChart();
     buildHistoryChart();
@@ -155,8 +173,8 @@ ChartOverlays::ChartOverlays()
 
 ChartOverlays::~ChartOverlays() = default;
 
-vtkRenderer* ChartOverlays::renderer() const {
-    return m_renderer;
+std::array<vtkRenderer*, 2> ChartOverlays::renderers() const {
+    return {m_renderers[0], m_renderers[1]};
 }
 vtkChartXY* ChartOverlays::spectrumChart() const {
     return m_spectrumChart;
@@ -168,16 +186,16 @@ vtkChartXY* ChartOverlays::historyChart() const {
     return m_historyChart;
 }
 int ChartOverlays::chartRenders() const {
-    return m_pass->delegateRenders();
+    return m_passes[0]->delegateRenders() + m_passes[1]->delegateRenders();
 }
 double ChartOverlays::chartRenderSeconds() const {
-    return m_pass->delegateSeconds();
+    return m_passes[0]->delegateSeconds() + m_passes[1]->delegateSeconds();
 }
 
 void ChartOverlays::chartsChanged() {
     // Margins for the backdrops' outlines. The charts of the top row share one band across the
-    // whole view, as a title wider than its chart overhangs it. Regions must not overlap (an
-    // overlap would be composited twice).
+    // whole view, as a title wider than its chart overhangs it. Regions of a layer must not
+    // overlap (an overlap would be composited twice).
     constexpr float kMargin = 3.0F;
     const auto band = [&](float x0, float y0, float x1, float y1) {
         const auto x = static_cast<int>(std::floor(x0));
@@ -185,19 +203,22 @@ void ChartOverlays::chartsChanged() {
         return std::array<int, 4>{x, y, static_cast<int>(std::ceil(x1)) - x,
                                   static_cast<int>(std::ceil(y1)) - y};
     };
-    std::vector<std::array<int, 4>> regions;
+    std::vector<std::array<int, 4>> top;
     if (m_spectrumVisible || m_amplitudesVisible) {
-        const vtkRectf& top = m_rects[0];
-        regions.push_back(band(0.0F, top.GetY() - kMargin, m_viewWidth, m_viewHeight));
+        top.push_back(band(0.0F, m_rects[0].GetY() - kMargin, m_viewWidth, m_viewHeight));
     }
+    std::vector<std::array<int, 4>> strip;
     if (m_amplitudesVisible) {
-        const vtkRectf& strip = m_rects[2];
-        regions.push_back(band(strip.GetX() - kMargin, strip.GetY() - kMargin,
-                               strip.GetX() + strip.GetWidth() + kMargin,
-                               strip.GetY() + strip.GetHeight() + kMargin));
+        const vtkRectf& r = m_rects[2];
+        strip.push_back(band(r.GetX() - kMargin, r.GetY() - kMargin,
+                             r.GetX() + r.GetWidth() + kMargin,
+                             r.GetY() + r.GetHeight() + kMargin));
     }
-    m_pass->setRegions(std::move(regions));
-    m_pass->invalidate();
+    m_passes[kChartLayer]->setRegions(std::move(top));
+    m_passes[kStripLayer]->setRegions(std::move(strip));
+    for (auto& pass : m_passes) {
+        pass->invalidate();
+    }
 }
 
 void ChartOverlays::buildSpectrumChart() {
@@ -304,6 +325,9 @@ void ChartOverlays::layout(int width, int height) {
 }
 
 void ChartOverlays::setSpectrumVisible(bool visible) {
+    if (visible == m_spectrumVisible) {
+        return;
+    }
     m_spectrumVisible = visible;
     m_spectrumChart->SetVisible(visible);
     m_backdrops[0]->SetVisible(visible);
@@ -311,6 +335,9 @@ void ChartOverlays::setSpectrumVisible(bool visible) {
 }
 
 void ChartOverlays::setAmplitudesVisible(bool visible) {
+    if (visible == m_amplitudesVisible) {
+        return;
+    }
     m_amplitudesVisible = visible;
     m_amplitudeChart->SetVisible(visible);
     m_historyChart->SetVisible(visible);
@@ -320,7 +347,11 @@ void ChartOverlays::setAmplitudesVisible(bool visible) {
 }
 
 void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
+    if (m_hasSpectrum && sameData(data, m_spectrum)) {
+        return;
+    }
     m_spectrum = data;
+    m_hasSpectrum = true;
     const auto samples = static_cast<vtkIdType>(data.w.size());
     setRows(m_curves, samples);
     double yMax = 0.0;
@@ -373,11 +404,15 @@ void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
                       data.hsTarget);
     }
     m_spectrumChart->SetTitle(title);
-    m_pass->invalidate();
+    m_passes[kChartLayer]->invalidate();
 }
 
 void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
+    if (m_hasAmplitudes && sameData(data, m_amplitudes)) {
+        return;
+    }
     m_amplitudes = data;
+    m_hasAmplitudes = true;
     const std::size_t n = data.w.size();
     std::array<vtkIdType, 4> counts{};
     m_plotOrder.assign(n, 0);
@@ -420,7 +455,7 @@ void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
     }
     fixRange(m_amplitudeChart->GetAxis(vtkAxis::BOTTOM), std::max(0.0, xMin), xMax);
     fixRange(m_amplitudeChart->GetAxis(vtkAxis::LEFT), 0.0, niceCeil(1.1 * aMax));
-    m_pass->invalidate();
+    m_passes[kChartLayer]->invalidate();
 }
 
 std::vector<double> ChartOverlays::plottedAmplitudes() const {
@@ -433,6 +468,12 @@ std::vector<double> ChartOverlays::plottedAmplitudes() const {
 }
 
 void ChartOverlays::setHistory(const HsHistoryData& data) {
+    if (m_hasHistory && data.t == m_historyData.t && data.hs == m_historyData.hs &&
+        data.hsTarget == m_historyData.hsTarget) {
+        return;
+    }
+    m_historyData = data;
+    m_hasHistory = true;
     const auto samples = static_cast<vtkIdType>(data.t.size());
     // A single sample is drawn as a flat segment (a line needs two points).
     const vtkIdType n = samples == 1 ? 2 : samples;
@@ -450,7 +491,7 @@ void ChartOverlays::setHistory(const HsHistoryData& data) {
     const double t0 = n > 0 ? data.t.front() : 0.0;
     fixRange(m_historyChart->GetAxis(vtkAxis::BOTTOM), t0, std::max(t1, t0 + 1.0));
     fixRange(m_historyChart->GetAxis(vtkAxis::LEFT), 0.0, niceCeil(1.1 * yMax));
-    m_pass->invalidate();
+    m_passes[kStripLayer]->invalidate();
 }
 
 } // namespace seastate::vis

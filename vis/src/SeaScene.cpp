@@ -112,9 +112,11 @@ SeaScene::SeaScene()
 SeaScene::~SeaScene() = default;
 
 void SeaScene::attach(vtkRenderWindow* window) {
-    window->SetNumberOfLayers(2);
+    window->SetNumberOfLayers(3);
     window->AddRenderer(m_renderer);
-    window->AddRenderer(m_overlays->renderer());
+    for (vtkRenderer* overlay : m_overlays->renderers()) {
+        window->AddRenderer(overlay);
+    }
 }
 
 void SeaScene::setSurface(vtkPolyData* surface) {

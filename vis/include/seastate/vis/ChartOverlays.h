@@ -1,7 +1,8 @@
 // The analysis charts drawn over the 3D sea (VTK charts in a second renderer layer): the spectrum,
 // every live component's amplitude against its target, and a strip chart of Hs. They take plain
-// data; computing it is the caller's job. The layer is drawn into a texture only when the charts
-// change and composited from it in every other frame.
+// data; computing it is the caller's job. Each of the two overlay layers (spectrum and amplitudes;
+// the Hs strip, which changes at every refresh) is drawn into a texture only when its charts change
+// and composited from it in every other frame.
 #pragma once
 
 #include <vtkRect.h>
@@ -76,8 +77,9 @@ public:
     ChartOverlays(const ChartOverlays&) = delete;
     ChartOverlays& operator=(const ChartOverlays&) = delete;
 
-    /// The renderer to add to the render window (its layer is 1; the window needs 2 layers).
-    vtkRenderer* renderer() const;
+    /// The renderers to add to the render window: layers 1 (spectrum and amplitude charts) and 2
+    /// (Hs strip chart); the window needs 3 layers.
+    std::array<vtkRenderer*, 2> renderers() const;
 
     /// Places the charts for a view of width x height pixels: spectrum top left, amplitudes top
     /// right, Hs strip below the amplitudes.
@@ -89,6 +91,7 @@ public:
     bool spectrumVisible() const { return m_spectrumVisible; }
     bool amplitudesVisible() const { return m_amplitudesVisible; }
 
+    /// Data equal to what is shown changes nothing (the charts are not drawn again).
     void setSpectrum(const SpectrumChartData& data);
     void setAmplitudes(const AmplitudeChartData& data);
     void setHistory(const HsHistoryData& data);
@@ -104,8 +107,8 @@ public:
     vtkChartXY* amplitudeChart() const;
     vtkChartXY* historyChart() const;
 
-    /// How many times the charts have been drawn (into the layer's texture) so far, and the
-    /// wall-clock seconds that took.
+    /// How many times the layers have been drawn (into their textures) so far, and the wall-clock
+    /// seconds that took.
     int chartRenders() const;
     double chartRenderSeconds() const;
 
@@ -113,13 +116,16 @@ private:
     void buildSpectrumChart();
     void buildAmplitudeChart();
     void buildHistoryChart();
-    /// Tells the layer which rectangles to composite (those of the visible charts) and that the
+    /// Tells the layers which rectangles to composite (those of the visible charts) and that their
     /// charts must be drawn again.
     void chartsChanged();
 
-    vtkSmartPointer<vtkRenderer> m_renderer;
-    vtkSmartPointer<detail::CachedLayerPass> m_pass;
-    vtkSmartPointer<vtkContextActor> m_actor;
+    // Layer 0 holds the spectrum and amplitude charts, layer 1 the Hs strip.
+    static constexpr std::size_t kChartLayer = 0;
+    static constexpr std::size_t kStripLayer = 1;
+    std::array<vtkSmartPointer<vtkRenderer>, 2> m_renderers;
+    std::array<vtkSmartPointer<detail::CachedLayerPass>, 2> m_passes;
+    std::array<vtkSmartPointer<vtkContextActor>, 2> m_actors;
     vtkSmartPointer<vtkChartXY> m_spectrumChart;
     vtkSmartPointer<vtkChartXY> m_amplitudeChart;
     vtkSmartPointer<vtkChartXY> m_historyChart;
@@ -138,6 +144,10 @@ private:
     std::vector<int> m_plotRow;
     SpectrumChartData m_spectrum;
     AmplitudeChartData m_amplitudes;
+    HsHistoryData m_historyData;
+    bool m_hasSpectrum = false; // m_spectrum, m_amplitudes and m_historyData hold data shown
+    bool m_hasAmplitudes = false;
+    bool m_hasHistory = false;
     bool m_spectrumVisible = true;
     bool m_amplitudesVisible = true;
 };

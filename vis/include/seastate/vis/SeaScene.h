@@ -39,8 +39,8 @@ public:
     SeaScene(const SeaScene&) = delete;
     SeaScene& operator=(const SeaScene&) = delete;
 
-    /// Adds the sea renderer (layer 0) and the overlay renderer (layer 1) to a window and sets it
-    /// to two layers. The window must outlive the scene's use of it.
+    /// Adds the sea renderer (layer 0) and the overlay renderers (layers 1 and 2) to a window and
+    /// sets it to three layers. The window must outlive the scene's use of it.
     void attach(vtkRenderWindow* window);
 
     /// The surface to draw: points already displaced, point arrays as SurfacePolyData writes them
