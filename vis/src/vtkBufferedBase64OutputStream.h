@@ -19,6 +19,8 @@ class vtkBufferedBase64OutputStream : public vtkOutputStream {
 public:
     static vtkBufferedBase64OutputStream* New();
     vtkTypeMacro(vtkBufferedBase64OutputStream, vtkOutputStream)
+    vtkBufferedBase64OutputStream(const vtkBufferedBase64OutputStream&) = delete;
+    void operator=(const vtkBufferedBase64OutputStream&) = delete;
 
     int StartWriting() override;
     int Write(void const* data, size_t length) override;
@@ -29,9 +31,6 @@ protected:
     ~vtkBufferedBase64OutputStream() override = default;
 
 private:
-    vtkBufferedBase64OutputStream(const vtkBufferedBase64OutputStream&) = delete;
-    void operator=(const vtkBufferedBase64OutputStream&) = delete;
-
     bool flush();
 
     std::array<unsigned char, 2> m_pending{}; // input bytes not yet a full triplet
@@ -46,16 +45,16 @@ class vtkStreamablePolyDataWriter : public vtkXMLPolyDataWriter {
 public:
     static vtkStreamablePolyDataWriter* New();
     vtkTypeMacro(vtkStreamablePolyDataWriter, vtkXMLPolyDataWriter)
+    vtkStreamablePolyDataWriter(const vtkStreamablePolyDataWriter&) = delete;
+    void operator=(const vtkStreamablePolyDataWriter&) = delete;
+
     using vtkXMLWriter::SetDataStream;
     /// Writes to `stream` instead of a file (VTK rewinds it to 0 and leaves it open); null to stop.
+    // NOLINTNEXTLINE(readability-identifier-naming): VTK's naming, like SetDataStream beside it
     void SetUserStream(ostream* stream) { this->Stream = stream; }
 
 protected:
     vtkStreamablePolyDataWriter() = default;
     ~vtkStreamablePolyDataWriter() override = default;
-
-private:
-    vtkStreamablePolyDataWriter(const vtkStreamablePolyDataWriter&) = delete;
-    void operator=(const vtkStreamablePolyDataWriter&) = delete;
 };
 // clang-format on
