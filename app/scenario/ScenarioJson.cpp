@@ -244,7 +244,7 @@ private:
         object(value, "spectrum");
         requireKeys(value, "spectrum", {"model", "fetch"});
         if (value.contains("model")) {
-            s.spectrum = named(value["model"], "spectrum.model", "\"pm\", \"jonswap\"",
+            s.spectrum = named(value["model"], "spectrum.model", R"("pm", "jonswap")",
                                core::parseSpectrumModel);
         }
         if (value.contains("fetch")) {
@@ -257,7 +257,7 @@ private:
         requireKeys(value, "spreading", {"model", "directions", "s"});
         if (value.contains("model")) {
             s.spreading.model =
-                named(value["model"], "spreading.model", "\"ittc\", \"paper-literal\", \"cos2s\"",
+                named(value["model"], "spreading.model", R"("ittc", "paper-literal", "cos2s")",
                       core::parseSpreadingModel);
         }
         if (value.contains("directions")) {
@@ -294,7 +294,7 @@ private:
                 point.directionDeg = number(p["direction"], join(path, "direction"));
             }
             if (p.contains("change")) {
-                point.change = named(p["change"], join(path, "change"), "\"step\", \"ramp\"",
+                point.change = named(p["change"], join(path, "change"), R"("step", "ramp")",
                                      core::parseWindChange);
             }
             s.wind.push_back(point);
@@ -306,8 +306,8 @@ private:
         requireKeys(value, "transition", {"mode", "rate", "speedup"});
         if (value.contains("mode")) {
             s.transition.mode =
-                named(value["mode"], "transition.mode",
-                      "\"paper\", \"synchronized\", \"relaxation\"", core::parseTransitionMode);
+                named(value["mode"], "transition.mode", R"("paper", "synchronized", "relaxation")",
+                      core::parseTransitionMode);
         }
         if (value.contains("rate")) {
             s.transition.rate = number(value["rate"], "transition.rate");
@@ -387,7 +387,7 @@ private:
         }
         if (value.contains("compression")) {
             s.output.compression = named(value["compression"], "output.compression",
-                                         "\"zlib\", \"lz4\", \"none\"", core::parseCompression);
+                                         R"("zlib", "lz4", "none")", core::parseCompression);
         }
     }
 

@@ -119,7 +119,7 @@ TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {
         {R"({"spreading": {"directions": 2.5}, )" + kWind + "}",
          "bad.json: spreading.directions: expected an integer, found the number 2.5"},
         {R"({"spectrum": {"model": "bretschneider"}, )" + kWind + "}",
-         "bad.json: spectrum.model: expected one of \"pm\", \"jonswap\""},
+         R"(bad.json: spectrum.model: expected one of "pm", "jonswap")"},
         {R"({"transition": {"mode": "paper", "rate": 0}, )" + kWind + "}",
          "bad.json: transition.rate: expected a finite number > 0, found 0"},
         {R"({"output": {"arrays": ["Height", 3]}, )" + kWind + "}",
