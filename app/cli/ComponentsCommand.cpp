@@ -138,8 +138,10 @@ void run(const ComponentsOptions& o, const CLI::App& command) {
         const int m = set.params.directions;
         for (std::size_t n = 0; n < set.components.size(); ++n) {
             const core::WaveComponent& c = set.components[n];
-            table.addRow({static_cast<double>(n / m + 1), static_cast<double>(n % m + 1), c.w,
-                          c.theta, c.k, c.amplitude, c.phase, c.dw, c.dtheta});
+            const std::size_t i = n / m + 1; // frequency bin, from 1
+            const std::size_t j = n % m + 1; // direction bin, from 1
+            table.addRow({static_cast<double>(i), static_cast<double>(j), c.w, c.theta, c.k,
+                          c.amplitude, c.phase, c.dw, c.dtheta});
         }
         if (format == Format::Table) {
             writeSeaSummary(out, set, d);
