@@ -111,7 +111,7 @@ FileStreamBuf::pos_type FileStreamBuf::seekoff(off_type offset, std::ios_base::s
     const auto here =
         static_cast<off_type>(m_position + static_cast<std::size_t>(pptr() - pbase()));
     if (dir == std::ios_base::cur && offset == 0) {
-        return pos_type(here); // tellp()
+        return {here}; // tellp()
     }
     flushBuffer();
     off_type target = offset;
@@ -121,10 +121,10 @@ FileStreamBuf::pos_type FileStreamBuf::seekoff(off_type offset, std::ios_base::s
         target += static_cast<off_type>(m_end);
     }
     if (target < 0) {
-        return pos_type(off_type(-1));
+        return {off_type(-1)};
     }
     m_position = static_cast<std::size_t>(target);
-    return pos_type(target);
+    return {target};
 }
 
 FileStreamBuf::pos_type FileStreamBuf::seekpos(pos_type position, std::ios_base::openmode which) {

@@ -179,7 +179,7 @@ void SurfacePolyData::setMesh(const std::vector<double>& restX, const std::vecto
         }
     }
     float* rest = d.rest->GetPointer(0);
-    float* points = static_cast<float*>(d.points->GetVoidPointer(0));
+    auto* points = static_cast<float*>(d.points->GetVoidPointer(0));
     for (std::size_t i = 0; i < n; ++i) {
         rest[3 * i] = static_cast<float>(restX[i]);
         rest[3 * i + 1] = 0.0F;
@@ -213,7 +213,7 @@ void SurfacePolyData::update(const FrameInfo& info) {
     Impl& d = *m_impl;
     const std::size_t n = m_vertexCount;
     const float* rest = d.rest->GetPointer(0);
-    float* points = static_cast<float*>(d.points->GetVoidPointer(0));
+    auto* points = static_cast<float*>(d.points->GetVoidPointer(0));
     float* displacement = d.displacement->GetPointer(0);
     float* horizontal = d.horizontal->GetPointer(0);
     for (std::size_t i = 0; i < n; ++i) {
