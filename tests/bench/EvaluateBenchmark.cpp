@@ -71,18 +71,19 @@ constexpr double kFlopsPerLoop = 12.0 * 16 * 2;
 constexpr double kFlopsPerLoop = 12.0 * 8 * 2;
 #endif
 
-std::map<int, double>& peakFlops() { // GFLOP/s per thread count, filled by BM_FmaPeak
+std::map<int, double>& peakFlops() { // GFLOP/s per thread count, filled by fmaPeak
     static std::map<int, double> peak;
     return peak;
 }
 
-void BM_FmaPeak(benchmark::State& state) {
+void fmaPeak(benchmark::State& state) {
     const int threads = static_cast<int>(state.range(0));
     constexpr long kLoops = 2'000'000;
     double best = 0.0;
     for (auto _ : state) {
         const auto start = Clock::now();
         std::vector<std::thread> pool;
+        pool.reserve(static_cast<std::size_t>(threads));
         std::vector<float> sink(threads);
         for (int i = 0; i < threads; ++i) {
             pool.emplace_back([&, i] { sink[i] = fmaLoop(kLoops, static_cast<float>(i)); });
@@ -98,7 +99,7 @@ void BM_FmaPeak(benchmark::State& state) {
     stored = std::max(stored, best);
     state.counters["GFLOPs"] = best;
 }
-BENCHMARK(BM_FmaPeak)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(fmaPeak)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
 // ---- scene -------------------------------------------------------------------------------
 
@@ -206,7 +207,7 @@ void report(benchmark::State& state, int threads, Timings& timings, double compo
 
 // ---- grid path ---------------------------------------------------------------------------
 
-void BM_Grid(benchmark::State& state) {
+void gridPath(benchmark::State& state) {
     const Scene& s = scene();
     const auto fields = static_cast<unsigned>(state.range(0));
     const int threads = static_cast<int>(state.range(1));
@@ -225,7 +226,7 @@ void BM_Grid(benchmark::State& state) {
     report(state, threads, timings, s.componentPoints, s.referenceFrameSeconds,
            s.componentPoints * 2.0 * fieldCount(fields));
 }
-BENCHMARK(BM_Grid)
+BENCHMARK(gridPath)
     ->ArgNames({"fields", "threads", "eigen"})
     ->Args({kDisplacement, 1, 0})
     ->Args({kDisplacement, 2, 0})
@@ -240,7 +241,7 @@ BENCHMARK(BM_Grid)
 
 // ---- point path --------------------------------------------------------------------------
 
-void BM_Points(benchmark::State& state) {
+void pointPath(benchmark::State& state) {
     const Scene& s = scene();
     const auto fields = static_cast<unsigned>(state.range(0));
     const int threads = static_cast<int>(state.range(1));
@@ -256,11 +257,11 @@ void BM_Points(benchmark::State& state) {
         t += 1.0 / 60.0;
         benchmark::DoNotOptimize(out.dy.data());
     }
-    const double n = static_cast<double>(s.px.size());
+    const auto n = static_cast<double>(s.px.size());
     report(state, threads, timings, n * static_cast<double>(s.set.components.size()),
            s.referencePointSeconds * n, 0.0);
 }
-BENCHMARK(BM_Points)
+BENCHMARK(pointPath)
     ->ArgNames({"fields", "threads"})
     ->Args({kDisplacement, 1})
     ->Args({kDisplacement, 2})
@@ -271,7 +272,7 @@ BENCHMARK(BM_Points)
 
 // ---- the reference itself ----------------------------------------------------------------
 
-void BM_ReferenceFrame(benchmark::State& state) {
+void referenceFrame(benchmark::State& state) {
     const Scene& s = scene();
     for (auto _ : state) {
         benchmark::DoNotOptimize(s.referenceFrameSeconds);
@@ -281,7 +282,7 @@ void BM_ReferenceFrame(benchmark::State& state) {
     state.counters["vertices"] = static_cast<double>(s.grid.vertexCount());
     state.counters["components"] = static_cast<double>(s.set.components.size());
 }
-BENCHMARK(BM_ReferenceFrame)->Iterations(1);
+BENCHMARK(referenceFrame)->Iterations(1);
 
 } // namespace
 

@@ -44,6 +44,7 @@ void exportFrames(benchmark::State& state) {
                               c.k * std::sin(c.theta), c.amplitude, c.amplitude});
     }
     std::vector<vis::SpectrumRow> spectrum;
+    spectrum.reserve(static_cast<std::size_t>(set.band.count));
     for (int i = 0; i < set.band.count; ++i) {
         spectrum.push_back({set.band.centre(i), 1.0, 1.0});
     }
