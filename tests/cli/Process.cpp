@@ -39,6 +39,7 @@ pid_t startSeastate(const std::vector<std::string>& arguments, const ProcessOpti
         ::setrlimit(RLIMIT_FSIZE, &limit);
     }
     std::vector<char*> raw;
+    raw.reserve(argv.size() + 1);
     for (std::string& a : argv) {
         raw.push_back(a.data());
     }

@@ -29,6 +29,7 @@
 #include <sys/stat.h>
 #include <thread>
 #include <unistd.h>
+#include <utility>
 
 namespace seastate {
 namespace {
@@ -52,7 +53,7 @@ constexpr int kFrames = 11;
 constexpr double kFps = 10.0;
 
 std::string writeScenario(const ScratchDir& dir, const std::string& text = kScenario) {
-    const std::string path = (dir.path() / "scenario.json").string();
+    std::string path = (dir.path() / "scenario.json").string();
     std::ofstream(path) << text;
     return path;
 }
@@ -71,7 +72,7 @@ int run(const std::vector<std::string>& arguments, std::string* err = nullptr,
         test::ProcessOptions options = {}) {
     std::string out;
     std::string error;
-    const int status = test::runSeastate(arguments, out, error, options);
+    const int status = test::runSeastate(arguments, out, error, std::move(options));
     if (err != nullptr) {
         *err = error;
     }
@@ -459,7 +460,7 @@ TEST_F(RunTest, AnUnwritableFolderIsAnErrorWithStatus1) {
 // 25 kB a frame and reaches 200 kB after a few frames, each frame file being smaller.
 TEST_F(RunTest, AFullDiskIsAnErrorWithStatus1AndAValidSeries) {
     test::ProcessOptions options;
-    options.fileSizeLimit = 200 * 1024;
+    options.fileSizeLimit = 200UL * 1024;
     std::string err;
     EXPECT_EQ(
         run({"run", "--scenario", scenarioPath, "--out", out, "--frames", "1000"}, &err, options),
@@ -478,7 +479,7 @@ TEST_F(RunTest, AFullDiskIsAnErrorWithStatus1AndAValidSeries) {
 // writer would crash here; SeaState writes VTK's output itself).
 TEST_F(RunTest, AFrameLargerThanTheSpaceLeftIsAnErrorWithStatus1) {
     test::ProcessOptions options;
-    options.fileSizeLimit = 16 * 1024;
+    options.fileSizeLimit = 16UL * 1024;
     std::string err;
     EXPECT_EQ(run({"run", "--scenario", scenarioPath, "--out", out, "--frames", "5", "--arrays",
                    "all", "--compression", "none"},

@@ -209,7 +209,7 @@ TEST(ExportWriter, AFullDiskLeavesAValidSeriesAndNoTemporaries) {
         std::signal(SIGXFSZ, SIG_IGN);
         // A frame file is about 10 kB; components.csv grows by about 400 bytes a frame and reaches
         // the limit after some 60 frames.
-        const rlimit limit{24 * 1024, 24 * 1024};
+        const rlimit limit{24UL * 1024, 24UL * 1024};
         ::setrlimit(RLIMIT_FSIZE, &limit);
         try {
             writeRun(dir.str(), 100000, Compression::None, mesh);
@@ -289,7 +289,7 @@ TEST(ExportWriter, AFailedIndexWriteKeepsTheLastIndexAndRemovesUnlistedFrames) {
     ASSERT_GE(child, 0);
     if (child == 0) {
         std::signal(SIGXFSZ, SIG_IGN);
-        const rlimit limit{10 * 1024, 10 * 1024};
+        const rlimit limit{10UL * 1024, 10UL * 1024};
         ::setrlimit(RLIMIT_FSIZE, &limit);
         try {
             writeRun(dir.str(), 100000, Compression::None, mesh, false, false);
