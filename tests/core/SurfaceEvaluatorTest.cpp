@@ -70,6 +70,7 @@ ComponentSet tenMetreSea() {
 // A grid's level spacings, finest first (m).
 std::vector<double> spacingsOf(const ViewGrid& grid) {
     std::vector<double> s;
+    s.reserve(static_cast<std::size_t>(grid.params().levels));
     for (int level = 0; level < grid.params().levels; ++level) {
         s.push_back(grid.levelSpacing(level));
     }

@@ -82,7 +82,7 @@ private slots:
                 ++keyPresses;
             } else if (draw == 2) {
                 const double speed = static_cast<double>(random() % 3001) / 100.0; // 0..30 m/s
-                const double direction = static_cast<double>(random() % 360);
+                const auto direction = static_cast<double>(random() % 360);
                 emit window.controls()->windSpeedEdited(speed);
                 emit window.controls()->windDirectionEdited(direction);
                 ++windChanges;
