@@ -2,9 +2,9 @@
 // Evaluation of frame n+1 overlaps the writing of frame n; SIGINT/SIGTERM stop after the frames
 // in flight, leaving a valid series.
 #include "Commands.h"
-#include "run/SeaRun.h"
 #include "TextOutput.h"
 #include "UsageError.h"
+#include "run/SeaRun.h"
 
 #include <seastate/vis/ExportWriter.h>
 #include <seastate/vis/SurfaceArrays.h>
