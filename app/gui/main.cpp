@@ -30,6 +30,53 @@ void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) 
     std::printf("\n");
 }
 
+/// --benchmark-frames: each rate with the overlays on is compared with rendering alone of the same
+/// scene, measured next to it (the scene's cost changes with the sea).
+void runBenchmark(seastate::app::MainWindow& w, int frames) {
+    std::printf("benchmark: %d frames each, %zu vertices, %d components, view %dx%d\n", frames,
+                w.controller().info().vertices, w.controller().info().components, w.view()->width(),
+                w.view()->height());
+    const auto showOverlays = [&w](bool spectrum, bool amplitudes) {
+        w.setSpectrumOverlay(spectrum);
+        w.setAmplitudeOverlay(amplitudes);
+    };
+    showOverlays(false, false);
+    w.benchmark(10, true); // warm-up: shaders, buffers
+    const auto plain = w.benchmark(frames, true);
+    const auto renderOnly = w.benchmark(frames, false);
+    showOverlays(true, true);
+    w.benchmark(10, true);
+    const auto overlays = w.benchmark(frames, true);
+    const auto overlaysRenderOnly = w.benchmark(frames, false);
+    showOverlays(true, false);
+    const auto spectrumOnly = w.benchmark(frames, false);
+    showOverlays(false, true);
+    const auto amplitudesOnly = w.benchmark(frames, false);
+    // The worst case for the charts: a wind change, so every refresh has new amplitudes.
+    showOverlays(true, true);
+    auto& controller = w.controller();
+    controller.setWind(controller.windSpeed() + 6.0, controller.windDirection());
+    const auto transition = w.benchmark(frames, true);
+    showOverlays(false, false);
+    const auto transitionRenderOnly = w.benchmark(frames, false);
+    showOverlays(true, true);
+
+    printBenchmark("frames, overlays off:", plain);
+    printBenchmark("render only, no overlays:", renderOnly);
+    printBenchmark("frames, overlays on:", overlays);
+    printBenchmark("render only, overlays on:", overlaysRenderOnly);
+    printBenchmark("render only, spectrum chart:", spectrumOnly);
+    printBenchmark("render only, amplitude charts:", amplitudesOnly);
+    printBenchmark("frames, overlays on, wind change:", transition);
+    printBenchmark("render only, after the change:", transitionRenderOnly);
+    std::printf("simulation + VTK update per frame: %.3f ms (overlays on)\n",
+                overlays.simulationMs + overlays.vtkUpdateMs);
+    std::printf("overlays-on frame rate / render-only rate: %.1f %% (steady sea), %.1f %% "
+                "(wind change)\n",
+                100.0 * overlays.fps / renderOnly.fps,
+                100.0 * transition.fps / transitionRenderOnly.fps);
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -142,43 +189,7 @@ int main(int argc, char** argv) {
     int status = 0;
     if (benchmarkFrames > 0) {
         QTimer::singleShot(500, window.get(), [&window, benchmarkFrames] {
-            auto& w = *window;
-            std::printf("benchmark: %d frames each, %zu vertices, %d components, view %dx%d\n",
-                        benchmarkFrames, w.controller().info().vertices,
-                        w.controller().info().components, w.view()->width(), w.view()->height());
-            w.setSpectrumOverlay(false);
-            w.setAmplitudeOverlay(false);
-            w.benchmark(10, true); // warm-up: shaders, buffers
-            const auto renderOnly = w.benchmark(benchmarkFrames, false);
-            const auto plain = w.benchmark(benchmarkFrames, true);
-            w.setSpectrumOverlay(true);
-            w.setAmplitudeOverlay(true);
-            w.benchmark(10, true);
-            const auto overlays = w.benchmark(benchmarkFrames, true);
-            const auto overlaysRenderOnly = w.benchmark(benchmarkFrames, false);
-            w.setAmplitudeOverlay(false);
-            const auto spectrumOnly = w.benchmark(benchmarkFrames, false);
-            w.setSpectrumOverlay(false);
-            w.setAmplitudeOverlay(true);
-            const auto amplitudesOnly = w.benchmark(benchmarkFrames, false);
-            w.setSpectrumOverlay(true);
-            // The worst case for the charts: a wind change, so every refresh has new amplitudes.
-            auto& controller = w.controller();
-            controller.setWind(controller.windSpeed() + 6.0, controller.windDirection());
-            const auto transition = w.benchmark(benchmarkFrames, true);
-            printBenchmark("render only, no overlays:", renderOnly);
-            printBenchmark("frames, overlays off:", plain);
-            printBenchmark("frames, overlays on:", overlays);
-            printBenchmark("render only, overlays on:", overlaysRenderOnly);
-            printBenchmark("render only, spectrum chart:", spectrumOnly);
-            printBenchmark("render only, amplitude charts:", amplitudesOnly);
-            printBenchmark("frames, overlays on, wind change:", transition);
-            std::printf("simulation + VTK update per frame: %.3f ms (overlays on)\n",
-                        overlays.simulationMs + overlays.vtkUpdateMs);
-            std::printf("overlays-on frame rate / render-only rate: %.1f %% (steady sea), %.1f %% "
-                        "(wind change)\n",
-                        100.0 * overlays.fps / renderOnly.fps,
-                        100.0 * transition.fps / renderOnly.fps);
+            runBenchmark(*window, benchmarkFrames);
             std::fflush(stdout);
             QApplication::quit();
         });
