@@ -39,6 +39,14 @@ core::FrequencyBand bandOf(const core::SeaParams& sea) {
     return sea.band ? *sea.band : core::SeaStateTable::builtin().lookup(sea.windSpeed).band;
 }
 
+/// Throws std::invalid_argument for a choppiness or thread count out of range.
+std::unique_ptr<core::SurfaceEvaluator> makeEvaluator(double choppiness, int threads) {
+    core::EvaluatorParams params;
+    params.choppiness = choppiness;
+    params.threads = threads;
+    return std::make_unique<core::SurfaceEvaluator>(params);
+}
+
 } // namespace
 
 SimulationController::SimulationController(const core::Scenario& scenario) {
@@ -53,10 +61,7 @@ void SimulationController::start(const core::Scenario& scenario) {
     auto model = std::make_unique<core::WindModel>(
         scenario.seaParams(first.speed, core::degToRad(first.directionDeg)), scenario.transition);
     auto schedule = std::make_unique<core::WindSchedule>(scenario.wind);
-    core::EvaluatorParams evaluatorParams;
-    evaluatorParams.choppiness = m_choppiness;
-    evaluatorParams.threads = m_threads;
-    auto evaluator = std::make_unique<core::SurfaceEvaluator>(evaluatorParams);
+    auto evaluator = makeEvaluator(m_choppiness, m_threads);
     auto surface = std::make_unique<vis::SurfacePolyData>(m_surfaceArrays);
     // Everything that can throw is built; from here on nothing does.
     m_scenario = scenario;
@@ -165,12 +170,7 @@ void SimulationController::setViewpoint(double x, double z) {
 
 void SimulationController::rebuildGrid() {
     const core::SeaParams sea = m_model->currentSea();
-    core::ViewGridParams params;
-    params.cellsPerLevel = m_scenario.grid.cells;
-    params.levels = m_scenario.grid.levels;
-    params.spacing = m_scenario.grid.spacing;
-    params.viewX = m_viewX;
-    params.viewZ = m_viewZ;
+    const core::ViewGridParams params = gridParams(m_scenario, m_viewX, m_viewZ);
     m_gridWMax = bandOf(sea).wMax;
     if (m_grid) {
         m_grid->rebuild(params, m_gridWMax, sea.gravity); // reuses the arrays' storage
@@ -181,10 +181,7 @@ void SimulationController::rebuildGrid() {
 }
 
 void SimulationController::setChoppiness(double lambda) {
-    core::EvaluatorParams params;
-    params.choppiness = lambda;
-    params.threads = m_threads;
-    m_evaluator = std::make_unique<core::SurfaceEvaluator>(params); // validates lambda
+    m_evaluator = makeEvaluator(lambda, m_threads); // validates lambda
     m_choppiness = lambda;
 }
 
@@ -200,10 +197,7 @@ void SimulationController::setSurfaceArrays(unsigned arrays) {
 }
 
 void SimulationController::setThreads(int threads) {
-    core::EvaluatorParams params;
-    params.choppiness = m_choppiness;
-    params.threads = threads;
-    m_evaluator = std::make_unique<core::SurfaceEvaluator>(params); // validates threads
+    m_evaluator = makeEvaluator(m_choppiness, threads); // validates threads
     m_threads = threads;
 }
 

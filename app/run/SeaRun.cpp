@@ -22,6 +22,8 @@ double highestBandFrequency(const core::Scenario& scenario) {
     return wMax;
 }
 
+} // namespace
+
 core::ViewGridParams gridParams(const core::Scenario& scenario, double x, double z) {
     core::ViewGridParams params;
     params.cellsPerLevel = scenario.grid.cells;
@@ -31,8 +33,6 @@ core::ViewGridParams gridParams(const core::Scenario& scenario, double x, double
     params.viewZ = z;
     return params;
 }
-
-} // namespace
 
 vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std::uint64_t seed) {
     vis::FrameInfo info;

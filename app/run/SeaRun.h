@@ -29,6 +29,9 @@ struct FrameData {
 /// `seed`: the field data of its surface file.
 vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std::uint64_t seed);
 
+/// The view grid of a scenario's grid settings, centred on the viewpoint (x, z) (m).
+core::ViewGridParams gridParams(const core::Scenario& scenario, double x, double z);
+
 /// Steps a scenario's wind simulation to each frame time and evaluates the surface there. Frame i
 /// is at t = i / fps, reached with steps of at most 1 / fps (as `seastate transition --dt 1/fps`).
 class SeaRun {

@@ -35,6 +35,7 @@ namespace seastate {
 namespace {
 
 namespace fs = std::filesystem;
+using vis::test::readVtp;
 using vis::test::ScratchDir;
 
 // A small grid, a wind change at 0.35 s with a fast rate, and a moving viewpoint: 11 frames in 1 s.
@@ -56,15 +57,6 @@ std::string writeScenario(const ScratchDir& dir, const std::string& text = kScen
     std::string path = (dir.path() / "scenario.json").string();
     std::ofstream(path) << text;
     return path;
-}
-
-vtkSmartPointer<vtkPolyData> readVtp(const fs::path& path) {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(path.string().c_str());
-    reader->Update();
-    EXPECT_EQ(reader->GetErrorCode(), 0UL) << path;
-    vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
-    return data;
 }
 
 /// Runs seastate; on an unexpected status prints what it said.

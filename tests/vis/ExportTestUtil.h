@@ -2,8 +2,11 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
 #include <vtkXMLDataElement.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUtilities.h>
 
 #include <algorithm>
@@ -42,6 +45,16 @@ public:
 private:
     std::filesystem::path m_path;
 };
+
+/// Reads a .vtp file with VTK's reader, expecting no error.
+inline vtkSmartPointer<vtkPolyData> readVtp(const std::filesystem::path& path) {
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(path.string().c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetErrorCode(), 0UL) << path;
+    vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
+    return data;
+}
 
 /// (timestep, file) of every DataSet of a .pvd; fails the test if the file is not a collection.
 inline std::vector<std::pair<double, std::string>> readPvd(const std::filesystem::path& path) {

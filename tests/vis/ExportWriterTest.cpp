@@ -23,6 +23,7 @@ namespace seastate::vis {
 namespace {
 
 namespace fs = std::filesystem;
+using test::readVtp;
 
 std::vector<ComponentRow> componentRows(double t) {
     std::vector<ComponentRow> rows;
@@ -66,15 +67,6 @@ void writeRun(const std::string& dir, int frames, Compression compression,
     }
     writer.finish();
     EXPECT_EQ(writer.frameCount(), static_cast<std::size_t>(frames));
-}
-
-vtkSmartPointer<vtkPolyData> readVtp(const fs::path& path) {
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(path.string().c_str());
-    reader->Update();
-    EXPECT_EQ(reader->GetErrorCode(), 0UL) << path;
-    vtkSmartPointer<vtkPolyData> data = reader->GetOutput();
-    return data;
 }
 
 class ExportWriterCompression : public ::testing::TestWithParam<Compression> {};
