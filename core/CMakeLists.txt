@@ -9,6 +9,7 @@ add_library(seastate_core
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
   src/Quadrature.cpp
+  src/Quoted.cpp
   src/ReferenceEvaluator.cpp
   src/ResourceEstimate.cpp
   src/Scenario.cpp

@@ -24,7 +24,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 )
 
 add_library(seastate_vis
-  src/AtomicFile.cpp
+  src/OutputFolder.cpp
   src/CachedLayerPass.cpp
   src/ChartOverlays.cpp
   src/Colormaps.cpp
@@ -38,6 +38,7 @@ add_library(seastate_vis
   src/PvdSeries.cpp
   src/SurfaceArrays.cpp
   src/SurfacePolyData.cpp
+  src/VtkMessages.cpp
   src/vtkBufferedBase64OutputStream.cpp
 )
 add_library(SeaState::vis ALIAS seastate_vis)

@@ -178,6 +178,41 @@ TEST(ExportWriter, RefusesANonEmptyFolderUnlessForced) {
     EXPECT_FALSE(fs::exists(dir.path() / frameFileName("components", 4)));
 }
 
+TEST(ExportWriter, ForceRemovesOnlyRegularSeriesFilesAndRefusesPlantedLinks) {
+    test::ScratchDir dir;
+    const test::Lattice mesh = test::makeLattice(3, 3, 1.0);
+    writeRun(dir.str(), 3, Compression::Lz4, mesh, true);
+    // Leftovers of a killed run: a frame nobody lists and a temporary of each kind.
+    for (const char* name :
+         {"surface_000007.vtp", "components_000007.vtp", "surface_000003.vtp.Ab3dE9.tmp",
+          "spectrum.csv.zZ09aa.tmp", "surface.pvd.tmp"}) {
+        std::ofstream(dir.path() / name) << "left over\n";
+    }
+    fs::create_directory(dir.path() / "surface_000009.vtp.tmp.d"); // not a series name
+    writeRun(dir.str(), 1, Compression::Lz4, mesh, true);
+    std::vector<std::string> left;
+    for (const auto& entry : fs::directory_iterator(dir.path())) {
+        left.push_back(entry.path().filename().string());
+    }
+    std::sort(left.begin(), left.end());
+    EXPECT_EQ(left, (std::vector<std::string>{
+                        "components.csv", "components.pvd", "components_000000.vtp", "spectrum.csv",
+                        "surface.pvd", "surface_000000.vtp", "surface_000009.vtp.tmp.d"}));
+
+    // A symlink with a series name is neither followed nor removed, with or without force.
+    const fs::path target = dir.path() / "surface_000009.vtp.tmp.d" / "precious";
+    std::ofstream(target) << "precious\n";
+    fs::create_symlink(target, dir.path() / "surface_000001.vtp");
+    ExportOptions options;
+    options.directory = dir.str();
+    options.force = true;
+    EXPECT_THROW(ExportWriter{options}, ForeignFile);
+    EXPECT_TRUE(fs::is_symlink(dir.path() / "surface_000001.vtp"));
+    EXPECT_EQ(test::readPvd(dir.path() / "surface.pvd").size(), 1U); // the series is untouched
+    std::ifstream in(target);
+    EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "precious\n");
+}
+
 TEST(ExportWriter, CreatesMissingFoldersAndRejectsFiles) {
     test::ScratchDir dir;
     writeRun((dir.path() / "a" / "b").string(), 1, Compression::None, test::makeLattice(2, 2, 1.0));

@@ -1,7 +1,7 @@
 // POSIX implementation of the growing CSV table.
 #include "CsvAppender.h"
 
-#include "AtomicFile.h"
+#include "OutputFolder.h"
 
 #include <seastate/vis/WriteError.h>
 
@@ -12,18 +12,15 @@
 
 namespace seastate::vis::detail {
 
-CsvAppender::CsvAppender(std::string path, const std::string& header) : m_path(std::move(path)) {
-    const std::string temporary = temporaryPath(m_path);
-    m_fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (m_fd < 0) {
-        throw WriteError(describeError("cannot create", temporary, errno));
-    }
+CsvAppender::CsvAppender(const OutputFolder& folder, std::string name, const std::string& header)
+    : m_folder(folder), m_name(std::move(name)) {
+    m_fd = m_folder.createTemporary(m_name, m_temporary);
     try {
         append(header + "\n");
     } catch (...) {
         ::close(m_fd);
         m_fd = -1;
-        removeQuietly(temporary);
+        m_folder.removeQuietly(m_temporary);
         throw;
     }
 }
@@ -39,23 +36,14 @@ CsvAppender::~CsvAppender() {
 
 void CsvAppender::append(const std::string& chunk) {
     if (m_fd < 0) {
-        throw WriteError("cannot write " + m_path + ": the table is already closed");
+        throw WriteError("cannot write " + m_folder.describe(m_name) +
+                         ": the table is already closed");
     }
-    const char* data = chunk.data();
-    std::size_t left = chunk.size();
-    while (left > 0) {
-        const ssize_t written = ::write(m_fd, data, left);
-        if (written < 0) {
-            if (errno == EINTR) {
-                continue;
-            }
-            const int error = errno;
-            // Cut a partial frame so the table stays a whole number of frames.
-            truncate(m_size);
-            throw WriteError(describeError("cannot write", m_path, error));
-        }
-        data += written;
-        left -= static_cast<std::size_t>(written);
+    const int error = writeAll(m_fd, chunk.data(), chunk.size());
+    if (error != 0) {
+        // Cut a partial frame so the table stays a whole number of frames.
+        truncate(m_size);
+        throw WriteError(describeError("cannot write", m_folder.describe(m_name), error));
     }
     m_size += chunk.size();
 }
@@ -71,7 +59,6 @@ void CsvAppender::close(bool durable) {
     if (m_fd < 0) {
         return;
     }
-    const std::string temporary = temporaryPath(m_path);
     int error = 0;
     if (durable && ::fsync(m_fd) != 0) {
         error = errno;
@@ -81,10 +68,10 @@ void CsvAppender::close(bool durable) {
     }
     m_fd = -1;
     if (error != 0) {
-        removeQuietly(temporary);
-        throw WriteError(describeError("cannot write", m_path, error));
+        m_folder.removeQuietly(m_temporary);
+        throw WriteError(describeError("cannot write", m_folder.describe(m_name), error));
     }
-    commitFile(temporary, m_path);
+    m_folder.rename(m_temporary, m_name);
 }
 
 } // namespace seastate::vis::detail

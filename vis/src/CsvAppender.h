@@ -6,12 +6,16 @@
 
 namespace seastate::vis::detail {
 
-/// Appends whole chunks (one frame's rows) to "<path>.tmp"; a failed append is cut back to the
-/// last complete chunk, so the table always ends with a complete frame. close() syncs and renames.
+class OutputFolder;
+
+/// Appends whole chunks (one frame's rows) to a temporary in the folder; a failed append is cut
+/// back to the last complete chunk, so the table always ends with a complete frame. close() syncs
+/// and renames it to `name`.
 class CsvAppender {
 public:
-    /// Creates the temporary and writes the header line. Throws WriteError.
-    CsvAppender(std::string path, const std::string& header);
+    /// Creates the temporary (OutputFolder::createTemporary) and writes the header line. Throws
+    /// WriteError. `folder` must outlive the table.
+    CsvAppender(const OutputFolder& folder, std::string name, const std::string& header);
     ~CsvAppender();
     CsvAppender(const CsvAppender&) = delete;
     CsvAppender& operator=(const CsvAppender&) = delete;
@@ -27,7 +31,9 @@ public:
     std::uint64_t size() const { return m_size; }
 
 private:
-    std::string m_path;
+    const OutputFolder& m_folder;
+    std::string m_name;
+    std::string m_temporary;
     int m_fd = -1;
     std::uint64_t m_size = 0;
 };

@@ -1,10 +1,11 @@
 // Writes the export folder frame by frame, keeping it a valid series after every step.
-#include "AtomicFile.h"
 #include "ComponentPoints.h"
 #include "CsvAppender.h"
+#include "OutputFolder.h"
 #include "PolyDataFile.h"
 #include "PvdSeries.h"
 
+#include <seastate/core/Quoted.h>
 #include <seastate/vis/ExportWriter.h>
 
 #include <atomic>
@@ -28,44 +29,50 @@ namespace {
 constexpr const char* kSpectrumHeader = "t,w,S_target,S_effective";
 constexpr const char* kComponentsHeader = "t,id,w,theta,kx,kz,amplitude,target";
 
-/// Files of a SeaState series (and their temporaries), the ones --force replaces.
+/// Files of a SeaState series and their temporaries (OutputFolder::createTemporary, and the
+/// plain ".tmp" names of older versions): the only files --force removes.
 bool isSeriesFile(const std::string& name) {
     static const std::regex pattern(
-        R"(((surface|components)(\.pvd|_[0-9]+\.vtp)|spectrum\.csv|components\.csv)(\.tmp)?)");
+        R"(((surface|components)(\.pvd|_[0-9]+\.vtp)|spectrum\.csv|components\.csv)(\.[A-Za-z0-9]{6})?(\.tmp)?)");
     return std::regex_match(name, pattern);
 }
 
-void prepareDirectory(const ExportOptions& options) {
-    const fs::path dir(options.directory);
+/// Creates the output folder when it is missing. Throws NotAFolder or WriteError.
+void createFolder(const std::string& directory) {
+    const fs::path dir(directory);
     std::error_code error;
     const fs::file_status status = fs::status(dir, error);
     if (fs::exists(status)) {
         if (!fs::is_directory(status)) {
-            throw NotAFolder("cannot write to " + options.directory + ": it is not a folder");
-        }
-        std::vector<fs::path> files;
-        bool other = false;
-        for (fs::directory_iterator it(dir, error), end; !error && it != end; it.increment(error)) {
-            if (isSeriesFile(it->path().filename().string())) {
-                files.push_back(it->path());
-            } else {
-                other = true;
-            }
-        }
-        if (error) {
-            throw WriteError("cannot read folder " + options.directory + ": " + error.message());
-        }
-        if ((other || !files.empty()) && !options.force) {
-            throw DirectoryNotEmpty("output folder " + options.directory + " is not empty");
-        }
-        for (const fs::path& file : files) {
-            if (!fs::remove(file, error) && error) {
-                throw WriteError("cannot remove " + file.string() + ": " + error.message());
-            }
+            throw NotAFolder("cannot write to " + core::quoted(directory) + ": it is not a folder");
         }
     } else if (!fs::create_directories(dir, error) && error) {
-        throw WriteError("cannot create folder " + options.directory + ": " + error.message());
+        throw WriteError("cannot create folder " + core::quoted(directory) + ": " +
+                         error.message());
     }
+}
+
+/// The series files of an earlier run in the folder, which --force replaces. Throws
+/// DirectoryNotEmpty when the folder holds anything and force is off, ForeignFile when an entry
+/// with a series name is not a regular file (SeaState never removes or follows one).
+std::vector<std::string> earlierSeries(const detail::OutputFolder& folder, bool force) {
+    std::vector<std::string> files;
+    bool other = false;
+    for (const std::string& name : folder.list()) {
+        if (!isSeriesFile(name)) {
+            other = true;
+        } else if (folder.kind(name) == detail::EntryKind::RegularFile) {
+            files.push_back(name);
+        } else if (folder.kind(name) != detail::EntryKind::Missing) {
+            throw ForeignFile(folder.describe(name) +
+                              " is not a regular file; SeaState replaces only its own files: "
+                              "move it away first");
+        }
+    }
+    if ((other || !files.empty()) && !force) {
+        throw DirectoryNotEmpty("output folder " + core::quoted(folder.path()) + " is not empty");
+    }
+    return files;
 }
 
 /// %.12g, the precision of SeaState's other CSV output.
@@ -73,12 +80,6 @@ void appendNumber(std::string& out, double value) {
     char buffer[32];
     const int length = std::snprintf(buffer, sizeof buffer, "%.12g", value);
     out.append(buffer, static_cast<std::size_t>(length));
-}
-
-std::uint64_t fileSize(const std::string& path) {
-    std::error_code error;
-    const auto size = fs::file_size(path, error);
-    return error ? 0 : static_cast<std::uint64_t>(size);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -97,13 +98,18 @@ std::string frameFileName(const std::string& series, std::size_t index) {
 struct PendingFrame {
     std::size_t index = 0;
     double time = 0.0;
-    std::string surfacePath, componentPath;
+    std::string surfaceName, componentName;
     std::uint64_t spectrumSizeBefore = 0, componentSizeBefore = 0; ///< table sizes before its rows
     std::uint64_t bytes = 0;                                       ///< size of its two files
 };
 
+/// Frames written but not yet listed, at most: commitFrame waits (back-pressure) rather than let
+/// the index trail the frames on disk by more, whatever the frame rate.
+constexpr std::size_t kMaxPendingFrames = 2;
+
 struct ExportWriter::Impl {
     ExportOptions options;
+    detail::OutputFolder folder;       // every file is made relative to it
     FrameFileWriter worker;            // for writeFrame
     detail::PvdSeries surfaceSeries;   // touched by the syncer only while it runs
     detail::PvdSeries componentSeries; // likewise
@@ -131,20 +137,16 @@ struct ExportWriter::Impl {
     std::thread syncer;
 
     explicit Impl(const ExportOptions& o)
-        : options(o), worker(o.compression, o.compressionLevel), surfaceSeries(path("surface.pvd")),
-          componentSeries(path("components.pvd")) {}
-
-    std::string path(const std::string& name) const {
-        return (fs::path(options.directory) / name).string();
-    }
+        : options(o), folder(o.directory), worker(o.compression, o.compressionLevel),
+          surfaceSeries(folder, "surface.pvd"), componentSeries(folder, "components.pvd") {}
 
     /// Lists one frame in both .pvd files and rewrites them, one after the other, so that a
     /// crash leaves the two indexes at most one frame apart. Throws WriteError with the in-memory
     /// series as they were. If components.pvd already names the frame when surface.pvd fails and
     /// cannot be restored, the frame is recorded in `partlyListed` and its files must stay.
     void commit(const PendingFrame& frame) {
-        componentSeries.add(frame.time, fs::path(frame.componentPath).filename().string());
-        surfaceSeries.add(frame.time, fs::path(frame.surfacePath).filename().string());
+        componentSeries.add(frame.time, frame.componentName);
+        surfaceSeries.add(frame.time, frame.surfaceName);
         const auto forget = [&] {
             componentSeries.removeLast();
             surfaceSeries.removeLast();
@@ -167,14 +169,14 @@ struct ExportWriter::Impl {
             throw;
         }
         committed = surfaceSeries.size();
-        indexBytes = fileSize(surfaceSeries.path()) + fileSize(componentSeries.path());
+        indexBytes = folder.size(surfaceSeries.name()) + folder.size(componentSeries.name());
     }
 
     /// Removes the files of a frame that no .pvd file names.
     void removeUnlisted(const PendingFrame& frame) {
         if (partlyListed != frame.index) {
-            detail::removeQuietly(frame.surfacePath);
-            detail::removeQuietly(frame.componentPath);
+            folder.removeQuietly(frame.surfaceName);
+            folder.removeQuietly(frame.componentName);
             frameBytes -= frame.bytes;
         }
     }
@@ -192,8 +194,8 @@ struct ExportWriter::Impl {
             const auto start = std::chrono::steady_clock::now();
             std::exception_ptr error;
             try {
-                detail::syncFile(frame.surfacePath);
-                detail::syncFile(frame.componentPath);
+                folder.sync(frame.surfaceName);
+                folder.sync(frame.componentName);
                 commit(frame);
             } catch (...) {
                 error = std::current_exception();
@@ -250,15 +252,32 @@ struct ExportWriter::Impl {
 };
 
 ExportWriter::ExportWriter(const ExportOptions& options) {
-    prepareDirectory(options);
-    m_impl = std::make_unique<Impl>(options);
+    createFolder(options.directory);
+    try {
+        m_impl = std::make_unique<Impl>(options);
+    } catch (const WriteError& error) {
+        if (fs::exists(options.directory) && !fs::is_directory(options.directory)) {
+            throw NotAFolder("cannot write to " + core::quoted(options.directory) +
+                             ": it is not a folder");
+        }
+        throw;
+    }
     Impl& d = *m_impl;
+    const std::vector<std::string> earlier = earlierSeries(d.folder, options.force);
+    // Empty indexes replace an earlier run's first, so the folder is a valid series at every
+    // moment: the earlier one, then an empty one, then the new one growing. Only then do the
+    // earlier run's files (now listed nowhere) go.
     d.surfaceSeries.write(options.durable);
     d.componentSeries.write(options.durable);
-    d.spectrumTable.emplace(d.path("spectrum.csv"), kSpectrumHeader);
-    d.componentTable.emplace(d.path("components.csv"), kComponentsHeader);
+    for (const std::string& name : earlier) {
+        if (name != d.surfaceSeries.name() && name != d.componentSeries.name()) {
+            d.folder.remove(name);
+        }
+    }
+    d.spectrumTable.emplace(d.folder, "spectrum.csv", kSpectrumHeader);
+    d.componentTable.emplace(d.folder, "components.csv", kComponentsHeader);
     if (options.durable) {
-        detail::syncDirectory(options.directory);
+        d.folder.syncEntries();
         d.syncer = std::thread([&d] { d.syncLoop(); });
     }
 }
@@ -294,26 +313,26 @@ void ExportWriter::writeFrameFiles(FrameFileWriter& worker, std::size_t index,
                                    const std::vector<ComponentRow>& components) const {
     const Impl& d = *m_impl;
     FrameFileWriter::Impl& w = *worker.m_impl;
-    const std::string surfacePath = d.path(frameFileName("surface", index));
-    const std::string componentPath = d.path(frameFileName("components", index));
+    const std::string surfaceName = frameFileName("surface", index);
+    const std::string componentName = frameFileName("components", index);
     // Durable output syncs in the syncer thread, so the files themselves are written unsynced.
     auto start = std::chrono::steady_clock::now();
-    w.surfaceFile.write(surface.polyData(), surfacePath, false);
+    w.surfaceFile.write(surface.polyData(), d.folder, surfaceName, false);
     w.surfaceSeconds += secondsSince(start);
     try {
         start = std::chrono::steady_clock::now();
         w.componentPoints.update(info.time, components);
-        w.componentFile.write(w.componentPoints.polyData(), componentPath, false);
+        w.componentFile.write(w.componentPoints.polyData(), d.folder, componentName, false);
         w.componentSeconds += secondsSince(start);
     } catch (...) {
-        detail::removeQuietly(surfacePath);
+        d.folder.removeQuietly(surfaceName);
         throw;
     }
 }
 
 void ExportWriter::discardFrameFiles(std::size_t index) const {
-    detail::removeQuietly(m_impl->path(frameFileName("surface", index)));
-    detail::removeQuietly(m_impl->path(frameFileName("components", index)));
+    m_impl->folder.removeQuietly(frameFileName("surface", index));
+    m_impl->folder.removeQuietly(frameFileName("components", index));
 }
 
 std::size_t ExportWriter::nextFrameIndex() const {
@@ -325,7 +344,8 @@ void ExportWriter::writeFrame(const FrameInfo& info, const SurfacePolyData& surf
                               const std::vector<SpectrumRow>& spectrum) {
     Impl& d = *m_impl;
     if (d.finished) {
-        throw WriteError("cannot write a frame to " + d.options.directory + ": export finished");
+        throw WriteError("cannot write a frame to " + core::quoted(d.options.directory) +
+                         ": export finished");
     }
     d.rethrowSyncError();
     writeFrameFiles(d.worker, d.nextIndex, info, surface, components);
@@ -339,17 +359,17 @@ void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
     PendingFrame frame;
     frame.index = index;
     frame.time = info.time;
-    frame.surfacePath = d.path(frameFileName("surface", frame.index));
-    frame.componentPath = d.path(frameFileName("components", frame.index));
+    frame.surfaceName = frameFileName("surface", frame.index);
+    frame.componentName = frameFileName("components", frame.index);
     try {
         if (d.finished) {
-            throw WriteError("cannot write a frame to " + d.options.directory +
+            throw WriteError("cannot write a frame to " + core::quoted(d.options.directory) +
                              ": export finished");
         }
         if (index != d.nextIndex) {
             throw WriteError("cannot write frame " + std::to_string(index) + " to " +
-                             d.options.directory + ": frame " + std::to_string(d.nextIndex) +
-                             " comes first");
+                             core::quoted(d.options.directory) + ": frame " +
+                             std::to_string(d.nextIndex) + " comes first");
         }
         d.rethrowSyncError();
     } catch (...) {
@@ -389,11 +409,13 @@ void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
         }
         d.timings.tables += secondsSince(start);
 
-        frame.bytes = fileSize(frame.surfacePath) + fileSize(frame.componentPath);
+        frame.bytes = d.folder.size(frame.surfaceName) + d.folder.size(frame.componentName);
         d.frameBytes += frame.bytes;
         if (d.options.durable) {
             {
-                std::lock_guard lock(d.mutex);
+                std::unique_lock lock(d.mutex);
+                d.changed.wait(lock,
+                               [&] { return d.pending.size() < kMaxPendingFrames || d.syncError; });
                 d.pending.push_back(frame);
             }
             d.changed.notify_all();
@@ -444,7 +466,7 @@ void ExportWriter::finish() {
         }
     }
     if (d.options.durable) {
-        detail::syncDirectory(d.options.directory);
+        d.folder.syncEntries();
     }
     if (failure) {
         throw *failure;

@@ -19,7 +19,7 @@ FileStreamBuf::~FileStreamBuf() {
     }
 }
 
-bool FileStreamBuf::open(const std::string& path) {
+void FileStreamBuf::open(int fd) {
     if (m_fd >= 0) {
         ::close(m_fd);
     }
@@ -27,12 +27,7 @@ bool FileStreamBuf::open(const std::string& path) {
     m_position = 0;
     m_end = 0;
     setp(m_buffer.data(), m_buffer.data() + m_buffer.size());
-    m_fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (m_fd < 0) {
-        m_error = errno;
-        return false;
-    }
-    return true;
+    m_fd = fd;
 }
 
 int FileStreamBuf::close(bool durable) {

@@ -18,8 +18,8 @@ public:
     FileStreamBuf(const FileStreamBuf&) = delete;
     FileStreamBuf& operator=(const FileStreamBuf&) = delete;
 
-    /// Creates (truncates) `path`. Returns false and sets error() when it cannot.
-    bool open(const std::string& path);
+    /// Writes to the new, empty file `fd` from now on, and closes it in close().
+    void open(int fd);
     /// Flushes, fsyncs when `durable`, closes. Returns the first error (errno), 0 on success.
     int close(bool durable);
     /// The first errno of a failed open or write, 0 if none.

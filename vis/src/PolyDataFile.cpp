@@ -1,7 +1,7 @@
 // vtkXMLPolyDataWriter set up for SeaState's export, with VTK errors turned into exceptions.
 #include "PolyDataFile.h"
 
-#include "AtomicFile.h"
+#include "OutputFolder.h"
 
 #include <seastate/vis/WriteError.h>
 
@@ -50,34 +50,42 @@ PolyDataFile::PolyDataFile(Compression compression, int level) {
     m_writer->AddObserver(vtkCommand::ErrorEvent, observer);
 }
 
-void PolyDataFile::write(vtkPolyData* data, const std::string& path, bool durable) {
+void PolyDataFile::write(vtkPolyData* data, const OutputFolder& folder, const std::string& name,
+                         bool durable) {
     // VTK writes into our stream buffer, which records write errors instead of failing the
     // stream: VTK 9.1's inline writer frees uninitialised pointers when its own stream fails
     // (DeletePositionArrays after an OutOfDiskSpaceError). The buffer also passes the base64
     // blocks to write() without copying them.
-    const std::string temporary = temporaryPath(path);
-    if (!m_file.open(temporary)) {
-        throw WriteError(describeError("cannot create", temporary, m_file.error()));
-    }
+    std::string temporary;
+    m_file.open(folder.createTemporary(name, temporary));
     std::ostream stream(&m_file);
     m_error.clear();
     m_writer->SetInputData(data);
     m_writer->SetUserStream(&stream);
-    const int ok = m_writer->Write();
+    int ok = 0;
+    try {
+        ok = m_writer->Write();
+    } catch (...) { // out of memory inside VTK: no temporary may stay behind
+        m_writer->SetUserStream(nullptr);
+        m_writer->SetInputData(nullptr);
+        (void)m_file.close(false);
+        folder.removeQuietly(temporary);
+        throw;
+    }
     m_writer->SetUserStream(nullptr);
     m_writer->SetInputData(nullptr);
     const int error = m_file.close(durable);
     if (ok != 1 || m_writer->GetErrorCode() != vtkErrorCode::NoError || error != 0) {
-        removeQuietly(temporary);
+        folder.removeQuietly(temporary);
         if (error != 0) {
-            throw WriteError(describeError("cannot write", path, error));
+            throw WriteError(describeError("cannot write", folder.describe(name), error));
         }
-        throw WriteError("cannot write " + path + ": " +
+        throw WriteError("cannot write " + folder.describe(name) + ": " +
                          (m_error.empty() ? vtkErrorCode::GetStringFromErrorCode(
                                                 static_cast<int>(m_writer->GetErrorCode()))
                                           : m_error));
     }
-    commitFile(temporary, path);
+    folder.rename(temporary, name);
 }
 
 } // namespace seastate::vis::detail

@@ -1,7 +1,7 @@
 // Builds and writes ParaView .pvd collections with VTK's XML data elements.
 #include "PvdSeries.h"
 
-#include "AtomicFile.h"
+#include "OutputFolder.h"
 
 #include <vtkIndent.h>
 #include <vtkXMLUtilities.h>
@@ -13,8 +13,8 @@
 
 namespace seastate::vis::detail {
 
-PvdSeries::PvdSeries(std::string path)
-    : m_path(std::move(path)), m_root(vtkSmartPointer<vtkXMLDataElement>::New()),
+PvdSeries::PvdSeries(const OutputFolder& folder, std::string name)
+    : m_folder(folder), m_name(std::move(name)), m_root(vtkSmartPointer<vtkXMLDataElement>::New()),
       m_collection(vtkSmartPointer<vtkXMLDataElement>::New()) {
     m_root->SetName("VTKFile");
     m_root->SetAttribute("type", "Collection");
@@ -66,7 +66,7 @@ std::string PvdSeries::text() const {
 }
 
 void PvdSeries::write(bool durable) const {
-    writeFileAtomically(m_path, text(), durable);
+    m_folder.writeAtomically(m_name, text(), durable);
 }
 
 } // namespace seastate::vis::detail

@@ -9,11 +9,14 @@
 
 namespace seastate::vis::detail {
 
+class OutputFolder;
+
 /// <VTKFile type="Collection"> with one <DataSet timestep="t" file="..."/> per frame, built with
 /// vtkXMLDataElement and flattened by vtkXMLUtilities.
 class PvdSeries {
 public:
-    explicit PvdSeries(std::string path);
+    /// The index `name` in `folder` (which must outlive it); nothing is written yet.
+    PvdSeries(const OutputFolder& folder, std::string name);
     /// Adds a frame in memory: time (s) and the data file's path relative to the .pvd.
     void add(double time, const std::string& file);
     /// Drops the last added frame (when writing it failed).
@@ -23,10 +26,11 @@ public:
     std::string text() const;
     /// Writes the file via a temporary and a rename. Throws WriteError; the old file then stays.
     void write(bool durable) const;
-    const std::string& path() const { return m_path; }
+    const std::string& name() const { return m_name; }
 
 private:
-    std::string m_path;
+    const OutputFolder& m_folder;
+    std::string m_name;
     vtkSmartPointer<vtkXMLDataElement> m_root;
     vtkSmartPointer<vtkXMLDataElement> m_collection;
 };

@@ -31,6 +31,13 @@ public:
     using std::invalid_argument::invalid_argument;
 };
 
+/// An entry of the output folder has a series file's name but is not a regular file (a symlink,
+/// a folder, a FIFO): SeaState neither follows nor removes it, with or without force.
+class ForeignFile : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
+
 /// The output path names something that is not a folder (a file, say).
 class NotAFolder : public std::invalid_argument {
 public:
@@ -61,14 +68,19 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
-/// Writes frames in order. Each file goes to "<name>.tmp" first and is renamed when complete; the
-/// .pvd files are rewritten atomically after each frame, so at any moment the folder is a valid
-/// series of the complete frames. The CSV tables grow under their temporary names and are renamed
-/// by finish() (or the destructor), cut back to the last complete frame after a write error.
+/// Writes frames in order. The folder is opened once and every file is created in it exclusively
+/// under a fresh temporary name ("<name>.<6 random letters>.tmp"), never following a link, and
+/// renamed when complete; the .pvd files are rewritten atomically after each frame, so at any
+/// moment the folder is a valid series of the complete frames. With durable output the .pvd files
+/// trail the frames on disk by at most two (writing blocks until the syncer catches up). The CSV
+/// tables grow under their temporary names and are renamed by finish() (or the destructor), cut
+/// back to the last complete frame after a write error.
 class ExportWriter {
 public:
-    /// Prepares the folder and writes empty series. Throws DirectoryNotEmpty (folder in use and no
-    /// force), NotAFolder, WriteError (cannot create or write the folder).
+    /// Prepares the folder and writes empty series. With force, an earlier run's files are removed
+    /// only after the empty indexes have replaced its own, and only regular files with series
+    /// names. Throws DirectoryNotEmpty (folder in use and no force), ForeignFile, NotAFolder,
+    /// WriteError (cannot create or write the folder).
     explicit ExportWriter(const ExportOptions& options);
     /// Calls finish() if it was not called, ignoring errors.
     ~ExportWriter();
