@@ -22,6 +22,15 @@ std::string describe(const ResourceEstimate& e) {
 
 } // namespace
 
+int arrayValuesPerPoint(const std::vector<std::string>& arrays) {
+    int values = 0;
+    for (const std::string& name : arrays) {
+        const bool vector = name == "Displacement" || name == "Normals" || name == "RestPosition";
+        values += vector ? 3 : 1;
+    }
+    return values;
+}
+
 ResourceEstimate estimateResources(const Scenario& scenario) {
     ResourceEstimate e;
     const double m = scenario.grid.cells;
@@ -46,7 +55,9 @@ ResourceEstimate estimateResources(const Scenario& scenario) {
     e.components = frequencies * scenario.directions * (turns ? 2.0 : 1.0);
 
     e.pointEvaluations = e.gridPoints * e.components;
-    e.bytes = kBaseBytes + e.gridPoints * kBytesPerGridPoint +
+    const double perPoint =
+        kBytesPerGridPoint + kBytesPerArrayValue * arrayValuesPerPoint(scenario.output.arrays);
+    e.bytes = kBaseBytes + e.gridPoints * perPoint +
               e.components * (m + 1.0) * levels * kBytesPerComponentRow;
     return e;
 }

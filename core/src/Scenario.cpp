@@ -2,6 +2,7 @@
 #include "Validate.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
 
@@ -25,12 +26,6 @@ void requirePositiveFinite(const std::string& key, double value) {
     }
 }
 
-void requireFinite(const std::string& key, double value) {
-    if (!std::isfinite(value)) {
-        throw ScenarioValueError(key, "a finite number", detail::formatValue(value));
-    }
-}
-
 std::string indexed(const std::string& key, std::size_t i) {
     return key + "[" + std::to_string(i) + "]";
 }
@@ -49,9 +44,9 @@ void Scenario::validate() const {
     if (spreading.model == SpreadingModel::Cos2s) {
         requireRange("spreading.s", spreading.s, 1e-9, 1000.0, "a number in (0, 1000]");
     }
-    if (!(depth > 0.0)) {
-        throw ScenarioValueError("depth", "a depth > 0 m (or no depth for deep water)",
-                                 detail::formatValue(depth));
+    if (depth != kDeepWater) {
+        requireRange("depth", depth, limits::kMinDepth, limits::kMaxDepth,
+                     "a depth in [0.01, 1e5] m (or no depth for deep water)");
     }
     if (wind.empty()) {
         throw ScenarioValueError("wind", "at least one wind point", "an empty schedule");
@@ -87,9 +82,15 @@ void Scenario::validate() const {
         throw ScenarioValueError("grid.levels", "an integer in [1, 16]",
                                  std::to_string(grid.levels));
     }
-    requireRange("grid.spacing", grid.spacing, 0.0, 1e6, "a spacing in [0, 1e6] m (0 = automatic)");
-    requireFinite("viewpoint.start[0]", viewpoint.startX);
-    requireFinite("viewpoint.start[1]", viewpoint.startZ);
+    if (grid.spacing != 0.0) {
+        requireRange("grid.spacing", grid.spacing, limits::kMinGridSpacing, limits::kMaxGridSpacing,
+                     "0 (automatic) or a spacing in [1e-3, 1e4] m");
+    }
+    // The path is linear between its keys, so keys in range keep the whole path in range.
+    const std::string viewRange = "a coordinate in [-1e9, 1e9] m";
+    const double maxView = limits::kMaxViewpoint;
+    requireRange("viewpoint.start[0]", viewpoint.startX, -maxView, maxView, viewRange);
+    requireRange("viewpoint.start[1]", viewpoint.startZ, -maxView, maxView, viewRange);
     for (std::size_t i = 0; i < viewpoint.path.size(); ++i) {
         const ViewpointKey& k = viewpoint.path[i];
         const std::string key = indexed("viewpoint.path", i);
@@ -102,8 +103,8 @@ void Scenario::validate() const {
                                                        detail::formatValue(previous) + " s)"),
                                      detail::formatValue(k.time));
         }
-        requireFinite(key + ".x", k.x);
-        requireFinite(key + ".z", k.z);
+        requireRange(key + ".x", k.x, -maxView, maxView, viewRange);
+        requireRange(key + ".z", k.z, -maxView, maxView, viewRange);
     }
     const std::vector<std::string> known = knownOutputArrays();
     for (std::size_t i = 0; i < output.arrays.size(); ++i) {

@@ -1,6 +1,7 @@
 // Validation of steady sea parameters.
 #include "Validate.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/core/SeaParams.h>
 
 #include <stdexcept>
@@ -12,8 +13,9 @@ void SeaParams::validate() const {
     detail::requireInRange("wind speed (m/s)", windSpeed, 0.0, 100.0, "in [0, 100]");
     detail::requireFinite("wind direction (rad)", direction);
     detail::requireInRange("gravity (m/s^2)", gravity, 1e-6, 100.0, "in (0, 100]");
-    if (!(depth > 0.0)) {
-        detail::fail("depth (m)", "> 0 (or infinite for deep water)", depth);
+    if (depth != kDeepWater) {
+        detail::requireInRange("depth (m)", depth, limits::kMinDepth, limits::kMaxDepth,
+                               "in [0.01, 1e5] (or infinite for deep water)");
     }
     if (directions < 1 || directions > 1024) {
         throw std::invalid_argument("directions must be in [1, 1024] (got " +

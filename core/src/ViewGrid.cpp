@@ -2,6 +2,7 @@
 // triangulation of the rings and the anti-aliasing fade (docs/grid.md derives every formula).
 #include "Validate.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/core/ViewGrid.h>
 
 #include <algorithm>
@@ -13,8 +14,8 @@ namespace seastate::core {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kMaxView = 1e9; // (m); keeps lattice indices far inside double's exact integers
-constexpr double kMaxVertices = 33554432.0; // 2^25: about 0.7 GB of vertex and index arrays
+constexpr double kMaxView = limits::kMaxViewpoint; // (m)
+constexpr double kMaxVertices = 33554432.0;        // 2^25: about 0.7 GB of vertex and index arrays
 
 // Lower corner, in units of the level's spacing s, of the M-cell square centred on the viewpoint
 // coordinate v (m) and snapped to a multiple of 2 s: 2 round((v / s - M/2) / 2). The viewpoint
@@ -127,8 +128,8 @@ void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity
                      vertices);
     }
     if (params.spacing != 0.0) {
-        detail::requireInRange("spacing (m)", params.spacing, 1e-3, 1e4,
-                               "0 (automatic) or in [1e-3, 1e4]");
+        detail::requireInRange("spacing (m)", params.spacing, limits::kMinGridSpacing,
+                               limits::kMaxGridSpacing, "0 (automatic) or in [1e-3, 1e4]");
     }
     detail::requireInRange("viewX (m)", params.viewX, -kMaxView, kMaxView, "in [-1e9, 1e9]");
     detail::requireInRange("viewZ (m)", params.viewZ, -kMaxView, kMaxView, "in [-1e9, 1e9]");

@@ -17,7 +17,8 @@ failures=()
 # (made fresh for every case; seastate runs inside it), @OUT@ an output folder in it that must
 # not appear. The case's folder also holds: binary.json (random bytes), huge.json (sparse,
 # 17 MiB), adir.json (a directory), unreadable.json (mode 000; the case runs as nobody, since
-# root reads it anyway), full/ (an earlier export that must stay untouched), file.txt.
+# root reads it anyway), full/ (an earlier export that must stay untouched), planted/ (an earlier
+# export with a symlink named like a frame, pointing at file.txt), file.txt.
 prepare() {
   local w=$1
   head -c 4096 /dev/urandom > "$w/binary.json"
@@ -28,6 +29,9 @@ prepare() {
   mkdir "$w/full"
   printf 'an earlier frame\n' > "$w/full/surface_000000.vtp"
   printf 'not a folder\n' > "$w/file.txt"
+  mkdir "$w/planted"
+  printf 'an earlier frame\n' > "$w/planted/surface_000000.vtp"
+  ln -s ../file.txt "$w/planted/surface_000001.vtp"
 }
 
 snapshot() { # every path below $1 with its size and checksum

@@ -59,10 +59,14 @@ pid_t startSeastate(const std::vector<std::string>& arguments, const ProcessOpti
     ::_exit(127);
 }
 
-int waitExit(pid_t child) {
+int waitExit(pid_t child, long* peakKiB) {
     int status = 0;
-    if (child < 0 || ::waitpid(child, &status, 0) != child) {
+    struct rusage usage {};
+    if (child < 0 || ::wait4(child, &status, 0, &usage) != child) {
         return -1;
+    }
+    if (peakKiB != nullptr) {
+        *peakKiB = usage.ru_maxrss;
     }
     if (WIFEXITED(status)) {
         return WEXITSTATUS(status);

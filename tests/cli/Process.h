@@ -18,8 +18,9 @@ struct ProcessOptions {
 /// Starts seastate with `arguments`; returns the child's pid (-1 on failure).
 pid_t startSeastate(const std::vector<std::string>& arguments, const ProcessOptions& options);
 
-/// Waits for the child: its exit status, or 128 + the signal that killed it.
-int waitExit(pid_t child);
+/// Waits for the child: its exit status, or 128 + the signal that killed it. With `peakKiB`, also
+/// the child's peak resident set size (KiB, from wait4's rusage).
+int waitExit(pid_t child, long* peakKiB = nullptr);
 
 /// Runs seastate to completion; fills out/err with what it printed.
 int runSeastate(const std::vector<std::string>& arguments, std::string& out, std::string& err,

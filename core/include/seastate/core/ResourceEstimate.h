@@ -5,6 +5,8 @@
 
 #include <cstddef>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace seastate::core {
 
@@ -30,16 +32,26 @@ public:
     using std::invalid_argument::invalid_argument;
 };
 
-/// Memory bytes per grid vertex: the grid's rest positions, fade and triangle indices (about
-/// 40 B), two frame buffers of VTK points, cells and point arrays (about 2 x 120 B), and the
-/// evaluator's output fields (about 40 B). Checked against measured peak RSS in docs/limits.md.
-inline constexpr double kBytesPerGridPoint = 320.0;
+/// Memory bytes per grid vertex whatever the arrays: the grid's rest positions, fade and triangle
+/// indices, the three frame buffers of `seastate run` (two being written while one is evaluated),
+/// each with VTK points and cells, the evaluator's output fields, and what VTK's writers hold
+/// while they serialise a frame. Fitted to measured peak RSS (docs/limits.md) and checked by
+/// tests/cli/MemoryEstimateTest.cpp to within 20 %.
+inline constexpr double kBytesPerGridPoint = 390.0;
+/// Bytes per grid vertex per value of an exported point array (Displacement and Normals hold 3
+/// values, Height 1, ...): the three frame buffers and the writers' copies.
+inline constexpr double kBytesPerArrayValue = 7.5;
 /// Bytes per component and grid row: the evaluator's cos/sin tables (2 floats) over every level.
 inline constexpr double kBytesPerComponentRow = 8.0;
 /// What any run holds besides the above: libraries, the component pool, tables (bytes).
-inline constexpr double kBaseBytes = 64.0e6;
+inline constexpr double kBaseBytes = 25.0e6;
 
-/// The estimate for a scenario whose values are in range (call after the range checks).
+/// Values per vertex of the named point arrays (knownOutputArrays()): 3 for Displacement, Normals
+/// and RestPosition, 1 for Height, HorizontalDisplacement and Jacobian.
+int arrayValuesPerPoint(const std::vector<std::string>& arrays);
+
+/// The estimate for a scenario whose values are in range (call after the range checks), writing
+/// the scenario's output arrays.
 ResourceEstimate estimateResources(const Scenario& scenario);
 
 /// Throws ResourceLimitError when an estimate exceeds a cap, with a message like
