@@ -7,12 +7,56 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
+#include <cstdlib>
 #include <exception>
+#include <new>
 #include <ostream>
+#include <regex>
 #include <scenario/ScenarioJson.h>
 
 namespace seastate::app {
 namespace {
+
+/// Numbers on the command line are plain decimals: CLI11 would also take 0x1F, 0b101, 0o17 or
+/// 1'000 and (for unsigned options) wrap a sign, which are never what a person meant.
+CLI::Validator decimalNumber(bool integer, bool isUnsigned) {
+    static const std::regex real(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
+    static const std::regex whole(R"([+-]?[0-9]+)");
+    static const std::regex natural(R"([0-9]+)");
+    const std::regex& pattern = isUnsigned ? natural : integer ? whole : real;
+    const char* what = isUnsigned ? "a whole number >= 0"
+                       : integer  ? "a whole number"
+                                  : "a decimal number";
+    return CLI::Validator(
+        [&pattern, what, integer, isUnsigned](std::string& value) {
+            if (!std::regex_match(value, pattern)) {
+                return "'" + value + "' is not " + what;
+            }
+            // strto* saturate on overflow; say so instead of using the saturated value.
+            errno = 0;
+            if (isUnsigned) {
+                (void)std::strtoull(value.c_str(), nullptr, 10);
+            } else if (integer) {
+                (void)std::strtoll(value.c_str(), nullptr, 10);
+            }
+            return errno == ERANGE ? "'" + value + "' is out of range" : std::string();
+        },
+        "");
+}
+
+/// Adds decimalNumber() to every numeric option of `app` and its subcommands.
+void requireDecimalNumbers(CLI::App& app) {
+    for (CLI::Option* option : app.get_options()) {
+        const std::string type = option->get_type_name();
+        if (type == "FLOAT" || type == "INT" || type == "UINT") {
+            option->check(decimalNumber(type != "FLOAT", type == "UINT"));
+        }
+    }
+    for (CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
+        requireDecimalNumbers(*command);
+    }
+}
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
     CLI::App app{
@@ -28,6 +72,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addProbeCommand(app);
     addTransitionCommand(app);
     addRunCommand(app);
+    requireDecimalNumbers(app);
     try {
         // CLI11 reports a missing subcommand before an unknown first word; name the word instead.
         if (argc > 1) {
@@ -65,6 +110,9 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     } catch (const std::invalid_argument& error) {
         err << "seastate: " << error.what() << '\n';
         return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        err << "seastate: error: out of memory\n";
+        return kExitFailure;
     } catch (const std::exception& error) {
         err << "seastate: error: " << error.what() << '\n';
         return kExitFailure;

@@ -1,5 +1,6 @@
 // The subcommands of `seastate`. Each registers itself on the top-level CLI11 app; its callback
-// builds the whole output in memory and prints it only when everything succeeded.
+// builds its output in memory and prints it only when everything succeeded, except that the
+// commands whose output can be large (probe, transition) stream it once the input is checked.
 #pragma once
 
 #include <CLI/CLI.hpp>

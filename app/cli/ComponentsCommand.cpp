@@ -110,7 +110,7 @@ void runScenario(const ComponentsOptions& o) {
         }
         table.write(out, format);
     }
-    std::cout << out.str();
+    writeStdout(out.str());
 }
 
 void run(const ComponentsOptions& o, const CLI::App& command) {
@@ -149,7 +149,7 @@ void run(const ComponentsOptions& o, const CLI::App& command) {
         }
         table.write(out, format);
     }
-    std::cout << out.str();
+    writeStdout(out.str());
 }
 
 } // namespace

@@ -55,6 +55,9 @@ void run(const ProbeOptions& o) {
                          " samples; at most 1e7 are allowed");
     }
     std::vector<double> t, dx, dy, dz;
+    for (auto* values : {&t, &dx, &dy, &dz}) {
+        values->reserve(static_cast<std::size_t>(steps) + 1);
+    }
     core::SurfaceEvaluator evaluator(core::EvaluatorParams{1, 1.0});
     double largest = 0.0; // largest |fast - reference| (m) with --check-reference
     for (long long i = 0; i <= static_cast<long long>(steps); ++i) {
@@ -84,20 +87,33 @@ void run(const ProbeOptions& o) {
         throw std::runtime_error("the fast evaluator differs from the reference by " +
                                  formatNumber(largest) + " m (more than 1e-5 m)");
     }
-    std::ostringstream out;
+    // Streamed in chunks: the output may be 1e7 rows, far more than it should take to hold.
+    StdoutWriter out;
     if (parseFormat(o.format) == Format::Json) {
-        out << nlohmann::json{{"x0", o.x0}, {"z0", o.z0}, {"t", t},
-                              {"dx", dx},   {"dy", dy},   {"dz", dz}}
-                   .dump(2)
-            << '\n';
-    } else {
-        NumberTable table({"t", "dx", "dy", "dz"});
-        for (std::size_t i = 0; i < t.size(); ++i) {
-            table.addRow({t[i], dx[i], dy[i], dz[i]});
+        out.text() +=
+            "{\"x0\": " + nlohmann::json(o.x0).dump() + ", \"z0\": " + nlohmann::json(o.z0).dump();
+        for (const auto& [name, values] :
+             {std::pair{"t", &t}, {"dx", &dx}, {"dy", &dy}, {"dz", &dz}}) {
+            out.text() += std::string(",\n \"") + name + "\": [";
+            for (std::size_t i = 0; i < values->size(); ++i) {
+                out.text() += (i == 0 ? "" : ", ") + nlohmann::json((*values)[i]).dump();
+                out.flushIfFull();
+            }
+            out.text() += "]";
         }
-        table.writeCsv(out);
+        out.text() += "}\n";
+    } else {
+        out.text() += "t,dx,dy,dz\n";
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            for (const double value : {t[i], dx[i], dy[i], dz[i]}) {
+                out.text() += formatNumber(value);
+                out.text() += ',';
+            }
+            out.text().back() = '\n';
+            out.flushIfFull();
+        }
     }
-    std::cout << out.str();
+    out.flush();
 }
 
 } // namespace

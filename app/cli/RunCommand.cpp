@@ -1,11 +1,13 @@
 // `seastate run`: simulates a scenario and writes the ParaView export folder (docs/export.md).
-// Evaluation of frame n+1 overlaps the writing of frame n; SIGINT/SIGTERM stop after the frames
-// in flight, leaving a valid series.
+// Evaluation of frame n+1 overlaps the writing of frame n; SIGINT, SIGTERM, SIGHUP and SIGQUIT stop
+// after the frames being written (queued ones are dropped), leaving a valid series.
 #include "Commands.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 #include "run/SeaRun.h"
 
+#include <seastate/core/Quoted.h>
+#include <seastate/core/ResourceEstimate.h>
 #include <seastate/vis/ExportWriter.h>
 #include <seastate/vis/SurfaceArrays.h>
 
@@ -18,9 +20,12 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <new>
+#include <optional>
 #include <scenario/ScenarioJson.h>
 #include <sstream>
 #include <thread>
@@ -32,10 +37,10 @@ namespace {
 struct RunOptions {
     std::string scenario;
     std::string out;
-    double duration = -1.0; ///< (s); < 0 = the scenario's output.duration
-    long long frames = -1;  ///< < 0 = from the duration
-    double fps = -1.0;      ///< (1/s); < 0 = the scenario's output.fps
-    std::string arrays;     ///< empty = the scenario's output.arrays
+    std::optional<double> duration;  ///< (s); none = the scenario's output.duration
+    std::optional<long long> frames; ///< none = from the duration
+    std::optional<double> fps;       ///< (1/s); none = the scenario's output.fps
+    std::string arrays;              ///< empty = the scenario's output.arrays
     std::string compression;
     bool force = false;
 };
@@ -48,6 +53,19 @@ extern "C" void requestStop(int signal) {
     g_stopSignal = signal;
 }
 
+/// The signals that stop a run cleanly, with their names for the closing message.
+constexpr std::array<std::pair<int, const char*>, 4> kStopSignals{
+    {{SIGINT, "SIGINT"}, {SIGTERM, "SIGTERM"}, {SIGHUP, "SIGHUP"}, {SIGQUIT, "SIGQUIT"}}};
+
+const char* signalName(int signal) {
+    for (const auto& [number, name] : kStopSignals) {
+        if (number == signal) {
+            return name;
+        }
+    }
+    return "a signal";
+}
+
 /// Installs the stop handlers (and ignores SIGXFSZ, so a file-size limit is a write error, not a
 /// kill) for the lifetime of the object, restoring the previous ones afterwards.
 class StopSignals {
@@ -58,26 +76,31 @@ public:
         action.sa_handler = requestStop;
         sigemptyset(&action.sa_mask);
         action.sa_flags = SA_RESTART; // interrupted writes resume instead of failing
-        sigaction(SIGINT, &action, &m_oldInt);
-        sigaction(SIGTERM, &action, &m_oldTerm);
+        for (std::size_t i = 0; i < kStopSignals.size(); ++i) {
+            sigaction(kStopSignals[i].first, &action, &m_old[i]);
+        }
         struct sigaction ignore {};
         ignore.sa_handler = SIG_IGN;
         sigemptyset(&ignore.sa_mask);
         sigaction(SIGXFSZ, &ignore, &m_oldXfsz);
     }
     ~StopSignals() {
-        sigaction(SIGINT, &m_oldInt, nullptr);
-        sigaction(SIGTERM, &m_oldTerm, nullptr);
+        for (std::size_t i = 0; i < kStopSignals.size(); ++i) {
+            sigaction(kStopSignals[i].first, &m_old[i], nullptr);
+        }
         sigaction(SIGXFSZ, &m_oldXfsz, nullptr);
     }
     StopSignals(const StopSignals&) = delete;
     StopSignals& operator=(const StopSignals&) = delete;
 
 private:
-    struct sigaction m_oldInt {};
-    struct sigaction m_oldTerm {};
+    std::array<struct sigaction, kStopSignals.size()> m_old{};
     struct sigaction m_oldXfsz {};
 };
+
+bool stopRequested() {
+    return g_stopSignal != 0;
+}
 
 /// "frame 12/601 [#####.....]  2% 18.3 fps ETA 0:31" on one rewritten stderr line.
 class ProgressBar {
@@ -140,12 +163,12 @@ vis::Compression selectCompression(const RunOptions& o, const core::Scenario& sc
 }
 
 long long frameCount(const RunOptions& o, double duration, double fps) {
-    if (o.frames >= 0) {
-        if (o.frames < 1 || o.frames > kMaxFrames) {
+    if (o.frames) {
+        if (*o.frames < 1 || *o.frames > kMaxFrames) {
             throw UsageError("--frames must be an integer in [1, 1e7] (got " +
-                             std::to_string(o.frames) + ")");
+                             std::to_string(*o.frames) + ")");
         }
-        return o.frames;
+        return *o.frames;
     }
     if (!std::isfinite(duration) || duration < 0.0) {
         throw UsageError("--duration must be a finite number >= 0 s (got " +
@@ -173,27 +196,51 @@ struct Slot {
 /// stops the workers; frames after it are discarded and the error is rethrown by waitFor/finish.
 class FrameWriter {
 public:
+    /// Throws std::system_error or std::bad_alloc when not one writer thread can be started.
     FrameWriter(vis::ExportWriter& writer, const vis::ExportOptions& options, int threads)
         : m_writer(writer) {
         for (int i = 0; i < threads; ++i) {
             m_workers.push_back(std::make_unique<vis::FrameFileWriter>(options.compression,
                                                                        options.compressionLevel));
         }
+        // Under a thread or memory limit, write with the threads that could be started.
         for (int i = 0; i < threads; ++i) {
-            m_threads.emplace_back([this, i] { work(*m_workers[static_cast<std::size_t>(i)]); });
+            try {
+                m_threads.emplace_back(
+                    [this, i] { work(*m_workers[static_cast<std::size_t>(i)]); });
+            } catch (...) {
+                if (m_threads.empty()) {
+                    throw;
+                }
+                break;
+            }
         }
     }
     ~FrameWriter() { close(); }
     FrameWriter(const FrameWriter&) = delete;
     FrameWriter& operator=(const FrameWriter&) = delete;
 
-    /// Blocks until `slot` is neither queued nor being written. Rethrows a write error.
-    void waitFor(const Slot* slot) {
+    /// Blocks until `slot` is neither queued nor being written, or a stop is requested (then it
+    /// returns false). Rethrows a write error.
+    bool waitFor(const Slot* slot) {
         std::unique_lock lock(m_mutex);
-        m_changed.wait(lock, [&] { return m_error || !busy(slot); });
+        // The stop flag is set by a signal handler, which cannot notify: look at it every 20 ms.
+        while (!m_changed.wait_for(lock, std::chrono::milliseconds(20),
+                                   [&] { return m_error || !busy(slot); })) {
+            if (stopRequested()) {
+                return false;
+            }
+        }
         if (m_error) {
             std::rethrow_exception(m_error);
         }
+        return true;
+    }
+    /// Drops the frames not yet being written (after a stop request: only the ones in progress
+    /// are finished, so a run stops within about one frame's time).
+    void dropQueued() {
+        std::lock_guard lock(m_mutex);
+        m_queue.clear();
     }
     void push(Slot* slot) {
         {
@@ -288,40 +335,50 @@ std::string summaryLine(const vis::ExportWriter& writer, double simulated, doubl
     std::snprintf(line, sizeof line,
                   "seastate run: %zu frames (%s s simulated) in %.1f s, %.1f MB written to %s",
                   writer.frameCount(), formatNumber(simulated).c_str(), seconds,
-                  static_cast<double>(writer.bytesWritten()) / 1.0e6, writer.directory().c_str());
+                  static_cast<double>(writer.bytesWritten()) / 1.0e6,
+                  core::quoted(writer.directory()).c_str());
     return line;
 }
 
-void run(const RunOptions& o) {
-    const core::Scenario scenario = loadScenarioFile(o.scenario);
-    const double fps = o.fps < 0.0 ? scenario.output.fps : o.fps;
-    if (!std::isfinite(fps) || !(fps > 0.0) || fps > 1000.0) {
-        throw UsageError("--fps must be a number in (0, 1000] (got " + formatNumber(fps) + ")");
-    }
-    const double duration = o.duration < 0.0 ? scenario.output.duration : o.duration;
-    const long long frames = frameCount(o, duration, fps);
-    const unsigned arrays = selectArrays(o, scenario);
-    vis::ExportOptions exportOptions;
-    exportOptions.directory = o.out;
-    exportOptions.compression = selectCompression(o, scenario);
-    exportOptions.force = o.force;
-
-    SeaRun sea(scenario, fps);
-    const StopSignals signals;
-    std::unique_ptr<vis::ExportWriter> writer;
+/// The scenario's memory cap checked again for the arrays --arrays chose (the scenario's own were
+/// checked when it was read).
+void checkMemory(const core::Scenario& scenario, unsigned arrays) {
+    core::Scenario effective = scenario;
+    effective.output.arrays = vis::surfaceArrayNames(arrays);
     try {
-        writer = std::make_unique<vis::ExportWriter>(exportOptions);
+        core::checkResourceLimits(core::estimateResources(effective));
+    } catch (const core::ResourceLimitError& error) {
+        throw UsageError(std::string("--arrays: a run that ") + error.what());
+    }
+}
+
+/// The export options of a run; throws UsageError for a bad --arrays or --compression.
+vis::ExportOptions exportOptions(const RunOptions& o, const core::Scenario& scenario) {
+    vis::ExportOptions options;
+    options.directory = o.out;
+    options.compression = selectCompression(o, scenario);
+    options.force = o.force;
+    return options;
+}
+
+/// Opens the output folder; its refusals are bad input (exit 2, nothing changed).
+std::unique_ptr<vis::ExportWriter> openExport(const vis::ExportOptions& options) {
+    try {
+        return std::make_unique<vis::ExportWriter>(options);
     } catch (const vis::DirectoryNotEmpty& error) {
         throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
     } catch (const vis::NotAFolder& error) {
         throw UsageError(error.what());
+    } catch (const vis::ForeignFile& error) {
+        throw UsageError(error.what());
     }
+}
 
-    const auto start = std::chrono::steady_clock::now();
-    auto elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
-    ProgressBar progress(frames, ::isatty(STDERR_FILENO) == 1);
+/// Evaluates and writes the frames until done, stopped or failed; returns the failure message
+/// (empty if none). Every error here is a failure of the work (exit 1): the input was checked.
+std::string writeFrames(SeaRun& sea, vis::ExportWriter& writer, const vis::ExportOptions& options,
+                        unsigned arrays, long long frames, ProgressBar& progress,
+                        const std::function<double()>& elapsed) {
     // Two writer threads compress two frames at once on the 2 cores SeaState targets; a third slot
     // is evaluated meanwhile. Commits stay in frame order.
     constexpr int kWriterThreads = 2;
@@ -330,25 +387,60 @@ void run(const RunOptions& o) {
         slot = std::make_unique<Slot>(arrays);
     }
     std::string failure;
-    {
-        FrameWriter frameWriter(*writer, exportOptions, kWriterThreads);
+    try {
+        FrameWriter frameWriter(writer, options, kWriterThreads);
         try {
-            for (long long i = 0; i < frames && g_stopSignal == 0; ++i) {
+            for (long long i = 0; i < frames && !stopRequested(); ++i) {
                 Slot& slot = *slots[static_cast<std::size_t>(i) % slots.size()];
-                frameWriter.waitFor(&slot);
+                if (!frameWriter.waitFor(&slot)) {
+                    break;
+                }
                 sea.frame(i, slot.surface, slot.data);
                 slot.index = static_cast<std::size_t>(i);
                 frameWriter.push(&slot);
-                progress.show(static_cast<long long>(writer->frameCount()), elapsed());
+                progress.show(static_cast<long long>(writer.frameCount()), elapsed());
+            }
+            if (stopRequested()) {
+                frameWriter.dropQueued();
             }
             frameWriter.finish();
-        } catch (const vis::WriteError& error) {
-            failure = error.what();
+        } catch (...) {
+            frameWriter.dropQueued(); // the destructor joins the workers
+            throw;
         }
+    } catch (const std::bad_alloc&) {
+        failure = "out of memory";
+    } catch (const std::exception& error) {
+        failure = error.what();
     }
+    return failure;
+}
+
+void run(const RunOptions& o) {
+    // Everything is checked before the folder is touched: exit 2 means nothing changed.
+    const core::Scenario scenario = loadScenarioFile(o.scenario);
+    const double fps = o.fps.value_or(scenario.output.fps);
+    if (!std::isfinite(fps) || !(fps > 0.0) || fps > 1000.0) {
+        throw UsageError("--fps must be a number in (0, 1000] (got " + formatNumber(fps) + ")");
+    }
+    const double duration = o.duration.value_or(scenario.output.duration);
+    const long long frames = frameCount(o, duration, fps);
+    const unsigned arrays = selectArrays(o, scenario);
+    checkMemory(scenario, arrays);
+    const vis::ExportOptions options = exportOptions(o, scenario);
+    SeaRun sea(scenario, fps);
+
+    const StopSignals signals;
+    const std::unique_ptr<vis::ExportWriter> writer = openExport(options);
+    const auto start = std::chrono::steady_clock::now();
+    const std::function<double()> elapsed = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    ProgressBar progress(frames, ::isatty(STDERR_FILENO) == 1);
+    std::string failure = writeFrames(sea, *writer, options, arrays, frames, progress, elapsed);
     try {
         writer->finish(); // lists the frames still being synced
-    } catch (const vis::WriteError& error) {
+    } catch (const std::exception& error) {
         if (failure.empty()) {
             failure = error.what();
         }
@@ -358,16 +450,16 @@ void run(const RunOptions& o) {
     const double simulated = writer->frameCount() > 0
                                  ? sea.frameTime(static_cast<long long>(writer->frameCount()) - 1)
                                  : 0.0;
-    std::cout << summaryLine(*writer, simulated, elapsed()) << std::endl;
+    writeStdout(summaryLine(*writer, simulated, elapsed()) + "\n");
     if (!failure.empty()) {
-        std::cerr << "seastate: error: " << failure << " (" << o.out << " holds the "
+        std::cerr << "seastate: error: " << failure << " (" << core::quoted(o.out) << " holds the "
                   << writer->frameCount() << " complete frames written before)\n";
         throw ExitStatus(kExitFailure);
     }
-    if (g_stopSignal != 0) {
+    if (stopRequested()) {
         const int signal = g_stopSignal;
-        std::cerr << "seastate: stopped by " << (signal == SIGINT ? "SIGINT" : "SIGTERM")
-                  << " after " << writer->frameCount() << " complete frames\n";
+        std::cerr << "seastate: stopped by " << signalName(signal) << " after "
+                  << writer->frameCount() << " complete frames\n";
         throw ExitStatus(128 + signal);
     }
 }

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace seastate::app {
@@ -18,8 +19,8 @@ namespace {
 
 struct SpectrumOptions {
     ModelOptions model;
-    double from = -1.0; ///< (rad/s); < 0 = the class band's lower edge
-    double to = -1.0;   ///< (rad/s); < 0 = the class band's upper edge
+    std::optional<double> from; ///< (rad/s); none = the class band's lower edge
+    std::optional<double> to;   ///< (rad/s); none = the class band's upper edge
     long long samples = 200;
     std::string format;
 };
@@ -30,11 +31,11 @@ void run(const SpectrumOptions& o) {
     const core::SpectrumParams params = o.model.toSpectrumParams();
     const auto spectrum = core::makeSpectrum(params);
     const core::SeaStateClass& seaClass = core::SeaStateTable::builtin().lookup(params.windSpeed);
-    const double from = o.from >= 0.0 ? o.from : seaClass.band.wMin;
-    const double to = o.to >= 0.0 ? o.to : seaClass.band.wMax;
-    if (!std::isfinite(from) || !std::isfinite(to) || !(from < to)) {
-        throw UsageError("--from must be below --to, both finite (got " + formatNumber(from) +
-                         " and " + formatNumber(to) + " rad/s)");
+    const double from = o.from.value_or(seaClass.band.wMin);
+    const double to = o.to.value_or(seaClass.band.wMax);
+    if (!(from >= 0.0) || !std::isfinite(to) || !(from < to)) {
+        throw UsageError("--from must be >= 0 and below --to, both finite (got " +
+                         formatNumber(from) + " and " + formatNumber(to) + " rad/s)");
     }
     if (o.samples < 2 || o.samples > kMaxSamples) {
         throw UsageError("--samples must be in [2, " + std::to_string(kMaxSamples) + "] (got " +
@@ -71,7 +72,7 @@ void run(const SpectrumOptions& o) {
         }
         table.write(out, parseFormat(o.format));
     }
-    std::cout << out.str();
+    writeStdout(out.str());
 }
 
 } // namespace

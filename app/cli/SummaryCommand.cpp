@@ -20,7 +20,7 @@ void addSummaryCommand(CLI::App& app) {
         const core::ComponentSet set = core::buildComponents(options->toSeaParams());
         std::ostringstream out;
         writeSeaSummary(out, set, core::diagnose(set));
-        std::cout << out.str();
+        writeStdout(out.str());
     });
 }
 

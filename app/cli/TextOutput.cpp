@@ -4,8 +4,12 @@
 #include <seastate/core/Angles.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <iostream>
 #include <stdexcept>
+#include <unistd.h>
 
 namespace seastate::app {
 
@@ -13,6 +17,39 @@ std::string formatNumber(double value) {
     char buffer[32];
     std::snprintf(buffer, sizeof buffer, "%.12g", value);
     return buffer;
+}
+
+void StdoutWriter::flushIfFull() {
+    constexpr std::size_t kChunk = std::size_t{1} << 20U;
+    if (m_text.size() >= kChunk) {
+        flush();
+    }
+}
+
+void writeStdout(const std::string& text) {
+    // Written with write(2), not through iostreams, so that the reason of a failure is known.
+    std::cout.flush();
+    const char* data = text.data();
+    std::size_t left = text.size();
+    int error = std::fflush(stdout) != 0 ? errno : 0;
+    while (error == 0 && left > 0) {
+        const ssize_t written = ::write(STDOUT_FILENO, data, left);
+        if (written < 0) {
+            error = errno == EINTR ? 0 : errno;
+            continue;
+        }
+        data += written;
+        left -= static_cast<std::size_t>(written);
+    }
+    if (error != 0) {
+        throw std::runtime_error(std::string("cannot write standard output: ") +
+                                 std::strerror(error));
+    }
+}
+
+void StdoutWriter::flush() {
+    writeStdout(m_text);
+    m_text.clear();
 }
 
 void NumberTable::addRow(std::vector<double> row) {

@@ -33,6 +33,24 @@ private:
     std::vector<std::vector<double>> m_rows;
 };
 
+/// Writes `text` to standard output (file descriptor 1, after whatever stdio holds). Throws
+/// std::runtime_error "cannot write standard output: <reason>" (exit status 1) when it cannot.
+void writeStdout(const std::string& text);
+
+/// Output streamed to standard output in chunks, for commands whose output can be large: append
+/// to text(), call flushIfFull() now and then and flush() at the end. A failed write throws
+/// std::runtime_error ("cannot write standard output: ...", exit status 1) at once.
+class StdoutWriter {
+public:
+    std::string& text() { return m_text; }
+    /// Writes the text once it holds about a megabyte.
+    void flushIfFull();
+    void flush();
+
+private:
+    std::string m_text;
+};
+
 /// A number as the CLI prints it: 12 significant digits, "inf"/"nan" spelled out.
 std::string formatNumber(double value);
 

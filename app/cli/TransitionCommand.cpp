@@ -5,13 +5,15 @@
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/WindSimulation.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <iostream>
 #include <memory>
 #include <scenario/ScenarioJson.h>
-#include <sstream>
+#include <string>
 
 namespace seastate::app {
 namespace {
@@ -52,6 +54,35 @@ nlohmann::json stepJson(const core::WindSimulation& sim, bool totals) {
     return step;
 }
 
+/// Appends one CSV line of numbers.
+void appendRow(std::string& out, std::initializer_list<double> values) {
+    bool first = true;
+    for (const double value : values) {
+        out += first ? "" : ",";
+        out += formatNumber(value);
+        first = false;
+    }
+    out += '\n';
+}
+
+/// The lines of one output step: a JSON step object, one totals row, or one row per component.
+void appendStep(std::string& out, const core::WindSimulation& sim, const TransitionOptions& o,
+                bool firstStep) {
+    if (o.format == "json") {
+        out += firstStep ? "    " : ",\n    ";
+        out += stepJson(sim, o.totals).dump();
+    } else if (o.totals) {
+        const core::WindModelDiagnostics d = sim.model().diagnostics();
+        appendRow(out, {sim.time(), d.windSpeed, core::radToDeg(d.direction), d.hs, d.hsTarget,
+                        d.energy, static_cast<double>(d.componentCount)});
+    } else {
+        for (const core::LiveComponent& c : sim.model().components()) {
+            appendRow(out, {sim.time(), static_cast<double>(c.id), c.wave.w, c.wave.theta,
+                            c.wave.amplitude, c.target});
+        }
+    }
+}
+
 void run(const TransitionOptions& o) {
     const core::Scenario scenario = loadScenarioFile(o.scenario);
     const double duration = o.durationGiven ? o.duration : scenario.output.duration;
@@ -70,54 +101,41 @@ void run(const TransitionOptions& o) {
         throw UsageError("--duration / --dt gives " + formatNumber(steps) +
                          " steps; at most 1e7 are allowed");
     }
+    // Refused up front from the largest component count the schedule can reach, so that nothing
+    // is printed of an output that would be cut off.
+    const double printed = std::floor(steps / o.every) + 1.0;
+    const double rows = printed * (o.totals ? 1.0 : core::estimateResources(scenario).components);
+    if (rows > kMaxRows) {
+        throw UsageError("the output could reach " + formatNumber(rows) +
+                         " rows (at most 2e7 are allowed); raise --every or --dt, or use --totals");
+    }
     core::WindSimulation sim(scenario);
-    const bool json = o.format == "json";
-    NumberTable components({"t", "id", "w", "theta", "amplitude", "target"});
-    NumberTable totals(
-        {"t", "wind_speed", "direction_deg", "hs", "hs_target", "energy", "components"});
-    nlohmann::json series = nlohmann::json::array();
-    double rows = 0.0;
+    // Streamed: memory stays that of one step whatever the length of the output.
+    StdoutWriter out;
+    if (o.format == "json") {
+        out.text() += "{\n  \"scenario\": " + nlohmann::json(o.scenario).dump() +
+                      ",\n  \"dt\": " + nlohmann::json(o.dt).dump() + ",\n  \"mode\": " +
+                      nlohmann::json(core::toString(scenario.transition.mode)).dump() +
+                      ",\n  \"rate\": " + nlohmann::json(scenario.transition.rate).dump() +
+                      ",\n  \"steps\": [\n";
+    } else {
+        out.text() += o.totals ? "t,wind_speed,direction_deg,hs,hs_target,energy,components\n"
+                               : "t,id,w,theta,amplitude,target\n";
+    }
     const auto n = static_cast<long long>(steps);
     for (long long i = 0; i <= n; ++i) {
         if (i > 0) {
             sim.advanceTo(static_cast<double>(i) * o.dt, o.dt);
         }
-        if (i % o.every != 0) {
-            continue;
-        }
-        rows += o.totals ? 1.0 : static_cast<double>(sim.model().components().size());
-        if (rows > kMaxRows) {
-            throw UsageError(
-                "the output would exceed 2e7 rows; raise --every or --dt, or use --totals");
-        }
-        if (json) {
-            series.push_back(stepJson(sim, o.totals));
-        } else if (o.totals) {
-            const core::WindModelDiagnostics d = sim.model().diagnostics();
-            totals.addRow({sim.time(), d.windSpeed, core::radToDeg(d.direction), d.hs, d.hsTarget,
-                           d.energy, static_cast<double>(d.componentCount)});
-        } else {
-            for (const core::LiveComponent& c : sim.model().components()) {
-                components.addRow({sim.time(), static_cast<double>(c.id), c.wave.w, c.wave.theta,
-                                   c.wave.amplitude, c.target});
-            }
+        if (i % o.every == 0) {
+            appendStep(out.text(), sim, o, i == 0);
+            out.flushIfFull();
         }
     }
-    std::ostringstream out;
-    if (json) {
-        out << nlohmann::json{{"scenario", o.scenario},
-                              {"dt", o.dt},
-                              {"mode", core::toString(scenario.transition.mode)},
-                              {"rate", scenario.transition.rate},
-                              {"steps", series}}
-                   .dump(2)
-            << '\n';
-    } else if (o.totals) {
-        totals.writeCsv(out);
-    } else {
-        components.writeCsv(out);
+    if (o.format == "json") {
+        out.text() += "\n  ]\n}\n";
     }
-    std::cout << out.str();
+    out.flush();
 }
 
 } // namespace

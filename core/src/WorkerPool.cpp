@@ -2,11 +2,22 @@
 // generation; the caller finishes the job alone if no worker wakes in time.
 #include "WorkerPool.h"
 
+#include <new>
+#include <system_error>
+
 namespace seastate::core::detail {
 
 WorkerPool::WorkerPool(int threads) {
+    // Where no more threads can be had (a process or memory limit), the pool works with the ones
+    // it got: the caller claims whatever no worker takes.
     for (int slot = 1; slot < threads; ++slot) {
-        m_workers.emplace_back([this, slot] { work(slot); });
+        try {
+            m_workers.emplace_back([this, slot] { work(slot); });
+        } catch (const std::system_error&) {
+            break;
+        } catch (const std::bad_alloc&) {
+            break;
+        }
     }
 }
 

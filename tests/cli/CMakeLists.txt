@@ -25,13 +25,16 @@ set_tests_properties(cli.probe.reference PROPERTIES LABELS cli PASS_REGULAR_EXPR
 # `seastate run`: the export read back with VTK and compared with core.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOXML IOXMLParser)
 add_executable(seastate_run_tests
+  MemoryEstimateTest.cpp
+  OutputErrorsTest.cpp
   Process.cpp
   RunCommandTest.cpp
 )
 target_include_directories(seastate_run_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/vis")
 target_link_libraries(seastate_run_tests PRIVATE seastate_scenario SeaState::core ${VTK_LIBRARIES}
                       GTest::gtest_main)
-target_compile_definitions(seastate_run_tests PRIVATE SEASTATE_EXECUTABLE="$<TARGET_FILE:seastate>")
+target_compile_definitions(seastate_run_tests PRIVATE SEASTATE_EXECUTABLE="$<TARGET_FILE:seastate>"
+                           SEASTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(seastate_run_tests seastate)
 vtk_module_autoinit(TARGETS seastate_run_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_run_tests)

@@ -477,7 +477,7 @@ TEST_F(RunTest, AFrameLargerThanTheSpaceLeftIsAnErrorWithStatus1) {
                    "all", "--compression", "none"},
                   &err, options),
               1);
-    EXPECT_NE(err.find("surface_000000.vtp: File too large"), std::string::npos) << err;
+    EXPECT_NE(err.find("surface_000000.vtp\": File too large"), std::string::npos) << err;
     EXPECT_EQ(expectValidSeries(out), 0U);
 }
 

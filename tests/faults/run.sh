@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Faults during `seastate run`: a full file system, the output folder made read-only mid-run, and
-# SIGINT, SIGTERM and SIGKILL at random frames. After each, the series left must open and list
-# only complete frames (check_series.py reads every listed file with VTK), the run's exit status
-# must say what happened, and a rerun with --force must succeed.
+# Faults during `seastate run`: a full file system, the output folder made read-only mid-run,
+# SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGKILL at random frames, an index that must not fall behind
+# on tiny fast frames, the stop latency on large slow ones, and a hostile user planting symlinks at
+# every name a run uses. After each, the series left must open and list only complete frames
+# (check_series.py reads every listed file with VTK), the run's exit status must say what
+# happened, and a rerun with --force must succeed and leave no file of the old run behind.
 # Usage: run.sh SEASTATE REPORT_FILE   (runs as root: mounts a small tmpfs and a read-only bind)
 set -uo pipefail
 
@@ -46,6 +48,11 @@ survives() { # name folder expected-status got-status
   if [[ -n $(find "$out" -name '*.tmp') ]]; then
     failures+=("$name: temporaries left after the rerun: $(find "$out" -name '*.tmp')"); return
   fi
+  local left
+  left=$(find "$out" -maxdepth 1 \( -name 'surface_*.vtp' -o -name 'components_*.vtp' \) | wc -l)
+  if [[ $left -ne 6 ]]; then
+    failures+=("$name: $left frame files after a 3-frame rerun (orphans of the old run)"); return
+  fi
   survived=$((survived + 1))
   echo "fault $name: survived, $listed complete frames listed"
 }
@@ -86,7 +93,7 @@ survives "read-only ($how)" "$out" 1 "$got"
 
 # 3. Signals at random frames: SIGINT and SIGTERM stop cleanly (128 + signal), SIGKILL leaves what
 # the atomic renames left.
-for signal in INT TERM KILL INT TERM KILL; do
+for signal in INT TERM KILL HUP QUIT KILL; do
   injected=$((injected + 1))
   out=$work/sig-$injected
   "$seastate" run --scenario "$scenario" --out "$out" > /dev/null 2> "$work/err" &
@@ -97,6 +104,131 @@ for signal in INT TERM KILL INT TERM KILL; do
   wait "$pid" 2>/dev/null
   got=$?
   survives "SIG$signal" "$out" $((128 + $(kill -l "$signal"))) "$got"
+done
+
+# 4. The index keeps up: tiny lz4 frames written as fast as the disk allows. Sampled for 2 s, the
+# frame files on disk never run more than 4 ahead of surface.pvd (2 waiting for their fsync, 2 in
+# the hands of the writer threads); a SIGKILL then leaves at most 4 unlisted frames.
+injected=$((injected + 1))
+out=$work/lag
+cat > "$work/tiny.json" <<'JSON'
+{"wind": [{"time": 0, "speed": 10, "direction": 0}], "grid": {"cells": 8, "levels": 1}, "output": {"fps": 100, "duration": 10000, "compression": "lz4"}}
+JSON
+sync # the earlier faults' dirty pages would make the first fsyncs take seconds
+"$seastate" run --scenario "$work/tiny.json" --out "$out" > /dev/null 2>&1 &
+pid=$!
+worst=0
+end=$((SECONDS + 2))
+while [[ $SECONDS -lt $end ]] && kill -0 "$pid" 2>/dev/null; do
+  # Files first, then the index: the index read can only be newer than the listing.
+  on_disk=$(frames_on_disk "$out")
+  listed=$(grep -c '<DataSet' "$out/surface.pvd" 2>/dev/null || echo 0)
+  [[ $((on_disk - listed)) -gt $worst ]] && worst=$((on_disk - listed))
+  sleep 0.05
+done
+kill -KILL "$pid"; wait "$pid" 2>/dev/null
+listed=$(grep -c '<DataSet' "$out/surface.pvd")
+unlisted=$(($(frames_on_disk "$out") - listed))
+echo "fault index-lag: $listed frames listed after 2 s, index at most $worst behind, $unlisted unlisted after SIGKILL"
+if [[ $worst -gt 4 || $unlisted -gt 4 || $listed -lt 5 ]]; then
+  failures+=("index-lag: index $worst behind, $unlisted unlisted after SIGKILL, $listed listed")
+else
+  survives index-lag "$out" 137 137
+fi
+
+# 5. Stop latency: frames that take a while (a 256-cell, 4-level grid, every array, zlib). SIGINT
+# and SIGQUIT must end the run within 1 s plus the time of one frame (measured as a 1-frame run).
+cat > "$work/large.json" <<'JSON'
+{"wind": [{"time": 0, "speed": 10, "direction": 0}], "grid": {"cells": 256, "levels": 4},
+ "output": {"fps": 10, "duration": 1000, "compression": "zlib",
+            "arrays": ["Displacement", "Height", "HorizontalDisplacement", "Jacobian", "Normals", "RestPosition"]}}
+JSON
+start=$(date +%s%N)
+"$seastate" run --scenario "$work/large.json" --out "$work/one" --frames 1 > /dev/null 2>&1
+frame_ms=$((($(date +%s%N) - start) / 1000000))
+for signal in INT QUIT; do
+  injected=$((injected + 1))
+  out=$work/latency-$signal
+  "$seastate" run --scenario "$work/large.json" --out "$out" > /dev/null 2>&1 &
+  pid=$!
+  wait_frames "$out" 2 "$pid"
+  sleep "0.$((RANDOM % 10))"
+  sent=$(date +%s%N)
+  kill -s "$signal" "$pid"
+  wait "$pid" 2>/dev/null
+  got=$?
+  latency_ms=$((($(date +%s%N) - sent) / 1000000))
+  echo "fault latency-SIG$signal: stopped $latency_ms ms after the signal (bound 1000 + $frame_ms ms)"
+  if [[ $latency_ms -gt $((1000 + frame_ms)) ]]; then
+    failures+=("latency-SIG$signal: $latency_ms ms after the signal, bound $((1000 + frame_ms)) ms")
+  else
+    survives "latency-SIG$signal" "$out" $((128 + $(kill -l "$signal"))) "$got"
+  fi
+done
+
+# 6. A hostile user who can write to the output folder keeps planting symlinks to a root-only file
+# at every name a run uses (and swaps any temporary it sees for one). The file must stay as it was;
+# the run may fail (exit 1) but never writes through a link, crashes or hangs.
+injected=$((injected + 1))
+attack=$(mktemp -d)
+chmod 755 "$attack"
+out=$attack/out
+mkdir "$out"
+chown nobody:nogroup "$out"
+secret=$work/secret
+printf 'root only\n' > "$secret"
+chmod 600 "$secret"
+before=$(md5sum < "$secret")
+names="surface.pvd components.pvd spectrum.csv components.csv"
+for i in $(seq -f '%06g' 0 40); do names="$names surface_$i.vtp components_$i.vtp"; done
+"$seastate" run --scenario "$scenario" --out "$out" --frames 30 > /dev/null 2> "$work/err" &
+pid=$!
+wait_frames "$out" 1 "$pid" # the folder is open: from now on every name is contested
+setpriv --reuid=nobody --regid=nogroup --clear-groups bash -c '
+  out=$1; secret=$2; shift 2
+  for ((round = 0; round < 2000; ++round)); do
+    for n in "$@"; do ln -sn "$secret" "$out/$n" 2>/dev/null; ln -sfn "$secret" "$out/$n.tmp" 2>/dev/null; done
+    for t in "$out"/*.tmp; do [[ -L $t ]] || { rm -f "$t"; ln -sfn "$secret" "$t"; } 2>/dev/null; done
+  done' attacker "$out" "$secret" $names &
+attacker=$!
+( sleep 120; kill -KILL "$pid" 2>/dev/null ) &
+watchdog=$!
+wait "$pid"
+got=$?
+kill "$watchdog" 2>/dev/null
+kill "$attacker" 2>/dev/null; wait "$attacker" 2>/dev/null
+after=$(md5sum < "$secret")
+echo "fault symlink-attack: run exit status $got, $(find "$out" -maxdepth 1 -type l | wc -l) planted links left untouched"
+if [[ "$before" != "$after" || $(stat -c %s "$secret") -ne 10 ]]; then
+  failures+=("symlink-attack: the root-only file was written through a planted link")
+elif [[ $got -ne 0 && $got -ne 1 && $got -ne 2 ]]; then
+  failures+=("symlink-attack: exit status $got: $(head -c 300 "$work/err")")
+else
+  survived=$((survived + 1))
+fi
+rm -rf "$attack"
+
+# 7. Out of memory: address-space limits from too small to start up to just too small for a large
+# frame. Each run must end with exit 1 and one line saying so (or succeed), never abort, and leave
+# a valid series without temporaries.
+for limit in 100000 150000 200000; do
+  injected=$((injected + 1))
+  out=$work/oom-$limit
+  (ulimit -v "$limit"; exec "$seastate" run --scenario "$work/large.json" --out "$out" --frames 3 \
+    > /dev/null 2> "$work/err")
+  got=$?
+  echo "fault oom-$limit: exit status $got: $(head -c 200 "$work/err")"
+  if [[ $got -ne 0 && $got -ne 1 ]]; then
+    failures+=("oom-$limit: exit status $got: $(head -c 300 "$work/err")")
+  elif [[ $got -eq 1 && ( $(wc -l < "$work/err") -ne 1 || -z $(grep -i "memory\|Cannot allocate\|Resource temporarily" "$work/err") ) ]]; then
+    failures+=("oom-$limit: not one line about memory: $(head -c 300 "$work/err")")
+  elif [[ -d $out && -n $(find "$out" -name '*.tmp') ]]; then
+    failures+=("oom-$limit: temporaries left: $(find "$out" -name '*.tmp')")
+  elif [[ -d $out ]] && ! $check "$out" > /dev/null 2>&1; then
+    failures+=("oom-$limit: series broken: $($check "$out" 2>&1)")
+  else
+    survived=$((survived + 1))
+  fi
 done
 
 for f in "${failures[@]}"; do
