@@ -25,3 +25,10 @@ seastate_configure_target(bench_export)
 add_test(NAME bench.export COMMAND bench_export --benchmark_repetitions=3
                                    --benchmark_report_aggregates_only=true)
 set_tests_properties(bench.export PROPERTIES LABELS bench)
+
+# The wind model's retarget while the wind turns (1024 directions, class 6): time per step.
+add_executable(bench_wind_model WindModelBenchmark.cpp)
+target_link_libraries(bench_wind_model PRIVATE SeaState::core benchmark::benchmark)
+seastate_configure_target(bench_wind_model)
+add_test(NAME bench.wind_model COMMAND bench_wind_model --benchmark_min_time=1)
+set_tests_properties(bench.wind_model PROPERTIES LABELS bench)
