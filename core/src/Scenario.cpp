@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 
 namespace seastate::core {
 namespace {
@@ -35,6 +36,117 @@ std::string indexed(const std::string& key, std::size_t i) {
     return key + "[" + std::to_string(i) + "]";
 }
 
+bool inRange(double value, double lo, double hi) {
+    return std::isfinite(value) && value >= lo && value <= hi;
+}
+
+} // namespace
+
+void validateWind(const std::vector<WindPoint>& wind) {
+    if (wind.empty()) {
+        throw ScenarioValueError("wind", "at least one wind point", "an empty schedule");
+    }
+    if (wind.size() > kMaxWindPoints) {
+        throw ScenarioValueError("wind",
+                                 "at most " + std::to_string(kMaxWindPoints) + " wind points",
+                                 std::to_string(wind.size()));
+    }
+    // Key paths are built only for the value that fails: the check stays O(n), and cheap.
+    const auto key = [](std::size_t i, const char* field) {
+        return indexed("wind", i) + "." + field;
+    };
+    for (std::size_t i = 0; i < wind.size(); ++i) {
+        const WindPoint& p = wind[i];
+        if (!inRange(p.time, 0.0, 1e9)) {
+            throw ScenarioValueError(key(i, "time"), "a time in [0, 1e9] s",
+                                     detail::formatValue(p.time));
+        }
+        if (i > 0 && !(p.time > wind[i - 1].time)) {
+            throw ScenarioValueError(key(i, "time"),
+                                     "a time greater than wind[" + std::to_string(i - 1) +
+                                         "].time (" + detail::formatValue(wind[i - 1].time) + " s)",
+                                     detail::formatValue(p.time));
+        }
+        if (!inRange(p.speed, 0.0, 100.0)) {
+            throw ScenarioValueError(key(i, "speed"), "a wind speed in [0, 100] m/s",
+                                     detail::formatValue(p.speed));
+        }
+        if (!inRange(p.directionDeg, -1e6, 1e6)) {
+            throw ScenarioValueError(key(i, "direction"), "a direction in [-1e6, 1e6] deg",
+                                     detail::formatValue(p.directionDeg));
+        }
+        if (i == 0 && p.change == WindChange::Ramp) {
+            throw ScenarioValueError(key(i, "change"), "\"step\" (a ramp needs a previous point)",
+                                     "\"ramp\"");
+        }
+    }
+}
+
+namespace {
+
+void validateViewpoint(const ViewpointSettings& viewpoint) {
+    requireFinite("viewpoint.start[0]", viewpoint.startX);
+    requireFinite("viewpoint.start[1]", viewpoint.startZ);
+    if (viewpoint.path.size() > kMaxViewpointKeys) {
+        throw ScenarioValueError("viewpoint.path",
+                                 "at most " + std::to_string(kMaxViewpointKeys) + " points",
+                                 std::to_string(viewpoint.path.size()));
+    }
+    for (std::size_t i = 0; i < viewpoint.path.size(); ++i) {
+        const ViewpointKey& k = viewpoint.path[i];
+        const double previous = i == 0 ? 0.0 : viewpoint.path[i - 1].time;
+        if (!std::isfinite(k.time) || !(k.time > previous)) {
+            throw ScenarioValueError(indexed("viewpoint.path", i) + ".time",
+                                     "a finite time greater than " +
+                                         (i == 0 ? std::string("0 s (the start)")
+                                                 : indexed("viewpoint.path", i - 1) + ".time (" +
+                                                       detail::formatValue(previous) + " s)"),
+                                     detail::formatValue(k.time));
+        }
+        if (!std::isfinite(k.x) || !std::isfinite(k.z)) {
+            requireFinite(indexed("viewpoint.path", i) + ".x", k.x);
+            requireFinite(indexed("viewpoint.path", i) + ".z", k.z);
+        }
+    }
+}
+
+void validateOutput(const OutputSettings& output) {
+    const std::vector<std::string> known = knownOutputArrays();
+    std::vector<bool> seen(known.size(), false);
+    for (std::size_t i = 0; i < output.arrays.size(); ++i) {
+        const auto it = std::find(known.begin(), known.end(), output.arrays[i]);
+        if (it == known.end()) {
+            std::string names;
+            for (const std::string& name : known) {
+                names += (names.empty() ? "one of " : ", ") + name;
+            }
+            throw ScenarioValueError(indexed("output.arrays", i), names,
+                                     "\"" + output.arrays[i] + "\"");
+        }
+        // Each array once: so the list is at most six long, and a frame writes each once.
+        const auto n = static_cast<std::size_t>(it - known.begin());
+        if (seen[n]) {
+            throw ScenarioValueError(indexed("output.arrays", i), "each array named once",
+                                     "\"" + output.arrays[i] + "\" again");
+        }
+        seen[n] = true;
+    }
+    requireRange("output.fps", output.fps, 1e-6, 1000.0, "a frame rate in (0, 1000] 1/s");
+    requirePositiveFinite("output.duration", output.duration);
+}
+
+void validateGrid(const GridSettings& grid) {
+    if (grid.cells < 8 || grid.cells > 4096 || grid.cells % 2 != 0) {
+        throw ScenarioValueError("grid.cells", "an even integer in [8, 4096]",
+                                 std::to_string(grid.cells));
+    }
+    if (grid.levels < 1 || grid.levels > 16) {
+        throw ScenarioValueError("grid.levels", "an integer in [1, 16]",
+                                 std::to_string(grid.levels));
+    }
+    requireRange("grid.spacing", grid.spacing, 0.0, 1e6, "a spacing in [0, 1e6] m (0 = automatic)");
+}
+
 } // namespace
 
 void Scenario::validate() const {
@@ -53,71 +165,15 @@ void Scenario::validate() const {
         throw ScenarioValueError("depth", "a depth > 0 m (or no depth for deep water)",
                                  detail::formatValue(depth));
     }
-    if (wind.empty()) {
-        throw ScenarioValueError("wind", "at least one wind point", "an empty schedule");
-    }
-    for (std::size_t i = 0; i < wind.size(); ++i) {
-        const WindPoint& p = wind[i];
-        const std::string key = indexed("wind", i);
-        requireRange(key + ".time", p.time, 0.0, 1e9, "a time in [0, 1e9] s");
-        if (i > 0 && !(p.time > wind[i - 1].time)) {
-            throw ScenarioValueError(key + ".time",
-                                     "a time greater than wind[" + std::to_string(i - 1) +
-                                         "].time (" + detail::formatValue(wind[i - 1].time) + " s)",
-                                     detail::formatValue(p.time));
-        }
-        requireRange(key + ".speed", p.speed, 0.0, 100.0, "a wind speed in [0, 100] m/s");
-        requireRange(key + ".direction", p.directionDeg, -1e6, 1e6,
-                     "a direction in [-1e6, 1e6] deg");
-        if (i == 0 && p.change == WindChange::Ramp) {
-            throw ScenarioValueError(key + ".change", "\"step\" (a ramp needs a previous point)",
-                                     "\"ramp\"");
-        }
-    }
+    validateWind(wind);
     if (!(transition.rate > 0.0) || !std::isfinite(transition.rate)) {
         throw ScenarioValueError("transition.rate", "a finite number > 0",
                                  detail::formatValue(transition.rate));
     }
     requireRange("transition.speedup", transition.speedup, 1e-12, 1e9, "a factor in (0, 1e9]");
-    if (grid.cells < 8 || grid.cells > 4096 || grid.cells % 2 != 0) {
-        throw ScenarioValueError("grid.cells", "an even integer in [8, 4096]",
-                                 std::to_string(grid.cells));
-    }
-    if (grid.levels < 1 || grid.levels > 16) {
-        throw ScenarioValueError("grid.levels", "an integer in [1, 16]",
-                                 std::to_string(grid.levels));
-    }
-    requireRange("grid.spacing", grid.spacing, 0.0, 1e6, "a spacing in [0, 1e6] m (0 = automatic)");
-    requireFinite("viewpoint.start[0]", viewpoint.startX);
-    requireFinite("viewpoint.start[1]", viewpoint.startZ);
-    for (std::size_t i = 0; i < viewpoint.path.size(); ++i) {
-        const ViewpointKey& k = viewpoint.path[i];
-        const std::string key = indexed("viewpoint.path", i);
-        const double previous = i == 0 ? 0.0 : viewpoint.path[i - 1].time;
-        if (!std::isfinite(k.time) || !(k.time > previous)) {
-            throw ScenarioValueError(key + ".time",
-                                     "a finite time greater than " +
-                                         (i == 0 ? std::string("0 s (the start)")
-                                                 : indexed("viewpoint.path", i - 1) + ".time (" +
-                                                       detail::formatValue(previous) + " s)"),
-                                     detail::formatValue(k.time));
-        }
-        requireFinite(key + ".x", k.x);
-        requireFinite(key + ".z", k.z);
-    }
-    const std::vector<std::string> known = knownOutputArrays();
-    for (std::size_t i = 0; i < output.arrays.size(); ++i) {
-        if (std::find(known.begin(), known.end(), output.arrays[i]) == known.end()) {
-            std::string names;
-            for (const std::string& name : known) {
-                names += (names.empty() ? "one of " : ", ") + name;
-            }
-            throw ScenarioValueError(indexed("output.arrays", i), names,
-                                     "\"" + output.arrays[i] + "\"");
-        }
-    }
-    requireRange("output.fps", output.fps, 1e-6, 1000.0, "a frame rate in (0, 1000] 1/s");
-    requirePositiveFinite("output.duration", output.duration);
+    validateGrid(grid);
+    validateViewpoint(viewpoint);
+    validateOutput(output);
     // Last: the estimate needs every value in range.
     try {
         checkResourceLimits(estimateResources(*this));
@@ -143,17 +199,19 @@ SeaParams Scenario::seaParams(double windSpeed, double direction) const {
 
 ViewpointSettings::Position ViewpointSettings::at(double t) const {
     // Linear between keys, with the start as the key at time 0; hold the last key afterwards.
-    double t0 = 0.0;
-    Position p0{startX, startZ};
-    for (const ViewpointKey& key : path) {
-        if (t < key.time) {
-            const double f = t <= t0 ? 0.0 : (t - t0) / (key.time - t0);
-            return {p0.x + f * (key.x - p0.x), p0.z + f * (key.z - p0.z)};
-        }
-        t0 = key.time;
-        p0 = {key.x, key.z};
+    // The first key later than t, by bisection (times increase along the path).
+    const auto next =
+        std::upper_bound(path.begin(), path.end(), t,
+                         [](double x, const ViewpointKey& key) { return x < key.time; });
+    if (next == path.end()) {
+        return path.empty() ? Position{startX, startZ} : Position{path.back().x, path.back().z};
     }
-    return p0;
+    const bool first = next == path.begin();
+    const double t0 = first ? 0.0 : std::prev(next)->time;
+    const Position p0 =
+        first ? Position{startX, startZ} : Position{std::prev(next)->x, std::prev(next)->z};
+    const double f = t <= t0 ? 0.0 : (t - t0) / (next->time - t0);
+    return {p0.x + f * (next->x - p0.x), p0.z + f * (next->z - p0.z)};
 }
 
 std::string toString(TransitionMode mode) {

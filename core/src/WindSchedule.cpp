@@ -2,21 +2,21 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/WindSchedule.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace seastate::core {
 
 WindSchedule::WindSchedule(std::vector<WindPoint> points) : m_points(std::move(points)) {
-    Scenario check;
-    check.wind = m_points;
-    check.validate(); // the other values are defaults, which are valid
+    validateWind(m_points);
 }
 
 std::size_t WindSchedule::segmentAt(double t) const {
-    std::size_t last = 0; // last point with time <= t
-    while (last + 1 < m_points.size() && m_points[last + 1].time <= t) {
-        ++last;
-    }
+    // The last point with time <= t (the first if none), by bisection: times increase strictly.
+    // A NaN t compares false everywhere and gives the first point, as a linear scan would.
+    const auto after = std::partition_point(m_points.begin() + 1, m_points.end(),
+                                            [t](const WindPoint& p) { return p.time <= t; });
+    const auto last = static_cast<std::size_t>(after - m_points.begin()) - 1;
     if (last + 1 < m_points.size() && m_points[last + 1].change == WindChange::Ramp &&
         t > m_points[last].time) {
         return last + 1; // inside a ramp toward the next point

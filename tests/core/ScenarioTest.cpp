@@ -41,6 +41,23 @@ TEST(Scenario, BadValuesNameTheirKeyPath) {
          [](Scenario& s) {
              s.output.arrays = {"Height", "Heigth"};
          }},
+        {"output.arrays[2]",
+         [](Scenario& s) {
+             s.output.arrays = {"Height", "Normals", "Height"};
+         }},
+        {"wind",
+         [](Scenario& s) {
+             s.wind.clear();
+             for (std::size_t i = 0; i <= kMaxWindPoints; ++i) {
+                 s.wind.push_back({static_cast<double>(i), 8.0, 0.0, WindChange::Step});
+             }
+         }},
+        {"viewpoint.path",
+         [](Scenario& s) {
+             for (std::size_t i = 1; i <= kMaxViewpointKeys + 1; ++i) {
+                 s.viewpoint.path.push_back({static_cast<double>(i), 0.0, 0.0});
+             }
+         }},
         {"output.fps", [](Scenario& s) { s.output.fps = 0.0; }},
         {"output.duration", [](Scenario& s) { s.output.duration = -1.0; }},
     };
@@ -67,6 +84,24 @@ TEST(Scenario, ViewpointMovesLinearlyAndStopsAtTheLastKey) {
     EXPECT_DOUBLE_EQ(v.at(15.0).z, 35.0);
     EXPECT_DOUBLE_EQ(v.at(99.0).z, 60.0);
     EXPECT_DOUBLE_EQ(ViewpointSettings{}.at(7.0).x, 0.0);
+}
+
+TEST(Scenario, TheLongestSchedulesAreAcceptedAndTheirViewpointFoundByBisection) {
+    Scenario s;
+    s.wind.clear();
+    for (std::size_t i = 0; i < kMaxWindPoints; ++i) {
+        s.wind.push_back({static_cast<double>(i), 8.0, 0.0, WindChange::Step});
+    }
+    for (std::size_t i = 1; i <= kMaxViewpointKeys; ++i) {
+        s.viewpoint.path.push_back({static_cast<double>(i), 2.0 * static_cast<double>(i), 0.0});
+    }
+    EXPECT_NO_THROW(s.validate());
+    // Between keys i and i + 1 (times i, i + 1 s) x moves from 2i to 2i + 2 m.
+    for (const double t : {0.25, 1.0, 7.5, 49999.5}) {
+        EXPECT_DOUBLE_EQ(s.viewpoint.at(t).x, 2.0 * t) << "t = " << t;
+    }
+    EXPECT_DOUBLE_EQ(s.viewpoint.at(1e9).x, 2.0 * static_cast<double>(kMaxViewpointKeys));
+    EXPECT_DOUBLE_EQ(s.viewpoint.at(std::nan("")).x, 2.0 * static_cast<double>(kMaxViewpointKeys));
 }
 
 TEST(Scenario, EnumNamesRoundTrip) {

@@ -9,6 +9,7 @@
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/Spreading.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -47,6 +48,17 @@ struct WindPoint {
     double directionDeg = 0.0; ///< direction the wind blows toward, from +x toward +z (deg)
     WindChange change = WindChange::Step; ///< the first point must be a step
 };
+
+/// The most wind schedule points and viewpoint path keys a scenario may hold (docs/limits.md):
+/// 14 hours at one point per second fit; more would only make every later stage slower.
+inline constexpr std::size_t kMaxWindPoints = 50000;
+inline constexpr std::size_t kMaxViewpointKeys = 50000;
+
+/// Checks a wind schedule as Scenario::validate() does: at least one and at most kMaxWindPoints
+/// points, times in [0, 1e9] s and strictly increasing, speeds in [0, 100] m/s, directions in
+/// [-1e6, 1e6] deg, the first point a step. Throws ScenarioValueError naming the first bad value.
+/// O(n) in the number of points.
+void validateWind(const std::vector<WindPoint>& wind);
 
 /// How component amplitudes move toward their targets after a wind change (see WindModel.h).
 enum class TransitionMode {
@@ -89,7 +101,7 @@ struct ViewpointSettings {
     double startZ = 0.0; ///< (m)
     std::vector<ViewpointKey> path;
 
-    /// Position at time t (s): {x, z} (m).
+    /// Position at time t (s): {x, z} (m), found in O(log n) in the number of keys.
     struct Position {
         double x = 0.0;
         double z = 0.0;
@@ -133,7 +145,8 @@ struct Scenario {
 
     /// Throws ScenarioValueError (a std::invalid_argument) for the first value out of range,
     /// naming it by its key path in a scenario file, e.g. "wind[2].time: expected a time greater
-    /// than wind[1].time (5), found 3".
+    /// than wind[1].time (5), found 3", or for more than kMaxWindPoints wind points, more than
+    /// kMaxViewpointKeys path keys, or an output array named twice. O(n) in the number of points.
     void validate() const;
 
     /// The steady sea of this scenario under a wind (speed (m/s), direction (rad)).

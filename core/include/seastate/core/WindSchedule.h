@@ -18,11 +18,12 @@ struct WindState {
 /// direction in the numbers given, so 350 -> 370 deg turns through 0). Immutable.
 class WindSchedule {
 public:
-    /// Throws std::invalid_argument (ScenarioValueError) for an empty schedule, times not
-    /// increasing, speeds outside [0, 100] m/s or a ramp as first point.
+    /// Throws std::invalid_argument (ScenarioValueError) for an empty schedule, more than
+    /// kMaxWindPoints points, times not increasing, speeds outside [0, 100] m/s or a ramp as
+    /// first point (validateWind).
     explicit WindSchedule(std::vector<WindPoint> points);
 
-    /// The wind at time t (s).
+    /// The wind at time t (s); O(log n) in the number of points, as is speedChangeAt.
     WindState at(double t) const;
     /// The magnitude of the speed change |u2 - u1| (m/s) of the schedule segment that sets the wind
     /// at t: the step into the last point at or before t, or the ramp t lies in; 0 before the
