@@ -4,14 +4,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <set>
-#include <sstream>
 #include <vector>
 
 namespace seastate::app {
@@ -22,9 +21,41 @@ using nlohmann::json;
 /// Scenario files are a few kilobytes; anything this big is a mistake (docs/limits.md).
 constexpr std::size_t kMaxScenarioBytes = 16U << 20U;
 
+/// Caps on the shape of a scenario document (docs/limits.md), checked while it is parsed, so that
+/// a file of any shape under kMaxScenarioBytes is read in linear time and bounded memory. A
+/// scenario nests 4 deep, has at most 11 keys per object and about 5 values per wind point.
+constexpr std::size_t kMaxDepth = 32;
+constexpr std::size_t kMaxObjectKeys = 64;
+constexpr std::size_t kMaxArrayEntries = core::kMaxWindPoints;
+constexpr std::size_t kMaxValues = 500000;
+
 std::string composeMessage(const std::string& source, const std::string& keyPath,
                            const std::string& message) {
     return source + ": " + (keyPath.empty() ? std::string() : keyPath + ": ") + message;
+}
+
+/// `text` as a JSON string literal, cut to 40 bytes (37 and "..."), with control characters
+/// escaped, so that it cannot break a one-line message.
+std::string quotedText(const std::string& text) {
+    if (text.size() <= 40) {
+        return json(text).dump(-1, ' ', false, json::error_handler_t::replace);
+    }
+    std::size_t cut = 37;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
+        --cut; // do not split a UTF-8 sequence
+    }
+    const std::string shown =
+        json(text.substr(0, cut)).dump(-1, ' ', false, json::error_handler_t::replace);
+    return shown.substr(0, shown.size() - 1) + "...\"";
+}
+
+/// A key as a key path shows it: plain when it is a short identifier, else quoted and escaped.
+std::string pathKey(const std::string& key) {
+    bool plain = !key.empty() && key.size() <= 40;
+    for (const char c : key) {
+        plain = plain && (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-');
+    }
+    return plain ? key : quotedText(key);
 }
 
 /// A short description of a JSON value for "found ..." (strings and numbers are quoted in full
@@ -35,13 +66,8 @@ std::string describe(const json& value) {
         return "null";
     case json::value_t::boolean:
         return value.get<bool>() ? "true" : "false";
-    case json::value_t::string: {
-        std::string text = value.get<std::string>();
-        if (text.size() > 40) {
-            text = text.substr(0, 37) + "...";
-        }
-        return "the string \"" + text + "\"";
-    }
+    case json::value_t::string:
+        return "the string " + quotedText(value.get_ref<const std::string&>());
     case json::value_t::number_integer:
     case json::value_t::number_unsigned:
     case json::value_t::number_float:
@@ -101,6 +127,130 @@ std::size_t firstBadByte(const std::string& text, bool& isNul) {
     }
     return std::string::npos;
 }
+
+/// nlohmann's message without its "[json.exception.x.n] " prefix.
+std::string withoutPrefix(const std::string& what) {
+    const std::size_t cut = what.find("] ");
+    return cut == std::string::npos ? what : what.substr(cut + 2);
+}
+
+/// Builds the document through nlohmann's SAX interface, checking the caps above and that no
+/// object repeats a key as it goes; errors name the key path. (nlohmann::json::parse with a
+/// callback rescans the parent container at every object's end, which is quadratic in an array of
+/// objects, and its document of a deep or huge file is unbounded: hence this builder.)
+class DocumentBuilder {
+public:
+    DocumentBuilder(json& root, std::string source) : m_root(root), m_source(std::move(source)) {}
+
+    bool null() { return add(json(nullptr)) != nullptr; }
+    bool boolean(bool value) { return add(json(value)) != nullptr; }
+    bool number_integer(json::number_integer_t value) { return add(json(value)) != nullptr; }
+    bool number_unsigned(json::number_unsigned_t value) { return add(json(value)) != nullptr; }
+    bool number_float(json::number_float_t value, const json::string_t& /*text*/) {
+        return add(json(value)) != nullptr;
+    }
+    bool string(json::string_t& value) { return add(json(std::move(value))) != nullptr; }
+    bool binary(json::binary_t& value) { return add(json::binary(std::move(value))) != nullptr; }
+    bool start_object(std::size_t /*size*/) { return open(json::object()); }
+    bool start_array(std::size_t /*size*/) { return open(json::array()); }
+    bool end_object() { return close(); }
+    bool end_array() { return close(); }
+
+    bool key(json::string_t& name) {
+        Frame& frame = m_frames.back();
+        auto& members = frame.value->get_ref<json::object_t&>();
+        if (members.size() >= kMaxObjectKeys) {
+            fail(m_frames.size(), "expected an object of at most " +
+                                      std::to_string(kMaxObjectKeys) + " keys, found more");
+        }
+        const auto inserted = members.emplace(std::move(name), nullptr);
+        frame.key = &inserted.first->first;
+        m_slot = &inserted.first->second;
+        if (!inserted.second) {
+            fail(m_frames.size() + 1, "expected each key once per object, found it repeated");
+        }
+        return true;
+    }
+
+    bool parse_error(std::size_t /*position*/, const std::string& /*token*/,
+                     const json::exception& error) {
+        // 1xx: syntax; 406: a number too large for a double.
+        throw ScenarioError(m_source, "",
+                            (error.id / 100 == 1 ? "expected JSON, found a "
+                                                 : "expected JSON with finite numbers, found a ") +
+                                withoutPrefix(error.what()));
+    }
+
+private:
+    struct Frame {
+        json* value = nullptr;            ///< the open array or object
+        std::size_t entries = 0;          ///< array entries so far
+        const std::string* key = nullptr; ///< object: the key being read
+    };
+
+    /// Places a value in the open container (or as the root); returns where it lives.
+    json* add(json&& value) {
+        if (++m_values > kMaxValues) { // named by the container it would go into
+            fail(m_frames.size(), "expected a scenario of at most " + std::to_string(kMaxValues) +
+                                      " JSON values, found more");
+        }
+        if (m_frames.empty()) {
+            m_root = std::move(value);
+            return &m_root;
+        }
+        Frame& frame = m_frames.back();
+        if (!frame.value->is_array()) {
+            *m_slot = std::move(value);
+            return m_slot;
+        }
+        if (++frame.entries > kMaxArrayEntries) {
+            fail(m_frames.size(), "expected an array of at most " +
+                                      std::to_string(kMaxArrayEntries) + " entries, found more");
+        }
+        auto& entries = frame.value->get_ref<json::array_t&>();
+        entries.push_back(std::move(value));
+        return &entries.back();
+    }
+
+    bool open(json&& container) {
+        if (m_frames.size() >= kMaxDepth) {
+            fail(m_frames.size() + 1, "expected JSON nested at most " + std::to_string(kMaxDepth) +
+                                          " levels deep, found deeper nesting");
+        }
+        json* placed = add(std::move(container));
+        m_frames.push_back({placed, 0, nullptr});
+        return true;
+    }
+
+    bool close() {
+        m_frames.pop_back();
+        return true;
+    }
+
+    /// The key path of the first `depth` levels: the open containers' current entries.
+    std::string path(std::size_t depth) const {
+        std::string out;
+        for (std::size_t i = 0; i + 1 < depth && i < m_frames.size(); ++i) {
+            const Frame& frame = m_frames[i];
+            if (frame.value->is_array()) {
+                out += "[" + std::to_string(frame.entries == 0 ? 0 : frame.entries - 1) + "]";
+            } else if (frame.key != nullptr) {
+                out += (out.empty() ? "" : ".") + pathKey(*frame.key);
+            }
+        }
+        return out;
+    }
+
+    [[noreturn]] void fail(std::size_t depth, const std::string& message) const {
+        throw ScenarioError(m_source, path(depth), message);
+    }
+
+    json& m_root;
+    std::string m_source;
+    std::vector<Frame> m_frames;
+    json* m_slot = nullptr; ///< where the value of the object key just read goes
+    std::size_t m_values = 0;
+};
 
 /// Walks the document, checking keys and types, and fills a core::Scenario.
 class Reader {
@@ -176,7 +326,7 @@ public:
     }
 
     static std::string join(const std::string& path, const std::string& key) {
-        return path.empty() ? key : path + "." + key;
+        return path.empty() ? pathKey(key) : path + "." + pathKey(key);
     }
     static std::string index(const std::string& path, std::size_t i) {
         return path + "[" + std::to_string(i) + "]";
@@ -406,12 +556,6 @@ private:
     std::string m_source;
 };
 
-/// nlohmann's message without its "[json.exception.x.n] " prefix.
-std::string withoutPrefix(const std::string& what) {
-    const std::size_t cut = what.find("] ");
-    return cut == std::string::npos ? what : what.substr(cut + 2);
-}
-
 } // namespace
 
 ScenarioError::ScenarioError(const std::string& source, const std::string& keyPath,
@@ -428,35 +572,11 @@ Scenario parseScenarioText(const std::string& text, const std::string& sourceNam
                                 (isNul ? "binary data (a NUL byte)" : "invalid UTF-8") +
                                 " at byte " + std::to_string(bad));
     }
-    // JSON allows repeated keys and keeps the last; in a scenario a repeat is a mistake.
-    std::vector<std::set<std::string>> keys;
-    std::string duplicate;
-    const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
-        if (event == json::parse_event_t::object_start) {
-            keys.emplace_back();
-        } else if (event == json::parse_event_t::object_end && !keys.empty()) {
-            keys.pop_back();
-        } else if (event == json::parse_event_t::key && !keys.empty() &&
-                   !keys.back().insert(parsed.get<std::string>()).second && duplicate.empty()) {
-            duplicate = parsed.get<std::string>();
-        }
-        return true;
-    };
+    // JSON allows repeated keys and keeps the last; in a scenario a repeat is a mistake, which the
+    // builder reports with the other shape errors.
     json root;
-    try {
-        root = json::parse(text, callback);
-    } catch (const json::parse_error& error) {
-        throw ScenarioError(sourceName, "",
-                            "expected JSON, found a " + withoutPrefix(error.what()));
-    } catch (const json::exception& error) {
-        throw ScenarioError(sourceName, "",
-                            "expected JSON with finite numbers, found a " +
-                                withoutPrefix(error.what()));
-    }
-    if (!duplicate.empty()) {
-        throw ScenarioError(sourceName, duplicate,
-                            "expected each key once per object, found it repeated");
-    }
+    DocumentBuilder builder(root, sourceName);
+    json::sax_parse(text, &builder);
     return Reader(sourceName).read(root);
 }
 

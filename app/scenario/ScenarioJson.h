@@ -28,11 +28,13 @@ private:
 };
 
 /// Reads and checks a scenario file. Throws ScenarioError when the file is missing, unreadable,
-/// a directory, not UTF-8 text, not JSON, or when a value is unknown, of the wrong type or out of
-/// range (the message names the key path).
+/// a directory, larger than 16 MiB, not UTF-8 text, not JSON, shaped beyond the caps of docs/limits.md (nesting,
+/// array entries, keys per object, values), or when a value is unknown, of the wrong type or out
+/// of range (the message names the key path).
 Scenario loadScenarioFile(const std::string& path);
 
-/// Parses scenario JSON text; sourceName is used in error messages. Throws ScenarioError.
+/// Parses scenario JSON text, in time linear in its length; sourceName is used in error
+/// messages. Throws ScenarioError.
 Scenario parseScenarioText(const std::string& text, const std::string& sourceName);
 
 /// The scenario as JSON text (2-space indented, every key written) that parseScenarioText reads

@@ -30,6 +30,24 @@ std::string errorOf(const std::string& text) {
 
 const std::string kWind = R"("wind": [{"time": 0, "speed": 8, "direction": 0}])";
 
+std::string repeat(const std::string& text, int times) {
+    std::string out;
+    for (int i = 0; i < times; ++i) {
+        out += text;
+    }
+    return out;
+}
+
+/// item(0), ..., item(n - 1) joined by ", ".
+template <typename Item>
+std::string list(int n, Item item) {
+    std::string out;
+    for (int i = 0; i < n; ++i) {
+        out += std::string(i == 0 ? "" : ", ") + std::string(item(i));
+    }
+    return out;
+}
+
 } // namespace
 
 TEST(ScenarioJson, EveryShippedScenarioParses) {
@@ -127,13 +145,34 @@ TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {
         {R"({"viewpoint": {"start": [0]}, )" + kWind + "}",
          "bad.json: viewpoint.start: expected an array [x, z]"},
         {R"({"wind": [{"time": 0, "speed": 8, "speed": 9}]})",
-         "bad.json: speed: expected each key once"},
+         "bad.json: wind[0].speed: expected each key once"},
         {R"({"wind": [{"time": 0, "speed": 8}])",
          "bad.json: expected JSON, found a parse error at line 1"},
         {"[1, 2]", "bad.json: expected an object, found an array"},
         {"{\"description\": \"\xC3\x28\"}",
          "bad.json: expected UTF-8 JSON text, found invalid UTF-8 at byte 17"},
         {std::string("{\"a\0b\": 1}", 10), "bad.json: expected UTF-8 JSON text, found binary data"},
+        // Control characters in keys and values are escaped: a message stays one line.
+        {R"({"wind": [{"time": 0, "speed": "8\nseastate: fake"}]})",
+         R"(bad.json: wind[0].speed: expected a number, found the string "8\nseastate: fake")"},
+        {R"({"wi\nnd": 1, )" + kWind + "}", R"(bad.json: "wi\nnd": unknown key)"},
+        // The shape caps, checked while parsing.
+        {R"({"spectrum": {"model": "pm", "model": "pm"}, )" + kWind + "}",
+         "bad.json: spectrum.model: expected each key once per object, found it repeated"},
+        {R"({"wind": )" + std::string(32, '[') + std::string(32, ']') + "}",
+         "bad.json: wind" + repeat("[0]", 31) + ": expected JSON nested at most 32 levels deep"},
+        {R"({"wind": [0, )" + std::string(31, '[') + std::string(31, ']') + "]}",
+         "bad.json: wind[1]" + repeat("[0]", 30) + ": expected JSON nested at most 32 levels"},
+        {"{" + list(65, [](int i) { return "\"k" + std::to_string(i) + "\": 0"; }) + "}",
+         "bad.json: expected an object of at most 64 keys, found more"},
+        {R"({"wind": [)" +
+             list(50001,
+                  [](int i) { return "{\"time\": " + std::to_string(i) + ", \"speed\": 8}"; }) +
+             "]}",
+         "bad.json: wind: expected an array of at most 50000 entries, found more"},
+        {R"({"wind": [{"time": 0, "speed": 8}], "output": {"arrays": [)" +
+             list(11, [](int) { return "[" + list(49999, [](int) { return "0"; }) + "]"; }) + "]}}",
+         "bad.json: output.arrays[9]: expected a scenario of at most 500000 JSON values"},
     };
     for (const Case& c : cases) {
         const std::string message = errorOf(c.text);
