@@ -8,9 +8,10 @@
 #include <cerrno>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
+#include <fcntl.h>
 #include <initializer_list>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <vector>
 
 namespace seastate::app {
@@ -31,7 +32,7 @@ constexpr std::size_t kMaxValues = 500000;
 
 std::string composeMessage(const std::string& source, const std::string& keyPath,
                            const std::string& message) {
-    return source + ": " + (keyPath.empty() ? std::string() : keyPath + ": ") + message;
+    return quotePath(source) + ": " + (keyPath.empty() ? std::string() : keyPath + ": ") + message;
 }
 
 /// `text` as a JSON string literal, cut to 40 bytes (37 and "..."), with control characters
@@ -580,32 +581,142 @@ Scenario parseScenarioText(const std::string& text, const std::string& sourceNam
     return Reader(sourceName).read(root);
 }
 
-Scenario loadScenarioFile(const std::string& path) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) {
+namespace {
+
+/// A file descriptor closed when it goes out of scope.
+class FileDescriptor {
+public:
+    explicit FileDescriptor(int fd) : m_fd(fd) {}
+    FileDescriptor(const FileDescriptor&) = delete;
+    FileDescriptor& operator=(const FileDescriptor&) = delete;
+    ~FileDescriptor() {
+        if (m_fd >= 0) {
+            ::close(m_fd);
+        }
+    }
+    int get() const { return m_fd; }
+
+private:
+    int m_fd;
+};
+
+/// What a file that is not a regular file is, for "found ...".
+std::string kindOf(mode_t mode) {
+    if (S_ISDIR(mode)) {
+        return "a directory";
+    }
+    if (S_ISFIFO(mode)) {
+        return "a FIFO (named pipe), not a regular file";
+    }
+    if (S_ISCHR(mode)) {
+        return "a character device, not a regular file";
+    }
+    if (S_ISBLK(mode)) {
+        return "a block device, not a regular file";
+    }
+    if (S_ISSOCK(mode)) {
+        return "a socket, not a regular file";
+    }
+    return "something that is not a regular file";
+}
+
+[[noreturn]] void failToOpen(const std::string& path, int error) {
+    if (error == ENOENT) {
         throw ScenarioError(path, "", "expected a scenario file, found no such file");
     }
-    if (std::filesystem::is_directory(status)) {
-        throw ScenarioError(path, "", "expected a scenario file, found a directory");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    if (error == ELOOP) {
         throw ScenarioError(path, "",
-                            std::string("cannot open the file (") + std::strerror(errno) + ")");
+                            "expected a scenario file, found too many levels of symbolic links "
+                            "(a symbolic link loop)");
     }
-    // Read at most one byte past the cap, so /dev/zero or a huge file cannot exhaust memory.
-    std::string content(kMaxScenarioBytes + 1, '\0');
-    in.read(content.data(), static_cast<std::streamsize>(content.size()));
-    if (in.bad()) {
-        throw ScenarioError(path, "", "cannot read the file");
+    throw ScenarioError(path, "",
+                        std::string("cannot open the file (") + std::strerror(error) + ")");
+}
+
+/// The whole content of a regular file of at most kMaxScenarioBytes.
+std::string readScenarioBytes(const std::string& path) {
+    // O_NONBLOCK: opening a FIFO must not wait for a writer; O_NOCTTY: a terminal stays ours.
+    const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
+    if (fd.get() < 0) {
+        failToOpen(path, errno);
     }
-    content.resize(static_cast<std::size_t>(in.gcount()));
-    if (content.size() > kMaxScenarioBytes) {
-        throw ScenarioError(path, "",
-                            "expected a scenario file of at most 16 MiB, found a larger one");
+    struct stat status {};
+    if (::fstat(fd.get(), &status) != 0) {
+        failToOpen(path, errno);
     }
-    return parseScenarioText(content, path);
+    if (!S_ISREG(status.st_mode)) {
+        throw ScenarioError(path, "", "expected a scenario file, found " + kindOf(status.st_mode));
+    }
+    const auto tooLarge = [&] {
+        return ScenarioError(path, "",
+                             "expected a scenario file of at most 16 MiB, found a larger one");
+    };
+    if (static_cast<std::uintmax_t>(status.st_size) > kMaxScenarioBytes) {
+        throw tooLarge();
+    }
+    // Read at most one byte past the cap: the file may grow while it is read.
+    std::string content(static_cast<std::size_t>(status.st_size) + 1, '\0');
+    std::size_t got = 0;
+    while (got <= kMaxScenarioBytes) {
+        if (got == content.size()) {
+            content.resize(std::min(2 * content.size(), kMaxScenarioBytes + 1));
+        }
+        const ssize_t n = ::read(fd.get(), content.data() + got, content.size() - got);
+        if (n < 0 && errno == EINTR) {
+            continue;
+        }
+        if (n < 0) {
+            throw ScenarioError(path, "",
+                                std::string("cannot read the file (") + std::strerror(errno) + ")");
+        }
+        if (n == 0) {
+            break;
+        }
+        got += static_cast<std::size_t>(n);
+    }
+    if (got > kMaxScenarioBytes) {
+        throw tooLarge();
+    }
+    content.resize(got);
+    return content;
+}
+
+} // namespace
+
+std::string quotePath(const std::string& path) {
+    bool isNul = false;
+    const bool utf8 = firstBadByte(path, isNul) == std::string::npos;
+    bool plain = !path.empty() && utf8;
+    for (const char c : path) {
+        const auto byte = static_cast<unsigned char>(c);
+        plain = plain && byte > 0x20U && byte != 0x7FU && c != '"' && c != '\\' && c != '\'';
+    }
+    if (plain) {
+        return path;
+    }
+    static const char* const kHex = "0123456789abcdef";
+    std::string out = "\"";
+    for (const char c : path) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (c == '"' || c == '\\') {
+            out += {'\\', c};
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (byte < 0x20U || byte == 0x7FU || (byte >= 0x80U && !utf8)) {
+            out += {'\\', 'x', kHex[byte >> 4U], kHex[byte & 0xFU]};
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+Scenario loadScenarioFile(const std::string& path) {
+    return parseScenarioText(readScenarioBytes(path), path);
 }
 
 std::string scenarioToJson(const core::Scenario& s) {

@@ -12,7 +12,8 @@ namespace seastate::app {
 using Scenario = core::Scenario;
 
 /// A scenario file that cannot be used. what() reads
-/// "FILE: KEY.PATH: expected WHAT, found WHAT" (the key path is left out for file-level errors).
+/// "FILE: KEY.PATH: expected WHAT, found WHAT" (the key path is left out for file-level errors;
+/// FILE is quotePath(source)).
 class ScenarioError : public std::runtime_error {
 public:
     ScenarioError(const std::string& source, const std::string& keyPath,
@@ -28,7 +29,8 @@ private:
 };
 
 /// Reads and checks a scenario file. Throws ScenarioError when the file is missing, unreadable,
-/// a directory, larger than 16 MiB, not UTF-8 text, not JSON, shaped beyond the caps of docs/limits.md (nesting,
+/// not a regular file (a directory, FIFO or device is refused at once, without blocking), larger
+/// than 16 MiB, not UTF-8 text, not JSON, shaped beyond the caps of docs/limits.md (nesting,
 /// array entries, keys per object, values), or when a value is unknown, of the wrong type or out
 /// of range (the message names the key path).
 Scenario loadScenarioFile(const std::string& path);
@@ -36,6 +38,11 @@ Scenario loadScenarioFile(const std::string& path);
 /// Parses scenario JSON text, in time linear in its length; sourceName is used in error
 /// messages. Throws ScenarioError.
 Scenario parseScenarioText(const std::string& text, const std::string& sourceName);
+
+/// A file name as messages show it: as is when it is plain printable text, else in double quotes
+/// with quotes, backslashes and control characters escaped (\n, \t, \r, \xHH), so that no name
+/// can split or forge a line of output.
+std::string quotePath(const std::string& path);
 
 /// The scenario as JSON text (2-space indented, every key written) that parseScenarioText reads
 /// back to an equal scenario. Throws std::invalid_argument when the scenario does not validate.

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <scenario/ScenarioJson.h>
+#include <sys/stat.h>
 
 using namespace seastate;
 namespace fs = std::filesystem;
@@ -199,4 +200,47 @@ TEST(ScenarioJson, FileErrorsNameTheFile) {
     EXPECT_EQ(messageOf(binary).rfind(binary + ": expected UTF-8 JSON text", 0), 0U);
     const std::string good = writeFile("good.json", "{" + kWind + "}");
     EXPECT_NO_THROW(app::loadScenarioFile(good));
+}
+
+TEST(ScenarioJson, OnlyRegularFilesAreReadAndNothingBlocks) {
+    const fs::path dir = fs::path(testing::TempDir()) / "scenario-kinds";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    const std::string fifo = (dir / "fifo.json").string();
+    ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+    const std::string loop = (dir / "loop.json").string();
+    fs::create_symlink("loop.json", loop);
+    const auto messageOf = [](const std::string& path) {
+        try {
+            app::loadScenarioFile(path);
+        } catch (const app::ScenarioError& error) {
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    // A FIFO nobody writes to would block a plain open or read forever.
+    EXPECT_EQ(messageOf(fifo),
+              fifo + ": expected a scenario file, found a FIFO (named pipe), not a regular file");
+    EXPECT_EQ(messageOf("/dev/zero"),
+              "/dev/zero: expected a scenario file, found a character device, not a regular file");
+    EXPECT_EQ(messageOf(loop), loop + ": expected a scenario file, found too many levels of "
+                                      "symbolic links (a symbolic link loop)");
+    fs::remove_all(dir);
+}
+
+TEST(ScenarioJson, FileNamesInMessagesCannotSplitALine) {
+    EXPECT_EQ(app::quotePath("data/storm.json"), "data/storm.json");
+    EXPECT_EQ(app::quotePath("tempête.json"), "tempête.json");
+    EXPECT_EQ(app::quotePath("two\nlines.json"), R"("two\nlines.json")");
+    EXPECT_EQ(app::quotePath("a b\t\r\x01\x7f.json"), R"("a b\t\r\x01\x7f.json")");
+    EXPECT_EQ(app::quotePath(R"(say "hi"\.json)"), R"("say \"hi\"\\.json")");
+    EXPECT_EQ(app::quotePath("bad\xC3(.json"), R"("bad\xc3(.json")");
+    EXPECT_EQ(app::quotePath(""), R"("")");
+    try {
+        app::parseScenarioText("", "x\nseastate: all is well");
+        ADD_FAILURE() << "an empty text was accepted";
+    } catch (const app::ScenarioError& error) {
+        EXPECT_EQ(std::string(error.what()).find('\n'), std::string::npos) << error.what();
+        EXPECT_EQ(error.source(), "x\nseastate: all is well");
+    }
 }

@@ -15,9 +15,13 @@ failures=()
 
 # Tokens in the argument column: @IN@ the committed bad scenarios, @W@ the case's own folder
 # (made fresh for every case; seastate runs inside it), @OUT@ an output folder in it that must
-# not appear. The case's folder also holds: binary.json (random bytes), huge.json (sparse,
-# 17 MiB), adir.json (a directory), unreadable.json (mode 000; the case runs as nobody, since
-# root reads it anyway), full/ (an earlier export that must stay untouched), file.txt.
+# not appear, @NL@ and @BEL@ a newline and a bell character inside an argument (the message
+# column spells them \n and \x07, as seastate quotes them). The case's folder also holds:
+# binary.json (random bytes), huge.json (sparse, 17 MiB), adir.json (a directory),
+# unreadable.json (mode 000; the case runs as nobody, since root reads it anyway), full/ (an
+# earlier export that must stay untouched), file.txt, fifo.json (a FIFO nobody writes to),
+# loop.json (a symbolic link to itself), dangling.json (a link to nothing), linkdir.json (a link
+# to adir.json) and bell<BEL>.json (a directory).
 prepare() {
   local w=$1
   head -c 4096 /dev/urandom > "$w/binary.json"
@@ -28,6 +32,11 @@ prepare() {
   mkdir "$w/full"
   printf 'an earlier frame\n' > "$w/full/surface_000000.vtp"
   printf 'not a folder\n' > "$w/file.txt"
+  mkfifo "$w/fifo.json"
+  ln -s loop.json "$w/loop.json"
+  ln -s missing.json "$w/dangling.json"
+  ln -s adir.json "$w/linkdir.json"
+  mkdir "$w/bell"$'\a'".json"
 }
 
 snapshot() { # every path below $1 with its size and checksum
@@ -46,6 +55,11 @@ while IFS=$'\t' read -r name status message args; do
   args=${args//@W@/$w}
   read -r -a argv <<< "$args"
   [[ "$args" == "-" ]] && argv=()
+  for i in "${!argv[@]}"; do
+    argv[i]=${argv[i]//@NL@/$'\n'}
+    argv[i]=${argv[i]//@BEL@/$'\a'}
+  done
+  message=${message//@W@/$w}
   before=$(snapshot "$w")
   runner=()
   if [[ "$args" == *unreadable.json* ]]; then
