@@ -32,3 +32,11 @@ target_link_libraries(bench_wind_model PRIVATE SeaState::core benchmark::benchma
 seastate_configure_target(bench_wind_model)
 add_test(NAME bench.wind_model COMMAND bench_wind_model --benchmark_min_time=1)
 set_tests_properties(bench.wind_model PROPERTIES LABELS bench)
+
+# Reading scenario text in the worst shapes (tests/cli/ScenarioShapes.h): time per file.
+add_executable(bench_scenario_parse ScenarioParseBenchmark.cpp)
+target_link_libraries(bench_scenario_parse PRIVATE seastate_scenario benchmark::benchmark)
+seastate_configure_target(bench_scenario_parse)
+add_test(NAME bench.scenario_parse COMMAND bench_scenario_parse --benchmark_repetitions=3
+                                           --benchmark_report_aggregates_only=true)
+set_tests_properties(bench.scenario_parse PROPERTIES LABELS bench)

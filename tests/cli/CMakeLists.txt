@@ -5,6 +5,7 @@ add_executable(seastate_cli_tests
   BadInputTest.cpp
   CliRunner.cpp
   ModelCommandsTest.cpp
+  ScenarioShapesTest.cpp
 )
 target_link_libraries(seastate_cli_tests PRIVATE SeaState::core nlohmann_json::nlohmann_json
                                                  GTest::gtest_main)
