@@ -23,8 +23,8 @@ inline std::vector<ScenarioShape> scenarioShapes() {
         {"longest-wind-schedule", true},   // 50000 points with every key
         {"longest-wind-and-path", true},   // 50000 wind points and 50000 viewpoint keys
         {"long-description", true},        // one string of almost 16 MiB
-        {"wind-16mib", false},             // 700000 valid wind points
-        {"path-16mib", false},             // 500000 viewpoint keys
+        {"wind-16mib", false},             // 650000 valid wind points
+        {"path-16mib", false},             // 515000 viewpoint keys
         {"empty-objects", false},          // [{},{},...]
         {"numbers", false},                // [1,1,1,...]
         {"nested-arrays-in-array", false}, // [[[[]]]],[[[[]]]],...
