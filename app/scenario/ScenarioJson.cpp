@@ -145,16 +145,23 @@ public:
 
     bool null() { return add(json(nullptr)) != nullptr; }
     bool boolean(bool value) { return add(json(value)) != nullptr; }
+    // NOLINTNEXTLINE(readability-identifier-naming): nlohmann's SAX interface
     bool number_integer(json::number_integer_t value) { return add(json(value)) != nullptr; }
+    // NOLINTNEXTLINE(readability-identifier-naming): nlohmann's SAX interface
     bool number_unsigned(json::number_unsigned_t value) { return add(json(value)) != nullptr; }
+    // NOLINTNEXTLINE(readability-identifier-naming): nlohmann's SAX interface
     bool number_float(json::number_float_t value, const json::string_t& /*text*/) {
         return add(json(value)) != nullptr;
     }
     bool string(json::string_t& value) { return add(json(std::move(value))) != nullptr; }
     bool binary(json::binary_t& value) { return add(json::binary(std::move(value))) != nullptr; }
+    // NOLINTNEXTLINE(readability-identifier-naming): nlohmann's SAX interface
     bool start_object(std::size_t /*size*/) { return open(json::object()); }
+    // NOLINTNEXTLINE(readability-identifier-naming): nlohmann's SAX interface
     bool start_array(std::size_t /*size*/) { return open(json::array()); }
+    // NOLINTNEXTLINE(readability-identifier-naming): nlohmann's SAX interface
     bool end_object() { return close(); }
+    // NOLINTNEXTLINE(readability-identifier-naming): nlohmann's SAX interface
     bool end_array() { return close(); }
 
     bool key(json::string_t& name) {
@@ -173,6 +180,7 @@ public:
         return true;
     }
 
+    // NOLINTNEXTLINE(readability-identifier-naming): nlohmann's SAX interface
     bool parse_error(std::size_t /*position*/, const std::string& /*token*/,
                      const json::exception& error) {
         // 1xx: syntax; 406: a number too large for a double.

@@ -19,6 +19,7 @@
 
 namespace seastate::test {
 /// Test names print the shape's name, not its bytes.
+// NOLINTNEXTLINE(readability-identifier-naming): the name GoogleTest looks for
 void PrintTo(const ScenarioShape& shape, std::ostream* out) {
     *out << shape.name;
 }

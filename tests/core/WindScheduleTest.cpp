@@ -41,6 +41,7 @@ TEST(WindSchedule, StepsAndRamps) {
 TEST(WindSchedule, BisectionFindsTheSegmentALinearScanWould) {
     // Steps and ramps alternating; at, speedChangeAt must match a scan from the first point.
     std::vector<WindPoint> points;
+    points.reserve(200);
     for (int i = 0; i < 200; ++i) {
         points.push_back({1.5 * i, 5.0 + (i % 7), 10.0 * (i % 5),
                           i % 3 == 1 ? WindChange::Ramp : WindChange::Step});
