@@ -98,22 +98,8 @@ private:
     int m_half;
 };
 
-} // namespace
-
-double automaticSpacing(double wMax, double gravity) {
-    detail::requirePositive("wMax (rad/s)", wMax);
-    detail::requirePositive("gravity (m/s^2)", gravity);
-    // Shortest deep-water wavelength: k = w^2 / g (DESIGN.md 2.5), lambda = 2 pi / k.
-    const double shortest = 2.0 * kPi * gravity / (wMax * wMax);
-    return std::clamp(kAutoSpacingFraction * shortest, kAutoSpacingMin, kAutoSpacingMax);
-}
-
-ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) {
-    rebuild(params, wMax, gravity);
-}
-
-void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity) {
-    // Validate everything before touching the grid, so a throw leaves it as it was.
+// Throws std::invalid_argument unless the grid parameters are in range (see ViewGrid.h).
+void validateParams(const ViewGridParams& params) {
     const int cells = params.cellsPerLevel;
     if (cells < 8 || cells > 4096 || cells % 2 != 0) {
         detail::fail("cellsPerLevel", "an even integer in [8, 4096]", cells);
@@ -132,111 +118,48 @@ void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity
     }
     detail::requireInRange("viewX (m)", params.viewX, -kMaxView, kMaxView, "in [-1e9, 1e9]");
     detail::requireInRange("viewZ (m)", params.viewZ, -kMaxView, kMaxView, "in [-1e9, 1e9]");
+}
 
-    const double spacing = params.spacing != 0.0 ? params.spacing : automaticSpacing(wMax, gravity);
-    m_params = params;
-    m_spacing = spacing;
-    m_fadeBand = std::max(1, cells / 8);
-    const int levels = params.levels;
-    const int half = cells / 2;
-    const int row = cells + 1;
-    snapLevels(params.viewX, m_spacing, cells, levels, m_fadeBand, m_originX);
-    snapLevels(params.viewZ, m_spacing, cells, levels, m_fadeBand, m_originZ);
-
-    // Vertex and triangle counts (docs/grid.md): a ring has (M+1)^2 - (M/2+1)^2 vertices and
-    // 3 M^2 / 4 cells, 2 M of them along the seam with 3 triangles each.
-    const std::size_t ringVertices = static_cast<std::size_t>(half) * (3 * half + 2);
-    const std::size_t vertexTotal =
-        static_cast<std::size_t>(row) * row + static_cast<std::size_t>(levels - 1) * ringVertices;
-    const auto halfCells = static_cast<std::size_t>(half);
-    const std::size_t ringTriangles = 6 * halfCells * halfCells + 4 * halfCells;
-    const std::size_t triangleTotal = 2 * static_cast<std::size_t>(cells) * cells +
-                                      static_cast<std::size_t>(levels - 1) * ringTriangles;
-    m_restX.resize(vertexTotal);
-    m_restZ.resize(vertexTotal);
-    m_vertexLevel.resize(vertexTotal);
-    m_fade.resize(vertexTotal);
-    m_triangles.resize(3 * triangleTotal);
-    m_blocks.clear();
-    std::uint32_t* out = m_triangles.data();
-    auto triangle = [&out](std::uint32_t a, std::uint32_t b, std::uint32_t c) {
-        out[0] = a;
-        out[1] = b;
-        out[2] = c;
-        out += 3;
-    };
-
-    // Fade weights of one level by local position: smoothstep of the distance (in cells) to the
-    // level's outer border over the band; the outermost level keeps every component it has.
+// Fade weights of one level by local position: smoothstep of the distance (in cells) to the
+// level's outer border over the band; the outermost level keeps every component it has.
+std::vector<float> fadeTable(int half, int band) {
     std::vector<float> fadeOfDistance(static_cast<std::size_t>(half + 1));
     for (int distance = 0; distance <= half; ++distance) {
-        const double t = std::min(1.0, static_cast<double>(distance) / m_fadeBand);
+        const double t = std::min(1.0, static_cast<double>(distance) / band);
         fadeOfDistance[static_cast<std::size_t>(distance)] =
             static_cast<float>(t * t * (3.0 - 2.0 * t));
     }
+    return fadeOfDistance;
+}
 
-    std::vector<LevelLayout> layout(static_cast<std::size_t>(levels));
-    std::size_t next = 0;
-    auto addBlock = [&](int level, int ix0, int iz0, int nx, int nz) {
-        const auto li = static_cast<std::size_t>(level);
-        const double s = levelSpacing(level);
-        const bool outermost = level == levels - 1;
-        GridBlock block;
-        block.level = level;
-        block.spacing = s;
-        block.nx = nx;
-        block.nz = nz;
-        block.firstVertex = next;
-        // Rest positions as (integer multiple of d) * d: bit-identical in every grid (no swimming).
-        const std::int64_t gx0 = (m_originX[li] + ix0) * (std::int64_t{1} << level);
-        const std::int64_t gz0 = (m_originZ[li] + iz0) * (std::int64_t{1} << level);
-        block.originX = static_cast<double>(gx0) * m_spacing;
-        block.originZ = static_cast<double>(gz0) * m_spacing;
-        for (int jz = 0; jz < nz; ++jz) {
-            const int iz = iz0 + jz;
-            const double z = static_cast<double>(gz0 + (std::int64_t{jz} << level)) * m_spacing;
-            const int dz = std::min(iz, cells - iz);
-            for (int jx = 0; jx < nx; ++jx) {
-                const int ix = ix0 + jx;
-                m_restX[next] = static_cast<double>(gx0 + (std::int64_t{jx} << level)) * m_spacing;
-                m_restZ[next] = z;
-                m_vertexLevel[next] = static_cast<std::uint8_t>(level);
-                const int distance = std::min(dz, std::min(ix, cells - ix));
-                m_fade[next] =
-                    outermost ? 1.0F : fadeOfDistance[static_cast<std::size_t>(distance)];
-                ++next;
-            }
-        }
-        m_blocks.push_back(block);
-        return static_cast<std::uint32_t>(block.firstVertex);
-    };
+// Writes the triangle (a, b, c) at out and moves out past it.
+void putTriangle(std::uint32_t*& out, std::uint32_t a, std::uint32_t b, std::uint32_t c) {
+    out[0] = a;
+    out[1] = b;
+    out[2] = c;
+    out += 3;
+}
 
-    layout[0].first[0] = addBlock(0, 0, 0, row, row);
-    for (int level = 1; level < levels; ++level) {
-        LevelLayout& l = layout[static_cast<std::size_t>(level)];
-        const auto li = static_cast<std::size_t>(level);
-        l.cx = static_cast<int>(m_originX[li - 1] / 2 - m_originX[li]);
-        l.cz = static_cast<int>(m_originZ[li - 1] / 2 - m_originZ[li]);
-        l.first[0] = addBlock(level, 0, 0, row, l.cz);
-        l.first[1] = addBlock(level, 0, l.cz + half + 1, row, half - l.cz);
-        l.first[2] = addBlock(level, 0, l.cz, l.cx, half + 1);
-        l.first[3] = addBlock(level, l.cx + half + 1, l.cz, half - l.cx, half + 1);
-    }
-
-    // Level 0: two triangles per cell; corners in counter-clockwise order seen from +y are
-    // (ix, iz), (ix, iz+1), (ix+1, iz+1), (ix+1, iz), since (z-hat x x-hat) = +y.
+// Level 0: two triangles per cell; corners in counter-clockwise order seen from +y are
+// (ix, iz), (ix, iz+1), (ix+1, iz+1), (ix+1, iz), since (z-hat x x-hat) = +y.
+void triangulateLevel0(int cells, std::uint32_t*& out) {
+    const int row = cells + 1;
     for (int iz = 0; iz < cells; ++iz) {
         for (int ix = 0; ix < cells; ++ix) {
             const auto p00 = static_cast<std::uint32_t>(iz * row + ix);
             const std::uint32_t p01 = p00 + static_cast<std::uint32_t>(row);
-            triangle(p00, p01, p01 + 1);
-            triangle(p00, p01 + 1, p00 + 1);
+            putTriangle(out, p00, p01, p01 + 1);
+            putTriangle(out, p00, p01 + 1, p00 + 1);
         }
     }
+}
 
-    // Rings: cells outside the finer square. A cell sharing an edge with the finer square has that
-    // edge's midpoint m (an odd vertex of the finer level) on its boundary; it becomes a fan of 3
-    // triangles from m around the cell's counter-clockwise boundary, so no T-junction remains.
+// Rings: cells outside the finer square. A cell sharing an edge with the finer square has that
+// edge's midpoint m (an odd vertex of the finer level) on its boundary; it becomes a fan of 3
+// triangles from m around the cell's counter-clockwise boundary, so no T-junction remains.
+void triangulateRings(const std::vector<LevelLayout>& layout, int cells, int levels,
+                      std::uint32_t*& out) {
+    const int half = cells / 2;
     const VertexIndexer vertex(layout, cells);
     for (int level = 1; level < levels; ++level) {
         const LevelLayout& l = layout[static_cast<std::size_t>(level)];
@@ -271,17 +194,120 @@ void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity
                     seam = false;
                 }
                 if (seam) {
-                    triangle(m, fan[0], fan[1]);
-                    triangle(m, fan[1], fan[2]);
-                    triangle(m, fan[2], fan[3]);
+                    putTriangle(out, m, fan[0], fan[1]);
+                    putTriangle(out, m, fan[1], fan[2]);
+                    putTriangle(out, m, fan[2], fan[3]);
                 } else {
-                    triangle(p00, p01, p11);
-                    triangle(p00, p11, p10);
+                    putTriangle(out, p00, p01, p11);
+                    putTriangle(out, p00, p11, p10);
                 }
             }
         }
     }
+}
 
+} // namespace
+
+double automaticSpacing(double wMax, double gravity) {
+    detail::requirePositive("wMax (rad/s)", wMax);
+    detail::requirePositive("gravity (m/s^2)", gravity);
+    // Shortest deep-water wavelength: k = w^2 / g (DESIGN.md 2.5), lambda = 2 pi / k.
+    const double shortest = 2.0 * kPi * gravity / (wMax * wMax);
+    return std::clamp(kAutoSpacingFraction * shortest, kAutoSpacingMin, kAutoSpacingMax);
+}
+
+ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) {
+    rebuild(params, wMax, gravity);
+}
+
+// Appends the nx x nz vertex block of `level` whose lower corner is its lattice point (ix0, iz0):
+// rest positions, level and fade; returns the block's first vertex index. next is the next free
+// vertex index (advanced past the block).
+std::uint32_t ViewGrid::addBlock(int level, int ix0, int iz0, int nx, int nz, std::size_t& next,
+                                 const std::vector<float>& fadeOfDistance) {
+    const int cells = m_params.cellsPerLevel;
+    const int levels = m_params.levels;
+    const auto li = static_cast<std::size_t>(level);
+    const double s = levelSpacing(level);
+    const bool outermost = level == levels - 1;
+    GridBlock block;
+    block.level = level;
+    block.spacing = s;
+    block.nx = nx;
+    block.nz = nz;
+    block.firstVertex = next;
+    // Rest positions as (integer multiple of d) * d: bit-identical in every grid (no swimming).
+    const std::int64_t gx0 = (m_originX[li] + ix0) * (std::int64_t{1} << level);
+    const std::int64_t gz0 = (m_originZ[li] + iz0) * (std::int64_t{1} << level);
+    block.originX = static_cast<double>(gx0) * m_spacing;
+    block.originZ = static_cast<double>(gz0) * m_spacing;
+    for (int jz = 0; jz < nz; ++jz) {
+        const int iz = iz0 + jz;
+        const double z = static_cast<double>(gz0 + (std::int64_t{jz} << level)) * m_spacing;
+        const int dz = std::min(iz, cells - iz);
+        for (int jx = 0; jx < nx; ++jx) {
+            const int ix = ix0 + jx;
+            m_restX[next] = static_cast<double>(gx0 + (std::int64_t{jx} << level)) * m_spacing;
+            m_restZ[next] = z;
+            m_vertexLevel[next] = static_cast<std::uint8_t>(level);
+            const int distance = std::min(dz, std::min(ix, cells - ix));
+            m_fade[next] = outermost ? 1.0F : fadeOfDistance[static_cast<std::size_t>(distance)];
+            ++next;
+        }
+    }
+    m_blocks.push_back(block);
+    return static_cast<std::uint32_t>(block.firstVertex);
+}
+
+void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity) {
+    // Validate everything before touching the grid, so a throw leaves it as it was.
+    validateParams(params);
+    const int cells = params.cellsPerLevel;
+    const double spacing = params.spacing != 0.0 ? params.spacing : automaticSpacing(wMax, gravity);
+    m_params = params;
+    m_spacing = spacing;
+    m_fadeBand = std::max(1, cells / 8);
+    const int levels = params.levels;
+    const int half = cells / 2;
+    const int row = cells + 1;
+    snapLevels(params.viewX, m_spacing, cells, levels, m_fadeBand, m_originX);
+    snapLevels(params.viewZ, m_spacing, cells, levels, m_fadeBand, m_originZ);
+
+    // Vertex and triangle counts (docs/grid.md): a ring has (M+1)^2 - (M/2+1)^2 vertices and
+    // 3 M^2 / 4 cells, 2 M of them along the seam with 3 triangles each.
+    const std::size_t ringVertices = static_cast<std::size_t>(half) * (3 * half + 2);
+    const std::size_t vertexTotal =
+        static_cast<std::size_t>(row) * row + static_cast<std::size_t>(levels - 1) * ringVertices;
+    const auto halfCells = static_cast<std::size_t>(half);
+    const std::size_t ringTriangles = 6 * halfCells * halfCells + 4 * halfCells;
+    const std::size_t triangleTotal = 2 * static_cast<std::size_t>(cells) * cells +
+                                      static_cast<std::size_t>(levels - 1) * ringTriangles;
+    m_restX.resize(vertexTotal);
+    m_restZ.resize(vertexTotal);
+    m_vertexLevel.resize(vertexTotal);
+    m_fade.resize(vertexTotal);
+    m_triangles.resize(3 * triangleTotal);
+    m_blocks.clear();
+
+    const std::vector<float> fadeOfDistance = fadeTable(half, m_fadeBand);
+    std::vector<LevelLayout> layout(static_cast<std::size_t>(levels));
+    std::size_t next = 0;
+    layout[0].first[0] = addBlock(0, 0, 0, row, row, next, fadeOfDistance);
+    for (int level = 1; level < levels; ++level) {
+        LevelLayout& l = layout[static_cast<std::size_t>(level)];
+        const auto li = static_cast<std::size_t>(level);
+        l.cx = static_cast<int>(m_originX[li - 1] / 2 - m_originX[li]);
+        l.cz = static_cast<int>(m_originZ[li - 1] / 2 - m_originZ[li]);
+        l.first[0] = addBlock(level, 0, 0, row, l.cz, next, fadeOfDistance);
+        l.first[1] = addBlock(level, 0, l.cz + half + 1, row, half - l.cz, next, fadeOfDistance);
+        l.first[2] = addBlock(level, 0, l.cz, l.cx, half + 1, next, fadeOfDistance);
+        l.first[3] =
+            addBlock(level, l.cx + half + 1, l.cz, half - l.cx, half + 1, next, fadeOfDistance);
+    }
+
+    std::uint32_t* out = m_triangles.data();
+    triangulateLevel0(cells, out);
+    triangulateRings(layout, cells, levels, out);
     const int outer = levels - 1;
     m_minX = levelMinX(outer);
     m_minZ = levelMinZ(outer);

@@ -133,6 +133,9 @@ public:
     double maxZ() const { return m_maxZ; }
 
 private:
+    std::uint32_t addBlock(int level, int ix0, int iz0, int nx, int nz, std::size_t& next,
+                           const std::vector<float>& fadeOfDistance);
+
     ViewGridParams m_params;
     double m_spacing = 0.0;
     int m_fadeBand = 1;
