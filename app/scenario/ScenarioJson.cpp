@@ -222,11 +222,11 @@ private:
     }
 
     bool open(json&& container) {
+        json* placed = add(std::move(container)); // first, so the path names its entry
         if (m_frames.size() >= kMaxDepth) {
             fail(m_frames.size() + 1, "expected JSON nested at most " + std::to_string(kMaxDepth) +
                                           " levels deep, found deeper nesting");
         }
-        json* placed = add(std::move(container));
         m_frames.push_back({placed, 0, nullptr});
         return true;
     }

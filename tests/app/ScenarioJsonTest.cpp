@@ -164,6 +164,8 @@ TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {
          "bad.json: wind" + repeat("[0]", 31) + ": expected JSON nested at most 32 levels deep"},
         {R"({"wind": [0, )" + std::string(31, '[') + std::string(31, ']') + "]}",
          "bad.json: wind[1]" + repeat("[0]", 30) + ": expected JSON nested at most 32 levels"},
+        {R"({"wind": )" + std::string(31, '[') + "0, []" + std::string(31, ']') + "}",
+         "bad.json: wind" + repeat("[0]", 30) + "[1]: expected JSON nested at most 32 levels"},
         {"{" + list(65, [](int i) { return "\"k" + std::to_string(i) + "\": 0"; }) + "}",
          "bad.json: expected an object of at most 64 keys, found more"},
         {R"({"wind": [)" +
