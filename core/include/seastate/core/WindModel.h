@@ -81,7 +81,8 @@ public:
 
     /// Retargets to the wind (speed (m/s) in [0, 100], direction (rad)) from the current state.
     /// speedChange (m/s) is the |u2 - u1| the paper's rates use; by default the difference from the
-    /// current speed. Throws std::invalid_argument for an out-of-range speed.
+    /// current speed. Throws std::invalid_argument for an out-of-range speed. Costs
+    /// O(N log N) in the pool size N (the kept cells are indexed by direction and frequency).
     void setWind(double speed, double direction);
     void setWind(double speed, double direction, double speedChange);
 
