@@ -28,21 +28,20 @@ CLI::Validator decimalNumber(bool integer, bool isUnsigned) {
     const char* what = isUnsigned ? "a whole number >= 0"
                        : integer  ? "a whole number"
                                   : "a decimal number";
-    return CLI::Validator(
-        [&pattern, what, integer, isUnsigned](std::string& value) {
-            if (!std::regex_match(value, pattern)) {
-                return "'" + value + "' is not " + what;
-            }
-            // strto* saturate on overflow; say so instead of using the saturated value.
-            errno = 0;
-            if (isUnsigned) {
-                (void)std::strtoull(value.c_str(), nullptr, 10);
-            } else if (integer) {
-                (void)std::strtoll(value.c_str(), nullptr, 10);
-            }
-            return errno == ERANGE ? "'" + value + "' is out of range" : std::string();
-        },
-        "");
+    return {[&pattern, what, integer, isUnsigned](std::string& value) {
+                if (!std::regex_match(value, pattern)) {
+                    return "'" + value + "' is not " + what;
+                }
+                // strto* saturate on overflow; say so instead of using the saturated value.
+                errno = 0;
+                if (isUnsigned) {
+                    (void)std::strtoull(value.c_str(), nullptr, 10);
+                } else if (integer) {
+                    (void)std::strtoll(value.c_str(), nullptr, 10);
+                }
+                return errno == ERANGE ? "'" + value + "' is out of range" : std::string();
+            },
+            ""};
 }
 
 /// Adds decimalNumber() to every numeric option of `app` and its subcommands.

@@ -336,7 +336,7 @@ std::string summaryLine(const vis::ExportWriter& writer, double simulated, doubl
                   "seastate run: %zu frames (%s s simulated) in %.1f s, %.1f MB written to %s",
                   writer.frameCount(), formatNumber(simulated).c_str(), seconds,
                   static_cast<double>(writer.bytesWritten()) / 1.0e6,
-                  core::quoted(writer.directory()).c_str());
+                  core::quotePath(writer.directory()).c_str());
     return line;
 }
 
@@ -452,7 +452,7 @@ void run(const RunOptions& o) {
                                  : 0.0;
     writeStdout(summaryLine(*writer, simulated, elapsed()) + "\n");
     if (!failure.empty()) {
-        std::cerr << "seastate: error: " << failure << " (" << core::quoted(o.out) << " holds the "
+        std::cerr << "seastate: error: " << failure << " (" << core::quotePath(o.out) << " holds the "
                   << writer->frameCount() << " complete frames written before)\n";
         throw ExitStatus(kExitFailure);
     }

@@ -25,3 +25,18 @@ seastate_configure_target(bench_export)
 add_test(NAME bench.export COMMAND bench_export --benchmark_repetitions=3
                                    --benchmark_report_aggregates_only=true)
 set_tests_properties(bench.export PROPERTIES LABELS bench)
+
+# The wind model's retarget while the wind turns (1024 directions, class 6): time per step.
+add_executable(bench_wind_model WindModelBenchmark.cpp)
+target_link_libraries(bench_wind_model PRIVATE SeaState::core benchmark::benchmark)
+seastate_configure_target(bench_wind_model)
+add_test(NAME bench.wind_model COMMAND bench_wind_model --benchmark_min_time=1)
+set_tests_properties(bench.wind_model PROPERTIES LABELS bench)
+
+# Reading scenario text in the worst shapes (tests/cli/ScenarioShapes.h): time per file.
+add_executable(bench_scenario_parse ScenarioParseBenchmark.cpp)
+target_link_libraries(bench_scenario_parse PRIVATE seastate_scenario benchmark::benchmark)
+seastate_configure_target(bench_scenario_parse)
+add_test(NAME bench.scenario_parse COMMAND bench_scenario_parse --benchmark_repetitions=3
+                                           --benchmark_report_aggregates_only=true)
+set_tests_properties(bench.scenario_parse PROPERTIES LABELS bench)

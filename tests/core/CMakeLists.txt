@@ -5,6 +5,7 @@ add_executable(seastate_core_tests
   DispersionTest.cpp
   EffectiveSpectrumTest.cpp
   QuadratureTest.cpp
+  QuotedTest.cpp
   ReferenceEvaluatorTest.cpp
   ResourceEstimateTest.cpp
   ScenarioTest.cpp

@@ -44,10 +44,10 @@ void createFolder(const std::string& directory) {
     const fs::file_status status = fs::status(dir, error);
     if (fs::exists(status)) {
         if (!fs::is_directory(status)) {
-            throw NotAFolder("cannot write to " + core::quoted(directory) + ": it is not a folder");
+            throw NotAFolder("cannot write to " + core::quotePath(directory) + ": it is not a folder");
         }
     } else if (!fs::create_directories(dir, error) && error) {
-        throw WriteError("cannot create folder " + core::quoted(directory) + ": " +
+        throw WriteError("cannot create folder " + core::quotePath(directory) + ": " +
                          error.message());
     }
 }
@@ -70,7 +70,7 @@ std::vector<std::string> earlierSeries(const detail::OutputFolder& folder, bool 
         }
     }
     if ((other || !files.empty()) && !force) {
-        throw DirectoryNotEmpty("output folder " + core::quoted(folder.path()) + " is not empty");
+        throw DirectoryNotEmpty("output folder " + core::quotePath(folder.path()) + " is not empty");
     }
     return files;
 }
@@ -257,7 +257,7 @@ ExportWriter::ExportWriter(const ExportOptions& options) {
         m_impl = std::make_unique<Impl>(options);
     } catch (const WriteError& error) {
         if (fs::exists(options.directory) && !fs::is_directory(options.directory)) {
-            throw NotAFolder("cannot write to " + core::quoted(options.directory) +
+            throw NotAFolder("cannot write to " + core::quotePath(options.directory) +
                              ": it is not a folder");
         }
         throw;
@@ -344,7 +344,7 @@ void ExportWriter::writeFrame(const FrameInfo& info, const SurfacePolyData& surf
                               const std::vector<SpectrumRow>& spectrum) {
     Impl& d = *m_impl;
     if (d.finished) {
-        throw WriteError("cannot write a frame to " + core::quoted(d.options.directory) +
+        throw WriteError("cannot write a frame to " + core::quotePath(d.options.directory) +
                          ": export finished");
     }
     d.rethrowSyncError();
@@ -363,12 +363,12 @@ void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
     frame.componentName = frameFileName("components", frame.index);
     try {
         if (d.finished) {
-            throw WriteError("cannot write a frame to " + core::quoted(d.options.directory) +
+            throw WriteError("cannot write a frame to " + core::quotePath(d.options.directory) +
                              ": export finished");
         }
         if (index != d.nextIndex) {
             throw WriteError("cannot write frame " + std::to_string(index) + " to " +
-                             core::quoted(d.options.directory) + ": frame " +
+                             core::quotePath(d.options.directory) + ": frame " +
                              std::to_string(d.nextIndex) + " comes first");
         }
         d.rethrowSyncError();

@@ -55,7 +55,7 @@ int writeAll(int fd, const char* data, std::size_t size) noexcept {
 OutputFolder::OutputFolder(std::string path) : m_path(std::move(path)) {
     m_fd = ::open(m_path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (m_fd < 0) {
-        throw WriteError(describeError("cannot open folder", core::quoted(m_path), errno));
+        throw WriteError(describeError("cannot open folder", core::quotePath(m_path), errno));
     }
 }
 
@@ -64,7 +64,7 @@ OutputFolder::~OutputFolder() {
 }
 
 std::string OutputFolder::describe(const std::string& name) const {
-    return core::quoted(m_path + "/" + name);
+    return core::quotePath(m_path + "/" + name);
 }
 
 int OutputFolder::createTemporary(const std::string& name, std::string& temporary) const {
@@ -118,12 +118,10 @@ void OutputFolder::sync(const std::string& name) const {
         throw WriteError(describeError("cannot open", describe(name), errno));
     }
     struct stat status {};
-    int error = 0;
-    if (::fstat(fd, &status) != 0) {
-        error = errno;
-    } else if (!S_ISREG(status.st_mode)) {
-        error = EINVAL; // something else took the name: never sync (or block on) it
-    } else if (::fsync(fd) != 0) {
+    const bool regular = ::fstat(fd, &status) == 0 && S_ISREG(status.st_mode);
+    // Something else took the name: never sync (or block on) it.
+    int error = regular ? 0 : EINVAL;
+    if (regular && ::fsync(fd) != 0) {
         error = errno;
     }
     ::close(fd);
@@ -175,7 +173,7 @@ std::vector<std::string> OutputFolder::list() const {
         if (copy >= 0) {
             ::close(copy);
         }
-        throw WriteError(describeError("cannot read folder", core::quoted(m_path), error));
+        throw WriteError(describeError("cannot read folder", core::quotePath(m_path), error));
     }
     std::vector<std::string> names;
     errno = 0;
@@ -188,7 +186,7 @@ std::vector<std::string> OutputFolder::list() const {
     const int error = errno;
     ::closedir(dir);
     if (error != 0) {
-        throw WriteError(describeError("cannot read folder", core::quoted(m_path), error));
+        throw WriteError(describeError("cannot read folder", core::quotePath(m_path), error));
     }
     return names;
 }
