@@ -2,12 +2,18 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# Scenario files (JSON) into core::Scenario; shared by the CLI and the GUI.
+find_package(ZLIB REQUIRED)
+
+# Scenario files (JSON) into core::Scenario, and measured spectra (NDBC, CSV; plain or gzip) from
+# their files; shared by the CLI and the GUI.
 add_library(seastate_scenario STATIC
+  measured/MeasuredFiles.cpp
   scenario/ScenarioJson.cpp
 )
-target_include_directories(seastate_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(seastate_scenario PUBLIC SeaState::core PRIVATE nlohmann_json::nlohmann_json)
+target_include_directories(seastate_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
+                                                    "${CMAKE_CURRENT_SOURCE_DIR}/measured")
+target_link_libraries(seastate_scenario PUBLIC SeaState::core
+                                        PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 seastate_configure_target(seastate_scenario)
 
 # A scenario run frame by frame (the frame loop of `seastate run` and of the GUI's export, so both

@@ -8,6 +8,7 @@ add_library(seastate_core
   src/Diagnostics.cpp
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
+  src/MeasuredSpectrum.cpp
   src/Quadrature.cpp
   src/ReferenceEvaluator.cpp
   src/ResourceEstimate.cpp
@@ -15,6 +16,7 @@ add_library(seastate_core
   src/SeaParams.cpp
   src/SeaStateTable.cpp
   src/Spectrum.cpp
+  src/SpectrumText.cpp
   src/Spreading.cpp
   src/SurfaceEvaluator.cpp
   src/SurfaceFields.cpp

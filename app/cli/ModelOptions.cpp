@@ -1,6 +1,7 @@
 // Shared model options of the seastate command line.
 #include "ModelOptions.h"
 
+#include "MeasuredFiles.h"
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
@@ -62,6 +63,12 @@ void ModelOptions::addModelOptions(CLI::App& command) {
     wMinOption->needs(wMaxOption)->needs(dwOption);
     wMaxOption->needs(wMinOption)->needs(dwOption);
     dwOption->needs(wMinOption)->needs(wMaxOption);
+    auto* fileOption = command.add_option(
+        "--spectrum-file", spectrumFile,
+        "Measured spectrum: NDBC file (.data_spec or historical w file, plain or gzip) or CSV");
+    fileOption->excludes("--spectrum")->excludes(wMinOption);
+    command.add_option("--record", record, "Record time in --spectrum-file, \"YYYY-MM-DD hh:mm\"")
+        ->needs(fileOption);
 }
 
 core::SpectrumParams ModelOptions::toSpectrumParams() const {
@@ -109,6 +116,14 @@ core::SeaParams ModelOptions::toSeaParams() const {
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--w-min/--w-max/--dw: ") + error.what());
         }
+    }
+    if (!spectrumFile.empty()) {
+        try {
+            params.measured = MeasuredSource(spectrumFile).record(record);
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(error.what());
+        }
+        params.spectrum = core::SpectrumModel::Measured;
     }
     try {
         params.validate();

@@ -23,6 +23,8 @@ struct ModelOptions {
     double gravity = 9.8; ///< (m/s^2)
     std::uint64_t seed = 1;
     double wMin = -1.0, wMax = -1.0, dw = -1.0; ///< band override (rad/s); < 0 = not given
+    std::string spectrumFile; ///< measured spectrum (NDBC or CSV); empty = the wind's spectrum
+    std::string record;       ///< record time in spectrumFile; empty = its first record
 
     /// Registers the spectrum options (--wind, --spectrum, --fetch, --gravity) on a command.
     void addSpectrumOptions(CLI::App& command);

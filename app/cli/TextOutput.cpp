@@ -2,6 +2,8 @@
 #include "TextOutput.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/MeasuredSpectrum.h>
+#include <seastate/core/SpectrumText.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -73,8 +75,58 @@ nlohmann::json bandJson(const core::FrequencyBand& band) {
     return {{"w_min", band.wMin}, {"w_max", band.wMax}, {"dw", band.dw}, {"count", band.count}};
 }
 
+namespace {
+
+/// The summary of a measured sea: its source and record, bins and directions from the file.
+void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
+                          const core::SeaDiagnostics& d) {
+    const core::SeaParams& p = set.params;
+    const core::MeasuredSpectrum& m = *p.measured;
+    std::string directions = "the sea's spreading " + core::toString(p.spreading.model) +
+                             " around " + formatNumber(core::radToDeg(p.direction)) + " deg";
+    if (!m.bins.empty() && m.bins.front().directional == core::BinDirectional::Fourier) {
+        directions = "the file's Fourier coefficients (r1, r2, alpha1, alpha2)";
+    } else if (!m.bins.empty() && m.bins.front().directional == core::BinDirectional::MeanSpread) {
+        directions = "the file's mean direction and spread (cos-2s)";
+    }
+    const auto direction = [](double theta) {
+        if (std::isnan(theta)) {
+            return std::string("none");
+        }
+        return formatNumber(core::radToDeg(theta)) + " deg (waves from " +
+               formatNumber(core::nauticalFromTheta(theta)) + " deg true)";
+    };
+    out << "SeaState sea state (measured spectrum)\n"
+        << "  source              " << m.source << (m.time.empty() ? "" : ", record " + m.time)
+        << '\n'
+        << "  bins                n = " << m.bins.size() << ", " << formatNumber(set.band.wMin)
+        << " to " << formatNumber(set.band.wMax)
+        << " rad/s, uneven (edges at midpoints between the file's frequencies)\n"
+        << "  directions          2m = " << 2 * p.directions << " over the full circle, from "
+        << directions << '\n'
+        << "  components          K = " << d.componentCount << ", seed " << p.seed << '\n'
+        << "  depth               "
+        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m") << '\n'
+        << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
+        << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
+        << formatNumber(d.tm02) << " s\n"
+        << "  Hs file (4 sqrt m0) " << formatNumber(d.hsFull) << " m\n"
+        << "  Hs components       " << formatNumber(d.hsComponents) << " m\n"
+        << "  mean direction file " << direction(m.meanDirection()) << '\n'
+        << "  mean direction sea  " << direction(core::meanDirection(set.components)) << '\n'
+        << "  variance            " << formatNumber(d.variance) << " m^2 (energy "
+        << formatNumber(d.energy) << " J/m^2)\n"
+        << "  steepness sum(a k)  " << formatNumber(d.steepness) << '\n';
+}
+
+} // namespace
+
 void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
                      const core::SeaDiagnostics& d) {
+    if (set.params.spectrum == core::SpectrumModel::Measured && set.params.measured) {
+        writeMeasuredSummary(out, set, d);
+        return;
+    }
     const core::SeaParams& p = set.params;
     const auto& seaClass = core::SeaStateTable::builtin().lookup(p.windSpeed);
     out << "SeaState sea state\n"

@@ -1,6 +1,7 @@
 // The steady-state component set of seed paper section 3.1.
 #include <seastate/core/Angles.h>
 #include <seastate/core/ComponentSet.h>
+#include <seastate/core/MeasuredSpectrum.h>
 
 #include <cmath>
 #include <stdexcept>
@@ -35,8 +36,72 @@ double componentAmplitude(const Spectrum& spectrum, double w, double dw, double 
     return std::sqrt(2.0 * spectrum.density(w) * dw * directionWeight); // eq. 6
 }
 
+namespace {
+
+/// A measured sea: the record's bins, 2 m directions of pi / m over the full circle around the
+/// sea's direction, each bin's own distribution clipped at 0 and renormalised (or the sea's
+/// spreading for bins without directions), amplitudes by eq. 6 with the bin's width. Every cell
+/// draws a phase in order, so a cell keeps its phase from record to record; cells without energy
+/// are left out.
+ComponentSet buildMeasured(const SeaParams& params) {
+    const MeasuredSpectrum& record = *params.measured;
+    ComponentSet set;
+    set.params = params;
+    set.seaStateClass = 0; // not from the table
+    const double wMin = record.bins.front().wLow;
+    const double wMax = record.bins.back().wHigh;
+    const int n = static_cast<int>(record.bins.size());
+    set.band = {wMin, wMax, (wMax - wMin) / n, n};
+
+    const int cells = 2 * params.directions;
+    const double dtheta = kPi / params.directions;
+    std::vector<double> thetas(cells);
+    for (int j = 0; j < cells; ++j) {
+        thetas[j] = wrapAngle(params.direction - kPi + dtheta * (j + 0.5));
+    }
+    const auto spreading = makeSpreading(params.spreading);
+    PhaseSource phases(params.seed);
+    std::vector<double> weights(cells);
+    for (const MeasuredBin& bin : record.bins) {
+        const double k = waveNumber(bin.w, params.gravity, params.depth);
+        double sum = 0.0;
+        for (int j = 0; j < cells; ++j) {
+            const double d = bin.directional == BinDirectional::None
+                                 ? spreading->density(thetas[j] - params.direction)
+                                 : bin.directionDensity(thetas[j]);
+            weights[j] = std::max(d, 0.0) * dtheta; // the truncated series is clipped at 0
+            sum += weights[j];
+        }
+        const bool normalise =
+            bin.directional != BinDirectional::None || spreading->normaliseDiscrete();
+        for (int j = 0; j < cells; ++j) {
+            const double phase = phases.next();
+            const double weight = normalise && sum > 0.0 ? weights[j] / sum : weights[j];
+            const double amplitude = std::sqrt(2.0 * bin.density * bin.dw() * weight); // eq. 6
+            if (!(amplitude > 0.0)) {
+                continue;
+            }
+            WaveComponent c;
+            c.w = bin.w;
+            c.theta = thetas[j];
+            c.k = k;
+            c.phase = phase;
+            c.amplitude = amplitude;
+            c.dw = bin.dw();
+            c.dtheta = dtheta;
+            set.components.push_back(c);
+        }
+    }
+    return set;
+}
+
+} // namespace
+
 ComponentSet buildComponents(const SeaParams& params) {
     params.validate();
+    if (params.spectrum == SpectrumModel::Measured) {
+        return buildMeasured(params);
+    }
     ComponentSet set;
     set.params = params;
     set.seaStateClass = SeaStateTable::builtin().lookup(params.windSpeed).number;

@@ -3,6 +3,7 @@
 #include <seastate/core/Diagnostics.h>
 
 #include <cmath>
+#include <limits>
 
 namespace seastate::core {
 
@@ -24,6 +25,19 @@ double steepnessSum(const std::vector<WaveComponent>& components) {
         sum += c.amplitude * c.k;
     }
     return sum;
+}
+
+double meanDirection(const std::vector<WaveComponent>& components) {
+    double c = 0.0;
+    double s = 0.0;
+    for (const WaveComponent& w : components) {
+        c += w.amplitude * w.amplitude * std::cos(w.theta);
+        s += w.amplitude * w.amplitude * std::sin(w.theta);
+    }
+    if (c == 0.0 && s == 0.0) {
+        return std::numeric_limits<double>::quiet_NaN();
+    }
+    return wrapAngle(std::atan2(s, c));
 }
 
 SeaDiagnostics diagnose(const ComponentSet& set) {

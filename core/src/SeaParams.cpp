@@ -1,6 +1,7 @@
 // Validation of steady sea parameters.
 #include "Validate.h"
 
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaParams.h>
 
 #include <stdexcept>
@@ -21,6 +22,15 @@ void SeaParams::validate() const {
     }
     if (spectrum == SpectrumModel::Jonswap) {
         detail::requireInRange("fetch (m)", fetch, 1.0, 1e8, "in [1, 1e8]");
+    }
+    if (spectrum == SpectrumModel::Measured) {
+        if (!measured) {
+            throw std::invalid_argument("the measured spectrum model needs a measured record");
+        }
+        measured->validate();
+        if (static_cast<long long>(measured->bins.size()) * 2 * directions > 1000000) {
+            throw std::invalid_argument("measured bins x 2 directions must be at most 1000000");
+        }
     }
     if (spreading.model == SpreadingModel::Cos2s) {
         detail::requireInRange("cos-2s parameter s", spreading.s, 1e-9, 1000.0, "in (0, 1000]");

@@ -1,6 +1,7 @@
 // Pierson-Moskowitz and JONSWAP spectra (see Spectrum.h for the formulas and sources).
 #include "Validate.h"
 
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/Quadrature.h>
 #include <seastate/core/Spectrum.h>
 
@@ -151,12 +152,25 @@ std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params) {
         jonswap.fetch = params.fetch;
         return std::make_unique<Jonswap>(jonswap);
     }
+    case SpectrumModel::Measured:
+        if (!params.measured) {
+            throw std::invalid_argument("the measured spectrum model needs a measured record");
+        }
+        return std::make_unique<TabulatedSpectrum>(*params.measured, params.gravity);
     }
     throw std::invalid_argument("unknown spectrum model");
 }
 
 std::string toString(SpectrumModel model) {
-    return model == SpectrumModel::Jonswap ? "jonswap" : "pm";
+    switch (model) {
+    case SpectrumModel::Jonswap:
+        return "jonswap";
+    case SpectrumModel::Measured:
+        return "measured";
+    case SpectrumModel::PiersonMoskowitz:
+        break;
+    }
+    return "pm";
 }
 
 SpectrumModel parseSpectrumModel(const std::string& name) {
@@ -166,7 +180,11 @@ SpectrumModel parseSpectrumModel(const std::string& name) {
     if (name == "jonswap") {
         return SpectrumModel::Jonswap;
     }
-    throw std::invalid_argument("spectrum must be one of pm, jonswap (got \"" + name + "\")");
+    if (name == "measured") {
+        return SpectrumModel::Measured;
+    }
+    throw std::invalid_argument("spectrum must be one of pm, jonswap, measured (got \"" + name +
+                                "\")");
 }
 
 } // namespace seastate::core

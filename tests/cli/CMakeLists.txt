@@ -4,12 +4,15 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(seastate_cli_tests
   BadInputTest.cpp
   CliRunner.cpp
+  MeasuredCommandsTest.cpp
   ModelCommandsTest.cpp
 )
+find_package(ZLIB REQUIRED)
 target_link_libraries(seastate_cli_tests PRIVATE SeaState::core nlohmann_json::nlohmann_json
-                                                 GTest::gtest_main)
+                                                 ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(seastate_cli_tests PRIVATE
-  SEASTATE_EXECUTABLE="$<TARGET_FILE:seastate>")
+  SEASTATE_EXECUTABLE="$<TARGET_FILE:seastate>"
+  SEASTATE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 add_dependencies(seastate_cli_tests seastate)
 seastate_configure_target(seastate_cli_tests)
 gtest_discover_tests(seastate_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,7 @@ add_executable(seastate_core_tests
   DiagnosticsTest.cpp
   DispersionTest.cpp
   EffectiveSpectrumTest.cpp
+  MeasuredSpectrumTest.cpp
   QuadratureTest.cpp
   ReferenceEvaluatorTest.cpp
   ResourceEstimateTest.cpp
@@ -21,5 +22,7 @@ add_executable(seastate_core_tests
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
 # SincosTest and WorkerPoolTest check internal headers of the evaluator.
 target_include_directories(seastate_core_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
+# MeasuredSpectrumTest reads the NDBC samples in data/ndbc.
+target_compile_definitions(seastate_core_tests PRIVATE SEASTATE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 seastate_configure_target(seastate_core_tests)
 gtest_discover_tests(seastate_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

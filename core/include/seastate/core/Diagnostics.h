@@ -14,6 +14,9 @@ double componentVariance(const std::vector<WaveComponent>& components);
 double significantHeight(double variance);
 /// Steepness sum of a k over the components (dimensionless).
 double steepnessSum(const std::vector<WaveComponent>& components);
+/// Energy-weighted mean direction atan2(sum a^2 sin theta, sum a^2 cos theta) (rad, in
+/// [-pi, pi)); NaN when the components carry no energy.
+double meanDirection(const std::vector<WaveComponent>& components);
 
 /// Sea-water density used for energy densities (kg/m^3).
 inline constexpr double kSeaWaterDensity = 1025.0;

@@ -7,6 +7,7 @@
 #include <seastate/core/Spreading.h>
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 
 namespace seastate::core {
@@ -24,11 +25,17 @@ struct SeaParams {
     std::uint64_t seed = 1;    ///< seed of the initial phases
     /// Frequency band override; when empty the sea-state table's band for the wind is used.
     std::optional<FrequencyBand> band;
+    /// The record of SpectrumModel::Measured (required then, ignored otherwise). A measured sea
+    /// takes its bins from the record instead of the table, and its directions cover the full
+    /// circle (2 m bins of pi / m around `direction`); see docs/measured-spectra.md.
+    std::shared_ptr<const MeasuredSpectrum> measured = nullptr;
 
     /// Throws std::invalid_argument naming the first parameter that is out of range.
     void validate() const;
     /// Spectrum parameters for this sea.
-    SpectrumParams spectrumParams() const { return {spectrum, windSpeed, gravity, fetch}; }
+    SpectrumParams spectrumParams() const {
+        return {spectrum, windSpeed, gravity, fetch, measured};
+    }
 };
 
 } // namespace seastate::core

@@ -103,20 +103,26 @@ private:
     double m_peak; ///< +inf for a calm sea
 };
 
+struct MeasuredSpectrum;
+
 /// Which spectrum a sea uses, with every model's parameters (only the chosen one's are read).
-enum class SpectrumModel { PiersonMoskowitz, Jonswap };
+/// Measured: a record read from a file (MeasuredSpectrum.h), as a TabulatedSpectrum.
+enum class SpectrumModel { PiersonMoskowitz, Jonswap, Measured };
 
 struct SpectrumParams {
     SpectrumModel model = SpectrumModel::PiersonMoskowitz;
     double windSpeed = 10.0; ///< (m/s)
     double gravity = 9.8;    ///< (m/s^2)
     double fetch = 100.0e3;  ///< JONSWAP fetch (m)
+    /// The record of the Measured model (immutable, shared between copies); null otherwise.
+    std::shared_ptr<const MeasuredSpectrum> measured = nullptr;
 };
 
 /// Builds the chosen spectrum. Throws std::invalid_argument for out-of-range parameters.
 std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params);
 
-/// "pm" / "jonswap" for a model, and back; parse throws std::invalid_argument for other names.
+/// "pm" / "jonswap" / "measured" for a model, and back; parse throws std::invalid_argument for
+/// other names.
 std::string toString(SpectrumModel model);
 SpectrumModel parseSpectrumModel(const std::string& name);
 

@@ -1,0 +1,48 @@
+// Reading measured spectra from files: NDBC buoy files (plain or gzip, with their directional
+// companions found beside them) and CSV tables, into core::MeasuredSpectrum records. The file
+// I/O and gunzip live here; the text is parsed by core (SpectrumText.h).
+#pragma once
+
+#include <seastate/core/MeasuredSpectrum.h>
+#include <seastate/core/SpectrumText.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace seastate::app {
+
+/// A measured source: the density file and the directional companions found for it, parsed.
+class MeasuredSource {
+public:
+    /// Opens `path`: a `.csv` table (one record), or an NDBC spectral density file, real-time
+    /// (`.data_spec`; companions `.swdir`, `.swdir2`, `.swr1`, `.swr2` beside it) or historical
+    /// (`SSSSSw...`, e.g. `41010w2019.txt.gz`; companions with d, i, j, k in place of the w),
+    /// each plain or gzip-compressed (by content). Companions are used when all four exist.
+    /// Throws core::SpectrumFileError naming the file (and line) when a file is missing,
+    /// unreadable, larger than 256 MiB uncompressed, truncated or malformed.
+    explicit MeasuredSource(const std::string& path);
+
+    /// The record at `time` ("YYYY-MM-DD hh:mm"; empty: the file's first record). Throws
+    /// core::SpectrumFileError when there is no such record or it is malformed, and
+    /// std::invalid_argument for a time that cannot be read.
+    std::shared_ptr<const core::MeasuredSpectrum> record(const std::string& time) const;
+
+    /// The files in use (density first, then the companions if found).
+    const std::vector<std::string>& files() const { return m_files; }
+    /// Record times of the density file, in file order (one empty time for a CSV table).
+    std::vector<std::string> times() const;
+
+private:
+    bool m_csv = false;
+    core::MeasuredSpectrum m_table;      ///< the CSV record
+    std::vector<core::NdbcTable> m_ndbc; ///< density, then alpha1, alpha2, r1, r2 if found
+    std::vector<std::string> m_files;
+};
+
+/// The whole content of a file, gunzipped when it starts with the gzip magic bytes. Throws
+/// core::SpectrumFileError(path, 0, ...) when the file is missing, a directory, unreadable, a
+/// truncated or corrupt gzip stream, or more than maxBytes long (after decompression).
+std::string readTextFile(const std::string& path, std::size_t maxBytes = 256U << 20U);
+
+} // namespace seastate::app
