@@ -26,6 +26,7 @@ add_library(seastate_core
   src/ViewGrid.cpp
   src/WaveComponent.cpp
   src/WindModel.cpp
+  src/WindModelRecords.cpp
   src/WindSchedule.cpp
   src/WindSimulation.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"

@@ -3,6 +3,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/EffectiveSpectrum.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 
 #include <algorithm>
@@ -16,6 +17,12 @@ namespace {
 /// (a fraction of the shortest wavelength) stays the same for the whole run.
 double highestBandFrequency(const core::Scenario& scenario) {
     double wMax = 0.0;
+    if (scenario.spectrum == core::SpectrumModel::Measured) {
+        for (const auto& record : scenario.measured.records) {
+            wMax = std::max(wMax, record->bins.back().wHigh);
+        }
+        return wMax;
+    }
     for (const core::WindPoint& point : scenario.wind) {
         wMax = std::max(wMax, core::SeaStateTable::builtin().lookup(point.speed).band.wMax);
     }

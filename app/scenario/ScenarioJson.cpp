@@ -2,6 +2,8 @@
 // of the right type here; value ranges are checked once, by core::Scenario::validate().
 #include "ScenarioJson.h"
 
+#include "measured/MeasuredFiles.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cerrno>
@@ -10,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -216,6 +219,9 @@ public:
                                 "{time, speed, direction})");
         }
         readWind(root["wind"], s);
+        if (s.spectrum == core::SpectrumModel::Measured) {
+            loadMeasured(s);
+        }
         if (root.contains("transition")) {
             readTransition(root["transition"], s);
         }
@@ -242,13 +248,48 @@ public:
 private:
     void readSpectrum(const json& value, core::Scenario& s) const {
         object(value, "spectrum");
-        requireKeys(value, "spectrum", {"model", "fetch"});
+        requireKeys(value, "spectrum", {"model", "fetch", "file"});
         if (value.contains("model")) {
-            s.spectrum = named(value["model"], "spectrum.model", R"("pm", "jonswap")",
+            s.spectrum = named(value["model"], "spectrum.model", R"("pm", "jonswap", "measured")",
                                core::parseSpectrumModel);
         }
         if (value.contains("fetch")) {
             s.fetch = number(value["fetch"], "spectrum.fetch");
+        }
+        if (value.contains("file")) {
+            s.measured.file = string(value["file"], "spectrum.file");
+        }
+        if (s.spectrum == core::SpectrumModel::Measured && s.measured.file.empty()) {
+            throw ScenarioError(m_source, "spectrum.file",
+                                "missing (expected the measured spectrum's file)");
+        }
+    }
+
+    /// Reads the measured file (relative to the scenario's folder) and the records the schedule
+    /// names; wind[i].record becomes the record's own time.
+    void loadMeasured(core::Scenario& s) const {
+        std::filesystem::path file(s.measured.file);
+        if (file.is_relative()) {
+            file = std::filesystem::path(m_source).parent_path() / file;
+        }
+        std::unique_ptr<MeasuredSource> source;
+        try {
+            source = std::make_unique<MeasuredSource>(file.string());
+        } catch (const std::invalid_argument& error) {
+            throw ScenarioError(m_source, "spectrum.file", error.what());
+        }
+        for (std::size_t i = 0; i < s.wind.size(); ++i) {
+            core::WindPoint& point = s.wind[i];
+            std::shared_ptr<const core::MeasuredSpectrum> record;
+            try {
+                record = source->record(point.record);
+            } catch (const std::invalid_argument& error) {
+                throw ScenarioError(m_source, index("wind", i) + ".record", error.what());
+            }
+            point.record = record->time;
+            if (!s.measured.find(record->time)) { // a CSV table's one record has no time
+                s.measured.records.push_back(record);
+            }
         }
     }
 
@@ -280,16 +321,26 @@ private:
         for (std::size_t i = 0; i < value.size(); ++i) {
             const std::string path = index("wind", i);
             const json& p = object(value[i], path);
-            requireKeys(p, path, {"time", "speed", "direction", "change"});
+            requireKeys(p, path, {"time", "speed", "direction", "change", "record"});
             core::WindPoint point;
+            const bool measured = s.spectrum == core::SpectrumModel::Measured;
             for (const char* required : {"time", "speed"}) {
-                if (!p.contains(required)) {
+                if (!p.contains(required) && !(measured && std::string(required) == "speed")) {
                     throw ScenarioError(m_source, join(path, required),
                                         "missing (expected a number)");
                 }
             }
             point.time = number(p["time"], join(path, "time"));
-            point.speed = number(p["speed"], join(path, "speed"));
+            if (p.contains("speed")) {
+                point.speed = number(p["speed"], join(path, "speed"));
+            }
+            if (p.contains("record")) {
+                if (!measured) {
+                    throw ScenarioError(m_source, join(path, "record"),
+                                        "expected no record (the spectrum is not measured)");
+                }
+                point.record = string(p["record"], join(path, "record"));
+            }
             if (p.contains("direction")) {
                 point.directionDeg = number(p["direction"], join(path, "direction"));
             }
@@ -496,6 +547,9 @@ std::string scenarioToJson(const core::Scenario& s) {
                         {"speed", p.speed},
                         {"direction", p.directionDeg},
                         {"change", core::toString(p.change)}});
+        if (s.spectrum == core::SpectrumModel::Measured) {
+            wind.back()["record"] = p.record;
+        }
     }
     json path = json::array();
     for (const core::ViewpointKey& k : s.viewpoint.path) {
@@ -506,6 +560,9 @@ std::string scenarioToJson(const core::Scenario& s) {
     root["seed"] = s.seed;
     root["gravity"] = s.gravity;
     root["spectrum"] = {{"model", core::toString(s.spectrum)}, {"fetch", s.fetch}};
+    if (s.spectrum == core::SpectrumModel::Measured) {
+        root["spectrum"]["file"] = s.measured.file;
+    }
     root["spreading"] = {{"model", core::toString(s.spreading.model)},
                          {"directions", s.directions},
                          {"s", s.spreading.s}};

@@ -1,4 +1,5 @@
 // Memory and work estimates of a scenario and the caps that refuse it up front.
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
 #include <seastate/core/SeaStateTable.h>
@@ -44,6 +45,14 @@ ResourceEstimate estimateResources(const Scenario& scenario) {
         }
     }
     e.components = frequencies * scenario.directions * (turns ? 2.0 : 1.0);
+    if (scenario.spectrum == SpectrumModel::Measured) {
+        // Every record's bins over the full circle: an upper bound for a sea moving between them.
+        double bins = 0.0;
+        for (const auto& record : scenario.measured.records) {
+            bins += record ? static_cast<double>(record->bins.size()) : 0.0;
+        }
+        e.components = bins * 2.0 * scenario.directions;
+    }
 
     e.pointEvaluations = e.gridPoints * e.components;
     e.bytes = kBaseBytes + e.gridPoints * kBytesPerGridPoint +

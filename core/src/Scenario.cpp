@@ -2,6 +2,7 @@
 #include "Validate.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
 
@@ -41,6 +42,25 @@ void Scenario::validate() const {
     requireRange("gravity", gravity, 1e-6, 100.0, "a number in (0, 100] m/s^2");
     if (spectrum == SpectrumModel::Jonswap) {
         requireRange("spectrum.fetch", fetch, 1.0, 1e8, "a number in [1, 1e8] m");
+    }
+    if (spectrum == SpectrumModel::Measured) {
+        if (measured.file.empty()) {
+            throw ScenarioValueError("spectrum.file", "the measured spectrum's file name", "none");
+        }
+        for (std::size_t i = 0; i < wind.size(); ++i) {
+            const auto record = measured.find(wind[i].record);
+            if (!record) {
+                throw ScenarioValueError(indexed("wind", i) + ".record",
+                                         "a record read from " + measured.file,
+                                         "\"" + wind[i].record + "\" (not loaded)");
+            }
+            try {
+                record->validate();
+            } catch (const std::invalid_argument& error) {
+                throw ScenarioValueError(indexed("wind", i) + ".record", "a valid record",
+                                         error.what());
+            }
+        }
     }
     if (directions < 1 || directions > 1024) {
         throw ScenarioValueError("spreading.directions", "an integer in [1, 1024]",
@@ -138,7 +158,22 @@ SeaParams Scenario::seaParams(double windSpeed, double direction) const {
     p.gravity = gravity;
     p.depth = depth;
     p.seed = seed;
+    if (spectrum == SpectrumModel::Measured && !wind.empty()) {
+        p.measured = measured.find(wind.front().record);
+    }
     return p;
+}
+
+std::shared_ptr<const MeasuredSpectrum> MeasuredSource::find(const std::string& time) const {
+    if (time.empty()) {
+        return records.empty() ? nullptr : records.front();
+    }
+    for (const auto& record : records) {
+        if (record && record->time == time) {
+            return record;
+        }
+    }
+    return nullptr;
 }
 
 ViewpointSettings::Position ViewpointSettings::at(double t) const {

@@ -67,6 +67,10 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
     detail::requireInRange("wind speed (m/s)", speed, 0.0, 100.0, "in [0, 100]");
     detail::requireFinite("wind direction (rad)", direction);
     detail::requireNonNegative("wind speed change (m/s)", speedChange);
+    if (m_sea.spectrum == SpectrumModel::Measured) {
+        m_speed = speed; // the record, not the wind, sets a measured sea
+        return;
+    }
     m_speed = speed;
     m_direction = wrapAngle(direction);
     const SeaParams sea = currentSea();
@@ -216,6 +220,10 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
         c.target = componentAmplitude(*spectrum, c.wave.w, c.wave.dw, weight); // eq. 6
     }
 
+    applyModeRates(speed);
+}
+
+void WindModel::applyModeRates(double speed) {
     if (m_transition.mode == TransitionMode::Relaxation) {
         // Amplitude ~ sqrt(energy): it relaxes at half the energy rate. The wind is floored at
         // 1 m/s so that a calm does not freeze the sea.

@@ -20,6 +20,9 @@ SeaParams initialSea(const Scenario& scenario) {
 WindSimulation::WindSimulation(const Scenario& scenario)
     : m_schedule(scenario.wind), m_model(initialSea(scenario), scenario.transition),
       m_breakpoints(m_schedule.breakpoints()) {
+    if (scenario.spectrum == SpectrumModel::Measured) {
+        m_measured = scenario.measured;
+    }
     while (m_nextBreakpoint < m_breakpoints.size() && m_breakpoints[m_nextBreakpoint] <= 0.0) {
         ++m_nextBreakpoint;
     }
@@ -30,6 +33,22 @@ void WindSimulation::applyWind() {
     const WindState wind = m_schedule.at(t);
     if (wind.speed != m_model.windSpeed() || wind.direction != m_model.direction()) {
         m_model.setWind(wind.speed, wind.direction, m_schedule.speedChangeAt(t));
+    }
+    if (!m_measured.records.empty()) {
+        applyRecord();
+    }
+}
+
+void WindSimulation::applyRecord() {
+    // The record of the last schedule point at or before now (a record change is a step).
+    const std::vector<WindPoint>& points = m_schedule.points();
+    std::size_t last = 0;
+    while (last + 1 < points.size() && points[last + 1].time <= m_time) {
+        ++last;
+    }
+    const auto record = m_measured.find(points[last].record);
+    if (record && record != m_model.currentSea().measured) {
+        m_model.setRecord(record);
     }
 }
 

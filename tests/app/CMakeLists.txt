@@ -2,6 +2,7 @@
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_executable(seastate_app_tests
+  MeasuredScenarioTest.cpp
   ScenarioJsonTest.cpp
   TransitionCliTest.cpp
 )

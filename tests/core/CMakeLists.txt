@@ -15,6 +15,7 @@ add_executable(seastate_core_tests
   SpreadingTest.cpp
   SurfaceEvaluatorTest.cpp
   ViewGridTest.cpp
+  WindModelRecordsTest.cpp
   WindModelTest.cpp
   WindScheduleTest.cpp
   WorkerPoolTest.cpp

@@ -10,6 +10,7 @@
 #include <seastate/core/Spreading.h>
 
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -46,6 +47,20 @@ struct WindPoint {
     double speed = 10.0;       ///< wind speed at 19.5 m (m/s), in [0, 100]
     double directionDeg = 0.0; ///< direction the wind blows toward, from +x toward +z (deg)
     WindChange change = WindChange::Step; ///< the first point must be a step
+    /// Measured scenarios: the time of the record the sea follows from this point on
+    /// ("YYYY-MM-DD hh:mm"; empty = the file's first record). A record change is a step, also at
+    /// a ramp point; the components move toward the record's by the transition rule.
+    std::string record{};
+};
+
+/// The measured spectrum a scenario follows (spectrum model Measured).
+struct MeasuredSource {
+    std::string file; ///< the file as the scenario names it (relative to the scenario's folder)
+    /// The records the schedule names, each once, as the application read them from the file.
+    std::vector<std::shared_ptr<const MeasuredSpectrum>> records;
+
+    /// The record whose time is `time` (empty: the first loaded one); null if none.
+    std::shared_ptr<const MeasuredSpectrum> find(const std::string& time) const;
 };
 
 /// How component amplitudes move toward their targets after a wind change (see WindModel.h).
@@ -122,6 +137,7 @@ struct Scenario {
     double gravity = 9.8;    ///< g (m/s^2), in (0, 100]
     SpectrumModel spectrum = SpectrumModel::PiersonMoskowitz;
     double fetch = 100.0e3;    ///< JONSWAP fetch (m), in [1, 1e8]
+    MeasuredSource measured;   ///< spectrum model Measured: the file and its records
     SpreadingParams spreading; ///< model and cos-2s parameter s
     int directions = 16;       ///< direction bins m over the half-plane, in [1, 1024]
     double depth = kDeepWater; ///< water depth (m), > 0 or kDeepWater
@@ -136,7 +152,8 @@ struct Scenario {
     /// than wind[1].time (5), found 3".
     void validate() const;
 
-    /// The steady sea of this scenario under a wind (speed (m/s), direction (rad)).
+    /// The steady sea of this scenario under a wind (speed (m/s), direction (rad)); a measured
+    /// scenario's sea is that of the first wind point's record.
     SeaParams seaParams(double windSpeed, double direction) const;
 };
 

@@ -8,6 +8,7 @@
 #include <seastate/core/WaveComponent.h>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace seastate::core {
@@ -81,9 +82,21 @@ public:
 
     /// Retargets to the wind (speed (m/s) in [0, 100], direction (rad)) from the current state.
     /// speedChange (m/s) is the |u2 - u1| the paper's rates use; by default the difference from the
-    /// current speed. Throws std::invalid_argument for an out-of-range speed.
+    /// current speed. Throws std::invalid_argument for an out-of-range speed. A measured sea only
+    /// records the speed (for relaxation rates): its record, not the wind, sets its components.
     void setWind(double speed, double direction);
     void setWind(double speed, double direction, double speedChange);
+
+    /// Measured seas (SeaParams::measured): retargets to another record, the same rule as a wind
+    /// change. The sea's cells (the record's frequencies x 2m directions around the sea's
+    /// direction) are matched by frequency and direction: matched components approach the new
+    /// record's amplitude, unmatched ones decay and are removed, cells the new record has and the
+    /// pool lacks are created at a = 0 with the phase the record's steady set gives them, so a
+    /// finished change is the new record's steady sea. Paper rates with |u2 - u1| taken as the
+    /// 1 m/s floor (records carry no wind): approach and decay at da0; synchronized and
+    /// relaxation as for a wind change (relaxation with the current wind speed).
+    /// Throws std::invalid_argument when the sea is not measured or the record is invalid.
+    void setRecord(std::shared_ptr<const MeasuredSpectrum> record);
 
     /// Advances every amplitude by dt (s), dt >= 0 and finite, and removes dead components.
     void step(double dt);
@@ -101,7 +114,10 @@ public:
     WindModelDiagnostics diagnostics() const;
 
 private:
-    SeaParams m_sea; ///< everything but the wind stays fixed
+    /// Relaxation and synchronized rates after a retarget (rates hold the paper's meanwhile).
+    void applyModeRates(double speed);
+
+    SeaParams m_sea; ///< everything but the wind stays fixed (and, measured, the record)
     TransitionParams m_transition;
     PhaseSource m_phases;
     std::uint64_t m_nextId = 0;

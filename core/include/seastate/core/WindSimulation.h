@@ -28,12 +28,16 @@ public:
     const WindSchedule& schedule() const { return m_schedule; }
 
 private:
-    /// Applies the schedule's wind at the current time when it differs from the model's.
+    /// Applies the schedule's wind at the current time when it differs from the model's (and,
+    /// for a measured scenario, its record).
     void applyWind();
+    /// Measured scenarios: sets the record of the schedule point in effect if it changed.
+    void applyRecord();
 
     WindSchedule m_schedule;
     WindModel m_model;
     std::vector<double> m_breakpoints;
+    MeasuredSource m_measured; ///< the records of a measured scenario (empty otherwise)
     std::size_t m_nextBreakpoint = 0;
     double m_time = 0.0;
 };
