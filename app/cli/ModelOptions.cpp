@@ -55,6 +55,11 @@ void ModelOptions::addModelOptions(CLI::App& command) {
     command.add_option("--s", s, "cos-2s spreading parameter s, (0, 1000]")->capture_default_str();
     command.add_option("--depth", depth, "Water depth (m), > 0; omitted: deep water");
     command.add_option("--seed", seed, "Seed of the random initial phases")->capture_default_str();
+    command
+        .add_option("--frequencies", frequencies,
+                    "Component frequencies: centre (bin centres) or random (seeded, in each bin)")
+        ->check(CLI::IsMember({"centre", "random"}))
+        ->capture_default_str();
     auto* wMinOption =
         command.add_option("--w-min", wMin, "Override the band: lowest frequency (rad/s)");
     auto* wMaxOption =
@@ -103,6 +108,7 @@ core::SeaParams ModelOptions::toSeaParams() const {
         params.depth = depth;
     }
     params.seed = seed;
+    params.frequencies = core::parseFrequencySampling(frequencies);
     if (m_command != nullptr && m_command->count("--w-min") > 0) {
         requireRange("--w-min", wMin, 0.0, 1e3, "in [0, 1000] rad/s");
         requireRange("--w-max", wMax, 1e-9, 1e3, "in (0, 1000] rad/s");

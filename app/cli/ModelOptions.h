@@ -25,6 +25,7 @@ struct ModelOptions {
     double wMin = -1.0, wMax = -1.0, dw = -1.0; ///< band override (rad/s); < 0 = not given
     std::string spectrumFile; ///< measured spectrum (NDBC or CSV); empty = the wind's spectrum
     std::string record;       ///< record time in spectrumFile; empty = its first record
+    std::string frequencies = "centre"; ///< in-bin frequency sampling: centre or random
 
     /// Registers the spectrum options (--wind, --spectrum, --fetch, --gravity) on a command.
     void addSpectrumOptions(CLI::App& command);

@@ -104,7 +104,9 @@ void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
         << " rad/s, uneven (edges at midpoints between the file's frequencies)\n"
         << "  directions          2m = " << 2 * p.directions << " over the full circle, from "
         << directions << '\n'
-        << "  components          K = " << d.componentCount << ", seed " << p.seed << '\n'
+        << "  components          K = " << d.componentCount << ", seed " << p.seed
+        << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
+        << '\n'
         << "  depth               "
         << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m") << '\n'
         << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
@@ -142,7 +144,9 @@ void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
         << " rad/s, n = " << set.band.count << (p.band ? " (overridden)" : "") << '\n'
         << "  directions          m = " << p.directions << ", spreading "
         << core::toString(p.spreading.model) << '\n'
-        << "  components          K = " << d.componentCount << ", seed " << p.seed << '\n'
+        << "  components          K = " << d.componentCount << ", seed " << p.seed
+        << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
+        << '\n'
         << "  depth               "
         << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m") << '\n'
         << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"

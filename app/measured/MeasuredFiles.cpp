@@ -98,6 +98,10 @@ std::string readTextFile(const std::string& path, std::size_t maxBytes) {
     if (std::filesystem::is_directory(status)) {
         throw SpectrumFileError(path, 0, "expected a spectrum file, found a directory");
     }
+    if (!std::filesystem::is_regular_file(status)) {
+        // A device or pipe could block or never end.
+        throw SpectrumFileError(path, 0, "expected a spectrum file, found a special file");
+    }
     std::ifstream in(path, std::ios::binary);
     if (!in) {
         throw SpectrumFileError(path, 0,

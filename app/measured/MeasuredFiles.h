@@ -20,7 +20,7 @@ public:
     /// (`SSSSSw...`, e.g. `41010w2019.txt.gz`; companions with d, i, j, k in place of the w),
     /// each plain or gzip-compressed (by content). Companions are used when all four exist.
     /// Throws core::SpectrumFileError naming the file (and line) when a file is missing,
-    /// unreadable, larger than 256 MiB uncompressed, truncated or malformed.
+    /// unreadable, larger than 64 MiB uncompressed, truncated or malformed.
     explicit MeasuredSource(const std::string& path);
 
     /// The record at `time` ("YYYY-MM-DD hh:mm"; empty: the file's first record). Throws
@@ -43,6 +43,6 @@ private:
 /// The whole content of a file, gunzipped when it starts with the gzip magic bytes. Throws
 /// core::SpectrumFileError(path, 0, ...) when the file is missing, a directory, unreadable, a
 /// truncated or corrupt gzip stream, or more than maxBytes long (after decompression).
-std::string readTextFile(const std::string& path, std::size_t maxBytes = 256U << 20U);
+std::string readTextFile(const std::string& path, std::size_t maxBytes = 64U << 20U);
 
 } // namespace seastate::app

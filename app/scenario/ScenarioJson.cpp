@@ -248,7 +248,7 @@ public:
 private:
     void readSpectrum(const json& value, core::Scenario& s) const {
         object(value, "spectrum");
-        requireKeys(value, "spectrum", {"model", "fetch", "file"});
+        requireKeys(value, "spectrum", {"model", "fetch", "file", "frequencies"});
         if (value.contains("model")) {
             s.spectrum = named(value["model"], "spectrum.model", R"("pm", "jonswap", "measured")",
                                core::parseSpectrumModel);
@@ -258,6 +258,10 @@ private:
         }
         if (value.contains("file")) {
             s.measured.file = string(value["file"], "spectrum.file");
+        }
+        if (value.contains("frequencies")) {
+            s.frequencies = named(value["frequencies"], "spectrum.frequencies",
+                                  R"("centre", "random")", core::parseFrequencySampling);
         }
         if (s.spectrum == core::SpectrumModel::Measured && s.measured.file.empty()) {
             throw ScenarioError(m_source, "spectrum.file",
@@ -563,6 +567,7 @@ std::string scenarioToJson(const core::Scenario& s) {
     if (s.spectrum == core::SpectrumModel::Measured) {
         root["spectrum"]["file"] = s.measured.file;
     }
+    root["spectrum"]["frequencies"] = core::toString(s.frequencies);
     root["spreading"] = {{"model", core::toString(s.spreading.model)},
                          {"directions", s.directions},
                          {"s", s.spreading.s}};

@@ -61,6 +61,8 @@ ComponentSet buildMeasured(const SeaParams& params) {
     }
     const auto spreading = makeSpreading(params.spreading);
     PhaseSource phases(params.seed);
+    PhaseSource frequencies(frequencySeed(params.seed));
+    const bool random = params.frequencies == FrequencySampling::Random;
     std::vector<double> weights(cells);
     for (const MeasuredBin& bin : record.bins) {
         const double k = waveNumber(bin.w, params.gravity, params.depth);
@@ -76,15 +78,17 @@ ComponentSet buildMeasured(const SeaParams& params) {
             bin.directional != BinDirectional::None || spreading->normaliseDiscrete();
         for (int j = 0; j < cells; ++j) {
             const double phase = phases.next();
+            const double w = random ? bin.wLow + frequencies.nextUnit() * bin.dw() : bin.w;
             const double weight = normalise && sum > 0.0 ? weights[j] / sum : weights[j];
             const double amplitude = std::sqrt(2.0 * bin.density * bin.dw() * weight); // eq. 6
             if (!(amplitude > 0.0)) {
                 continue;
             }
             WaveComponent c;
-            c.w = bin.w;
+            c.w = w;
+            c.wBin = bin.w;
             c.theta = thetas[j];
-            c.k = k;
+            c.k = random ? waveNumber(w, params.gravity, params.depth) : k;
             c.phase = phase;
             c.amplitude = amplitude;
             c.dw = bin.dw();
@@ -111,6 +115,8 @@ ComponentSet buildComponents(const SeaParams& params) {
     const auto spreading = makeSpreading(params.spreading);
     const DirectionBins bins = directionBins(*spreading, params.directions);
     PhaseSource phases(params.seed);
+    PhaseSource frequencies(frequencySeed(params.seed));
+    const bool random = params.frequencies == FrequencySampling::Random;
 
     set.components.reserve(static_cast<std::size_t>(set.band.count) * params.directions);
     for (int i = 0; i < set.band.count; ++i) {
@@ -118,9 +124,12 @@ ComponentSet buildComponents(const SeaParams& params) {
         const double k = waveNumber(w, params.gravity, params.depth);
         for (int j = 0; j < params.directions; ++j) {
             WaveComponent c;
-            c.w = w;
+            // Random: a uniform draw in [w - dw/2, w + dw/2); the amplitude keeps the bin's
+            // energy S(w) dw (eq. 6 at the centre), so Hs does not depend on the sampling.
+            c.w = random ? w + (frequencies.nextUnit() - 0.5) * set.band.dw : w;
+            c.wBin = w;
             c.theta = wrapAngle(params.direction + bins.relative[j]);
-            c.k = k;
+            c.k = random ? waveNumber(c.w, params.gravity, params.depth) : k;
             c.phase = phases.next();
             c.amplitude = componentAmplitude(*spectrum, w, set.band.dw, bins.weights[j]);
             c.dw = set.band.dw;

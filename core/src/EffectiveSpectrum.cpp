@@ -15,12 +15,14 @@ effectiveSpectrum(const std::vector<WaveComponent>& components) {
             sorted.push_back(&c);
         }
     }
-    std::sort(sorted.begin(), sorted.end(),
-              [](const WaveComponent* a, const WaveComponent* b) { return a->w < b->w; });
+    std::sort(sorted.begin(), sorted.end(), [](const WaveComponent* a, const WaveComponent* b) {
+        return binFrequency(*a) < binFrequency(*b);
+    });
     std::vector<EffectiveSpectrumPoint> points;
     for (const WaveComponent* c : sorted) {
-        if (points.empty() || std::abs(c->w - points.back().w) > 1e-9 * std::abs(c->w)) {
-            points.push_back({c->w, 0.0, 0});
+        const double w = binFrequency(*c); // components drawn inside a bin share its point
+        if (points.empty() || std::abs(w - points.back().w) > 1e-9 * std::abs(w)) {
+            points.push_back({w, 0.0, 0});
         }
         points.back().density += c->amplitude * c->amplitude / (2.0 * c->dw); // eq. 6 inverted
         ++points.back().components;

@@ -158,6 +158,7 @@ SeaParams Scenario::seaParams(double windSpeed, double direction) const {
     p.gravity = gravity;
     p.depth = depth;
     p.seed = seed;
+    p.frequencies = frequencies;
     if (spectrum == SpectrumModel::Measured && !wind.empty()) {
         p.measured = measured.find(wind.front().record);
     }

@@ -4,11 +4,14 @@
 
 namespace seastate::core {
 
-double PhaseSource::next() {
+double PhaseSource::nextUnit() {
     // Top 53 bits of the 64-bit output give a double in [0, 1) exactly, on every platform.
     const std::uint64_t raw = m_engine();
-    const double unit = static_cast<double>(raw >> 11U) * 0x1.0p-53;
-    const double phase = unit * kTwoPi;
+    return static_cast<double>(raw >> 11U) * 0x1.0p-53;
+}
+
+double PhaseSource::next() {
+    const double phase = nextUnit() * kTwoPi;
     return phase < kTwoPi ? phase : 0.0; // rounding may reach 2 pi, which is 0
 }
 

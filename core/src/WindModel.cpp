@@ -12,7 +12,8 @@
 namespace seastate::core {
 
 WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
-    : m_sea(sea), m_transition(transition), m_phases(sea.seed) {
+    : m_sea(sea), m_transition(transition), m_phases(sea.seed),
+      m_frequencies(frequencySeed(sea.seed)) {
     detail::requirePositive("transition rate da0", transition.rate);
     detail::requireInRange("transition speedup", transition.speedup, 1e-12, 1e9, "in (0, 1e9]");
     const ComponentSet set = buildComponents(sea); // validates sea
@@ -20,7 +21,10 @@ WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
     m_direction = wrapAngle(sea.direction);
     m_components.reserve(set.components.size());
     for (const WaveComponent& wave : set.components) {
-        m_phases.next(); // keep the source in step with the phases buildComponents drew
+        m_phases.next(); // keep the sources in step with the draws buildComponents made
+        if (sea.frequencies == FrequencySampling::Random) {
+            m_frequencies.nextUnit();
+        }
         LiveComponent c;
         c.id = m_nextId++;
         c.wave = wave;
@@ -88,13 +92,14 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
     for (std::size_t n = 0; n < m_components.size(); ++n) {
         LiveComponent& c = m_components[n];
         const double relative = wrapAngle(c.wave.theta - m_direction);
-        if (band.contains(c.wave.w) && std::abs(relative) <= 0.5 * kPi) {
+        if (band.contains(binFrequency(c.wave)) && std::abs(relative) <= 0.5 * kPi) {
             // Eq. 6 over the direction interval the component represents (its whole cell unless
             // it was created next to kept cells), midpoint rule as for a steady set.
             const double middle = 0.5 * (c.ownedLow + c.ownedHigh);
             const double weight = spreading->density(relative + middle) *
                                   (c.ownedHigh - c.ownedLow) * bins.normalisation;
-            retarget(c, componentAmplitude(*spectrum, c.wave.w, c.wave.dw, weight), approachRate);
+            retarget(c, componentAmplitude(*spectrum, binFrequency(c.wave), c.wave.dw, weight),
+                     approachRate);
             c.dying = false;
             kept.push_back(n);
         } else {
@@ -138,7 +143,8 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
                 const LiveComponent& c = m_components[n];
                 // Cells that only touch in frequency do not overlap (allowing for rounding of the
                 // edges, 1e-9 of a bin); the table's grids nest, so others overlap fully.
-                if (std::abs(w - c.wave.w) >= 0.5 * (band.dw + c.wave.dw) * (1.0 - 1e-9)) {
+                if (std::abs(w - binFrequency(c.wave)) >=
+                    0.5 * (band.dw + c.wave.dw) * (1.0 - 1e-9)) {
                     continue;
                 }
                 const double offset = wrapAngle(c.wave.theta - theta);
@@ -156,8 +162,13 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
                 LiveComponent c;
                 c.id = m_nextId++;
                 c.wave.w = w;
-                c.wave.theta = centred ? theta : wrapAngle(theta + middle);
+                c.wave.wBin = w;
                 c.wave.k = k;
+                if (sea.frequencies == FrequencySampling::Random) {
+                    c.wave.w = w + (m_frequencies.nextUnit() - 0.5) * band.dw;
+                    c.wave.k = waveNumber(c.wave.w, sea.gravity, sea.depth);
+                }
+                c.wave.theta = centred ? theta : wrapAngle(theta + middle);
                 c.wave.phase = m_phases.next();
                 c.wave.amplitude = 0.0;
                 c.wave.dw = band.dw;
@@ -217,7 +228,7 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
         const double middle = 0.5 * (c.ownedLow + c.ownedHigh);
         const double weight =
             spreading->density(relative + middle) * (c.ownedHigh - c.ownedLow) * bins.normalisation;
-        c.target = componentAmplitude(*spectrum, c.wave.w, c.wave.dw, weight); // eq. 6
+        c.target = componentAmplitude(*spectrum, binFrequency(c.wave), c.wave.dw, weight); // eq. 6
     }
 
     applyModeRates(speed);

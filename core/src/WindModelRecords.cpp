@@ -32,7 +32,9 @@ void WindModel::setRecord(std::shared_ptr<const MeasuredSpectrum> record) {
         c.target = a;
     };
     const auto sameCell = [](const WaveComponent& a, const WaveComponent& b) {
-        return std::abs(a.w - b.w) <= 1e-9 * b.w && std::abs(wrapAngle(a.theta - b.theta)) <= 1e-9;
+        const double wa = binFrequency(a);
+        const double wb = binFrequency(b);
+        return std::abs(wa - wb) <= 1e-9 * wb && std::abs(wrapAngle(a.theta - b.theta)) <= 1e-9;
     };
     std::vector<bool> matched(target.components.size(), false);
     for (LiveComponent& c : m_components) {

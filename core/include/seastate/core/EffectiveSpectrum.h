@@ -17,8 +17,9 @@ struct EffectiveSpectrumPoint {
 
 /// S_eff(w_i) = sum_j a_ij^2 / (2 dw_ij) over the components at frequency w_i (each with its own
 /// bin width), the inverse of eq. 6 summed over directions: for a steady set with normalised
-/// direction weights it equals S(w_i). Components whose frequencies agree to 1e-9 relative share a
-/// point; points come in increasing w. Components with dw <= 0 are ignored.
+/// direction weights it equals S(w_i). Components whose bin frequencies (binFrequency: the bin
+/// centre also when w is drawn inside the bin) agree to 1e-9 relative share a point; points come in
+/// increasing w. Components with dw <= 0 are ignored.
 std::vector<EffectiveSpectrumPoint> effectiveSpectrum(const std::vector<WaveComponent>& components);
 
 } // namespace seastate::core

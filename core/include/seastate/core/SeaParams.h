@@ -9,8 +9,19 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 
 namespace seastate::core {
+
+/// Where in its frequency bin a component's frequency lies.
+enum class FrequencySampling {
+    Centre, ///< the bin centre (seed paper section 3.1; a point's record repeats after 4 pi / dw)
+    Random, ///< one seeded uniform draw inside the bin per component (no repetition)
+};
+
+/// "centre" / "random" and back; parse throws std::invalid_argument for other names.
+std::string toString(FrequencySampling sampling);
+FrequencySampling parseFrequencySampling(const std::string& name);
 
 /// Parameters of a steady sea state. Plain values with defaults; validate() checks them.
 struct SeaParams {
@@ -22,7 +33,10 @@ struct SeaParams {
     int directions = 16;       ///< number of direction bins m over the half-plane, 1..1024
     double gravity = 9.8;      ///< g (m/s^2), in (0, 100]
     double depth = kDeepWater; ///< water depth (m), > 0 or kDeepWater
-    std::uint64_t seed = 1;    ///< seed of the initial phases
+    std::uint64_t seed = 1;    ///< seed of the initial phases (and of in-bin frequencies)
+    /// Bin centres (default) or a seeded random frequency inside each bin; amplitudes keep the
+    /// bin's energy S(w_bin) dw either way (docs/model.md).
+    FrequencySampling frequencies = FrequencySampling::Centre;
     /// Frequency band override; when empty the sea-state table's band for the wind is used.
     std::optional<FrequencyBand> band;
     /// The record of SpectrumModel::Measured (required then, ignored otherwise). A measured sea

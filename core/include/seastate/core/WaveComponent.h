@@ -16,7 +16,21 @@ struct WaveComponent {
     double amplitude = 0.0; ///< a (m)
     double dw = 0.0;        ///< width of its frequency bin (rad/s)
     double dtheta = 0.0;    ///< width of its direction bin (rad)
+    /// The centre (or tabulated frequency) of its frequency bin (rad/s): equal to w with
+    /// bin-centre sampling, the bin's frequency when w is drawn inside the bin. 0 = w.
+    double wBin = 0.0;
 };
+
+/// The frequency that identifies a component's bin (rad/s): wBin, or w when wBin is not set.
+inline double binFrequency(const WaveComponent& c) {
+    return c.wBin > 0.0 ? c.wBin : c.w;
+}
+
+/// Seed of the stream of in-bin frequency draws for a sea's seed: a separate stream, so that a
+/// seed gives the same phases whichever frequency sampling is chosen.
+inline std::uint64_t frequencySeed(std::uint64_t seed) {
+    return seed ^ 0x9E3779B97F4A7C15ULL; // 2^64 / golden ratio
+}
 
 /// Uniform phases in [0, 2 pi) from std::mt19937_64, mapped from the raw 64-bit output by hand
 /// (the top 53 bits times 2^-53), so a seed gives the same phases with any standard library.
@@ -25,6 +39,8 @@ public:
     explicit PhaseSource(std::uint64_t seed) : m_engine(seed) {}
     /// Next phase (rad) in [0, 2 pi).
     double next();
+    /// Next uniform number in [0, 1), the same mapping as next() (top 53 bits times 2^-53).
+    double nextUnit();
 
 private:
     std::mt19937_64 m_engine;

@@ -120,6 +120,7 @@ private:
     SeaParams m_sea; ///< everything but the wind stays fixed (and, measured, the record)
     TransitionParams m_transition;
     PhaseSource m_phases;
+    PhaseSource m_frequencies; ///< in-bin frequency draws (FrequencySampling::Random)
     std::uint64_t m_nextId = 0;
     double m_time = 0.0;
     double m_speed = 0.0;

@@ -1,0 +1,43 @@
+// --frequencies on the command line: random in-bin frequencies keep everything but w and k.
+#include "CliRunner.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+using namespace seastate;
+using test::runCli;
+using test::seastateExecutable;
+
+TEST(FrequencyOption, RandomDrawsInsideEachBinAndKeepsPhasesAndHs) {
+    const test::CliResult centre =
+        runCli(seastateExecutable(), {"components", "--format", "json", "--seed", "4"});
+    const test::CliResult random =
+        runCli(seastateExecutable(),
+               {"components", "--format", "json", "--seed", "4", "--frequencies", "random"});
+    ASSERT_EQ(centre.status, 0) << centre.err;
+    ASSERT_EQ(random.status, 0) << random.err;
+    const auto c = nlohmann::json::parse(centre.out);
+    const auto r = nlohmann::json::parse(random.out);
+    EXPECT_EQ(r.at("hs_components"), c.at("hs_components"));
+    ASSERT_EQ(r.at("components").size(), c.at("components").size());
+    int moved = 0;
+    for (std::size_t n = 0; n < r.at("components").size(); ++n) {
+        const auto& a = c.at("components")[n];
+        const auto& b = r.at("components")[n];
+        EXPECT_EQ(b.at("phase"), a.at("phase"));
+        EXPECT_EQ(b.at("amplitude"), a.at("amplitude"));
+        const double dw = a.at("dw").get<double>();
+        EXPECT_GE(b.at("w").get<double>(), a.at("w").get<double>() - 0.5 * dw);
+        EXPECT_LT(b.at("w").get<double>(), a.at("w").get<double>() + 0.5 * dw);
+        moved += b.at("w") != a.at("w") ? 1 : 0;
+    }
+    EXPECT_EQ(moved, static_cast<int>(r.at("components").size()));
+}
+
+TEST(FrequencyOption, UnknownSamplingIsBadInput) {
+    const test::CliResult r =
+        runCli(seastateExecutable(), {"summary", "--frequencies", "jittered"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find("--frequencies"), std::string::npos) << r.err;
+}
