@@ -121,6 +121,21 @@ void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
         << "  steepness sum(a k)  " << formatNumber(d.steepness) << '\n';
 }
 
+/// ", growth stopped at F m (fully developed)" when JONSWAP's fetch is capped, else "".
+std::string fetchCap(const core::SeaParams& p) {
+    if (p.spectrum != core::SpectrumModel::Jonswap || p.windSpeed == 0.0) {
+        return "";
+    }
+    core::JonswapParams j;
+    j.windSpeed = p.windSpeed;
+    j.gravity = p.gravity;
+    j.fetch = p.fetch;
+    const double effective = core::Jonswap(j).effectiveFetch();
+    return effective < p.fetch
+               ? " (growth stopped at " + formatNumber(effective) + " m: fully developed)"
+               : "";
+}
+
 } // namespace
 
 void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
@@ -135,8 +150,9 @@ void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
         << "  wind                " << formatNumber(p.windSpeed) << " m/s toward "
         << formatNumber(core::radToDeg(p.direction)) << " deg\n"
         << "  spectrum            " << core::toString(p.spectrum)
-        << (p.spectrum == core::SpectrumModel::Jonswap ? ", fetch " + formatNumber(p.fetch) + " m"
-                                                       : "")
+        << (p.spectrum == core::SpectrumModel::Jonswap
+                ? ", fetch " + formatNumber(p.fetch) + " m" + fetchCap(p)
+                : "")
         << ", g = " << formatNumber(p.gravity) << " m/s^2\n"
         << "  sea-state class     " << set.seaStateClass << " (" << seaClass.name << ")\n"
         << "  band                " << formatNumber(set.band.wMin) << " to "

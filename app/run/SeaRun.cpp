@@ -2,6 +2,7 @@
 #include "run/SeaRun.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/ComponentSet.h>
 #include <seastate/core/EffectiveSpectrum.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
@@ -24,7 +25,8 @@ double highestBandFrequency(const core::Scenario& scenario) {
         return wMax;
     }
     for (const core::WindPoint& point : scenario.wind) {
-        wMax = std::max(wMax, core::SeaStateTable::builtin().lookup(point.speed).band.wMax);
+        const core::SeaParams sea = scenario.seaParams(point.speed, 0.0);
+        wMax = std::max(wMax, core::simulatedBand(sea).wMax); // a JONSWAP band may follow its peak
     }
     return wMax;
 }

@@ -3,6 +3,7 @@
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/MeasuredSpectrum.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -101,6 +102,36 @@ ComponentSet buildMeasured(const SeaParams& params) {
 
 } // namespace
 
+FrequencyBand simulatedBand(const SeaParams& params) {
+    if (params.band) {
+        return *params.band;
+    }
+    const FrequencyBand table = SeaStateTable::builtin().lookup(params.windSpeed).band;
+    if (params.spectrum != SpectrumModel::Jonswap || params.windSpeed == 0.0) {
+        return table;
+    }
+    const auto spectrum = makeSpectrum(params.spectrumParams());
+    const double m0 = spectrum->moment(0);
+    // What the components would carry: the midpoint sum over the bins (a narrow peak between
+    // coarse bins loses energy even inside the band).
+    const auto carried = [&spectrum](const FrequencyBand& band) {
+        double sum = 0.0;
+        for (int i = 0; i < band.count; ++i) {
+            sum += spectrum->density(band.centre(i)) * band.dw;
+        }
+        return sum;
+    };
+    if (!(m0 > 0.0) || carried(table) >= kMinBandEnergyShare * m0) {
+        return table;
+    }
+    // Around the peak, with bins of at most w_p / 20 (JONSWAP's peak is 0.07 w_p wide).
+    const double wp = spectrum->peakFrequency();
+    const double dw = std::max(std::min(table.dw, 0.05 * wp), 2.3 * wp / 200.0);
+    const double lo = 0.7 * wp;
+    const int n = static_cast<int>(std::ceil(2.3 * wp / dw - 1e-9));
+    return FrequencyBand::fromEdges(lo, lo + n * dw, dw, 1000);
+}
+
 ComponentSet buildComponents(const SeaParams& params) {
     params.validate();
     if (params.spectrum == SpectrumModel::Measured) {
@@ -109,7 +140,7 @@ ComponentSet buildComponents(const SeaParams& params) {
     ComponentSet set;
     set.params = params;
     set.seaStateClass = SeaStateTable::builtin().lookup(params.windSpeed).number;
-    set.band = params.band ? *params.band : SeaStateTable::builtin().lookup(params.windSpeed).band;
+    set.band = simulatedBand(params);
 
     const auto spectrum = makeSpectrum(params.spectrumParams());
     const auto spreading = makeSpreading(params.spreading);

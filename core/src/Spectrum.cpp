@@ -5,6 +5,7 @@
 #include <seastate/core/Quadrature.h>
 #include <seastate/core/Spectrum.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -97,12 +98,36 @@ Jonswap::Jonswap(const JonswapParams& params)
                            "in [0.001, 1]");
     detail::requireInRange("JONSWAP sigma above the peak", params.sigmaHigh, 1e-3, 1.0,
                            "in [0.001, 1]");
+    m_effectiveFetch = params.fetch;
     if (params.windSpeed > 0.0) {
         const double g = params.gravity;
         const double u = params.windSpeed;
-        m_alpha = 0.076 * std::pow(u * u / (params.fetch * g), 0.22);
-        m_peak = 22.0 * std::cbrt(g * g / (u * params.fetch));
+        const double fetch = std::min(params.fetch, fullyDevelopedFetch(params) * u * u / g);
+        m_effectiveFetch = fetch;
+        m_alpha = 0.076 * std::pow(u * u / (fetch * g), 0.22);
+        m_peak = 22.0 * std::cbrt(g * g / (u * fetch));
     }
+}
+
+double Jonswap::fullyDevelopedFetch(const JonswapParams& params) {
+    // Pierson-Moskowitz's constants (PiersonMoskowitzParams defaults).
+    const double alphaPm = 8.1e-3;
+    const double betaPm = 0.74;
+    // The peaks meet: 22 (g / U) X^(-1/3) = (4 beta / 5)^(1/4) g / U.
+    const double peakFetch = std::pow(22.0, 3) / std::pow(0.8 * betaPm, 0.75);
+    // m0 = alpha g^2 w_p^-4 I with I = integral of x^-5 exp(-5/4 x^-4) gamma^r(x) dx (x = w / w_p),
+    // so m0 g^2 / U^4 = 0.076 I 22^-4 X^(4/3 - 0.22); PM's is alpha_PM / (4 beta_PM).
+    const auto shape = [&params](double x) {
+        const double sigma = x <= 1.0 ? params.sigmaLow : params.sigmaHigh;
+        const double r = std::exp(-(x - 1.0) * (x - 1.0) / (2.0 * sigma * sigma));
+        return std::pow(x, -5.0) * std::exp(-1.25 * std::pow(x, -4.0)) * std::pow(params.gamma, r);
+    };
+    const double tail = std::pow(40.0, -4.0) / 4.0; // beyond x = 40 the shape is x^-5
+    const double shapeIntegral = integrate(shape, 0.25, 40.0, 1e-12) + tail;
+    const double energyFetch =
+        std::pow(alphaPm / (4.0 * betaPm) * std::pow(22.0, 4) / (0.076 * shapeIntegral),
+                 1.0 / (4.0 / 3.0 - 0.22));
+    return std::min(peakFetch, energyFetch);
 }
 
 double Jonswap::density(double w) const {

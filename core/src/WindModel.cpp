@@ -78,7 +78,7 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
     m_speed = speed;
     m_direction = wrapAngle(direction);
     const SeaParams sea = currentSea();
-    const FrequencyBand band = sea.band ? *sea.band : SeaStateTable::builtin().lookup(speed).band;
+    const FrequencyBand band = simulatedBand(sea);
     const auto spectrum = makeSpectrum(sea.spectrumParams());
     const auto spreading = makeSpreading(sea.spreading);
     const DirectionBins bins = directionBins(*spreading, sea.directions);

@@ -5,6 +5,7 @@ add_executable(seastate_core_tests
   DispersionTest.cpp
   EffectiveSpectrumTest.cpp
   FrequencySamplingTest.cpp
+  JonswapLimitsTest.cpp
   MeasuredSpectrumTest.cpp
   QuadratureTest.cpp
   ReferenceEvaluatorTest.cpp

@@ -86,13 +86,14 @@ TEST(PiersonMoskowitz, RejectsBadParameters) {
 TEST(Jonswap, AlphaPeakAndDensityMatchHasselmannFits) {
     JonswapParams params;
     params.windSpeed = 10.0;
-    params.fetch = 1e5;
+    params.fetch = 5e4; // g F / U^2 = 4900: below the fully developed limit, the fits as such
     const Jonswap j(params);
+    EXPECT_EQ(j.effectiveFetch(), 5e4);
     // Independent values (Python): alpha = 0.076 (U^2/(F g))^0.22, w_p = 22 (g^2/(U F))^(1/3).
-    EXPECT_NEAR(j.alpha(), 0.010063379614818315, 1e-15);
-    EXPECT_NEAR(j.peakFrequency(), 1.0074884235380859, 1e-14);
-    EXPECT_NEAR(j.density(j.peakFrequency()), 0.8803219311699249, 1e-13);
-    EXPECT_NEAR(j.density(1.2), 0.23659325005965665, 1e-13);
+    EXPECT_NEAR(j.alpha(), 0.011721156230760884, 1e-15);
+    EXPECT_NEAR(j.peakFrequency(), 1.2693558723410359, 1e-14);
+    EXPECT_NEAR(j.density(j.peakFrequency()), 0.32296202615812686, 1e-13);
+    EXPECT_NEAR(j.density(1.2), 0.2281333413036997, 1e-13);
     const double wp = j.peakFrequency();
     EXPECT_LT(j.density(wp * (1 - 1e-4)), j.density(wp));
     EXPECT_LT(j.density(wp * (1 + 1e-4)), j.density(wp));
@@ -101,11 +102,11 @@ TEST(Jonswap, AlphaPeakAndDensityMatchHasselmannFits) {
 TEST(Jonswap, MomentsMatchIndependentQuadrature) {
     JonswapParams params;
     params.windSpeed = 10.0;
-    params.fetch = 1e5;
+    params.fetch = 5e4;
     const Jonswap j(params);
     // Reference: trapezoid rule in log w with 4e5 steps over [w_p/4, 400 w_p] plus the analytic
     // tail (Python); its own error is below 1e-9 relative, so 1e-8 is the tolerance.
-    const double reference[3] = {0.2861020387238182, 0.3454810393669632, 0.48052157791583305};
+    const double reference[3] = {0.13224346624200983, 0.20119668501936222, 0.3525760677350175};
     for (int n = 0; n <= 2; ++n) {
         EXPECT_NEAR(j.moment(n), reference[n], 1e-8 * reference[n]) << "n = " << n;
     }

@@ -25,6 +25,17 @@ DirectionBins directionBins(const Spreading& spreading, int directions);
 /// weight (already normalised). (m)
 double componentAmplitude(const Spectrum& spectrum, double w, double dw, double directionWeight);
 
+/// Share of the spectrum's variance m0 below which a JONSWAP sea leaves the table's band.
+inline constexpr double kMinBandEnergyShare = 0.95;
+
+/// The band a sea simulates: the override if given; else the sea-state table's band for the wind,
+/// except for a JONSWAP sea whose components on that band would carry less than
+/// kMinBandEnergyShare of its m0 (a short fetch puts the peak above the band; a capped, fully
+/// developed one can put a narrow peak between coarse bins): then the band follows the peak, from
+/// 0.7 w_p to about 3 w_p with bins of min(table step, w_p / 20) (at most 200). Throws
+/// std::invalid_argument for invalid parameters.
+FrequencyBand simulatedBand(const SeaParams& params);
+
 /// A steady sea: its parameters, the band used, and the n * m components (frequency-major:
 /// component i * m + j has frequency bin i and direction bin j).
 struct ComponentSet {

@@ -74,6 +74,12 @@ private:
 ///   w_p^2)), alpha = 0.076 (U^2 / (F g))^0.22,  w_p = 22 (g^2 / (U F))^(1/3),
 /// sigma = sigmaLow for w <= w_p and sigmaHigh above. Hasselmann's fits use the wind at 10 m;
 /// SeaState passes its wind speed unchanged (no height conversion). Moments by adaptive quadrature.
+/// Growth stops at the fully developed sea: the dimensionless fetch X = g F / U^2 is capped at
+/// the smaller of X_p = 22^3 / (4 beta_PM / 5)^(3/4) = 1.578e4, where w_p reaches
+/// Pierson-Moskowitz's peak (4 beta_PM / 5)^(1/4) g / U, and the X where m0 (which grows as
+/// X^(4/3 - 0.22) at fixed gamma) reaches PM's alpha_PM U^4 / (4 beta_PM g^2), so that Hs never
+/// exceeds PM's for the same wind (for comparison, the Shore Protection Manual, CERC 1984, stops
+/// growth at g Hm0 / U_A^2 = 0.2433, reached at g F / U_A^2 = 2.3e4 with its adjusted wind).
 struct JonswapParams {
     double windSpeed = 10.0; ///< U (m/s), >= 0
     double fetch = 100.0e3;  ///< F (m), > 0
@@ -94,13 +100,19 @@ public:
     double peakFrequency() const override;
     double moment(int n) const override;
 
-    /// Phillips parameter alpha = 0.076 (U^2 / (F g))^0.22 (dimensionless).
+    /// Phillips parameter alpha = 0.076 (U^2 / (F g))^0.22 (dimensionless), of the capped fetch.
     double alpha() const { return m_alpha; }
+    /// The fetch the fits use (m): min(F, X_max U^2 / g); F itself for a calm sea.
+    double effectiveFetch() const { return m_effectiveFetch; }
+    /// X_max, the dimensionless fetch g F / U^2 of the fully developed sea for this gamma and
+    /// these sigmas (see the class comment); about 1.5e4 for the defaults.
+    static double fullyDevelopedFetch(const JonswapParams& params);
 
 private:
     JonswapParams m_params;
     double m_alpha = 0.0;
-    double m_peak; ///< +inf for a calm sea
+    double m_peak;                 ///< +inf for a calm sea
+    double m_effectiveFetch = 0.0; ///< (m)
 };
 
 struct MeasuredSpectrum;
