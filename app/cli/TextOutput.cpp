@@ -77,6 +77,24 @@ nlohmann::json bandJson(const core::FrequencyBand& band) {
 
 namespace {
 
+/// ": depth-limited (...)" when the sea is, else "" (criteria in core/Diagnostics.h).
+std::string depthWarning(const core::SeaParams& p, const core::SeaDiagnostics& d) {
+    const core::DepthLimitation lim =
+        core::depthLimitation(d.hsComponents, d.peakFrequency, p.depth, p.gravity);
+    if (!lim.limited) {
+        return "";
+    }
+    std::string why;
+    if (lim.breaking) {
+        why = "Hs/h = " + formatNumber(lim.hsOverDepth) + " > 0.42: the highest waves break";
+    }
+    if (lim.shallow) {
+        why += std::string(why.empty() ? "" : "; ") + "k_p h = " + formatNumber(lim.peakKh) +
+               " < pi/10: shallow water, beyond linear theory";
+    }
+    return "; WARNING depth-limited sea (" + why + ")";
+}
+
 /// The summary of a measured sea: its source and record, bins and directions from the file.
 void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
                           const core::SeaDiagnostics& d) {
@@ -108,7 +126,8 @@ void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
         << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
         << '\n'
         << "  depth               "
-        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m") << '\n'
+        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m")
+        << depthWarning(p, d) << '\n'
         << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
         << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
         << formatNumber(d.tm02) << " s\n"
@@ -164,7 +183,8 @@ void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
         << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
         << '\n'
         << "  depth               "
-        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m") << '\n'
+        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m")
+        << depthWarning(p, d) << '\n'
         << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
         << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
         << formatNumber(d.tm02) << " s\n"

@@ -3,6 +3,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/ComponentSet.h>
+#include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
@@ -94,7 +95,20 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
     m_evaluator.evaluateGrid(m_waves, *m_grid, t, surface.evaluatorFields(), surface.output());
 
     const core::WindModelDiagnostics d = model.diagnostics();
+    const core::SeaParams sea = model.currentSea();
+    if (!m_spectrum || d.windSpeed != m_spectrumSpeed || sea.measured.get() != m_spectrumRecord) {
+        m_spectrum = core::makeSpectrum(sea.spectrumParams());
+        m_spectrumSpeed = d.windSpeed;
+        m_spectrumRecord = sea.measured.get(); // a measured sea changes with its record
+    }
     data.info = describeFrame(d, t, m_scenario.seed);
+    if (std::isfinite(m_scenario.depth)) {
+        const core::DepthLimitation limit = core::depthLimitation(
+            d.hs, m_spectrum->peakFrequency(), m_scenario.depth, m_scenario.gravity);
+        data.info.finiteDepth = true;
+        data.info.depthLimited = limit.limited;
+        data.info.hsOverDepth = limit.hsOverDepth;
+    }
     surface.update(data.info);
 
     data.components.clear();
@@ -110,10 +124,6 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
         data.components.push_back(row);
     }
 
-    if (!m_spectrum || d.windSpeed != m_spectrumSpeed) {
-        m_spectrum = core::makeSpectrum(model.currentSea().spectrumParams());
-        m_spectrumSpeed = d.windSpeed;
-    }
     data.spectrum.clear();
     for (const core::EffectiveSpectrumPoint& point : core::effectiveSpectrum(m_waves)) {
         data.spectrum.push_back({point.w, m_spectrum->density(point.w), point.density});

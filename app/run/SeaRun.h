@@ -66,6 +66,7 @@ private:
     std::vector<core::WaveComponent> m_waves;
     std::unique_ptr<core::Spectrum> m_spectrum; ///< S(w) of the current wind
     double m_spectrumSpeed = -1.0;
+    const void* m_spectrumRecord = nullptr; ///< the measured record m_spectrum was made for
 };
 
 } // namespace seastate::app

@@ -90,6 +90,7 @@ ComponentSet buildMeasured(const SeaParams& params) {
             c.wBin = bin.w;
             c.theta = thetas[j];
             c.k = random ? waveNumber(w, params.gravity, params.depth) : k;
+            c.horizontalScale = orbitHorizontalScale(c.k, params.depth);
             c.phase = phase;
             c.amplitude = amplitude;
             c.dw = bin.dw();
@@ -161,6 +162,7 @@ ComponentSet buildComponents(const SeaParams& params) {
             c.wBin = w;
             c.theta = wrapAngle(params.direction + bins.relative[j]);
             c.k = random ? waveNumber(c.w, params.gravity, params.depth) : k;
+            c.horizontalScale = orbitHorizontalScale(c.k, params.depth);
             c.phase = phases.next();
             c.amplitude = componentAmplitude(*spectrum, w, set.band.dw, bins.weights[j]);
             c.dw = set.band.dw;

@@ -1,6 +1,7 @@
 // Integral properties of a sea.
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
+#include <seastate/core/Dispersion.h>
 
 #include <cmath>
 #include <limits>
@@ -38,6 +39,22 @@ double meanDirection(const std::vector<WaveComponent>& components) {
         return std::numeric_limits<double>::quiet_NaN();
     }
     return wrapAngle(std::atan2(s, c));
+}
+
+DepthLimitation depthLimitation(double hs, double wPeak, double depth, double gravity) {
+    DepthLimitation d;
+    d.peakKh = std::numeric_limits<double>::infinity();
+    if (!std::isfinite(depth) || !(depth > 0.0)) {
+        return d;
+    }
+    d.hsOverDepth = hs / depth;
+    if (std::isfinite(wPeak) && wPeak > 0.0) {
+        d.peakKh = waveNumber(wPeak, gravity, depth) * depth;
+    }
+    d.breaking = d.hsOverDepth > kBreakingHsOverDepth;
+    d.shallow = hs > 0.0 && d.peakKh < kShallowPeakKh;
+    d.limited = d.breaking || d.shallow;
+    return d;
 }
 
 SeaDiagnostics diagnose(const ComponentSet& set) {

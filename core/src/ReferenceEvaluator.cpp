@@ -16,7 +16,7 @@ SurfaceSample evaluateReference(const std::vector<WaveComponent>& components, do
         const double p = kx * x0 + kz * z0 - c.w * t + c.phase;
         const double sinP = std::sin(p);
         const double cosP = std::cos(p);
-        const double horizontal = choppiness * c.amplitude;
+        const double horizontal = choppiness * c.amplitude * c.horizontalScale; // a coth(k h)
 
         s.dx -= horizontal * cosTheta * sinP;
         s.dy += c.amplitude * cosP;

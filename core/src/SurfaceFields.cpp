@@ -75,7 +75,7 @@ void PreparedComponents::prepare(const std::vector<WaveComponent>& components, d
         // phi - w t mod 2 pi, exact for large t (DESIGN.md section 5).
         m_phaseAtT[i] = reduceTwoPi(wave.phase - productModTwoPi(wave.w, t));
         const double a = wave.amplitude;
-        const double horizontal = choppiness * a;
+        const double horizontal = choppiness * a * wave.horizontalScale; // coth(k h) orbits
         double* w = m_weight.data() + i;
         w[kFieldDx * n] = -horizontal * m_cos[c];
         w[kFieldDy * n] = a;

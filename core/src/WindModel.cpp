@@ -168,6 +168,7 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
                     c.wave.w = w + (m_frequencies.nextUnit() - 0.5) * band.dw;
                     c.wave.k = waveNumber(c.wave.w, sea.gravity, sea.depth);
                 }
+                c.wave.horizontalScale = orbitHorizontalScale(c.wave.k, sea.depth);
                 c.wave.theta = centred ? theta : wrapAngle(theta + middle);
                 c.wave.phase = m_phases.next();
                 c.wave.amplitude = 0.0;

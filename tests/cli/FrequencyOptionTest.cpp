@@ -1,4 +1,5 @@
-// --frequencies on the command line: random in-bin frequencies keep everything but w and k.
+// --frequencies on the command line (random in-bin frequencies keep everything but w and k),
+// and the depth-limited warning of summary.
 #include "CliRunner.h"
 
 #include <gtest/gtest.h>
@@ -40,4 +41,17 @@ TEST(FrequencyOption, UnknownSamplingIsBadInput) {
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(r.out.empty());
     EXPECT_NE(r.err.find("--frequencies"), std::string::npos) << r.err;
+}
+
+TEST(DepthWarning, SummaryWarnsOnlyForADepthLimitedSea) {
+    // 10 m/s: Hs = 2.12 m; over 4 m Hs / h = 0.53 > 0.42, over 40 m it is 0.05.
+    const test::CliResult shallow = runCli(seastateExecutable(), {"summary", "--depth", "4"});
+    ASSERT_EQ(shallow.status, 0) << shallow.err;
+    EXPECT_NE(shallow.out.find("depth               4 m; WARNING depth-limited sea (Hs/h = "
+                               "0.529153071936 > 0.42: the highest waves break)"),
+              std::string::npos)
+        << shallow.out;
+    const test::CliResult deep = runCli(seastateExecutable(), {"summary", "--depth", "40"});
+    ASSERT_EQ(deep.status, 0) << deep.err;
+    EXPECT_EQ(deep.out.find("WARNING"), std::string::npos) << deep.out;
 }

@@ -4,6 +4,7 @@ add_executable(seastate_core_tests
   DiagnosticsTest.cpp
   DispersionTest.cpp
   EffectiveSpectrumTest.cpp
+  FiniteDepthTest.cpp
   FrequencySamplingTest.cpp
   JonswapLimitsTest.cpp
   MeasuredSpectrumTest.cpp

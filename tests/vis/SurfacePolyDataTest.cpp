@@ -145,5 +145,26 @@ TEST(SurfacePolyData, RejectsInconsistentMeshes) {
     EXPECT_THROW(SurfacePolyData(1U << 10U), std::invalid_argument);
 }
 
+TEST(SurfacePolyData, DepthFieldsOnlyOnFiniteDepth) {
+    const test::Lattice mesh = test::makeLattice(6, 6, 1.0);
+    SurfacePolyData surface;
+    surface.setMesh(mesh.restX, mesh.restZ, mesh.triangles);
+    test::fillOutput(surface.output(), mesh, 0.0);
+    surface.update(sampleInfo(0.0));
+    vtkFieldData* fd = surface.polyData()->GetFieldData();
+    EXPECT_EQ(fd->GetArray("DepthLimited"), nullptr); // deep water: the fields as before
+    FrameInfo info = sampleInfo(1.0);
+    info.finiteDepth = true;
+    info.depthLimited = true;
+    info.hsOverDepth = 0.53;
+    surface.update(info);
+    ASSERT_NE(fd->GetArray("DepthLimited"), nullptr);
+    EXPECT_EQ(fd->GetArray("DepthLimited")->GetTuple1(0), 1.0);
+    EXPECT_EQ(fd->GetArray("HsOverDepth")->GetTuple1(0), 0.53);
+    info.depthLimited = false;
+    surface.update(info);
+    EXPECT_EQ(fd->GetArray("DepthLimited")->GetTuple1(0), 0.0);
+}
+
 } // namespace
 } // namespace seastate::vis

@@ -32,7 +32,8 @@ struct SurfacePolyData::Impl {
     vtkNew<vtkFloatArray> displacement, height, horizontal, jacobian, normals, rest;
 
     vtkNew<vtkDoubleArray> time, timeValue, windSpeed, windDirection, hsNow, hsTarget;
-    vtkNew<vtkIntArray> seaStateClass, componentCount;
+    vtkNew<vtkIntArray> seaStateClass, componentCount, depthLimited;
+    vtkNew<vtkDoubleArray> hsOverDepth;
     vtkNew<vtkTypeUInt64Array> seed;
     vtkNew<vtkStringArray> version;
 };
@@ -247,6 +248,15 @@ void SurfacePolyData::update(const FrameInfo& info) {
     d.hsTarget->SetValue(0, info.hsTarget);
     d.seed->SetValue(0, info.seed);
     d.componentCount->SetValue(0, info.componentCount);
+    if (info.finiteDepth) {
+        // Only on finite depth, so deep-water exports keep their field data as before.
+        if (d.polyData->GetFieldData()->GetArray("DepthLimited") == nullptr) {
+            addField(d.polyData->GetFieldData(), d.depthLimited.Get(), "DepthLimited");
+            addField(d.polyData->GetFieldData(), d.hsOverDepth.Get(), "HsOverDepth");
+        }
+        d.depthLimited->SetValue(0, info.depthLimited ? 1 : 0);
+        d.hsOverDepth->SetValue(0, info.hsOverDepth);
+    }
     d.version->SetValue(0, info.version.empty() ? std::string(SEASTATE_VERSION) : info.version);
     d.polyData->GetFieldData()->Modified();
     d.points->Modified();

@@ -35,6 +35,28 @@ struct SeaDiagnostics {
     int componentCount = 0;
 };
 
+/// Hs / h above which a sea is breaking-limited: the largest of ~1000 Rayleigh waves is about
+/// 1.86 Hs (Longuet-Higgins 1952), and waves break at H = 0.78 h (McCowan 1894; the gamma of
+/// Battjes and Janssen 1978), so Hs > 0.78 / 1.86 h = 0.42 h means the highest waves break
+/// (measured saturated surf zones: Hrms / h = 0.42, Thornton and Guza 1983, i.e. Hs / h = 0.59).
+inline constexpr double kBreakingHsOverDepth = 0.78 / 1.86;
+/// k_p h below which the peak wave is a shallow-water wave (h < L / 20), where linear (Gerstner)
+/// theory no longer describes it well (Dean and Dalrymple 1991, section 3.3).
+inline constexpr double kShallowPeakKh = 3.14159265358979323846 / 10.0;
+
+/// Whether a sea is depth-limited, and by which criterion.
+struct DepthLimitation {
+    bool limited = false;     ///< breaking or shallow (false in deep water)
+    bool breaking = false;    ///< Hs / h > kBreakingHsOverDepth
+    bool shallow = false;     ///< k_p h < kShallowPeakKh
+    double hsOverDepth = 0.0; ///< Hs / h (dimensionless); 0 in deep water
+    double peakKh = 0.0;      ///< k_p h (dimensionless); +inf in deep water or a calm sea
+};
+
+/// The depth limitation of a sea with significant height hs (m) and peak frequency wPeak (rad/s)
+/// on water of the given depth (m, kDeepWater for deep water), with gravity g (m/s^2).
+DepthLimitation depthLimitation(double hs, double wPeak, double depth, double gravity);
+
 /// Diagnostics of a steady component set against its spectrum.
 SeaDiagnostics diagnose(const ComponentSet& set);
 

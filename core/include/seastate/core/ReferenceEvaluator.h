@@ -22,8 +22,10 @@ struct SurfaceSample {
 };
 
 /// Evaluates eq. 5 with the initial phase: p = k (x0 cos theta + z0 sin theta) - w t + phi,
-///   dx = -lambda sum cos(theta) a sin p,  dy = sum a cos p,  dz = -lambda sum sin(theta) a sin p,
-/// with choppiness lambda (1 = pure Gerstner). x0, z0 (m), t (s).
+///   dx = -lambda sum cos(theta) a q sin p,  dy = sum a cos p,  dz = -lambda sum sin(theta) a q sin
+///   p,
+/// with choppiness lambda (1 = pure Gerstner) and q = horizontalScale = coth(k h) (1 in deep water:
+/// linear theory's surface orbit on finite depth h). x0, z0 (m), t (s).
 SurfaceSample evaluateReference(const std::vector<WaveComponent>& components, double x0, double z0,
                                 double t, double choppiness = 1.0);
 

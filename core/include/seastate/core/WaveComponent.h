@@ -2,6 +2,7 @@
 // creates components.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 
@@ -19,7 +20,18 @@ struct WaveComponent {
     /// The centre (or tabulated frequency) of its frequency bin (rad/s): equal to w with
     /// bin-centre sampling, the bin's frequency when w is drawn inside the bin. 0 = w.
     double wBin = 0.0;
+    /// Horizontal over vertical semi-axis of the surface orbit (dimensionless): coth(k h) on water
+    /// of depth h (linear theory, e.g. Dean and Dalrymple 1991, section 4.5), 1 in deep water.
+    /// The evaluators scale the horizontal displacement and its derivatives by it.
+    double horizontalScale = 1.0;
 };
+
+/// coth(k h), the horizontal over vertical orbit semi-axis at the surface for wave number k
+/// (rad/m) and depth h (m); 1 for deep water (h infinite, or k h > 20 where it is 1 to 1e-17).
+inline double orbitHorizontalScale(double k, double depth) {
+    const double kh = k * depth;
+    return !(kh < 20.0) || k <= 0.0 ? 1.0 : 1.0 / std::tanh(kh);
+}
 
 /// The frequency that identifies a component's bin (rad/s): wBin, or w when wBin is not set.
 inline double binFrequency(const WaveComponent& c) {

@@ -19,6 +19,11 @@ struct FrameInfo {
     std::uint64_t seed = 0;        ///< seed of the initial phases
     int componentCount = 0;        ///< live components
     std::string version;           ///< SeaState version that wrote the frame
+    /// Finite depth only (else the fields are not written): whether the sea is depth-limited
+    /// (core::depthLimitation: Hs / h > 0.42 or k_p h < pi / 10), and Hs / h.
+    bool finiteDepth = false;
+    bool depthLimited = false;
+    double hsOverDepth = 0.0; ///< (dimensionless)
 };
 
 /// One wave component at one instant (a row of components.csv and a point of components.pvd).
