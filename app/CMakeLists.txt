@@ -38,6 +38,7 @@ add_library(seastate_cli STATIC
   cli/SummaryCommand.cpp
   cli/TransitionCommand.cpp
   cli/RunCommand.cpp
+  cli/StatsCommand.cpp
 )
 target_include_directories(seastate_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cli")
 target_link_libraries(seastate_cli PUBLIC SeaState::core SeaState::vis seastate_scenario seastate_run

@@ -10,6 +10,7 @@ add_library(seastate_core
   src/EffectiveSpectrum.cpp
   src/MeasuredSpectrum.cpp
   src/Quadrature.cpp
+  src/RecordStatistics.cpp
   src/ReferenceEvaluator.cpp
   src/ResourceEstimate.cpp
   src/Scenario.cpp

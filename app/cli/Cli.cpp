@@ -28,6 +28,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addProbeCommand(app);
     addTransitionCommand(app);
     addRunCommand(app);
+    addStatsCommand(app);
     try {
         // CLI11 reports a missing subcommand before an unknown first word; name the word instead.
         if (argc > 1) {

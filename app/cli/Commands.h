@@ -12,5 +12,6 @@ void addComponentsCommand(CLI::App& app);
 void addProbeCommand(CLI::App& app);
 void addTransitionCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
+void addStatsCommand(CLI::App& app);
 
 } // namespace seastate::app

@@ -7,6 +7,7 @@ add_executable(seastate_cli_tests
   FrequencyOptionTest.cpp
   MeasuredCommandsTest.cpp
   ModelCommandsTest.cpp
+  StatsCommandTest.cpp
 )
 find_package(ZLIB REQUIRED)
 target_link_libraries(seastate_cli_tests PRIVATE SeaState::core nlohmann_json::nlohmann_json

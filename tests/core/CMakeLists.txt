@@ -9,6 +9,7 @@ add_executable(seastate_core_tests
   JonswapLimitsTest.cpp
   MeasuredSpectrumTest.cpp
   QuadratureTest.cpp
+  RecordStatisticsTest.cpp
   ReferenceEvaluatorTest.cpp
   ResourceEstimateTest.cpp
   ScenarioTest.cpp

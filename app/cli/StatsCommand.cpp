@@ -1,0 +1,210 @@
+// `seastate stats`: statistics of an elevation record (a CSV of t and eta, such as the output of
+// `seastate probe`): Hs, Hm0, periods, wave and crest heights against Rayleigh, repetition.
+#include "Commands.h"
+#include "MeasuredFiles.h"
+#include "ModelOptions.h"
+#include "TextOutput.h"
+#include "UsageError.h"
+
+#include <seastate/core/RecordStatistics.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace seastate::app {
+namespace {
+
+struct StatsOptions {
+    std::string file;
+    std::string column; ///< eta column; empty = "eta", else "dy"
+    int segment = 0;
+    std::string format;
+};
+
+std::vector<std::string> splitCsv(const std::string& line) {
+    std::vector<std::string> fields;
+    std::istringstream in(line);
+    std::string field;
+    while (std::getline(in, field, ',')) {
+        const auto a = field.find_first_not_of(" \t\r");
+        const auto b = field.find_last_not_of(" \t\r");
+        fields.push_back(a == std::string::npos ? "" : field.substr(a, b - a + 1));
+    }
+    return fields;
+}
+
+/// Reads the t and eta columns; throws UsageError naming the file and line.
+void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<double>& eta) {
+    std::string text;
+    try {
+        text = readTextFile(o.file);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(error.what());
+    }
+    std::istringstream in(text);
+    std::string line;
+    int number = 0;
+    std::size_t tColumn = 0;
+    std::size_t etaColumn = 0;
+    std::size_t columns = 0;
+    bool header = false;
+    while (std::getline(in, line)) {
+        ++number;
+        if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') {
+            continue;
+        }
+        const std::vector<std::string> fields = splitCsv(line);
+        const std::string where = o.file + " line " + std::to_string(number) + ": ";
+        if (!header) {
+            const auto find = [&fields](const std::string& name) {
+                for (std::size_t i = 0; i < fields.size(); ++i) {
+                    if (fields[i] == name) {
+                        return i;
+                    }
+                }
+                return fields.size();
+            };
+            tColumn = find("t");
+            std::string wanted = o.column;
+            if (wanted.empty()) {
+                wanted = find("eta") < fields.size() ? "eta" : "dy";
+            }
+            etaColumn = find(wanted);
+            if (tColumn == fields.size() || etaColumn == fields.size()) {
+                throw UsageError(where + "expected a header with a t column and a " + wanted +
+                                 " column (found \"" + line.substr(0, 60) + "\")");
+            }
+            columns = fields.size();
+            header = true;
+            continue;
+        }
+        if (fields.size() != columns) {
+            throw UsageError(where + "expected " + std::to_string(columns) + " columns, found " +
+                             std::to_string(fields.size()));
+        }
+        for (const std::size_t c : {tColumn, etaColumn}) {
+            std::size_t used = 0;
+            double value = 0.0;
+            try {
+                value = std::stod(fields[c], &used);
+            } catch (const std::exception&) {
+                used = 0;
+            }
+            if (used == 0 || used != fields[c].size() || !std::isfinite(value)) {
+                throw UsageError(where + "expected a number, found \"" + fields[c] + "\"");
+            }
+            (c == tColumn ? t : eta).push_back(value);
+        }
+    }
+    if (!header) {
+        throw UsageError(o.file + ": expected a CSV record with a header, found an empty file");
+    }
+}
+
+void run(const StatsOptions& o) {
+    std::vector<double> t;
+    std::vector<double> eta;
+    readRecord(o, t, eta);
+    core::RecordOptions options;
+    options.segment = o.segment;
+    core::RecordStatistics s;
+    try {
+        s = core::analyseRecord(t, eta, options);
+    } catch (const std::invalid_argument& error) {
+        throw UsageError(o.file + ": " + error.what());
+    }
+    const std::vector<std::tuple<std::string, double, std::string>> rows = {
+        {"samples", s.samples, ""},
+        {"dt", s.dt, "s"},
+        {"duration", s.duration, "s"},
+        {"mean", s.mean, "m"},
+        {"sigma", s.sigma, "m"},
+        {"hs", s.hs, "m"},
+        {"hm0", s.hm0, "m"},
+        {"tp", s.tp, "s"},
+        {"tm02", s.tm02, "s"},
+        {"tz", s.tz, "s"},
+        {"waves", s.waves, ""},
+        {"hmax", s.hmax, "m"},
+        {"h_third", s.hThird, "m"},
+        {"hrms", s.hrms, "m"},
+        {"hrms_rayleigh", std::sqrt(8.0) * s.sigma, "m"},
+        {"crest_max", s.crestMax, "m"},
+        {"p_h_above_hs", s.heights[1].observed, ""},
+        {"p_crest_above_hs_half", s.crests[1].observed, ""},
+        {"rayleigh_e_minus_2", std::exp(-2.0), ""},
+        {"repeat_lag", s.repeatLag, "s"},
+        {"repeat_correlation", s.repeatCorrelation, ""},
+    };
+    std::ostringstream out;
+    const Format format = parseFormat(o.format);
+    if (format == Format::Json) {
+        nlohmann::json j;
+        for (const auto& [name, value, unit] : rows) {
+            j[name] = value;
+        }
+        const auto table = [](const std::vector<core::Exceedance>& list) {
+            nlohmann::json a = nlohmann::json::array();
+            for (const core::Exceedance& e : list) {
+                a.push_back(
+                    {{"level", e.level}, {"observed", e.observed}, {"rayleigh", e.rayleigh}});
+            }
+            return a;
+        };
+        j["heights"] = table(s.heights);
+        j["crests"] = table(s.crests);
+        j["spectrum"] = {{"f", s.frequency}, {"S", s.density}};
+        out << j.dump(2) << '\n';
+    } else if (format == Format::Csv) {
+        out << "quantity,value,unit\n";
+        for (const auto& [name, value, unit] : rows) {
+            out << name << ',' << formatNumber(value) << ',' << unit << '\n';
+        }
+    } else {
+        out << "SeaState record statistics: " << o.file << '\n';
+        for (const auto& [name, value, unit] : rows) {
+            std::string label = name;
+            label.resize(24, ' ');
+            out << "  " << label << formatNumber(value) << (unit.empty() ? "" : " " + unit) << '\n';
+        }
+        out << "  wave heights: P(H > x Hs) observed / Rayleigh exp(-2 x^2)\n";
+        for (const core::Exceedance& e : s.heights) {
+            out << "    x = " << formatNumber(e.level) << "  " << formatNumber(e.observed) << " / "
+                << formatNumber(e.rayleigh) << '\n';
+        }
+        out << "  crests: P(C > x Hs / 2) observed / Rayleigh exp(-2 x^2)\n";
+        for (const core::Exceedance& e : s.crests) {
+            out << "    x = " << formatNumber(e.level) << "  " << formatNumber(e.observed) << " / "
+                << formatNumber(e.rayleigh) << '\n';
+        }
+        if (s.repeatCorrelation > 0.9) {
+            out << "  the record repeats itself: correlation " << formatNumber(s.repeatCorrelation)
+                << " at a lag of " << formatNumber(s.repeatLag)
+                << " s (bin-centre frequencies repeat after 4 pi / dw; try --frequencies random)\n";
+        }
+    }
+    std::cout << out.str();
+}
+
+} // namespace
+
+void addStatsCommand(CLI::App& app) {
+    auto o = std::make_shared<StatsOptions>();
+    CLI::App* command = app.add_subcommand(
+        "stats", "Statistics of an elevation record: a CSV with t and eta (or dy) columns");
+    command->add_option("file", o->file, "CSV record (e.g. seastate probe output), plain or gzip")
+        ->required();
+    command->add_option("--column", o->column, "Elevation column (default eta, else dy)");
+    command
+        ->add_option("--segment", o->segment,
+                     "Welch segment length (samples), a power of two; 0 = automatic")
+        ->capture_default_str();
+    addFormatOption(*command, o->format, {"table", "csv", "json"});
+    command->callback([o] { run(*o); });
+}
+
+} // namespace seastate::app

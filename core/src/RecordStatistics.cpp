@@ -1,0 +1,250 @@
+// Statistics of an elevation record (see RecordStatistics.h).
+#include "Validate.h"
+
+#include <seastate/core/Angles.h>
+#include <seastate/core/RecordStatistics.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+namespace seastate::core {
+namespace {
+
+using Complex = std::complex<double>;
+
+/// In-place radix-2 FFT (Cooley and Tukey 1965); a.size() must be a power of two.
+void fft(std::vector<Complex>& a, bool inverse) {
+    const std::size_t n = a.size();
+    for (std::size_t i = 1, j = 0; i < n; ++i) {
+        std::size_t bit = n >> 1U;
+        for (; (j & bit) != 0U; bit >>= 1U) {
+            j ^= bit;
+        }
+        j ^= bit;
+        if (i < j) {
+            std::swap(a[i], a[j]);
+        }
+    }
+    for (std::size_t length = 2; length <= n; length <<= 1U) {
+        const double angle = (inverse ? kTwoPi : -kTwoPi) / static_cast<double>(length);
+        for (std::size_t i = 0; i < n; i += length) {
+            for (std::size_t k = 0; k < length / 2; ++k) {
+                const Complex w = std::polar(1.0, angle * static_cast<double>(k));
+                const Complex u = a[i + k];
+                const Complex v = a[i + k + length / 2] * w;
+                a[i + k] = u + v;
+                a[i + k + length / 2] = u - v;
+            }
+        }
+    }
+    if (inverse) {
+        for (Complex& x : a) {
+            x /= static_cast<double>(n);
+        }
+    }
+}
+
+bool powerOfTwo(int n) {
+    return n > 0 && (n & (n - 1)) == 0;
+}
+
+std::vector<Exceedance> exceedances(const std::vector<double>& values, double reference) {
+    std::vector<Exceedance> out;
+    for (double level : {0.5, 1.0, 1.5, 2.0}) {
+        Exceedance e;
+        e.level = level;
+        e.rayleigh = std::exp(-2.0 * level * level);
+        const auto above = std::count_if(values.begin(), values.end(),
+                                         [&](double v) { return v > level * reference; });
+        e.observed =
+            values.empty() ? 0.0 : static_cast<double>(above) / static_cast<double>(values.size());
+        out.push_back(e);
+    }
+    return out;
+}
+
+} // namespace
+
+RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<double>& eta,
+                               const RecordOptions& options) {
+    const std::size_t n = eta.size();
+    if (t.size() != n) {
+        throw std::invalid_argument("record: t and eta must have the same length (got " +
+                                    std::to_string(t.size()) + " and " + std::to_string(n) + ")");
+    }
+    if (n < 64) {
+        throw std::invalid_argument("record: at least 64 samples are needed (got " +
+                                    std::to_string(n) + ")");
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!std::isfinite(t[i]) || !std::isfinite(eta[i])) {
+            throw std::invalid_argument("record: sample " + std::to_string(i + 1) +
+                                        " is not a finite number");
+        }
+    }
+    RecordStatistics s;
+    s.samples = static_cast<int>(n);
+    s.duration = t.back() - t.front();
+    s.dt = s.duration / static_cast<double>(n - 1);
+    if (!(s.dt > 0.0)) {
+        throw std::invalid_argument("record: times must increase");
+    }
+    for (std::size_t i = 1; i < n; ++i) {
+        if (std::abs((t[i] - t[i - 1]) - s.dt) > 1e-6 * s.dt) {
+            throw std::invalid_argument(
+                "record: times must be evenly spaced (sample " + std::to_string(i + 1) + " is " +
+                detail::formatValue(t[i] - t[i - 1]) + " s after the " +
+                "previous one, the mean step is " + detail::formatValue(s.dt) + " s)");
+        }
+    }
+    int segment = options.segment;
+    if (segment == 0) {
+        segment = 16;
+        while (segment * 2 <= static_cast<int>(n / 8) && segment < 4096) {
+            segment *= 2;
+        }
+    }
+    if (!powerOfTwo(segment) || segment < 16 || segment > 65536 || segment > static_cast<int>(n)) {
+        throw std::invalid_argument("record: the Welch segment must be a power of two in [16, "
+                                    "65536] and at most the record length (got " +
+                                    std::to_string(segment) + ")");
+    }
+
+    // Mean and variance.
+    double sum = 0.0;
+    for (double v : eta) {
+        sum += v;
+    }
+    s.mean = sum / static_cast<double>(n);
+    std::vector<double> x(n);
+    double sq = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        x[i] = eta[i] - s.mean;
+        sq += x[i] * x[i];
+    }
+    s.sigma = std::sqrt(sq / static_cast<double>(n));
+    s.hs = 4.0 * s.sigma;
+
+    // Welch (1967): Hann-windowed segments, 50 % overlap, averaged periodograms.
+    const auto m = static_cast<std::size_t>(segment);
+    std::vector<double> window(m);
+    double windowPower = 0.0;
+    for (std::size_t i = 0; i < m; ++i) {
+        window[i] =
+            0.5 * (1.0 - std::cos(kTwoPi * static_cast<double>(i) / static_cast<double>(m)));
+        windowPower += window[i] * window[i];
+    }
+    const double fs = 1.0 / s.dt;
+    std::vector<double> psd(m / 2 + 1, 0.0);
+    int segments = 0;
+    std::vector<Complex> buffer(m);
+    for (std::size_t start = 0; start + m <= n; start += m / 2) {
+        for (std::size_t i = 0; i < m; ++i) {
+            buffer[i] = x[start + i] * window[i];
+        }
+        fft(buffer, false);
+        for (std::size_t k = 0; k <= m / 2; ++k) {
+            const double one = (k == 0 || k == m / 2) ? 1.0 : 2.0; // one-sided
+            psd[k] += one * std::norm(buffer[k]) / (fs * windowPower);
+        }
+        ++segments;
+    }
+    const double df = fs / static_cast<double>(m);
+    double m0 = 0.0;
+    double m2 = 0.0;
+    double best = -1.0;
+    for (std::size_t k = 0; k <= m / 2; ++k) {
+        psd[k] /= segments;
+        const double f = static_cast<double>(k) * df;
+        s.frequency.push_back(f);
+        s.density.push_back(psd[k]);
+        m0 += psd[k] * df;
+        m2 += f * f * psd[k] * df;
+        if (k > 0 && psd[k] > best) {
+            best = psd[k];
+            s.tp = 1.0 / f;
+        }
+    }
+    s.hm0 = 4.0 * std::sqrt(m0);
+    s.tm02 = m2 > 0.0 ? std::sqrt(m0 / m2) : 0.0;
+
+    // Zero up-crossing waves.
+    std::vector<double> crossings;
+    std::vector<std::size_t> crossingIndex;
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        if (x[i] < 0.0 && x[i + 1] >= 0.0) {
+            const double f = -x[i] / (x[i + 1] - x[i]);
+            crossings.push_back(t[i] + f * s.dt);
+            crossingIndex.push_back(i + 1);
+        }
+    }
+    std::vector<double> heights;
+    std::vector<double> crests;
+    for (std::size_t c = 0; c + 1 < crossingIndex.size(); ++c) {
+        double hi = x[crossingIndex[c]];
+        double lo = hi;
+        for (std::size_t i = crossingIndex[c]; i < crossingIndex[c + 1]; ++i) {
+            hi = std::max(hi, x[i]);
+            lo = std::min(lo, x[i]);
+        }
+        heights.push_back(hi - lo);
+        crests.push_back(hi);
+    }
+    s.waves = static_cast<int>(heights.size());
+    if (crossings.size() >= 2) {
+        s.tz = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
+    }
+    if (!heights.empty()) {
+        std::vector<double> sorted = heights;
+        std::sort(sorted.begin(), sorted.end(), std::greater<>());
+        s.hmax = sorted.front();
+        const std::size_t third = std::max<std::size_t>(1, sorted.size() / 3);
+        double top = 0.0;
+        double squares = 0.0;
+        for (std::size_t i = 0; i < sorted.size(); ++i) {
+            top += i < third ? sorted[i] : 0.0;
+            squares += sorted[i] * sorted[i];
+        }
+        s.hThird = top / static_cast<double>(third);
+        s.hrms = std::sqrt(squares / static_cast<double>(sorted.size()));
+        s.crestMax = *std::max_element(crests.begin(), crests.end());
+    }
+    s.heights = exceedances(heights, s.hs);
+    s.crests = exceedances(crests, 0.5 * s.hs);
+
+    // Repetition: the autocorrelation r(L) = sum x_i x_(i+L) / ((n - L) sigma^2) from a
+    // zero-padded FFT, its maximum over lags from the minimum to half the record.
+    if (!(s.sigma > 0.0)) {
+        return s; // a flat record has no correlation to speak of
+    }
+    std::size_t size = 1;
+    while (size < 2 * n) {
+        size <<= 1U;
+    }
+    std::vector<Complex> spectrum(size, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        spectrum[i] = x[i];
+    }
+    fft(spectrum, false);
+    for (Complex& c : spectrum) {
+        c = std::norm(c);
+    }
+    fft(spectrum, true);
+    const double minimumLag =
+        options.minimumRepeatLag > 0.0 ? options.minimumRepeatLag : 20.0 * s.tz;
+    const auto first = static_cast<std::size_t>(std::ceil(minimumLag / s.dt));
+    for (std::size_t lag = std::max<std::size_t>(first, 1); lag <= n / 2; ++lag) {
+        const double r = spectrum[lag].real() / (static_cast<double>(n - lag) * s.sigma * s.sigma);
+        if (r > s.repeatCorrelation) {
+            s.repeatCorrelation = r;
+            s.repeatLag = static_cast<double>(lag) * s.dt;
+        }
+    }
+    return s;
+}
+
+} // namespace seastate::core

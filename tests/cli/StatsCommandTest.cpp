@@ -1,0 +1,65 @@
+// `seastate stats` on records written by `seastate probe`: the spectrum's Hs comes back, bin
+// centres are reported as repeating, random in-bin frequencies are not; bad records exit 2.
+#include "CliRunner.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+using namespace seastate;
+using test::runCli;
+using test::seastateExecutable;
+
+namespace {
+
+std::string writeTemp(const std::string& name, const std::string& content) {
+    const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / name;
+    std::ofstream(path, std::ios::binary) << content;
+    return path.string();
+}
+
+nlohmann::json statsOfProbe(const std::string& sampling, const std::string& name) {
+    const test::CliResult probe =
+        runCli(seastateExecutable(), {"probe", "--duration", "1800", "--dt", "0.5", "--frequencies",
+                                      sampling, "--seed", "11"});
+    EXPECT_EQ(probe.status, 0) << probe.err;
+    const std::string file = writeTemp(name, probe.out);
+    const test::CliResult stats = runCli(seastateExecutable(), {"stats", file, "--format", "json"});
+    EXPECT_EQ(stats.status, 0) << stats.err;
+    return nlohmann::json::parse(stats.out);
+}
+
+} // namespace
+
+TEST(StatsCommand, ProbeRecordsShowRepetitionOnlyWithBinCentres) {
+    const nlohmann::json centre = statsOfProbe("centre", "centre.csv");
+    const nlohmann::json random = statsOfProbe("random", "random.csv");
+    // One record's Hs: within 15 % of the spectrum's 2.1166 m (sampling error ~4 %, 3.5 sigma).
+    EXPECT_NEAR(random.at("hs").get<double>(), 2.1166, 0.15 * 2.1166);
+    EXPECT_EQ(random.at("samples"), 3601);
+    EXPECT_GT(centre.at("repeat_correlation").get<double>(), 0.99);
+    EXPECT_NEAR(std::remainder(centre.at("repeat_lag").get<double>(), 4.0 * M_PI / 0.1), 0.0,
+                0.25 + 1e-9);
+    EXPECT_LT(random.at("repeat_correlation").get<double>(), 0.6);
+    EXPECT_EQ(random.at("heights").size(), 4U);
+}
+
+TEST(StatsCommand, BadRecordsAreUsageErrors) {
+    const std::string noColumn = writeTemp("bad1.csv", "time,height\n0,1\n");
+    const std::string badNumber = writeTemp("bad2.csv", "t,eta\n0,1\n0.5,x\n");
+    const std::string tooShort = writeTemp("bad3.csv", "t,eta\n0,1\n0.5,2\n");
+    for (const auto& [file, message] :
+         {std::pair{noColumn, noColumn + " line 1: expected a header with a t column and a dy "
+                                         "column (found \"time,height\")"},
+          {badNumber, badNumber + " line 3: expected a number, found \"x\""},
+          {tooShort, tooShort + ": record: at least 64 samples are needed (got 2)"}}) {
+        const test::CliResult r = runCli(seastateExecutable(), {"stats", file});
+        EXPECT_EQ(r.status, 2);
+        EXPECT_TRUE(r.out.empty());
+        EXPECT_EQ(r.err, "seastate: " + message + "\n");
+    }
+}
