@@ -33,8 +33,11 @@ void ModelOptions::addSpectrumOptions(CLI::App& command) {
     m_command = &command;
     command.add_option("--wind", wind, "Wind speed at 19.5 m (m/s), 0 to 100; 0 is a calm sea")
         ->capture_default_str();
-    command.add_option("--spectrum", spectrum, "Spectrum model: pm (Pierson-Moskowitz) or jonswap")
-        ->check(CLI::IsMember({"pm", "jonswap"}))
+    command
+        .add_option("--spectrum", spectrum,
+                    "Spectrum model: pm (Pierson-Moskowitz), jonswap, or tma (JONSWAP on finite "
+                    "depth; needs --depth)")
+        ->check(CLI::IsMember({"pm", "jonswap", "tma"}))
         ->capture_default_str();
     command.add_option("--fetch", fetch, "JONSWAP fetch (m), 1 to 1e8")->capture_default_str();
     command.add_option("--gravity", gravity, "Gravitational acceleration (m/s^2), (0, 100]")
@@ -80,7 +83,15 @@ core::SpectrumParams ModelOptions::toSpectrumParams() const {
     requireRange("--wind", wind, 0.0, 100.0, "in [0, 100] m/s");
     requireRange("--gravity", gravity, 1e-6, 100.0, "in (0, 100] m/s^2");
     requireRange("--fetch", fetch, 1.0, 1e8, "in [1, 1e8] m");
-    return {core::parseSpectrumModel(spectrum), wind, gravity, fetch};
+    core::SpectrumParams params{core::parseSpectrumModel(spectrum), wind, gravity, fetch};
+    if (params.model == core::SpectrumModel::Tma) {
+        if (m_command == nullptr || m_command->get_option_no_throw("--depth") == nullptr ||
+            m_command->count("--depth") == 0) {
+            throw UsageError("--spectrum tma needs --depth (m)");
+        }
+        params.depth = depth;
+    }
+    return params;
 }
 
 core::SeaParams ModelOptions::toSeaParams() const {

@@ -142,7 +142,8 @@ void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
 
 /// ", growth stopped at F m (fully developed)" when JONSWAP's fetch is capped, else "".
 std::string fetchCap(const core::SeaParams& p) {
-    if (p.spectrum != core::SpectrumModel::Jonswap || p.windSpeed == 0.0) {
+    if ((p.spectrum != core::SpectrumModel::Jonswap && p.spectrum != core::SpectrumModel::Tma) ||
+        p.windSpeed == 0.0) {
         return "";
     }
     core::JonswapParams j;
@@ -169,7 +170,7 @@ void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
         << "  wind                " << formatNumber(p.windSpeed) << " m/s toward "
         << formatNumber(core::radToDeg(p.direction)) << " deg\n"
         << "  spectrum            " << core::toString(p.spectrum)
-        << (p.spectrum == core::SpectrumModel::Jonswap
+        << (p.spectrum == core::SpectrumModel::Jonswap || p.spectrum == core::SpectrumModel::Tma
                 ? ", fetch " + formatNumber(p.fetch) + " m" + fetchCap(p)
                 : "")
         << ", g = " << formatNumber(p.gravity) << " m/s^2\n"

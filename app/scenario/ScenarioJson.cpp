@@ -250,8 +250,8 @@ private:
         object(value, "spectrum");
         requireKeys(value, "spectrum", {"model", "fetch", "file", "frequencies"});
         if (value.contains("model")) {
-            s.spectrum = named(value["model"], "spectrum.model", R"("pm", "jonswap", "measured")",
-                               core::parseSpectrumModel);
+            s.spectrum = named(value["model"], "spectrum.model",
+                               R"("pm", "jonswap", "measured", "tma")", core::parseSpectrumModel);
         }
         if (value.contains("fetch")) {
             s.fetch = number(value["fetch"], "spectrum.fetch");

@@ -108,7 +108,8 @@ FrequencyBand simulatedBand(const SeaParams& params) {
         return *params.band;
     }
     const FrequencyBand table = SeaStateTable::builtin().lookup(params.windSpeed).band;
-    if (params.spectrum != SpectrumModel::Jonswap || params.windSpeed == 0.0) {
+    if ((params.spectrum != SpectrumModel::Jonswap && params.spectrum != SpectrumModel::Tma) ||
+        params.windSpeed == 0.0) {
         return table;
     }
     const auto spectrum = makeSpectrum(params.spectrumParams());

@@ -40,7 +40,10 @@ std::string indexed(const std::string& key, std::size_t i) {
 
 void Scenario::validate() const {
     requireRange("gravity", gravity, 1e-6, 100.0, "a number in (0, 100] m/s^2");
-    if (spectrum == SpectrumModel::Jonswap) {
+    if (spectrum == SpectrumModel::Tma && !std::isfinite(depth)) {
+        throw ScenarioValueError("depth", "a finite depth for the TMA spectrum", "deep water");
+    }
+    if (spectrum == SpectrumModel::Jonswap || spectrum == SpectrumModel::Tma) {
         requireRange("spectrum.fetch", fetch, 1.0, 1e8, "a number in [1, 1e8] m");
     }
     if (spectrum == SpectrumModel::Measured) {

@@ -34,7 +34,10 @@ void SeaParams::validate() const {
         throw std::invalid_argument("directions must be in [1, 1024] (got " +
                                     std::to_string(directions) + ")");
     }
-    if (spectrum == SpectrumModel::Jonswap) {
+    if (spectrum == SpectrumModel::Tma && std::isinf(depth)) {
+        throw std::invalid_argument("the TMA spectrum needs a finite depth (m)");
+    }
+    if (spectrum == SpectrumModel::Jonswap || spectrum == SpectrumModel::Tma) {
         detail::requireInRange("fetch (m)", fetch, 1.0, 1e8, "in [1, 1e8]");
     }
     if (spectrum == SpectrumModel::Measured) {

@@ -163,6 +163,69 @@ double Jonswap::moment(int n) const {
     return body + tail;
 }
 
+// ---- TMA ------------------------------------------------------------------------------------
+
+Tma::Tma(const JonswapParams& params, double depth)
+    : Spectrum(params.windSpeed, params.gravity), m_jonswap(params), m_depth(depth),
+      m_peak(std::numeric_limits<double>::infinity()) {
+    detail::requirePositive("TMA depth (m)", depth);
+    const double wp = m_jonswap.peakFrequency();
+    if (std::isfinite(wp)) {
+        // Golden-section search for the maximum on [0.5 w_p, 1.5 w_p]: S is unimodal there.
+        const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+        double a = 0.5 * wp;
+        double b = 1.5 * wp;
+        double c = b - r * (b - a);
+        double d = a + r * (b - a);
+        for (int i = 0; i < 200 && b - a > 1e-12 * wp; ++i) {
+            if (density(c) > density(d)) {
+                b = d;
+            } else {
+                a = c;
+            }
+            c = b - r * (b - a);
+            d = a + r * (b - a);
+        }
+        m_peak = 0.5 * (a + b);
+    }
+}
+
+double Tma::depthFactor(double w) const {
+    const double wh = w * std::sqrt(m_depth / gravity());
+    if (wh <= 1.0) {
+        return 0.5 * wh * wh;
+    }
+    if (wh < 2.0) {
+        return 1.0 - 0.5 * (2.0 - wh) * (2.0 - wh);
+    }
+    return 1.0;
+}
+
+double Tma::density(double w) const {
+    return m_jonswap.density(w) * depthFactor(w);
+}
+
+double Tma::peakFrequency() const {
+    return m_peak;
+}
+
+double Tma::moment(int n) const {
+    requireMomentOrder(n);
+    if (!std::isfinite(m_peak)) {
+        return 0.0;
+    }
+    // As for JONSWAP; above w_h = 2 the factor is 1, so the tail formula holds from there on.
+    const double wp = m_jonswap.peakFrequency();
+    const double lo = 0.25 * wp;
+    const double hi = std::max(40.0 * wp, 2.0 * 2.0 * std::sqrt(gravity() / m_depth));
+    const double body =
+        integrate([this, n](double w) { return std::pow(w, n) * density(w); }, lo, hi, 1e-13);
+    const double g = gravity();
+    const double tail = m_jonswap.alpha() * g * g * std::pow(hi, n - 4) / (4.0 - n) *
+                        std::exp(-1.25 * std::pow(wp / hi, 4));
+    return body + tail;
+}
+
 // ---- factory --------------------------------------------------------------------------------
 
 std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params) {
@@ -176,6 +239,16 @@ std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params) {
         jonswap.gravity = params.gravity;
         jonswap.fetch = params.fetch;
         return std::make_unique<Jonswap>(jonswap);
+    }
+    case SpectrumModel::Tma: {
+        JonswapParams jonswap;
+        jonswap.windSpeed = params.windSpeed;
+        jonswap.gravity = params.gravity;
+        jonswap.fetch = params.fetch;
+        if (!std::isfinite(params.depth)) {
+            throw std::invalid_argument("the TMA spectrum needs a finite depth (m)");
+        }
+        return std::make_unique<Tma>(jonswap, params.depth);
     }
     case SpectrumModel::Measured:
         if (!params.measured) {
@@ -192,6 +265,8 @@ std::string toString(SpectrumModel model) {
         return "jonswap";
     case SpectrumModel::Measured:
         return "measured";
+    case SpectrumModel::Tma:
+        return "tma";
     case SpectrumModel::PiersonMoskowitz:
         break;
     }
@@ -208,8 +283,11 @@ SpectrumModel parseSpectrumModel(const std::string& name) {
     if (name == "measured") {
         return SpectrumModel::Measured;
     }
-    throw std::invalid_argument("spectrum must be one of pm, jonswap, measured (got \"" + name +
-                                "\")");
+    if (name == "tma") {
+        return SpectrumModel::Tma;
+    }
+    throw std::invalid_argument("spectrum must be one of pm, jonswap, measured, tma (got \"" +
+                                name + "\")");
 }
 
 } // namespace seastate::core

@@ -1,5 +1,5 @@
-// --frequencies on the command line (random in-bin frequencies keep everything but w and k),
-// and the depth-limited warning of summary.
+// Model options on the command line: --frequencies (random in-bin frequencies keep everything
+// but w and k), the depth-limited warning of summary, and the TMA spectrum.
 #include "CliRunner.h"
 
 #include <gtest/gtest.h>
@@ -54,4 +54,21 @@ TEST(DepthWarning, SummaryWarnsOnlyForADepthLimitedSea) {
     const test::CliResult deep = runCli(seastateExecutable(), {"summary", "--depth", "40"});
     ASSERT_EQ(deep.status, 0) << deep.err;
     EXPECT_EQ(deep.out.find("WARNING"), std::string::npos) << deep.out;
+}
+
+TEST(TmaOption, NeedsADepthAndHoldsLessThanJonswap) {
+    const test::CliResult none = runCli(seastateExecutable(), {"summary", "--spectrum", "tma"});
+    EXPECT_EQ(none.status, 2);
+    EXPECT_EQ(none.err, "seastate: --spectrum tma needs --depth (m)\n");
+    const test::CliResult tma = runCli(seastateExecutable(), {"components", "--spectrum", "tma",
+                                                              "--depth", "10", "--format", "json"});
+    const test::CliResult jonswap =
+        runCli(seastateExecutable(),
+               {"components", "--spectrum", "jonswap", "--depth", "10", "--format", "json"});
+    ASSERT_EQ(tma.status, 0) << tma.err;
+    ASSERT_EQ(jonswap.status, 0) << jonswap.err;
+    const auto a = nlohmann::json::parse(tma.out);
+    const auto b = nlohmann::json::parse(jonswap.out);
+    EXPECT_EQ(a.at("spectrum"), "tma");
+    EXPECT_LT(a.at("hs_full").get<double>(), b.at("hs_full").get<double>());
 }

@@ -18,6 +18,7 @@ add_executable(seastate_core_tests
   SpectrumTest.cpp
   SpreadingTest.cpp
   SurfaceEvaluatorTest.cpp
+  TmaTest.cpp
   ViewGridTest.cpp
   WindModelRecordsTest.cpp
   WindModelTest.cpp

@@ -48,7 +48,7 @@ struct SeaParams {
     void validate() const;
     /// Spectrum parameters for this sea.
     SpectrumParams spectrumParams() const {
-        return {spectrum, windSpeed, gravity, fetch, measured};
+        return {spectrum, windSpeed, gravity, fetch, measured, depth};
     }
 };
 

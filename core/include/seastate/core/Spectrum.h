@@ -2,6 +2,7 @@
 // (Pierson-Moskowitz, the seed paper's eq. 1, and fetch-limited JONSWAP).
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -115,11 +116,37 @@ private:
     double m_effectiveFetch = 0.0; ///< (m)
 };
 
+/// TMA (Bouws, Guenther, Rosenthal and Vincent 1985): JONSWAP on water of finite depth h,
+///   S_TMA(w) = S_JONSWAP(w) phi(w_h),  w_h = w sqrt(h / g),
+/// with Kitaigorodskii et al. (1975)'s depth function phi in Thompson and Vincent (1983)'s form:
+/// phi = w_h^2 / 2 for w_h <= 1, 1 - (2 - w_h)^2 / 2 for 1 < w_h < 2, 1 above (deep water).
+/// The JONSWAP part keeps its parameters and its fully developed limit.
+class Tma final : public Spectrum {
+public:
+    /// Throws std::invalid_argument for invalid JONSWAP parameters or a depth that is not finite
+    /// and > 0 (m).
+    Tma(const JonswapParams& params, double depth);
+
+    std::string name() const override { return "tma"; }
+    double density(double w) const override;
+    /// The maximum of S_TMA (rad/s), by golden-section search around JONSWAP's peak (phi <= 1
+    /// shifts it up by at most a few per cent).
+    double peakFrequency() const override;
+    double moment(int n) const override;
+    /// phi(w_h) (dimensionless) at w (rad/s).
+    double depthFactor(double w) const;
+
+private:
+    Jonswap m_jonswap;
+    double m_depth;
+    double m_peak;
+};
+
 struct MeasuredSpectrum;
 
 /// Which spectrum a sea uses, with every model's parameters (only the chosen one's are read).
 /// Measured: a record read from a file (MeasuredSpectrum.h), as a TabulatedSpectrum.
-enum class SpectrumModel { PiersonMoskowitz, Jonswap, Measured };
+enum class SpectrumModel { PiersonMoskowitz, Jonswap, Measured, Tma };
 
 struct SpectrumParams {
     SpectrumModel model = SpectrumModel::PiersonMoskowitz;
@@ -128,13 +155,15 @@ struct SpectrumParams {
     double fetch = 100.0e3;  ///< JONSWAP fetch (m)
     /// The record of the Measured model (immutable, shared between copies); null otherwise.
     std::shared_ptr<const MeasuredSpectrum> measured = nullptr;
+    /// Water depth of the TMA model (m); infinite (deep water) for the others.
+    double depth = std::numeric_limits<double>::infinity();
 };
 
 /// Builds the chosen spectrum. Throws std::invalid_argument for out-of-range parameters.
 std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params);
 
-/// "pm" / "jonswap" / "measured" for a model, and back; parse throws std::invalid_argument for
-/// other names.
+/// "pm" / "jonswap" / "measured" / "tma" for a model, and back; parse throws std::invalid_argument
+/// for other names.
 std::string toString(SpectrumModel model);
 SpectrumModel parseSpectrumModel(const std::string& name);
 
