@@ -269,6 +269,20 @@ NdbcTable parseNdbcTable(std::string_view text, const std::string& source) {
                                         "expected at least two `value (frequency)` pairs");
             }
             requireIncreasing(frequencies, source, lineNumber);
+            // A last line without its newline that holds fewer pairs than the record before it
+            // was cut at a pair boundary.
+            const bool unterminated =
+                in.peek() == std::char_traits<char>::eof() && !text.empty() && text.back() != '\n';
+            if (unterminated && !table.frequencies.empty() &&
+                frequencies.size() < table.frequencies.back().size()) {
+                throw SpectrumFileError(source, lineNumber,
+                                        "expected " +
+                                            std::to_string(table.frequencies.back().size()) +
+                                            " `value (frequency)` pairs as on the line before, "
+                                            "found " +
+                                            std::to_string(frequencies.size()) +
+                                            " on an unterminated last line (truncated)");
+            }
         } else {
             const std::size_t found = tokens.size() - first;
             if (found != headerFrequencies.size()) {

@@ -261,6 +261,10 @@ TEST(MeasuredSpectrum, BadOrTruncatedFilesNameTheLine) {
     EXPECT_EQ(message(rtHeader + "2020 06 08 03 50 0.225 0.1 (0.040) 0.2 (0.033)"),
               "f.txt line 2: expected frequencies > 0 Hz in increasing order, found 0.033000 Hz "
               "at position 2");
+    EXPECT_EQ(message(rtHeader + "2020 06 08 03 50 0.225 0.1 (0.033) 0.2 (0.038) 0.3 (0.043)\n" +
+                      "2020 06 08 02 50 0.225 0.1 (0.033) 0.2 (0.038)"),
+              "f.txt line 3: expected 3 `value (frequency)` pairs as on the line before, found 2 "
+              "on an unterminated last line (truncated)");
     const std::string hHeader = "YYYY MM DD hh .030 .040 .050\n";
     EXPECT_EQ(message(hHeader + "2000 01 01 00 .1 .2 .3\n2000 01 01 01 .1 .2\n"),
               "f.txt line 3: expected 3 values (one per frequency of the header), found 2 "
