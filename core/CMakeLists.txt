@@ -8,14 +8,17 @@ add_library(seastate_core
   src/Diagnostics.cpp
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
+  src/MeasuredSpectrum.cpp
   src/Quadrature.cpp
   src/Quoted.cpp
+  src/RecordStatistics.cpp
   src/ReferenceEvaluator.cpp
   src/ResourceEstimate.cpp
   src/Scenario.cpp
   src/SeaParams.cpp
   src/SeaStateTable.cpp
   src/Spectrum.cpp
+  src/SpectrumText.cpp
   src/Spreading.cpp
   src/SurfaceEvaluator.cpp
   src/SurfaceFields.cpp
@@ -25,6 +28,7 @@ add_library(seastate_core
   src/ViewGrid.cpp
   src/WaveComponent.cpp
   src/WindModel.cpp
+  src/WindModelRecords.cpp
   src/WindSchedule.cpp
   src/WindSimulation.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"

@@ -71,6 +71,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addProbeCommand(app);
     addTransitionCommand(app);
     addRunCommand(app);
+    addStatsCommand(app);
     requireDecimalNumbers(app);
     try {
         // CLI11 reports a missing subcommand before an unknown first word; name the word instead.

@@ -1,6 +1,7 @@
 // Shared model options of the seastate command line.
 #include "ModelOptions.h"
 
+#include "MeasuredFiles.h"
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
@@ -32,8 +33,11 @@ void ModelOptions::addSpectrumOptions(CLI::App& command) {
     m_command = &command;
     command.add_option("--wind", wind, "Wind speed at 19.5 m (m/s), 0 to 100; 0 is a calm sea")
         ->capture_default_str();
-    command.add_option("--spectrum", spectrum, "Spectrum model: pm (Pierson-Moskowitz) or jonswap")
-        ->check(CLI::IsMember({"pm", "jonswap"}))
+    command
+        .add_option("--spectrum", spectrum,
+                    "Spectrum model: pm (Pierson-Moskowitz), jonswap, or tma (JONSWAP on finite "
+                    "depth; needs --depth)")
+        ->check(CLI::IsMember({"pm", "jonswap", "tma"}))
         ->capture_default_str();
     command.add_option("--fetch", fetch, "JONSWAP fetch (m), 1 to 1e8")->capture_default_str();
     command.add_option("--gravity", gravity, "Gravitational acceleration (m/s^2), (0, 100]")
@@ -54,6 +58,11 @@ void ModelOptions::addModelOptions(CLI::App& command) {
     command.add_option("--s", s, "cos-2s spreading parameter s, (0, 1000]")->capture_default_str();
     command.add_option("--depth", depth, "Water depth (m), > 0; omitted: deep water");
     command.add_option("--seed", seed, "Seed of the random initial phases")->capture_default_str();
+    command
+        .add_option("--frequencies", frequencies,
+                    "Component frequencies: centre (bin centres) or random (seeded, in each bin)")
+        ->check(CLI::IsMember({"centre", "random"}))
+        ->capture_default_str();
     auto* wMinOption =
         command.add_option("--w-min", wMin, "Override the band: lowest frequency (rad/s)");
     auto* wMaxOption =
@@ -62,13 +71,27 @@ void ModelOptions::addModelOptions(CLI::App& command) {
     wMinOption->needs(wMaxOption)->needs(dwOption);
     wMaxOption->needs(wMinOption)->needs(dwOption);
     dwOption->needs(wMinOption)->needs(wMaxOption);
+    auto* fileOption = command.add_option(
+        "--spectrum-file", spectrumFile,
+        "Measured spectrum: NDBC file (.data_spec or historical w file, plain or gzip) or CSV");
+    fileOption->excludes("--spectrum")->excludes(wMinOption);
+    command.add_option("--record", record, "Record time in --spectrum-file, \"YYYY-MM-DD hh:mm\"")
+        ->needs(fileOption);
 }
 
 core::SpectrumParams ModelOptions::toSpectrumParams() const {
     requireRange("--wind", wind, 0.0, 100.0, "in [0, 100] m/s");
     requireRange("--gravity", gravity, 1e-6, 100.0, "in (0, 100] m/s^2");
     requireRange("--fetch", fetch, 1.0, 1e8, "in [1, 1e8] m");
-    return {core::parseSpectrumModel(spectrum), wind, gravity, fetch};
+    core::SpectrumParams params{core::parseSpectrumModel(spectrum), wind, gravity, fetch};
+    if (params.model == core::SpectrumModel::Tma) {
+        if (m_command == nullptr || m_command->get_option_no_throw("--depth") == nullptr ||
+            m_command->count("--depth") == 0) {
+            throw UsageError("--spectrum tma needs --depth (m)");
+        }
+        params.depth = depth;
+    }
+    return params;
 }
 
 core::SeaParams ModelOptions::toSeaParams() const {
@@ -96,6 +119,7 @@ core::SeaParams ModelOptions::toSeaParams() const {
         params.depth = depth;
     }
     params.seed = seed;
+    params.frequencies = core::parseFrequencySampling(frequencies);
     if (m_command != nullptr && m_command->count("--w-min") > 0) {
         requireRange("--w-min", wMin, 0.0, 1e3, "in [0, 1000] rad/s");
         requireRange("--w-max", wMax, 1e-9, 1e3, "in (0, 1000] rad/s");
@@ -109,6 +133,14 @@ core::SeaParams ModelOptions::toSeaParams() const {
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--w-min/--w-max/--dw: ") + error.what());
         }
+    }
+    if (!spectrumFile.empty()) {
+        try {
+            params.measured = MeasuredSource(spectrumFile).record(record);
+        } catch (const std::invalid_argument& error) {
+            throw UsageError(error.what());
+        }
+        params.spectrum = core::SpectrumModel::Measured;
     }
     try {
         params.validate();

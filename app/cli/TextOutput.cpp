@@ -2,6 +2,8 @@
 #include "TextOutput.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/MeasuredSpectrum.h>
+#include <seastate/core/SpectrumText.h>
 
 #include <algorithm>
 #include <cerrno>
@@ -110,16 +112,104 @@ nlohmann::json bandJson(const core::FrequencyBand& band) {
     return {{"w_min", band.wMin}, {"w_max", band.wMax}, {"dw", band.dw}, {"count", band.count}};
 }
 
+namespace {
+
+/// ": depth-limited (...)" when the sea is, else "" (criteria in core/Diagnostics.h).
+std::string depthWarning(const core::SeaParams& p, const core::SeaDiagnostics& d) {
+    const core::DepthLimitation lim =
+        core::depthLimitation(d.hsComponents, d.peakFrequency, p.depth, p.gravity);
+    if (!lim.limited) {
+        return "";
+    }
+    std::string why;
+    if (lim.breaking) {
+        why = "Hs/h = " + formatNumber(lim.hsOverDepth) + " > 0.42: the highest waves break";
+    }
+    if (lim.shallow) {
+        why += std::string(why.empty() ? "" : "; ") + "k_p h = " + formatNumber(lim.peakKh) +
+               " < pi/10: shallow water, beyond linear theory";
+    }
+    return "; WARNING depth-limited sea (" + why + ")";
+}
+
+/// The summary of a measured sea: its source and record, bins and directions from the file.
+void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
+                          const core::SeaDiagnostics& d) {
+    const core::SeaParams& p = set.params;
+    const core::MeasuredSpectrum& m = *p.measured;
+    std::string directions = "the sea's spreading " + core::toString(p.spreading.model) +
+                             " around " + formatNumber(core::radToDeg(p.direction)) + " deg";
+    if (!m.bins.empty() && m.bins.front().directional == core::BinDirectional::Fourier) {
+        directions = "the file's Fourier coefficients (r1, r2, alpha1, alpha2)";
+    } else if (!m.bins.empty() && m.bins.front().directional == core::BinDirectional::MeanSpread) {
+        directions = "the file's mean direction and spread (cos-2s)";
+    }
+    const auto direction = [](double theta) {
+        if (std::isnan(theta)) {
+            return std::string("none");
+        }
+        return formatNumber(core::radToDeg(theta)) + " deg (waves from " +
+               formatNumber(core::nauticalFromTheta(theta)) + " deg true)";
+    };
+    out << "SeaState sea state (measured spectrum)\n"
+        << "  source              " << m.source << (m.time.empty() ? "" : ", record " + m.time)
+        << '\n'
+        << "  bins                n = " << m.bins.size() << ", " << formatNumber(set.band.wMin)
+        << " to " << formatNumber(set.band.wMax)
+        << " rad/s, uneven (edges at midpoints between the file's frequencies)\n"
+        << "  directions          2m = " << 2 * p.directions << " over the full circle, from "
+        << directions << '\n'
+        << "  components          K = " << d.componentCount << ", seed " << p.seed
+        << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
+        << '\n'
+        << "  depth               "
+        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m")
+        << depthWarning(p, d) << '\n'
+        << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
+        << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
+        << formatNumber(d.tm02) << " s\n"
+        << "  Hs file (4 sqrt m0) " << formatNumber(d.hsFull) << " m\n"
+        << "  Hs components       " << formatNumber(d.hsComponents) << " m\n"
+        << "  mean direction file " << direction(m.meanDirection()) << '\n'
+        << "  mean direction sea  " << direction(core::meanDirection(set.components)) << '\n'
+        << "  variance            " << formatNumber(d.variance) << " m^2 (energy "
+        << formatNumber(d.energy) << " J/m^2)\n"
+        << "  steepness sum(a k)  " << formatNumber(d.steepness) << '\n';
+}
+
+/// ", growth stopped at F m (fully developed)" when JONSWAP's fetch is capped, else "".
+std::string fetchCap(const core::SeaParams& p) {
+    if ((p.spectrum != core::SpectrumModel::Jonswap && p.spectrum != core::SpectrumModel::Tma) ||
+        p.windSpeed == 0.0) {
+        return "";
+    }
+    core::JonswapParams j;
+    j.windSpeed = p.windSpeed;
+    j.gravity = p.gravity;
+    j.fetch = p.fetch;
+    const double effective = core::Jonswap(j).effectiveFetch();
+    return effective < p.fetch
+               ? " (growth stopped at " + formatNumber(effective) + " m: fully developed)"
+               : "";
+}
+
+} // namespace
+
 void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
                      const core::SeaDiagnostics& d) {
+    if (set.params.spectrum == core::SpectrumModel::Measured && set.params.measured) {
+        writeMeasuredSummary(out, set, d);
+        return;
+    }
     const core::SeaParams& p = set.params;
     const auto& seaClass = core::SeaStateTable::builtin().lookup(p.windSpeed);
     out << "SeaState sea state\n"
         << "  wind                " << formatNumber(p.windSpeed) << " m/s toward "
         << formatNumber(core::radToDeg(p.direction)) << " deg\n"
         << "  spectrum            " << core::toString(p.spectrum)
-        << (p.spectrum == core::SpectrumModel::Jonswap ? ", fetch " + formatNumber(p.fetch) + " m"
-                                                       : "")
+        << (p.spectrum == core::SpectrumModel::Jonswap || p.spectrum == core::SpectrumModel::Tma
+                ? ", fetch " + formatNumber(p.fetch) + " m" + fetchCap(p)
+                : "")
         << ", g = " << formatNumber(p.gravity) << " m/s^2\n"
         << "  sea-state class     " << set.seaStateClass << " (" << seaClass.name << ")\n"
         << "  band                " << formatNumber(set.band.wMin) << " to "
@@ -127,9 +217,12 @@ void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
         << " rad/s, n = " << set.band.count << (p.band ? " (overridden)" : "") << '\n'
         << "  directions          m = " << p.directions << ", spreading "
         << core::toString(p.spreading.model) << '\n'
-        << "  components          K = " << d.componentCount << ", seed " << p.seed << '\n'
+        << "  components          K = " << d.componentCount << ", seed " << p.seed
+        << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
+        << '\n'
         << "  depth               "
-        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m") << '\n'
+        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m")
+        << depthWarning(p, d) << '\n'
         << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
         << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
         << formatNumber(d.tm02) << " s\n"

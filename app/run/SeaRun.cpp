@@ -2,7 +2,10 @@
 #include "run/SeaRun.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/ComponentSet.h>
+#include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 
 #include <algorithm>
@@ -16,8 +19,15 @@ namespace {
 /// (a fraction of the shortest wavelength) stays the same for the whole run.
 double highestBandFrequency(const core::Scenario& scenario) {
     double wMax = 0.0;
+    if (scenario.spectrum == core::SpectrumModel::Measured) {
+        for (const auto& record : scenario.measured.records) {
+            wMax = std::max(wMax, record->bins.back().wHigh);
+        }
+        return wMax;
+    }
     for (const core::WindPoint& point : scenario.wind) {
-        wMax = std::max(wMax, core::SeaStateTable::builtin().lookup(point.speed).band.wMax);
+        const core::SeaParams sea = scenario.seaParams(point.speed, 0.0);
+        wMax = std::max(wMax, core::simulatedBand(sea).wMax); // a JONSWAP band may follow its peak
     }
     return wMax;
 }
@@ -85,7 +95,20 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
     m_evaluator.evaluateGrid(m_waves, *m_grid, t, surface.evaluatorFields(), surface.output());
 
     const core::WindModelDiagnostics d = model.diagnostics();
+    const core::SeaParams sea = model.currentSea();
+    if (!m_spectrum || d.windSpeed != m_spectrumSpeed || sea.measured.get() != m_spectrumRecord) {
+        m_spectrum = core::makeSpectrum(sea.spectrumParams());
+        m_spectrumSpeed = d.windSpeed;
+        m_spectrumRecord = sea.measured.get(); // a measured sea changes with its record
+    }
     data.info = describeFrame(d, t, m_scenario.seed);
+    if (std::isfinite(m_scenario.depth)) {
+        const core::DepthLimitation limit = core::depthLimitation(
+            d.hs, m_spectrum->peakFrequency(), m_scenario.depth, m_scenario.gravity);
+        data.info.finiteDepth = true;
+        data.info.depthLimited = limit.limited;
+        data.info.hsOverDepth = limit.hsOverDepth;
+    }
     surface.update(data.info);
 
     data.components.clear();
@@ -101,10 +124,6 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
         data.components.push_back(row);
     }
 
-    if (!m_spectrum || d.windSpeed != m_spectrumSpeed) {
-        m_spectrum = core::makeSpectrum(model.currentSea().spectrumParams());
-        m_spectrumSpeed = d.windSpeed;
-    }
     data.spectrum.clear();
     for (const core::EffectiveSpectrumPoint& point : core::effectiveSpectrum(m_waves)) {
         data.spectrum.push_back({point.w, m_spectrum->density(point.w), point.density});

@@ -1,7 +1,9 @@
 // The steady-state component set of seed paper section 3.1.
 #include <seastate/core/Angles.h>
 #include <seastate/core/ComponentSet.h>
+#include <seastate/core/MeasuredSpectrum.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -35,17 +37,119 @@ double componentAmplitude(const Spectrum& spectrum, double w, double dw, double 
     return std::sqrt(2.0 * spectrum.density(w) * dw * directionWeight); // eq. 6
 }
 
+namespace {
+
+/// A measured sea: the record's bins, 2 m directions of pi / m over the full circle around the
+/// sea's direction, each bin's own distribution clipped at 0 and renormalised (or the sea's
+/// spreading for bins without directions), amplitudes by eq. 6 with the bin's width. Every cell
+/// draws a phase in order, so a cell keeps its phase from record to record; cells without energy
+/// are left out.
+ComponentSet buildMeasured(const SeaParams& params) {
+    const MeasuredSpectrum& record = *params.measured;
+    ComponentSet set;
+    set.params = params;
+    set.seaStateClass = 0; // not from the table
+    const double wMin = record.bins.front().wLow;
+    const double wMax = record.bins.back().wHigh;
+    const int n = static_cast<int>(record.bins.size());
+    set.band = {wMin, wMax, (wMax - wMin) / n, n};
+
+    const int cells = 2 * params.directions;
+    const double dtheta = kPi / params.directions;
+    std::vector<double> thetas(cells);
+    for (int j = 0; j < cells; ++j) {
+        thetas[j] = wrapAngle(params.direction - kPi + dtheta * (j + 0.5));
+    }
+    const auto spreading = makeSpreading(params.spreading);
+    PhaseSource phases(params.seed);
+    PhaseSource frequencies(frequencySeed(params.seed));
+    const bool random = params.frequencies == FrequencySampling::Random;
+    std::vector<double> weights(cells);
+    for (const MeasuredBin& bin : record.bins) {
+        const double k = waveNumber(bin.w, params.gravity, params.depth);
+        double sum = 0.0;
+        for (int j = 0; j < cells; ++j) {
+            const double d = bin.directional == BinDirectional::None
+                                 ? spreading->density(thetas[j] - params.direction)
+                                 : bin.directionDensity(thetas[j]);
+            weights[j] = std::max(d, 0.0) * dtheta; // the truncated series is clipped at 0
+            sum += weights[j];
+        }
+        const bool normalise =
+            bin.directional != BinDirectional::None || spreading->normaliseDiscrete();
+        for (int j = 0; j < cells; ++j) {
+            const double phase = phases.next();
+            const double w = random ? bin.wLow + frequencies.nextUnit() * bin.dw() : bin.w;
+            const double weight = normalise && sum > 0.0 ? weights[j] / sum : weights[j];
+            const double amplitude = std::sqrt(2.0 * bin.density * bin.dw() * weight); // eq. 6
+            if (!(amplitude > 0.0)) {
+                continue;
+            }
+            WaveComponent c;
+            c.w = w;
+            c.wBin = bin.w;
+            c.theta = thetas[j];
+            c.k = random ? waveNumber(w, params.gravity, params.depth) : k;
+            c.horizontalScale = orbitHorizontalScale(c.k, params.depth);
+            c.phase = phase;
+            c.amplitude = amplitude;
+            c.dw = bin.dw();
+            c.dtheta = dtheta;
+            set.components.push_back(c);
+        }
+    }
+    return set;
+}
+
+} // namespace
+
+FrequencyBand simulatedBand(const SeaParams& params) {
+    if (params.band) {
+        return *params.band;
+    }
+    const FrequencyBand table = SeaStateTable::builtin().lookup(params.windSpeed).band;
+    if ((params.spectrum != SpectrumModel::Jonswap && params.spectrum != SpectrumModel::Tma) ||
+        params.windSpeed == 0.0) {
+        return table;
+    }
+    const auto spectrum = makeSpectrum(params.spectrumParams());
+    const double m0 = spectrum->moment(0);
+    // What the components would carry: the midpoint sum over the bins (a narrow peak between
+    // coarse bins loses energy even inside the band).
+    const auto carried = [&spectrum](const FrequencyBand& band) {
+        double sum = 0.0;
+        for (int i = 0; i < band.count; ++i) {
+            sum += spectrum->density(band.centre(i)) * band.dw;
+        }
+        return sum;
+    };
+    if (!(m0 > 0.0) || carried(table) >= kMinBandEnergyShare * m0) {
+        return table;
+    }
+    // Around the peak, with bins of at most w_p / 20 (JONSWAP's peak is 0.07 w_p wide).
+    const double wp = spectrum->peakFrequency();
+    const double dw = std::max(std::min(table.dw, 0.05 * wp), 2.3 * wp / 200.0);
+    const double lo = 0.7 * wp;
+    const int n = static_cast<int>(std::ceil(2.3 * wp / dw - 1e-9));
+    return FrequencyBand::fromEdges(lo, lo + n * dw, dw, 1000);
+}
+
 ComponentSet buildComponents(const SeaParams& params) {
     params.validate();
+    if (params.spectrum == SpectrumModel::Measured) {
+        return buildMeasured(params);
+    }
     ComponentSet set;
     set.params = params;
     set.seaStateClass = SeaStateTable::builtin().lookup(params.windSpeed).number;
-    set.band = params.band ? *params.band : SeaStateTable::builtin().lookup(params.windSpeed).band;
+    set.band = simulatedBand(params);
 
     const auto spectrum = makeSpectrum(params.spectrumParams());
     const auto spreading = makeSpreading(params.spreading);
     const DirectionBins bins = directionBins(*spreading, params.directions);
     PhaseSource phases(params.seed);
+    PhaseSource frequencies(frequencySeed(params.seed));
+    const bool random = params.frequencies == FrequencySampling::Random;
 
     set.components.reserve(static_cast<std::size_t>(set.band.count) * params.directions);
     for (int i = 0; i < set.band.count; ++i) {
@@ -53,9 +157,13 @@ ComponentSet buildComponents(const SeaParams& params) {
         const double k = waveNumber(w, params.gravity, params.depth);
         for (int j = 0; j < params.directions; ++j) {
             WaveComponent c;
-            c.w = w;
+            // Random: a uniform draw in [w - dw/2, w + dw/2); the amplitude keeps the bin's
+            // energy S(w) dw (eq. 6 at the centre), so Hs does not depend on the sampling.
+            c.w = random ? w + (frequencies.nextUnit() - 0.5) * set.band.dw : w;
+            c.wBin = w;
             c.theta = wrapAngle(params.direction + bins.relative[j]);
-            c.k = k;
+            c.k = random ? waveNumber(c.w, params.gravity, params.depth) : k;
+            c.horizontalScale = orbitHorizontalScale(c.k, params.depth);
             c.phase = phases.next();
             c.amplitude = componentAmplitude(*spectrum, w, set.band.dw, bins.weights[j]);
             c.dw = set.band.dw;

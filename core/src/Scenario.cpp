@@ -3,6 +3,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Limits.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
 
@@ -153,8 +154,30 @@ void validateGrid(const GridSettings& grid) {
 
 void Scenario::validate() const {
     requireRange("gravity", gravity, 1e-6, 100.0, "a number in (0, 100] m/s^2");
-    if (spectrum == SpectrumModel::Jonswap) {
+    if (spectrum == SpectrumModel::Tma && !std::isfinite(depth)) {
+        throw ScenarioValueError("depth", "a finite depth for the TMA spectrum", "deep water");
+    }
+    if (spectrum == SpectrumModel::Jonswap || spectrum == SpectrumModel::Tma) {
         requireRange("spectrum.fetch", fetch, 1.0, 1e8, "a number in [1, 1e8] m");
+    }
+    if (spectrum == SpectrumModel::Measured) {
+        if (measured.file.empty()) {
+            throw ScenarioValueError("spectrum.file", "the measured spectrum's file name", "none");
+        }
+        for (std::size_t i = 0; i < wind.size(); ++i) {
+            const auto record = measured.find(wind[i].record);
+            if (!record) {
+                throw ScenarioValueError(indexed("wind", i) + ".record",
+                                         "a record read from " + measured.file,
+                                         "\"" + wind[i].record + "\" (not loaded)");
+            }
+            try {
+                record->validate();
+            } catch (const std::invalid_argument& error) {
+                throw ScenarioValueError(indexed("wind", i) + ".record", "a valid record",
+                                         error.what());
+            }
+        }
     }
     if (directions < 1 || directions > 1024) {
         throw ScenarioValueError("spreading.directions", "an integer in [1, 1024]",
@@ -196,7 +219,23 @@ SeaParams Scenario::seaParams(double windSpeed, double direction) const {
     p.gravity = gravity;
     p.depth = depth;
     p.seed = seed;
+    p.frequencies = frequencies;
+    if (spectrum == SpectrumModel::Measured && !wind.empty()) {
+        p.measured = measured.find(wind.front().record);
+    }
     return p;
+}
+
+std::shared_ptr<const MeasuredSpectrum> MeasuredSource::find(const std::string& time) const {
+    if (time.empty()) {
+        return records.empty() ? nullptr : records.front();
+    }
+    for (const auto& record : records) {
+        if (record && record->time == time) {
+            return record;
+        }
+    }
+    return nullptr;
 }
 
 ViewpointSettings::Position ViewpointSettings::at(double t) const {

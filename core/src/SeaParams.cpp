@@ -2,12 +2,27 @@
 #include "Validate.h"
 
 #include <seastate/core/Limits.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaParams.h>
 
 #include <stdexcept>
 #include <string>
 
 namespace seastate::core {
+
+std::string toString(FrequencySampling sampling) {
+    return sampling == FrequencySampling::Random ? "random" : "centre";
+}
+
+FrequencySampling parseFrequencySampling(const std::string& name) {
+    if (name == "centre") {
+        return FrequencySampling::Centre;
+    }
+    if (name == "random") {
+        return FrequencySampling::Random;
+    }
+    throw std::invalid_argument("frequencies must be centre or random (got \"" + name + "\")");
+}
 
 void SeaParams::validate() const {
     detail::requireInRange("wind speed (m/s)", windSpeed, 0.0, 100.0, "in [0, 100]");
@@ -21,8 +36,20 @@ void SeaParams::validate() const {
         throw std::invalid_argument("directions must be in [1, 1024] (got " +
                                     std::to_string(directions) + ")");
     }
-    if (spectrum == SpectrumModel::Jonswap) {
+    if (spectrum == SpectrumModel::Tma && std::isinf(depth)) {
+        throw std::invalid_argument("the TMA spectrum needs a finite depth (m)");
+    }
+    if (spectrum == SpectrumModel::Jonswap || spectrum == SpectrumModel::Tma) {
         detail::requireInRange("fetch (m)", fetch, 1.0, 1e8, "in [1, 1e8]");
+    }
+    if (spectrum == SpectrumModel::Measured) {
+        if (!measured) {
+            throw std::invalid_argument("the measured spectrum model needs a measured record");
+        }
+        measured->validate();
+        if (static_cast<long long>(measured->bins.size()) * 2 * directions > 1000000) {
+            throw std::invalid_argument("measured bins x 2 directions must be at most 1000000");
+        }
     }
     if (spreading.model == SpreadingModel::Cos2s) {
         detail::requireInRange("cos-2s parameter s", spreading.s, 1e-9, 1000.0, "in (0, 1000]");

@@ -1,9 +1,11 @@
 // Pierson-Moskowitz and JONSWAP spectra (see Spectrum.h for the formulas and sources).
 #include "Validate.h"
 
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/Quadrature.h>
 #include <seastate/core/Spectrum.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -96,12 +98,36 @@ Jonswap::Jonswap(const JonswapParams& params)
                            "in [0.001, 1]");
     detail::requireInRange("JONSWAP sigma above the peak", params.sigmaHigh, 1e-3, 1.0,
                            "in [0.001, 1]");
+    m_effectiveFetch = params.fetch;
     if (params.windSpeed > 0.0) {
         const double g = params.gravity;
         const double u = params.windSpeed;
-        m_alpha = 0.076 * std::pow(u * u / (params.fetch * g), 0.22);
-        m_peak = 22.0 * std::cbrt(g * g / (u * params.fetch));
+        const double fetch = std::min(params.fetch, fullyDevelopedFetch(params) * u * u / g);
+        m_effectiveFetch = fetch;
+        m_alpha = 0.076 * std::pow(u * u / (fetch * g), 0.22);
+        m_peak = 22.0 * std::cbrt(g * g / (u * fetch));
     }
+}
+
+double Jonswap::fullyDevelopedFetch(const JonswapParams& params) {
+    // Pierson-Moskowitz's constants (PiersonMoskowitzParams defaults).
+    const double alphaPm = 8.1e-3;
+    const double betaPm = 0.74;
+    // The peaks meet: 22 (g / U) X^(-1/3) = (4 beta / 5)^(1/4) g / U.
+    const double peakFetch = std::pow(22.0, 3) / std::pow(0.8 * betaPm, 0.75);
+    // m0 = alpha g^2 w_p^-4 I with I = integral of x^-5 exp(-5/4 x^-4) gamma^r(x) dx (x = w / w_p),
+    // so m0 g^2 / U^4 = 0.076 I 22^-4 X^(4/3 - 0.22); PM's is alpha_PM / (4 beta_PM).
+    const auto shape = [&params](double x) {
+        const double sigma = x <= 1.0 ? params.sigmaLow : params.sigmaHigh;
+        const double r = std::exp(-(x - 1.0) * (x - 1.0) / (2.0 * sigma * sigma));
+        return std::pow(x, -5.0) * std::exp(-1.25 * std::pow(x, -4.0)) * std::pow(params.gamma, r);
+    };
+    const double tail = std::pow(40.0, -4.0) / 4.0; // beyond x = 40 the shape is x^-5
+    const double shapeIntegral = integrate(shape, 0.25, 40.0, 1e-12) + tail;
+    const double energyFetch =
+        std::pow(alphaPm / (4.0 * betaPm) * std::pow(22.0, 4) / (0.076 * shapeIntegral),
+                 1.0 / (4.0 / 3.0 - 0.22));
+    return std::min(peakFetch, energyFetch);
 }
 
 double Jonswap::density(double w) const {
@@ -137,6 +163,69 @@ double Jonswap::moment(int n) const {
     return body + tail;
 }
 
+// ---- TMA ------------------------------------------------------------------------------------
+
+Tma::Tma(const JonswapParams& params, double depth)
+    : Spectrum(params.windSpeed, params.gravity), m_jonswap(params), m_depth(depth),
+      m_peak(std::numeric_limits<double>::infinity()) {
+    detail::requirePositive("TMA depth (m)", depth);
+    const double wp = m_jonswap.peakFrequency();
+    if (std::isfinite(wp)) {
+        // Golden-section search for the maximum on [0.5 w_p, 1.5 w_p]: S is unimodal there.
+        const double r = 0.5 * (std::sqrt(5.0) - 1.0);
+        double a = 0.5 * wp;
+        double b = 1.5 * wp;
+        double c = b - r * (b - a);
+        double d = a + r * (b - a);
+        for (int i = 0; i < 200 && b - a > 1e-12 * wp; ++i) {
+            if (density(c) > density(d)) {
+                b = d;
+            } else {
+                a = c;
+            }
+            c = b - r * (b - a);
+            d = a + r * (b - a);
+        }
+        m_peak = 0.5 * (a + b);
+    }
+}
+
+double Tma::depthFactor(double w) const {
+    const double wh = w * std::sqrt(m_depth / gravity());
+    if (wh <= 1.0) {
+        return 0.5 * wh * wh;
+    }
+    if (wh < 2.0) {
+        return 1.0 - 0.5 * (2.0 - wh) * (2.0 - wh);
+    }
+    return 1.0;
+}
+
+double Tma::density(double w) const {
+    return m_jonswap.density(w) * depthFactor(w);
+}
+
+double Tma::peakFrequency() const {
+    return m_peak;
+}
+
+double Tma::moment(int n) const {
+    requireMomentOrder(n);
+    if (!std::isfinite(m_peak)) {
+        return 0.0;
+    }
+    // As for JONSWAP; above w_h = 2 the factor is 1, so the tail formula holds from there on.
+    const double wp = m_jonswap.peakFrequency();
+    const double lo = 0.25 * wp;
+    const double hi = std::max(40.0 * wp, 2.0 * 2.0 * std::sqrt(gravity() / m_depth));
+    const double body =
+        integrate([this, n](double w) { return std::pow(w, n) * density(w); }, lo, hi, 1e-13);
+    const double g = gravity();
+    const double tail = m_jonswap.alpha() * g * g * std::pow(hi, n - 4) / (4.0 - n) *
+                        std::exp(-1.25 * std::pow(wp / hi, 4));
+    return body + tail;
+}
+
 // ---- factory --------------------------------------------------------------------------------
 
 std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params) {
@@ -151,12 +240,37 @@ std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params) {
         jonswap.fetch = params.fetch;
         return std::make_unique<Jonswap>(jonswap);
     }
+    case SpectrumModel::Tma: {
+        JonswapParams jonswap;
+        jonswap.windSpeed = params.windSpeed;
+        jonswap.gravity = params.gravity;
+        jonswap.fetch = params.fetch;
+        if (!std::isfinite(params.depth)) {
+            throw std::invalid_argument("the TMA spectrum needs a finite depth (m)");
+        }
+        return std::make_unique<Tma>(jonswap, params.depth);
+    }
+    case SpectrumModel::Measured:
+        if (!params.measured) {
+            throw std::invalid_argument("the measured spectrum model needs a measured record");
+        }
+        return std::make_unique<TabulatedSpectrum>(*params.measured, params.gravity);
     }
     throw std::invalid_argument("unknown spectrum model");
 }
 
 std::string toString(SpectrumModel model) {
-    return model == SpectrumModel::Jonswap ? "jonswap" : "pm";
+    switch (model) {
+    case SpectrumModel::Jonswap:
+        return "jonswap";
+    case SpectrumModel::Measured:
+        return "measured";
+    case SpectrumModel::Tma:
+        return "tma";
+    case SpectrumModel::PiersonMoskowitz:
+        break;
+    }
+    return "pm";
 }
 
 SpectrumModel parseSpectrumModel(const std::string& name) {
@@ -166,7 +280,14 @@ SpectrumModel parseSpectrumModel(const std::string& name) {
     if (name == "jonswap") {
         return SpectrumModel::Jonswap;
     }
-    throw std::invalid_argument("spectrum must be one of pm, jonswap (got \"" + name + "\")");
+    if (name == "measured") {
+        return SpectrumModel::Measured;
+    }
+    if (name == "tma") {
+        return SpectrumModel::Tma;
+    }
+    throw std::invalid_argument("spectrum must be one of pm, jonswap, measured, tma (got \"" +
+                                name + "\")");
 }
 
 } // namespace seastate::core

@@ -13,7 +13,8 @@
 namespace seastate::core {
 
 WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
-    : m_sea(sea), m_transition(transition), m_phases(sea.seed) {
+    : m_sea(sea), m_transition(transition), m_phases(sea.seed),
+      m_frequencies(frequencySeed(sea.seed)) {
     detail::requirePositive("transition rate da0", transition.rate);
     detail::requireInRange("transition speedup", transition.speedup, 1e-12, 1e9, "in (0, 1e9]");
     const ComponentSet set = buildComponents(sea); // validates sea
@@ -21,7 +22,10 @@ WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
     m_direction = wrapAngle(sea.direction);
     m_components.reserve(set.components.size());
     for (const WaveComponent& wave : set.components) {
-        m_phases.next(); // keep the source in step with the phases buildComponents drew
+        m_phases.next(); // keep the sources in step with the draws buildComponents made
+        if (sea.frequencies == FrequencySampling::Random) {
+            m_frequencies.nextUnit();
+        }
         LiveComponent c;
         c.id = m_nextId++;
         c.wave = wave;
@@ -95,7 +99,8 @@ public:
           m_buckets(static_cast<std::size_t>(m_count)) {
         for (const std::size_t n : kept) {
             const LiveComponent& c = pool[n];
-            m_buckets[static_cast<std::size_t>(bucket(c.wave.theta))].push_back({c.wave.w, n});
+            m_buckets[static_cast<std::size_t>(bucket(c.wave.theta))].push_back(
+                {binFrequency(c.wave), n});
             m_maxDw = std::max(m_maxDw, c.wave.dw);
         }
         for (auto& entries : m_buckets) {
@@ -106,7 +111,7 @@ public:
     }
 
     /// Indices of the kept components, in increasing order, that may overlap the cell at (w,
-    /// theta) of width dw: a superset of those that do. An owned interval contains its
+    /// theta) of width dw (w: bin frequencies, which random in-bin sampling leaves at the centre): a superset of those that do. An owned interval contains its
     /// component's theta and is at most a cell wide (1 + 1e-9), so an overlapping component lies
     /// within 1.5 cells of theta; two cells of reach, plus a bucket each side, leave room.
     void candidates(double w, double dw, double theta, std::vector<std::size_t>& out) const {
@@ -152,9 +157,11 @@ private:
 class CellCover {
 public:
     CellCover(std::vector<LiveComponent>& pool, const std::vector<std::size_t>& kept,
-              const WindTargets& targets, PhaseSource& phases, std::uint64_t& nextId)
+              const WindTargets& targets, PhaseSource& phases, PhaseSource& frequencies,
+              std::uint64_t& nextId)
         : m_pool(pool), m_index(pool, kept, targets.bins.dtheta), m_targets(targets),
-          m_phases(phases), m_nextId(nextId), m_half(0.5 * targets.bins.dtheta) {}
+          m_phases(phases), m_frequencies(frequencies), m_nextId(nextId),
+          m_half(0.5 * targets.bins.dtheta) {}
 
     /// Selects frequency bin i of u2's band for the following cover() calls.
     void frequency(int i) {
@@ -205,7 +212,7 @@ private:
             const LiveComponent& c = m_pool[n];
             // Cells that only touch in frequency do not overlap (allowing for rounding of the
             // edges, 1e-9 of a bin); the table's grids nest, so others overlap fully.
-            if (std::abs(m_w - c.wave.w) >= 0.5 * (dw + c.wave.dw) * (1.0 - 1e-9)) {
+            if (std::abs(m_w - binFrequency(c.wave)) >= 0.5 * (dw + c.wave.dw) * (1.0 - 1e-9)) {
                 continue;
             }
             const double offset = wrapAngle(c.wave.theta - m_theta);
@@ -262,8 +269,14 @@ private:
         LiveComponent c;
         c.id = m_nextId++;
         c.wave.w = m_w;
-        c.wave.theta = centred ? m_theta : wrapAngle(m_theta + middle);
+        c.wave.wBin = m_w;
         c.wave.k = m_k;
+        if (t.sea.frequencies == FrequencySampling::Random) {
+            c.wave.w = m_w + (m_frequencies.nextUnit() - 0.5) * t.band.dw;
+            c.wave.k = waveNumber(c.wave.w, t.sea.gravity, t.sea.depth);
+        }
+        c.wave.horizontalScale = orbitHorizontalScale(c.wave.k, t.sea.depth);
+        c.wave.theta = centred ? m_theta : wrapAngle(m_theta + middle);
         c.wave.phase = m_phases.next();
         c.wave.amplitude = 0.0;
         c.wave.dw = t.band.dw;
@@ -280,6 +293,7 @@ private:
     KeptIndex m_index;
     const WindTargets& m_targets;
     PhaseSource& m_phases;
+    PhaseSource& m_frequencies;
     std::uint64_t& m_nextId;
     double m_half;
     std::vector<std::size_t> m_candidates;
@@ -299,10 +313,11 @@ std::vector<std::size_t> retargetExisting(std::vector<LiveComponent>& pool, doub
     for (std::size_t n = 0; n < pool.size(); ++n) {
         LiveComponent& c = pool[n];
         const double relative = wrapAngle(c.wave.theta - direction);
-        if (t.band.contains(c.wave.w) && std::abs(relative) <= 0.5 * kPi) {
+        const double w = binFrequency(c.wave);
+        if (t.band.contains(w) && std::abs(relative) <= 0.5 * kPi) {
             // Eq. 6 over the direction interval the component represents (its whole cell unless
             // it was created next to kept cells).
-            retarget(c, t.amplitude(c.wave.w, c.wave.dw, relative, c.ownedLow, c.ownedHigh),
+            retarget(c, t.amplitude(w, c.wave.dw, relative, c.ownedLow, c.ownedHigh),
                      t.approachRate);
             c.dying = false;
             kept.push_back(n);
@@ -315,8 +330,8 @@ std::vector<std::size_t> retargetExisting(std::vector<LiveComponent>& pool, doub
 }
 
 /// The rates of the relaxation and synchronized modes (the paper's are set per component).
-void applyModeRates(std::vector<LiveComponent>& pool, const TransitionParams& transition,
-                    double speed) {
+void setModeRates(std::vector<LiveComponent>& pool, const TransitionParams& transition,
+                  double speed) {
     if (transition.mode == TransitionMode::Relaxation) {
         // Amplitude ~ sqrt(energy): it relaxes at half the energy rate. The wind is floored at
         // 1 m/s so that a calm does not freeze the sea.
@@ -345,11 +360,15 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
     detail::requireInRange("wind speed (m/s)", speed, 0.0, 100.0, "in [0, 100]");
     detail::requireFinite("wind direction (rad)", direction);
     detail::requireNonNegative("wind speed change (m/s)", speedChange);
+    if (m_sea.spectrum == SpectrumModel::Measured) {
+        m_speed = speed; // the record, not the wind, sets a measured sea
+        return;
+    }
     m_speed = speed;
     m_direction = wrapAngle(direction);
     WindTargets t;
     t.sea = currentSea();
-    t.band = t.sea.band ? *t.sea.band : SeaStateTable::builtin().lookup(speed).band;
+    t.band = simulatedBand(t.sea);
     t.spectrum = makeSpectrum(t.sea.spectrumParams());
     t.spreading = makeSpreading(t.sea.spreading);
     t.bins = directionBins(*t.spreading, t.sea.directions);
@@ -358,7 +377,7 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
     t.decayRate = m_transition.rate;
 
     const std::vector<std::size_t> kept = retargetExisting(m_components, m_direction, t);
-    CellCover cover(m_components, kept, t, m_phases, m_nextId);
+    CellCover cover(m_components, kept, t, m_phases, m_frequencies, m_nextId);
     for (int i = 0; i < t.band.count; ++i) {
         cover.frequency(i);
         for (int j = 0; j < t.sea.directions; ++j) {
@@ -368,10 +387,15 @@ void WindModel::setWind(double speed, double direction, double speedChange) {
     // Widened components carry the energy of their whole interval.
     for (const std::size_t n : cover.widened()) {
         LiveComponent& c = m_components[n];
-        c.target = t.amplitude(c.wave.w, c.wave.dw, wrapAngle(c.wave.theta - m_direction),
-                               c.ownedLow, c.ownedHigh); // eq. 6
+        c.target = t.amplitude(binFrequency(c.wave), c.wave.dw,
+                               wrapAngle(c.wave.theta - m_direction), c.ownedLow,
+                               c.ownedHigh); // eq. 6
     }
-    applyModeRates(m_components, m_transition, speed);
+    applyModeRates(speed);
+}
+
+void WindModel::applyModeRates(double speed) {
+    setModeRates(m_components, m_transition, speed);
 }
 
 void WindModel::step(double dt) {

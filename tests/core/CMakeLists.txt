@@ -4,8 +4,13 @@ add_executable(seastate_core_tests
   DiagnosticsTest.cpp
   DispersionTest.cpp
   EffectiveSpectrumTest.cpp
+  FiniteDepthTest.cpp
+  FrequencySamplingTest.cpp
+  JonswapLimitsTest.cpp
+  MeasuredSpectrumTest.cpp
   QuadratureTest.cpp
   QuotedTest.cpp
+  RecordStatisticsTest.cpp
   ReferenceEvaluatorTest.cpp
   ResourceEstimateTest.cpp
   ScenarioTest.cpp
@@ -14,7 +19,9 @@ add_executable(seastate_core_tests
   SpectrumTest.cpp
   SpreadingTest.cpp
   SurfaceEvaluatorTest.cpp
+  TmaTest.cpp
   ViewGridTest.cpp
+  WindModelRecordsTest.cpp
   WindModelTest.cpp
   WindScheduleTest.cpp
   WorkerPoolTest.cpp
@@ -22,5 +29,7 @@ add_executable(seastate_core_tests
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)
 # SincosTest and WorkerPoolTest check internal headers of the evaluator.
 target_include_directories(seastate_core_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
+# MeasuredSpectrumTest reads the NDBC samples in data/ndbc.
+target_compile_definitions(seastate_core_tests PRIVATE SEASTATE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 seastate_configure_target(seastate_core_tests)
 gtest_discover_tests(seastate_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

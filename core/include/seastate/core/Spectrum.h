@@ -2,6 +2,7 @@
 // (Pierson-Moskowitz, the seed paper's eq. 1, and fetch-limited JONSWAP).
 #pragma once
 
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -74,6 +75,12 @@ private:
 ///   w_p^2)), alpha = 0.076 (U^2 / (F g))^0.22,  w_p = 22 (g^2 / (U F))^(1/3),
 /// sigma = sigmaLow for w <= w_p and sigmaHigh above. Hasselmann's fits use the wind at 10 m;
 /// SeaState passes its wind speed unchanged (no height conversion). Moments by adaptive quadrature.
+/// Growth stops at the fully developed sea: the dimensionless fetch X = g F / U^2 is capped at
+/// the smaller of X_p = 22^3 / (4 beta_PM / 5)^(3/4) = 1.578e4, where w_p reaches
+/// Pierson-Moskowitz's peak (4 beta_PM / 5)^(1/4) g / U, and the X where m0 (which grows as
+/// X^(4/3 - 0.22) at fixed gamma) reaches PM's alpha_PM U^4 / (4 beta_PM g^2), so that Hs never
+/// exceeds PM's for the same wind (for comparison, the Shore Protection Manual, CERC 1984, stops
+/// growth at g Hm0 / U_A^2 = 0.2433, reached at g F / U_A^2 = 2.3e4 with its adjusted wind).
 struct JonswapParams {
     double windSpeed = 10.0; ///< U (m/s), >= 0
     double fetch = 100.0e3;  ///< F (m), > 0
@@ -94,29 +101,69 @@ public:
     double peakFrequency() const override;
     double moment(int n) const override;
 
-    /// Phillips parameter alpha = 0.076 (U^2 / (F g))^0.22 (dimensionless).
+    /// Phillips parameter alpha = 0.076 (U^2 / (F g))^0.22 (dimensionless), of the capped fetch.
     double alpha() const { return m_alpha; }
+    /// The fetch the fits use (m): min(F, X_max U^2 / g); F itself for a calm sea.
+    double effectiveFetch() const { return m_effectiveFetch; }
+    /// X_max, the dimensionless fetch g F / U^2 of the fully developed sea for this gamma and
+    /// these sigmas (see the class comment); about 1.5e4 for the defaults.
+    static double fullyDevelopedFetch(const JonswapParams& params);
 
 private:
     JonswapParams m_params;
     double m_alpha = 0.0;
-    double m_peak; ///< +inf for a calm sea
+    double m_peak;                 ///< +inf for a calm sea
+    double m_effectiveFetch = 0.0; ///< (m)
 };
 
+/// TMA (Bouws, Guenther, Rosenthal and Vincent 1985): JONSWAP on water of finite depth h,
+///   S_TMA(w) = S_JONSWAP(w) phi(w_h),  w_h = w sqrt(h / g),
+/// with Kitaigorodskii et al. (1975)'s depth function phi in Thompson and Vincent (1983)'s form:
+/// phi = w_h^2 / 2 for w_h <= 1, 1 - (2 - w_h)^2 / 2 for 1 < w_h < 2, 1 above (deep water).
+/// The JONSWAP part keeps its parameters and its fully developed limit.
+class Tma final : public Spectrum {
+public:
+    /// Throws std::invalid_argument for invalid JONSWAP parameters or a depth that is not finite
+    /// and > 0 (m).
+    Tma(const JonswapParams& params, double depth);
+
+    std::string name() const override { return "tma"; }
+    double density(double w) const override;
+    /// The maximum of S_TMA (rad/s), by golden-section search around JONSWAP's peak (phi <= 1
+    /// shifts it up by at most a few per cent).
+    double peakFrequency() const override;
+    double moment(int n) const override;
+    /// phi(w_h) (dimensionless) at w (rad/s).
+    double depthFactor(double w) const;
+
+private:
+    Jonswap m_jonswap;
+    double m_depth;
+    double m_peak;
+};
+
+struct MeasuredSpectrum;
+
 /// Which spectrum a sea uses, with every model's parameters (only the chosen one's are read).
-enum class SpectrumModel { PiersonMoskowitz, Jonswap };
+/// Measured: a record read from a file (MeasuredSpectrum.h), as a TabulatedSpectrum.
+enum class SpectrumModel { PiersonMoskowitz, Jonswap, Measured, Tma };
 
 struct SpectrumParams {
     SpectrumModel model = SpectrumModel::PiersonMoskowitz;
     double windSpeed = 10.0; ///< (m/s)
     double gravity = 9.8;    ///< (m/s^2)
     double fetch = 100.0e3;  ///< JONSWAP fetch (m)
+    /// The record of the Measured model (immutable, shared between copies); null otherwise.
+    std::shared_ptr<const MeasuredSpectrum> measured = nullptr;
+    /// Water depth of the TMA model (m); infinite (deep water) for the others.
+    double depth = std::numeric_limits<double>::infinity();
 };
 
 /// Builds the chosen spectrum. Throws std::invalid_argument for out-of-range parameters.
 std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params);
 
-/// "pm" / "jonswap" for a model, and back; parse throws std::invalid_argument for other names.
+/// "pm" / "jonswap" / "measured" / "tma" for a model, and back; parse throws std::invalid_argument
+/// for other names.
 std::string toString(SpectrumModel model);
 SpectrumModel parseSpectrumModel(const std::string& name);
 
