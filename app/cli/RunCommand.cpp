@@ -452,8 +452,8 @@ void run(const RunOptions& o) {
                                  : 0.0;
     writeStdout(summaryLine(*writer, simulated, elapsed()) + "\n");
     if (!failure.empty()) {
-        std::cerr << "seastate: error: " << failure << " (" << core::quotePath(o.out) << " holds the "
-                  << writer->frameCount() << " complete frames written before)\n";
+        std::cerr << "seastate: error: " << failure << " (" << core::quotePath(o.out)
+                  << " holds the " << writer->frameCount() << " complete frames written before)\n";
         throw ExitStatus(kExitFailure);
     }
     if (stopRequested()) {

@@ -39,7 +39,6 @@ Scenario loadScenarioFile(const std::string& path);
 /// messages. Throws ScenarioError.
 Scenario parseScenarioText(const std::string& text, const std::string& sourceName);
 
-
 /// The scenario as JSON text (2-space indented, every key written) that parseScenarioText reads
 /// back to an equal scenario. Throws std::invalid_argument when the scenario does not validate.
 std::string scenarioToJson(const core::Scenario& scenario);

@@ -111,9 +111,10 @@ public:
     }
 
     /// Indices of the kept components, in increasing order, that may overlap the cell at (w,
-    /// theta) of width dw (w: bin frequencies, which random in-bin sampling leaves at the centre): a superset of those that do. An owned interval contains its
-    /// component's theta and is at most a cell wide (1 + 1e-9), so an overlapping component lies
-    /// within 1.5 cells of theta; two cells of reach, plus a bucket each side, leave room.
+    /// theta) of width dw (w: bin frequencies, which random in-bin sampling leaves at the centre):
+    /// a superset of those that do. An owned interval contains its component's theta and is at most
+    /// a cell wide (1 + 1e-9), so an overlapping component lies within 1.5 cells of theta; two
+    /// cells of reach, plus a bucket each side, leave room.
     void candidates(double w, double dw, double theta, std::vector<std::size_t>& out) const {
         out.clear();
         const int lo = static_cast<int>(std::floor((theta - m_reach + kPi) / m_width)) - 1;

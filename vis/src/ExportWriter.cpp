@@ -44,7 +44,8 @@ void createFolder(const std::string& directory) {
     const fs::file_status status = fs::status(dir, error);
     if (fs::exists(status)) {
         if (!fs::is_directory(status)) {
-            throw NotAFolder("cannot write to " + core::quotePath(directory) + ": it is not a folder");
+            throw NotAFolder("cannot write to " + core::quotePath(directory) +
+                             ": it is not a folder");
         }
     } else if (!fs::create_directories(dir, error) && error) {
         throw WriteError("cannot create folder " + core::quotePath(directory) + ": " +
@@ -70,7 +71,8 @@ std::vector<std::string> earlierSeries(const detail::OutputFolder& folder, bool 
         }
     }
     if ((other || !files.empty()) && !force) {
-        throw DirectoryNotEmpty("output folder " + core::quotePath(folder.path()) + " is not empty");
+        throw DirectoryNotEmpty("output folder " + core::quotePath(folder.path()) +
+                                " is not empty");
     }
     return files;
 }
