@@ -8,6 +8,7 @@
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/Spectrum.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -65,14 +66,31 @@ void run(const SpectrumOptions& o) {
             j["fetch"] = params.fetch;
         }
         out << j.dump(2) << '\n';
-    } else {
-        NumberTable table({"w", "S"});
-        for (std::size_t i = 0; i < w.size(); ++i) {
-            table.addRow({w[i], s[i]});
-        }
-        table.write(out, parseFormat(o.format));
+        writeStdout(out.str());
+        return;
     }
-    writeStdout(out.str());
+    // Rows are streamed (up to 1e7 of them): a table held whole would take over 2 GB. The aligned
+    // table's widths come from a first pass over the formatted numbers.
+    const bool csv = parseFormat(o.format) == Format::Csv;
+    std::size_t widthW = 1;
+    std::size_t widthS = 1;
+    for (std::size_t i = 0; i < w.size() && !csv; ++i) {
+        widthW = std::max(widthW, formatNumber(w[i]).size());
+        widthS = std::max(widthS, formatNumber(s[i]).size());
+    }
+    const auto cell = [](const std::string& text, std::size_t width) {
+        return std::string(width - std::min(width, text.size()), ' ') + text;
+    };
+    StdoutWriter stream;
+    stream.text() += csv ? "w,S\n" : cell("w", widthW) + "  " + cell("S", widthS) + "\n";
+    for (std::size_t i = 0; i < w.size(); ++i) {
+        stream.text() +=
+            csv ? formatNumber(w[i]) + "," + formatNumber(s[i])
+                : cell(formatNumber(w[i]), widthW) + "  " + cell(formatNumber(s[i]), widthS);
+        stream.text() += '\n';
+        stream.flushIfFull();
+    }
+    stream.flush();
 }
 
 } // namespace

@@ -78,6 +78,26 @@ INSTANTIATE_TEST_SUITE_P(
         return name;
     });
 
+// The largest outputs the caps allow stay under the 2 GB memory cap (docs/limits.md): 1e7 spectrum
+// rows were 2.3 GB as a table held whole before they were streamed.
+class LargeOutputs : public testing::TestWithParam<std::vector<std::string>> {};
+
+TEST_P(LargeOutputs, StayUnderTheMemoryCap) {
+    long peakKiB = 0;
+    ASSERT_EQ(test::waitExit(test::startSeastate(GetParam(), {}), &peakKiB), 0);
+    EXPECT_LT(static_cast<double>(peakKiB) * 1024.0, 2.0e9) << peakKiB / 1024 << " MiB";
+}
+
+INSTANTIATE_TEST_SUITE_P(AtTheCaps, LargeOutputs,
+                         testing::Values(std::vector<std::string>{"spectrum", "--samples",
+                                                                  "10000000"},
+                                         std::vector<std::string>{"spectrum", "--samples",
+                                                                  "10000000", "--format", "json"}),
+                         [](const testing::TestParamInfo<std::vector<std::string>>& param) {
+                             return param.param.size() > 3 ? std::string("SpectrumJson")
+                                                           : std::string("SpectrumTable");
+                         });
+
 TEST(QuotedNames, ANewlineInAPathStaysInsideTheOneLineOfTheMessage) {
     const Scratch scratch;
     const fs::path file = scratch.path / "two\nlines";
