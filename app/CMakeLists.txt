@@ -49,8 +49,10 @@ seastate_configure_target(seastate_cli)
 
 add_executable(seastate cli/main.cpp)
 target_link_libraries(seastate PRIVATE seastate_cli)
-# The VTK modules seastate uses through seastate_vis, for VTK's object-factory initialisation.
-find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
+# The VTK modules seastate uses through seastate_vis, for VTK's object-factory initialisation
+# (the rendering ones draw the charts of `seastate stats --plot`).
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML ChartsCore RenderingContext2D
+             RenderingContextOpenGL2 RenderingFreeType RenderingOpenGL2 RenderingUI ViewsContext2D)
 vtk_module_autoinit(TARGETS seastate MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate)
 

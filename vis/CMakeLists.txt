@@ -21,6 +21,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingFreeType
   RenderingOpenGL2
   RenderingUI
+  ViewsContext2D
 )
 
 add_library(seastate_vis
@@ -28,6 +29,7 @@ add_library(seastate_vis
   src/CachedLayerPass.cpp
   src/ChartOverlays.cpp
   src/Colormaps.cpp
+  src/RecordPlots.cpp
   src/RenderUtils.cpp
   src/SeaScene.cpp
   src/ComponentPoints.cpp

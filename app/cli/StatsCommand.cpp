@@ -6,14 +6,18 @@
 #include "TextOutput.h"
 #include "UsageError.h"
 
+#include <seastate/core/Quoted.h>
 #include <seastate/core/RecordStatistics.h>
+#include <seastate/vis/RecordPlots.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <stdexcept>
 
 namespace seastate::app {
 namespace {
@@ -23,6 +27,7 @@ struct StatsOptions {
     std::string column; ///< eta column; empty = "eta", else "dy"
     int segment = 0;
     std::string format;
+    std::string plot; ///< prefix of the PNG charts; empty = none
 };
 
 std::vector<std::string> splitCsv(const std::string& line) {
@@ -106,6 +111,12 @@ void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<doubl
 }
 
 void run(const StatsOptions& o) {
+    if (!o.plot.empty() && std::getenv("DISPLAY") == nullptr) {
+        // Checked before any work: Debian's VTK renders only through GLX.
+        throw std::runtime_error("--plot needs an X display (VTK renders through GLX here); "
+                                 "without one, run it as: xvfb-run -a seastate stats ... --plot " +
+                                 core::quotePath(o.plot));
+    }
     std::vector<double> t;
     std::vector<double> eta;
     readRecord(o, t, eta);
@@ -115,7 +126,10 @@ void run(const StatsOptions& o) {
     try {
         s = core::analyseRecord(t, eta, options);
     } catch (const std::invalid_argument& error) {
-        throw UsageError(o.file + ": " + error.what());
+        throw UsageError(core::quotePath(o.file) + ": " + error.what());
+    }
+    if (!o.plot.empty()) {
+        vis::writeRecordPlots(s, o.plot + "-spectrum.png", o.plot + "-heights.png");
     }
     const std::vector<std::tuple<std::string, double, std::string>> rows = {
         {"samples", s.samples, ""},
@@ -165,7 +179,7 @@ void run(const StatsOptions& o) {
             out << name << ',' << formatNumber(value) << ',' << unit << '\n';
         }
     } else {
-        out << "SeaState record statistics: " << o.file << '\n';
+        out << "SeaState record statistics: " << core::quotePath(o.file) << '\n';
         for (const auto& [name, value, unit] : rows) {
             std::string label = name;
             label.resize(24, ' ');
@@ -187,7 +201,7 @@ void run(const StatsOptions& o) {
                 << " s (bin-centre frequencies repeat after 4 pi / dw; try --frequencies random)\n";
         }
     }
-    std::cout << out.str();
+    writeStdout(out.str());
 }
 
 } // namespace
@@ -204,6 +218,9 @@ void addStatsCommand(CLI::App& app) {
                      "Welch segment length (samples), a power of two; 0 = automatic")
         ->capture_default_str();
     addFormatOption(*command, o->format, {"table", "csv", "json"});
+    command->add_option("--plot", o->plot,
+                        "Also write PREFIX-spectrum.png (Welch spectrum) and PREFIX-heights.png "
+                        "(heights and crests against Rayleigh); needs an X display (xvfb-run)");
     command->callback([o] { run(*o); });
 }
 

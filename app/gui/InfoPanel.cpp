@@ -40,9 +40,12 @@ void InfoPanel::showInfo(const SeaInfo& info, double simulationMs, double render
             label->setText(text);
         }
     };
-    set("class", tr("%1 (%2)").arg(info.seaStateClass).arg(QString::fromStdString(info.className)));
+    set("class",
+        info.seaStateClass > 0
+            ? tr("%1 (%2)").arg(info.seaStateClass).arg(QString::fromStdString(info.className))
+            : QString::fromStdString(info.className));
     set("band", tr("[%1, %2) rad/s").arg(info.bandMin, 0, 'f', 2).arg(info.bandMax, 0, 'f', 2));
-    set("dw", tr("%1 rad/s").arg(info.dw, 0, 'f', 3));
+    set("dw", info.dw > 0.0 ? tr("%1 rad/s").arg(info.dw, 0, 'f', 3) : tr("uneven (the file's)"));
     set("nm", tr("%1 x %2 = %3")
                   .arg(info.frequencies)
                   .arg(info.directions)

@@ -4,6 +4,7 @@
 #include "ControlsDock.h"
 #include "ExportDialog.h"
 #include "InfoPanel.h"
+#include "measured/MeasuredFiles.h"
 #include "scenario/ScenarioJson.h"
 
 #include <seastate/core/Angles.h>
@@ -18,6 +19,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
@@ -133,6 +135,8 @@ void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(tr("&Open scenario..."), this, &MainWindow::openScenarioDialog,
                     QKeySequence::Open);
+    file->addAction(tr("Open &buoy spectrum..."), this, &MainWindow::openBuoyDialog,
+                    QKeySequence(tr("Ctrl+B")));
     file->addAction(tr("&Save scenario..."), this, &MainWindow::saveScenarioDialog,
                     QKeySequence::Save);
     file->addSeparator();
@@ -547,14 +551,28 @@ void MainWindow::showError(const QString& title, const QString& text) {
 }
 
 bool MainWindow::loadScenario(const QString& path) {
-    core::Scenario scenario;
     try {
-        scenario = loadScenarioFile(path.toStdString());
-        m_controller->load(scenario);
+        m_controller->load(loadScenarioFile(path.toStdString()));
     } catch (const std::exception& error) {
         showError(tr("Open scenario"), QString::fromStdString(error.what()));
         return false;
     }
+    showLoaded(path);
+    return true;
+}
+
+bool MainWindow::loadBuoySpectrum(const QString& path, const QString& record) {
+    try {
+        m_controller->load(measuredScenario(path.toStdString(), record.toStdString()));
+    } catch (const std::exception& error) {
+        showError(tr("Open buoy spectrum"), QString::fromStdString(error.what()));
+        return false;
+    }
+    showLoaded(path);
+    return true;
+}
+
+void MainWindow::showLoaded(const QString& path) {
     m_lastFolder = QFileInfo(path).absolutePath();
     m_controls->showSeaSettings(m_controller->scenario());
     attachSurface();
@@ -562,7 +580,6 @@ bool MainWindow::loadScenario(const QString& path) {
     refreshOverlays();
     showState();
     setWindowTitle(tr("SeaState - %1").arg(QFileInfo(path).fileName()));
-    return true;
 }
 
 bool MainWindow::saveScenario(const QString& path) {
@@ -606,6 +623,35 @@ void MainWindow::openScenarioDialog() {
     if (!path.isEmpty()) {
         loadScenario(path);
     }
+}
+
+void MainWindow::openBuoyDialog() {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open buoy spectrum"), m_lastFolder,
+        tr("NDBC spectra (*.data_spec *.txt *.txt.gz *.gz);;CSV tables (*.csv);;All files (*)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    QStringList times;
+    try {
+        for (const std::string& time : MeasuredSource(path.toStdString()).times()) {
+            times << QString::fromStdString(time);
+        }
+    } catch (const std::exception& error) {
+        showError(tr("Open buoy spectrum"), QString::fromStdString(error.what()));
+        return;
+    }
+    QString record;
+    if (times.size() > 1) {
+        bool chosen = false;
+        record = QInputDialog::getItem(this, tr("Open buoy spectrum"),
+                                       tr("Record (%1 in the file):").arg(times.size()), times, 0,
+                                       false, &chosen);
+        if (!chosen) {
+            return;
+        }
+    }
+    loadBuoySpectrum(path, record);
 }
 
 void MainWindow::saveScenarioDialog() {

@@ -47,6 +47,9 @@ public:
     /// Loads a scenario file; on any error shows a message and leaves the current sea as it was.
     /// Returns whether it loaded.
     bool loadScenario(const QString& path);
+    /// Opens a measured spectrum (NDBC buoy file or CSV table) at one of its records ("YYYY-MM-DD
+    /// hh:mm"; empty: the first) as the sea, like a scenario; false (and a message) on error.
+    bool loadBuoySpectrum(const QString& path, const QString& record);
     /// Writes the current scenario as JSON; shows a message and returns false on error.
     bool saveScenario(const QString& path);
     /// Saves the 3D view (view = true) or the whole window as PNG; false (and a message) on error.
@@ -99,9 +102,12 @@ private:
     void resetView();
     void showError(const QString& title, const QString& text);
     void showState();
+    /// After a scenario or buoy file is loaded: controls, surface, camera, overlays and title.
+    void showLoaded(const QString& path);
     void changeWind(double speed, double direction);
     void moveViewpoint(double forward, double right);
     void openScenarioDialog();
+    void openBuoyDialog();
     void saveScenarioDialog();
     void exportDialog();
     void screenshotDialog(bool view);

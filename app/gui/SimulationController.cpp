@@ -6,6 +6,7 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/SurfaceEvaluator.h>
@@ -300,6 +301,17 @@ SeaInfo SimulationController::info() const {
     info.vertices = m_grid->vertexCount();
     info.spacing = m_grid->spacing();
     info.settled = d.settled;
+    if (sea.spectrum == core::SpectrumModel::Measured && sea.measured) {
+        // A measured sea has no wind class: its bins (uneven) over the full circle (2m).
+        const core::MeasuredSpectrum& record = *sea.measured;
+        info.seaStateClass = 0;
+        info.className = "measured, record " + (record.time.empty() ? "of a table" : record.time);
+        info.bandMin = record.bins.front().wLow;
+        info.bandMax = record.bins.back().wHigh;
+        info.dw = 0.0;
+        info.frequencies = static_cast<int>(record.bins.size());
+        info.directions = 2 * sea.directions;
+    }
     return info;
 }
 

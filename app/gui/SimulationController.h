@@ -25,11 +25,11 @@ namespace seastate::app {
 
 /// What the info panel shows about the current sea.
 struct SeaInfo {
-    int seaStateClass = 0;
+    int seaStateClass = 0; ///< 0 for a measured sea (className then names its record)
     std::string className;
     double bandMin = 0.0;      ///< (rad/s)
     double bandMax = 0.0;      ///< (rad/s)
-    double dw = 0.0;           ///< (rad/s)
+    double dw = 0.0;           ///< (rad/s); 0 when the bins are uneven (a measured sea)
     int frequencies = 0;       ///< n
     int directions = 0;        ///< m
     int components = 0;        ///< K, live components (dying ones included)

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <fcntl.h>
+#include <filesystem>
 #include <initializer_list>
 #include <memory>
 #include <set>
@@ -703,6 +704,16 @@ std::string readScenarioBytes(const std::string& path) {
 }
 
 } // namespace
+
+Scenario measuredScenario(const std::string& file, const std::string& record) {
+    const std::string absolute = std::filesystem::absolute(file).lexically_normal().string();
+    const json text = {{"description", "Measured spectrum " + absolute +
+                                           (record.empty() ? std::string(", first record")
+                                                           : ", record " + record)},
+                       {"spectrum", {{"model", "measured"}, {"file", absolute}}},
+                       {"wind", json::array({{{"time", 0}, {"record", record}}})}};
+    return parseScenarioText(text.dump(), file);
+}
 
 Scenario loadScenarioFile(const std::string& path) {
     return parseScenarioText(readScenarioBytes(path), path);

@@ -39,6 +39,12 @@ Scenario loadScenarioFile(const std::string& path);
 /// messages. Throws ScenarioError.
 Scenario parseScenarioText(const std::string& text, const std::string& sourceName);
 
+/// A scenario of the measured spectrum in `file` (an NDBC buoy file or a CSV table, see
+/// measured/MeasuredFiles.h) at one of its records ("YYYY-MM-DD hh:mm"; empty: the file's first),
+/// every other setting at its default: what opening a buoy file means. Throws ScenarioError
+/// naming the file (and line), exactly as for a scenario file naming that source.
+Scenario measuredScenario(const std::string& file, const std::string& record);
+
 /// The scenario as JSON text (2-space indented, every key written) that parseScenarioText reads
 /// back to an equal scenario. Throws std::invalid_argument when the scenario does not validate.
 std::string scenarioToJson(const core::Scenario& scenario);

@@ -9,6 +9,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 using namespace seastate;
 using test::runCli;
@@ -61,5 +63,56 @@ TEST(StatsCommand, BadRecordsAreUsageErrors) {
         EXPECT_EQ(r.status, 2);
         EXPECT_TRUE(r.out.empty());
         EXPECT_EQ(r.err, "seastate: " + message + "\n");
+    }
+}
+
+// --plot: two PNG charts through VTK, which needs an X display; without one the command says how
+// to get one before doing any work.
+TEST(StatsCommand, PlotsAreTwoPngChartsAndNeedADisplay) {
+    const test::CliResult probe =
+        runCli(seastateExecutable(), {"probe", "--duration", "600", "--dt", "0.5"});
+    ASSERT_EQ(probe.status, 0) << probe.err;
+    const std::string file = writeTemp("plotted.csv", probe.out);
+    const std::string prefix = (std::filesystem::path(testing::TempDir()) / "plot").string();
+    for (const char* suffix : {"-spectrum.png", "-heights.png"}) {
+        std::filesystem::remove(prefix + suffix);
+    }
+
+    const char* display = std::getenv("DISPLAY");
+    const std::string saved = display != nullptr ? display : "";
+    ::unsetenv("DISPLAY");
+    const test::CliResult headless =
+        runCli(seastateExecutable(), {"stats", file, "--plot", prefix});
+    if (display != nullptr) {
+        ::setenv("DISPLAY", saved.c_str(), 1);
+    }
+    EXPECT_EQ(headless.status, 1) << headless.err;
+    EXPECT_NE(headless.err.find("xvfb-run -a seastate stats"), std::string::npos) << headless.err;
+    EXPECT_TRUE(headless.out.empty());
+    EXPECT_FALSE(std::filesystem::exists(prefix + "-spectrum.png"));
+
+    if (std::system("command -v xvfb-run > /dev/null") != 0) {
+        GTEST_SKIP() << "no xvfb-run to draw the charts with";
+    }
+    const test::CliResult drawn =
+        runCli("/usr/bin/xvfb-run", {"-a", "-s", "-screen 0 1280x800x24", seastateExecutable(),
+                                     "stats", file, "--plot", prefix});
+    ASSERT_EQ(drawn.status, 0) << drawn.err;
+    EXPECT_NE(drawn.out.find("hm0"), std::string::npos);
+    for (const char* suffix : {"-spectrum.png", "-heights.png"}) {
+        std::ifstream png(prefix + suffix, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(png)), std::istreambuf_iterator<char>());
+        ASSERT_GT(bytes.size(), 24U) << suffix;
+        EXPECT_EQ(bytes.substr(1, 3), "PNG") << suffix;
+        // IHDR: big-endian width and height at bytes 16 and 20: 900 x 600.
+        const auto be32 = [&](std::size_t at) {
+            return (static_cast<unsigned>(static_cast<unsigned char>(bytes[at])) << 24U) |
+                   (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 1])) << 16U) |
+                   (static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 2])) << 8U) |
+                   static_cast<unsigned>(static_cast<unsigned char>(bytes[at + 3]));
+        };
+        EXPECT_EQ(be32(16), 900U) << suffix;
+        EXPECT_EQ(be32(20), 600U) << suffix;
+        EXPECT_GT(bytes.size(), 8000U) << suffix << ": a blank page compresses to far less";
     }
 }

@@ -5,10 +5,12 @@ find_program(XVFB_RUN xvfb-run)
 add_executable(seastate_gui_tests MainWindowTest.cpp)
 set_target_properties(seastate_gui_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(seastate_gui_tests PRIVATE seastate_gui Qt5::Test)
+target_compile_definitions(seastate_gui_tests PRIVATE SEASTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS seastate_gui_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_gui_tests)
 foreach(test_name windowOpens keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
-        amplitudeOverlayFollowsModel malformedScenarioChangesNothing exportDialogRefusesBadValues
+        amplitudeOverlayFollowsModel malformedScenarioChangesNothing buoySpectrumBecomesTheSea
+        exportDialogRefusesBadValues
         exportWritesValidSeries exportCancelLeavesValidSeries)
   if(XVFB_RUN)
     add_test(NAME gui.${test_name}

@@ -194,6 +194,31 @@ private slots:
         QCOMPARE(m_window->controller().windSpeed(), speed);
     }
 
+    void buoySpectrumBecomesTheSea() {
+        const QString buoy = QStringLiteral(SEASTATE_SOURCE_DIR "/data/ndbc/41010.data_spec");
+        QVERIFY(m_window->loadBuoySpectrum(buoy, QStringLiteral("2020-06-08 03:50")));
+        const core::Scenario& scenario = m_window->controller().scenario();
+        QVERIFY(scenario.spectrum == core::SpectrumModel::Measured);
+        QCOMPARE(QString::fromStdString(scenario.wind.front().record),
+                 QStringLiteral("2020-06-08 03:50"));
+        // 46 bins over the full circle of 2 x 16 directions, less the cells clipping leaves empty
+        // (973 for this record, as `seastate summary --spectrum-file` reports).
+        QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
+        QVERIFY(m_window->windowTitle().contains(QStringLiteral("41010.data_spec")));
+        // A file that is not a buoy spectrum changes nothing and says why.
+        QTemporaryDir dir;
+        QFile text(dir.filePath("notes.txt"));
+        QVERIFY(text.open(QIODevice::WriteOnly));
+        text.write("not a spectrum\n");
+        text.close();
+        QVERIFY(!m_window->loadBuoySpectrum(text.fileName(), QString()));
+        QVERIFY(m_window->lastError().contains(QStringLiteral("NDBC")));
+        if (auto* box = m_window->findChild<QMessageBox*>("errorMessage")) {
+            box->close();
+        }
+        QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
+    }
+
     void exportDialogRefusesBadValues() {
         QTemporaryDir dir;
         app::ExportDialog dialog(core::Scenario{}, dir.filePath("out"));
