@@ -91,7 +91,9 @@ TEST_P(ScenarioShapes, AreAcceptedOrRefusedQuicklyInBoundedMemory) {
         ASSERT_LE(text.size(), kShapeBytes);
         std::ofstream(file, std::ios::binary) << text;
     }
-    const Outcome got = readScenario(file.string(), (dir / "stderr.txt").string());
+    // One stderr file per shape: ctest runs shapes in parallel.
+    const Outcome got =
+        readScenario(file.string(), (dir / (std::string(shape.name) + ".stderr")).string());
     fs::remove(file);
     EXPECT_EQ(got.status, shape.valid ? 0 : 2) << got.stderrText;
     EXPECT_LE(got.seconds, kMaxSeconds) << got.stderrText;

@@ -44,7 +44,7 @@ inline constexpr double kBytesPerArrayValue = 7.5;
 /// Bytes per component and grid row: the evaluator's cos/sin tables (2 floats) over every level.
 inline constexpr double kBytesPerComponentRow = 8.0;
 /// What any run holds besides the above: libraries, the component pool, tables (bytes).
-inline constexpr double kBaseBytes = 25.0e6;
+inline constexpr double kBaseBytes = 40.0e6;
 
 /// Values per vertex of the named point arrays (knownOutputArrays()): 3 for Displacement, Normals
 /// and RestPosition, 1 for Height, HorizontalDisplacement and Jacobian.
