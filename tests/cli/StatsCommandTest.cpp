@@ -91,6 +91,11 @@ TEST(StatsCommand, PlotsAreTwoPngChartsAndNeedADisplay) {
     EXPECT_TRUE(headless.out.empty());
     EXPECT_FALSE(std::filesystem::exists(prefix + "-spectrum.png"));
 
+#if defined(__SANITIZE_ADDRESS__)
+    // Under LeakSanitizer the X server's and Mesa's own allocations would fail the drawing run;
+    // the drawing is tested by the ci preset.
+    GTEST_SKIP() << "charts are drawn through Mesa, which a sanitizer build does not check";
+#endif
     if (std::system("command -v xvfb-run > /dev/null") != 0) {
         GTEST_SKIP() << "no xvfb-run to draw the charts with";
     }
