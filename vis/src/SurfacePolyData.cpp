@@ -16,6 +16,7 @@
 
 #include <cmath>
 #include <limits>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,14 @@ struct SurfacePolyData::Impl {
 };
 
 namespace {
+
+/// VTK reports a failed allocation only in its log and keeps the array's old size; writing the
+/// new size through its pointer would then crash. Make it the out-of-memory error it is.
+void requireTuples(vtkDataArray* array, vtkIdType count) {
+    if (array->GetNumberOfTuples() != count) {
+        throw std::bad_alloc();
+    }
+}
 
 void nameVector(vtkFloatArray* array, const char* name) {
     array->SetName(name);
@@ -178,6 +187,12 @@ void SurfacePolyData::setMesh(const std::vector<double>& restX, const std::vecto
         } else {
             d.jacobian->SetNumberOfTuples(count);
         }
+        for (vtkDataArray* array :
+             {d.points->GetData(), static_cast<vtkDataArray*>(d.displacement),
+              static_cast<vtkDataArray*>(d.horizontal), static_cast<vtkDataArray*>(d.normals),
+              static_cast<vtkDataArray*>(d.rest), static_cast<vtkDataArray*>(d.jacobian)}) {
+            requireTuples(array, count);
+        }
     }
     float* rest = d.rest->GetPointer(0);
     auto* points = static_cast<float*>(d.points->GetVoidPointer(0));
@@ -197,6 +212,8 @@ void SurfacePolyData::setMesh(const std::vector<double>& restX, const std::vecto
         const auto triangleCount = static_cast<vtkIdType>(triangles.size() / 3);
         d.offsets->SetNumberOfValues(triangleCount + 1);
         d.connectivity->SetNumberOfValues(static_cast<vtkIdType>(triangles.size()));
+        requireTuples(d.offsets, triangleCount + 1);
+        requireTuples(d.connectivity, static_cast<vtkIdType>(triangles.size()));
         for (vtkIdType c = 0; c <= triangleCount; ++c) {
             d.offsets->SetValue(c, static_cast<std::int32_t>(3 * c));
         }
