@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 #include <unistd.h>
 
@@ -132,6 +133,21 @@ std::string depthWarning(const core::SeaParams& p, const core::SeaDiagnostics& d
     return "; WARNING depth-limited sea (" + why + ")";
 }
 
+/// The summary rows every sea has: components, depth, peak frequency and periods.
+std::string componentAndPeriodRows(const core::SeaParams& p, const core::SeaDiagnostics& d) {
+    std::ostringstream out;
+    out << "  components          K = " << d.componentCount << ", seed " << p.seed
+        << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
+        << '\n'
+        << "  depth               "
+        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m")
+        << depthWarning(p, d) << '\n'
+        << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
+        << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
+        << formatNumber(d.tm02) << " s\n";
+    return out.str();
+}
+
 /// The summary of a measured sea: its source and record, bins and directions from the file.
 void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
                           const core::SeaDiagnostics& d) {
@@ -159,16 +175,8 @@ void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
         << " rad/s, uneven (edges at midpoints between the file's frequencies)\n"
         << "  directions          2m = " << 2 * p.directions << " over the full circle, from "
         << directions << '\n'
-        << "  components          K = " << d.componentCount << ", seed " << p.seed
-        << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
-        << '\n'
-        << "  depth               "
-        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m")
-        << depthWarning(p, d) << '\n'
-        << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
-        << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
-        << formatNumber(d.tm02) << " s\n"
-        << "  Hs file (4 sqrt m0) " << formatNumber(d.hsFull) << " m\n"
+        << componentAndPeriodRows(p, d) << "  Hs file (4 sqrt m0) " << formatNumber(d.hsFull)
+        << " m\n"
         << "  Hs components       " << formatNumber(d.hsComponents) << " m\n"
         << "  mean direction file " << direction(m.meanDirection()) << '\n'
         << "  mean direction sea  " << direction(core::meanDirection(set.components)) << '\n'
@@ -217,16 +225,8 @@ void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,
         << " rad/s, n = " << set.band.count << (p.band ? " (overridden)" : "") << '\n'
         << "  directions          m = " << p.directions << ", spreading "
         << core::toString(p.spreading.model) << '\n'
-        << "  components          K = " << d.componentCount << ", seed " << p.seed
-        << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
-        << '\n'
-        << "  depth               "
-        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m")
-        << depthWarning(p, d) << '\n'
-        << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
-        << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "
-        << formatNumber(d.tm02) << " s\n"
-        << "  Hs full spectrum    " << formatNumber(d.hsFull) << " m\n"
+        << componentAndPeriodRows(p, d) << "  Hs full spectrum    " << formatNumber(d.hsFull)
+        << " m\n"
         << "  Hs simulated band   " << formatNumber(d.hsBand) << " m\n"
         << "  Hs components       " << formatNumber(d.hsComponents) << " m\n"
         << "  variance            " << formatNumber(d.variance) << " m^2 (energy "
