@@ -29,6 +29,7 @@ seastate_configure_target(seastate_run)
 # The command line's parsing, subcommands and dispatch (runCli), shared by seastate and the
 # argument fuzzer.
 add_library(seastate_cli STATIC
+  cli/AddressSpace.cpp
   cli/Cli.cpp
   cli/ModelOptions.cpp
   cli/TextOutput.cpp

@@ -42,6 +42,7 @@ add_library(seastate_vis
   src/SurfacePolyData.cpp
   src/VtkMessages.cpp
   src/vtkBufferedBase64OutputStream.cpp
+  src/vtkCheckedCompressors.cpp
 )
 add_library(SeaState::vis ALIAS seastate_vis)
 target_include_directories(seastate_vis PUBLIC

@@ -1,6 +1,7 @@
 // `seastate run`: simulates a scenario and writes the ParaView export folder (docs/export.md).
 // Evaluation of frame n+1 overlaps the writing of frame n; SIGINT, SIGTERM, SIGHUP and SIGQUIT stop
 // after the frames being written (queued ones are dropped), leaving a valid series.
+#include "AddressSpace.h"
 #include "Commands.h"
 #include "TextOutput.h"
 #include "UsageError.h"
@@ -203,6 +204,7 @@ public:
             m_workers.push_back(std::make_unique<vis::FrameFileWriter>(options.compression,
                                                                        options.compressionLevel));
         }
+        m_active.reserve(static_cast<std::size_t>(threads)); // the workers never allocate
         // Under a thread or memory limit, write with the threads that could be started.
         for (int i = 0; i < threads; ++i) {
             try {
@@ -342,14 +344,17 @@ std::string summaryLine(const vis::ExportWriter& writer, double simulated, doubl
 
 /// The scenario's memory cap checked again for the arrays --arrays chose (the scenario's own were
 /// checked when it was read).
-void checkMemory(const core::Scenario& scenario, unsigned arrays) {
+/// Returns the estimate.
+core::ResourceEstimate checkMemory(const core::Scenario& scenario, unsigned arrays) {
     core::Scenario effective = scenario;
     effective.output.arrays = vis::surfaceArrayNames(arrays);
+    const core::ResourceEstimate estimate = core::estimateResources(effective);
     try {
-        core::checkResourceLimits(core::estimateResources(effective));
+        core::checkResourceLimits(estimate);
     } catch (const core::ResourceLimitError& error) {
         throw UsageError(std::string("--arrays: a run that ") + error.what());
     }
+    return estimate;
 }
 
 /// The export options of a run; throws UsageError for a bad --arrays or --compression.
@@ -374,14 +379,15 @@ std::unique_ptr<vis::ExportWriter> openExport(const vis::ExportOptions& options)
     }
 }
 
+/// Two writer threads compress two frames at once on the 2 cores SeaState targets; a third slot is
+/// evaluated meanwhile. Commits stay in frame order.
+constexpr int kWriterThreads = 2;
+
 /// Evaluates and writes the frames until done, stopped or failed; returns the failure message
 /// (empty if none). Every error here is a failure of the work (exit 1): the input was checked.
 std::string writeFrames(SeaRun& sea, vis::ExportWriter& writer, const vis::ExportOptions& options,
                         unsigned arrays, long long frames, ProgressBar& progress,
                         const std::function<double()>& elapsed) {
-    // Two writer threads compress two frames at once on the 2 cores SeaState targets; a third slot
-    // is evaluated meanwhile. Commits stay in frame order.
-    constexpr int kWriterThreads = 2;
     std::array<std::unique_ptr<Slot>, kWriterThreads + 1> slots;
     for (auto& slot : slots) {
         slot = std::make_unique<Slot>(arrays);
@@ -426,9 +432,11 @@ void run(const RunOptions& o) {
     const double duration = o.duration.value_or(scenario.output.duration);
     const long long frames = frameCount(o, duration, fps);
     const unsigned arrays = selectArrays(o, scenario);
-    checkMemory(scenario, arrays);
+    const core::ResourceEstimate estimate = checkMemory(scenario, arrays);
     const vis::ExportOptions options = exportOptions(o, scenario);
     SeaRun sea(scenario, fps);
+    // The writers and the export's index syncer are still to start.
+    checkAddressSpace(estimate.bytes - core::kBaseBytes, kWriterThreads + 1);
 
     const StopSignals signals;
     const std::unique_ptr<vis::ExportWriter> writer = openExport(options);

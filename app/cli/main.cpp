@@ -1,4 +1,5 @@
 // seastate: the command line of SeaState (app/cli/Cli.h holds its parsing and dispatch).
+#include "AddressSpace.h"
 #include "Cli.h"
 #include "UsageError.h"
 
@@ -32,6 +33,7 @@ int finishOutput(int status) {
 } // namespace
 
 int main(int argc, char** argv) {
+    seastate::app::keepMallocToOneArenaUnderLimit();
     seastate::vis::discardVtkMessages();
     return finishOutput(seastate::app::runCli(argc, argv, std::cout, std::cerr));
 }

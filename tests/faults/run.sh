@@ -211,10 +211,11 @@ else
 fi
 rm -rf "$attack"
 
-# 7. Out of memory: address-space limits from too small to start up to just too small for a large
-# frame. Each run must end with exit 1 and one line saying so (or succeed), never abort, and leave
-# a valid series without temporaries.
-for limit in 100000 150000; do
+# 7. Out of memory: address-space limits (KiB) from too small to start, through the ones a run is
+# refused under (VTK's compressor once died at 180 to 225 MB), to just above what it is asked for.
+# Each run must end with exit 1 and one line saying so (or succeed), never abort, and leave a valid
+# series without temporaries; the run under the highest limit must succeed.
+for limit in 100000 150000 180000 190000 200000 205000 210000 215000 220000 225000 245000 260000; do
   injected=$((injected + 1))
   out=$work/oom-$limit
   (ulimit -v "$limit"; exec "$seastate" run --scenario "$work/large.json" --out "$out" --frames 3 \
@@ -223,6 +224,8 @@ for limit in 100000 150000; do
   echo "fault oom-$limit: exit status $got: $(head -c 200 "$work/err")"
   if [[ $got -ne 0 && $got -ne 1 ]]; then
     failures+=("oom-$limit: exit status $got: $(head -c 300 "$work/err")")
+  elif [[ $limit -eq 260000 && $got -ne 0 ]]; then
+    failures+=("oom-$limit: a run that was asked for less address space failed: $(head -c 300 "$work/err")")
   elif [[ $got -eq 1 && ( $(wc -l < "$work/err") -ne 1 || -z $(grep -i "memory\|Cannot allocate\|Resource temporarily" "$work/err") ) ]]; then
     failures+=("oom-$limit: not one line about memory: $(head -c 300 "$work/err")")
   elif [[ -d $out && -n $(find "$out" -name '*.tmp') ]]; then

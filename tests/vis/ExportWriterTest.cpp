@@ -71,6 +71,23 @@ void writeRun(const std::string& dir, int frames, Compression compression,
 
 class ExportWriterCompression : public ::testing::TestWithParam<Compression> {};
 
+TEST_P(ExportWriterCompression, FilesNameVtksOwnCompressor) {
+    // A reader instantiates the class the file names: it must be VTK's, not SeaState's checked one.
+    test::ScratchDir dir;
+    writeRun(dir.str(), 1, GetParam(), test::makeLattice(3, 3, 1.0));
+    const std::vector<std::string> lines =
+        test::readLines(dir.path() / frameFileName("surface", 0));
+    ASSERT_GE(lines.size(), 2U);
+    const char* expected = GetParam() == Compression::Zlib  ? "compressor=\"vtkZLibDataCompressor\""
+                           : GetParam() == Compression::Lz4 ? "compressor=\"vtkLZ4DataCompressor\""
+                                                            : nullptr;
+    if (expected != nullptr) {
+        EXPECT_NE(lines[1].find(expected), std::string::npos) << lines[1];
+    } else {
+        EXPECT_EQ(lines[1].find("compressor="), std::string::npos) << lines[1];
+    }
+}
+
 TEST_P(ExportWriterCompression, FramesReadBackExactly) {
     test::ScratchDir dir;
     const test::Lattice mesh = test::makeLattice(9, 7, 1.5);

@@ -2,6 +2,7 @@
 #include "PolyDataFile.h"
 
 #include "OutputFolder.h"
+#include "vtkCheckedCompressors.h"
 
 #include <seastate/vis/WriteError.h>
 
@@ -33,10 +34,10 @@ PolyDataFile::PolyDataFile(Compression compression, int level) {
     m_writer->SetHeaderTypeToUInt32();
     switch (compression) {
     case Compression::Zlib:
-        m_writer->SetCompressorTypeToZLib();
+        m_writer->SetCompressor(vtkNew<vtkCheckedZLibDataCompressor>());
         break;
     case Compression::Lz4:
-        m_writer->SetCompressorTypeToLZ4();
+        m_writer->SetCompressor(vtkNew<vtkCheckedLZ4DataCompressor>());
         break;
     case Compression::None:
         m_writer->SetCompressorTypeToNone();
@@ -66,10 +67,11 @@ void PolyDataFile::write(vtkPolyData* data, const OutputFolder& folder, const st
     try {
         ok = m_writer->Write();
     } catch (...) { // out of memory inside VTK: no temporary may stay behind
-        m_writer->SetUserStream(nullptr);
-        m_writer->SetInputData(nullptr);
+        // The file goes first: resetting the writer's pipeline may itself run out of memory.
         (void)m_file.close(false);
         folder.removeQuietly(temporary);
+        m_writer->SetUserStream(nullptr);
+        m_writer->SetInputData(nullptr);
         throw;
     }
     m_writer->SetUserStream(nullptr);
