@@ -47,7 +47,11 @@ add_library(seastate_vis
 add_library(SeaState::vis ALIAS seastate_vis)
 target_include_directories(seastate_vis PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
-target_link_libraries(seastate_vis PUBLIC SeaState::core ${VTK_LIBRARIES})
+# libdeflate writes the zlib-format blocks of exported files (vis/src/vtkCheckedCompressors.h).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+target_link_libraries(seastate_vis PUBLIC SeaState::core ${VTK_LIBRARIES}
+                                   PRIVATE PkgConfig::LIBDEFLATE)
 target_compile_definitions(seastate_vis PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS seastate_vis MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_vis)

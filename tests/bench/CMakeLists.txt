@@ -26,6 +26,16 @@ add_test(NAME bench.export COMMAND bench_export --benchmark_repetitions=3
                                    --benchmark_report_aggregates_only=true)
 set_tests_properties(bench.export PROPERTIES LABELS bench)
 
+# The export's block compressors against VTK's own zlib compressor: MB/s and ratio per level.
+add_executable(bench_compression CompressionBenchmark.cpp)
+target_include_directories(bench_compression PRIVATE "${PROJECT_SOURCE_DIR}/vis/src")
+target_link_libraries(bench_compression PRIVATE SeaState::vis benchmark::benchmark)
+vtk_module_autoinit(TARGETS bench_compression MODULES ${VTK_LIBRARIES})
+seastate_configure_target(bench_compression)
+add_test(NAME bench.compression COMMAND bench_compression --benchmark_repetitions=3
+                                        --benchmark_report_aggregates_only=true)
+set_tests_properties(bench.compression PROPERTIES LABELS bench)
+
 # The wind model's retarget while the wind turns (1024 directions, class 6): time per step.
 add_executable(bench_wind_model WindModelBenchmark.cpp)
 target_link_libraries(bench_wind_model PRIVATE SeaState::core benchmark::benchmark)

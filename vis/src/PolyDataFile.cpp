@@ -34,7 +34,7 @@ PolyDataFile::PolyDataFile(Compression compression, int level) {
     m_writer->SetHeaderTypeToUInt32();
     switch (compression) {
     case Compression::Zlib:
-        m_writer->SetCompressor(vtkNew<vtkCheckedZLibDataCompressor>());
+        m_writer->SetCompressor(vtkNew<vtkDeflateZLibDataCompressor>());
         break;
     case Compression::Lz4:
         m_writer->SetCompressor(vtkNew<vtkCheckedLZ4DataCompressor>());
