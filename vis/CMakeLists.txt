@@ -35,6 +35,7 @@ add_library(seastate_vis
   src/ComponentPoints.cpp
   src/CsvAppender.cpp
   src/ExportWriter.cpp
+  src/ParallelExport.cpp
   src/FileStreamBuf.cpp
   src/PolyDataFile.cpp
   src/PvdSeries.cpp

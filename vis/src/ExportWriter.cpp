@@ -310,6 +310,13 @@ FrameFileWriter::FrameFileWriter(Compression compression, int compressionLevel)
 
 FrameFileWriter::~FrameFileWriter() = default;
 
+ExportTimings FrameFileWriter::timings() const {
+    ExportTimings timings;
+    timings.surface = m_impl->surfaceSeconds;
+    timings.components = m_impl->componentSeconds;
+    return timings;
+}
+
 void ExportWriter::writeFrameFiles(FrameFileWriter& worker, std::size_t index,
                                    const FrameInfo& info, const SurfacePolyData& surface,
                                    const std::vector<ComponentRow>& components) const {

@@ -62,6 +62,10 @@ public:
     FrameFileWriter(const FrameFileWriter&) = delete;
     FrameFileWriter& operator=(const FrameFileWriter&) = delete;
 
+    /// Seconds this writer has spent on surface and component files (the other fields are 0).
+    /// Read it from the thread that writes with it, or after that thread has ended.
+    ExportTimings timings() const;
+
 private:
     friend class ExportWriter;
     struct Impl;
