@@ -6,30 +6,23 @@
 #include "TextOutput.h"
 #include "UsageError.h"
 #include "run/SeaRun.h"
+#include "run/SeaRunSource.h"
 
 #include <seastate/core/Quoted.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/vis/ExportWriter.h>
+#include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
-#include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
-#include <condition_variable>
 #include <csignal>
 #include <cstdio>
-#include <deque>
-#include <exception>
-#include <functional>
 #include <iostream>
 #include <memory>
-#include <mutex>
-#include <new>
 #include <optional>
 #include <scenario/ScenarioJson.h>
-#include <sstream>
-#include <thread>
+#include <string>
 #include <unistd.h>
 
 namespace seastate::app {
@@ -45,8 +38,6 @@ struct RunOptions {
     std::string compression;
     bool force = false;
 };
-
-constexpr long long kMaxFrames = 10'000'000;
 
 volatile std::sig_atomic_t g_stopSignal = 0; // the signal that asked the run to stop, or 0
 
@@ -165,7 +156,7 @@ vis::Compression selectCompression(const RunOptions& o, const core::Scenario& sc
 
 long long frameCount(const RunOptions& o, double duration, double fps) {
     if (o.frames) {
-        if (*o.frames < 1 || *o.frames > kMaxFrames) {
+        if (*o.frames < 1 || *o.frames > vis::kMaxExportFrames) {
             throw UsageError("--frames must be an integer in [1, 1e7] (got " +
                              std::to_string(*o.frames) + ")");
         }
@@ -175,162 +166,13 @@ long long frameCount(const RunOptions& o, double duration, double fps) {
         throw UsageError("--duration must be a finite number >= 0 s (got " +
                          formatNumber(duration) + ")");
     }
-    // Frames at t = 0, 1/fps, ... up to and including the duration (as `seastate transition`).
-    const double frames = std::floor(duration * fps * (1.0 + 1e-12)) + 1.0;
-    if (frames > static_cast<double>(kMaxFrames)) {
+    const double frames = vis::exportFrameCount(duration, fps);
+    if (frames > static_cast<double>(vis::kMaxExportFrames)) {
         throw UsageError("--duration * --fps gives " + formatNumber(frames) +
                          " frames; at most 1e7 are allowed");
     }
     return static_cast<long long>(frames);
 }
-
-/// A frame being evaluated, waiting to be written, or being written.
-struct Slot {
-    explicit Slot(unsigned arrays) : surface(arrays) {}
-    vis::SurfacePolyData surface;
-    FrameData data;
-    std::size_t index = 0;
-};
-
-/// Writes frames on worker threads, several at once (VTK's compression runs on one thread per
-/// file), while the next frame is evaluated; frames are listed in order. The first write error
-/// stops the workers; frames after it are discarded and the error is rethrown by waitFor/finish.
-class FrameWriter {
-public:
-    /// Throws std::system_error or std::bad_alloc when not one writer thread can be started.
-    FrameWriter(vis::ExportWriter& writer, const vis::ExportOptions& options, int threads)
-        : m_writer(writer) {
-        for (int i = 0; i < threads; ++i) {
-            m_workers.push_back(std::make_unique<vis::FrameFileWriter>(options.compression,
-                                                                       options.compressionLevel));
-        }
-        m_active.reserve(static_cast<std::size_t>(threads)); // the workers never allocate
-        // Under a thread or memory limit, write with the threads that could be started.
-        for (int i = 0; i < threads; ++i) {
-            try {
-                m_threads.emplace_back(
-                    [this, i] { work(*m_workers[static_cast<std::size_t>(i)]); });
-            } catch (...) {
-                if (m_threads.empty()) {
-                    throw;
-                }
-                break;
-            }
-        }
-    }
-    ~FrameWriter() { close(); }
-    FrameWriter(const FrameWriter&) = delete;
-    FrameWriter& operator=(const FrameWriter&) = delete;
-
-    /// Blocks until `slot` is neither queued nor being written, or a stop is requested (then it
-    /// returns false). Rethrows a write error.
-    bool waitFor(const Slot* slot) {
-        std::unique_lock lock(m_mutex);
-        // The stop flag is set by a signal handler, which cannot notify: look at it every 20 ms.
-        while (!m_changed.wait_for(lock, std::chrono::milliseconds(20),
-                                   [&] { return m_error || !busy(slot); })) {
-            if (stopRequested()) {
-                return false;
-            }
-        }
-        if (m_error) {
-            std::rethrow_exception(m_error);
-        }
-        return true;
-    }
-    /// Drops the frames not yet being written (after a stop request: only the ones in progress
-    /// are finished, so a run stops within about one frame's time).
-    void dropQueued() {
-        std::lock_guard lock(m_mutex);
-        m_queue.clear();
-    }
-    void push(Slot* slot) {
-        {
-            std::lock_guard lock(m_mutex);
-            m_queue.push_back(slot);
-        }
-        m_changed.notify_all();
-    }
-    /// Writes what is queued, stops the workers, rethrows a write error.
-    void finish() {
-        close();
-        if (m_error) {
-            std::rethrow_exception(m_error);
-        }
-    }
-
-private:
-    bool busy(const Slot* slot) const {
-        return std::find(m_active.begin(), m_active.end(), slot) != m_active.end() ||
-               std::find(m_queue.begin(), m_queue.end(), slot) != m_queue.end();
-    }
-    void close() {
-        {
-            std::lock_guard lock(m_mutex);
-            m_closing = true;
-        }
-        m_changed.notify_all();
-        for (std::thread& thread : m_threads) {
-            if (thread.joinable()) {
-                thread.join();
-            }
-        }
-    }
-    void work(vis::FrameFileWriter& worker) {
-        std::unique_lock lock(m_mutex);
-        for (;;) {
-            m_changed.wait(lock, [&] { return m_closing || m_error || !m_queue.empty(); });
-            if (m_queue.empty() || m_error) {
-                return;
-            }
-            Slot* slot = m_queue.front();
-            m_queue.pop_front();
-            m_active.push_back(slot);
-            lock.unlock();
-            std::exception_ptr error;
-            try {
-                m_writer.writeFrameFiles(worker, slot->index, slot->data.info, slot->surface,
-                                         slot->data.components);
-            } catch (...) {
-                error = std::current_exception();
-            }
-            lock.lock();
-            // Frames are listed in order: wait for the earlier ones (or for their failure), also
-            // before reporting this one's failure, so that every frame before it is kept.
-            m_changed.wait(lock, [&] { return m_error || m_nextCommit == slot->index; });
-            if (!error && !m_error) {
-                try {
-                    m_writer.commitFrame(slot->index, slot->data.info, slot->data.components,
-                                         slot->data.spectrum);
-                    ++m_nextCommit;
-                } catch (...) {
-                    error = std::current_exception();
-                }
-            } else if (!error) {
-                m_writer.discardFrameFiles(slot->index); // after a failure of an earlier frame
-            }
-            if (error && !m_error) {
-                m_error = error;
-            }
-            if (m_error) {
-                m_queue.clear();
-            }
-            m_active.erase(std::find(m_active.begin(), m_active.end(), slot));
-            m_changed.notify_all();
-        }
-    }
-
-    vis::ExportWriter& m_writer;
-    std::vector<std::unique_ptr<vis::FrameFileWriter>> m_workers;
-    std::mutex m_mutex;
-    std::condition_variable m_changed;
-    std::deque<Slot*> m_queue;
-    std::vector<const Slot*> m_active;
-    std::size_t m_nextCommit = 0;
-    bool m_closing = false;
-    std::exception_ptr m_error;
-    std::vector<std::thread> m_threads; // last: they start after the members they use
-};
 
 std::string summaryLine(const vis::ExportWriter& writer, double simulated, double seconds) {
     char line[256];
@@ -366,10 +208,15 @@ vis::ExportOptions exportOptions(const RunOptions& o, const core::Scenario& scen
     return options;
 }
 
+/// The writer threads of a run (ParallelExport's default: two on the 2 cores SeaState targets,
+/// while a third frame is evaluated).
+constexpr int kWriterThreads = vis::ParallelExport::kDefaultWriterThreads;
+
 /// Opens the output folder; its refusals are bad input (exit 2, nothing changed).
-std::unique_ptr<vis::ExportWriter> openExport(const vis::ExportOptions& options) {
+std::unique_ptr<vis::ParallelExport> openExport(const vis::ExportOptions& options,
+                                                unsigned arrays) {
     try {
-        return std::make_unique<vis::ExportWriter>(options);
+        return std::make_unique<vis::ParallelExport>(options, arrays, kWriterThreads);
     } catch (const vis::DirectoryNotEmpty& error) {
         throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
     } catch (const vis::NotAFolder& error) {
@@ -377,49 +224,6 @@ std::unique_ptr<vis::ExportWriter> openExport(const vis::ExportOptions& options)
     } catch (const vis::ForeignFile& error) {
         throw UsageError(error.what());
     }
-}
-
-/// Two writer threads compress two frames at once on the 2 cores SeaState targets; a third slot is
-/// evaluated meanwhile. Commits stay in frame order.
-constexpr int kWriterThreads = 2;
-
-/// Evaluates and writes the frames until done, stopped or failed; returns the failure message
-/// (empty if none). Every error here is a failure of the work (exit 1): the input was checked.
-std::string writeFrames(SeaRun& sea, vis::ExportWriter& writer, const vis::ExportOptions& options,
-                        unsigned arrays, long long frames, ProgressBar& progress,
-                        const std::function<double()>& elapsed) {
-    std::array<std::unique_ptr<Slot>, kWriterThreads + 1> slots;
-    for (auto& slot : slots) {
-        slot = std::make_unique<Slot>(arrays);
-    }
-    std::string failure;
-    try {
-        FrameWriter frameWriter(writer, options, kWriterThreads);
-        try {
-            for (long long i = 0; i < frames && !stopRequested(); ++i) {
-                Slot& slot = *slots[static_cast<std::size_t>(i) % slots.size()];
-                if (!frameWriter.waitFor(&slot)) {
-                    break;
-                }
-                sea.frame(i, slot.surface, slot.data);
-                slot.index = static_cast<std::size_t>(i);
-                frameWriter.push(&slot);
-                progress.show(static_cast<long long>(writer.frameCount()), elapsed());
-            }
-            if (stopRequested()) {
-                frameWriter.dropQueued();
-            }
-            frameWriter.finish();
-        } catch (...) {
-            frameWriter.dropQueued(); // the destructor joins the workers
-            throw;
-        }
-    } catch (const std::bad_alloc&) {
-        failure = "out of memory";
-    } catch (const std::exception& error) {
-        failure = error.what();
-    }
-    return failure;
 }
 
 void run(const RunOptions& o) {
@@ -439,35 +243,28 @@ void run(const RunOptions& o) {
     checkAddressSpace(estimate.bytes - core::kBaseBytes, kWriterThreads + 1);
 
     const StopSignals signals;
-    const std::unique_ptr<vis::ExportWriter> writer = openExport(options);
-    const auto start = std::chrono::steady_clock::now();
-    const std::function<double()> elapsed = [&] {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    };
+    const std::unique_ptr<vis::ParallelExport> exporter = openExport(options, arrays);
     ProgressBar progress(frames, ::isatty(STDERR_FILENO) == 1);
-    std::string failure = writeFrames(sea, *writer, options, arrays, frames, progress, elapsed);
-    try {
-        writer->finish(); // lists the frames still being synced
-    } catch (const std::exception& error) {
-        if (failure.empty()) {
-            failure = error.what();
-        }
-    }
-    progress.show(static_cast<long long>(writer->frameCount()), elapsed());
+    const vis::ExportResult result = exporter->run(
+        frames, SeaRunSource(sea), stopRequested, [&](const vis::ExportProgress& now) {
+            progress.show(static_cast<long long>(now.framesWritten), now.seconds);
+        });
     progress.end();
-    const double simulated = writer->frameCount() > 0
-                                 ? sea.frameTime(static_cast<long long>(writer->frameCount()) - 1)
+    const vis::ExportWriter& writer = exporter->writer();
+    const std::string& failure = result.failure;
+    const double simulated = writer.frameCount() > 0
+                                 ? sea.frameTime(static_cast<long long>(writer.frameCount()) - 1)
                                  : 0.0;
-    writeStdout(summaryLine(*writer, simulated, elapsed()) + "\n");
+    writeStdout(summaryLine(writer, simulated, result.seconds) + "\n");
     if (!failure.empty()) {
         std::cerr << "seastate: error: " << failure << " (" << core::quotePath(o.out)
-                  << " holds the " << writer->frameCount() << " complete frames written before)\n";
+                  << " holds the " << writer.frameCount() << " complete frames written before)\n";
         throw ExitStatus(kExitFailure);
     }
     if (stopRequested()) {
         const int signal = g_stopSignal;
         std::cerr << "seastate: stopped by " << signalName(signal) << " after "
-                  << writer->frameCount() << " complete frames\n";
+                  << writer.frameCount() << " complete frames\n";
         throw ExitStatus(128 + signal);
     }
 }
