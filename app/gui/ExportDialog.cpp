@@ -1,6 +1,7 @@
 // The export dialog's fields and their checks.
 #include "ExportDialog.h"
 
+#include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
 #include <QCheckBox>
@@ -111,10 +112,11 @@ QString ExportDialog::validationError() const {
     if (!(r.fps > 0.0)) {
         return tr("The frame rate must be more than 0 frames/s.");
     }
-    if (exportFrameCount(r.duration, r.fps) > kMaxFrames) {
+    const double frames = vis::exportFrameCount(r.duration, r.fps);
+    if (frames > kMaxFrames) {
         return tr("%1 frames is more than the %2 an export may write; shorten the duration or "
                   "lower the frame rate.")
-            .arg(exportFrameCount(r.duration, r.fps))
+            .arg(frames, 0, 'f', 0)
             .arg(kMaxFrames);
     }
     if (r.directory.isEmpty()) {

@@ -1,22 +1,22 @@
-// The GUI's export: the frame loop of `seastate run` (SeaRun) feeding the writer of the vis layer,
-// on the job's thread.
+// The GUI's export: the frames of `seastate run` (SeaRun) written by the vis layer's exporter, on
+// the job's thread.
 #include "ExportJob.h"
 
 #include "run/SeaRun.h"
+#include "run/SeaRunSource.h"
 
-#include <seastate/vis/ExportWriter.h>
-#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/vis/ParallelExport.h>
 
-#include <cmath>
 #include <exception>
 #include <utility>
 
 namespace seastate::app {
+namespace {
 
-int exportFrameCount(double duration, double fps) {
-    // As `seastate run`: frames at t = 0, 1/fps, ... up to and including the duration.
-    return static_cast<int>(std::floor(duration * fps * (1.0 + 1e-12))) + 1;
-}
+/// One writer thread: the export overlaps evaluation with writing and leaves a core to the view.
+constexpr int kWriterThreads = 1;
+
+} // namespace
 
 ExportJob::ExportJob(ExportRequest request) : m_request(std::move(request)) {}
 
@@ -26,25 +26,35 @@ void ExportJob::run() {
         options.directory = m_request.directory.toStdString();
         options.compression = m_request.compression;
         options.force = m_request.force;
-        // The frame loop of `seastate run`, so a GUI export equals the command line's.
-        SeaRun run(m_request.scenario, m_request.fps);
-        vis::ExportWriter writer(options);
-        vis::SurfacePolyData surface(m_request.arrays);
-        FrameData data;
-        const int total = exportFrameCount(m_request.duration, m_request.fps);
-        for (int frame = 0; frame < total && !m_cancelled.load(); ++frame) {
-            run.frame(frame, surface, data);
-            writer.writeFrame(data.info, surface, data.components, data.spectrum);
-            emit progress(frame + 1, total);
+        // The frames of `seastate run`, so a GUI export equals the command line's.
+        SeaRun sea(m_request.scenario, m_request.fps);
+        vis::ParallelExport exporter(options, m_request.arrays, kWriterThreads);
+        const auto total =
+            static_cast<int>(vis::exportFrameCount(m_request.duration, m_request.fps));
+        int shown = 0;
+        const vis::ExportResult result = exporter.run(
+            total, SeaRunSource(sea), [this] { return m_cancelled.load(); },
+            [&](const vis::ExportProgress& now) {
+                if (static_cast<int>(now.framesWritten) > shown) {
+                    shown = static_cast<int>(now.framesWritten);
+                    emit progress(shown, total);
+                }
+            });
+        if (!result.failure.empty()) {
+            emit finished(false, tr("%1 (%2 holds the %3 complete frames written before)")
+                                     .arg(QString::fromStdString(result.failure))
+                                     .arg(m_request.directory)
+                                     .arg(result.frames));
+        } else if (result.stopped) {
+            emit finished(true, tr("Export cancelled after %1 frames; the series in %2 is valid.")
+                                    .arg(result.frames)
+                                    .arg(m_request.directory));
+        } else {
+            emit finished(true, tr("Exported %1 frames to %2 (%3 frames/s).")
+                                    .arg(result.frames)
+                                    .arg(m_request.directory)
+                                    .arg(result.framesPerSecond(), 0, 'f', 1));
         }
-        writer.finish();
-        emit finished(true, m_cancelled.load()
-                                ? tr("Export cancelled after %1 frames; the series in %2 is valid.")
-                                      .arg(writer.frameCount())
-                                      .arg(m_request.directory)
-                                : tr("Exported %1 frames to %2.")
-                                      .arg(writer.frameCount())
-                                      .arg(m_request.directory));
     } catch (const std::exception& error) {
         emit finished(false, QString::fromStdString(error.what()));
     }

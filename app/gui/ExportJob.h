@@ -16,33 +16,33 @@ namespace seastate::app {
 struct ExportRequest {
     core::Scenario scenario;
     QString directory;
-    double duration = 10.0; ///< (s), > 0
+    double duration = 10.0; ///< (s), > 0; frames as vis::exportFrameCount counts them
     double fps = 10.0;      ///< (1/s), > 0
     unsigned arrays = 0;    ///< vis::SurfaceArray flags
     vis::Compression compression = vis::Compression::Zlib;
     bool force = false; ///< accept a folder that already holds files
 };
 
-/// Frames an export of `duration` (s) at `fps` (1/s) writes: floor(duration fps) + 1 (t = 0
-/// included).
-int exportFrameCount(double duration, double fps);
-
-/// Runs one export. Move it to a QThread and start run(); cancel() may be called from any thread.
+/// Runs one export through vis::ParallelExport, as `seastate run` does, with one writer thread
+/// (the view keeps the other core). Move it to a QThread and start run(); cancel() may be called
+/// from any thread.
 class ExportJob : public QObject {
     Q_OBJECT
 public:
     explicit ExportJob(ExportRequest request);
-    /// Asks the job to stop after the frame it is writing; the series stays valid.
+    /// Asks the job to stop after the frames being written; the series stays valid.
     void cancel() { m_cancelled.store(true); }
     bool cancelled() const { return m_cancelled.load(); }
 
 public slots:
-    /// Simulates and writes every frame; emits progress after each and finished at the end.
+    /// Simulates and writes every frame; emits progress when the count of listed frames grows
+    /// and finished at the end.
     void run();
 
 signals:
     void progress(int framesWritten, int framesTotal);
-    /// ok is false after an error (message says what); a cancelled export finishes ok.
+    /// ok is false after an error (message says what, and how many frames were kept); a
+    /// cancelled export finishes ok.
     void finished(bool ok, const QString& message);
 
 private:

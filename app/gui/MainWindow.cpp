@@ -8,6 +8,7 @@
 #include "scenario/ScenarioJson.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/RenderUtils.h>
 #include <seastate/vis/SurfaceArrays.h>
 #include <seastate/vis/SurfacePolyData.h>
@@ -123,7 +124,7 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
 
 MainWindow::~MainWindow() {
     if (m_exportJob != nullptr) {
-        // Stops after the frame being written (the series stays valid), then frees the job.
+        // Stops after the frames being written (the series stays valid), then frees the job.
         m_exportJob->cancel();
         m_exportThread->quit();
         m_exportThread->wait();
@@ -698,7 +699,7 @@ ExportJob* MainWindow::startExport(const ExportRequest& request) {
     m_exportThread = new QThread(this);
     m_exportJob = new ExportJob(request);
     m_exportJob->moveToThread(m_exportThread);
-    const int total = exportFrameCount(request.duration, request.fps);
+    const auto total = static_cast<int>(vis::exportFrameCount(request.duration, request.fps));
     m_progress = new QProgressDialog(tr("Exporting to %1").arg(request.directory), tr("Cancel"), 0,
                                      total, this);
     m_progress->setWindowTitle(tr("Export"));
@@ -782,7 +783,7 @@ void MainWindow::saveSettings() {
 void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
     if (m_exportJob != nullptr) {
-        m_exportJob->cancel(); // the destructor waits for the frame being written
+        m_exportJob->cancel(); // the destructor waits for the frames being written
     }
     event->accept();
 }

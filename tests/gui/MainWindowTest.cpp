@@ -7,6 +7,7 @@
 #include "ExportDialog.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
 #include <QApplication>
@@ -254,7 +255,7 @@ private slots:
             QTest::qWait(20);
         }
         QVERIFY2(finished.front().at(0).toBool(), qPrintable(finished.front().at(1).toString()));
-        checkSeries(request.directory, app::exportFrameCount(1.0, 4.0));
+        checkSeries(request.directory, static_cast<int>(vis::exportFrameCount(1.0, 4.0)));
     }
 
     void exportCancelLeavesValidSeries() {
@@ -279,7 +280,7 @@ private slots:
         QVERIFY(finished.front().at(0).toBool());
         const auto entries = readPvd(QDir(request.directory).filePath("surface.pvd"));
         QVERIFY(entries.size() >= 3);
-        QVERIFY(entries.size() < app::exportFrameCount(1000.0, 10.0));
+        QVERIFY(entries.size() < vis::exportFrameCount(1000.0, 10.0));
         checkSeries(request.directory, -1);
     }
 
