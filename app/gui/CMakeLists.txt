@@ -6,10 +6,17 @@ find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 Interacti
 add_library(seastate_gui STATIC
   ControlsDock.cpp
   ExportDialog.cpp
+  CameraMath.cpp
   ExportJob.cpp
+  ExportRunner.cpp
+  FrameBenchmark.cpp
+  FramePresenter.cpp
+  GuiDialogs.cpp
+  GuiSettings.cpp
   InfoPanel.cpp
   MainWindow.cpp
   SimulationController.cpp
+  ViewActions.cpp
 )
 set_target_properties(seastate_gui PROPERTIES AUTOMOC ON)
 target_include_directories(seastate_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"

@@ -5,6 +5,7 @@
 
 #include <seastate/core/SeaStateTable.h>
 
+#include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDial>
@@ -142,6 +143,7 @@ QWidget* ControlsDock::buildPlayback() {
     auto* group = new QGroupBox(tr("Playback"));
     auto* form = new QFormLayout(group);
     m_play = new QPushButton(tr("Pause"));
+    m_play->setObjectName("playButton");
     m_play->setCheckable(true);
     m_play->setChecked(true);
     m_reset = new QPushButton(tr("Reset"));
@@ -337,6 +339,13 @@ void ControlsDock::showPaused(bool paused) {
     const QSignalBlocker blocker(m_play);
     m_play->setChecked(!paused);
     m_play->setText(paused ? tr("Play") : tr("Pause"));
+}
+
+void ControlsDock::usePauseAction(QAction* pause) {
+    // One state: the button shows the action, and a click toggles the action.
+    connect(pause, &QAction::toggled, this, &ControlsDock::showPaused);
+    connect(m_play, &QPushButton::clicked, pause, &QAction::toggle);
+    showPaused(pause->isChecked());
 }
 
 void ControlsDock::showChoppiness(double lambda) {

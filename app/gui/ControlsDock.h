@@ -9,6 +9,7 @@
 
 #include <cstdint>
 
+class QAction;
 class QCheckBox;
 class QComboBox;
 class QDial;
@@ -32,6 +33,8 @@ public:
     void showSeaSettings(const core::Scenario& scenario);
     void showColoring(const vis::ColoringOptions& options);
     void showPaused(bool paused);
+    /// Makes the play/pause button show `pause` (checked = paused) and toggle it when clicked.
+    void usePauseAction(QAction* pause);
     void showChoppiness(double lambda);
     void showTimeScale(double scale);
 

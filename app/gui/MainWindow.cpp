@@ -1,88 +1,53 @@
 // The main window's wiring: menus, docks, keyboard, frame loop, files, export and settings.
 #include "MainWindow.h"
 
+#include "CameraMath.h"
 #include "ControlsDock.h"
 #include "ExportDialog.h"
+#include "ExportRunner.h"
+#include "FramePresenter.h"
+#include "GuiDialogs.h"
+#include "GuiSettings.h"
 #include "InfoPanel.h"
+#include "SeaInteractorStyle.h"
+#include "ViewActions.h"
 #include "measured/MeasuredFiles.h"
 #include "scenario/ScenarioJson.h"
 
 #include <seastate/core/Angles.h>
-#include <seastate/vis/ParallelExport.h>
-#include <seastate/vis/RenderUtils.h>
 #include <seastate/vis/SurfaceArrays.h>
 #include <seastate/vis/SurfacePolyData.h>
 
-#include <QActionGroup>
-#include <QApplication>
+#include <QAction>
 #include <QCloseEvent>
 #include <QDir>
-#include <QFile>
-#include <QFileDialog>
 #include <QFileInfo>
-#include <QInputDialog>
 #include <QKeyEvent>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QProgressDialog>
-#include <QSettings>
 #include <QStatusBar>
-#include <QTextStream>
-#include <QThread>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
-#include <vtkDataArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
-#include <vtkImageData.h>
-#include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
-#include <chrono>
-#include <cmath>
+#include <algorithm>
 #include <exception>
+#include <functional>
+#include <optional>
 
 namespace seastate::app {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double msSince(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
-
 constexpr double kWindSpeedStep = 1.0;    // m/s per +/- press
 constexpr double kWindTurnStepDeg = 15.0; // deg per [ ] press
 
-// The trackball camera without VTK's one-letter keys (w, s, e, q, r, f, p, 3, ...): the window
-// owns the keyboard, and 'e'/'q' would otherwise end the interactor.
-class SeaInteractorStyle : public vtkInteractorStyleTrackballCamera {
-public:
-    static SeaInteractorStyle* New();
-    vtkTypeMacro(SeaInteractorStyle, vtkInteractorStyleTrackballCamera)
-    void OnChar() override {}
-    void OnKeyPress() override {}
-};
-vtkStandardNewMacro(SeaInteractorStyle)
-
-const char* kKeyboardHelp = R"(<table cellpadding="3">
-<tr><td><b>W</b> / <b>Up</b></td><td>move the viewpoint forward (the grid follows, snapped)</td></tr>
-<tr><td><b>S</b> / <b>Down</b></td><td>move the viewpoint back</td></tr>
-<tr><td><b>A</b> / <b>Left</b>, <b>D</b> / <b>Right</b></td><td>move the viewpoint left / right</td></tr>
-<tr><td><b>+</b> / <b>-</b></td><td>wind speed up / down by 1 m/s</td></tr>
-<tr><td><b>[</b> / <b>]</b></td><td>turn the wind by -15 / +15 degrees</td></tr>
-<tr><td><b>Space</b></td><td>pause / play</td></tr>
-<tr><td><b>R</b></td><td>reset the sea to t = 0 and the camera</td></tr>
-<tr><td><b>F</b></td><td>show / hide the chart overlays</td></tr>
-<tr><td>mouse</td><td>left drag orbits, right drag or wheel zooms, middle drag pans</td></tr>
-</table>)";
-
 } // namespace
+
+vtkStandardNewMacro(SeaInteractorStyle)
 
 MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     : QMainWindow(parent), m_controller(std::make_unique<SimulationController>(scenario)),
@@ -104,9 +69,13 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_controls);
     m_info = new InfoPanel(this);
     addDockWidget(Qt::LeftDockWidgetArea, m_info);
+    m_actions = new ViewActions(this);
+    m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_view, this);
+    m_export = new ExportRunner(this);
 
     buildMenus();
     buildStatusBar();
+    wireActions();
     wireControls();
     attachSurface();
     resetView();
@@ -115,21 +84,11 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     m_controls->showChoppiness(m_controller->choppiness());
     m_controls->showTimeScale(m_controller->timeScale());
     showState();
-
-    connect(&m_timer, &QTimer::timeout, this, &MainWindow::frame);
-    m_timer.start(15); // ~60 Hz at most; rendering limits it below that here
-    m_clock.start();
-    m_statusClock.start();
+    m_presenter->start();
 }
 
 MainWindow::~MainWindow() {
-    if (m_exportJob != nullptr) {
-        // Stops after the frames being written (the series stays valid), then frees the job.
-        m_exportJob->cancel();
-        m_exportThread->quit();
-        m_exportThread->wait();
-        delete m_exportJob;
-    }
+    delete m_export; // waits for the frames being written, while the rest still exists
 }
 
 void MainWindow::buildMenus() {
@@ -152,58 +111,15 @@ void MainWindow::buildMenus() {
     file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
-    m_spectrumAction = view->addAction(tr("&Spectrum overlay"));
-    m_spectrumAction->setCheckable(true);
-    m_spectrumAction->setChecked(true);
-    connect(m_spectrumAction, &QAction::toggled, this, &MainWindow::setSpectrumOverlay);
-    m_amplitudeAction = view->addAction(tr("&Component amplitude overlay"));
-    m_amplitudeAction->setCheckable(true);
-    m_amplitudeAction->setChecked(true);
-    connect(m_amplitudeAction, &QAction::toggled, this, &MainWindow::setAmplitudeOverlay);
-    m_scalarBarAction = view->addAction(tr("Scalar &bar"));
-    m_scalarBarAction->setCheckable(true);
-    m_scalarBarAction->setChecked(true);
-    connect(m_scalarBarAction, &QAction::toggled, this, [this](bool visible) {
-        vis::ColoringOptions options = m_scene->coloring();
-        options.showScalarBar = visible;
-        applyColoring(options);
-    });
-    view->addSeparator();
-    QMenu* fields = view->addMenu(tr("Colour &field"));
-    for (const vis::ColorField field : vis::allColorFields()) {
-        fields->addAction(QString::fromStdString(vis::fieldTitle(field)), this, [this, field] {
-            vis::ColoringOptions options = m_scene->coloring();
-            options.field = field;
-            options.colormap = vis::defaultColormap(field);
-            options.automaticRange = true;
-            applyColoring(options);
-        });
-    }
-    QMenu* maps = view->addMenu(tr("Colour&map"));
-    for (const vis::Colormap colormap : vis::allColormaps()) {
-        maps->addAction(QString::fromStdString(vis::toString(colormap)), this, [this, colormap] {
-            vis::ColoringOptions options = m_scene->coloring();
-            options.colormap = colormap;
-            applyColoring(options);
-        });
-    }
-    view->addAction(tr("&Reset camera"), this, &MainWindow::resetView);
+    m_actions->fillViewMenu(view);
     view->addSeparator();
     view->addAction(m_controls->toggleViewAction());
     view->addAction(m_info->toggleViewAction());
-
-    QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
-    m_pauseAction = simulation->addAction(tr("&Pause"));
-    m_pauseAction->setCheckable(true);
-    connect(m_pauseAction, &QAction::toggled, this, [this](bool paused) {
-        m_controller->setPaused(paused);
-        showState();
-    });
-    simulation->addAction(tr("&Reset"), this, [this] { handleKey(Qt::Key_R); });
+    m_actions->fillSimulationMenu(menuBar()->addMenu(tr("&Simulation")));
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(tr("&Keyboard..."), this, &MainWindow::showKeyboardHelp,
-                    QKeySequence::HelpContents);
+    help->addAction(
+        tr("&Keyboard..."), this, [this] { showKeyboardHelp(this); }, QKeySequence::HelpContents);
     help->addAction(tr("&About SeaState"), this, [this] {
         QMessageBox::about(this, tr("About SeaState"),
                            tr("<b>SeaState</b> %1<br>Wind-driven ocean waves as a sum of "
@@ -221,6 +137,32 @@ void MainWindow::buildStatusBar() {
     statusBar()->addPermanentWidget(m_costLabel);
 }
 
+void MainWindow::wireActions() {
+    connect(m_actions->pause(), &QAction::toggled, this, [this](bool paused) {
+        m_controller->setPaused(paused);
+        showState();
+    });
+    connect(m_actions->reset(), &QAction::triggered, this, &MainWindow::reset);
+    connect(m_actions->overlays(), &QAction::toggled, this, [this](bool show) {
+        setSpectrumOverlay(show);
+        setAmplitudeOverlay(show);
+    });
+    connect(m_actions->spectrumOverlay(), &QAction::toggled, this, &MainWindow::setSpectrumOverlay);
+    connect(m_actions->amplitudeOverlay(), &QAction::toggled, this,
+            &MainWindow::setAmplitudeOverlay);
+    connect(m_actions, &ViewActions::coloringChosen, this, &MainWindow::applyColoring);
+    connect(m_actions->resetCamera(), &QAction::triggered, this, &MainWindow::resetView);
+    connect(m_presenter, &FramePresenter::statsChanged, this, &MainWindow::showState);
+    connect(m_export, &ExportRunner::finished, this, [this](bool ok, const QString& message) {
+        if (ok) {
+            statusBar()->showMessage(message, 10000);
+        } else {
+            showError(tr("Export"), message);
+        }
+    });
+    m_controls->usePauseAction(m_actions->pause());
+}
+
 void MainWindow::wireControls() {
     connect(m_controls, &ControlsDock::windSpeedEdited, this,
             [this](double speed) { changeWind(speed, m_controller->windDirection()); });
@@ -229,10 +171,7 @@ void MainWindow::wireControls() {
     });
     connect(m_controls, &ControlsDock::seaSettingsApplied, this, [this] {
         const core::Scenario edited = m_controls->seaSettings(m_controller->scenario());
-        try {
-            m_controller->load(edited);
-        } catch (const std::exception& error) {
-            showError(tr("Sea settings"), QString::fromStdString(error.what()));
+        if (!guarded(tr("Sea settings"), [&] { m_controller->load(edited); })) {
             m_controls->showSeaSettings(m_controller->scenario());
             return;
         }
@@ -240,25 +179,15 @@ void MainWindow::wireControls() {
         showState();
     });
     connect(m_controls, &ControlsDock::choppinessEdited, this, [this](double lambda) {
-        try {
-            m_controller->setChoppiness(lambda);
-        } catch (const std::exception& error) {
-            showError(tr("Choppiness"), QString::fromStdString(error.what()));
-        }
+        guarded(tr("Choppiness"), [&] { m_controller->setChoppiness(lambda); });
     });
-    connect(m_controls, &ControlsDock::playToggled, this,
-            [this](bool playing) { m_pauseAction->setChecked(!playing); });
     connect(m_controls, &ControlsDock::timeScaleEdited, this, [this](double scale) {
-        try {
-            m_controller->setTimeScale(scale);
-        } catch (const std::exception& error) {
-            showError(tr("Time scale"), QString::fromStdString(error.what()));
-        }
+        guarded(tr("Time scale"), [&] { m_controller->setTimeScale(scale); });
     });
-    connect(m_controls, &ControlsDock::resetClicked, this, [this] { handleKey(Qt::Key_R); });
+    connect(m_controls, &ControlsDock::resetClicked, m_actions->reset(), &QAction::trigger);
     connect(m_controls, &ControlsDock::coloringEdited, this, [this] {
         vis::ColoringOptions options = m_controls->coloring();
-        options.showScalarBar = m_scalarBarAction->isChecked();
+        options.showScalarBar = m_actions->scalarBar()->isChecked();
         if (!options.automaticRange && !(options.rangeMin < options.rangeMax)) {
             return; // wait until the user has finished typing a valid range
         }
@@ -272,12 +201,16 @@ void MainWindow::attachSurface() {
 }
 
 void MainWindow::resetView() {
-    const core::ViewGrid& grid = m_controller->grid();
-    // About half the finest level's width: close enough to see the short waves.
-    const double distance =
-        0.5 * (grid.maxX() - grid.minX()) / std::pow(2.0, grid.params().levels - 1);
-    m_scene->resetCamera(m_controller->viewX(), m_controller->viewZ(), std::max(distance, 10.0),
-                         m_controller->windDirection());
+    m_scene->resetCamera(m_controller->viewX(), m_controller->viewZ(),
+                         resetDistance(m_controller->grid()), m_controller->windDirection());
+}
+
+void MainWindow::reset() {
+    m_controller->reset();
+    attachSurface();
+    resetView();
+    refreshOverlays();
+    showState();
 }
 
 void MainWindow::applyColoring(const vis::ColoringOptions& options) {
@@ -297,22 +230,23 @@ void MainWindow::applyColoring(const vis::ColoringOptions& options) {
         return;
     }
     m_controls->showColoring(options);
-    const QSignalBlocker blocker(m_scalarBarAction);
-    m_scalarBarAction->setChecked(options.showScalarBar);
+    m_actions->showColoring(options);
 }
 
 void MainWindow::setSpectrumOverlay(bool visible) {
     m_scene->overlays().setSpectrumVisible(visible);
-    const QSignalBlocker blocker(m_spectrumAction);
-    m_spectrumAction->setChecked(visible);
+    m_actions->showOverlays(visible, m_scene->overlays().amplitudesVisible());
     refreshOverlays();
 }
 
 void MainWindow::setAmplitudeOverlay(bool visible) {
     m_scene->overlays().setAmplitudesVisible(visible);
-    const QSignalBlocker blocker(m_amplitudeAction);
-    m_amplitudeAction->setChecked(visible);
+    m_actions->showOverlays(m_scene->overlays().spectrumVisible(), visible);
     refreshOverlays();
+}
+
+void MainWindow::refreshOverlays() {
+    m_presenter->refreshOverlays();
 }
 
 void MainWindow::changeWind(double speed, double direction) {
@@ -322,30 +256,17 @@ void MainWindow::changeWind(double speed, double direction) {
 }
 
 double MainWindow::viewpointStep() const {
-    return 8.0 * m_controller->grid().spacing();
+    return app::viewpointStep(m_controller->grid());
 }
 
 void MainWindow::moveViewpoint(double forward, double right) {
-    // Forward is the camera's view direction projected on the sea plane.
     double position[3];
     double focal[3];
     vtkCamera* camera = m_scene->renderer()->GetActiveCamera();
     camera->GetPosition(position);
     camera->GetFocalPoint(focal);
-    double fx = focal[0] - position[0];
-    double fz = focal[2] - position[2];
-    const double length = std::hypot(fx, fz);
-    if (length < 1e-9) {
-        fx = 1.0;
-        fz = 0.0;
-    } else {
-        fx /= length;
-        fz /= length;
-    }
-    // right = forward x up = (-fz, fx) on the xz plane (y up).
-    const double step = viewpointStep();
-    m_controller->moveViewpoint(step * (forward * fx - right * fz),
-                                step * (forward * fz + right * fx));
+    const PlaneStep step = viewpointMove(position, focal, forward, right, viewpointStep());
+    m_controller->moveViewpoint(step.dx, step.dz);
     m_scene->followViewpoint(m_controller->viewX(), m_controller->viewZ());
 }
 
@@ -377,30 +298,23 @@ bool MainWindow::handleKey(int key) {
                    m_controller->windDirection());
         return true;
     case Qt::Key_BracketLeft:
-        changeWind(m_controller->windSpeed(),
-                   m_controller->windDirection() - core::degToRad(kWindTurnStepDeg));
-        return true;
     case Qt::Key_BracketRight:
         changeWind(m_controller->windSpeed(),
-                   m_controller->windDirection() + core::degToRad(kWindTurnStepDeg));
+                   m_controller->windDirection() + core::degToRad(key == Qt::Key_BracketLeft
+                                                                      ? -kWindTurnStepDeg
+                                                                      : kWindTurnStepDeg));
         return true;
+    // Space, R and F are the shortcuts of shared actions; a key that reaches here (the window
+    // not active, say) triggers the same action.
     case Qt::Key_Space:
-        m_pauseAction->toggle();
+        m_actions->pause()->toggle();
         return true;
     case Qt::Key_R:
-        m_controller->reset();
-        attachSurface();
-        resetView();
-        refreshOverlays();
-        showState();
+        m_actions->reset()->trigger();
         return true;
-    case Qt::Key_F: {
-        const bool show =
-            !(m_scene->overlays().spectrumVisible() || m_scene->overlays().amplitudesVisible());
-        setSpectrumOverlay(show);
-        setAmplitudeOverlay(show);
+    case Qt::Key_F:
+        m_actions->overlays()->toggle();
         return true;
-    }
     default:
         return false;
     }
@@ -428,118 +342,37 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     return QMainWindow::eventFilter(watched, event);
 }
 
-void MainWindow::refreshOverlays() {
-    vis::ChartOverlays& overlays = m_scene->overlays();
-    if (overlays.spectrumVisible()) {
-        overlays.setSpectrum(m_controller->spectrumChart());
-    }
-    if (overlays.amplitudesVisible()) {
-        overlays.setAmplitudes(m_controller->amplitudeChart());
-        overlays.setHistory(m_controller->history());
-    }
-}
-
 void MainWindow::frame() {
-    const double wallDt = static_cast<double>(m_clock.nsecsElapsed()) * 1e-9;
-    m_clock.restart();
-    m_controller->advance(wallDt);
-    m_controller->updateSurface();
-    const auto update = Clock::now();
-    m_scene->updateColoring();
-    const int width = m_view->width() * m_view->devicePixelRatio();
-    const int height = m_view->height() * m_view->devicePixelRatio();
-    if (width != m_overlayWidth || height != m_overlayHeight) {
-        m_scene->overlays().layout(width, height);
-        m_overlayWidth = width;
-        m_overlayHeight = height;
-    }
-    if (!m_chartClock.isValid() ||
-        static_cast<double>(m_chartClock.elapsed()) >= 1000.0 / kChartHz) {
-        refreshOverlays();
-        m_chartClock.restart();
-    }
-    m_scene->followViewpoint(m_controller->viewX(), m_controller->viewZ());
-    m_simulationMs = m_controller->timings().simulation;
-    m_vtkMs = m_controller->timings().vtkUpdate + msSince(update);
-    const auto render = Clock::now();
-    m_renderWindow->Render();
-    m_renderMs = msSince(render);
-    ++m_framesSinceStatus;
-    if (m_statusClock.elapsed() >= 500) {
-        m_fps = 1000.0 * m_framesSinceStatus / static_cast<double>(m_statusClock.elapsed());
-        m_framesSinceStatus = 0;
-        m_statusClock.restart();
-        showState();
-    }
+    m_presenter->frame();
 }
 
 BenchmarkResult MainWindow::benchmark(int frames, bool simulate) {
-    m_timer.stop();
-    BenchmarkResult result;
-    const vis::ChartOverlays& overlays = m_scene->overlays();
-    const int drawsBefore = overlays.chartRenders();
-    const double drawSecondsBefore = overlays.chartRenderSeconds();
-    const auto begin = Clock::now();
-    for (int i = 0; i < frames; ++i) {
-        if (simulate) {
-            // Fixed 1/30 s steps so the work does not depend on the frame rate reached.
-            m_controller->advance(1.0 / 30.0);
-            m_controller->updateSurface();
-            const auto update = Clock::now();
-            m_scene->updateColoring();
-            if (!m_chartClock.isValid() ||
-                static_cast<double>(m_chartClock.elapsed()) >= 1000.0 / kChartHz) {
-                refreshOverlays(); // as often as frame() does
-                m_chartClock.restart();
-            }
-            result.simulationMs += m_controller->timings().simulation;
-            result.vtkUpdateMs += m_controller->timings().vtkUpdate + msSince(update);
-        } else {
-            // Re-upload what a real frame changes: the points and the point arrays.
-            vtkPolyData* surface = m_controller->surface().polyData();
-            surface->GetPoints()->Modified();
-            for (int a = 0; a < surface->GetPointData()->GetNumberOfArrays(); ++a) {
-                surface->GetPointData()->GetArray(a)->Modified();
-            }
-            surface->Modified();
-        }
-        const auto render = Clock::now();
-        m_renderWindow->Render();
-        m_renderWindow->WaitForCompletion();
-        result.renderMs += msSince(render);
-        QApplication::processEvents(); // let the widget show the frame
-    }
-    const double totalMs = msSince(begin);
-    const double n = std::max(frames, 1);
-    result.simulationMs /= n;
-    result.vtkUpdateMs /= n;
-    result.renderMs /= n;
-    result.fps = 1000.0 * n / totalMs;
-    result.chartDraws = overlays.chartRenders() - drawsBefore;
-    if (result.chartDraws > 0) {
-        result.chartDrawMs =
-            1000.0 * (overlays.chartRenderSeconds() - drawSecondsBefore) / result.chartDraws;
-    }
-    m_clock.restart();
-    m_timer.start();
-    return result;
+    return benchmarkFrames(*m_presenter, frames, simulate);
 }
 
 void MainWindow::showState() {
-    const double t = m_controller->time();
+    const FrameStats& stats = m_presenter->stats();
     m_timeLabel->setText(tr("t = %1 s%2")
-                             .arg(t, 0, 'f', 1)
+                             .arg(m_controller->time(), 0, 'f', 1)
                              .arg(m_controller->paused() ? tr(" (paused)") : QString()));
-    m_fpsLabel->setText(tr("%1 fps").arg(m_fps, 0, 'f', 1));
+    m_fpsLabel->setText(tr("%1 fps").arg(stats.fps, 0, 'f', 1));
     m_costLabel->setText(tr("simulation %1 ms  VTK update %2 ms  render %3 ms")
-                             .arg(m_simulationMs, 0, 'f', 2)
-                             .arg(m_vtkMs, 0, 'f', 2)
-                             .arg(m_renderMs, 0, 'f', 1));
+                             .arg(stats.simulationMs, 0, 'f', 2)
+                             .arg(stats.vtkMs, 0, 'f', 2)
+                             .arg(stats.renderMs, 0, 'f', 1));
     m_controls->showWind(m_controller->windSpeed(), core::radToDeg(m_controller->windDirection()));
-    m_controls->showPaused(m_controller->paused());
-    m_info->showInfo(m_controller->info(), m_simulationMs + m_vtkMs, m_renderMs);
-    const QSignalBlocker blocker(m_pauseAction);
-    m_pauseAction->setChecked(m_controller->paused());
+    m_info->showInfo(m_controller->info(), stats.simulationMs + stats.vtkMs, stats.renderMs);
+    m_actions->showPaused(m_controller->paused());
+}
+
+bool MainWindow::guarded(const QString& title, const std::function<void()>& change) {
+    try {
+        change();
+        return true;
+    } catch (const std::exception& error) {
+        showError(title, QString::fromStdString(error.what()));
+        return false;
+    }
 }
 
 void MainWindow::showError(const QString& title, const QString& text) {
@@ -552,21 +385,17 @@ void MainWindow::showError(const QString& title, const QString& text) {
 }
 
 bool MainWindow::loadScenario(const QString& path) {
-    try {
-        m_controller->load(loadScenarioFile(path.toStdString()));
-    } catch (const std::exception& error) {
-        showError(tr("Open scenario"), QString::fromStdString(error.what()));
-        return false;
-    }
-    showLoaded(path);
-    return true;
+    return load(tr("Open scenario"), path, [&] { return loadScenarioFile(path.toStdString()); });
 }
 
 bool MainWindow::loadBuoySpectrum(const QString& path, const QString& record) {
-    try {
-        m_controller->load(measuredScenario(path.toStdString(), record.toStdString()));
-    } catch (const std::exception& error) {
-        showError(tr("Open buoy spectrum"), QString::fromStdString(error.what()));
+    return load(tr("Open buoy spectrum"), path,
+                [&] { return measuredScenario(path.toStdString(), record.toStdString()); });
+}
+
+bool MainWindow::load(const QString& title, const QString& path,
+                      const std::function<core::Scenario()>& read) {
+    if (!guarded(title, [&] { m_controller->load(read()); })) {
         return false;
     }
     showLoaded(path);
@@ -584,16 +413,7 @@ void MainWindow::showLoaded(const QString& path) {
 }
 
 bool MainWindow::saveScenario(const QString& path) {
-    try {
-        const std::string json = scenarioToJson(m_controller->scenario());
-        QFile file(path);
-        if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text) ||
-            file.write(json.data(), static_cast<qint64>(json.size())) !=
-                static_cast<qint64>(json.size())) {
-            throw std::runtime_error("cannot write " + path.toStdString());
-        }
-    } catch (const std::exception& error) {
-        showError(tr("Save scenario"), QString::fromStdString(error.what()));
+    if (!guarded(tr("Save scenario"), [&] { writeScenarioFile(path, m_controller->scenario()); })) {
         return false;
     }
     m_lastFolder = QFileInfo(path).absolutePath();
@@ -601,17 +421,7 @@ bool MainWindow::saveScenario(const QString& path) {
 }
 
 bool MainWindow::saveScreenshot(const QString& path, bool view) {
-    try {
-        if (view) {
-            vis::writePng(vis::captureImage(m_renderWindow), path.toStdString());
-        } else {
-            m_renderWindow->Render();
-            if (!grab().save(path, "PNG")) {
-                throw std::runtime_error("cannot write " + path.toStdString());
-            }
-        }
-    } catch (const std::exception& error) {
-        showError(tr("Screenshot"), QString::fromStdString(error.what()));
+    if (!guarded(tr("Screenshot"), [&] { writeScreenshot(path, view, this, m_renderWindow); })) {
         return false;
     }
     m_lastFolder = QFileInfo(path).absolutePath();
@@ -619,60 +429,38 @@ bool MainWindow::saveScreenshot(const QString& path, bool view) {
 }
 
 void MainWindow::openScenarioDialog() {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Open scenario"), m_lastFolder,
-                                                      tr("Scenarios (*.json);;All files (*)"));
+    const QString path = askOpenPath(this, tr("Open scenario"), m_lastFolder,
+                                     tr("Scenarios (*.json);;All files (*)"));
     if (!path.isEmpty()) {
         loadScenario(path);
     }
 }
 
 void MainWindow::openBuoyDialog() {
-    const QString path = QFileDialog::getOpenFileName(
+    const QString path = askOpenPath(
         this, tr("Open buoy spectrum"), m_lastFolder,
         tr("NDBC spectra (*.data_spec *.txt *.txt.gz *.gz);;CSV tables (*.csv);;All files (*)"));
     if (path.isEmpty()) {
         return;
     }
-    QStringList times;
-    try {
-        for (const std::string& time : MeasuredSource(path.toStdString()).times()) {
-            times << QString::fromStdString(time);
-        }
-    } catch (const std::exception& error) {
-        showError(tr("Open buoy spectrum"), QString::fromStdString(error.what()));
-        return;
+    std::optional<QString> record;
+    if (guarded(tr("Open buoy spectrum"), [&] { record = askBuoyRecord(this, path); }) && record) {
+        loadBuoySpectrum(path, *record);
     }
-    QString record;
-    if (times.size() > 1) {
-        bool chosen = false;
-        record = QInputDialog::getItem(this, tr("Open buoy spectrum"),
-                                       tr("Record (%1 in the file):").arg(times.size()), times, 0,
-                                       false, &chosen);
-        if (!chosen) {
-            return;
-        }
-    }
-    loadBuoySpectrum(path, record);
 }
 
 void MainWindow::saveScenarioDialog() {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save scenario"), m_lastFolder,
-                                                tr("Scenarios (*.json)"));
+    const QString path = askSavePath(this, tr("Save scenario"), m_lastFolder,
+                                     tr("Scenarios (*.json)"), QStringLiteral("json"));
     if (!path.isEmpty()) {
-        if (QFileInfo(path).suffix().isEmpty()) {
-            path += QStringLiteral(".json");
-        }
         saveScenario(path);
     }
 }
 
 void MainWindow::screenshotDialog(bool view) {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save screenshot"), m_lastFolder,
-                                                tr("PNG images (*.png)"));
+    const QString path = askSavePath(this, tr("Save screenshot"), m_lastFolder,
+                                     tr("PNG images (*.png)"), QStringLiteral("png"));
     if (!path.isEmpty()) {
-        if (QFileInfo(path).suffix().isEmpty()) {
-            path += QStringLiteral(".png");
-        }
         saveScreenshot(path, view);
     }
 }
@@ -693,98 +481,37 @@ void MainWindow::exportDialog() {
 }
 
 ExportJob* MainWindow::startExport(const ExportRequest& request) {
-    if (exportRunning()) {
-        return nullptr;
-    }
-    m_exportThread = new QThread(this);
-    m_exportJob = new ExportJob(request);
-    m_exportJob->moveToThread(m_exportThread);
-    const auto total = static_cast<int>(vis::exportFrameCount(request.duration, request.fps));
-    m_progress = new QProgressDialog(tr("Exporting to %1").arg(request.directory), tr("Cancel"), 0,
-                                     total, this);
-    m_progress->setWindowTitle(tr("Export"));
-    m_progress->setWindowModality(Qt::NonModal); // the view stays live
-    m_progress->setMinimumDuration(0);
-    m_progress->setAutoClose(false);
-    m_progress->setAutoReset(false);
-    m_progress->setValue(0);
-    ExportJob* job = m_exportJob;
-    connect(m_progress, &QProgressDialog::canceled, this, [job] { job->cancel(); });
-    connect(m_exportThread, &QThread::started, job, &ExportJob::run);
-    connect(job, &ExportJob::progress, this, [this](int written, int) {
-        if (m_progress) {
-            m_progress->setValue(written);
-        }
-    });
-    connect(job, &ExportJob::finished, this, [this](bool ok, const QString& message) {
-        if (m_progress) {
-            m_progress->close();
-            m_progress->deleteLater();
-        }
-        m_exportThread->quit();
-        m_exportThread->wait();
-        m_exportThread->deleteLater();
-        m_exportJob->deleteLater();
-        m_exportThread = nullptr;
-        m_exportJob = nullptr;
-        if (ok) {
-            statusBar()->showMessage(message, 10000);
-        } else {
-            showError(tr("Export"), message);
-        }
-    });
-    m_exportThread->start();
-    return job;
+    return m_export->start(request);
 }
 
-void MainWindow::showKeyboardHelp() {
-    QMessageBox box(QMessageBox::Information, tr("Keyboard"), QString::fromUtf8(kKeyboardHelp),
-                    QMessageBox::Ok, this);
-    box.setTextFormat(Qt::RichText);
-    box.exec();
+bool MainWindow::exportRunning() const {
+    return m_export->running();
 }
 
 void MainWindow::restoreSettings() {
-    QSettings settings;
-    restoreGeometry(settings.value("window/geometry").toByteArray());
-    restoreState(settings.value("window/state").toByteArray());
-    m_lastFolder = settings.value("files/lastFolder", QDir::homePath()).toString();
-    vis::ColoringOptions options = m_scene->coloring();
-    try {
-        options.field = vis::parseColorField(
-            settings.value("view/field", QString::fromStdString(vis::toString(options.field)))
-                .toString()
-                .toStdString());
-        options.colormap = vis::parseColormap(
-            settings.value("view/colormap", QString::fromStdString(vis::toString(options.colormap)))
-                .toString()
-                .toStdString());
-    } catch (const std::invalid_argument&) {
-        options = vis::ColoringOptions{}; // a damaged settings file falls back to the defaults
-    }
-    applyColoring(options);
-    setSpectrumOverlay(settings.value("view/spectrum", true).toBool());
-    setAmplitudeOverlay(settings.value("view/amplitudes", true).toBool());
+    const GuiSettings settings = loadGuiSettings(m_scene->coloring());
+    restoreGeometry(settings.geometry);
+    restoreState(settings.state);
+    m_lastFolder = settings.lastFolder;
+    applyColoring(settings.coloring);
+    setSpectrumOverlay(settings.spectrumOverlay);
+    setAmplitudeOverlay(settings.amplitudeOverlay);
 }
 
 void MainWindow::saveSettings() {
-    QSettings settings;
-    settings.setValue("window/geometry", saveGeometry());
-    settings.setValue("window/state", saveState());
-    settings.setValue("files/lastFolder", m_lastFolder);
-    settings.setValue("view/field",
-                      QString::fromStdString(vis::toString(m_scene->coloring().field)));
-    settings.setValue("view/colormap",
-                      QString::fromStdString(vis::toString(m_scene->coloring().colormap)));
-    settings.setValue("view/spectrum", m_scene->overlays().spectrumVisible());
-    settings.setValue("view/amplitudes", m_scene->overlays().amplitudesVisible());
+    GuiSettings settings;
+    settings.geometry = saveGeometry();
+    settings.state = saveState();
+    settings.lastFolder = m_lastFolder;
+    settings.coloring = m_scene->coloring();
+    settings.spectrumOverlay = m_scene->overlays().spectrumVisible();
+    settings.amplitudeOverlay = m_scene->overlays().amplitudesVisible();
+    saveGuiSettings(settings);
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     saveSettings();
-    if (m_exportJob != nullptr) {
-        m_exportJob->cancel(); // the destructor waits for the frames being written
-    }
+    m_export->cancel(); // the destructor waits for the frames being written
     event->accept();
 }
 

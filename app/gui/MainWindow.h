@@ -1,41 +1,31 @@
 // The main window: the 3D sea with its chart overlays in the centre, the controls and info docks,
 // menus, keyboard, status bar and settings. It wires the controller, the scene and the widgets;
-// the sea is computed by SimulationController and drawn by vis::SeaScene.
+// the sea is computed by SimulationController, drawn by vis::SeaScene and stepped by
+// FramePresenter; the menus, buttons and keys share the actions of ViewActions.
 #pragma once
 
 #include "ExportJob.h"
+#include "FrameBenchmark.h"
 #include "SimulationController.h"
 
 #include <seastate/vis/SeaScene.h>
 
-#include <QElapsedTimer>
 #include <QMainWindow>
-#include <QPointer>
-#include <QTimer>
 
+#include <functional>
 #include <memory>
 
-class QAction;
 class QLabel;
-class QProgressDialog;
-class QThread;
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
 
 namespace seastate::app {
 
 class ControlsDock;
+class ExportRunner;
+class FramePresenter;
 class InfoPanel;
-
-/// Figures of a --benchmark-frames run (ms per frame, frames per second).
-struct BenchmarkResult {
-    double simulationMs = 0.0; ///< wind model and surface evaluation
-    double vtkUpdateMs = 0.0;  ///< poly data, colouring and chart data
-    double renderMs = 0.0;     ///< rendering the window (to completion)
-    double fps = 0.0;          ///< whole frames per second
-    int chartDraws = 0;        ///< times the charts were drawn into the overlay layer's texture
-    double chartDrawMs = 0.0;  ///< mean time of one such drawing (part of renderMs)
-};
+class ViewActions;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -57,33 +47,31 @@ public:
 
     /// Handles a key of the keyboard table (Help > Keyboard); returns false for other keys.
     bool handleKey(int key);
-    /// One frame: advance, evaluate, update VTK, render.
+    /// One frame: advance, evaluate, update VTK, render (FramePresenter::frame).
     void frame();
-    /// Runs `frames` frames with the overlays as they are (or only re-renders with
-    /// simulate = false) and measures them.
+    /// benchmarkFrames on this window's sea.
     BenchmarkResult benchmark(int frames, bool simulate);
 
     /// Starts exporting on a worker thread with a progress dialog; returns the job (owned by the
     /// window until it finishes) or null when an export is already running.
     ExportJob* startExport(const ExportRequest& request);
-    bool exportRunning() const { return m_exportJob != nullptr; }
+    bool exportRunning() const;
 
     /// Shows or hides the overlays (View menu).
     void setSpectrumOverlay(bool visible);
     void setAmplitudeOverlay(bool visible);
     void applyColoring(const vis::ColoringOptions& options);
-    /// Feeds the visible charts the current data now (frames do it at most kChartHz times a
-    /// second).
+    /// Feeds the visible charts the current data now (frames do it at most
+    /// FramePresenter::kChartHz times a second).
     void refreshOverlays();
-    /// How often frames refresh the charts' data (1/s): each refresh re-lays out the charts, which
-    /// costs about as much rendering time as drawing them.
-    static constexpr double kChartHz = 4.0;
 
     SimulationController& controller() { return *m_controller; }
     vis::SeaScene& scene() { return *m_scene; }
     ControlsDock* controls() const { return m_controls; }
     InfoPanel* infoPanel() const { return m_info; }
     QVTKOpenGLNativeWidget* view() const { return m_view; }
+    FramePresenter& presenter() { return *m_presenter; }
+    ViewActions* actions() const { return m_actions; }
     /// The text of the last error message shown (empty if none).
     const QString& lastError() const { return m_lastError; }
     /// Step of one viewpoint key press (m).
@@ -97,10 +85,17 @@ protected:
 private:
     void buildMenus();
     void buildStatusBar();
+    void wireActions();
     void wireControls();
     void attachSurface();
     void resetView();
+    void reset();
     void showError(const QString& title, const QString& text);
+    /// Runs `change`; shows its exception's message under `title` and returns false if it throws.
+    bool guarded(const QString& title, const std::function<void()>& change);
+    /// Loads the scenario `read` returns (from `path`); on error shows it and changes nothing.
+    bool load(const QString& title, const QString& path,
+              const std::function<core::Scenario()>& read);
     void showState();
     /// After a scenario or buoy file is loaded: controls, surface, camera, overlays and title.
     void showLoaded(const QString& path);
@@ -111,7 +106,6 @@ private:
     void saveScenarioDialog();
     void exportDialog();
     void screenshotDialog(bool view);
-    void showKeyboardHelp();
     void restoreSettings();
     void saveSettings();
 
@@ -121,29 +115,14 @@ private:
     vtkGenericOpenGLRenderWindow* m_renderWindow = nullptr; // owned by m_view
     ControlsDock* m_controls = nullptr;
     InfoPanel* m_info = nullptr;
-    QAction* m_spectrumAction = nullptr;
-    QAction* m_amplitudeAction = nullptr;
-    QAction* m_scalarBarAction = nullptr;
-    QAction* m_pauseAction = nullptr;
+    ViewActions* m_actions = nullptr;
+    FramePresenter* m_presenter = nullptr;
+    ExportRunner* m_export = nullptr;
     QLabel* m_timeLabel = nullptr;
     QLabel* m_fpsLabel = nullptr;
     QLabel* m_costLabel = nullptr;
-    QTimer m_timer;
-    QElapsedTimer m_clock;
-    QElapsedTimer m_statusClock;
-    QElapsedTimer m_chartClock;
-    int m_framesSinceStatus = 0;
-    double m_fps = 0.0;
-    double m_simulationMs = 0.0;
-    double m_vtkMs = 0.0;
-    double m_renderMs = 0.0;
-    int m_overlayWidth = 0;
-    int m_overlayHeight = 0;
     QString m_lastFolder;
     QString m_lastError;
-    ExportJob* m_exportJob = nullptr;
-    QThread* m_exportThread = nullptr;
-    QPointer<QProgressDialog> m_progress;
 };
 
 } // namespace seastate::app

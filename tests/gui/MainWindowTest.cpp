@@ -1,19 +1,24 @@
 // GUI tests (QTest): the window opens; keys change wind and viewpoint; the amplitude overlay shows
 // the model's live amplitudes; a malformed scenario changes nothing; the export writes a valid
-// series and cancelling it leaves one.
+// series and cancelling it leaves one; the menus tick the current colouring, and pause and the
+// overlays are one state each for the menu, the button and the key.
 #include "MainWindow.h"
 
 #include "ControlsDock.h"
 #include "ExportDialog.h"
+#include "ViewActions.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QDir>
 #include <QFile>
+#include <QMenu>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
@@ -69,6 +74,25 @@ void checkSeries(const QString& directory, int expectedFrames) {
     }
     const QStringList leftovers = QDir(directory).entryList({"*.tmp"}, QDir::Files);
     QVERIFY2(leftovers.isEmpty(), qPrintable(leftovers.join(' ')));
+}
+
+// The data of the checked entries of a menu (the names of the ticked choices).
+QStringList ticked(const QMenu* menu) {
+    QStringList names;
+    for (const QAction* action : menu->actions()) {
+        if (action->isChecked()) {
+            names << action->data().toString();
+        }
+    }
+    return names;
+}
+
+QString name(vis::ColorField field) {
+    return QString::fromStdString(vis::toString(field));
+}
+
+QString name(vis::Colormap colormap) {
+    return QString::fromStdString(vis::toString(colormap));
 }
 
 } // namespace
@@ -235,6 +259,77 @@ private slots:
         QVERIFY(!dialog.validationError().isEmpty()); // not empty and no "replace"
         dialog.setForce(true);
         QVERIFY(dialog.validationError().isEmpty());
+    }
+
+    void colourMenusTickTheCurrentChoice() {
+        const auto* fields = m_window->findChild<QMenu*>("colourFieldMenu");
+        const auto* maps = m_window->findChild<QMenu*>("colourmapMenu");
+        QVERIFY(fields != nullptr && maps != nullptr);
+        const vis::ColoringOptions shown = m_window->scene().coloring();
+        QCOMPARE(ticked(fields), QStringList{name(shown.field)});
+        QCOMPARE(ticked(maps), QStringList{name(shown.colormap)});
+        // A menu choice: that field, its default colormap, both ticked alone.
+        for (QAction* action : fields->actions()) {
+            if (action->data().toString() == name(vis::ColorField::Jacobian)) {
+                action->trigger();
+            }
+        }
+        QVERIFY(m_window->scene().coloring().field == vis::ColorField::Jacobian);
+        QCOMPARE(ticked(fields), QStringList{name(vis::ColorField::Jacobian)});
+        QCOMPARE(ticked(maps), QStringList{name(vis::defaultColormap(vis::ColorField::Jacobian))});
+        // A choice made elsewhere (the controls dock applies its combo boxes so) moves the ticks.
+        vis::ColoringOptions options = m_window->scene().coloring();
+        options.field = vis::ColorField::Slope;
+        options.colormap = vis::Colormap::Viridis;
+        m_window->applyColoring(options);
+        QCOMPARE(ticked(fields), QStringList{name(vis::ColorField::Slope)});
+        QCOMPARE(ticked(maps), QStringList{name(vis::Colormap::Viridis)});
+    }
+
+    void pauseActionButtonAndKeyAreOneState() {
+        QAction* pause = m_window->actions()->pause();
+        auto* button = m_window->controls()->findChild<QPushButton*>("playButton");
+        const auto* simulation = m_window->findChild<QMenu*>("simulationMenu");
+        QVERIFY(button != nullptr && simulation != nullptr);
+        QVERIFY(simulation->actions().contains(pause)); // the menu shows this action's shortcut
+        QCOMPARE(pause->shortcut(), QKeySequence(Qt::Key_Space));
+        const auto expectPaused = [&](bool paused) {
+            QCOMPARE(pause->isChecked(), paused);
+            QCOMPARE(m_window->controller().paused(), paused);
+            QCOMPARE(button->isChecked(), !paused);
+            QCOMPARE(button->text(), paused ? QString("Play") : QString("Pause"));
+        };
+        expectPaused(false);
+        QTest::keyClick(m_window->view(), Qt::Key_Space); // one toggle, not two
+        expectPaused(true);
+        QTest::mouseClick(button, Qt::LeftButton);
+        expectPaused(false);
+        pause->trigger();
+        expectPaused(true);
+        QTest::mouseClick(button, Qt::LeftButton);
+        expectPaused(false);
+        // Time moves only while playing.
+        const double before = m_window->controller().time();
+        QTest::keyClick(m_window->view(), Qt::Key_Space);
+        QTest::qWait(50);
+        m_window->frame();
+        QCOMPARE(m_window->controller().time(), before + 0.0);
+    }
+
+    void overlaysActionAndKeyAreOneState() {
+        QAction* overlays = m_window->actions()->overlays();
+        QCOMPARE(overlays->shortcut(), QKeySequence(Qt::Key_F));
+        const vis::ChartOverlays& charts = m_window->scene().overlays();
+        QVERIFY(overlays->isChecked() && charts.spectrumVisible() && charts.amplitudesVisible());
+        QTest::keyClick(m_window->view(), Qt::Key_F);
+        QVERIFY(!overlays->isChecked() && !charts.spectrumVisible() && !charts.amplitudesVisible());
+        QVERIFY(!m_window->actions()->spectrumOverlay()->isChecked());
+        m_window->actions()->spectrumOverlay()->trigger(); // one chart back: the overlays show
+        QVERIFY(overlays->isChecked() && charts.spectrumVisible() && !charts.amplitudesVisible());
+        overlays->trigger();
+        QVERIFY(!charts.spectrumVisible() && !charts.amplitudesVisible());
+        QTest::keyClick(m_window->view(), Qt::Key_F);
+        QVERIFY(overlays->isChecked() && charts.spectrumVisible() && charts.amplitudesVisible());
     }
 
     void exportWritesValidSeries() {

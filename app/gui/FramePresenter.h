@@ -1,0 +1,78 @@
+// The GUI's frame loop: advances the sea with the wall clock, updates VTK, refreshes the charts a
+// few times a second and renders, and keeps the frame timings the status bar shows.
+#pragma once
+
+#include "SimulationController.h"
+
+#include <seastate/vis/SeaScene.h>
+
+#include <QElapsedTimer>
+#include <QObject>
+#include <QTimer>
+
+class QWidget;
+class vtkRenderWindow;
+
+namespace seastate::app {
+
+/// What the last frames cost (ms per frame) and how fast they came (frames per second).
+struct FrameStats {
+    double simulationMs = 0.0; ///< wind model step and surface evaluation
+    double vtkMs = 0.0;        ///< poly data, colouring and chart data
+    double renderMs = 0.0;     ///< rendering the window
+    double fps = 0.0;          ///< frames per second over the last half second or more
+};
+
+/// Drives frames of a controller into a scene. It does not own them; they outlive it.
+class FramePresenter : public QObject {
+    Q_OBJECT
+public:
+    /// `view` is the widget the scene draws in (its size lays out the charts).
+    FramePresenter(SimulationController& controller, vis::SeaScene& scene,
+                   vtkRenderWindow* renderWindow, QWidget* view, QObject* parent = nullptr);
+
+    /// Starts the frame timer (about 60 Hz at most; rendering limits it below that here).
+    void start();
+    void stop();
+
+    /// One frame: advance by the wall-clock time since the last, evaluate, update VTK, refresh
+    /// the charts when due, render.
+    void frame();
+    /// Feeds the visible charts the current data now.
+    void refreshOverlays();
+    /// refreshOverlays() if 1 / kChartHz has passed since the last refresh.
+    void refreshOverlaysIfDue();
+    /// Lays the charts out again when the view's size (device pixels) changed.
+    void layoutOverlays();
+    /// Forgets the time since the last frame (after a pause of the loop, e.g. a benchmark).
+    void restartClock() { m_clock.restart(); }
+
+    /// How often frames refresh the charts' data (1/s): each refresh re-lays out the charts, which
+    /// costs about as much rendering time as drawing them.
+    static constexpr double kChartHz = 4.0;
+
+    const FrameStats& stats() const { return m_stats; }
+    SimulationController& controller() { return m_controller; }
+    vis::SeaScene& scene() { return m_scene; }
+    vtkRenderWindow* renderWindow() const { return m_renderWindow; }
+
+signals:
+    /// Emitted about twice a second with new frame statistics.
+    void statsChanged();
+
+private:
+    SimulationController& m_controller;
+    vis::SeaScene& m_scene;
+    vtkRenderWindow* m_renderWindow;
+    QWidget* m_view;
+    QTimer m_timer;
+    QElapsedTimer m_clock;
+    QElapsedTimer m_statsClock;
+    QElapsedTimer m_chartClock;
+    int m_framesSinceStats = 0;
+    int m_overlayWidth = 0;
+    int m_overlayHeight = 0;
+    FrameStats m_stats;
+};
+
+} // namespace seastate::app

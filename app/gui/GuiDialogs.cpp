@@ -1,0 +1,100 @@
+// File choosers, the buoy record chooser, the keyboard help and the writes behind Save.
+#include "GuiDialogs.h"
+
+#include "measured/MeasuredFiles.h"
+#include "scenario/ScenarioJson.h"
+
+#include <seastate/vis/RenderUtils.h>
+
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QInputDialog>
+#include <QMessageBox>
+#include <QStringList>
+#include <QWidget>
+#include <vtkImageData.h>
+#include <vtkRenderWindow.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace seastate::app {
+namespace {
+
+const char* kKeyboardHelp = R"(<table cellpadding="3">
+<tr><td><b>W</b> / <b>Up</b></td><td>move the viewpoint forward (the grid follows, snapped)</td></tr>
+<tr><td><b>S</b> / <b>Down</b></td><td>move the viewpoint back</td></tr>
+<tr><td><b>A</b> / <b>Left</b>, <b>D</b> / <b>Right</b></td><td>move the viewpoint left / right</td></tr>
+<tr><td><b>+</b> / <b>-</b></td><td>wind speed up / down by 1 m/s</td></tr>
+<tr><td><b>[</b> / <b>]</b></td><td>turn the wind by -15 / +15 degrees</td></tr>
+<tr><td><b>Space</b></td><td>pause / play</td></tr>
+<tr><td><b>R</b></td><td>reset the sea to t = 0 and the camera</td></tr>
+<tr><td><b>F</b></td><td>show / hide the chart overlays</td></tr>
+<tr><td>mouse</td><td>left drag orbits, right drag or wheel zooms, middle drag pans</td></tr>
+</table>)";
+
+} // namespace
+
+QString askOpenPath(QWidget* parent, const QString& title, const QString& folder,
+                    const QString& filter) {
+    return QFileDialog::getOpenFileName(parent, title, folder, filter);
+}
+
+QString askSavePath(QWidget* parent, const QString& title, const QString& folder,
+                    const QString& filter, const QString& suffix) {
+    QString path = QFileDialog::getSaveFileName(parent, title, folder, filter);
+    if (!path.isEmpty() && QFileInfo(path).suffix().isEmpty()) {
+        path += QStringLiteral(".") + suffix;
+    }
+    return path;
+}
+
+std::optional<QString> askBuoyRecord(QWidget* parent, const QString& path) {
+    QStringList times;
+    for (const std::string& time : MeasuredSource(path.toStdString()).times()) {
+        times << QString::fromStdString(time);
+    }
+    if (times.size() <= 1) {
+        return QString();
+    }
+    bool chosen = false;
+    const QString record = QInputDialog::getItem(
+        parent, QObject::tr("Open buoy spectrum"),
+        QObject::tr("Record (%1 in the file):").arg(times.size()), times, 0, false, &chosen);
+    if (!chosen) {
+        return std::nullopt;
+    }
+    return record;
+}
+
+void showKeyboardHelp(QWidget* parent) {
+    QMessageBox box(QMessageBox::Information, QObject::tr("Keyboard"),
+                    QString::fromUtf8(kKeyboardHelp), QMessageBox::Ok, parent);
+    box.setTextFormat(Qt::RichText);
+    box.exec();
+}
+
+void writeScenarioFile(const QString& path, const core::Scenario& scenario) {
+    const std::string json = scenarioToJson(scenario);
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text) ||
+        file.write(json.data(), static_cast<qint64>(json.size())) !=
+            static_cast<qint64>(json.size())) {
+        throw std::runtime_error("cannot write " + path.toStdString());
+    }
+}
+
+void writeScreenshot(const QString& path, bool view, QWidget* window,
+                     vtkRenderWindow* renderWindow) {
+    if (view) {
+        vis::writePng(vis::captureImage(renderWindow), path.toStdString());
+        return;
+    }
+    renderWindow->Render();
+    if (!window->grab().save(path, "PNG")) {
+        throw std::runtime_error("cannot write " + path.toStdString());
+    }
+}
+
+} // namespace seastate::app

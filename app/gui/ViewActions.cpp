@@ -1,0 +1,119 @@
+// The shared actions of the GUI and the menus made of them.
+#include "ViewActions.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QMenu>
+#include <QSignalBlocker>
+#include <QWidget>
+
+namespace seastate::app {
+namespace {
+
+QAction* checkable(QWidget* window, const QString& text, bool checked,
+                   const QKeySequence& shortcut = {}) {
+    auto* action = new QAction(text, window);
+    action->setCheckable(true);
+    action->setChecked(checked);
+    action->setShortcut(shortcut);
+    window->addAction(action); // its shortcut works wherever the focus is in the window
+    return action;
+}
+
+void checkData(QActionGroup* group, const QString& value) {
+    for (QAction* action : group->actions()) {
+        if (action->data().toString() == value) {
+            // Not blocked: the group unchecks the others on the action's signals; choices are
+            // reported on `triggered`, which setChecked does not emit.
+            action->setChecked(true);
+        }
+    }
+}
+
+} // namespace
+
+ViewActions::ViewActions(QWidget* window)
+    : QObject(window), m_pause(checkable(window, tr("&Pause"), false, QKeySequence(Qt::Key_Space))),
+      m_reset(new QAction(tr("&Reset"), window)),
+      m_overlays(checkable(window, tr("Chart &overlays"), true, QKeySequence(Qt::Key_F))),
+      m_spectrum(checkable(window, tr("&Spectrum overlay"), true)),
+      m_amplitudes(checkable(window, tr("&Component amplitude overlay"), true)),
+      m_scalarBar(checkable(window, tr("Scalar &bar"), true)),
+      m_resetCamera(new QAction(tr("Reset &camera"), window)), m_fields(new QActionGroup(this)),
+      m_colormaps(new QActionGroup(this)) {
+    m_reset->setShortcut(QKeySequence(Qt::Key_R));
+    window->addAction(m_reset);
+    for (const vis::ColorField field : vis::allColorFields()) {
+        QAction* action = m_fields->addAction(QString::fromStdString(vis::fieldTitle(field)));
+        action->setCheckable(true);
+        action->setData(QString::fromStdString(vis::toString(field)));
+        connect(action, &QAction::triggered, this, [this, field] {
+            vis::ColoringOptions options = m_coloring;
+            options.field = field;
+            options.colormap = vis::defaultColormap(field);
+            options.automaticRange = true;
+            emit coloringChosen(options);
+        });
+    }
+    for (const vis::Colormap colormap : vis::allColormaps()) {
+        QAction* action = m_colormaps->addAction(QString::fromStdString(vis::toString(colormap)));
+        action->setCheckable(true);
+        action->setData(QString::fromStdString(vis::toString(colormap)));
+        connect(action, &QAction::triggered, this, [this, colormap] {
+            vis::ColoringOptions options = m_coloring;
+            options.colormap = colormap;
+            emit coloringChosen(options);
+        });
+    }
+    m_fields->setExclusive(true);
+    m_colormaps->setExclusive(true);
+    connect(m_scalarBar, &QAction::toggled, this, [this](bool visible) {
+        vis::ColoringOptions options = m_coloring;
+        options.showScalarBar = visible;
+        emit coloringChosen(options);
+    });
+}
+
+void ViewActions::fillViewMenu(QMenu* menu) const {
+    menu->addAction(m_overlays);
+    menu->addAction(m_spectrum);
+    menu->addAction(m_amplitudes);
+    menu->addAction(m_scalarBar);
+    menu->addSeparator();
+    QMenu* fields = menu->addMenu(tr("Colour &field"));
+    fields->setObjectName("colourFieldMenu");
+    fields->addActions(m_fields->actions());
+    QMenu* colormaps = menu->addMenu(tr("Colour&map"));
+    colormaps->setObjectName("colourmapMenu");
+    colormaps->addActions(m_colormaps->actions());
+    menu->addAction(m_resetCamera);
+}
+
+void ViewActions::fillSimulationMenu(QMenu* menu) const {
+    menu->setObjectName("simulationMenu");
+    menu->addAction(m_pause);
+    menu->addAction(m_reset);
+}
+
+void ViewActions::showColoring(const vis::ColoringOptions& options) {
+    m_coloring = options;
+    checkData(m_fields, QString::fromStdString(vis::toString(options.field)));
+    checkData(m_colormaps, QString::fromStdString(vis::toString(options.colormap)));
+    const QSignalBlocker blocker(m_scalarBar);
+    m_scalarBar->setChecked(options.showScalarBar);
+}
+
+void ViewActions::showOverlays(bool spectrum, bool amplitudes) {
+    const QSignalBlocker b1(m_spectrum);
+    const QSignalBlocker b2(m_amplitudes);
+    const QSignalBlocker b3(m_overlays);
+    m_spectrum->setChecked(spectrum);
+    m_amplitudes->setChecked(amplitudes);
+    m_overlays->setChecked(spectrum || amplitudes);
+}
+
+void ViewActions::showPaused(bool paused) {
+    m_pause->setChecked(paused); // emits only on a change, which every user of it then follows
+}
+
+} // namespace seastate::app

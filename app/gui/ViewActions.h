@@ -1,0 +1,67 @@
+// The GUI's shared actions: one QAction each for pause, reset, the overlays and every colour
+// choice, used alike by the menus, the controls dock's buttons and the keyboard, so each state
+// lives in one place.
+#pragma once
+
+#include <seastate/vis/Colormaps.h>
+#include <seastate/vis/SeaScene.h>
+
+#include <QObject>
+
+class QAction;
+class QActionGroup;
+class QMenu;
+class QWidget;
+
+namespace seastate::app {
+
+class ViewActions : public QObject {
+    Q_OBJECT
+public:
+    /// Creates the actions as children of `window`, whose shortcuts they are (Space, R, F).
+    explicit ViewActions(QWidget* window);
+
+    /// Adds the View menu's entries (overlays, scalar bar, colour field and colormap submenus,
+    /// camera reset) to `menu`.
+    void fillViewMenu(QMenu* menu) const;
+    /// Adds pause and reset to `menu`.
+    void fillSimulationMenu(QMenu* menu) const;
+
+    /// Ticks the field, the colormap and the scalar bar of `options`, without emitting.
+    void showColoring(const vis::ColoringOptions& options);
+    /// Checks the overlay actions, without emitting.
+    void showOverlays(bool spectrum, bool amplitudes);
+    /// Checks the pause action; the dock's button follows it.
+    void showPaused(bool paused);
+
+    QAction* pause() const { return m_pause; }
+    QAction* reset() const { return m_reset; }
+    /// Both overlays at once (F): checked while either is shown.
+    QAction* overlays() const { return m_overlays; }
+    QAction* spectrumOverlay() const { return m_spectrum; }
+    QAction* amplitudeOverlay() const { return m_amplitudes; }
+    QAction* scalarBar() const { return m_scalarBar; }
+    QAction* resetCamera() const { return m_resetCamera; }
+    /// Exclusive and checkable: the current field and colormap are the checked ones.
+    QActionGroup* fields() const { return m_fields; }
+    QActionGroup* colormaps() const { return m_colormaps; }
+
+signals:
+    /// The colouring a menu choice asks for: the shown one (showColoring) with the field (and its
+    /// default colormap, automatic range), the colormap or the scalar bar changed.
+    void coloringChosen(const vis::ColoringOptions& options);
+
+private:
+    QAction* m_pause;
+    QAction* m_reset;
+    QAction* m_overlays;
+    QAction* m_spectrum;
+    QAction* m_amplitudes;
+    QAction* m_scalarBar;
+    QAction* m_resetCamera;
+    QActionGroup* m_fields;
+    QActionGroup* m_colormaps;
+    vis::ColoringOptions m_coloring; ///< as last shown
+};
+
+} // namespace seastate::app
