@@ -9,11 +9,13 @@ add_library(seastate_gui STATIC
   CameraMath.cpp
   ExportJob.cpp
   ExportRunner.cpp
+  FileActions.cpp
   FrameBenchmark.cpp
   FramePresenter.cpp
   GuiDialogs.cpp
   GuiSettings.cpp
   InfoPanel.cpp
+  KeyTable.cpp
   MainWindow.cpp
   SimulationController.cpp
   ViewActions.cpp

@@ -3,16 +3,15 @@
 
 #include "CameraMath.h"
 #include "ControlsDock.h"
-#include "ExportDialog.h"
 #include "ExportRunner.h"
+#include "FileActions.h"
 #include "FramePresenter.h"
 #include "GuiDialogs.h"
 #include "GuiSettings.h"
 #include "InfoPanel.h"
+#include "KeyTable.h"
 #include "SeaInteractorStyle.h"
 #include "ViewActions.h"
-#include "measured/MeasuredFiles.h"
-#include "scenario/ScenarioJson.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/vis/SurfaceArrays.h>
@@ -20,7 +19,6 @@
 
 #include <QAction>
 #include <QCloseEvent>
-#include <QDir>
 #include <QFileInfo>
 #include <QKeyEvent>
 #include <QLabel>
@@ -40,12 +38,6 @@
 #include <optional>
 
 namespace seastate::app {
-namespace {
-
-constexpr double kWindSpeedStep = 1.0;    // m/s per +/- press
-constexpr double kWindTurnStepDeg = 15.0; // deg per [ ] press
-
-} // namespace
 
 vtkStandardNewMacro(SeaInteractorStyle)
 
@@ -72,6 +64,7 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     m_actions = new ViewActions(this);
     m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_view, this);
     m_export = new ExportRunner(this);
+    m_files = new FileActions(*m_controller, *m_export, m_renderWindow, this);
 
     buildMenus();
     buildStatusBar();
@@ -92,23 +85,7 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::buildMenus() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(tr("&Open scenario..."), this, &MainWindow::openScenarioDialog,
-                    QKeySequence::Open);
-    file->addAction(tr("Open &buoy spectrum..."), this, &MainWindow::openBuoyDialog,
-                    QKeySequence(tr("Ctrl+B")));
-    file->addAction(tr("&Save scenario..."), this, &MainWindow::saveScenarioDialog,
-                    QKeySequence::Save);
-    file->addSeparator();
-    file->addAction(tr("&Export time series..."), this, &MainWindow::exportDialog,
-                    QKeySequence(tr("Ctrl+E")));
-    file->addAction(
-        tr("Save screenshot of the &view..."), this, [this] { screenshotDialog(true); },
-        QKeySequence(tr("Ctrl+P")));
-    file->addAction(tr("Save screenshot of the &window..."), this,
-                    [this] { screenshotDialog(false); });
-    file->addSeparator();
-    file->addAction(tr("&Quit"), this, &QWidget::close, QKeySequence::Quit);
+    m_files->fillFileMenu(menuBar()->addMenu(tr("&File")));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     m_actions->fillViewMenu(view);
@@ -153,6 +130,8 @@ void MainWindow::wireActions() {
     connect(m_actions, &ViewActions::coloringChosen, this, &MainWindow::applyColoring);
     connect(m_actions->resetCamera(), &QAction::triggered, this, &MainWindow::resetView);
     connect(m_presenter, &FramePresenter::statsChanged, this, &MainWindow::showState);
+    connect(m_files, &FileActions::loaded, this, &MainWindow::showLoaded);
+    connect(m_files, &FileActions::failed, this, &MainWindow::showError);
     connect(m_export, &ExportRunner::finished, this, [this](bool ok, const QString& message) {
         if (ok) {
             statusBar()->showMessage(message, 10000);
@@ -271,53 +250,25 @@ void MainWindow::moveViewpoint(double forward, double right) {
 }
 
 bool MainWindow::handleKey(int key) {
-    switch (key) {
-    case Qt::Key_W:
-    case Qt::Key_Up:
-        moveViewpoint(1.0, 0.0);
-        return true;
-    case Qt::Key_S:
-    case Qt::Key_Down:
-        moveViewpoint(-1.0, 0.0);
-        return true;
-    case Qt::Key_A:
-    case Qt::Key_Left:
-        moveViewpoint(0.0, -1.0);
-        return true;
-    case Qt::Key_D:
-    case Qt::Key_Right:
-        moveViewpoint(0.0, 1.0);
-        return true;
-    case Qt::Key_Plus:
-    case Qt::Key_Equal:
-        changeWind(m_controller->windSpeed() + kWindSpeedStep, m_controller->windDirection());
-        return true;
-    case Qt::Key_Minus:
-    case Qt::Key_Underscore:
-        changeWind(std::max(0.0, m_controller->windSpeed() - kWindSpeedStep),
-                   m_controller->windDirection());
-        return true;
-    case Qt::Key_BracketLeft:
-    case Qt::Key_BracketRight:
-        changeWind(m_controller->windSpeed(),
-                   m_controller->windDirection() + core::degToRad(key == Qt::Key_BracketLeft
-                                                                      ? -kWindTurnStepDeg
-                                                                      : kWindTurnStepDeg));
-        return true;
     // Space, R and F are the shortcuts of shared actions; a key that reaches here (the window
     // not active, say) triggers the same action.
-    case Qt::Key_Space:
-        m_actions->pause()->toggle();
-        return true;
-    case Qt::Key_R:
-        m_actions->reset()->trigger();
-        return true;
-    case Qt::Key_F:
-        m_actions->overlays()->toggle();
-        return true;
-    default:
+    for (QAction* action : {m_actions->pause(), m_actions->reset(), m_actions->overlays()}) {
+        if (action->shortcut() == QKeySequence(key)) {
+            action->trigger();
+            return true;
+        }
+    }
+    const std::optional<KeyCommand> command = keyCommand(key);
+    if (!command) {
         return false;
     }
+    if (command->movesViewpoint()) {
+        moveViewpoint(command->forward, command->right);
+    } else {
+        changeWind(std::max(0.0, m_controller->windSpeed() + command->windSpeedStep),
+                   m_controller->windDirection() + core::degToRad(command->windTurnDeg));
+    }
+    return true;
 }
 
 void MainWindow::keyPressEvent(QKeyEvent* event) {
@@ -385,99 +336,28 @@ void MainWindow::showError(const QString& title, const QString& text) {
 }
 
 bool MainWindow::loadScenario(const QString& path) {
-    return load(tr("Open scenario"), path, [&] { return loadScenarioFile(path.toStdString()); });
+    return m_files->loadScenario(path);
 }
 
 bool MainWindow::loadBuoySpectrum(const QString& path, const QString& record) {
-    return load(tr("Open buoy spectrum"), path,
-                [&] { return measuredScenario(path.toStdString(), record.toStdString()); });
+    return m_files->loadBuoySpectrum(path, record);
 }
 
-bool MainWindow::load(const QString& title, const QString& path,
-                      const std::function<core::Scenario()>& read) {
-    if (!guarded(title, [&] { m_controller->load(read()); })) {
-        return false;
-    }
-    showLoaded(path);
-    return true;
+bool MainWindow::saveScenario(const QString& path) {
+    return m_files->saveScenario(path);
+}
+
+bool MainWindow::saveScreenshot(const QString& path, bool view) {
+    return m_files->saveScreenshot(path, view);
 }
 
 void MainWindow::showLoaded(const QString& path) {
-    m_lastFolder = QFileInfo(path).absolutePath();
     m_controls->showSeaSettings(m_controller->scenario());
     attachSurface();
     resetView();
     refreshOverlays();
     showState();
     setWindowTitle(tr("SeaState - %1").arg(QFileInfo(path).fileName()));
-}
-
-bool MainWindow::saveScenario(const QString& path) {
-    if (!guarded(tr("Save scenario"), [&] { writeScenarioFile(path, m_controller->scenario()); })) {
-        return false;
-    }
-    m_lastFolder = QFileInfo(path).absolutePath();
-    return true;
-}
-
-bool MainWindow::saveScreenshot(const QString& path, bool view) {
-    if (!guarded(tr("Screenshot"), [&] { writeScreenshot(path, view, this, m_renderWindow); })) {
-        return false;
-    }
-    m_lastFolder = QFileInfo(path).absolutePath();
-    return true;
-}
-
-void MainWindow::openScenarioDialog() {
-    const QString path = askOpenPath(this, tr("Open scenario"), m_lastFolder,
-                                     tr("Scenarios (*.json);;All files (*)"));
-    if (!path.isEmpty()) {
-        loadScenario(path);
-    }
-}
-
-void MainWindow::openBuoyDialog() {
-    const QString path = askOpenPath(
-        this, tr("Open buoy spectrum"), m_lastFolder,
-        tr("NDBC spectra (*.data_spec *.txt *.txt.gz *.gz);;CSV tables (*.csv);;All files (*)"));
-    if (path.isEmpty()) {
-        return;
-    }
-    std::optional<QString> record;
-    if (guarded(tr("Open buoy spectrum"), [&] { record = askBuoyRecord(this, path); }) && record) {
-        loadBuoySpectrum(path, *record);
-    }
-}
-
-void MainWindow::saveScenarioDialog() {
-    const QString path = askSavePath(this, tr("Save scenario"), m_lastFolder,
-                                     tr("Scenarios (*.json)"), QStringLiteral("json"));
-    if (!path.isEmpty()) {
-        saveScenario(path);
-    }
-}
-
-void MainWindow::screenshotDialog(bool view) {
-    const QString path = askSavePath(this, tr("Save screenshot"), m_lastFolder,
-                                     tr("PNG images (*.png)"), QStringLiteral("png"));
-    if (!path.isEmpty()) {
-        saveScreenshot(path, view);
-    }
-}
-
-void MainWindow::exportDialog() {
-    if (exportRunning()) {
-        showError(tr("Export"), tr("An export is already running."));
-        return;
-    }
-    ExportDialog dialog(m_controller->scenario(),
-                        QDir(m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder)
-                            .filePath(QStringLiteral("seastate-export")),
-                        this);
-    if (dialog.exec() == QDialog::Accepted) {
-        m_lastFolder = QFileInfo(dialog.request().directory).absolutePath();
-        startExport(dialog.request());
-    }
 }
 
 ExportJob* MainWindow::startExport(const ExportRequest& request) {
@@ -492,7 +372,7 @@ void MainWindow::restoreSettings() {
     const GuiSettings settings = loadGuiSettings(m_scene->coloring());
     restoreGeometry(settings.geometry);
     restoreState(settings.state);
-    m_lastFolder = settings.lastFolder;
+    m_files->setLastFolder(settings.lastFolder);
     applyColoring(settings.coloring);
     setSpectrumOverlay(settings.spectrumOverlay);
     setAmplitudeOverlay(settings.amplitudeOverlay);
@@ -502,7 +382,7 @@ void MainWindow::saveSettings() {
     GuiSettings settings;
     settings.geometry = saveGeometry();
     settings.state = saveState();
-    settings.lastFolder = m_lastFolder;
+    settings.lastFolder = m_files->lastFolder();
     settings.coloring = m_scene->coloring();
     settings.spectrumOverlay = m_scene->overlays().spectrumVisible();
     settings.amplitudeOverlay = m_scene->overlays().amplitudesVisible();

@@ -23,6 +23,7 @@ namespace seastate::app {
 
 class ControlsDock;
 class ExportRunner;
+class FileActions;
 class FramePresenter;
 class InfoPanel;
 class ViewActions;
@@ -93,19 +94,11 @@ private:
     void showError(const QString& title, const QString& text);
     /// Runs `change`; shows its exception's message under `title` and returns false if it throws.
     bool guarded(const QString& title, const std::function<void()>& change);
-    /// Loads the scenario `read` returns (from `path`); on error shows it and changes nothing.
-    bool load(const QString& title, const QString& path,
-              const std::function<core::Scenario()>& read);
     void showState();
     /// After a scenario or buoy file is loaded: controls, surface, camera, overlays and title.
     void showLoaded(const QString& path);
     void changeWind(double speed, double direction);
     void moveViewpoint(double forward, double right);
-    void openScenarioDialog();
-    void openBuoyDialog();
-    void saveScenarioDialog();
-    void exportDialog();
-    void screenshotDialog(bool view);
     void restoreSettings();
     void saveSettings();
 
@@ -118,10 +111,10 @@ private:
     ViewActions* m_actions = nullptr;
     FramePresenter* m_presenter = nullptr;
     ExportRunner* m_export = nullptr;
+    FileActions* m_files = nullptr;
     QLabel* m_timeLabel = nullptr;
     QLabel* m_fpsLabel = nullptr;
     QLabel* m_costLabel = nullptr;
-    QString m_lastFolder;
     QString m_lastError;
 };
 

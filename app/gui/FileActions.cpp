@@ -1,0 +1,148 @@
+// The File menu's commands and their dialogs.
+#include "FileActions.h"
+
+#include "ExportDialog.h"
+#include "ExportRunner.h"
+#include "GuiDialogs.h"
+#include "measured/MeasuredFiles.h"
+#include "scenario/ScenarioJson.h"
+
+#include <QDir>
+#include <QFileInfo>
+#include <QKeySequence>
+#include <QMenu>
+#include <QWidget>
+
+#include <exception>
+#include <optional>
+
+namespace seastate::app {
+
+FileActions::FileActions(SimulationController& controller, ExportRunner& exporter,
+                         vtkRenderWindow* renderWindow, QWidget* window)
+    : QObject(window), m_controller(controller), m_exporter(exporter), m_renderWindow(renderWindow),
+      m_window(window) {}
+
+void FileActions::fillFileMenu(QMenu* menu) {
+    menu->addAction(tr("&Open scenario..."), this, &FileActions::openScenarioDialog,
+                    QKeySequence::Open);
+    menu->addAction(tr("Open &buoy spectrum..."), this, &FileActions::openBuoyDialog,
+                    QKeySequence(tr("Ctrl+B")));
+    menu->addAction(tr("&Save scenario..."), this, &FileActions::saveScenarioDialog,
+                    QKeySequence::Save);
+    menu->addSeparator();
+    menu->addAction(tr("&Export time series..."), this, &FileActions::exportDialog,
+                    QKeySequence(tr("Ctrl+E")));
+    menu->addAction(
+        tr("Save screenshot of the &view..."), this, [this] { screenshotDialog(true); },
+        QKeySequence(tr("Ctrl+P")));
+    menu->addAction(tr("Save screenshot of the &window..."), this,
+                    [this] { screenshotDialog(false); });
+    menu->addSeparator();
+    menu->addAction(tr("&Quit"), m_window, &QWidget::close, QKeySequence::Quit);
+}
+
+bool FileActions::guarded(const QString& title, const std::function<void()>& work) {
+    try {
+        work();
+        return true;
+    } catch (const std::exception& error) {
+        emit failed(title, QString::fromStdString(error.what()));
+        return false;
+    }
+}
+
+void FileActions::remember(const QString& path) {
+    m_lastFolder = QFileInfo(path).absolutePath();
+}
+
+bool FileActions::loadScenario(const QString& path) {
+    return load(tr("Open scenario"), path, [&] { return loadScenarioFile(path.toStdString()); });
+}
+
+bool FileActions::loadBuoySpectrum(const QString& path, const QString& record) {
+    return load(tr("Open buoy spectrum"), path,
+                [&] { return measuredScenario(path.toStdString(), record.toStdString()); });
+}
+
+bool FileActions::load(const QString& title, const QString& path,
+                       const std::function<core::Scenario()>& read) {
+    if (!guarded(title, [&] { m_controller.load(read()); })) {
+        return false;
+    }
+    remember(path);
+    emit loaded(path);
+    return true;
+}
+
+bool FileActions::saveScenario(const QString& path) {
+    if (!guarded(tr("Save scenario"), [&] { writeScenarioFile(path, m_controller.scenario()); })) {
+        return false;
+    }
+    remember(path);
+    return true;
+}
+
+bool FileActions::saveScreenshot(const QString& path, bool view) {
+    if (!guarded(tr("Screenshot"),
+                 [&] { writeScreenshot(path, view, m_window, m_renderWindow); })) {
+        return false;
+    }
+    remember(path);
+    return true;
+}
+
+void FileActions::openScenarioDialog() {
+    const QString path = askOpenPath(m_window, tr("Open scenario"), m_lastFolder,
+                                     tr("Scenarios (*.json);;All files (*)"));
+    if (!path.isEmpty()) {
+        loadScenario(path);
+    }
+}
+
+void FileActions::openBuoyDialog() {
+    const QString path = askOpenPath(
+        m_window, tr("Open buoy spectrum"), m_lastFolder,
+        tr("NDBC spectra (*.data_spec *.txt *.txt.gz *.gz);;CSV tables (*.csv);;All files (*)"));
+    if (path.isEmpty()) {
+        return;
+    }
+    std::optional<QString> record;
+    if (guarded(tr("Open buoy spectrum"), [&] { record = askBuoyRecord(m_window, path); }) &&
+        record) {
+        loadBuoySpectrum(path, *record);
+    }
+}
+
+void FileActions::saveScenarioDialog() {
+    const QString path = askSavePath(m_window, tr("Save scenario"), m_lastFolder,
+                                     tr("Scenarios (*.json)"), QStringLiteral("json"));
+    if (!path.isEmpty()) {
+        saveScenario(path);
+    }
+}
+
+void FileActions::screenshotDialog(bool view) {
+    const QString path = askSavePath(m_window, tr("Save screenshot"), m_lastFolder,
+                                     tr("PNG images (*.png)"), QStringLiteral("png"));
+    if (!path.isEmpty()) {
+        saveScreenshot(path, view);
+    }
+}
+
+void FileActions::exportDialog() {
+    if (m_exporter.running()) {
+        emit failed(tr("Export"), tr("An export is already running."));
+        return;
+    }
+    ExportDialog dialog(m_controller.scenario(),
+                        QDir(m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder)
+                            .filePath(QStringLiteral("seastate-export")),
+                        m_window);
+    if (dialog.exec() == QDialog::Accepted) {
+        remember(dialog.request().directory);
+        m_exporter.start(dialog.request());
+    }
+}
+
+} // namespace seastate::app
