@@ -1,5 +1,5 @@
-// What the GUI keeps between sessions (QSettings, ~/.config/SeaState/seastate-gui.conf): window
-// layout, the last folder, the colour field and colormap, and the overlays.
+// What the GUI keeps from one run to the next (QSettings, ~/.config/SeaState/seastate-gui.conf):
+// window layout, the last folder, the colour field and colormap, and the overlays.
 #pragma once
 
 #include <seastate/vis/SeaScene.h>
