@@ -288,13 +288,21 @@ ExportResult ParallelExport::run(long long frames, const FrameSource& source,
             return stopRequested();
         };
         try {
+            // A frame the source cannot produce ends the run after the frames produced before it
+            // are written.
+            std::exception_ptr sourceFailure;
             for (long long i = 0; i < frames && !stopRequested(); ++i) {
                 Slot& slot = *slots[static_cast<std::size_t>(i) % slots.size()];
                 if (!frameWriter.waitFor(&slot, idle)) {
                     break;
                 }
                 const auto produceStart = Clock::now();
-                source(i, slot.frame);
+                try {
+                    source(i, slot.frame);
+                } catch (...) {
+                    sourceFailure = std::current_exception();
+                    break;
+                }
                 result.produce += secondsSince(produceStart);
                 slot.index = static_cast<std::size_t>(i);
                 frameWriter.push(&slot);
@@ -305,6 +313,9 @@ ExportResult ParallelExport::run(long long frames, const FrameSource& source,
                 result.stopped = true;
             }
             frameWriter.finish();
+            if (sourceFailure) {
+                std::rethrow_exception(sourceFailure);
+            }
         } catch (...) {
             frameWriter.dropQueued(); // the destructor joins the workers
             throw;
