@@ -1,13 +1,20 @@
 // bench_export: frames per second written by the export for the default view grid (128 cells,
 // 3 levels) and a steady 10 m/s sea, per compression, with and without fsync; counters split the
-// time between evaluation, the surface file, the component file, the tables and the .pvd index.
+// time between evaluation, the surface file, the component file, the tables and the .pvd index,
+// and give the bytes per frame and the compression ratio (raw surface data over bytes written).
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/core/ViewGrid.h>
 #include <seastate/vis/ExportWriter.h>
+#include <seastate/vis/SurfacePolyData.h>
 
 #include <benchmark/benchmark.h>
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 
 #include <chrono>
 #include <cmath>
@@ -21,6 +28,24 @@ namespace fs = std::filesystem;
 
 double seconds(std::chrono::steady_clock::time_point start) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+double arrayBytes(vtkDataArray* array) {
+    return array == nullptr ? 0.0
+                            : static_cast<double>(array->GetDataSize()) *
+                                  static_cast<double>(array->GetDataTypeSize());
+}
+
+/// The uncompressed binary size of a surface frame's data (bytes).
+double rawSurfaceBytes(const vis::SurfacePolyData& surface) {
+    vtkPolyData* data = surface.polyData();
+    double bytes = arrayBytes(data->GetPoints()->GetData()) +
+                   arrayBytes(data->GetPolys()->GetConnectivityArray()) +
+                   arrayBytes(data->GetPolys()->GetOffsetsArray());
+    for (int i = 0; i < data->GetPointData()->GetNumberOfArrays(); ++i) {
+        bytes += arrayBytes(data->GetPointData()->GetArray(i));
+    }
+    return bytes;
 }
 
 void exportFrames(benchmark::State& state) {
@@ -97,6 +122,9 @@ void exportFrames(benchmark::State& state) {
     state.counters["ms_tables"] = 1e3 * timings.tables / frames;
     state.counters["ms_index"] = 1e3 * timings.index / frames;
     state.counters["vertices"] = static_cast<double>(grid.vertexCount());
+    // Raw binary bytes of a surface frame (points, triangles, point arrays) over the bytes
+    // written per frame (all files: surface, components, tables, indexes; base64 included).
+    state.counters["ratio"] = rawSurfaceBytes(surface) * frames / static_cast<double>(bytes);
 }
 
 // Arguments: compression (0 zlib, 1 lz4, 2 none), fsync (1) or not (0). A fixed frame count keeps
