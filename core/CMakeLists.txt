@@ -30,6 +30,7 @@ add_library(seastate_core
   src/WindModel.cpp
   src/WindModelRecords.cpp
   src/WindSchedule.cpp
+  src/SeaSession.cpp
   src/WindSimulation.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 )

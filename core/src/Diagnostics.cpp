@@ -57,24 +57,29 @@ DepthLimitation depthLimitation(double hs, double wPeak, double depth, double gr
     return d;
 }
 
-SeaDiagnostics diagnose(const ComponentSet& set) {
-    const auto spectrum = makeSpectrum(set.params.spectrumParams());
+SeaDiagnostics diagnose(const Spectrum& spectrum, const FrequencyBand& band,
+                        const std::vector<WaveComponent>& components, double gravity) {
     SeaDiagnostics d;
-    const double m0 = spectrum->moment(0);
+    const double m0 = spectrum.moment(0);
     d.hsFull = significantHeight(m0);
-    d.hsBand = significantHeight(spectrum->bandVariance(set.band.wMin, set.band.wMax));
-    d.variance = componentVariance(set.components);
+    d.hsBand = significantHeight(spectrum.bandVariance(band.wMin, band.wMax));
+    d.variance = componentVariance(components);
     d.hsComponents = significantHeight(d.variance);
-    d.peakFrequency = spectrum->peakFrequency();
+    d.peakFrequency = spectrum.peakFrequency();
     if (m0 > 0.0) {
         d.tp = kTwoPi / d.peakFrequency;
-        d.tm01 = kTwoPi * m0 / spectrum->moment(1);
-        d.tm02 = kTwoPi * std::sqrt(m0 / spectrum->moment(2));
+        d.tm01 = kTwoPi * m0 / spectrum.moment(1);
+        d.tm02 = kTwoPi * std::sqrt(m0 / spectrum.moment(2));
     }
-    d.energy = kSeaWaterDensity * set.params.gravity * d.variance;
-    d.steepness = steepnessSum(set.components);
-    d.componentCount = static_cast<int>(set.components.size());
+    d.energy = kSeaWaterDensity * gravity * d.variance;
+    d.steepness = steepnessSum(components);
+    d.componentCount = static_cast<int>(components.size());
     return d;
+}
+
+SeaDiagnostics diagnose(const ComponentSet& set) {
+    const auto spectrum = makeSpectrum(set.params.spectrumParams());
+    return diagnose(*spectrum, set.band, set.components, set.params.gravity);
 }
 
 } // namespace seastate::core

@@ -14,6 +14,7 @@ add_executable(seastate_core_tests
   ReferenceEvaluatorTest.cpp
   ResourceEstimateTest.cpp
   ScenarioTest.cpp
+  SeaSessionTest.cpp
   SeaStateTableTest.cpp
   SincosTest.cpp
   SpectrumTest.cpp

@@ -59,5 +59,9 @@ DepthLimitation depthLimitation(double hs, double wPeak, double depth, double gr
 
 /// Diagnostics of a steady component set against its spectrum.
 SeaDiagnostics diagnose(const ComponentSet& set);
+/// Diagnostics of any components (a live wind model's) against a spectrum and its simulated band
+/// (rad/s), with gravity g (m/s^2) for the energy.
+SeaDiagnostics diagnose(const Spectrum& spectrum, const FrequencyBand& band,
+                        const std::vector<WaveComponent>& components, double gravity);
 
 } // namespace seastate::core

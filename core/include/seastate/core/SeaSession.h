@@ -1,0 +1,160 @@
+// One simulation of a scenario that every view steps the same way: the GUI, `seastate run` and
+// the GUI's export. It holds the wind schedule, the user's timed wind edits, the wind model, the
+// view grid around the viewpoint, the evaluator and the live diagnostics (DESIGN.md section 8).
+#pragma once
+
+#include <seastate/core/Diagnostics.h>
+#include <seastate/core/Scenario.h>
+#include <seastate/core/SeaStateTable.h>
+#include <seastate/core/Spectrum.h>
+#include <seastate/core/SurfaceEvaluator.h>
+#include <seastate/core/ViewGrid.h>
+#include <seastate/core/WindModel.h>
+#include <seastate/core/WindSchedule.h>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace seastate::core {
+
+/// A wind set by hand at a moment of simulated time.
+struct WindEdit {
+    double time = 0.0;      ///< simulated time of the edit (s), finite and >= 0
+    double speed = 0.0;     ///< wind speed at 19.5 m (m/s), in [0, 100]
+    double direction = 0.0; ///< direction the wind blows toward (rad), finite
+};
+
+/// Edits closer than this in simulated time (s) to the previous edit form one run, and a run is
+/// one wind change from the wind before its first edit to the wind of its last (docs/wind-model.md
+/// says why 1 s: a keyboard's auto-repeat delay and typing "14" into a spin box both fit).
+inline constexpr double kEditRunWindow = 1.0;
+
+/// Default longest wind-model step (s): schedule ramps and the GUI are followed to 50 ms.
+inline constexpr double kDefaultSessionStep = 0.05;
+
+struct SessionParams {
+    /// Longest wind-model step (s), in (0, 1e9]. Steps end at multiples of maxStep,
+    /// at schedule breakpoints and at edit times, whatever times advanceTo is called with.
+    double maxStep = kDefaultSessionStep;
+    double editRunWindow = kEditRunWindow; ///< (s), finite, in [0, 1e3]
+    EvaluatorParams evaluator;             ///< threads and choppiness of the surface evaluator
+};
+
+/// A scenario's sea from t = 0, steady in the schedule's first wind.
+///
+/// The wind follows the schedule until the first edit; from the first edit on it is the user's
+/// (the schedule no longer applies). A run of edits (each within editRunWindow of the previous)
+/// is one change: when an edit joins a run, the model is taken back to its state at the run's
+/// first edit, the run's latest wind is applied there with the paper's |u2 - u1| of the whole run,
+/// and the model is stepped again to now. So once a run is over, the sea is the one a single edit
+/// to its final wind at its first edit's time would give (to rounding of the step ends).
+///
+/// The model is stepped on a fixed grid (multiples of maxStep, schedule breakpoints, edit times);
+/// a time between grid points is shown by a copy stepped from the last grid point. So the state
+/// at time t is a pure function of (scenario, params, edits), whatever times advanceTo was called
+/// with: replay() gives a session that reproduces it bit for bit. Not thread-safe.
+class SeaSession {
+public:
+    /// Throws std::invalid_argument (ScenarioValueError) when the scenario does not validate,
+    /// std::invalid_argument for params out of range or edits that are out of range or not in
+    /// non-decreasing time order. The edits are applied as the session reaches their times.
+    explicit SeaSession(const Scenario& scenario, const SessionParams& params = {},
+                        std::vector<WindEdit> edits = {});
+
+    /// Advances to time t (s), finite and >= time(). Throws std::invalid_argument otherwise.
+    void advanceTo(double t);
+
+    /// Records an edit at time(): the wind (speed (m/s) clamped to [0, 100], direction (rad),
+    /// finite) from now on. Throws std::invalid_argument for a non-finite value, and when an
+    /// edit given to the constructor lies later than now.
+    void setWind(double speed, double direction);
+    /// Every edit, applied or not yet reached, in time order: with the scenario and params they
+    /// define the session.
+    const std::vector<WindEdit>& edits() const { return m_edits; }
+    /// Whether the wind still follows the schedule (no edit applied yet).
+    bool followingSchedule() const { return m_appliedEdits == 0; }
+
+    /// A new session of the same scenario, params and edits at t = 0: advanced to any t it equals
+    /// this one at t bit for bit (amplitudes, components, surface at the same viewpoint).
+    SeaSession replay() const;
+
+    /// Sets the viewpoint (m, finite; throws std::invalid_argument otherwise); from now on it
+    /// stays where the user puts it instead of following the scenario's path.
+    void setViewpoint(double x, double z);
+    bool viewpointSetByUser() const { return m_userView; }
+    double viewX() const { return m_viewX; }
+    double viewZ() const { return m_viewZ; }
+
+    /// Replaces the evaluator (threads, choppiness); throws std::invalid_argument like
+    /// SurfaceEvaluator's constructor, keeping the current one.
+    void setEvaluator(const EvaluatorParams& params);
+    const EvaluatorParams& evaluatorParams() const { return m_params.evaluator; }
+
+    /// Evaluates the surface at time() on grid() into `out` (see SurfaceEvaluator::evaluateGrid).
+    void evaluate(unsigned fields, const SurfaceOutput& out);
+
+    double time() const { return m_time; }
+    const Scenario& scenario() const { return m_scenario; }
+    const SessionParams& params() const { return m_params; }
+    /// The wind model at time().
+    const WindModel& model() const { return m_shown ? *m_shown : m_model; }
+    /// The live components of model() as plain waves, as evaluate() uses them.
+    const std::vector<WaveComponent>& waves() const { return m_waves; }
+    /// The grid around the viewpoint; rebuilt only when the viewpoint moves to another snapped
+    /// position or a wind needs a finer automatic spacing. gridGeneration() counts the builds.
+    /// Built on first use, so that a run can check its memory before the grid takes its share.
+    /// Throws std::invalid_argument when the grid settings give no valid grid.
+    const ViewGrid& grid() const;
+    unsigned long long gridGeneration() const;
+
+    /// The live state of the pool (Hs now and target, energy, counts) at time().
+    WindModelDiagnostics diagnostics() const { return model().diagnostics(); }
+    /// The current wind's sea against its spectrum: Hs of the full spectrum and of the band,
+    /// peak and mean periods, with the live components' variance, energy and steepness.
+    SeaDiagnostics seaDiagnostics() const;
+    /// S(w) of the current wind (or record).
+    const Spectrum& spectrum() const { return *m_spectrum; }
+    /// The simulated band of the current wind (or record).
+    const FrequencyBand& band() const { return m_band; }
+
+private:
+    void commitTo(double t);
+    double nextCommitPoint() const;
+    void stepModel(WindModel& model, double& time, double to) const;
+    void applySchedule();
+    void applyEdit(std::size_t n);
+    void refreshShown();
+    void refreshWind();
+    void refreshGrid() const;
+
+    Scenario m_scenario;
+    SessionParams m_params;
+    WindSchedule m_schedule;
+    std::vector<double> m_breakpoints;
+    std::size_t m_nextBreakpoint = 0;
+    std::vector<WindEdit> m_edits;
+    std::size_t m_appliedEdits = 0;
+    WindModel m_model; ///< on the step grid, at m_modelTime
+    double m_modelTime = 0.0;
+    std::optional<WindModel> m_shown;    ///< m_model stepped to m_time when that is off the grid
+    std::optional<WindModel> m_runStart; ///< the model just before the current run's first edit
+    double m_runTime = 0.0;              ///< its time (s)
+    double m_time = 0.0;
+    std::vector<WaveComponent> m_waves;
+    // The current wind's spectrum and band, remade when the wind or record changes.
+    std::unique_ptr<Spectrum> m_spectrum;
+    FrequencyBand m_band;
+    double m_spectrumSpeed = -1.0;
+    const void* m_spectrumRecord = nullptr;
+    // Viewpoint and grid.
+    bool m_userView = false;
+    double m_viewX = 0.0;
+    double m_viewZ = 0.0;
+    double m_gridWMax = 0.0;                ///< highest band frequency of the winds so far (rad/s)
+    mutable std::optional<ViewGrid> m_grid; // a cache of (viewpoint, m_gridWMax)
+    mutable unsigned long long m_gridGeneration = 0;
+    std::unique_ptr<SurfaceEvaluator> m_evaluator;
+};
+
+} // namespace seastate::core
