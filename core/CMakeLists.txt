@@ -31,7 +31,6 @@ add_library(seastate_core
   src/WindModelRecords.cpp
   src/WindSchedule.cpp
   src/SeaSession.cpp
-  src/WindSimulation.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 )
 add_library(SeaState::core ALIAS seastate_core)

@@ -7,7 +7,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
-#include <seastate/core/WindSimulation.h>
+#include <seastate/core/SeaSession.h>
 
 #include <iostream>
 #include <memory>
@@ -72,8 +72,10 @@ void runScenario(const ComponentsOptions& o) {
     if (o.at / o.dt > 1e8) {
         throw UsageError("--at / --dt gives more than 1e8 steps; raise --dt");
     }
-    core::WindSimulation sim(scenario);
-    sim.advanceTo(o.at, o.dt);
+    core::SessionParams params;
+    params.maxStep = o.dt;
+    core::SeaSession sim(scenario, params);
+    sim.advanceTo(o.at);
     const core::WindModel& model = sim.model();
     // The steady set of the current wind gives the band, class and spectrum diagnostics.
     const core::ComponentSet steady = core::buildComponents(model.currentSea());

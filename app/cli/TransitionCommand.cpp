@@ -6,7 +6,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/ResourceEstimate.h>
-#include <seastate/core/WindSimulation.h>
+#include <seastate/core/SeaSession.h>
 
 #include <cmath>
 #include <initializer_list>
@@ -31,7 +31,7 @@ struct TransitionOptions {
 constexpr double kMaxSteps = 1e7;
 constexpr double kMaxRows = 2e7;
 
-nlohmann::json stepJson(const core::WindSimulation& sim, bool totals) {
+nlohmann::json stepJson(const core::SeaSession& sim, bool totals) {
     const core::WindModelDiagnostics d = sim.model().diagnostics();
     nlohmann::json step = {{"t", sim.time()},
                            {"wind_speed", d.windSpeed},
@@ -66,7 +66,7 @@ void appendRow(std::string& out, std::initializer_list<double> values) {
 }
 
 /// The lines of one output step: a JSON step object, one totals row, or one row per component.
-void appendStep(std::string& out, const core::WindSimulation& sim, const TransitionOptions& o,
+void appendStep(std::string& out, const core::SeaSession& sim, const TransitionOptions& o,
                 bool firstStep) {
     if (o.format == "json") {
         out += firstStep ? "    " : ",\n    ";
@@ -109,7 +109,9 @@ void run(const TransitionOptions& o) {
         throw UsageError("the output could reach " + formatNumber(rows) +
                          " rows (at most 2e7 are allowed); raise --every or --dt, or use --totals");
     }
-    core::WindSimulation sim(scenario);
+    core::SessionParams params;
+    params.maxStep = o.dt;
+    core::SeaSession sim(scenario, params);
     // Streamed: memory stays that of one step whatever the length of the output.
     StdoutWriter out;
     if (o.format == "json") {
@@ -125,7 +127,7 @@ void run(const TransitionOptions& o) {
     const auto n = static_cast<long long>(steps);
     for (long long i = 0; i <= n; ++i) {
         if (i > 0) {
-            sim.advanceTo(static_cast<double>(i) * o.dt, o.dt);
+            sim.advanceTo(static_cast<double>(i) * o.dt);
         }
         if (i % o.every == 0) {
             appendStep(out.text(), sim, o, i == 0);

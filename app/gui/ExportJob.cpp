@@ -27,7 +27,7 @@ void ExportJob::run() {
         options.compression = m_request.compression;
         options.force = m_request.force;
         // The frame loop of `seastate run`, so a GUI export equals the command line's.
-        SeaRun run(m_request.scenario, m_request.fps);
+        SeaRun run(m_request.scenario, m_request.fps, m_request.edits);
         vis::ExportWriter writer(options);
         vis::SurfacePolyData surface(m_request.arrays);
         FrameData data;

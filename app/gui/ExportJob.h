@@ -3,16 +3,19 @@
 #pragma once
 
 #include <seastate/core/Scenario.h>
+#include <seastate/core/SeaSession.h>
 #include <seastate/vis/Compression.h>
 
 #include <QObject>
 #include <QString>
 
 #include <atomic>
+#include <vector>
 
 namespace seastate::app {
 
-/// What to export: a scenario from t = 0 for `duration` (s) at `fps` frames per simulated second.
+/// What to export: a scenario (and the user's edits) from t = 0 for `duration` (s) at `fps` frames
+/// per simulated second.
 struct ExportRequest {
     core::Scenario scenario;
     QString directory;
@@ -21,6 +24,8 @@ struct ExportRequest {
     unsigned arrays = 0;    ///< vis::SurfaceArray flags
     vis::Compression compression = vis::Compression::Zlib;
     bool force = false; ///< accept a folder that already holds files
+    /// The user's wind edits, replayed from t = 0 as the GUI's session applied them.
+    std::vector<core::WindEdit> edits;
 };
 
 /// Frames an export of `duration` (s) at `fps` (1/s) writes: floor(duration fps) + 1 (t = 0

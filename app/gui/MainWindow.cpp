@@ -534,7 +534,14 @@ void MainWindow::showState() {
                              .arg(m_simulationMs, 0, 'f', 2)
                              .arg(m_vtkMs, 0, 'f', 2)
                              .arg(m_renderMs, 0, 'f', 1));
-    m_controls->showWind(m_controller->windSpeed(), core::radToDeg(m_controller->windDirection()));
+    // Wind edits go from the dock to the session only: the dock is shown the wind when it
+    // changed elsewhere (schedule, keys), never given back the value it sent.
+    const double speed = m_controller->windSpeed();
+    const double degrees = core::radToDeg(m_controller->windDirection());
+    const double dialDegrees = std::fmod(std::round(std::fmod(degrees, 360.0) + 360.0), 360.0);
+    if (speed != m_controls->windSpeed() || dialDegrees != m_controls->windDirectionDeg()) {
+        m_controls->showWind(speed, degrees);
+    }
     m_controls->showPaused(m_controller->paused());
     m_info->showInfo(m_controller->info(), m_simulationMs + m_vtkMs, m_renderMs);
     const QSignalBlocker blocker(m_pauseAction);
@@ -681,13 +688,16 @@ void MainWindow::exportDialog() {
         showError(tr("Export"), tr("An export is already running."));
         return;
     }
-    ExportDialog dialog(m_controller->scenario(),
+    // The export replays the session from t = 0 with the user's edits: it writes what was shown.
+    ExportDialog dialog(m_controller->session().scenario(),
                         QDir(m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder)
                             .filePath(QStringLiteral("seastate-export")),
                         this);
     if (dialog.exec() == QDialog::Accepted) {
         m_lastFolder = QFileInfo(dialog.request().directory).absolutePath();
-        startExport(dialog.request());
+        ExportRequest request = dialog.request();
+        request.edits = m_controller->session().edits();
+        startExport(request);
     }
 }
 

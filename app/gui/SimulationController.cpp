@@ -1,4 +1,4 @@
-// The GUI's per-frame simulation: wind model, view grid, evaluator and surface poly data.
+// The GUI's per-frame simulation: Qt timing of the session, the surface poly data and chart data.
 #include "SimulationController.h"
 
 #include "run/SeaRun.h"
@@ -9,7 +9,6 @@
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/Spectrum.h>
-#include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/vis/FrameInfo.h>
 #include <seastate/vis/SurfaceArrays.h>
 #include <seastate/vis/SurfacePolyData.h>
@@ -29,8 +28,6 @@ double msSince(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-// Longest wind-model step (s): schedule changes and ramps are followed to this resolution.
-constexpr double kMaxStep = 0.05;
 // Samples of the spectrum curves.
 constexpr int kCurveSamples = 200;
 // Interval between Hs history samples (s of simulated time).
@@ -38,14 +35,6 @@ constexpr double kHistoryInterval = 0.25;
 
 core::FrequencyBand bandOf(const core::SeaParams& sea) {
     return sea.band ? *sea.band : core::SeaStateTable::builtin().lookup(sea.windSpeed).band;
-}
-
-/// Throws std::invalid_argument for a choppiness or thread count out of range.
-std::unique_ptr<core::SurfaceEvaluator> makeEvaluator(double choppiness, int threads) {
-    core::EvaluatorParams params;
-    params.choppiness = choppiness;
-    params.threads = threads;
-    return std::make_unique<core::SurfaceEvaluator>(params);
 }
 
 } // namespace
@@ -57,133 +46,90 @@ SimulationController::SimulationController(const core::Scenario& scenario) {
 SimulationController::~SimulationController() = default;
 
 void SimulationController::start(const core::Scenario& scenario) {
-    scenario.validate();
-    const core::WindPoint& first = scenario.wind.front();
-    auto model = std::make_unique<core::WindModel>(
-        scenario.seaParams(first.speed, core::degToRad(first.directionDeg)), scenario.transition);
-    auto schedule = std::make_unique<core::WindSchedule>(scenario.wind);
-    auto evaluator = makeEvaluator(m_choppiness, m_threads);
+    core::SessionParams params; // steps of kDefaultSessionStep, the default edit window
+    if (m_session) {
+        params.evaluator = m_session->evaluatorParams(); // choppiness and threads stay
+    }
+    auto session = std::make_unique<core::SeaSession>(scenario, params); // validates
     auto surface = std::make_unique<vis::SurfacePolyData>(m_surfaceArrays);
+    surface->setGrid(session->grid());
     // Everything that can throw is built; from here on nothing does.
-    m_scenario = scenario;
-    m_model = std::move(model);
-    m_schedule = std::move(schedule);
-    m_evaluator = std::move(evaluator);
+    m_session = std::move(session);
     m_surface = std::move(surface);
-    m_followSchedule = true;
-    m_viewX = scenario.viewpoint.startX;
-    m_viewZ = scenario.viewpoint.startZ;
-    m_previousSpeed = -1.0;
+    m_surfaceGrid = m_session->gridGeneration();
+    m_fromSpeed = -1.0;
     m_historyT.clear();
     m_historyHs.clear();
     m_historyTarget.clear();
-    m_grid.reset();
-    rebuildGrid();
     refreshSpectrumCurves();
     recordHistory();
     updateSurface();
 }
 
 void SimulationController::load(const core::Scenario& scenario) {
-    scenario.validate(); // before anything changes
-    start(scenario);
+    start(scenario); // strong guarantee: the session is built before anything changes
 }
 
 void SimulationController::reset() {
-    start(m_scenario);
+    start(m_session->scenario());
 }
 
 void SimulationController::advance(double wallDt) {
     const auto begin = Clock::now();
     if (!m_paused && wallDt > 0.0) {
         // A stalled frame (window moved, debugger) must not jump the sea by seconds.
-        double remaining = std::min(wallDt, 0.25) * m_timeScale;
-        while (remaining > 0.0) {
-            const double h = std::min(remaining, kMaxStep);
-            remaining -= h;
-            m_model->step(h);
-            const double t = m_model->time();
-            if (m_followSchedule) {
-                const core::WindState wind = m_schedule->at(t);
-                if (wind.speed != m_model->windSpeed() || wind.direction != m_model->direction()) {
-                    applyWind(wind.speed, wind.direction, m_schedule->speedChangeAt(t));
-                }
-                if (!m_scenario.viewpoint.path.empty()) {
-                    const auto position = m_scenario.viewpoint.at(t);
-                    setViewpoint(position.x, position.z);
-                }
-            }
-        }
+        m_session->advanceTo(m_session->time() + std::min(wallDt, 0.25) * m_timeScale);
+        followSession();
         recordHistory();
     }
     m_timings.simulation = msSince(begin);
 }
 
+void SimulationController::followSession() {
+    if (m_session->gridGeneration() != m_surfaceGrid) {
+        m_surface->setGrid(m_session->grid());
+        m_surfaceGrid = m_session->gridGeneration();
+    }
+    const core::WindModel& model = m_session->model();
+    if (model.windSpeed() != m_curveSpeed || model.direction() != m_curveDirection ||
+        model.currentSea().measured.get() != m_curveRecord) {
+        refreshSpectrumCurves();
+    }
+}
+
 void SimulationController::updateSurface() {
     const auto begin = Clock::now();
-    const std::vector<core::WaveComponent> waves = m_model->waves();
-    m_evaluator->evaluateGrid(waves, *m_grid, m_model->time(), m_surface->evaluatorFields(),
-                              m_surface->output());
+    followSession();
+    m_session->evaluate(m_surface->evaluatorFields(), m_surface->output());
     const double evaluated = msSince(begin);
     const auto update = Clock::now();
-    m_surface->update(describeFrame(m_model->diagnostics(), m_model->time(), m_scenario.seed));
+    m_surface->update(
+        describeFrame(m_session->diagnostics(), m_session->time(), m_session->scenario().seed));
     m_timings.simulation += evaluated;
     m_timings.vtkUpdate = msSince(update);
 }
 
 void SimulationController::setWind(double speed, double direction) {
-    m_followSchedule = false;
-    applyWind(std::clamp(speed, 0.0, 100.0), core::wrapAngle(direction), std::nullopt);
-}
-
-void SimulationController::applyWind(double speed, double direction,
-                                     std::optional<double> speedChange) {
-    if (speed == m_model->windSpeed() && direction == m_model->direction()) {
-        return;
-    }
-    m_previousSpeed = m_model->windSpeed();
-    if (speedChange) {
-        m_model->setWind(speed, direction, *speedChange);
-    } else {
-        m_model->setWind(speed, direction);
-    }
-    if (m_scenario.grid.spacing <= 0.0 && bandOf(m_model->currentSea()).wMax != m_gridWMax) {
-        rebuildGrid(); // the automatic spacing follows the band of the new wind
-    }
-    refreshSpectrumCurves();
+    m_session->setWind(std::clamp(speed, 0.0, 100.0), core::wrapAngle(direction));
+    followSession();
 }
 
 void SimulationController::moveViewpoint(double dx, double dz) {
-    setViewpoint(m_viewX + dx, m_viewZ + dz);
+    setViewpoint(viewX() + dx, viewZ() + dz);
 }
 
 void SimulationController::setViewpoint(double x, double z) {
-    if (!std::isfinite(x) || !std::isfinite(z)) {
-        throw std::invalid_argument("viewpoint must be finite");
-    }
-    if (x == m_viewX && z == m_viewZ) {
+    if (x == viewX() && z == viewZ()) {
         return;
     }
-    m_viewX = x;
-    m_viewZ = z;
-    rebuildGrid();
-}
-
-void SimulationController::rebuildGrid() {
-    const core::SeaParams sea = m_model->currentSea();
-    const core::ViewGridParams params = gridParams(m_scenario, m_viewX, m_viewZ);
-    m_gridWMax = bandOf(sea).wMax;
-    if (m_grid) {
-        m_grid->rebuild(params, m_gridWMax, sea.gravity); // reuses the arrays' storage
-    } else {
-        m_grid = std::make_unique<core::ViewGrid>(params, m_gridWMax, sea.gravity);
-    }
-    m_surface->setGrid(*m_grid);
+    m_session->setViewpoint(x, z); // validates
+    followSession();
 }
 
 void SimulationController::setChoppiness(double lambda) {
-    m_evaluator = makeEvaluator(lambda, m_threads); // validates lambda
-    m_choppiness = lambda;
+    core::EvaluatorParams params = m_session->evaluatorParams();
+    params.choppiness = lambda;
+    m_session->setEvaluator(params); // validates lambda
 }
 
 void SimulationController::setSurfaceArrays(unsigned arrays) {
@@ -191,15 +137,17 @@ void SimulationController::setSurfaceArrays(unsigned arrays) {
         return;
     }
     auto surface = std::make_unique<vis::SurfacePolyData>(arrays); // validates the flags
-    surface->setGrid(*m_grid);
+    surface->setGrid(m_session->grid());
     m_surface = std::move(surface);
+    m_surfaceGrid = m_session->gridGeneration();
     m_surfaceArrays = arrays;
     updateSurface();
 }
 
 void SimulationController::setThreads(int threads) {
-    m_evaluator = makeEvaluator(m_choppiness, threads); // validates threads
-    m_threads = threads;
+    core::EvaluatorParams params = m_session->evaluatorParams();
+    params.threads = threads;
+    m_session->setEvaluator(params); // validates threads
 }
 
 void SimulationController::setTimeScale(double scale) {
@@ -211,29 +159,31 @@ void SimulationController::setTimeScale(double scale) {
 }
 
 core::Scenario SimulationController::scenario() const {
-    core::Scenario s = m_scenario;
-    if (!m_followSchedule) {
+    core::Scenario s = m_session->scenario();
+    if (!m_session->followingSchedule()) {
         core::WindPoint point;
         point.time = 0.0;
-        point.speed = m_model->windSpeed();
-        point.directionDeg = core::radToDeg(m_model->direction());
+        point.speed = windSpeed();
+        point.directionDeg = core::radToDeg(windDirection());
         s.wind = {point};
-        s.viewpoint.startX = m_viewX;
-        s.viewpoint.startZ = m_viewZ;
+    }
+    if (m_session->viewpointSetByUser()) {
+        s.viewpoint.startX = viewX();
+        s.viewpoint.startZ = viewZ();
         s.viewpoint.path.clear();
     }
     return s;
 }
 
 void SimulationController::refreshSpectrumCurves() {
-    const core::SeaParams sea = m_model->currentSea();
-    const core::FrequencyBand band = bandOf(sea);
-    const auto spectrum = core::makeSpectrum(sea.spectrumParams());
+    const core::SeaParams sea = model().currentSea();
+    const core::FrequencyBand& band = m_session->band();
+    const core::Spectrum& spectrum = m_session->spectrum();
     std::unique_ptr<core::Spectrum> previous;
     double wTop = band.wMax;
-    if (m_previousSpeed >= 0.0) {
+    if (m_fromSpeed >= 0.0 && m_fromSpeed != sea.windSpeed) {
         core::SeaParams old = sea;
-        old.windSpeed = m_previousSpeed;
+        old.windSpeed = m_fromSpeed;
         previous = core::makeSpectrum(old.spectrumParams());
         wTop = std::max(wTop, bandOf(old).wMax);
     }
@@ -248,24 +198,30 @@ void SimulationController::refreshSpectrumCurves() {
         const double w = wTop * (i + 1) / kCurveSamples;
         const auto u = static_cast<std::size_t>(i);
         m_curves.w[u] = w;
-        m_curves.target[u] = spectrum->density(w);
+        m_curves.target[u] = spectrum.density(w);
         if (previous) {
             m_curves.previous[u] = previous->density(w);
         }
     }
     m_curves.bandMin = band.wMin;
     m_curves.bandMax = band.wMax;
-    const double peak = spectrum->peakFrequency();
-    m_curves.peak = std::isfinite(peak) ? peak : 0.0;
-    m_curves.tp = m_curves.peak > 0.0 ? 2.0 * core::kPi / m_curves.peak : 0.0;
+    const core::SeaDiagnostics d = m_session->seaDiagnostics();
+    m_curves.peak = d.tp > 0.0 ? d.peakFrequency : 0.0;
+    m_curves.tp = d.tp;
+    m_curveSpeed = sea.windSpeed;
+    m_curveDirection = sea.direction;
+    m_curveRecord = sea.measured.get();
 }
 
 void SimulationController::recordHistory() {
-    const double t = m_model->time();
+    const double t = m_session->time();
+    const core::WindModelDiagnostics d = m_session->diagnostics();
+    if (d.settled) {
+        m_fromSpeed = d.windSpeed; // the wind the next transition comes from
+    }
     if (!m_historyT.empty() && t - m_historyT.back() < kHistoryInterval) {
         return;
     }
-    const core::WindModelDiagnostics d = m_model->diagnostics();
     m_historyT.push_back(t);
     m_historyHs.push_back(d.hs);
     m_historyTarget.push_back(d.hsTarget);
@@ -277,11 +233,11 @@ void SimulationController::recordHistory() {
 }
 
 SeaInfo SimulationController::info() const {
-    const core::SeaParams sea = m_model->currentSea();
+    const core::SeaParams sea = model().currentSea();
     const core::SeaStateClass& seaClass = core::SeaStateTable::builtin().lookup(sea.windSpeed);
-    const core::FrequencyBand band = bandOf(sea);
-    const auto spectrum = core::makeSpectrum(sea.spectrumParams());
-    const core::WindModelDiagnostics d = m_model->diagnostics();
+    const core::FrequencyBand& band = m_session->band();
+    const core::WindModelDiagnostics live = m_session->diagnostics();
+    const core::SeaDiagnostics d = m_session->seaDiagnostics();
     SeaInfo info;
     info.seaStateClass = seaClass.number;
     info.className = seaClass.name;
@@ -290,17 +246,16 @@ SeaInfo SimulationController::info() const {
     info.dw = band.dw;
     info.frequencies = band.count;
     info.directions = sea.directions;
-    info.components = d.componentCount;
-    info.hsFull = core::significantHeight(spectrum->moment(0));
-    info.hsBand = core::significantHeight(spectrum->bandVariance(band.wMin, band.wMax));
-    info.hsTarget = d.hsTarget;
-    info.hsComponents = d.hs;
-    const double peak = spectrum->peakFrequency();
-    info.wPeak = std::isfinite(peak) ? peak : 0.0;
-    info.tp = info.wPeak > 0.0 ? 2.0 * core::kPi / info.wPeak : 0.0;
-    info.vertices = m_grid->vertexCount();
-    info.spacing = m_grid->spacing();
-    info.settled = d.settled;
+    info.components = live.componentCount;
+    info.hsFull = d.hsFull;
+    info.hsBand = d.hsBand;
+    info.hsTarget = live.hsTarget;
+    info.hsComponents = live.hs;
+    info.tp = d.tp;
+    info.wPeak = d.tp > 0.0 ? d.peakFrequency : 0.0;
+    info.vertices = grid().vertexCount();
+    info.spacing = grid().spacing();
+    info.settled = live.settled;
     if (sea.spectrum == core::SpectrumModel::Measured && sea.measured) {
         // A measured sea has no wind class: its bins (uneven) over the full circle (2m).
         const core::MeasuredSpectrum& record = *sea.measured;
@@ -317,20 +272,19 @@ SeaInfo SimulationController::info() const {
 
 vis::SpectrumChartData SimulationController::spectrumChart() const {
     vis::SpectrumChartData data = m_curves;
-    const core::WindModelDiagnostics d = m_model->diagnostics();
+    const core::WindModelDiagnostics d = m_session->diagnostics();
     if (d.settled) {
         data.previous.clear(); // the previous wind's curve only while a transition runs
     }
-    const auto points = core::effectiveSpectrum(m_model->waves());
     data.binW.clear();
     data.effective.clear();
-    double narrowest = std::numeric_limits<double>::infinity();
-    for (const core::EffectiveSpectrumPoint& p : points) {
+    for (const core::EffectiveSpectrumPoint& p : core::effectiveSpectrum(m_session->waves())) {
         data.binW.push_back(p.w);
         data.effective.push_back(p.density);
     }
-    for (const core::LiveComponent& c : m_model->components()) {
-        narrowest = std::min(narrowest, c.wave.dw);
+    double narrowest = std::numeric_limits<double>::infinity();
+    for (const core::WaveComponent& wave : m_session->waves()) {
+        narrowest = std::min(narrowest, wave.dw);
     }
     data.barWidth = std::isfinite(narrowest) ? narrowest : 0.05;
     data.hs = d.hs;
@@ -340,11 +294,11 @@ vis::SpectrumChartData SimulationController::spectrumChart() const {
 
 vis::AmplitudeChartData SimulationController::amplitudeChart() const {
     vis::AmplitudeChartData data;
-    const auto& components = m_model->components();
+    const auto& components = model().components();
     data.w.reserve(components.size());
     for (const core::LiveComponent& c : components) {
         data.w.push_back(c.wave.w);
-        data.relative.push_back(core::wrapAngle(c.wave.theta - m_model->direction()));
+        data.relative.push_back(core::wrapAngle(c.wave.theta - model().direction()));
         data.dw.push_back(c.wave.dw);
         data.amplitude.push_back(c.wave.amplitude);
         data.target.push_back(c.target);

@@ -1,22 +1,18 @@
-// The GUI's simulation, without widgets: the wind model, the view grid around the viewpoint, the
-// fast evaluator and the surface poly data, advanced once per frame, plus the data the charts and
-// the info panel show.
+// The GUI's simulation, without widgets: the Qt timing of one core::SeaSession (the session
+// `seastate run` and the export step too), the surface poly data it is evaluated into, and the data
+// the charts and the info panel show.
 #pragma once
 
 #include <seastate/core/Scenario.h>
+#include <seastate/core/SeaSession.h>
 #include <seastate/core/ViewGrid.h>
 #include <seastate/core/WindModel.h>
-#include <seastate/core/WindSchedule.h>
 #include <seastate/vis/ChartOverlays.h>
 
 #include <deque>
 #include <memory>
-#include <optional>
 #include <string>
 
-namespace seastate::core {
-class SurfaceEvaluator;
-}
 namespace seastate::vis {
 class SurfacePolyData;
 }
@@ -46,11 +42,11 @@ struct SeaInfo {
 
 /// Per-frame cost of the last frame (ms).
 struct FrameTimings {
-    double simulation = 0.0; ///< wind model step and surface evaluation
+    double simulation = 0.0; ///< session step and surface evaluation
     double vtkUpdate = 0.0;  ///< poly data, colouring and chart data
 };
 
-/// Owns and advances the sea. Not thread-safe; the GUI thread owns it.
+/// Owns the session and advances it with the wall clock. Not thread-safe; the GUI thread owns it.
 class SimulationController {
 public:
     /// Starts steady in the scenario's first wind at its start viewpoint. Throws
@@ -66,28 +62,32 @@ public:
     /// Restarts the current scenario at t = 0 (the viewpoint returns to its start).
     void reset();
 
-    /// Advances simulated time by wallDt (s) times the time scale unless paused; follows the
-    /// scenario's wind schedule until the wind is set by hand.
+    /// Advances the session by wallDt (s) times the time scale unless paused (the session follows
+    /// the schedule, to the step, until the wind is set by hand, and the viewpoint path until the
+    /// viewpoint is moved by hand).
     void advance(double wallDt);
     /// Evaluates the surface at the current time into the poly data.
     void updateSurface();
 
-    /// Sets the wind by hand (speed (m/s) clamped to [0, 100], direction (rad)); starts a
-    /// transition from the current state and stops following the schedule.
+    /// Sets the wind by hand (speed (m/s) clamped to [0, 100], direction (rad)): an edit of the
+    /// session at the current time (a run of edits is one transition, see core::SeaSession); the
+    /// schedule is no longer followed.
     void setWind(double speed, double direction);
-    double windSpeed() const { return m_model->windSpeed(); }
-    double windDirection() const { return m_model->direction(); }
-    bool followingSchedule() const { return m_followSchedule; }
+    double windSpeed() const { return model().windSpeed(); }
+    double windDirection() const { return model().direction(); }
+    bool followingSchedule() const { return m_session->followingSchedule(); }
 
-    /// Moves the viewpoint (m); the grid follows, each level snapped to twice its spacing.
+    /// Moves the viewpoint (m); the grid follows, each level snapped to twice its spacing. From
+    /// then on the viewpoint no longer follows the scenario's path. Throws std::invalid_argument
+    /// for a position out of range.
     void moveViewpoint(double dx, double dz);
     void setViewpoint(double x, double z);
-    double viewX() const { return m_viewX; }
-    double viewZ() const { return m_viewZ; }
+    double viewX() const { return m_session->viewX(); }
+    double viewZ() const { return m_session->viewZ(); }
 
     /// Choppiness lambda in [0, 10]; throws std::invalid_argument otherwise.
     void setChoppiness(double lambda);
-    double choppiness() const { return m_choppiness; }
+    double choppiness() const { return m_session->evaluatorParams().choppiness; }
     /// Selects the surface's point arrays (vis::SurfaceArray flags): the evaluator computes only
     /// what they need (the Jacobian costs a fifth of the evaluation, so it is left out unless
     /// shown). Replaces surface(): re-attach its poly data. Throws std::invalid_argument for
@@ -104,13 +104,16 @@ public:
     void setPaused(bool paused) { m_paused = paused; }
     bool paused() const { return m_paused; }
 
-    double time() const { return m_model->time(); }
-    const core::WindModel& model() const { return *m_model; }
-    const core::ViewGrid& grid() const { return *m_grid; }
+    double time() const { return m_session->time(); }
+    const core::WindModel& model() const { return m_session->model(); }
+    const core::ViewGrid& grid() const { return m_session->grid(); }
     vis::SurfacePolyData& surface() { return *m_surface; }
+    /// The session: what an export replays (its scenario and edits) to write what was shown.
+    const core::SeaSession& session() const { return *m_session; }
 
     /// The scenario as loaded and edited; its wind schedule is the loaded one while it is followed,
-    /// otherwise a single point with the current wind. What "Save scenario" writes.
+    /// otherwise a single point with the current wind; its viewpoint is the one set by hand, if
+    /// any. What "Save scenario" writes.
     core::Scenario scenario() const;
 
     SeaInfo info() const;
@@ -124,27 +127,22 @@ public:
 
 private:
     void start(const core::Scenario& scenario);
-    void applyWind(double speed, double direction, std::optional<double> speedChange);
-    void rebuildGrid();
+    void followSession();
     void refreshSpectrumCurves();
     void recordHistory();
 
-    core::Scenario m_scenario;
-    std::unique_ptr<core::WindModel> m_model;
-    std::unique_ptr<core::WindSchedule> m_schedule;
-    std::unique_ptr<core::ViewGrid> m_grid;
-    std::unique_ptr<core::SurfaceEvaluator> m_evaluator;
+    std::unique_ptr<core::SeaSession> m_session;
     std::unique_ptr<vis::SurfacePolyData> m_surface;
-    bool m_followSchedule = true;
-    double m_viewX = 0.0;
-    double m_viewZ = 0.0;
-    double m_gridWMax = 0.0; ///< band top the grid's automatic spacing was made for (rad/s)
-    double m_choppiness = 1.0;
-    int m_threads = 0;
-    unsigned m_surfaceArrays = 0; ///< vis::SurfaceArray flags; set in the constructor
+    unsigned long long m_surfaceGrid = 0; ///< the session's grid generation m_surface holds
+    unsigned m_surfaceArrays = 0;         ///< vis::SurfaceArray flags; set in the constructor
     double m_timeScale = 1.0;
     bool m_paused = false;
-    double m_previousSpeed = -1.0;   ///< wind before the last change; < 0 when none
+    /// The wind (and record) the spectrum curves were made for, and the wind of the last settled
+    /// sea: the curve of the wind a transition comes from (< 0: none).
+    double m_fromSpeed = -1.0;
+    double m_curveSpeed = -1.0;
+    double m_curveDirection = 0.0;
+    const void* m_curveRecord = nullptr;
     vis::SpectrumChartData m_curves; ///< w, target, previous, band and peak of the current wind
     std::deque<double> m_historyT, m_historyHs, m_historyTarget;
     FrameTimings m_timings;

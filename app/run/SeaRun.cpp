@@ -1,11 +1,9 @@
-// Frame-by-frame wiring of the wind simulation, view grid and evaluator into export data.
+// Frame-by-frame wiring of the session into export data.
 #include "run/SeaRun.h"
 
 #include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
-#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 
 #include <algorithm>
@@ -15,34 +13,33 @@
 namespace seastate::app {
 namespace {
 
-/// The highest frequency any wind of the schedule simulates, so that the automatic grid spacing
-/// (a fraction of the shortest wavelength) stays the same for the whole run.
-double highestBandFrequency(const core::Scenario& scenario) {
-    double wMax = 0.0;
-    if (scenario.spectrum == core::SpectrumModel::Measured) {
-        for (const auto& record : scenario.measured.records) {
-            wMax = std::max(wMax, record->bins.back().wHigh);
-        }
-        return wMax;
+core::SessionParams runParams(double fps) {
+    if (!std::isfinite(fps) || !(fps > 0.0)) {
+        throw std::invalid_argument("fps: expected a frame rate > 0 (1/s)");
     }
-    for (const core::WindPoint& point : scenario.wind) {
-        const core::SeaParams sea = scenario.seaParams(point.speed, 0.0);
-        wMax = std::max(wMax, core::simulatedBand(sea).wMax); // a JONSWAP band may follow its peak
+    core::SessionParams params;
+    params.maxStep = 1.0 / fps;
+    return params;
+}
+
+std::vector<vis::ComponentRow> componentRows(const core::WindModel& model) {
+    std::vector<vis::ComponentRow> rows;
+    rows.reserve(model.components().size());
+    for (const core::LiveComponent& c : model.components()) {
+        vis::ComponentRow row;
+        row.id = static_cast<long long>(c.id);
+        row.w = c.wave.w;
+        row.theta = c.wave.theta;
+        row.kx = c.wave.k * std::cos(c.wave.theta);
+        row.kz = c.wave.k * std::sin(c.wave.theta);
+        row.amplitude = c.wave.amplitude;
+        row.target = c.target;
+        rows.push_back(row);
     }
-    return wMax;
+    return rows;
 }
 
 } // namespace
-
-core::ViewGridParams gridParams(const core::Scenario& scenario, double x, double z) {
-    core::ViewGridParams params;
-    params.cellsPerLevel = scenario.grid.cells;
-    params.levels = scenario.grid.levels;
-    params.spacing = scenario.grid.spacing;
-    params.viewX = x;
-    params.viewZ = z;
-    return params;
-}
 
 vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std::uint64_t seed) {
     vis::FrameInfo info;
@@ -58,75 +55,42 @@ vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std:
     return info;
 }
 
-SeaRun::SeaRun(const core::Scenario& scenario, double fps)
-    : m_scenario(scenario), m_fps(fps), m_gridWMax(highestBandFrequency(scenario)),
-      m_simulation(scenario) {
-    if (!std::isfinite(fps) || !(fps > 0.0)) {
-        throw std::invalid_argument("fps: expected a frame rate > 0 (1/s)");
-    }
-}
+SeaRun::SeaRun(const core::Scenario& scenario, double fps, std::vector<core::WindEdit> edits)
+    : m_fps(fps), m_session(scenario, runParams(fps), std::move(edits)) {}
 
 void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& data) {
     const double t = frameTime(index);
-    if (t > m_simulation.time()) {
-        m_simulation.advanceTo(t, 1.0 / m_fps);
-    }
-    const core::ViewpointSettings::Position view = m_scenario.viewpoint.at(t);
-    if (!m_grid || view.x != m_gridViewX || view.z != m_gridViewZ) {
-        // The grid snaps its levels to multiples of twice their spacing, so rest points stay
-        // where they are as the viewer moves; SurfacePolyData keeps its buffers for the same size.
-        m_grid.emplace(gridParams(m_scenario, view.x, view.z), m_gridWMax, m_scenario.gravity);
-        m_gridViewX = view.x;
-        m_gridViewZ = view.z;
-        ++m_gridGeneration;
+    if (t > m_session.time()) {
+        m_session.advanceTo(t);
     }
     auto known = std::find_if(m_surfaceGrids.begin(), m_surfaceGrids.end(),
                               [&](const auto& entry) { return entry.first == &surface; });
     if (known == m_surfaceGrids.end()) {
         known = m_surfaceGrids.insert(m_surfaceGrids.end(), {&surface, 0});
     }
-    if (known->second != m_gridGeneration) {
-        surface.setGrid(*m_grid);
-        known->second = m_gridGeneration;
+    if (known->second != m_session.gridGeneration()) {
+        surface.setGrid(m_session.grid()); // SurfacePolyData keeps its buffers for the same size
+        known->second = m_session.gridGeneration();
     }
+    m_session.evaluate(surface.evaluatorFields(), surface.output());
 
-    const core::WindModel& model = m_simulation.model();
-    m_waves = model.waves();
-    m_evaluator.evaluateGrid(m_waves, *m_grid, t, surface.evaluatorFields(), surface.output());
-
-    const core::WindModelDiagnostics d = model.diagnostics();
-    const core::SeaParams sea = model.currentSea();
-    if (!m_spectrum || d.windSpeed != m_spectrumSpeed || sea.measured.get() != m_spectrumRecord) {
-        m_spectrum = core::makeSpectrum(sea.spectrumParams());
-        m_spectrumSpeed = d.windSpeed;
-        m_spectrumRecord = sea.measured.get(); // a measured sea changes with its record
-    }
-    data.info = describeFrame(d, t, m_scenario.seed);
-    if (std::isfinite(m_scenario.depth)) {
-        const core::DepthLimitation limit = core::depthLimitation(
-            d.hs, m_spectrum->peakFrequency(), m_scenario.depth, m_scenario.gravity);
+    const core::Scenario& scenario = m_session.scenario();
+    const core::WindModelDiagnostics d = m_session.diagnostics();
+    const core::Spectrum& spectrum = m_session.spectrum();
+    data.info = describeFrame(d, t, scenario.seed);
+    if (std::isfinite(scenario.depth)) {
+        const core::DepthLimitation limit =
+            core::depthLimitation(d.hs, spectrum.peakFrequency(), scenario.depth, scenario.gravity);
         data.info.finiteDepth = true;
         data.info.depthLimited = limit.limited;
         data.info.hsOverDepth = limit.hsOverDepth;
     }
     surface.update(data.info);
 
-    data.components.clear();
-    for (const core::LiveComponent& c : model.components()) {
-        vis::ComponentRow row;
-        row.id = static_cast<long long>(c.id);
-        row.w = c.wave.w;
-        row.theta = c.wave.theta;
-        row.kx = c.wave.k * std::cos(c.wave.theta);
-        row.kz = c.wave.k * std::sin(c.wave.theta);
-        row.amplitude = c.wave.amplitude;
-        row.target = c.target;
-        data.components.push_back(row);
-    }
-
+    data.components = componentRows(m_session.model());
     data.spectrum.clear();
-    for (const core::EffectiveSpectrumPoint& point : core::effectiveSpectrum(m_waves)) {
-        data.spectrum.push_back({point.w, m_spectrum->density(point.w), point.density});
+    for (const core::EffectiveSpectrumPoint& point : core::effectiveSpectrum(m_session.waves())) {
+        data.spectrum.push_back({point.w, spectrum.density(point.w), point.density});
     }
 }
 

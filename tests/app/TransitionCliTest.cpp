@@ -1,7 +1,7 @@
 // `seastate transition` and `seastate components --scenario` run as a process: their output
 // agrees with the library, and bad scenarios exit with status 2, a message and nothing on stdout.
 #include <seastate/core/Angles.h>
-#include <seastate/core/WindSimulation.h>
+#include <seastate/core/SeaSession.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -17,6 +17,12 @@
 using namespace seastate;
 
 namespace {
+
+core::SessionParams stepOf(double maxStep) {
+    core::SessionParams params;
+    params.maxStep = maxStep;
+    return params;
+}
 
 struct RunResult {
     int status = -1;
@@ -81,9 +87,9 @@ TEST(TransitionCli, TotalsAgreeWithTheLibrary) {
     const auto rows = parseCsv(r.out, header);
     EXPECT_EQ(header, "t,wind_speed,direction_deg,hs,hs_target,energy,components");
     ASSERT_EQ(rows.size(), 13U); // t = 0, 5, ..., 60
-    core::WindSimulation sim(app::loadScenarioFile(kScenario));
+    core::SeaSession sim(app::loadScenarioFile(kScenario), stepOf(0.1));
     for (std::size_t i = 0; i < rows.size(); ++i) {
-        sim.advanceTo(5.0 * static_cast<double>(i), 0.1);
+        sim.advanceTo(5.0 * static_cast<double>(i));
         const core::WindModelDiagnostics d = sim.model().diagnostics();
         expectPrinted(rows[i][0], sim.time());
         expectPrinted(rows[i][1], d.windSpeed);
@@ -108,10 +114,10 @@ TEST(TransitionCli, ComponentRowsAndJsonAgreeWithTheLibrary) {
     const nlohmann::json doc = nlohmann::json::parse(json.out);
     ASSERT_EQ(doc["steps"].size(), 3U); // t = 0, 15, 30
 
-    core::WindSimulation sim(app::loadScenarioFile(kScenario));
+    core::SeaSession sim(app::loadScenarioFile(kScenario), stepOf(0.5));
     std::size_t row = 0;
     for (int step = 0; step < 3; ++step) {
-        sim.advanceTo(15.0 * step, 0.5);
+        sim.advanceTo(15.0 * step);
         const nlohmann::json& s = doc["steps"][step];
         EXPECT_EQ(s["t"].get<double>(), sim.time());
         EXPECT_EQ(s["hs"].get<double>(), sim.model().diagnostics().hs); // JSON round-trips
@@ -138,8 +144,8 @@ TEST(TransitionCli, ComponentsAtATimeAreTheLiveSet) {
         runSeastate("components --scenario '" + kScenario + "' --at 25 --format json");
     ASSERT_EQ(r.status, 0) << r.err;
     const nlohmann::json doc = nlohmann::json::parse(r.out);
-    core::WindSimulation sim(app::loadScenarioFile(kScenario));
-    sim.advanceTo(25.0, 0.1);
+    core::SeaSession sim(app::loadScenarioFile(kScenario), stepOf(0.1));
+    sim.advanceTo(25.0);
     EXPECT_EQ(doc["time"].get<double>(), 25.0);
     EXPECT_EQ(doc["direction_deg"].get<double>(), 90.0);
     ASSERT_EQ(doc["components"].size(), sim.model().components().size());

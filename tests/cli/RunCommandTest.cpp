@@ -4,10 +4,10 @@
 #include "ExportTestUtil.h"
 #include "Process.h"
 
+#include <seastate/core/SeaSession.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/core/ViewGrid.h>
-#include <seastate/core/WindSimulation.h>
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
@@ -116,21 +116,23 @@ TEST_F(RunTest, EveryFrameEqualsWhatCoreComputes) {
     ASSERT_EQ(entries.size(), static_cast<std::size_t>(kFrames));
 
     const core::Scenario scenario = app::loadScenarioFile(scenarioPath);
-    core::WindSimulation simulation(scenario);
+    core::SessionParams params;
+    params.maxStep = 1.0 / kFps;
+    core::SeaSession simulation(scenario, params);
     core::SurfaceEvaluator evaluator;
     for (int i = 0; i < kFrames; ++i) {
         const double t = i / kFps;
         EXPECT_EQ(entries[static_cast<std::size_t>(i)].first, t);
         if (t > simulation.time()) {
-            simulation.advanceTo(t, 1.0 / kFps);
+            simulation.advanceTo(t);
         }
         const auto view = scenario.viewpoint.at(t);
-        core::ViewGridParams params;
-        params.cellsPerLevel = scenario.grid.cells;
-        params.levels = scenario.grid.levels;
-        params.viewX = view.x;
-        params.viewZ = view.z;
-        const core::ViewGrid grid(params, highestBandFrequency(scenario), scenario.gravity);
+        core::ViewGridParams gridParams;
+        gridParams.cellsPerLevel = scenario.grid.cells;
+        gridParams.levels = scenario.grid.levels;
+        gridParams.viewX = view.x;
+        gridParams.viewZ = view.z;
+        const core::ViewGrid grid(gridParams, highestBandFrequency(scenario), scenario.gravity);
         const std::size_t n = grid.vertexCount();
         std::vector<float> dx(n), dy(n), dz(n), nx(n), ny(n), nz(n), jacobian(n);
         evaluator.evaluateGrid(

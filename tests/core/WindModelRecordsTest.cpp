@@ -4,9 +4,9 @@
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/MeasuredSpectrum.h>
+#include <seastate/core/SeaSession.h>
 #include <seastate/core/SpectrumText.h>
 #include <seastate/core/WindModel.h>
-#include <seastate/core/WindSimulation.h>
 
 #include <gtest/gtest.h>
 
@@ -131,14 +131,16 @@ TEST(WindModelRecords, ScenarioScheduleStepsThroughRecords) {
     s.wind[0].record = "2020-01-01 00:00";
     s.wind[1].time = 30.0;
     s.wind[1].record = "2020-01-01 01:00";
-    WindSimulation sim(s);
+    SessionParams params;
+    params.maxStep = 0.5;
+    SeaSession sim(s, params);
     const double hs1 = diagnose(buildComponents(measuredSea(kFirst()))).hsComponents;
     const double hs2 = diagnose(buildComponents(measuredSea(kSecond()))).hsComponents;
-    sim.advanceTo(29.0, 0.5);
+    sim.advanceTo(29.0);
     EXPECT_NEAR(sim.model().diagnostics().hs, hs1, 1e-12);
-    sim.advanceTo(30.0, 0.5);
+    sim.advanceTo(30.0);
     EXPECT_NEAR(sim.model().diagnostics().hsTarget, hs2, 1e-12);
-    sim.advanceTo(600.0, 0.5);
+    sim.advanceTo(600.0);
     EXPECT_NEAR(sim.model().diagnostics().hs, hs2, 1e-12);
 
     s.wind[1].record = "2020-01-01 02:00";
