@@ -355,42 +355,52 @@ void setModeRates(std::vector<LiveComponent>& pool, const TransitionParams& tran
     }
 }
 
+/// What a wind change to `sea`'s wind asks for. speedChange (m/s) is |u2 - u1|.
+WindTargets windTargets(const SeaParams& sea, const TransitionParams& transition,
+                        double speedChange) {
+    WindTargets t;
+    t.sea = sea;
+    t.band = simulatedBand(t.sea);
+    t.spectrum = makeSpectrum(t.sea.spectrumParams());
+    t.spreading = makeSpreading(t.sea.spreading);
+    t.bins = directionBins(*t.spreading, t.sea.directions);
+    // Paper eqs. 8 and 9 with |u2 - u1|, floored at 1 m/s so a pure turn has a finite duration.
+    t.approachRate = std::max(speedChange, 1.0) * transition.rate;
+    t.decayRate = transition.rate;
+    return t;
+}
+
+/// Covers every cell of u2's grid (table band x eq. 7 directions around `direction` (rad)).
+void coverGrid(CellCover& cover, const WindTargets& t, double direction) {
+    for (int i = 0; i < t.band.count; ++i) {
+        cover.frequency(i);
+        for (int j = 0; j < t.sea.directions; ++j) {
+            cover.cover(j, direction);
+        }
+    }
+}
+
 } // namespace
 
 void WindModel::setWind(double speed, double direction, double speedChange) {
     detail::requireInRange("wind speed (m/s)", speed, 0.0, 100.0, "in [0, 100]");
     detail::requireFinite("wind direction (rad)", direction);
     detail::requireNonNegative("wind speed change (m/s)", speedChange);
-    if (m_sea.spectrum == SpectrumModel::Measured) {
-        m_speed = speed; // the record, not the wind, sets a measured sea
-        return;
-    }
     m_speed = speed;
-    m_direction = wrapAngle(direction);
-    WindTargets t;
-    t.sea = currentSea();
-    t.band = simulatedBand(t.sea);
-    t.spectrum = makeSpectrum(t.sea.spectrumParams());
-    t.spreading = makeSpreading(t.sea.spreading);
-    t.bins = directionBins(*t.spreading, t.sea.directions);
-    // Paper eqs. 8 and 9 with |u2 - u1|, floored at 1 m/s so a pure turn has a finite duration.
-    t.approachRate = std::max(speedChange, 1.0) * m_transition.rate;
-    t.decayRate = m_transition.rate;
-
-    const std::vector<std::size_t> kept = retargetExisting(m_components, m_direction, t);
-    CellCover cover(m_components, kept, t, m_phases, m_frequencies, m_nextId);
-    for (int i = 0; i < t.band.count; ++i) {
-        cover.frequency(i);
-        for (int j = 0; j < t.sea.directions; ++j) {
-            cover.cover(j, m_direction);
-        }
+    if (m_sea.spectrum == SpectrumModel::Measured) {
+        return; // the record, not the wind, sets a measured sea
     }
+    m_direction = wrapAngle(direction);
+    const WindTargets targets = windTargets(currentSea(), m_transition, speedChange);
+    const std::vector<std::size_t> kept = retargetExisting(m_components, m_direction, targets);
+    CellCover cover(m_components, kept, targets, m_phases, m_frequencies, m_nextId);
+    coverGrid(cover, targets, m_direction);
     // Widened components carry the energy of their whole interval.
     for (const std::size_t n : cover.widened()) {
         LiveComponent& c = m_components[n];
-        c.target = t.amplitude(binFrequency(c.wave), c.wave.dw,
-                               wrapAngle(c.wave.theta - m_direction), c.ownedLow,
-                               c.ownedHigh); // eq. 6
+        c.target = targets.amplitude(binFrequency(c.wave), c.wave.dw,
+                                     wrapAngle(c.wave.theta - m_direction), c.ownedLow,
+                                     c.ownedHigh); // eq. 6
     }
     applyModeRates(speed);
 }
