@@ -67,10 +67,9 @@ std::vector<Exceedance> exceedances(const std::vector<double>& values, double re
     return out;
 }
 
-} // namespace
-
-RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<double>& eta,
-                               const RecordOptions& options) {
+/// Checks the record and sets samples, duration and dt. Throws std::invalid_argument.
+void checkRecord(const std::vector<double>& t, const std::vector<double>& eta,
+                 RecordStatistics& s) {
     const std::size_t n = eta.size();
     if (t.size() != n) {
         throw std::invalid_argument("record: t and eta must have the same length (got " +
@@ -86,7 +85,6 @@ RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<d
                                         " is not a finite number");
         }
     }
-    RecordStatistics s;
     s.samples = static_cast<int>(n);
     s.duration = t.back() - t.front();
     s.dt = s.duration / static_cast<double>(n - 1);
@@ -101,7 +99,13 @@ RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<d
                 "previous one, the mean step is " + detail::formatValue(s.dt) + " s)");
         }
     }
-    int segment = options.segment;
+}
+
+/// The Welch segment length: the one asked for, or about an eighth of the record (a power of two
+/// in [16, 4096]). Throws std::invalid_argument for a segment that is not a power of two in
+/// [16, 65536] or is longer than the record of n samples.
+int welchSegment(int asked, std::size_t n) {
+    int segment = asked;
     if (segment == 0) {
         segment = 16;
         while (segment * 2 <= static_cast<int>(n / 8) && segment < 4096) {
@@ -113,8 +117,12 @@ RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<d
                                     "65536] and at most the record length (got " +
                                     std::to_string(segment) + ")");
     }
+    return segment;
+}
 
-    // Mean and variance.
+/// Sets mean, sigma and hs; returns the record with its mean removed.
+std::vector<double> removeMean(const std::vector<double>& eta, RecordStatistics& s) {
+    const std::size_t n = eta.size();
     double sum = 0.0;
     for (double v : eta) {
         sum += v;
@@ -128,8 +136,13 @@ RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<d
     }
     s.sigma = std::sqrt(sq / static_cast<double>(n));
     s.hs = 4.0 * s.sigma;
+    return x;
+}
 
-    // Welch (1967): Hann-windowed segments, 50 % overlap, averaged periodograms.
+/// Welch (1967): Hann-windowed segments of `segment` samples, 50 % overlap, averaged
+/// periodograms. Sets frequency, density, hm0, tp and tm02.
+void welchSpectrum(const std::vector<double>& x, int segment, RecordStatistics& s) {
+    const std::size_t n = x.size();
     const auto m = static_cast<std::size_t>(segment);
     std::vector<double> window(m);
     double windowPower = 0.0;
@@ -171,11 +184,37 @@ RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<d
     }
     s.hm0 = 4.0 * std::sqrt(m0);
     s.tm02 = m2 > 0.0 ? std::sqrt(m0 / m2) : 0.0;
+}
 
-    // Zero up-crossing waves.
+/// Height statistics of the waves (m): hmax, hThird, hrms, crestMax and the exceedances.
+void waveHeights(const std::vector<double>& heights, const std::vector<double>& crests,
+                 RecordStatistics& s) {
+    s.waves = static_cast<int>(heights.size());
+    if (!heights.empty()) {
+        std::vector<double> sorted = heights;
+        std::sort(sorted.begin(), sorted.end(), std::greater<>());
+        s.hmax = sorted.front();
+        const std::size_t third = std::max<std::size_t>(1, sorted.size() / 3);
+        double top = 0.0;
+        double squares = 0.0;
+        for (std::size_t i = 0; i < sorted.size(); ++i) {
+            top += i < third ? sorted[i] : 0.0;
+            squares += sorted[i] * sorted[i];
+        }
+        s.hThird = top / static_cast<double>(third);
+        s.hrms = std::sqrt(squares / static_cast<double>(sorted.size()));
+        s.crestMax = *std::max_element(crests.begin(), crests.end());
+    }
+    s.heights = exceedances(heights, s.hs);
+    s.crests = exceedances(crests, 0.5 * s.hs);
+}
+
+/// Zero up-crossing waves of the mean-free record x at times t: tz and the height statistics.
+void zeroCrossingWaves(const std::vector<double>& t, const std::vector<double>& x,
+                       RecordStatistics& s) {
     std::vector<double> crossings;
     std::vector<std::size_t> crossingIndex;
-    for (std::size_t i = 0; i + 1 < n; ++i) {
+    for (std::size_t i = 0; i + 1 < x.size(); ++i) {
         if (x[i] < 0.0 && x[i + 1] >= 0.0) {
             const double f = -x[i] / (x[i + 1] - x[i]);
             crossings.push_back(t[i] + f * s.dt);
@@ -194,33 +233,16 @@ RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<d
         heights.push_back(hi - lo);
         crests.push_back(hi);
     }
-    s.waves = static_cast<int>(heights.size());
     if (crossings.size() >= 2) {
         s.tz = (crossings.back() - crossings.front()) / static_cast<double>(crossings.size() - 1);
     }
-    if (!heights.empty()) {
-        std::vector<double> sorted = heights;
-        std::sort(sorted.begin(), sorted.end(), std::greater<>());
-        s.hmax = sorted.front();
-        const std::size_t third = std::max<std::size_t>(1, sorted.size() / 3);
-        double top = 0.0;
-        double squares = 0.0;
-        for (std::size_t i = 0; i < sorted.size(); ++i) {
-            top += i < third ? sorted[i] : 0.0;
-            squares += sorted[i] * sorted[i];
-        }
-        s.hThird = top / static_cast<double>(third);
-        s.hrms = std::sqrt(squares / static_cast<double>(sorted.size()));
-        s.crestMax = *std::max_element(crests.begin(), crests.end());
-    }
-    s.heights = exceedances(heights, s.hs);
-    s.crests = exceedances(crests, 0.5 * s.hs);
+    waveHeights(heights, crests, s);
+}
 
-    // Repetition: the autocorrelation r(L) = sum x_i x_(i+L) / ((n - L) sigma^2) from a
-    // zero-padded FFT, its maximum over lags from the minimum to half the record.
-    if (!(s.sigma > 0.0)) {
-        return s; // a flat record has no correlation to speak of
-    }
+/// Repetition: the autocorrelation r(L) = sum x_i x_(i+L) / ((n - L) sigma^2) from a zero-padded
+/// FFT, its maximum over lags from the minimum to half the record. Needs sigma > 0.
+void repetition(const std::vector<double>& x, double minimumRepeatLag, RecordStatistics& s) {
+    const std::size_t n = x.size();
     std::size_t size = 1;
     while (size < 2 * n) {
         size <<= 1U;
@@ -234,8 +256,7 @@ RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<d
         c = std::norm(c);
     }
     fft(spectrum, true);
-    const double minimumLag =
-        options.minimumRepeatLag > 0.0 ? options.minimumRepeatLag : 20.0 * s.tz;
+    const double minimumLag = minimumRepeatLag > 0.0 ? minimumRepeatLag : 20.0 * s.tz;
     const auto first = static_cast<std::size_t>(std::ceil(minimumLag / s.dt));
     for (std::size_t lag = std::max<std::size_t>(first, 1); lag <= n / 2; ++lag) {
         const double r = spectrum[lag].real() / (static_cast<double>(n - lag) * s.sigma * s.sigma);
@@ -243,6 +264,21 @@ RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<d
             s.repeatCorrelation = r;
             s.repeatLag = static_cast<double>(lag) * s.dt;
         }
+    }
+}
+
+} // namespace
+
+RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<double>& eta,
+                               const RecordOptions& options) {
+    RecordStatistics s;
+    checkRecord(t, eta, s);
+    const int segment = welchSegment(options.segment, eta.size());
+    const std::vector<double> x = removeMean(eta, s);
+    welchSpectrum(x, segment, s);
+    zeroCrossingWaves(t, x, s);
+    if (s.sigma > 0.0) { // a flat record has no correlation to speak of
+        repetition(x, options.minimumRepeatLag, s);
     }
     return s;
 }
