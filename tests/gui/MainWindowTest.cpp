@@ -85,6 +85,40 @@ private slots:
     }
     void cleanup() { m_window.reset(); }
 
+    void controllerStepsTheSession() {
+        // A schedule change between two frames lands at its time, as in a session advanced
+        // straight there; a wind edit keeps the viewpoint on its path; the info panel shows the
+        // session's diagnostics.
+        core::Scenario scenario;
+        scenario.grid.cells = 16;
+        scenario.grid.levels = 1;
+        scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
+                         {1.03, 12.0, 0.0, core::WindChange::Step}};
+        scenario.viewpoint.path = {{10.0, 50.0, 0.0}};
+        app::SimulationController controller(scenario);
+        for (int i = 0; i < 31; ++i) {
+            controller.advance(1.0 / 30.0);
+        }
+        QCOMPARE(controller.windSpeed(), 12.0);
+        core::SeaSession reference(scenario);
+        reference.advanceTo(controller.time());
+        QCOMPARE(controller.model().diagnostics().hs, reference.diagnostics().hs);
+        QCOMPARE(controller.model().components().size(), reference.model().components().size());
+
+        controller.setWind(9.0, 0.0);
+        for (int i = 0; i < 30; ++i) {
+            controller.advance(1.0 / 30.0);
+        }
+        QVERIFY(!controller.followingSchedule());
+        QCOMPARE(controller.windSpeed(), 9.0);
+        QCOMPARE(controller.viewX(), scenario.viewpoint.at(controller.time()).x);
+        QVERIFY(controller.viewX() > 0.0);
+        const core::SeaDiagnostics d = controller.session().seaDiagnostics();
+        QCOMPARE(controller.info().hsFull, d.hsFull);
+        QCOMPARE(controller.info().tp, d.tp);
+        QCOMPARE(controller.info().hsComponents, controller.session().diagnostics().hs);
+    }
+
     void windowOpens() {
         QVERIFY(m_window->isVisible());
         QVERIFY(m_window->controller().grid().vertexCount() > 1000);
