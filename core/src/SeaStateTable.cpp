@@ -70,6 +70,54 @@ double parseNumber(const std::string& text, int line, const char* column) {
     return value;
 }
 
+/// Throws std::invalid_argument unless `fields` are the table's header.
+void checkHeader(const std::vector<std::string>& fields, int lineNumber) {
+    const std::string expected = "class,name,u_lo,u_hi,w_lo,w_hi,dw,count";
+    std::string joined;
+    for (std::size_t i = 0; i < fields.size(); ++i) {
+        joined += (i ? "," : "") + fields[i];
+    }
+    if (joined != expected) {
+        throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
+                                    ": expected the header \"" + expected + "\"");
+    }
+}
+
+/// One class row; its wind range must start where the previous class's ends (previousUHi, m/s).
+/// Throws std::invalid_argument naming the line.
+SeaStateClass parseClass(const std::vector<std::string>& fields, int lineNumber,
+                         double previousUHi) {
+    if (fields.size() != 8) {
+        throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
+                                    ": expected 8 columns, found " + std::to_string(fields.size()));
+    }
+    SeaStateClass row;
+    row.number = static_cast<int>(parseNumber(fields[0], lineNumber, "class"));
+    row.name = fields[1];
+    row.uLo = parseNumber(fields[2], lineNumber, "u_lo");
+    row.uHi = parseNumber(fields[3], lineNumber, "u_hi");
+    const double wLo = parseNumber(fields[4], lineNumber, "w_lo");
+    const double wHi = parseNumber(fields[5], lineNumber, "w_hi");
+    const double dw = parseNumber(fields[6], lineNumber, "dw");
+    const double count = parseNumber(fields[7], lineNumber, "count");
+    try {
+        row.band = FrequencyBand::fromEdges(wLo, wHi, dw);
+    } catch (const std::invalid_argument& error) {
+        throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) + ": " +
+                                    error.what());
+    }
+    if (row.band.count != count) {
+        throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
+                                    ": count " + fields[7] + " disagrees with the band (" +
+                                    std::to_string(row.band.count) + " steps)");
+    }
+    if (row.uLo != previousUHi || !(row.uHi > row.uLo)) {
+        throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
+                                    ": wind classes must tile [0, inf) in order");
+    }
+    return row;
+}
+
 } // namespace
 
 SeaStateTable SeaStateTable::fromCsv(std::string_view text) {
@@ -85,49 +133,12 @@ SeaStateTable SeaStateTable::fromCsv(std::string_view text) {
         }
         const auto fields = splitCsvLine(line);
         if (!headerSeen) {
-            const std::string expected = "class,name,u_lo,u_hi,w_lo,w_hi,dw,count";
-            std::string joined;
-            for (std::size_t i = 0; i < fields.size(); ++i) {
-                joined += (i ? "," : "") + fields[i];
-            }
-            if (joined != expected) {
-                throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
-                                            ": expected the header \"" + expected + "\"");
-            }
+            checkHeader(fields, lineNumber);
             headerSeen = true;
             continue;
         }
-        if (fields.size() != 8) {
-            throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
-                                        ": expected 8 columns, found " +
-                                        std::to_string(fields.size()));
-        }
-        SeaStateClass row;
-        row.number = static_cast<int>(parseNumber(fields[0], lineNumber, "class"));
-        row.name = fields[1];
-        row.uLo = parseNumber(fields[2], lineNumber, "u_lo");
-        row.uHi = parseNumber(fields[3], lineNumber, "u_hi");
-        const double wLo = parseNumber(fields[4], lineNumber, "w_lo");
-        const double wHi = parseNumber(fields[5], lineNumber, "w_hi");
-        const double dw = parseNumber(fields[6], lineNumber, "dw");
-        const double count = parseNumber(fields[7], lineNumber, "count");
-        try {
-            row.band = FrequencyBand::fromEdges(wLo, wHi, dw);
-        } catch (const std::invalid_argument& error) {
-            throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
-                                        ": " + error.what());
-        }
-        if (row.band.count != count) {
-            throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
-                                        ": count " + fields[7] + " disagrees with the band (" +
-                                        std::to_string(row.band.count) + " steps)");
-        }
-        const double expectedLo = classes.empty() ? 0.0 : classes.back().uHi;
-        if (row.uLo != expectedLo || !(row.uHi > row.uLo)) {
-            throw std::invalid_argument("sea-state table line " + std::to_string(lineNumber) +
-                                        ": wind classes must tile [0, inf) in order");
-        }
-        classes.push_back(row);
+        classes.push_back(
+            parseClass(fields, lineNumber, classes.empty() ? 0.0 : classes.back().uHi));
     }
     if (classes.empty() || !std::isinf(classes.back().uHi)) {
         throw std::invalid_argument("sea-state table: the last class must end at u_hi = inf");
