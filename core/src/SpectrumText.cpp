@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace seastate::core {
@@ -169,16 +170,135 @@ std::size_t NdbcTable::find(const std::string& time) const {
                                 " to " + times.back() + ")");
 }
 
+namespace {
+
+/// What an NDBC header says about the records that follow it.
+struct NdbcLayout {
+    std::size_t dateColumns = 0;
+    bool separationColumn = false;         ///< real-time .data_spec: Sep_Freq after the date
+    std::vector<double> headerFrequencies; ///< historical files: the frequencies of every record
+};
+
+/// The header line (its tokens); sets table.realTime. Throws SpectrumFileError.
+NdbcLayout parseNdbcHeader(const std::vector<std::string>& tokens, const std::string& line,
+                           const std::string& source, int lineNumber, NdbcTable& table) {
+    NdbcLayout layout;
+    for (const std::string& t : tokens) {
+        if (!isDateColumn(t)) {
+            break;
+        }
+        ++layout.dateColumns;
+    }
+    if (layout.dateColumns < 4 || layout.dateColumns > 5) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected an NDBC header starting with the date columns "
+                                "(#YY MM DD hh mm or YYYY MM DD hh), found \"" +
+                                    line.substr(0, 40) + "\"");
+    }
+    table.realTime = line.find("(freq") != std::string::npos;
+    if (table.realTime) {
+        layout.separationColumn =
+            layout.dateColumns < tokens.size() && tokens[layout.dateColumns] == "Sep_Freq";
+        return layout;
+    }
+    for (std::size_t i = layout.dateColumns; i < tokens.size(); ++i) {
+        layout.headerFrequencies.push_back(
+            number(tokens[i], source, lineNumber, "a frequency (Hz) of the header"));
+    }
+    if (layout.headerFrequencies.size() < 2) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected at least two frequencies in the header");
+    }
+    requireIncreasing(layout.headerFrequencies, source, lineNumber);
+    return layout;
+}
+
+/// The record time of a record line ("YYYY-MM-DD hh:mm"). Throws SpectrumFileError.
+std::string ndbcRecordTime(const std::vector<std::string>& tokens, const std::string& line,
+                           std::size_t dateColumns, const std::string& source, int lineNumber) {
+    if (tokens.size() < dateColumns) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected a record (date and values), found a truncated line");
+    }
+    std::vector<double> date;
+    for (std::size_t i = 0; i < dateColumns; ++i) {
+        date.push_back(number(tokens[i], source, lineNumber, "the date"));
+    }
+    std::string time;
+    if (!makeTime(date, time)) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected a valid date and time, found \"" + line.substr(0, 16) +
+                                    "\"");
+    }
+    return time;
+}
+
+/// A real-time record's `value (frequency)` pairs after the date (and separation frequency).
+/// Throws SpectrumFileError.
+void realTimeValues(const std::vector<std::string>& tokens, const NdbcLayout& layout,
+                    const std::string& source, int lineNumber, std::vector<double>& frequencies,
+                    std::vector<double>& values) {
+    std::size_t first = layout.dateColumns;
+    if (layout.separationColumn) {
+        if (tokens.size() <= first) {
+            throw SpectrumFileError(source, lineNumber,
+                                    "expected the separation frequency and values, found "
+                                    "a truncated line");
+        }
+        number(tokens[first], source, lineNumber, "the separation frequency");
+        ++first;
+    }
+    if ((tokens.size() - first) % 2 != 0) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected `value (frequency)` pairs, found an odd number "
+                                "of fields (a truncated line?)");
+    }
+    for (std::size_t i = first; i < tokens.size(); i += 2) {
+        values.push_back(number(tokens[i], source, lineNumber, "a value"));
+        const std::string& f = tokens[i + 1];
+        if (f.size() < 3 || f.front() != '(' || f.back() != ')') {
+            throw SpectrumFileError(source, lineNumber,
+                                    "expected a frequency in brackets, found \"" + f +
+                                        "\" (a truncated line?)");
+        }
+        frequencies.push_back(
+            number(f.substr(1, f.size() - 2), source, lineNumber, "a frequency (Hz)"));
+    }
+    if (frequencies.size() < 2) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected at least two `value (frequency)` pairs");
+    }
+    requireIncreasing(frequencies, source, lineNumber);
+}
+
+/// A historical record's values, one per frequency of the header. Throws SpectrumFileError.
+void historicalValues(const std::vector<std::string>& tokens, const NdbcLayout& layout,
+                      const std::string& source, int lineNumber, std::vector<double>& frequencies,
+                      std::vector<double>& values) {
+    const std::size_t first = layout.dateColumns;
+    const std::size_t found = tokens.size() - first;
+    if (found != layout.headerFrequencies.size()) {
+        throw SpectrumFileError(
+            source, lineNumber,
+            "expected " + std::to_string(layout.headerFrequencies.size()) +
+                " values (one per frequency of the header), found " + std::to_string(found) +
+                (found < layout.headerFrequencies.size() ? " (truncated)" : ""));
+    }
+    for (std::size_t i = first; i < tokens.size(); ++i) {
+        values.push_back(number(tokens[i], source, lineNumber, "a value"));
+    }
+    frequencies = layout.headerFrequencies;
+}
+
+} // namespace
+
 NdbcTable parseNdbcTable(std::string_view text, const std::string& source) {
     NdbcTable table;
     table.source = source;
     std::istringstream in{std::string(text)};
     std::string line;
     int lineNumber = 0;
-    bool headerSeen = false;
-    std::size_t dateColumns = 0;
-    bool separationColumn = false; // real-time .data_spec: Sep_Freq after the date
-    std::vector<double> headerFrequencies;
+    std::optional<NdbcLayout> layout; // set by the header
     while (std::getline(in, line)) {
         ++lineNumber;
         if (!line.empty() && line.back() == '\r') {
@@ -188,87 +308,18 @@ NdbcTable parseNdbcTable(std::string_view text, const std::string& source) {
         if (tokens.empty()) {
             continue;
         }
-        if (!headerSeen) {
-            for (const std::string& t : tokens) {
-                if (!isDateColumn(t)) {
-                    break;
-                }
-                ++dateColumns;
-            }
-            if (dateColumns < 4 || dateColumns > 5) {
-                throw SpectrumFileError(source, lineNumber,
-                                        "expected an NDBC header starting with the date columns "
-                                        "(#YY MM DD hh mm or YYYY MM DD hh), found \"" +
-                                            line.substr(0, 40) + "\"");
-            }
-            table.realTime = line.find("(freq") != std::string::npos;
-            if (table.realTime) {
-                separationColumn = dateColumns < tokens.size() && tokens[dateColumns] == "Sep_Freq";
-            } else {
-                for (std::size_t i = dateColumns; i < tokens.size(); ++i) {
-                    headerFrequencies.push_back(
-                        number(tokens[i], source, lineNumber, "a frequency (Hz) of the header"));
-                }
-                if (headerFrequencies.size() < 2) {
-                    throw SpectrumFileError(source, lineNumber,
-                                            "expected at least two frequencies in the header");
-                }
-                requireIncreasing(headerFrequencies, source, lineNumber);
-            }
-            headerSeen = true;
+        if (!layout) {
+            layout = parseNdbcHeader(tokens, line, source, lineNumber, table);
             continue;
         }
         if (tokens.front()[0] == '#') {
             continue; // the real-time files' second header line (units)
         }
-        if (tokens.size() < dateColumns) {
-            throw SpectrumFileError(source, lineNumber,
-                                    "expected a record (date and values), found a truncated line");
-        }
-        std::vector<double> date;
-        for (std::size_t i = 0; i < dateColumns; ++i) {
-            date.push_back(number(tokens[i], source, lineNumber, "the date"));
-        }
-        std::string time;
-        if (!makeTime(date, time)) {
-            throw SpectrumFileError(source, lineNumber,
-                                    "expected a valid date and time, found \"" +
-                                        line.substr(0, 16) + "\"");
-        }
+        std::string time = ndbcRecordTime(tokens, line, layout->dateColumns, source, lineNumber);
         std::vector<double> frequencies;
         std::vector<double> values;
-        std::size_t first = dateColumns;
         if (table.realTime) {
-            if (separationColumn) {
-                if (tokens.size() <= first) {
-                    throw SpectrumFileError(source, lineNumber,
-                                            "expected the separation frequency and values, found "
-                                            "a truncated line");
-                }
-                number(tokens[first], source, lineNumber, "the separation frequency");
-                ++first;
-            }
-            if ((tokens.size() - first) % 2 != 0) {
-                throw SpectrumFileError(source, lineNumber,
-                                        "expected `value (frequency)` pairs, found an odd number "
-                                        "of fields (a truncated line?)");
-            }
-            for (std::size_t i = first; i < tokens.size(); i += 2) {
-                values.push_back(number(tokens[i], source, lineNumber, "a value"));
-                const std::string& f = tokens[i + 1];
-                if (f.size() < 3 || f.front() != '(' || f.back() != ')') {
-                    throw SpectrumFileError(source, lineNumber,
-                                            "expected a frequency in brackets, found \"" + f +
-                                                "\" (a truncated line?)");
-                }
-                frequencies.push_back(
-                    number(f.substr(1, f.size() - 2), source, lineNumber, "a frequency (Hz)"));
-            }
-            if (frequencies.size() < 2) {
-                throw SpectrumFileError(source, lineNumber,
-                                        "expected at least two `value (frequency)` pairs");
-            }
-            requireIncreasing(frequencies, source, lineNumber);
+            realTimeValues(tokens, *layout, source, lineNumber, frequencies, values);
             // A last line without its newline that holds fewer pairs than the record before it
             // was cut at a pair boundary.
             const bool unterminated =
@@ -284,26 +335,14 @@ NdbcTable parseNdbcTable(std::string_view text, const std::string& source) {
                                             " on an unterminated last line (truncated)");
             }
         } else {
-            const std::size_t found = tokens.size() - first;
-            if (found != headerFrequencies.size()) {
-                throw SpectrumFileError(
-                    source, lineNumber,
-                    "expected " + std::to_string(headerFrequencies.size()) +
-                        " values (one per frequency of the header), found " +
-                        std::to_string(found) +
-                        (found < headerFrequencies.size() ? " (truncated)" : ""));
-            }
-            for (std::size_t i = first; i < tokens.size(); ++i) {
-                values.push_back(number(tokens[i], source, lineNumber, "a value"));
-            }
-            frequencies = headerFrequencies;
+            historicalValues(tokens, *layout, source, lineNumber, frequencies, values);
         }
-        table.times.push_back(time);
+        table.times.push_back(std::move(time));
         table.lines.push_back(lineNumber);
         table.frequencies.push_back(std::move(frequencies));
         table.values.push_back(std::move(values));
     }
-    if (!headerSeen) {
+    if (!layout) {
         throw SpectrumFileError(source, 0, "expected an NDBC spectral file, found an empty file");
     }
     if (table.times.empty()) {
