@@ -30,7 +30,7 @@ add_library(seastate_core
   src/WindModel.cpp
   src/WindModelRecords.cpp
   src/WindSchedule.cpp
-  src/WindSimulation.cpp
+  src/SeaSession.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 )
 add_library(SeaState::core ALIAS seastate_core)

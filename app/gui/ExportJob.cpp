@@ -27,7 +27,7 @@ void ExportJob::run() {
         options.compression = m_request.compression;
         options.force = m_request.force;
         // The frames of `seastate run`, so a GUI export equals the command line's.
-        SeaRun sea(m_request.scenario, m_request.fps);
+        SeaRun sea(m_request.scenario, m_request.fps, m_request.edits);
         vis::ParallelExport exporter(options, m_request.arrays, kWriterThreads);
         const auto total =
             static_cast<int>(vis::exportFrameCount(m_request.duration, m_request.fps));

@@ -135,13 +135,16 @@ void FileActions::exportDialog() {
         emit failed(tr("Export"), tr("An export is already running."));
         return;
     }
-    ExportDialog dialog(m_controller.scenario(),
+    // The export replays the session from t = 0 with the user's edits: it writes what was shown.
+    ExportDialog dialog(m_controller.session().scenario(),
                         QDir(m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder)
                             .filePath(QStringLiteral("seastate-export")),
                         m_window);
     if (dialog.exec() == QDialog::Accepted) {
         remember(dialog.request().directory);
-        m_exporter.start(dialog.request());
+        ExportRequest request = dialog.request();
+        request.edits = m_controller.session().edits();
+        m_exporter.start(request);
     }
 }
 

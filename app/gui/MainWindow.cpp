@@ -311,7 +311,14 @@ void MainWindow::showState() {
                              .arg(stats.simulationMs, 0, 'f', 2)
                              .arg(stats.vtkMs, 0, 'f', 2)
                              .arg(stats.renderMs, 0, 'f', 1));
-    m_controls->showWind(m_controller->windSpeed(), core::radToDeg(m_controller->windDirection()));
+    // Wind edits go from the dock to the session only: the dock is shown the wind when it
+    // changed elsewhere (schedule, keys), never given back the value it sent.
+    const double speed = m_controller->windSpeed();
+    const double degrees = core::radToDeg(m_controller->windDirection());
+    const double dialDegrees = std::fmod(std::round(std::fmod(degrees, 360.0) + 360.0), 360.0);
+    if (speed != m_controls->windSpeed() || dialDegrees != m_controls->windDirectionDeg()) {
+        m_controls->showWind(speed, degrees);
+    }
     m_info->showInfo(m_controller->info(), stats.simulationMs + stats.vtkMs, stats.renderMs);
     m_actions->showPaused(m_controller->paused());
 }
