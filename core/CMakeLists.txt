@@ -4,7 +4,6 @@ seastate_embed_text("${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 
 add_library(seastate_core
   src/ComponentSet.cpp
-  src/Compression.cpp
   src/Diagnostics.cpp
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp

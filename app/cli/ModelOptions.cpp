@@ -2,6 +2,7 @@
 #include "ModelOptions.h"
 
 #include "MeasuredFiles.h"
+#include "NameOption.h"
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
@@ -33,12 +34,10 @@ void ModelOptions::addSpectrumOptions(CLI::App& command) {
     m_command = &command;
     command.add_option("--wind", wind, "Wind speed at 19.5 m (m/s), 0 to 100; 0 is a calm sea")
         ->capture_default_str();
-    command
-        .add_option("--spectrum", spectrum,
-                    "Spectrum model: pm (Pierson-Moskowitz), jonswap, or tma (JONSWAP on finite "
-                    "depth; needs --depth)")
-        ->check(CLI::IsMember({"pm", "jonswap", "tma"}))
-        ->capture_default_str();
+    addNameOption<core::SpectrumModel>(command, "--spectrum", spectrum,
+                                       "Spectrum model (tma is JONSWAP on finite depth; needs "
+                                       "--depth; a measured spectrum comes with --spectrum-file)",
+                                       {core::SpectrumModel::Measured});
     command.add_option("--fetch", fetch, "JONSWAP fetch (m), 1 to 1e8")->capture_default_str();
     command.add_option("--gravity", gravity, "Gravitational acceleration (m/s^2), (0, 100]")
         ->capture_default_str();
@@ -52,17 +51,13 @@ void ModelOptions::addModelOptions(CLI::App& command) {
         ->capture_default_str();
     command.add_option("--directions", directions, "Number of directions m, 1 to 1024")
         ->capture_default_str();
-    command.add_option("--spreading", spreading, "Spreading: ittc, paper-literal or cos2s")
-        ->check(CLI::IsMember({"ittc", "paper-literal", "cos2s"}))
-        ->capture_default_str();
+    addNameOption<core::SpreadingModel>(command, "--spreading", spreading, "Spreading model");
     command.add_option("--s", s, "cos-2s spreading parameter s, (0, 1000]")->capture_default_str();
     command.add_option("--depth", depth, "Water depth (m), > 0; omitted: deep water");
     command.add_option("--seed", seed, "Seed of the random initial phases")->capture_default_str();
-    command
-        .add_option("--frequencies", frequencies,
-                    "Component frequencies: centre (bin centres) or random (seeded, in each bin)")
-        ->check(CLI::IsMember({"centre", "random"}))
-        ->capture_default_str();
+    addNameOption<core::FrequencySampling>(
+        command, "--frequencies", frequencies,
+        "Component frequencies: bin centres, or seeded random ones inside each bin");
     auto* wMinOption =
         command.add_option("--w-min", wMin, "Override the band: lowest frequency (rad/s)");
     auto* wMaxOption =
@@ -83,7 +78,8 @@ core::SpectrumParams ModelOptions::toSpectrumParams() const {
     requireRange("--wind", wind, 0.0, 100.0, "in [0, 100] m/s");
     requireRange("--gravity", gravity, 1e-6, 100.0, "in (0, 100] m/s^2");
     requireRange("--fetch", fetch, 1.0, 1e8, "in [1, 1e8] m");
-    core::SpectrumParams params{core::parseSpectrumModel(spectrum), wind, gravity, fetch};
+    core::SpectrumParams params{core::parseName<core::SpectrumModel>(spectrum), wind, gravity,
+                                fetch};
     if (params.model == core::SpectrumModel::Tma) {
         if (m_command == nullptr || m_command->get_option_no_throw("--depth") == nullptr ||
             m_command->count("--depth") == 0) {
@@ -108,7 +104,7 @@ core::SeaParams ModelOptions::toSeaParams() const {
                          ")");
     }
     params.directions = directions;
-    params.spreading.model = core::parseSpreadingModel(spreading);
+    params.spreading.model = core::parseName<core::SpreadingModel>(spreading);
     requireRange("--s", s, 1e-9, 1000.0, "in (0, 1000]");
     params.spreading.s = s;
     if (m_command != nullptr && m_command->count("--depth") > 0) {
@@ -119,7 +115,7 @@ core::SeaParams ModelOptions::toSeaParams() const {
         params.depth = depth;
     }
     params.seed = seed;
-    params.frequencies = core::parseFrequencySampling(frequencies);
+    params.frequencies = core::parseName<core::FrequencySampling>(frequencies);
     if (m_command != nullptr && m_command->count("--w-min") > 0) {
         requireRange("--w-min", wMin, 0.0, 1e3, "in [0, 1000] rad/s");
         requireRange("--w-max", wMax, 1e-9, 1e3, "in (0, 1000] rad/s");

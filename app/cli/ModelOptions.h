@@ -15,9 +15,9 @@ struct ModelOptions {
     double wind = 10.0;        ///< (m/s)
     double directionDeg = 0.0; ///< (deg)
     int directions = 16;
-    std::string spectrum = "pm";
+    std::string spectrum = core::toString(core::SeaParams{}.spectrum);
     double fetch = 100.0e3; ///< (m)
-    std::string spreading = "ittc";
+    std::string spreading = core::toString(core::SeaParams{}.spreading.model);
     double s = 10.0;
     double depth = 0.0;   ///< (m); 0 = not given = deep water
     double gravity = 9.8; ///< (m/s^2)
@@ -25,7 +25,8 @@ struct ModelOptions {
     double wMin = -1.0, wMax = -1.0, dw = -1.0; ///< band override (rad/s); < 0 = not given
     std::string spectrumFile; ///< measured spectrum (NDBC or CSV); empty = the wind's spectrum
     std::string record;       ///< record time in spectrumFile; empty = its first record
-    std::string frequencies = "centre"; ///< in-bin frequency sampling: centre or random
+    /// In-bin frequency sampling (a core::FrequencySampling name).
+    std::string frequencies = core::toString(core::SeaParams{}.frequencies);
 
     /// Registers the spectrum options (--wind, --spectrum, --fetch, --gravity) on a command.
     void addSpectrumOptions(CLI::App& command);

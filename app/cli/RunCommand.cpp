@@ -3,6 +3,7 @@
 // after the frames being written (queued ones are dropped), leaving a valid series.
 #include "AddressSpace.h"
 #include "Commands.h"
+#include "NameOption.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 #include "run/SeaRun.h"
@@ -158,7 +159,7 @@ unsigned selectArrays(const RunOptions& o, const core::Scenario& scenario) {
 
 vis::Compression selectCompression(const RunOptions& o, const core::Scenario& scenario) {
     if (!o.compression.empty()) {
-        return core::parseCompression(o.compression);
+        return core::parseName<core::Compression>(o.compression);
     }
     return scenario.output.compression;
 }
@@ -493,8 +494,8 @@ void addRunCommand(CLI::App& app) {
                         "default: the scenario's");
     command
         ->add_option("--compression", options->compression,
-                     "Compression of the .vtp files: zlib|lz4|none; default: the scenario's")
-        ->check(CLI::IsMember({"zlib", "lz4", "none"}));
+                     "Compression of the .vtp files; default: the scenario's")
+        ->check(namesOf<core::Compression>());
     command->add_flag("--force", options->force,
                       "Write into a non-empty folder, replacing the series files there");
     command->callback([options] { run(*options); });

@@ -2,6 +2,7 @@
 #include "ControlsDock.h"
 
 #include "Beaufort.h"
+#include "NameCombo.h"
 
 #include <seastate/core/SeaStateTable.h>
 
@@ -212,18 +213,12 @@ QWidget* ControlsDock::buildColoring() {
 QWidget* ControlsDock::buildSea() {
     auto* group = new QGroupBox(tr("Sea model (Apply restarts at t = 0)"));
     auto* form = new QFormLayout(group);
-    m_transitionMode = new QComboBox;
-    m_transitionMode->addItem(tr("paper (eqs. 8, 9)"), "paper");
-    m_transitionMode->addItem(tr("synchronized"), "synchronized");
-    m_transitionMode->addItem(tr("relaxation (Plant 1982)"), "relaxation");
+    m_transitionMode = nameCombo<core::TransitionMode>();
     m_transitionRate = doubleBox(1e-5, 1.0, 1e-4, 5, tr(" (m/s)/(m/s)"));
-    m_spectrum = new QComboBox;
-    m_spectrum->addItem(tr("Pierson-Moskowitz"), "pm");
-    m_spectrum->addItem(tr("JONSWAP"), "jonswap");
-    m_spreading = new QComboBox;
-    m_spreading->addItem(tr("ITTC cos^2"), "ittc");
-    m_spreading->addItem(tr("paper-literal cos^2(theta/2)"), "paper-literal");
-    m_spreading->addItem(tr("cos-2s"), "cos2s");
+    // A measured or TMA sea needs a file or a depth, which only a scenario file gives.
+    m_spectrum =
+        nameCombo<core::SpectrumModel>({core::SpectrumModel::Measured, core::SpectrumModel::Tma});
+    m_spreading = nameCombo<core::SpreadingModel>();
     m_directions = intBox(1, 1024, 1);
     m_seed = intBox(0, INT_MAX, 1);
     m_cells = intBox(8, 1024, 8);
@@ -274,13 +269,10 @@ void ControlsDock::showWind(double speed, double directionDeg) {
 void ControlsDock::showSeaSettings(const core::Scenario& scenario) {
     const QSignalBlocker b1(m_transitionMode);
     const QSignalBlocker b2(m_transitionRate);
-    m_transitionMode->setCurrentIndex(m_transitionMode->findData(
-        QString::fromStdString(core::toString(scenario.transition.mode))));
+    showName(m_transitionMode, scenario.transition.mode);
     m_transitionRate->setValue(scenario.transition.rate);
-    m_spectrum->setCurrentIndex(
-        m_spectrum->findData(QString::fromStdString(core::toString(scenario.spectrum))));
-    m_spreading->setCurrentIndex(
-        m_spreading->findData(QString::fromStdString(core::toString(scenario.spreading.model))));
+    showName(m_spectrum, scenario.spectrum);
+    showName(m_spreading, scenario.spreading.model);
     m_directions->setValue(scenario.directions);
     m_shownSeed = scenario.seed;
     m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(scenario.seed, INT_MAX)));
@@ -291,12 +283,10 @@ void ControlsDock::showSeaSettings(const core::Scenario& scenario) {
 
 core::Scenario ControlsDock::seaSettings(const core::Scenario& base) const {
     core::Scenario s = base;
-    s.transition.mode =
-        core::parseTransitionMode(m_transitionMode->currentData().toString().toStdString());
+    s.transition.mode = shownName<core::TransitionMode>(m_transitionMode);
     s.transition.rate = m_transitionRate->value();
-    s.spectrum = core::parseSpectrumModel(m_spectrum->currentData().toString().toStdString());
-    s.spreading.model =
-        core::parseSpreadingModel(m_spreading->currentData().toString().toStdString());
+    s.spectrum = shownName<core::SpectrumModel>(m_spectrum);
+    s.spreading.model = shownName<core::SpreadingModel>(m_spreading);
     s.directions = m_directions->value();
     const auto shown = static_cast<int>(std::min<std::uint64_t>(m_shownSeed, INT_MAX));
     s.seed = m_seed->value() == shown ? m_shownSeed : static_cast<std::uint64_t>(m_seed->value());

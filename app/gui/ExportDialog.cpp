@@ -1,6 +1,8 @@
 // The export dialog's fields and their checks.
 #include "ExportDialog.h"
 
+#include "NameCombo.h"
+
 #include <seastate/vis/SurfaceArrays.h>
 
 #include <QCheckBox>
@@ -58,12 +60,8 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     }
     form->addRow(tr("Point arrays"), arrays);
 
-    m_compression = new QComboBox;
-    m_compression->addItem("zlib", static_cast<int>(vis::Compression::Zlib));
-    m_compression->addItem("lz4", static_cast<int>(vis::Compression::Lz4));
-    m_compression->addItem(tr("none"), static_cast<int>(vis::Compression::None));
-    m_compression->setCurrentIndex(
-        m_compression->findData(static_cast<int>(scenario.output.compression)));
+    m_compression = nameCombo<vis::Compression>();
+    showName(m_compression, scenario.output.compression);
     form->addRow(tr("Compression"), m_compression);
 
     m_directory = new QLineEdit(folder);
@@ -98,7 +96,7 @@ ExportRequest ExportDialog::request() const {
     for (const auto& [flag, box] : m_arrays) {
         r.arrays |= box->isChecked() ? flag : 0U;
     }
-    r.compression = static_cast<vis::Compression>(m_compression->currentData().toInt());
+    r.compression = shownName<vis::Compression>(m_compression);
     r.force = m_force->isChecked();
     return r;
 }

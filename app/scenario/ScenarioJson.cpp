@@ -285,14 +285,15 @@ public:
         return value.get<std::string>();
     }
 
-    /// Calls f(name) and turns its std::invalid_argument into a ScenarioError at path.
-    template <typename F>
-    auto named(const json& value, const std::string& path, const std::string& choices, F f) const {
+    /// The value of enum E named by the string at path; an unknown name is a ScenarioError that
+    /// lists E's names.
+    template <typename E>
+    E named(const json& value, const std::string& path) const {
         const std::string name = string(value, path);
         try {
-            return f(name);
+            return core::parseName<E>(name);
         } catch (const std::invalid_argument&) {
-            fail(path, "one of " + choices, value);
+            fail(path, "one of " + core::joinedNames<E>("\""), value);
         }
     }
 
@@ -368,8 +369,7 @@ private:
         object(value, "spectrum");
         requireKeys(value, "spectrum", {"model", "fetch", "file", "frequencies"});
         if (value.contains("model")) {
-            s.spectrum = named(value["model"], "spectrum.model",
-                               R"("pm", "jonswap", "measured", "tma")", core::parseSpectrumModel);
+            s.spectrum = named<core::SpectrumModel>(value["model"], "spectrum.model");
         }
         if (value.contains("fetch")) {
             s.fetch = number(value["fetch"], "spectrum.fetch");
@@ -378,8 +378,8 @@ private:
             s.measured.file = string(value["file"], "spectrum.file");
         }
         if (value.contains("frequencies")) {
-            s.frequencies = named(value["frequencies"], "spectrum.frequencies",
-                                  R"("centre", "random")", core::parseFrequencySampling);
+            s.frequencies =
+                named<core::FrequencySampling>(value["frequencies"], "spectrum.frequencies");
         }
         if (s.spectrum == core::SpectrumModel::Measured && s.measured.file.empty()) {
             throw ScenarioError(m_source, "spectrum.file",
@@ -419,9 +419,7 @@ private:
         object(value, "spreading");
         requireKeys(value, "spreading", {"model", "directions", "s"});
         if (value.contains("model")) {
-            s.spreading.model =
-                named(value["model"], "spreading.model", R"("ittc", "paper-literal", "cos2s")",
-                      core::parseSpreadingModel);
+            s.spreading.model = named<core::SpreadingModel>(value["model"], "spreading.model");
         }
         if (value.contains("directions")) {
             s.directions = clampInt(integer(value["directions"], "spreading.directions"));
@@ -467,8 +465,7 @@ private:
                 point.directionDeg = number(p["direction"], join(path, "direction"));
             }
             if (p.contains("change")) {
-                point.change = named(p["change"], join(path, "change"), R"("step", "ramp")",
-                                     core::parseWindChange);
+                point.change = named<core::WindChange>(p["change"], join(path, "change"));
             }
             s.wind.push_back(point);
         }
@@ -478,9 +475,7 @@ private:
         object(value, "transition");
         requireKeys(value, "transition", {"mode", "rate", "speedup"});
         if (value.contains("mode")) {
-            s.transition.mode =
-                named(value["mode"], "transition.mode", R"("paper", "synchronized", "relaxation")",
-                      core::parseTransitionMode);
+            s.transition.mode = named<core::TransitionMode>(value["mode"], "transition.mode");
         }
         if (value.contains("rate")) {
             s.transition.rate = number(value["rate"], "transition.rate");
@@ -559,8 +554,8 @@ private:
             s.output.duration = number(value["duration"], "output.duration");
         }
         if (value.contains("compression")) {
-            s.output.compression = named(value["compression"], "output.compression",
-                                         R"("zlib", "lz4", "none")", core::parseCompression);
+            s.output.compression =
+                named<core::Compression>(value["compression"], "output.compression");
         }
     }
 
@@ -707,11 +702,13 @@ std::string readScenarioBytes(const std::string& path) {
 
 Scenario measuredScenario(const std::string& file, const std::string& record) {
     const std::string absolute = std::filesystem::absolute(file).lexically_normal().string();
-    const json text = {{"description", "Measured spectrum " + absolute +
-                                           (record.empty() ? std::string(", first record")
-                                                           : ", record " + record)},
-                       {"spectrum", {{"model", "measured"}, {"file", absolute}}},
-                       {"wind", json::array({{{"time", 0}, {"record", record}}})}};
+    const json text = {
+        {"description",
+         "Measured spectrum " + absolute +
+             (record.empty() ? std::string(", first record") : ", record " + record)},
+        {"spectrum",
+         {{"model", core::toString(core::SpectrumModel::Measured)}, {"file", absolute}}},
+        {"wind", json::array({{{"time", 0}, {"record", record}}})}};
     return parseScenarioText(text.dump(), file);
 }
 

@@ -255,44 +255,4 @@ ViewpointSettings::Position ViewpointSettings::at(double t) const {
     return {p0.x + f * (next->x - p0.x), p0.z + f * (next->z - p0.z)};
 }
 
-std::string toString(TransitionMode mode) {
-    switch (mode) {
-    case TransitionMode::Paper:
-        return "paper";
-    case TransitionMode::Synchronized:
-        return "synchronized";
-    case TransitionMode::Relaxation:
-        return "relaxation";
-    }
-    return "paper";
-}
-
-TransitionMode parseTransitionMode(const std::string& name) {
-    if (name == "paper") {
-        return TransitionMode::Paper;
-    }
-    if (name == "synchronized") {
-        return TransitionMode::Synchronized;
-    }
-    if (name == "relaxation") {
-        return TransitionMode::Relaxation;
-    }
-    throw std::invalid_argument("transition mode must be paper, synchronized or relaxation (got " +
-                                name + ")");
-}
-
-std::string toString(WindChange change) {
-    return change == WindChange::Ramp ? "ramp" : "step";
-}
-
-WindChange parseWindChange(const std::string& name) {
-    if (name == "step") {
-        return WindChange::Step;
-    }
-    if (name == "ramp") {
-        return WindChange::Ramp;
-    }
-    throw std::invalid_argument("wind change must be step or ramp (got " + name + ")");
-}
-
 } // namespace seastate::core

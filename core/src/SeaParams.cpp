@@ -10,20 +10,6 @@
 
 namespace seastate::core {
 
-std::string toString(FrequencySampling sampling) {
-    return sampling == FrequencySampling::Random ? "random" : "centre";
-}
-
-FrequencySampling parseFrequencySampling(const std::string& name) {
-    if (name == "centre") {
-        return FrequencySampling::Centre;
-    }
-    if (name == "random") {
-        return FrequencySampling::Random;
-    }
-    throw std::invalid_argument("frequencies must be centre or random (got \"" + name + "\")");
-}
-
 void SeaParams::validate() const {
     detail::requireInRange("wind speed (m/s)", windSpeed, 0.0, 100.0, "in [0, 100]");
     detail::requireFinite("wind direction (rad)", direction);

@@ -259,35 +259,4 @@ std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params) {
     throw std::invalid_argument("unknown spectrum model");
 }
 
-std::string toString(SpectrumModel model) {
-    switch (model) {
-    case SpectrumModel::Jonswap:
-        return "jonswap";
-    case SpectrumModel::Measured:
-        return "measured";
-    case SpectrumModel::Tma:
-        return "tma";
-    case SpectrumModel::PiersonMoskowitz:
-        break;
-    }
-    return "pm";
-}
-
-SpectrumModel parseSpectrumModel(const std::string& name) {
-    if (name == "pm") {
-        return SpectrumModel::PiersonMoskowitz;
-    }
-    if (name == "jonswap") {
-        return SpectrumModel::Jonswap;
-    }
-    if (name == "measured") {
-        return SpectrumModel::Measured;
-    }
-    if (name == "tma") {
-        return SpectrumModel::Tma;
-    }
-    throw std::invalid_argument("spectrum must be one of pm, jonswap, measured, tma (got \"" +
-                                name + "\")");
-}
-
 } // namespace seastate::core

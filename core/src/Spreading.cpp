@@ -46,30 +46,4 @@ std::unique_ptr<Spreading> makeSpreading(const SpreadingParams& params) {
     throw std::invalid_argument("unknown spreading model");
 }
 
-std::string toString(SpreadingModel model) {
-    switch (model) {
-    case SpreadingModel::Ittc:
-        return "ittc";
-    case SpreadingModel::PaperLiteral:
-        return "paper-literal";
-    case SpreadingModel::Cos2s:
-        return "cos2s";
-    }
-    return "ittc";
-}
-
-SpreadingModel parseSpreadingModel(const std::string& name) {
-    if (name == "ittc") {
-        return SpreadingModel::Ittc;
-    }
-    if (name == "paper-literal") {
-        return SpreadingModel::PaperLiteral;
-    }
-    if (name == "cos2s") {
-        return SpreadingModel::Cos2s;
-    }
-    throw std::invalid_argument("spreading must be one of ittc, paper-literal, cos2s (got \"" +
-                                name + "\")");
-}
-
 } // namespace seastate::core

@@ -184,6 +184,26 @@ TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {
     }
 }
 
+TEST(ScenarioJson, UnknownNamesListEveryNameOfTheirTable) {
+    const std::string kWind = R"("wind": [{"time": 0, "speed": 8}])";
+    const std::string bogus = R"(, found the string "bogus")";
+    const auto expected = [&](const std::string& key, const std::string& names) {
+        return "bad.json: " + key + ": expected one of " + names + bogus;
+    };
+    EXPECT_EQ(errorOf(R"({"spectrum": {"model": "bogus"}, )" + kWind + "}"),
+              expected("spectrum.model", core::joinedNames<core::SpectrumModel>("\"")));
+    EXPECT_EQ(errorOf(R"({"spectrum": {"frequencies": "bogus"}, )" + kWind + "}"),
+              expected("spectrum.frequencies", core::joinedNames<core::FrequencySampling>("\"")));
+    EXPECT_EQ(errorOf(R"({"spreading": {"model": "bogus"}, )" + kWind + "}"),
+              expected("spreading.model", core::joinedNames<core::SpreadingModel>("\"")));
+    EXPECT_EQ(errorOf(R"({"transition": {"mode": "bogus"}, )" + kWind + "}"),
+              expected("transition.mode", core::joinedNames<core::TransitionMode>("\"")));
+    EXPECT_EQ(errorOf(R"({"output": {"compression": "bogus"}, )" + kWind + "}"),
+              expected("output.compression", core::joinedNames<core::Compression>("\"")));
+    EXPECT_EQ(errorOf(R"({"wind": [{"time": 0, "speed": 8, "change": "bogus"}]})"),
+              expected("wind[0].change", core::joinedNames<core::WindChange>("\"")));
+}
+
 TEST(ScenarioJson, FileErrorsNameTheFile) {
     const std::string missing = (fs::path(testing::TempDir()) / "no-such-scenario.json").string();
     const auto messageOf = [](const std::string& path) {

@@ -7,6 +7,7 @@ add_executable(seastate_cli_tests
   FrequencyOptionTest.cpp
   MeasuredCommandsTest.cpp
   ModelCommandsTest.cpp
+  NameOptionsTest.cpp
   ScenarioShapesTest.cpp
   StatsCommandTest.cpp
 )

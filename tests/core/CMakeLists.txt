@@ -8,6 +8,7 @@ add_executable(seastate_core_tests
   FrequencySamplingTest.cpp
   JonswapLimitsTest.cpp
   MeasuredSpectrumTest.cpp
+  NamesTest.cpp
   QuadratureTest.cpp
   QuotedTest.cpp
   RecordStatisticsTest.cpp

@@ -30,13 +30,6 @@ SeaParams sea(FrequencySampling sampling, std::uint64_t seed = 1) {
 
 } // namespace
 
-TEST(FrequencySampling, NamesRoundTrip) {
-    EXPECT_EQ(parseFrequencySampling("centre"), FrequencySampling::Centre);
-    EXPECT_EQ(parseFrequencySampling("random"), FrequencySampling::Random);
-    EXPECT_EQ(toString(FrequencySampling::Random), "random");
-    EXPECT_THROW(parseFrequencySampling("center"), std::invalid_argument);
-}
-
 TEST(FrequencySampling, OneDrawPerComponentInsideItsBinKeepingPhasesAndEnergy) {
     const ComponentSet centre = buildComponents(sea(FrequencySampling::Centre));
     const ComponentSet random = buildComponents(sea(FrequencySampling::Random));

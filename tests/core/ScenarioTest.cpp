@@ -103,14 +103,3 @@ TEST(Scenario, TheLongestSchedulesAreAcceptedAndTheirViewpointFoundByBisection) 
     EXPECT_DOUBLE_EQ(s.viewpoint.at(1e9).x, 2.0 * static_cast<double>(kMaxViewpointKeys));
     EXPECT_DOUBLE_EQ(s.viewpoint.at(std::nan("")).x, 2.0 * static_cast<double>(kMaxViewpointKeys));
 }
-
-TEST(Scenario, EnumNamesRoundTrip) {
-    for (TransitionMode m : {TransitionMode::Paper, TransitionMode::Synchronized}) {
-        EXPECT_EQ(parseTransitionMode(toString(m)), m);
-    }
-    for (Compression c : {Compression::Zlib, Compression::Lz4, Compression::None}) {
-        EXPECT_EQ(parseCompression(toString(c)), c);
-    }
-    EXPECT_THROW(parseTransitionMode("fast"), std::invalid_argument);
-    EXPECT_THROW(parseWindChange("jump"), std::invalid_argument);
-}

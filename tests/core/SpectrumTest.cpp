@@ -116,6 +116,6 @@ TEST(Jonswap, RejectsBadFetchAndNames) {
     JonswapParams params;
     params.fetch = 0.0;
     EXPECT_THROW(Jonswap{params}, std::invalid_argument);
-    EXPECT_THROW(parseSpectrumModel("bretschneider"), std::invalid_argument);
-    EXPECT_EQ(parseSpectrumModel("jonswap"), SpectrumModel::Jonswap);
+    EXPECT_THROW(parseName<SpectrumModel>("bretschneider"), std::invalid_argument);
+    EXPECT_EQ(parseName<SpectrumModel>("jonswap"), SpectrumModel::Jonswap);
 }

@@ -76,10 +76,3 @@ TEST(Spreading, DirectionsFollowEquationSeven) {
         EXPECT_NEAR(bins.relative[j], expected[j], 1e-15);
     }
 }
-
-TEST(Spreading, NamesRoundTrip) {
-    for (auto model : {SpreadingModel::Ittc, SpreadingModel::PaperLiteral, SpreadingModel::Cos2s}) {
-        EXPECT_EQ(parseSpreadingModel(toString(model)), model);
-    }
-    EXPECT_THROW(parseSpreadingModel("cos4"), std::invalid_argument);
-}

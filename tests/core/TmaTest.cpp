@@ -54,6 +54,6 @@ TEST(Tma, NeedsAFiniteDepth) {
     SeaParams jonswap = p;
     jonswap.spectrum = SpectrumModel::Jonswap;
     EXPECT_LT(d.hsFull, diagnose(buildComponents(jonswap)).hsFull);
-    EXPECT_EQ(parseSpectrumModel("tma"), SpectrumModel::Tma);
+    EXPECT_EQ(parseName<SpectrumModel>("tma"), SpectrumModel::Tma);
     EXPECT_EQ(toString(SpectrumModel::Tma), "tma");
 }

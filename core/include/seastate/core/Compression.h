@@ -1,7 +1,7 @@
 // Block compression of the binary data in exported VTK XML files.
 #pragma once
 
-#include <string>
+#include <seastate/core/Names.h>
 
 namespace seastate::core {
 
@@ -12,9 +12,14 @@ enum class Compression {
     None, ///< raw (base64) blocks
 };
 
-/// "zlib" / "lz4" / "none".
-std::string toString(Compression compression);
-/// The inverse of toString; throws std::invalid_argument for any other name.
-Compression parseCompression(const std::string& name);
+template <>
+struct NameTable<Compression> {
+    static constexpr const char* kWhat = "compression";
+    static constexpr std::array<NamedValue<Compression>, 3> kTable{{
+        {Compression::Zlib, "zlib", "zlib"},
+        {Compression::Lz4, "lz4", "lz4"},
+        {Compression::None, "none", "none"},
+    }};
+};
 
 } // namespace seastate::core

@@ -76,7 +76,7 @@ public:
     /// Throws std::invalid_argument when the record does not validate.
     TabulatedSpectrum(MeasuredSpectrum record, double gravity);
 
-    std::string name() const override { return "measured"; }
+    std::string name() const override { return toString(SpectrumModel::Measured); }
     double density(double w) const override;
     /// The tabulated frequency of the bin with the largest density (rad/s); +inf if all are 0.
     double peakFrequency() const override;

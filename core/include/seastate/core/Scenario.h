@@ -5,6 +5,7 @@
 
 #include <seastate/core/Compression.h>
 #include <seastate/core/Dispersion.h>
+#include <seastate/core/Names.h>
 #include <seastate/core/SeaParams.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/Spreading.h>
@@ -40,6 +41,15 @@ private:
 enum class WindChange {
     Step, ///< jumps to the point's values at its time
     Ramp, ///< speed and direction vary linearly from the previous point to this one
+};
+
+template <>
+struct NameTable<WindChange> {
+    static constexpr const char* kWhat = "wind change";
+    static constexpr std::array<NamedValue<WindChange>, 2> kTable{{
+        {WindChange::Step, "step", "step"},
+        {WindChange::Ramp, "ramp", "ramp"},
+    }};
 };
 
 /// One point of the wind schedule.
@@ -80,6 +90,16 @@ enum class TransitionMode {
     Paper,        ///< seed paper eqs. 8 and 9: growth/approach at |u2 - u1| da0, decay at da0
     Synchronized, ///< every component arrives at the same moment as the paper's slowest one
     Relaxation,   ///< exponential approach with the wind-input time scale of each frequency
+};
+
+template <>
+struct NameTable<TransitionMode> {
+    static constexpr const char* kWhat = "transition mode";
+    static constexpr std::array<NamedValue<TransitionMode>, 3> kTable{{
+        {TransitionMode::Paper, "paper", "paper (eqs. 8, 9)"},
+        {TransitionMode::Synchronized, "synchronized", "synchronized"},
+        {TransitionMode::Relaxation, "relaxation", "relaxation (Plant 1982)"},
+    }};
 };
 
 /// The paper's da0 default (m/s of amplitude per second per m/s of wind change): makes an
@@ -170,12 +190,5 @@ struct Scenario {
     /// scenario's sea is that of the first wind point's record.
     SeaParams seaParams(double windSpeed, double direction) const;
 };
-
-std::string toString(TransitionMode mode);
-/// "paper" / "synchronized" / "relaxation"; throws std::invalid_argument otherwise.
-TransitionMode parseTransitionMode(const std::string& name);
-std::string toString(WindChange change);
-/// "step" / "ramp"; throws std::invalid_argument otherwise.
-WindChange parseWindChange(const std::string& name);
 
 } // namespace seastate::core

@@ -19,9 +19,14 @@ enum class FrequencySampling {
     Random, ///< one seeded uniform draw inside the bin per component (no repetition)
 };
 
-/// "centre" / "random" and back; parse throws std::invalid_argument for other names.
-std::string toString(FrequencySampling sampling);
-FrequencySampling parseFrequencySampling(const std::string& name);
+template <>
+struct NameTable<FrequencySampling> {
+    static constexpr const char* kWhat = "frequencies";
+    static constexpr std::array<NamedValue<FrequencySampling>, 2> kTable{{
+        {FrequencySampling::Centre, "centre", "bin centres"},
+        {FrequencySampling::Random, "random", "random in each bin"},
+    }};
+};
 
 /// Parameters of a steady sea state. Plain values with defaults; validate() checks them.
 struct SeaParams {

@@ -2,11 +2,28 @@
 // (Pierson-Moskowitz, the seed paper's eq. 1, and fetch-limited JONSWAP).
 #pragma once
 
+#include <seastate/core/Names.h>
+
 #include <limits>
 #include <memory>
 #include <string>
 
 namespace seastate::core {
+
+/// Which spectrum a sea uses. Measured: a record read from a file (MeasuredSpectrum.h), as a
+/// TabulatedSpectrum.
+enum class SpectrumModel { PiersonMoskowitz, Jonswap, Measured, Tma };
+
+template <>
+struct NameTable<SpectrumModel> {
+    static constexpr const char* kWhat = "spectrum";
+    static constexpr std::array<NamedValue<SpectrumModel>, 4> kTable{{
+        {SpectrumModel::PiersonMoskowitz, "pm", "Pierson-Moskowitz"},
+        {SpectrumModel::Jonswap, "jonswap", "JONSWAP"},
+        {SpectrumModel::Measured, "measured", "measured"},
+        {SpectrumModel::Tma, "tma", "TMA (finite depth)"},
+    }};
+};
 
 /// A one-sided frequency spectrum S(w) of surface elevation (m^2 s/rad) for w > 0 (rad/s).
 /// Implementations are immutable; every method is const and thread-safe.
@@ -14,7 +31,7 @@ class Spectrum {
 public:
     virtual ~Spectrum() = default;
 
-    /// Short model name as used on the command line and in files ("pm", "jonswap").
+    /// Short model name as used on the command line and in files (its NameTable entry).
     virtual std::string name() const = 0;
     /// Spectral density S(w) (m^2 s/rad) at angular frequency w (rad/s); 0 for w <= 0.
     virtual double density(double w) const = 0;
@@ -54,7 +71,7 @@ public:
     /// Throws std::invalid_argument naming the parameter when one is out of range or not finite.
     explicit PiersonMoskowitz(const PiersonMoskowitzParams& params);
 
-    std::string name() const override { return "pm"; }
+    std::string name() const override { return toString(SpectrumModel::PiersonMoskowitz); }
     double density(double w) const override;
     /// w_p = (4 beta / 5)^(1/4) g / u (from dS/dw = 0; 8.596/u for g = 9.8, the paper
     /// prints 8.656/u).
@@ -95,7 +112,7 @@ public:
     /// Throws std::invalid_argument naming the parameter when one is out of range or not finite.
     explicit Jonswap(const JonswapParams& params);
 
-    std::string name() const override { return "jonswap"; }
+    std::string name() const override { return toString(SpectrumModel::Jonswap); }
     double density(double w) const override;
     /// w_p = 22 (g^2 / (U F))^(1/3) (the peak enhancement keeps the maximum at w_p).
     double peakFrequency() const override;
@@ -127,7 +144,7 @@ public:
     /// and > 0 (m).
     Tma(const JonswapParams& params, double depth);
 
-    std::string name() const override { return "tma"; }
+    std::string name() const override { return toString(SpectrumModel::Tma); }
     double density(double w) const override;
     /// The maximum of S_TMA (rad/s), by golden-section search around JONSWAP's peak (phi <= 1
     /// shifts it up by at most a few per cent).
@@ -144,10 +161,7 @@ private:
 
 struct MeasuredSpectrum;
 
-/// Which spectrum a sea uses, with every model's parameters (only the chosen one's are read).
-/// Measured: a record read from a file (MeasuredSpectrum.h), as a TabulatedSpectrum.
-enum class SpectrumModel { PiersonMoskowitz, Jonswap, Measured, Tma };
-
+/// The chosen spectrum with every model's parameters (only the chosen one's are read).
 struct SpectrumParams {
     SpectrumModel model = SpectrumModel::PiersonMoskowitz;
     double windSpeed = 10.0; ///< (m/s)
@@ -161,10 +175,5 @@ struct SpectrumParams {
 
 /// Builds the chosen spectrum. Throws std::invalid_argument for out-of-range parameters.
 std::unique_ptr<Spectrum> makeSpectrum(const SpectrumParams& params);
-
-/// "pm" / "jonswap" / "measured" / "tma" for a model, and back; parse throws std::invalid_argument
-/// for other names.
-std::string toString(SpectrumModel model);
-SpectrumModel parseSpectrumModel(const std::string& name);
 
 } // namespace seastate::core

@@ -1,10 +1,24 @@
 // Directional spreading functions D(theta) for the half-plane of directions around the wind.
 #pragma once
 
+#include <seastate/core/Names.h>
+
 #include <memory>
 #include <string>
 
 namespace seastate::core {
+
+enum class SpreadingModel { Ittc, PaperLiteral, Cos2s };
+
+template <>
+struct NameTable<SpreadingModel> {
+    static constexpr const char* kWhat = "spreading";
+    static constexpr std::array<NamedValue<SpreadingModel>, 3> kTable{{
+        {SpreadingModel::Ittc, "ittc", "ITTC cos^2"},
+        {SpreadingModel::PaperLiteral, "paper-literal", "paper-literal cos^2(theta/2)"},
+        {SpreadingModel::Cos2s, "cos2s", "cos-2s"},
+    }};
+};
 
 /// A directional spreading function D(theta) (1/rad) of the direction theta relative to the
 /// wind (rad). SeaState simulates |theta| <= pi/2 (seed paper section 3.1.4).
@@ -24,7 +38,7 @@ public:
 /// This is what the paper's eq. 2 means; it is SeaState's default.
 class IttcSpreading final : public Spreading {
 public:
-    std::string name() const override { return "ittc"; }
+    std::string name() const override { return toString(SpreadingModel::Ittc); }
     double density(double theta) const override;
 };
 
@@ -33,7 +47,7 @@ public:
 /// comparison.
 class PaperLiteralSpreading final : public Spreading {
 public:
-    std::string name() const override { return "paper-literal"; }
+    std::string name() const override { return toString(SpreadingModel::PaperLiteral); }
     double density(double theta) const override;
     bool normaliseDiscrete() const override { return false; }
 };
@@ -46,7 +60,7 @@ class Cos2sSpreading final : public Spreading {
 public:
     /// Throws std::invalid_argument unless s is finite and in (0, 1000].
     explicit Cos2sSpreading(double s);
-    std::string name() const override { return "cos2s"; }
+    std::string name() const override { return toString(SpreadingModel::Cos2s); }
     double density(double theta) const override;
     double s() const { return m_s; }
 
@@ -55,8 +69,6 @@ private:
     double m_norm = 0.0; ///< C(s) (1/rad)
 };
 
-enum class SpreadingModel { Ittc, PaperLiteral, Cos2s };
-
 struct SpreadingParams {
     SpreadingModel model = SpreadingModel::Ittc;
     double s = 10.0; ///< cos-2s exponent parameter (dimensionless)
@@ -64,9 +76,5 @@ struct SpreadingParams {
 
 /// Builds the chosen spreading. Throws std::invalid_argument for out-of-range parameters.
 std::unique_ptr<Spreading> makeSpreading(const SpreadingParams& params);
-
-/// "ittc" / "paper-literal" / "cos2s" and back; parse throws std::invalid_argument otherwise.
-std::string toString(SpreadingModel model);
-SpreadingModel parseSpreadingModel(const std::string& name);
 
 } // namespace seastate::core
