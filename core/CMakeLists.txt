@@ -7,6 +7,7 @@ add_library(seastate_core
   src/Diagnostics.cpp
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
+  src/Limits.cpp
   src/MeasuredSpectrum.cpp
   src/Quadrature.cpp
   src/Quoted.cpp

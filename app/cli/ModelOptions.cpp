@@ -6,12 +6,15 @@
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Limits.h>
 
 #include <cmath>
 #include <sstream>
 
 namespace seastate::app {
 namespace {
+
+namespace limits = core::limits;
 
 std::string show(double value) {
     std::ostringstream out;
@@ -20,26 +23,45 @@ std::string show(double value) {
     return out.str();
 }
 
-/// Throws UsageError "--name must be RANGE (got VALUE)" unless lo <= value <= hi and finite.
-void requireRange(const std::string& option, double value, double lo, double hi,
-                  const std::string& range) {
-    if (!std::isfinite(value) || value < lo || value > hi) {
-        throw UsageError(option + " must be " + range + " (got " + show(value) + ")");
+/// Throws UsageError "--name must be in RANGE UNIT (got VALUE)" unless value is finite and in
+/// range.
+void requireRange(const std::string& option, double value, const limits::RealRange& range,
+                  const std::string& unit = "") {
+    if (!std::isfinite(value) || !range.contains(value)) {
+        throw UsageError(option + " must be in " + limits::toString(range) + unit + " (got " +
+                         show(value) + ")");
     }
+}
+
+/// " (m/s), in [0, 100]": an option's unit and range for its help text.
+std::string unitAndRange(const std::string& unit, const limits::RealRange& range) {
+    return " (" + unit + "), in " + limits::toString(range);
+}
+
+/// Whether `name` was given on `command` (false when the command has no such option).
+bool given(const CLI::App* command, const std::string& name) {
+    return command != nullptr && command->get_option_no_throw(name) != nullptr &&
+           command->count(name) > 0;
 }
 
 } // namespace
 
 void ModelOptions::addSpectrumOptions(CLI::App& command) {
     m_command = &command;
-    command.add_option("--wind", wind, "Wind speed at 19.5 m (m/s), 0 to 100; 0 is a calm sea")
+    command
+        .add_option("--wind", sea.windSpeed,
+                    "Wind speed at 19.5 m" + unitAndRange("m/s", limits::kWindSpeed) +
+                        "; 0 is a calm sea")
         ->capture_default_str();
     addNameOption<core::SpectrumModel>(command, "--spectrum", spectrum,
                                        "Spectrum model (tma is JONSWAP on finite depth; needs "
                                        "--depth; a measured spectrum comes with --spectrum-file)",
                                        {core::SpectrumModel::Measured});
-    command.add_option("--fetch", fetch, "JONSWAP fetch (m), 1 to 1e8")->capture_default_str();
-    command.add_option("--gravity", gravity, "Gravitational acceleration (m/s^2), (0, 100]")
+    command.add_option("--fetch", sea.fetch, "JONSWAP fetch" + unitAndRange("m", limits::kFetch))
+        ->capture_default_str();
+    command
+        .add_option("--gravity", sea.gravity,
+                    "Gravitational acceleration" + unitAndRange("m/s^2", limits::kGravity))
         ->capture_default_str();
 }
 
@@ -49,12 +71,18 @@ void ModelOptions::addModelOptions(CLI::App& command) {
         .add_option("--direction", directionDeg,
                     "Direction the wind blows toward (deg, from +x toward +z)")
         ->capture_default_str();
-    command.add_option("--directions", directions, "Number of directions m, 1 to 1024")
+    command
+        .add_option("--directions", sea.directions,
+                    "Number of directions m, in " + limits::toString(limits::kDirections))
         ->capture_default_str();
     addNameOption<core::SpreadingModel>(command, "--spreading", spreading, "Spreading model");
-    command.add_option("--s", s, "cos-2s spreading parameter s, (0, 1000]")->capture_default_str();
-    command.add_option("--depth", depth, "Water depth (m), > 0; omitted: deep water");
-    command.add_option("--seed", seed, "Seed of the random initial phases")->capture_default_str();
+    command
+        .add_option("--s", sea.spreading.s,
+                    "cos-2s spreading parameter s, in " + limits::toString(limits::kSpreadingS))
+        ->capture_default_str();
+    command.add_option("--depth", sea.depth, "Water depth (m), > 0; omitted: deep water");
+    command.add_option("--seed", sea.seed, "Seed of the random initial phases")
+        ->capture_default_str();
     addNameOption<core::FrequencySampling>(
         command, "--frequencies", frequencies,
         "Component frequencies: bin centres, or seeded random ones inside each bin");
@@ -75,57 +103,43 @@ void ModelOptions::addModelOptions(CLI::App& command) {
 }
 
 core::SpectrumParams ModelOptions::toSpectrumParams() const {
-    requireRange("--wind", wind, 0.0, 100.0, "in [0, 100] m/s");
-    requireRange("--gravity", gravity, 1e-6, 100.0, "in (0, 100] m/s^2");
-    requireRange("--fetch", fetch, 1.0, 1e8, "in [1, 1e8] m");
-    core::SpectrumParams params{core::parseName<core::SpectrumModel>(spectrum), wind, gravity,
-                                fetch};
-    if (params.model == core::SpectrumModel::Tma) {
-        if (m_command == nullptr || m_command->get_option_no_throw("--depth") == nullptr ||
-            m_command->count("--depth") == 0) {
-            throw UsageError("--spectrum tma needs --depth (m)");
-        }
-        params.depth = depth;
+    requireRange("--wind", sea.windSpeed, limits::kWindSpeed, " m/s");
+    requireRange("--gravity", sea.gravity, limits::kGravity, " m/s^2");
+    requireRange("--fetch", sea.fetch, limits::kFetch, " m");
+    core::SeaParams named = sea;
+    named.spectrum = core::parseName<core::SpectrumModel>(spectrum);
+    if (named.spectrum == core::SpectrumModel::Tma && !given(m_command, "--depth")) {
+        throw UsageError("--spectrum tma needs --depth (m)");
     }
-    return params;
+    return named.spectrumParams();
 }
 
 core::SeaParams ModelOptions::toSeaParams() const {
-    const core::SpectrumParams spectrumParams = toSpectrumParams();
-    core::SeaParams params;
-    params.windSpeed = spectrumParams.windSpeed;
-    params.gravity = spectrumParams.gravity;
-    params.fetch = spectrumParams.fetch;
-    params.spectrum = spectrumParams.model;
-    requireRange("--direction", directionDeg, -1e6, 1e6, "a finite angle in [-1e6, 1e6] deg");
+    core::SeaParams params = sea;
+    params.spectrum = toSpectrumParams().model;
+    requireRange("--direction", directionDeg, limits::kWindDirectionDeg, " deg");
     params.direction = core::wrapAngle(core::degToRad(directionDeg));
-    if (directions < 1 || directions > 1024) {
-        throw UsageError("--directions must be in [1, 1024] (got " + std::to_string(directions) +
-                         ")");
+    if (!limits::kDirections.contains(sea.directions)) {
+        throw UsageError("--directions must be in " + limits::toString(limits::kDirections) +
+                         " (got " + std::to_string(sea.directions) + ")");
     }
-    params.directions = directions;
     params.spreading.model = core::parseName<core::SpreadingModel>(spreading);
-    requireRange("--s", s, 1e-9, 1000.0, "in (0, 1000]");
-    params.spreading.s = s;
-    if (m_command != nullptr && m_command->count("--depth") > 0) {
-        if (!(depth > 0.0) || std::isnan(depth)) {
-            throw UsageError("--depth must be > 0 m (got " + show(depth) +
-                             "); omit it for deep water");
-        }
-        params.depth = depth;
+    requireRange("--s", sea.spreading.s, limits::kSpreadingS);
+    if (given(m_command, "--depth") && (!(sea.depth > 0.0) || std::isnan(sea.depth))) {
+        throw UsageError("--depth must be > 0 m (got " + show(sea.depth) +
+                         "); omit it for deep water");
     }
-    params.seed = seed;
     params.frequencies = core::parseName<core::FrequencySampling>(frequencies);
-    if (m_command != nullptr && m_command->count("--w-min") > 0) {
-        requireRange("--w-min", wMin, 0.0, 1e3, "in [0, 1000] rad/s");
-        requireRange("--w-max", wMax, 1e-9, 1e3, "in (0, 1000] rad/s");
-        requireRange("--dw", dw, 1e-9, 1e3, "in (0, 1000] rad/s");
+    if (given(m_command, "--w-min")) {
+        requireRange("--w-min", wMin, limits::kBandFrequency, " rad/s");
+        requireRange("--w-max", wMax, limits::kBandStep, " rad/s");
+        requireRange("--dw", dw, limits::kBandStep, " rad/s");
         if (!(wMin < wMax)) {
             throw UsageError("--w-min must be below --w-max (got " + show(wMin) + " and " +
                              show(wMax) + ")");
         }
         try {
-            params.band = core::FrequencyBand::fromEdges(wMin, wMax, dw, 10000);
+            params.band = core::FrequencyBand::fromEdges(wMin, wMax, dw, limits::kMaxBandBins);
         } catch (const std::invalid_argument& error) {
             throw UsageError(std::string("--w-min/--w-max/--dw: ") + error.what());
         }

@@ -6,27 +6,23 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace seastate::app {
 
 struct ModelOptions {
-    double wind = 10.0;        ///< (m/s)
+    /// The sea the options describe: the numeric options are read straight into it (the wind
+    /// direction and the band override are translated by toSeaParams).
+    core::SeaParams sea;
     double directionDeg = 0.0; ///< (deg)
-    int directions = 16;
-    std::string spectrum = core::toString(core::SeaParams{}.spectrum);
-    double fetch = 100.0e3; ///< (m)
-    std::string spreading = core::toString(core::SeaParams{}.spreading.model);
-    double s = 10.0;
-    double depth = 0.0;   ///< (m); 0 = not given = deep water
-    double gravity = 9.8; ///< (m/s^2)
-    std::uint64_t seed = 1;
+    /// Model names, from core's name tables.
+    std::string spectrum = core::toString(sea.spectrum);
+    std::string spreading = core::toString(sea.spreading.model);
+    std::string frequencies = core::toString(sea.frequencies);
     double wMin = -1.0, wMax = -1.0, dw = -1.0; ///< band override (rad/s); < 0 = not given
     std::string spectrumFile; ///< measured spectrum (NDBC or CSV); empty = the wind's spectrum
     std::string record;       ///< record time in spectrumFile; empty = its first record
-    /// In-bin frequency sampling (a core::FrequencySampling name).
-    std::string frequencies = core::toString(core::SeaParams{}.frequencies);
 
     /// Registers the spectrum options (--wind, --spectrum, --fetch, --gravity) on a command.
     void addSpectrumOptions(CLI::App& command);

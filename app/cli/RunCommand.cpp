@@ -8,6 +8,7 @@
 #include "UsageError.h"
 #include "run/SeaRun.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/vis/ExportWriter.h>
@@ -47,7 +48,7 @@ struct RunOptions {
     bool force = false;
 };
 
-constexpr long long kMaxFrames = 10'000'000;
+constexpr long long kMaxFrames = core::limits::kMaxRunFrames;
 
 volatile std::sig_atomic_t g_stopSignal = 0; // the signal that asked the run to stop, or 0
 
@@ -167,7 +168,8 @@ vis::Compression selectCompression(const RunOptions& o, const core::Scenario& sc
 long long frameCount(const RunOptions& o, double duration, double fps) {
     if (o.frames) {
         if (*o.frames < 1 || *o.frames > kMaxFrames) {
-            throw UsageError("--frames must be an integer in [1, 1e7] (got " +
+            throw UsageError("--frames must be an integer in [1, " +
+                             core::limits::bound(static_cast<double>(kMaxFrames)) + "] (got " +
                              std::to_string(*o.frames) + ")");
         }
         return *o.frames;
@@ -179,8 +181,8 @@ long long frameCount(const RunOptions& o, double duration, double fps) {
     // Frames at t = 0, 1/fps, ... up to and including the duration (as `seastate transition`).
     const double frames = std::floor(duration * fps * (1.0 + 1e-12)) + 1.0;
     if (frames > static_cast<double>(kMaxFrames)) {
-        throw UsageError("--duration * --fps gives " + formatNumber(frames) +
-                         " frames; at most 1e7 are allowed");
+        throw UsageError("--duration * --fps gives " + formatNumber(frames) + " frames; at most " +
+                         core::limits::bound(static_cast<double>(kMaxFrames)) + " are allowed");
     }
     return static_cast<long long>(frames);
 }
@@ -427,8 +429,9 @@ void run(const RunOptions& o) {
     // Everything is checked before the folder is touched: exit 2 means nothing changed.
     const core::Scenario scenario = loadScenarioFile(o.scenario);
     const double fps = o.fps.value_or(scenario.output.fps);
-    if (!std::isfinite(fps) || !(fps > 0.0) || fps > 1000.0) {
-        throw UsageError("--fps must be a number in (0, 1000] (got " + formatNumber(fps) + ")");
+    if (!core::limits::kFps.contains(fps)) {
+        throw UsageError("--fps must be a number in " + core::limits::toString(core::limits::kFps) +
+                         " (got " + formatNumber(fps) + ")");
     }
     const double duration = o.duration.value_or(scenario.output.duration);
     const long long frames = frameCount(o, duration, fps);

@@ -4,6 +4,7 @@
 #include "Beaufort.h"
 #include "NameCombo.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/core/SeaStateTable.h>
 
 #include <QCheckBox>
@@ -27,9 +28,14 @@
 namespace seastate::app {
 namespace {
 
-// The speed slider works in tenths of m/s up to 40 m/s (the spin box goes to 100 m/s).
+// The speed slider works in tenths of m/s up to 40 m/s (the spin box goes to the wind limit).
 constexpr int kSliderSteps = 400;
 constexpr double kSliderMax = 40.0;
+constexpr int kMaxInteractiveCells = 1024;
+constexpr int kMaxInteractiveLevels = 8;
+constexpr double kMaxInteractiveSpacing = 100.0; // (m)
+
+namespace limits = core::limits;
 
 QDoubleSpinBox* doubleBox(double lo, double hi, double step, int decimals, const QString& suffix) {
     auto* box = new QDoubleSpinBox;
@@ -76,7 +82,7 @@ QWidget* ControlsDock::buildWind() {
     auto* form = new QFormLayout(group);
     m_speedSlider = new QSlider(Qt::Horizontal);
     m_speedSlider->setRange(0, kSliderSteps);
-    m_speedBox = doubleBox(0.0, 100.0, 0.5, 1, tr(" m/s"));
+    m_speedBox = doubleBox(limits::kWindSpeed.lo, limits::kWindSpeed.hi, 0.5, 1, tr(" m/s"));
     m_speedBox->setObjectName("windSpeed");
     auto* speedRow = new QHBoxLayout;
     speedRow->addWidget(m_speedSlider, 1);
@@ -150,7 +156,7 @@ QWidget* ControlsDock::buildPlayback() {
     row->addWidget(m_play);
     row->addWidget(m_reset);
     form->addRow(row);
-    m_timeScale = doubleBox(0.0, 100.0, 0.25, 2, tr(" x"));
+    m_timeScale = doubleBox(limits::kTimeScale.lo, limits::kTimeScale.hi, 0.25, 2, tr(" x"));
     form->addRow(tr("Time scale"), m_timeScale);
     m_choppiness = doubleBox(0.0, 10.0, 0.1, 2, QString());
     form->addRow(tr("Choppiness lambda"), m_choppiness);
@@ -219,11 +225,12 @@ QWidget* ControlsDock::buildSea() {
     m_spectrum =
         nameCombo<core::SpectrumModel>({core::SpectrumModel::Measured, core::SpectrumModel::Tma});
     m_spreading = nameCombo<core::SpreadingModel>();
-    m_directions = intBox(1, 1024, 1);
+    m_directions = intBox(limits::kDirections.lo, limits::kDirections.hi, 1);
     m_seed = intBox(0, INT_MAX, 1);
-    m_cells = intBox(8, 1024, 8);
-    m_levels = intBox(1, 8, 1);
-    m_spacing = doubleBox(0.0, 100.0, 0.1, 3, tr(" m"));
+    // Grids the GUI can draw at an interactive rate (the limits allow larger for export).
+    m_cells = intBox(limits::kGridCells.lo, kMaxInteractiveCells, limits::kGridCells.lo);
+    m_levels = intBox(limits::kGridLevels.lo, kMaxInteractiveLevels, 1);
+    m_spacing = doubleBox(0.0, kMaxInteractiveSpacing, 0.1, 3, tr(" m"));
     m_spacing->setSpecialValueText(tr("automatic"));
     m_apply = new QPushButton(tr("Apply"));
     m_apply->setObjectName("applySea");

@@ -3,6 +3,7 @@
 
 #include "NameCombo.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/vis/SurfaceArrays.h>
 
 #include <QCheckBox>
@@ -21,8 +22,7 @@
 
 namespace seastate::app {
 namespace {
-// More frames than this is refused: at ~1 MB per frame it would fill a disk (and take hours).
-constexpr int kMaxFrames = 100000;
+constexpr int kMaxFrames = core::limits::kMaxGuiExportFrames;
 } // namespace
 
 ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder, QWidget* parent)
@@ -35,7 +35,7 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     m_duration->setSuffix(tr(" s"));
     m_duration->setValue(scenario.output.duration);
     m_fps = new QDoubleSpinBox;
-    m_fps->setRange(0.0, 1000.0);
+    m_fps->setRange(0.0, core::limits::kFps.hi);
     m_fps->setDecimals(2);
     m_fps->setSuffix(tr(" frames/s"));
     m_fps->setValue(scenario.output.fps);

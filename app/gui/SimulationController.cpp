@@ -6,6 +6,7 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/Spectrum.h>
@@ -133,7 +134,8 @@ void SimulationController::updateSurface() {
 
 void SimulationController::setWind(double speed, double direction) {
     m_followSchedule = false;
-    applyWind(std::clamp(speed, 0.0, 100.0), core::wrapAngle(direction), std::nullopt);
+    applyWind(std::clamp(speed, core::limits::kWindSpeed.lo, core::limits::kWindSpeed.hi),
+              core::wrapAngle(direction), std::nullopt);
 }
 
 void SimulationController::applyWind(double speed, double direction,
@@ -203,9 +205,10 @@ void SimulationController::setThreads(int threads) {
 }
 
 void SimulationController::setTimeScale(double scale) {
-    if (!std::isfinite(scale) || scale < 0.0 || scale > 100.0) {
-        throw std::invalid_argument("time scale must be in [0, 100] (got " + std::to_string(scale) +
-                                    ")");
+    if (!core::limits::kTimeScale.contains(scale)) {
+        throw std::invalid_argument("time scale must be in " +
+                                    core::limits::toString(core::limits::kTimeScale) + " (got " +
+                                    std::to_string(scale) + ")");
     }
     m_timeScale = scale;
 }

@@ -14,11 +14,21 @@
 namespace seastate::core {
 namespace {
 
-/// Throws unless lo <= value <= hi and value is finite.
-void requireRange(const std::string& key, double value, double lo, double hi,
-                  const std::string& expected) {
-    if (!std::isfinite(value) || value < lo || value > hi) {
-        throw ScenarioValueError(key, expected, detail::formatValue(value));
+/// Throws unless value is finite and in range; `what` and `unit` frame the range in the message
+/// ("a number" "in (0, 100]" " m/s^2").
+void requireRange(const std::string& key, double value, const limits::RealRange& range,
+                  const std::string& what, const std::string& unit = "") {
+    if (!std::isfinite(value) || !range.contains(value)) {
+        throw ScenarioValueError(key, what + " in " + limits::toString(range) + unit,
+                                 detail::formatValue(value));
+    }
+}
+
+/// Throws unless value is in range: "an integer in [1, 1024]".
+void requireRange(const std::string& key, int value, const limits::IntRange& range) {
+    if (!range.contains(value)) {
+        throw ScenarioValueError(key, "an integer in " + limits::toString(range),
+                                 std::to_string(value));
     }
 }
 
@@ -30,10 +40,6 @@ void requirePositiveFinite(const std::string& key, double value) {
 
 std::string indexed(const std::string& key, std::size_t i) {
     return key + "[" + std::to_string(i) + "]";
-}
-
-bool inRange(double value, double lo, double hi) {
-    return std::isfinite(value) && value >= lo && value <= hi;
 }
 
 } // namespace
@@ -53,9 +59,8 @@ void validateWind(const std::vector<WindPoint>& wind) {
     };
     for (std::size_t i = 0; i < wind.size(); ++i) {
         const WindPoint& p = wind[i];
-        if (!inRange(p.time, 0.0, 1e9)) {
-            throw ScenarioValueError(key(i, "time"), "a time in [0, 1e9] s",
-                                     detail::formatValue(p.time));
+        if (!limits::kWindTime.contains(p.time)) {
+            requireRange(key(i, "time"), p.time, limits::kWindTime, "a time", " s");
         }
         if (i > 0 && !(p.time > wind[i - 1].time)) {
             throw ScenarioValueError(key(i, "time"),
@@ -63,13 +68,12 @@ void validateWind(const std::vector<WindPoint>& wind) {
                                          "].time (" + detail::formatValue(wind[i - 1].time) + " s)",
                                      detail::formatValue(p.time));
         }
-        if (!inRange(p.speed, 0.0, 100.0)) {
-            throw ScenarioValueError(key(i, "speed"), "a wind speed in [0, 100] m/s",
-                                     detail::formatValue(p.speed));
+        if (!limits::kWindSpeed.contains(p.speed)) {
+            requireRange(key(i, "speed"), p.speed, limits::kWindSpeed, "a wind speed", " m/s");
         }
-        if (!inRange(p.directionDeg, -1e6, 1e6)) {
-            throw ScenarioValueError(key(i, "direction"), "a direction in [-1e6, 1e6] deg",
-                                     detail::formatValue(p.directionDeg));
+        if (!limits::kWindDirectionDeg.contains(p.directionDeg)) {
+            requireRange(key(i, "direction"), p.directionDeg, limits::kWindDirectionDeg,
+                         "a direction", " deg");
         }
         if (i == 0 && p.change == WindChange::Ramp) {
             throw ScenarioValueError(key(i, "change"), "\"step\" (a ramp needs a previous point)",
@@ -83,10 +87,11 @@ namespace {
 /// The viewpoint's range is the view grid's (Limits.h); the path is linear between its keys, so
 /// keys in range keep the whole path in range.
 void validateViewpoint(const ViewpointSettings& viewpoint) {
-    const std::string viewRange = "a coordinate in [-1e9, 1e9] m";
-    const double maxView = limits::kMaxViewpoint;
-    requireRange("viewpoint.start[0]", viewpoint.startX, -maxView, maxView, viewRange);
-    requireRange("viewpoint.start[1]", viewpoint.startZ, -maxView, maxView, viewRange);
+    const auto requireCoordinate = [](const std::string& key, double value) {
+        requireRange(key, value, limits::kViewpoint, "a coordinate", " m");
+    };
+    requireCoordinate("viewpoint.start[0]", viewpoint.startX);
+    requireCoordinate("viewpoint.start[1]", viewpoint.startZ);
     if (viewpoint.path.size() > kMaxViewpointKeys) {
         throw ScenarioValueError("viewpoint.path",
                                  "at most " + std::to_string(kMaxViewpointKeys) + " points",
@@ -103,9 +108,9 @@ void validateViewpoint(const ViewpointSettings& viewpoint) {
                                                        detail::formatValue(previous) + " s)"),
                                      detail::formatValue(k.time));
         }
-        if (!inRange(k.x, -maxView, maxView) || !inRange(k.z, -maxView, maxView)) {
-            requireRange(indexed("viewpoint.path", i) + ".x", k.x, -maxView, maxView, viewRange);
-            requireRange(indexed("viewpoint.path", i) + ".z", k.z, -maxView, maxView, viewRange);
+        if (!limits::kViewpoint.contains(k.x) || !limits::kViewpoint.contains(k.z)) {
+            requireCoordinate(indexed("viewpoint.path", i) + ".x", k.x);
+            requireCoordinate(indexed("viewpoint.path", i) + ".z", k.z);
         }
     }
 }
@@ -131,34 +136,32 @@ void validateOutput(const OutputSettings& output) {
         }
         seen[n] = true;
     }
-    requireRange("output.fps", output.fps, 1e-6, 1000.0, "a frame rate in (0, 1000] 1/s");
+    requireRange("output.fps", output.fps, limits::kFps, "a frame rate", " 1/s");
     requirePositiveFinite("output.duration", output.duration);
 }
 
 void validateGrid(const GridSettings& grid) {
-    if (grid.cells < 8 || grid.cells > 4096 || grid.cells % 2 != 0) {
-        throw ScenarioValueError("grid.cells", "an even integer in [8, 4096]",
+    if (!limits::kGridCells.contains(grid.cells) || grid.cells % 2 != 0) {
+        throw ScenarioValueError("grid.cells",
+                                 "an even integer in " + limits::toString(limits::kGridCells),
                                  std::to_string(grid.cells));
     }
-    if (grid.levels < 1 || grid.levels > 16) {
-        throw ScenarioValueError("grid.levels", "an integer in [1, 16]",
-                                 std::to_string(grid.levels));
-    }
+    requireRange("grid.levels", grid.levels, limits::kGridLevels);
     if (grid.spacing != 0.0) {
-        requireRange("grid.spacing", grid.spacing, limits::kMinGridSpacing, limits::kMaxGridSpacing,
-                     "0 (automatic) or a spacing in [1e-3, 1e4] m");
+        requireRange("grid.spacing", grid.spacing, limits::kGridSpacing,
+                     "0 (automatic) or a spacing", " m");
     }
 }
 
 } // namespace
 
 void Scenario::validate() const {
-    requireRange("gravity", gravity, 1e-6, 100.0, "a number in (0, 100] m/s^2");
+    requireRange("gravity", gravity, limits::kGravity, "a number", " m/s^2");
     if (spectrum == SpectrumModel::Tma && !std::isfinite(depth)) {
         throw ScenarioValueError("depth", "a finite depth for the TMA spectrum", "deep water");
     }
     if (spectrum == SpectrumModel::Jonswap || spectrum == SpectrumModel::Tma) {
-        requireRange("spectrum.fetch", fetch, 1.0, 1e8, "a number in [1, 1e8] m");
+        requireRange("spectrum.fetch", fetch, limits::kFetch, "a number", " m");
     }
     if (spectrum == SpectrumModel::Measured) {
         if (measured.file.empty()) {
@@ -179,23 +182,19 @@ void Scenario::validate() const {
             }
         }
     }
-    if (directions < 1 || directions > 1024) {
-        throw ScenarioValueError("spreading.directions", "an integer in [1, 1024]",
-                                 std::to_string(directions));
-    }
+    requireRange("spreading.directions", directions, limits::kDirections);
     if (spreading.model == SpreadingModel::Cos2s) {
-        requireRange("spreading.s", spreading.s, 1e-9, 1000.0, "a number in (0, 1000]");
+        requireRange("spreading.s", spreading.s, limits::kSpreadingS, "a number");
     }
     if (depth != kDeepWater) {
-        requireRange("depth", depth, limits::kMinDepth, limits::kMaxDepth,
-                     "a depth in [0.01, 1e5] m (or no depth for deep water)");
+        requireRange("depth", depth, limits::kDepth, "a depth", " m (or no depth for deep water)");
     }
     validateWind(wind);
     if (!(transition.rate > 0.0) || !std::isfinite(transition.rate)) {
         throw ScenarioValueError("transition.rate", "a finite number > 0",
                                  detail::formatValue(transition.rate));
     }
-    requireRange("transition.speedup", transition.speedup, 1e-12, 1e9, "a factor in (0, 1e9]");
+    requireRange("transition.speedup", transition.speedup, limits::kTransitionSpeedup, "a factor");
     validateGrid(grid);
     validateViewpoint(viewpoint);
     validateOutput(output);

@@ -11,34 +11,32 @@
 namespace seastate::core {
 
 void SeaParams::validate() const {
-    detail::requireInRange("wind speed (m/s)", windSpeed, 0.0, 100.0, "in [0, 100]");
+    detail::requireIn("wind speed (m/s)", windSpeed, limits::kWindSpeed);
     detail::requireFinite("wind direction (rad)", direction);
-    detail::requireInRange("gravity (m/s^2)", gravity, 1e-6, 100.0, "in (0, 100]");
+    detail::requireIn("gravity (m/s^2)", gravity, limits::kGravity);
     if (depth != kDeepWater) {
-        detail::requireInRange("depth (m)", depth, limits::kMinDepth, limits::kMaxDepth,
-                               "in [0.01, 1e5] (or infinite for deep water)");
+        detail::requireIn("depth (m)", depth, limits::kDepth, " (or infinite for deep water)");
     }
-    if (directions < 1 || directions > 1024) {
-        throw std::invalid_argument("directions must be in [1, 1024] (got " +
-                                    std::to_string(directions) + ")");
-    }
+    detail::requireIn("directions", directions, limits::kDirections);
     if (spectrum == SpectrumModel::Tma && std::isinf(depth)) {
         throw std::invalid_argument("the TMA spectrum needs a finite depth (m)");
     }
     if (spectrum == SpectrumModel::Jonswap || spectrum == SpectrumModel::Tma) {
-        detail::requireInRange("fetch (m)", fetch, 1.0, 1e8, "in [1, 1e8]");
+        detail::requireIn("fetch (m)", fetch, limits::kFetch);
     }
     if (spectrum == SpectrumModel::Measured) {
         if (!measured) {
             throw std::invalid_argument("the measured spectrum model needs a measured record");
         }
         measured->validate();
-        if (static_cast<long long>(measured->bins.size()) * 2 * directions > 1000000) {
-            throw std::invalid_argument("measured bins x 2 directions must be at most 1000000");
+        if (static_cast<long long>(measured->bins.size()) * 2 * directions >
+            limits::kMaxSeaComponents) {
+            throw std::invalid_argument("measured bins x 2 directions must be at most " +
+                                        std::to_string(limits::kMaxSeaComponents));
         }
     }
     if (spreading.model == SpreadingModel::Cos2s) {
-        detail::requireInRange("cos-2s parameter s", spreading.s, 1e-9, 1000.0, "in (0, 1000]");
+        detail::requireIn("cos-2s parameter s", spreading.s, limits::kSpreadingS);
     }
     if (band) {
         // Re-derive the band from its edges: this checks edges, step and count together.
@@ -46,9 +44,10 @@ void SeaParams::validate() const {
         if (checked.count != band->count) {
             throw std::invalid_argument("band count must equal (w_max - w_min) / dw");
         }
-        if (static_cast<long long>(band->count) * directions > 1000000) {
+        if (static_cast<long long>(band->count) * directions > limits::kMaxSeaComponents) {
             throw std::invalid_argument(
-                "frequencies x directions must be at most 1000000 (got " +
+                "frequencies x directions must be at most " +
+                std::to_string(limits::kMaxSeaComponents) + " (got " +
                 std::to_string(static_cast<long long>(band->count) * directions) + ")");
         }
     }

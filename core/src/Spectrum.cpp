@@ -14,7 +14,7 @@ namespace seastate::core {
 
 Spectrum::Spectrum(double windSpeed, double gravity) : m_windSpeed(windSpeed), m_gravity(gravity) {
     detail::requireNonNegative("wind speed (m/s)", windSpeed);
-    detail::requireInRange("gravity (m/s^2)", gravity, 1e-6, 100.0, "in (0, 100]");
+    detail::requireIn("gravity (m/s^2)", gravity, limits::kGravity);
 }
 
 double Spectrum::bandVariance(double wLo, double wHi) const {
@@ -92,7 +92,7 @@ double PiersonMoskowitz::bandVariance(double wLo, double wHi) const {
 Jonswap::Jonswap(const JonswapParams& params)
     : Spectrum(params.windSpeed, params.gravity), m_params(params),
       m_peak(std::numeric_limits<double>::infinity()) {
-    detail::requireInRange("JONSWAP fetch (m)", params.fetch, 1.0, 1e8, "in [1, 1e8]");
+    detail::requireIn("JONSWAP fetch (m)", params.fetch, limits::kFetch);
     detail::requireInRange("JONSWAP gamma", params.gamma, 1.0, 20.0, "in [1, 20]");
     detail::requireInRange("JONSWAP sigma below the peak", params.sigmaLow, 1e-3, 1.0,
                            "in [0.001, 1]");

@@ -24,7 +24,7 @@ double PaperLiteralSpreading::density(double theta) const {
 }
 
 Cos2sSpreading::Cos2sSpreading(double s) : m_s(s) {
-    detail::requireInRange("cos-2s parameter s", s, 1e-9, 1000.0, "in (0, 1000]");
+    detail::requireIn("cos-2s parameter s", s, limits::kSpreadingS);
     // C(s) = 2^(2s-1) Gamma(s+1)^2 / (pi Gamma(2s+1)), through lgamma to stay finite for large s.
     m_norm = std::exp((2.0 * s - 1.0) * std::log(2.0) + 2.0 * std::lgamma(s + 1.0) - std::log(kPi) -
                       std::lgamma(2.0 * s + 1.0));

@@ -2,6 +2,8 @@
 // naming the parameter, its allowed range and the value found.
 #pragma once
 
+#include <seastate/core/Limits.h>
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -25,6 +27,20 @@ inline void requireInRange(const std::string& name, double value, double lo, dou
                            const std::string& range) {
     if (std::isnan(value) || value < lo || value > hi || (std::isinf(value) && !std::isinf(hi))) {
         fail(name, range, value);
+    }
+}
+
+/// Requires value in `range`; the message gives the range, then `more` ("in [0, 100] m/s").
+inline void requireIn(const std::string& name, double value, const limits::RealRange& range,
+                      const std::string& more = "") {
+    requireInRange(name, value, range.lo, range.hi, "in " + limits::toString(range) + more);
+}
+
+/// Requires an integer in `range`: "directions must be in [1, 1024] (got 0)".
+inline void requireIn(const std::string& name, long long value, const limits::IntRange& range) {
+    if (!range.contains(value)) {
+        throw std::invalid_argument(name + " must be in " + limits::toString(range) + " (got " +
+                                    std::to_string(value) + ")");
     }
 }
 

@@ -102,10 +102,14 @@ private:
 // Throws std::invalid_argument unless the grid parameters are in range (see ViewGrid.h).
 void validateParams(const ViewGridParams& params) {
     const int cells = params.cellsPerLevel;
-    if (cells < 8 || cells > 4096 || cells % 2 != 0) {
-        detail::fail("cellsPerLevel", "an even integer in [8, 4096]", cells);
+    if (!limits::kGridCells.contains(cells) || cells % 2 != 0) {
+        detail::fail("cellsPerLevel", "an even integer in " + limits::toString(limits::kGridCells),
+                     cells);
     }
-    detail::requireInRange("levels", params.levels, 1, 16, "an integer in [1, 16]");
+    if (!limits::kGridLevels.contains(params.levels)) {
+        detail::fail("levels", "an integer in " + limits::toString(limits::kGridLevels),
+                     params.levels);
+    }
     // V = (M+1)^2 + (L-1)(3 M^2/4 + M) (docs/grid.md), capped so a typo cannot ask for gigabytes.
     const double vertices =
         (cells + 1.0) * (cells + 1.0) + (params.levels - 1.0) * (0.75 * cells * cells + cells);
@@ -114,11 +118,12 @@ void validateParams(const ViewGridParams& params) {
                      vertices);
     }
     if (params.spacing != 0.0) {
-        detail::requireInRange("spacing (m)", params.spacing, limits::kMinGridSpacing,
-                               limits::kMaxGridSpacing, "0 (automatic) or in [1e-3, 1e4]");
+        detail::requireInRange("spacing (m)", params.spacing, limits::kGridSpacing.lo,
+                               limits::kGridSpacing.hi,
+                               "0 (automatic) or in " + limits::toString(limits::kGridSpacing));
     }
-    detail::requireInRange("viewX (m)", params.viewX, -kMaxView, kMaxView, "in [-1e9, 1e9]");
-    detail::requireInRange("viewZ (m)", params.viewZ, -kMaxView, kMaxView, "in [-1e9, 1e9]");
+    detail::requireIn("viewX (m)", params.viewX, limits::kViewpoint);
+    detail::requireIn("viewZ (m)", params.viewZ, limits::kViewpoint);
 }
 
 // Fade weights of one level by local position: smoothstep of the distance (in cells) to the

@@ -16,7 +16,7 @@ WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
     : m_sea(sea), m_transition(transition), m_phases(sea.seed),
       m_frequencies(frequencySeed(sea.seed)) {
     detail::requirePositive("transition rate da0", transition.rate);
-    detail::requireInRange("transition speedup", transition.speedup, 1e-12, 1e9, "in (0, 1e9]");
+    detail::requireIn("transition speedup", transition.speedup, limits::kTransitionSpeedup);
     const ComponentSet set = buildComponents(sea); // validates sea
     m_speed = sea.windSpeed;
     m_direction = wrapAngle(sea.direction);
@@ -358,7 +358,7 @@ void setModeRates(std::vector<LiveComponent>& pool, const TransitionParams& tran
 } // namespace
 
 void WindModel::setWind(double speed, double direction, double speedChange) {
-    detail::requireInRange("wind speed (m/s)", speed, 0.0, 100.0, "in [0, 100]");
+    detail::requireIn("wind speed (m/s)", speed, limits::kWindSpeed);
     detail::requireFinite("wind direction (rad)", direction);
     detail::requireNonNegative("wind speed change (m/s)", speedChange);
     if (m_sea.spectrum == SpectrumModel::Measured) {

@@ -1,20 +1,83 @@
 // The ranges SeaState accepts, in one place: every check (scenario files, the command line, the
-// GUI's controls, core's constructors) takes its bounds from here. docs/limits.md explains them.
+// GUI's controls, core's constructors) takes its bounds from here, and its message's range text
+// from toString(range). docs/limits.md explains them.
 #pragma once
+
+#include <cstddef>
+#include <string>
 
 namespace seastate::core::limits {
 
+/// A closed range [lo, hi] of real values. An `openLow` range is shown as (0, hi]: its lo is a
+/// floor far below any meaningful value, standing for "> 0".
+struct RealRange {
+    double lo;
+    double hi;
+    bool openLow = false;
+    /// Whether lo <= value <= hi (false for NaN).
+    constexpr bool contains(double value) const { return value >= lo && value <= hi; }
+};
+
+/// A closed range [lo, hi] of integers.
+struct IntRange {
+    int lo;
+    int hi;
+    constexpr bool contains(long long value) const { return value >= lo && value <= hi; }
+};
+
+/// A bound as people write it: "100", "0.01", and powers of ten from 1e4 up or 1e-3 down as
+/// "1e8" or "1e-9".
+std::string bound(double value);
+/// "[0, 100]", "(0, 1000]", "[1, 1e8]": the range as messages show it.
+std::string toString(const RealRange& range);
+std::string toString(const IntRange& range);
+
+/// Wind speed at 19.5 m (m/s): the sea-state table's last class starts at 24.5 m/s; 100 m/s is
+/// beyond any measured wind, and keeps the spectrum's peak inside double range.
+inline constexpr RealRange kWindSpeed{0.0, 100.0};
+/// A wind schedule point's direction (deg) and time (s).
+inline constexpr RealRange kWindDirectionDeg{-1.0e6, 1.0e6};
+inline constexpr RealRange kWindTime{0.0, 1.0e9};
+
+/// Gravitational acceleration g (m/s^2).
+inline constexpr RealRange kGravity{1.0e-6, 100.0, true};
+/// JONSWAP and TMA fetch (m).
+inline constexpr RealRange kFetch{1.0, 1.0e8};
+/// Direction bins m over the half-plane.
+inline constexpr IntRange kDirections{1, 1024};
+/// The cos-2s spreading parameter s (dimensionless).
+inline constexpr RealRange kSpreadingS{1.0e-9, 1000.0, true};
 /// Water depth (m): below 1 cm the dispersion relation's shallow-water roots leave double range
 /// for the band's frequencies; a finite depth above 100 km is no different from deep water.
-inline constexpr double kMinDepth = 0.01;
-inline constexpr double kMaxDepth = 1.0e5;
+inline constexpr RealRange kDepth{0.01, 1.0e5};
 
+/// An explicit frequency band's edges and step (rad/s), its most bins, and the most components
+/// (frequency bins x directions) a sea may have.
+inline constexpr RealRange kBandFrequency{0.0, 1000.0};
+inline constexpr RealRange kBandStep{1.0e-9, 1000.0, true};
+inline constexpr int kMaxBandBins = 10000;
+inline constexpr long long kMaxSeaComponents = 1000000;
+
+/// The relaxation transition's speed-up factor on nature's growth rate (dimensionless).
+inline constexpr RealRange kTransitionSpeedup{1.0e-12, 1.0e9, true};
+
+/// View grid: cells along a level's side (even) and levels.
+inline constexpr IntRange kGridCells{8, 4096};
+inline constexpr IntRange kGridLevels{1, 16};
+/// An explicit finest grid spacing (m); 0 means automatic.
+inline constexpr RealRange kGridSpacing{1.0e-3, 1.0e4};
 /// The viewpoint's |x| and |z| (m): keeps the grid's lattice indices far inside double's exact
 /// integers (ViewGrid).
 inline constexpr double kMaxViewpoint = 1.0e9;
+inline constexpr RealRange kViewpoint{-kMaxViewpoint, kMaxViewpoint};
 
-/// An explicit finest grid spacing (m); 0 means automatic.
-inline constexpr double kMinGridSpacing = 1.0e-3;
-inline constexpr double kMaxGridSpacing = 1.0e4;
+/// Frames per second of simulated time of an export (1/s).
+inline constexpr RealRange kFps{1.0e-6, 1000.0, true};
+/// The most frames of one `seastate run`, and of one export from the GUI (at ~1 MB per frame
+/// more would fill a disk, and take hours).
+inline constexpr long long kMaxRunFrames = 10'000'000;
+inline constexpr int kMaxGuiExportFrames = 100000;
+/// The GUI's playback speed: simulated seconds per second of wall-clock time.
+inline constexpr RealRange kTimeScale{0.0, 100.0};
 
 } // namespace seastate::core::limits

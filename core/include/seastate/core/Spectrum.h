@@ -2,6 +2,7 @@
 // (Pierson-Moskowitz, the seed paper's eq. 1, and fetch-limited JONSWAP).
 #pragma once
 
+#include <seastate/core/Dispersion.h>
 #include <seastate/core/Names.h>
 
 #include <limits>
@@ -169,8 +170,8 @@ struct SpectrumParams {
     double fetch = 100.0e3;  ///< JONSWAP fetch (m)
     /// The record of the Measured model (immutable, shared between copies); null otherwise.
     std::shared_ptr<const MeasuredSpectrum> measured = nullptr;
-    /// Water depth of the TMA model (m); infinite (deep water) for the others.
-    double depth = std::numeric_limits<double>::infinity();
+    /// Water depth (m), read by the TMA model only; kDeepWater for deep water.
+    double depth = kDeepWater;
 };
 
 /// Builds the chosen spectrum. Throws std::invalid_argument for out-of-range parameters.
