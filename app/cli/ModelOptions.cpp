@@ -102,7 +102,7 @@ void ModelOptions::addModelOptions(CLI::App& command) {
         ->needs(fileOption);
 }
 
-core::SpectrumParams ModelOptions::toSpectrumParams() const {
+core::SeaParams ModelOptions::toSpectrumSea() const {
     requireRange("--wind", sea.windSpeed, limits::kWindSpeed, " m/s");
     requireRange("--gravity", sea.gravity, limits::kGravity, " m/s^2");
     requireRange("--fetch", sea.fetch, limits::kFetch, " m");
@@ -111,12 +111,12 @@ core::SpectrumParams ModelOptions::toSpectrumParams() const {
     if (named.spectrum == core::SpectrumModel::Tma && !given(m_command, "--depth")) {
         throw UsageError("--spectrum tma needs --depth (m)");
     }
-    return named.spectrumParams();
+    return named;
 }
 
 core::SeaParams ModelOptions::toSeaParams() const {
     core::SeaParams params = sea;
-    params.spectrum = toSpectrumParams().model;
+    params.spectrum = toSpectrumSea().spectrum;
     requireRange("--direction", directionDeg, limits::kWindDirectionDeg, " deg");
     params.direction = core::wrapAngle(core::degToRad(directionDeg));
     if (!limits::kDirections.contains(sea.directions)) {

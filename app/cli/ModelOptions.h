@@ -30,8 +30,11 @@ struct ModelOptions {
     void addModelOptions(CLI::App& command);
     /// Checks every value and builds the sea. Throws UsageError naming the option and range.
     core::SeaParams toSeaParams() const;
-    /// Checks and builds the spectrum parameters only. Throws UsageError.
-    core::SpectrumParams toSpectrumParams() const;
+    /// Checks the spectrum options only and gives the sea they describe (the other fields keep
+    /// their defaults). Throws UsageError.
+    core::SeaParams toSpectrumSea() const;
+    /// toSpectrumSea()'s spectrum parameters. Throws UsageError.
+    core::SpectrumParams toSpectrumParams() const { return toSpectrumSea().spectrumParams(); }
 
 private:
     CLI::App* m_command = nullptr;

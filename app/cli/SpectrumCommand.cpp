@@ -20,8 +20,8 @@ namespace {
 
 struct SpectrumOptions {
     ModelOptions model;
-    std::optional<double> from; ///< (rad/s); none = the class band's lower edge
-    std::optional<double> to;   ///< (rad/s); none = the class band's upper edge
+    std::optional<double> from; ///< (rad/s); none = the simulated band's lower edge
+    std::optional<double> to;   ///< (rad/s); none = the simulated band's upper edge
     long long samples = 200;
     std::string format;
 };
@@ -29,11 +29,13 @@ struct SpectrumOptions {
 constexpr long long kMaxSamples = 10'000'000;
 
 void run(const SpectrumOptions& o) {
-    const core::SpectrumParams params = o.model.toSpectrumParams();
+    const core::SeaParams sea = o.model.toSpectrumSea();
+    const core::SpectrumParams params = sea.spectrumParams();
     const auto spectrum = core::makeSpectrum(params);
     const core::SeaStateClass& seaClass = core::SeaStateTable::builtin().lookup(params.windSpeed);
-    const double from = o.from.value_or(seaClass.band.wMin);
-    const double to = o.to.value_or(seaClass.band.wMax);
+    const core::FrequencyBand band = core::simulatedBand(sea);
+    const double from = o.from.value_or(band.wMin);
+    const double to = o.to.value_or(band.wMax);
     if (!(from >= 0.0) || !std::isfinite(to) || !(from < to)) {
         throw UsageError("--from must be >= 0 and below --to, both finite (got " +
                          formatNumber(from) + " and " + formatNumber(to) + " rad/s)");
@@ -59,7 +61,7 @@ void run(const SpectrumOptions& o) {
                             {"w_peak", spectrum->peakFrequency()},
                             {"hs_full", core::significantHeight(spectrum->moment(0))},
                             {"class", seaClass.number},
-                            {"band", bandJson(seaClass.band)},
+                            {"band", bandJson(band)},
                             {"w", w},
                             {"S", s}};
         if (params.model == core::SpectrumModel::Jonswap) {

@@ -140,7 +140,7 @@ std::string componentAndPeriodRows(const core::SeaParams& p, const core::SeaDiag
         << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
         << '\n'
         << "  depth               "
-        << (std::isinf(p.depth) ? std::string("deep water") : formatNumber(p.depth) + " m")
+        << (p.depth == core::kDeepWater ? std::string("deep water") : formatNumber(p.depth) + " m")
         << depthWarning(p, d) << '\n'
         << "  peak frequency      " << formatNumber(d.peakFrequency) << " rad/s\n"
         << "  Tp / Tm01 / Tm02    " << formatNumber(d.tp) << " / " << formatNumber(d.tm01) << " / "

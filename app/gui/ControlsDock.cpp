@@ -278,11 +278,11 @@ void ControlsDock::showSeaSettings(const core::Scenario& scenario) {
     const QSignalBlocker b2(m_transitionRate);
     showName(m_transitionMode, scenario.transition.mode);
     m_transitionRate->setValue(scenario.transition.rate);
-    showName(m_spectrum, scenario.spectrum);
-    showName(m_spreading, scenario.spreading.model);
-    m_directions->setValue(scenario.directions);
-    m_shownSeed = scenario.seed;
-    m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(scenario.seed, INT_MAX)));
+    showName(m_spectrum, scenario.sea.spectrum);
+    showName(m_spreading, scenario.sea.spreading.model);
+    m_directions->setValue(scenario.sea.directions);
+    m_shownSeed = scenario.sea.seed;
+    m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(scenario.sea.seed, INT_MAX)));
     m_cells->setValue(scenario.grid.cells);
     m_levels->setValue(scenario.grid.levels);
     m_spacing->setValue(scenario.grid.spacing);
@@ -292,11 +292,12 @@ core::Scenario ControlsDock::seaSettings(const core::Scenario& base) const {
     core::Scenario s = base;
     s.transition.mode = shownName<core::TransitionMode>(m_transitionMode);
     s.transition.rate = m_transitionRate->value();
-    s.spectrum = shownName<core::SpectrumModel>(m_spectrum);
-    s.spreading.model = shownName<core::SpreadingModel>(m_spreading);
-    s.directions = m_directions->value();
+    s.sea.spectrum = shownName<core::SpectrumModel>(m_spectrum);
+    s.sea.spreading.model = shownName<core::SpreadingModel>(m_spreading);
+    s.sea.directions = m_directions->value();
     const auto shown = static_cast<int>(std::min<std::uint64_t>(m_shownSeed, INT_MAX));
-    s.seed = m_seed->value() == shown ? m_shownSeed : static_cast<std::uint64_t>(m_seed->value());
+    s.sea.seed =
+        m_seed->value() == shown ? m_shownSeed : static_cast<std::uint64_t>(m_seed->value());
     s.grid.cells = m_cells->value();
     s.grid.levels = m_levels->value();
     s.grid.spacing = m_spacing->value();

@@ -38,7 +38,7 @@ constexpr int kCurveSamples = 200;
 constexpr double kHistoryInterval = 0.25;
 
 core::FrequencyBand bandOf(const core::SeaParams& sea) {
-    return sea.band ? *sea.band : core::SeaStateTable::builtin().lookup(sea.windSpeed).band;
+    return core::simulatedBand(sea);
 }
 
 /// Throws std::invalid_argument for a choppiness or thread count out of range.
@@ -127,7 +127,7 @@ void SimulationController::updateSurface() {
                               m_surface->output());
     const double evaluated = msSince(begin);
     const auto update = Clock::now();
-    m_surface->update(describeFrame(m_model->diagnostics(), m_model->time(), m_scenario.seed));
+    m_surface->update(describeFrame(m_model->diagnostics(), m_model->time(), m_scenario.sea.seed));
     m_timings.simulation += evaluated;
     m_timings.vtkUpdate = msSince(update);
 }

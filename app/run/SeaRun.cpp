@@ -19,7 +19,7 @@ namespace {
 /// (a fraction of the shortest wavelength) stays the same for the whole run.
 double highestBandFrequency(const core::Scenario& scenario) {
     double wMax = 0.0;
-    if (scenario.spectrum == core::SpectrumModel::Measured) {
+    if (scenario.sea.spectrum == core::SpectrumModel::Measured) {
         for (const auto& record : scenario.measured.records) {
             wMax = std::max(wMax, record->bins.back().wHigh);
         }
@@ -75,7 +75,7 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
     if (!m_grid || view.x != m_gridViewX || view.z != m_gridViewZ) {
         // The grid snaps its levels to multiples of twice their spacing, so rest points stay
         // where they are as the viewer moves; SurfacePolyData keeps its buffers for the same size.
-        m_grid.emplace(gridParams(m_scenario, view.x, view.z), m_gridWMax, m_scenario.gravity);
+        m_grid.emplace(gridParams(m_scenario, view.x, view.z), m_gridWMax, m_scenario.sea.gravity);
         m_gridViewX = view.x;
         m_gridViewZ = view.z;
         ++m_gridGeneration;
@@ -101,10 +101,10 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
         m_spectrumSpeed = d.windSpeed;
         m_spectrumRecord = sea.measured.get(); // a measured sea changes with its record
     }
-    data.info = describeFrame(d, t, m_scenario.seed);
-    if (std::isfinite(m_scenario.depth)) {
+    data.info = describeFrame(d, t, m_scenario.sea.seed);
+    if (m_scenario.sea.depth != core::kDeepWater) {
         const core::DepthLimitation limit = core::depthLimitation(
-            d.hs, m_spectrum->peakFrequency(), m_scenario.depth, m_scenario.gravity);
+            d.hs, m_spectrum->peakFrequency(), m_scenario.sea.depth, m_scenario.sea.gravity);
         data.info.finiteDepth = true;
         data.info.depthLimited = limit.limited;
         data.info.hsOverDepth = limit.hsOverDepth;

@@ -318,10 +318,10 @@ public:
             if (!seed.is_number_unsigned()) { // JSON integers >= 0 parse as unsigned
                 fail("seed", "an integer in [0, 18446744073709551615]", seed);
             }
-            s.seed = seed.get<std::uint64_t>();
+            s.sea.seed = seed.get<std::uint64_t>();
         }
         if (root.contains("gravity")) {
-            s.gravity = number(root["gravity"], "gravity");
+            s.sea.gravity = number(root["gravity"], "gravity");
         }
         if (root.contains("spectrum")) {
             readSpectrum(root["spectrum"], s);
@@ -330,7 +330,7 @@ public:
             readSpreading(root["spreading"], s);
         }
         if (root.contains("depth") && !root["depth"].is_null()) {
-            s.depth = number(root["depth"], "depth");
+            s.sea.depth = number(root["depth"], "depth");
         }
         if (!root.contains("wind")) {
             throw ScenarioError(m_source, "wind",
@@ -338,7 +338,7 @@ public:
                                 "{time, speed, direction})");
         }
         readWind(root["wind"], s);
-        if (s.spectrum == core::SpectrumModel::Measured) {
+        if (s.sea.spectrum == core::SpectrumModel::Measured) {
             loadMeasured(s);
         }
         if (root.contains("transition")) {
@@ -369,19 +369,19 @@ private:
         object(value, "spectrum");
         requireKeys(value, "spectrum", {"model", "fetch", "file", "frequencies"});
         if (value.contains("model")) {
-            s.spectrum = named<core::SpectrumModel>(value["model"], "spectrum.model");
+            s.sea.spectrum = named<core::SpectrumModel>(value["model"], "spectrum.model");
         }
         if (value.contains("fetch")) {
-            s.fetch = number(value["fetch"], "spectrum.fetch");
+            s.sea.fetch = number(value["fetch"], "spectrum.fetch");
         }
         if (value.contains("file")) {
             s.measured.file = string(value["file"], "spectrum.file");
         }
         if (value.contains("frequencies")) {
-            s.frequencies =
+            s.sea.frequencies =
                 named<core::FrequencySampling>(value["frequencies"], "spectrum.frequencies");
         }
-        if (s.spectrum == core::SpectrumModel::Measured && s.measured.file.empty()) {
+        if (s.sea.spectrum == core::SpectrumModel::Measured && s.measured.file.empty()) {
             throw ScenarioError(m_source, "spectrum.file",
                                 "missing (expected the measured spectrum's file)");
         }
@@ -419,13 +419,13 @@ private:
         object(value, "spreading");
         requireKeys(value, "spreading", {"model", "directions", "s"});
         if (value.contains("model")) {
-            s.spreading.model = named<core::SpreadingModel>(value["model"], "spreading.model");
+            s.sea.spreading.model = named<core::SpreadingModel>(value["model"], "spreading.model");
         }
         if (value.contains("directions")) {
-            s.directions = clampInt(integer(value["directions"], "spreading.directions"));
+            s.sea.directions = clampInt(integer(value["directions"], "spreading.directions"));
         }
         if (value.contains("s")) {
-            s.spreading.s = number(value["s"], "spreading.s");
+            s.sea.spreading.s = number(value["s"], "spreading.s");
         }
     }
 
@@ -443,7 +443,7 @@ private:
             const json& p = object(value[i], path);
             requireKeys(p, path, {"time", "speed", "direction", "change", "record"});
             core::WindPoint point;
-            const bool measured = s.spectrum == core::SpectrumModel::Measured;
+            const bool measured = s.sea.spectrum == core::SpectrumModel::Measured;
             for (const char* required : {"time", "speed"}) {
                 if (!p.contains(required) && !(measured && std::string(required) == "speed")) {
                     throw ScenarioError(m_source, join(path, required),
@@ -724,7 +724,7 @@ std::string scenarioToJson(const core::Scenario& s) {
                         {"speed", p.speed},
                         {"direction", p.directionDeg},
                         {"change", core::toString(p.change)}});
-        if (s.spectrum == core::SpectrumModel::Measured) {
+        if (s.sea.spectrum == core::SpectrumModel::Measured) {
             wind.back()["record"] = p.record;
         }
     }
@@ -734,17 +734,17 @@ std::string scenarioToJson(const core::Scenario& s) {
     }
     json root;
     root["description"] = s.description;
-    root["seed"] = s.seed;
-    root["gravity"] = s.gravity;
-    root["spectrum"] = {{"model", core::toString(s.spectrum)}, {"fetch", s.fetch}};
-    if (s.spectrum == core::SpectrumModel::Measured) {
+    root["seed"] = s.sea.seed;
+    root["gravity"] = s.sea.gravity;
+    root["spectrum"] = {{"model", core::toString(s.sea.spectrum)}, {"fetch", s.sea.fetch}};
+    if (s.sea.spectrum == core::SpectrumModel::Measured) {
         root["spectrum"]["file"] = s.measured.file;
     }
-    root["spectrum"]["frequencies"] = core::toString(s.frequencies);
-    root["spreading"] = {{"model", core::toString(s.spreading.model)},
-                         {"directions", s.directions},
-                         {"s", s.spreading.s}};
-    root["depth"] = std::isinf(s.depth) ? json(nullptr) : json(s.depth);
+    root["spectrum"]["frequencies"] = core::toString(s.sea.frequencies);
+    root["spreading"] = {{"model", core::toString(s.sea.spreading.model)},
+                         {"directions", s.sea.directions},
+                         {"s", s.sea.spreading.s}};
+    root["depth"] = s.sea.depth == core::kDeepWater ? json(nullptr) : json(s.sea.depth);
     root["wind"] = wind;
     root["transition"] = {{"mode", core::toString(s.transition.mode)},
                           {"rate", s.transition.rate},

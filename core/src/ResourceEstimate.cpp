@@ -53,14 +53,14 @@ ResourceEstimate estimateResources(const Scenario& scenario) {
             frequencies += c.band.count;
         }
     }
-    e.components = frequencies * scenario.directions * (turns ? 2.0 : 1.0);
-    if (scenario.spectrum == SpectrumModel::Measured) {
+    e.components = frequencies * scenario.sea.directions * (turns ? 2.0 : 1.0);
+    if (scenario.sea.spectrum == SpectrumModel::Measured) {
         // Every record's bins over the full circle: an upper bound for a sea moving between them.
         double bins = 0.0;
         for (const auto& record : scenario.measured.records) {
             bins += record ? static_cast<double>(record->bins.size()) : 0.0;
         }
-        e.components = bins * 2.0 * scenario.directions;
+        e.components = bins * 2.0 * scenario.sea.directions;
     }
 
     e.pointEvaluations = e.gridPoints * e.components;

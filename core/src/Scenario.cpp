@@ -156,14 +156,14 @@ void validateGrid(const GridSettings& grid) {
 } // namespace
 
 void Scenario::validate() const {
-    requireRange("gravity", gravity, limits::kGravity, "a number", " m/s^2");
-    if (spectrum == SpectrumModel::Tma && !std::isfinite(depth)) {
+    requireRange("gravity", sea.gravity, limits::kGravity, "a number", " m/s^2");
+    if (sea.spectrum == SpectrumModel::Tma && sea.depth == kDeepWater) {
         throw ScenarioValueError("depth", "a finite depth for the TMA spectrum", "deep water");
     }
-    if (spectrum == SpectrumModel::Jonswap || spectrum == SpectrumModel::Tma) {
-        requireRange("spectrum.fetch", fetch, limits::kFetch, "a number", " m");
+    if (sea.spectrum == SpectrumModel::Jonswap || sea.spectrum == SpectrumModel::Tma) {
+        requireRange("spectrum.fetch", sea.fetch, limits::kFetch, "a number", " m");
     }
-    if (spectrum == SpectrumModel::Measured) {
+    if (sea.spectrum == SpectrumModel::Measured) {
         if (measured.file.empty()) {
             throw ScenarioValueError("spectrum.file", "the measured spectrum's file name", "none");
         }
@@ -182,12 +182,13 @@ void Scenario::validate() const {
             }
         }
     }
-    requireRange("spreading.directions", directions, limits::kDirections);
-    if (spreading.model == SpreadingModel::Cos2s) {
-        requireRange("spreading.s", spreading.s, limits::kSpreadingS, "a number");
+    requireRange("spreading.directions", sea.directions, limits::kDirections);
+    if (sea.spreading.model == SpreadingModel::Cos2s) {
+        requireRange("spreading.s", sea.spreading.s, limits::kSpreadingS, "a number");
     }
-    if (depth != kDeepWater) {
-        requireRange("depth", depth, limits::kDepth, "a depth", " m (or no depth for deep water)");
+    if (sea.depth != kDeepWater) {
+        requireRange("depth", sea.depth, limits::kDepth, "a depth",
+                     " m (or no depth for deep water)");
     }
     validateWind(wind);
     if (!(transition.rate > 0.0) || !std::isfinite(transition.rate)) {
@@ -208,18 +209,11 @@ void Scenario::validate() const {
 }
 
 SeaParams Scenario::seaParams(double windSpeed, double direction) const {
-    SeaParams p;
+    SeaParams p = sea;
     p.windSpeed = windSpeed;
     p.direction = direction;
-    p.spectrum = spectrum;
-    p.fetch = fetch;
-    p.spreading = spreading;
-    p.directions = directions;
-    p.gravity = gravity;
-    p.depth = depth;
-    p.seed = seed;
-    p.frequencies = frequencies;
-    if (spectrum == SpectrumModel::Measured && !wind.empty()) {
+    p.measured = nullptr;
+    if (sea.spectrum == SpectrumModel::Measured && !wind.empty()) {
         p.measured = measured.find(wind.front().record);
     }
     return p;

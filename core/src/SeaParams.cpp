@@ -18,7 +18,7 @@ void SeaParams::validate() const {
         detail::requireIn("depth (m)", depth, limits::kDepth, " (or infinite for deep water)");
     }
     detail::requireIn("directions", directions, limits::kDirections);
-    if (spectrum == SpectrumModel::Tma && std::isinf(depth)) {
+    if (spectrum == SpectrumModel::Tma && depth == kDeepWater) {
         throw std::invalid_argument("the TMA spectrum needs a finite depth (m)");
     }
     if (spectrum == SpectrumModel::Jonswap || spectrum == SpectrumModel::Tma) {

@@ -20,7 +20,7 @@ SeaParams initialSea(const Scenario& scenario) {
 WindSimulation::WindSimulation(const Scenario& scenario)
     : m_schedule(scenario.wind), m_model(initialSea(scenario), scenario.transition),
       m_breakpoints(m_schedule.breakpoints()) {
-    if (scenario.spectrum == SpectrumModel::Measured) {
+    if (scenario.sea.spectrum == SpectrumModel::Measured) {
         m_measured = scenario.measured;
     }
     while (m_nextBreakpoint < m_breakpoints.size() && m_breakpoints[m_nextBreakpoint] <= 0.0) {

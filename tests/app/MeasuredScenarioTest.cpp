@@ -28,7 +28,7 @@ std::string errorOf(const std::string& text) {
 
 TEST(MeasuredScenario, ShippedScenarioLoadsItsRecords) {
     const core::Scenario s = app::loadScenarioFile(kDir + "/measured-41010.json");
-    EXPECT_EQ(s.spectrum, core::SpectrumModel::Measured);
+    EXPECT_EQ(s.sea.spectrum, core::SpectrumModel::Measured);
     ASSERT_EQ(s.wind.size(), 3U);
     ASSERT_EQ(s.measured.records.size(), 3U);
     EXPECT_EQ(s.wind[1].record, "2020-06-01 02:50");

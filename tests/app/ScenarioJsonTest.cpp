@@ -75,7 +75,7 @@ TEST(ScenarioJson, EveryShippedScenarioParses) {
 TEST(ScenarioJson, ReadsEveryPart) {
     const core::Scenario s =
         app::loadScenarioFile(std::string(SEASTATE_SCENARIO_DIR) + "/moving-viewpoint.json");
-    EXPECT_EQ(s.seed, 5U);
+    EXPECT_EQ(s.sea.seed, 5U);
     EXPECT_EQ(s.transition.mode, core::TransitionMode::Synchronized);
     ASSERT_EQ(s.wind.size(), 2U);
     EXPECT_EQ(s.wind[1].time, 20.0);
@@ -85,20 +85,20 @@ TEST(ScenarioJson, ReadsEveryPart) {
     EXPECT_EQ(s.viewpoint.path[1].z, 100.0);
     EXPECT_EQ(s.output.compression, core::Compression::Zlib);
     EXPECT_EQ(s.output.arrays.size(), 4U);
-    EXPECT_TRUE(std::isinf(s.depth));
+    EXPECT_TRUE(std::isinf(s.sea.depth));
     EXPECT_EQ(s.grid.cells, 128);
 }
 
 TEST(ScenarioJson, WritesWhatItReads) {
     core::Scenario s;
     s.description = "round trip \xC3\xA9";
-    s.seed = 18446744073709551615ULL;
-    s.spectrum = core::SpectrumModel::Jonswap;
-    s.fetch = 12345.678;
-    s.spreading.model = core::SpreadingModel::Cos2s;
-    s.spreading.s = 7.25;
-    s.directions = 9;
-    s.depth = 33.3;
+    s.sea.seed = 18446744073709551615ULL;
+    s.sea.spectrum = core::SpectrumModel::Jonswap;
+    s.sea.fetch = 12345.678;
+    s.sea.spreading.model = core::SpreadingModel::Cos2s;
+    s.sea.spreading.s = 7.25;
+    s.sea.directions = 9;
+    s.sea.depth = 33.3;
     s.wind = {{0.0, 3.3, -10.0, core::WindChange::Step}, {0.1, 17.7, 95.5, core::WindChange::Ramp}};
     s.transition = {core::TransitionMode::Synchronized, 0.0123};
     s.grid = {64, 2, 0.37};
@@ -110,8 +110,8 @@ TEST(ScenarioJson, WritesWhatItReads) {
     const core::Scenario back = app::parseScenarioText(text, "roundtrip");
     EXPECT_EQ(app::scenarioToJson(back), text);
     EXPECT_EQ(back.wind[1].speed, 17.7);
-    EXPECT_EQ(back.seed, s.seed);
-    EXPECT_EQ(back.depth, 33.3);
+    EXPECT_EQ(back.sea.seed, s.sea.seed);
+    EXPECT_EQ(back.sea.depth, 33.3);
 }
 
 TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {

@@ -130,7 +130,7 @@ TEST_F(RunTest, EveryFrameEqualsWhatCoreComputes) {
         params.levels = scenario.grid.levels;
         params.viewX = view.x;
         params.viewZ = view.z;
-        const core::ViewGrid grid(params, highestBandFrequency(scenario), scenario.gravity);
+        const core::ViewGrid grid(params, highestBandFrequency(scenario), scenario.sea.gravity);
         const std::size_t n = grid.vertexCount();
         std::vector<float> dx(n), dy(n), dz(n), nx(n), ny(n), nz(n), jacobian(n);
         evaluator.evaluateGrid(

@@ -47,7 +47,7 @@ TEST(ResourceEstimate, TooMuchWorkPerFrameIsRefusedNamingTheEstimateAndTheCap) {
     Scenario s;
     s.grid.cells = 1024;
     s.grid.levels = 1;
-    s.directions = 1024;
+    s.sea.directions = 1024;
     s.wind = {{0.0, 3.0, 0.0, WindChange::Step}, {10.0, 20.0, 90.0, WindChange::Step}};
     // 1025^2 points x (24 + 20) x 2048 components = 9.5e10 evaluations; memory 1.1 GB, under 2 GB
     const ResourceEstimate e = estimateResources(s);

@@ -14,7 +14,7 @@ TEST(Scenario, DefaultsAreValid) {
 
 TEST(Scenario, BadValuesNameTheirKeyPath) {
     const std::vector<std::pair<std::string, std::function<void(Scenario&)>>> cases{
-        {"gravity", [](Scenario& s) { s.gravity = -1.0; }},
+        {"gravity", [](Scenario& s) { s.sea.gravity = -1.0; }},
         {"wind", [](Scenario& s) { s.wind.clear(); }},
         {"wind[1].speed",
          [](Scenario& s) {
@@ -28,8 +28,8 @@ TEST(Scenario, BadValuesNameTheirKeyPath) {
         {"wind[0].direction", [](Scenario& s) { s.wind[0].directionDeg = INFINITY; }},
         {"wind[0].change", [](Scenario& s) { s.wind[0].change = WindChange::Ramp; }},
         {"transition.rate", [](Scenario& s) { s.transition.rate = 0.0; }},
-        {"spreading.directions", [](Scenario& s) { s.directions = 0; }},
-        {"depth", [](Scenario& s) { s.depth = -5.0; }},
+        {"spreading.directions", [](Scenario& s) { s.sea.directions = 0; }},
+        {"depth", [](Scenario& s) { s.sea.depth = -5.0; }},
         {"grid.cells", [](Scenario& s) { s.grid.cells = 127; }},
         {"grid.levels", [](Scenario& s) { s.grid.levels = 0; }},
         {"grid.spacing", [](Scenario& s) { s.grid.spacing = -1.0; }},

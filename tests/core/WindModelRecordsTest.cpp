@@ -123,10 +123,10 @@ TEST(WindModelRecords, WindChangesDoNotRetargetAMeasuredSea) {
 
 TEST(WindModelRecords, ScenarioScheduleStepsThroughRecords) {
     Scenario s;
-    s.spectrum = SpectrumModel::Measured;
+    s.sea.spectrum = SpectrumModel::Measured;
     s.measured.file = "t.csv";
     s.measured.records = {kFirst(), kSecond()};
-    s.directions = 8;
+    s.sea.directions = 8;
     s.wind = {WindPoint{}, WindPoint{}};
     s.wind[0].record = "2020-01-01 00:00";
     s.wind[1].time = 30.0;

@@ -187,7 +187,7 @@ private slots:
         QVERIFY(box != nullptr);
         QVERIFY(box->isVisible());
         box->close();
-        QCOMPARE(m_window->controller().scenario().seed, before.seed);
+        QCOMPARE(m_window->controller().scenario().sea.seed, before.sea.seed);
         QCOMPARE(m_window->controller().windSpeed(), speed);
         QCOMPARE(m_window->controller().model().components().size(), components);
         QVERIFY(!m_window->loadScenario(dir.filePath("missing.json")));
@@ -198,7 +198,7 @@ private slots:
         const QString buoy = QStringLiteral(SEASTATE_SOURCE_DIR "/data/ndbc/41010.data_spec");
         QVERIFY(m_window->loadBuoySpectrum(buoy, QStringLiteral("2020-06-08 03:50")));
         const core::Scenario& scenario = m_window->controller().scenario();
-        QVERIFY(scenario.spectrum == core::SpectrumModel::Measured);
+        QVERIFY(scenario.sea.spectrum == core::SpectrumModel::Measured);
         QCOMPARE(QString::fromStdString(scenario.wind.front().record),
                  QStringLiteral("2020-06-08 03:50"));
         // 46 bins over the full circle of 2 x 16 directions, less the cells clipping leaves empty

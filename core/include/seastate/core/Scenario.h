@@ -165,15 +165,11 @@ struct OutputSettings {
 /// A whole scenario. Plain values with defaults; validate() checks them.
 struct Scenario {
     std::string description; ///< free text for people, not used by the model
-    std::uint64_t seed = 1;  ///< seed of every component phase
-    double gravity = 9.8;    ///< g (m/s^2), in (0, 100]
-    SpectrumModel spectrum = SpectrumModel::PiersonMoskowitz;
-    double fetch = 100.0e3;  ///< JONSWAP fetch (m), in [1, 1e8]
-    MeasuredSource measured; ///< spectrum model Measured: the file and its records
-    FrequencySampling frequencies = FrequencySampling::Centre; ///< bin centres or in-bin draws
-    SpreadingParams spreading;                                 ///< model and cos-2s parameter s
-    int directions = 16;       ///< direction bins m over the half-plane, in [1, 1024]
-    double depth = kDeepWater; ///< water depth (m), > 0 or kDeepWater
+    /// The sea: seed, gravity, spectrum, fetch, spreading, directions, depth and frequency
+    /// sampling. Its wind speed and direction are not read: the schedule gives the wind
+    /// (seaParams()); nor is its measured record: `measured` holds the scenario's records.
+    SeaParams sea;
+    MeasuredSource measured;                  ///< spectrum model Measured: the file and its records
     std::vector<WindPoint> wind{WindPoint{}}; ///< at least one point
     TransitionParams transition;
     GridSettings grid;
