@@ -159,7 +159,7 @@ void addComponentsCommand(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "components", "List the wave components (w, theta, k, amplitude, phase) of a sea");
     options->model.addModelOptions(*command);
-    addFormatOption(*command, options->format, {"table", "csv", "json"});
+    addFormatOption(*command, options->format, {Format::Table, Format::Csv, Format::Json});
     command->add_option("--scenario", options->scenario,
                         "Scenario file (JSON): list its live components at --at instead");
     command->add_option("--at", options->at, "Scenario time (s), >= 0")->capture_default_str();

@@ -160,26 +160,19 @@ core::SeaParams ModelOptions::toSeaParams() const {
     return params;
 }
 
-void addFormatOption(CLI::App& command, std::string& value,
-                     const std::vector<std::string>& choices) {
-    value = choices.front();
-    std::string joined;
-    for (const auto& choice : choices) {
-        joined += (joined.empty() ? "" : "|") + choice;
+void addFormatOption(CLI::App& command, std::string& value, const std::vector<Format>& offered) {
+    std::vector<Format> others;
+    for (const core::NamedValue<Format>& row : core::NameTable<Format>::kTable) {
+        if (!core::detail::isAmong(row.value, offered)) {
+            others.push_back(row.value);
+        }
     }
-    command.add_option("--format", value, "Output format: " + joined)
-        ->check(CLI::IsMember(choices))
-        ->capture_default_str();
+    value = core::toString(offered.front());
+    addNameOption<Format>(command, "--format", value, "Output format", others);
 }
 
 Format parseFormat(const std::string& value) {
-    if (value == "csv") {
-        return Format::Csv;
-    }
-    if (value == "json") {
-        return Format::Json;
-    }
-    return Format::Table;
+    return core::parseName<Format>(value);
 }
 
 } // namespace seastate::app

@@ -42,9 +42,21 @@ private:
 
 /// Output formats a command may offer.
 enum class Format { Table, Csv, Json };
-/// Registers --format with the given choices (the first is the default).
-void addFormatOption(CLI::App& command, std::string& value,
-                     const std::vector<std::string>& choices);
+
+/// Registers --format offering `offered` (the first is the default), as names.
+void addFormatOption(CLI::App& command, std::string& value, const std::vector<Format>& offered);
+/// The format a --format value names (one addFormatOption checked).
 Format parseFormat(const std::string& value);
 
 } // namespace seastate::app
+
+template <>
+struct seastate::core::NameTable<seastate::app::Format> {
+    using Format = seastate::app::Format;
+    static constexpr const char* kWhat = "format";
+    static constexpr std::array<NamedValue<Format>, 3> kTable{{
+        {Format::Table, "table", "aligned table"},
+        {Format::Csv, "csv", "CSV"},
+        {Format::Json, "json", "JSON"},
+    }};
+};

@@ -134,7 +134,7 @@ void addProbeCommand(CLI::App& app) {
     command->add_flag("--check-reference", options->checkReference,
                       "Also evaluate with the reference; fail (exit 1) when any value differs by "
                       "more than 1e-5 m");
-    addFormatOption(*command, options->format, {"csv", "json"});
+    addFormatOption(*command, options->format, {Format::Csv, Format::Json});
     command->callback([options] { run(*options); });
 }
 

@@ -108,7 +108,7 @@ void addSpectrumCommand(CLI::App& app) {
                         "Last frequency (rad/s); default: the class band's w_max");
     command->add_option("--samples", options->samples, "Number of frequencies, 2 to 1e7")
         ->capture_default_str();
-    addFormatOption(*command, options->format, {"table", "csv", "json"});
+    addFormatOption(*command, options->format, {Format::Table, Format::Csv, Format::Json});
     command->callback([options] { run(*options); });
 }
 

@@ -198,7 +198,8 @@ void run(const StatsOptions& o) {
         if (s.repeatCorrelation > 0.9) {
             out << "  the record repeats itself: correlation " << formatNumber(s.repeatCorrelation)
                 << " at a lag of " << formatNumber(s.repeatLag)
-                << " s (bin-centre frequencies repeat after 4 pi / dw; try --frequencies random)\n";
+                << " s (bin-centre frequencies repeat after 4 pi / dw; try --frequencies "
+                << core::toString(core::FrequencySampling::Random) << ")\n";
         }
     }
     writeStdout(out.str());
@@ -217,7 +218,7 @@ void addStatsCommand(CLI::App& app) {
         ->add_option("--segment", o->segment,
                      "Welch segment length (samples), a power of two; 0 = automatic")
         ->capture_default_str();
-    addFormatOption(*command, o->format, {"table", "csv", "json"});
+    addFormatOption(*command, o->format, {Format::Table, Format::Csv, Format::Json});
     command->add_option("--plot", o->plot,
                         "Also write PREFIX-spectrum.png (Welch spectrum) and PREFIX-heights.png "
                         "(heights and crests against Rayleigh); needs an X display (xvfb-run)");

@@ -24,7 +24,7 @@ struct TransitionOptions {
     double duration = 0.0;      ///< (s), used when durationGiven
     bool durationGiven = false; ///< else the scenario's output.duration
     int every = 10;
-    std::string format = "csv";
+    std::string format;
     bool totals = false;
 };
 
@@ -68,7 +68,7 @@ void appendRow(std::string& out, std::initializer_list<double> values) {
 /// The lines of one output step: a JSON step object, one totals row, or one row per component.
 void appendStep(std::string& out, const core::WindSimulation& sim, const TransitionOptions& o,
                 bool firstStep) {
-    if (o.format == "json") {
+    if (parseFormat(o.format) == Format::Json) {
         out += firstStep ? "    " : ",\n    ";
         out += stepJson(sim, o.totals).dump();
     } else if (o.totals) {
@@ -112,7 +112,7 @@ void run(const TransitionOptions& o) {
     core::WindSimulation sim(scenario);
     // Streamed: memory stays that of one step whatever the length of the output.
     StdoutWriter out;
-    if (o.format == "json") {
+    if (parseFormat(o.format) == Format::Json) {
         out.text() += "{\n  \"scenario\": " + nlohmann::json(o.scenario).dump() +
                       ",\n  \"dt\": " + nlohmann::json(o.dt).dump() + ",\n  \"mode\": " +
                       nlohmann::json(core::toString(scenario.transition.mode)).dump() +
@@ -132,7 +132,7 @@ void run(const TransitionOptions& o) {
             out.flushIfFull();
         }
     }
-    if (o.format == "json") {
+    if (parseFormat(o.format) == Format::Json) {
         out.text() += "\n  ]\n}\n";
     }
     out.flush();
@@ -151,9 +151,7 @@ void addTransitionCommand(CLI::App& app) {
                         "Simulated time (s); default: the scenario's output.duration");
     command->add_option("--every", options->every, "Print every N-th step, N >= 1")
         ->capture_default_str();
-    command->add_option("--format", options->format, "Output format: csv|json")
-        ->check(CLI::IsMember({"csv", "json"}))
-        ->capture_default_str();
+    addFormatOption(*command, options->format, {Format::Csv, Format::Json});
     command->add_flag("--totals", options->totals,
                       "Print t,wind_speed,direction_deg,hs,hs_target,energy,components per step "
                       "instead of one row per component");
