@@ -71,74 +71,33 @@ Rgb interpolate(const Stops& stops, double t) {
 } // namespace
 
 const std::vector<Colormap>& allColormaps() {
-    static const std::vector<Colormap> all{Colormap::Viridis, Colormap::Balance, Colormap::Folding};
+    static const std::vector<Colormap> all = core::valuesOf<Colormap>();
     return all;
 }
 
 const std::vector<ColorField>& allColorFields() {
-    static const std::vector<ColorField> all{ColorField::Height, ColorField::HorizontalDisplacement,
-                                             ColorField::Jacobian, ColorField::Slope};
+    static const std::vector<ColorField> all = core::valuesOf<ColorField>();
     return all;
 }
 
 std::string toString(Colormap colormap) {
-    switch (colormap) {
-    case Colormap::Viridis:
-        return "viridis";
-    case Colormap::Balance:
-        return "balance";
-    case Colormap::Folding:
-        return "folding";
-    }
-    throw std::invalid_argument("colormap: unknown value");
+    return core::toString(colormap);
 }
 
 Colormap parseColormap(const std::string& name) {
-    for (const Colormap colormap : allColormaps()) {
-        if (toString(colormap) == name) {
-            return colormap;
-        }
-    }
-    throw std::invalid_argument("colormap must be viridis, balance or folding (got '" + name +
-                                "')");
+    return core::parseName<Colormap>(name);
 }
 
 std::string toString(ColorField field) {
-    switch (field) {
-    case ColorField::Height:
-        return "height";
-    case ColorField::HorizontalDisplacement:
-        return "horizontal-displacement";
-    case ColorField::Jacobian:
-        return "jacobian";
-    case ColorField::Slope:
-        return "slope";
-    }
-    throw std::invalid_argument("field: unknown value");
+    return core::toString(field);
 }
 
 ColorField parseColorField(const std::string& name) {
-    for (const ColorField field : allColorFields()) {
-        if (toString(field) == name) {
-            return field;
-        }
-    }
-    throw std::invalid_argument(
-        "field must be height, horizontal-displacement, jacobian or slope (got '" + name + "')");
+    return core::parseName<ColorField>(name);
 }
 
 std::string fieldTitle(ColorField field) {
-    switch (field) {
-    case ColorField::Height:
-        return "Height (m)";
-    case ColorField::HorizontalDisplacement:
-        return "Horizontal displacement (m)";
-    case ColorField::Jacobian:
-        return "Jacobian J (1)";
-    case ColorField::Slope:
-        return "Slope |grad y| (1)";
-    }
-    throw std::invalid_argument("field: unknown value");
+    return core::labelOf(field);
 }
 
 std::string fieldArrayName(ColorField field) {

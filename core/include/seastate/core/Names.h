@@ -59,6 +59,16 @@ std::string labelOf(E value) {
     return detail::rowOf(value).label;
 }
 
+/// Every value of E, in table order.
+template <typename E>
+std::vector<E> valuesOf() {
+    std::vector<E> values;
+    for (const NamedValue<E>& row : NameTable<E>::kTable) {
+        values.push_back(row.value);
+    }
+    return values;
+}
+
 /// Every name of E, in table order.
 template <typename E>
 std::vector<std::string> namesOf() {

@@ -2,6 +2,8 @@
 // map, over which range.
 #pragma once
 
+#include <seastate/core/Names.h>
+
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -26,6 +28,35 @@ enum class ColorField {
     Slope,                  ///< |grad y| = sqrt(nx^2 + nz^2) / ny (dimensionless)
 };
 
+} // namespace seastate::vis
+
+template <>
+struct seastate::core::NameTable<seastate::vis::Colormap> {
+    using Colormap = seastate::vis::Colormap;
+    static constexpr const char* kWhat = "colormap";
+    static constexpr std::array<NamedValue<Colormap>, 3> kTable{{
+        {Colormap::Viridis, "viridis", "viridis"},
+        {Colormap::Balance, "balance", "balance"},
+        {Colormap::Folding, "folding", "folding"},
+    }};
+};
+
+/// The labels are the scalar bar's titles.
+template <>
+struct seastate::core::NameTable<seastate::vis::ColorField> {
+    using ColorField = seastate::vis::ColorField;
+    static constexpr const char* kWhat = "field";
+    static constexpr std::array<NamedValue<ColorField>, 4> kTable{{
+        {ColorField::Height, "height", "Height (m)"},
+        {ColorField::HorizontalDisplacement, "horizontal-displacement",
+         "Horizontal displacement (m)"},
+        {ColorField::Jacobian, "jacobian", "Jacobian J (1)"},
+        {ColorField::Slope, "slope", "Slope |grad y| (1)"},
+    }};
+};
+
+namespace seastate::vis {
+
 /// An sRGB colour, each channel in [0, 1].
 struct Rgb {
     double r = 0.0;
@@ -33,12 +64,12 @@ struct Rgb {
     double b = 0.0;
 };
 
-/// All colormaps / fields, in menu order.
+/// All colormaps / fields, in menu order (their name tables').
 const std::vector<Colormap>& allColormaps();
 const std::vector<ColorField>& allColorFields();
 
-/// Short names as used in files and settings ("viridis", "balance", "folding"; "height",
-/// "horizontal-displacement", "jacobian", "slope"); parse throws std::invalid_argument otherwise.
+/// Short names as used in files and settings, from the name tables; parse throws
+/// std::invalid_argument listing the names for any other.
 std::string toString(Colormap colormap);
 Colormap parseColormap(const std::string& name);
 std::string toString(ColorField field);
