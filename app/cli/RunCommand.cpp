@@ -491,10 +491,13 @@ void addRunCommand(CLI::App& app) {
     command->add_option("--frames", options->frames, "Number of frames, >= 1")->excludes(duration);
     command->add_option("--fps", options->fps,
                         "Frames per second of simulated time (1/s); default: the scenario's");
+    std::string arrays;
+    for (const std::string& name : core::knownOutputArrays()) {
+        arrays += name + ", ";
+    }
     command->add_option("--arrays", options->arrays,
-                        "Comma-separated point arrays: Displacement, Height, "
-                        "HorizontalDisplacement, Jacobian, Normals, RestPosition, all or none; "
-                        "default: the scenario's");
+                        "Comma-separated point arrays: " + arrays +
+                            "all or none; default: the scenario's");
     command
         ->add_option("--compression", options->compression,
                      "Compression of the .vtp files; default: the scenario's")
