@@ -6,26 +6,23 @@
 
 #include <CLI/CLI.hpp>
 
-#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace seastate::app {
 
 struct ModelOptions {
-    double wind = 10.0;        ///< (m/s)
+    /// The sea the options describe: the numeric options are read straight into it (the wind
+    /// direction and the band override are translated by toSeaParams).
+    core::SeaParams sea;
     double directionDeg = 0.0; ///< (deg)
-    int directions = 16;
-    std::string spectrum = "pm";
-    double fetch = 100.0e3; ///< (m)
-    std::string spreading = "ittc";
-    double s = 10.0;
-    double depth = 0.0;   ///< (m); 0 = not given = deep water
-    double gravity = 9.8; ///< (m/s^2)
-    std::uint64_t seed = 1;
+    /// Model names, from core's name tables.
+    std::string spectrum = core::toString(sea.spectrum);
+    std::string spreading = core::toString(sea.spreading.model);
+    std::string frequencies = core::toString(sea.frequencies);
     double wMin = -1.0, wMax = -1.0, dw = -1.0; ///< band override (rad/s); < 0 = not given
     std::string spectrumFile; ///< measured spectrum (NDBC or CSV); empty = the wind's spectrum
     std::string record;       ///< record time in spectrumFile; empty = its first record
-    std::string frequencies = "centre"; ///< in-bin frequency sampling: centre or random
 
     /// Registers the spectrum options (--wind, --spectrum, --fetch, --gravity) on a command.
     void addSpectrumOptions(CLI::App& command);
@@ -33,8 +30,11 @@ struct ModelOptions {
     void addModelOptions(CLI::App& command);
     /// Checks every value and builds the sea. Throws UsageError naming the option and range.
     core::SeaParams toSeaParams() const;
-    /// Checks and builds the spectrum parameters only. Throws UsageError.
-    core::SpectrumParams toSpectrumParams() const;
+    /// Checks the spectrum options only and gives the sea they describe (the other fields keep
+    /// their defaults). Throws UsageError.
+    core::SeaParams toSpectrumSea() const;
+    /// toSpectrumSea()'s spectrum parameters. Throws UsageError.
+    core::SpectrumParams toSpectrumParams() const { return toSpectrumSea().spectrumParams(); }
 
 private:
     CLI::App* m_command = nullptr;
@@ -42,9 +42,21 @@ private:
 
 /// Output formats a command may offer.
 enum class Format { Table, Csv, Json };
-/// Registers --format with the given choices (the first is the default).
-void addFormatOption(CLI::App& command, std::string& value,
-                     const std::vector<std::string>& choices);
+
+/// Registers --format offering `offered` (the first is the default), as names.
+void addFormatOption(CLI::App& command, std::string& value, const std::vector<Format>& offered);
+/// The format a --format value names (one addFormatOption checked).
 Format parseFormat(const std::string& value);
 
 } // namespace seastate::app
+
+template <>
+struct seastate::core::NameTable<seastate::app::Format> {
+    using Format = seastate::app::Format;
+    static constexpr const char* kWhat = "format";
+    static constexpr std::array<NamedValue<Format>, 3> kTable{{
+        {Format::Table, "table", "aligned table"},
+        {Format::Csv, "csv", "CSV"},
+        {Format::Json, "json", "JSON"},
+    }};
+};

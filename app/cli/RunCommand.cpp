@@ -3,11 +3,13 @@
 // after the frames being written (queued ones are dropped), leaving a valid series.
 #include "AddressSpace.h"
 #include "Commands.h"
+#include "NameOption.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 #include "run/SeaRun.h"
 #include "run/SeaRunSource.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/vis/ExportWriter.h>
@@ -149,15 +151,17 @@ unsigned selectArrays(const RunOptions& o, const core::Scenario& scenario) {
 
 vis::Compression selectCompression(const RunOptions& o, const core::Scenario& scenario) {
     if (!o.compression.empty()) {
-        return core::parseCompression(o.compression);
+        return core::parseName<core::Compression>(o.compression);
     }
     return scenario.output.compression;
 }
 
 long long frameCount(const RunOptions& o, double duration, double fps) {
     if (o.frames) {
-        if (*o.frames < 1 || *o.frames > vis::kMaxExportFrames) {
-            throw UsageError("--frames must be an integer in [1, 1e7] (got " +
+        if (*o.frames < 1 || *o.frames > core::limits::kMaxRunFrames) {
+            throw UsageError("--frames must be an integer in [1, " +
+                             core::limits::bound(static_cast<double>(core::limits::kMaxRunFrames)) +
+                             "] (got " +
                              std::to_string(*o.frames) + ")");
         }
         return *o.frames;
@@ -167,9 +171,10 @@ long long frameCount(const RunOptions& o, double duration, double fps) {
                          formatNumber(duration) + ")");
     }
     const double frames = vis::exportFrameCount(duration, fps);
-    if (frames > static_cast<double>(vis::kMaxExportFrames)) {
-        throw UsageError("--duration * --fps gives " + formatNumber(frames) +
-                         " frames; at most 1e7 are allowed");
+    if (frames > static_cast<double>(core::limits::kMaxRunFrames)) {
+        throw UsageError("--duration * --fps gives " + formatNumber(frames) + " frames; at most " +
+                         core::limits::bound(static_cast<double>(core::limits::kMaxRunFrames)) +
+                         " are allowed");
     }
     return static_cast<long long>(frames);
 }
@@ -230,8 +235,9 @@ void run(const RunOptions& o) {
     // Everything is checked before the folder is touched: exit 2 means nothing changed.
     const core::Scenario scenario = loadScenarioFile(o.scenario);
     const double fps = o.fps.value_or(scenario.output.fps);
-    if (!std::isfinite(fps) || !(fps > 0.0) || fps > 1000.0) {
-        throw UsageError("--fps must be a number in (0, 1000] (got " + formatNumber(fps) + ")");
+    if (!core::limits::kFps.contains(fps)) {
+        throw UsageError("--fps must be a number in " + core::limits::toString(core::limits::kFps) +
+                         " (got " + formatNumber(fps) + ")");
     }
     const double duration = o.duration.value_or(scenario.output.duration);
     const long long frames = frameCount(o, duration, fps);
@@ -284,14 +290,17 @@ void addRunCommand(CLI::App& app) {
     command->add_option("--frames", options->frames, "Number of frames, >= 1")->excludes(duration);
     command->add_option("--fps", options->fps,
                         "Frames per second of simulated time (1/s); default: the scenario's");
+    std::string arrays;
+    for (const std::string& name : core::knownOutputArrays()) {
+        arrays += name + ", ";
+    }
     command->add_option("--arrays", options->arrays,
-                        "Comma-separated point arrays: Displacement, Height, "
-                        "HorizontalDisplacement, Jacobian, Normals, RestPosition, all or none; "
-                        "default: the scenario's");
+                        "Comma-separated point arrays: " + arrays +
+                            "all or none; default: the scenario's");
     command
         ->add_option("--compression", options->compression,
-                     "Compression of the .vtp files: zlib|lz4|none; default: the scenario's")
-        ->check(CLI::IsMember({"zlib", "lz4", "none"}));
+                     "Compression of the .vtp files; default: the scenario's")
+        ->check(namesOf<core::Compression>());
     command->add_flag("--force", options->force,
                       "Write into a non-empty folder, replacing the series files there");
     command->callback([options] { run(*options); });

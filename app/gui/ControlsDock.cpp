@@ -2,7 +2,9 @@
 #include "ControlsDock.h"
 
 #include "Beaufort.h"
+#include "NameCombo.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/core/SeaStateTable.h>
 
 #include <QAction>
@@ -27,9 +29,14 @@
 namespace seastate::app {
 namespace {
 
-// The speed slider works in tenths of m/s up to 40 m/s (the spin box goes to 100 m/s).
+// The speed slider works in tenths of m/s up to 40 m/s (the spin box goes to the wind limit).
 constexpr int kSliderSteps = 400;
 constexpr double kSliderMax = 40.0;
+constexpr int kMaxInteractiveCells = 1024;
+constexpr int kMaxInteractiveLevels = 8;
+constexpr double kMaxInteractiveSpacing = 100.0; // (m)
+
+namespace limits = core::limits;
 
 QDoubleSpinBox* doubleBox(double lo, double hi, double step, int decimals, const QString& suffix) {
     auto* box = new QDoubleSpinBox;
@@ -76,7 +83,7 @@ QWidget* ControlsDock::buildWind() {
     auto* form = new QFormLayout(group);
     m_speedSlider = new QSlider(Qt::Horizontal);
     m_speedSlider->setRange(0, kSliderSteps);
-    m_speedBox = doubleBox(0.0, 100.0, 0.5, 1, tr(" m/s"));
+    m_speedBox = doubleBox(limits::kWindSpeed.lo, limits::kWindSpeed.hi, 0.5, 1, tr(" m/s"));
     m_speedBox->setObjectName("windSpeed");
     auto* speedRow = new QHBoxLayout;
     speedRow->addWidget(m_speedSlider, 1);
@@ -151,7 +158,7 @@ QWidget* ControlsDock::buildPlayback() {
     row->addWidget(m_play);
     row->addWidget(m_reset);
     form->addRow(row);
-    m_timeScale = doubleBox(0.0, 100.0, 0.25, 2, tr(" x"));
+    m_timeScale = doubleBox(limits::kTimeScale.lo, limits::kTimeScale.hi, 0.25, 2, tr(" x"));
     form->addRow(tr("Time scale"), m_timeScale);
     m_choppiness = doubleBox(0.0, 10.0, 0.1, 2, QString());
     form->addRow(tr("Choppiness lambda"), m_choppiness);
@@ -214,23 +221,18 @@ QWidget* ControlsDock::buildColoring() {
 QWidget* ControlsDock::buildSea() {
     auto* group = new QGroupBox(tr("Sea model (Apply restarts at t = 0)"));
     auto* form = new QFormLayout(group);
-    m_transitionMode = new QComboBox;
-    m_transitionMode->addItem(tr("paper (eqs. 8, 9)"), "paper");
-    m_transitionMode->addItem(tr("synchronized"), "synchronized");
-    m_transitionMode->addItem(tr("relaxation (Plant 1982)"), "relaxation");
+    m_transitionMode = nameCombo<core::TransitionMode>();
     m_transitionRate = doubleBox(1e-5, 1.0, 1e-4, 5, tr(" (m/s)/(m/s)"));
-    m_spectrum = new QComboBox;
-    m_spectrum->addItem(tr("Pierson-Moskowitz"), "pm");
-    m_spectrum->addItem(tr("JONSWAP"), "jonswap");
-    m_spreading = new QComboBox;
-    m_spreading->addItem(tr("ITTC cos^2"), "ittc");
-    m_spreading->addItem(tr("paper-literal cos^2(theta/2)"), "paper-literal");
-    m_spreading->addItem(tr("cos-2s"), "cos2s");
-    m_directions = intBox(1, 1024, 1);
+    // A measured or TMA sea needs a file or a depth, which only a scenario file gives.
+    m_spectrum =
+        nameCombo<core::SpectrumModel>({core::SpectrumModel::Measured, core::SpectrumModel::Tma});
+    m_spreading = nameCombo<core::SpreadingModel>();
+    m_directions = intBox(limits::kDirections.lo, limits::kDirections.hi, 1);
     m_seed = intBox(0, INT_MAX, 1);
-    m_cells = intBox(8, 1024, 8);
-    m_levels = intBox(1, 8, 1);
-    m_spacing = doubleBox(0.0, 100.0, 0.1, 3, tr(" m"));
+    // Grids the GUI can draw at an interactive rate (the limits allow larger for export).
+    m_cells = intBox(limits::kGridCells.lo, kMaxInteractiveCells, limits::kGridCells.lo);
+    m_levels = intBox(limits::kGridLevels.lo, kMaxInteractiveLevels, 1);
+    m_spacing = doubleBox(0.0, kMaxInteractiveSpacing, 0.1, 3, tr(" m"));
     m_spacing->setSpecialValueText(tr("automatic"));
     m_apply = new QPushButton(tr("Apply"));
     m_apply->setObjectName("applySea");
@@ -276,16 +278,13 @@ void ControlsDock::showWind(double speed, double directionDeg) {
 void ControlsDock::showSeaSettings(const core::Scenario& scenario) {
     const QSignalBlocker b1(m_transitionMode);
     const QSignalBlocker b2(m_transitionRate);
-    m_transitionMode->setCurrentIndex(m_transitionMode->findData(
-        QString::fromStdString(core::toString(scenario.transition.mode))));
+    showName(m_transitionMode, scenario.transition.mode);
     m_transitionRate->setValue(scenario.transition.rate);
-    m_spectrum->setCurrentIndex(
-        m_spectrum->findData(QString::fromStdString(core::toString(scenario.spectrum))));
-    m_spreading->setCurrentIndex(
-        m_spreading->findData(QString::fromStdString(core::toString(scenario.spreading.model))));
-    m_directions->setValue(scenario.directions);
-    m_shownSeed = scenario.seed;
-    m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(scenario.seed, INT_MAX)));
+    showName(m_spectrum, scenario.sea.spectrum);
+    showName(m_spreading, scenario.sea.spreading.model);
+    m_directions->setValue(scenario.sea.directions);
+    m_shownSeed = scenario.sea.seed;
+    m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(scenario.sea.seed, INT_MAX)));
     m_cells->setValue(scenario.grid.cells);
     m_levels->setValue(scenario.grid.levels);
     m_spacing->setValue(scenario.grid.spacing);
@@ -293,15 +292,14 @@ void ControlsDock::showSeaSettings(const core::Scenario& scenario) {
 
 core::Scenario ControlsDock::seaSettings(const core::Scenario& base) const {
     core::Scenario s = base;
-    s.transition.mode =
-        core::parseTransitionMode(m_transitionMode->currentData().toString().toStdString());
+    s.transition.mode = shownName<core::TransitionMode>(m_transitionMode);
     s.transition.rate = m_transitionRate->value();
-    s.spectrum = core::parseSpectrumModel(m_spectrum->currentData().toString().toStdString());
-    s.spreading.model =
-        core::parseSpreadingModel(m_spreading->currentData().toString().toStdString());
-    s.directions = m_directions->value();
+    s.sea.spectrum = shownName<core::SpectrumModel>(m_spectrum);
+    s.sea.spreading.model = shownName<core::SpreadingModel>(m_spreading);
+    s.sea.directions = m_directions->value();
     const auto shown = static_cast<int>(std::min<std::uint64_t>(m_shownSeed, INT_MAX));
-    s.seed = m_seed->value() == shown ? m_shownSeed : static_cast<std::uint64_t>(m_seed->value());
+    s.sea.seed =
+        m_seed->value() == shown ? m_shownSeed : static_cast<std::uint64_t>(m_seed->value());
     s.grid.cells = m_cells->value();
     s.grid.levels = m_levels->value();
     s.grid.spacing = m_spacing->value();

@@ -1,6 +1,9 @@
 // The export dialog's fields and their checks.
 #include "ExportDialog.h"
 
+#include "NameCombo.h"
+
+#include <seastate/core/Limits.h>
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
@@ -20,8 +23,7 @@
 
 namespace seastate::app {
 namespace {
-// More frames than this is refused: at ~1 MB per frame it would fill a disk (and take hours).
-constexpr int kMaxFrames = 100000;
+constexpr int kMaxFrames = core::limits::kMaxGuiExportFrames;
 } // namespace
 
 ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder, QWidget* parent)
@@ -34,7 +36,7 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     m_duration->setSuffix(tr(" s"));
     m_duration->setValue(scenario.output.duration);
     m_fps = new QDoubleSpinBox;
-    m_fps->setRange(0.0, 1000.0);
+    m_fps->setRange(0.0, core::limits::kFps.hi);
     m_fps->setDecimals(2);
     m_fps->setSuffix(tr(" frames/s"));
     m_fps->setValue(scenario.output.fps);
@@ -59,12 +61,8 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     }
     form->addRow(tr("Point arrays"), arrays);
 
-    m_compression = new QComboBox;
-    m_compression->addItem("zlib", static_cast<int>(vis::Compression::Zlib));
-    m_compression->addItem("lz4", static_cast<int>(vis::Compression::Lz4));
-    m_compression->addItem(tr("none"), static_cast<int>(vis::Compression::None));
-    m_compression->setCurrentIndex(
-        m_compression->findData(static_cast<int>(scenario.output.compression)));
+    m_compression = nameCombo<vis::Compression>();
+    showName(m_compression, scenario.output.compression);
     form->addRow(tr("Compression"), m_compression);
 
     m_directory = new QLineEdit(folder);
@@ -99,7 +97,7 @@ ExportRequest ExportDialog::request() const {
     for (const auto& [flag, box] : m_arrays) {
         r.arrays |= box->isChecked() ? flag : 0U;
     }
-    r.compression = static_cast<vis::Compression>(m_compression->currentData().toInt());
+    r.compression = shownName<vis::Compression>(m_compression);
     r.force = m_force->isChecked();
     return r;
 }

@@ -6,6 +6,7 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/Spectrum.h>
@@ -34,7 +35,7 @@ constexpr int kCurveSamples = 200;
 constexpr double kHistoryInterval = 0.25;
 
 core::FrequencyBand bandOf(const core::SeaParams& sea) {
-    return sea.band ? *sea.band : core::SeaStateTable::builtin().lookup(sea.windSpeed).band;
+    return core::simulatedBand(sea);
 }
 
 } // namespace
@@ -104,13 +105,13 @@ void SimulationController::updateSurface() {
     const double evaluated = msSince(begin);
     const auto update = Clock::now();
     m_surface->update(
-        describeFrame(m_session->diagnostics(), m_session->time(), m_session->scenario().seed));
+        describeFrame(m_session->diagnostics(), m_session->time(), m_session->scenario().sea.seed));
     m_timings.simulation += evaluated;
     m_timings.vtkUpdate = msSince(update);
 }
 
 void SimulationController::setWind(double speed, double direction) {
-    m_session->setWind(std::clamp(speed, 0.0, 100.0), core::wrapAngle(direction));
+    m_session->setWind(std::clamp(speed, core::limits::kWindSpeed.lo, core::limits::kWindSpeed.hi), core::wrapAngle(direction));
     followSession();
 }
 
@@ -151,9 +152,10 @@ void SimulationController::setThreads(int threads) {
 }
 
 void SimulationController::setTimeScale(double scale) {
-    if (!std::isfinite(scale) || scale < 0.0 || scale > 100.0) {
-        throw std::invalid_argument("time scale must be in [0, 100] (got " + std::to_string(scale) +
-                                    ")");
+    if (!core::limits::kTimeScale.contains(scale)) {
+        throw std::invalid_argument("time scale must be in " +
+                                    core::limits::toString(core::limits::kTimeScale) + " (got " +
+                                    std::to_string(scale) + ")");
     }
     m_timeScale = scale;
 }

@@ -132,7 +132,7 @@ TEST_F(RunTest, EveryFrameEqualsWhatCoreComputes) {
         gridParams.levels = scenario.grid.levels;
         gridParams.viewX = view.x;
         gridParams.viewZ = view.z;
-        const core::ViewGrid grid(gridParams, highestBandFrequency(scenario), scenario.gravity);
+        const core::ViewGrid grid(gridParams, highestBandFrequency(scenario), scenario.sea.gravity);
         const std::size_t n = grid.vertexCount();
         std::vector<float> dx(n), dy(n), dz(n), nx(n), ny(n), nz(n), jacobian(n);
         evaluator.evaluateGrid(

@@ -7,7 +7,9 @@ add_executable(seastate_core_tests
   FiniteDepthTest.cpp
   FrequencySamplingTest.cpp
   JonswapLimitsTest.cpp
+  LimitsTest.cpp
   MeasuredSpectrumTest.cpp
+  NamesTest.cpp
   QuadratureTest.cpp
   QuotedTest.cpp
   RecordStatisticsTest.cpp

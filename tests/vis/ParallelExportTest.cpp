@@ -3,6 +3,7 @@
 #include "ExportTestUtil.h"
 #include "TestMesh.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/vis/ParallelExport.h>
 
 #include <gtest/gtest.h>
@@ -74,7 +75,7 @@ TEST(ExportFrameCount, CountsBothEndsAndSurvivesRounding) {
     EXPECT_EQ(exportFrameCount(0.0, 10.0), 1.0);
     EXPECT_EQ(exportFrameCount(2.3, 10.0), 24.0); // 2.3 * 10 = 22.999999999999996
     EXPECT_EQ(exportFrameCount(0.29, 10.0), 3.0);
-    EXPECT_GT(exportFrameCount(1e6, 1000.0), static_cast<double>(kMaxExportFrames));
+    EXPECT_GT(exportFrameCount(1e6, 1000.0), static_cast<double>(core::limits::kMaxRunFrames));
 }
 
 TEST(ParallelExport, WritesEveryFrameInOrderWithRealTimings) {

@@ -5,6 +5,7 @@
 
 #include <seastate/core/Compression.h>
 #include <seastate/core/Dispersion.h>
+#include <seastate/core/Names.h>
 #include <seastate/core/SeaParams.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/Spreading.h>
@@ -40,6 +41,15 @@ private:
 enum class WindChange {
     Step, ///< jumps to the point's values at its time
     Ramp, ///< speed and direction vary linearly from the previous point to this one
+};
+
+template <>
+struct NameTable<WindChange> {
+    static constexpr const char* kWhat = "wind change";
+    static constexpr std::array<NamedValue<WindChange>, 2> kTable{{
+        {WindChange::Step, "step", "step"},
+        {WindChange::Ramp, "ramp", "ramp"},
+    }};
 };
 
 /// One point of the wind schedule.
@@ -80,6 +90,16 @@ enum class TransitionMode {
     Paper,        ///< seed paper eqs. 8 and 9: growth/approach at |u2 - u1| da0, decay at da0
     Synchronized, ///< every component arrives at the same moment as the paper's slowest one
     Relaxation,   ///< exponential approach with the wind-input time scale of each frequency
+};
+
+template <>
+struct NameTable<TransitionMode> {
+    static constexpr const char* kWhat = "transition mode";
+    static constexpr std::array<NamedValue<TransitionMode>, 3> kTable{{
+        {TransitionMode::Paper, "paper", "paper (eqs. 8, 9)"},
+        {TransitionMode::Synchronized, "synchronized", "synchronized"},
+        {TransitionMode::Relaxation, "relaxation", "relaxation (Plant 1982)"},
+    }};
 };
 
 /// The paper's da0 default (m/s of amplitude per second per m/s of wind change): makes an
@@ -145,15 +165,11 @@ struct OutputSettings {
 /// A whole scenario. Plain values with defaults; validate() checks them.
 struct Scenario {
     std::string description; ///< free text for people, not used by the model
-    std::uint64_t seed = 1;  ///< seed of every component phase
-    double gravity = 9.8;    ///< g (m/s^2), in (0, 100]
-    SpectrumModel spectrum = SpectrumModel::PiersonMoskowitz;
-    double fetch = 100.0e3;  ///< JONSWAP fetch (m), in [1, 1e8]
-    MeasuredSource measured; ///< spectrum model Measured: the file and its records
-    FrequencySampling frequencies = FrequencySampling::Centre; ///< bin centres or in-bin draws
-    SpreadingParams spreading;                                 ///< model and cos-2s parameter s
-    int directions = 16;       ///< direction bins m over the half-plane, in [1, 1024]
-    double depth = kDeepWater; ///< water depth (m), > 0 or kDeepWater
+    /// The sea: seed, gravity, spectrum, fetch, spreading, directions, depth and frequency
+    /// sampling. Its wind speed and direction are not read: the schedule gives the wind
+    /// (seaParams()); nor is its measured record: `measured` holds the scenario's records.
+    SeaParams sea;
+    MeasuredSource measured;                  ///< spectrum model Measured: the file and its records
     std::vector<WindPoint> wind{WindPoint{}}; ///< at least one point
     TransitionParams transition;
     GridSettings grid;
@@ -170,12 +186,5 @@ struct Scenario {
     /// scenario's sea is that of the first wind point's record.
     SeaParams seaParams(double windSpeed, double direction) const;
 };
-
-std::string toString(TransitionMode mode);
-/// "paper" / "synchronized" / "relaxation"; throws std::invalid_argument otherwise.
-TransitionMode parseTransitionMode(const std::string& name);
-std::string toString(WindChange change);
-/// "step" / "ramp"; throws std::invalid_argument otherwise.
-WindChange parseWindChange(const std::string& name);
 
 } // namespace seastate::core

@@ -16,13 +16,10 @@
 
 namespace seastate::vis {
 
-/// The most frames one export writes (docs/limits.md).
-inline constexpr long long kMaxExportFrames = 10'000'000;
-
 /// Frames of an export of `duration` (s) at `fps` (1/s): t = 0, 1/fps, ... up to and including
 /// the duration, floor(duration fps (1 + 1e-12)) + 1; the factor keeps a duration of a whole
 /// number of frame steps from losing its last frame to rounding. A double, so that a count above
-/// kMaxExportFrames (which callers refuse) can be named in a message. Expects a finite
+/// core::limits::kMaxRunFrames (which callers refuse) can be named in a message. Expects a finite
 /// duration >= 0 and fps > 0; does not throw.
 double exportFrameCount(double duration, double fps);
 
