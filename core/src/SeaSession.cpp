@@ -29,7 +29,7 @@ double timeSlack(double t) {
 /// (a fraction of the shortest wavelength) stays the same while the schedule is followed.
 double highestBandFrequency(const Scenario& scenario) {
     double wMax = 0.0;
-    if (scenario.spectrum == SpectrumModel::Measured) {
+    if (scenario.sea.spectrum == SpectrumModel::Measured) {
         for (const auto& record : scenario.measured.records) {
             wMax = std::max(wMax, record->bins.back().wHigh);
         }
@@ -144,7 +144,7 @@ void SeaSession::applySchedule() {
     if (wind.speed != m_model.windSpeed() || wind.direction != m_model.direction()) {
         m_model.setWind(wind.speed, wind.direction, m_schedule.speedChangeAt(m_modelTime));
     }
-    if (m_scenario.spectrum != SpectrumModel::Measured) {
+    if (m_scenario.sea.spectrum != SpectrumModel::Measured) {
         return;
     }
     // The record of the last schedule point at or before now (a record change is a step).
@@ -261,7 +261,7 @@ unsigned long long SeaSession::gridGeneration() const {
 void SeaSession::refreshGrid() const {
     const bool spacingChanged =
         m_grid && m_scenario.grid.spacing <= 0.0 &&
-        automaticSpacing(m_gridWMax, m_scenario.gravity) != m_grid->spacing();
+        automaticSpacing(m_gridWMax, m_scenario.sea.gravity) != m_grid->spacing();
     if (m_grid && !spacingChanged && m_grid->isCurrentFor(m_viewX, m_viewZ)) {
         return;
     }
@@ -272,15 +272,15 @@ void SeaSession::refreshGrid() const {
     params.viewX = m_viewX;
     params.viewZ = m_viewZ;
     if (m_grid) {
-        m_grid->rebuild(params, m_gridWMax, m_scenario.gravity); // reuses the arrays' storage
+        m_grid->rebuild(params, m_gridWMax, m_scenario.sea.gravity); // reuses the arrays' storage
     } else {
-        m_grid.emplace(params, m_gridWMax, m_scenario.gravity);
+        m_grid.emplace(params, m_gridWMax, m_scenario.sea.gravity);
     }
     ++m_gridGeneration;
 }
 
 SeaDiagnostics SeaSession::seaDiagnostics() const {
-    return diagnose(*m_spectrum, m_band, m_waves, m_scenario.gravity);
+    return diagnose(*m_spectrum, m_band, m_waves, m_scenario.sea.gravity);
 }
 
 } // namespace seastate::core

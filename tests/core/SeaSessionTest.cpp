@@ -87,7 +87,7 @@ TEST(SeaSession, RampsDependOnTheStepOnlyThroughTheTargetLag) {
     // cells at most one coarse step apart (at most rate x 0.1 s of growth): the runs differ by at
     // most the sum of the two.
     Scenario scenario;
-    scenario.directions = 8; // keeps the 3000 retargets of the fine run quick
+    scenario.sea.directions = 8; // keeps the 3000 retargets of the fine run quick
     scenario.wind = {{0.0, 9.0, 0.0, WindChange::Step}, {30.0, 13.0, 0.0, WindChange::Ramp}};
     SeaSession fine(scenario, stepOf(0.01));
     SeaSession coarse(scenario, stepOf(0.1));

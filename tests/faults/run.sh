@@ -28,6 +28,11 @@ trap cleanup EXIT
 
 frames_on_disk() { find "$1" -maxdepth 1 -name 'surface_*.vtp' 2>/dev/null | wc -l; }
 
+listed_frames() { # the frames surface.pvd in $1 lists (0 without an index)
+  local n
+  n=$(grep -c '<DataSet' "$1/surface.pvd" 2>/dev/null)
+  echo "${n:-0}"
+}
 wait_frames() { # waits until $1 holds $2 frames or the process $3 ends
   while [[ $(frames_on_disk "$1") -lt $2 ]] && kill -0 "$3" 2>/dev/null; do sleep 0.02; done
 }
@@ -118,19 +123,20 @@ sync # the earlier faults' dirty pages would make the first fsyncs take seconds
 "$seastate" run --scenario "$work/tiny.json" --out "$out" > /dev/null 2>&1 &
 pid=$!
 worst=0
-# 2 s, or up to 10 s while fewer than 20 frames are listed (a loaded disk syncs slowly).
+# 2 s, or up to 30 s while fewer than 20 frames are listed (a loaded disk can take seconds per
+# fsync).
 end=$((SECONDS + 2))
-while { [[ $SECONDS -lt $end ]] || { [[ $SECONDS -lt $((end + 8)) ]] &&
-        [[ $(grep -c '<DataSet' "$out/surface.pvd" 2>/dev/null) -lt 20 ]]; }; } &&
+while { [[ $SECONDS -lt $end ]] || { [[ $SECONDS -lt $((end + 28)) ]] &&
+        [[ $(listed_frames "$out") -lt 20 ]]; }; } &&
       kill -0 "$pid" 2>/dev/null; do
   # Files first, then the index: the index read can only be newer than the listing.
   on_disk=$(frames_on_disk "$out")
-  listed=$(grep -c '<DataSet' "$out/surface.pvd" 2>/dev/null || echo 0)
+  listed=$(listed_frames "$out")
   [[ $((on_disk - listed)) -gt $worst ]] && worst=$((on_disk - listed))
   sleep 0.05
 done
 kill -KILL "$pid"; wait "$pid" 2>/dev/null
-listed=$(grep -c '<DataSet' "$out/surface.pvd")
+listed=$(listed_frames "$out")
 unlisted=$(($(frames_on_disk "$out") - listed))
 echo "fault index-lag: $listed frames listed, index at most $worst behind, $unlisted unlisted after SIGKILL"
 if [[ $worst -gt 4 || $unlisted -gt 4 || $listed -lt 1 ]]; then
