@@ -161,8 +161,7 @@ long long frameCount(const RunOptions& o, double duration, double fps) {
         if (*o.frames < 1 || *o.frames > core::limits::kMaxRunFrames) {
             throw UsageError("--frames must be an integer in [1, " +
                              core::limits::bound(static_cast<double>(core::limits::kMaxRunFrames)) +
-                             "] (got " +
-                             std::to_string(*o.frames) + ")");
+                             "] (got " + std::to_string(*o.frames) + ")");
         }
         return *o.frames;
     }

@@ -111,7 +111,8 @@ void SimulationController::updateSurface() {
 }
 
 void SimulationController::setWind(double speed, double direction) {
-    m_session->setWind(std::clamp(speed, core::limits::kWindSpeed.lo, core::limits::kWindSpeed.hi), core::wrapAngle(direction));
+    m_session->setWind(std::clamp(speed, core::limits::kWindSpeed.lo, core::limits::kWindSpeed.hi),
+                       core::wrapAngle(direction));
     followSession();
 }
 

@@ -79,9 +79,8 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
     const core::Spectrum& spectrum = m_session.spectrum();
     data.info = describeFrame(d, t, scenario.sea.seed);
     if (scenario.sea.depth != core::kDeepWater) {
-        const core::DepthLimitation limit =
-            core::depthLimitation(d.hs, spectrum.peakFrequency(), scenario.sea.depth,
-                                  scenario.sea.gravity);
+        const core::DepthLimitation limit = core::depthLimitation(
+            d.hs, spectrum.peakFrequency(), scenario.sea.depth, scenario.sea.gravity);
         data.info.finiteDepth = true;
         data.info.depthLimited = limit.limited;
         data.info.hsOverDepth = limit.hsOverDepth;
