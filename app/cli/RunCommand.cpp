@@ -36,6 +36,9 @@ struct RunOptions {
     std::optional<double> duration;  ///< (s); none = the scenario's output.duration
     std::optional<long long> frames; ///< none = from the duration
     std::optional<double> fps;       ///< (1/s); none = the scenario's output.fps
+    std::optional<double> from;      ///< (s); frames from the first at or after it
+    std::optional<double> to;        ///< (s); frames up to the last at or before it
+    std::optional<long long> every;  ///< every n-th frame of the run's frame grid
     std::string arrays;              ///< empty = the scenario's output.arrays
     std::string compression;
     bool force = false;
@@ -156,26 +159,61 @@ vis::Compression selectCompression(const RunOptions& o, const core::Scenario& sc
     return scenario.output.compression;
 }
 
-long long frameCount(const RunOptions& o, double duration, double fps) {
+/// The frames a run writes: a clock on the grid t = n / fps and how many frames.
+struct FrameWindow {
+    FrameClock clock;
+    long long frames = 0;
+};
+
+/// A time option (s) in the range of a wind schedule's times; throws UsageError naming it.
+double requireTime(const char* option, double value) {
+    if (!core::limits::kWindTime.contains(value)) {
+        throw UsageError(std::string(option) + " must be a time in " +
+                         core::limits::toString(core::limits::kWindTime) + " s (got " +
+                         formatNumber(value) + ")");
+    }
+    return value;
+}
+
+/// Frame numbers of the grid from --from (the first at or after it), every --every, up to --to or
+/// the duration (the last at or before it), or --frames of them. The 1e-12 factors keep a time
+/// on the grid from losing its frame to rounding (as vis::exportFrameCount).
+FrameWindow frameWindow(const RunOptions& o, double duration, double fps) {
+    const std::string maxFrames =
+        core::limits::bound(static_cast<double>(core::limits::kMaxRunFrames));
+    FrameWindow window;
+    window.clock.fps = fps;
+    window.clock.every = o.every.value_or(1);
+    if (window.clock.every < 1 || window.clock.every > core::limits::kMaxRunFrames) {
+        throw UsageError("--every must be an integer in [1, " + maxFrames + "] (got " +
+                         std::to_string(window.clock.every) + ")");
+    }
+    const double from = requireTime("--from", o.from.value_or(0.0));
+    const double first = std::ceil(from * fps * (1.0 - 1e-12)); // at most 1e12: exact
+    window.clock.first = static_cast<long long>(first);
     if (o.frames) {
         if (*o.frames < 1 || *o.frames > core::limits::kMaxRunFrames) {
-            throw UsageError("--frames must be an integer in [1, " +
-                             core::limits::bound(static_cast<double>(core::limits::kMaxRunFrames)) +
-                             "] (got " + std::to_string(*o.frames) + ")");
+            throw UsageError("--frames must be an integer in [1, " + maxFrames + "] (got " +
+                             std::to_string(*o.frames) + ")");
         }
-        return *o.frames;
+        window.frames = *o.frames;
+        return window;
     }
-    if (!std::isfinite(duration) || duration < 0.0) {
-        throw UsageError("--duration must be a finite number >= 0 s (got " +
-                         formatNumber(duration) + ")");
+    const double end = o.to ? requireTime("--to", *o.to) : requireTime("--duration", duration);
+    const double last = std::floor(end * fps * (1.0 + 1e-12));
+    if (last < first) {
+        throw UsageError("no frame between --from " + formatNumber(from) + " s and " +
+                         (o.to ? "--to " : "the duration ") + formatNumber(end) + " s at " +
+                         formatNumber(fps) + " frames/s");
     }
-    const double frames = vis::exportFrameCount(duration, fps);
+    const double frames =
+        std::floor((last - first) / static_cast<double>(window.clock.every)) + 1.0;
     if (frames > static_cast<double>(core::limits::kMaxRunFrames)) {
-        throw UsageError("--duration * --fps gives " + formatNumber(frames) + " frames; at most " +
-                         core::limits::bound(static_cast<double>(core::limits::kMaxRunFrames)) +
-                         " are allowed");
+        throw UsageError("the time window at --fps " + formatNumber(fps) + " gives " +
+                         formatNumber(frames) + " frames; at most " + maxFrames + " are allowed");
     }
-    return static_cast<long long>(frames);
+    window.frames = static_cast<long long>(frames);
+    return window;
 }
 
 std::string summaryLine(const vis::ExportWriter& writer, double simulated, double seconds) {
@@ -239,11 +277,12 @@ void run(const RunOptions& o) {
                          " (got " + formatNumber(fps) + ")");
     }
     const double duration = o.duration.value_or(scenario.output.duration);
-    const long long frames = frameCount(o, duration, fps);
+    const FrameWindow window = frameWindow(o, duration, fps);
+    const long long frames = window.frames;
     const unsigned arrays = selectArrays(o, scenario);
     const core::ResourceEstimate estimate = checkMemory(scenario, arrays);
     const vis::ExportOptions options = exportOptions(o, scenario);
-    SeaRun sea(scenario, fps);
+    SeaRun sea(scenario, window.clock);
     // The writers and the export's index syncer are still to start.
     checkAddressSpace(estimate.bytes - core::kBaseBytes, kWriterThreads + 1);
 
@@ -286,9 +325,20 @@ void addRunCommand(CLI::App& app) {
     auto* duration = command->add_option(
         "--duration", options->duration,
         "Simulated time (s); frames at 0, 1/fps, ... up to it; default: the scenario's");
-    command->add_option("--frames", options->frames, "Number of frames, >= 1")->excludes(duration);
+    auto* frames = command->add_option("--frames", options->frames, "Number of frames, >= 1")
+                       ->excludes(duration);
     command->add_option("--fps", options->fps,
                         "Frames per second of simulated time (1/s); default: the scenario's");
+    command->add_option("--from", options->from,
+                        "Write frames from this time on (s): the first frame of the run at or "
+                        "after it; the sea is still simulated from t = 0");
+    command
+        ->add_option("--to", options->to,
+                     "Write frames up to this time (s): the last frame of the run at or before it")
+        ->excludes(duration)
+        ->excludes(frames);
+    command->add_option("--every", options->every,
+                        "Write every n-th frame of the run's frames (n >= 1, default 1)");
     std::string arrays;
     for (const std::string& name : core::knownOutputArrays()) {
         arrays += name + ", ";

@@ -26,10 +26,17 @@ namespace {
 constexpr int kMaxFrames = core::limits::kMaxGuiExportFrames;
 } // namespace
 
-ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder, QWidget* parent)
+ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder, double shownTime,
+                           QWidget* parent)
     : QDialog(parent), m_scenario(scenario) {
     setWindowTitle(tr("Export time series"));
     auto* form = new QFormLayout(this);
+    m_start = new QComboBox;
+    m_start->addItem(tr("t = 0 s (replay from the start)"), 0.0);
+    if (shownTime > 0.0) {
+        m_start->addItem(tr("t = %1 s (the time shown)").arg(shownTime, 0, 'f', 2), shownTime);
+    }
+    form->addRow(tr("Start"), m_start);
     m_duration = new QDoubleSpinBox;
     m_duration->setRange(0.0, 1e6);
     m_duration->setDecimals(2);
@@ -92,6 +99,7 @@ ExportRequest ExportDialog::request() const {
     ExportRequest r;
     r.scenario = m_scenario;
     r.directory = m_directory->text().trimmed();
+    r.start = m_start->currentData().toDouble();
     r.duration = m_duration->value();
     r.fps = m_fps->value();
     for (const auto& [flag, box] : m_arrays) {
@@ -150,6 +158,10 @@ void ExportDialog::accept() {
         return;
     }
     QDialog::accept();
+}
+
+void ExportDialog::setStartAtShownTime(bool shown) {
+    m_start->setCurrentIndex(shown && m_start->count() > 1 ? 1 : 0);
 }
 
 } // namespace seastate::app

@@ -17,8 +17,10 @@ namespace seastate::app {
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
-    /// Starts with the scenario's output settings and `folder`.
-    ExportDialog(const core::Scenario& scenario, const QString& folder, QWidget* parent = nullptr);
+    /// Starts with the scenario's output settings and `folder`; the export can start at t = 0 or,
+    /// when `shownTime` (s) > 0, at the time the view shows.
+    ExportDialog(const core::Scenario& scenario, const QString& folder, double shownTime = 0.0,
+                 QWidget* parent = nullptr);
 
     /// The request the fields describe (scenario as given to the constructor).
     ExportRequest request() const;
@@ -29,12 +31,15 @@ public:
     void setDuration(double seconds);
     void setFps(double fps);
     void setForce(bool force);
+    /// Starts the export at the time shown (true) or at t = 0 (false).
+    void setStartAtShownTime(bool shown);
 
     /// Refuses bad values with a message instead of closing.
     void accept() override;
 
 private:
     core::Scenario m_scenario;
+    QComboBox* m_start = nullptr;
     QDoubleSpinBox* m_duration = nullptr;
     QDoubleSpinBox* m_fps = nullptr;
     std::vector<std::pair<unsigned, QCheckBox*>> m_arrays;

@@ -18,6 +18,16 @@ constexpr int kWriterThreads = 1;
 
 } // namespace
 
+ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& session) {
+    request.scenario = session.scenario();
+    request.session = session.params();
+    request.edits = session.edits();
+    if (session.viewpointSetByUser()) {
+        request.viewpoint = core::ViewpointSettings::Position{session.viewX(), session.viewZ()};
+    }
+    return request;
+}
+
 ExportJob::ExportJob(ExportRequest request) : m_request(std::move(request)) {}
 
 void ExportJob::run() {
@@ -27,7 +37,15 @@ void ExportJob::run() {
         options.compression = m_request.compression;
         options.force = m_request.force;
         // The frames of `seastate run`, so a GUI export equals the command line's.
-        SeaRun sea(m_request.scenario, m_request.fps, m_request.edits);
+        FrameClock clock;
+        clock.fps = m_request.fps;
+        clock.offset = m_request.start;
+        core::SessionParams params = m_request.session;
+        params.evaluator.threads = 1; // the view keeps the other core
+        SeaRun sea(m_request.scenario, clock, params, m_request.edits);
+        if (m_request.viewpoint) {
+            sea.holdViewpoint(m_request.viewpoint->x, m_request.viewpoint->z);
+        }
         vis::ParallelExport exporter(options, m_request.arrays, kWriterThreads);
         const auto total =
             static_cast<int>(vis::exportFrameCount(m_request.duration, m_request.fps));

@@ -10,23 +10,34 @@
 #include <QString>
 
 #include <atomic>
+#include <optional>
 #include <vector>
 
 namespace seastate::app {
 
-/// What to export: a scenario (and the user's edits) from t = 0 for `duration` (s) at `fps` frames
-/// per simulated second.
+/// What to export: a scenario with the user's wind edits, replayed by a session with the GUI's
+/// parameters, from `start` for `duration` (s) at `fps` frames per simulated second.
 struct ExportRequest {
     core::Scenario scenario;
     QString directory;
+    double start = 0.0;     ///< (s), >= 0: 0, or the time the view shows
     double duration = 10.0; ///< (s), > 0; frames as vis::exportFrameCount counts them
     double fps = 10.0;      ///< (1/s), > 0
     unsigned arrays = 0;    ///< vis::SurfaceArray flags
     vis::Compression compression = vis::Compression::Zlib;
     bool force = false; ///< accept a folder that already holds files
+    /// The GUI session's step, edit window and evaluator (choppiness); the export evaluates on
+    /// one thread of its own.
+    core::SessionParams session;
     /// The user's wind edits, replayed from t = 0 as the GUI's session applied them.
     std::vector<core::WindEdit> edits;
+    /// A viewpoint the user moved by hand: the export holds it there; none = the scenario's path.
+    std::optional<core::ViewpointSettings::Position> viewpoint;
 };
+
+/// `request` made to write what `session` shows: replayed with its parameters and the user's wind
+/// edits, and with the viewpoint held where the user moved it, if they did.
+ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& session);
 
 /// Runs one export through vis::ParallelExport, as `seastate run` does, with one writer thread
 /// (the view keeps the other core). Move it to a QThread and start run(); cancel() may be called

@@ -135,16 +135,14 @@ void FileActions::exportDialog() {
         emit failed(tr("Export"), tr("An export is already running."));
         return;
     }
-    // The export replays the session from t = 0 with the user's edits: it writes what was shown.
-    ExportDialog dialog(m_controller.session().scenario(),
+    const core::SeaSession& session = m_controller.session();
+    ExportDialog dialog(session.scenario(),
                         QDir(m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder)
                             .filePath(QStringLiteral("seastate-export")),
-                        m_window);
+                        session.time(), m_window);
     if (dialog.exec() == QDialog::Accepted) {
         remember(dialog.request().directory);
-        ExportRequest request = dialog.request();
-        request.edits = m_controller.session().edits();
-        m_exporter.start(request);
+        m_exporter.start(exportOfSession(dialog.request(), session));
     }
 }
 

@@ -13,13 +13,15 @@
 namespace seastate::app {
 namespace {
 
-core::SessionParams runParams(double fps) {
-    if (!std::isfinite(fps) || !(fps > 0.0)) {
+const FrameClock& validClock(const FrameClock& clock) {
+    if (!std::isfinite(clock.fps) || !(clock.fps > 0.0)) {
         throw std::invalid_argument("fps: expected a frame rate > 0 (1/s)");
     }
-    core::SessionParams params;
-    params.maxStep = 1.0 / fps;
-    return params;
+    if (clock.first < 0 || clock.every < 1 || !std::isfinite(clock.offset) || clock.offset < 0.0) {
+        throw std::invalid_argument(
+            "frame clock: expected a first frame >= 0, a stride >= 1 and an offset >= 0 s");
+    }
+    return clock;
 }
 
 std::vector<vis::ComponentRow> componentRows(const core::WindModel& model) {
@@ -55,8 +57,9 @@ vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std:
     return info;
 }
 
-SeaRun::SeaRun(const core::Scenario& scenario, double fps, std::vector<core::WindEdit> edits)
-    : m_fps(fps), m_session(scenario, runParams(fps), std::move(edits)) {}
+SeaRun::SeaRun(const core::Scenario& scenario, const FrameClock& clock,
+               const core::SessionParams& params, std::vector<core::WindEdit> edits)
+    : m_clock(validClock(clock)), m_session(scenario, params, std::move(edits)) {}
 
 void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& data) {
     const double t = frameTime(index);

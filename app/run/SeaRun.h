@@ -24,17 +24,34 @@ struct FrameData {
 /// `seed`: the field data of its surface file.
 vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std::uint64_t seed);
 
-/// Steps a session of a scenario (and, for the GUI's export, the user's wind edits) to each frame
-/// time and evaluates the surface there. Frame i is at t = i / fps; the session steps at most
-/// 1 / fps (as `seastate transition --dt 1/fps`).
+/// Which frames a run writes: frame numbers first, first + every, ... on the grid t = n / fps (a
+/// time window of a long run writes the very frames of the whole run there), each shifted by
+/// `offset` (the GUI's export from the time it shows).
+struct FrameClock {
+    double fps = 10.0;   ///< (1/s), > 0
+    long long first = 0; ///< >= 0
+    long long every = 1; ///< >= 1
+    double offset = 0.0; ///< (s), >= 0
+    /// Time of frame i of the run (s).
+    double time(long long i) const { return offset + static_cast<double>(first + i * every) / fps; }
+};
+
+/// Steps a session of a scenario (for the GUI's export, with the GUI's session parameters and the
+/// user's wind edits) to each frame time and evaluates the surface there. The session's state at
+/// a time does not depend on the frame times asked for (SeaSession), so `seastate run`, the GUI
+/// and the GUI's export show the same sea at the same time.
 class SeaRun {
 public:
     /// Throws std::invalid_argument (ScenarioValueError) when the scenario does not validate,
-    /// std::invalid_argument for fps not > 0 or edits the session rejects.
-    SeaRun(const core::Scenario& scenario, double fps, std::vector<core::WindEdit> edits = {});
+    /// std::invalid_argument for a clock out of range or edits the session rejects.
+    SeaRun(const core::Scenario& scenario, const FrameClock& clock,
+           const core::SessionParams& params = {}, std::vector<core::WindEdit> edits = {});
+
+    /// Holds the viewpoint at (x, z) (m) instead of following the scenario's path.
+    void holdViewpoint(double x, double z) { m_session.setViewpoint(x, z); }
 
     /// Time of frame i (s).
-    double frameTime(long long index) const { return static_cast<double>(index) / m_fps; }
+    double frameTime(long long index) const { return m_clock.time(index); }
 
     /// Advances to frame `index` (not before the last one), evaluates into `surface` (giving it
     /// the grid when the session rebuilt it) and updates it, and fills `data`.
@@ -45,7 +62,7 @@ public:
     const std::vector<core::WaveComponent>& waves() const { return m_session.waves(); }
 
 private:
-    double m_fps;
+    FrameClock m_clock;
     core::SeaSession m_session;
     /// Which grid generation each surface was last given (a run alternates between a few).
     std::vector<std::pair<const vis::SurfacePolyData*, unsigned long long>> m_surfaceGrids;

@@ -24,6 +24,7 @@
 #include <cmath>
 #include <csignal>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <scenario/ScenarioJson.h>
 #include <sys/stat.h>
@@ -108,6 +109,53 @@ protected:
     std::string out;
 };
 
+std::string fileBytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST_F(RunTest, ATimeWindowWritesTheWholeRunsFramesThere) {
+    // --from 0.25 --to 0.95 --every 2 at 10 frames/s: frames 3, 5, 7, 9 of the whole run, byte for
+    // byte (the sea is still simulated from t = 0).
+    std::string err;
+    ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", out}, &err), 0) << err;
+    const std::string window = (scratch.path() / "window").string();
+    ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", window, "--from", "0.25", "--to",
+                   "0.95", "--every", "2"},
+                  &err),
+              0)
+        << err;
+    const auto entries = vis::test::readPvd(fs::path(window) / "surface.pvd");
+    ASSERT_EQ(entries.size(), 4U);
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const std::size_t frame = 3 + 2 * i;
+        EXPECT_EQ(entries[i].first, static_cast<double>(frame) / kFps);
+        EXPECT_EQ(fileBytes(fs::path(window) / entries[i].second),
+                  fileBytes(fs::path(out) / vis::frameFileName("surface", frame)))
+            << "frame " << frame;
+        EXPECT_EQ(fileBytes(fs::path(window) / vis::frameFileName("components", i)),
+                  fileBytes(fs::path(out) / vis::frameFileName("components", frame)))
+            << "frame " << frame;
+    }
+    // --frames counts from --from; a window with no frame and a stride of 0 are refused.
+    const std::string counted = (scratch.path() / "counted").string();
+    ASSERT_EQ(
+        run({"run", "--scenario", scenarioPath, "--out", counted, "--from", "0.5", "--frames", "3"},
+            &err),
+        0)
+        << err;
+    EXPECT_EQ(vis::test::readPvd(fs::path(counted) / "surface.pvd").back().first, 0.7);
+    const std::string none = (scratch.path() / "none").string();
+    EXPECT_EQ(
+        run({"run", "--scenario", scenarioPath, "--out", none, "--from", "0.51", "--to", "0.55"},
+            &err),
+        2);
+    EXPECT_NE(err.find("no frame between --from 0.51 s and --to 0.55 s"), std::string::npos) << err;
+    EXPECT_EQ(run({"run", "--scenario", scenarioPath, "--out", none, "--every", "0"}, &err), 2);
+    EXPECT_NE(err.find("--every must be an integer in [1, 1e7]"), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(none));
+}
+
 TEST_F(RunTest, EveryFrameEqualsWhatCoreComputes) {
     std::string err;
     ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", out, "--arrays", "all"}, &err), 0)
@@ -116,9 +164,7 @@ TEST_F(RunTest, EveryFrameEqualsWhatCoreComputes) {
     ASSERT_EQ(entries.size(), static_cast<std::size_t>(kFrames));
 
     const core::Scenario scenario = app::loadScenarioFile(scenarioPath);
-    core::SessionParams params;
-    params.maxStep = 1.0 / kFps;
-    core::SeaSession simulation(scenario, params);
+    core::SeaSession simulation(scenario); // the default step, as the GUI's
     core::SurfaceEvaluator evaluator;
     for (int i = 0; i < kFrames; ++i) {
         const double t = i / kFps;
@@ -196,8 +242,10 @@ TEST_F(RunTest, ComponentsAndTablesAgreeWithTransition) {
     std::string err;
     ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", out}, &err), 0) << err;
     std::string transition;
-    ASSERT_EQ(test::runSeastate({"transition", "--scenario", scenarioPath, "--dt", "0.1",
-                                 "--duration", "1", "--every", "1"},
+    // The run's session steps 0.05 s (core::kDefaultSessionStep); transition prints every second
+    // step of the same grid.
+    ASSERT_EQ(test::runSeastate({"transition", "--scenario", scenarioPath, "--dt", "0.05",
+                                 "--duration", "1", "--every", "2"},
                                 transition, err),
               0)
         << err;

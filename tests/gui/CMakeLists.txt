@@ -13,7 +13,7 @@ foreach(test_name controllerStepsTheSession windowOpens keysChangeWindSpeedAndDi
         exportDialogRefusesBadValues cameraMathMovesAlongTheViewOnTheSeaPlane
         colourMenusTickTheCurrentChoice
         pauseActionButtonAndKeyAreOneState overlaysActionAndKeyAreOneState
-        exportWritesValidSeries exportCancelLeavesValidSeries)
+        exportWritesValidSeries exportWritesWhatTheViewShows exportCancelLeavesValidSeries)
   if(XVFB_RUN)
     add_test(NAME gui.${test_name}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"

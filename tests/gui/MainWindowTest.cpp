@@ -7,6 +7,8 @@
 #include "CameraMath.h"
 #include "ControlsDock.h"
 #include "ExportDialog.h"
+#include "ExportJob.h"
+#include "SimulationController.h"
 #include "ViewActions.h"
 
 #include <seastate/core/Angles.h>
@@ -403,6 +405,73 @@ private slots:
         }
         QVERIFY2(finished.front().at(0).toBool(), qPrintable(finished.front().at(1).toString()));
         checkSeries(request.directory, static_cast<int>(vis::exportFrameCount(1.0, 4.0)));
+    }
+
+    void exportWritesWhatTheViewShows() {
+        // A frame exported from the time shown equals, bit for bit, the surface the view
+        // evaluated there: the same session (schedule, a run of wind edits, a viewpoint moved by
+        // hand) replayed with the GUI's step and edit window.
+        core::Scenario scenario;
+        scenario.grid.cells = 16;
+        scenario.grid.levels = 2;
+        scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
+                         {0.7, 11.0, 0.3, core::WindChange::Ramp}};
+        app::SimulationController controller(scenario);
+        controller.setSurfaceArrays(vis::kAllSurfaceArrays);
+        for (int i = 0; i < 40; ++i) {
+            controller.advance(0.013 + 0.011 * (i % 3)); // irregular frames
+            if (i >= 25 && i < 30) {
+                controller.setWind(11.0 + 0.2 * (i - 24), 0.3); // a drag: one run of edits
+            }
+        }
+        controller.moveViewpoint(7.5, -3.0);
+        controller.setChoppiness(0.8);
+        controller.advance(0.021);
+        controller.updateSurface();
+        vtkPolyData* shown = controller.surface().polyData();
+
+        QTemporaryDir dir;
+        app::ExportRequest request;
+        request.directory = dir.filePath("series");
+        request.start = controller.time();
+        request.duration = 0.1;
+        request.fps = 10.0;
+        request.arrays = vis::kAllSurfaceArrays;
+        app::ExportJob job(app::exportOfSession(request, controller.session()));
+        QSignalSpy finished(&job, &app::ExportJob::finished);
+        job.run();
+        QCOMPARE(finished.size(), 1);
+        QVERIFY2(finished.front().at(0).toBool(), qPrintable(finished.front().at(1).toString()));
+        const auto entries = readPvd(QDir(request.directory).filePath("surface.pvd"));
+        QCOMPARE(entries.size(), 2);
+        QCOMPARE(entries.front().first, controller.time());
+
+        auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+        reader->SetFileName(QDir(request.directory).filePath(entries.front().second).toUtf8());
+        reader->Update();
+        vtkPolyData* exported = reader->GetOutput();
+        QCOMPARE(exported->GetNumberOfPoints(), shown->GetNumberOfPoints());
+        QVERIFY(shown->GetPointData()->GetNumberOfArrays() >= 3);
+        for (int k = 0; k < shown->GetPointData()->GetNumberOfArrays(); ++k) {
+            vtkDataArray* a = shown->GetPointData()->GetArray(k);
+            vtkDataArray* b = exported->GetPointData()->GetArray(a->GetName());
+            QVERIFY2(b != nullptr, a->GetName());
+            QCOMPARE(b->GetNumberOfComponents(), a->GetNumberOfComponents());
+            for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
+                for (int c = 0; c < a->GetNumberOfComponents(); ++c) {
+                    QCOMPARE(b->GetComponent(i, c), a->GetComponent(i, c));
+                }
+            }
+        }
+        for (vtkIdType i = 0; i < shown->GetNumberOfPoints(); ++i) {
+            double p[3];
+            double q[3];
+            shown->GetPoint(i, p);
+            exported->GetPoint(i, q);
+            QCOMPARE(q[0], p[0]);
+            QCOMPARE(q[1], p[1]);
+            QCOMPARE(q[2], p[2]);
+        }
     }
 
     void exportCancelLeavesValidSeries() {
