@@ -1,4 +1,5 @@
 // Names of the surface point arrays and parsing of the --arrays selection.
+#include <seastate/core/Scenario.h>
 #include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/vis/SurfaceArrays.h>
 
@@ -12,14 +13,25 @@
 namespace seastate::vis {
 namespace {
 
-constexpr std::array<std::pair<SurfaceArray, const char*>, 6> kNames{{
-    {kArrayDisplacement, "Displacement"},
-    {kArrayHeight, "Height"},
-    {kArrayHorizontalDisplacement, "HorizontalDisplacement"},
-    {kArrayJacobian, "Jacobian"},
-    {kArrayNormals, "Normals"},
-    {kArrayRestPosition, "RestPosition"},
-}};
+// The flags in the order of core's array names (core::kOutputArrayNames), which they take.
+constexpr std::array<SurfaceArray, 6> kFlags{
+    kArrayDisplacement, kArrayHeight,  kArrayHorizontalDisplacement,
+    kArrayJacobian,     kArrayNormals, kArrayRestPosition};
+static_assert(kFlags.size() == core::kOutputArrayNames.size());
+
+struct NamedFlag {
+    SurfaceArray flag;
+    const char* name;
+};
+
+constexpr std::array<NamedFlag, kFlags.size()> namedFlags() {
+    std::array<NamedFlag, kFlags.size()> named{};
+    for (std::size_t i = 0; i < kFlags.size(); ++i) {
+        named[i] = NamedFlag{kFlags[i], core::kOutputArrayNames[i]};
+    }
+    return named;
+}
+constexpr auto kNames = namedFlags();
 
 std::string lower(std::string text) {
     std::transform(text.begin(), text.end(), text.begin(),
@@ -75,18 +87,17 @@ unsigned parseSurfaceArrays(const std::string& list) {
         if (key == "none") {
             continue;
         }
-        const auto match = std::find_if(kNames.begin(), kNames.end(), [&](const auto& item) {
-            return lower(item.second) == key;
-        });
+        const auto match = std::find_if(kNames.begin(), kNames.end(),
+                                        [&](const auto& item) { return lower(item.name) == key; });
         if (match == kNames.end()) {
             std::string known;
             for (const auto& item : kNames) {
-                known += std::string(known.empty() ? "" : ", ") + item.second;
+                known += std::string(known.empty() ? "" : ", ") + item.name;
             }
             throw std::invalid_argument("arrays: unknown array '" + trim(entry) +
                                         "' (known: " + known + ", all, none)");
         }
-        arrays |= match->first;
+        arrays |= match->flag;
     }
     if (!any) {
         throw std::invalid_argument("arrays: empty list (give array names, 'all' or 'none')");

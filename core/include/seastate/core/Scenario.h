@@ -10,6 +10,7 @@
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/Spreading.h>
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -145,9 +146,10 @@ struct ViewpointSettings {
 };
 
 /// The point arrays an export may write (docs/export.md).
+inline constexpr std::array<const char*, 6> kOutputArrayNames{
+    "Displacement", "Height", "HorizontalDisplacement", "Jacobian", "Normals", "RestPosition"};
 inline std::vector<std::string> knownOutputArrays() {
-    return {"Displacement", "Height",  "HorizontalDisplacement",
-            "Jacobian",     "Normals", "RestPosition"};
+    return {kOutputArrayNames.begin(), kOutputArrayNames.end()};
 }
 
 /// The point arrays an export writes unless told otherwise.
