@@ -23,6 +23,7 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -109,6 +110,13 @@ protected:
     std::string out;
 };
 
+/// The file of frame `index` of a series (as ExportWriter names them: surface_000012.vtp).
+std::string frameName(const std::string& series, std::size_t index) {
+    char digits[24];
+    std::snprintf(digits, sizeof digits, "%06zu", index);
+    return series + "_" + digits + ".vtp";
+}
+
 std::string fileBytes(const fs::path& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -131,10 +139,10 @@ TEST_F(RunTest, ATimeWindowWritesTheWholeRunsFramesThere) {
         const std::size_t frame = 3 + 2 * i;
         EXPECT_EQ(entries[i].first, static_cast<double>(frame) / kFps);
         EXPECT_EQ(fileBytes(fs::path(window) / entries[i].second),
-                  fileBytes(fs::path(out) / vis::frameFileName("surface", frame)))
+                  fileBytes(fs::path(out) / frameName("surface", frame)))
             << "frame " << frame;
-        EXPECT_EQ(fileBytes(fs::path(window) / vis::frameFileName("components", i)),
-                  fileBytes(fs::path(out) / vis::frameFileName("components", frame)))
+        EXPECT_EQ(fileBytes(fs::path(window) / frameName("components", i)),
+                  fileBytes(fs::path(out) / frameName("components", frame)))
             << "frame " << frame;
     }
     // --frames counts from --from; a window with no frame and a stride of 0 are refused.

@@ -98,6 +98,8 @@ TEST(SurfacePolyData, UpdatesInPlaceAndMarksModified) {
     test::fillOutput(surface.output(), mesh, 0.0);
     surface.update(sampleInfo(0.0));
     vtkPolyData* data = surface.polyData();
+    double range[2];
+    data->GetFieldData()->GetArray("Time")->GetRange(range, 0); // cached, as a writer does
     const void* points = data->GetPoints()->GetVoidPointer(0);
     const void* height = data->GetPointData()->GetArray("Height")->GetVoidPointer(0);
     const vtkMTimeType before = data->GetMTime();
@@ -108,6 +110,16 @@ TEST(SurfacePolyData, UpdatesInPlaceAndMarksModified) {
     EXPECT_EQ(data->GetPoints()->GetVoidPointer(0), points);
     EXPECT_EQ(data->GetPointData()->GetArray("Height")->GetVoidPointer(0), height);
     EXPECT_EQ(data->GetFieldData()->GetArray("Time")->GetTuple1(0), 2.0);
+    // The ranges the XML writer prints (RangeMin, RangeMax) follow every field's new value.
+    for (int i = 0; i < data->GetFieldData()->GetNumberOfArrays(); ++i) {
+        vtkDataArray* field = data->GetFieldData()->GetArray(i);
+        if (field != nullptr) {
+            field->GetRange(range, 0);
+            EXPECT_EQ(range[0], field->GetTuple1(0)) << field->GetName();
+        }
+    }
+    data->GetFieldData()->GetArray("Time")->GetRange(range, 0);
+    EXPECT_EQ(range[1], 2.0);
 
     // The same size of grid at another place keeps the buffers; only rest positions change.
     test::Lattice moved = mesh;

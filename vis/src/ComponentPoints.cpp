@@ -74,7 +74,17 @@ void ComponentPoints::update(double time, const std::vector<ComponentRow>& rows)
     offsets->SetValue(n, static_cast<std::int32_t>(n));
     m_polyData->GetVerts()->SetData(offsets, connectivity);
     for (const char* name : {"Time", "TimeValue"}) {
-        vtkDoubleArray::SafeDownCast(m_polyData->GetFieldData()->GetArray(name))->SetValue(0, time);
+        vtkDataArray* field = m_polyData->GetFieldData()->GetArray(name);
+        vtkDoubleArray::SafeDownCast(field)->SetValue(0, time);
+        field->Modified();
+    }
+    // SetValue leaves an array's time stamp, and so its cached range (the RangeMin and RangeMax
+    // the XML writer prints), as it was.
+    for (vtkDataArray* array :
+         {static_cast<vtkDataArray*>(amplitude), static_cast<vtkDataArray*>(target),
+          static_cast<vtkDataArray*>(frequency), static_cast<vtkDataArray*>(direction),
+          static_cast<vtkDataArray*>(id)}) {
+        array->Modified();
     }
     points->Modified();
     m_polyData->Modified();

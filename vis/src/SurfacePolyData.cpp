@@ -275,6 +275,12 @@ void SurfacePolyData::update(const FrameInfo& info) {
         d.hsOverDepth->SetValue(0, info.hsOverDepth);
     }
     d.version->SetValue(0, info.version.empty() ? std::string(SEASTATE_VERSION) : info.version);
+    // SetValue leaves an array's time stamp, and so the range cached for it (which the XML writer
+    // prints as RangeMin and RangeMax), as it was.
+    vtkFieldData* fields = d.polyData->GetFieldData();
+    for (int i = 0; i < fields->GetNumberOfArrays(); ++i) {
+        fields->GetAbstractArray(i)->Modified();
+    }
     d.polyData->GetFieldData()->Modified();
     d.points->Modified();
     d.polyData->Modified();
