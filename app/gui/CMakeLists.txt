@@ -19,6 +19,7 @@ add_library(seastate_gui STATIC
   MainWindow.cpp
   SimulationController.cpp
   ViewActions.cpp
+  WheelGuard.cpp
 )
 set_target_properties(seastate_gui PROPERTIES AUTOMOC ON)
 target_include_directories(seastate_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"

@@ -12,6 +12,7 @@
 #include "KeyTable.h"
 #include "SeaInteractorStyle.h"
 #include "ViewActions.h"
+#include "WheelGuard.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/vis/SurfaceArrays.h>
@@ -61,6 +62,8 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_controls);
     m_info = new InfoPanel(this);
     addDockWidget(Qt::LeftDockWidgetArea, m_info);
+    WheelGuard::protect(m_controls);
+    WheelGuard::protect(m_info);
     m_actions = new ViewActions(this);
     m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_view, this);
     m_export = new ExportRunner(this);

@@ -8,7 +8,7 @@ target_link_libraries(seastate_gui_tests PRIVATE seastate_gui Qt5::Test)
 target_compile_definitions(seastate_gui_tests PRIVATE SEASTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 vtk_module_autoinit(TARGETS seastate_gui_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_gui_tests)
-foreach(test_name controllerStepsTheSession windowOpens keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
+foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing windowOpens keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
         amplitudeOverlayFollowsModel malformedScenarioChangesNothing buoySpectrumBecomesTheSea
         exportDialogRefusesBadValues cameraMathMovesAlongTheViewOnTheSeaPlane
         colourMenusTickTheCurrentChoice

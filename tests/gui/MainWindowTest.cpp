@@ -15,9 +15,14 @@
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
+#include <QDoubleSpinBox>
 #include <QFile>
 #include <QMenu>
 #include <QMessageBox>
@@ -28,6 +33,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
+#include <QWheelEvent>
 #include <QXmlStreamReader>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -145,6 +151,55 @@ private slots:
         QCOMPARE(controller.info().hsFull, d.hsFull);
         QCOMPARE(controller.info().tp, d.tp);
         QCOMPARE(controller.info().hsComponents, controller.session().diagnostics().hs);
+    }
+
+    void wheelOverTheDocksChangesNothing() {
+        // Scrolling over the docks to reach a section must not edit what passes under the
+        // pointer; a control that has focus still takes the wheel.
+        const auto wheel = [](QWidget* widget, int notches) {
+            const QPointF centre(widget->width() / 2.0, widget->height() / 2.0);
+            QWheelEvent event(centre, QPointF(widget->mapToGlobal(centre.toPoint())), QPoint(),
+                              QPoint(0, 120 * notches), Qt::NoButton, Qt::NoModifier,
+                              Qt::NoScrollPhase, false);
+            QApplication::sendEvent(widget, &event);
+        };
+        const auto state = [](QWidget* widget) -> QString {
+            if (auto* box = qobject_cast<QAbstractSpinBox*>(widget)) {
+                return box->text();
+            }
+            if (auto* slider = qobject_cast<QAbstractSlider*>(widget)) {
+                return QString::number(slider->value());
+            }
+            if (auto* combo = qobject_cast<QComboBox*>(widget)) {
+                return QString::number(combo->currentIndex());
+            }
+            return {};
+        };
+        int controls = 0;
+        for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
+            for (QWidget* widget : dock->findChildren<QWidget*>()) {
+                const QString before = state(widget);
+                if (before.isNull() || !widget->isEnabled()) {
+                    continue;
+                }
+                ++controls;
+                wheel(widget, -3);
+                wheel(widget, 2);
+                QCOMPARE(state(widget), before);
+            }
+        }
+        QVERIFY(controls >= 8);
+        QCOMPARE(m_window->controller().windSpeed(), 10.0);
+
+        m_window->activateWindow();
+        QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
+        auto* speed = m_window->controls()->findChild<QDoubleSpinBox*>("windSpeed");
+        QVERIFY(speed != nullptr);
+        speed->setFocus();
+        QVERIFY(speed->hasFocus());
+        const QString before = state(speed);
+        wheel(speed, 1);
+        QVERIFY(state(speed) != before);
     }
 
     void windowOpens() {
