@@ -7,6 +7,10 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
+#include <QGuiApplication>
+#include <QScreen>
+#include <QSize>
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
@@ -77,49 +81,83 @@ void runBenchmark(seastate::app::MainWindow& w, int frames) {
                 100.0 * transition.fps / transitionRenderOnly.fps);
 }
 
+/// The options of seastate-gui, shared by the help-only parser and the real one.
+struct GuiOptions {
+    QCommandLineOption scenario{"scenario", "Scenario JSON file to open.", "FILE"};
+    QCommandLineOption screenshot{
+        "screenshot", "Save a PNG of the window after --after seconds, then exit.", "FILE"};
+    QCommandLineOption after{"after", "Seconds before the screenshot (default 2).", "SECONDS", "2"};
+    QCommandLineOption benchmark{"benchmark-frames",
+                                 "Measure N frames (render only, overlays off, overlays on), "
+                                 "print ms per frame and fps, then exit.",
+                                 "N"};
+    QCommandLineOption field{
+        "field", "Colour field: height, horizontal-displacement, jacobian, slope.", "NAME"};
+    QCommandLineOption colormap{"colormap", "Colormap: viridis, balance, folding.", "NAME"};
+    QCommandLineOption threads{"threads", "Evaluator threads (default 0 = one per core).", "N",
+                               "0"};
+    QCommandLineOption size{"size",
+                            "Window size in pixels (default 1280x800, or the screen's available "
+                            "size when it is smaller).",
+                            "WxH"};
+
+    void describe(QCommandLineParser& parser) const {
+        parser.setApplicationDescription("SeaState: watch a wind-driven sea, its spectrum and its "
+                                         "components (keyboard: Help > Keyboard).");
+        parser.addHelpOption();
+        parser.addVersionOption();
+        parser.addOptions({scenario, screenshot, after, benchmark, field, colormap, size, threads});
+    }
+};
+
+void nameApplication() {
+    QCoreApplication::setOrganizationName("SeaState");
+    QCoreApplication::setApplicationName("seastate-gui");
+    QCoreApplication::setApplicationVersion(SEASTATE_VERSION);
+}
+
+/// Whether the command line asks for the help or the version, which need no display.
+bool asksForHelpOrVersion(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+        const QString arg = QString::fromLocal8Bit(argv[i]);
+        if (arg == "-h" || arg == "--help" || arg == "-?" || arg == "--help-all" || arg == "-v" ||
+            arg == "--version") {
+            return true;
+        }
+    }
+    return false;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
+    const GuiOptions cli;
+    if (asksForHelpOrVersion(argc, argv)) {
+        QCoreApplication core(argc, argv); // no display needed
+        nameApplication();
+        QCommandLineParser parser;
+        cli.describe(parser);
+        parser.process(core); // prints the help or the version and exits
+        return 0;
+    }
     // VTK's widget needs its OpenGL format before the application exists.
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication application(argc, argv);
-    QApplication::setOrganizationName("SeaState");
-    QApplication::setApplicationName("seastate-gui");
-    QApplication::setApplicationVersion(SEASTATE_VERSION);
+    nameApplication();
 
     QCommandLineParser parser;
-    parser.setApplicationDescription("SeaState: watch a wind-driven sea, its spectrum and its "
-                                     "components (keyboard: Help > Keyboard).");
-    parser.addHelpOption();
-    parser.addVersionOption();
-    const QCommandLineOption scenarioOption("scenario", "Scenario JSON file to open.", "FILE");
-    const QCommandLineOption screenshotOption(
-        "screenshot", "Save a PNG of the window after --after seconds, then exit.", "FILE");
-    const QCommandLineOption afterOption("after", "Seconds before the screenshot (default 2).",
-                                         "SECONDS", "2");
-    const QCommandLineOption benchmarkOption(
-        "benchmark-frames",
-        "Measure N frames (render only, overlays off, overlays on), print "
-        "ms per frame and fps, then exit.",
-        "N");
-    const QCommandLineOption fieldOption(
-        "field", "Colour field: height, horizontal-displacement, jacobian, slope.", "NAME");
-    const QCommandLineOption colormapOption("colormap", "Colormap: viridis, balance, folding.",
-                                            "NAME");
-    const QCommandLineOption threadsOption(
-        "threads", "Evaluator threads (default 0 = one per core).", "N", "0");
-    const QCommandLineOption sizeOption("size", "Window size in pixels (default 1280x800).", "WxH");
-    parser.addOptions({scenarioOption, screenshotOption, afterOption, benchmarkOption, fieldOption,
-                       colormapOption, sizeOption, threadsOption});
+    cli.describe(parser);
     if (!parser.parse(QApplication::arguments())) {
         return usageError(parser.errorText());
     }
-    if (parser.isSet("help")) {
-        parser.showHelp(0);
-    }
-    if (parser.isSet("version")) {
-        parser.showVersion();
-    }
+    const QCommandLineOption& scenarioOption = cli.scenario;
+    const QCommandLineOption& screenshotOption = cli.screenshot;
+    const QCommandLineOption& afterOption = cli.after;
+    const QCommandLineOption& benchmarkOption = cli.benchmark;
+    const QCommandLineOption& fieldOption = cli.field;
+    const QCommandLineOption& colormapOption = cli.colormap;
+    const QCommandLineOption& threadsOption = cli.threads;
+    const QCommandLineOption& sizeOption = cli.size;
 
     seastate::core::Scenario scenario;
     if (parser.isSet(scenarioOption)) {
@@ -145,8 +183,14 @@ int main(int argc, char** argv) {
     if (!ok || threads < 0 || threads > 256) {
         return usageError("--threads must be an integer in [0, 256]");
     }
-    int width = 1280;
-    int height = 800;
+    // The first window fits the screen, whatever the window manager (without one, Qt would
+    // open it at the docks' size and leave the 3D view no width).
+    QSize windowSize = QSize(1280, 800).boundedTo(
+        QGuiApplication::primaryScreen() != nullptr
+            ? QGuiApplication::primaryScreen()->availableGeometry().size()
+            : QSize(1280, 800));
+    int width = windowSize.width();
+    int height = windowSize.height();
     if (parser.isSet(sizeOption)) {
         const QStringList parts = parser.value(sizeOption).split('x');
         bool okW = false;
@@ -181,9 +225,7 @@ int main(int argc, char** argv) {
     } catch (const std::invalid_argument& error) {
         return usageError(QString::fromStdString(error.what()));
     }
-    if (parser.isSet(sizeOption) || parser.isSet(screenshotOption) || benchmarkFrames > 0) {
-        window->resize(width, height);
-    }
+    window->resize(width, height);
     window->show();
 
     int status = 0;
