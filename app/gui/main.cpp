@@ -14,6 +14,7 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
+#include <QtGlobal>
 
 #include <cstdio>
 #include <exception>
@@ -139,6 +140,13 @@ int main(int argc, char** argv) {
         cli.describe(parser);
         parser.process(core); // prints the help or the version and exits
         return 0;
+    }
+    if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+        qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+        // Qt would abort; say what to do instead.
+        std::fprintf(stderr, "seastate-gui: no display (DISPLAY is not set); run it on a desktop, "
+                             "or headless under xvfb-run -a\n");
+        return 1;
     }
     // VTK's widget needs its OpenGL format before the application exists.
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());

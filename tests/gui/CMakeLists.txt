@@ -25,6 +25,14 @@ foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing wind
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
 
+# The command line's first look: help and version without a display, a clear message without one,
+# a first window that fits a 1024x700 screen.
+if(XVFB_RUN)
+  add_test(NAME gui.firstWindow
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/first_window.sh $<TARGET_FILE:seastate-gui>)
+  set_tests_properties(gui.firstWindow PROPERTIES LABELS gui TIMEOUT 120)
+endif()
+
 # GUI soak (label soak): random keys and wind changes for SEASTATE_GUI_SOAK_SECONDS (default 120 s).
 add_executable(seastate_gui_soak GuiSoakTest.cpp)
 set_target_properties(seastate_gui_soak PROPERTIES AUTOMOC ON)

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# seastate-gui's first look from the command line: --help and --version work without a display, a
+# start without one says what to do (exit 1, not Qt's abort), and the first window fits a small
+# screen (1024x700 under Xvfb, no window manager) whatever the flags.
+# Usage: first_window.sh SEASTATE_GUI
+set -uo pipefail
+gui=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+fail() { echo "FAIL $*"; failures=$((failures + 1)); }
+
+env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$gui" --help > "$work/help" 2>&1
+[[ $? -eq 0 && $(grep -c -- "--scenario" "$work/help") -ge 1 ]] || fail "--help without a display: $(head -c 200 "$work/help")"
+env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$gui" --version > "$work/version" 2>&1
+[[ $? -eq 0 && $(cat "$work/version") == "seastate-gui "* ]] || fail "--version without a display: $(cat "$work/version")"
+env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM "$gui" > "$work/none" 2>&1
+got=$?
+[[ $got -eq 1 && $(grep -c "xvfb-run" "$work/none") -eq 1 ]] || fail "no display: exit $got: $(head -c 200 "$work/none")"
+
+xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --screenshot "$work/first.png" --after 1 > /dev/null 2>&1
+size=$(/usr/bin/python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print('%dx%d' % struct.unpack('>II', d[16:24]))" "$work/first.png" 2>/dev/null)
+[[ $size == "1024x700" ]] || fail "first window on a 1024x700 screen is ${size:-not drawn}"
+
+echo "first window: $failures failures"
+exit $((failures > 0))
