@@ -366,7 +366,10 @@ void setMidpointEdges(std::vector<MeasuredBin>& bins) {
     }
 }
 
-MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time) {
+namespace {
+
+/// The number of directional files given (0 or 4). Throws std::invalid_argument.
+int requireNdbcFiles(const NdbcFiles& files) {
     if (files.density == nullptr) {
         throw std::invalid_argument("an NDBC record needs its spectral density file");
     }
@@ -376,16 +379,15 @@ MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time) {
         throw std::invalid_argument(
             "NDBC directional data needs all four files (alpha1, alpha2, r1, r2) or none");
     }
-    const NdbcTable& density = *files.density;
-    const std::size_t record = density.find(time);
-    const std::string& recordTime = density.times[record];
+    return directionalFiles;
+}
+
+/// The bins of a density record, S(f) (m^2/Hz) as S(w) (m^2 s/rad), without edges.
+/// Throws SpectrumFileError.
+std::vector<MeasuredBin> densityBins(const NdbcTable& density, std::size_t record) {
     const std::vector<double>& f = density.frequencies[record];
     const int line = density.lines[record];
-
-    MeasuredSpectrum out;
-    out.source = density.source;
-    out.time = recordTime;
-    out.bins.resize(f.size());
+    std::vector<MeasuredBin> bins(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) {
         const double s = density.values[record][i];
         if (missing(s) || s < 0.0) {
@@ -394,75 +396,193 @@ MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time) {
                 "expected a spectral density >= 0 m^2/Hz at " + std::to_string(f[i]) +
                     " Hz, found " + (missing(s) ? "the missing-value mark" : std::to_string(s)));
         }
-        out.bins[i].w = kTwoPi * f[i];
-        out.bins[i].density = s / kTwoPi; // S(w) dw = S(f) df
+        bins[i].w = kTwoPi * f[i];
+        bins[i].density = s / kTwoPi; // S(w) dw = S(f) df
     }
-    setMidpointEdges(out.bins);
+    return bins;
+}
 
+/// The values of a directional file's record at recordTime, checked to share the density
+/// record's frequencies f (Hz). Throws SpectrumFileError.
+const std::vector<double>& matchingValues(const NdbcTable& table, const NdbcTable& density,
+                                          int densityLine, const std::string& recordTime,
+                                          const std::vector<double>& f) {
+    const std::size_t r = table.find(recordTime);
+    const std::vector<double>& cf = table.frequencies[r];
+    bool same = cf.size() == f.size();
+    for (std::size_t i = 0; same && i < f.size(); ++i) {
+        same = std::abs(cf[i] - f[i]) <= 1e-6 * f[i];
+    }
+    if (!same) {
+        throw SpectrumFileError(table.source, table.lines[r],
+                                "expected the frequencies of " + density.source + " line " +
+                                    std::to_string(densityLine) + " (" + std::to_string(f.size()) +
+                                    " from " + std::to_string(f.front()) + " Hz), found " +
+                                    std::to_string(cf.size()) + " others");
+    }
+    return table.values[r];
+}
+
+/// Throws SpectrumFileError unless r (named name, at frequencyHz) lies in [0, 1].
+void requireUnitRange(double r, const NdbcTable& t, const char* name, const std::string& recordTime,
+                      double frequencyHz) {
+    if (!(r >= 0.0 && r <= 1.0)) {
+        throw SpectrumFileError(t.source, t.lines[t.find(recordTime)],
+                                std::string("expected ") + name + " in [0, 1] at " +
+                                    std::to_string(frequencyHz) + " Hz, found " +
+                                    std::to_string(r));
+    }
+}
+
+/// Sets the Fourier coefficients of bins from the four directional files' records at
+/// recordTime; f (Hz) are the density record's frequencies. Throws SpectrumFileError.
+void setNdbcDirections(const NdbcFiles& files, const NdbcTable& density, int densityLine,
+                       const std::string& recordTime, const std::vector<double>& f,
+                       std::vector<MeasuredBin>& bins) {
+    const std::vector<double>* columns[4] = {};
+    const NdbcTable* tables[4] = {files.alpha1, files.alpha2, files.r1, files.r2};
+    for (int c = 0; c < 4; ++c) {
+        columns[c] = &matchingValues(*tables[c], density, densityLine, recordTime, f);
+    }
+    for (std::size_t i = 0; i < f.size(); ++i) {
+        const double a1 = (*columns[0])[i];
+        const double a2 = (*columns[1])[i];
+        double r1 = (*columns[2])[i];
+        double r2 = (*columns[3])[i];
+        MeasuredBin& bin = bins[i];
+        bin.directional = BinDirectional::Fourier;
+        if (missing(a1) || missing(a2) || missing(r1) || missing(r2)) {
+            continue; // isotropic: r1 = r2 = 0
+        }
+        const double scale1 = files.r1->realTime ? 1.0 : 0.01; // historical: x100
+        const double scale2 = files.r2->realTime ? 1.0 : 0.01;
+        r1 *= scale1;
+        r2 *= scale2;
+        requireUnitRange(r1, *files.r1, "r1", recordTime, f[i]);
+        requireUnitRange(r2, *files.r2, "r2", recordTime, f[i]);
+        bin.alpha1 = thetaFromNautical(a1);
+        bin.alpha2 = thetaFromNautical(a2);
+        bin.r1 = r1;
+        bin.r2 = r2;
+    }
+}
+
+} // namespace
+
+MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time) {
+    const int directionalFiles = requireNdbcFiles(files);
+    const NdbcTable& density = *files.density;
+    const std::size_t record = density.find(time);
+    const std::string& recordTime = density.times[record];
+
+    MeasuredSpectrum out;
+    out.source = density.source;
+    out.time = recordTime;
+    out.bins = densityBins(density, record);
+    setMidpointEdges(out.bins);
     if (directionalFiles == 4) {
-        struct Column {
-            const NdbcTable* table;
-            const std::vector<double>* values = nullptr;
-        };
-        Column columns[4] = {{files.alpha1}, {files.alpha2}, {files.r1}, {files.r2}};
-        for (Column& c : columns) {
-            const std::size_t r = c.table->find(recordTime);
-            const std::vector<double>& cf = c.table->frequencies[r];
-            bool same = cf.size() == f.size();
-            for (std::size_t i = 0; same && i < f.size(); ++i) {
-                same = std::abs(cf[i] - f[i]) <= 1e-6 * f[i];
-            }
-            if (!same) {
-                throw SpectrumFileError(c.table->source, c.table->lines[r],
-                                        "expected the frequencies of " + density.source + " line " +
-                                            std::to_string(line) + " (" + std::to_string(f.size()) +
-                                            " from " + std::to_string(f.front()) + " Hz), found " +
-                                            std::to_string(cf.size()) + " others");
-            }
-            c.values = &c.table->values[r];
-        }
-        for (std::size_t i = 0; i < f.size(); ++i) {
-            const double a1 = (*columns[0].values)[i];
-            const double a2 = (*columns[1].values)[i];
-            double r1 = (*columns[2].values)[i];
-            double r2 = (*columns[3].values)[i];
-            MeasuredBin& bin = out.bins[i];
-            bin.directional = BinDirectional::Fourier;
-            if (missing(a1) || missing(a2) || missing(r1) || missing(r2)) {
-                continue; // isotropic: r1 = r2 = 0
-            }
-            const double scale1 = files.r1->realTime ? 1.0 : 0.01; // historical: x100
-            const double scale2 = files.r2->realTime ? 1.0 : 0.01;
-            r1 *= scale1;
-            r2 *= scale2;
-            const auto checkR = [&](double r, const NdbcTable& t, const char* name) {
-                if (!(r >= 0.0 && r <= 1.0)) {
-                    throw SpectrumFileError(t.source, t.lines[t.find(recordTime)],
-                                            std::string("expected ") + name + " in [0, 1] at " +
-                                                std::to_string(f[i]) + " Hz, found " +
-                                                std::to_string(r));
-                }
-            };
-            checkR(r1, *files.r1, "r1");
-            checkR(r2, *files.r2, "r2");
-            bin.alpha1 = thetaFromNautical(a1);
-            bin.alpha2 = thetaFromNautical(a2);
-            bin.r1 = r1;
-            bin.r2 = r2;
-        }
+        setNdbcDirections(files, density, density.lines[record], recordTime,
+                          density.frequencies[record], out.bins);
     }
     out.validate();
     return out;
 }
 
+namespace {
+
+/// What a CSV spectrum's header says about its rows.
+struct CsvLayout {
+    bool angular = false;    ///< w (rad/s) rather than f (Hz)
+    int directionColumn = 0; ///< 0 none, 1 SeaState toward, 2 compass coming from
+    std::size_t columns = 0;
+};
+
+/// A CSV line's fields, each trimmed of spaces and tabs; a trailing comma gives an empty field.
+std::vector<std::string> splitCsvFields(const std::string& line) {
+    std::vector<std::string> fields;
+    std::istringstream split(line);
+    std::string field;
+    while (std::getline(split, field, ',')) {
+        const auto a = field.find_first_not_of(" \t");
+        const auto b = field.find_last_not_of(" \t");
+        fields.push_back(a == std::string::npos ? "" : field.substr(a, b - a + 1));
+    }
+    if (!line.empty() && line.back() == ',') {
+        fields.emplace_back();
+    }
+    return fields;
+}
+
+/// The header's fields. Throws SpectrumFileError.
+CsvLayout parseCsvHeader(const std::vector<std::string>& fields, const std::string& source,
+                         int lineNumber) {
+    CsvLayout layout;
+    const bool known2 = fields.size() == 2 || fields.size() == 4;
+    const bool first = !fields.empty() && (fields[0] == "f" || fields[0] == "w");
+    bool ok = known2 && first && fields[1] == "S";
+    if (ok && fields.size() == 4) {
+        layout.directionColumn =
+            fields[2] == "direction_deg" ? 1 : (fields[2] == "dir_from_deg" ? 2 : 0);
+        ok = layout.directionColumn != 0 && fields[3] == "spread_deg";
+    }
+    if (!ok) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected the header f,S or w,S, optionally followed by "
+                                "direction_deg,spread_deg or dir_from_deg,spread_deg");
+    }
+    layout.angular = fields[0] == "w";
+    layout.columns = fields.size();
+    return layout;
+}
+
+/// A row's bin, without edges; bins are the rows before it. Throws SpectrumFileError.
+MeasuredBin parseCsvRow(const std::vector<std::string>& fields, const CsvLayout& layout,
+                        const std::vector<MeasuredBin>& bins, const std::string& source,
+                        int lineNumber) {
+    const bool angular = layout.angular;
+    if (fields.size() != layout.columns) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected " + std::to_string(layout.columns) + " columns, found " +
+                                    std::to_string(fields.size()) +
+                                    (fields.size() < layout.columns ? " (truncated?)" : ""));
+    }
+    MeasuredBin bin;
+    const double freq = number(fields[0], source, lineNumber, angular ? "w (rad/s)" : "f (Hz)");
+    const double s =
+        number(fields[1], source, lineNumber, angular ? "S (m^2 s/rad)" : "S (m^2/Hz)");
+    if (!(freq > 0.0) || (!bins.empty() && !(freq * (angular ? 1.0 : kTwoPi) > bins.back().w))) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected a frequency > 0 above the previous row's, found " +
+                                    fields[0]);
+    }
+    if (s < 0.0) {
+        throw SpectrumFileError(source, lineNumber,
+                                "expected a spectral density >= 0, found " + fields[1]);
+    }
+    bin.w = angular ? freq : kTwoPi * freq;
+    bin.density = angular ? s : s / kTwoPi;
+    if (layout.directionColumn != 0) {
+        const double dir = number(fields[2], source, lineNumber, "the direction (deg)");
+        const double spreadDeg = number(fields[3], source, lineNumber, "the spread (deg)");
+        if (!(spreadDeg >= 2.6 && spreadDeg < 81.0)) {
+            throw SpectrumFileError(source, lineNumber,
+                                    "expected a spread in [2.6, 81) deg, found " + fields[3]);
+        }
+        bin.directional = BinDirectional::MeanSpread;
+        bin.alpha1 =
+            layout.directionColumn == 1 ? wrapAngle(degToRad(dir)) : thetaFromNautical(dir);
+        bin.spread = degToRad(spreadDeg);
+    }
+    return bin;
+}
+
+} // namespace
+
 MeasuredSpectrum parseSpectrumCsv(std::string_view text, const std::string& source) {
     std::istringstream in{std::string(text)};
     std::string line;
     int lineNumber = 0;
-    bool headerSeen = false;
-    bool angular = false;
-    int directionColumn = 0; // 0 none, 1 SeaState toward, 2 compass coming from
-    std::size_t columns = 0;
+    std::optional<CsvLayout> layout; // set by the header
     MeasuredSpectrum out;
     out.source = source;
     while (std::getline(in, line)) {
@@ -473,72 +593,14 @@ MeasuredSpectrum parseSpectrumCsv(std::string_view text, const std::string& sour
         if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') {
             continue;
         }
-        std::vector<std::string> fields;
-        std::istringstream split(line);
-        std::string field;
-        while (std::getline(split, field, ',')) {
-            const auto a = field.find_first_not_of(" \t");
-            const auto b = field.find_last_not_of(" \t");
-            fields.push_back(a == std::string::npos ? "" : field.substr(a, b - a + 1));
-        }
-        if (!line.empty() && line.back() == ',') {
-            fields.emplace_back();
-        }
-        if (!headerSeen) {
-            const bool known2 = fields.size() == 2 || fields.size() == 4;
-            const bool first = !fields.empty() && (fields[0] == "f" || fields[0] == "w");
-            bool ok = known2 && first && fields[1] == "S";
-            if (ok && fields.size() == 4) {
-                directionColumn =
-                    fields[2] == "direction_deg" ? 1 : (fields[2] == "dir_from_deg" ? 2 : 0);
-                ok = directionColumn != 0 && fields[3] == "spread_deg";
-            }
-            if (!ok) {
-                throw SpectrumFileError(source, lineNumber,
-                                        "expected the header f,S or w,S, optionally followed by "
-                                        "direction_deg,spread_deg or dir_from_deg,spread_deg");
-            }
-            angular = fields[0] == "w";
-            columns = fields.size();
-            headerSeen = true;
+        const std::vector<std::string> fields = splitCsvFields(line);
+        if (!layout) {
+            layout = parseCsvHeader(fields, source, lineNumber);
             continue;
         }
-        if (fields.size() != columns) {
-            throw SpectrumFileError(source, lineNumber,
-                                    "expected " + std::to_string(columns) + " columns, found " +
-                                        std::to_string(fields.size()) +
-                                        (fields.size() < columns ? " (truncated?)" : ""));
-        }
-        MeasuredBin bin;
-        const double freq = number(fields[0], source, lineNumber, angular ? "w (rad/s)" : "f (Hz)");
-        const double s =
-            number(fields[1], source, lineNumber, angular ? "S (m^2 s/rad)" : "S (m^2/Hz)");
-        if (!(freq > 0.0) ||
-            (!out.bins.empty() && !(freq * (angular ? 1.0 : kTwoPi) > out.bins.back().w))) {
-            throw SpectrumFileError(source, lineNumber,
-                                    "expected a frequency > 0 above the previous row's, found " +
-                                        fields[0]);
-        }
-        if (s < 0.0) {
-            throw SpectrumFileError(source, lineNumber,
-                                    "expected a spectral density >= 0, found " + fields[1]);
-        }
-        bin.w = angular ? freq : kTwoPi * freq;
-        bin.density = angular ? s : s / kTwoPi;
-        if (directionColumn != 0) {
-            const double dir = number(fields[2], source, lineNumber, "the direction (deg)");
-            const double spreadDeg = number(fields[3], source, lineNumber, "the spread (deg)");
-            if (!(spreadDeg >= 2.6 && spreadDeg < 81.0)) {
-                throw SpectrumFileError(source, lineNumber,
-                                        "expected a spread in [2.6, 81) deg, found " + fields[3]);
-            }
-            bin.directional = BinDirectional::MeanSpread;
-            bin.alpha1 = directionColumn == 1 ? wrapAngle(degToRad(dir)) : thetaFromNautical(dir);
-            bin.spread = degToRad(spreadDeg);
-        }
-        out.bins.push_back(bin);
+        out.bins.push_back(parseCsvRow(fields, *layout, out.bins, source, lineNumber));
     }
-    if (!headerSeen) {
+    if (!layout) {
         throw SpectrumFileError(source, 0, "expected a CSV spectrum, found an empty file");
     }
     if (out.bins.size() < 2) {
