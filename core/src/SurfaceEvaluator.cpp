@@ -235,6 +235,71 @@ struct Workspace {
     std::vector<float> low, high, fadeLow, fadeHigh;
 };
 
+namespace {
+
+// One field's rows of a column: lo = P - Q below the centre, hi = P + Q above it, plus the faded
+// part (pf, qf; null when there is none) weighted by the vertices' fade.
+inline void combineHalves(const float* p, const float* q, const float* pf, const float* qf,
+                          const float* fadeLow, const float* fadeHigh, int low, float* lo,
+                          float* hi) {
+    if (pf != nullptr) {
+        for (int r = 0; r < low; ++r) {
+            lo[r] = p[r] - q[r] + fadeLow[r] * (pf[r] - qf[r]);
+            hi[r] = p[r] + q[r] + fadeHigh[r] * (pf[r] + qf[r]);
+        }
+    } else {
+        for (int r = 0; r < low; ++r) {
+            lo[r] = p[r] - q[r];
+            hi[r] = p[r] + q[r];
+        }
+    }
+}
+
+// Combines column j of an item starting at block column v0 (columns wide) from the products in
+// ws (rows each) and writes its vertices.
+inline void writeColumn(const BlockPlan& b, const FieldSet& set, int v0, int columns, int j,
+                        std::size_t rows, const float* fade, unsigned fields,
+                        const SurfaceOutput& out, Workspace& ws) {
+    const int nf = set.count;
+    const int kFade = b.kAll - b.kKeep;
+    const int low = b.low;
+    const std::ptrdiff_t strideU = b.strideU;
+    const std::size_t base = b.first + static_cast<std::size_t>(v0 + j) * b.strideV;
+    const std::size_t top = base + static_cast<std::size_t>(b.nu - 1) * strideU;
+    if (kFade > 0) {
+        for (int r = 0; r < low; ++r) {
+            ws.fadeLow[r] = fade[base + r * strideU];
+            ws.fadeHigh[r] = fade[top - r * strideU];
+        }
+    }
+    const float* lowRows[kFieldCount] = {};
+    const float* highRows[kFieldCount] = {};
+    float centre[kFieldCount] = {};
+    for (int s = 0; s < nf; ++s) {
+        const int id = set.ids[s];
+        const std::size_t col = static_cast<std::size_t>(s) * columns + j;
+        float* lo = ws.low.data() + static_cast<std::size_t>(id) * low;
+        float* hi = ws.high.data() + static_cast<std::size_t>(id) * low;
+        combineHalves(ws.pKeep.data() + col * rows, ws.qKeep.data() + col * rows,
+                      kFade > 0 ? ws.pFade.data() + col * rows : nullptr,
+                      kFade > 0 ? ws.qFade.data() + col * rows : nullptr, ws.fadeLow.data(),
+                      ws.fadeHigh.data(), low, lo, hi);
+        lowRows[id] = lo;
+        highRows[id] = hi;
+        centre[id] = ws.centreKeep[col];
+        if (kFade > 0 && b.centre) {
+            centre[id] += fade[base + low * strideU] * ws.centreFade[col];
+        }
+    }
+    writeRun(lowRows, low, base, strideU, fields, out);
+    writeRun(highRows, low, top, -strideU, fields, out);
+    if (b.centre) {
+        detail::writeOutputs(centre, base + low * strideU, fields, out);
+    }
+}
+
+} // namespace
+
 struct SurfaceEvaluator::Impl {
     int threads = 1;
     double choppiness = 1.0;
@@ -253,10 +318,20 @@ struct SurfaceEvaluator::Impl {
 
     void plan(const std::vector<GridBlock>& blocks, const std::vector<double>& levelSpacings,
               int fieldCount);
+    void countKept(const std::vector<double>& levelSpacings);
+    void planBlock(const GridBlock& g, const std::vector<double>& levelSpacings,
+                   BlockPlan& b) const;
+    int findOrAddTable(const BlockPlan& b);
+    void addItems(int block, const BlockPlan& b, int multiple);
+    void sortItems();
     void buildTable(const UTable& table);
     ItemSize itemSize(const Item& item, int fieldCount) const;
     void evaluateItem(const Item& item, const FieldSet& set, const float* fade, unsigned fields,
                       const SurfaceOutput& out, Workspace& ws);
+    void startColumns(const Item& item, const BlockPlan& b, Workspace& ws) const;
+    void fillRightHand(const BlockPlan& b, const FieldSet& set, int columns, Workspace& ws) const;
+    void multiplyTables(const BlockPlan& b, const UTable& table, std::size_t cols,
+                        Workspace& ws) const;
     void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
                   std::size_t ldc, int rows, int cols, int depth) const {
         if (eigenProducts) {
@@ -271,9 +346,30 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
                                   const std::vector<double>& levelSpacings, int fieldCount) {
     // Item widths whose column count (fields x width) fills the kernel's 6-column blocks.
     const int multiple = 6 / std::gcd(fieldCount, 6);
+    countKept(levelSpacings);
+    if (prep.generation() != tableGeneration) {
+        tables.clear();
+        tableGeneration = prep.generation();
+    }
+    plans.resize(blocks.size());
+    items.clear();
+    for (std::size_t i = 0; i < blocks.size(); ++i) {
+        BlockPlan& b = plans[i];
+        planBlock(blocks[i], levelSpacings, b);
+        b.table = findOrAddTable(b);
+        addItems(static_cast<int>(i), b, multiple);
+    }
+    const std::size_t size =
+        tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
+    sortItems();
+    cosU.resize(size);
+    sinU.resize(size);
+}
+
+// Components kept per level: a prefix of the order of increasing k.
+void SurfaceEvaluator::Impl::countKept(const std::vector<double>& levelSpacings) {
     const std::size_t n = prep.size();
     const auto levels = static_cast<int>(levelSpacings.size());
-    // Components kept per level: a prefix of the order of increasing k.
     kept.assign(static_cast<std::size_t>(levels), 0);
     for (int level = 0; level < levels; ++level) {
         int count = 0;
@@ -283,73 +379,76 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
         }
         kept[level] = count;
     }
-    if (prep.generation() != tableGeneration) {
-        tables.clear();
-        tableGeneration = prep.generation();
+}
+
+// Checks a block and sets all of its plan but the table. Throws std::invalid_argument.
+void SurfaceEvaluator::Impl::planBlock(const GridBlock& g, const std::vector<double>& levelSpacings,
+                                       BlockPlan& b) const {
+    const auto levels = static_cast<int>(levelSpacings.size());
+    if (g.level < 0 || g.level >= levels) {
+        throw std::invalid_argument("GridBlock::level must be in [0, " +
+                                    std::to_string(levels - 1) + "] (got " +
+                                    std::to_string(g.level) + ")");
     }
-    plans.resize(blocks.size());
-    items.clear();
-    for (std::size_t i = 0; i < blocks.size(); ++i) {
-        const GridBlock& g = blocks[i];
-        if (g.level < 0 || g.level >= levels) {
-            throw std::invalid_argument("GridBlock::level must be in [0, " +
-                                        std::to_string(levels - 1) + "] (got " +
-                                        std::to_string(g.level) + ")");
-        }
-        if (g.nx < 0 || g.nz < 0) {
-            throw std::invalid_argument("GridBlock::nx and nz must be >= 0");
-        }
-        if (g.spacing != levelSpacings[g.level]) {
-            detail::fail("GridBlock::spacing", "the spacing of its level", g.spacing);
-        }
-        BlockPlan& b = plans[i];
-        b.first = g.firstVertex;
-        b.uIsX = g.nx >= g.nz;
-        b.nu = b.uIsX ? g.nx : g.nz;
-        b.nv = b.uIsX ? g.nz : g.nx;
-        b.low = b.nu / 2;
-        b.centre = b.nu % 2 == 1;
-        b.strideU = b.uIsX ? 1 : g.nx;
-        b.strideV = b.uIsX ? g.nx : 1;
-        const double cx = g.originX + 0.5 * (g.nx - 1) * g.spacing;
-        const double cz = g.originZ + 0.5 * (g.nz - 1) * g.spacing;
-        b.uc = b.uIsX ? cx : cz;
-        b.vc = b.uIsX ? cz : cx;
-        b.spacing = g.spacing;
-        b.kAll = kept[g.level];
-        b.kKeep = g.level + 1 < levels ? kept[g.level + 1] : b.kAll;
-        // Blocks of the same shape share one table (a ring's opposite sides, frame after frame).
-        const auto same = [&](const UTable& t) {
-            return t.uIsX == b.uIsX && t.nu == b.nu && t.spacing == b.spacing && t.kAll == b.kAll;
-        };
-        const auto found = std::find_if(tables.begin(), tables.end(), same);
-        if (found != tables.end()) {
-            b.table = static_cast<int>(found - tables.begin());
-        } else {
-            UTable t;
-            t.uIsX = b.uIsX;
-            t.nu = b.nu;
-            t.spacing = b.spacing;
-            t.kAll = b.kAll;
-            t.rows = roundUpRows(static_cast<std::size_t>(b.low));
-            t.offset =
-                tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
-            b.table = static_cast<int>(tables.size());
-            tables.push_back(t);
-        }
-        // Split the columns into equal items of at most kItemColumns.
-        const int parts = std::max(1, (b.nv + kItemColumns - 1) / kItemColumns);
-        const int width =
-            std::min(b.nv, ((b.nv + parts - 1) / parts + multiple - 1) / multiple * multiple);
-        for (int v0 = 0; v0 < b.nv; v0 += width) {
-            items.push_back({static_cast<int>(i), v0, std::min(b.nv, v0 + width)});
-        }
+    if (g.nx < 0 || g.nz < 0) {
+        throw std::invalid_argument("GridBlock::nx and nz must be >= 0");
     }
-    const std::size_t size =
-        tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
-    // Largest items first, so the last items the threads pick up are small ones and they finish
-    // together (longest-processing-time-first).
-    // (std::sort, not stable_sort: the latter may allocate a buffer; ties go by position.)
+    if (g.spacing != levelSpacings[g.level]) {
+        detail::fail("GridBlock::spacing", "the spacing of its level", g.spacing);
+    }
+    b.first = g.firstVertex;
+    b.uIsX = g.nx >= g.nz;
+    b.nu = b.uIsX ? g.nx : g.nz;
+    b.nv = b.uIsX ? g.nz : g.nx;
+    b.low = b.nu / 2;
+    b.centre = b.nu % 2 == 1;
+    b.strideU = b.uIsX ? 1 : g.nx;
+    b.strideV = b.uIsX ? g.nx : 1;
+    const double cx = g.originX + 0.5 * (g.nx - 1) * g.spacing;
+    const double cz = g.originZ + 0.5 * (g.nz - 1) * g.spacing;
+    b.uc = b.uIsX ? cx : cz;
+    b.vc = b.uIsX ? cz : cx;
+    b.spacing = g.spacing;
+    b.kAll = kept[g.level];
+    b.kKeep = g.level + 1 < levels ? kept[g.level + 1] : b.kAll;
+}
+
+// The index of the table of b's shape, added (not yet built) if there is none. Blocks of the same
+// shape share one table (a ring's opposite sides, frame after frame).
+int SurfaceEvaluator::Impl::findOrAddTable(const BlockPlan& b) {
+    const auto same = [&](const UTable& t) {
+        return t.uIsX == b.uIsX && t.nu == b.nu && t.spacing == b.spacing && t.kAll == b.kAll;
+    };
+    const auto found = std::find_if(tables.begin(), tables.end(), same);
+    if (found != tables.end()) {
+        return static_cast<int>(found - tables.begin());
+    }
+    UTable t;
+    t.uIsX = b.uIsX;
+    t.nu = b.nu;
+    t.spacing = b.spacing;
+    t.kAll = b.kAll;
+    t.rows = roundUpRows(static_cast<std::size_t>(b.low));
+    t.offset = tables.empty() ? 0 : tables.back().offset + tables.back().rows * tables.back().kAll;
+    tables.push_back(t);
+    return static_cast<int>(tables.size()) - 1;
+}
+
+// Splits the block's columns into equal items of at most kItemColumns, each a multiple of
+// `multiple` wide (but the block's last).
+void SurfaceEvaluator::Impl::addItems(int block, const BlockPlan& b, int multiple) {
+    const int parts = std::max(1, (b.nv + kItemColumns - 1) / kItemColumns);
+    const int width =
+        std::min(b.nv, ((b.nv + parts - 1) / parts + multiple - 1) / multiple * multiple);
+    for (int v0 = 0; v0 < b.nv; v0 += width) {
+        items.push_back({block, v0, std::min(b.nv, v0 + width)});
+    }
+}
+
+// Largest items first, so the last items the threads pick up are small ones and they finish
+// together (longest-processing-time-first).
+// (std::sort, not stable_sort: the latter may allocate a buffer; ties go by position.)
+void SurfaceEvaluator::Impl::sortItems() {
     const auto work = [&](const Item& i) {
         const BlockPlan& p = plans[i.block];
         return static_cast<long>(p.low + 1) * p.kAll * (i.v1 - i.v0);
@@ -358,8 +457,6 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
         const long wa = work(a), wb = work(b);
         return wa != wb ? wa > wb : (a.block != b.block ? a.block < b.block : a.v0 < b.v0);
     });
-    cosU.resize(size);
-    sinU.resize(size);
 }
 
 ItemSize SurfaceEvaluator::Impl::itemSize(const Item& item, int fieldCount) const {
@@ -400,20 +497,26 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
     const BlockPlan& b = plans[item.block];
     const UTable& table = tables[b.table];
     const int columns = item.v1 - item.v0;
-    const int nf = set.count;
-    const int kAll = b.kAll, kKeep = b.kKeep, kFade = b.kAll - b.kKeep;
-    const std::size_t n = prep.size();
-    const std::size_t cols = static_cast<std::size_t>(nf) * columns;
-    const std::size_t rows = table.rows;
+    const std::size_t cols = static_cast<std::size_t>(set.count) * columns;
+
+    ws.fit(itemSize(item, set.count));
+    startColumns(item, b, ws);
+    fillRightHand(b, set, columns, ws);
+    multiplyTables(b, table, cols, ws);
+    // Combine the halves (and the faded part) and write each column's vertices.
+    for (int j = 0; j < columns; ++j) {
+        writeColumn(b, set, item.v0, columns, j, table.rows, fade, fields, out, ws);
+    }
+}
+
+// Per component: psi = k . centre + phi - w t mod 2 pi in double (DESIGN.md section 5), the
+// angle zeta = kv v + psi of the first column and its step kv s per column. Columns advance
+// by rotation in double: after at most kItemColumns steps the error is ~1e-14 rad.
+void SurfaceEvaluator::Impl::startColumns(const Item& item, const BlockPlan& b,
+                                          Workspace& ws) const {
+    const int kAll = b.kAll;
     const double* ku = b.uIsX ? prep.kx().data() : prep.kz().data();
     const double* kv = b.uIsX ? prep.kz().data() : prep.kx().data();
-    const float* weight = prep.weightFloat().data();
-
-    ws.fit(itemSize(item, nf));
-
-    // Per component: psi = k . centre + phi - w t mod 2 pi in double (DESIGN.md section 5), the
-    // angle zeta = kv v + psi of the first column and its step kv s per column. Columns advance
-    // by rotation in double: after at most kItemColumns steps the error is ~1e-14 rad.
     const double v0 = (item.v0 - 0.5 * (b.nv - 1)) * b.spacing;
     for (int c = 0; c < kAll; ++c) {
         ws.phase[c] =
@@ -426,10 +529,17 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
         ws.scratch[c] = kv[c] * b.spacing;
     }
     detail::sincosArray(ws.scratch.data(), kAll, ws.sinStep.data(), ws.cosStep.data());
+}
 
-    // Right-hand matrices: with zeta = kv v + psi, a cosine field has rows w cos(zeta) (A) and
-    // w sin(zeta) (B), a sine field w sin(zeta) and -w cos(zeta); then for u = -+|u_r|
-    // field = P -+ Q with P = cos(ku u_r) A, Q = sin(ku u_r) B (u_r < 0 in the tables).
+// Right-hand matrices: with zeta = kv v + psi, a cosine field has rows w cos(zeta) (A) and
+// w sin(zeta) (B), a sine field w sin(zeta) and -w cos(zeta); then for u = -+|u_r|
+// field = P -+ Q with P = cos(ku u_r) A, Q = sin(ku u_r) B (u_r < 0 in the tables).
+void SurfaceEvaluator::Impl::fillRightHand(const BlockPlan& b, const FieldSet& set, int columns,
+                                           Workspace& ws) const {
+    const int nf = set.count;
+    const int kAll = b.kAll, kKeep = b.kKeep, kFade = b.kAll - b.kKeep;
+    const std::size_t n = prep.size();
+    const float* weight = prep.weightFloat().data();
     for (int j = 0; j < columns; ++j) {
         for (int c = 0; c < kAll; ++c) {
             ws.cosV[c] = static_cast<float>(ws.cosZ[c]);
@@ -461,7 +571,13 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
             ws.centreFade[col] = b.centre ? sumFloats(af, kFade) : 0.0F;
         }
     }
+}
 
+// The products P = cos(ku u_r) A and Q = sin(ku u_r) B of the kept and the faded components.
+void SurfaceEvaluator::Impl::multiplyTables(const BlockPlan& b, const UTable& table,
+                                            std::size_t cols, Workspace& ws) const {
+    const int kKeep = b.kKeep, kFade = b.kAll - b.kKeep;
+    const std::size_t rows = table.rows;
     const float* cu = cosU.data() + table.offset;
     const float* su = sinU.data() + table.offset;
     const auto irows = static_cast<int>(rows);
@@ -473,55 +589,6 @@ void SurfaceEvaluator::Impl::evaluateItem(const Item& item, const FieldSet& set,
                  icols, kFade);
         multiply(su + rows * kKeep, rows, ws.bFade.data(), kFade, ws.qFade.data(), rows, irows,
                  icols, kFade);
-    }
-
-    // Combine the halves (and the faded part) and write each column's vertices.
-    const int low = b.low;
-    const std::ptrdiff_t su_ = b.strideU;
-    for (int j = 0; j < columns; ++j) {
-        const std::size_t base = b.first + static_cast<std::size_t>(item.v0 + j) * b.strideV;
-        const std::size_t top = base + static_cast<std::size_t>(b.nu - 1) * su_;
-        if (kFade > 0) {
-            for (int r = 0; r < low; ++r) {
-                ws.fadeLow[r] = fade[base + r * su_];
-                ws.fadeHigh[r] = fade[top - r * su_];
-            }
-        }
-        const float* lowRows[kFieldCount] = {};
-        const float* highRows[kFieldCount] = {};
-        float centre[kFieldCount] = {};
-        for (int s = 0; s < nf; ++s) {
-            const int id = set.ids[s];
-            const std::size_t col = static_cast<std::size_t>(s) * columns + j;
-            const float* p = ws.pKeep.data() + col * rows;
-            const float* q = ws.qKeep.data() + col * rows;
-            float* lo = ws.low.data() + static_cast<std::size_t>(id) * low;
-            float* hi = ws.high.data() + static_cast<std::size_t>(id) * low;
-            if (kFade > 0) {
-                const float* pf = ws.pFade.data() + col * rows;
-                const float* qf = ws.qFade.data() + col * rows;
-                for (int r = 0; r < low; ++r) {
-                    lo[r] = p[r] - q[r] + ws.fadeLow[r] * (pf[r] - qf[r]);
-                    hi[r] = p[r] + q[r] + ws.fadeHigh[r] * (pf[r] + qf[r]);
-                }
-            } else {
-                for (int r = 0; r < low; ++r) {
-                    lo[r] = p[r] - q[r];
-                    hi[r] = p[r] + q[r];
-                }
-            }
-            lowRows[id] = lo;
-            highRows[id] = hi;
-            centre[id] = ws.centreKeep[col];
-            if (kFade > 0 && b.centre) {
-                centre[id] += fade[base + low * su_] * ws.centreFade[col];
-            }
-        }
-        writeRun(lowRows, low, base, su_, fields, out);
-        writeRun(highRows, low, top, -su_, fields, out);
-        if (b.centre) {
-            detail::writeOutputs(centre, base + low * su_, fields, out);
-        }
     }
 }
 
