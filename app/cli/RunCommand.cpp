@@ -176,8 +176,7 @@ double requireTime(const char* option, double value) {
 }
 
 /// Frame numbers of the grid from --from (the first at or after it), every --every, up to --to or
-/// the duration (the last at or before it), or --frames of them. The 1e-12 factors keep a time
-/// on the grid from losing its frame to rounding (as vis::exportFrameCount).
+/// the duration (the last at or before it), or --frames of them (vis::exportFrameNumbers).
 FrameWindow frameWindow(const RunOptions& o, double duration, double fps) {
     const std::string maxFrames =
         core::limits::bound(static_cast<double>(core::limits::kMaxRunFrames));
@@ -189,8 +188,12 @@ FrameWindow frameWindow(const RunOptions& o, double duration, double fps) {
                          std::to_string(window.clock.every) + ")");
     }
     const double from = requireTime("--from", o.from.value_or(0.0));
-    const double first = std::ceil(from * fps * (1.0 - 1e-12)); // at most 1e12: exact
-    window.clock.first = static_cast<long long>(first);
+    // --frames counts from --from: no end to check then.
+    const double end = o.frames ? from
+                       : o.to   ? requireTime("--to", *o.to)
+                                : requireTime("--duration", duration);
+    const vis::FrameNumbers numbers = vis::exportFrameNumbers(from, end, fps);
+    window.clock.first = static_cast<long long>(numbers.first); // at most 1e12: exact
     if (o.frames) {
         if (*o.frames < 1 || *o.frames > core::limits::kMaxRunFrames) {
             throw UsageError("--frames must be an integer in [1, " + maxFrames + "] (got " +
@@ -199,15 +202,13 @@ FrameWindow frameWindow(const RunOptions& o, double duration, double fps) {
         window.frames = *o.frames;
         return window;
     }
-    const double end = o.to ? requireTime("--to", *o.to) : requireTime("--duration", duration);
-    const double last = std::floor(end * fps * (1.0 + 1e-12));
-    if (last < first) {
+    if (numbers.last < numbers.first) {
         throw UsageError("no frame between --from " + formatNumber(from) + " s and " +
                          (o.to ? "--to " : "the duration ") + formatNumber(end) + " s at " +
                          formatNumber(fps) + " frames/s");
     }
     const double frames =
-        std::floor((last - first) / static_cast<double>(window.clock.every)) + 1.0;
+        std::floor((numbers.last - numbers.first) / static_cast<double>(window.clock.every)) + 1.0;
     if (frames > static_cast<double>(core::limits::kMaxRunFrames)) {
         throw UsageError("the time window at --fps " + formatNumber(fps) + " gives " +
                          formatNumber(frames) + " frames; at most " + maxFrames + " are allowed");

@@ -75,6 +75,13 @@ TEST(ExportFrameCount, CountsBothEndsAndSurvivesRounding) {
     EXPECT_EQ(exportFrameCount(0.0, 10.0), 1.0);
     EXPECT_EQ(exportFrameCount(2.3, 10.0), 24.0); // 2.3 * 10 = 22.999999999999996
     EXPECT_EQ(exportFrameCount(0.29, 10.0), 3.0);
+    // A window's ends round to the grid the same way: 0.3 * 10 = 3.0000000000000004.
+    EXPECT_EQ(exportFrameNumbers(0.3, 2.3, 10.0).first, 3.0);
+    EXPECT_EQ(exportFrameNumbers(0.3, 2.3, 10.0).last, 23.0);
+    EXPECT_EQ(exportFrameNumbers(0.25, 0.95, 10.0).first, 3.0);
+    EXPECT_EQ(exportFrameNumbers(0.25, 0.95, 10.0).last, 9.0);
+    EXPECT_LT(exportFrameNumbers(0.51, 0.55, 10.0).last,
+              exportFrameNumbers(0.51, 0.55, 10.0).first);
     EXPECT_GT(exportFrameCount(1e6, 1000.0), static_cast<double>(core::limits::kMaxRunFrames));
 }
 

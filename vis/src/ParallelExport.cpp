@@ -202,8 +202,12 @@ std::string describeFailure(const std::exception_ptr& error) {
 
 } // namespace
 
+FrameNumbers exportFrameNumbers(double from, double to, double fps) {
+    return {std::ceil(from * fps * (1.0 - 1e-12)), std::floor(to * fps * (1.0 + 1e-12))};
+}
+
 double exportFrameCount(double duration, double fps) {
-    return std::floor(duration * fps * (1.0 + 1e-12)) + 1.0;
+    return exportFrameNumbers(0.0, duration, fps).last + 1.0;
 }
 
 double ExportProgress::framesPerSecond() const {

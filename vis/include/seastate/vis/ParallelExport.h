@@ -16,11 +16,20 @@
 
 namespace seastate::vis {
 
+/// The frame numbers n of the grid t = n / fps (1/s) from `from` to `to` (s): `first`, the first
+/// at or after `from`, ceil(from fps (1 - 1e-12)), and `last`, the last at or before `to`,
+/// floor(to fps (1 + 1e-12)); the factors keep a time on the grid from losing its frame to
+/// rounding. No frame lies in the window when last < first. Doubles, so that counts above
+/// core::limits::kMaxRunFrames (which callers refuse) can be named in a message. Expects finite
+/// times >= 0 and fps > 0; does not throw.
+struct FrameNumbers {
+    double first = 0.0;
+    double last = 0.0;
+};
+FrameNumbers exportFrameNumbers(double from, double to, double fps);
+
 /// Frames of an export of `duration` (s) at `fps` (1/s): t = 0, 1/fps, ... up to and including
-/// the duration, floor(duration fps (1 + 1e-12)) + 1; the factor keeps a duration of a whole
-/// number of frame steps from losing its last frame to rounding. A double, so that a count above
-/// core::limits::kMaxRunFrames (which callers refuse) can be named in a message. Expects a finite
-/// duration >= 0 and fps > 0; does not throw.
+/// the duration, exportFrameNumbers(0, duration, fps).last + 1.
 double exportFrameCount(double duration, double fps);
 
 /// One frame as a ParallelExport::FrameSource fills it: the surface and the rest of its export
