@@ -158,36 +158,28 @@ int main(int argc, char** argv) {
     if (!parser.parse(QApplication::arguments())) {
         return usageError(parser.errorText());
     }
-    const QCommandLineOption& scenarioOption = cli.scenario;
-    const QCommandLineOption& screenshotOption = cli.screenshot;
-    const QCommandLineOption& afterOption = cli.after;
-    const QCommandLineOption& benchmarkOption = cli.benchmark;
-    const QCommandLineOption& fieldOption = cli.field;
-    const QCommandLineOption& colormapOption = cli.colormap;
-    const QCommandLineOption& threadsOption = cli.threads;
-    const QCommandLineOption& sizeOption = cli.size;
 
     seastate::core::Scenario scenario;
-    if (parser.isSet(scenarioOption)) {
+    if (parser.isSet(cli.scenario)) {
         try {
-            scenario = seastate::app::loadScenarioFile(parser.value(scenarioOption).toStdString());
+            scenario = seastate::app::loadScenarioFile(parser.value(cli.scenario).toStdString());
         } catch (const std::exception& error) {
             return usageError(QString::fromStdString(error.what()));
         }
     }
     bool ok = true;
-    const double after = parser.value(afterOption).toDouble(&ok);
+    const double after = parser.value(cli.after).toDouble(&ok);
     if (!ok || !(after >= 0.0) || after > 3600.0) {
         return usageError("--after must be a number of seconds in [0, 3600]");
     }
     int benchmarkFrames = 0;
-    if (parser.isSet(benchmarkOption)) {
-        benchmarkFrames = parser.value(benchmarkOption).toInt(&ok);
+    if (parser.isSet(cli.benchmark)) {
+        benchmarkFrames = parser.value(cli.benchmark).toInt(&ok);
         if (!ok || benchmarkFrames < 1 || benchmarkFrames > 100000) {
             return usageError("--benchmark-frames must be an integer in [1, 100000]");
         }
     }
-    const int threads = parser.value(threadsOption).toInt(&ok);
+    const int threads = parser.value(cli.threads).toInt(&ok);
     if (!ok || threads < 0 || threads > 256) {
         return usageError("--threads must be an integer in [0, 256]");
     }
@@ -199,8 +191,8 @@ int main(int argc, char** argv) {
             : QSize(1280, 800));
     int width = windowSize.width();
     int height = windowSize.height();
-    if (parser.isSet(sizeOption)) {
-        const QStringList parts = parser.value(sizeOption).split('x');
+    if (parser.isSet(cli.size)) {
+        const QStringList parts = parser.value(cli.size).split('x');
         bool okW = false;
         bool okH = false;
         if (parts.size() == 2) {
@@ -216,16 +208,16 @@ int main(int argc, char** argv) {
     try {
         window = std::make_unique<seastate::app::MainWindow>(scenario);
         window->controller().setThreads(threads);
-        if (parser.isSet(fieldOption) || parser.isSet(colormapOption)) {
+        if (parser.isSet(cli.field) || parser.isSet(cli.colormap)) {
             seastate::vis::ColoringOptions options = window->scene().coloring();
-            if (parser.isSet(fieldOption)) {
+            if (parser.isSet(cli.field)) {
                 options.field =
-                    seastate::vis::parseColorField(parser.value(fieldOption).toStdString());
+                    seastate::vis::parseColorField(parser.value(cli.field).toStdString());
                 options.colormap = seastate::vis::defaultColormap(options.field);
             }
-            if (parser.isSet(colormapOption)) {
+            if (parser.isSet(cli.colormap)) {
                 options.colormap =
-                    seastate::vis::parseColormap(parser.value(colormapOption).toStdString());
+                    seastate::vis::parseColormap(parser.value(cli.colormap).toStdString());
             }
             options.automaticRange = true;
             window->applyColoring(options);
@@ -243,8 +235,8 @@ int main(int argc, char** argv) {
             std::fflush(stdout);
             QApplication::quit();
         });
-    } else if (parser.isSet(screenshotOption)) {
-        const QString path = parser.value(screenshotOption);
+    } else if (parser.isSet(cli.screenshot)) {
+        const QString path = parser.value(cli.screenshot);
         QTimer::singleShot(
             static_cast<int>(after * 1000.0), window.get(), [&window, path, &status] {
                 if (!window->saveScreenshot(path, false)) {
