@@ -17,9 +17,13 @@
 #include <QFormLayout>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QSpinBox>
+
+#include <algorithm>
 
 namespace seastate::app {
 namespace {
@@ -31,24 +35,42 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     : QDialog(parent), m_scenario(scenario) {
     setWindowTitle(tr("Export time series"));
     auto* form = new QFormLayout(this);
-    m_start = new QComboBox;
-    m_start->addItem(tr("t = 0 s (replay from the start)"), 0.0);
+    m_grid = new QComboBox;
+    m_grid->addItem(tr("t = n / fps, as seastate run"), 0.0);
     if (shownTime > 0.0) {
-        m_start->addItem(tr("t = %1 s (the time shown)").arg(shownTime, 0, 'f', 2), shownTime);
+        m_grid->addItem(tr("t = %1 s + n / fps, from the time shown").arg(shownTime, 0, 'f', 2),
+                        shownTime);
     }
-    form->addRow(tr("Start"), m_start);
-    m_duration = new QDoubleSpinBox;
-    m_duration->setRange(0.0, 1e6);
-    m_duration->setDecimals(2);
-    m_duration->setSuffix(tr(" s"));
-    m_duration->setValue(scenario.output.duration);
+    form->addRow(tr("Frame times"), m_grid);
+    const auto timeBox = [](double value) {
+        auto* box = new QDoubleSpinBox;
+        box->setRange(0.0, core::limits::kWindTime.hi);
+        box->setDecimals(2);
+        box->setSuffix(tr(" s"));
+        box->setValue(value);
+        return box;
+    };
+    m_from = timeBox(0.0);
+    m_to = timeBox(scenario.output.duration);
+    auto* window = new QHBoxLayout;
+    window->addWidget(new QLabel(tr("from")));
+    window->addWidget(m_from, 1);
+    window->addWidget(new QLabel(tr("to")));
+    window->addWidget(m_to, 1);
+    form->addRow(tr("Simulated time"), window);
     m_fps = new QDoubleSpinBox;
     m_fps->setRange(0.0, core::limits::kFps.hi);
     m_fps->setDecimals(2);
     m_fps->setSuffix(tr(" frames/s"));
     m_fps->setValue(scenario.output.fps);
-    form->addRow(tr("Duration (simulated)"), m_duration);
     form->addRow(tr("Frame rate"), m_fps);
+    m_every = new QSpinBox;
+    m_every->setRange(1, kMaxFrames);
+    m_every->setPrefix(tr("every "));
+    m_every->setSuffix(tr(" frame(s)"));
+    form->addRow(tr("Write"), m_every);
+    m_frames = new QLabel;
+    form->addRow(tr("Frames"), m_frames);
 
     auto* arrays = new QGridLayout;
     int column = 0;
@@ -86,6 +108,20 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     form->addRow(buttons);
     connect(buttons, &QDialogButtonBox::accepted, this, &ExportDialog::accept);
     connect(buttons, &QDialogButtonBox::rejected, this, &ExportDialog::reject);
+    connect(m_grid, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+        const double origin = m_grid->currentData().toDouble();
+        m_from->setValue(std::max(m_from->value(), origin));
+        if (m_to->value() < m_from->value()) {
+            m_to->setValue(m_from->value() + m_scenario.output.duration);
+        }
+        showFrames();
+    });
+    for (QDoubleSpinBox* box : {m_from, m_to, m_fps}) {
+        connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                &ExportDialog::showFrames);
+    }
+    connect(m_every, qOverload<int>(&QSpinBox::valueChanged), this, &ExportDialog::showFrames);
+    showFrames();
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString chosen =
             QFileDialog::getExistingDirectory(this, tr("Export folder"), m_directory->text());
@@ -99,9 +135,11 @@ ExportRequest ExportDialog::request() const {
     ExportRequest r;
     r.scenario = m_scenario;
     r.directory = m_directory->text().trimmed();
-    r.start = m_start->currentData().toDouble();
-    r.duration = m_duration->value();
+    r.origin = m_grid->currentData().toDouble();
+    r.from = m_from->value();
+    r.to = m_to->value();
     r.fps = m_fps->value();
+    r.every = m_every->value();
     for (const auto& [flag, box] : m_arrays) {
         r.arrays |= box->isChecked() ? flag : 0U;
     }
@@ -112,16 +150,18 @@ ExportRequest ExportDialog::request() const {
 
 QString ExportDialog::validationError() const {
     const ExportRequest r = request();
-    if (!(r.duration > 0.0)) {
-        return tr("The duration must be more than 0 s.");
-    }
     if (!(r.fps > 0.0)) {
         return tr("The frame rate must be more than 0 frames/s.");
     }
-    const double frames = vis::exportFrameCount(r.duration, r.fps);
+    const double frames = exportFrames(r).frames;
+    if (frames < 1.0) {
+        return tr("No frame lies between %1 s and %2 s; widen the window.")
+            .arg(r.from, 0, 'f', 2)
+            .arg(r.to, 0, 'f', 2);
+    }
     if (frames > kMaxFrames) {
-        return tr("%1 frames is more than the %2 an export may write; shorten the duration or "
-                  "lower the frame rate.")
+        return tr("%1 frames is more than the %2 an export may write; shorten the window, write "
+                  "fewer of its frames or lower the frame rate.")
             .arg(frames, 0, 'f', 0)
             .arg(kMaxFrames);
     }
@@ -141,11 +181,15 @@ QString ExportDialog::validationError() const {
 void ExportDialog::setDirectory(const QString& directory) {
     m_directory->setText(directory);
 }
-void ExportDialog::setDuration(double seconds) {
-    m_duration->setValue(seconds);
+void ExportDialog::setWindow(double from, double to) {
+    m_from->setValue(from);
+    m_to->setValue(to);
 }
 void ExportDialog::setFps(double fps) {
     m_fps->setValue(fps);
+}
+void ExportDialog::setEvery(int every) {
+    m_every->setValue(every);
 }
 void ExportDialog::setForce(bool force) {
     m_force->setChecked(force);
@@ -161,7 +205,21 @@ void ExportDialog::accept() {
 }
 
 void ExportDialog::setStartAtShownTime(bool shown) {
-    m_start->setCurrentIndex(shown && m_start->count() > 1 ? 1 : 0);
+    m_grid->setCurrentIndex(shown && m_grid->count() > 1 ? 1 : 0);
+}
+
+void ExportDialog::showFrames() {
+    const ExportRequest r = request();
+    const ExportFrames frames = exportFrames(r);
+    if (!(r.fps > 0.0) || frames.frames < 1.0) {
+        m_frames->setText(tr("none in this window"));
+        return;
+    }
+    const auto last = static_cast<long long>(frames.frames) - 1;
+    m_frames->setText(tr("%1, at t = %2 ... %3 s")
+                          .arg(frames.frames, 0, 'f', 0)
+                          .arg(frames.clock.time(0), 0, 'f', 2)
+                          .arg(frames.clock.time(last), 0, 'f', 2));
 }
 
 } // namespace seastate::app

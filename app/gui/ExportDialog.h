@@ -1,4 +1,5 @@
-// The export dialog: duration, frame rate, arrays, compression and folder of a time-series export.
+// The export dialog: frame grid, time window, frame rate and stride, arrays, compression and folder
+// of a time-series export.
 #pragma once
 
 #include "ExportJob.h"
@@ -10,15 +11,18 @@
 class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
+class QLabel;
 class QLineEdit;
+class QSpinBox;
 
 namespace seastate::app {
 
 class ExportDialog : public QDialog {
     Q_OBJECT
 public:
-    /// Starts with the scenario's output settings and `folder`; the export can start at t = 0 or,
-    /// when `shownTime` (s) > 0, at the time the view shows.
+    /// Starts with the scenario's output settings and `folder`; the frames lie on the grid of
+    /// `seastate run` (t = n / fps) or, when `shownTime` (s) > 0, on one that starts at the time
+    /// the view shows.
     ExportDialog(const core::Scenario& scenario, const QString& folder, double shownTime = 0.0,
                  QWidget* parent = nullptr);
 
@@ -28,20 +32,30 @@ public:
     QString validationError() const;
 
     void setDirectory(const QString& directory);
-    void setDuration(double seconds);
+    /// The time window (s): frames from the first at or after `from` to the last at or before `to`.
+    void setWindow(double from, double to);
     void setFps(double fps);
+    void setEvery(int every);
     void setForce(bool force);
-    /// Starts the export at the time shown (true) or at t = 0 (false).
+    /// Puts the frames on a grid from the time shown, and the window's start there (true), or on
+    /// the grid of `seastate run` (false).
     void setStartAtShownTime(bool shown);
 
     /// Refuses bad values with a message instead of closing.
     void accept() override;
 
 private:
+    /// The frames the fields give, in words.
+    void showFrames();
+
     core::Scenario m_scenario;
-    QComboBox* m_start = nullptr;
-    QDoubleSpinBox* m_duration = nullptr;
+    double m_shownTime = 0.0;
+    QComboBox* m_grid = nullptr;
+    QDoubleSpinBox* m_from = nullptr;
+    QDoubleSpinBox* m_to = nullptr;
     QDoubleSpinBox* m_fps = nullptr;
+    QSpinBox* m_every = nullptr;
+    QLabel* m_frames = nullptr;
     std::vector<std::pair<unsigned, QCheckBox*>> m_arrays;
     QComboBox* m_compression = nullptr;
     QLineEdit* m_directory = nullptr;

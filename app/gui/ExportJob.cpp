@@ -2,11 +2,12 @@
 // the job's thread.
 #include "ExportJob.h"
 
-#include "run/SeaRun.h"
 #include "run/SeaRunSource.h"
 
 #include <seastate/vis/ParallelExport.h>
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
 #include <utility>
 
@@ -17,6 +18,22 @@ namespace {
 constexpr int kWriterThreads = 1;
 
 } // namespace
+
+ExportFrames exportFrames(const ExportRequest& request) {
+    ExportFrames out;
+    out.clock.fps = request.fps;
+    out.clock.offset = request.origin;
+    out.clock.every = std::max(1LL, request.every);
+    const vis::FrameNumbers numbers =
+        vis::exportFrameNumbers(std::max(0.0, request.from - request.origin),
+                                std::max(0.0, request.to - request.origin), request.fps);
+    out.clock.first = static_cast<long long>(numbers.first);
+    if (request.to >= request.origin && numbers.last >= numbers.first) {
+        out.frames =
+            std::floor((numbers.last - numbers.first) / static_cast<double>(out.clock.every)) + 1.0;
+    }
+    return out;
+}
 
 ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& session) {
     request.scenario = session.scenario();
@@ -37,18 +54,15 @@ void ExportJob::run() {
         options.compression = m_request.compression;
         options.force = m_request.force;
         // The frames of `seastate run`, so a GUI export equals the command line's.
-        FrameClock clock;
-        clock.fps = m_request.fps;
-        clock.offset = m_request.start;
+        const ExportFrames frames = exportFrames(m_request);
         core::SessionParams params = m_request.session;
         params.evaluator.threads = 1; // the view keeps the other core
-        SeaRun sea(m_request.scenario, clock, params, m_request.edits);
+        SeaRun sea(m_request.scenario, frames.clock, params, m_request.edits);
         if (m_request.viewpoint) {
             sea.holdViewpoint(m_request.viewpoint->x, m_request.viewpoint->z);
         }
         vis::ParallelExport exporter(options, m_request.arrays, kWriterThreads);
-        const auto total =
-            static_cast<int>(vis::exportFrameCount(m_request.duration, m_request.fps));
+        const auto total = static_cast<int>(frames.frames);
         int shown = 0;
         const vis::ExportResult result = exporter.run(
             total, SeaRunSource(sea), [this] { return m_cancelled.load(); },

@@ -2,6 +2,8 @@
 // view stays live; reports progress and stops cleanly when cancelled.
 #pragma once
 
+#include "run/SeaRun.h"
+
 #include <seastate/core/Scenario.h>
 #include <seastate/core/SeaSession.h>
 #include <seastate/vis/Compression.h>
@@ -16,15 +18,20 @@
 namespace seastate::app {
 
 /// What to export: a scenario with the user's wind edits, replayed by a session with the GUI's
-/// parameters, from `start` for `duration` (s) at `fps` frames per simulated second.
+/// parameters, the frames on the grid t = origin + n / fps (s) from `from` to `to`, every
+/// `every`-th one (exportFrames).
 struct ExportRequest {
     core::Scenario scenario;
     QString directory;
-    double start = 0.0;     ///< (s), >= 0: 0, or the time the view shows
-    double duration = 10.0; ///< (s), > 0; frames as vis::exportFrameCount counts them
-    double fps = 10.0;      ///< (1/s), > 0
-    unsigned arrays = 0;    ///< vis::SurfaceArray flags
-    vis::Compression compression = vis::Compression::Zlib;
+    /// (s), >= 0: 0 gives the frames of `seastate run` at t = n / fps, the time the view shows
+    /// gives frames from that very time.
+    double origin = 0.0;
+    double from = 0.0;   ///< (s), >= origin: frames from the first at or after it
+    double to = 10.0;    ///< (s): frames up to the last at or before it
+    double fps = 10.0;   ///< (1/s), > 0
+    long long every = 1; ///< >= 1: every n-th frame of the grid from the first
+    unsigned arrays = 0; ///< vis::SurfaceArray flags
+    vis::Compression compression = vis::Compression::Lz4;
     bool force = false; ///< accept a folder that already holds files
     /// The GUI session's step, edit window and evaluator (choppiness); the export evaluates on
     /// one thread of its own.
@@ -34,6 +41,15 @@ struct ExportRequest {
     /// A viewpoint the user moved by hand: the export holds it there; none = the scenario's path.
     std::optional<core::ViewpointSettings::Position> viewpoint;
 };
+
+/// The frames `request` writes: the clock of SeaRun and how many (0 when none lies in the window;
+/// a double, so that counts beyond the caps can be named). The frame numbers come from
+/// vis::exportFrameNumbers, as `seastate run --from --to --every` takes them.
+struct ExportFrames {
+    FrameClock clock;
+    double frames = 0.0;
+};
+ExportFrames exportFrames(const ExportRequest& request);
 
 /// `request` made to write what `session` shows: replayed with its parameters and the user's wind
 /// edits, and with the viewpoint held where the user moved it, if they did.

@@ -34,7 +34,7 @@ ExportJob* ExportRunner::start(const ExportRequest& request) {
     m_thread = new QThread(this);
     m_job = new ExportJob(request);
     m_job->moveToThread(m_thread);
-    const auto total = static_cast<int>(vis::exportFrameCount(request.duration, request.fps));
+    const auto total = static_cast<int>(exportFrames(request).frames);
     m_progress = new QProgressDialog(tr("Exporting to %1").arg(request.directory), tr("Cancel"), 0,
                                      total, m_window);
     m_progress->setWindowTitle(tr("Export"));

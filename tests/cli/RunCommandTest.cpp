@@ -477,6 +477,26 @@ TEST_F(RunTest, ANonEmptyFolderNeedsForce) {
     EXPECT_EQ(expectValidSeries(out), 2U);
 }
 
+TEST_F(RunTest, TheDefaultCompressionIsLz4AndEveryOneCanBeChosen) {
+    std::string text = kScenario;
+    const std::string setting = R"(, "compression": "lz4")";
+    text.erase(text.find(setting), setting.size());
+    const std::string path = writeScenario(scratch, text);
+    const auto compressor = [&](const std::vector<std::string>& extra) {
+        std::vector<std::string> arguments{"run", "--scenario", path, "--out",
+                                           out,   "--frames",   "1",  "--force"};
+        arguments.insert(arguments.end(), extra.begin(), extra.end());
+        EXPECT_EQ(run(arguments), 0);
+        const std::string head = fileBytes(fs::path(out) / frameName("surface", 0)).substr(0, 400);
+        const auto at = head.find("compressor=\"");
+        return at == std::string::npos ? std::string("none")
+                                       : head.substr(at + 12, head.find('"', at + 12) - at - 12);
+    };
+    EXPECT_EQ(compressor({}), "vtkLZ4DataCompressor");
+    EXPECT_EQ(compressor({"--compression", "zlib"}), "vtkZLibDataCompressor");
+    EXPECT_EQ(compressor({"--compression", "none"}), "none");
+}
+
 TEST_F(RunTest, BadOptionsAreUsageErrors) {
     std::string err;
     EXPECT_EQ(

@@ -13,7 +13,8 @@ foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing wind
         exportDialogRefusesBadValues cameraMathMovesAlongTheViewOnTheSeaPlane
         colourMenusTickTheCurrentChoice
         pauseActionButtonAndKeyAreOneState overlaysActionAndKeyAreOneState
-        exportWritesValidSeries exportWritesWhatTheViewShows exportCancelLeavesValidSeries)
+        exportWritesValidSeries exportWritesWhatTheViewShows exportCancelLeavesValidSeries
+        exportTimeWindowWritesTheWholeExportsFrames)
   if(XVFB_RUN)
     add_test(NAME gui.${test_name}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"

@@ -340,9 +340,15 @@ private slots:
         QTemporaryDir dir;
         app::ExportDialog dialog(core::Scenario{}, dir.filePath("out"));
         QVERIFY(dialog.validationError().isEmpty());
-        dialog.setDuration(0.0);
+        dialog.setWindow(2.05, 2.09); // no frame at 10 frames/s
+        QVERIFY(dialog.validationError().contains(QStringLiteral("No frame")));
+        dialog.setWindow(0.0, 2.0);
+        QCOMPARE(app::exportFrames(dialog.request()).frames, 21.0);
+        dialog.setEvery(4); // t = 0, 0.4, ..., 2.0
+        QCOMPARE(app::exportFrames(dialog.request()).frames, 6.0);
+        dialog.setFps(0.0);
         QVERIFY(!dialog.validationError().isEmpty());
-        dialog.setDuration(2.0);
+        dialog.setFps(10.0);
         QFile blocker(dir.filePath("full/file.txt"));
         QDir().mkpath(dir.filePath("full"));
         QVERIFY(blocker.open(QIODevice::WriteOnly));
@@ -447,7 +453,7 @@ private slots:
         request.scenario = core::Scenario{};
         request.scenario.grid.cells = 32; // small frames keep the test short
         request.directory = dir.filePath("series");
-        request.duration = 1.0;
+        request.to = 1.0;
         request.fps = 4.0;
         request.arrays = vis::kAllSurfaceArrays;
         app::ExportJob* job = m_window->startExport(request);
@@ -460,6 +466,49 @@ private slots:
         }
         QVERIFY2(finished.front().at(0).toBool(), qPrintable(finished.front().at(1).toString()));
         checkSeries(request.directory, static_cast<int>(vis::exportFrameCount(1.0, 4.0)));
+    }
+
+    void exportTimeWindowWritesTheWholeExportsFrames() {
+        // From 0.3 s to 0.9 s, every third frame at 10 frames/s: the frames at 0.3, 0.6 and 0.9 s
+        // of the whole export, byte for byte (the sea is still replayed from t = 0).
+        QTemporaryDir dir;
+        app::ExportRequest whole;
+        whole.scenario.grid.cells = 16;
+        whole.scenario.grid.levels = 2;
+        whole.scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
+                               {0.4, 12.0, 0.5, core::WindChange::Ramp}};
+        whole.directory = dir.filePath("whole");
+        whole.to = 1.0;
+        whole.arrays = vis::kAllSurfaceArrays;
+        app::ExportRequest window = whole;
+        window.directory = dir.filePath("window");
+        window.from = 0.3;
+        window.to = 0.9;
+        window.every = 3;
+        QCOMPARE(app::exportFrames(window).frames, 3.0);
+        for (const app::ExportRequest* request : {&whole, &window}) {
+            app::ExportJob job(*request);
+            QSignalSpy finished(&job, &app::ExportJob::finished);
+            job.run();
+            QCOMPARE(finished.size(), 1);
+            QVERIFY2(finished.front().at(0).toBool(),
+                     qPrintable(finished.front().at(1).toString()));
+        }
+        const auto all = readPvd(QDir(whole.directory).filePath("surface.pvd"));
+        const auto part = readPvd(QDir(window.directory).filePath("surface.pvd"));
+        QCOMPARE(all.size(), 11);
+        QCOMPARE(part.size(), 3);
+        const auto bytes = [](const QString& path) {
+            QFile file(path);
+            return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+        };
+        for (int i = 0; i < 3; ++i) {
+            const auto& expected = all[3 + 3 * i];
+            QCOMPARE(part[i].first, expected.first);
+            const QByteArray a = bytes(QDir(whole.directory).filePath(expected.second));
+            QVERIFY(!a.isEmpty());
+            QVERIFY(a == bytes(QDir(window.directory).filePath(part[i].second)));
+        }
     }
 
     void exportWritesWhatTheViewShows() {
@@ -488,8 +537,9 @@ private slots:
         QTemporaryDir dir;
         app::ExportRequest request;
         request.directory = dir.filePath("series");
-        request.start = controller.time();
-        request.duration = 0.1;
+        request.origin = controller.time();
+        request.from = request.origin;
+        request.to = request.origin + 0.1;
         request.fps = 10.0;
         request.arrays = vis::kAllSurfaceArrays;
         app::ExportJob job(app::exportOfSession(request, controller.session()));
@@ -535,7 +585,7 @@ private slots:
         request.scenario = core::Scenario{};
         request.scenario.grid.cells = 32;
         request.directory = dir.filePath("series");
-        request.duration = 1000.0;
+        request.to = 1000.0;
         request.fps = 10.0;
         request.arrays = vis::kArrayHeight | vis::kArrayNormals;
         app::ExportJob* job = m_window->startExport(request);

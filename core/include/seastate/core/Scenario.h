@@ -161,7 +161,7 @@ struct OutputSettings {
     std::vector<std::string> arrays = defaultOutputArrays(); ///< names from knownOutputArrays()
     double fps = 10.0;      ///< frames per second of simulated time (1/s), in (0, 1000]
     double duration = 60.0; ///< simulated time to export (s), finite and > 0
-    Compression compression = Compression::Zlib;
+    Compression compression = Compression::Lz4;
 };
 
 /// A whole scenario. Plain values with defaults; validate() checks them.

@@ -19,7 +19,7 @@ namespace seastate::vis {
 /// What and how to export.
 struct ExportOptions {
     std::string directory;                       ///< output folder; created when missing
-    Compression compression = Compression::Zlib; ///< of the .vtp data blocks
+    Compression compression = Compression::Lz4; /// of the .vtp data blocks
     int compressionLevel = 1;                    ///< 1 (fastest) to 9 (smallest), for zlib and lz4
     bool force = false;  ///< accept a non-empty folder; SeaState's series files in it are replaced
     bool durable = true; ///< fsync each file before renaming it (survives a power loss)
