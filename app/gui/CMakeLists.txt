@@ -18,6 +18,7 @@ add_library(seastate_gui STATIC
   KeyTable.cpp
   MainWindow.cpp
   SimulationController.cpp
+  Timeline.cpp
   ViewActions.cpp
   WheelGuard.cpp
 )

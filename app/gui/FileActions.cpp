@@ -31,8 +31,8 @@ void FileActions::fillFileMenu(QMenu* menu) {
     menu->addAction(tr("&Save scenario..."), this, &FileActions::saveScenarioDialog,
                     QKeySequence::Save);
     menu->addSeparator();
-    menu->addAction(tr("&Export time series..."), this, &FileActions::exportDialog,
-                    QKeySequence(tr("Ctrl+E")));
+    menu->addAction(
+        tr("&Export time series..."), this, [this] { exportDialog(); }, QKeySequence(tr("Ctrl+E")));
     menu->addAction(
         tr("Save screenshot of the &view..."), this, [this] { screenshotDialog(true); },
         QKeySequence(tr("Ctrl+P")));
@@ -130,7 +130,11 @@ void FileActions::screenshotDialog(bool view) {
     }
 }
 
-void FileActions::exportDialog() {
+void FileActions::exportFrameDialog() {
+    exportDialog(true);
+}
+
+void FileActions::exportDialog(bool shownFrame) {
     if (m_exporter.running()) {
         emit failed(tr("Export"), tr("An export is already running."));
         return;
@@ -140,6 +144,10 @@ void FileActions::exportDialog() {
                         QDir(m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder)
                             .filePath(QStringLiteral("seastate-export")),
                         session.time(), m_window);
+    if (shownFrame) {
+        dialog.setStartAtShownTime(true);
+        dialog.setWindow(session.time(), session.time());
+    }
     if (dialog.exec() == QDialog::Accepted) {
         remember(dialog.request().directory);
         m_exporter.start(exportOfSession(dialog.request(), session));

@@ -37,6 +37,8 @@ public:
     /// Saves the 3D view (view = true) or the whole window as PNG.
     bool saveScreenshot(const QString& path, bool view);
 
+    /// The export dialog set to write the one frame the view shows.
+    void exportFrameDialog();
     const QString& lastFolder() const { return m_lastFolder; }
     void setLastFolder(const QString& folder) { m_lastFolder = folder; }
 
@@ -56,7 +58,8 @@ private:
     void openBuoyDialog();
     void saveScenarioDialog();
     void screenshotDialog(bool view);
-    void exportDialog();
+    /// The export dialog; `shownFrame` sets it to the frame the view shows.
+    void exportDialog(bool shownFrame = false);
 
     SimulationController& m_controller;
     ExportRunner& m_exporter;

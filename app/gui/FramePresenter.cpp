@@ -92,6 +92,7 @@ void FramePresenter::frame() {
         m_statsClock.restart();
         emit statsChanged();
     }
+    emit frameShown();
 }
 
 } // namespace seastate::app

@@ -59,6 +59,8 @@ public:
 signals:
     /// Emitted about twice a second with new frame statistics.
     void statsChanged();
+    /// Emitted after every frame is rendered.
+    void frameShown();
 
 private:
     SimulationController& m_controller;

@@ -11,6 +11,7 @@
 #include "InfoPanel.h"
 #include "KeyTable.h"
 #include "SeaInteractorStyle.h"
+#include "Timeline.h"
 #include "ViewActions.h"
 #include "WheelGuard.h"
 
@@ -58,13 +59,16 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     m_view->setFocusPolicy(Qt::StrongFocus);
     setCentralWidget(m_view);
 
+    m_actions = new ViewActions(this);
+    m_timeline = new Timeline(m_actions->pause(), this);
+    addToolBar(Qt::BottomToolBarArea, m_timeline);
     m_controls = new ControlsDock(this);
     addDockWidget(Qt::LeftDockWidgetArea, m_controls);
     m_info = new InfoPanel(this);
     addDockWidget(Qt::LeftDockWidgetArea, m_info);
     WheelGuard::protect(m_controls);
     WheelGuard::protect(m_info);
-    m_actions = new ViewActions(this);
+    WheelGuard::protect(m_timeline);
     m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_view, this);
     m_export = new ExportRunner(this);
     m_files = new FileActions(*m_controller, *m_export, m_renderWindow, this);
@@ -73,6 +77,7 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     buildStatusBar();
     wireActions();
     wireControls();
+    wireTimeline();
     attachSurface();
     resetView();
     restoreSettings();
@@ -95,7 +100,10 @@ void MainWindow::buildMenus() {
     view->addSeparator();
     view->addAction(m_controls->toggleViewAction());
     view->addAction(m_info->toggleViewAction());
-    m_actions->fillSimulationMenu(menuBar()->addMenu(tr("&Simulation")));
+    QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
+    m_actions->fillSimulationMenu(simulation);
+    simulation->addSeparator();
+    m_timeline->fillSimulationMenu(simulation);
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(
@@ -177,6 +185,41 @@ void MainWindow::wireControls() {
     });
 }
 
+void MainWindow::wireTimeline() {
+    connect(m_timeline, &Timeline::seekRequested, this, &MainWindow::seek);
+    for (QAction* step : {m_timeline->stepBack(), m_timeline->stepForward()}) {
+        connect(step, &QAction::triggered, m_actions->pause(), [this] {
+            m_actions->pause()->setChecked(true); // a step shows one frame and stays there
+        });
+    }
+    // While the slider is held the frames do not move the time away from it.
+    connect(m_timeline, &Timeline::scrubbing, this, [this](bool held) {
+        m_controller->setPaused(held || m_actions->pause()->isChecked());
+    });
+    connect(m_presenter, &FramePresenter::frameShown, this,
+            [this] { m_timeline->showTime(m_controller->time(), timelineEnd()); });
+    connect(m_timeline->exportFrame(), &QAction::triggered, m_files,
+            &FileActions::exportFrameDialog);
+}
+
+void MainWindow::seek(double t) {
+    if (guarded(tr("Timeline"), [&] { m_controller->seek(t); })) {
+        m_timeline->showTime(m_controller->time(), timelineEnd());
+        refreshOverlays();
+        showState();
+    }
+}
+
+double MainWindow::timelineEnd() const {
+    const core::Scenario& scenario = m_controller->session().scenario();
+    double end = std::max(scenario.output.duration, m_controller->latestTime());
+    end = std::max(end, scenario.wind.back().time);
+    if (!scenario.viewpoint.path.empty()) {
+        end = std::max(end, scenario.viewpoint.path.back().time);
+    }
+    return end;
+}
+
 void MainWindow::attachSurface() {
     m_scene->setSurface(m_controller->surface().polyData());
     m_scene->followViewpoint(m_controller->viewX(), m_controller->viewZ());
@@ -253,9 +296,10 @@ void MainWindow::moveViewpoint(double forward, double right) {
 }
 
 bool MainWindow::handleKey(int key) {
-    // Space, R and F are the shortcuts of shared actions; a key that reaches here (the window
-    // not active, say) triggers the same action.
-    for (QAction* action : {m_actions->pause(), m_actions->reset(), m_actions->overlays()}) {
+    // Space, R, F and the timeline's steps are the shortcuts of shared actions; a key that
+    // reaches here (the window not active, say) triggers the same action.
+    for (QAction* action : {m_actions->pause(), m_actions->reset(), m_actions->overlays(),
+                            m_timeline->stepBack(), m_timeline->stepForward()}) {
         if (action->shortcut() == QKeySequence(key)) {
             action->trigger();
             return true;

@@ -26,6 +26,7 @@ class ExportRunner;
 class FileActions;
 class FramePresenter;
 class InfoPanel;
+class Timeline;
 class ViewActions;
 
 class MainWindow : public QMainWindow {
@@ -73,6 +74,11 @@ public:
     QVTKOpenGLNativeWidget* view() const { return m_view; }
     FramePresenter& presenter() { return *m_presenter; }
     ViewActions* actions() const { return m_actions; }
+    Timeline* timeline() const { return m_timeline; }
+    /// Shows time t (s) of the session (SimulationController::seek); a message on a bad t.
+    void seek(double t);
+    /// How far the timeline reaches (s): the scenario's end or the latest time shown.
+    double timelineEnd() const;
     /// The text of the last error message shown (empty if none).
     const QString& lastError() const { return m_lastError; }
     /// Step of one viewpoint key press (m).
@@ -88,6 +94,7 @@ private:
     void buildStatusBar();
     void wireActions();
     void wireControls();
+    void wireTimeline();
     void attachSurface();
     void resetView();
     void reset();
@@ -109,6 +116,7 @@ private:
     ControlsDock* m_controls = nullptr;
     InfoPanel* m_info = nullptr;
     ViewActions* m_actions = nullptr;
+    Timeline* m_timeline = nullptr;
     FramePresenter* m_presenter = nullptr;
     ExportRunner* m_export = nullptr;
     FileActions* m_files = nullptr;

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -59,6 +60,7 @@ void SimulationController::start(const core::Scenario& scenario) {
     m_surface = std::move(surface);
     m_surfaceGrid = m_session->gridGeneration();
     m_fromSpeed = -1.0;
+    m_latestTime = 0.0;
     m_historyT.clear();
     m_historyHs.clear();
     m_historyTarget.clear();
@@ -86,6 +88,54 @@ void SimulationController::advance(double wallDt) {
     m_timings.simulation = msSince(begin);
 }
 
+void SimulationController::seek(double t) {
+    if (!std::isfinite(t) || t < 0.0 || t > core::limits::kWindTime.hi) {
+        throw std::invalid_argument("a time to show must be in " +
+                                    core::limits::toString(core::limits::kWindTime) + " s (got " +
+                                    std::to_string(t) + ")");
+    }
+    if (t < m_session->time()) {
+        auto replayed = std::make_unique<core::SeaSession>(m_session->replay());
+        if (m_session->viewpointSetByUser()) {
+            replayed->setViewpoint(viewX(), viewZ());
+        }
+        m_session = std::move(replayed);
+        m_historyT.clear();
+        m_historyHs.clear();
+        m_historyTarget.clear();
+        m_session->advanceTo(std::max(0.0, t - kHistorySeconds));
+    }
+    advanceRecording(t);
+    followSession();
+}
+
+void SimulationController::advanceRecording(double t) {
+    recordHistory();
+    while (m_session->time() < t) {
+        m_session->advanceTo(std::min(t, m_session->time() + kHistoryInterval));
+        recordHistory();
+    }
+}
+
+void SimulationController::dropEditsAfterNow() {
+    const std::vector<core::WindEdit>& edits = m_session->edits();
+    const double now = m_session->time();
+    if (edits.empty() || edits.back().time <= now) {
+        return;
+    }
+    std::vector<core::WindEdit> kept;
+    std::copy_if(edits.begin(), edits.end(), std::back_inserter(kept),
+                 [now](const core::WindEdit& edit) { return edit.time <= now; });
+    auto session =
+        std::make_unique<core::SeaSession>(m_session->scenario(), m_session->params(), kept);
+    if (m_session->viewpointSetByUser()) {
+        session->setViewpoint(viewX(), viewZ());
+    }
+    session->advanceTo(now);
+    m_session = std::move(session);
+    m_latestTime = now; // the later part of the timeline is gone
+}
+
 void SimulationController::followSession() {
     if (m_session->gridGeneration() != m_surfaceGrid) {
         m_surface->setGrid(m_session->grid());
@@ -111,6 +161,7 @@ void SimulationController::updateSurface() {
 }
 
 void SimulationController::setWind(double speed, double direction) {
+    dropEditsAfterNow();
     m_session->setWind(std::clamp(speed, core::limits::kWindSpeed.lo, core::limits::kWindSpeed.hi),
                        core::wrapAngle(direction));
     followSession();
@@ -218,6 +269,7 @@ void SimulationController::refreshSpectrumCurves() {
 
 void SimulationController::recordHistory() {
     const double t = m_session->time();
+    m_latestTime = std::max(m_latestTime, t);
     const core::WindModelDiagnostics d = m_session->diagnostics();
     if (d.settled) {
         m_fromSpeed = d.windSpeed; // the wind the next transition comes from

@@ -66,12 +66,19 @@ public:
     /// the schedule, to the step, until the wind is set by hand, and the viewpoint path until the
     /// viewpoint is moved by hand).
     void advance(double wallDt);
+    /// Shows time t (s), finite and >= 0: forward by stepping the session, back by replaying it
+    /// from t = 0 (core::SeaSession::replay, the same sea bit for bit), the user's viewpoint kept.
+    /// The Hs history is made again for the time shown. Throws std::invalid_argument for a bad t.
+    void seek(double t);
+    /// The latest simulated time shown so far (s): how far the timeline reaches.
+    double latestTime() const { return m_latestTime; }
     /// Evaluates the surface at the current time into the poly data.
     void updateSurface();
 
     /// Sets the wind by hand (speed (m/s) clamped to [0, 100], direction (rad)): an edit of the
     /// session at the current time (a run of edits is one transition, see core::SeaSession); the
-    /// schedule is no longer followed.
+    /// schedule is no longer followed. After a seek back, the edits later than the time shown are
+    /// dropped first: the new wind rewrites the session from now on.
     void setWind(double speed, double direction);
     double windSpeed() const { return model().windSpeed(); }
     double windDirection() const { return model().direction(); }
@@ -130,12 +137,16 @@ private:
     void followSession();
     void refreshSpectrumCurves();
     void recordHistory();
+    /// Advances to t (s) in steps of the history's interval, recording each.
+    void advanceRecording(double t);
+    void dropEditsAfterNow();
 
     std::unique_ptr<core::SeaSession> m_session;
     std::unique_ptr<vis::SurfacePolyData> m_surface;
     unsigned long long m_surfaceGrid = 0; ///< the session's grid generation m_surface holds
     unsigned m_surfaceArrays = 0;         ///< vis::SurfaceArray flags; set in the constructor
     double m_timeScale = 1.0;
+    double m_latestTime = 0.0;
     bool m_paused = false;
     /// The wind (and record) the spectrum curves were made for, and the wind of the last settled
     /// sea: the curve of the wind a transition comes from (< 0: none).

@@ -1,0 +1,184 @@
+// The timeline: a seek back replays the session to the very sea it showed, a wind set after a
+// seek back rewrites the later edits, and the window's steps, slider and charts follow the time.
+#include "Timeline.h"
+
+#include "MainWindow.h"
+#include "SimulationController.h"
+#include "ViewActions.h"
+
+#include <seastate/vis/SurfaceArrays.h>
+#include <seastate/vis/SurfacePolyData.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QSettings>
+#include <QSlider>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkDataArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <memory>
+#include <vector>
+
+using namespace seastate;
+
+namespace {
+
+core::Scenario smallScenario() {
+    core::Scenario scenario;
+    scenario.grid.cells = 16;
+    scenario.grid.levels = 2;
+    scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
+                     {0.8, 12.0, 0.4, core::WindChange::Ramp}};
+    return scenario;
+}
+
+/// The surface's points and every point array, in order.
+std::vector<double> surfaceValues(app::SimulationController& controller) {
+    controller.updateSurface();
+    vtkPolyData* data = controller.surface().polyData();
+    std::vector<double> values;
+    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i) {
+        double p[3];
+        data->GetPoint(i, p);
+        values.insert(values.end(), p, p + 3);
+    }
+    for (int k = 0; k < data->GetPointData()->GetNumberOfArrays(); ++k) {
+        vtkDataArray* array = data->GetPointData()->GetArray(k);
+        for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i) {
+            values.push_back(
+                array->GetComponent(i / array->GetNumberOfComponents(),
+                                    static_cast<int>(i % array->GetNumberOfComponents())));
+        }
+    }
+    return values;
+}
+
+} // namespace
+
+class TimelineTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void seekBackReplaysTheSeaItShowed() {
+        // Frames of irregular length with a run of wind edits and a viewpoint moved by hand; a
+        // seek back to 1.3 s shows, bit for bit, what a controller stepped straight there shows,
+        // and a seek forward again the sea of the first pass.
+        app::SimulationController shown(smallScenario());
+        app::SimulationController straight(smallScenario());
+        shown.setSurfaceArrays(vis::kAllSurfaceArrays);
+        straight.setSurfaceArrays(vis::kAllSurfaceArrays);
+        const auto play = [](app::SimulationController& c, int frames) {
+            for (int i = 0; i < frames; ++i) {
+                c.advance(0.013 + 0.011 * (i % 3));
+                if (i == 40 || i == 41) {
+                    c.setWind(13.0 + 0.5 * (i - 40), 0.2);
+                }
+            }
+        };
+        play(shown, 120); // about 2.7 s
+        shown.moveViewpoint(6.0, -2.5);
+        const double end = shown.time();
+        const std::vector<double> atEnd = surfaceValues(shown);
+        QVERIFY(end > 2.0);
+        QCOMPARE(shown.latestTime(), end);
+
+        play(straight, 60);
+        straight.moveViewpoint(6.0, -2.5);
+        straight.seek(1.3);
+        shown.seek(1.3);
+        QCOMPARE(shown.time(), 1.3);
+        QCOMPARE(shown.session().edits().size(), std::size_t{2});
+        QVERIFY(surfaceValues(shown) == surfaceValues(straight));
+        QCOMPARE(shown.latestTime(), end); // the timeline still reaches the end
+
+        shown.seek(end);
+        QVERIFY(surfaceValues(shown) == atEnd);
+        // The Hs history is that of the time shown: nothing later than it.
+        shown.seek(0.5);
+        QVERIFY(!shown.history().t.empty());
+        QVERIFY(shown.history().t.back() <= 0.5);
+        QVERIFY_EXCEPTION_THROWN(shown.seek(-1.0), std::invalid_argument);
+    }
+
+    void aWindSetAfterASeekBackRewritesTheLaterEdits() {
+        app::SimulationController controller(smallScenario());
+        for (int i = 0; i < 60; ++i) {
+            controller.advance(1.0 / 30.0);
+            if (i == 10 || i == 50) {
+                controller.setWind(9.0 + i / 10.0, 0.0);
+            }
+        }
+        QCOMPARE(controller.session().edits().size(), std::size_t{2});
+        const double editTime = controller.session().edits().front().time;
+        controller.seek(1.0); // between the two edits
+        controller.setWind(15.0, 0.5);
+        const auto& edits = controller.session().edits();
+        QCOMPARE(edits.size(), std::size_t{2});
+        QCOMPARE(edits.front().time, editTime);
+        QCOMPARE(edits.back().time, 1.0);
+        QCOMPARE(edits.back().speed, 15.0);
+        QCOMPARE(controller.latestTime(), 1.0);
+    }
+
+    void stepsAndSliderMoveTheWindowsTime() {
+        QTemporaryDir settings;
+        app::MainWindow window(smallScenario());
+        window.resize(1024, 700);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        for (int i = 0; i < 10; ++i) {
+            window.frame();
+        }
+        app::Timeline* timeline = window.timeline();
+        QAction* pause = window.actions()->pause();
+        QVERIFY(!pause->isChecked());
+
+        const double before = window.controller().time();
+        QTest::keyClick(window.view(), Qt::Key_Period);
+        QVERIFY(pause->isChecked()); // a step pauses on its frame
+        QCOMPARE(window.controller().time(), before + app::Timeline::kStep);
+        window.frame();
+        window.frame();
+        QCOMPARE(window.controller().time(), before + app::Timeline::kStep);
+        QTest::keyClick(window.view(), Qt::Key_Comma);
+        QTest::keyClick(window.view(), Qt::Key_Comma);
+        QCOMPARE(window.controller().time(), before - app::Timeline::kStep);
+
+        // The slider reaches the scenario's end and shows the time it is set to; the charts
+        // follow: after the ramp (8 to 12 m/s, ending at 0.8 s) the spectrum chart shows the 12 m/s sea's Hs.
+        QSlider* slider = timeline->slider();
+        QCOMPARE(slider->maximum(),
+                 static_cast<int>(std::ceil(window.timelineEnd() / app::Timeline::kTick)));
+        slider->setValue(60); // 3 s
+        QCOMPARE(window.controller().time(), 60 * app::Timeline::kTick);
+        QCOMPARE(window.controller().windSpeed(), 12.0);
+        window.frame();
+        QCOMPARE(window.scene().overlays().spectrum().hs, window.controller().info().hsComponents);
+        slider->setValue(10); // 0.5 s, in the ramp from 8 to 12 m/s that ends at 0.8 s
+        core::SeaSession reference(smallScenario());
+        reference.advanceTo(0.5);
+        QCOMPARE(window.controller().windSpeed(), reference.model().windSpeed());
+        QVERIFY(window.controller().windSpeed() < 12.0);
+        QCOMPARE(window.scene().overlays().spectrum().hs, window.controller().info().hsComponents);
+        QCOMPARE(slider->value(), 10);
+    }
+};
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("SeaStateTests");
+    QApplication::setApplicationName("seastate-timeline-tests");
+    const QTemporaryDir settings;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+    TimelineTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "TimelineTest.moc"
