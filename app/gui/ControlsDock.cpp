@@ -4,6 +4,7 @@
 #include "Beaufort.h"
 #include "NameCombo.h"
 
+#include <seastate/core/Dispersion.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/SeaStateTable.h>
 
@@ -223,11 +224,18 @@ QWidget* ControlsDock::buildSea() {
     auto* form = new QFormLayout(group);
     m_transitionMode = nameCombo<core::TransitionMode>();
     m_transitionRate = doubleBox(1e-5, 1.0, 1e-4, 5, tr(" (m/s)/(m/s)"));
-    // A measured or TMA sea needs a file or a depth, which only a scenario file gives.
-    m_spectrum =
-        nameCombo<core::SpectrumModel>({core::SpectrumModel::Measured, core::SpectrumModel::Tma});
+    // A measured sea needs a file: File > Open buoy spectrum makes one.
+    m_spectrum = nameCombo<core::SpectrumModel>({core::SpectrumModel::Measured});
+    m_spectrum->setToolTip(tr("tma is JONSWAP on finite depth: it needs a depth"));
+    m_fetch = doubleBox(limits::kFetch.lo, limits::kFetch.hi, 10000.0, 0, tr(" m"));
+    m_fetch->setToolTip(tr("JONSWAP and TMA fetch"));
     m_spreading = nameCombo<core::SpreadingModel>();
+    m_spreadingS = doubleBox(0.01, limits::kSpreadingS.hi, 1.0, 2, QString());
+    m_spreadingS->setToolTip(tr("cos-2s spreading parameter s"));
     m_directions = intBox(limits::kDirections.lo, limits::kDirections.hi, 1);
+    m_depth = doubleBox(0.0, limits::kDepth.hi, 10.0, 2, tr(" m"));
+    m_depth->setSpecialValueText(tr("deep water"));
+    m_gravity = doubleBox(0.01, limits::kGravity.hi, 0.01, 3, tr(" m/s^2"));
     m_seed = intBox(0, INT_MAX, 1);
     // Grids the GUI can draw at an interactive rate (the limits allow larger for export).
     m_cells = intBox(limits::kGridCells.lo, kMaxInteractiveCells, limits::kGridCells.lo);
@@ -239,8 +247,12 @@ QWidget* ControlsDock::buildSea() {
     form->addRow(tr("Transition"), m_transitionMode);
     form->addRow(tr("Rate da0"), m_transitionRate);
     form->addRow(tr("Spectrum"), m_spectrum);
+    form->addRow(tr("Fetch"), m_fetch);
     form->addRow(tr("Spreading"), m_spreading);
+    form->addRow(tr("Spreading s"), m_spreadingS);
     form->addRow(tr("Directions m"), m_directions);
+    form->addRow(tr("Depth"), m_depth);
+    form->addRow(tr("Gravity g"), m_gravity);
     form->addRow(tr("Seed"), m_seed);
     form->addRow(tr("Grid cells M"), m_cells);
     form->addRow(tr("Grid levels L"), m_levels);
@@ -281,8 +293,12 @@ void ControlsDock::showSeaSettings(const core::Scenario& scenario) {
     showName(m_transitionMode, scenario.transition.mode);
     m_transitionRate->setValue(scenario.transition.rate);
     showName(m_spectrum, scenario.sea.spectrum);
+    m_fetch->setValue(scenario.sea.fetch);
     showName(m_spreading, scenario.sea.spreading.model);
+    m_spreadingS->setValue(scenario.sea.spreading.s);
     m_directions->setValue(scenario.sea.directions);
+    m_depth->setValue(std::isfinite(scenario.sea.depth) ? scenario.sea.depth : 0.0);
+    m_gravity->setValue(scenario.sea.gravity);
     m_shownSeed = scenario.sea.seed;
     m_seed->setValue(static_cast<int>(std::min<std::uint64_t>(scenario.sea.seed, INT_MAX)));
     m_cells->setValue(scenario.grid.cells);
@@ -295,8 +311,12 @@ core::Scenario ControlsDock::seaSettings(const core::Scenario& base) const {
     s.transition.mode = shownName<core::TransitionMode>(m_transitionMode);
     s.transition.rate = m_transitionRate->value();
     s.sea.spectrum = shownName<core::SpectrumModel>(m_spectrum);
+    s.sea.fetch = m_fetch->value();
     s.sea.spreading.model = shownName<core::SpreadingModel>(m_spreading);
+    s.sea.spreading.s = m_spreadingS->value();
     s.sea.directions = m_directions->value();
+    s.sea.depth = m_depth->value() > 0.0 ? m_depth->value() : core::kDeepWater;
+    s.sea.gravity = m_gravity->value();
     const auto shown = static_cast<int>(std::min<std::uint64_t>(m_shownSeed, INT_MAX));
     s.sea.seed =
         m_seed->value() == shown ? m_shownSeed : static_cast<std::uint64_t>(m_seed->value());

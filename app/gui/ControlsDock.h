@@ -71,8 +71,12 @@ private:
     QComboBox* m_transitionMode = nullptr;
     QDoubleSpinBox* m_transitionRate = nullptr;
     QComboBox* m_spectrum = nullptr;
+    QDoubleSpinBox* m_fetch = nullptr;
     QComboBox* m_spreading = nullptr;
+    QDoubleSpinBox* m_spreadingS = nullptr;
     QSpinBox* m_directions = nullptr;
+    QDoubleSpinBox* m_depth = nullptr; // 0 shows "deep water"
+    QDoubleSpinBox* m_gravity = nullptr;
     QSpinBox* m_seed = nullptr;
     std::uint64_t m_shownSeed = 1; // kept when the box (limited to int) was not edited
     QSpinBox* m_cells = nullptr;

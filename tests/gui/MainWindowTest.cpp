@@ -12,6 +12,7 @@
 #include "ViewActions.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Dispersion.h>
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
@@ -334,6 +335,45 @@ private slots:
             box->close();
         }
         QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
+    }
+
+    void seaSettingsReachTheModel() {
+        // Spectrum, fetch, spreading and its s, depth, gravity and seed typed into the dock
+        // become the sea when Apply is pressed; a TMA sea in deep water is refused with a
+        // message and the sea is kept.
+        core::Scenario wanted = m_window->controller().scenario();
+        wanted.sea.spectrum = core::SpectrumModel::Tma;
+        wanted.sea.fetch = 40000.0;
+        wanted.sea.spreading.model = core::SpreadingModel::Cos2s;
+        wanted.sea.spreading.s = 25.0;
+        wanted.sea.depth = 30.0;
+        wanted.sea.gravity = 9.81;
+        wanted.sea.seed = 42;
+        app::ControlsDock* dock = m_window->controls();
+        dock->showSeaSettings(wanted);
+        auto* apply = dock->findChild<QPushButton*>("applySea");
+        QVERIFY(apply != nullptr);
+        apply->click();
+        QVERIFY2(m_window->lastError().isEmpty(), qPrintable(m_window->lastError()));
+        const core::SeaParams& sea = m_window->controller().session().scenario().sea;
+        QVERIFY(sea.spectrum == core::SpectrumModel::Tma);
+        QCOMPARE(sea.fetch, 40000.0);
+        QVERIFY(sea.spreading.model == core::SpreadingModel::Cos2s);
+        QCOMPARE(sea.spreading.s, 25.0);
+        QCOMPARE(sea.depth, 30.0);
+        QCOMPARE(sea.gravity, 9.81);
+        QCOMPARE(sea.seed, std::uint64_t{42});
+        QCOMPARE(m_window->controller().model().currentSea().depth, 30.0);
+
+        wanted.sea.depth = core::kDeepWater; // shown as "deep water"
+        dock->showSeaSettings(wanted);
+        QVERIFY(std::isinf(dock->seaSettings(wanted).sea.depth));
+        apply->click();
+        QVERIFY(m_window->lastError().contains(QStringLiteral("depth")));
+        if (auto* box = m_window->findChild<QMessageBox*>("errorMessage")) {
+            box->close();
+        }
+        QCOMPARE(m_window->controller().session().scenario().sea.depth, 30.0);
     }
 
     void exportDialogRefusesBadValues() {
