@@ -24,6 +24,7 @@
 #include <QSpinBox>
 
 #include <algorithm>
+#include <exception>
 
 namespace seastate::app {
 namespace {
@@ -94,6 +95,32 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     showName(m_compression, scenario.output.compression);
     form->addRow(tr("Compression"), m_compression);
 
+    m_cells = new QSpinBox;
+    m_cells->setRange(core::limits::kGridCells.lo, core::limits::kGridCells.hi);
+    m_cells->setSingleStep(2);
+    m_cells->setValue(scenario.grid.cells);
+    m_levels = new QSpinBox;
+    m_levels->setRange(core::limits::kGridLevels.lo, core::limits::kGridLevels.hi);
+    m_levels->setValue(scenario.grid.levels);
+    m_spacing = new QDoubleSpinBox;
+    m_spacing->setRange(0.0, core::limits::kGridSpacing.hi);
+    m_spacing->setDecimals(3);
+    m_spacing->setSuffix(tr(" m"));
+    m_spacing->setSpecialValueText(tr("automatic"));
+    m_spacing->setValue(scenario.grid.spacing);
+    auto* grid = new QHBoxLayout;
+    grid->addWidget(new QLabel(tr("cells")));
+    grid->addWidget(m_cells, 1);
+    grid->addWidget(new QLabel(tr("levels")));
+    grid->addWidget(m_levels, 1);
+    grid->addWidget(new QLabel(tr("spacing")));
+    grid->addWidget(m_spacing, 1);
+    form->addRow(tr("Grid"), grid);
+    m_fixedGrid = new QCheckBox(tr("Fixed analysis grid (stays where the view shows it)"));
+    m_fixedGrid->setToolTip(tr("The grid does not follow the viewpoint path, so that ParaView's "
+                               "probes stay in place"));
+    form->addRow(m_fixedGrid);
+
     m_directory = new QLineEdit(folder);
     auto* browse = new QPushButton(tr("Browse..."));
     auto* row = new QHBoxLayout;
@@ -144,6 +171,8 @@ ExportRequest ExportDialog::request() const {
         r.arrays |= box->isChecked() ? flag : 0U;
     }
     r.compression = shownName<vis::Compression>(m_compression);
+    r.grid = core::GridSettings{m_cells->value(), m_levels->value(), m_spacing->value()};
+    r.fixedGrid = m_fixedGrid->isChecked();
     r.force = m_force->isChecked();
     return r;
 }
@@ -164,6 +193,13 @@ QString ExportDialog::validationError() const {
                   "fewer of its frames or lower the frame rate.")
             .arg(frames, 0, 'f', 0)
             .arg(kMaxFrames);
+    }
+    core::Scenario scenario = r.scenario;
+    scenario.grid = *r.grid;
+    try {
+        scenario.validate();
+    } catch (const std::exception& error) {
+        return QString::fromStdString(error.what());
     }
     if (r.directory.isEmpty()) {
         return tr("Choose a folder to export to.");
@@ -190,6 +226,14 @@ void ExportDialog::setFps(double fps) {
 }
 void ExportDialog::setEvery(int every) {
     m_every->setValue(every);
+}
+void ExportDialog::setGrid(int cells, int levels, double spacing) {
+    m_cells->setValue(cells);
+    m_levels->setValue(levels);
+    m_spacing->setValue(spacing);
+}
+void ExportDialog::setFixedGrid(bool fixed) {
+    m_fixedGrid->setChecked(fixed);
 }
 void ExportDialog::setForce(bool force) {
     m_force->setChecked(force);

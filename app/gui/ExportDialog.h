@@ -36,6 +36,9 @@ public:
     void setWindow(double from, double to);
     void setFps(double fps);
     void setEvery(int every);
+    /// The export's grid: cells M, levels L, finest spacing (m, 0 = automatic).
+    void setGrid(int cells, int levels, double spacing);
+    void setFixedGrid(bool fixed);
     void setForce(bool force);
     /// Puts the frames on a grid from the time shown, and the window's start there (true), or on
     /// the grid of `seastate run` (false).
@@ -58,6 +61,10 @@ private:
     QLabel* m_frames = nullptr;
     std::vector<std::pair<unsigned, QCheckBox*>> m_arrays;
     QComboBox* m_compression = nullptr;
+    QSpinBox* m_cells = nullptr;
+    QSpinBox* m_levels = nullptr;
+    QDoubleSpinBox* m_spacing = nullptr;
+    QCheckBox* m_fixedGrid = nullptr;
     QLineEdit* m_directory = nullptr;
     QCheckBox* m_force = nullptr;
 };

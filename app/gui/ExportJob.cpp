@@ -37,9 +37,12 @@ ExportFrames exportFrames(const ExportRequest& request) {
 
 ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& session) {
     request.scenario = session.scenario();
+    if (request.grid) {
+        request.scenario.grid = *request.grid;
+    }
     request.session = session.params();
     request.edits = session.edits();
-    if (session.viewpointSetByUser()) {
+    if (session.viewpointSetByUser() || request.fixedGrid) {
         request.viewpoint = core::ViewpointSettings::Position{session.viewX(), session.viewZ()};
     }
     return request;

@@ -40,6 +40,11 @@ struct ExportRequest {
     std::vector<core::WindEdit> edits;
     /// A viewpoint the user moved by hand: the export holds it there; none = the scenario's path.
     std::optional<core::ViewpointSettings::Position> viewpoint;
+    /// A fixed analysis grid: the grid stays where the view shows it (the viewpoint held there),
+    /// so ParaView's probes stay in place.
+    bool fixedGrid = false;
+    /// The export's grid (cells, levels, spacing): none = the scenario's.
+    std::optional<core::GridSettings> grid;
 };
 
 /// The frames `request` writes: the clock of SeaRun and how many (0 when none lies in the window;
@@ -52,7 +57,8 @@ struct ExportFrames {
 ExportFrames exportFrames(const ExportRequest& request);
 
 /// `request` made to write what `session` shows: replayed with its parameters and the user's wind
-/// edits, and with the viewpoint held where the user moved it, if they did.
+/// edits, and with the viewpoint held where the user moved it, if they did, or where it is now
+/// for a fixed grid; the request's grid, if it has one, replaces the scenario's.
 ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& session);
 
 /// Runs one export through vis::ParallelExport, as `seastate run` does, with one writer thread

@@ -15,7 +15,7 @@ foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing wind
         colourMenusTickTheCurrentChoice
         pauseActionButtonAndKeyAreOneState overlaysActionAndKeyAreOneState
         exportWritesValidSeries exportWritesWhatTheViewShows exportCancelLeavesValidSeries
-        exportTimeWindowWritesTheWholeExportsFrames)
+        exportTimeWindowWritesTheWholeExportsFrames exportFixedGridStaysInPlace)
   if(XVFB_RUN)
     add_test(NAME gui.${test_name}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"

@@ -389,6 +389,12 @@ private slots:
         dialog.setFps(0.0);
         QVERIFY(!dialog.validationError().isEmpty());
         dialog.setFps(10.0);
+        dialog.setGrid(9, 2, 0.0); // an odd cell count
+        QVERIFY(dialog.validationError().contains(QStringLiteral("grid.cells")));
+        dialog.setGrid(32, 2, 0.5);
+        QVERIFY(dialog.validationError().isEmpty());
+        QCOMPARE(dialog.request().grid->cells, 32);
+        QCOMPARE(dialog.request().grid->spacing, 0.5);
         QFile blocker(dir.filePath("full/file.txt"));
         QDir().mkpath(dir.filePath("full"));
         QVERIFY(blocker.open(QIODevice::WriteOnly));
@@ -549,6 +555,48 @@ private slots:
             QVERIFY(!a.isEmpty());
             QVERIFY(a == bytes(QDir(window.directory).filePath(part[i].second)));
         }
+    }
+
+    void exportFixedGridStaysInPlace() {
+        // The viewpoint path moves 40 m in the second; a fixed analysis grid stays where the view
+        // shows it, so every frame has the first frame's rest positions; the moving grid does not.
+        core::Scenario scenario;
+        scenario.viewpoint.path = {{1.0, 40.0, 0.0}};
+        app::SimulationController controller(scenario);
+        QTemporaryDir dir;
+        const auto restPositions = [&](bool fixed) {
+            app::ExportRequest request;
+            request.directory = dir.filePath(fixed ? "fixed" : "moving");
+            request.to = 1.0;
+            request.fps = 4.0;
+            request.arrays = vis::kArrayRestPosition;
+            request.grid = core::GridSettings{16, 2, 0.0};
+            request.fixedGrid = fixed;
+            app::ExportJob job(app::exportOfSession(request, controller.session()));
+            job.run();
+            std::vector<std::vector<double>> frames;
+            for (const auto& [time, file] :
+                 readPvd(QDir(request.directory).filePath("surface.pvd"))) {
+                auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+                reader->SetFileName(QDir(request.directory).filePath(file).toUtf8());
+                reader->Update();
+                vtkDataArray* rest = reader->GetOutput()->GetPointData()->GetArray("RestPosition");
+                frames.emplace_back();
+                for (vtkIdType i = 0; rest != nullptr && i < rest->GetNumberOfValues(); ++i) {
+                    frames.back().push_back(rest->GetComponent(i / 3, static_cast<int>(i % 3)));
+                }
+            }
+            return frames;
+        };
+        const auto fixed = restPositions(true);
+        QCOMPARE(fixed.size(), std::size_t{5});
+        for (const auto& frame : fixed) {
+            QVERIFY(!frame.empty());
+            QVERIFY(frame == fixed.front());
+        }
+        const auto moving = restPositions(false);
+        QCOMPARE(moving.size(), std::size_t{5});
+        QVERIFY(moving.back() != moving.front());
     }
 
     void exportWritesWhatTheViewShows() {
