@@ -27,6 +27,7 @@ add_library(seastate_core
   src/WorkerPool.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
+  src/WaveGauge.cpp
   src/WindModel.cpp
   src/WindModelRecords.cpp
   src/WindSchedule.cpp

@@ -27,6 +27,7 @@ add_executable(seastate_core_tests
   WindModelRecordsTest.cpp
   WindModelTest.cpp
   WindScheduleTest.cpp
+  WaveGaugeTest.cpp
   WorkerPoolTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)

@@ -77,6 +77,11 @@ inline constexpr RealRange kFps{1.0e-6, 1000.0, true};
 /// more would fill a disk, and take hours).
 inline constexpr long long kMaxRunFrames = 10'000'000;
 inline constexpr int kMaxGuiExportFrames = 100000;
+/// Points of one `seastate probe` (--at): each adds its columns to every output row.
+inline constexpr IntRange kProbePoints{1, 1000};
+/// Times of `seastate probe --scenario` (s): its session is stepped every 0.05 s from 0, so the
+/// end time bounds the work (1e6 s, 11.6 days of sea, is 2e7 steps).
+inline constexpr RealRange kProbeScenarioTime{0.0, 1.0e6};
 /// The GUI's playback speed: simulated seconds per second of wall-clock time.
 inline constexpr RealRange kTimeScale{0.0, 100.0};
 
