@@ -8,6 +8,7 @@ add_executable(seastate_cli_tests
   MeasuredCommandsTest.cpp
   ModelCommandsTest.cpp
   NameOptionsTest.cpp
+  ProbeGaugeTest.cpp
   ScenarioShapesTest.cpp
   StatsCommandTest.cpp
 )
