@@ -39,6 +39,7 @@ add_library(seastate_cli STATIC
   cli/SummaryCommand.cpp
   cli/TransitionCommand.cpp
   cli/RunCommand.cpp
+  cli/RunEstimate.cpp
   cli/StatsCommand.cpp
 )
 target_include_directories(seastate_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cli")

@@ -5,6 +5,7 @@ seastate_embed_text("${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 add_library(seastate_core
   src/ComponentSet.cpp
   src/Diagnostics.cpp
+  src/ExportEstimate.cpp
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
   src/Limits.cpp

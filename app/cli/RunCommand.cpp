@@ -4,6 +4,7 @@
 #include "AddressSpace.h"
 #include "Commands.h"
 #include "NameOption.h"
+#include "RunEstimate.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 #include "run/SeaRun.h"
@@ -42,6 +43,7 @@ struct RunOptions {
     std::string arrays;              ///< empty = the scenario's output.arrays
     std::string compression;
     bool force = false;
+    bool dryRun = false; ///< print the estimate and write nothing
 };
 
 volatile std::sig_atomic_t g_stopSignal = 0; // the signal that asked the run to stop, or 0
@@ -269,6 +271,18 @@ std::unique_ptr<vis::ParallelExport> openExport(const vis::ExportOptions& option
     }
 }
 
+/// The export estimate of a run (core::estimateExport), and in `plan` what it estimates.
+core::ExportEstimate estimateRun(const core::Scenario& scenario, const SeaRun& sea,
+                                 long long frames, unsigned arrays, core::Compression compression,
+                                 core::ExportPlan& plan) {
+    plan.frames = frames;
+    plan.firstTime = sea.frameTime(0);
+    plan.lastTime = sea.frameTime(frames - 1);
+    plan.arrays = vis::surfaceArrayNames(arrays);
+    plan.compression = compression;
+    return core::estimateExport(scenario, scenario.grid, plan);
+}
+
 void run(const RunOptions& o) {
     // Everything is checked before the folder is touched: exit 2 means nothing changed.
     const core::Scenario scenario = loadScenarioFile(o.scenario);
@@ -284,11 +298,20 @@ void run(const RunOptions& o) {
     const core::ResourceEstimate estimate = checkMemory(scenario, arrays);
     const vis::ExportOptions options = exportOptions(o, scenario);
     SeaRun sea(scenario, window.clock);
+    core::ExportPlan plan;
+    const core::ExportEstimate cost =
+        estimateRun(scenario, sea, frames, arrays, options.compression, plan);
+    if (o.dryRun) {
+        std::cerr << gridCoverageWarning(cost);
+        writeStdout(dryRunText(cost, plan));
+        return;
+    }
     // The writers and the export's index syncer are still to start.
     checkAddressSpace(estimate.bytes - core::kBaseBytes, kWriterThreads + 1);
 
     const StopSignals signals;
     const std::unique_ptr<vis::ParallelExport> exporter = openExport(options, arrays);
+    std::cerr << gridCoverageWarning(cost); // once the run is sure to start
     ProgressBar progress(frames, ::isatty(STDERR_FILENO) == 1);
     const vis::ExportResult result = exporter->run(
         frames, SeaRunSource(sea), stopRequested, [&](const vis::ExportProgress& now) {
@@ -353,6 +376,9 @@ void addRunCommand(CLI::App& app) {
         ->check(namesOf<core::Compression>());
     command->add_flag("--force", options->force,
                       "Write into a non-empty folder, replacing the series files there");
+    command->add_flag("--dry-run", options->dryRun,
+                      "Check everything and print the frames, the estimated size on disk and "
+                      "time (key: value lines), then exit without writing anything");
     command->callback([options] { run(*options); });
 }
 

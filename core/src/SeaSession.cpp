@@ -25,23 +25,6 @@ double timeSlack(double t) {
     return 1e-9 * std::max(1.0, t);
 }
 
-/// The highest frequency any wind of the schedule simulates, so that the automatic grid spacing
-/// (a fraction of the shortest wavelength) stays the same while the schedule is followed.
-double highestBandFrequency(const Scenario& scenario) {
-    double wMax = 0.0;
-    if (scenario.sea.spectrum == SpectrumModel::Measured) {
-        for (const auto& record : scenario.measured.records) {
-            wMax = std::max(wMax, record->bins.back().wHigh);
-        }
-        return wMax;
-    }
-    for (const WindPoint& point : scenario.wind) {
-        // A JONSWAP band may follow its peak, so every point's speed is looked at.
-        wMax = std::max(wMax, simulatedBand(scenario.seaParams(point.speed, 0.0)).wMax);
-    }
-    return wMax;
-}
-
 void validateEdit(const WindEdit& edit) {
     detail::requireInRange("wind edit time (s)", edit.time, 0.0, 1e9, "in [0, 1e9]");
     detail::requireInRange("wind edit speed (m/s)", edit.speed, 0.0, 100.0, "in [0, 100]");
@@ -67,12 +50,29 @@ std::vector<WindEdit> validEdits(std::vector<WindEdit> edits) {
 
 } // namespace
 
+/// The highest frequency any wind of the schedule simulates, so that the automatic grid spacing
+/// (a fraction of the shortest wavelength) stays the same while the schedule is followed.
+double highestSimulatedFrequency(const Scenario& scenario) {
+    double wMax = 0.0;
+    if (scenario.sea.spectrum == SpectrumModel::Measured) {
+        for (const auto& record : scenario.measured.records) {
+            wMax = std::max(wMax, record->bins.back().wHigh);
+        }
+        return wMax;
+    }
+    for (const WindPoint& point : scenario.wind) {
+        // A JONSWAP band may follow its peak, so every point's speed is looked at.
+        wMax = std::max(wMax, simulatedBand(scenario.seaParams(point.speed, 0.0)).wMax);
+    }
+    return wMax;
+}
+
 SeaSession::SeaSession(const Scenario& scenario, const SessionParams& params,
                        std::vector<WindEdit> edits)
     : m_scenario(scenario), m_params(validParams(params)), m_schedule(scenario.wind),
       m_breakpoints(m_schedule.breakpoints()), m_edits(validEdits(std::move(edits))),
       m_model(initialSea(scenario), scenario.transition),
-      m_gridWMax(highestBandFrequency(scenario)),
+      m_gridWMax(highestSimulatedFrequency(scenario)),
       m_evaluator(std::make_unique<SurfaceEvaluator>(params.evaluator)) {
     while (m_nextBreakpoint < m_breakpoints.size() && m_breakpoints[m_nextBreakpoint] <= 0.0) {
         ++m_nextBreakpoint;

@@ -37,6 +37,7 @@ add_executable(seastate_run_tests
   OutputErrorsTest.cpp
   Process.cpp
   RunCommandTest.cpp
+  RunDryRunTest.cpp
 )
 target_include_directories(seastate_run_tests PRIVATE "${PROJECT_SOURCE_DIR}/tests/vis")
 target_link_libraries(seastate_run_tests PRIVATE seastate_scenario SeaState::core ${VTK_LIBRARIES}

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
+#include <vector>
 
 using namespace seastate::core;
 
@@ -67,4 +69,77 @@ TEST(ResourceEstimate, LimitsAreParameters) {
     ResourceLimits tight;
     tight.maxBytes = 1.0e6;
     EXPECT_THROW(checkResourceLimits(estimateResources(s), tight), ResourceLimitError);
+}
+
+namespace {
+
+/// Deep-water PM peak wavelength 2 pi g / w_p^2, w_p = (4 beta / 5)^(1/4) g / u (DESIGN.md 2.1).
+double pmPeakWavelength(double u, double g = 9.8) {
+    const double wp = std::pow(4.0 * 0.74 / 5.0, 0.25) * g / u;
+    return 2.0 * M_PI * g / (wp * wp);
+}
+
+} // namespace
+
+TEST(ExportEstimate, SizeAndTimeGrowWithFramesArraysAndWeakerCompression) {
+    const Scenario s;
+    ExportPlan plan;
+    plan.frames = 100;
+    plan.lastTime = 9.9;
+    const ExportEstimate e = estimateExport(s, s.grid, plan);
+    EXPECT_EQ(e.frames, 100);
+    EXPECT_EQ(e.resources.gridPoints, 41473.0);
+    EXPECT_DOUBLE_EQ(e.diskBytes, 100.0 * e.bytesPerFrame);
+    EXPECT_DOUBLE_EQ(e.seconds, kRunStartSeconds + 100.0 * e.secondsPerFrame);
+    // Each array value adds the measured bytes per vertex.
+    ExportPlan height = plan;
+    height.arrays = {"Height"};
+    const double fewer = estimateExport(s, s.grid, height).bytesPerFrame;
+    const double perValue = surfaceDiskBytes(plan.compression).perValue;
+    EXPECT_NEAR(e.bytesPerFrame - fewer, 41473.0 * 7.0 * perValue, 1e-6 * e.bytesPerFrame);
+    // zlib writes the least and takes the longest.
+    std::vector<ExportEstimate> by;
+    for (const Compression c : {Compression::Zlib, Compression::Lz4, Compression::None}) {
+        plan.compression = c;
+        by.push_back(estimateExport(s, s.grid, plan));
+    }
+    EXPECT_LT(by[0].diskBytes, by[1].diskBytes);
+    EXPECT_LT(by[1].diskBytes, by[2].diskBytes);
+    EXPECT_GT(by[0].seconds, by[1].seconds);
+    plan.frames = 0;
+    EXPECT_EQ(estimateExport(s, s.grid, plan).diskBytes, 0.0);
+    EXPECT_EQ(estimateExport(s, s.grid, plan).seconds, 0.0);
+    plan.frames = -1;
+    EXPECT_THROW(estimateExport(s, s.grid, plan), std::invalid_argument);
+}
+
+TEST(ExportEstimate, GridSideAgainstThePeakWavelengthsOfTheRun) {
+    Scenario s; // steady 10 m/s: class 3, w_max 2.5 rad/s
+    ExportPlan plan;
+    plan.frames = 10;
+    plan.lastTime = 0.9;
+    ExportEstimate e = estimateExport(s, s.grid, plan);
+    // M d 2^(L-1) with d = (2 pi g / w_max^2) / 8.
+    EXPECT_NEAR(e.gridSide, 128.0 * (2.0 * M_PI * 9.8 / 6.25 / 8.0) * 4.0, 1e-9);
+    EXPECT_NEAR(e.peakWavelength, pmPeakWavelength(10.0), 1e-6 * pmPeakWavelength(10.0));
+    EXPECT_FALSE(e.gridTooSmall());
+    GridSettings fixed{64, 2, 0.5}; // 64 cells of 0.5 m, 2 levels: 64 m
+    e = estimateExport(s, fixed, plan);
+    EXPECT_DOUBLE_EQ(e.gridSide, 64.0);
+    EXPECT_TRUE(e.gridTooSmall()); // 64 m < 2 x 83 m
+    // Calm to gale: 3 m/s to 10 s, then a ramp to 20 m/s at 70 s.
+    s.wind = {{0.0, 3.0, 0.0, WindChange::Step},
+              {10.0, 3.0, 0.0, WindChange::Step},
+              {70.0, 20.0, 0.0, WindChange::Ramp}};
+    plan.lastTime = 40.0; // half way up the ramp: 11.5 m/s
+    e = estimateExport(s, s.grid, plan);
+    EXPECT_NEAR(e.peakWavelength, pmPeakWavelength(11.5), 1e-6 * pmPeakWavelength(11.5));
+    EXPECT_EQ(e.peakWavelengthTime, 40.0);
+    plan.lastTime = 180.0;
+    e = estimateExport(s, s.grid, plan);
+    EXPECT_NEAR(e.peakWavelength, pmPeakWavelength(20.0), 1e-6 * pmPeakWavelength(20.0));
+    EXPECT_EQ(e.peakWavelengthTime, 70.0);
+    // The grid is made for the 3 m/s band (w_max 6 rad/s): 109.5 m < 2 x 333 m.
+    EXPECT_NEAR(e.gridSide, 128.0 * (2.0 * M_PI * 9.8 / 36.0 / 8.0) * 4.0, 1e-9);
+    EXPECT_TRUE(e.gridTooSmall());
 }

@@ -41,6 +41,10 @@ struct SessionParams {
     EvaluatorParams evaluator;             ///< threads and choppiness of the surface evaluator
 };
 
+/// The highest band frequency (rad/s) of a scenario's winds (or records): what the automatic grid
+/// spacing is made for from t = 0.
+double highestSimulatedFrequency(const Scenario& scenario);
+
 /// A scenario's sea from t = 0, steady in the schedule's first wind.
 ///
 /// The wind follows the schedule until the first edit; from the first edit on it is the user's
