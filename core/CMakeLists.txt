@@ -5,6 +5,7 @@ seastate_embed_text("${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 add_library(seastate_core
   src/ComponentSet.cpp
   src/Diagnostics.cpp
+  src/ExportEstimate.cpp
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
   src/Limits.cpp
@@ -27,6 +28,7 @@ add_library(seastate_core
   src/WorkerPool.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
+  src/WaveGauge.cpp
   src/WindModel.cpp
   src/WindModelRecords.cpp
   src/WindSchedule.cpp
