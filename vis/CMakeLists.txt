@@ -29,6 +29,8 @@ add_library(seastate_vis
   src/CachedLayerPass.cpp
   src/ChartOverlays.cpp
   src/Colormaps.cpp
+  src/GaugeCharts.cpp
+  src/GaugeMarkers.cpp
   src/RecordPlots.cpp
   src/RenderUtils.cpp
   src/SeaScene.cpp

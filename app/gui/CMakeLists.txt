@@ -11,6 +11,8 @@ add_library(seastate_gui STATIC
   ExportRunner.cpp
   FileActions.cpp
   FrameBenchmark.cpp
+  GaugeDock.cpp
+  GaugeRecords.cpp
   FramePresenter.cpp
   GuiDialogs.cpp
   GuiSettings.cpp

@@ -6,6 +6,7 @@
 #include "ExportRunner.h"
 #include "FileActions.h"
 #include "FramePresenter.h"
+#include "GaugeDock.h"
 #include "GuiDialogs.h"
 #include "GuiSettings.h"
 #include "InfoPanel.h"
@@ -26,6 +27,7 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMouseEvent>
 #include <QStatusBar>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
@@ -66,9 +68,15 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_controls);
     m_info = new InfoPanel(this);
     addDockWidget(Qt::LeftDockWidgetArea, m_info);
+    m_gauges = new GaugeDock(*m_controller, this);
+    addDockWidget(Qt::BottomDockWidgetArea, m_gauges);
+    m_gauges->hide(); // shown when a gauge is placed
+    m_gaugeMarkers = std::make_unique<vis::GaugeMarkers>();
+    m_gaugeMarkers->attach(m_scene->renderer());
     WheelGuard::protect(m_controls);
     WheelGuard::protect(m_info);
     WheelGuard::protect(m_timeline);
+    WheelGuard::protect(m_gauges);
     m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_view, this);
     m_export = new ExportRunner(this);
     m_files = new FileActions(*m_controller, *m_export, m_renderWindow, this);
@@ -78,6 +86,7 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     wireActions();
     wireControls();
     wireTimeline();
+    wireGauges();
     attachSurface();
     resetView();
     restoreSettings();
@@ -100,10 +109,13 @@ void MainWindow::buildMenus() {
     view->addSeparator();
     view->addAction(m_controls->toggleViewAction());
     view->addAction(m_info->toggleViewAction());
+    view->addAction(m_gauges->toggleViewAction());
     QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
     m_actions->fillSimulationMenu(simulation);
     simulation->addSeparator();
     m_timeline->fillSimulationMenu(simulation);
+    simulation->addSeparator();
+    simulation->addAction(m_gauges->placeByClick());
 
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(
@@ -200,6 +212,31 @@ void MainWindow::wireTimeline() {
             [this] { m_timeline->showTime(m_controller->time(), timelineEnd()); });
     connect(m_timeline->exportFrame(), &QAction::triggered, m_files,
             &FileActions::exportFrameDialog);
+}
+
+void MainWindow::wireGauges() {
+    connect(m_gauges, &GaugeDock::gaugesChanged, this, &MainWindow::showGaugeMarkers);
+    connect(m_gauges, &GaugeDock::failed, this, &MainWindow::showError);
+    connect(m_gauges->placeByClick(), &QAction::toggled, this, [this](bool placing) {
+        m_view->setCursor(placing ? Qt::CrossCursor : Qt::ArrowCursor);
+    });
+}
+
+void MainWindow::showGaugeMarkers() {
+    std::vector<std::array<double, 2>> positions;
+    for (const GaugeRecord& record : m_controller->gauges().gauges()) {
+        positions.push_back({record.x, record.z});
+    }
+    // Staffs a little taller than the highest waves of the current sea.
+    m_gaugeMarkers->setGauges(positions, std::max(1.0, m_controller->info().hsTarget));
+}
+
+bool MainWindow::placeGaugeAt(const QPoint& at) {
+    const qreal ratio = m_view->devicePixelRatioF();
+    const std::optional<std::array<double, 3>> point =
+        vis::pickSurface(m_scene->renderer(), m_scene->surfaceActor(), at.x() * ratio,
+                         (m_view->height() - 1 - at.y()) * ratio);
+    return point && m_gauges->addGauge((*point)[0], (*point)[2]);
 }
 
 void MainWindow::seek(double t) {
@@ -330,6 +367,14 @@ void MainWindow::keyPressEvent(QKeyEvent* event) {
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
     // The 3D view would hand keys to VTK; the window's keyboard table comes first.
+    if (watched == m_view && event->type() == QEvent::MouseButtonPress &&
+        m_gauges->placeByClick()->isChecked()) {
+        auto* mouse = static_cast<QMouseEvent*>(event);
+        if (mouse->button() == Qt::LeftButton) {
+            placeGaugeAt(mouse->pos());
+            return true; // the click places a gauge; it does not turn the camera
+        }
+    }
     if (watched == m_view && event->type() == QEvent::KeyPress) {
         auto* key = static_cast<QKeyEvent*>(event);
         if (!(key->modifiers() & (Qt::ControlModifier | Qt::AltModifier)) &&

@@ -8,6 +8,7 @@
 #include "FrameBenchmark.h"
 #include "SimulationController.h"
 
+#include <seastate/vis/GaugeMarkers.h>
 #include <seastate/vis/SeaScene.h>
 
 #include <QMainWindow>
@@ -26,6 +27,7 @@ class ExportRunner;
 class FileActions;
 class FramePresenter;
 class InfoPanel;
+class GaugeDock;
 class Timeline;
 class ViewActions;
 
@@ -75,6 +77,10 @@ public:
     FramePresenter& presenter() { return *m_presenter; }
     ViewActions* actions() const { return m_actions; }
     Timeline* timeline() const { return m_timeline; }
+    GaugeDock* gauges() const { return m_gauges; }
+    /// Places a gauge where the 3D view shows the sea at widget position `at` (pixels); false
+    /// when no sea is under it.
+    bool placeGaugeAt(const QPoint& at);
     /// Shows time t (s) of the session (SimulationController::seek); a message on a bad t.
     void seek(double t);
     /// How far the timeline reaches (s): the scenario's end or the latest time shown.
@@ -95,6 +101,8 @@ private:
     void wireActions();
     void wireControls();
     void wireTimeline();
+    void wireGauges();
+    void showGaugeMarkers();
     void attachSurface();
     void resetView();
     void reset();
@@ -117,6 +125,8 @@ private:
     InfoPanel* m_info = nullptr;
     ViewActions* m_actions = nullptr;
     Timeline* m_timeline = nullptr;
+    GaugeDock* m_gauges = nullptr;
+    std::unique_ptr<vis::GaugeMarkers> m_gaugeMarkers;
     FramePresenter* m_presenter = nullptr;
     ExportRunner* m_export = nullptr;
     FileActions* m_files = nullptr;

@@ -61,6 +61,7 @@ void SimulationController::start(const core::Scenario& scenario) {
     m_surfaceGrid = m_session->gridGeneration();
     m_fromSpeed = -1.0;
     m_latestTime = 0.0;
+    m_gauges.clearRecords();
     m_historyT.clear();
     m_historyHs.clear();
     m_historyTarget.clear();
@@ -81,7 +82,7 @@ void SimulationController::advance(double wallDt) {
     const auto begin = Clock::now();
     if (!m_paused && wallDt > 0.0) {
         // A stalled frame (window moved, debugger) must not jump the sea by seconds.
-        m_session->advanceTo(m_session->time() + std::min(wallDt, 0.25) * m_timeScale);
+        stepTo(m_session->time() + std::min(wallDt, 0.25) * m_timeScale);
         followSession();
         recordHistory();
     }
@@ -103,6 +104,7 @@ void SimulationController::seek(double t) {
         m_historyT.clear();
         m_historyHs.clear();
         m_historyTarget.clear();
+        m_gauges.truncateAfter(t);
         m_session->advanceTo(std::max(0.0, t - kHistorySeconds));
     }
     advanceRecording(t);
@@ -112,9 +114,30 @@ void SimulationController::seek(double t) {
 void SimulationController::advanceRecording(double t) {
     recordHistory();
     while (m_session->time() < t) {
-        m_session->advanceTo(std::min(t, m_session->time() + kHistoryInterval));
+        stepTo(std::min(t, m_session->time() + kHistoryInterval));
         recordHistory();
     }
+}
+
+void SimulationController::stepTo(double t) {
+    if (!m_gauges.empty()) {
+        // The session's state at a time does not depend on the times it is advanced to, so the
+        // samples are those of a session stepped straight to each sample time.
+        for (long long n = GaugeRecords::firstSampleAt(m_session->time());
+             GaugeRecords::sampleTime(n) <= t; ++n) {
+            m_session->advanceTo(GaugeRecords::sampleTime(n));
+            m_gauges.sample(m_session->waves(), m_session->time(), choppiness());
+        }
+    }
+    m_session->advanceTo(t);
+}
+
+std::size_t SimulationController::addGauge(double x, double z) {
+    const std::size_t index = m_gauges.add(x, z);
+    if (GaugeRecords::sampleTime(GaugeRecords::firstSampleAt(time())) == time()) {
+        m_gauges.sample(m_session->waves(), time(), choppiness());
+    }
+    return index;
 }
 
 void SimulationController::dropEditsAfterNow() {

@@ -3,6 +3,8 @@
 // the charts and the info panel show.
 #pragma once
 
+#include "GaugeRecords.h"
+
 #include <seastate/core/Scenario.h>
 #include <seastate/core/SeaSession.h>
 #include <seastate/core/ViewGrid.h>
@@ -129,6 +131,12 @@ public:
     vis::HsHistoryData history() const;
     const FrameTimings& timings() const { return m_timings; }
 
+    /// Adds a wave gauge at (x, z) (m): it records from the time shown on, every
+    /// GaugeRecords::kInterval of simulated time. Throws std::invalid_argument (GaugeRecords::add).
+    std::size_t addGauge(double x, double z);
+    void removeGauge(std::size_t i) { m_gauges.remove(i); }
+    const GaugeRecords& gauges() const { return m_gauges; }
+
     /// Seconds of history kept for the Hs strip chart.
     static constexpr double kHistorySeconds = 120.0;
 
@@ -137,6 +145,8 @@ private:
     void followSession();
     void refreshSpectrumCurves();
     void recordHistory();
+    /// Advances the session to t (s), reading the gauges at every sample time on the way.
+    void stepTo(double t);
     /// Advances to t (s) in steps of the history's interval, recording each.
     void advanceRecording(double t);
     void dropEditsAfterNow();
@@ -156,6 +166,7 @@ private:
     const void* m_curveRecord = nullptr;
     vis::SpectrumChartData m_curves; ///< w, target, previous, band and peak of the current wind
     std::deque<double> m_historyT, m_historyHs, m_historyTarget;
+    GaugeRecords m_gauges;
     FrameTimings m_timings;
 };
 

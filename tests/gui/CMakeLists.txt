@@ -27,22 +27,24 @@ foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing wind
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
 
-# The timeline: seeks replay the session; steps, slider and charts follow the time.
-add_executable(seastate_timeline_tests TimelineTest.cpp)
-set_target_properties(seastate_timeline_tests PROPERTIES AUTOMOC ON)
-target_link_libraries(seastate_timeline_tests PRIVATE seastate_gui Qt5::Test)
-vtk_module_autoinit(TARGETS seastate_timeline_tests MODULES ${VTK_LIBRARIES})
-seastate_configure_target(seastate_timeline_tests)
+# The analysis tools: the timeline (seeks replay the session; steps, slider and charts follow the
+# time) and the wave gauges.
+add_executable(seastate_analysis_tools_tests AnalysisToolsTest.cpp)
+set_target_properties(seastate_analysis_tools_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(seastate_analysis_tools_tests PRIVATE seastate_gui Qt5::Test)
+vtk_module_autoinit(TARGETS seastate_analysis_tools_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_analysis_tools_tests)
 foreach(test_name seekBackReplaysTheSeaItShowed aWindSetAfterASeekBackRewritesTheLaterEdits
-        stepsAndSliderMoveTheWindowsTime)
+        stepsAndSliderMoveTheWindowsTime gaugesRecordTheSurfaceAtTheirPositionAtEachSampleTime
+        gaugeCsvHasTheProbesColumnsAndReadsBack aClickOnTheSeaPlacesAGaugeThere)
   if(XVFB_RUN)
-    add_test(NAME gui.timeline.${test_name}
+    add_test(NAME gui.tools.${test_name}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
-                     $<TARGET_FILE:seastate_timeline_tests> ${test_name})
+                     $<TARGET_FILE:seastate_analysis_tools_tests> ${test_name})
   else()
-    add_test(NAME gui.timeline.${test_name} COMMAND seastate_timeline_tests ${test_name})
+    add_test(NAME gui.tools.${test_name} COMMAND seastate_analysis_tools_tests ${test_name})
   endif()
-  set_tests_properties(gui.timeline.${test_name} PROPERTIES LABELS gui TIMEOUT 120
+  set_tests_properties(gui.tools.${test_name} PROPERTIES LABELS gui TIMEOUT 120
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
 

@@ -1,26 +1,35 @@
-// The timeline: a seek back replays the session to the very sea it showed, a wind set after a
-// seek back rewrites the later edits, and the window's steps, slider and charts follow the time.
-#include "Timeline.h"
-
+// The analysis tools of the GUI. The timeline: a seek back replays the session to the very sea it
+// showed, a wind set after a seek back rewrites the later edits, and the window's steps, slider
+// and charts follow the time. The wave gauges: their records are the surface at the gauge at each
+// sample time, they follow seeks, a click on the sea places one, and their CSV reads back.
+#include "GaugeDock.h"
 #include "MainWindow.h"
 #include "SimulationController.h"
+#include "Timeline.h"
 #include "ViewActions.h"
 
+#include <seastate/core/RecordStatistics.h>
+#include <seastate/core/WaveGauge.h>
 #include <seastate/vis/SurfaceArrays.h>
 #include <seastate/vis/SurfacePolyData.h>
 
 #include <QAction>
 #include <QApplication>
+#include <QFile>
+#include <QLabel>
 #include <QSettings>
 #include <QSlider>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkChartXY.h>
 #include <vtkDataArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkRenderer.h>
 
 #include <memory>
 #include <vector>
@@ -61,7 +70,7 @@ std::vector<double> surfaceValues(app::SimulationController& controller) {
 
 } // namespace
 
-class TimelineTest : public QObject {
+class AnalysisToolsTest : public QObject {
     Q_OBJECT
 
 private slots:
@@ -151,7 +160,8 @@ private slots:
         QCOMPARE(window.controller().time(), before - app::Timeline::kStep);
 
         // The slider reaches the scenario's end and shows the time it is set to; the charts
-        // follow: after the ramp (8 to 12 m/s, ending at 0.8 s) the spectrum chart shows the 12 m/s sea's Hs.
+        // follow: after the ramp (8 to 12 m/s, ending at 0.8 s) the spectrum chart shows the 12 m/s
+        // sea's Hs.
         QSlider* slider = timeline->slider();
         QCOMPARE(slider->maximum(),
                  static_cast<int>(std::ceil(window.timelineEnd() / app::Timeline::kTick)));
@@ -168,17 +178,118 @@ private slots:
         QCOMPARE(window.scene().overlays().spectrum().hs, window.controller().info().hsComponents);
         QCOMPARE(slider->value(), 10);
     }
+
+    void gaugesRecordTheSurfaceAtTheirPositionAtEachSampleTime() {
+        // Frames of irregular length through a ramp; each sample is the Eulerian gauge of a
+        // session stepped straight to the sample's time (to the solver's tolerance), every 0.1 s.
+        app::SimulationController controller(smallScenario());
+        controller.addGauge(3.7, -2.2);
+        for (int i = 0; i < 90; ++i) {
+            controller.advance(0.013 + 0.011 * (i % 3));
+        }
+        const app::GaugeRecord& record = controller.gauges().gauges().front();
+        QVERIFY(record.t.size() >= 15);
+        QCOMPARE(record.t.front(), 0.0);
+        core::SeaSession straight(smallScenario());
+        for (std::size_t i = 0; i < record.t.size(); ++i) {
+            QVERIFY(std::abs(record.t[i] - 0.1 * static_cast<double>(i)) < 1e-12);
+            straight.advanceTo(record.t[i]);
+            const core::GaugeReading reading =
+                core::solveGauge(straight.waves(), 3.7, -2.2, record.t[i], 3.7, -2.2);
+            QVERIFY(reading.status == core::GaugeStatus::Converged);
+            QVERIFY2(std::abs(record.eta[i] - reading.sample.dy) < 1e-8,
+                     qPrintable(QString::number(record.t[i])));
+            QVERIFY(std::abs(record.dx[i] - reading.sample.dx) < 1e-8);
+        }
+        QVERIFY(record.t.back() <= controller.time());
+
+        // A seek back drops the later samples; stepping on records them again, the same.
+        const std::vector<double> eta = record.eta;
+        const double last = record.t.back();
+        controller.seek(0.75);
+        QCOMPARE(controller.gauges().gauges().front().t.back(), 0.7);
+        controller.seek(last + 0.01);
+        QCOMPARE(controller.gauges().gauges().front().eta.size(), eta.size());
+        for (std::size_t i = 0; i < eta.size(); ++i) {
+            QVERIFY(std::abs(controller.gauges().gauges().front().eta[i] - eta[i]) < 1e-8);
+        }
+    }
+
+    void gaugeCsvHasTheProbesColumnsAndReadsBack() {
+        // Gauge 2 is placed 1 s after gauge 1: its cells before its first sample are empty.
+        app::SimulationController controller(smallScenario());
+        controller.addGauge(0.0, 0.0);
+        controller.seek(1.0);
+        controller.addGauge(5.0, 5.0);
+        controller.seek(8.0);
+        const std::string csv = controller.gauges().csv();
+        QVERIFY(csv.rfind("# SeaState wave gauges", 0) == 0);
+        QVERIFY(csv.find("\nt,eta_1,dx_1,dz_1,eta_2,dx_2,dz_2\n") != std::string::npos);
+        QVERIFY(csv.find("\n0.5,") != std::string::npos);
+        QVERIFY(csv.find(",,,\n") != std::string::npos); // gauge 2 before it was placed
+        std::size_t rows = 0;
+        for (const char c : csv) {
+            rows += c == '\n' ? 1U : 0U;
+        }
+        QCOMPARE(rows, std::size_t{2 + 81}); // comment, header, t = 0 ... 8 s
+        const app::GaugeRecords::Analysis analysis = controller.gauges().analyse(0);
+        QVERIFY(analysis.ok);
+        QCOMPARE(analysis.statistics.samples, 81);
+        QVERIFY(analysis.statistics.hs > 0.0);
+    }
+
+    void aClickOnTheSeaPlacesAGaugeThere() {
+        app::MainWindow window(smallScenario());
+        window.resize(1280, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.frame();
+        app::GaugeDock* dock = window.gauges();
+        QVERIFY(!dock->isVisible());
+        // The camera looks at the viewpoint: the view's centre shows the sea near it.
+        dock->placeByClick()->setChecked(true);
+        QWidget* view = window.view();
+        vtkCamera* camera = window.scene().renderer()->GetActiveCamera();
+        double before[3];
+        camera->GetPosition(before);
+        QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->rect().center());
+        QCOMPARE(window.controller().gauges().gauges().size(), std::size_t{1});
+        QVERIFY(!dock->placeByClick()->isChecked()); // one gauge per click
+        QVERIFY(dock->isVisible());
+        const app::GaugeRecord& gauge = window.controller().gauges().gauges().front();
+        const core::ViewGrid& grid = window.controller().grid();
+        QVERIFY(std::abs(gauge.x - window.controller().viewX()) < grid.levelSize(0));
+        QVERIFY(std::abs(gauge.z - window.controller().viewZ()) < grid.levelSize(0));
+        double after[3];
+        camera->GetPosition(after);
+        QCOMPARE(after[0], before[0]); // the click did not turn the camera
+        for (int i = 0; i < 30; ++i) {
+            window.frame();
+            QTest::qWait(10);
+        }
+        dock->refresh();
+        QVERIFY(dock->statistics()->text().contains(QStringLiteral("<b>1</b>")));
+        QVERIFY(dock->charts().elevationChart()->GetNumberOfPlots() >= 1);
+
+        QTemporaryDir dir;
+        const QString path = dir.filePath("gauges.csv");
+        QVERIFY(dock->saveRecords(path));
+        QFile file(path);
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        QVERIFY(file.readAll().contains("t,eta_1,dx_1,dz_1"));
+        QVERIFY(!dock->saveRecords(dir.filePath("missing/folder/gauges.csv")));
+    }
 };
 
 int main(int argc, char** argv) {
     QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
     QApplication application(argc, argv);
     QApplication::setOrganizationName("SeaStateTests");
-    QApplication::setApplicationName("seastate-timeline-tests");
+    QApplication::setApplicationName("seastate-analysis-tools-tests");
     const QTemporaryDir settings;
     QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
-    TimelineTest test;
+    AnalysisToolsTest test;
     return QTest::qExec(&test, argc, argv);
 }
 
-#include "TimelineTest.moc"
+#include "AnalysisToolsTest.moc"

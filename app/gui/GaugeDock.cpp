@@ -1,0 +1,210 @@
+// The Gauges dock's widgets, charts and files.
+#include "GaugeDock.h"
+
+#include "SimulationController.h"
+
+#include <seastate/core/Limits.h>
+
+#include <QAction>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+#include <exception>
+
+namespace seastate::app {
+namespace {
+
+constexpr double kTwoPi = 6.28318530717958647692;
+constexpr int kRefreshMs = 250; // the charts of FramePresenter refresh at 4 Hz too
+
+QDoubleSpinBox* positionBox(const QString& prefix) {
+    auto* box = new QDoubleSpinBox;
+    box->setRange(-1.0e6, 1.0e6);
+    box->setDecimals(1);
+    box->setPrefix(prefix);
+    box->setSuffix(QStringLiteral(" m"));
+    return box;
+}
+
+/// A position (m) rounded as shown, to 0.1 m, so that -0.04 reads 0.0 and not -0.0.
+double metres(double value) {
+    return std::round(value * 10.0) / 10.0 + 0.0;
+}
+
+} // namespace
+
+GaugeDock::GaugeDock(SimulationController& controller, QWidget* parent)
+    : QDockWidget(tr("Gauges"), parent), m_controller(controller) {
+    setObjectName(QStringLiteral("gaugesDock"));
+    auto* content = new QWidget;
+    auto* layout = new QVBoxLayout(content);
+    auto* row = new QHBoxLayout;
+    m_place = new QAction(tr("Place a gauge by a click"), this);
+    m_place->setCheckable(true);
+    m_place->setToolTip(tr("Then click on the sea: a wave gauge records the elevation there"));
+    auto* placeButton = new QToolButton;
+    placeButton->setDefaultAction(m_place);
+    row->addWidget(placeButton);
+    m_x = positionBox(QStringLiteral("x "));
+    m_z = positionBox(QStringLiteral("z "));
+    auto* add = new QPushButton(tr("Add at"));
+    auto* remove = new QPushButton(tr("Remove last"));
+    auto* save = new QPushButton(tr("Save CSV..."));
+    add->setObjectName(QStringLiteral("addGauge"));
+    row->addWidget(add);
+    row->addWidget(m_x);
+    row->addWidget(m_z);
+    row->addWidget(remove);
+    row->addWidget(save);
+    row->addStretch(1);
+    layout->addLayout(row);
+    m_statistics = new QLabel(tr("No gauge yet."));
+    m_statistics->setTextFormat(Qt::RichText);
+    m_statistics->setWordWrap(true);
+    layout->addWidget(m_statistics);
+
+    m_view = new QVTKOpenGLNativeWidget;
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    m_view->setRenderWindow(window);
+    m_window = window;
+    m_window->SetMultiSamples(0);
+    m_context = vtkSmartPointer<vtkContextView>::New();
+    m_context->SetRenderWindow(m_window);
+    m_context->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    m_charts.addTo(m_context->GetScene());
+    m_view->setMinimumHeight(160);
+    layout->addWidget(m_view, 1);
+    setWidget(content);
+
+    connect(add, &QPushButton::clicked, this, [this] { addGauge(m_x->value(), m_z->value()); });
+    connect(remove, &QPushButton::clicked, this, &GaugeDock::removeLastGauge);
+    connect(save, &QPushButton::clicked, this, &GaugeDock::saveDialog);
+    connect(&m_timer, &QTimer::timeout, this, [this] {
+        if (isVisible() && !m_controller.gauges().empty()) {
+            refresh();
+        }
+    });
+    m_timer.start(kRefreshMs);
+}
+
+GaugeDock::~GaugeDock() = default;
+
+bool GaugeDock::addGauge(double x, double z) {
+    try {
+        m_controller.addGauge(x, z);
+    } catch (const std::exception& error) {
+        emit failed(tr("Gauge"), QString::fromStdString(error.what()));
+        return false;
+    }
+    m_place->setChecked(false);
+    show();
+    raise();
+    emit gaugesChanged();
+    refresh();
+    return true;
+}
+
+void GaugeDock::removeLastGauge() {
+    const std::size_t n = m_controller.gauges().gauges().size();
+    if (n > 0) {
+        m_controller.removeGauge(n - 1);
+        emit gaugesChanged();
+        refresh();
+    }
+}
+
+void GaugeDock::refresh() {
+    const GaugeRecords& records = m_controller.gauges();
+    vis::GaugeChartData shown;
+    const vis::SpectrumChartData curves = m_controller.spectrumChart();
+    shown.w = curves.w;
+    shown.target = curves.target;
+    shown.now = m_controller.time();
+    QString text;
+    for (std::size_t g = 0; g < records.gauges().size(); ++g) {
+        const GaugeRecord& record = records.gauges()[g];
+        vis::GaugeChartData::Gauge gauge;
+        gauge.label = QStringLiteral("%1 (%2, %3) m")
+                          .arg(g + 1)
+                          .arg(metres(record.x), 0, 'f', 1)
+                          .arg(metres(record.z), 0, 'f', 1)
+                          .toStdString();
+        gauge.t = record.t;
+        gauge.eta = record.eta;
+        const GaugeRecords::Analysis analysis = records.analyse(g);
+        const std::array<unsigned char, 3> colour = vis::gaugeColour(g);
+        text += QStringLiteral(
+                    "<span style=\"color:rgb(%1,%2,%3)\">&#9632;</span> <b>%4</b> (%5, %6) m: ")
+                    .arg(colour[0])
+                    .arg(colour[1])
+                    .arg(colour[2])
+                    .arg(g + 1)
+                    .arg(metres(record.x), 0, 'f', 1)
+                    .arg(metres(record.z), 0, 'f', 1);
+        if (analysis.ok) {
+            const core::RecordStatistics& s = analysis.statistics;
+            for (std::size_t i = 0; i < s.frequency.size(); ++i) {
+                gauge.w.push_back(kTwoPi * s.frequency[i]);
+                gauge.density.push_back(s.density[i] / kTwoPi);
+            }
+            text += tr("Hs %1 m (4 sigma), Hm0 %2 m, Tp %3 s, mean %4 m over %5 s")
+                        .arg(s.hs, 0, 'f', 2)
+                        .arg(s.hm0, 0, 'f', 2)
+                        .arg(s.tp, 0, 'f', 1)
+                        .arg(s.mean, 0, 'f', 3)
+                        .arg(s.duration, 0, 'f', 0);
+        } else {
+            text += tr("%1 samples (statistics from 64 on)").arg(record.t.size());
+        }
+        if (record.folded > 0) {
+            text += tr(", surface folded over it in %1 samples").arg(record.folded);
+        }
+        text += QStringLiteral("<br>");
+        shown.gauges.push_back(std::move(gauge));
+    }
+    m_statistics->setText(text.isEmpty() ? tr("No gauge yet.") : text);
+    m_charts.setData(shown);
+    if (m_view->isVisible()) {
+        const qreal ratio = m_view->devicePixelRatioF();
+        m_charts.layout(static_cast<int>(m_view->width() * ratio),
+                        static_cast<int>(m_view->height() * ratio));
+        m_window->Render();
+    }
+}
+
+bool GaugeDock::saveRecords(const QString& path) {
+    QSaveFile file(path);
+    const std::string csv = m_controller.gauges().csv();
+    if (!file.open(QIODevice::WriteOnly) ||
+        file.write(csv.data(), static_cast<qint64>(csv.size())) !=
+            static_cast<qint64>(csv.size()) ||
+        !file.commit()) {
+        emit failed(tr("Save gauge records"),
+                    tr("%1 could not be written: %2").arg(path, file.errorString()));
+        return false;
+    }
+    return true;
+}
+
+void GaugeDock::saveDialog() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save gauge records"), QString(),
+                                                      tr("CSV tables (*.csv)"));
+    if (!path.isEmpty()) {
+        saveRecords(path);
+    }
+}
+
+} // namespace seastate::app
