@@ -96,6 +96,7 @@ std::vector<Point> probePoints(const ProbeOptions& o) {
                          std::to_string(core::limits::kProbePoints.hi) + " points are allowed");
     }
     std::vector<Point> points;
+    points.reserve(o.at.size());
     for (const std::string& text : o.at) {
         points.push_back(parsePoint(text));
     }
@@ -193,6 +194,8 @@ Record restPointRecord(const ProbeOptions& o, const std::vector<Point>& points, 
     Record r;
     addColumns(r, {"dx", "dy", "dz"}, points.size(), !o.at.empty());
     std::vector<double> x0, z0;
+    x0.reserve(points.size());
+    z0.reserve(points.size());
     for (const Point& p : points) {
         x0.push_back(p.x);
         z0.push_back(p.z);
@@ -251,6 +254,7 @@ Record gaugeRecord(const ProbeOptions& o, const std::vector<Point>& points, long
     Record r;
     addColumns(r, {"eta", "dx", "dz"}, points.size(), true);
     std::vector<core::WaveGauge> gauges;
+    gauges.reserve(points.size());
     for (const Point& p : points) {
         gauges.emplace_back(p.x, p.z);
     }

@@ -97,7 +97,7 @@ TEST(RunDryRun, TheSizeOnDiskIsWithinTenPercentOfARealRun) {
             args.insert(args.end(), {"--arrays", arrays});
         }
         std::string text, err;
-        args.push_back("--dry-run");
+        args.emplace_back("--dry-run");
         ASSERT_EQ(test::runSeastate(args, text, err), 0) << err;
         const double estimate = std::stod(keyValues(text).at("disk_bytes"));
         args.pop_back();
