@@ -4,6 +4,7 @@
 #include "NameCombo.h"
 
 #include <seastate/core/Limits.h>
+#include <seastate/core/ResourceEstimate.h>
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
@@ -71,6 +72,8 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     m_every->setSuffix(tr(" frame(s)"));
     form->addRow(tr("Write"), m_every);
     m_frames = new QLabel;
+    m_frames->setTextFormat(Qt::RichText);
+    m_frames->setWordWrap(true);
     form->addRow(tr("Frames"), m_frames);
 
     auto* arrays = new QGridLayout;
@@ -147,7 +150,16 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
         connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
                 &ExportDialog::showFrames);
     }
-    connect(m_every, qOverload<int>(&QSpinBox::valueChanged), this, &ExportDialog::showFrames);
+    for (QSpinBox* box : {m_every, m_cells, m_levels}) {
+        connect(box, qOverload<int>(&QSpinBox::valueChanged), this, &ExportDialog::showFrames);
+    }
+    connect(m_spacing, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            &ExportDialog::showFrames);
+    connect(m_compression, qOverload<int>(&QComboBox::currentIndexChanged), this,
+            &ExportDialog::showFrames);
+    for (const auto& [flag, box] : m_arrays) {
+        connect(box, &QCheckBox::toggled, this, &ExportDialog::showFrames);
+    }
     showFrames();
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString chosen =
@@ -214,6 +226,10 @@ QString ExportDialog::validationError() const {
     return {};
 }
 
+QString ExportDialog::framesText() const {
+    return m_frames->text();
+}
+
 void ExportDialog::setDirectory(const QString& directory) {
     m_directory->setText(directory);
 }
@@ -260,10 +276,37 @@ void ExportDialog::showFrames() {
         return;
     }
     const auto last = static_cast<long long>(frames.frames) - 1;
-    m_frames->setText(tr("%1, at t = %2 ... %3 s")
-                          .arg(frames.frames, 0, 'f', 0)
-                          .arg(frames.clock.time(0), 0, 'f', 2)
-                          .arg(frames.clock.time(last), 0, 'f', 2));
+    QString text = tr("%1, at t = %2 ... %3 s")
+                       .arg(frames.frames, 0, 'f', 0)
+                       .arg(frames.clock.time(0), 0, 'f', 2)
+                       .arg(frames.clock.time(last), 0, 'f', 2);
+    // The estimate of `seastate run --dry-run` (core::estimateExport), for the fields' grid.
+    core::ExportPlan plan;
+    plan.frames = static_cast<long long>(std::min(frames.frames, 1.0e15));
+    plan.firstTime = frames.clock.time(0);
+    plan.lastTime = frames.clock.time(last);
+    plan.arrays = vis::surfaceArrayNames(r.arrays);
+    plan.compression = r.compression;
+    try {
+        core::Scenario scenario = r.scenario;
+        scenario.grid = *r.grid;
+        scenario.validate();
+        const core::ExportEstimate estimate = core::estimateExport(scenario, scenario.grid, plan);
+        text += tr("<br>about %1 MB on disk and %2 s to write (on a 2-core machine)")
+                    .arg(estimate.diskBytes / 1.0e6, 0, 'f', 1)
+                    .arg(estimate.seconds, 0, 'f', 0);
+        if (estimate.gridTooSmall()) {
+            text +=
+                tr("<br><font color=\"#b00020\">The grid covers %1 m, less than two peak "
+                   "wavelengths (2 x %2 m) of the wind at t = %3 s: add levels or cells.</font>")
+                    .arg(estimate.gridSide, 0, 'f', 0)
+                    .arg(estimate.peakWavelength, 0, 'f', 0)
+                    .arg(estimate.peakWavelengthTime, 0, 'g', 6);
+        }
+    } catch (const std::exception&) {
+        // The grid fields are out of range: validationError() says so.
+    }
+    m_frames->setText(text);
 }
 
 } // namespace seastate::app

@@ -31,6 +31,10 @@ public:
     /// Why the fields cannot be exported, or an empty string when they can.
     QString validationError() const;
 
+    /// The frames, size on disk and time the fields give (with a warning when the grid is less
+    /// than two peak wavelengths of the sea), as the dialog shows them.
+    QString framesText() const;
+
     void setDirectory(const QString& directory);
     /// The time window (s): frames from the first at or after `from` to the last at or before `to`.
     void setWindow(double from, double to);

@@ -10,7 +10,7 @@ vtk_module_autoinit(TARGETS seastate_gui_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_gui_tests)
 foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing windowOpens keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
         amplitudeOverlayFollowsModel malformedScenarioChangesNothing buoySpectrumBecomesTheSea
-        seaSettingsReachTheModel exportDialogRefusesBadValues
+        seaSettingsReachTheModel exportDialogRefusesBadValues exportDialogWarnsOfAGridSmallerThanTheSea
         cameraMathMovesAlongTheViewOnTheSeaPlane
         colourMenusTickTheCurrentChoice
         pauseActionButtonAndKeyAreOneState overlaysActionAndKeyAreOneState

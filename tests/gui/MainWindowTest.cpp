@@ -337,6 +337,19 @@ private slots:
         QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
     }
 
+    void exportDialogWarnsOfAGridSmallerThanTheSea() {
+        // A gale (25 m/s: a peak wavelength of about 370 m) on a 16-cell, 2-level grid.
+        core::Scenario gale;
+        gale.wind = {{0.0, 25.0, 0.0, core::WindChange::Step}};
+        gale.grid = core::GridSettings{16, 2, 0.0};
+        QTemporaryDir dir;
+        app::ExportDialog dialog(gale, dir.filePath("out"));
+        QVERIFY(dialog.framesText().contains(QStringLiteral("less than two peak wavelengths")));
+        dialog.setGrid(512, 6, 0.0);
+        QVERIFY(!dialog.framesText().contains(QStringLiteral("peak wavelengths")));
+        QVERIFY(dialog.framesText().contains(QStringLiteral("MB on disk")));
+    }
+
     void seaSettingsReachTheModel() {
         // Spectrum, fetch, spreading and its s, depth, gravity and seed typed into the dock
         // become the sea when Apply is pressed; a TMA sea in deep water is refused with a
@@ -386,6 +399,8 @@ private slots:
         QCOMPARE(app::exportFrames(dialog.request()).frames, 21.0);
         dialog.setEvery(4); // t = 0, 0.4, ..., 2.0
         QCOMPARE(app::exportFrames(dialog.request()).frames, 6.0);
+        QVERIFY(dialog.framesText().contains(QStringLiteral("MB on disk")));
+        QVERIFY(!dialog.framesText().contains(QStringLiteral("peak wavelengths")));
         dialog.setFps(0.0);
         QVERIFY(!dialog.validationError().isEmpty());
         dialog.setFps(10.0);
