@@ -27,10 +27,12 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 add_library(seastate_vis
   src/OutputFolder.cpp
   src/CachedLayerPass.cpp
+  src/ChartMath.cpp
   src/ChartOverlays.cpp
   src/Colormaps.cpp
   src/RecordPlots.cpp
   src/RenderUtils.cpp
+  src/ScalarBar.cpp
   src/SeaScene.cpp
   src/ComponentPoints.cpp
   src/CsvAppender.cpp

@@ -62,6 +62,9 @@ BenchmarkResult benchmarkFrames(FramePresenter& presenter, int frames, bool simu
         const auto render = Clock::now();
         window->Render();
         window->WaitForCompletion();
+        if (presenter.renderCharts()) { // the Charts dock, when its charts changed
+            presenter.chartsWindow()->WaitForCompletion();
+        }
         result.renderMs += msSince(render);
         QApplication::processEvents(); // let the widget show the frame
     }

@@ -1,7 +1,8 @@
 // The frame loop of the GUI and its timings.
 #include "FramePresenter.h"
 
-#include <QWidget>
+#include "ChartsDock.h"
+
 #include <vtkRenderWindow.h>
 
 #include <chrono>
@@ -21,9 +22,9 @@ constexpr qint64 kStatsMs = 500; // how often the frame rate is measured and sho
 } // namespace
 
 FramePresenter::FramePresenter(SimulationController& controller, vis::SeaScene& scene,
-                               vtkRenderWindow* renderWindow, QWidget* view, QObject* parent)
+                               vtkRenderWindow* renderWindow, ChartsDock* charts, QObject* parent)
     : QObject(parent), m_controller(controller), m_scene(scene), m_renderWindow(renderWindow),
-      m_view(view) {
+      m_charts(charts) {
     connect(&m_timer, &QTimer::timeout, this, &FramePresenter::frame);
 }
 
@@ -57,14 +58,12 @@ void FramePresenter::refreshOverlaysIfDue() {
     }
 }
 
-void FramePresenter::layoutOverlays() {
-    const int width = m_view->width() * m_view->devicePixelRatio();
-    const int height = m_view->height() * m_view->devicePixelRatio();
-    if (width != m_overlayWidth || height != m_overlayHeight) {
-        m_scene.overlays().layout(width, height);
-        m_overlayWidth = width;
-        m_overlayHeight = height;
-    }
+vtkRenderWindow* FramePresenter::chartsWindow() const {
+    return m_charts != nullptr ? m_charts->renderWindow() : nullptr;
+}
+
+bool FramePresenter::renderCharts() {
+    return m_charts != nullptr && m_charts->renderIfChanged();
 }
 
 void FramePresenter::frame() {
@@ -75,13 +74,13 @@ void FramePresenter::frame() {
     m_controller.updateSurface();
     const auto update = Clock::now();
     m_scene.updateColoring();
-    layoutOverlays();
     refreshOverlaysIfDue();
     m_scene.followViewpoint(m_controller.viewX(), m_controller.viewZ());
     m_stats.simulationMs = m_controller.timings().simulation;
     m_stats.vtkMs = m_controller.timings().vtkUpdate + msSince(update);
     const auto render = Clock::now();
     m_renderWindow->Render();
+    renderCharts();
     m_stats.renderMs = msSince(render);
     ++m_framesSinceStats;
     if (!m_statsClock.isValid()) {

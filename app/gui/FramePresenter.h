@@ -1,5 +1,6 @@
 // The GUI's frame loop: advances the sea with the wall clock, updates VTK, refreshes the charts a
-// few times a second and renders, and keeps the frame timings the status bar shows.
+// few times a second and renders (the sea every frame, the Charts dock when its charts changed),
+// and keeps the frame timings the status bar shows.
 #pragma once
 
 #include "SimulationController.h"
@@ -10,16 +11,17 @@
 #include <QObject>
 #include <QTimer>
 
-class QWidget;
 class vtkRenderWindow;
 
 namespace seastate::app {
+
+class ChartsDock;
 
 /// What the last frames cost (ms per frame) and how fast they came (frames per second).
 struct FrameStats {
     double simulationMs = 0.0; ///< wind model step and surface evaluation
     double vtkMs = 0.0;        ///< poly data, colouring and chart data
-    double renderMs = 0.0;     ///< rendering the window
+    double renderMs = 0.0;     ///< rendering the 3D view and, when they changed, the charts
     double fps = 0.0;          ///< frames per second over the last half second or more
 };
 
@@ -27,9 +29,10 @@ struct FrameStats {
 class FramePresenter : public QObject {
     Q_OBJECT
 public:
-    /// `view` is the widget the scene draws in (its size lays out the charts).
+    /// `renderWindow` is the 3D view's; `charts` (may be null) the dock the scene's charts are
+    /// drawn in.
     FramePresenter(SimulationController& controller, vis::SeaScene& scene,
-                   vtkRenderWindow* renderWindow, QWidget* view, QObject* parent = nullptr);
+                   vtkRenderWindow* renderWindow, ChartsDock* charts, QObject* parent = nullptr);
 
     /// Starts the frame timer (about 60 Hz at most; rendering limits it below that here).
     void start();
@@ -42,19 +45,22 @@ public:
     void refreshOverlays();
     /// refreshOverlays() if 1 / kChartHz has passed since the last refresh.
     void refreshOverlaysIfDue();
-    /// Lays the charts out again when the view's size (device pixels) changed.
-    void layoutOverlays();
+    /// Renders the Charts dock if its charts changed since it was last rendered; returns whether
+    /// it did.
+    bool renderCharts();
     /// Forgets the time since the last frame (after a pause of the loop, e.g. a benchmark).
     void restartClock() { m_clock.restart(); }
 
-    /// How often frames refresh the charts' data (1/s): each refresh re-lays out the charts, which
-    /// costs about as much rendering time as drawing them.
+    /// How often frames refresh the charts' data (1/s): each refresh that changes them costs a
+    /// drawing of the changed charts.
     static constexpr double kChartHz = 4.0;
 
     const FrameStats& stats() const { return m_stats; }
     SimulationController& controller() { return m_controller; }
     vis::SeaScene& scene() { return m_scene; }
     vtkRenderWindow* renderWindow() const { return m_renderWindow; }
+    /// The Charts dock's window (null without the dock).
+    vtkRenderWindow* chartsWindow() const;
 
 signals:
     /// Emitted about twice a second with new frame statistics.
@@ -64,14 +70,12 @@ private:
     SimulationController& m_controller;
     vis::SeaScene& m_scene;
     vtkRenderWindow* m_renderWindow;
-    QWidget* m_view;
+    ChartsDock* m_charts;
     QTimer m_timer;
     QElapsedTimer m_clock;
     QElapsedTimer m_statsClock;
     QElapsedTimer m_chartClock;
     int m_framesSinceStats = 0;
-    int m_overlayWidth = 0;
-    int m_overlayHeight = 0;
     FrameStats m_stats;
 };
 

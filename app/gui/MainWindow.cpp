@@ -2,6 +2,7 @@
 #include "MainWindow.h"
 
 #include "CameraMath.h"
+#include "ChartsDock.h"
 #include "ControlsDock.h"
 #include "ExportRunner.h"
 #include "FileActions.h"
@@ -26,6 +27,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QStatusBar>
+#include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -36,6 +38,7 @@
 #include <algorithm>
 #include <exception>
 #include <functional>
+#include <initializer_list>
 #include <optional>
 
 namespace seastate::app {
@@ -62,10 +65,13 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     addDockWidget(Qt::LeftDockWidgetArea, m_controls);
     m_info = new InfoPanel(this);
     addDockWidget(Qt::LeftDockWidgetArea, m_info);
+    m_charts = new ChartsDock(m_scene->overlays(), this);
+    setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea); // the charts span the 3D view only
+    addDockWidget(Qt::BottomDockWidgetArea, m_charts);
     WheelGuard::protect(m_controls);
     WheelGuard::protect(m_info);
     m_actions = new ViewActions(this);
-    m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_view, this);
+    m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_charts, this);
     m_export = new ExportRunner(this);
     m_files = new FileActions(*m_controller, *m_export, m_renderWindow, this);
 
@@ -75,6 +81,7 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     wireControls();
     attachSurface();
     resetView();
+    resetLayout();
     restoreSettings();
     m_controls->showSeaSettings(m_controller->scenario());
     m_controls->showChoppiness(m_controller->choppiness());
@@ -132,6 +139,11 @@ void MainWindow::wireActions() {
             &MainWindow::setAmplitudeOverlay);
     connect(m_actions, &ViewActions::coloringChosen, this, &MainWindow::applyColoring);
     connect(m_actions->resetCamera(), &QAction::triggered, this, &MainWindow::resetView);
+    connect(m_actions->resetLayout(), &QAction::triggered, this, &MainWindow::resetLayout);
+    connect(m_actions->spectrumLogScale(), &QAction::toggled, this,
+            [this](bool log) { m_scene->overlays().setSpectrumLogScale(log); });
+    connect(m_actions->fixedColourRange(), &QAction::toggled, this,
+            &MainWindow::setFixedColourRange);
     connect(m_presenter, &FramePresenter::statsChanged, this, &MainWindow::showState);
     connect(m_files, &FileActions::loaded, this, &MainWindow::showLoaded);
     connect(m_files, &FileActions::failed, this, &MainWindow::showError);
@@ -215,15 +227,40 @@ void MainWindow::applyColoring(const vis::ColoringOptions& options) {
     m_actions->showColoring(options);
 }
 
+void MainWindow::setFixedColourRange(bool fixed) {
+    vis::ColoringOptions options = m_scene->coloring();
+    options.automaticRange = !fixed;
+    if (fixed) {
+        m_scene->currentRange(options.rangeMin, options.rangeMax);
+    }
+    applyColoring(options);
+}
+
+void MainWindow::resetLayout() {
+    for (QDockWidget* dock : std::initializer_list<QDockWidget*>{m_controls, m_info, m_charts}) {
+        dock->setFloating(false);
+    }
+    addDockWidget(Qt::LeftDockWidgetArea, m_controls);
+    splitDockWidget(m_controls, m_info, Qt::Vertical);
+    addDockWidget(Qt::BottomDockWidgetArea, m_charts);
+    m_controls->show();
+    m_info->show();
+    const vis::ChartOverlays& charts = m_scene->overlays();
+    m_charts->setVisible(charts.spectrumVisible() || charts.amplitudesVisible());
+    resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
+}
+
 void MainWindow::setSpectrumOverlay(bool visible) {
     m_scene->overlays().setSpectrumVisible(visible);
     m_actions->showOverlays(visible, m_scene->overlays().amplitudesVisible());
+    m_charts->setVisible(visible || m_scene->overlays().amplitudesVisible());
     refreshOverlays();
 }
 
 void MainWindow::setAmplitudeOverlay(bool visible) {
     m_scene->overlays().setAmplitudesVisible(visible);
     m_actions->showOverlays(m_scene->overlays().spectrumVisible(), visible);
+    m_charts->setVisible(visible || m_scene->overlays().spectrumVisible());
     refreshOverlays();
 }
 
@@ -381,7 +418,10 @@ bool MainWindow::exportRunning() const {
 void MainWindow::restoreSettings() {
     const GuiSettings settings = loadGuiSettings(m_scene->coloring());
     restoreGeometry(settings.geometry);
-    restoreState(settings.state);
+    if (!restoreState(settings.state)) {
+        // No stored layout: the default, sized once the window has its size.
+        QTimer::singleShot(0, this, &MainWindow::resetLayout);
+    }
     m_files->setLastFolder(settings.lastFolder);
     applyColoring(settings.coloring);
     setSpectrumOverlay(settings.spectrumOverlay);

@@ -1,4 +1,4 @@
-// The main window: the 3D sea with its chart overlays in the centre, the controls and info docks,
+// The main window: the 3D sea in the centre, the charts dock under it, the controls and info docks,
 // menus, keyboard, status bar and settings. It wires the controller, the scene and the widgets;
 // the sea is computed by SimulationController, drawn by vis::SeaScene and stepped by
 // FramePresenter; the menus, buttons and keys share the actions of ViewActions.
@@ -21,6 +21,7 @@ class vtkGenericOpenGLRenderWindow;
 
 namespace seastate::app {
 
+class ChartsDock;
 class ControlsDock;
 class ExportRunner;
 class FileActions;
@@ -69,6 +70,12 @@ public:
     SimulationController& controller() { return *m_controller; }
     vis::SeaScene& scene() { return *m_scene; }
     ControlsDock* controls() const { return m_controls; }
+    ChartsDock* charts() const { return m_charts; }
+    /// The docks where and how large they are by default (View > Reset layout): Controls and Sea
+    /// on the left, Charts under the 3D view, a third of the window high.
+    void resetLayout();
+    /// Freezes the colour range at the current one (true) or lets it follow each frame.
+    void setFixedColourRange(bool fixed);
     InfoPanel* infoPanel() const { return m_info; }
     QVTKOpenGLNativeWidget* view() const { return m_view; }
     FramePresenter& presenter() { return *m_presenter; }
@@ -107,6 +114,7 @@ private:
     QVTKOpenGLNativeWidget* m_view = nullptr;
     vtkGenericOpenGLRenderWindow* m_renderWindow = nullptr; // owned by m_view
     ControlsDock* m_controls = nullptr;
+    ChartsDock* m_charts = nullptr;
     InfoPanel* m_info = nullptr;
     ViewActions* m_actions = nullptr;
     FramePresenter* m_presenter = nullptr;

@@ -5,7 +5,6 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
-#include <seastate/core/EffectiveSpectrum.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
@@ -184,9 +183,13 @@ void SimulationController::refreshSpectrumCurves() {
     const core::Spectrum& spectrum = m_session->spectrum();
     std::unique_ptr<core::Spectrum> previous;
     double wTop = band.wMax;
-    if (m_fromSpeed >= 0.0 && m_fromSpeed != sea.windSpeed) {
+    // The wind the change came from: before a run of edits, the wind at its first edit (not
+    // that of the run's latest edit); before a scheduled change, the last settled wind.
+    const core::WindModel* runStart = m_session->runStart();
+    const double fromSpeed = runStart != nullptr ? runStart->windSpeed() : m_fromSpeed;
+    if (fromSpeed >= 0.0 && fromSpeed != sea.windSpeed) {
         core::SeaParams old = sea;
-        old.windSpeed = m_fromSpeed;
+        old.windSpeed = fromSpeed;
         previous = core::makeSpectrum(old.spectrumParams());
         wTop = std::max(wTop, bandOf(old).wMax);
     }
@@ -279,17 +282,16 @@ vis::SpectrumChartData SimulationController::spectrumChart() const {
     if (d.settled) {
         data.previous.clear(); // the previous wind's curve only while a transition runs
     }
-    data.binW.clear();
-    data.effective.clear();
-    for (const core::EffectiveSpectrumPoint& p : core::effectiveSpectrum(m_session->waves())) {
-        data.binW.push_back(p.w);
-        data.effective.push_back(p.density);
-    }
-    double narrowest = std::numeric_limits<double>::infinity();
+    // Each component over its own cell (kept ones on the old wind's grid, new ones on the new
+    // wind's during a change), so the chart shows the density the set carries at every w.
+    data.cells.clear();
     for (const core::WaveComponent& wave : m_session->waves()) {
-        narrowest = std::min(narrowest, wave.dw);
+        if (wave.dw > 0.0) {
+            const double w = core::binFrequency(wave);
+            data.cells.push_back({w - 0.5 * wave.dw, w + 0.5 * wave.dw,
+                                  wave.amplitude * wave.amplitude / (2.0 * wave.dw)});
+        }
     }
-    data.barWidth = std::isfinite(narrowest) ? narrowest : 0.05;
     data.hs = d.hs;
     data.hsTarget = d.hsTarget;
     return data;

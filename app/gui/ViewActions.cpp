@@ -35,11 +35,14 @@ void checkData(QActionGroup* group, const QString& value) {
 ViewActions::ViewActions(QWidget* window)
     : QObject(window), m_pause(checkable(window, tr("&Pause"), false, QKeySequence(Qt::Key_Space))),
       m_reset(new QAction(tr("&Reset"), window)),
-      m_overlays(checkable(window, tr("Chart &overlays"), true, QKeySequence(Qt::Key_F))),
-      m_spectrum(checkable(window, tr("&Spectrum overlay"), true)),
-      m_amplitudes(checkable(window, tr("&Component amplitude overlay"), true)),
+      m_overlays(checkable(window, tr("C&harts"), true, QKeySequence(Qt::Key_F))),
+      m_spectrum(checkable(window, tr("&Spectrum chart"), true)),
+      m_amplitudes(checkable(window, tr("&Component amplitude charts"), true)),
       m_scalarBar(checkable(window, tr("Scalar &bar"), true)),
-      m_resetCamera(new QAction(tr("Reset &camera"), window)), m_fields(new QActionGroup(this)),
+      m_resetCamera(new QAction(tr("Reset &camera"), window)),
+      m_logScale(checkable(window, tr("Spectrum &log scale"), false)),
+      m_fixedRange(checkable(window, tr("Fi&xed colour range"), false)),
+      m_resetLayout(new QAction(tr("Reset &layout"), window)), m_fields(new QActionGroup(this)),
       m_colormaps(new QActionGroup(this)) {
     m_reset->setShortcut(QKeySequence(Qt::Key_R));
     window->addAction(m_reset);
@@ -78,7 +81,9 @@ void ViewActions::fillViewMenu(QMenu* menu) const {
     menu->addAction(m_overlays);
     menu->addAction(m_spectrum);
     menu->addAction(m_amplitudes);
+    menu->addAction(m_logScale);
     menu->addAction(m_scalarBar);
+    menu->addAction(m_fixedRange);
     menu->addSeparator();
     QMenu* fields = menu->addMenu(tr("Colour &field"));
     fields->setObjectName("colourFieldMenu");
@@ -87,6 +92,7 @@ void ViewActions::fillViewMenu(QMenu* menu) const {
     colormaps->setObjectName("colourmapMenu");
     colormaps->addActions(m_colormaps->actions());
     menu->addAction(m_resetCamera);
+    menu->addAction(m_resetLayout);
 }
 
 void ViewActions::fillSimulationMenu(QMenu* menu) const {
@@ -101,6 +107,8 @@ void ViewActions::showColoring(const vis::ColoringOptions& options) {
     checkData(m_colormaps, QString::fromStdString(vis::toString(options.colormap)));
     const QSignalBlocker blocker(m_scalarBar);
     m_scalarBar->setChecked(options.showScalarBar);
+    const QSignalBlocker rangeBlocker(m_fixedRange);
+    m_fixedRange->setChecked(!options.automaticRange);
 }
 
 void ViewActions::showOverlays(bool spectrum, bool amplitudes) {

@@ -27,7 +27,8 @@ public:
     /// Adds pause and reset to `menu`.
     void fillSimulationMenu(QMenu* menu) const;
 
-    /// Ticks the field, the colormap and the scalar bar of `options`, without emitting.
+    /// Ticks the field, the colormap, the scalar bar and the fixed range of `options`, without
+    /// emitting.
     void showColoring(const vis::ColoringOptions& options);
     /// Checks the overlay actions, without emitting.
     void showOverlays(bool spectrum, bool amplitudes);
@@ -41,6 +42,12 @@ public:
     QAction* spectrumOverlay() const { return m_spectrum; }
     QAction* amplitudeOverlay() const { return m_amplitudes; }
     QAction* scalarBar() const { return m_scalarBar; }
+    /// A logarithmic y axis for the spectrum chart (checkable).
+    QAction* spectrumLogScale() const { return m_logScale; }
+    /// Checked: the colour range stays what it was when ticked; unchecked: it follows each frame.
+    QAction* fixedColourRange() const { return m_fixedRange; }
+    /// Puts the docks back where and how large they are by default.
+    QAction* resetLayout() const { return m_resetLayout; }
     QAction* resetCamera() const { return m_resetCamera; }
     /// Exclusive and checkable: the current field and colormap are the checked ones.
     QActionGroup* fields() const { return m_fields; }
@@ -59,6 +66,9 @@ private:
     QAction* m_amplitudes;
     QAction* m_scalarBar;
     QAction* m_resetCamera;
+    QAction* m_logScale;
+    QAction* m_fixedRange;
+    QAction* m_resetLayout;
     QActionGroup* m_fields;
     QActionGroup* m_colormaps;
     vis::ColoringOptions m_coloring; ///< as last shown

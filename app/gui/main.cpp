@@ -1,5 +1,6 @@
 // seastate-gui: the analysis window. Parses the command line, sets up the OpenGL format VTK needs,
 // and opens MainWindow (or takes a screenshot / runs a benchmark and exits).
+#include "ChartsDock.h"
 #include "MainWindow.h"
 #include "scenario/ScenarioJson.h"
 
@@ -35,15 +36,19 @@ void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) 
     std::printf("\n");
 }
 
-/// --benchmark-frames: each rate with the overlays on is compared with rendering alone of the same
-/// scene, measured next to it (the scene's cost changes with the sea).
+/// --benchmark-frames: each rate with the charts on is compared with rendering alone of the same
+/// scene, measured next to it (the scene's cost changes with the sea). The Charts dock stays open
+/// throughout, so the 3D view keeps its size; "off" empties it, and its window is rendered (and
+/// timed, as part of render) whenever its charts changed.
 void runBenchmark(seastate::app::MainWindow& w, int frames) {
-    std::printf("benchmark: %d frames each, %zu vertices, %d components, view %dx%d\n", frames,
-                w.controller().info().vertices, w.controller().info().components, w.view()->width(),
-                w.view()->height());
+    std::printf(
+        "benchmark: %d frames each, %zu vertices, %d components, view %dx%d, charts %dx%d\n",
+        frames, w.controller().info().vertices, w.controller().info().components, w.view()->width(),
+        w.view()->height(), w.charts()->view()->width(), w.charts()->view()->height());
     const auto showOverlays = [&w](bool spectrum, bool amplitudes) {
-        w.setSpectrumOverlay(spectrum);
-        w.setAmplitudeOverlay(amplitudes);
+        w.scene().overlays().setSpectrumVisible(spectrum);
+        w.scene().overlays().setAmplitudesVisible(amplitudes);
+        w.refreshOverlays();
     };
     showOverlays(false, false);
     w.benchmark(10, true); // warm-up: shaders, buffers

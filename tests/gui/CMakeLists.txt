@@ -13,6 +13,9 @@ foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing wind
         exportDialogRefusesBadValues cameraMathMovesAlongTheViewOnTheSeaPlane
         colourMenusTickTheCurrentChoice
         pauseActionButtonAndKeyAreOneState overlaysActionAndKeyAreOneState
+        chartsDockLeavesTheSeaVisible resetLayoutRestoresTheDocks spectrumLogScaleToggles
+        previousWindIsTheWindBeforeTheRamp effectiveSpectrumHasNoGapsDuringAChange
+        fixedColourRangeFreezesTheRange
         exportWritesValidSeries exportWritesWhatTheViewShows exportCancelLeavesValidSeries)
   if(XVFB_RUN)
     add_test(NAME gui.${test_name}

@@ -1,17 +1,24 @@
 // GUI tests (QTest): the window opens; keys change wind and viewpoint; the amplitude overlay shows
 // the model's live amplitudes; a malformed scenario changes nothing; the export writes a valid
 // series and cancelling it leaves one; the menus tick the current colouring, and pause and the
-// overlays are one state each for the menu, the button and the key.
+// overlays are one state each for the menu, the button and the key; the Charts dock leaves the sea
+// visible and renders only when its charts change; Reset layout, the spectrum's log scale, the
+// previous wind of a ramp, the gapless effective spectrum and the fixed colour range.
 #include "MainWindow.h"
 
 #include "CameraMath.h"
+#include "ChartsDock.h"
 #include "ControlsDock.h"
 #include "ExportDialog.h"
 #include "ExportJob.h"
+#include "FramePresenter.h"
+#include "InfoPanel.h"
 #include "SimulationController.h"
 #include "ViewActions.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Spectrum.h>
+#include <seastate/vis/ChartMath.h>
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
@@ -25,6 +32,7 @@
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QMenu>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
@@ -35,9 +43,15 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 #include <QXmlStreamReader>
+#include <vtkAxis.h>
+#include <vtkChartXY.h>
+#include <vtkPlot.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkRenderWindow.h>
+#include <vtkRendererCollection.h>
 #include <vtkSmartPointer.h>
+#include <vtkTable.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <cmath>
@@ -439,6 +453,167 @@ private slots:
         QVERIFY(!charts.spectrumVisible() && !charts.amplitudesVisible());
         QTest::keyClick(m_window->view(), Qt::Key_F);
         QVERIFY(overlays->isChecked() && charts.spectrumVisible() && charts.amplitudesVisible());
+    }
+
+    void chartsDockLeavesTheSeaVisible() {
+        app::ChartsDock* dock = m_window->charts();
+        QVERIFY(dock != nullptr && dock->isVisible());
+        QCOMPARE(m_window->dockWidgetArea(dock), Qt::BottomDockWidgetArea);
+        const QRect sea(m_window->view()->mapTo(m_window.get(), QPoint(0, 0)),
+                        m_window->view()->size());
+        const QRect charts(dock->mapTo(m_window.get(), QPoint(0, 0)), dock->size());
+        QVERIFY2(!sea.intersects(charts), "the charts cover the 3D view");
+        QVERIFY(sea.height() > m_window->height() / 2);
+        // The 3D view's window holds the sea's renderer only; the charts have their own.
+        QCOMPARE(m_window->view()->renderWindow()->GetRenderers()->GetNumberOfItems(), 1);
+        QCOMPARE(dock->renderWindow()->GetNumberOfLayers(), 3);
+        // Rendered when the charts change, not in every frame.
+        app::FramePresenter& presenter = m_window->presenter();
+        presenter.renderCharts();
+        QVERIFY(!presenter.renderCharts());
+        m_window->frame();
+        QVERIFY(!presenter.renderCharts());
+        m_window->controller().setWind(15.0, 0.0);
+        m_window->refreshOverlays();
+        QVERIFY(presenter.renderCharts());
+        QVERIFY(!presenter.renderCharts());
+        QTest::keyClick(m_window->view(), Qt::Key_F);
+        QVERIFY(!dock->isVisible());
+        QTest::keyClick(m_window->view(), Qt::Key_F);
+        QVERIFY(dock->isVisible());
+    }
+
+    void resetLayoutRestoresTheDocks() {
+        app::ChartsDock* dock = m_window->charts();
+        auto* info = m_window->infoPanel();
+        m_window->addDockWidget(Qt::TopDockWidgetArea, dock);
+        info->setFloating(true);
+        info->hide();
+        QCoreApplication::processEvents();
+        QCOMPARE(m_window->dockWidgetArea(dock), Qt::TopDockWidgetArea);
+        QAction* reset = m_window->actions()->resetLayout();
+        bool inMenu = false;
+        for (QMenu* menu : m_window->menuBar()->findChildren<QMenu*>()) {
+            inMenu = inMenu || menu->actions().contains(reset);
+        }
+        QVERIFY(inMenu);
+        reset->trigger();
+        QCoreApplication::processEvents();
+        QCOMPARE(m_window->dockWidgetArea(dock), Qt::BottomDockWidgetArea);
+        QVERIFY(!dock->isFloating() && dock->isVisible());
+        QVERIFY(!info->isFloating() && info->isVisible());
+        QCOMPARE(m_window->dockWidgetArea(info), Qt::LeftDockWidgetArea);
+        QTRY_VERIFY(dock->height() >= m_window->height() / 4 &&
+                    dock->height() <= m_window->height() / 2);
+    }
+
+    void spectrumLogScaleToggles() {
+        QAction* log = m_window->actions()->spectrumLogScale();
+        QVERIFY(log->isCheckable() && !log->isChecked());
+        vis::ChartOverlays& charts = m_window->scene().overlays();
+        log->trigger();
+        QVERIFY(charts.spectrumLogScale());
+        QVERIFY(charts.spectrumChart()->GetAxis(vtkAxis::LEFT)->GetLogScale());
+        m_window->refreshOverlays();
+        m_window->frame();
+        vtkTable* curves = charts.spectrumChart()->GetPlot(2)->GetInput();
+        for (vtkIdType r = 0; r < curves->GetNumberOfRows(); ++r) {
+            QVERIFY(curves->GetValue(r, 1).ToDouble() > 0.0); // zeros lifted onto the axis
+        }
+        log->trigger();
+        QVERIFY(!charts.spectrumLogScale());
+    }
+
+    void previousWindIsTheWindBeforeTheRamp() {
+        // A ramp of 0.1 m/s edits 0.3 s apart (one run): the dashed curve is S(w) of the wind
+        // before the ramp, not of the edit before the last.
+        core::Scenario scenario;
+        scenario.grid.cells = 16;
+        scenario.grid.levels = 1;
+        scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step}};
+        app::SimulationController controller(scenario);
+        for (int i = 0; i < 60; ++i) {
+            controller.advance(1.0 / 30.0);
+        }
+        QVERIFY(controller.spectrumChart().previous.empty()); // settled: no previous wind
+        for (int edit = 1; edit <= 12; ++edit) {
+            controller.setWind(8.0 + 0.1 * edit, 0.0);
+            for (int i = 0; i < 9; ++i) {
+                controller.advance(1.0 / 30.0);
+            }
+        }
+        QCOMPARE(controller.windSpeed(), 8.0 + 0.1 * 12);
+        const vis::SpectrumChartData data = controller.spectrumChart();
+        QCOMPARE(data.previous.size(), data.w.size());
+        core::SeaParams before = controller.model().currentSea();
+        before.windSpeed = 8.0;
+        const auto spectrum = core::makeSpectrum(before.spectrumParams());
+        for (std::size_t i = 0; i < data.w.size(); ++i) {
+            QCOMPARE(data.previous[i], spectrum->density(data.w[i]));
+        }
+    }
+
+    void effectiveSpectrumHasNoGapsDuringAChange() {
+        // 10 -> 15 m/s: kept cells of the old grid and new cells of the new one; drawn each with
+        // its width, the live spectrum covers the live cells' whole range without gaps.
+        for (int i = 0; i < 5; ++i) {
+            QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        }
+        for (int i = 0; i < 10; ++i) {
+            m_window->frame();
+        }
+        m_window->refreshOverlays();
+        const vis::SpectrumChartData& data = m_window->scene().overlays().spectrum();
+        QVERIFY(!data.cells.empty());
+        double lo = 1e300;
+        double hi = 0.0;
+        std::vector<double> widths;
+        for (const vis::SpectrumCell& c : data.cells) {
+            lo = std::min(lo, c.low);
+            hi = std::max(hi, c.high);
+            widths.push_back(c.high - c.low);
+        }
+        const auto [narrow, wide] = std::minmax_element(widths.begin(), widths.end());
+        QVERIFY2(*wide > 1.5 * *narrow, "the change should leave cells of two grids");
+        vtkTable* steps = m_window->scene().overlays().spectrumChart()->GetPlot(0)->GetInput();
+        QVERIFY(steps->GetNumberOfRows() >= 4);
+        int zeros = 0;
+        for (vtkIdType r = 1; r + 2 < steps->GetNumberOfRows(); ++r) {
+            const double x = steps->GetValue(r, 0).ToDouble();
+            if (x > lo + 1e-9 && x < hi - 1e-9 && steps->GetValue(r, 2).ToDouble() == 0.0 &&
+                steps->GetValue(r + 1, 2).ToDouble() == 0.0) {
+                ++zeros; // a flat run at 0 inside the live range: a gap
+            }
+        }
+        QCOMPARE(zeros, 0);
+    }
+
+    void fixedColourRangeFreezesTheRange() {
+        QAction* fixed = m_window->actions()->fixedColourRange();
+        QVERIFY(fixed->isCheckable() && !fixed->isChecked());
+        m_window->frame();
+        double lo = 0.0;
+        double hi = 0.0;
+        m_window->scene().currentRange(lo, hi);
+        fixed->trigger();
+        QVERIFY(!m_window->scene().coloring().automaticRange);
+        QCOMPARE(m_window->scene().coloring().rangeMin, lo);
+        QCOMPARE(m_window->scene().coloring().rangeMax, hi);
+        m_window->controller().setWind(25.0, 0.0); // higher waves
+        for (int i = 0; i < 20; ++i) {
+            m_window->controller().advance(0.25);
+            m_window->frame();
+        }
+        double lo2 = 0.0;
+        double hi2 = 0.0;
+        m_window->scene().currentRange(lo2, hi2);
+        QCOMPARE(lo2, lo);
+        QCOMPARE(hi2, hi);
+        fixed->trigger();
+        QVERIFY(m_window->scene().coloring().automaticRange);
+        m_window->frame();
+        m_window->scene().currentRange(lo2, hi2);
+        QVERIFY(hi2 != hi);
     }
 
     void exportWritesValidSeries() {

@@ -1,19 +1,28 @@
 // Render regression: a fixed sea at a fixed time drawn at 640x400 without multisampling, for every
-// field/colormap pair (and once with the chart overlays), compared with data/baselines/.
+// field/colormap pair, compared with data/baselines/; the charts in their own window at the sizes
+// the Charts dock has in 1024x700, 1280x800 and 1920x1080 windows, compared with baselines and
+// probed for titles, legends and ticks that stay in place.
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/EffectiveSpectrum.h>
 #include <seastate/core/SeaParams.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/core/ViewGrid.h>
+#include <seastate/vis/ChartMath.h>
 #include <seastate/vis/ChartOverlays.h>
 #include <seastate/vis/RenderUtils.h>
 #include <seastate/vis/SeaScene.h>
 #include <seastate/vis/SurfacePolyData.h>
 
 #include <gtest/gtest.h>
+#include <vtkAxis.h>
+#include <vtkChartXY.h>
+#include <vtkDoubleArray.h>
 #include <vtkImageData.h>
+#include <vtkPlot.h>
 #include <vtkRenderWindow.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTable.h>
 
 #include <filesystem>
 #include <string>
@@ -57,23 +66,21 @@ public:
         m_scene.setSurface(m_surface.polyData());
         const double finestWidth = (m_grid->maxX() - m_grid->minX()) / 4.0;
         m_scene.resetCamera(0.0, 0.0, 0.5 * finestWidth, 0.0);
-        m_scene.overlays().layout(kWidth, kHeight);
-        m_scene.overlays().setSpectrumVisible(false);
-        m_scene.overlays().setAmplitudesVisible(false);
     }
 
-    void showOverlays() {
+    /// Shows the fixed sea's charts in `charts`.
+    void showCharts(vis::ChartOverlays& charts) const {
         const auto spectrum = core::makeSpectrum(m_set.params.spectrumParams());
         vis::SpectrumChartData s;
         for (int i = 1; i <= 200; ++i) {
             s.w.push_back(i * 0.015);
             s.target.push_back(spectrum->density(s.w.back()));
         }
-        for (const auto& p : core::effectiveSpectrum(m_set.components)) {
-            s.binW.push_back(p.w);
-            s.effective.push_back(p.density);
+        for (const auto& c : m_set.components) {
+            const double w = core::binFrequency(c);
+            s.cells.push_back(
+                {w - 0.5 * c.dw, w + 0.5 * c.dw, c.amplitude * c.amplitude / (2.0 * c.dw)});
         }
-        s.barWidth = m_set.band.dw;
         s.bandMin = m_set.band.wMin;
         s.bandMax = m_set.band.wMax;
         s.peak = spectrum->peakFrequency();
@@ -88,11 +95,9 @@ public:
             a.target.push_back(c.amplitude);
         }
         vis::HsHistoryData h{{0.0, 10.0, 20.0}, {s.hs, s.hs, s.hs}, {s.hs, s.hs, s.hs}};
-        m_scene.overlays().setSpectrumVisible(true);
-        m_scene.overlays().setAmplitudesVisible(true);
-        m_scene.overlays().setSpectrum(s);
-        m_scene.overlays().setAmplitudes(a);
-        m_scene.overlays().setHistory(h);
+        charts.setSpectrum(s);
+        charts.setAmplitudes(a);
+        charts.setHistory(h);
     }
 
     vis::SeaScene& scene() { return m_scene; }
@@ -153,38 +158,188 @@ INSTANTIATE_TEST_SUITE_P(AllPairs, FieldColormap,
                              return name;
                          });
 
-TEST(Overlays, MatchBaseline) {
-    RenderFixture fixture;
-    fixture.showOverlays();
-    compareWithBaseline(fixture.window(), "overlays-height-balance");
+// The charts in a window of their own, as the Charts dock shows them.
+class ChartsFixture {
+public:
+    ChartsFixture(int width, int height) : m_window(vis::makeOffscreenWindow(width, height)) {
+        m_charts.attach(m_window);
+        m_charts.layout(width, height);
+        RenderFixture sea;
+        sea.showCharts(m_charts);
+    }
+    vis::ChartOverlays& charts() { return m_charts; }
+    vtkRenderWindow* window() { return m_window; }
+
+private:
+    vtkSmartPointer<vtkRenderWindow> m_window;
+    vis::ChartOverlays m_charts;
+};
+
+// The Charts dock's view in a 1024x700, 1280x800 and 1920x1080 window (the dock a third of the
+// window high under the 3D view).
+const std::vector<std::pair<int, int>> kDockSizes{{592, 200}, {848, 240}, {1592, 330}};
+
+std::string chartsName(int width, int height) {
+    return "charts-" + std::to_string(width) + "x" + std::to_string(height);
 }
 
-// The charts are drawn into the overlay layer's texture only when they change; the frames between
-// composite that texture and look the same.
-TEST(Overlays, AreDrawnOnlyWhenTheyChange) {
-    RenderFixture fixture;
-    vis::ChartOverlays& overlays = fixture.scene().overlays();
-    fixture.window()->Render();
-    EXPECT_EQ(overlays.chartRenders(), 0) << "hidden charts are not drawn";
-    fixture.showOverlays();
+TEST(Charts, MatchBaselinesAtTheThreeSizes) {
+    for (const auto& [width, height] : kDockSizes) {
+        ChartsFixture fixture(width, height);
+        compareWithBaseline(fixture.window(), chartsName(width, height));
+    }
+}
+
+bool dark(vtkImageData* image, int x, int y) {
+    const auto* p = static_cast<const unsigned char*>(image->GetScalarPointer(x, y, 0));
+    return p[0] < 110 && p[1] < 110 && p[2] < 110;
+}
+
+// Titles have room and stay inside their panels, legends lie right of the data, the top tick's
+// label is below the title, ticks are round: at every size.
+TEST(Charts, TextStaysInItsPlaceAtTheThreeSizes) {
+    for (const auto& [width, height] : kDockSizes) {
+        SCOPED_TRACE(chartsName(width, height));
+        ChartsFixture fixture(width, height);
+        const vtkSmartPointer<vtkImageData> image = vis::captureImage(fixture.window());
+        vis::ChartOverlays& charts = fixture.charts();
+        const std::array<vtkChartXY*, 3> xy{charts.spectrumChart(), charts.amplitudeChart(),
+                                            charts.historyChart()};
+        for (int c = 0; c < 3; ++c) {
+            const vtkRectf panel = charts.panel(c);
+            const int x0 = static_cast<int>(panel.GetX());
+            const int x1 = static_cast<int>(panel.GetX() + panel.GetWidth()) - 1;
+            const int top = static_cast<int>(panel.GetY() + panel.GetHeight()) - 1;
+            const int titleBottom = top - 36;
+            int titlePixels = 0;
+            for (int y = titleBottom; y < top; ++y) {
+                // Text running through the panel's sides would be clipped there.
+                EXPECT_FALSE(dark(image, x0 + 2, y)) << "chart " << c << " title at its left edge";
+                EXPECT_FALSE(dark(image, x1 - 2, y)) << "chart " << c << " title at its right edge";
+                for (int x = x0 + 3; x < x1 - 3; ++x) {
+                    titlePixels += dark(image, x, y) ? 1 : 0;
+                }
+            }
+            EXPECT_GT(titlePixels, 50) << "chart " << c << " has no title";
+            // The plot's top (where the top tick's label is centred) lies a label's half height
+            // below the title band.
+            const int plotTop = xy[static_cast<std::size_t>(c)]->GetPoint2()[1];
+            EXPECT_LE(plotTop + 7, titleBottom) << "chart " << c;
+            EXPECT_GE(static_cast<float>(xy[static_cast<std::size_t>(c)]->GetPoint1()[0]),
+                      panel.GetX());
+            // Round ticks on the value axis.
+            vtkDoubleArray* ticks =
+                xy[static_cast<std::size_t>(c)]->GetAxis(vtkAxis::LEFT)->GetTickPositions();
+            ASSERT_GE(ticks->GetNumberOfTuples(), 2);
+            const double step = ticks->GetValue(1) - ticks->GetValue(0);
+            EXPECT_NEAR(step, vis::niceStep(step, 1), 1e-12 * step) << "chart " << c;
+        }
+        // Legends outside the data: the plots end well left of their panels' right sides.
+        for (int c = 0; c < 2; ++c) {
+            const vtkRectf panel = charts.panel(c);
+            EXPECT_LE(static_cast<float>(xy[static_cast<std::size_t>(c)]->GetPoint2()[0]),
+                      panel.GetX() + panel.GetWidth() - 60.0F)
+                << "chart " << c << " leaves no room for its legend";
+        }
+    }
+}
+
+// The charts are drawn into their layers' textures only when they change; renderings between
+// composite those textures and look the same.
+TEST(Charts, AreDrawnOnlyWhenTheyChange) {
+    ChartsFixture fixture(848, 240);
+    vis::ChartOverlays& charts = fixture.charts();
     const auto first = vis::captureImage(fixture.window());
-    const int drawn = overlays.chartRenders();
+    const int drawn = charts.chartRenders();
+    const unsigned long long generation = charts.generation();
     EXPECT_GE(drawn, 1);
     for (int frame = 0; frame < 3; ++frame) {
         fixture.window()->Render();
     }
     const auto cached = vis::captureImage(fixture.window());
-    EXPECT_EQ(overlays.chartRenders(), drawn) << "unchanged charts were drawn again";
+    EXPECT_EQ(charts.chartRenders(), drawn) << "unchanged charts were drawn again";
     EXPECT_EQ(vis::compareImages(first, cached, 0).fractionDifferent, 0.0);
-    fixture.showOverlays(); // the same data again
+    RenderFixture sea;
+    sea.showCharts(charts); // the same data again
+    EXPECT_EQ(charts.generation(), generation) << "the same data counts as a change";
     fixture.window()->Render();
-    EXPECT_EQ(overlays.chartRenders(), drawn) << "charts given the same data were drawn again";
-    overlays.setHistory(vis::HsHistoryData{{0.0, 30.0}, {1.0, 2.0}, {2.0, 2.0}});
+    EXPECT_EQ(charts.chartRenders(), drawn) << "charts given the same data were drawn again";
+    charts.setHistory(vis::HsHistoryData{{0.0, 30.0}, {1.0, 2.0}, {2.0, 2.0}});
+    EXPECT_GT(charts.generation(), generation);
     fixture.window()->Render();
-    EXPECT_EQ(overlays.chartRenders(), drawn + 1)
-        << "only the Hs strip's layer must be drawn again";
+    EXPECT_EQ(charts.chartRenders(), drawn + 1) << "only the Hs strip's layer must be drawn again";
     const auto changed = vis::captureImage(fixture.window());
     EXPECT_GT(vis::compareImages(first, changed, kChannelThreshold).fractionDifferent, 0.0);
+}
+
+// The log spectrum axis spans decades down from the top and draws zeros at its bottom.
+TEST(Charts, LogSpectrumAxisHandlesZeros) {
+    ChartsFixture fixture(848, 240);
+    vis::ChartOverlays& charts = fixture.charts();
+    charts.setSpectrumLogScale(true);
+    fixture.window()->Render();
+    vtkAxis* axis = charts.spectrumChart()->GetAxis(vtkAxis::LEFT);
+    EXPECT_TRUE(axis->GetLogScaleActive());
+    vtkDoubleArray* ticks = axis->GetTickPositions();
+    ASSERT_GE(ticks->GetNumberOfTuples(), 2);
+    EXPECT_EQ(charts.spectrumChart()->GetPlot(0)->GetInput()->GetNumberOfRows() > 0, true);
+    vtkTable* steps = charts.spectrumChart()->GetPlot(0)->GetInput();
+    for (vtkIdType r = 0; r < steps->GetNumberOfRows(); ++r) {
+        EXPECT_GT(steps->GetValue(r, 1).ToDouble(), 0.0) << "a zero on a log axis";
+        EXPECT_GT(steps->GetValue(r, 2).ToDouble(), 0.0) << "a zero on a log axis";
+    }
+    const auto logImage = vis::captureImage(fixture.window());
+    charts.setSpectrumLogScale(false);
+    fixture.window()->Render();
+    EXPECT_FALSE(axis->GetLogScaleActive());
+    EXPECT_GT(vis::compareImages(logImage, vis::captureImage(fixture.window()), kChannelThreshold)
+                  .fractionDifferent,
+              0.0);
+}
+
+// The scalar bar is labelled with round values and 0 where the range spans it.
+TEST(ScalarBar, HasRoundLabelsWithZero) {
+    RenderFixture fixture;
+    fixture.window()->Render();
+    double lo = 0.0;
+    double hi = 0.0;
+    fixture.scene().currentRange(lo, hi);
+    ASSERT_LT(lo, 0.0);
+    ASSERT_GT(hi, 0.0);
+    vtkScalarBarActor* bar = fixture.scene().scalarBarActor();
+    EXPECT_TRUE(bar->GetUseCustomLabels());
+    EXPECT_TRUE(bar->GetDrawBackground());
+    vtkDoubleArray* labels = bar->GetCustomLabels();
+    ASSERT_GE(labels->GetNumberOfTuples(), 3);
+    bool zero = false;
+    const double step = labels->GetValue(1) - labels->GetValue(0);
+    EXPECT_NEAR(step, vis::niceStep(step, 1), 1e-12 * step);
+    for (vtkIdType i = 0; i < labels->GetNumberOfTuples(); ++i) {
+        zero = zero || labels->GetValue(i) == 0.0;
+        EXPECT_GE(labels->GetValue(i), lo);
+        EXPECT_LE(labels->GetValue(i), hi);
+    }
+    EXPECT_TRUE(zero);
+}
+
+// A fixed colour range stays as set whatever the surface does.
+TEST(ScalarBar, FixedRangeStaysFixed) {
+    RenderFixture fixture;
+    vis::ColoringOptions options;
+    options.automaticRange = false;
+    options.rangeMin = -0.25;
+    options.rangeMax = 0.75;
+    fixture.scene().setColoring(options);
+    fixture.scene().updateColoring();
+    double lo = 0.0;
+    double hi = 0.0;
+    fixture.scene().currentRange(lo, hi);
+    EXPECT_EQ(lo, -0.25);
+    EXPECT_EQ(hi, 0.75);
+    options.automaticRange = true;
+    fixture.scene().setColoring(options);
+    fixture.scene().currentRange(lo, hi);
+    EXPECT_NE(hi, 0.75) << "the automatic range follows the surface";
 }
 
 // Folding crests (J <= 0) in the foam colour.

@@ -1,5 +1,5 @@
-// The spectrum, amplitude and Hs charts of the 3D view, in vtkContextActors on renderer layers 1
-// and 2.
+// The spectrum, amplitude and Hs charts, in vtkContextActors on renderer layers 1 and 2 of their
+// own window, over an opaque background.
 #include "CachedLayerPass.h"
 
 #include <seastate/vis/ChartOverlays.h>
@@ -15,10 +15,12 @@
 #include <vtkDoubleArray.h>
 #include <vtkPen.h>
 #include <vtkPlot.h>
-#include <vtkPlotBar.h>
+#include <vtkPlotArea.h>
 #include <vtkPlotLine.h>
 #include <vtkPlotPoints.h>
+#include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkTextProperty.h>
 
@@ -34,10 +36,12 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// VTK's 2D device caches the textures of 50 strings; more strings on screen than that are
-// re-rendered with FreeType every frame (measured: it doubled the overlays' cost). So the charts
-// keep to about 40 strings: three ticks on value axes, no legend on the Hs strip.
-constexpr int kValueTicks = 3;
+// Tick intervals of the value axes: at most this many, round (niceTicks).
+constexpr int kValueIntervals = 4;
+// Height of a chart's title band above its chart (pixels).
+constexpr float kTitleHeight = 36.0F; // two lines
+// Decades a log spectrum axis spans below its top.
+constexpr double kLogDecades = 4.0;
 
 vtkSmartPointer<vtkTable> makeTable(std::initializer_list<const char*> columns) {
     auto table = vtkSmartPointer<vtkTable>::New();
@@ -59,14 +63,14 @@ void setValue(vtkTable* table, vtkIdType row, int column, double value) {
     static_cast<vtkDoubleArray*>(table->GetColumn(column))->SetValue(row, value);
 }
 
-void styleChart(vtkChartXY* chart, const char* title, const char* xTitle, const char* yTitle) {
+void styleChart(vtkChartXY* chart, const char* xTitle, const char* yTitle) {
     chart->SetAutoSize(false);
-    chart->SetTitle(title);
-    chart->GetTitleProperties()->SetFontSize(13);
-    chart->GetTitleProperties()->SetBold(true);
+    chart->SetTitle(""); // the title is a block of its own above the chart (layout)
     // vtkChartXY offsets its own background from the chart's rectangle; a block item behind the
     // chart (see ChartOverlays::layout) gives the backdrop instead.
     chart->GetBackgroundBrush()->SetColorF(1.0, 1.0, 1.0, 0.0);
+    // Room above the plot for the top tick's label, right of it for the last tick's.
+    chart->SetHiddenAxisBorder(12);
     for (int axisIndex : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
         vtkAxis* axis = chart->GetAxis(axisIndex);
         axis->GetLabelProperties()->SetFontSize(11);
@@ -76,12 +80,51 @@ void styleChart(vtkChartXY* chart, const char* title, const char* xTitle, const 
     }
     chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
     chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
-    chart->GetAxis(vtkAxis::LEFT)->SetNumberOfTicks(kValueTicks);
     chart->SetShowLegend(true);
-    chart->GetLegend()->GetLabelProperties()->SetFontSize(10);
-    chart->GetLegend()->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.6);
-    chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
-    chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+    vtkChartLegend* legend = chart->GetLegend();
+    legend->GetLabelProperties()->SetFontSize(10);
+    legend->GetBrush()->SetColorF(1.0, 1.0, 1.0, 1.0);
+    // Outside the data area, right of it: the chart narrows its plot to make room.
+    legend->SetInline(false);
+    legend->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+    legend->SetVerticalAlignment(vtkChartLegend::TOP);
+}
+
+// Round ticks from 0 (or lo) to the first tick at or above hi, labelled with %g; returns the top.
+double setRoundTicks(vtkAxis* axis, double lo, double hi) {
+    if (!(hi > lo)) {
+        hi = lo + 1.0;
+    }
+    const std::vector<double> ticks = niceTicks(lo, hi, kValueIntervals);
+    auto positions = vtkSmartPointer<vtkDoubleArray>::New();
+    auto labels = vtkSmartPointer<vtkStringArray>::New();
+    for (const double t : ticks) {
+        positions->InsertNextValue(t);
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", t);
+        labels->InsertNextValue(text);
+    }
+    axis->SetBehavior(vtkAxis::FIXED);
+    axis->SetRange(ticks.front(), ticks.back());
+    axis->SetCustomTickPositions(positions, labels);
+    return ticks.back();
+}
+
+// Decade ticks (10^k, labelled 1e-3 ...) over [lo, hi] of a log axis; returns the top.
+double setDecadeTicks(vtkAxis* axis, double lo, double hi) {
+    const std::vector<double> ticks = decadeTicks(lo, hi);
+    auto positions = vtkSmartPointer<vtkDoubleArray>::New();
+    auto labels = vtkSmartPointer<vtkStringArray>::New();
+    for (const double t : ticks) {
+        positions->InsertNextValue(t);
+        char text[32];
+        std::snprintf(text, sizeof text, "%g", t);
+        labels->InsertNextValue(text);
+    }
+    axis->SetBehavior(vtkAxis::FIXED);
+    axis->SetUnscaledRange(ticks.front(), ticks.back());
+    axis->SetCustomTickPositions(positions, labels);
+    return ticks.back();
 }
 
 void fixRange(vtkAxis* axis, double lo, double hi) {
@@ -90,20 +133,6 @@ void fixRange(vtkAxis* axis, double lo, double hi) {
         hi = lo + 1.0;
     }
     axis->SetRange(lo, hi);
-}
-
-// A "nice" upper axis bound at or above v: 1, 2 or 5 times a power of ten.
-double niceCeil(double v) {
-    if (!(v > 0.0) || !std::isfinite(v)) {
-        return 1.0;
-    }
-    const double decade = std::pow(10.0, std::floor(std::log10(v)));
-    for (const double step : {1.0, 2.0, 2.5, 5.0, 10.0}) {
-        if (step * decade >= v) {
-            return step * decade;
-        }
-    }
-    return 10.0 * decade;
 }
 
 constexpr std::array<std::array<unsigned char, 3>, 4> kStateColours{{
@@ -115,10 +144,15 @@ constexpr std::array<std::array<unsigned char, 3>, 4> kStateColours{{
 constexpr std::array<const char*, 4> kStateLabels{"steady", "growing", "approaching", "dying"};
 
 bool sameData(const SpectrumChartData& a, const SpectrumChartData& b) {
-    return a.w == b.w && a.target == b.target && a.previous == b.previous && a.binW == b.binW &&
-           a.effective == b.effective && a.barWidth == b.barWidth && a.bandMin == b.bandMin &&
-           a.bandMax == b.bandMax && a.peak == b.peak && a.hs == b.hs && a.hsTarget == b.hsTarget &&
-           a.tp == b.tp;
+    const auto sameCells = [](const std::vector<SpectrumCell>& x,
+                              const std::vector<SpectrumCell>& y) {
+        return std::equal(x.begin(), x.end(), y.begin(), y.end(), [](const auto& c, const auto& d) {
+            return c.low == d.low && c.high == d.high && c.density == d.density;
+        });
+    };
+    return a.w == b.w && a.target == b.target && a.previous == b.previous &&
+           sameCells(a.cells, b.cells) && a.bandMin == b.bandMin && a.bandMax == b.bandMax &&
+           a.peak == b.peak && a.hs == b.hs && a.hsTarget == b.hsTarget && a.tp == b.tp;
 }
 
 bool sameData(const AmplitudeChartData& a, const AmplitudeChartData& b) {
@@ -141,7 +175,11 @@ ComponentState classifyComponent(double amplitude, double target, double toleran
 ChartOverlays::ChartOverlays()
     : m_spectrumChart(vtkSmartPointer<vtkChartXY>::New()),
       m_amplitudeChart(vtkSmartPointer<vtkChartXY>::New()),
-      m_historyChart(vtkSmartPointer<vtkChartXY>::New()) {
+      m_historyChart(vtkSmartPointer<vtkChartXY>::New()),
+      m_background(vtkSmartPointer<vtkRenderer>::New()) {
+    m_background->SetLayer(0);
+    m_background->SetBackground(0.93, 0.94, 0.96);
+    m_background->InteractiveOff();
     for (std::size_t l = 0; l < m_renderers.size(); ++l) {
         m_renderers[l] = vtkSmartPointer<vtkRenderer>::New();
         m_actors[l] = vtkSmartPointer<vtkContextActor>::New();
@@ -154,13 +192,28 @@ ChartOverlays::ChartOverlays()
     }
     const std::array<std::size_t, 3> layerOf{kChartLayer, kChartLayer, kStripLayer};
     const std::array<vtkChartXY*, 3> charts{m_spectrumChart, m_amplitudeChart, m_historyChart};
+    const std::array<const char*, 3> titles{
+        "Spectrum\n", "Component amplitudes\ndirections spread in bin", "Hs (m)\ntarget dashed"};
     for (std::size_t i = 0; i < m_backdrops.size(); ++i) {
         auto& backdrop = m_backdrops[i];
         backdrop = vtkSmartPointer<vtkBlockItem>::New();
-        backdrop->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
+        backdrop->GetBrush()->SetColorF(1.0, 1.0, 1.0, 1.0); // opaque
         backdrop->GetPen()->SetColorF(0.55, 0.6, 0.7, 1.0);
-        backdrop->GetMouseOverBrush()->SetColorF(1.0, 1.0, 1.0, 0.80);
+        backdrop->GetMouseOverBrush()->SetColorF(1.0, 1.0, 1.0, 1.0);
         m_actors[layerOf[i]]->GetScene()->AddItem(backdrop);
+        auto& title = m_titles[i];
+        title = vtkSmartPointer<vtkBlockItem>::New();
+        title->SetLabel(titles[i]);
+        title->GetBrush()->SetColorF(1.0, 1.0, 1.0, 0.0);
+        title->GetMouseOverBrush()->SetColorF(1.0, 1.0, 1.0, 0.0);
+        title->GetPen()->SetLineType(vtkPen::NO_PEN);
+        vtkTextProperty* text = title->GetLabelProperties();
+        text->SetFontSize(12);
+        text->SetBold(true);
+        text->SetColor(0.0, 0.0, 0.0);
+        text->SetJustificationToCentered();
+        text->SetVerticalJustificationToCentered();
+        m_actors[layerOf[i]]->GetScene()->AddItem(title);
     }
     for (std::size_t i = 0; i < charts.size(); ++i) {
         m_actors[layerOf[i]]->GetScene()->AddItem(charts[i]);
@@ -168,10 +221,18 @@ ChartOverlays::ChartOverlays()
     buildSpectrumChart();
     buildAmplitudeChart();
     buildHistoryChart();
-    layout(1280, 800);
+    layout(1280, 260);
 }
 
 ChartOverlays::~ChartOverlays() = default;
+
+void ChartOverlays::attach(vtkRenderWindow* window) {
+    window->SetNumberOfLayers(3);
+    window->AddRenderer(m_background);
+    for (auto& renderer : m_renderers) {
+        window->AddRenderer(renderer);
+    }
+}
 
 std::array<vtkRenderer*, 2> ChartOverlays::renderers() const {
     return {m_renderers[0], m_renderers[1]};
@@ -193,65 +254,64 @@ double ChartOverlays::chartRenderSeconds() const {
 }
 
 void ChartOverlays::chartsChanged() {
-    // Margins for the backdrops' outlines. The charts of the top row share one band across the
-    // whole view, as a title wider than its chart overhangs it. Regions of a layer must not
-    // overlap (an overlap would be composited twice).
-    constexpr float kMargin = 3.0F;
-    const auto band = [&](float x0, float y0, float x1, float y1) {
-        const auto x = static_cast<int>(std::floor(x0));
-        const auto y = static_cast<int>(std::floor(y0));
-        return std::array<int, 4>{x, y, static_cast<int>(std::ceil(x1)) - x,
-                                  static_cast<int>(std::ceil(y1)) - y};
+    // Regions of a layer must not overlap (an overlap would be composited twice).
+    const auto region = [](const vtkRectf& r) {
+        const auto x = static_cast<int>(std::floor(r.GetX()));
+        const auto y = static_cast<int>(std::floor(r.GetY()));
+        return std::array<int, 4>{x, y, static_cast<int>(std::ceil(r.GetX() + r.GetWidth())) - x,
+                                  static_cast<int>(std::ceil(r.GetY() + r.GetHeight())) - y};
     };
-    std::vector<std::array<int, 4>> top;
-    if (m_spectrumVisible || m_amplitudesVisible) {
-        top.push_back(band(0.0F, m_rects[0].GetY() - kMargin, m_viewWidth, m_viewHeight));
+    std::vector<std::array<int, 4>> charts;
+    if (m_spectrumVisible) {
+        charts.push_back(region(m_panels[0]));
     }
     std::vector<std::array<int, 4>> strip;
     if (m_amplitudesVisible) {
-        const vtkRectf& r = m_rects[2];
-        strip.push_back(band(r.GetX() - kMargin, r.GetY() - kMargin,
-                             r.GetX() + r.GetWidth() + kMargin,
-                             r.GetY() + r.GetHeight() + kMargin));
+        charts.push_back(region(m_panels[1]));
+        strip.push_back(region(m_panels[2]));
     }
-    m_passes[kChartLayer]->setRegions(std::move(top));
+    m_passes[kChartLayer]->setRegions(std::move(charts));
     m_passes[kStripLayer]->setRegions(std::move(strip));
     for (auto& pass : m_passes) {
         pass->invalidate();
     }
+    ++m_generation;
 }
 
 void ChartOverlays::buildSpectrumChart() {
-    styleChart(m_spectrumChart, "Spectrum", "w (rad/s)", "S (m^2 s/rad)");
+    styleChart(m_spectrumChart, "w (rad/s)", "S (m^2 s/rad)");
     m_curves = makeTable({"w", "target S(w)", "previous S(w)"});
-    m_bars = makeTable({"w_i", "live sum a^2/(2 dw)"});
+    m_steps = makeTable({"w", "base", "live sum a^2/(2 dw)"});
     m_bandMarks = makeTable({"x", "simulated band"});
     m_peakMark = makeTable({"x", "peak w_p"});
 
-    vtkPlot* bars = m_spectrumChart->AddPlot(vtkChart::BAR);
-    bars->SetInputData(m_bars, 0, 1);
-    bars->SetColor(70, 130, 220, 200);
-    bars->SetLabel("live sum a^2/(2 dw)");
+    auto* steps = static_cast<vtkPlotArea*>(m_spectrumChart->AddPlot(vtkChart::AREA));
+    steps->SetInputData(m_steps);
+    steps->SetInputArray(0, "w");
+    steps->SetInputArray(1, "base");
+    steps->SetInputArray(2, "live sum a^2/(2 dw)");
+    steps->SetColor(70, 130, 220, 200);
+    steps->SetLabel("live (cells)");
 
     vtkPlot* previous = m_spectrumChart->AddPlot(vtkChart::LINE);
     previous->SetInputData(m_curves, 0, 2);
     previous->SetColor(140, 140, 140, 255);
     previous->GetPen()->SetLineType(vtkPen::DASH_LINE);
     previous->SetWidth(2.0F);
-    previous->SetLabel("previous wind");
+    previous->SetLabel("before");
 
     vtkPlot* target = m_spectrumChart->AddPlot(vtkChart::LINE);
     target->SetInputData(m_curves, 0, 1);
     target->SetColor(20, 20, 20, 255);
     target->SetWidth(2.0F);
-    target->SetLabel("target S(w)");
+    target->SetLabel("target");
 
     vtkPlot* band = m_spectrumChart->AddPlot(vtkChart::LINE);
     band->SetInputData(m_bandMarks, 0, 1);
     band->SetColor(30, 150, 70, 255);
     band->GetPen()->SetLineType(vtkPen::DOT_LINE);
     band->SetWidth(1.5F);
-    band->SetLabel("simulated band");
+    band->SetLabel("band");
 
     vtkPlot* peak = m_spectrumChart->AddPlot(vtkChart::LINE);
     peak->SetInputData(m_peakMark, 0, 1);
@@ -261,8 +321,7 @@ void ChartOverlays::buildSpectrumChart() {
 }
 
 void ChartOverlays::buildAmplitudeChart() {
-    styleChart(m_amplitudeChart, "Component amplitudes", "w (rad/s), directions spread in bin",
-               "a (m)");
+    styleChart(m_amplitudeChart, "w (rad/s)", "a (m)");
     m_targets = makeTable({"x", "target"});
     vtkPlot* targets = m_amplitudeChart->AddPlot(vtkChart::POINTS);
     targets->SetInputData(m_targets, 0, 1);
@@ -283,7 +342,7 @@ void ChartOverlays::buildAmplitudeChart() {
 }
 
 void ChartOverlays::buildHistoryChart() {
-    styleChart(m_historyChart, "Hs (m), target dashed", "t (s)", "");
+    styleChart(m_historyChart, "t (s)", "");
     m_historyChart->SetShowLegend(false);
     m_history = makeTable({"t", "Hs components", "Hs target"});
     vtkPlot* target = m_historyChart->AddPlot(vtkChart::LINE);
@@ -301,24 +360,32 @@ void ChartOverlays::buildHistoryChart() {
 
 void ChartOverlays::layout(int width, int height) {
     const float w = static_cast<float>(std::max(width, 100));
-    const float h = static_cast<float>(std::max(height, 100));
-    const float margin = 8.0F;
-    const float chartWidth = std::min(0.40F * w, 520.0F);
-    const float chartHeight = std::min(0.36F * h, 300.0F);
-    const float stripHeight = std::min(0.22F * h, 180.0F);
-    // Context coordinates start at the bottom left.
-    const std::array<vtkRectf, 3> rects{
-        vtkRectf(margin, h - margin - chartHeight, chartWidth, chartHeight),
-        vtkRectf(w - margin - chartWidth, h - margin - chartHeight, chartWidth, chartHeight),
-        vtkRectf(w - margin - chartWidth, h - 2.0F * margin - chartHeight - stripHeight, chartWidth,
-                 stripHeight)};
-    const std::array<vtkChartXY*, 3> charts{m_spectrumChart, m_amplitudeChart, m_historyChart};
-    for (std::size_t i = 0; i < charts.size(); ++i) {
-        charts[i]->SetSize(rects[i]);
-        const vtkRectf& r = rects[i];
-        m_backdrops[i]->SetDimensions(r.GetX(), r.GetY(), r.GetWidth(), r.GetHeight());
+    const float h = static_cast<float>(std::max(height, 60));
+    const float margin = 4.0F;
+    // Shares of the width: the spectrum (with its legend) the most, the strip the least.
+    std::array<float, 3> share{0.41F, 0.36F, 0.23F};
+    if (!m_amplitudesVisible) {
+        share = {1.0F, 0.0F, 0.0F};
+    } else if (!m_spectrumVisible) {
+        share = {0.0F, 0.6F, 0.4F};
     }
-    m_rects = rects;
+    const std::array<vtkChartXY*, 3> charts{m_spectrumChart, m_amplitudeChart, m_historyChart};
+    float x = margin;
+    const float usable = w - margin * 4.0F;
+    for (std::size_t i = 0; i < charts.size(); ++i) {
+        const float cw = std::max(share[i] * usable, 1.0F);
+        const vtkRectf panel(x, margin, cw, h - 2.0F * margin);
+        m_panels[i] = panel;
+        m_backdrops[i]->SetDimensions(panel.GetX(), panel.GetY(), panel.GetWidth(),
+                                      panel.GetHeight());
+        m_titles[i]->SetDimensions(panel.GetX(), panel.GetY() + panel.GetHeight() - kTitleHeight,
+                                   panel.GetWidth(), kTitleHeight);
+        charts[i]->SetSize(vtkRectf(panel.GetX(), panel.GetY(), panel.GetWidth(),
+                                    std::max(panel.GetHeight() - kTitleHeight, 1.0F)));
+        if (share[i] > 0.0F) {
+            x += cw + margin;
+        }
+    }
     m_viewWidth = w;
     m_viewHeight = h;
     chartsChanged();
@@ -331,7 +398,8 @@ void ChartOverlays::setSpectrumVisible(bool visible) {
     m_spectrumVisible = visible;
     m_spectrumChart->SetVisible(visible);
     m_backdrops[0]->SetVisible(visible);
-    chartsChanged();
+    m_titles[0]->SetVisible(visible);
+    layout(static_cast<int>(m_viewWidth), static_cast<int>(m_viewHeight));
 }
 
 void ChartOverlays::setAmplitudesVisible(bool visible) {
@@ -341,9 +409,22 @@ void ChartOverlays::setAmplitudesVisible(bool visible) {
     m_amplitudesVisible = visible;
     m_amplitudeChart->SetVisible(visible);
     m_historyChart->SetVisible(visible);
-    m_backdrops[1]->SetVisible(visible);
-    m_backdrops[2]->SetVisible(visible);
-    chartsChanged();
+    for (std::size_t i : {1, 2}) {
+        m_backdrops[i]->SetVisible(visible);
+        m_titles[i]->SetVisible(visible);
+    }
+    layout(static_cast<int>(m_viewWidth), static_cast<int>(m_viewHeight));
+}
+
+void ChartOverlays::setSpectrumLogScale(bool log) {
+    if (log == m_logScale) {
+        return;
+    }
+    m_logScale = log;
+    m_spectrumChart->GetAxis(vtkAxis::LEFT)->SetLogScale(log);
+    if (m_hasSpectrum) {
+        fillSpectrum();
+    }
 }
 
 void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
@@ -352,59 +433,85 @@ void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
     }
     m_spectrum = data;
     m_hasSpectrum = true;
+    fillSpectrum();
+}
+
+void ChartOverlays::fillSpectrum() {
+    const SpectrumChartData& data = m_spectrum;
+    const StepOutline steps = spectrumSteps(data.cells);
+    double yMax = 0.0;
+    for (const double v : data.target) {
+        yMax = std::max(yMax, v);
+    }
+    for (const double v : data.previous) {
+        yMax = std::max(yMax, v);
+    }
+    for (const double v : steps.y) {
+        yMax = std::max(yMax, v);
+    }
+    vtkAxis* yAxis = m_spectrumChart->GetAxis(vtkAxis::LEFT);
+    double bottom = 0.0;
+    double top = 0.0;
+    if (m_logScale) {
+        // Decades from kLogDecades below the top; zeros are drawn just under the axis' bottom.
+        const double upper = yMax > 0.0 ? std::pow(10.0, std::ceil(std::log10(yMax))) : 1.0;
+        top = setDecadeTicks(yAxis, upper * std::pow(10.0, -kLogDecades), upper);
+        bottom = top * std::pow(10.0, -kLogDecades);
+    } else {
+        top = setRoundTicks(yAxis, 0.0, yMax > 0.0 ? yMax : 1.0);
+    }
+    const double floor = m_logScale ? 0.5 * bottom : 0.0;
+    const auto shown = [floor](double v) { return std::max(v, floor); };
+
     const auto samples = static_cast<vtkIdType>(data.w.size());
     setRows(m_curves, samples);
-    double yMax = 0.0;
     for (vtkIdType i = 0; i < samples; ++i) {
         const auto u = static_cast<std::size_t>(i);
         const double target = u < data.target.size() ? data.target[u] : 0.0;
         // Without a transition the previous curve is drawn under the target, hidden by it.
         const double previous = u < data.previous.size() ? data.previous[u] : target;
         setValue(m_curves, i, 0, data.w[u]);
-        setValue(m_curves, i, 1, target);
-        setValue(m_curves, i, 2, previous);
-        yMax = std::max({yMax, target, previous});
+        setValue(m_curves, i, 1, shown(target));
+        setValue(m_curves, i, 2, shown(previous));
     }
-    const auto bins = static_cast<vtkIdType>(std::min(data.binW.size(), data.effective.size()));
-    setRows(m_bars, bins);
-    for (vtkIdType i = 0; i < bins; ++i) {
+    const auto corners = static_cast<vtkIdType>(steps.x.size());
+    setRows(m_steps, corners);
+    for (vtkIdType i = 0; i < corners; ++i) {
         const auto u = static_cast<std::size_t>(i);
-        setValue(m_bars, i, 0, data.binW[u]);
-        setValue(m_bars, i, 1, data.effective[u]);
-        yMax = std::max(yMax, data.effective[u]);
+        setValue(m_steps, i, 0, steps.x[u]);
+        setValue(m_steps, i, 1, shown(0.0));
+        setValue(m_steps, i, 2, shown(steps.y[u]));
     }
-    const double top = niceCeil(1.1 * yMax);
+    const double low = shown(bottom);
     setRows(m_bandMarks, 4);
     const std::array<double, 4> bandX{data.bandMin, data.bandMin, data.bandMax, data.bandMax};
-    const std::array<double, 4> bandY{0.0, top, top, 0.0};
+    const std::array<double, 4> bandY{low, top, top, low};
     for (vtkIdType i = 0; i < 4; ++i) {
         setValue(m_bandMarks, i, 0, bandX[static_cast<std::size_t>(i)]);
         setValue(m_bandMarks, i, 1, bandY[static_cast<std::size_t>(i)]);
     }
     setRows(m_peakMark, 2);
     setValue(m_peakMark, 0, 0, data.peak);
-    setValue(m_peakMark, 0, 1, 0.0);
+    setValue(m_peakMark, 0, 1, low);
     setValue(m_peakMark, 1, 0, data.peak);
     setValue(m_peakMark, 1, 1, top);
-    for (vtkTable* table : {m_curves.Get(), m_bars.Get(), m_bandMarks.Get(), m_peakMark.Get()}) {
+    for (vtkTable* table : {m_curves.Get(), m_steps.Get(), m_bandMarks.Get(), m_peakMark.Get()}) {
         table->Modified();
     }
-    static_cast<vtkPlotBar*>(m_spectrumChart->GetPlot(0))
-        ->SetWidth(static_cast<float>(0.8 * data.barWidth));
     const double wTop = data.w.empty() ? 1.0 : data.w.back();
-    fixRange(m_spectrumChart->GetAxis(vtkAxis::BOTTOM), 0.0, wTop);
-    fixRange(m_spectrumChart->GetAxis(vtkAxis::LEFT), 0.0, top);
+    setRoundTicks(m_spectrumChart->GetAxis(vtkAxis::BOTTOM), 0.0, wTop);
 
     char title[160];
     if (data.tp > 0.0) {
-        std::snprintf(title, sizeof title, "Spectrum   Hs %.2f m (target %.2f m)   Tp %.1f s",
-                      data.hs, data.hsTarget, data.tp);
+        std::snprintf(title, sizeof title, "Spectrum\nHs %.2f m of %.2f, Tp %.1f s", data.hs,
+                      data.hsTarget, data.tp);
     } else {
-        std::snprintf(title, sizeof title, "Spectrum   Hs %.2f m (target %.2f m)   calm", data.hs,
+        std::snprintf(title, sizeof title, "Spectrum\nHs %.2f m of %.2f, calm", data.hs,
                       data.hsTarget);
     }
-    m_spectrumChart->SetTitle(title);
+    m_titles[0]->SetLabel(title);
     m_passes[kChartLayer]->invalidate();
+    ++m_generation;
 }
 
 void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
@@ -453,9 +560,10 @@ void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
         xMin = 0.0;
         xMax = 1.0;
     }
-    fixRange(m_amplitudeChart->GetAxis(vtkAxis::BOTTOM), std::max(0.0, xMin), xMax);
-    fixRange(m_amplitudeChart->GetAxis(vtkAxis::LEFT), 0.0, niceCeil(1.1 * aMax));
+    setRoundTicks(m_amplitudeChart->GetAxis(vtkAxis::BOTTOM), std::max(0.0, xMin), xMax);
+    setRoundTicks(m_amplitudeChart->GetAxis(vtkAxis::LEFT), 0.0, aMax > 0.0 ? aMax : 1.0);
     m_passes[kChartLayer]->invalidate();
+    ++m_generation;
 }
 
 std::vector<double> ChartOverlays::plottedAmplitudes() const {
@@ -490,8 +598,9 @@ void ChartOverlays::setHistory(const HsHistoryData& data) {
     const double t1 = n > 0 ? data.t.back() : 1.0;
     const double t0 = n > 0 ? data.t.front() : 0.0;
     fixRange(m_historyChart->GetAxis(vtkAxis::BOTTOM), t0, std::max(t1, t0 + 1.0));
-    fixRange(m_historyChart->GetAxis(vtkAxis::LEFT), 0.0, niceCeil(1.1 * yMax));
+    setRoundTicks(m_historyChart->GetAxis(vtkAxis::LEFT), 0.0, yMax > 0.0 ? yMax : 1.0);
     m_passes[kStripLayer]->invalidate();
+    ++m_generation;
 }
 
 } // namespace seastate::vis

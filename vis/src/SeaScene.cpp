@@ -1,4 +1,6 @@
 // The sea's renderer: surface colouring, scalar bar, sun and sky, camera following the viewpoint.
+#include "ScalarBar.h"
+
 #include <seastate/vis/SeaScene.h>
 
 #include <vtkActor.h>
@@ -13,7 +15,6 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
-#include <vtkScalarBarActor.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
@@ -50,8 +51,8 @@ void fillDerived(vtkPolyData* surface, const char* name, F f) {
 SeaScene::SeaScene()
     : m_renderer(vtkSmartPointer<vtkRenderer>::New()), m_actor(vtkSmartPointer<vtkActor>::New()),
       m_mapper(vtkSmartPointer<vtkPolyDataMapper>::New()),
-      m_scalarBar(vtkSmartPointer<vtkScalarBarActor>::New()),
-      m_sun(vtkSmartPointer<vtkLight>::New()), m_overlays(std::make_unique<ChartOverlays>()) {
+      m_scalarBar(std::make_unique<detail::ScalarBar>()), m_sun(vtkSmartPointer<vtkLight>::New()),
+      m_overlays(std::make_unique<ChartOverlays>()) {
     m_renderer->SetLayer(0);
     // A sky that is deeper blue overhead and hazy at the horizon.
     m_renderer->GradientBackgroundOn();
@@ -86,24 +87,7 @@ SeaScene::SeaScene()
     headlight->SetIntensity(0.35);
     m_renderer->AddLight(headlight);
 
-    m_scalarBar->SetOrientationToHorizontal();
-    m_scalarBar->SetPosition(0.30, 0.01);
-    m_scalarBar->SetWidth(0.40);
-    m_scalarBar->SetHeight(0.15);
-    m_scalarBar->SetBarRatio(0.25);
-    m_scalarBar->SetTextPositionToPrecedeScalarBar(); // labels under the bar, title above
-    m_scalarBar->SetNumberOfLabels(5);
-    m_scalarBar->SetLabelFormat("%-#6.3g");
-    m_scalarBar->UnconstrainedFontSizeOn();
-    for (vtkTextProperty* text :
-         {m_scalarBar->GetTitleTextProperty(), m_scalarBar->GetLabelTextProperty()}) {
-        text->SetColor(0.05, 0.05, 0.10);
-        text->SetFontSize(13);
-        text->ShadowOff();
-        text->ItalicOff();
-    }
-    m_scalarBar->GetTitleTextProperty()->BoldOn();
-    m_renderer->AddActor2D(m_scalarBar);
+    m_scalarBar->addTo(m_renderer);
 
     setColoring(m_coloring);
     resetCamera(0.0, 0.0, 120.0, 0.0);
@@ -112,11 +96,7 @@ SeaScene::SeaScene()
 SeaScene::~SeaScene() = default;
 
 void SeaScene::attach(vtkRenderWindow* window) {
-    window->SetNumberOfLayers(3);
-    window->AddRenderer(m_renderer);
-    for (vtkRenderer* overlay : m_overlays->renderers()) {
-        window->AddRenderer(overlay);
-    }
+    window->AddRenderer(m_renderer); // the charts have a window of their own (attachCharts)
 }
 
 void SeaScene::setSurface(vtkPolyData* surface) {
@@ -136,8 +116,8 @@ void SeaScene::setColoring(const ColoringOptions& options) {
     }
     m_coloring = options;
     m_mapper->SelectColorArray(fieldArrayName(options.field).c_str());
-    m_scalarBar->SetTitle(fieldTitle(options.field).c_str());
-    m_scalarBar->SetVisibility(options.showScalarBar);
+    m_scalarBar->setTitle(fieldTitle(options.field));
+    m_scalarBar->setVisible(options.showScalarBar);
     m_table = nullptr; // rebuilt for the new map
     updateColoring();
 }
@@ -210,7 +190,7 @@ void SeaScene::applyLookupTable(double lo, double hi) {
     m_rangeHi = hi;
     m_table = makeLookupTable(m_coloring.colormap, lo, hi);
     m_mapper->SetLookupTable(m_table);
-    m_scalarBar->SetLookupTable(m_table);
+    m_scalarBar->setTable(m_table, lo, hi);
 }
 
 void SeaScene::followViewpoint(double viewX, double viewZ) {
@@ -254,6 +234,10 @@ vtkRenderer* SeaScene::renderer() const {
 
 vtkActor* SeaScene::surfaceActor() const {
     return m_actor;
+}
+
+vtkScalarBarActor* SeaScene::scalarBarActor() const {
+    return m_scalarBar->bar();
 }
 
 } // namespace seastate::vis

@@ -72,6 +72,9 @@ public:
     /// Every edit, applied or not yet reached, in time order: with the scenario and params they
     /// define the session.
     const std::vector<WindEdit>& edits() const { return m_edits; }
+    /// The model just before the first edit of the latest run of edits (null before any edit):
+    /// the sea, and the wind, that the change by hand started from.
+    const WindModel* runStart() const { return m_runStart ? &*m_runStart : nullptr; }
     /// Whether the wind still follows the schedule (no edit applied yet).
     bool followingSchedule() const { return m_appliedEdits == 0; }
 

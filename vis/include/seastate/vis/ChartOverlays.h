@@ -1,9 +1,12 @@
-// The analysis charts drawn over the 3D sea (VTK charts in a second renderer layer): the spectrum,
-// every live component's amplitude against its target, and a strip chart of Hs. They take plain
-// data; computing it is the caller's job. Each of the two overlay layers (spectrum and amplitudes;
-// the Hs strip, which changes at every refresh) is drawn into a texture only when its charts change
-// and composited from it in every other frame.
+// The analysis charts, side by side on an opaque panel in their own render window (the GUI's
+// Charts dock): the spectrum, every live component's amplitude against its target, and a strip
+// chart of Hs. They take plain data; computing it is the caller's job. Each of the two chart layers
+// (spectrum and amplitudes; the Hs strip, which changes at every refresh) is drawn into a texture
+// only when its charts change and composited from it otherwise; generation() tells the window's
+// owner when anything changed, so it renders the window only then.
 #pragma once
+
+#include <seastate/vis/ChartMath.h>
 
 #include <vtkRect.h>
 #include <vtkSmartPointer.h>
@@ -15,6 +18,7 @@ class vtkBlockItem;
 class vtkChartXY;
 class vtkContextActor;
 class vtkContextScene;
+class vtkRenderWindow;
 class vtkRenderer;
 class vtkTable;
 
@@ -24,20 +28,19 @@ namespace detail {
 class CachedLayerPass;
 }
 
-/// What the spectrum chart shows. Curves share `w`; bars are one per distinct live frequency.
+/// What the spectrum chart shows. Curves share `w`; the live effective spectrum is drawn as the
+/// step function of the components' cells (spectrumSteps), each cell with its own width.
 struct SpectrumChartData {
-    std::vector<double> w;         ///< sample frequencies of the curves (rad/s)
-    std::vector<double> target;    ///< target S(w) of the current wind (m^2 s/rad)
-    std::vector<double> previous;  ///< S(w) of the previous wind; empty when no transition runs
-    std::vector<double> binW;      ///< live component frequencies (rad/s), one per bar
-    std::vector<double> effective; ///< sum_j a^2 / (2 dw) at binW (m^2 s/rad)
-    double barWidth = 0.05;        ///< drawn bar width (rad/s), the narrowest live dw
-    double bandMin = 0.0;          ///< simulated band of the current wind (rad/s)
-    double bandMax = 0.0;          ///< (rad/s)
-    double peak = 0.0;             ///< w_p of the current wind (rad/s); 0 for a calm sea
-    double hs = 0.0;               ///< Hs of the live components (m)
-    double hsTarget = 0.0;         ///< Hs of the target state (m)
-    double tp = 0.0;               ///< peak period of the current wind (s); 0 for a calm sea
+    std::vector<double> w;           ///< sample frequencies of the curves (rad/s)
+    std::vector<double> target;      ///< target S(w) of the current wind (m^2 s/rad)
+    std::vector<double> previous;    ///< S(w) of the wind before the change; empty when settled
+    std::vector<SpectrumCell> cells; ///< every live component's cell and a^2 / (2 dw)
+    double bandMin = 0.0;            ///< simulated band of the current wind (rad/s)
+    double bandMax = 0.0;            ///< (rad/s)
+    double peak = 0.0;               ///< w_p of the current wind (rad/s); 0 for a calm sea
+    double hs = 0.0;                 ///< Hs of the live components (m)
+    double hsTarget = 0.0;           ///< Hs of the target state (m)
+    double tp = 0.0;                 ///< peak period of the current wind (s); 0 for a calm sea
 };
 
 /// What a live component is doing, from its amplitude and target.
@@ -69,7 +72,7 @@ struct HsHistoryData {
     std::vector<double> hsTarget; ///< (m)
 };
 
-/// Owns the overlay renderer (layer 1) with one context actor holding the three charts.
+/// Owns the charts' renderers: an opaque background (layer 0) and two context layers.
 class ChartOverlays {
 public:
     ChartOverlays();
@@ -77,13 +80,26 @@ public:
     ChartOverlays(const ChartOverlays&) = delete;
     ChartOverlays& operator=(const ChartOverlays&) = delete;
 
-    /// The renderers to add to the render window: layers 1 (spectrum and amplitude charts) and 2
-    /// (Hs strip chart); the window needs 3 layers.
+    /// Adds the background and the two chart layers to `window` (the charts' own window) and sets
+    /// it to three layers. The window must outlive the charts' use of it.
+    void attach(vtkRenderWindow* window);
+    /// The chart layers: 1 (spectrum and amplitude charts) and 2 (Hs strip chart).
     std::array<vtkRenderer*, 2> renderers() const;
 
-    /// Places the charts for a view of width x height pixels: spectrum top left, amplitudes top
-    /// right, Hs strip below the amplitudes.
+    /// Places the visible charts side by side on a panel of width x height pixels: spectrum,
+    /// amplitudes, Hs strip, each with its title above it and its legend right of its data.
     void layout(int width, int height);
+    /// The pixel rectangle {x, y, width, height} (origin bottom left) of chart 0 (spectrum),
+    /// 1 (amplitudes) or 2 (Hs strip), title included.
+    vtkRectf panel(int chart) const { return m_panels.at(static_cast<std::size_t>(chart)); }
+    /// Counts every change of what the charts show (data, layout, visibility, scale): the window
+    /// needs rendering when it differs from the count at its last rendering.
+    unsigned long long generation() const { return m_generation; }
+
+    /// A logarithmic y axis for the spectrum (zeros and values four decades below the top are
+    /// drawn at the axis' bottom).
+    void setSpectrumLogScale(bool log);
+    bool spectrumLogScale() const { return m_logScale; }
 
     void setSpectrumVisible(bool visible);
     /// Shows or hides the amplitude chart and the Hs strip chart together.
@@ -116,6 +132,7 @@ private:
     void buildSpectrumChart();
     void buildAmplitudeChart();
     void buildHistoryChart();
+    void fillSpectrum();
     /// Tells the layers which rectangles to composite (those of the visible charts) and that their
     /// charts must be drawn again.
     void chartsChanged();
@@ -129,12 +146,14 @@ private:
     vtkSmartPointer<vtkChartXY> m_spectrumChart;
     vtkSmartPointer<vtkChartXY> m_amplitudeChart;
     vtkSmartPointer<vtkChartXY> m_historyChart;
+    vtkSmartPointer<vtkRenderer> m_background;                // layer 0, opaque
     std::array<vtkSmartPointer<vtkBlockItem>, 3> m_backdrops; // behind the three charts
-    std::array<vtkRectf, 3> m_rects;                          // of the three charts (pixels)
+    std::array<vtkSmartPointer<vtkBlockItem>, 3> m_titles;    // above the three charts
+    std::array<vtkRectf, 3> m_panels;                         // of the three charts (pixels)
     float m_viewWidth = 0.0F;                                 // of the last layout (pixels)
     float m_viewHeight = 0.0F;
     vtkSmartPointer<vtkTable> m_curves;    // w, target, previous
-    vtkSmartPointer<vtkTable> m_bars;      // binW, effective
+    vtkSmartPointer<vtkTable> m_steps;     // x, base, effective (the outline of the cells)
     vtkSmartPointer<vtkTable> m_bandMarks; // x, y (two vertical lines drawn as one polyline)
     vtkSmartPointer<vtkTable> m_peakMark;  // x, y
     std::vector<vtkSmartPointer<vtkTable>> m_stateTables; // x, a per ComponentState
@@ -150,6 +169,8 @@ private:
     bool m_hasHistory = false;
     bool m_spectrumVisible = true;
     bool m_amplitudesVisible = true;
+    bool m_logScale = false;
+    unsigned long long m_generation = 0;
 };
 
 } // namespace seastate::vis

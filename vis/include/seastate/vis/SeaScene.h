@@ -1,5 +1,5 @@
 // The 3D scene of the sea: renderer, surface actor coloured by a field, scalar bar, sun light, sky
-// background, a camera that follows the viewpoint, and the chart overlays on a second layer.
+// background, a camera that follows the viewpoint, and the charts (drawn in a window of their own).
 #pragma once
 
 #include <seastate/vis/ChartOverlays.h>
@@ -17,6 +17,10 @@ class vtkPolyDataMapper;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkScalarBarActor;
+
+namespace seastate::vis::detail {
+class ScalarBar;
+}
 
 namespace seastate::vis {
 
@@ -39,9 +43,10 @@ public:
     SeaScene(const SeaScene&) = delete;
     SeaScene& operator=(const SeaScene&) = delete;
 
-    /// Adds the sea renderer (layer 0) and the overlay renderers (layers 1 and 2) to a window and
-    /// sets it to three layers. The window must outlive the scene's use of it.
+    /// Adds the sea renderer to a window. The window must outlive the scene's use of it.
     void attach(vtkRenderWindow* window);
+    /// Adds the charts' renderers to their own window (ChartOverlays::attach).
+    void attachCharts(vtkRenderWindow* window) { m_overlays->attach(window); }
 
     /// The surface to draw: points already displaced, point arrays as SurfacePolyData writes them
     /// (Height, HorizontalDisplacement, Jacobian, Normals). The scene adds a "Slope" array when
@@ -69,6 +74,8 @@ public:
     ChartOverlays& overlays() { return *m_overlays; }
     vtkRenderer* renderer() const;
     vtkActor* surfaceActor() const;
+    /// The colours and round labels of the scalar bar (its title is a text box above it).
+    vtkScalarBarActor* scalarBarActor() const;
 
 private:
     void applyLookupTable(double lo, double hi);
@@ -76,7 +83,7 @@ private:
     vtkSmartPointer<vtkRenderer> m_renderer;
     vtkSmartPointer<vtkActor> m_actor;
     vtkSmartPointer<vtkPolyDataMapper> m_mapper;
-    vtkSmartPointer<vtkScalarBarActor> m_scalarBar;
+    std::unique_ptr<detail::ScalarBar> m_scalarBar;
     vtkSmartPointer<vtkLight> m_sun;
     vtkSmartPointer<vtkPolyData> m_surface;
     vtkSmartPointer<vtkLookupTable> m_table;

@@ -1,0 +1,57 @@
+// The Charts dock and its render window.
+#include "ChartsDock.h"
+
+#include <seastate/vis/ChartOverlays.h>
+
+#include <QEvent>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+
+namespace seastate::app {
+
+ChartsDock::ChartsDock(vis::ChartOverlays& charts, QWidget* parent)
+    : QDockWidget(tr("Charts"), parent), m_charts(charts) {
+    setObjectName("chartsDock");
+    // Shown and hidden by View > Charts (F), so the action's tick and the dock agree.
+    setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+    m_view = new QVTKOpenGLNativeWidget(this);
+    m_view->setObjectName("chartsView");
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    m_view->setRenderWindow(window);
+    m_window = window;
+    m_window->SetMultiSamples(0);
+    m_charts.attach(m_window);
+    m_view->setMinimumSize(320, 160);
+    m_view->installEventFilter(this);
+    setWidget(m_view);
+}
+
+vtkRenderWindow* ChartsDock::renderWindow() const {
+    return m_window;
+}
+
+void ChartsDock::layoutCharts() {
+    const qreal ratio = m_view->devicePixelRatioF();
+    m_charts.layout(static_cast<int>(m_view->width() * ratio),
+                    static_cast<int>(m_view->height() * ratio));
+}
+
+bool ChartsDock::eventFilter(QObject* watched, QEvent* event) {
+    // Before the view renders at its new size, the charts are laid out for it.
+    if (watched == m_view && event->type() == QEvent::Resize) {
+        layoutCharts();
+    }
+    return QDockWidget::eventFilter(watched, event);
+}
+
+bool ChartsDock::renderIfChanged() {
+    if (!m_view->isVisible() || m_charts.generation() == m_rendered) {
+        return false;
+    }
+    m_rendered = m_charts.generation();
+    m_window->Render();
+    return true;
+}
+
+} // namespace seastate::app

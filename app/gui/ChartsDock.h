@@ -1,0 +1,44 @@
+// The Charts dock: the spectrum, amplitude and Hs charts on an opaque panel beside the 3D view, in
+// a render window of their own that is rendered only when the charts changed (the frames refresh
+// their data at most FramePresenter::kChartHz times a second), so the sea's frame does not draw
+// them.
+#pragma once
+
+#include <QDockWidget>
+
+class QVTKOpenGLNativeWidget;
+class vtkGenericOpenGLRenderWindow;
+class vtkRenderWindow;
+
+namespace seastate::vis {
+class ChartOverlays;
+}
+
+namespace seastate::app {
+
+class ChartsDock : public QDockWidget {
+    Q_OBJECT
+public:
+    /// Shows `charts` (which outlive the dock) in the dock's own view.
+    ChartsDock(vis::ChartOverlays& charts, QWidget* parent = nullptr);
+
+    /// Renders the charts' window when they changed since its last rendering and the dock is
+    /// shown; returns whether it rendered.
+    bool renderIfChanged();
+
+    QVTKOpenGLNativeWidget* view() const { return m_view; }
+    vtkRenderWindow* renderWindow() const;
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    void layoutCharts();
+
+    vis::ChartOverlays& m_charts;
+    QVTKOpenGLNativeWidget* m_view = nullptr;
+    vtkGenericOpenGLRenderWindow* m_window = nullptr; // owned by m_view
+    unsigned long long m_rendered = ~0ULL;            // charts' generation last rendered
+};
+
+} // namespace seastate::app

@@ -1,0 +1,95 @@
+// Round ticks and the step outline of the effective spectrum.
+#include <seastate/vis/ChartMath.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace seastate::vis {
+
+double niceStep(double span, int maxIntervals) {
+    if (!(span > 0.0) || !std::isfinite(span) || maxIntervals < 1) {
+        return 1.0;
+    }
+    const double raw = span / maxIntervals;
+    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+    for (const double m : {1.0, 2.0, 5.0, 10.0}) {
+        // A relative slack of 1e-9 keeps an exact multiple (0.5 / 5 = 0.1) from moving up a step.
+        if (m * decade >= raw * (1.0 - 1e-9)) {
+            return m * decade;
+        }
+    }
+    return 10.0 * decade;
+}
+
+std::vector<double> niceTicks(double lo, double hi, int maxIntervals, bool inside) {
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !(hi > lo)) {
+        return std::isfinite(lo) ? std::vector<double>{lo} : std::vector<double>{};
+    }
+    const double step = niceStep(hi - lo, maxIntervals);
+    const double slack = 1e-9 * step;
+    auto first = static_cast<long long>(std::floor((lo + slack) / step));
+    auto last = static_cast<long long>(std::ceil((hi - slack) / step));
+    if (inside) {
+        first = static_cast<long long>(std::ceil((lo - slack) / step));
+        last = static_cast<long long>(std::floor((hi + slack) / step));
+    }
+    std::vector<double> ticks;
+    for (long long k = first; k <= last; ++k) {
+        const double value = static_cast<double>(k) * step;
+        ticks.push_back(k == 0 ? 0.0 : value); // no -0
+    }
+    return ticks;
+}
+
+std::vector<double> decadeTicks(double lo, double hi) {
+    if (!(lo > 0.0) || !std::isfinite(hi) || !(hi > lo)) {
+        return {};
+    }
+    std::vector<double> ticks;
+    const auto first = static_cast<int>(std::floor(std::log10(lo) + 1e-9));
+    const auto last = static_cast<int>(std::ceil(std::log10(hi) - 1e-9));
+    for (int k = first; k <= last; ++k) {
+        ticks.push_back(std::pow(10.0, k));
+    }
+    return ticks;
+}
+
+StepOutline spectrumSteps(std::vector<SpectrumCell> cells) {
+    // A sweep over the cells' edges: +density where a cell starts, -density where it ends.
+    std::vector<std::pair<double, double>> events;
+    events.reserve(2 * cells.size());
+    for (const SpectrumCell& c : cells) {
+        if (c.high > c.low) {
+            events.emplace_back(c.low, c.density);
+            events.emplace_back(c.high, -c.density);
+        }
+    }
+    std::sort(events.begin(), events.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    StepOutline out;
+    double level = 0.0;
+    std::size_t i = 0;
+    while (i < events.size()) {
+        const double x = events[i].first;
+        // Edges closer than 1e-9 relative are one edge (cells of one grid meet end to end).
+        double next = level;
+        while (i < events.size() && events[i].first - x <= 1e-9 * std::max(1.0, std::abs(x))) {
+            next += events[i].second;
+            ++i;
+        }
+        if (std::abs(next) < 1e-12 * std::max(1.0, std::abs(level))) {
+            next = 0.0; // a cell that ended leaves no rounding residue
+        }
+        if (next != level || out.x.empty()) {
+            out.x.push_back(x);
+            out.y.push_back(level);
+            out.x.push_back(x);
+            out.y.push_back(next);
+            level = next;
+        }
+    }
+    return out;
+}
+
+} // namespace seastate::vis
