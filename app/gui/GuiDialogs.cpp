@@ -30,7 +30,7 @@ const char* kKeyboardHelp = R"(<table cellpadding="3">
 <tr><td><b>[</b> / <b>]</b></td><td>turn the wind by -15 / +15 degrees</td></tr>
 <tr><td><b>Space</b></td><td>pause / play</td></tr>
 <tr><td><b>R</b></td><td>reset the sea to t = 0 and the camera</td></tr>
-<tr><td><b>F</b></td><td>show / hide the chart overlays</td></tr>
+<tr><td><b>F</b></td><td>show / hide the Charts dock</td></tr>
 <tr><td>mouse</td><td>left drag orbits, right drag or wheel zooms, middle drag pans</td></tr>
 </table>)";
 
