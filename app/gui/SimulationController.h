@@ -138,7 +138,8 @@ private:
     double m_timeScale = 1.0;
     bool m_paused = false;
     /// The wind (and record) the spectrum curves were made for, and the wind of the last settled
-    /// sea: the curve of the wind a transition comes from (< 0: none).
+    /// sea: the wind a scheduled change comes from (< 0: none; a change by hand comes from the
+    /// wind at its run's first edit, core::SeaSession::runStart).
     double m_fromSpeed = -1.0;
     double m_curveSpeed = -1.0;
     double m_curveDirection = 0.0;

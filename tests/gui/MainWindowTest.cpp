@@ -526,7 +526,7 @@ private slots:
 
     void previousWindIsTheWindBeforeTheRamp() {
         // A ramp of 0.1 m/s edits 0.3 s apart (one run): the dashed curve is S(w) of the wind
-        // before the ramp, not of the edit before the last.
+        // before the ramp, not of one of its edits.
         core::Scenario scenario;
         scenario.grid.cells = 16;
         scenario.grid.levels = 1;
@@ -550,6 +550,23 @@ private slots:
         const auto spectrum = core::makeSpectrum(before.spectrumParams());
         for (std::size_t i = 0; i < data.w.size(); ++i) {
             QCOMPARE(data.previous[i], spectrum->density(data.w[i]));
+        }
+        // A second run while the sea still answers the first: the change now runs from the wind
+        // at this run's first edit (9.2 m/s), not from the last settled one (8 m/s).
+        for (int i = 0; i < 60; ++i) {
+            controller.advance(1.0 / 30.0);
+        }
+        QVERIFY(!controller.model().diagnostics().settled);
+        for (int edit = 1; edit <= 5; ++edit) {
+            controller.setWind(9.2 + 0.1 * edit, 0.0);
+            controller.advance(0.2);
+        }
+        const vis::SpectrumChartData second = controller.spectrumChart();
+        QCOMPARE(second.previous.size(), second.w.size());
+        before.windSpeed = 9.2;
+        const auto fromSpectrum = core::makeSpectrum(before.spectrumParams());
+        for (std::size_t i = 0; i < second.w.size(); ++i) {
+            QCOMPARE(second.previous[i], fromSpectrum->density(second.w[i]));
         }
     }
 
