@@ -55,7 +55,7 @@ std::vector<double> decadeTicks(double lo, double hi) {
     return ticks;
 }
 
-StepOutline spectrumSteps(std::vector<SpectrumCell> cells) {
+StepOutline spectrumSteps(const std::vector<SpectrumCell>& cells) {
     // A sweep over the cells' edges: +density where a cell starts, -density where it ends.
     std::vector<std::pair<double, double>> events;
     events.reserve(2 * cells.size());

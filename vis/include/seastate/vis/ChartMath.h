@@ -37,6 +37,6 @@ struct StepOutline {
     std::vector<double> x;
     std::vector<double> y;
 };
-StepOutline spectrumSteps(std::vector<SpectrumCell> cells);
+StepOutline spectrumSteps(const std::vector<SpectrumCell>& cells);
 
 } // namespace seastate::vis
