@@ -14,6 +14,9 @@ foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing wind
         cameraMathMovesAlongTheViewOnTheSeaPlane
         colourMenusTickTheCurrentChoice
         pauseActionButtonAndKeyAreOneState overlaysActionAndKeyAreOneState
+        chartsDockLeavesTheSeaVisible resetLayoutRestoresTheDocks spectrumLogScaleToggles
+        previousWindIsTheWindBeforeTheRamp effectiveSpectrumHasNoGapsDuringAChange
+        fixedColourRangeFreezesTheRange
         exportWritesValidSeries exportWritesWhatTheViewShows exportCancelLeavesValidSeries
         exportTimeWindowWritesTheWholeExportsFrames exportFixedGridStaysInPlace)
   if(XVFB_RUN)
