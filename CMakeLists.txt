@@ -18,6 +18,13 @@ option(SEASTATE_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz pres
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(SeaStateTarget)
 
+# MPI for `mpirun -np N seastate run` (app/mpi; core and vis stay free of it). OpenMPI comes
+# with libvtk9-dev on Debian.
+find_package(MPI COMPONENTS C)
+include(CMakeDependentOption)
+cmake_dependent_option(SEASTATE_MPI "Run `seastate run` over MPI ranks (mpirun)" ON "MPI_C_FOUND"
+                       OFF)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 # VTK once for the whole tree, with every module any folder uses: its imported targets are then

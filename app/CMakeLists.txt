@@ -26,6 +26,20 @@ target_link_libraries(seastate_run PUBLIC SeaState::core SeaState::vis)
 target_compile_definitions(seastate_run PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 seastate_configure_target(seastate_run)
 
+# `seastate run` over MPI ranks (time-parallel); without SEASTATE_MPI a world of one process.
+add_library(seastate_mpi STATIC
+  mpi/MpiWorld.cpp
+  mpi/ParallelRun.cpp
+)
+target_include_directories(seastate_mpi PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/mpi")
+target_link_libraries(seastate_mpi PUBLIC seastate_run)
+if(SEASTATE_MPI)
+  target_link_libraries(seastate_mpi PRIVATE MPI::MPI_C)
+  # The C API only: mpi.h would otherwise pull in the deprecated C++ bindings of OpenMPI.
+  target_compile_definitions(seastate_mpi PRIVATE SEASTATE_WITH_MPI OMPI_SKIP_MPICXX MPICH_SKIP_MPICXX)
+endif()
+seastate_configure_target(seastate_mpi)
+
 # The command line's parsing, subcommands and dispatch (runCli), shared by seastate and the
 # argument fuzzer.
 add_library(seastate_cli STATIC
@@ -39,11 +53,12 @@ add_library(seastate_cli STATIC
   cli/SummaryCommand.cpp
   cli/TransitionCommand.cpp
   cli/RunCommand.cpp
+  cli/RunGridOptions.cpp
   cli/StatsCommand.cpp
 )
 target_include_directories(seastate_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cli")
 target_link_libraries(seastate_cli PUBLIC SeaState::core SeaState::vis seastate_scenario seastate_run
-                                          CLI11::CLI11
+                                          seastate_mpi CLI11::CLI11
                                           nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(seastate_cli PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 seastate_configure_target(seastate_cli)

@@ -35,11 +35,13 @@ add_library(seastate_vis
   src/ComponentPoints.cpp
   src/CsvAppender.cpp
   src/ExportWriter.cpp
+  src/FrameFiles.cpp
   src/ParallelExport.cpp
   src/FileStreamBuf.cpp
   src/PolyDataFile.cpp
   src/PvdSeries.cpp
   src/SurfaceArrays.cpp
+  src/SurfacePieces.cpp
   src/SurfacePolyData.cpp
   src/VtkMessages.cpp
   src/vtkBufferedBase64OutputStream.cpp

@@ -3,7 +3,10 @@
 // after the frames being written (queued ones are dropped), leaving a valid series.
 #include "AddressSpace.h"
 #include "Commands.h"
+#include "MpiWorld.h"
 #include "NameOption.h"
+#include "ParallelRun.h"
+#include "RunGridOptions.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 #include "run/SeaRun.h"
@@ -16,10 +19,12 @@
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -42,6 +47,7 @@ struct RunOptions {
     std::string arrays;              ///< empty = the scenario's output.arrays
     std::string compression;
     bool force = false;
+    RunGridOptions grid; ///< --cells, --levels, --spacing, --fixed-grid, --threads
 };
 
 volatile std::sig_atomic_t g_stopSignal = 0; // the signal that asked the run to stop, or 0
@@ -252,14 +258,17 @@ vis::ExportOptions exportOptions(const RunOptions& o, const core::Scenario& scen
 }
 
 /// The writer threads of a run (ParallelExport's default: two on the 2 cores SeaState targets,
-/// while a third frame is evaluated).
-constexpr int kWriterThreads = vis::ParallelExport::kDefaultWriterThreads;
+/// while a third frame is evaluated); --threads N gives min(N, 2).
+int writerThreads(const RunOptions& o) {
+    constexpr int kDefault = vis::ParallelExport::kDefaultWriterThreads;
+    return std::min(runWriterThreads(o.grid, kDefault), kDefault);
+}
 
 /// Opens the output folder; its refusals are bad input (exit 2, nothing changed).
-std::unique_ptr<vis::ParallelExport> openExport(const vis::ExportOptions& options,
-                                                unsigned arrays) {
+std::unique_ptr<vis::ParallelExport> openExport(const vis::ExportOptions& options, unsigned arrays,
+                                                int writers) {
     try {
-        return std::make_unique<vis::ParallelExport>(options, arrays, kWriterThreads);
+        return std::make_unique<vis::ParallelExport>(options, arrays, writers);
     } catch (const vis::DirectoryNotEmpty& error) {
         throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
     } catch (const vis::NotAFolder& error) {
@@ -269,48 +278,181 @@ std::unique_ptr<vis::ParallelExport> openExport(const vis::ExportOptions& option
     }
 }
 
-void run(const RunOptions& o) {
-    // Everything is checked before the folder is touched: exit 2 means nothing changed.
-    const core::Scenario scenario = loadScenarioFile(o.scenario);
-    const double fps = o.fps.value_or(scenario.output.fps);
+/// A run checked in full before the folder is touched.
+struct PreparedRun {
+    core::Scenario scenario;
+    FrameWindow window;
+    unsigned arrays = 0;
+    core::ResourceEstimate estimate;
+    vis::ExportOptions options;
+    core::SessionParams params;
+    int writers = vis::ParallelExport::kDefaultWriterThreads;
+};
+
+/// Everything is checked before the folder is touched: exit 2 means nothing changed.
+PreparedRun prepareRun(const RunOptions& o) {
+    PreparedRun p;
+    p.scenario = applyRunGridOptions(o.grid, loadScenarioFile(o.scenario));
+    const double fps = o.fps.value_or(p.scenario.output.fps);
     if (!core::limits::kFps.contains(fps)) {
         throw UsageError("--fps must be a number in " + core::limits::toString(core::limits::kFps) +
                          " (got " + formatNumber(fps) + ")");
     }
-    const double duration = o.duration.value_or(scenario.output.duration);
-    const FrameWindow window = frameWindow(o, duration, fps);
-    const long long frames = window.frames;
-    const unsigned arrays = selectArrays(o, scenario);
-    const core::ResourceEstimate estimate = checkMemory(scenario, arrays);
-    const vis::ExportOptions options = exportOptions(o, scenario);
-    SeaRun sea(scenario, window.clock);
+    const double duration = o.duration.value_or(p.scenario.output.duration);
+    p.window = frameWindow(o, duration, fps);
+    p.arrays = selectArrays(o, p.scenario);
+    p.estimate = checkMemory(p.scenario, p.arrays);
+    p.options = exportOptions(o, p.scenario);
+    p.params = runSessionParams(o.grid);
+    p.writers = writerThreads(o);
+    return p;
+}
+
+/// A session run of the prepared scenario, its grid held in place for --fixed-grid.
+std::unique_ptr<SeaRun> makeSeaRun(const RunOptions& o, const PreparedRun& p) {
+    auto sea = std::make_unique<SeaRun>(p.scenario, p.window.clock, p.params);
+    if (o.grid.fixedGrid) {
+        const auto centre = fixedGridCentre(p.scenario);
+        sea->holdViewpoint(centre.x, centre.z);
+    }
+    return sea;
+}
+
+/// The closing lines of a run (summary on stdout, then the failure or the stop on stderr).
+/// Returns the exit status.
+int reportRun(const RunOptions& o, const vis::ExportWriter& writer, const std::string& failure,
+              double simulated, double seconds, int signal) {
+    writeStdout(summaryLine(writer, simulated, seconds) + "\n");
+    if (!failure.empty()) {
+        std::cerr << "seastate: error: " << failure << " (" << core::quotePath(o.out)
+                  << " holds the " << writer.frameCount() << " complete frames written before)\n";
+        return kExitFailure;
+    }
+    if (signal != 0) {
+        std::cerr << "seastate: stopped by " << signalName(signal) << " after "
+                  << writer.frameCount() << " complete frames\n";
+        return 128 + signal;
+    }
+    return kExitOk;
+}
+
+/// Every rank's error before the run starts, agreed on: when any rank has one, the first such
+/// rank rethrows it (the command line reports it) and the others end with its exit status quietly.
+void agreeOnErrors(const mpi::World& world, const std::exception_ptr& error) {
+    int status = kExitOk;
+    if (error) {
+        try {
+            std::rethrow_exception(error);
+        } catch (const UsageError&) {
+            status = kExitUsage;
+        } catch (const ScenarioError&) {
+            status = kExitUsage;
+        } catch (const std::invalid_argument&) {
+            status = kExitUsage; // ScenarioError and the scenario's value errors
+        } catch (...) {
+            status = kExitFailure;
+        }
+    }
+    const std::vector<int> statuses = world.gather(status);
+    for (std::size_t rank = 0; rank < statuses.size(); ++rank) {
+        if (statuses[rank] == kExitOk) {
+            continue;
+        }
+        if (static_cast<int>(rank) == world.rank()) {
+            std::rethrow_exception(error);
+        }
+        throw ExitStatus(statuses[rank]);
+    }
+}
+
+/// `mpirun -np N seastate run ...`: the ranks share the frames (docs/export.md, "Parallel runs
+/// with MPI").
+void runOverMpi(const RunOptions& o) {
+    int status = kExitOk;
+    {
+        const mpi::World world;
+        std::exception_ptr error;
+        std::optional<PreparedRun> p;
+        bool space = false;
+        try {
+            p = prepareRun(o);
+            space = spaceSplit(o.grid, world.size());
+            p->options.surfacePieces = space ? world.size() : 0;
+            // The writers and the export's index syncer are still to start.
+            checkAddressSpace(p->estimate.bytes - core::kBaseBytes, p->writers + 1);
+        } catch (...) {
+            error = std::current_exception();
+        }
+        agreeOnErrors(world, error);
+        const StopSignals signals;
+        std::unique_ptr<vis::ParallelExport> exporter;
+        if (world.rank() == 0) {
+            try {
+                exporter = openExport(p->options, p->arrays, p->writers);
+            } catch (...) {
+                error = std::current_exception();
+            }
+        }
+        agreeOnErrors(world, error);
+        mpi::ParallelJob job;
+        job.split = space ? mpi::Split::Space : mpi::Split::Time;
+        job.scenario = p->scenario;
+        job.clock = p->window.clock;
+        job.frames = p->window.frames;
+        job.arrays = p->arrays;
+        job.options = p->options;
+        job.params = p->params;
+        if (o.grid.fixedGrid) {
+            job.fixedViewpoint = fixedGridCentre(p->scenario);
+        }
+        job.writerThreads = p->writers;
+        ProgressBar progress(job.frames, world.rank() == 0 && ::isatty(STDERR_FILENO) == 1);
+        mpi::ParallelHooks hooks;
+        hooks.stopRequested = stopRequested;
+        hooks.stopSignal = [] { return static_cast<int>(g_stopSignal); };
+        hooks.progress = [&](const vis::ExportProgress& now) {
+            progress.show(static_cast<long long>(now.framesWritten), now.seconds);
+        };
+        hooks.report = [&](const mpi::ParallelOutcome& outcome) {
+            progress.end();
+            return reportRun(o, *outcome.writer, outcome.result.failure, outcome.simulated,
+                             outcome.result.seconds, outcome.stopSignal);
+        };
+        status = mpi::runParallel(world, job, exporter.get(), hooks);
+    }
+    if (status != kExitOk) {
+        throw ExitStatus(status);
+    }
+}
+
+void run(const RunOptions& o) {
+    if (mpi::launchedInParallel()) {
+        runOverMpi(o);
+        return;
+    }
+    const PreparedRun p = prepareRun(o);
+    spaceSplit(o.grid, 1); // refused without MPI ranks
+    const std::unique_ptr<SeaRun> sea = makeSeaRun(o, p);
     // The writers and the export's index syncer are still to start.
-    checkAddressSpace(estimate.bytes - core::kBaseBytes, kWriterThreads + 1);
+    checkAddressSpace(p.estimate.bytes - core::kBaseBytes, p.writers + 1);
 
     const StopSignals signals;
-    const std::unique_ptr<vis::ParallelExport> exporter = openExport(options, arrays);
-    ProgressBar progress(frames, ::isatty(STDERR_FILENO) == 1);
+    const std::unique_ptr<vis::ParallelExport> exporter =
+        openExport(p.options, p.arrays, p.writers);
+    ProgressBar progress(p.window.frames, ::isatty(STDERR_FILENO) == 1);
     const vis::ExportResult result = exporter->run(
-        frames, SeaRunSource(sea), stopRequested, [&](const vis::ExportProgress& now) {
+        p.window.frames, SeaRunSource(*sea), stopRequested, [&](const vis::ExportProgress& now) {
             progress.show(static_cast<long long>(now.framesWritten), now.seconds);
         });
     progress.end();
     const vis::ExportWriter& writer = exporter->writer();
-    const std::string& failure = result.failure;
     const double simulated = writer.frameCount() > 0
-                                 ? sea.frameTime(static_cast<long long>(writer.frameCount()) - 1)
+                                 ? sea->frameTime(static_cast<long long>(writer.frameCount()) - 1)
                                  : 0.0;
-    writeStdout(summaryLine(writer, simulated, result.seconds) + "\n");
-    if (!failure.empty()) {
-        std::cerr << "seastate: error: " << failure << " (" << core::quotePath(o.out)
-                  << " holds the " << writer.frameCount() << " complete frames written before)\n";
-        throw ExitStatus(kExitFailure);
-    }
-    if (stopRequested()) {
-        const int signal = g_stopSignal;
-        std::cerr << "seastate: stopped by " << signalName(signal) << " after "
-                  << writer.frameCount() << " complete frames\n";
-        throw ExitStatus(128 + signal);
+    const int status = reportRun(o, writer, result.failure, simulated, result.seconds,
+                                 stopRequested() ? static_cast<int>(g_stopSignal) : 0);
+    if (status != kExitOk) {
+        throw ExitStatus(status);
     }
 }
 
@@ -353,6 +495,7 @@ void addRunCommand(CLI::App& app) {
         ->check(namesOf<core::Compression>());
     command->add_flag("--force", options->force,
                       "Write into a non-empty folder, replacing the series files there");
+    addRunGridOptions(*command, options->grid);
     command->callback([options] { run(*options); });
 }
 

@@ -61,11 +61,15 @@ SeaRun::SeaRun(const core::Scenario& scenario, const FrameClock& clock,
                const core::SessionParams& params, std::vector<core::WindEdit> edits)
     : m_clock(validClock(clock)), m_session(scenario, params, std::move(edits)) {}
 
-void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& data) {
+void SeaRun::advance(long long index) {
     const double t = frameTime(index);
     if (t > m_session.time()) {
         m_session.advanceTo(t);
     }
+}
+
+void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& data) {
+    advance(index);
     auto known = std::find_if(m_surfaceGrids.begin(), m_surfaceGrids.end(),
                               [&](const auto& entry) { return entry.first == &surface; });
     if (known == m_surfaceGrids.end()) {
@@ -76,11 +80,20 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
         known->second = m_session.gridGeneration();
     }
     m_session.evaluate(surface.evaluatorFields(), surface.output());
+    describe(index, data);
+    surface.update(data.info);
+}
 
+void SeaRun::frameData(long long index, FrameData& data) {
+    advance(index);
+    describe(index, data);
+}
+
+void SeaRun::describe(long long index, FrameData& data) const {
     const core::Scenario& scenario = m_session.scenario();
     const core::WindModelDiagnostics d = m_session.diagnostics();
     const core::Spectrum& spectrum = m_session.spectrum();
-    data.info = describeFrame(d, t, scenario.sea.seed);
+    data.info = describeFrame(d, frameTime(index), scenario.sea.seed);
     if (scenario.sea.depth != core::kDeepWater) {
         const core::DepthLimitation limit = core::depthLimitation(
             d.hs, spectrum.peakFrequency(), scenario.sea.depth, scenario.sea.gravity);
@@ -88,8 +101,6 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
         data.info.depthLimited = limit.limited;
         data.info.hsOverDepth = limit.hsOverDepth;
     }
-    surface.update(data.info);
-
     data.components = componentRows(m_session.model());
     data.spectrum.clear();
     for (const core::EffectiveSpectrumPoint& point : core::effectiveSpectrum(m_session.waves())) {

@@ -56,12 +56,19 @@ public:
     /// Advances to frame `index` (not before the last one), evaluates into `surface` (giving it
     /// the grid when the session rebuilt it) and updates it, and fills `data`.
     void frame(long long index, vis::SurfacePolyData& surface, FrameData& data);
+    /// Advances to frame `index` like frame() and fills `data` (the frame's field data and table
+    /// rows, equal to frame()'s) without evaluating the surface: for a frame whose surface file
+    /// another process of a parallel run writes.
+    void frameData(long long index, FrameData& data);
 
     const core::SeaSession& session() const { return m_session; }
     /// The live components of the last frame, as evaluated.
     const std::vector<core::WaveComponent>& waves() const { return m_session.waves(); }
 
 private:
+    void advance(long long index);
+    void describe(long long index, FrameData& data) const;
+
     FrameClock m_clock;
     core::SeaSession m_session;
     /// Which grid generation each surface was last given (a run alternates between a few).

@@ -594,7 +594,8 @@ void SurfaceEvaluator::Impl::multiplyTables(const BlockPlan& b, const UTable& ta
 
 SurfaceEvaluator::SurfaceEvaluator(const EvaluatorParams& params)
     : m_impl(std::make_unique<Impl>()) {
-    detail::requireInRange("EvaluatorParams::threads", params.threads, 0.0, 256.0, "in [0, 256]");
+    detail::requireIn("EvaluatorParams::threads", static_cast<long long>(params.threads),
+                      limits::kEvaluatorThreads);
     detail::requireInRange("EvaluatorParams::choppiness", params.choppiness, 0.0, 10.0,
                            "in [0, 10]");
     const unsigned hardware = std::thread::hardware_concurrency();

@@ -20,6 +20,7 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <csignal>
@@ -557,6 +558,114 @@ TEST_F(RunTest, ARealFullFileSystemIsAnErrorWithStatus1AndAValidSeries) {
     const std::size_t frames = expectValidSeries(target);
     EXPECT_LT(frames, 1000U);
     std::system(("umount '" + mount.string() + "'").c_str());
+}
+
+} // namespace
+} // namespace seastate
+
+namespace seastate {
+namespace {
+
+/// Rest positions of a surface file (x, z of RestPosition) as sorted pairs.
+std::vector<std::pair<float, float>> restPositions(const fs::path& file) {
+    auto data = readVtp(file);
+    vtkDataArray* rest = data->GetPointData()->GetArray("RestPosition");
+    std::vector<std::pair<float, float>> positions;
+    if (rest == nullptr) {
+        return positions;
+    }
+    for (vtkIdType i = 0; i < rest->GetNumberOfTuples(); ++i) {
+        positions.emplace_back(static_cast<float>(rest->GetComponent(i, 0)),
+                               static_cast<float>(rest->GetComponent(i, 2)));
+    }
+    std::sort(positions.begin(), positions.end());
+    return positions;
+}
+
+TEST_F(RunTest, GridOptionsOverrideTheScenariosGrid) {
+    // --cells 8 --levels 1 --spacing 2: one level of 9 x 9 vertices, 2 m apart (ViewGrid.h).
+    std::string err;
+    ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", out, "--frames", "2", "--cells", "8",
+                   "--levels", "1", "--spacing", "2", "--arrays", "RestPosition,Height"},
+                  &err),
+              0)
+        << err;
+    const auto rest = restPositions(fs::path(out) / frameName("surface", 0));
+    ASSERT_EQ(rest.size(), 81U);
+    EXPECT_EQ(rest.back().first - rest.front().first, 16.0F); // 8 cells of 2 m
+    EXPECT_EQ(readVtp(fs::path(out) / frameName("surface", 0))->GetNumberOfPolys(), 2 * 8 * 8);
+    // Two levels of 8 cells: (M+1)^2 + (L-1)(3 M^2 / 4 + M) = 81 + 56 vertices.
+    const std::string two = (scratch.path() / "two").string();
+    ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", two, "--frames", "1", "--cells", "8",
+                   "--levels", "2"},
+                  &err),
+              0)
+        << err;
+    EXPECT_EQ(readVtp(fs::path(two) / frameName("surface", 0))->GetNumberOfPoints(), 137);
+}
+
+TEST_F(RunTest, AFixedGridStaysWhereTheViewpointStarts) {
+    // The scenario's viewpoint moves 40 m in x and 20 m in z during the run: the grid follows it
+    // unless --fixed-grid holds it at the start (0, 0).
+    std::string err;
+    const std::vector<std::string> grid{"--cells",   "8", "--levels", "2",
+                                        "--spacing", "1", "--arrays", "RestPosition"};
+    std::vector<std::string> fixed{"run", "--scenario", scenarioPath, "--out", out, "--fixed-grid"};
+    fixed.insert(fixed.end(), grid.begin(), grid.end());
+    ASSERT_EQ(run(fixed, &err), 0) << err;
+    const auto first = restPositions(fs::path(out) / frameName("surface", 0));
+    ASSERT_FALSE(first.empty());
+    for (int i = 1; i < kFrames; ++i) {
+        EXPECT_EQ(restPositions(fs::path(out) / frameName("surface", static_cast<std::size_t>(i))),
+                  first)
+            << "frame " << i;
+    }
+    // Centred at the start: the outer level spans 16 m, from -8 to 8 (levels snap to 2 s_i).
+    EXPECT_EQ(first.front().first, -8.0F);
+    EXPECT_EQ(first.back().first, 8.0F);
+
+    const std::string moving = (scratch.path() / "moving").string();
+    std::vector<std::string> follow{"run", "--scenario", scenarioPath, "--out", moving};
+    follow.insert(follow.end(), grid.begin(), grid.end());
+    ASSERT_EQ(run(follow, &err), 0) << err;
+    EXPECT_EQ(restPositions(fs::path(moving) / frameName("surface", 0)), first);
+    EXPECT_NE(restPositions(fs::path(moving) / frameName("surface", kFrames - 1)), first);
+}
+
+TEST_F(RunTest, BadGridOptionsAreUsageErrorsNamingTheOption) {
+    const std::string none = (scratch.path() / "none").string();
+    const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+        {{"--cells", "7"}, "--cells: expected an even integer in [8, 4096], found 7"},
+        {{"--cells", "5000"}, "--cells: expected an even integer in [8, 4096]"},
+        {{"--levels", "0"}, "--levels: expected"},
+        {{"--spacing", "1e-5"}, "--spacing: expected 0 (automatic) or a spacing"},
+        {{"--cells", "4096", "--levels", "16"}, "--cells/--levels: expected a grid"},
+        {{"--threads", "0"}, "--threads must be an integer in [1, 256] (got 0)"},
+    };
+    for (const auto& [options, message] : cases) {
+        std::vector<std::string> arguments{"run", "--scenario", scenarioPath, "--out", none};
+        arguments.insert(arguments.end(), options.begin(), options.end());
+        std::string err;
+        EXPECT_EQ(run(arguments, &err), 2) << options.front();
+        EXPECT_NE(err.find(message), std::string::npos) << err;
+        EXPECT_FALSE(fs::exists(none));
+    }
+}
+
+TEST_F(RunTest, OneThreadWritesTheSameBytes) {
+    std::string err;
+    ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", out, "--frames", "3"}, &err), 0)
+        << err;
+    const std::string single = (scratch.path() / "single").string();
+    ASSERT_EQ(
+        run({"run", "--scenario", scenarioPath, "--out", single, "--frames", "3", "--threads", "1"},
+            &err),
+        0)
+        << err;
+    for (const auto& entry : fs::directory_iterator(out)) {
+        EXPECT_EQ(fileBytes(entry.path()), fileBytes(fs::path(single) / entry.path().filename()))
+            << entry.path().filename();
+    }
 }
 
 } // namespace

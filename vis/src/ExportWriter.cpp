@@ -4,6 +4,7 @@
 #include "OutputFolder.h"
 #include "PolyDataFile.h"
 #include "PvdSeries.h"
+#include "SurfacePieces.h"
 
 #include <seastate/core/Quoted.h>
 #include <seastate/vis/ExportWriter.h>
@@ -33,7 +34,7 @@ constexpr const char* kComponentsHeader = "t,id,w,theta,kx,kz,amplitude,target";
 /// plain ".tmp" names of older versions): the only files --force removes.
 bool isSeriesFile(const std::string& name) {
     static const std::regex pattern(
-        R"(((surface|components)(\.pvd|_[0-9]+\.vtp)|spectrum\.csv|components\.csv)(\.[A-Za-z0-9]{6})?(\.tmp)?)");
+        R"(((surface|components)(\.pvd|_[0-9]+\.vtp)|surface_[0-9]+(_[0-9]+\.vtp|\.pvtp)|spectrum\.csv|components\.csv)(\.[A-Za-z0-9]{6})?(\.tmp)?)");
     return std::regex_match(name, pattern);
 }
 
@@ -95,6 +96,34 @@ std::string frameFileName(const std::string& series, std::size_t index) {
     std::snprintf(buffer, sizeof buffer, "_%06zu.vtp", index);
     return series + buffer;
 }
+
+std::string surfaceFileName(std::size_t index, int pieces) {
+    if (pieces < 1) {
+        return frameFileName("surface", index);
+    }
+    char buffer[40];
+    std::snprintf(buffer, sizeof buffer, "surface_%06zu.pvtp", index);
+    return buffer;
+}
+
+std::string surfacePieceName(std::size_t index, int piece) {
+    char buffer[48];
+    std::snprintf(buffer, sizeof buffer, "surface_%06zu_%d.vtp", index, piece);
+    return buffer;
+}
+
+namespace {
+
+/// Removes a frame's surface file (and its pieces) and component file, if regular files.
+void removeFrame(const detail::OutputFolder& folder, std::size_t index, int pieces) {
+    folder.removeQuietly(surfaceFileName(index, pieces));
+    for (int piece = 0; piece < pieces; ++piece) {
+        folder.removeQuietly(surfacePieceName(index, piece));
+    }
+    folder.removeQuietly(frameFileName("components", index));
+}
+
+} // namespace
 
 /// A frame whose files are written and renamed but not yet listed in the .pvd files.
 struct PendingFrame {
@@ -177,8 +206,7 @@ struct ExportWriter::Impl {
     /// Removes the files of a frame that no .pvd file names.
     void removeUnlisted(const PendingFrame& frame) {
         if (partlyListed != frame.index) {
-            folder.removeQuietly(frame.surfaceName);
-            folder.removeQuietly(frame.componentName);
+            removeFrame(folder, frame.index, options.surfacePieces);
             frameBytes -= frame.bytes;
         }
     }
@@ -302,6 +330,7 @@ struct FrameFileWriter::Impl {
     detail::PolyDataFile surfaceFile;
     detail::PolyDataFile componentFile;
     detail::ComponentPoints componentPoints;
+    std::optional<detail::SurfacePiece> piece; // piece 0 of a surface written in pieces
     double surfaceSeconds = 0.0, componentSeconds = 0.0;
 };
 
@@ -322,11 +351,15 @@ void ExportWriter::writeFrameFiles(FrameFileWriter& worker, std::size_t index,
                                    const std::vector<ComponentRow>& components) const {
     const Impl& d = *m_impl;
     FrameFileWriter::Impl& w = *worker.m_impl;
-    const std::string surfaceName = frameFileName("surface", index);
+    const std::string surfaceName = surfaceFileName(index, d.options.surfacePieces);
     const std::string componentName = frameFileName("components", index);
     // Durable output syncs in the syncer thread, so the files themselves are written unsynced.
     auto start = std::chrono::steady_clock::now();
-    w.surfaceFile.write(surface.polyData(), d.folder, surfaceName, false);
+    if (d.options.surfacePieces > 0) {
+        writeSurfacePieces(worker, index, surface);
+    } else {
+        w.surfaceFile.write(surface.polyData(), d.folder, surfaceName, false);
+    }
     w.surfaceSeconds += secondsSince(start);
     try {
         start = std::chrono::steady_clock::now();
@@ -335,13 +368,38 @@ void ExportWriter::writeFrameFiles(FrameFileWriter& worker, std::size_t index,
         w.componentSeconds += secondsSince(start);
     } catch (...) {
         d.folder.removeQuietly(surfaceName);
+        d.folder.removeQuietly(surfacePieceName(index, 0));
+        throw;
+    }
+}
+
+void ExportWriter::writeSurfacePieces(FrameFileWriter& worker, std::size_t index,
+                                      const SurfacePolyData& surface) const {
+    const Impl& d = *m_impl;
+    FrameFileWriter::Impl& w = *worker.m_impl;
+    const int pieces = d.options.surfacePieces;
+    if (!w.piece) {
+        w.piece.emplace(0, pieces);
+    }
+    vtkPolyData* piece = w.piece->extract(surface);
+    // The piece is synced here: the syncer syncs the files the indexes name, the .pvtp.
+    const std::string pieceName = surfacePieceName(index, 0);
+    w.surfaceFile.write(piece, d.folder, pieceName, d.options.durable);
+    std::vector<std::string> names;
+    for (int p = 0; p < pieces; ++p) {
+        names.push_back(surfacePieceName(index, p));
+    }
+    try {
+        d.folder.writeAtomically(surfaceFileName(index, pieces),
+                                 detail::pvtpText(piece, pieces, names), false);
+    } catch (...) {
+        d.folder.removeQuietly(pieceName);
         throw;
     }
 }
 
 void ExportWriter::discardFrameFiles(std::size_t index) const {
-    m_impl->folder.removeQuietly(frameFileName("surface", index));
-    m_impl->folder.removeQuietly(frameFileName("components", index));
+    removeFrame(m_impl->folder, index, m_impl->options.surfacePieces);
 }
 
 std::size_t ExportWriter::nextFrameIndex() const {
@@ -368,7 +426,7 @@ void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
     PendingFrame frame;
     frame.index = index;
     frame.time = info.time;
-    frame.surfaceName = frameFileName("surface", frame.index);
+    frame.surfaceName = surfaceFileName(frame.index, d.options.surfacePieces);
     frame.componentName = frameFileName("components", frame.index);
     try {
         if (d.finished) {
@@ -419,6 +477,9 @@ void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
         d.timings.tables += secondsSince(start);
 
         frame.bytes = d.folder.size(frame.surfaceName) + d.folder.size(frame.componentName);
+        for (int piece = 0; piece < d.options.surfacePieces; ++piece) {
+            frame.bytes += d.folder.size(surfacePieceName(index, piece));
+        }
         d.frameBytes += frame.bytes;
         if (d.options.durable) {
             {

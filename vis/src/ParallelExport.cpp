@@ -142,8 +142,10 @@ private:
             const ExportFrame& frame = slot->frame;
             std::exception_ptr error;
             try {
-                m_writer.writeFrameFiles(worker, slot->index, frame.info, frame.surface,
-                                         frame.components);
+                if (!frame.external) {
+                    m_writer.writeFrameFiles(worker, slot->index, frame.info, frame.surface,
+                                             frame.components);
+                }
             } catch (...) {
                 error = std::current_exception();
             }
@@ -295,6 +297,7 @@ ExportResult ParallelExport::run(long long frames, const FrameSource& source,
             // A frame the source cannot produce ends the run after the frames produced before it
             // are written.
             std::exception_ptr sourceFailure;
+            bool sourceStopped = false;
             for (long long i = 0; i < frames && !stopRequested(); ++i) {
                 Slot& slot = *slots[static_cast<std::size_t>(i) % slots.size()];
                 if (!frameWriter.waitFor(&slot, idle)) {
@@ -303,6 +306,9 @@ ExportResult ParallelExport::run(long long frames, const FrameSource& source,
                 const auto produceStart = Clock::now();
                 try {
                     source(i, slot.frame);
+                } catch (const StopExport&) {
+                    sourceStopped = true;
+                    break;
                 } catch (...) {
                     sourceFailure = std::current_exception();
                     break;
@@ -312,7 +318,7 @@ ExportResult ParallelExport::run(long long frames, const FrameSource& source,
                 frameWriter.push(&slot);
                 report(true);
             }
-            if (stopRequested()) {
+            if (sourceStopped || stopRequested()) {
                 frameWriter.dropQueued();
                 result.stopped = true;
             }

@@ -286,4 +286,8 @@ void SurfacePolyData::update(const FrameInfo& info) {
     d.polyData->Modified();
 }
 
+const float* SurfacePolyData::restPositions() const {
+    return m_impl->rest->GetPointer(0);
+}
+
 } // namespace seastate::vis

@@ -71,6 +71,9 @@ inline constexpr RealRange kGridSpacing{1.0e-3, 1.0e4};
 inline constexpr double kMaxViewpoint = 1.0e9;
 inline constexpr RealRange kViewpoint{-kMaxViewpoint, kMaxViewpoint};
 
+/// Worker threads of a surface evaluator; 0 means one per hardware thread.
+inline constexpr IntRange kEvaluatorThreads{0, 256};
+
 /// Frames per second of simulated time of an export (1/s).
 inline constexpr RealRange kFps{1.0e-6, 1000.0, true};
 /// The most frames of one `seastate run`, and of one export from the GUI (at ~1 MB per frame

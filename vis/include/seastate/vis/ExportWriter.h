@@ -23,6 +23,10 @@ struct ExportOptions {
     int compressionLevel = 1;                    ///< 1 (fastest) to 9 (smallest), for zlib and lz4
     bool force = false;  ///< accept a non-empty folder; SeaState's series files in it are replaced
     bool durable = true; ///< fsync each file before renaming it (survives a power loss)
+    /// 0: one surface_NNNNNN.vtp per frame. n >= 1: the surface of a frame is
+    /// surface_NNNNNN.pvtp naming n row pieces surface_NNNNNN_P.vtp (a space-parallel run); an
+    /// ExportWriter writes piece 0 and the .pvtp, FrameFilesWriter the other pieces.
+    int surfacePieces = 0;
 };
 
 /// The folder exists and holds files, and ExportOptions::force is off.
@@ -124,6 +128,9 @@ public:
     const std::string& directory() const;
 
 private:
+    void writeSurfacePieces(FrameFileWriter& worker, std::size_t index,
+                            const SurfacePolyData& surface) const;
+
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };
@@ -131,5 +138,10 @@ private:
 /// The file name of frame `index` of a series, e.g. frameFileName("surface", 12) =
 /// "surface_000012.vtp".
 std::string frameFileName(const std::string& series, std::size_t index);
+/// The surface file a series lists for frame `index`: frameFileName("surface", index), or
+/// "surface_000012.pvtp" when the surface is written in `pieces` >= 1 pieces.
+std::string surfaceFileName(std::size_t index, int pieces);
+/// Piece `piece` of frame `index`'s surface: "surface_000012_1.vtp".
+std::string surfacePieceName(std::size_t index, int piece);
 
 } // namespace seastate::vis

@@ -40,6 +40,16 @@ struct ExportFrame {
     FrameInfo info;
     std::vector<ComponentRow> components;
     std::vector<SpectrumRow> spectrum;
+    /// Its .vtp files are already in the folder, complete and renamed (another process of a
+    /// parallel run wrote them): the export only lists the frame. Its surface is not read then.
+    bool external = false;
+};
+
+/// Thrown by a FrameSource to end the export as a stop request does (another process of a
+/// parallel run stopped): the frames before it are finished and listed, the rest are dropped.
+class StopExport : public std::exception {
+public:
+    const char* what() const noexcept override { return "export stopped"; }
 };
 
 /// How far an export is, as its progress callback sees it.
@@ -76,7 +86,7 @@ struct ExportResult {
 class ParallelExport {
 public:
     /// Produces frame `index` into `frame` (every field), on the thread that called run(). May
-    /// throw; the export then ends with that failure.
+    /// throw; the export then ends with that failure, or as stopped for StopExport.
     using FrameSource = std::function<void(long long index, ExportFrame& frame)>;
     /// Whether to stop; polled on run()'s thread before each frame and every 20 ms while it waits
     /// for a writer, so it may read a flag a signal handler or another thread sets.
@@ -101,8 +111,9 @@ public:
 
     /// Writes frames 0 .. frames - 1 from `source` and finishes the series. After a stop request
     /// only the frames being written are finished (queued ones are dropped), so it ends within
-    /// about one frame's time. Call once. Failures of the work (a write error, out of memory, the
-    /// source's exceptions) end in ExportResult::failure; throws nothing else but
+    /// about one frame's time; the source's StopExport ends it the same way. Call once. Failures
+    /// of the work (a write error, out of memory, the source's other exceptions) end in
+    /// ExportResult::failure; throws nothing else but
     /// std::invalid_argument for frames < 0 or a second call.
     ExportResult run(long long frames, const FrameSource& source, const StopRequest& stop = {},
                      const ProgressCallback& progress = {});

@@ -48,6 +48,8 @@ public:
     void update(const FrameInfo& info);
 
     std::size_t vertexCount() const { return m_vertexCount; }
+    /// Rest positions (x, 0, z) of the vertices (m), three floats each, vertexCount() of them.
+    const float* restPositions() const;
     /// The poly data (owned by this object; do not delete). Its arrays change on update().
     vtkPolyData* polyData() const;
 

@@ -1,0 +1,66 @@
+// The MPI processes of a parallel `seastate run` (docs/export.md, "Parallel runs with MPI"): one
+// place that starts and ends MPI and carries the few messages the ranks exchange. Compiled
+// without MPI (SEASTATE_MPI off) it knows one process only.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace seastate::app::mpi {
+
+/// Whether this process was started by an MPI launcher (mpirun, srun) as one of several: its
+/// environment names a world size above 1. A run started without a launcher, or with one process,
+/// stays a plain serial run and never starts MPI. False in a build without MPI.
+bool launchedInParallel();
+
+/// What ranks say to each other: one small fixed-size message.
+struct Message {
+    enum Kind : std::int64_t {
+        Done = 1,    ///< to rank 0: frame `index`'s files are complete, renamed and synced
+        Failed = 2,  ///< to rank 0: frame `index` could not be made; `text` says why
+        Stopped = 3, ///< to rank 0: a signal (`index`) stopped this rank
+        Final = 4,   ///< to rank 0, last: this rank wrote no frame at or after `index`
+        Ack = 5,     ///< from rank 0: a frame of this rank was listed (one more may be written)
+        Stop = 6,    ///< from rank 0: write no more frames
+    };
+    std::int64_t kind = 0;
+    std::int64_t index = 0;
+    char text[496] = {};
+    void setText(const std::string& value);
+    std::string textString() const;
+};
+
+/// MPI started for the lifetime of the object (MPI_Init_thread, funneled: only the thread that
+/// made it calls MPI) and finalised by its destructor.
+class World {
+public:
+    /// Throws std::runtime_error when MPI cannot start.
+    World();
+    ~World();
+    World(const World&) = delete;
+    World& operator=(const World&) = delete;
+
+    int rank() const { return m_rank; }
+    int size() const { return m_size; }
+
+    /// Every rank's `value`, in rank order (a collective: every rank calls it).
+    std::vector<int> gather(int value) const;
+    /// Rank 0's `value` on every rank (a collective).
+    int broadcast(int value) const;
+    /// Sends `message` to `to` (small: it never waits for the receiver).
+    void send(int to, const Message& message) const;
+    /// Takes a message from `from` (or any rank when -1) if one has arrived; returns whether one
+    /// did, and who sent it in `sender`.
+    bool poll(int from, Message& message, int* sender = nullptr) const;
+    /// Waits for a message from `from`.
+    void receive(int from, Message& message) const;
+    /// Ends every rank at once with `status` (for an error that leaves the ranks out of step).
+    [[noreturn]] void abort(int status) const;
+
+private:
+    int m_rank = 0;
+    int m_size = 1;
+};
+
+} // namespace seastate::app::mpi

@@ -1,0 +1,272 @@
+// The ranks of a time-parallel run: rank 0 lists frames in order and waits for each other rank's
+// frame files; the others write their frames at most kFramesAhead ahead of the listing.
+#include "ParallelRun.h"
+
+#include <seastate/vis/FrameFiles.h>
+
+#include <chrono>
+#include <exception>
+#include <iostream>
+#include <new>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace seastate::app::mpi {
+namespace {
+
+/// How long a rank sleeps between looks at its messages and its stop request while it waits.
+void pause() {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+}
+
+std::unique_ptr<SeaRun> makeSea(const ParallelJob& job) {
+    auto sea = std::make_unique<SeaRun>(job.scenario, job.clock, job.params);
+    if (job.fixedViewpoint) {
+        sea->holdViewpoint(job.fixedViewpoint->x, job.fixedViewpoint->z);
+    }
+    return sea;
+}
+
+Message message(Message::Kind kind, long long index, const std::string& text = {}) {
+    Message m;
+    m.kind = kind;
+    m.index = index;
+    m.setText(text);
+    return m;
+}
+
+std::string describe(const std::exception_ptr& error) {
+    try {
+        std::rethrow_exception(error);
+    } catch (const std::bad_alloc&) {
+        return "out of memory";
+    } catch (const std::exception& e) {
+        return e.what();
+    } catch (...) {
+        return "unknown error";
+    }
+}
+
+/// Rank 0's side of the other ranks: waits for their frames, acknowledges them, stops them and
+/// collects how far each got.
+class Peers {
+public:
+    Peers(const World& world, const std::function<bool()>& stopRequested)
+        : m_world(world), m_stopRequested(stopRequested),
+          m_end(static_cast<std::size_t>(world.size()), -1) {}
+
+    /// Waits until frame `index`'s owner reports it complete. Throws vis::StopExport when the
+    /// owner or this rank was stopped, std::runtime_error with the owner's message when it failed.
+    void awaitFrame(long long index, int owner) {
+        Message m;
+        for (;;) {
+            if (m_world.poll(owner, m)) {
+                switch (m.kind) {
+                case Message::Done:
+                    if (m.index == index) {
+                        m_world.send(owner, message(Message::Ack, index));
+                        return;
+                    }
+                    throw std::logic_error("rank " + std::to_string(owner) + " wrote frame " +
+                                           std::to_string(m.index) + " before frame " +
+                                           std::to_string(index));
+                case Message::Failed:
+                    throw std::runtime_error(m.textString());
+                case Message::Stopped:
+                    m_signal = static_cast<int>(m.index);
+                    throw vis::StopExport();
+                case Message::Final:
+                    m_end[static_cast<std::size_t>(owner)] = m.index;
+                    throw vis::StopExport();
+                default:
+                    break;
+                }
+            }
+            if (m_stopRequested()) {
+                throw vis::StopExport();
+            }
+            pause();
+        }
+    }
+
+    /// Tells every rank to stop and waits for each one's last message. Later failures and stops
+    /// (after the run has already ended) change nothing.
+    void stopAll() {
+        for (int rank = 1; rank < m_world.size(); ++rank) {
+            m_world.send(rank, message(Message::Stop, 0));
+        }
+        Message m;
+        for (int rank = 1; rank < m_world.size(); ++rank) {
+            while (m_end[static_cast<std::size_t>(rank)] < 0) {
+                m_world.receive(rank, m);
+                if (m.kind == Message::Final) {
+                    m_end[static_cast<std::size_t>(rank)] = m.index;
+                } else if (m.kind == Message::Stopped && m_signal == 0) {
+                    m_signal = static_cast<int>(m.index);
+                }
+            }
+        }
+    }
+
+    /// One past the last frame any other rank wrote (after stopAll).
+    long long writtenEnd() const {
+        long long end = 0;
+        for (std::size_t rank = 1; rank < m_end.size(); ++rank) {
+            end = std::max(end, m_end[rank]);
+        }
+        return end;
+    }
+    /// The signal that stopped another rank, or 0.
+    int signal() const { return m_signal; }
+
+private:
+    const World& m_world;
+    const std::function<bool()>& m_stopRequested;
+    std::vector<long long> m_end; ///< each rank's Final, -1 before it arrived
+    int m_signal = 0;
+};
+
+int runRoot(const World& world, const ParallelJob& job, vis::ParallelExport& exporter,
+            const ParallelHooks& hooks) {
+    const std::vector<int> opened = world.gather(0);
+    for (const int status : opened) {
+        if (status != 0) {
+            return 1; // that rank said why; the series stays valid and empty
+        }
+    }
+    const std::unique_ptr<SeaRun> sea = makeSea(job);
+    Peers peers(world, hooks.stopRequested);
+    FrameData data;
+    const bool space = job.split == Split::Space;
+    const auto source = [&](long long index, vis::ExportFrame& frame) {
+        if (space) {
+            sea->frame(index, frame.surface, data); // piece 0; the others are the ranks'
+            for (int rank = 1; rank < world.size(); ++rank) {
+                peers.awaitFrame(index, rank);
+            }
+            frame.external = false;
+        } else if (frameOwner(index, world.size()) == 0) {
+            sea->frame(index, frame.surface, data);
+            frame.external = false;
+        } else {
+            sea->frameData(index, data); // the tables' rows; the surface is the owner's
+            peers.awaitFrame(index, frameOwner(index, world.size()));
+            frame.external = true;
+        }
+        std::swap(frame.info, data.info);
+        frame.components.swap(data.components);
+        frame.spectrum.swap(data.spectrum);
+    };
+    ParallelOutcome outcome;
+    outcome.result = exporter.run(job.frames, source, hooks.stopRequested, hooks.progress);
+    peers.stopAll();
+    // Frames the other ranks wrote that will never be listed (after a stop or a failure).
+    const vis::ExportWriter& writer = exporter.writer();
+    for (auto index = static_cast<long long>(writer.nextFrameIndex()); index < peers.writtenEnd();
+         ++index) {
+        if (space || frameOwner(index, world.size()) != 0) {
+            writer.discardFrameFiles(static_cast<std::size_t>(index));
+        }
+    }
+    outcome.writer = &writer;
+    outcome.simulated = writer.frameCount() > 0
+                            ? sea->frameTime(static_cast<long long>(writer.frameCount()) - 1)
+                            : 0.0;
+    outcome.stopSignal = hooks.stopRequested() ? hooks.stopSignal() : peers.signal();
+    return world.broadcast(hooks.report(outcome));
+}
+
+/// Another rank's frames, written until rank 0 says stop, a signal stops this rank or a frame
+/// fails. Returns one past the last frame written.
+long long writeShare(const World& world, const ParallelJob& job, vis::FrameFilesWriter& files,
+                     const ParallelHooks& hooks, bool& stop) {
+    const std::unique_ptr<SeaRun> sea = makeSea(job);
+    vis::ExportFrame frame(job.arrays);
+    FrameData data;
+    int credits = kFramesAhead;
+    const auto listen = [&] {
+        Message m;
+        while (world.poll(0, m)) {
+            credits += m.kind == Message::Ack ? 1 : 0;
+            stop = stop || m.kind == Message::Stop;
+        }
+    };
+    long long end = 0;
+    const bool space = job.split == Split::Space;
+    const long long step = space ? 1 : world.size();
+    for (long long index = space ? 0 : world.rank(); index < job.frames; index += step) {
+        for (listen(); !stop && credits == 0 && !hooks.stopRequested(); listen()) {
+            pause();
+        }
+        if (!stop && hooks.stopRequested()) {
+            world.send(0, message(Message::Stopped, hooks.stopSignal()));
+            return end;
+        }
+        if (stop) {
+            return end;
+        }
+        try {
+            sea->frame(index, frame.surface, data);
+            files.write(static_cast<std::size_t>(index), data.info, frame.surface, data.components);
+        } catch (...) {
+            world.send(0, message(Message::Failed, index, describe(std::current_exception())));
+            return end;
+        }
+        end = index + 1;
+        --credits;
+        world.send(0, message(Message::Done, index));
+    }
+    return end;
+}
+
+int runRank(const World& world, const ParallelJob& job, const ParallelHooks& hooks) {
+    std::unique_ptr<vis::FrameFilesWriter> files;
+    std::string failure;
+    try {
+        files = std::make_unique<vis::FrameFilesWriter>(
+            job.options, job.split == Split::Space ? world.rank() : 0);
+    } catch (...) {
+        failure = describe(std::current_exception());
+    }
+    const std::vector<int> opened = world.gather(failure.empty() ? 0 : 1);
+    if (!failure.empty()) {
+        std::cerr << "seastate: error: rank " << world.rank() << ": " << failure << '\n';
+    }
+    for (const int status : opened) {
+        if (status != 0) {
+            return 1;
+        }
+    }
+    bool stop = false;
+    const long long end = writeShare(world, job, *files, hooks, stop);
+    world.send(0, message(Message::Final, end));
+    Message m;
+    while (!stop) {
+        world.receive(0, m);
+        stop = m.kind == Message::Stop;
+    }
+    return world.broadcast(0);
+}
+
+} // namespace
+
+int runParallel(const World& world, const ParallelJob& job, vis::ParallelExport* exporter,
+                const ParallelHooks& hooks) {
+    try {
+        if (world.rank() == 0) {
+            return runRoot(world, job, *exporter, hooks);
+        }
+        return runRank(world, job, hooks);
+    } catch (...) {
+        // Out of step with the others (an error outside a frame): end every rank now rather
+        // than leave them waiting.
+        std::cerr << "seastate: error: rank " << world.rank() << ": "
+                  << describe(std::current_exception()) << '\n';
+        world.abort(1);
+    }
+}
+
+} // namespace seastate::app::mpi
