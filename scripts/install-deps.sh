@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvtk9-dev python3-vtk9
+  # `mpirun -np N seastate run` (SEASTATE_MPI): OpenMPI, which libvtk9-dev pulls in as well.
+  openmpi-bin libopenmpi-dev
   # The GUI (Qt 5 with VTK's Qt widget) and what renders it here: Debian's VTK uses GLX only, so
   # tests and headless runs need Xvfb; Mesa's llvmpipe (libgl1-mesa-dri) is the OpenGL driver.
   qtbase5-dev libvtk9-qt-dev xvfb xauth libgl1-mesa-dri

@@ -462,7 +462,8 @@ void addRunCommand(CLI::App& app) {
     auto options = std::make_shared<RunOptions>();
     CLI::App* command = app.add_subcommand(
         "run", "Simulate a scenario and write a ParaView time series folder: surface.pvd with one "
-               ".vtp per frame, components.pvd, spectrum.csv and components.csv");
+               ".vtp per frame, components.pvd, spectrum.csv and components.csv; started "
+               "by mpirun -np N, the ranks share the frames (--split)");
     command->add_option("--scenario", options->scenario, "Scenario file (JSON)")->required();
     command->add_option("--out", options->out, "Output folder (created if missing)")->required();
     auto* duration = command->add_option(

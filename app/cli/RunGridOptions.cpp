@@ -44,8 +44,8 @@ void addRunGridOptions(CLI::App& command, RunGridOptions& options) {
                      "Keep the grid where the scenario's viewpoint starts instead of following "
                      "its path, so that probes of the series stay in place");
     command.add_option("--threads", options.threads,
-                       "Threads per process: evaluator threads and writer threads (>= 1); "
-                       "default: one evaluator thread per core and two writers");
+                       "Threads per process (>= 1): N evaluator threads and min(N, 2) writer "
+                       "threads; default: one evaluator thread per core and two writers");
     command
         .add_option("--split", options.split,
                     "Under mpirun: how the ranks share the run: time (each rank writes whole "

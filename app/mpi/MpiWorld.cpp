@@ -93,10 +93,6 @@ bool World::poll(int from, Message& message, int* sender) const {
     return true;
 }
 
-void World::receive(int from, Message& message) const {
-    MPI_Recv(&message, sizeof message, MPI_BYTE, from, kTag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-}
-
 void World::abort(int status) const {
     MPI_Abort(MPI_COMM_WORLD, status);
     std::_Exit(status); // MPI_Abort does not return; if it did, end this rank anyway
@@ -120,9 +116,6 @@ int World::broadcast(int value) const {
 void World::send(int /*to*/, const Message& /*message*/) const {}
 bool World::poll(int /*from*/, Message& /*message*/, int* /*sender*/) const {
     return false;
-}
-void World::receive(int /*from*/, Message& /*message*/) const {
-    throw std::logic_error("mpi::World::receive: a world of one process has nobody to hear");
 }
 void World::abort(int status) const {
     std::_Exit(status);

@@ -53,8 +53,6 @@ public:
     /// Takes a message from `from` (or any rank when -1) if one has arrived; returns whether one
     /// did, and who sent it in `sender`.
     bool poll(int from, Message& message, int* sender = nullptr) const;
-    /// Waits for a message from `from`.
-    void receive(int from, Message& message) const;
     /// Ends every rank at once with `status` (for an error that leaves the ranks out of step).
     [[noreturn]] void abort(int status) const;
 

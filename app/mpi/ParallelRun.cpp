@@ -5,8 +5,11 @@
 #include <seastate/vis/FrameFiles.h>
 
 #include <chrono>
+#include <condition_variable>
+#include <deque>
 #include <exception>
 #include <iostream>
+#include <mutex>
 #include <new>
 #include <stdexcept>
 #include <string>
@@ -17,9 +20,18 @@
 namespace seastate::app::mpi {
 namespace {
 
-/// How long a rank sleeps between looks at its messages and its stop request while it waits.
+/// How long a rank sleeps between looks at its messages and its stop request while it waits:
+/// short against a frame's time (tens of ms), long enough that waiting costs no CPU time.
+/// (OpenMPI's blocking receive spins on a core, taking it from the ranks that work.)
 void pause() {
-    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+}
+
+/// Waits for a message from `from` without spinning.
+void receive(const World& world, int from, Message& m) {
+    while (!world.poll(from, m)) {
+        pause();
+    }
 }
 
 std::unique_ptr<SeaRun> makeSea(const ParallelJob& job) {
@@ -101,7 +113,7 @@ public:
         Message m;
         for (int rank = 1; rank < m_world.size(); ++rank) {
             while (m_end[static_cast<std::size_t>(rank)] < 0) {
-                m_world.receive(rank, m);
+                receive(m_world, rank, m);
                 if (m.kind == Message::Final) {
                     m_end[static_cast<std::size_t>(rank)] = m.index;
                 } else if (m.kind == Message::Stopped && m_signal == 0) {
@@ -127,6 +139,92 @@ private:
     const std::function<bool()>& m_stopRequested;
     std::vector<long long> m_end; ///< each rank's Final, -1 before it arrived
     int m_signal = 0;
+};
+
+/// Syncs a rank's frame files on a thread of its own while the next frame is made (as
+/// ExportWriter's syncer does on rank 0); the rank's thread reports the synced frames. A frame
+/// whose sync fails is removed, and no later frame is synced.
+class FrameSyncer {
+public:
+    explicit FrameSyncer(const vis::FrameFilesWriter& files)
+        : m_files(files), m_thread([this] { work(); }) {}
+    ~FrameSyncer() {
+        {
+            std::lock_guard lock(m_mutex);
+            m_closing = true;
+        }
+        m_changed.notify_all();
+        m_thread.join();
+    }
+    FrameSyncer(const FrameSyncer&) = delete;
+    FrameSyncer& operator=(const FrameSyncer&) = delete;
+
+    void push(long long index) {
+        {
+            std::lock_guard lock(m_mutex);
+            m_queue.push_back(index);
+        }
+        m_changed.notify_all();
+    }
+    /// Moves the frames synced so far into `synced` (in order); returns the first failure's
+    /// message (frame in `failedIndex`), empty if none.
+    std::string take(std::vector<long long>& synced, long long& failedIndex) {
+        std::lock_guard lock(m_mutex);
+        synced.swap(m_synced);
+        m_synced.clear();
+        failedIndex = m_failedIndex;
+        return m_failure;
+    }
+    /// Waits until every pushed frame is synced or has failed.
+    void drain() {
+        std::unique_lock lock(m_mutex);
+        m_changed.wait(lock, [&] { return m_queue.empty() && !m_busy; });
+    }
+
+private:
+    void work() {
+        std::unique_lock lock(m_mutex);
+        for (;;) {
+            m_changed.wait(lock, [&] { return m_closing || !m_queue.empty(); });
+            if (m_queue.empty()) {
+                return;
+            }
+            const long long index = m_queue.front();
+            m_queue.pop_front();
+            if (!m_failure.empty()) {
+                continue; // after a failure nothing more is reported
+            }
+            m_busy = true;
+            lock.unlock();
+            std::string failure;
+            try {
+                m_files.sync(static_cast<std::size_t>(index));
+            } catch (...) {
+                failure = describe(std::current_exception());
+                m_files.discard(static_cast<std::size_t>(index));
+            }
+            lock.lock();
+            m_busy = false;
+            if (failure.empty()) {
+                m_synced.push_back(index);
+            } else {
+                m_failure = failure;
+                m_failedIndex = index;
+            }
+            m_changed.notify_all();
+        }
+    }
+
+    const vis::FrameFilesWriter& m_files;
+    std::mutex m_mutex;
+    std::condition_variable m_changed;
+    std::deque<long long> m_queue;
+    std::vector<long long> m_synced;
+    std::string m_failure;
+    long long m_failedIndex = -1;
+    bool m_busy = false;
+    bool m_closing = false;
+    std::thread m_thread; // last: starts after the members it uses
 };
 
 int runRoot(const World& world, const ParallelJob& job, vis::ParallelExport& exporter,
@@ -186,39 +284,61 @@ long long writeShare(const World& world, const ParallelJob& job, vis::FrameFiles
     const std::unique_ptr<SeaRun> sea = makeSea(job);
     vis::ExportFrame frame(job.arrays);
     FrameData data;
+    FrameSyncer syncer(files);
     int credits = kFramesAhead;
+    bool failed = false;
     const auto listen = [&] {
         Message m;
         while (world.poll(0, m)) {
             credits += m.kind == Message::Ack ? 1 : 0;
             stop = stop || m.kind == Message::Stop;
         }
+        // Frames are complete for rank 0 once synced: report them, or the first failure.
+        std::vector<long long> synced;
+        long long failedIndex = -1;
+        const std::string failure = syncer.take(synced, failedIndex);
+        for (const long long index : synced) {
+            world.send(0, message(Message::Done, index));
+        }
+        if (!failure.empty() && !failed) {
+            world.send(0, message(Message::Failed, failedIndex, failure));
+            failed = true;
+        }
+    };
+    const auto finish = [&] {
+        syncer.drain();
+        listen();
     };
     long long end = 0;
     const bool space = job.split == Split::Space;
     const long long step = space ? 1 : world.size();
     for (long long index = space ? 0 : world.rank(); index < job.frames; index += step) {
-        for (listen(); !stop && credits == 0 && !hooks.stopRequested(); listen()) {
+        for (listen(); !stop && !failed && credits == 0 && !hooks.stopRequested(); listen()) {
             pause();
         }
-        if (!stop && hooks.stopRequested()) {
-            world.send(0, message(Message::Stopped, hooks.stopSignal()));
-            return end;
+        if (stop || failed) {
+            break;
         }
-        if (stop) {
+        if (hooks.stopRequested()) {
+            finish();
+            world.send(0, message(Message::Stopped, hooks.stopSignal()));
             return end;
         }
         try {
             sea->frame(index, frame.surface, data);
             files.write(static_cast<std::size_t>(index), data.info, frame.surface, data.components);
         } catch (...) {
-            world.send(0, message(Message::Failed, index, describe(std::current_exception())));
+            finish();
+            if (!failed) {
+                world.send(0, message(Message::Failed, index, describe(std::current_exception())));
+            }
             return end;
         }
         end = index + 1;
         --credits;
-        world.send(0, message(Message::Done, index));
+        syncer.push(index);
     }
+    finish();
     return end;
 }
 
@@ -245,7 +365,7 @@ int runRank(const World& world, const ParallelJob& job, const ParallelHooks& hoo
     world.send(0, message(Message::Final, end));
     Message m;
     while (!stop) {
-        world.receive(0, m);
+        receive(world, 0, m);
         stop = m.kind == Message::Stop;
     }
     return world.broadcast(0);

@@ -46,19 +46,32 @@ void FrameFilesWriter::write(std::size_t index, const FrameInfo& info,
     Impl& d = *m_impl;
     if (d.piece) {
         d.surfaceFile.write(d.piece->extract(surface), d.folder,
-                            surfacePieceName(index, d.pieceIndex), d.durable);
+                            surfacePieceName(index, d.pieceIndex), false);
         return;
     }
     const std::string surfaceName = frameFileName("surface", index);
-    d.surfaceFile.write(surface.polyData(), d.folder, surfaceName, d.durable);
+    d.surfaceFile.write(surface.polyData(), d.folder, surfaceName, false);
     try {
         d.componentPoints.update(info.time, components);
         d.componentFile.write(d.componentPoints.polyData(), d.folder,
-                              frameFileName("components", index), d.durable);
+                              frameFileName("components", index), false);
     } catch (...) {
         d.folder.removeQuietly(surfaceName);
         throw;
     }
+}
+
+void FrameFilesWriter::sync(std::size_t index) const {
+    const Impl& d = *m_impl;
+    if (!d.durable) {
+        return;
+    }
+    if (d.piece) {
+        d.folder.sync(surfacePieceName(index, d.pieceIndex));
+        return;
+    }
+    d.folder.sync(frameFileName("surface", index));
+    d.folder.sync(frameFileName("components", index));
 }
 
 void FrameFilesWriter::discard(std::size_t index) const noexcept {

@@ -29,9 +29,13 @@ public:
     FrameFilesWriter& operator=(const FrameFilesWriter&) = delete;
 
     /// Writes frame `index`'s two files (or its surface piece), complete and renamed when it
-    /// returns. Throws WriteError (or std::bad_alloc); no file of the frame is left then.
+    /// returns, but not yet synced: with durable output call sync() before anyone lists them.
+    /// Throws WriteError (or std::bad_alloc); no file of the frame is left then.
     void write(std::size_t index, const FrameInfo& info, const SurfacePolyData& surface,
                const std::vector<ComponentRow>& components);
+    /// fsyncs frame `index`'s files (nothing without durable output). Safe on another thread
+    /// while write() writes a later frame. Throws WriteError.
+    void sync(std::size_t index) const;
     /// Removes frame `index`'s files if they are regular files. Never throws.
     void discard(std::size_t index) const noexcept;
 
