@@ -1,16 +1,14 @@
 // The grid and thread options of `seastate run` (--cells, --levels, --spacing, --fixed-grid,
-// --threads): the scenario's grid overridden and checked through the scenario's own limits.
+// --threads, --split): the scenario's grid overridden and checked through the scenario's own limits.
 #pragma once
 
 #include <seastate/core/Scenario.h>
 #include <seastate/core/SeaSession.h>
 
+#include <CLI/CLI.hpp>
+
 #include <optional>
 #include <string>
-
-namespace CLI {
-class App;
-}
 
 namespace seastate::app {
 

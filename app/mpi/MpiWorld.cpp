@@ -40,7 +40,7 @@ void Message::setText(const std::string& value) {
 }
 
 std::string Message::textString() const {
-    return std::string(text, strnlen(text, sizeof text));
+    return {text, strnlen(text, sizeof text)};
 }
 
 #ifdef SEASTATE_WITH_MPI

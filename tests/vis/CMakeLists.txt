@@ -5,6 +5,7 @@ add_executable(seastate_vis_tests
   BufferedBase64Test.cpp
   CompressorsTest.cpp
   ExportWriterTest.cpp
+  FrameFilesTest.cpp
   ParallelExportTest.cpp
   OutputFolderTest.cpp
   SurfaceArraysTest.cpp

@@ -386,6 +386,7 @@ void ExportWriter::writeSurfacePieces(FrameFileWriter& worker, std::size_t index
     const std::string pieceName = surfacePieceName(index, 0);
     w.surfaceFile.write(piece, d.folder, pieceName, d.options.durable);
     std::vector<std::string> names;
+    names.reserve(static_cast<std::size_t>(pieces));
     for (int p = 0; p < pieces; ++p) {
         names.push_back(surfacePieceName(index, p));
     }
