@@ -145,6 +145,11 @@ tiled)
   done
   cmp -s "$work/serial/spectrum.csv" "$work/tiled/spectrum.csv" || fail "spectrum.csv differs"
   /usr/bin/python3 "$here/check_tiled.py" "$work/serial" "$work/tiled" 2 || fail "read-back"
+  # --force replaces a tiled series: no .pvtp or piece of it is left.
+  "$seastate" run --scenario "$scenario" --out "$work/tiled" --frames 2 --force > /dev/null ||
+    fail "serial run over the tiled series"
+  [[ -z $(find "$work/tiled" -name '*.pvtp' -o -name 'surface_*_*.vtp') ]] ||
+    fail "--force left pieces of the tiled series"
   ;;
 *)
   fail "unknown case $case_name"
