@@ -405,7 +405,6 @@ void runOverMpi(const RunOptions& o) {
         if (o.grid.fixedGrid) {
             job.fixedViewpoint = fixedGridCentre(p->scenario);
         }
-        job.writerThreads = p->writers;
         ProgressBar progress(job.frames, world.rank() == 0 && ::isatty(STDERR_FILENO) == 1);
         mpi::ParallelHooks hooks;
         hooks.stopRequested = stopRequested;

@@ -36,7 +36,6 @@ struct ParallelJob {
     core::SessionParams params;
     /// Where --fixed-grid holds the viewpoint (m); none = the grid follows the scenario's path.
     std::optional<core::ViewpointSettings::Position> fixedViewpoint;
-    int writerThreads = vis::ParallelExport::kDefaultWriterThreads; ///< on rank 0
 };
 
 /// What rank 0 saw of a parallel run, for its closing lines.

@@ -132,6 +132,7 @@ struct PendingFrame {
     std::string surfaceName, componentName;
     std::uint64_t spectrumSizeBefore = 0, componentSizeBefore = 0; ///< table sizes before its rows
     std::uint64_t bytes = 0;                                       ///< size of its two files
+    bool synced = false; ///< its files are already synced (written by another process)
 };
 
 /// Frames written but not yet listed, at most: commitFrame waits (back-pressure) rather than let
@@ -224,8 +225,10 @@ struct ExportWriter::Impl {
             const auto start = std::chrono::steady_clock::now();
             std::exception_ptr error;
             try {
-                folder.sync(frame.surfaceName);
-                folder.sync(frame.componentName);
+                if (!frame.synced) {
+                    folder.sync(frame.surfaceName);
+                    folder.sync(frame.componentName);
+                }
                 commit(frame);
             } catch (...) {
                 error = std::current_exception();
@@ -422,10 +425,11 @@ void ExportWriter::writeFrame(const FrameInfo& info, const SurfacePolyData& surf
 
 void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
                                const std::vector<ComponentRow>& components,
-                               const std::vector<SpectrumRow>& spectrum) {
+                               const std::vector<SpectrumRow>& spectrum, bool synced) {
     Impl& d = *m_impl;
     PendingFrame frame;
     frame.index = index;
+    frame.synced = synced;
     frame.time = info.time;
     frame.surfaceName = surfaceFileName(frame.index, d.options.surfacePieces);
     frame.componentName = frameFileName("components", frame.index);

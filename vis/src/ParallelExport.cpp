@@ -157,7 +157,9 @@ private:
             m_changed.wait(lock, [&] { return m_error || m_nextCommit == slot->index; });
             if (!error && !m_error) {
                 try {
-                    m_writer.commitFrame(slot->index, frame.info, frame.components, frame.spectrum);
+                    // An external frame's writer synced its files before it was handed over.
+                    m_writer.commitFrame(slot->index, frame.info, frame.components, frame.spectrum,
+                                         frame.external);
                     ++m_nextCommit;
                 } catch (...) {
                     error = std::current_exception();

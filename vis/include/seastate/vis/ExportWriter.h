@@ -109,9 +109,11 @@ public:
                          const std::vector<ComponentRow>& components) const;
     /// Second step, in frame order from one thread at a time (index == nextFrameIndex()): appends
     /// the table rows and lists the frame. Throws WriteError; the frame's files are removed then.
+    /// `synced`: the frame's files were fsynced by whoever wrote them (another process of a
+    /// parallel run), so the syncer only lists them.
     void commitFrame(std::size_t index, const FrameInfo& info,
                      const std::vector<ComponentRow>& components,
-                     const std::vector<SpectrumRow>& spectrum);
+                     const std::vector<SpectrumRow>& spectrum, bool synced = false);
     /// Removes the files of a frame written by writeFrameFiles that will not be committed.
     void discardFrameFiles(std::size_t index) const;
     /// The index the next committed frame gets.

@@ -40,8 +40,9 @@ struct ExportFrame {
     FrameInfo info;
     std::vector<ComponentRow> components;
     std::vector<SpectrumRow> spectrum;
-    /// Its .vtp files are already in the folder, complete and renamed (another process of a
-    /// parallel run wrote them): the export only lists the frame. Its surface is not read then.
+    /// Its .vtp files are already in the folder, complete, renamed and (with durable output)
+    /// synced: another process of a parallel run wrote them, and the export only lists the
+    /// frame. Its surface is not read then.
     bool external = false;
 };
 
