@@ -6,6 +6,7 @@ add_executable(seastate_vis_tests
   ChartMathTest.cpp
   CompressorsTest.cpp
   ExportWriterTest.cpp
+  FrameFilesTest.cpp
   ParallelExportTest.cpp
   OutputFolderTest.cpp
   SurfaceArraysTest.cpp
