@@ -32,6 +32,8 @@ add_library(seastate_vis
   src/RecordPlots.cpp
   src/RenderUtils.cpp
   src/SeaScene.cpp
+  src/SceneMarkers.cpp
+  src/FarField.cpp
   src/ComponentPoints.cpp
   src/CsvAppender.cpp
   src/ExportWriter.cpp

@@ -1,6 +1,7 @@
 # seastate-gui: the Qt analysis window. Wiring only: the sea comes from core, the drawing from vis.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
-find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle)
+find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
+  InteractionWidgets RenderingAnnotation)
 
 # Everything but main(), so the GUI tests link the same window.
 add_library(seastate_gui STATIC
@@ -17,7 +18,9 @@ add_library(seastate_gui STATIC
   InfoPanel.cpp
   KeyTable.cpp
   MainWindow.cpp
+  OrientationTriad.cpp
   SimulationController.cpp
+  SeaInteractorStyle.cpp
   ViewActions.cpp
   WheelGuard.cpp
 )

@@ -1,4 +1,4 @@
-// The viewpoint moves and camera distances of the GUI.
+// The viewpoint moves, framing, presets and limits of the GUI's camera.
 #include "CameraMath.h"
 
 #include <seastate/core/ViewGrid.h>
@@ -7,6 +7,19 @@
 #include <cmath>
 
 namespace seastate::app {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double radians(double degrees) {
+    return degrees * kPi / 180.0;
+}
+
+double outerSize(const core::ViewGrid& grid) {
+    return grid.maxX() - grid.minX();
+}
+
+} // namespace
 
 PlaneStep viewpointMove(const double position[3], const double focal[3], double forward,
                         double right, double step) {
@@ -23,14 +36,114 @@ PlaneStep viewpointMove(const double position[3], const double focal[3], double 
     return {step * (forward * fx - right * fz), step * (forward * fz + right * fx)};
 }
 
-double resetDistance(const core::ViewGrid& grid) {
-    const double distance =
-        0.5 * (grid.maxX() - grid.minX()) / std::pow(2.0, grid.params().levels - 1);
-    return std::max(distance, 10.0);
-}
-
 double viewpointStep(const core::ViewGrid& grid) {
     return 8.0 * grid.spacing();
+}
+
+double peakWavelength(double wPeak, double gravity) {
+    if (!std::isfinite(wPeak) || wPeak <= 0.0) {
+        return 0.0;
+    }
+    return 2.0 * kPi * gravity / (wPeak * wPeak);
+}
+
+CameraLimits cameraLimits(const core::ViewGrid& grid, double hs) {
+    CameraLimits limits;
+    limits.minDistance = 4.0 * grid.spacing();
+    limits.maxDistance = std::max(outerSize(grid), 2.0 * limits.minDistance);
+    const double crests = std::isfinite(hs) ? std::max(hs, 0.0) : 0.0;
+    limits.minHeight = std::max({crests, 2.0 * grid.spacing(), 1.0});
+    return limits;
+}
+
+CameraPose clampPose(const CameraPose& pose, const CameraLimits& limits) {
+    const double v[3] = {pose.position[0] - pose.focal[0], pose.position[1] - pose.focal[1],
+                         pose.position[2] - pose.focal[2]};
+    const double original = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+    const double horizontal = std::hypot(v[0], v[2]);
+    double hx = 1.0;
+    double hz = 0.0;
+    if (horizontal > 1e-12 * std::max(original, 1.0)) {
+        hx = v[0] / horizontal;
+        hz = v[2] / horizontal;
+    }
+    double distance = std::clamp(original, limits.minDistance, limits.maxDistance);
+    // The camera's rise above the focal point, scaled with the distance; at least minHeight.
+    double rise = original > 0.0 ? v[1] * distance / original : distance;
+    if (rise < limits.minHeight) {
+        rise = limits.minHeight;
+        distance = std::max(distance, rise);
+    }
+    const double across = std::sqrt(std::max(distance * distance - rise * rise, 0.0));
+    CameraPose out = pose;
+    out.focal[1] = 0.0; // on the mean surface: a pan moves over the sea, never into it
+    out.position = {pose.focal[0] + across * hx, rise, pose.focal[2] + across * hz};
+    return out;
+}
+
+bool insideLimits(const CameraPose& pose, const CameraLimits& limits) {
+    const double dx = pose.position[0] - pose.focal[0];
+    const double dy = pose.position[1] - pose.focal[1];
+    const double dz = pose.position[2] - pose.focal[2];
+    const double distance = std::sqrt(dx * dx + dy * dy + dz * dz);
+    const double tolerance = 1e-9 * std::max(distance, 1.0);
+    return std::abs(pose.focal[1]) <= tolerance && distance >= limits.minDistance - tolerance &&
+           distance <= std::max(limits.maxDistance, limits.minHeight) + tolerance &&
+           dy >= limits.minHeight - tolerance;
+}
+
+double framingDistance(double wavelength, const core::ViewGrid& grid, const CameraLimits& limits) {
+    const double distance =
+        wavelength > 0.0 && std::isfinite(wavelength)
+            ? kFramedWavelengths * wavelength / (2.0 * std::tan(0.5 * radians(kViewAngleDeg)))
+            : 0.25 * outerSize(grid);
+    return std::clamp(distance, limits.minDistance, limits.maxDistance);
+}
+
+bool needsReframe(double framed, double current) {
+    const bool framedCalm = !(framed > 0.0);
+    const bool currentCalm = !(current > 0.0);
+    if (framedCalm || currentCalm) {
+        return framedCalm != currentCalm;
+    }
+    return std::max(framed, current) / std::min(framed, current) > kReframeRatio;
+}
+
+CameraPose presetPose(ViewPreset preset, double viewX, double viewZ, double distance,
+                      double windDirection) {
+    const double wx = std::cos(windDirection);
+    const double wz = std::sin(windDirection);
+    // The horizontal direction the camera looks along, and its elevation.
+    double fx = wx;
+    double fz = wz;
+    double elevation = kObliqueElevationDeg;
+    switch (preset) {
+    case ViewPreset::Top:
+        elevation = 90.0;
+        break;
+    case ViewPreset::Oblique:
+        break;
+    case ViewPreset::Downwind:
+        elevation = kDownwindElevationDeg;
+        break;
+    case ViewPreset::Across:
+        // right = (-fz, fx) is the wind: the wind blows from the left of the view to its right.
+        fx = wz;
+        fz = -wx;
+        elevation = kAcrossElevationDeg;
+        break;
+    }
+    CameraPose pose;
+    pose.focal = {viewX, 0.0, viewZ};
+    if (preset == ViewPreset::Top) {
+        pose.position = {viewX, distance, viewZ};
+        pose.viewUp = {wx, 0.0, wz};
+        return pose;
+    }
+    const double across = distance * std::cos(radians(elevation));
+    pose.position = {viewX - across * fx, distance * std::sin(radians(elevation)),
+                     viewZ - across * fz};
+    return pose;
 }
 
 } // namespace seastate::app

@@ -1,5 +1,8 @@
-// Camera geometry of the GUI's keyboard and reset: plain functions of positions (m), no VTK or Qt.
+// Camera geometry of the GUI: viewpoint moves, the framing of the sea, view presets, the camera's
+// limits and the scale bar's length. Plain functions of positions (m) and angles, no VTK or Qt.
 #pragma once
+
+#include <array>
 
 namespace seastate::core {
 class ViewGrid;
@@ -19,11 +22,73 @@ struct PlaneStep {
 PlaneStep viewpointMove(const double position[3], const double focal[3], double forward,
                         double right, double step);
 
-/// The camera distance (m) after a reset: about half the finest level's width, close enough to
-/// see the short waves, and at least 10 m.
-double resetDistance(const core::ViewGrid& grid);
-
 /// The step of one viewpoint key press (m): 8 of the grid's finest spacings.
 double viewpointStep(const core::ViewGrid& grid);
+
+/// A camera: position and focal point (x, y, z) in m, y up, and its view-up vector.
+struct CameraPose {
+    std::array<double, 3> position{};
+    std::array<double, 3> focal{};
+    std::array<double, 3> viewUp{0.0, 1.0, 0.0};
+};
+
+/// The views of the View menu. Oblique is the default view.
+enum class ViewPreset {
+    Top,      ///< straight down, the wind blowing up the screen
+    Oblique,  ///< kObliqueElevationDeg down, from upwind: the waves run away from the viewer
+    Downwind, ///< low (kDownwindElevationDeg), from upwind, looking downwind toward the horizon
+    Across,   ///< kAcrossElevationDeg down, looking across the wind, which blows left to right
+};
+
+constexpr double kObliqueElevationDeg = 30.0;
+constexpr double kDownwindElevationDeg = 12.0;
+constexpr double kAcrossElevationDeg = 22.0;
+/// The 3D view's vertical view angle (deg).
+constexpr double kViewAngleDeg = 40.0;
+/// Peak wavelengths the default framing shows across the view's height at the focal point.
+constexpr double kFramedWavelengths = 3.5;
+/// A change of the peak wavelength by more than this factor since the last framing frames the
+/// sea again.
+constexpr double kReframeRatio = 2.0;
+
+/// The deep-water wavelength (m) of the spectral peak w_p (rad/s): L = 2 pi g / w_p^2; 0 for a
+/// calm sea (w_p <= 0 or not finite).
+double peakWavelength(double wPeak, double gravity);
+
+/// Where the camera may be: looking at a point of the mean surface (focal y = 0), from a distance
+/// in [minDistance, maxDistance] (m), at least minHeight (m) above it.
+struct CameraLimits {
+    double minDistance = 1.0;
+    double maxDistance = 1.0e4;
+    double minHeight = 1.0;
+};
+
+/// The limits for a grid and a sea of significant wave height `hs` (m): distance from 4 finest
+/// spacings to the grid's outer size (M d 2^(L-1)), height above the crests (hs) and at least 2
+/// finest spacings and 1 m.
+CameraLimits cameraLimits(const core::ViewGrid& grid, double hs);
+
+/// `pose` moved into `limits`: the focal point goes down or up to the mean surface, keeping x and
+/// z and the horizontal direction from it to the camera; the distance is clamped, and a camera
+/// too low is raised along its circle of distance (or, when the distance is shorter than the
+/// height it needs, put at that height).
+CameraPose clampPose(const CameraPose& pose, const CameraLimits& limits);
+/// Whether `pose` is inside `limits` (with a relative tolerance of 1e-9).
+bool insideLimits(const CameraPose& pose, const CameraLimits& limits);
+
+/// The distance (m) that frames kFramedWavelengths peak wavelengths (m) across the view's height
+/// at the focal point; a calm sea (wavelength 0) is framed by a quarter of the grid's outer size.
+/// Clamped to `limits`.
+double framingDistance(double wavelength, const core::ViewGrid& grid, const CameraLimits& limits);
+
+/// Whether a sea whose peak wavelength is `current` (m) needs framing again when the view was
+/// framed for `framed` (m): their ratio is beyond kReframeRatio, or one of them is calm (0) and
+/// the other not.
+bool needsReframe(double framed, double current);
+
+/// The camera of `preset` looking at the viewpoint (viewX, 0, viewZ) from `distance` (m), for a
+/// wind blowing toward `windDirection` (rad, from +x toward +z).
+CameraPose presetPose(ViewPreset preset, double viewX, double viewZ, double distance,
+                      double windDirection);
 
 } // namespace seastate::app

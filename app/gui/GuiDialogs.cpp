@@ -30,6 +30,8 @@ const char* kKeyboardHelp = R"(<table cellpadding="3">
 <tr><td><b>[</b> / <b>]</b></td><td>turn the wind by -15 / +15 degrees</td></tr>
 <tr><td><b>Space</b></td><td>pause / play</td></tr>
 <tr><td><b>R</b></td><td>reset the sea to t = 0 and the camera</td></tr>
+<tr><td><b>1</b> / <b>2</b></td><td>top view / oblique view (the default)</td></tr>
+<tr><td><b>3</b> / <b>4</b></td><td>looking downwind / across the wind</td></tr>
 <tr><td><b>F</b></td><td>show / hide the chart overlays</td></tr>
 <tr><td>mouse</td><td>left drag orbits, right drag or wheel zooms, middle drag pans</td></tr>
 </table>)";

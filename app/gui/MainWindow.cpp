@@ -10,6 +10,7 @@
 #include "GuiSettings.h"
 #include "InfoPanel.h"
 #include "KeyTable.h"
+#include "OrientationTriad.h"
 #include "SeaInteractorStyle.h"
 #include "ViewActions.h"
 #include "WheelGuard.h"
@@ -30,17 +31,17 @@
 #include <vtkCamera.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
+#include <vtkOrientationMarkerWidget.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <functional>
 #include <optional>
 
 namespace seastate::app {
-
-vtkStandardNewMacro(SeaInteractorStyle)
 
 MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     : QMainWindow(parent), m_controller(std::make_unique<SimulationController>(scenario)),
@@ -54,6 +55,9 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     m_scene->attach(m_renderWindow);
     vtkNew<SeaInteractorStyle> style;
     m_renderWindow->GetInteractor()->SetInteractorStyle(style);
+    m_style = style;
+    m_style->setLimits([this] { return cameraLimits(); });
+    m_triad = makeOrientationTriad(m_renderWindow->GetInteractor());
     m_view->installEventFilter(this);
     m_view->setFocusPolicy(Qt::StrongFocus);
     setCentralWidget(m_view);
@@ -114,6 +118,9 @@ void MainWindow::buildStatusBar() {
     m_costLabel = new QLabel;
     statusBar()->addWidget(m_timeLabel);
     statusBar()->addWidget(m_fpsLabel);
+    m_viewLabel = new QLabel;
+    m_viewLabel->setObjectName("viewReadout");
+    statusBar()->addWidget(m_viewLabel);
     statusBar()->addPermanentWidget(m_costLabel);
 }
 
@@ -132,6 +139,7 @@ void MainWindow::wireActions() {
             &MainWindow::setAmplitudeOverlay);
     connect(m_actions, &ViewActions::coloringChosen, this, &MainWindow::applyColoring);
     connect(m_actions->resetCamera(), &QAction::triggered, this, &MainWindow::resetView);
+    connect(m_actions, &ViewActions::viewPresetChosen, this, &MainWindow::applyViewPreset);
     connect(m_presenter, &FramePresenter::statsChanged, this, &MainWindow::showState);
     connect(m_files, &FileActions::loaded, this, &MainWindow::showLoaded);
     connect(m_files, &FileActions::failed, this, &MainWindow::showError);
@@ -183,8 +191,66 @@ void MainWindow::attachSurface() {
 }
 
 void MainWindow::resetView() {
-    m_scene->resetCamera(m_controller->viewX(), m_controller->viewZ(),
-                         resetDistance(m_controller->grid()), m_controller->windDirection());
+    applyViewPreset(ViewPreset::Oblique);
+}
+
+void MainWindow::applyViewPreset(ViewPreset preset) {
+    m_framedWavelength = peakWavelength();
+    const CameraLimits limits = cameraLimits();
+    const double distance = framingDistance(m_framedWavelength, m_controller->grid(), limits);
+    const CameraPose pose =
+        clampPose(presetPose(preset, m_controller->viewX(), m_controller->viewZ(), distance,
+                             m_controller->windDirection()),
+                  limits);
+    m_scene->setCamera(pose.position.data(), pose.focal.data(), pose.viewUp.data(),
+                       m_controller->viewX(), m_controller->viewZ(), kViewAngleDeg);
+    showViewState();
+}
+
+void MainWindow::reframeIfSeaChanged() {
+    const double wavelength = peakWavelength();
+    if (!needsReframe(m_framedWavelength, wavelength) || m_style->dragging()) {
+        return;
+    }
+    m_framedWavelength = wavelength;
+    const CameraLimits limits = cameraLimits();
+    vtkCamera* camera = m_scene->renderer()->GetActiveCamera();
+    CameraPose pose;
+    camera->GetPosition(pose.position.data());
+    camera->GetFocalPoint(pose.focal.data());
+    camera->GetViewUp(pose.viewUp.data());
+    const double scale =
+        framingDistance(wavelength, m_controller->grid(), limits) / camera->GetDistance();
+    for (int i = 0; i < 3; ++i) {
+        pose.position.at(i) = pose.focal.at(i) + scale * (pose.position.at(i) - pose.focal.at(i));
+    }
+    pose = clampPose(pose, limits);
+    m_scene->setCamera(pose.position.data(), pose.focal.data(), pose.viewUp.data(),
+                       m_controller->viewX(), m_controller->viewZ(), kViewAngleDeg);
+}
+
+double MainWindow::peakWavelength() const {
+    return app::peakWavelength(m_controller->info().wPeak,
+                               m_controller->model().currentSea().gravity);
+}
+
+CameraLimits MainWindow::cameraLimits() const {
+    return app::cameraLimits(m_controller->grid(), m_controller->info().hsTarget);
+}
+
+QString MainWindow::viewReadout() const {
+    const double degrees = core::radToDeg(m_controller->windDirection());
+    return tr("viewpoint (%1, %2) m  camera %3 m  wind %4 m/s toward %5 deg")
+        .arg(m_controller->viewX(), 0, 'f', 0)
+        .arg(m_controller->viewZ(), 0, 'f', 0)
+        .arg(m_scene->renderer()->GetActiveCamera()->GetDistance(), 0, 'f', 0)
+        .arg(m_controller->windSpeed(), 0, 'f', 1)
+        .arg(std::fmod(std::fmod(degrees, 360.0) + 360.0, 360.0), 0, 'f', 0);
+}
+
+void MainWindow::showViewState() {
+    m_scene->setWind(m_controller->windSpeed(), m_controller->windDirection());
+    m_viewLabel->setText(viewReadout());
 }
 
 void MainWindow::reset() {
@@ -250,12 +316,19 @@ void MainWindow::moveViewpoint(double forward, double right) {
     const PlaneStep step = viewpointMove(position, focal, forward, right, viewpointStep());
     m_controller->moveViewpoint(step.dx, step.dz);
     m_scene->followViewpoint(m_controller->viewX(), m_controller->viewZ());
+    showViewState();
 }
 
 bool MainWindow::handleKey(int key) {
     // Space, R and F are the shortcuts of shared actions; a key that reaches here (the window
     // not active, say) triggers the same action.
     for (QAction* action : {m_actions->pause(), m_actions->reset(), m_actions->overlays()}) {
+        if (action->shortcut() == QKeySequence(key)) {
+            action->trigger();
+            return true;
+        }
+    }
+    for (QAction* action : m_actions->viewPresets()) {
         if (action->shortcut() == QKeySequence(key)) {
             action->trigger();
             return true;
@@ -324,6 +397,8 @@ void MainWindow::showState() {
     }
     m_info->showInfo(m_controller->info(), stats.simulationMs + stats.vtkMs, stats.renderMs);
     m_actions->showPaused(m_controller->paused());
+    reframeIfSeaChanged();
+    showViewState();
 }
 
 bool MainWindow::guarded(const QString& title, const std::function<void()>& change) {

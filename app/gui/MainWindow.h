@@ -4,6 +4,7 @@
 // FramePresenter; the menus, buttons and keys share the actions of ViewActions.
 #pragma once
 
+#include "CameraMath.h"
 #include "ExportJob.h"
 #include "FrameBenchmark.h"
 #include "SimulationController.h"
@@ -11,6 +12,7 @@
 #include <seastate/vis/SeaScene.h>
 
 #include <QMainWindow>
+#include <vtkSmartPointer.h>
 
 #include <functional>
 #include <memory>
@@ -18,6 +20,7 @@
 class QLabel;
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
+class vtkOrientationMarkerWidget;
 
 namespace seastate::app {
 
@@ -26,6 +29,7 @@ class ExportRunner;
 class FileActions;
 class FramePresenter;
 class InfoPanel;
+class SeaInteractorStyle;
 class ViewActions;
 
 class MainWindow : public QMainWindow {
@@ -78,6 +82,18 @@ public:
     /// Step of one viewpoint key press (m).
     double viewpointStep() const;
 
+    /// Puts the camera at a view preset, framing the current sea (CameraMath's framingDistance).
+    void applyViewPreset(ViewPreset preset);
+    /// Where the camera may be for the current grid and sea.
+    CameraLimits cameraLimits() const;
+    /// The peak wavelength of the current sea (m; 0 when calm) and the one the view was last
+    /// framed for.
+    double peakWavelength() const;
+    double framedWavelength() const { return m_framedWavelength; }
+    SeaInteractorStyle* interactorStyle() const { return m_style; }
+    /// The status bar's view readout: viewpoint, camera distance and wind.
+    QString viewReadout() const;
+
 protected:
     void keyPressEvent(QKeyEvent* event) override;
     bool eventFilter(QObject* watched, QEvent* event) override;
@@ -90,6 +106,11 @@ private:
     void wireControls();
     void attachSurface();
     void resetView();
+    /// Frames the sea again, keeping the camera's direction, when its peak wavelength changed by
+    /// more than kReframeRatio since the last framing and no drag is in progress.
+    void reframeIfSeaChanged();
+    /// Feeds the scene the wind (arrow) and the status bar the view readout.
+    void showViewState();
     void reset();
     void showError(const QString& title, const QString& text);
     /// Runs `change`; shows its exception's message under `title` and returns false if it throws.
@@ -115,6 +136,10 @@ private:
     QLabel* m_timeLabel = nullptr;
     QLabel* m_fpsLabel = nullptr;
     QLabel* m_costLabel = nullptr;
+    QLabel* m_viewLabel = nullptr;
+    SeaInteractorStyle* m_style = nullptr; // owned by the interactor
+    vtkSmartPointer<vtkOrientationMarkerWidget> m_triad;
+    double m_framedWavelength = 0.0;
     QString m_lastError;
 };
 

@@ -7,6 +7,8 @@
 #include <QSignalBlocker>
 #include <QWidget>
 
+#include <utility>
+
 namespace seastate::app {
 namespace {
 
@@ -67,6 +69,20 @@ ViewActions::ViewActions(QWidget* window)
     }
     m_fields->setExclusive(true);
     m_colormaps->setExclusive(true);
+    const std::array<std::pair<ViewPreset, QString>, 4> presets{{
+        {ViewPreset::Top, tr("&Top view")},
+        {ViewPreset::Oblique, tr("&Oblique view")},
+        {ViewPreset::Downwind, tr("Looking &downwind")},
+        {ViewPreset::Across, tr("&Across the wind")},
+    }};
+    for (const auto& [preset, text] : presets) {
+        auto* action = new QAction(text, window);
+        action->setShortcut(QKeySequence(Qt::Key_1 + static_cast<int>(presetIndex(preset))));
+        window->addAction(action);
+        connect(action, &QAction::triggered, this,
+                [this, preset = preset] { emit viewPresetChosen(preset); });
+        m_presets.at(presetIndex(preset)) = action;
+    }
     connect(m_scalarBar, &QAction::toggled, this, [this](bool visible) {
         vis::ColoringOptions options = m_coloring;
         options.showScalarBar = visible;
@@ -87,6 +103,11 @@ void ViewActions::fillViewMenu(QMenu* menu) const {
     colormaps->setObjectName("colourmapMenu");
     colormaps->addActions(m_colormaps->actions());
     menu->addAction(m_resetCamera);
+    QMenu* presets = menu->addMenu(tr("Camera &presets"));
+    presets->setObjectName("cameraPresetMenu");
+    for (QAction* action : m_presets) {
+        presets->addAction(action);
+    }
 }
 
 void ViewActions::fillSimulationMenu(QMenu* menu) const {

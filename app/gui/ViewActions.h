@@ -3,10 +3,14 @@
 // lives in one place.
 #pragma once
 
+#include "CameraMath.h"
+
 #include <seastate/vis/Colormaps.h>
 #include <seastate/vis/SeaScene.h>
 
 #include <QObject>
+
+#include <array>
 
 class QAction;
 class QActionGroup;
@@ -22,7 +26,7 @@ public:
     explicit ViewActions(QWidget* window);
 
     /// Adds the View menu's entries (overlays, scalar bar, colour field and colormap submenus,
-    /// camera reset) to `menu`.
+    /// camera reset and the view presets) to `menu`.
     void fillViewMenu(QMenu* menu) const;
     /// Adds pause and reset to `menu`.
     void fillSimulationMenu(QMenu* menu) const;
@@ -42,6 +46,9 @@ public:
     QAction* amplitudeOverlay() const { return m_amplitudes; }
     QAction* scalarBar() const { return m_scalarBar; }
     QAction* resetCamera() const { return m_resetCamera; }
+    /// The view presets (keys 1 to 4: top, oblique, downwind, across the wind).
+    QAction* viewPreset(ViewPreset preset) const { return m_presets.at(presetIndex(preset)); }
+    const std::array<QAction*, 4>& viewPresets() const { return m_presets; }
     /// Exclusive and checkable: the current field and colormap are the checked ones.
     QActionGroup* fields() const { return m_fields; }
     QActionGroup* colormaps() const { return m_colormaps; }
@@ -50,8 +57,12 @@ signals:
     /// The colouring a menu choice asks for: the shown one (showColoring) with the field (and its
     /// default colormap, automatic range), the colormap or the scalar bar changed.
     void coloringChosen(const vis::ColoringOptions& options);
+    /// A view preset was chosen (menu or key).
+    void viewPresetChosen(seastate::app::ViewPreset preset);
 
 private:
+    static std::size_t presetIndex(ViewPreset preset) { return static_cast<std::size_t>(preset); }
+
     QAction* m_pause;
     QAction* m_reset;
     QAction* m_overlays;
@@ -61,6 +72,7 @@ private:
     QAction* m_resetCamera;
     QActionGroup* m_fields;
     QActionGroup* m_colormaps;
+    std::array<QAction*, 4> m_presets{};
     vis::ColoringOptions m_coloring; ///< as last shown
 };
 

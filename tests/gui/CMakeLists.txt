@@ -25,6 +25,27 @@ foreach(test_name controllerStepsTheSession wheelOverTheDocksChangesNothing wind
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
 
+# The 3D view: camera framing, presets and limits, the view readout and the wind arrow.
+add_executable(seastate_view_tests ViewTest.cpp)
+set_target_properties(seastate_view_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(seastate_view_tests PRIVATE seastate_gui Qt5::Test)
+vtk_module_autoinit(TARGETS seastate_view_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_view_tests)
+foreach(test_name cameraMathFramesAndLimits presetsLookWhereTheyAreNamed
+        resetFramesSeveralPeakWavelengths bigSeaChangeReframesButNotDuringADrag
+        dragsAndWheelStayInsideTheLimits statusBarReadsViewpointDistanceAndWind
+        windArrowFollowsTheWind)
+  if(XVFB_RUN)
+    add_test(NAME gui.view.${test_name}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                     $<TARGET_FILE:seastate_view_tests> ${test_name})
+  else()
+    add_test(NAME gui.view.${test_name} COMMAND seastate_view_tests ${test_name})
+  endif()
+  set_tests_properties(gui.view.${test_name} PROPERTIES LABELS gui TIMEOUT 180
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()
+
 # The command line's first look: help and version without a display, a clear message without one,
 # a first window that fits a 1024x700 screen.
 if(XVFB_RUN)

@@ -15,6 +15,8 @@
 #include <vtkImageData.h>
 #include <vtkRenderWindow.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 
@@ -97,6 +99,7 @@ public:
 
     vis::SeaScene& scene() { return m_scene; }
     vtkRenderWindow* window() { return m_window; }
+    const core::ViewGrid& grid() const { return *m_grid; }
 
 private:
     vtkSmartPointer<vtkRenderWindow> m_window;
@@ -199,6 +202,78 @@ TEST(Folding, MatchesBaseline) {
     fixture.scene().currentRange(lo, hi);
     EXPECT_LT(lo, 0.0) << "the scene must fold for this test to show anything";
     compareWithBaseline(fixture.window(), "jacobian-folding-choppy");
+}
+
+// The pinholes in rows [y0, y1) (0 = bottom row): pixels whose brightest channel is less than
+// half the mean brightest channel of their 8 neighbours. A back face drawn where the front face
+// should be is lit by the ambient term alone, 0.15 / (0.15 + 0.75 n.l + ...) of its neighbours'
+// light: below a third of it wherever the surface is lit. Shading and colour change far less from
+// one pixel to the next, even across a crest's silhouette against the trough behind it.
+int pinholes(vtkImageData* image, int y0, int y1) {
+    int dims[3];
+    image->GetDimensions(dims);
+    const int components = image->GetNumberOfScalarComponents();
+    const auto* pixels = static_cast<const unsigned char*>(image->GetScalarPointer());
+    const auto bright = [&](int x, int y) {
+        const unsigned char* p = pixels + (static_cast<long>(y) * dims[0] + x) * components;
+        return static_cast<int>(std::max({p[0], p[1], p[2]}));
+    };
+    int count = 0;
+    for (int y = std::max(y0, 1); y < std::min(y1, dims[1] - 1); ++y) {
+        for (int x = 1; x < dims[0] - 1; ++x) {
+            int around = 0;
+            for (int dy = -1; dy <= 1; ++dy) {
+                for (int dx = -1; dx <= 1; ++dx) {
+                    around += dx == 0 && dy == 0 ? 0 : bright(x + dx, y + dy);
+                }
+            }
+            count += 2 * 8 * bright(x, y) < around ? 1 : 0;
+        }
+    }
+    return count;
+}
+
+// The far field of a fixed sea has no pinholes (see pinholes()): every field's default colormap,
+// from the old default camera (14 degrees, 80 m) and from a low and an oblique view over the whole
+// grid, at 1280 x 800; rows above the bottom quarter (the scale bar's text).
+TEST(FarField, HasNoPinholes) {
+    RenderFixture fixture;
+    // The window's size: pinholes are a few per frame at 1280 x 800, and sub-pixel at 640 x 400.
+    constexpr int kFarWidth = 1280;
+    constexpr int kFarHeight = 800;
+    fixture.window()->SetSize(kFarWidth, kFarHeight);
+    const double outer = fixture.grid().maxX() - fixture.grid().minX();
+    struct View {
+        double elevationDeg;
+        double distance;
+    };
+    const View views[] = {{14.0, outer / 8.0}, {12.0, 0.6 * outer}, {30.0, 0.6 * outer}};
+    for (const vis::ColorField field : vis::allColorFields()) {
+        vis::ColoringOptions options;
+        options.field = field;
+        options.colormap = vis::defaultColormap(field);
+        options.showScalarBar = false;
+        fixture.scene().setColoring(options);
+        for (const View& view : views) {
+            const double e = view.elevationDeg * 3.14159265358979323846 / 180.0;
+            const double position[3] = {-view.distance * std::cos(e), view.distance * std::sin(e),
+                                        0.0};
+            const double focal[3] = {0.0, 0.0, 0.0};
+            const double up[3] = {0.0, 1.0, 0.0};
+            fixture.scene().setCamera(position, focal, up, 0.0, 0.0, 40.0);
+            const auto image = vis::captureImage(fixture.window());
+            const int dark = pinholes(image, kFarHeight / 4, kFarHeight);
+            if (dark > 0) {
+                const std::filesystem::path output =
+                    std::filesystem::path(SEASTATE_RENDER_OUTPUT) /
+                    ("far-field-" + vis::toString(field) + "-" +
+                     std::to_string(static_cast<int>(view.elevationDeg)) + ".png");
+                std::filesystem::create_directories(output.parent_path());
+                vis::writePng(image, output.string());
+            }
+            EXPECT_EQ(dark, 0) << vis::toString(field) << " at " << view.elevationDeg << " deg";
+        }
+    }
 }
 
 // A changed colormap must fail the comparison: the threshold is not so loose that anything passes.

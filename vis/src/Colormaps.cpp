@@ -110,6 +110,8 @@ std::string fieldArrayName(ColorField field) {
         return "Jacobian";
     case ColorField::Slope:
         return "Slope";
+    case ColorField::Shaded:
+        return "";
     }
     throw std::invalid_argument("field: unknown value");
 }
@@ -122,6 +124,7 @@ Colormap defaultColormap(ColorField field) {
         return Colormap::Folding;
     case ColorField::HorizontalDisplacement:
     case ColorField::Slope:
+    case ColorField::Shaded:
         return Colormap::Viridis;
     }
     return Colormap::Viridis;
@@ -129,6 +132,10 @@ Colormap defaultColormap(ColorField field) {
 
 Rgb colormapColor(Colormap colormap, double t) {
     return interpolate(stopsOf(colormap), t);
+}
+
+Rgb shadedSeaColor() {
+    return {0.10, 0.34, 0.52};
 }
 
 Rgb foamColor() {

@@ -1,7 +1,11 @@
 // The sea's renderer: surface colouring, scalar bar, sun and sky, camera following the viewpoint.
+#include "FarField.h"
+#include "SceneMarkers.h"
+
 #include <seastate/vis/SeaScene.h>
 
 #include <vtkActor.h>
+#include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
@@ -23,6 +27,10 @@
 
 namespace seastate::vis {
 namespace {
+
+// The fog's start and end, of the distance from the viewpoint to the grid's edge.
+constexpr double kFogStart = 0.45;
+constexpr double kFogEnd = 0.95;
 
 // Fills (or creates) a float point array `name` of one component with f(i) for every point.
 template <typename F>
@@ -62,28 +70,40 @@ SeaScene::SeaScene()
     m_mapper->ScalarVisibilityOn();
     m_mapper->SetColorModeToMapScalars();
     m_mapper->UseLookupTableScalarRangeOn();
+    // Map each fragment's interpolated value, not each vertex's colour: a coarse far-field
+    // triangle spanning several colours otherwise blends them in RGB across its face.
+    m_mapper->InterpolateScalarsBeforeMappingOn();
     m_actor->SetMapper(m_mapper);
     vtkProperty* property = m_actor->GetProperty();
     property->SetInterpolationToPhong();
     property->SetAmbient(0.15);
-    property->SetDiffuse(0.80);
-    property->SetSpecular(0.35);
-    property->SetSpecularPower(40.0);
+    property->SetDiffuse(0.75);
+    property->SetSpecular(0.45);
+    property->SetSpecularPower(60.0);
+    property->SetSpecularColor(1.0, 0.98, 0.92);
+    // The sea is a height field seen from above (the camera's limits keep it there) with its
+    // triangles counter-clockwise from above: a back face is only ever seen where it wins the
+    // depth test against the front face it meets at a crest's silhouette, and shows as a black
+    // pinhole (its flipped normal faces away from every light). Cull them.
+    property->BackfaceCullingOn();
     m_actor->VisibilityOff(); // until a surface arrives
+    installFog(m_actor);
     m_renderer->AddActor(m_actor);
 
-    // A high sun behind the default camera plus the renderer's dim headlight for the shadows.
+    // A key light that moves with the camera, above and beyond the focal point, so its highlight
+    // glints on the wave faces turned toward the viewer in every view, plus a dim headlight that
+    // fills the faces turned away.
     m_renderer->AutomaticLightCreationOff();
-    m_sun->SetLightTypeToSceneLight();
+    m_sun->SetLightTypeToCameraLight();
     m_sun->SetPositional(false);
-    m_sun->SetPosition(-0.4, 1.0, -0.3);
+    m_sun->SetPosition(0.25, 1.0, -0.7); // camera coordinates: the camera at +z, up +y
     m_sun->SetFocalPoint(0.0, 0.0, 0.0);
     m_sun->SetColor(1.0, 0.97, 0.90);
     m_sun->SetIntensity(0.85);
     m_renderer->AddLight(m_sun);
     auto headlight = vtkSmartPointer<vtkLight>::New();
     headlight->SetLightTypeToHeadlight();
-    headlight->SetIntensity(0.35);
+    headlight->SetIntensity(0.30);
     m_renderer->AddLight(headlight);
 
     m_scalarBar->SetOrientationToHorizontal();
@@ -105,6 +125,14 @@ SeaScene::SeaScene()
     m_scalarBar->GetTitleTextProperty()->BoldOn();
     m_renderer->AddActor2D(m_scalarBar);
 
+    m_markers = std::make_unique<SceneMarkers>(m_renderer);
+    m_beforeRender = vtkSmartPointer<vtkCallbackCommand>::New();
+    m_beforeRender->SetClientData(this);
+    m_beforeRender->SetCallback([](vtkObject*, unsigned long, void* scene, void*) {
+        static_cast<SeaScene*>(scene)->beforeRender();
+    });
+    m_renderer->AddObserver(vtkCommand::StartEvent, m_beforeRender);
+
     setColoring(m_coloring);
     resetCamera(0.0, 0.0, 120.0, 0.0);
 }
@@ -121,6 +149,12 @@ void SeaScene::attach(vtkRenderWindow* window) {
 
 void SeaScene::setSurface(vtkPolyData* surface) {
     m_surface = surface;
+    m_gridHalfSize = 0.0;
+    if (surface != nullptr && surface->GetNumberOfPoints() > 0) {
+        double bounds[6];
+        surface->GetBounds(bounds);
+        m_gridHalfSize = 0.5 * std::min(bounds[1] - bounds[0], bounds[5] - bounds[4]);
+    }
     m_mapper->SetInputData(surface);
     m_actor->SetVisibility(surface != nullptr);
     updateColoring();
@@ -135,9 +169,13 @@ void SeaScene::setColoring(const ColoringOptions& options) {
                                     std::to_string(options.rangeMax) + "])");
     }
     m_coloring = options;
+    const bool shaded = options.field == ColorField::Shaded;
     m_mapper->SelectColorArray(fieldArrayName(options.field).c_str());
+    m_mapper->SetScalarVisibility(!shaded);
+    const Rgb sea = shadedSeaColor();
+    m_actor->GetProperty()->SetColor(sea.r, sea.g, sea.b);
     m_scalarBar->SetTitle(fieldTitle(options.field).c_str());
-    m_scalarBar->SetVisibility(options.showScalarBar);
+    m_scalarBar->SetVisibility(options.showScalarBar && !shaded);
     m_table = nullptr; // rebuilt for the new map
     updateColoring();
 }
@@ -232,20 +270,66 @@ void SeaScene::followViewpoint(double viewX, double viewZ) {
 }
 
 void SeaScene::resetCamera(double viewX, double viewZ, double distance, double windDirection) {
+    // Looking downwind from behind and above, 30 degrees below the horizon.
+    const double elevation = 30.0 * 3.14159265358979323846 / 180.0;
+    const double horizontal = distance * std::cos(elevation);
+    const double position[3] = {viewX - horizontal * std::cos(windDirection),
+                                distance * std::sin(elevation),
+                                viewZ - horizontal * std::sin(windDirection)};
+    const double focal[3] = {viewX, 0.0, viewZ};
+    const double up[3] = {0.0, 1.0, 0.0};
+    setCamera(position, focal, up, viewX, viewZ, 40.0);
+}
+
+void SeaScene::setCamera(const double position[3], const double focal[3], const double viewUp[3],
+                         double viewX, double viewZ, double viewAngleDeg) {
     m_viewX = viewX;
     m_viewZ = viewZ;
     vtkCamera* camera = m_renderer->GetActiveCamera();
-    // Looking downwind from behind and above, 14 degrees below the horizon: with the 40 degree
-    // view angle the upper part of the view shows the sky over the far sea.
-    const double elevation = 14.0 * 3.14159265358979323846 / 180.0;
-    const double horizontal = distance * std::cos(elevation);
-    camera->SetFocalPoint(viewX, 0.0, viewZ);
-    camera->SetPosition(viewX - horizontal * std::cos(windDirection),
-                        distance * std::sin(elevation),
-                        viewZ - horizontal * std::sin(windDirection));
-    camera->SetViewUp(0.0, 1.0, 0.0);
-    camera->SetViewAngle(40.0);
-    camera->SetClippingRange(0.5, 100.0 * distance);
+    camera->SetFocalPoint(focal[0], focal[1], focal[2]);
+    camera->SetPosition(position[0], position[1], position[2]);
+    camera->SetViewUp(viewUp[0], viewUp[1], viewUp[2]);
+    camera->OrthogonalizeViewUp();
+    camera->SetViewAngle(viewAngleDeg);
+    m_renderer->ResetCameraClippingRange();
+}
+
+void SeaScene::setWind(double speed, double direction) {
+    m_markers->setWind(speed, direction);
+}
+
+bool SeaScene::windArrow(double direction[3], double& length) const {
+    m_markers->arrow(direction, length);
+    return m_markers->arrowVisible();
+}
+
+double SeaScene::scaleBarLength() const {
+    return m_markers->scaleLength();
+}
+
+void SeaScene::beforeRender() {
+    m_markers->update(m_viewX, m_viewZ);
+    FogParams fog;
+    if (m_gridHalfSize > 0.0) {
+        // Haze from half the way to the grid's edge, all sky just inside it: the square's edge
+        // and its corners are never seen.
+        fog.centreX = m_viewX;
+        fog.centreZ = m_viewZ;
+        fog.start = kFogStart * m_gridHalfSize;
+        fog.end = kFogEnd * m_gridHalfSize;
+    }
+    m_renderer->GetBackground(fog.skyBottom);
+    m_renderer->GetBackground2(fog.skyTop);
+    fog.viewportY = m_renderer->GetOrigin()[1];
+    fog.viewportHeight = m_renderer->GetSize()[1];
+    const std::array<double, 12> shown{fog.centreX,      fog.centreZ,      fog.start,
+                                       fog.end,          fog.skyBottom[0], fog.skyBottom[1],
+                                       fog.skyBottom[2], fog.skyTop[0],    fog.skyTop[1],
+                                       fog.skyTop[2],    fog.viewportY,    fog.viewportHeight};
+    if (shown != m_fogShown) {
+        setFog(m_actor, fog);
+        m_fogShown = shown;
+    }
 }
 
 vtkRenderer* SeaScene::renderer() const {

@@ -26,6 +26,7 @@ enum class ColorField {
     HorizontalDisplacement, ///< sqrt(dx^2 + dz^2) (m)
     Jacobian,               ///< J of the horizontal map (dimensionless); J <= 0 is folding
     Slope,                  ///< |grad y| = sqrt(nx^2 + nz^2) / ny (dimensionless)
+    Shaded,                 ///< no field: one sea-blue, lit, so the light alone shows the waves
 };
 
 } // namespace seastate::vis
@@ -46,12 +47,13 @@ template <>
 struct seastate::core::NameTable<seastate::vis::ColorField> {
     using ColorField = seastate::vis::ColorField;
     static constexpr const char* kWhat = "field";
-    static constexpr std::array<NamedValue<ColorField>, 4> kTable{{
+    static constexpr std::array<NamedValue<ColorField>, 5> kTable{{
         {ColorField::Height, "height", "Height (m)"},
         {ColorField::HorizontalDisplacement, "horizontal-displacement",
          "Horizontal displacement (m)"},
         {ColorField::Jacobian, "jacobian", "Jacobian J (1)"},
         {ColorField::Slope, "slope", "Slope |grad y| (1)"},
+        {ColorField::Shaded, "shaded", "Shaded (no colour field)"},
     }};
 };
 
@@ -77,7 +79,7 @@ ColorField parseColorField(const std::string& name);
 
 /// Human-readable label and unit of a field, for the scalar bar ("Height (m)").
 std::string fieldTitle(ColorField field);
-/// Name of the point-data array that holds the field.
+/// Name of the point-data array that holds the field ("" for Shaded, which has none).
 std::string fieldArrayName(ColorField field);
 /// The colormap that suits a field best: Balance for height, Folding for J, Viridis otherwise.
 Colormap defaultColormap(ColorField field);
@@ -93,6 +95,9 @@ Rgb colormapColor(Colormap colormap, double t);
 /// entries is in [2, 65536].
 vtkSmartPointer<vtkLookupTable> makeLookupTable(Colormap colormap, double lo, double hi,
                                                 int entries = 1024);
+
+/// The sea's colour in the Shaded mode.
+Rgb shadedSeaColor();
 
 /// Colour given to J <= 0 by the Folding map.
 Rgb foamColor();

@@ -7,9 +7,11 @@
 
 #include <vtkSmartPointer.h>
 
+#include <array>
 #include <memory>
 
 class vtkActor;
+class vtkCallbackCommand;
 class vtkLight;
 class vtkLookupTable;
 class vtkPolyData;
@@ -19,6 +21,8 @@ class vtkRenderer;
 class vtkScalarBarActor;
 
 namespace seastate::vis {
+
+class SceneMarkers;
 
 /// How the surface is coloured.
 struct ColoringOptions {
@@ -62,9 +66,22 @@ public:
     /// Moves the camera with the viewpoint: camera and focal point shift by the viewpoint's change,
     /// so the user's orbit and zoom are kept. (m)
     void followViewpoint(double viewX, double viewZ);
-    /// Puts the camera at its default place looking at the viewpoint from `distance` (m), from the
+    /// Puts the camera looking at the viewpoint from `distance` (m), 30 degrees down, from the
     /// side opposite to `windDirection` (rad) so waves run away from the viewer.
     void resetCamera(double viewX, double viewZ, double distance, double windDirection);
+    /// Puts the camera at `position` looking at `focal` with `viewUp` ((x, y, z), m) and a
+    /// vertical view angle (deg). (viewX, viewZ) is the viewpoint (m) followViewpoint follows from.
+    void setCamera(const double position[3], const double focal[3], const double viewUp[3],
+                   double viewX, double viewZ, double viewAngleDeg);
+
+    /// The wind the arrow on the sea shows: speed (m/s) and the direction it blows toward (rad,
+    /// from +x toward +z).
+    void setWind(double speed, double direction);
+    /// The wind arrow as drawn: its direction (unit, on the sea plane) and length (m); false when
+    /// it is hidden (calm).
+    bool windArrow(double direction[3], double& length) const;
+    /// The scale bar's length (m) as last drawn.
+    double scaleBarLength() const;
 
     ChartOverlays& overlays() { return *m_overlays; }
     vtkRenderer* renderer() const;
@@ -72,6 +89,8 @@ public:
 
 private:
     void applyLookupTable(double lo, double hi);
+    /// Before each render: markers sized for the camera, fog uniforms for the viewport.
+    void beforeRender();
 
     vtkSmartPointer<vtkRenderer> m_renderer;
     vtkSmartPointer<vtkActor> m_actor;
@@ -81,11 +100,15 @@ private:
     vtkSmartPointer<vtkPolyData> m_surface;
     vtkSmartPointer<vtkLookupTable> m_table;
     std::unique_ptr<ChartOverlays> m_overlays;
+    std::unique_ptr<SceneMarkers> m_markers;
+    vtkSmartPointer<vtkCallbackCommand> m_beforeRender;
     ColoringOptions m_coloring;
     double m_rangeLo = -1.0;
     double m_rangeHi = 1.0;
     double m_viewX = 0.0;
     double m_viewZ = 0.0;
+    double m_gridHalfSize = 0.0;         ///< of the surface's rest square (m); 0 = no fog
+    std::array<double, 12> m_fogShown{}; ///< the fog uniforms last set
 };
 
 } // namespace seastate::vis

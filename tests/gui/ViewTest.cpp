@@ -1,0 +1,309 @@
+// GUI tests of the 3D view (QTest): the camera's framing, presets and limits (CameraMath and the
+// window), the status bar's view readout and the wind arrow.
+#include "CameraMath.h"
+#include "MainWindow.h"
+#include "SeaInteractorStyle.h"
+#include "ViewActions.h"
+
+#include <seastate/core/Angles.h>
+#include <seastate/core/ViewGrid.h>
+#include <seastate/vis/ScaleBar.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QLabel>
+#include <QMenu>
+#include <QMouseEvent>
+#include <QSettings>
+#include <QSurfaceFormat>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QVTKOpenGLNativeWidget.h>
+#include <QWheelEvent>
+#include <vtkCamera.h>
+#include <vtkRenderer.h>
+
+#include <cmath>
+
+using namespace seastate;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+app::CameraPose cameraPose(app::MainWindow& window) {
+    vtkCamera* camera = window.scene().renderer()->GetActiveCamera();
+    app::CameraPose pose;
+    camera->GetPosition(pose.position.data());
+    camera->GetFocalPoint(pose.focal.data());
+    camera->GetViewUp(pose.viewUp.data());
+    return pose;
+}
+
+double distanceOf(const app::CameraPose& pose) {
+    return std::sqrt(std::pow(pose.position[0] - pose.focal[0], 2) +
+                     std::pow(pose.position[1] - pose.focal[1], 2) +
+                     std::pow(pose.position[2] - pose.focal[2], 2));
+}
+
+// The horizontal unit direction the camera looks along.
+std::array<double, 2> lookDirection(const app::CameraPose& pose) {
+    const double x = pose.focal[0] - pose.position[0];
+    const double z = pose.focal[2] - pose.position[2];
+    const double n = std::hypot(x, z);
+    return {x / n, z / n};
+}
+
+double elevationDeg(const app::CameraPose& pose) {
+    const double rise = pose.position[1] - pose.focal[1];
+    return std::asin(rise / distanceOf(pose)) * 180.0 / kPi;
+}
+
+void mouse(QWidget* widget, QEvent::Type type, QPoint at, Qt::MouseButton button,
+           Qt::MouseButtons held) {
+    QMouseEvent event(type, at, widget->mapToGlobal(at), button, held, Qt::NoModifier);
+    QApplication::sendEvent(widget, &event);
+}
+
+void wheel(QWidget* widget, int notches) {
+    const QPoint centre(widget->width() / 2, widget->height() / 2);
+    QWheelEvent event(centre, widget->mapToGlobal(centre), QPoint(), QPoint(0, 120 * notches),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(widget, &event);
+}
+
+} // namespace
+
+class ViewTest : public QObject {
+    Q_OBJECT
+
+private slots:
+    void init() {
+        m_window = std::make_unique<app::MainWindow>(core::Scenario{});
+        m_window->resize(1024, 700);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        m_window->frame();
+    }
+    void cleanup() { m_window.reset(); }
+
+    void cameraMathFramesAndLimits() {
+        // L = 2 pi g / w^2: 0.86 rad/s under g = 9.8 is 83.3 m; calm is 0.
+        QVERIFY(std::abs(app::peakWavelength(0.86, 9.8) - 2.0 * kPi * 9.8 / (0.86 * 0.86)) < 1e-12);
+        QCOMPARE(app::peakWavelength(0.0, 9.8), 0.0);
+        core::ViewGridParams params;
+        params.spacing = 1.0;
+        const core::ViewGrid grid(params, 2.0, 9.8);
+        const app::CameraLimits limits = app::cameraLimits(grid, 2.0);
+        QCOMPARE(limits.minDistance, 4.0);
+        QCOMPARE(limits.maxDistance, 512.0); // 128 cells x 1 m x 2^2
+        QCOMPARE(limits.minHeight, 2.0);
+        const double view = 2.0 * std::tan(0.5 * app::kViewAngleDeg * kPi / 180.0);
+        QVERIFY(app::framingDistance(80.0, grid, limits) * view >= 3.0 * 80.0);
+        QCOMPARE(app::framingDistance(0.0, grid, limits), 128.0);
+        QCOMPARE(app::framingDistance(1e6, grid, limits), limits.maxDistance);
+        QVERIFY(!app::needsReframe(80.0, 150.0));
+        QVERIFY(app::needsReframe(80.0, 170.0));
+        QVERIFY(app::needsReframe(80.0, 39.0));
+        QVERIFY(app::needsReframe(0.0, 10.0));
+        QVERIFY(!app::needsReframe(0.0, 0.0));
+
+        // Under the sea, too close, too far, looking at a point above the sea: each is moved
+        // inside, keeping the focal point's x and z and the horizontal direction.
+        const std::array<app::CameraPose, 4> outside{{
+            {{-100.0, -5.0, 0.0}, {0.0, 0.0, 0.0}},
+            {{-1.0, 0.5, 1.0}, {0.0, 0.0, 0.0}},
+            {{-900.0, 300.0, -900.0}, {0.0, 0.0, 0.0}},
+            {{50.0, 11.0, 0.0}, {0.0, 10.0, 0.0}},
+        }};
+        for (const app::CameraPose& pose : outside) {
+            QVERIFY(!app::insideLimits(pose, limits));
+            const app::CameraPose clamped = app::clampPose(pose, limits);
+            QVERIFY(app::insideLimits(clamped, limits));
+            QCOMPARE(clamped.focal, (std::array<double, 3>{pose.focal[0], 0.0, pose.focal[2]}));
+            const auto before = lookDirection(pose);
+            const auto after = lookDirection(clamped);
+            QVERIFY(std::abs(before[0] * after[1] - before[1] * after[0]) < 1e-9);
+            QVERIFY(before[0] * after[0] + before[1] * after[1] > 0.0);
+        }
+        const app::CameraPose inside{{-100.0, 60.0, 0.0}, {0.0, 0.0, 0.0}};
+        QVERIFY(app::insideLimits(inside, limits));
+        QCOMPARE(app::clampPose(inside, limits).position, inside.position);
+
+        QCOMPARE(vis::roundScaleLength(73.0), 50.0);
+        QCOMPARE(vis::roundScaleLength(20.0), 20.0);
+        QCOMPARE(vis::roundScaleLength(199.0), 100.0);
+        QCOMPARE(vis::roundScaleLength(0.0), 0.0);
+    }
+
+    void presetsLookWhereTheyAreNamed() {
+        const double wind = core::degToRad(60.0);
+        const double wx = std::cos(wind);
+        const double wz = std::sin(wind);
+        const auto top = app::presetPose(app::ViewPreset::Top, 5.0, 7.0, 100.0, wind);
+        QCOMPARE(top.position, (std::array<double, 3>{5.0, 100.0, 7.0}));
+        QVERIFY(std::abs(top.viewUp[0] - wx) < 1e-12 && std::abs(top.viewUp[2] - wz) < 1e-12);
+        for (const auto preset : {app::ViewPreset::Oblique, app::ViewPreset::Downwind}) {
+            const auto pose = app::presetPose(preset, 5.0, 7.0, 100.0, wind);
+            const auto look = lookDirection(pose);
+            QVERIFY(std::abs(look[0] - wx) < 1e-12 && std::abs(look[1] - wz) < 1e-12);
+            QVERIFY(std::abs(distanceOf(pose) - 100.0) < 1e-9);
+        }
+        const auto across = app::presetPose(app::ViewPreset::Across, 5.0, 7.0, 100.0, wind);
+        const auto look = lookDirection(across);
+        // right = (-fz, fx) is the wind.
+        QVERIFY(std::abs(-look[1] - wx) < 1e-12 && std::abs(look[0] - wz) < 1e-12);
+
+        // In the window: keys 1 to 4 are the View menu's presets.
+        auto* menu = m_window->findChild<QMenu*>("cameraPresetMenu");
+        QVERIFY(menu != nullptr);
+        QCOMPARE(menu->actions().size(), 4);
+        for (int i = 0; i < 4; ++i) {
+            QCOMPARE(menu->actions().at(i)->shortcut(), QKeySequence(Qt::Key_1 + i));
+        }
+        QTest::keyClick(m_window->view(), Qt::Key_1);
+        app::CameraPose pose = cameraPose(*m_window);
+        QVERIFY(elevationDeg(pose) > 89.0);
+        QTest::keyClick(m_window->view(), Qt::Key_3);
+        pose = cameraPose(*m_window);
+        QVERIFY(std::abs(elevationDeg(pose) - app::kDownwindElevationDeg) < 1e-6);
+        QVERIFY(lookDirection(pose)[0] > 0.999); // the default wind blows toward +x
+        QTest::keyClick(m_window->view(), Qt::Key_4);
+        pose = cameraPose(*m_window);
+        QVERIFY(std::abs(lookDirection(pose)[0]) < 1e-9);
+        QTest::keyClick(m_window->view(), Qt::Key_2);
+        pose = cameraPose(*m_window);
+        QVERIFY(std::abs(elevationDeg(pose) - app::kObliqueElevationDeg) < 1e-6);
+    }
+
+    void resetFramesSeveralPeakWavelengths() {
+        QTest::keyClick(m_window->view(), Qt::Key_3);
+        m_window->actions()->resetCamera()->trigger();
+        const double wavelength = m_window->peakWavelength();
+        QVERIFY(wavelength > 50.0); // 10 m/s: w_p about 0.86 rad/s
+        const app::CameraPose pose = cameraPose(*m_window);
+        QVERIFY(std::abs(elevationDeg(pose) - app::kObliqueElevationDeg) < 1e-6);
+        const double viewHeight =
+            2.0 * distanceOf(pose) * std::tan(0.5 * app::kViewAngleDeg * kPi / 180.0);
+        QVERIFY2(viewHeight >= 3.0 * wavelength,
+                 qPrintable(QString("%1 m for L = %2 m").arg(viewHeight).arg(wavelength)));
+        QVERIFY(app::insideLimits(pose, m_window->cameraLimits()));
+        QCOMPARE(m_window->framedWavelength(), wavelength);
+        // R resets sea and camera alike.
+        QTest::keyClick(m_window->view(), Qt::Key_1);
+        QTest::keyClick(m_window->view(), Qt::Key_R);
+        QVERIFY(std::abs(elevationDeg(cameraPose(*m_window)) - app::kObliqueElevationDeg) < 1e-6);
+    }
+
+    void bigSeaChangeReframesButNotDuringADrag() {
+        const double before = distanceOf(cameraPose(*m_window));
+        const double framed = m_window->framedWavelength();
+        QWidget* view = m_window->view();
+        const QPoint centre(view->width() / 2, view->height() / 2);
+        // Wind 10 -> 20 m/s: the peak wavelength grows 4 times. No new framing while dragging.
+        mouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+        QVERIFY(m_window->interactorStyle()->dragging());
+        QTest::keyClicks(view, QString(10, '+'));
+        QCOMPARE(m_window->controller().windSpeed(), 20.0);
+        QCOMPARE(m_window->framedWavelength(), framed);
+        mouse(view, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
+        QTest::keyClick(view, Qt::Key_Plus); // any refresh of the state after the drag
+        QVERIFY(m_window->framedWavelength() > 2.0 * framed);
+        QVERIFY(distanceOf(cameraPose(*m_window)) > 1.5 * before);
+        QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
+    }
+
+    void dragsAndWheelStayInsideTheLimits() {
+        QWidget* view = m_window->view();
+        const QPoint centre(view->width() / 2, view->height() / 2);
+        const app::CameraPose start = cameraPose(*m_window);
+        // Orbit down hard (dragging down lowers the camera toward the horizon and below), up
+        // again, pan and zoom by drags: every step must end inside.
+        const auto drag = [&](Qt::MouseButton button, QPoint step, int steps) {
+            mouse(view, QEvent::MouseButtonPress, centre, button, button);
+            QPoint at = centre;
+            for (int i = 0; i < steps; ++i) {
+                at += step;
+                mouse(view, QEvent::MouseMove, at, Qt::NoButton, button);
+                QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
+            }
+            mouse(view, QEvent::MouseButtonRelease, at, button, Qt::NoButton);
+        };
+        drag(Qt::LeftButton, QPoint(0, 40), 15);
+        const app::CameraPose orbited = cameraPose(*m_window);
+        QVERIFY(orbited.position != start.position);
+        // It went as low as the limits allow.
+        QVERIFY(orbited.position[1] - std::max(orbited.focal[1], 0.0) <
+                1.01 * m_window->cameraLimits().minHeight);
+        drag(Qt::LeftButton, QPoint(0, -40), 15);
+        drag(Qt::MiddleButton, QPoint(30, -30), 10);
+        drag(Qt::RightButton, QPoint(0, 50), 10);
+        // A notch zooms by 1.1^(factor / 5): 1.46 here, so 20 notches pass either limit.
+        m_window->interactorStyle()->SetMouseWheelMotionFactor(20.0);
+        for (int i = 0; i < 20; ++i) {
+            wheel(view, 1);
+            QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
+        }
+        const double closest = distanceOf(cameraPose(*m_window));
+        QVERIFY2(std::abs(closest - m_window->cameraLimits().minDistance) <
+                     1e-6 * m_window->cameraLimits().minDistance,
+                 qPrintable(QString("%1 m, limit %2 m")
+                                .arg(closest)
+                                .arg(m_window->cameraLimits().minDistance)));
+        for (int i = 0; i < 20; ++i) {
+            wheel(view, -1);
+            QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
+        }
+        QVERIFY(distanceOf(cameraPose(*m_window)) > 0.999 * m_window->cameraLimits().maxDistance);
+    }
+
+    void statusBarReadsViewpointDistanceAndWind() {
+        auto* label = m_window->findChild<QLabel*>("viewReadout");
+        QVERIFY(label != nullptr);
+        const double distance = distanceOf(cameraPose(*m_window));
+        QCOMPARE(label->text(),
+                 QString("viewpoint (0, 0) m  camera %1 m  wind 10.0 m/s toward 0 deg")
+                     .arg(distance, 0, 'f', 0));
+        QTest::keyClick(m_window->view(), Qt::Key_BracketRight);
+        QTest::keyClick(m_window->view(), Qt::Key_Minus);
+        QTest::keyClick(m_window->view(), Qt::Key_W);
+        m_window->frame();
+        QVERIFY2(label->text().contains("wind 9.0 m/s toward 15 deg"), qPrintable(label->text()));
+        QVERIFY2(!label->text().startsWith("viewpoint (0, 0)"), qPrintable(label->text()));
+        QCOMPARE(label->text(), m_window->viewReadout());
+    }
+
+    void windArrowFollowsTheWind() {
+        double direction[3];
+        double length = 0.0;
+        QVERIFY(m_window->scene().windArrow(direction, length));
+        QVERIFY(std::abs(direction[0] - 1.0) < 1e-9 && std::abs(direction[2]) < 1e-9);
+        const double slow = length;
+        for (int i = 0; i < 6; ++i) {
+            QTest::keyClick(m_window->view(), Qt::Key_BracketRight); // +90 degrees in all
+        }
+        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        m_window->frame();
+        QVERIFY(m_window->scene().windArrow(direction, length));
+        QVERIFY(std::abs(direction[0]) < 1e-9 && std::abs(direction[2] - 1.0) < 1e-9);
+        QVERIFY(std::abs(direction[1]) < 1e-12);
+        QVERIFY(length > slow); // 11 m/s against 10 m/s, at about the same distance
+        QVERIFY(m_window->scene().scaleBarLength() > 0.0);
+    }
+
+private:
+    std::unique_ptr<app::MainWindow> m_window;
+};
+
+int main(int argc, char** argv) {
+    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+    QApplication application(argc, argv);
+    QApplication::setOrganizationName("SeaStateTests");
+    QApplication::setApplicationName("seastate-view-tests");
+    const QTemporaryDir settings;
+    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+    ViewTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+
+#include "ViewTest.moc"
