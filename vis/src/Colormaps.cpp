@@ -135,7 +135,7 @@ Rgb colormapColor(Colormap colormap, double t) {
 }
 
 Rgb shadedSeaColor() {
-    return {0.10, 0.34, 0.52};
+    return {0.16, 0.42, 0.62};
 }
 
 Rgb foamColor() {

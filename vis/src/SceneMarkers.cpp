@@ -56,8 +56,8 @@ SceneMarkers::SceneMarkers(vtkRenderer* renderer)
       m_label(vtkSmartPointer<vtkTextActor>::New()) {
     vtkNew<vtkArrowSource> source; // along +x from 0 to 1
     source->SetTipLength(0.3);
-    source->SetTipRadius(0.09);
-    source->SetShaftRadius(0.035);
+    source->SetTipRadius(0.12);
+    source->SetShaftRadius(0.05);
     source->SetTipResolution(24);
     source->SetShaftResolution(12);
     vtkNew<vtkPolyDataMapper> mapper;

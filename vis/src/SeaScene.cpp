@@ -18,6 +18,7 @@
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkScalarBarActor.h>
+#include <vtkShaderProperty.h>
 #include <vtkTextProperty.h>
 
 #include <algorithm>
@@ -61,6 +62,8 @@ SeaScene::SeaScene()
       m_scalarBar(vtkSmartPointer<vtkScalarBarActor>::New()),
       m_sun(vtkSmartPointer<vtkLight>::New()), m_overlays(std::make_unique<ChartOverlays>()) {
     m_renderer->SetLayer(0);
+    // No FXAA: it would smooth the stair steps of the crests' silhouettes at grazing angles, but
+    // costs a third more render time on a software rasteriser (docs/gui.md, Performance).
     // A sky that is deeper blue overhead and hazy at the horizon.
     m_renderer->GradientBackgroundOn();
     m_renderer->SetBackground(0.84, 0.89, 0.94);
@@ -76,34 +79,37 @@ SeaScene::SeaScene()
     m_actor->SetMapper(m_mapper);
     vtkProperty* property = m_actor->GetProperty();
     property->SetInterpolationToPhong();
-    property->SetAmbient(0.15);
-    property->SetDiffuse(0.75);
+    property->SetAmbient(0.20);
+    property->SetDiffuse(0.80);
     property->SetSpecular(0.45);
     property->SetSpecularPower(60.0);
     property->SetSpecularColor(1.0, 0.98, 0.92);
-    // The sea is a height field seen from above (the camera's limits keep it there) with its
-    // triangles counter-clockwise from above: a back face is only ever seen where it wins the
-    // depth test against the front face it meets at a crest's silhouette, and shows as a black
-    // pinhole (its flipped normal faces away from every light). Cull them.
-    property->BackfaceCullingOn();
+    // Both faces of the surface are lit with its own (upward) normals. VTK flips the normal of a
+    // back face; the sea's triangles are counter-clockwise seen from above, so a back face is
+    // either a folded crest (J <= 0, the foam colour of the folding map) or a face beyond a crest
+    // that wins the depth test against the front face it meets at the crest's silhouette, and
+    // with a flipped normal it faced away from both lights: a black pinhole.
+    m_actor->GetShaderProperty()->AddFragmentShaderReplacement(
+        "if (gl_FrontFacing == false) { normalVCVSOutput = -normalVCVSOutput; }", false, "", true);
     m_actor->VisibilityOff(); // until a surface arrives
     installFog(m_actor);
     m_renderer->AddActor(m_actor);
 
-    // A key light that moves with the camera, above and beyond the focal point, so its highlight
-    // glints on the wave faces turned toward the viewer in every view, plus a dim headlight that
-    // fills the faces turned away.
+    // A low key light that moves with the camera, from ahead and to the left of it, so the wave
+    // faces turned toward it and away from it differ (and its highlight glints on the faces
+    // between it and the viewer) in every view and under every colormap, plus a dim headlight
+    // that fills the faces turned away.
     m_renderer->AutomaticLightCreationOff();
     m_sun->SetLightTypeToCameraLight();
     m_sun->SetPositional(false);
-    m_sun->SetPosition(0.25, 1.0, -0.7); // camera coordinates: the camera at +z, up +y
+    m_sun->SetPosition(-0.6, 0.75, -0.4); // camera coordinates: the camera at +z, up +y
     m_sun->SetFocalPoint(0.0, 0.0, 0.0);
     m_sun->SetColor(1.0, 0.97, 0.90);
-    m_sun->SetIntensity(0.85);
+    m_sun->SetIntensity(1.0);
     m_renderer->AddLight(m_sun);
     auto headlight = vtkSmartPointer<vtkLight>::New();
     headlight->SetLightTypeToHeadlight();
-    headlight->SetIntensity(0.30);
+    headlight->SetIntensity(0.35);
     m_renderer->AddLight(headlight);
 
     m_scalarBar->SetOrientationToHorizontal();
