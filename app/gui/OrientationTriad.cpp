@@ -33,7 +33,7 @@ makeOrientationTriad(vtkRenderWindowInteractor* interactor) {
     auto widget = vtkSmartPointer<vtkOrientationMarkerWidget>::New();
     widget->SetOrientationMarker(axes);
     widget->SetInteractor(interactor);
-    widget->SetViewport(0.0, 0.0, 0.13, 0.20);
+    widget->SetViewport(0.0, 0.0, 0.17, 0.25); // room for the labels at 1024 x 700
     widget->SetEnabled(1);
     widget->InteractiveOff();
     return widget;
