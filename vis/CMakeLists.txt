@@ -36,6 +36,8 @@ add_library(seastate_vis
   src/RenderUtils.cpp
   src/ScalarBar.cpp
   src/SeaScene.cpp
+  src/SceneMarkers.cpp
+  src/FarField.cpp
   src/ComponentPoints.cpp
   src/CsvAppender.cpp
   src/ExportWriter.cpp
