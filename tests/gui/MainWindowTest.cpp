@@ -531,8 +531,13 @@ private slots:
         const QRect charts(dock->mapTo(m_window.get(), QPoint(0, 0)), dock->size());
         QVERIFY2(!sea.intersects(charts), "the charts cover the 3D view");
         QVERIFY(sea.height() > m_window->height() / 2);
-        // The 3D view's window holds the sea's renderer only; the charts have their own.
-        QCOMPARE(m_window->view()->renderWindow()->GetRenderers()->GetNumberOfItems(), 1);
+        // The 3D view's window holds the sea's renderer (and the orientation triad's), none of
+        // the charts': they have their own window.
+        vtkRendererCollection* renderers = m_window->view()->renderWindow()->GetRenderers();
+        QVERIFY(renderers->IsItemPresent(m_window->scene().renderer()) != 0);
+        for (vtkRenderer* chart : m_window->scene().overlays().renderers()) {
+            QCOMPARE(renderers->IsItemPresent(chart), 0);
+        }
         QCOMPARE(dock->renderWindow()->GetNumberOfLayers(), 3);
         // Rendered when the charts change, not in every frame.
         app::FramePresenter& presenter = m_window->presenter();
