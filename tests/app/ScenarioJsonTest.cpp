@@ -83,7 +83,7 @@ TEST(ScenarioJson, ReadsEveryPart) {
     EXPECT_EQ(s.wind[1].directionDeg, 30.0);
     ASSERT_EQ(s.viewpoint.path.size(), 2U);
     EXPECT_EQ(s.viewpoint.path[1].z, 100.0);
-    EXPECT_EQ(s.output.compression, core::Compression::Zlib);
+    EXPECT_EQ(s.output.compression, core::Compression::Lz4);
     EXPECT_EQ(s.output.arrays.size(), 4U);
     EXPECT_TRUE(std::isinf(s.sea.depth));
     EXPECT_EQ(s.grid.cells, 128);
