@@ -1,5 +1,6 @@
 // The grid and thread options of `seastate run` (--cells, --levels, --spacing, --fixed-grid,
-// --threads, --split): the scenario's grid overridden and checked through the scenario's own limits.
+// --threads, --split): the scenario's grid overridden and checked through the scenario's own
+// limits.
 #pragma once
 
 #include <seastate/core/Scenario.h>

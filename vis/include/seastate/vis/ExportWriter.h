@@ -18,9 +18,9 @@ namespace seastate::vis {
 
 /// What and how to export.
 struct ExportOptions {
-    std::string directory;                       ///< output folder; created when missing
+    std::string directory;                      ///< output folder; created when missing
     Compression compression = Compression::Lz4; /// of the .vtp data blocks
-    int compressionLevel = 1;                    ///< 1 (fastest) to 9 (smallest), for zlib and lz4
+    int compressionLevel = 1;                   ///< 1 (fastest) to 9 (smallest), for zlib and lz4
     bool force = false;  ///< accept a non-empty folder; SeaState's series files in it are replaced
     bool durable = true; ///< fsync each file before renaming it (survives a power loss)
     /// 0: one surface_NNNNNN.vtp per frame. n >= 1: the surface of a frame is
