@@ -238,6 +238,30 @@ private slots:
         QVERIFY(analysis.statistics.hs > 0.0);
     }
 
+    void gaugesAndTheirRecordsAreCapped() {
+        // At most kMaxGauges gauges; a record keeps its last kMaxSeconds (one sample a tenth of a
+        // second), the older samples dropped.
+        app::SimulationController controller(smallScenario());
+        controller.addGauge(0.0, 0.0);
+        for (std::size_t i = 1; i < app::GaugeRecords::kMaxGauges; ++i) {
+            controller.removeGauge(i); // out of range: ignored
+            controller.addGauge(static_cast<double>(i), 0.0);
+        }
+        QVERIFY_EXCEPTION_THROWN(controller.addGauge(99.0, 0.0), std::invalid_argument);
+        while (controller.gauges().gauges().size() > 1) {
+            controller.removeGauge(controller.gauges().gauges().size() - 1);
+        }
+        QVERIFY_EXCEPTION_THROWN(controller.addGauge(std::nan(""), 0.0), std::invalid_argument);
+        controller.seek(app::GaugeRecords::kMaxSeconds + 50.0);
+        const app::GaugeRecord& record = controller.gauges().gauges().front();
+        const auto kept = static_cast<std::size_t>(app::GaugeRecords::kMaxSeconds /
+                                                   app::GaugeRecords::kInterval) +
+                          1;
+        QCOMPARE(record.t.size(), kept);
+        QVERIFY(std::abs(record.t.back() - (app::GaugeRecords::kMaxSeconds + 50.0)) < 1e-6);
+        QVERIFY(std::abs(record.t.front() - 50.0) < 1e-6);
+    }
+
     void aClickOnTheSeaPlacesAGaugeThere() {
         app::MainWindow window(smallScenario());
         window.resize(1280, 800);

@@ -39,7 +39,8 @@ vtk_module_autoinit(TARGETS seastate_analysis_tools_tests MODULES ${VTK_LIBRARIE
 seastate_configure_target(seastate_analysis_tools_tests)
 foreach(test_name seekBackReplaysTheSeaItShowed aWindSetAfterASeekBackRewritesTheLaterEdits
         stepsAndSliderMoveTheWindowsTime gaugesRecordTheSurfaceAtTheirPositionAtEachSampleTime
-        gaugeCsvHasTheProbesColumnsAndReadsBack aClickOnTheSeaPlacesAGaugeThere)
+        gaugeCsvHasTheProbesColumnsAndReadsBack gaugesAndTheirRecordsAreCapped
+        aClickOnTheSeaPlacesAGaugeThere)
   if(XVFB_RUN)
     add_test(NAME gui.tools.${test_name}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
