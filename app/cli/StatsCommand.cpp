@@ -39,6 +39,10 @@ std::vector<std::string> splitCsv(const std::string& line) {
         const auto b = field.find_last_not_of(" \t\r");
         fields.push_back(a == std::string::npos ? "" : field.substr(a, b - a + 1));
     }
+    // getline yields no field after a final comma; the empty cell is a column all the same.
+    if (!line.empty() && line.back() == ',') {
+        fields.emplace_back();
+    }
     return fields;
 }
 

@@ -66,6 +66,27 @@ TEST(StatsCommand, BadRecordsAreUsageErrors) {
     }
 }
 
+TEST(StatsCommand, AGaugeColumnIsReadBesideAGaugeWithEmptyCells) {
+    // The GUI's gauge records: gauge 2, placed later, has empty cells (the row's last ones) before
+    // its first sample; gauge 1's column reads, gauge 2's empty cell is named.
+    std::string csv = "# SeaState wave gauges (Eulerian): 1 at x=0 z=0 m; 2 at x=5 z=5 m;\n"
+                      "t,eta_1,dx_1,dz_1,eta_2,dx_2,dz_2\n";
+    for (int i = 0; i < 200; ++i) {
+        const std::string eta = std::to_string(std::sin(0.8 * 0.1 * i));
+        csv +=
+            std::to_string(0.1 * i) + "," + eta + ",0,0," + (i < 10 ? ",," : eta + ",0,0") + "\n";
+    }
+    const std::string file = writeTemp("gauges.csv", csv);
+    const test::CliResult first =
+        runCli(seastateExecutable(), {"stats", file, "--column", "eta_1", "--format", "json"});
+    EXPECT_EQ(first.status, 0) << first.err;
+    EXPECT_EQ(nlohmann::json::parse(first.out).at("samples"), 200);
+    const test::CliResult second =
+        runCli(seastateExecutable(), {"stats", file, "--column", "eta_2"});
+    EXPECT_EQ(second.status, 2);
+    EXPECT_EQ(second.err, "seastate: " + file + " line 3: expected a number, found \"\"\n");
+}
+
 // --plot: two PNG charts through VTK, which needs an X display; without one the command says how
 // to get one before doing any work.
 TEST(StatsCommand, PlotsAreTwoPngChartsAndNeedADisplay) {
