@@ -18,6 +18,7 @@ add_library(seastate_gui STATIC
   FramePresenter.cpp
   GuiDialogs.cpp
   GuiSettings.cpp
+  HeapSettings.cpp
   InfoPanel.cpp
   KeyTable.cpp
   MainWindow.cpp

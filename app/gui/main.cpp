@@ -1,6 +1,7 @@
 // seastate-gui: the analysis window. Parses the command line, sets up the OpenGL format VTK needs,
 // and opens MainWindow (or takes a screenshot / runs a benchmark and exits).
 #include "ChartsDock.h"
+#include "HeapSettings.h"
 #include "MainWindow.h"
 #include "scenario/ScenarioJson.h"
 
@@ -137,6 +138,7 @@ bool asksForHelpOrVersion(int argc, char** argv) {
 } // namespace
 
 int main(int argc, char** argv) {
+    seastate::app::keepFreedHeapForReuse(); // before anything allocates
     const GuiOptions cli;
     if (asksForHelpOrVersion(argc, argv)) {
         QCoreApplication core(argc, argv); // no display needed
