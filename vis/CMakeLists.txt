@@ -29,6 +29,7 @@ add_library(seastate_vis
   src/CachedLayerPass.cpp
   src/ChartMath.cpp
   src/ChartOverlays.cpp
+  src/ChartTable.cpp
   src/Colormaps.cpp
   src/GaugeCharts.cpp
   src/GaugeMarkers.cpp

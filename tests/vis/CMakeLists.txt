@@ -4,6 +4,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLP
 add_executable(seastate_vis_tests
   BufferedBase64Test.cpp
   ChartMathTest.cpp
+  ChartTableTest.cpp
   CompressorsTest.cpp
   ExportWriterTest.cpp
   FrameFilesTest.cpp
