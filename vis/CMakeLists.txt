@@ -29,7 +29,9 @@ add_library(seastate_vis
   src/CachedLayerPass.cpp
   src/ChartMath.cpp
   src/ChartOverlays.cpp
+  src/ChartOverlayTables.cpp
   src/ChartTable.cpp
+  src/SpectrumAxis.cpp
   src/Colormaps.cpp
   src/GaugeCharts.cpp
   src/GaugeMarkers.cpp

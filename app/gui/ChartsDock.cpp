@@ -1,9 +1,12 @@
 // The Charts dock and its render window.
 #include "ChartsDock.h"
 
+#include "ChartSaving.h"
+
 #include <seastate/vis/ChartOverlays.h>
 
 #include <QEvent>
+#include <QPoint>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
@@ -52,6 +55,42 @@ bool ChartsDock::renderIfChanged() {
     m_rendered = m_charts.generation();
     m_window->Render();
     return true;
+}
+
+namespace {
+bool chartShown(const vis::ChartOverlays& charts, int chart) {
+    return chart == 0 ? charts.spectrumVisible() : charts.amplitudesVisible();
+}
+} // namespace
+
+QImage ChartsDock::chartImage(int chart) {
+    if (!m_view->isVisible() || !chartShown(m_charts, chart)) {
+        return {};
+    }
+    m_window->Render();
+    m_rendered = m_charts.generation();
+    const vtkRectf panel = m_charts.panel(chart);
+    return cropChart(m_view->grabFramebuffer(), panel.GetX(), panel.GetY(), panel.GetWidth(),
+                     panel.GetHeight());
+}
+
+std::vector<int> ChartsDock::chartsAt(const QPoint& at) const {
+    const qreal ratio = m_view->devicePixelRatioF();
+    const double x = at.x() * ratio;
+    const double y = (m_view->height() - at.y()) * ratio; // VTK's origin is bottom left
+    std::vector<int> shown;
+    for (int chart = 0; chart < 3; ++chart) {
+        if (!chartShown(m_charts, chart)) {
+            continue;
+        }
+        const vtkRectf panel = m_charts.panel(chart);
+        if (x >= panel.GetX() && x < panel.GetX() + panel.GetWidth() && y >= panel.GetY() &&
+            y < panel.GetY() + panel.GetHeight()) {
+            return {chart};
+        }
+        shown.push_back(chart);
+    }
+    return shown;
 }
 
 } // namespace seastate::app

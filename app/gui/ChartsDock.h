@@ -5,6 +5,9 @@
 #pragma once
 
 #include <QDockWidget>
+#include <QImage>
+
+#include <vector>
 
 class QVTKOpenGLNativeWidget;
 class vtkGenericOpenGLRenderWindow;
@@ -25,6 +28,13 @@ public:
     /// Renders the charts' window when they changed since its last rendering and the dock is
     /// shown; returns whether it rendered.
     bool renderIfChanged();
+
+    /// Chart 0 (spectrum), 1 (amplitudes) or 2 (Hs strip) as shown now, rendered afresh; null
+    /// while the dock or the chart is hidden.
+    QImage chartImage(int chart);
+    /// The charts under `at` (the view's coordinates): the one there, or every shown one when the
+    /// point is between charts.
+    std::vector<int> chartsAt(const QPoint& at) const;
 
     QVTKOpenGLNativeWidget* view() const { return m_view; }
     vtkRenderWindow* renderWindow() const;

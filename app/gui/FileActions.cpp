@@ -23,7 +23,7 @@ FileActions::FileActions(SimulationController& controller, ExportRunner& exporte
     : QObject(window), m_controller(controller), m_exporter(exporter), m_renderWindow(renderWindow),
       m_window(window) {}
 
-void FileActions::fillFileMenu(QMenu* menu) {
+void FileActions::fillFileMenu(QMenu* menu, QMenu* saveChart) {
     menu->addAction(tr("&Open scenario..."), this, &FileActions::openScenarioDialog,
                     QKeySequence::Open);
     menu->addAction(tr("Open &buoy spectrum..."), this, &FileActions::openBuoyDialog,
@@ -38,6 +38,7 @@ void FileActions::fillFileMenu(QMenu* menu) {
         QKeySequence(tr("Ctrl+P")));
     menu->addAction(tr("Save screenshot of the &window..."), this,
                     [this] { screenshotDialog(false); });
+    menu->addMenu(saveChart);
     menu->addSeparator();
     menu->addAction(tr("&Quit"), m_window, &QWidget::close, QKeySequence::Quit);
 }

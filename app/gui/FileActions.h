@@ -25,8 +25,9 @@ public:
     FileActions(SimulationController& controller, ExportRunner& exporter,
                 vtkRenderWindow* renderWindow, QWidget* window);
 
-    /// Adds open, save, export, screenshot and quit entries to `menu`.
-    void fillFileMenu(QMenu* menu);
+    /// Adds open, save, export, screenshot, `saveChart` (File > Save chart) and quit entries to
+    /// `menu`.
+    void fillFileMenu(QMenu* menu, QMenu* saveChart);
 
     /// Loads a scenario file; on any error reports it and leaves the current sea as it was.
     bool loadScenario(const QString& path);

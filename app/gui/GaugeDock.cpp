@@ -1,6 +1,7 @@
 // The Gauges dock's widgets, charts and files.
 #include "GaugeDock.h"
 
+#include "ChartSaving.h"
 #include "SimulationController.h"
 
 #include <seastate/core/Limits.h>
@@ -15,6 +16,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkChartXY.h>
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
 #include <vtkGenericOpenGLRenderWindow.h>
@@ -205,6 +207,26 @@ void GaugeDock::saveDialog() {
     if (!path.isEmpty()) {
         saveRecords(path);
     }
+}
+
+QImage GaugeDock::chartImage(int chart) {
+    if (!m_view->isVisible()) {
+        return {};
+    }
+    refresh(); // lays the charts out for the view and renders them
+    const vtkRectf size =
+        (chart == 0 ? m_charts.elevationChart() : m_charts.spectrumChart())->GetSize();
+    return cropChart(m_view->grabFramebuffer(), size.GetX(), size.GetY(), size.GetWidth(),
+                     size.GetHeight());
+}
+
+std::vector<int> GaugeDock::chartsAt(const QPoint& at) const {
+    const double x = at.x() * m_view->devicePixelRatioF();
+    const float split = m_charts.spectrumChart()->GetSize().GetX();
+    if (split <= 0.0F) {
+        return {0, 1};
+    }
+    return {x < split ? 0 : 1};
 }
 
 } // namespace seastate::app

@@ -7,8 +7,11 @@
 #include <seastate/vis/GaugeCharts.h>
 
 #include <QDockWidget>
+#include <QImage>
 #include <QTimer>
 #include <vtkSmartPointer.h>
+
+#include <vector>
 
 class QAction;
 class QDoubleSpinBox;
@@ -37,6 +40,12 @@ public:
     bool saveRecords(const QString& path);
     /// Brings the charts and statistics up to date with the controller and renders them.
     void refresh();
+
+    /// Chart 0 (elevation) or 1 (spectra) as shown now; null while the dock is hidden.
+    QImage chartImage(int chart);
+    /// The chart under `at` (the view's coordinates), or both between them.
+    std::vector<int> chartsAt(const QPoint& at) const;
+    QVTKOpenGLNativeWidget* view() const { return m_view; }
 
     /// Checkable: while checked, a left click on the 3D view places a gauge there.
     QAction* placeByClick() const { return m_place; }

@@ -2,6 +2,7 @@
 #include "MainWindow.h"
 
 #include "CameraMath.h"
+#include "ChartSaving.h"
 #include "ChartsDock.h"
 #include "ControlsDock.h"
 #include "ExportRunner.h"
@@ -91,6 +92,8 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_charts, this);
     m_export = new ExportRunner(this);
     m_files = new FileActions(*m_controller, *m_export, m_renderWindow, this);
+    m_chartSaving = new ChartSaving(this);
+    addSavableCharts();
 
     buildMenus();
     buildStatusBar();
@@ -113,8 +116,35 @@ MainWindow::~MainWindow() {
     delete m_export; // waits for the frames being written, while the rest still exists
 }
 
+void MainWindow::addSavableCharts() {
+    vis::ChartOverlays& overlays = m_scene->overlays();
+    for (int chart = 0; chart < 3; ++chart) {
+        m_chartSaving->add({QString::fromStdString(vis::ChartOverlays::chartTitle(chart)),
+                            [this, chart] { return m_charts->chartImage(chart); },
+                            [&overlays, chart] { return overlays.shownTable(chart); }});
+    }
+    m_chartSaving->offerOnRightClick(m_charts->view(), [this](const QPoint& at) {
+        return m_charts->chartsAt(at); // charts 0 to 2 were added first
+    });
+    const int firstGaugeChart = static_cast<int>(m_chartSaving->charts().size());
+    const std::array<QString, 2> gaugeTitles{tr("Gauge elevation"), tr("Gauge spectra")};
+    for (int chart = 0; chart < 2; ++chart) {
+        m_chartSaving->add({gaugeTitles.at(static_cast<std::size_t>(chart)),
+                            [this, chart] { return m_gauges->chartImage(chart); },
+                            [this, chart] { return m_gauges->charts().shownTable(chart); }});
+    }
+    m_chartSaving->offerOnRightClick(m_gauges->view(), [this, firstGaugeChart](const QPoint& at) {
+        std::vector<int> charts = m_gauges->chartsAt(at);
+        for (int& chart : charts) {
+            chart += firstGaugeChart;
+        }
+        return charts;
+    });
+    connect(m_chartSaving, &ChartSaving::failed, this, &MainWindow::showError);
+}
+
 void MainWindow::buildMenus() {
-    m_files->fillFileMenu(menuBar()->addMenu(tr("&File")));
+    m_files->fillFileMenu(menuBar()->addMenu(tr("&File")), m_chartSaving->menu());
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     m_actions->fillViewMenu(view);
@@ -170,6 +200,8 @@ void MainWindow::wireActions() {
     connect(m_actions->resetLayout(), &QAction::triggered, this, &MainWindow::resetLayout);
     connect(m_actions->spectrumLogScale(), &QAction::toggled, this,
             [this](bool log) { m_scene->overlays().setSpectrumLogScale(log); });
+    connect(m_actions, &ViewActions::spectrumAxisChosen, this,
+            [this](vis::SpectrumAxis axis) { m_scene->overlays().setSpectrumAxis(axis); });
     connect(m_actions->fixedColourRange(), &QAction::toggled, this,
             &MainWindow::setFixedColourRange);
     connect(m_actions, &ViewActions::viewPresetChosen, this, &MainWindow::applyViewPreset);

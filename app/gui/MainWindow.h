@@ -25,6 +25,7 @@ class vtkOrientationMarkerWidget;
 
 namespace seastate::app {
 
+class ChartSaving;
 class ChartsDock;
 class ControlsDock;
 class ExportRunner;
@@ -89,6 +90,8 @@ public:
     ViewActions* actions() const { return m_actions; }
     Timeline* timeline() const { return m_timeline; }
     GaugeDock* gauges() const { return m_gauges; }
+    /// File > Save chart and the charts' right-click menus.
+    ChartSaving* chartSaving() const { return m_chartSaving; }
     /// Places a gauge where the 3D view shows the sea at widget position `at` (pixels); false
     /// when no sea is under it.
     bool placeGaugeAt(const QPoint& at);
@@ -119,6 +122,8 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    /// Registers every chart with File > Save chart and the charts' right-click menus.
+    void addSavableCharts();
     void buildMenus();
     void buildStatusBar();
     void wireActions();
@@ -159,6 +164,7 @@ private:
     FramePresenter* m_presenter = nullptr;
     ExportRunner* m_export = nullptr;
     FileActions* m_files = nullptr;
+    ChartSaving* m_chartSaving = nullptr;
     QLabel* m_timeLabel = nullptr;
     QLabel* m_fpsLabel = nullptr;
     QLabel* m_costLabel = nullptr;

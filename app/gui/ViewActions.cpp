@@ -45,7 +45,7 @@ ViewActions::ViewActions(QWidget* window)
       m_logScale(checkable(window, tr("Spectrum &log scale"), false)),
       m_fixedRange(checkable(window, tr("Fi&xed colour range"), false)),
       m_resetLayout(new QAction(tr("Reset &layout"), window)), m_fields(new QActionGroup(this)),
-      m_colormaps(new QActionGroup(this)) {
+      m_colormaps(new QActionGroup(this)), m_spectrumAxes(new QActionGroup(this)) {
     m_reset->setShortcut(QKeySequence(Qt::Key_R));
     window->addAction(m_reset);
     for (const vis::ColorField field : vis::allColorFields()) {
@@ -70,6 +70,15 @@ ViewActions::ViewActions(QWidget* window)
             emit coloringChosen(options);
         });
     }
+    for (const auto& row : core::NameTable<vis::SpectrumAxis>::kTable) {
+        QAction* action = m_spectrumAxes->addAction(QString::fromUtf8(row.label));
+        action->setCheckable(true);
+        action->setChecked(row.value == vis::SpectrumAxis::AngularFrequency);
+        action->setData(QString::fromUtf8(row.name));
+        connect(action, &QAction::triggered, this,
+                [this, axis = row.value] { emit spectrumAxisChosen(axis); });
+    }
+    m_spectrumAxes->setExclusive(true);
     m_fields->setExclusive(true);
     m_colormaps->setExclusive(true);
     const std::array<std::pair<ViewPreset, QString>, 4> presets{{
@@ -98,6 +107,9 @@ void ViewActions::fillViewMenu(QMenu* menu) const {
     menu->addAction(m_spectrum);
     menu->addAction(m_amplitudes);
     menu->addAction(m_logScale);
+    QMenu* axes = menu->addMenu(tr("Spectrum &axis"));
+    axes->setObjectName("spectrumAxisMenu");
+    axes->addActions(m_spectrumAxes->actions());
     menu->addAction(m_scalarBar);
     menu->addAction(m_fixedRange);
     menu->addSeparator();

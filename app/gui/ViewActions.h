@@ -7,6 +7,7 @@
 
 #include <seastate/vis/Colormaps.h>
 #include <seastate/vis/SeaScene.h>
+#include <seastate/vis/SpectrumAxis.h>
 
 #include <QObject>
 
@@ -59,6 +60,8 @@ public:
     /// Exclusive and checkable: the current field and colormap are the checked ones.
     QActionGroup* fields() const { return m_fields; }
     QActionGroup* colormaps() const { return m_colormaps; }
+    /// Exclusive and checkable: the spectrum chart's x axis (w, f or T); emits spectrumAxisChosen.
+    QActionGroup* spectrumAxes() const { return m_spectrumAxes; }
 
 signals:
     /// The colouring a menu choice asks for: the shown one (showColoring) with the field (and its
@@ -66,6 +69,8 @@ signals:
     void coloringChosen(const vis::ColoringOptions& options);
     /// A view preset was chosen (menu or key).
     void viewPresetChosen(seastate::app::ViewPreset preset);
+    /// The spectrum chart's x axis was chosen in the menu.
+    void spectrumAxisChosen(seastate::vis::SpectrumAxis axis);
 
 private:
     static std::size_t presetIndex(ViewPreset preset) { return static_cast<std::size_t>(preset); }
@@ -82,6 +87,7 @@ private:
     QAction* m_resetLayout;
     QActionGroup* m_fields;
     QActionGroup* m_colormaps;
+    QActionGroup* m_spectrumAxes;
     std::array<QAction*, 4> m_presets{};
     vis::ColoringOptions m_coloring; ///< as last shown
 };

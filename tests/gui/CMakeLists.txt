@@ -52,6 +52,26 @@ foreach(test_name seekBackReplaysTheSeaItShowed aWindSetAfterASeekBackRewritesTh
                        ENVIRONMENT "QT_QPA_PLATFORM=xcb")
 endforeach()
 
+# Saving charts as PNG and CSV, and the spectrum chart's axes.
+add_executable(seastate_chart_saving_tests ChartSavingTest.cpp)
+set_target_properties(seastate_chart_saving_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(seastate_chart_saving_tests PRIVATE seastate_gui Qt5::Test)
+vtk_module_autoinit(TARGETS seastate_chart_saving_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_chart_saving_tests)
+foreach(test_name everyChartIsInTheSaveChartMenu spectrumSavesAsThePictureAndTheNumbersItShows
+        spectrumAxisChoiceChangesTheChartAndItsTable badNamesAndHiddenChartsAreRefusedAndWriteNothing
+        aRightClickOnAChartOffersToSaveThatChart gaugeChartsSaveTheirCurves)
+  if(XVFB_RUN)
+    add_test(NAME gui.charts.${test_name}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                     $<TARGET_FILE:seastate_chart_saving_tests> ${test_name})
+  else()
+    add_test(NAME gui.charts.${test_name} COMMAND seastate_chart_saving_tests ${test_name})
+  endif()
+  set_tests_properties(gui.charts.${test_name} PROPERTIES LABELS gui TIMEOUT 120
+                       ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()
+
 # The 3D view: camera framing, presets and limits, the view readout and the wind arrow.
 add_executable(seastate_view_tests ViewTest.cpp)
 set_target_properties(seastate_view_tests PROPERTIES AUTOMOC ON)

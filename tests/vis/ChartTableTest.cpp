@@ -58,3 +58,24 @@ TEST(ChartTableCsv, NonFiniteValuesAndAwkwardNamesStayOneCellEach) {
 }
 
 } // namespace
+
+namespace {
+
+TEST(JoinSeries, RowsAreTheUnionOfTheXWithNanWhereASeriesHasNoPoint) {
+    const ChartTable table =
+        seastate::vis::joinSeries("Gauge elevation", "t (s)",
+                                  {{"eta 1 (m)", {0.0, 0.1, 0.2}, {1.0, 2.0, 3.0}},
+                                   {"eta 2 (m)", {0.1, 0.2, 0.3}, {-1.0, -2.0, -3.0}}});
+    EXPECT_EQ(table.title, "Gauge elevation");
+    EXPECT_EQ(table.columns, (std::vector<std::string>{"t (s)", "eta 1 (m)", "eta 2 (m)"}));
+    ASSERT_EQ(table.rows.size(), 4U);
+    EXPECT_EQ(table.rows[0][0], 0.0);
+    EXPECT_EQ(table.rows[0][1], 1.0);
+    EXPECT_TRUE(std::isnan(table.rows[0][2]));
+    EXPECT_EQ(table.rows[2][1], 3.0);
+    EXPECT_EQ(table.rows[2][2], -2.0);
+    EXPECT_TRUE(std::isnan(table.rows[3][1]));
+    EXPECT_EQ(table.rows[3][2], -3.0);
+}
+
+} // namespace

@@ -92,4 +92,14 @@ StepOutline spectrumSteps(const std::vector<SpectrumCell>& cells) {
     return out;
 }
 
+double cellDensityAt(const std::vector<SpectrumCell>& cells, double w) {
+    double sum = 0.0;
+    for (const SpectrumCell& c : cells) {
+        if (c.low <= w && w < c.high) {
+            sum += c.density;
+        }
+    }
+    return sum;
+}
+
 } // namespace seastate::vis

@@ -40,6 +40,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr int kValueIntervals = 4;
 // Height of a chart's title band above its chart (pixels).
 constexpr float kTitleHeight = 36.0F; // two lines
+// The spectrum chart's plots, in the order buildSpectrumChart adds them: the cells' steps, the
+// previous and target curves, the band's edges and the peak.
+constexpr vtkIdType kPeakPlot = 4;
 // Decades a log spectrum axis spans below its top.
 constexpr double kLogDecades = 4.0;
 
@@ -116,7 +119,8 @@ double setDecadeTicks(vtkAxis* axis, double lo, double hi) {
     auto positions = vtkSmartPointer<vtkDoubleArray>::New();
     auto labels = vtkSmartPointer<vtkStringArray>::New();
     for (const double t : ticks) {
-        positions->InsertNextValue(t);
+        // A log axis places its ticks in its scaled coordinates, log10 of the value.
+        positions->InsertNextValue(std::log10(t));
         char text[32];
         std::snprintf(text, sizeof text, "%g", t);
         labels->InsertNextValue(text);
@@ -427,6 +431,16 @@ void ChartOverlays::setSpectrumLogScale(bool log) {
     }
 }
 
+void ChartOverlays::setSpectrumAxis(SpectrumAxis axis) {
+    if (axis == m_axis) {
+        return;
+    }
+    m_axis = axis;
+    if (m_hasSpectrum) {
+        fillSpectrum();
+    }
+}
+
 void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
     if (m_hasSpectrum && sameData(data, m_spectrum)) {
         return;
@@ -438,16 +452,13 @@ void ChartOverlays::setSpectrum(const SpectrumChartData& data) {
 
 void ChartOverlays::fillSpectrum() {
     const SpectrumChartData& data = m_spectrum;
-    const StepOutline steps = spectrumSteps(data.cells);
+    const SpectrumOnAxis shownData = spectrumOnAxis(data, m_axis);
     double yMax = 0.0;
-    for (const double v : data.target) {
-        yMax = std::max(yMax, v);
-    }
-    for (const double v : data.previous) {
-        yMax = std::max(yMax, v);
-    }
-    for (const double v : steps.y) {
-        yMax = std::max(yMax, v);
+    for (const std::vector<double>* curve :
+         {&shownData.target, &shownData.previous, &shownData.steps.y}) {
+        for (const double v : *curve) {
+            yMax = std::max(yMax, v);
+        }
     }
     vtkAxis* yAxis = m_spectrumChart->GetAxis(vtkAxis::LEFT);
     double bottom = 0.0;
@@ -463,17 +474,18 @@ void ChartOverlays::fillSpectrum() {
     const double floor = m_logScale ? 0.5 * bottom : 0.0;
     const auto shown = [floor](double v) { return std::max(v, floor); };
 
-    const auto samples = static_cast<vtkIdType>(data.w.size());
+    const auto samples = static_cast<vtkIdType>(shownData.x.size());
     setRows(m_curves, samples);
     for (vtkIdType i = 0; i < samples; ++i) {
         const auto u = static_cast<std::size_t>(i);
-        const double target = u < data.target.size() ? data.target[u] : 0.0;
         // Without a transition the previous curve is drawn under the target, hidden by it.
-        const double previous = u < data.previous.size() ? data.previous[u] : target;
-        setValue(m_curves, i, 0, data.w[u]);
+        const double target = shownData.target[u];
+        const double previous = shownData.previous.empty() ? target : shownData.previous[u];
+        setValue(m_curves, i, 0, shownData.x[u]);
         setValue(m_curves, i, 1, shown(target));
         setValue(m_curves, i, 2, shown(previous));
     }
+    const StepOutline& steps = shownData.steps;
     const auto corners = static_cast<vtkIdType>(steps.x.size());
     setRows(m_steps, corners);
     for (vtkIdType i = 0; i < corners; ++i) {
@@ -484,22 +496,27 @@ void ChartOverlays::fillSpectrum() {
     }
     const double low = shown(bottom);
     setRows(m_bandMarks, 4);
-    const std::array<double, 4> bandX{data.bandMin, data.bandMin, data.bandMax, data.bandMax};
+    const std::array<double, 4> bandX{shownData.bandLow, shownData.bandLow, shownData.bandHigh,
+                                      shownData.bandHigh};
     const std::array<double, 4> bandY{low, top, top, low};
     for (vtkIdType i = 0; i < 4; ++i) {
         setValue(m_bandMarks, i, 0, bandX[static_cast<std::size_t>(i)]);
         setValue(m_bandMarks, i, 1, bandY[static_cast<std::size_t>(i)]);
     }
     setRows(m_peakMark, 2);
-    setValue(m_peakMark, 0, 0, data.peak);
+    setValue(m_peakMark, 0, 0, shownData.peak);
     setValue(m_peakMark, 0, 1, low);
-    setValue(m_peakMark, 1, 0, data.peak);
+    setValue(m_peakMark, 1, 0, shownData.peak);
     setValue(m_peakMark, 1, 1, top);
     for (vtkTable* table : {m_curves.Get(), m_steps.Get(), m_bandMarks.Get(), m_peakMark.Get()}) {
         table->Modified();
     }
-    const double wTop = data.w.empty() ? 1.0 : data.w.back();
-    setRoundTicks(m_spectrumChart->GetAxis(vtkAxis::BOTTOM), 0.0, wTop);
+    vtkAxis* xAxis = m_spectrumChart->GetAxis(vtkAxis::BOTTOM);
+    setRoundTicks(xAxis, 0.0, shownData.xTop);
+    xAxis->SetTitle(spectrumAxisTitle(m_axis));
+    yAxis->SetTitle(spectrumDensityTitle(m_axis));
+    static constexpr std::array<const char*, 3> kPeakLabels{"peak w_p", "peak f_p", "peak T_p"};
+    m_spectrumChart->GetPlot(kPeakPlot)->SetLabel(kPeakLabels.at(static_cast<std::size_t>(m_axis)));
 
     char title[160];
     if (data.tp > 0.0) {

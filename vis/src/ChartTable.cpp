@@ -1,8 +1,10 @@
 // A chart's table as CSV.
 #include <seastate/vis/ChartTable.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace seastate::vis {
 namespace {
@@ -57,6 +59,33 @@ std::string chartTableCsv(const ChartTable& table) {
         text += '\n';
     }
     return text;
+}
+
+ChartTable joinSeries(std::string title, std::string xColumn,
+                      const std::vector<NamedSeries>& series) {
+    ChartTable table;
+    table.title = std::move(title);
+    table.columns.push_back(std::move(xColumn));
+    std::vector<double> xs;
+    for (const NamedSeries& s : series) {
+        table.columns.push_back(s.name);
+        xs.insert(xs.end(), s.x.begin(), s.x.end());
+    }
+    std::sort(xs.begin(), xs.end());
+    xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    table.rows.assign(xs.size(), std::vector<double>(series.size() + 1, nan));
+    for (std::size_t r = 0; r < xs.size(); ++r) {
+        table.rows[r][0] = xs[r];
+    }
+    for (std::size_t c = 0; c < series.size(); ++c) {
+        const NamedSeries& s = series[c];
+        for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
+            const auto row = std::lower_bound(xs.begin(), xs.end(), s.x[i]) - xs.begin();
+            table.rows[static_cast<std::size_t>(row)][c + 1] = s.y[i];
+        }
+    }
+    return table;
 }
 
 } // namespace seastate::vis

@@ -17,6 +17,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace seastate::vis {
 namespace {
@@ -124,6 +125,7 @@ void GaugeCharts::layout(int width, int height) {
 }
 
 void GaugeCharts::setData(const GaugeChartData& data) {
+    m_data = data;
     m_elevation->ClearPlots();
     m_spectrum->ClearPlots();
     double wTop = data.w.empty() ? 3.0 : data.w.back();
@@ -154,6 +156,39 @@ void GaugeCharts::setData(const GaugeChartData& data) {
     m_spectrum->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::AUTO);
     m_elevation->RecalculateBounds();
     m_spectrum->RecalculateBounds();
+}
+
+ChartTable GaugeCharts::shownTable(int chart) const {
+    if (chart != 0 && chart != 1) {
+        throw std::invalid_argument("gauge chart " + std::to_string(chart) + ": not 0 or 1");
+    }
+    std::vector<NamedSeries> series;
+    std::vector<std::string> notes;
+    for (std::size_t g = 0; g < m_data.gauges.size(); ++g) {
+        const GaugeChartData::Gauge& gauge = m_data.gauges[g];
+        const std::string n = std::to_string(g + 1);
+        notes.push_back("gauge " + gauge.label);
+        if (chart == 0) {
+            NamedSeries s{"eta_" + n + " (m)", {}, {}};
+            for (std::size_t i = 0; i < gauge.t.size(); ++i) {
+                if (gauge.t[i] >= m_data.now - kShownSeconds && gauge.t[i] <= m_data.now) {
+                    s.x.push_back(gauge.t[i]);
+                    s.y.push_back(gauge.eta[i]);
+                }
+            }
+            series.push_back(std::move(s));
+        } else {
+            series.push_back({"S_" + n + " (m^2 s/rad)", gauge.w, gauge.density});
+        }
+    }
+    if (chart == 1) {
+        series.push_back({"target S (m^2 s/rad)", m_data.w, m_data.target});
+        notes.push_back("the target has its own w: nan where a curve has no point");
+    }
+    ChartTable table = joinSeries(chart == 0 ? "Gauge elevation" : "Gauge spectra (Welch)",
+                                  chart == 0 ? "t (s)" : "w (rad/s)", series);
+    table.notes = std::move(notes);
+    return table;
 }
 
 } // namespace seastate::vis

@@ -39,4 +39,22 @@ struct StepOutline {
 };
 StepOutline spectrumSteps(const std::vector<SpectrumCell>& cells);
 
+/// The summed density of the cells holding w (low <= w < high), m^2 s/rad.
+double cellDensityAt(const std::vector<SpectrumCell>& cells, double w);
+
+/// What the spectrum chart shows. Curves share `w`; the live effective spectrum is drawn as the
+/// step function of the components' cells (spectrumSteps), each cell with its own width.
+struct SpectrumChartData {
+    std::vector<double> w;           ///< sample frequencies of the curves (rad/s)
+    std::vector<double> target;      ///< target S(w) of the current wind (m^2 s/rad)
+    std::vector<double> previous;    ///< S(w) of the wind before the change; empty when settled
+    std::vector<SpectrumCell> cells; ///< every live component's cell and a^2 / (2 dw)
+    double bandMin = 0.0;            ///< simulated band of the current wind (rad/s)
+    double bandMax = 0.0;            ///< (rad/s)
+    double peak = 0.0;               ///< w_p of the current wind (rad/s); 0 for a calm sea
+    double hs = 0.0;                 ///< Hs of the live components (m)
+    double hsTarget = 0.0;           ///< Hs of the target state (m)
+    double tp = 0.0;                 ///< peak period of the current wind (s); 0 for a calm sea
+};
+
 } // namespace seastate::vis

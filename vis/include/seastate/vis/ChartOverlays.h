@@ -7,11 +7,14 @@
 #pragma once
 
 #include <seastate/vis/ChartMath.h>
+#include <seastate/vis/ChartTable.h>
+#include <seastate/vis/SpectrumAxis.h>
 
 #include <vtkRect.h>
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <string>
 #include <vector>
 
 class vtkBlockItem;
@@ -27,21 +30,6 @@ namespace seastate::vis {
 namespace detail {
 class CachedLayerPass;
 }
-
-/// What the spectrum chart shows. Curves share `w`; the live effective spectrum is drawn as the
-/// step function of the components' cells (spectrumSteps), each cell with its own width.
-struct SpectrumChartData {
-    std::vector<double> w;           ///< sample frequencies of the curves (rad/s)
-    std::vector<double> target;      ///< target S(w) of the current wind (m^2 s/rad)
-    std::vector<double> previous;    ///< S(w) of the wind before the change; empty when settled
-    std::vector<SpectrumCell> cells; ///< every live component's cell and a^2 / (2 dw)
-    double bandMin = 0.0;            ///< simulated band of the current wind (rad/s)
-    double bandMax = 0.0;            ///< (rad/s)
-    double peak = 0.0;               ///< w_p of the current wind (rad/s); 0 for a calm sea
-    double hs = 0.0;                 ///< Hs of the live components (m)
-    double hsTarget = 0.0;           ///< Hs of the target state (m)
-    double tp = 0.0;                 ///< peak period of the current wind (s); 0 for a calm sea
-};
 
 /// What a live component is doing, from its amplitude and target.
 enum class ComponentState {
@@ -100,6 +88,9 @@ public:
     /// drawn at the axis' bottom).
     void setSpectrumLogScale(bool log);
     bool spectrumLogScale() const { return m_logScale; }
+    /// The spectrum chart's x axis (and its density's unit, SpectrumAxis.h).
+    void setSpectrumAxis(SpectrumAxis axis);
+    SpectrumAxis spectrumAxis() const { return m_axis; }
 
     void setSpectrumVisible(bool visible);
     /// Shows or hides the amplitude chart and the Hs strip chart together.
@@ -118,6 +109,12 @@ public:
     /// The amplitude chart's plotted live amplitudes (m), in the order of the last setAmplitudes,
     /// read back from the chart's tables.
     std::vector<double> plottedAmplitudes() const;
+
+    /// What chart 0 (spectrum), 1 (amplitudes) or 2 (Hs strip) shows, as its CSV table, in the
+    /// units its axes show; and its title ("Spectrum"). Throws std::invalid_argument for another
+    /// chart.
+    ChartTable shownTable(int chart) const;
+    static std::string chartTitle(int chart);
 
     vtkChartXY* spectrumChart() const;
     vtkChartXY* amplitudeChart() const;
@@ -170,6 +167,7 @@ private:
     bool m_spectrumVisible = true;
     bool m_amplitudesVisible = true;
     bool m_logScale = false;
+    SpectrumAxis m_axis = SpectrumAxis::AngularFrequency;
     unsigned long long m_generation = 0;
 };
 

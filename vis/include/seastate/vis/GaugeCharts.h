@@ -3,6 +3,8 @@
 // which their markers on the sea share. They take plain data; computing it is the caller's job.
 #pragma once
 
+#include <seastate/vis/ChartTable.h>
+
 #include <vtkSmartPointer.h>
 
 #include <array>
@@ -50,12 +52,17 @@ public:
     /// Shows `data`; the plots are rebuilt when the number of gauges changes.
     void setData(const GaugeChartData& data);
 
+    /// What chart 0 (elevation, the shown minute) or 1 (spectra) shows, as its CSV table: the
+    /// gauges' curves joined on t or w (joinSeries). Throws std::invalid_argument for another.
+    ChartTable shownTable(int chart) const;
+
     vtkChartXY* elevationChart() const;
     vtkChartXY* spectrumChart() const;
 
 private:
     vtkSmartPointer<vtkChartXY> m_elevation;
     vtkSmartPointer<vtkChartXY> m_spectrum;
+    GaugeChartData m_data; // as last shown
 };
 
 } // namespace seastate::vis

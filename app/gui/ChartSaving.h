@@ -1,0 +1,64 @@
+// Saving the GUI's charts: each chart as a PNG picture of what it shows or a CSV table of its
+// data (vis::ChartTable), from File > Save chart and from a right click on the chart.
+#pragma once
+
+#include <seastate/vis/ChartTable.h>
+
+#include <QObject>
+#include <QString>
+
+#include <functional>
+#include <vector>
+
+class QImage;
+class QMenu;
+class QPoint;
+class QWidget;
+
+namespace seastate::app {
+
+/// A chart that can be saved.
+struct SavableChart {
+    QString title;                          ///< "Spectrum": menu entries and file names
+    std::function<QImage()> picture;        ///< as shown now; a null image while it is hidden
+    std::function<vis::ChartTable()> table; ///< what it shows
+};
+
+/// The part of a view's `framebuffer` (device pixels, top row first) inside a chart's rectangle
+/// x, y, width, height in VTK's pixels (origin bottom left); null when it is empty.
+QImage cropChart(const QImage& framebuffer, float x, float y, float width, float height);
+
+/// Writes `chart` to `path`: a PNG when the name ends in .png, a CSV table when it ends in .csv
+/// (any case). The file appears whole or not at all (QSaveFile). Returns "" or why it failed.
+QString saveChart(const SavableChart& chart, const QString& path);
+
+class ChartSaving : public QObject {
+    Q_OBJECT
+public:
+    /// `window` parents the dialogs.
+    explicit ChartSaving(QWidget* window);
+
+    /// Registers a chart; it gets an entry in menu().
+    void add(SavableChart chart);
+    /// File > Save chart: one entry per chart, each asking for a .png or .csv file.
+    QMenu* menu() const { return m_menu; }
+    /// A right click on `view` offers to save the charts whose indices (in the order they were
+    /// added) `chartsAt` returns for the clicked point (widget coordinates).
+    void offerOnRightClick(QWidget* view, std::function<std::vector<int>(const QPoint&)> chartsAt);
+
+    /// Saves chart `index` to `path` (saveChart); emits failed on error.
+    bool save(int index, const QString& path);
+    const std::vector<SavableChart>& charts() const { return m_charts; }
+
+signals:
+    void failed(const QString& title, const QString& text);
+
+private:
+    void saveDialog(int index);
+
+    QWidget* m_window;
+    QMenu* m_menu;
+    std::vector<SavableChart> m_charts;
+};
+
+} // namespace seastate::app

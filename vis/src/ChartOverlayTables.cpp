@@ -1,0 +1,86 @@
+// What each of the Charts dock's charts shows, as a table (its "Save as CSV").
+#include <seastate/vis/ChartOverlays.h>
+
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace seastate::vis {
+namespace {
+
+constexpr double kDegreesPerRadian = 57.295779513082320876;
+
+std::string hsNote(const SpectrumChartData& data) {
+    char text[160];
+    if (data.tp > 0.0) {
+        std::snprintf(text, sizeof text, "Hs %.3f m of a target %.3f m, Tp %.2f s", data.hs,
+                      data.hsTarget, data.tp);
+    } else {
+        std::snprintf(text, sizeof text, "Hs %.3f m of a target %.3f m, calm", data.hs,
+                      data.hsTarget);
+    }
+    return text;
+}
+
+} // namespace
+
+std::string ChartOverlays::chartTitle(int chart) {
+    switch (chart) {
+    case 0:
+        return "Spectrum";
+    case 1:
+        return "Component amplitudes";
+    case 2:
+        return "Hs history";
+    default:
+        throw std::invalid_argument("chart " + std::to_string(chart) + ": not one of 0, 1, 2");
+    }
+}
+
+ChartTable ChartOverlays::shownTable(int chart) const {
+    ChartTable table;
+    table.title = chartTitle(chart);
+    if (chart == 0) {
+        const SpectrumOnAxis shown = spectrumOnAxis(m_spectrum, m_axis);
+        const std::string density = spectrumDensityTitle(m_axis);
+        table.notes.push_back(hsNote(m_spectrum));
+        table.notes.push_back("live: the live components' cells (a^2 / (2 dw) each) summed at x");
+        if (m_axis == SpectrumAxis::Period) {
+            table.notes.push_back("density per Hz at f = 1/T, as buoy spectra are plotted; its "
+                                  "area over T is not m0");
+        }
+        table.columns = {spectrumAxisTitle(m_axis), "target " + density};
+        if (!shown.previous.empty()) {
+            table.columns.push_back("before " + density);
+        }
+        table.columns.push_back("live " + density);
+        for (std::size_t i = 0; i < shown.x.size(); ++i) {
+            std::vector<double> row{shown.x[i], shown.target[i]};
+            if (!shown.previous.empty()) {
+                row.push_back(shown.previous[i]);
+            }
+            row.push_back(shown.live[i]);
+            table.rows.push_back(std::move(row));
+        }
+    } else if (chart == 1) {
+        const AmplitudeChartData& data = m_amplitudes;
+        table.notes.push_back("state: 0 steady, 1 growing, 2 approaching, 3 dying");
+        table.columns = {"w (rad/s)",  "direction from the wind (deg)",
+                         "dw (rad/s)", "a (m)",
+                         "target (m)", "state"};
+        for (std::size_t c = 0; c < data.w.size(); ++c) {
+            table.rows.push_back({data.w[c], kDegreesPerRadian * data.relative[c], data.dw[c],
+                                  data.amplitude[c], data.target[c],
+                                  static_cast<double>(m_plotOrder[c])});
+        }
+    } else {
+        const HsHistoryData& data = m_historyData;
+        table.columns = {"t (s)", "Hs (m)", "Hs target (m)"};
+        for (std::size_t i = 0; i < data.t.size(); ++i) {
+            table.rows.push_back({data.t[i], data.hs[i], data.hsTarget[i]});
+        }
+    }
+    return table;
+}
+
+} // namespace seastate::vis
