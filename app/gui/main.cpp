@@ -1,6 +1,7 @@
 // seastate-gui: the analysis window. Parses the command line, sets up the OpenGL format VTK needs,
 // and opens MainWindow (or takes a screenshot / runs a benchmark and exits).
 #include "ChartsDock.h"
+#include "GaugeDock.h"
 #include "HeapSettings.h"
 #include "MainWindow.h"
 #include "scenario/ScenarioJson.h"
@@ -71,6 +72,12 @@ void runBenchmark(seastate::app::MainWindow& w, int frames) {
     showOverlays(false, false);
     const auto transitionRenderOnly = w.benchmark(frames, false);
     showOverlays(true, true);
+    // One gauge open: placed at the viewpoint, its dock raised over the charts; it records as the
+    // session steps and redraws its charts on its own timer, which the frames' event processing
+    // runs.
+    w.gauges()->addGauge(controller.viewX(), controller.viewZ());
+    const auto gauge = w.benchmark(frames, true);
+    const auto gaugeRenderOnly = w.benchmark(frames, false);
 
     printBenchmark("frames, overlays off:", plain);
     printBenchmark("render only, no overlays:", renderOnly);
@@ -80,12 +87,16 @@ void runBenchmark(seastate::app::MainWindow& w, int frames) {
     printBenchmark("render only, amplitude charts:", amplitudesOnly);
     printBenchmark("frames, overlays on, wind change:", transition);
     printBenchmark("render only, after the change:", transitionRenderOnly);
+    printBenchmark("frames, one gauge open:", gauge);
+    printBenchmark("render only, one gauge open:", gaugeRenderOnly);
     std::printf("simulation + VTK update per frame: %.3f ms (overlays on)\n",
                 overlays.simulationMs + overlays.vtkUpdateMs);
     std::printf("overlays-on frame rate / render-only rate: %.1f %% (steady sea), %.1f %% "
                 "(wind change)\n",
                 100.0 * overlays.fps / renderOnly.fps,
                 100.0 * transition.fps / transitionRenderOnly.fps);
+    std::printf("one-gauge frame rate / render-only rate: %.1f %%\n",
+                100.0 * gauge.fps / gaugeRenderOnly.fps);
 }
 
 /// The options of seastate-gui, shared by the help-only parser and the real one.

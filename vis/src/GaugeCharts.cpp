@@ -134,9 +134,12 @@ void GaugeCharts::setData(const GaugeChartData& data) {
         const auto first = static_cast<std::size_t>(
             std::lower_bound(gauge.t.begin(), gauge.t.end(), data.now - kShownSeconds) -
             gauge.t.begin());
-        addLine(m_elevation, twoColumns("t", "eta", gauge.t, gauge.eta, first), gauge.label,
-                gaugeColour(g), 1.5F);
-        if (!gauge.w.empty()) {
+        // A line needs two points: a gauge just placed has its first sample only.
+        if (gauge.t.size() >= first + 2) {
+            addLine(m_elevation, twoColumns("t", "eta", gauge.t, gauge.eta, first), gauge.label,
+                    gaugeColour(g), 1.5F);
+        }
+        if (gauge.w.size() >= 3) { // drawn from the second frequency on
             addLine(m_spectrum, twoColumns("w", "S", gauge.w, gauge.density, 1), gauge.label,
                     gaugeColour(g), 1.5F);
         }
