@@ -117,3 +117,9 @@ else()
 endif()
 set_tests_properties(gui.soak PROPERTIES LABELS "gui;soak" TIMEOUT 600
                      ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The allocator settings of seastate-gui (no display needed).
+add_executable(seastate_heap_settings_tests HeapSettingsTest.cpp)
+target_link_libraries(seastate_heap_settings_tests PRIVATE seastate_gui GTest::gtest_main)
+seastate_configure_target(seastate_heap_settings_tests)
+gtest_discover_tests(seastate_heap_settings_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
