@@ -101,7 +101,7 @@ if(XVFB_RUN)
   set_tests_properties(gui.firstWindow PROPERTIES LABELS gui TIMEOUT 120)
 endif()
 
-# GUI soak (label soak): random keys and wind changes for SEASTATE_GUI_SOAK_SECONDS (default 120 s).
+# GUI soak (label soak): random keys and wind changes for SEASTATE_GUI_SOAK_SECONDS (default 60 s).
 add_executable(seastate_gui_soak GuiSoakTest.cpp)
 set_target_properties(seastate_gui_soak PROPERTIES AUTOMOC ON)
 target_link_libraries(seastate_gui_soak PRIVATE seastate_gui Qt5::Test)

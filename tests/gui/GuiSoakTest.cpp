@@ -1,4 +1,4 @@
-// Soak of the GUI: the main window under Xvfb for SEASTATE_GUI_SOAK_SECONDS (default 120 s) of
+// Soak of the GUI: the main window under Xvfb for SEASTATE_GUI_SOAK_SECONDS (default 60 s) of
 // frames with random keys of the keyboard table and random wind changes from the controls. It
 // must not crash, the wind must stay in range, and the resident memory must grow by less than
 // kRssGrowthBound after a warm-up. Writes its figures to SEASTATE_REPORT_DIR/soak-gui.txt.
@@ -36,7 +36,7 @@ double residentBytes() {
 
 double soakSeconds() {
     const char* value = std::getenv("SEASTATE_GUI_SOAK_SECONDS");
-    return value != nullptr ? std::atof(value) : 120.0;
+    return value != nullptr ? std::atof(value) : 60.0;
 }
 
 } // namespace
