@@ -31,6 +31,7 @@ add_library(seastate_vis
   src/ChartOverlays.cpp
   src/ChartOverlayTables.cpp
   src/ChartTable.cpp
+  src/ComponentStates.cpp
   src/SpectrumAxis.cpp
   src/Colormaps.cpp
   src/GaugeCharts.cpp

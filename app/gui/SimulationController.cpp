@@ -377,7 +377,10 @@ vis::AmplitudeChartData SimulationController::amplitudeChart() const {
     const auto& components = model().components();
     data.w.reserve(components.size());
     for (const core::LiveComponent& c : components) {
+        data.id.push_back(c.id);
         data.w.push_back(c.wave.w);
+        data.theta.push_back(c.wave.theta);
+        data.k.push_back(c.wave.k);
         data.relative.push_back(core::wrapAngle(c.wave.theta - model().direction()));
         data.dw.push_back(c.wave.dw);
         data.amplitude.push_back(c.wave.amplitude);

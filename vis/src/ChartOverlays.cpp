@@ -139,14 +139,6 @@ void fixRange(vtkAxis* axis, double lo, double hi) {
     axis->SetRange(lo, hi);
 }
 
-constexpr std::array<std::array<unsigned char, 3>, 4> kStateColours{{
-    {{50, 100, 200}}, // steady: blue
-    {{20, 160, 60}},  // growing: green
-    {{235, 150, 20}}, // approaching: orange
-    {{210, 30, 40}},  // dying: red
-}};
-constexpr std::array<const char*, 4> kStateLabels{"steady", "growing", "approaching", "dying"};
-
 bool sameData(const SpectrumChartData& a, const SpectrumChartData& b) {
     const auto sameCells = [](const std::vector<SpectrumCell>& x,
                               const std::vector<SpectrumCell>& y) {
@@ -160,20 +152,14 @@ bool sameData(const SpectrumChartData& a, const SpectrumChartData& b) {
 }
 
 bool sameData(const AmplitudeChartData& a, const AmplitudeChartData& b) {
-    return a.w == b.w && a.relative == b.relative && a.dw == b.dw && a.amplitude == b.amplitude &&
-           a.target == b.target;
+    return a.id == b.id && a.w == b.w && a.theta == b.theta && a.relative == b.relative &&
+           a.dw == b.dw && a.amplitude == b.amplitude && a.target == b.target;
 }
 
 } // namespace
 
-ComponentState classifyComponent(double amplitude, double target, double tolerance) {
-    if (target <= 0.0) {
-        return amplitude > 0.0 ? ComponentState::Dying : ComponentState::Steady;
-    }
-    if (std::abs(amplitude - target) <= tolerance) {
-        return ComponentState::Steady;
-    }
-    return amplitude < target ? ComponentState::Growing : ComponentState::Approaching;
+double amplitudeChartX(double w, double dw, double relative) {
+    return w + 0.8 * dw * (relative / kPi);
 }
 
 ChartOverlays::ChartOverlays()
@@ -543,11 +529,7 @@ void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
     m_plotRow.assign(n, 0);
     double aMax = 0.0;
     for (std::size_t c = 0; c < n; ++c) {
-        // 1 % of the target, or 1e-6 m for vanishing ones, counts as arrived: below what the chart
-        // can show.
-        const double tolerance = std::max(1e-6, 0.01 * data.target[c]);
-        const auto state =
-            static_cast<int>(classifyComponent(data.amplitude[c], data.target[c], tolerance));
+        const auto state = static_cast<int>(componentState(data.amplitude[c], data.target[c]));
         m_plotOrder[c] = state;
         m_plotRow[c] = static_cast<int>(counts[static_cast<std::size_t>(state)]++);
         aMax = std::max({aMax, data.amplitude[c], data.target[c]});
@@ -559,8 +541,7 @@ void ChartOverlays::setAmplitudes(const AmplitudeChartData& data) {
     double xMin = 1e300;
     double xMax = 0.0;
     for (std::size_t c = 0; c < n; ++c) {
-        // Directions spread across 80 % of the frequency bin, so each component has its own column.
-        const double x = data.w[c] + 0.8 * data.dw[c] * (data.relative[c] / kPi);
+        const double x = amplitudeChartX(data.w[c], data.dw[c], data.relative[c]);
         vtkTable* table = m_stateTables[static_cast<std::size_t>(m_plotOrder[c])];
         setValue(table, m_plotRow[c], 0, x);
         setValue(table, m_plotRow[c], 1, data.amplitude[c]);

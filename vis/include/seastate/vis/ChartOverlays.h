@@ -8,12 +8,14 @@
 
 #include <seastate/vis/ChartMath.h>
 #include <seastate/vis/ChartTable.h>
+#include <seastate/vis/ComponentStates.h>
 #include <seastate/vis/SpectrumAxis.h>
 
 #include <vtkRect.h>
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -31,27 +33,24 @@ namespace detail {
 class CachedLayerPass;
 }
 
-/// What a live component is doing, from its amplitude and target.
-enum class ComponentState {
-    Steady,      ///< at its target
-    Growing,     ///< below its target, rising
-    Approaching, ///< above a non-zero target, falling toward it
-    Dying,       ///< target 0, decaying until it is removed
-};
-
-/// The state of a component of amplitude a and target aTarget (m); `tolerance` (m) is how close
-/// counts as arrived.
-ComponentState classifyComponent(double amplitude, double target, double tolerance);
-
-/// Every live component: its frequency, its direction relative to the wind, amplitude and target.
+/// Every live component: its id, frequency, direction (absolute and relative to the wind), wave
+/// number, amplitude and target.
 struct AmplitudeChartData {
-    std::vector<double> w; ///< (rad/s)
+    std::vector<std::uint64_t> id; ///< core::LiveComponent::id
+    std::vector<double> w;         ///< (rad/s)
+    std::vector<double> theta;     ///< propagation direction, from +x toward +z (rad)
+    std::vector<double> k;         ///< wave number (rad/m)
     std::vector<double>
         relative;           ///< direction minus the current wind direction, in (-pi, pi] (rad)
     std::vector<double> dw; ///< bin width (rad/s), spreads the directions of a bin
     std::vector<double> amplitude; ///< a (m)
     std::vector<double> target;    ///< a_target (m)
 };
+
+/// The x (rad/s) at which the amplitude chart draws a component of frequency w (rad/s), bin width
+/// dw (rad/s) and direction `relative` to the wind (rad): w + 0.8 dw (relative / pi), so that the
+/// directions of a bin spread across 80 % of it and each component has its own column.
+double amplitudeChartX(double w, double dw, double relative);
 
 /// Hs of the live components and of the target state over recent time.
 struct HsHistoryData {
