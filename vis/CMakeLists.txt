@@ -30,8 +30,10 @@ add_library(seastate_vis
   src/ChartMath.cpp
   src/ChartOverlays.cpp
   src/ChartOverlayTables.cpp
+  src/ChartPicking.cpp
   src/ChartTable.cpp
   src/ComponentStates.cpp
+  src/DirectionChart.cpp
   src/SpectrumAxis.cpp
   src/Colormaps.cpp
   src/GaugeCharts.cpp

@@ -16,3 +16,17 @@ else()
   add_test(NAME render.regression COMMAND seastate_render_tests)
 endif()
 set_tests_properties(render.regression PROPERTIES LABELS render TIMEOUT 300)
+
+# The directional chart and the charts' hover hit test, drawn offscreen.
+add_executable(seastate_direction_chart_tests DirectionChartTest.cpp)
+target_link_libraries(seastate_direction_chart_tests PRIVATE SeaState::vis GTest::gtest_main)
+vtk_module_autoinit(TARGETS seastate_direction_chart_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_direction_chart_tests)
+if(XVFB_RUN)
+  add_test(NAME render.directionChart
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                   $<TARGET_FILE:seastate_direction_chart_tests>)
+else()
+  add_test(NAME render.directionChart COMMAND seastate_direction_chart_tests)
+endif()
+set_tests_properties(render.directionChart PROPERTIES LABELS render TIMEOUT 120)
