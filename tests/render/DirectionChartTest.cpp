@@ -108,7 +108,13 @@ TEST(DirectionChart, PutsEachComponentAtItsDirectionInThePlotOfItsState) {
         }
     }
     // A "+" at each of the three components with a non-zero target, none at the dying one.
-    EXPECT_EQ(fixture.chart().targetPlot()->GetInput()->GetNumberOfRows(), 3);
+    vtkIdType targets = 0;
+    for (int size = 0; size < vis::DirectionChart::kSizeClasses; ++size) {
+        targets += fixture.chart().targetPlot(size)->GetInput()->GetNumberOfRows();
+    }
+    EXPECT_EQ(targets, 3);
+    // Each "+" in the size class of its component's marker.
+    EXPECT_EQ(fixture.chart().targetPlot(0)->GetInput()->GetNumberOfRows(), 1); // a = 0.2 m
     // The outer ring is the first round w at or above the largest w (1.35 rad/s).
     EXPECT_GE(fixture.chart().radius(), 1.35);
     EXPECT_LE(fixture.chart().radius(), 2.0);

@@ -32,9 +32,9 @@ constexpr float kTitleHeight = 36.0F; // two lines, as the other charts' titles
 // Room around the square plot (pixels): tick labels and axis titles left and below, the legend
 // right, half a tick label above.
 constexpr float kLeftRoom = 52.0F;
-constexpr float kBottomRoom = 40.0F;
+constexpr float kBottomRoom = 36.0F;
 constexpr float kRightRoom = 125.0F;
-constexpr float kTopRoom = 10.0F;
+constexpr float kTopRoom = 8.0F;
 constexpr const char* kTitle = "Directions\nmarker size: amplitude, in thirds of the largest";
 
 vtkSmartPointer<vtkTable> xyTable(const char* yName) {
@@ -102,7 +102,7 @@ bool sameData(const AmplitudeChartData& a, const AmplitudeChartData& b) {
 
 DirectionChart::DirectionChart()
     : m_chart(vtkSmartPointer<vtkChartXY>::New()), m_title(vtkSmartPointer<vtkBlockItem>::New()),
-      m_grid(xyTable("grid")), m_windRay(xyTable("wind")), m_targets(xyTable("target > 0")) {
+      m_grid(xyTable("grid")), m_windRay(xyTable("wind")) {
     m_chart->SetLayoutStrategy(vtkChart::AXES_TO_RECT); // the square of layout() is the plot
     m_chart->SetTitle("");
     m_chart->SetInteractive(false); // no panning or zooming away from the equal scales
@@ -130,16 +130,25 @@ DirectionChart::DirectionChart()
     wind->SetColor(40, 40, 40, 255);
     wind->SetWidth(2.5F);
     wind->SetLabel("wind");
-    // Under the markers and longer than the largest, so the "+" shows around every marker.
-    m_targetPlot = addPoints(m_chart, m_targets, "target > 0", {0, 0, 0}, vtkPlotPoints::PLUS,
-                             kMarkerSizes.back() + 6.0F);
+    // Under the markers, a little longer than each: the arms of the "+" show around the marker,
+    // which keeps its colour.
+    for (std::size_t m = 0; m < static_cast<std::size_t>(kSizeClasses); ++m) {
+        const bool listed = m == 1;
+        m_targets[m] = xyTable(listed ? "target > 0" : "");
+        m_targetPlots[m] = addPoints(m_chart, m_targets[m], listed ? "target > 0" : "",
+                                     {70, 70, 70}, vtkPlotPoints::PLUS, kMarkerSizes[m] + 6.0F);
+        m_targetPlots[m]->SetLegendVisibility(listed);
+    }
     for (std::size_t s = 0; s < kComponentStates; ++s) {
         for (std::size_t m = 0; m < static_cast<std::size_t>(kSizeClasses); ++m) {
-            m_tables[s][m] = xyTable(kStateLabels[s]);
+            // One legend entry per state; the other plots have no label (a plot without one
+            // would be listed under its column's name).
+            const bool listed = m == 1;
+            m_tables[s][m] = xyTable(listed ? kStateLabels[s] : "");
             vtkPlotPoints* plot =
-                addPoints(m_chart, m_tables[s][m], kStateLabels[s], kStateColours[s],
+                addPoints(m_chart, m_tables[s][m], listed ? kStateLabels[s] : "", kStateColours[s],
                           vtkPlotPoints::CIRCLE, kMarkerSizes[m]);
-            plot->SetLegendVisibility(m == 1); // one legend entry per state
+            plot->SetLegendVisibility(listed);
             m_plots[s][m] = plot;
         }
     }
@@ -170,8 +179,8 @@ vtkPlot* DirectionChart::statePlot(ComponentState state, int size) const {
     return m_plots.at(static_cast<std::size_t>(state)).at(static_cast<std::size_t>(size));
 }
 
-vtkPlot* DirectionChart::targetPlot() const {
-    return m_targetPlot;
+vtkPlot* DirectionChart::targetPlot(int size) const {
+    return m_targetPlots.at(static_cast<std::size_t>(size));
 }
 
 const char* DirectionChart::title() const {
@@ -263,8 +272,10 @@ void DirectionChart::fillComponents() {
             table->SetNumberOfRows(static_cast<vtkIdType>(n)); // at most; trimmed below
         }
     }
-    m_targets->SetNumberOfRows(static_cast<vtkIdType>(n));
-    vtkIdType targets = 0;
+    std::array<vtkIdType, kSizeClasses> targets{};
+    for (auto& table : m_targets) {
+        table->SetNumberOfRows(static_cast<vtkIdType>(n));
+    }
     for (std::size_t c = 0; c < n; ++c) {
         const auto state =
             static_cast<std::size_t>(componentState(data.amplitude[c], data.target[c]));
@@ -272,20 +283,19 @@ void DirectionChart::fillComponents() {
         const std::array<double, 2> p = position(data, c);
         setPoint(m_tables[state][size], rows[state][size]++, p[0], p[1]);
         if (data.target[c] > 0.0) {
-            setPoint(m_targets, targets++, p[0], p[1]);
+            setPoint(m_targets[size], targets[size]++, p[0], p[1]);
         }
     }
-    // Under the markers and longer than the largest, so the "+" shows around every marker.
-    m_targetPlot = addPoints(m_chart, m_targets, "target > 0", {0, 0, 0}, vtkPlotPoints::PLUS,
-                             kMarkerSizes.back() + 6.0F);
     for (std::size_t s = 0; s < kComponentStates; ++s) {
         for (std::size_t m = 0; m < static_cast<std::size_t>(kSizeClasses); ++m) {
             m_tables[s][m]->SetNumberOfRows(rows[s][m]);
             m_tables[s][m]->Modified();
         }
     }
-    m_targets->SetNumberOfRows(targets);
-    m_targets->Modified();
+    for (std::size_t m = 0; m < static_cast<std::size_t>(kSizeClasses); ++m) {
+        m_targets[m]->SetNumberOfRows(targets[m]);
+        m_targets[m]->Modified();
+    }
     m_windRay->SetNumberOfRows(2);
     setPoint(m_windRay, 0, 0.0, 0.0);
     setPoint(m_windRay, 1, m_radius * std::cos(m_wind), m_radius * std::sin(m_wind));

@@ -29,7 +29,7 @@ public:
     /// Marker size classes: amplitudes up to a third of the largest shown, up to two thirds, above.
     static constexpr int kSizeClasses = 3;
     /// The marker size (pixels) of each size class.
-    static constexpr std::array<float, kSizeClasses> kMarkerSizes{4.0F, 7.0F, 11.0F};
+    static constexpr std::array<float, kSizeClasses> kMarkerSizes{4.0F, 6.0F, 9.0F};
 
     DirectionChart();
     ~DirectionChart();
@@ -60,9 +60,9 @@ public:
 
     vtkChartXY* chart() const;
     /// The plot of the components in `state` and size class `size`, and that of the "+" marks of
-    /// non-zero targets.
+    /// the non-zero targets of size class `size`.
     vtkPlot* statePlot(ComponentState state, int size) const;
-    vtkPlot* targetPlot() const;
+    vtkPlot* targetPlot(int size) const;
     /// The radius (rad/s) of the outer ring: both axes span [-radius, radius].
     double radius() const { return m_radius; }
     /// The title's text (two lines).
@@ -80,11 +80,12 @@ private:
     vtkSmartPointer<vtkBlockItem> m_title;
     vtkSmartPointer<vtkTable> m_grid;    // x, y: rings and spokes as segments
     vtkSmartPointer<vtkTable> m_windRay; // x, y: centre to the outer ring along the wind
-    vtkSmartPointer<vtkTable> m_targets; // x, y of components whose target > 0
+    // Per size class: x, y of the components whose target > 0.
+    std::array<vtkSmartPointer<vtkTable>, kSizeClasses> m_targets;
     // Per state and size class: x, y.
     std::array<std::array<vtkSmartPointer<vtkTable>, kSizeClasses>, kComponentStates> m_tables;
     std::array<std::array<vtkPlot*, kSizeClasses>, kComponentStates> m_plots{};
-    vtkPlot* m_targetPlot = nullptr;
+    std::array<vtkPlot*, kSizeClasses> m_targetPlots{};
     AmplitudeChartData m_data;
     double m_wind = 0.0;
     double m_radius = 1.0;
