@@ -7,7 +7,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 Interacti
 add_library(seastate_gui STATIC
   ChartSaving.cpp
   ChartsDock.cpp
+  ComponentTooltip.cpp
   ControlsDock.cpp
+  DirectionsDock.cpp
   ExportDialog.cpp
   CameraMath.cpp
   ExportJob.cpp

@@ -2,11 +2,15 @@
 #include "ChartsDock.h"
 
 #include "ChartSaving.h"
+#include "ComponentTooltip.h"
 
 #include <seastate/vis/ChartOverlays.h>
+#include <seastate/vis/ChartPicking.h>
 
 #include <QEvent>
+#include <QMouseEvent>
 #include <QPoint>
+#include <QToolTip>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkNew.h>
@@ -26,6 +30,7 @@ ChartsDock::ChartsDock(vis::ChartOverlays& charts, QWidget* parent)
     m_window->SetMultiSamples(0);
     m_charts.attach(m_window);
     m_view->setMinimumSize(320, 160);
+    m_view->setMouseTracking(true); // hovering over a component shows what it is
     m_view->installEventFilter(this);
     setWidget(m_view);
 }
@@ -44,6 +49,13 @@ bool ChartsDock::eventFilter(QObject* watched, QEvent* event) {
     // Before the view renders at its new size, the charts are laid out for it.
     if (watched == m_view && event->type() == QEvent::Resize) {
         layoutCharts();
+    }
+    if (watched == m_view && event->type() == QEvent::MouseMove) {
+        showComponentTip(
+            m_view, *static_cast<QMouseEvent*>(event), m_charts.amplitudes(),
+            [this](double x, double y) { return vis::pickAmplitudeComponent(m_charts, x, y); });
+    } else if (watched == m_view && event->type() == QEvent::Leave) {
+        QToolTip::hideText();
     }
     return QDockWidget::eventFilter(watched, event);
 }

@@ -2,6 +2,7 @@
 #include "FramePresenter.h"
 
 #include "ChartsDock.h"
+#include "DirectionsDock.h"
 
 #include <vtkRenderWindow.h>
 
@@ -44,9 +45,16 @@ void FramePresenter::refreshOverlays() {
     if (overlays.spectrumVisible()) {
         overlays.setSpectrum(m_controller.spectrumChart());
     }
-    if (overlays.amplitudesVisible()) {
-        overlays.setAmplitudes(m_controller.amplitudeChart());
-        overlays.setHistory(m_controller.history());
+    const bool directions = m_directions != nullptr && m_directions->shown();
+    if (overlays.amplitudesVisible() || directions) {
+        const vis::AmplitudeChartData amplitudes = m_controller.amplitudeChart();
+        if (overlays.amplitudesVisible()) {
+            overlays.setAmplitudes(amplitudes);
+            overlays.setHistory(m_controller.history());
+        }
+        if (directions) {
+            m_directions->setData(amplitudes, m_controller.windDirection());
+        }
     }
     m_chartClock.restart();
 }
@@ -63,7 +71,8 @@ vtkRenderWindow* FramePresenter::chartsWindow() const {
 }
 
 bool FramePresenter::renderCharts() {
-    return m_charts != nullptr && m_charts->renderIfChanged();
+    const bool directions = m_directions != nullptr && m_directions->renderIfChanged();
+    return (m_charts != nullptr && m_charts->renderIfChanged()) || directions;
 }
 
 void FramePresenter::frame() {

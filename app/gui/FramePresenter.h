@@ -16,6 +16,7 @@ class vtkRenderWindow;
 namespace seastate::app {
 
 class ChartsDock;
+class DirectionsDock;
 
 /// What the last frames cost (ms per frame) and how fast they came (frames per second).
 struct FrameStats {
@@ -34,6 +35,10 @@ public:
     FramePresenter(SimulationController& controller, vis::SeaScene& scene,
                    vtkRenderWindow* renderWindow, ChartsDock* charts, QObject* parent = nullptr);
 
+    /// Also feeds and renders `directions` (may be null; it outlives the presenter) while it is
+    /// shown.
+    void setDirections(DirectionsDock* directions) { m_directions = directions; }
+
     /// Starts the frame timer (about 60 Hz at most; rendering limits it below that here).
     void start();
     void stop();
@@ -45,8 +50,8 @@ public:
     void refreshOverlays();
     /// refreshOverlays() if 1 / kChartHz has passed since the last refresh.
     void refreshOverlaysIfDue();
-    /// Renders the Charts dock if its charts changed since it was last rendered; returns whether
-    /// it did.
+    /// Renders the Charts dock (and the Directions dock) if its charts changed since it was last
+    /// rendered; returns whether it did.
     bool renderCharts();
     /// Forgets the time since the last frame (after a pause of the loop, e.g. a benchmark).
     void restartClock() { m_clock.restart(); }
@@ -73,6 +78,7 @@ private:
     vis::SeaScene& m_scene;
     vtkRenderWindow* m_renderWindow;
     ChartsDock* m_charts;
+    DirectionsDock* m_directions = nullptr;
     QTimer m_timer;
     QElapsedTimer m_clock;
     QElapsedTimer m_statsClock;

@@ -5,6 +5,7 @@
 #include "ChartSaving.h"
 #include "ChartsDock.h"
 #include "ControlsDock.h"
+#include "DirectionsDock.h"
 #include "ExportRunner.h"
 #include "FileActions.h"
 #include "FramePresenter.h"
@@ -83,6 +84,10 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     addDockWidget(Qt::BottomDockWidgetArea, m_gauges);
     tabifyDockWidget(m_charts, m_gauges); // a tab beside the charts, raised when a gauge is placed
     m_gauges->hide();
+    m_directions = new DirectionsDock(this);
+    addDockWidget(Qt::BottomDockWidgetArea, m_directions);
+    tabifyDockWidget(m_charts, m_directions); // a tab behind the charts: fed only when raised
+    m_charts->raise();
     m_gaugeMarkers = std::make_unique<vis::GaugeMarkers>();
     m_gaugeMarkers->attach(m_scene->renderer());
     WheelGuard::protect(m_controls);
@@ -90,6 +95,13 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     WheelGuard::protect(m_timeline);
     WheelGuard::protect(m_gauges);
     m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_charts, this);
+    m_presenter->setDirections(m_directions);
+    // A tab raised shows the current components at once, not at the next refresh.
+    connect(m_directions, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible) {
+            refreshOverlays();
+        }
+    });
     m_export = new ExportRunner(this);
     m_files = new FileActions(*m_controller, *m_export, m_renderWindow, this);
     m_chartSaving = new ChartSaving(this);
@@ -152,6 +164,7 @@ void MainWindow::buildMenus() {
     view->addAction(m_controls->toggleViewAction());
     view->addAction(m_info->toggleViewAction());
     view->addAction(m_gauges->toggleViewAction());
+    view->addAction(m_directions->toggleViewAction());
     QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
     m_actions->fillSimulationMenu(simulation);
     simulation->addSeparator();
@@ -425,10 +438,14 @@ void MainWindow::resetLayout() {
     m_gauges->setFloating(false);
     tabifyDockWidget(m_charts, m_gauges);
     m_gauges->setVisible(!m_controller->gauges().empty());
+    m_directions->setFloating(false);
+    tabifyDockWidget(m_charts, m_directions);
+    m_directions->show();
     m_controls->show();
     m_info->show();
     const vis::ChartOverlays& charts = m_scene->overlays();
     m_charts->setVisible(charts.spectrumVisible() || charts.amplitudesVisible());
+    m_charts->raise();
     resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
 }
 

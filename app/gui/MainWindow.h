@@ -32,6 +32,7 @@ class ExportRunner;
 class FileActions;
 class FramePresenter;
 class InfoPanel;
+class DirectionsDock;
 class GaugeDock;
 class Timeline;
 class SeaInteractorStyle;
@@ -92,6 +93,7 @@ public:
     GaugeDock* gauges() const { return m_gauges; }
     /// File > Save chart and the charts' right-click menus.
     ChartSaving* chartSaving() const { return m_chartSaving; }
+    DirectionsDock* directions() const { return m_directions; }
     /// Places a gauge where the 3D view shows the sea at widget position `at` (pixels); false
     /// when no sea is under it.
     bool placeGaugeAt(const QPoint& at);
@@ -160,6 +162,7 @@ private:
     ViewActions* m_actions = nullptr;
     Timeline* m_timeline = nullptr;
     GaugeDock* m_gauges = nullptr;
+    DirectionsDock* m_directions = nullptr;
     std::unique_ptr<vis::GaugeMarkers> m_gaugeMarkers;
     FramePresenter* m_presenter = nullptr;
     ExportRunner* m_export = nullptr;

@@ -2,6 +2,8 @@
 // showed, a wind set after a seek back rewrites the later edits, and the window's steps, slider
 // and charts follow the time. The wave gauges: their records are the surface at the gauge at each
 // sample time, they follow seeks, a click on the sea places one, and their CSV reads back.
+#include "ChartsDock.h"
+#include "DirectionsDock.h"
 #include "GaugeDock.h"
 #include "MainWindow.h"
 #include "SimulationController.h"
@@ -10,6 +12,8 @@
 
 #include <seastate/core/RecordStatistics.h>
 #include <seastate/core/WaveGauge.h>
+#include <seastate/vis/ChartPicking.h>
+#include <seastate/vis/DirectionChart.h>
 #include <seastate/vis/SurfaceArrays.h>
 #include <seastate/vis/SurfacePolyData.h>
 
@@ -22,15 +26,22 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolTip>
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkChartXY.h>
 #include <vtkDataArray.h>
+#include <vtkPlot.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkRenderer.h>
+#include <vtkTable.h>
+#include <vtkVariant.h>
 
+#include <array>
+#include <cmath>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -66,6 +77,102 @@ std::vector<double> surfaceValues(app::SimulationController& controller) {
         }
     }
     return values;
+}
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// |a - b| as an angle, in [0, pi] (rad).
+double angleBetween(double a, double b) {
+    return std::abs(std::remainder(a - b, 2.0 * kPi));
+}
+
+/// The circular mean of the directions (rad) of the points the direction chart's plots of
+/// `state` draw, and how many there are.
+std::pair<double, int> meanPlottedDirection(const vis::DirectionChart& chart,
+                                            vis::ComponentState state) {
+    double sx = 0.0;
+    double sz = 0.0;
+    int n = 0;
+    for (int size = 0; size < vis::DirectionChart::kSizeClasses; ++size) {
+        vtkTable* table = chart.statePlot(state, size)->GetInput();
+        for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row) {
+            const double x = table->GetValue(row, 0).ToDouble();
+            const double z = table->GetValue(row, 1).ToDouble();
+            const double r = std::hypot(x, z);
+            sx += x / r;
+            sz += z / r;
+            ++n;
+        }
+    }
+    return {std::atan2(sz, sx), n};
+}
+
+/// The component of `points` (pixels of a chart's data) farthest from its nearest neighbour: the
+/// one a pointer picks most surely.
+std::size_t loneliestPoint(const std::vector<std::array<double, 2>>& points) {
+    std::size_t best = 0;
+    double bestGap = -1.0;
+    for (std::size_t c = 0; c < points.size(); ++c) {
+        double gap = 1e300;
+        for (std::size_t d = 0; d < points.size(); ++d) {
+            if (d != c) {
+                gap = std::min(
+                    gap, std::hypot(points[d][0] - points[c][0], points[d][1] - points[c][1]));
+            }
+        }
+        if (gap > bestGap) {
+            bestGap = gap;
+            best = c;
+        }
+    }
+    return best;
+}
+
+/// The component of `points` nearest `pixel`.
+std::size_t nearestTo(const std::vector<std::array<double, 2>>& points,
+                      const std::array<double, 2>& pixel) {
+    std::size_t best = 0;
+    for (std::size_t c = 1; c < points.size(); ++c) {
+        if (std::hypot(points[c][0] - pixel[0], points[c][1] - pixel[1]) <
+            std::hypot(points[best][0] - pixel[0], points[best][1] - pixel[1])) {
+            best = c;
+        }
+    }
+    return best;
+}
+
+/// Moves the mouse over the pixel (render window pixels, origin bottom left) of `view`, to the
+/// nearest whole widget position; returns the render window pixel the mouse is at.
+std::array<double, 2> moveMouseTo(QWidget* view, const std::array<double, 2>& pixel) {
+    const qreal ratio = view->devicePixelRatioF();
+    const QPoint at(static_cast<int>(std::lround(pixel[0] / ratio)),
+                    static_cast<int>(std::lround(view->height() - 1 - pixel[1] / ratio)));
+    QMouseEvent move(QEvent::MouseMove, at, view->mapToGlobal(at), Qt::NoButton, Qt::NoButton,
+                     Qt::NoModifier);
+    QApplication::sendEvent(view, &move);
+    return {at.x() * ratio, (view->height() - 1 - at.y()) * ratio};
+}
+
+/// Hovers over the loneliest of `pixels` in `view` and checks that the tooltip names the
+/// component nearest the mouse.
+bool tooltipNamesTheComponent(QWidget* view, const std::vector<std::array<double, 2>>& pixels,
+                              const std::vector<std::uint64_t>& ids) {
+    const std::array<double, 2> mouse = moveMouseTo(view, pixels[loneliestPoint(pixels)]);
+    const QString named = QStringLiteral("id %1\n").arg(ids[nearestTo(pixels, mouse)]);
+    if (!QToolTip::text().contains(named)) {
+        qWarning("tooltip \"%s\" does not name \"%s\"", qPrintable(QToolTip::text()),
+                 qPrintable(named));
+        return false;
+    }
+    return true;
+}
+
+core::Scenario steadyWind() {
+    core::Scenario scenario;
+    scenario.grid.cells = 16;
+    scenario.grid.levels = 2;
+    scenario.wind = {{0.0, 10.0, 0.0, core::WindChange::Step}};
+    return scenario;
 }
 
 } // namespace
@@ -302,6 +409,89 @@ private slots:
         QVERIFY(file.open(QIODevice::ReadOnly));
         QVERIFY(file.readAll().contains("t,eta_1,dx_1,dz_1"));
         QVERIFY(!dock->saveRecords(dir.filePath("missing/folder/gauges.csv")));
+    }
+
+    void directionsDockShowsAWindTurn() {
+        app::MainWindow window(steadyWind());
+        window.resize(1280, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        app::DirectionsDock* dock = window.directions();
+        window.frame();
+        // A tab behind the charts: neither fed nor rendered, even when the sea changes.
+        QVERIFY(!dock->shown());
+        const unsigned long long hidden = dock->chart().generation();
+        window.controller().setWind(14.0, 1.0);
+        window.controller().advance(0.5);
+        window.refreshOverlays();
+        window.frame();
+        QCOMPARE(dock->chart().generation(), hidden);
+        window.controller().setWind(10.0, 0.0);
+        window.controller().advance(30.0); // settled again
+        dock->raise();
+        QTRY_VERIFY(dock->shown());
+        window.frame();
+        QVERIFY(!dock->chart().data().w.empty());
+
+        const double before = window.controller().windDirection();
+        const double after = before + 0.5 * kPi;
+        window.controller().setWind(10.0, after);
+        window.controller().advance(0.5);
+        window.refreshOverlays();
+        window.frame();
+        const auto [dying, dyingCount] =
+            meanPlottedDirection(dock->chart(), vis::ComponentState::Dying);
+        const auto [growing, growingCount] =
+            meanPlottedDirection(dock->chart(), vis::ComponentState::Growing);
+        QVERIFY(dyingCount > 0);
+        QVERIFY(growingCount > 0);
+        // Dying on the old wind's side, growing on the new one's.
+        QVERIFY2(angleBetween(dying, before) < angleBetween(dying, after),
+                 qPrintable(QString::number(dying)));
+        QVERIFY2(angleBetween(growing, after) < angleBetween(growing, before),
+                 qPrintable(QString::number(growing)));
+        QCOMPARE(dock->chart().windDirection(), window.controller().windDirection());
+    }
+
+    void hoveringOverAComponentNamesIt() {
+        app::MainWindow window(steadyWind());
+        window.resize(1280, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.controller().setWind(10.0, 0.5 * kPi); // components of every state
+        window.controller().advance(0.5);
+        window.refreshOverlays();
+        window.frame();
+
+        // The amplitude chart of the Charts dock.
+        const vis::ChartOverlays& charts = window.scene().overlays();
+        const vis::AmplitudeChartData& shown = charts.amplitudes();
+        std::vector<std::array<double, 2>> pixels;
+        for (std::size_t c = 0; c < shown.w.size(); ++c) {
+            pixels.push_back(
+                vis::chartPixel(charts.amplitudeChart(),
+                                vis::amplitudeChartX(shown.w[c], shown.dw[c], shown.relative[c]),
+                                shown.amplitude[c]));
+        }
+        QWidget* chartsView = window.findChild<QWidget*>(QStringLiteral("chartsView"));
+        QVERIFY(chartsView != nullptr);
+        QVERIFY(tooltipNamesTheComponent(chartsView, pixels, shown.id));
+        // Far from every marker: no tooltip.
+        moveMouseTo(chartsView, {2.0, 2.0});
+        QTRY_VERIFY(!QToolTip::isVisible());
+
+        // The directional chart.
+        app::DirectionsDock* dock = window.directions();
+        dock->raise();
+        QTRY_VERIFY(dock->shown());
+        window.frame();
+        const vis::AmplitudeChartData& components = dock->chart().data();
+        pixels.clear();
+        for (std::size_t d = 0; d < components.w.size(); ++d) {
+            const std::array<double, 2> p = vis::DirectionChart::position(components, d);
+            pixels.push_back(vis::chartPixel(dock->chart().chart(), p[0], p[1]));
+        }
+        QVERIFY(tooltipNamesTheComponent(dock->view(), pixels, components.id));
     }
 };
 

@@ -40,7 +40,7 @@ seastate_configure_target(seastate_analysis_tools_tests)
 foreach(test_name seekBackReplaysTheSeaItShowed aWindSetAfterASeekBackRewritesTheLaterEdits
         stepsAndSliderMoveTheWindowsTime gaugesRecordTheSurfaceAtTheirPositionAtEachSampleTime
         gaugeCsvHasTheProbesColumnsAndReadsBack gaugesAndTheirRecordsAreCapped
-        aClickOnTheSeaPlacesAGaugeThere)
+        aClickOnTheSeaPlacesAGaugeThere directionsDockShowsAWindTurn hoveringOverAComponentNamesIt)
   if(XVFB_RUN)
     add_test(NAME gui.tools.${test_name}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"

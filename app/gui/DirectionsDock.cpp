@@ -1,0 +1,82 @@
+// The Directions dock and its view.
+#include "DirectionsDock.h"
+
+#include "ComponentTooltip.h"
+
+#include <seastate/vis/ChartPicking.h>
+
+#include <QEvent>
+#include <QMouseEvent>
+#include <QToolTip>
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkContextScene.h>
+#include <vtkContextView.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkNew.h>
+#include <vtkRenderer.h>
+
+namespace seastate::app {
+
+DirectionsDock::DirectionsDock(QWidget* parent) : QDockWidget(tr("Directions"), parent) {
+    setObjectName(QStringLiteral("directionsDock"));
+    m_view = new QVTKOpenGLNativeWidget(this);
+    m_view->setObjectName(QStringLiteral("directionsView"));
+    vtkNew<vtkGenericOpenGLRenderWindow> window;
+    m_view->setRenderWindow(window);
+    m_window = window;
+    m_window->SetMultiSamples(0);
+    m_context = vtkSmartPointer<vtkContextView>::New();
+    m_context->SetRenderWindow(m_window);
+    m_context->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    m_chart.addTo(m_context->GetScene());
+    m_view->setMinimumSize(320, 160);
+    m_view->setMouseTracking(true);
+    m_view->installEventFilter(this);
+    setWidget(m_view);
+    // A dock behind another's tab stays "visible" as a widget; this signal says whether its tab
+    // is the one shown.
+    connect(this, &QDockWidget::visibilityChanged, this,
+            [this](bool visible) { m_onScreen = visible; });
+}
+
+DirectionsDock::~DirectionsDock() = default;
+
+bool DirectionsDock::shown() const {
+    return m_onScreen && m_view->isVisible();
+}
+
+void DirectionsDock::setData(const vis::AmplitudeChartData& components, double windDirection) {
+    m_chart.setData(components, windDirection);
+}
+
+void DirectionsDock::layoutChart() {
+    const qreal ratio = m_view->devicePixelRatioF();
+    m_chart.layout(static_cast<int>(m_view->width() * ratio),
+                   static_cast<int>(m_view->height() * ratio));
+}
+
+bool DirectionsDock::renderIfChanged() {
+    if (!shown() || m_chart.generation() == m_rendered) {
+        return false;
+    }
+    m_rendered = m_chart.generation();
+    m_window->Render();
+    return true;
+}
+
+bool DirectionsDock::eventFilter(QObject* watched, QEvent* event) {
+    if (watched == m_view) {
+        if (event->type() == QEvent::Resize) {
+            layoutChart(); // before the view renders at its new size
+        } else if (event->type() == QEvent::MouseMove) {
+            showComponentTip(
+                m_view, *static_cast<QMouseEvent*>(event), m_chart.data(),
+                [this](double x, double y) { return vis::pickDirectionComponent(m_chart, x, y); });
+        } else if (event->type() == QEvent::Leave) {
+            QToolTip::hideText();
+        }
+    }
+    return QDockWidget::eventFilter(watched, event);
+}
+
+} // namespace seastate::app
