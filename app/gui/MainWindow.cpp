@@ -429,6 +429,9 @@ void MainWindow::setFixedColourRange(bool fixed) {
 }
 
 void MainWindow::resetLayout() {
+    // Hidden while the charts are placed again, so it never stands beside them (which would widen
+    // the window's minimum for good); shown again as a tab behind them.
+    m_directions->hide();
     for (QDockWidget* dock : std::initializer_list<QDockWidget*>{m_controls, m_info, m_charts}) {
         dock->setFloating(false);
     }

@@ -224,7 +224,8 @@ void DirectionChart::fillGrid(double radius) {
     const std::vector<double> ticks = niceTicks(0.0, radius, kRingIntervals);
     const std::vector<double> rings(ticks.begin() + 1, ticks.end());
     m_radius = rings.empty() ? 1.0 : rings.back();
-    const auto ringRows = static_cast<vtkIdType>(2 * kRingSegments * rings.size());
+    const vtkIdType ringRows =
+        2 * static_cast<vtkIdType>(kRingSegments) * static_cast<vtkIdType>(rings.size());
     m_grid->SetNumberOfRows(ringRows + 8); // and the 4 lines of the 8 spokes
     vtkIdType row = 0;
     for (const double r : rings) {
