@@ -64,6 +64,16 @@ bool DirectionsDock::renderIfChanged() {
     return true;
 }
 
+QImage DirectionsDock::chartImage() {
+    if (!shown()) {
+        return {};
+    }
+    layoutChart();
+    m_window->Render();
+    m_rendered = m_chart.generation();
+    return m_view->grabFramebuffer();
+}
+
 bool DirectionsDock::eventFilter(QObject* watched, QEvent* event) {
     if (watched == m_view) {
         if (event->type() == QEvent::Resize) {

@@ -7,6 +7,7 @@
 #include <seastate/vis/DirectionChart.h>
 
 #include <QDockWidget>
+#include <QImage>
 #include <vtkSmartPointer.h>
 
 class QVTKOpenGLNativeWidget;
@@ -28,6 +29,10 @@ public:
     /// Renders the view when the chart changed since its last rendering and the dock is shown;
     /// returns whether it rendered.
     bool renderIfChanged();
+
+    /// The chart as shown now (rendered for it, device pixels), title and legend included; a null
+    /// image while the dock is not shown (File > Save chart, right click).
+    QImage chartImage();
 
     const vis::DirectionChart& chart() const { return m_chart; }
     QVTKOpenGLNativeWidget* view() const { return m_view; }

@@ -152,6 +152,12 @@ void MainWindow::addSavableCharts() {
         }
         return charts;
     });
+    const int directionsChart = static_cast<int>(m_chartSaving->charts().size());
+    m_chartSaving->add({tr("Directions"), [this] { return m_directions->chartImage(); },
+                        [this] { return m_directions->chart().shownTable(); }});
+    m_chartSaving->offerOnRightClick(m_directions->view(), [directionsChart](const QPoint&) {
+        return std::vector<int>{directionsChart};
+    });
     connect(m_chartSaving, &ChartSaving::failed, this, &MainWindow::showError);
 }
 

@@ -2,6 +2,7 @@
 // showed, a wind set after a seek back rewrites the later edits, and the window's steps, slider
 // and charts follow the time. The wave gauges: their records are the surface at the gauge at each
 // sample time, they follow seeks, a click on the sea places one, and their CSV reads back.
+#include "ChartSaving.h"
 #include "ChartsDock.h"
 #include "DirectionsDock.h"
 #include "GaugeDock.h"
@@ -39,6 +40,7 @@
 #include <vtkTable.h>
 #include <vtkVariant.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <functional>
@@ -451,6 +453,18 @@ private slots:
         QVERIFY2(angleBetween(growing, after) < angleBetween(growing, before),
                  qPrintable(QString::number(growing)));
         QCOMPARE(dock->chart().windDirection(), window.controller().windDirection());
+
+        // File > Save chart writes what it shows: a row per component, and its picture.
+        const std::vector<app::SavableChart>& savable = window.chartSaving()->charts();
+        const auto directions = std::find_if(savable.begin(), savable.end(), [](const auto& c) {
+            return c.title == QStringLiteral("Directions");
+        });
+        QVERIFY(directions != savable.end());
+        QCOMPARE(directions->table().rows.size(), dock->chart().data().w.size());
+        const QImage picture = directions->picture();
+        QVERIFY(!picture.isNull());
+        QCOMPARE(picture.width(),
+                 static_cast<int>(dock->view()->width() * dock->view()->devicePixelRatioF()));
     }
 
     void hoveringOverAComponentNamesIt() {

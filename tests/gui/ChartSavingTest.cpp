@@ -125,7 +125,7 @@ private slots:
             titles << chart.title;
         }
         QCOMPARE(titles, (QStringList{"Spectrum", "Component amplitudes", "Hs history",
-                                      "Gauge elevation", "Gauge spectra"}));
+                                      "Gauge elevation", "Gauge spectra", "Directions"}));
         QCOMPARE(window.chartSaving()->menu()->actions().size(), titles.size());
     }
 
