@@ -33,6 +33,8 @@ ChartsDock::ChartsDock(vis::ChartOverlays& charts, QWidget* parent)
     m_view->setMouseTracking(true); // hovering over a component shows what it is
     m_view->installEventFilter(this);
     setWidget(m_view);
+    connect(this, &QDockWidget::visibilityChanged, this,
+            [this](bool visible) { m_onScreen = visible; });
 }
 
 vtkRenderWindow* ChartsDock::renderWindow() const {
@@ -60,8 +62,12 @@ bool ChartsDock::eventFilter(QObject* watched, QEvent* event) {
     return QDockWidget::eventFilter(watched, event);
 }
 
+bool ChartsDock::shown() const {
+    return m_onScreen && m_view->isVisible();
+}
+
 bool ChartsDock::renderIfChanged() {
-    if (!m_view->isVisible() || m_charts.generation() == m_rendered) {
+    if (!shown() || m_charts.generation() == m_rendered) {
         return false;
     }
     m_rendered = m_charts.generation();
@@ -76,7 +82,7 @@ bool chartShown(const vis::ChartOverlays& charts, int chart) {
 } // namespace
 
 QImage ChartsDock::chartImage(int chart) {
-    if (!m_view->isVisible() || !chartShown(m_charts, chart)) {
+    if (!shown() || !chartShown(m_charts, chart)) {
         return {};
     }
     m_window->Render();

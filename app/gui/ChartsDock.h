@@ -28,6 +28,9 @@ public:
     /// Renders the charts' window when they changed since its last rendering and the dock is
     /// shown; returns whether it rendered.
     bool renderIfChanged();
+    /// Shown on screen: the dock is visible and, when tabbed, its tab is the current one (a dock
+    /// behind another's tab stays "visible" as a widget).
+    bool shown() const;
 
     /// Chart 0 (spectrum), 1 (amplitudes) or 2 (Hs strip) as shown now, rendered afresh; null
     /// while the dock or the chart is hidden.
@@ -49,6 +52,7 @@ private:
     QVTKOpenGLNativeWidget* m_view = nullptr;
     vtkGenericOpenGLRenderWindow* m_window = nullptr; // owned by m_view
     unsigned long long m_rendered = ~0ULL;            // charts' generation last rendered
+    bool m_onScreen = false; // shown, and its tab (if tabbed) the current one
 };
 
 } // namespace seastate::app

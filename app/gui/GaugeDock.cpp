@@ -94,8 +94,16 @@ GaugeDock::GaugeDock(SimulationController& controller, QWidget* parent)
     connect(add, &QPushButton::clicked, this, [this] { addGauge(m_x->value(), m_z->value()); });
     connect(remove, &QPushButton::clicked, this, &GaugeDock::removeLastGauge);
     connect(save, &QPushButton::clicked, this, &GaugeDock::saveDialog);
+    // Refreshed while its tab is the one shown (a dock behind another's tab stays "visible" as a
+    // widget), and at once when it comes to the front.
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        m_onScreen = visible;
+        if (visible) {
+            refresh();
+        }
+    });
     connect(&m_timer, &QTimer::timeout, this, [this] {
-        if (isVisible() && !m_controller.gauges().empty()) {
+        if (m_onScreen && !m_controller.gauges().empty()) {
             refresh();
         }
     });
@@ -210,7 +218,7 @@ void GaugeDock::saveDialog() {
 }
 
 QImage GaugeDock::chartImage(int chart) {
-    if (!m_view->isVisible()) {
+    if (!m_onScreen || !m_view->isVisible()) {
         return {};
     }
     refresh(); // lays the charts out for the view and renders them

@@ -70,6 +70,7 @@ private:
     vtkGenericOpenGLRenderWindow* m_window = nullptr; // owned by m_view
     vtkSmartPointer<vtkContextView> m_context;
     QTimer m_timer;
+    bool m_onScreen = false; // shown, and its tab (if tabbed) the current one
 };
 
 } // namespace seastate::app

@@ -13,6 +13,7 @@
 
 #include <seastate/core/RecordStatistics.h>
 #include <seastate/core/WaveGauge.h>
+#include <seastate/vis/ChartOverlays.h>
 #include <seastate/vis/ChartPicking.h>
 #include <seastate/vis/DirectionChart.h>
 #include <seastate/vis/SurfaceArrays.h>
@@ -465,6 +466,38 @@ private slots:
         QVERIFY(!picture.isNull());
         QCOMPARE(picture.width(),
                  static_cast<int>(dock->view()->width() * dock->view()->devicePixelRatioF()));
+    }
+
+    void chartsBehindAnotherTabAreNotDrawn() {
+        // A dock behind another's tab stays "visible" as a widget: the Charts dock must not draw
+        // its charts (nor the Gauges dock refresh) while the other tab is in front.
+        app::MainWindow window(smallScenario());
+        window.resize(1280, 800);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.frame();
+        app::ChartsDock* charts = window.charts();
+        QVERIFY(charts->shown());
+        QVERIFY(window.gauges()->addGauge(1.0, 2.0)); // raises the Gauges tab over the charts
+        QTest::qWait(50);
+        QVERIFY(charts->isVisible()); // what Qt says of the widget ...
+        QVERIFY(!charts->shown());    // ... though its tab is behind
+        const vis::ChartOverlays& overlays = window.scene().overlays();
+        const int drawn = overlays.chartRenders();
+        window.controller().setWind(window.controller().windSpeed() + 4.0,
+                                    window.controller().windDirection());
+        for (int i = 0; i < 5; ++i) {
+            window.frame();
+        }
+        window.refreshOverlays();
+        QVERIFY(!charts->renderIfChanged());
+        QVERIFY(charts->chartImage(0).isNull());
+        QCOMPARE(overlays.chartRenders(), drawn);
+        charts->raise(); // the window's next frame draws the changed charts
+        QTest::qWait(50);
+        QVERIFY(charts->shown());
+        window.frame();
+        QVERIFY(overlays.chartRenders() > drawn);
     }
 
     void hoveringOverAComponentNamesIt() {
