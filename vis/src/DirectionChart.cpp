@@ -165,7 +165,7 @@ DirectionChart::DirectionChart()
     text->SetVerticalJustificationToCentered();
     m_title->SetInteractive(false);
 
-    fillGrid(1.0);
+    fillComponents(); // none yet: the rings of radius 1 and the wind ray, so every line has points
     layout(400, 300);
 }
 
