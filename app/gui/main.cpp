@@ -1,6 +1,7 @@
 // seastate-gui: the analysis window. Parses the command line, sets up the OpenGL format VTK needs,
 // and opens MainWindow (or takes a screenshot / runs a benchmark and exits).
 #include "ChartsDock.h"
+#include "DirectionsDock.h"
 #include "GaugeDock.h"
 #include "HeapSettings.h"
 #include "MainWindow.h"
@@ -110,10 +111,12 @@ struct GuiOptions {
                                  "print ms per frame and fps, then exit.",
                                  "N"};
     QCommandLineOption field{
-        "field", "Colour field: height, horizontal-displacement, jacobian, slope.", "NAME"};
+        "field", "Colour field: height, horizontal-displacement, jacobian, slope, shaded.", "NAME"};
     QCommandLineOption colormap{"colormap", "Colormap: viridis, balance, folding.", "NAME"};
     QCommandLineOption threads{"threads", "Evaluator threads (default 0 = one per core).", "N",
                                "0"};
+    QCommandLineOption tab{
+        "tab", "The tab in front under the view: charts (default) or directions.", "NAME"};
     QCommandLineOption size{"size",
                             "Window size in pixels (default 1280x800, or the screen's available "
                             "size when it is smaller).",
@@ -124,7 +127,8 @@ struct GuiOptions {
                                          "components (keyboard: Help > Keyboard).");
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions({scenario, screenshot, after, benchmark, field, colormap, size, threads});
+        parser.addOptions(
+            {scenario, screenshot, after, benchmark, field, colormap, tab, size, threads});
     }
 };
 
@@ -197,6 +201,10 @@ int main(int argc, char** argv) {
             return usageError("--benchmark-frames must be an integer in [1, 100000]");
         }
     }
+    const QString tab = parser.isSet(cli.tab) ? parser.value(cli.tab) : QStringLiteral("charts");
+    if (tab != "charts" && tab != "directions") {
+        return usageError("--tab must be charts or directions");
+    }
     const int threads = parser.value(cli.threads).toInt(&ok);
     if (!ok || threads < 0 || threads > 256) {
         return usageError("--threads must be an integer in [0, 256]");
@@ -245,6 +253,13 @@ int main(int argc, char** argv) {
     }
     window->resize(width, height);
     window->show();
+    if (tab == "directions") {
+        // Once the window's layout is in place: a tab raised before that does not stay in front.
+        QTimer::singleShot(0, window.get(), [&window] {
+            window->directions()->show();
+            window->directions()->raise();
+        });
+    }
 
     int status = 0;
     if (benchmarkFrames > 0) {

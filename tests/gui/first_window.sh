@@ -22,5 +22,11 @@ xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --screenshot "$work/first.png" --a
 size=$(/usr/bin/python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print('%dx%d' % struct.unpack('>II', d[16:24]))" "$work/first.png" 2>/dev/null)
 [[ $size == "1024x700" ]] || fail "first window on a 1024x700 screen is ${size:-not drawn}"
 
+xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --tab nowhere > "$work/tab" 2>&1
+got=$?
+[[ $got -eq 2 && $(grep -c -- "--tab must be charts or directions" "$work/tab") -eq 1 ]] || fail "--tab nowhere: exit $got: $(head -c 200 "$work/tab")"
+xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --tab directions --screenshot "$work/tab.png" --after 1 > /dev/null 2>&1
+[[ -s "$work/tab.png" ]] || fail "--tab directions --screenshot wrote no picture"
+
 echo "first window: $failures failures"
 exit $((failures > 0))
