@@ -256,6 +256,16 @@ private slots:
         QVERIFY(saving.save(0, dir.filePath("hidden.csv")));
         QVERIFY(!readCsv(dir.filePath("hidden.csv")).rows.empty());
         QVERIFY(saving.save(1, dir.filePath("amplitudes.png"))); // still shown
+        QVERIFY(saving.save(1, dir.filePath("amplitudes.csv")));
+        const Csv amplitudes = readCsv(dir.filePath("amplitudes.csv"));
+        const vis::AmplitudeChartData& live = window.scene().overlays().amplitudes();
+        QCOMPARE(amplitudes.header.value(0), QStringLiteral("id"));
+        QCOMPARE(amplitudes.rows.size(), live.w.size());
+        for (std::size_t c = 0; c < live.w.size(); ++c) {
+            QCOMPARE(amplitudes.rows[c][0], static_cast<double>(live.id[c]));
+            QVERIFY(std::abs(amplitudes.rows[c][4] - live.amplitude[c]) <=
+                    1e-11 * live.amplitude[c] + 1e-300);
+        }
     }
 
     void aRightClickOnAChartOffersToSaveThatChart() {

@@ -65,11 +65,12 @@ ChartTable ChartOverlays::shownTable(int chart) const {
     } else if (chart == 1) {
         const AmplitudeChartData& data = m_amplitudes;
         table.notes.push_back("state: 0 steady, 1 growing, 2 approaching, 3 dying");
-        table.columns = {"w (rad/s)",  "direction from the wind (deg)",
-                         "dw (rad/s)", "a (m)",
-                         "target (m)", "state"};
+        table.columns = {"id", "w (rad/s)", "direction from the wind (deg)", "dw (rad/s)"};
+        table.columns.insert(table.columns.end(), {"a (m)", "target (m)", "state"});
         for (std::size_t c = 0; c < data.w.size(); ++c) {
-            table.rows.push_back({data.w[c], kDegreesPerRadian * data.relative[c], data.dw[c],
+            // Ids count the components created, far below 2^53: exact as doubles.
+            const double id = c < data.id.size() ? static_cast<double>(data.id[c]) : -1.0;
+            table.rows.push_back({id, data.w[c], kDegreesPerRadian * data.relative[c], data.dw[c],
                                   data.amplitude[c], data.target[c],
                                   static_cast<double>(m_plotOrder[c])});
         }
