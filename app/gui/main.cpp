@@ -22,6 +22,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <utility>
+#include <vector>
 
 namespace {
 
@@ -115,6 +117,8 @@ struct GuiOptions {
     QCommandLineOption colormap{"colormap", "Colormap: viridis, balance, folding.", "NAME"};
     QCommandLineOption threads{"threads", "Evaluator threads (default 0 = one per core).", "N",
                                "0"};
+    QCommandLineOption gauge{
+        "gauge", "Place a wave gauge at X,Z (m) from the start; may be repeated.", "X,Z"};
     QCommandLineOption tab{
         "tab", "The tab in front under the view: charts (default) or directions.", "NAME"};
     QCommandLineOption size{"size",
@@ -128,7 +132,7 @@ struct GuiOptions {
         parser.addHelpOption();
         parser.addVersionOption();
         parser.addOptions(
-            {scenario, screenshot, after, benchmark, field, colormap, tab, size, threads});
+            {scenario, screenshot, after, benchmark, field, colormap, gauge, tab, size, threads});
     }
 };
 
@@ -201,6 +205,19 @@ int main(int argc, char** argv) {
             return usageError("--benchmark-frames must be an integer in [1, 100000]");
         }
     }
+    std::vector<std::pair<double, double>> gauges;
+    for (const QString& value : parser.values(cli.gauge)) {
+        const QStringList xz = value.split(',');
+        bool okX = false;
+        bool okZ = false;
+        if (xz.size() == 2) {
+            gauges.emplace_back(xz[0].toDouble(&okX), xz[1].toDouble(&okZ));
+        }
+        if (!okX || !okZ) {
+            return usageError("--gauge must be X,Z in metres, e.g. --gauge 10,-5 (got \"" + value +
+                              "\")");
+        }
+    }
     const QString tab = parser.isSet(cli.tab) ? parser.value(cli.tab) : QStringLiteral("charts");
     if (tab != "charts" && tab != "directions") {
         return usageError("--tab must be charts or directions");
@@ -253,15 +270,24 @@ int main(int argc, char** argv) {
     }
     window->resize(width, height);
     window->show();
-    if (tab == "directions") {
-        // Once the window's layout is in place: a tab raised before that does not stay in front.
-        QTimer::singleShot(0, window.get(), [&window] {
+    int status = 0;
+    // Once the window's layout is in place: a dock shown before that would stand beside the charts
+    // (and widen the window), a tab raised before that would not stay in front.
+    QTimer::singleShot(0, window.get(), [&window, &status, gauges, tab] {
+        for (const auto& [x, z] : gauges) {
+            if (!window->gauges()->addGauge(x, z)) {
+                std::fprintf(stderr, "seastate-gui: --gauge %g,%g: %s\n", x, z,
+                             qPrintable(window->lastError()));
+                status = 2;
+                QApplication::quit();
+                return;
+            }
+        }
+        if (tab == "directions") {
             window->directions()->show();
             window->directions()->raise();
-        });
-    }
-
-    int status = 0;
+        }
+    });
     if (benchmarkFrames > 0) {
         QTimer::singleShot(500, window.get(), [&window, benchmarkFrames] {
             runBenchmark(*window, benchmarkFrames);

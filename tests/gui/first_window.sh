@@ -28,5 +28,11 @@ got=$?
 xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --tab directions --screenshot "$work/tab.png" --after 1 > /dev/null 2>&1
 [[ -s "$work/tab.png" ]] || fail "--tab directions --screenshot wrote no picture"
 
+for bad in "a,b" "1" "1e300,0"; do
+  xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --gauge "$bad" > "$work/gauge" 2>&1
+  got=$?
+  [[ $got -eq 2 && $(grep -c -- "--gauge" "$work/gauge") -ge 1 ]] || fail "--gauge $bad: exit $got: $(head -c 200 "$work/gauge")"
+done
+
 echo "first window: $failures failures"
 exit $((failures > 0))
