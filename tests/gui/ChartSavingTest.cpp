@@ -28,6 +28,7 @@
 #include <vtkStringArray.h>
 
 #include <cmath>
+#include <memory>
 
 using namespace seastate;
 
@@ -112,6 +113,18 @@ void runFrames(app::MainWindow& window, int frames) {
     window.refreshOverlays();
 }
 
+/// A window on smallScenario(), shown at 1280x800, after `frames` frames; null if it never showed.
+std::unique_ptr<app::MainWindow> shownWindow(int frames) {
+    auto window = std::make_unique<app::MainWindow>(smallScenario());
+    window->resize(1280, 800);
+    window->show();
+    if (!QTest::qWaitForWindowExposed(window.get())) {
+        return nullptr;
+    }
+    runFrames(*window, frames);
+    return window;
+}
+
 } // namespace
 
 class ChartSavingTest : public QObject {
@@ -130,18 +143,15 @@ private slots:
     }
 
     void spectrumSavesAsThePictureAndTheNumbersItShows() {
-        app::MainWindow window(smallScenario());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        runFrames(window, 5);
-        app::ChartSaving& saving = *window.chartSaving();
+        const auto window = shownWindow(5);
+        QVERIFY(window);
+        app::ChartSaving& saving = *window->chartSaving();
         const int spectrum = chartIndex(saving, "Spectrum");
         QTemporaryDir dir;
 
         QVERIFY(saving.save(spectrum, dir.filePath("spectrum.png")));
         const QImage picture(dir.filePath("spectrum.png"));
-        const vtkRectf panel = window.scene().overlays().panel(0);
+        const vtkRectf panel = window->scene().overlays().panel(0);
         QCOMPARE(picture.width(), qRound(panel.GetWidth())); // the panel is in device pixels
         QCOMPARE(picture.height(), qRound(panel.GetHeight()));
         QVERIFY2(darkPixels(picture) > 500, "the picture shows the chart's curves and labels");
@@ -152,7 +162,7 @@ private slots:
         QCOMPARE(csv.header.value(0), QStringLiteral("w (rad/s)"));
         QCOMPARE(csv.header.value(1), QStringLiteral("target S (m^2 s/rad)"));
         QCOMPARE(csv.header.last(), QStringLiteral("live S (m^2 s/rad)"));
-        const vis::SpectrumChartData& shown = window.scene().overlays().spectrum();
+        const vis::SpectrumChartData& shown = window->scene().overlays().spectrum();
         QCOMPARE(csv.rows.size(), shown.w.size());
         double m0Target = 0.0;
         double m0Live = 0.0;
@@ -173,20 +183,17 @@ private slots:
     }
 
     void spectrumAxisChoiceChangesTheChartAndItsTable() {
-        app::MainWindow window(smallScenario());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        runFrames(window, 3);
-        app::ChartSaving& saving = *window.chartSaving();
+        const auto window = shownWindow(3);
+        QVERIFY(window);
+        app::ChartSaving& saving = *window->chartSaving();
         const int spectrum = chartIndex(saving, "Spectrum");
-        const vis::ChartOverlays& overlays = window.scene().overlays();
+        const vis::ChartOverlays& overlays = window->scene().overlays();
         const vis::SpectrumChartData& shown = overlays.spectrum();
         QTemporaryDir dir;
 
         // On a log scale the decade ticks lie on the axis (VTK places them in log10 units).
-        window.actions()->spectrumLogScale()->setChecked(true);
-        QVERIFY(!window.charts()->chartImage(0).isNull()); // lays the axis out
+        window->actions()->spectrumLogScale()->setChecked(true);
+        QVERIFY(!window->charts()->chartImage(0).isNull()); // lays the axis out
         vtkAxis* yAxis = overlays.spectrumChart()->GetAxis(vtkAxis::LEFT);
         QCOMPARE(yAxis->GetTickPositions()->GetNumberOfTuples(), vtkIdType{5});
         for (vtkIdType i = 0; i < 5; ++i) {
@@ -194,9 +201,9 @@ private slots:
             QVERIFY(tick >= yAxis->GetMinimum() - 1e-9 && tick <= yAxis->GetMaximum() + 1e-9);
         }
         QCOMPARE(QString(yAxis->GetTickLabels()->GetValue(4).c_str()).isEmpty(), false);
-        window.actions()->spectrumLogScale()->setChecked(false);
+        window->actions()->spectrumLogScale()->setChecked(false);
 
-        chooseSpectrumAxis(window, "f");
+        chooseSpectrumAxis(*window, "f");
         QCOMPARE(overlays.spectrumAxis(), vis::SpectrumAxis::Frequency);
         QCOMPARE(QString(overlays.spectrumChart()->GetAxis(vtkAxis::BOTTOM)->GetTitle()),
                  QStringLiteral("f (Hz)"));
@@ -209,7 +216,7 @@ private slots:
             QVERIFY(std::abs(f.rows[i][1] - kTwoPi * shown.target[i]) <= 1e-10 * shown.target[i]);
         }
 
-        chooseSpectrumAxis(window, "period");
+        chooseSpectrumAxis(*window, "period");
         QCOMPARE(QString(overlays.spectrumChart()->GetAxis(vtkAxis::BOTTOM)->GetTitle()),
                  QStringLiteral("T (s)"));
         QVERIFY(saving.save(spectrum, dir.filePath("t.csv")));
@@ -226,19 +233,16 @@ private slots:
         QVERIFY(kTwoPi / shown.peak < top);
         // Only one axis is ticked in the menu.
         int ticked = 0;
-        for (QAction* action : window.actions()->spectrumAxes()->actions()) {
+        for (QAction* action : window->actions()->spectrumAxes()->actions()) {
             ticked += action->isChecked() ? 1 : 0;
         }
         QCOMPARE(ticked, 1);
     }
 
     void badNamesAndHiddenChartsAreRefusedAndWriteNothing() {
-        app::MainWindow window(smallScenario());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        runFrames(window, 3);
-        app::ChartSaving& saving = *window.chartSaving();
+        const auto window = shownWindow(3);
+        QVERIFY(window);
+        app::ChartSaving& saving = *window->chartSaving();
         QStringList errors;
         connect(&saving, &app::ChartSaving::failed, this,
                 [&errors](const QString&, const QString& text) { errors << text; });
@@ -249,7 +253,7 @@ private slots:
         QVERIFY(!saving.save(0, dir.filePath("missing/spectrum.csv")));
         QVERIFY(errors.last().contains("could not be written"));
         // A hidden chart has no picture, but its numbers still save.
-        window.actions()->spectrumOverlay()->setChecked(false);
+        window->actions()->spectrumOverlay()->setChecked(false);
         QVERIFY(!saving.save(0, dir.filePath("hidden.png")));
         QVERIFY(errors.last().contains("not shown"));
         QVERIFY(!QFile::exists(dir.filePath("hidden.png")));
@@ -258,7 +262,7 @@ private slots:
         QVERIFY(saving.save(1, dir.filePath("amplitudes.png"))); // still shown
         QVERIFY(saving.save(1, dir.filePath("amplitudes.csv")));
         const Csv amplitudes = readCsv(dir.filePath("amplitudes.csv"));
-        const vis::AmplitudeChartData& live = window.scene().overlays().amplitudes();
+        const vis::AmplitudeChartData& live = window->scene().overlays().amplitudes();
         QCOMPARE(amplitudes.header.value(0), QStringLiteral("id"));
         QCOMPARE(amplitudes.rows.size(), live.w.size());
         for (std::size_t c = 0; c < live.w.size(); ++c) {
@@ -269,13 +273,10 @@ private slots:
     }
 
     void aRightClickOnAChartOffersToSaveThatChart() {
-        app::MainWindow window(smallScenario());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        runFrames(window, 3);
-        QWidget* view = window.charts()->view();
-        const vtkRectf panel = window.scene().overlays().panel(1); // amplitudes
+        const auto window = shownWindow(3);
+        QVERIFY(window);
+        QWidget* view = window->charts()->view();
+        const vtkRectf panel = window->scene().overlays().panel(1); // amplitudes
         const qreal ratio = view->devicePixelRatioF();
         const QPoint inside(qRound((panel.GetX() + 0.5 * panel.GetWidth()) / ratio),
                             view->height() -
@@ -294,25 +295,23 @@ private slots:
     }
 
     void gaugeChartsSaveTheirCurves() {
-        app::MainWindow window(smallScenario());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        app::GaugeDock* gauges = window.gauges();
+        const auto window = shownWindow(0);
+        QVERIFY(window);
+        app::GaugeDock* gauges = window->gauges();
         QVERIFY(gauges->addGauge(3.0, -2.0));
         gauges->show();
         gauges->raise();
         for (int i = 0; i < 40; ++i) {
-            window.controller().advance(0.1);
+            window->controller().advance(0.1);
             QTest::qWait(2);
         }
         gauges->refresh();
-        app::ChartSaving& saving = *window.chartSaving();
+        app::ChartSaving& saving = *window->chartSaving();
         QTemporaryDir dir;
         QVERIFY(saving.save(chartIndex(saving, "Gauge elevation"), dir.filePath("eta.csv")));
         const Csv eta = readCsv(dir.filePath("eta.csv"));
         QCOMPARE(eta.header, (QStringList{"t (s)", "eta_1 (m)"}));
-        const app::GaugeRecord& record = window.controller().gauges().gauges().front();
+        const app::GaugeRecord& record = window->controller().gauges().gauges().front();
         QCOMPARE(eta.rows.size(), record.t.size());
         for (std::size_t i = 0; i < eta.rows.size(); ++i) {
             QVERIFY(std::abs(eta.rows[i][1] - record.eta[i]) <=

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <utility>
 
 namespace seastate::vis {
@@ -100,6 +101,17 @@ double cellDensityAt(const std::vector<SpectrumCell>& cells, double w) {
         }
     }
     return sum;
+}
+
+std::string hsSummary(const SpectrumChartData& data) {
+    char text[120];
+    if (data.tp > 0.0) {
+        std::snprintf(text, sizeof text, "Hs %.2f m of %.2f, Tp %.1f s", data.hs, data.hsTarget,
+                      data.tp);
+    } else {
+        std::snprintf(text, sizeof text, "Hs %.2f m of %.2f, calm", data.hs, data.hsTarget);
+    }
+    return text;
 }
 
 } // namespace seastate::vis

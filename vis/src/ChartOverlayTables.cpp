@@ -10,18 +10,6 @@ namespace {
 
 constexpr double kDegreesPerRadian = 57.295779513082320876;
 
-std::string hsNote(const SpectrumChartData& data) {
-    char text[160];
-    if (data.tp > 0.0) {
-        std::snprintf(text, sizeof text, "Hs %.3f m of a target %.3f m, Tp %.2f s", data.hs,
-                      data.hsTarget, data.tp);
-    } else {
-        std::snprintf(text, sizeof text, "Hs %.3f m of a target %.3f m, calm", data.hs,
-                      data.hsTarget);
-    }
-    return text;
-}
-
 } // namespace
 
 std::string ChartOverlays::chartTitle(int chart) {
@@ -43,17 +31,18 @@ ChartTable ChartOverlays::shownTable(int chart) const {
     if (chart == 0) {
         const SpectrumOnAxis shown = spectrumOnAxis(m_spectrum, m_axis);
         const std::string density = spectrumDensityTitle(m_axis);
-        table.notes.push_back(hsNote(m_spectrum));
-        table.notes.push_back("live: the live components' cells (a^2 / (2 dw) each) summed at x");
+        table.notes.emplace_back(hsSummary(m_spectrum) + " (Hs of the components of a target Hs)");
+        table.notes.emplace_back(
+            "live: the live components' cells (a^2 / (2 dw) each) summed at x");
         if (m_axis == SpectrumAxis::Period) {
-            table.notes.push_back("density per Hz at f = 1/T, as buoy spectra are plotted; its "
-                                  "area over T is not m0");
+            table.notes.emplace_back("density per Hz at f = 1/T, as buoy spectra are plotted; its "
+                                     "area over T is not m0");
         }
         table.columns = {spectrumAxisTitle(m_axis), "target " + density};
         if (!shown.previous.empty()) {
-            table.columns.push_back("before " + density);
+            table.columns.emplace_back("before " + density);
         }
-        table.columns.push_back("live " + density);
+        table.columns.emplace_back("live " + density);
         for (std::size_t i = 0; i < shown.x.size(); ++i) {
             std::vector<double> row{shown.x[i], shown.target[i]};
             if (!shown.previous.empty()) {
@@ -64,7 +53,7 @@ ChartTable ChartOverlays::shownTable(int chart) const {
         }
     } else if (chart == 1) {
         const AmplitudeChartData& data = m_amplitudes;
-        table.notes.push_back("state: 0 steady, 1 growing, 2 approaching, 3 dying");
+        table.notes.emplace_back("state: 0 steady, 1 growing, 2 approaching, 3 dying");
         table.columns = {"id", "w (rad/s)", "direction from the wind (deg)", "dw (rad/s)"};
         table.columns.insert(table.columns.end(), {"a (m)", "target (m)", "state"});
         for (std::size_t c = 0; c < data.w.size(); ++c) {

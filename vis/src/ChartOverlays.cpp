@@ -504,15 +504,7 @@ void ChartOverlays::fillSpectrum() {
     static constexpr std::array<const char*, 3> kPeakLabels{"peak w_p", "peak f_p", "peak T_p"};
     m_spectrumChart->GetPlot(kPeakPlot)->SetLabel(kPeakLabels.at(static_cast<std::size_t>(m_axis)));
 
-    char title[160];
-    if (data.tp > 0.0) {
-        std::snprintf(title, sizeof title, "Spectrum\nHs %.2f m of %.2f, Tp %.1f s", data.hs,
-                      data.hsTarget, data.tp);
-    } else {
-        std::snprintf(title, sizeof title, "Spectrum\nHs %.2f m of %.2f, calm", data.hs,
-                      data.hsTarget);
-    }
-    m_titles[0]->SetLabel(title);
+    m_titles[0]->SetLabel("Spectrum\n" + hsSummary(data));
     m_passes[kChartLayer]->invalidate();
     ++m_generation;
 }

@@ -186,7 +186,7 @@ ChartTable GaugeCharts::shownTable(int chart) const {
     }
     if (chart == 1) {
         series.push_back({"target S (m^2 s/rad)", m_data.w, m_data.target});
-        notes.push_back("the target has its own w: nan where a curve has no point");
+        notes.emplace_back("the target has its own w: nan where a curve has no point");
     }
     ChartTable table = joinSeries(chart == 0 ? "Gauge elevation" : "Gauge spectra (Welch)",
                                   chart == 0 ? "t (s)" : "w (rad/s)", series);

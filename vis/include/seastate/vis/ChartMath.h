@@ -3,6 +3,7 @@
 // step function.
 #pragma once
 
+#include <string>
 #include <vector>
 
 namespace seastate::vis {
@@ -41,6 +42,10 @@ StepOutline spectrumSteps(const std::vector<SpectrumCell>& cells);
 
 /// The summed density of the cells holding w (low <= w < high), m^2 s/rad.
 double cellDensityAt(const std::vector<SpectrumCell>& cells, double w);
+
+struct SpectrumChartData;
+/// "Hs 1.34 m of 1.50, Tp 7.1 s" (or "..., calm"): the spectrum chart's second title line.
+std::string hsSummary(const SpectrumChartData& data);
 
 /// What the spectrum chart shows. Curves share `w`; the live effective spectrum is drawn as the
 /// step function of the components' cells (spectrumSteps), each cell with its own width.
