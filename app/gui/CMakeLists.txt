@@ -5,6 +5,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 Interacti
 
 # Everything but main(), so the GUI tests link the same window.
 add_library(seastate_gui STATIC
+  ChartDock.cpp
   ChartSaving.cpp
   ChartsDock.cpp
   ComponentTooltip.cpp

@@ -18,7 +18,7 @@
 namespace seastate::app {
 
 ChartsDock::ChartsDock(vis::ChartOverlays& charts, QWidget* parent)
-    : QDockWidget(tr("Charts"), parent), m_charts(charts) {
+    : ChartDock(tr("Charts"), parent), m_charts(charts) {
     setObjectName("chartsDock");
     // Shown and hidden by View > Charts (F), so the action's tick and the dock agree.
     setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
@@ -33,8 +33,6 @@ ChartsDock::ChartsDock(vis::ChartOverlays& charts, QWidget* parent)
     m_view->setMouseTracking(true); // hovering over a component shows what it is
     m_view->installEventFilter(this);
     setWidget(m_view);
-    connect(this, &QDockWidget::visibilityChanged, this,
-            [this](bool visible) { m_onScreen = visible; });
 }
 
 vtkRenderWindow* ChartsDock::renderWindow() const {
@@ -59,11 +57,11 @@ bool ChartsDock::eventFilter(QObject* watched, QEvent* event) {
     } else if (watched == m_view && event->type() == QEvent::Leave) {
         QToolTip::hideText();
     }
-    return QDockWidget::eventFilter(watched, event);
+    return ChartDock::eventFilter(watched, event);
 }
 
 bool ChartsDock::shown() const {
-    return m_onScreen && m_view->isVisible();
+    return onScreen() && m_view->isVisible();
 }
 
 bool ChartsDock::renderIfChanged() {

@@ -4,7 +4,8 @@
 // them.
 #pragma once
 
-#include <QDockWidget>
+#include "ChartDock.h"
+
 #include <QImage>
 
 #include <vector>
@@ -19,7 +20,7 @@ class ChartOverlays;
 
 namespace seastate::app {
 
-class ChartsDock : public QDockWidget {
+class ChartsDock : public ChartDock {
     Q_OBJECT
 public:
     /// Shows `charts` (which outlive the dock) in the dock's own view.
@@ -52,7 +53,6 @@ private:
     QVTKOpenGLNativeWidget* m_view = nullptr;
     vtkGenericOpenGLRenderWindow* m_window = nullptr; // owned by m_view
     unsigned long long m_rendered = ~0ULL;            // charts' generation last rendered
-    bool m_onScreen = false; // shown, and its tab (if tabbed) the current one
 };
 
 } // namespace seastate::app

@@ -17,32 +17,24 @@
 
 namespace seastate::app {
 
-DirectionsDock::DirectionsDock(QWidget* parent) : QDockWidget(tr("Directions"), parent) {
+DirectionsDock::DirectionsDock(QWidget* parent) : ChartDock(tr("Directions"), parent) {
     setObjectName(QStringLiteral("directionsDock"));
-    m_view = new QVTKOpenGLNativeWidget(this);
+    const ContextChartView view = makeContextChartView(this);
+    m_view = view.widget;
     m_view->setObjectName(QStringLiteral("directionsView"));
-    vtkNew<vtkGenericOpenGLRenderWindow> window;
-    m_view->setRenderWindow(window);
-    m_window = window;
-    m_window->SetMultiSamples(0);
-    m_context = vtkSmartPointer<vtkContextView>::New();
-    m_context->SetRenderWindow(m_window);
-    m_context->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    m_window = view.window;
+    m_context = view.context;
     m_chart.addTo(m_context->GetScene());
     m_view->setMinimumSize(320, 160);
     m_view->setMouseTracking(true);
     m_view->installEventFilter(this);
     setWidget(m_view);
-    // A dock behind another's tab stays "visible" as a widget; this signal says whether its tab
-    // is the one shown.
-    connect(this, &QDockWidget::visibilityChanged, this,
-            [this](bool visible) { m_onScreen = visible; });
 }
 
 DirectionsDock::~DirectionsDock() = default;
 
 bool DirectionsDock::shown() const {
-    return m_onScreen && m_view->isVisible();
+    return onScreen() && m_view->isVisible();
 }
 
 void DirectionsDock::setData(const vis::AmplitudeChartData& components, double windDirection) {
@@ -86,7 +78,7 @@ bool DirectionsDock::eventFilter(QObject* watched, QEvent* event) {
             QToolTip::hideText();
         }
     }
-    return QDockWidget::eventFilter(watched, event);
+    return ChartDock::eventFilter(watched, event);
 }
 
 } // namespace seastate::app

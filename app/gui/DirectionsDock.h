@@ -4,9 +4,10 @@
 // kChartHz times a second and only while it is shown.
 #pragma once
 
+#include "ChartDock.h"
+
 #include <seastate/vis/DirectionChart.h>
 
-#include <QDockWidget>
 #include <QImage>
 #include <vtkSmartPointer.h>
 
@@ -16,7 +17,7 @@ class vtkGenericOpenGLRenderWindow;
 
 namespace seastate::app {
 
-class DirectionsDock : public QDockWidget {
+class DirectionsDock : public ChartDock {
     Q_OBJECT
 public:
     explicit DirectionsDock(QWidget* parent = nullptr);
@@ -48,7 +49,6 @@ private:
     vtkGenericOpenGLRenderWindow* m_window = nullptr; // owned by m_view
     vtkSmartPointer<vtkContextView> m_context;
     unsigned long long m_rendered = ~0ULL; // chart's generation last rendered
-    bool m_onScreen = false;               // shown, and its tab (if tabbed) the current one
 };
 
 } // namespace seastate::app

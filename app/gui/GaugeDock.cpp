@@ -49,7 +49,7 @@ double metres(double value) {
 } // namespace
 
 GaugeDock::GaugeDock(SimulationController& controller, QWidget* parent)
-    : QDockWidget(tr("Gauges"), parent), m_controller(controller) {
+    : ChartDock(tr("Gauges"), parent), m_controller(controller) {
     setObjectName(QStringLiteral("gaugesDock"));
     auto* content = new QWidget;
     auto* layout = new QVBoxLayout(content);
@@ -78,14 +78,10 @@ GaugeDock::GaugeDock(SimulationController& controller, QWidget* parent)
     m_statistics->setWordWrap(true);
     layout->addWidget(m_statistics);
 
-    m_view = new QVTKOpenGLNativeWidget;
-    vtkNew<vtkGenericOpenGLRenderWindow> window;
-    m_view->setRenderWindow(window);
-    m_window = window;
-    m_window->SetMultiSamples(0);
-    m_context = vtkSmartPointer<vtkContextView>::New();
-    m_context->SetRenderWindow(m_window);
-    m_context->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    const ContextChartView view = makeContextChartView(content);
+    m_view = view.widget;
+    m_window = view.window;
+    m_context = view.context;
     m_charts.addTo(m_context->GetScene());
     m_view->setMinimumHeight(160);
     layout->addWidget(m_view, 1);
@@ -94,16 +90,9 @@ GaugeDock::GaugeDock(SimulationController& controller, QWidget* parent)
     connect(add, &QPushButton::clicked, this, [this] { addGauge(m_x->value(), m_z->value()); });
     connect(remove, &QPushButton::clicked, this, &GaugeDock::removeLastGauge);
     connect(save, &QPushButton::clicked, this, &GaugeDock::saveDialog);
-    // Refreshed while its tab is the one shown (a dock behind another's tab stays "visible" as a
-    // widget), and at once when it comes to the front.
-    connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
-        m_onScreen = visible;
-        if (visible) {
-            refresh();
-        }
-    });
+    // Refreshed while on screen, and at once when it comes on screen (cameOnScreen).
     connect(&m_timer, &QTimer::timeout, this, [this] {
-        if (m_onScreen && !m_controller.gauges().empty()) {
+        if (onScreen() && !m_controller.gauges().empty()) {
             refresh();
         }
     });
@@ -111,6 +100,10 @@ GaugeDock::GaugeDock(SimulationController& controller, QWidget* parent)
 }
 
 GaugeDock::~GaugeDock() = default;
+
+void GaugeDock::cameOnScreen() {
+    refresh();
+}
 
 bool GaugeDock::addGauge(double x, double z) {
     try {
@@ -218,7 +211,7 @@ void GaugeDock::saveDialog() {
 }
 
 QImage GaugeDock::chartImage(int chart) {
-    if (!m_onScreen || !m_view->isVisible()) {
+    if (!onScreen() || !m_view->isVisible()) {
         return {};
     }
     refresh(); // lays the charts out for the view and renders them

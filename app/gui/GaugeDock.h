@@ -4,9 +4,10 @@
 // in SimulationController, which samples them as the session steps.
 #pragma once
 
+#include "ChartDock.h"
+
 #include <seastate/vis/GaugeCharts.h>
 
-#include <QDockWidget>
 #include <QImage>
 #include <QTimer>
 #include <vtkSmartPointer.h>
@@ -24,7 +25,7 @@ namespace seastate::app {
 
 class SimulationController;
 
-class GaugeDock : public QDockWidget {
+class GaugeDock : public ChartDock {
     Q_OBJECT
 public:
     /// Shows the gauges of `controller` (which outlives the dock).
@@ -57,6 +58,10 @@ signals:
     void gaugesChanged();
     void failed(const QString& title, const QString& text);
 
+protected:
+    /// Brought up to date at once (refresh).
+    void cameOnScreen() override;
+
 private:
     void saveDialog();
 
@@ -70,7 +75,6 @@ private:
     vtkGenericOpenGLRenderWindow* m_window = nullptr; // owned by m_view
     vtkSmartPointer<vtkContextView> m_context;
     QTimer m_timer;
-    bool m_onScreen = false; // shown, and its tab (if tabbed) the current one
 };
 
 } // namespace seastate::app
