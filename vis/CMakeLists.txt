@@ -30,6 +30,7 @@ add_library(seastate_vis
   src/ChartMath.cpp
   src/ChartOverlays.cpp
   src/ChartOverlayTables.cpp
+  src/ChartStyle.cpp
   src/ChartPicking.cpp
   src/ChartTable.cpp
   src/ComponentStates.cpp

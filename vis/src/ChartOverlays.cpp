@@ -1,6 +1,7 @@
 // The spectrum, amplitude and Hs charts, in vtkContextActors on renderer layers 1 and 2 of their
 // own window, over an opaque background.
 #include "CachedLayerPass.h"
+#include "ChartStyle.h"
 
 #include <seastate/vis/ChartOverlays.h>
 
@@ -74,15 +75,8 @@ void styleChart(vtkChartXY* chart, const char* xTitle, const char* yTitle) {
     chart->GetBackgroundBrush()->SetColorF(1.0, 1.0, 1.0, 0.0);
     // Room above the plot for the top tick's label, right of it for the last tick's.
     chart->SetHiddenAxisBorder(12);
-    for (int axisIndex : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
-        vtkAxis* axis = chart->GetAxis(axisIndex);
-        axis->GetLabelProperties()->SetFontSize(11);
-        axis->GetTitleProperties()->SetFontSize(11);
-        axis->GetTitleProperties()->SetBold(false);
-        axis->SetGridVisible(false);
-    }
-    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
-    chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+    detail::styleAxis(chart->GetAxis(vtkAxis::BOTTOM), xTitle);
+    detail::styleAxis(chart->GetAxis(vtkAxis::LEFT), yTitle);
     chart->SetShowLegend(true);
     vtkChartLegend* legend = chart->GetLegend();
     legend->GetLabelProperties()->SetFontSize(10);

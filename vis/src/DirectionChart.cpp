@@ -1,4 +1,6 @@
 // The directional chart of the live components, in a vtkChartXY whose axes are laid on a square.
+#include "ChartStyle.h"
+
 #include <seastate/vis/ChartMath.h>
 #include <seastate/vis/DirectionChart.h>
 
@@ -64,11 +66,7 @@ vtkPlotPoints* addPoints(vtkChartXY* chart, vtkTable* table, const char* label,
 }
 
 void styleAxis(vtkAxis* axis, const char* title) {
-    axis->GetLabelProperties()->SetFontSize(11);
-    axis->GetTitleProperties()->SetFontSize(11);
-    axis->GetTitleProperties()->SetBold(false);
-    axis->SetGridVisible(false);
-    axis->SetTitle(title);
+    detail::styleAxis(axis, title);
     axis->SetBehavior(vtkAxis::FIXED);
 }
 

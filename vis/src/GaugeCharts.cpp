@@ -1,4 +1,6 @@
 // The gauge charts: elevation over time and Welch spectra against the target, in vtkChartXY.
+#include "ChartStyle.h"
+
 #include <seastate/vis/GaugeCharts.h>
 
 #include <vtkAxis.h>
@@ -50,15 +52,8 @@ void style(vtkChartXY* chart, const char* title, const char* xTitle, const char*
     chart->SetTitle(title);
     chart->GetTitleProperties()->SetFontSize(13);
     chart->GetTitleProperties()->SetBold(true);
-    for (int index : {vtkAxis::BOTTOM, vtkAxis::LEFT}) {
-        vtkAxis* axis = chart->GetAxis(index);
-        axis->GetLabelProperties()->SetFontSize(11);
-        axis->GetTitleProperties()->SetFontSize(11);
-        axis->GetTitleProperties()->SetBold(false);
-        axis->SetGridVisible(false);
-    }
-    chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
-    chart->GetAxis(vtkAxis::LEFT)->SetTitle(yTitle);
+    detail::styleAxis(chart->GetAxis(vtkAxis::BOTTOM), xTitle);
+    detail::styleAxis(chart->GetAxis(vtkAxis::LEFT), yTitle);
     chart->SetShowLegend(true);
     chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
     chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
