@@ -7,6 +7,7 @@
 #include "DirectionsDock.h"
 #include "GaugeDock.h"
 #include "MainWindow.h"
+#include "ShownWindow.h"
 #include "SimulationController.h"
 #include "Timeline.h"
 #include "ViewActions.h"
@@ -247,45 +248,45 @@ private slots:
 
     void stepsAndSliderMoveTheWindowsTime() {
         QTemporaryDir settings;
-        app::MainWindow window(smallScenario());
-        window.resize(1024, 700);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        const auto window = test::shownWindow(smallScenario(), QSize(1024, 700));
+        QVERIFY(window);
         for (int i = 0; i < 10; ++i) {
-            window.frame();
+            window->frame();
         }
-        app::Timeline* timeline = window.timeline();
-        QAction* pause = window.actions()->pause();
+        app::Timeline* timeline = window->timeline();
+        QAction* pause = window->actions()->pause();
         QVERIFY(!pause->isChecked());
 
-        const double before = window.controller().time();
-        QTest::keyClick(window.view(), Qt::Key_Period);
+        const double before = window->controller().time();
+        QTest::keyClick(window->view(), Qt::Key_Period);
         QVERIFY(pause->isChecked()); // a step pauses on its frame
-        QCOMPARE(window.controller().time(), before + app::Timeline::kStep);
-        window.frame();
-        window.frame();
-        QCOMPARE(window.controller().time(), before + app::Timeline::kStep);
-        QTest::keyClick(window.view(), Qt::Key_Comma);
-        QTest::keyClick(window.view(), Qt::Key_Comma);
-        QCOMPARE(window.controller().time(), before - app::Timeline::kStep);
+        QCOMPARE(window->controller().time(), before + app::Timeline::kStep);
+        window->frame();
+        window->frame();
+        QCOMPARE(window->controller().time(), before + app::Timeline::kStep);
+        QTest::keyClick(window->view(), Qt::Key_Comma);
+        QTest::keyClick(window->view(), Qt::Key_Comma);
+        QCOMPARE(window->controller().time(), before - app::Timeline::kStep);
 
         // The slider reaches the scenario's end and shows the time it is set to; the charts
         // follow: after the ramp (8 to 12 m/s, ending at 0.8 s) the spectrum chart shows the 12 m/s
         // sea's Hs.
         QSlider* slider = timeline->slider();
         QCOMPARE(slider->maximum(),
-                 static_cast<int>(std::ceil(window.timelineEnd() / app::Timeline::kTick)));
+                 static_cast<int>(std::ceil(window->timelineEnd() / app::Timeline::kTick)));
         slider->setValue(60); // 3 s
-        QCOMPARE(window.controller().time(), 60 * app::Timeline::kTick);
-        QCOMPARE(window.controller().windSpeed(), 12.0);
-        window.frame();
-        QCOMPARE(window.scene().overlays().spectrum().hs, window.controller().info().hsComponents);
+        QCOMPARE(window->controller().time(), 60 * app::Timeline::kTick);
+        QCOMPARE(window->controller().windSpeed(), 12.0);
+        window->frame();
+        QCOMPARE(window->scene().overlays().spectrum().hs,
+                 window->controller().info().hsComponents);
         slider->setValue(10); // 0.5 s, in the ramp from 8 to 12 m/s that ends at 0.8 s
         core::SeaSession reference(smallScenario());
         reference.advanceTo(0.5);
-        QCOMPARE(window.controller().windSpeed(), reference.model().windSpeed());
-        QVERIFY(window.controller().windSpeed() < 12.0);
-        QCOMPARE(window.scene().overlays().spectrum().hs, window.controller().info().hsComponents);
+        QCOMPARE(window->controller().windSpeed(), reference.model().windSpeed());
+        QVERIFY(window->controller().windSpeed() < 12.0);
+        QCOMPARE(window->scene().overlays().spectrum().hs,
+                 window->controller().info().hsComponents);
         QCOMPARE(slider->value(), 10);
     }
 
@@ -373,32 +374,29 @@ private slots:
     }
 
     void aClickOnTheSeaPlacesAGaugeThere() {
-        app::MainWindow window(smallScenario());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        window.frame();
-        app::GaugeDock* dock = window.gauges();
+        const auto window = test::shownWindow(smallScenario());
+        QVERIFY(window);
+        app::GaugeDock* dock = window->gauges();
         QVERIFY(!dock->isVisible());
         // The camera looks at the viewpoint: the view's centre shows the sea near it.
         dock->placeByClick()->setChecked(true);
-        QWidget* view = window.view();
-        vtkCamera* camera = window.scene().renderer()->GetActiveCamera();
+        QWidget* view = window->view();
+        vtkCamera* camera = window->scene().renderer()->GetActiveCamera();
         double before[3];
         camera->GetPosition(before);
         QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->rect().center());
-        QCOMPARE(window.controller().gauges().gauges().size(), std::size_t{1});
+        QCOMPARE(window->controller().gauges().gauges().size(), std::size_t{1});
         QVERIFY(!dock->placeByClick()->isChecked()); // one gauge per click
         QVERIFY(dock->isVisible());
-        const app::GaugeRecord& gauge = window.controller().gauges().gauges().front();
-        const core::ViewGrid& grid = window.controller().grid();
-        QVERIFY(std::abs(gauge.x - window.controller().viewX()) < grid.levelSize(0));
-        QVERIFY(std::abs(gauge.z - window.controller().viewZ()) < grid.levelSize(0));
+        const app::GaugeRecord& gauge = window->controller().gauges().gauges().front();
+        const core::ViewGrid& grid = window->controller().grid();
+        QVERIFY(std::abs(gauge.x - window->controller().viewX()) < grid.levelSize(0));
+        QVERIFY(std::abs(gauge.z - window->controller().viewZ()) < grid.levelSize(0));
         double after[3];
         camera->GetPosition(after);
         QCOMPARE(after[0], before[0]); // the click did not turn the camera
         for (int i = 0; i < 30; ++i) {
-            window.frame();
+            window->frame();
             QTest::qWait(10);
         }
         dock->refresh();
@@ -415,33 +413,31 @@ private slots:
     }
 
     void directionsDockShowsAWindTurn() {
-        app::MainWindow window(steadyWind());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        app::DirectionsDock* dock = window.directions();
-        window.frame();
+        const auto window = test::shownWindow(steadyWind());
+        QVERIFY(window);
+        app::DirectionsDock* dock = window->directions();
+        window->frame();
         // A tab behind the charts: neither fed nor rendered, even when the sea changes.
         QVERIFY(!dock->shown());
         const unsigned long long hidden = dock->chart().generation();
-        window.controller().setWind(14.0, 1.0);
-        window.controller().advance(0.5);
-        window.refreshOverlays();
-        window.frame();
+        window->controller().setWind(14.0, 1.0);
+        window->controller().advance(0.5);
+        window->refreshOverlays();
+        window->frame();
         QCOMPARE(dock->chart().generation(), hidden);
-        window.controller().setWind(10.0, 0.0);
-        window.controller().advance(30.0); // settled again
+        window->controller().setWind(10.0, 0.0);
+        window->controller().advance(30.0); // settled again
         dock->raise();
         QTRY_VERIFY(dock->shown());
-        window.frame();
+        window->frame();
         QVERIFY(!dock->chart().data().w.empty());
 
-        const double before = window.controller().windDirection();
+        const double before = window->controller().windDirection();
         const double after = before + 0.5 * kPi;
-        window.controller().setWind(10.0, after);
-        window.controller().advance(0.5);
-        window.refreshOverlays();
-        window.frame();
+        window->controller().setWind(10.0, after);
+        window->controller().advance(0.5);
+        window->refreshOverlays();
+        window->frame();
         const auto [dying, dyingCount] =
             meanPlottedDirection(dock->chart(), vis::ComponentState::Dying);
         const auto [growing, growingCount] =
@@ -453,10 +449,10 @@ private slots:
                  qPrintable(QString::number(dying)));
         QVERIFY2(angleBetween(growing, after) < angleBetween(growing, before),
                  qPrintable(QString::number(growing)));
-        QCOMPARE(dock->chart().windDirection(), window.controller().windDirection());
+        QCOMPARE(dock->chart().windDirection(), window->controller().windDirection());
 
         // File > Save chart writes what it shows: a row per component, and its picture.
-        const std::vector<app::SavableChart>& savable = window.chartSaving()->charts();
+        const std::vector<app::SavableChart>& savable = window->chartSaving()->charts();
         const auto directions = std::find_if(savable.begin(), savable.end(), [](const auto& c) {
             return c.title == QStringLiteral("Directions");
         });
@@ -471,47 +467,42 @@ private slots:
     void chartsBehindAnotherTabAreNotDrawn() {
         // A dock behind another's tab stays "visible" as a widget: the Charts dock must not draw
         // its charts (nor the Gauges dock refresh) while the other tab is in front.
-        app::MainWindow window(smallScenario());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        window.frame();
-        app::ChartsDock* charts = window.charts();
+        const auto window = test::shownWindow(smallScenario());
+        QVERIFY(window);
+        app::ChartsDock* charts = window->charts();
         QVERIFY(charts->shown());
-        QVERIFY(window.gauges()->addGauge(1.0, 2.0)); // raises the Gauges tab over the charts
+        QVERIFY(window->gauges()->addGauge(1.0, 2.0)); // raises the Gauges tab over the charts
         QTest::qWait(50);
         QVERIFY(charts->isVisible()); // what Qt says of the widget ...
         QVERIFY(!charts->shown());    // ... though its tab is behind
-        const vis::ChartOverlays& overlays = window.scene().overlays();
+        const vis::ChartOverlays& overlays = window->scene().overlays();
         const int drawn = overlays.chartRenders();
-        window.controller().setWind(window.controller().windSpeed() + 4.0,
-                                    window.controller().windDirection());
+        window->controller().setWind(window->controller().windSpeed() + 4.0,
+                                     window->controller().windDirection());
         for (int i = 0; i < 5; ++i) {
-            window.frame();
+            window->frame();
         }
-        window.refreshOverlays();
+        window->refreshOverlays();
         QVERIFY(!charts->renderIfChanged());
         QVERIFY(charts->chartImage(0).isNull());
         QCOMPARE(overlays.chartRenders(), drawn);
         charts->raise(); // the window's next frame draws the changed charts
         QTest::qWait(50);
         QVERIFY(charts->shown());
-        window.frame();
+        window->frame();
         QVERIFY(overlays.chartRenders() > drawn);
     }
 
     void hoveringOverAComponentNamesIt() {
-        app::MainWindow window(steadyWind());
-        window.resize(1280, 800);
-        window.show();
-        QVERIFY(QTest::qWaitForWindowExposed(&window));
-        window.controller().setWind(10.0, 0.5 * kPi); // components of every state
-        window.controller().advance(0.5);
-        window.refreshOverlays();
-        window.frame();
+        const auto window = test::shownWindow(steadyWind());
+        QVERIFY(window);
+        window->controller().setWind(10.0, 0.5 * kPi); // components of every state
+        window->controller().advance(0.5);
+        window->refreshOverlays();
+        window->frame();
 
         // The amplitude chart of the Charts dock.
-        const vis::ChartOverlays& charts = window.scene().overlays();
+        const vis::ChartOverlays& charts = window->scene().overlays();
         const vis::AmplitudeChartData& shown = charts.amplitudes();
         std::vector<std::array<double, 2>> pixels;
         for (std::size_t c = 0; c < shown.w.size(); ++c) {
@@ -520,7 +511,7 @@ private slots:
                                 vis::amplitudeChartX(shown.w[c], shown.dw[c], shown.relative[c]),
                                 shown.amplitude[c]));
         }
-        QWidget* chartsView = window.findChild<QWidget*>(QStringLiteral("chartsView"));
+        QWidget* chartsView = window->findChild<QWidget*>(QStringLiteral("chartsView"));
         QVERIFY(chartsView != nullptr);
         QVERIFY(tooltipNamesTheComponent(chartsView, pixels, shown.id));
         // Far from every marker: no tooltip.
@@ -528,10 +519,10 @@ private slots:
         QTRY_VERIFY(!QToolTip::isVisible());
 
         // The directional chart.
-        app::DirectionsDock* dock = window.directions();
+        app::DirectionsDock* dock = window->directions();
         dock->raise();
         QTRY_VERIFY(dock->shown());
-        window.frame();
+        window->frame();
         const vis::AmplitudeChartData& components = dock->chart().data();
         pixels.clear();
         for (std::size_t d = 0; d < components.w.size(); ++d) {

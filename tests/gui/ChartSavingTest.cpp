@@ -5,6 +5,7 @@
 #include "ChartsDock.h"
 #include "GaugeDock.h"
 #include "MainWindow.h"
+#include "ShownWindow.h"
 #include "SimulationController.h"
 #include "ViewActions.h"
 
@@ -113,15 +114,13 @@ void runFrames(app::MainWindow& window, int frames) {
     window.refreshOverlays();
 }
 
-/// A window on smallScenario(), shown at 1280x800, after `frames` frames; null if it never showed.
+/// A window on smallScenario(), shown at 1280x800, after `frames` more frames; null if it never
+/// showed.
 std::unique_ptr<app::MainWindow> shownWindow(int frames) {
-    auto window = std::make_unique<app::MainWindow>(smallScenario());
-    window->resize(1280, 800);
-    window->show();
-    if (!QTest::qWaitForWindowExposed(window.get())) {
-        return nullptr;
+    auto window = test::shownWindow(smallScenario());
+    if (window) {
+        runFrames(*window, frames);
     }
-    runFrames(*window, frames);
     return window;
 }
 

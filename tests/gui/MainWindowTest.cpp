@@ -13,6 +13,7 @@
 #include "ExportJob.h"
 #include "FramePresenter.h"
 #include "InfoPanel.h"
+#include "ShownWindow.h"
 #include "SimulationController.h"
 #include "ViewActions.h"
 
@@ -126,11 +127,8 @@ class MainWindowTest : public QObject {
 
 private slots:
     void init() {
-        m_window = std::make_unique<app::MainWindow>(core::Scenario{});
-        m_window->resize(1024, 700);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        m_window->frame();
+        m_window = test::shownWindow(core::Scenario{}, QSize(1024, 700));
+        QVERIFY(m_window);
     }
     void cleanup() { m_window.reset(); }
 

@@ -3,6 +3,7 @@
 #include "CameraMath.h"
 #include "MainWindow.h"
 #include "SeaInteractorStyle.h"
+#include "ShownWindow.h"
 #include "ViewActions.h"
 
 #include <seastate/core/Angles.h>
@@ -79,11 +80,8 @@ class ViewTest : public QObject {
 
 private slots:
     void init() {
-        m_window = std::make_unique<app::MainWindow>(core::Scenario{});
-        m_window->resize(1024, 700);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
-        m_window->frame();
+        m_window = test::shownWindow(core::Scenario{}, QSize(1024, 700));
+        QVERIFY(m_window);
     }
     void cleanup() { m_window.reset(); }
 
