@@ -175,9 +175,12 @@ private slots:
                 m0Live += 0.5 * dw * (csv.rows[i].back() + csv.rows[i - 1].back());
             }
         }
-        // The live column is the components' cells: a settled sea carries the target's energy,
-        // within what sampling the cells' steps at the curve's samples loses (a few per cent).
-        QVERIFY2(std::abs(m0Live - m0Target) < 0.1 * m0Target,
+        // The live column is the components' cells: a settled sea carries the target's energy
+        // inside the simulated band, which holds (Hs band / Hs full)^2 = (1.338 / 1.367)^2 = 95.8 %
+        // of m0 at 8 m/s; the cells' steps sampled at the curve's samples add or lose under 1 %
+        // (measured: 98.5 %).
+        const double ratio = m0Live / m0Target;
+        QVERIFY2(ratio > 0.95 && ratio < 1.01,
                  qPrintable(QString("m0 live %1, target %2").arg(m0Live).arg(m0Target)));
     }
 
