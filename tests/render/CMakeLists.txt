@@ -22,11 +22,17 @@ add_executable(seastate_direction_chart_tests DirectionChartTest.cpp)
 target_link_libraries(seastate_direction_chart_tests PRIVATE SeaState::vis GTest::gtest_main)
 vtk_module_autoinit(TARGETS seastate_direction_chart_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_direction_chart_tests)
-if(XVFB_RUN)
-  add_test(NAME render.directionChart
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
-                   $<TARGET_FILE:seastate_direction_chart_tests>)
-else()
-  add_test(NAME render.directionChart COMMAND seastate_direction_chart_tests)
-endif()
-set_tests_properties(render.directionChart PROPERTIES LABELS render TIMEOUT 120)
+# One test per suite, each under its own Xvfb: in one process, the picking suite's first window
+# failed to reach the X server about one run in fifteen after the chart suite's windows (VTK:
+# "bad X server connection"); each suite alone passed 30 runs of 30.
+foreach(suite DirectionChart ChartPicking)
+  if(XVFB_RUN)
+    add_test(NAME render.${suite}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
+                     $<TARGET_FILE:seastate_direction_chart_tests> --gtest_filter=${suite}.*)
+  else()
+    add_test(NAME render.${suite}
+             COMMAND seastate_direction_chart_tests --gtest_filter=${suite}.*)
+  endif()
+  set_tests_properties(render.${suite} PROPERTIES LABELS render TIMEOUT 120)
+endforeach()
