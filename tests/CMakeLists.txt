@@ -1,6 +1,9 @@
 # SeaState's test suites: one GoogleTest executable per layer, plus command-line tests.
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include(SeaStateTests)
+
+add_subdirectory(display)
 
 add_subdirectory(core)
 add_subdirectory(vis)

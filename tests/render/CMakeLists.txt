@@ -1,6 +1,5 @@
 # Render regression tests: offscreen renders of a fixed sea compared with data/baselines/. Debian's
-# VTK renders through GLX only, so each test runs under its own Xvfb.
-find_program(XVFB_RUN xvfb-run)
+# VTK renders through GLX only, so they run on the suite's shared Xvfb.
 add_executable(seastate_render_tests RenderRegressionTest.cpp)
 target_link_libraries(seastate_render_tests PRIVATE SeaState::vis GTest::gtest_main)
 target_compile_definitions(seastate_render_tests PRIVATE
@@ -8,31 +7,23 @@ target_compile_definitions(seastate_render_tests PRIVATE
   SEASTATE_RENDER_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/render-output")
 vtk_module_autoinit(TARGETS seastate_render_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_render_tests)
-if(XVFB_RUN)
-  add_test(NAME render.regression
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
-                   $<TARGET_FILE:seastate_render_tests>)
-else()
-  add_test(NAME render.regression COMMAND seastate_render_tests)
-endif()
+add_test(NAME render.regression
+         COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_render_tests>)
 set_tests_properties(render.regression PROPERTIES LABELS render TIMEOUT 300)
+seastate_needs_display(render.regression)
 
 # The directional chart and the charts' hover hit test, drawn offscreen.
 add_executable(seastate_direction_chart_tests DirectionChartTest.cpp)
 target_link_libraries(seastate_direction_chart_tests PRIVATE SeaState::vis GTest::gtest_main)
 vtk_module_autoinit(TARGETS seastate_direction_chart_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_direction_chart_tests)
-# One test per suite, each under its own Xvfb: in one process, the picking suite's first window
+# One test per suite, each in its own process: in one process, the picking suite's first window
 # failed to reach the X server about one run in fifteen after the chart suite's windows (VTK:
 # "bad X server connection"); each suite alone passed 30 runs of 30.
 foreach(suite DirectionChart ChartPicking)
-  if(XVFB_RUN)
-    add_test(NAME render.${suite}
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24"
-                     $<TARGET_FILE:seastate_direction_chart_tests> --gtest_filter=${suite}.*)
-  else()
-    add_test(NAME render.${suite}
-             COMMAND seastate_direction_chart_tests --gtest_filter=${suite}.*)
-  endif()
+  add_test(NAME render.${suite}
+           COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_direction_chart_tests>
+                   --gtest_filter=${suite}.*)
   set_tests_properties(render.${suite} PROPERTIES LABELS render TIMEOUT 120)
+  seastate_needs_display(render.${suite})
 endforeach()
