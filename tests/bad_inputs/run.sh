@@ -2,12 +2,18 @@
 # Bad-input battery: runs seastate once per line of cases.tsv and checks the exit status, that
 # stderr is one line holding the expected text, that stdout is empty, and that nothing was
 # written (the case's folder lists the same files, with the same contents, before and after).
-# Usage: run.sh SEASTATE CASES_TSV REPORT_FILE
+# Usage: run.sh SEASTATE CASES_TSV REPORT_FILE [SHARD/SHARDS]
+# With SHARD/SHARDS (say 2/4) it runs every SHARDS-th case from the SHARD-th (1-based), so that
+# ctest can run the battery as several tests side by side.
 set -uo pipefail
 
 seastate=$(realpath "$1")
 cases=$2
 report=$3
+shard=${4:-1/1}
+shard_index=$((${shard%/*} - 1))
+shard_count=${shard#*/}
+line_number=0
 here=$(cd "$(dirname "$cases")" && pwd)
 tried=0
 passed=0
@@ -50,6 +56,8 @@ snapshot() { # every path below $1 with its size and checksum
 
 while IFS=$'\t' read -r name status message args; do
   [[ -z "$name" || "$name" == \#* ]] && continue
+  line_number=$((line_number + 1))
+  (((line_number - 1) % shard_count == shard_index)) || continue
   tried=$((tried + 1))
   w=$(mktemp -d)
   chmod 755 "$w"
@@ -92,4 +100,4 @@ for f in "${failures[@]}"; do
 done
 mkdir -p "$(dirname "$report")"
 echo "bad inputs: $tried tried, $passed passed" | tee "$report"
-[[ $tried -ge 40 && $passed -eq $tried ]]
+[[ $tried -ge 10 && $passed -eq $tried ]]
