@@ -7,10 +7,19 @@ target_compile_definitions(seastate_render_tests PRIVATE
   SEASTATE_RENDER_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/render-output")
 vtk_module_autoinit(TARGETS seastate_render_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_render_tests)
-add_test(NAME render.regression
-         COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_render_tests>)
-set_tests_properties(render.regression PROPERTIES LABELS render TIMEOUT 300)
-seastate_needs_display(render.regression)
+# Three tests of about a third of the renders each, which ctest runs side by side: the charts,
+# the field and colormap pairs, and the rest.
+set(render_parts charts fields scene)
+set(render_filter_charts "Charts.*:ScalarBar.*")
+set(render_filter_fields "AllPairs/*")
+set(render_filter_scene "-Charts.*:ScalarBar.*:AllPairs/*")
+foreach(part ${render_parts})
+  add_test(NAME render.regression.${part}
+           COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_render_tests>
+                   "--gtest_filter=${render_filter_${part}}")
+  set_tests_properties(render.regression.${part} PROPERTIES LABELS render TIMEOUT 300)
+  seastate_needs_display(render.regression.${part})
+endforeach()
 
 # The directional chart and the charts' hover hit test, drawn offscreen.
 add_executable(seastate_direction_chart_tests DirectionChartTest.cpp)
