@@ -1,8 +1,8 @@
-# libFuzzer targets (clang only; the fuzz preset): the scenario reader and the command line's
+# libFuzzer targets (clang only; the asan preset): the scenario reader and the command line's
 # argument handling. Each corpus replays as a ctest, so every input found to crash stays a
 # regression test; scripts/fuzz.sh runs the fuzzers themselves for a bounded time.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
-  message(FATAL_ERROR "SEASTATE_BUILD_FUZZERS needs clang (use the fuzz preset)")
+  message(FATAL_ERROR "SEASTATE_BUILD_FUZZERS needs clang (use the asan preset)")
 endif()
 
 add_executable(seastate_fuzz_scenario ScenarioFuzzer.cpp)
