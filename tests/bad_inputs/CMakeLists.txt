@@ -7,5 +7,5 @@ foreach(shard RANGE 1 ${shards})
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run.sh" "$<TARGET_FILE:seastate>"
                    "${CMAKE_CURRENT_SOURCE_DIR}/cases.tsv"
                    "${CMAKE_BINARY_DIR}/reports/bad-inputs-${shard}.txt" "${shard}/${shards}")
-  set_tests_properties(bad_inputs.${shard} PROPERTIES LABELS cli TIMEOUT 900)
+  set_tests_properties(bad_inputs.${shard} PROPERTIES LABELS cli TIMEOUT 900 COST 40)
 endforeach()

@@ -36,7 +36,7 @@ seastate_add_qtests(seastate_view_tests ViewTest.cpp gui.view 180)
 if(XVFB_RUN)
   add_test(NAME gui.firstWindow
        COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/first_window.sh $<TARGET_FILE:seastate-gui>)
-  set_tests_properties(gui.firstWindow PROPERTIES LABELS gui TIMEOUT 120)
+  set_tests_properties(gui.firstWindow PROPERTIES LABELS gui TIMEOUT 120 COST 30)
 endif()
 
 # GUI soak (label soak): random keys and wind changes for SEASTATE_GUI_SOAK_SECONDS (default 60 s).
@@ -48,7 +48,7 @@ target_compile_definitions(seastate_gui_soak PRIVATE
 vtk_module_autoinit(TARGETS seastate_gui_soak MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_gui_soak)
 add_test(NAME gui.soak COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_gui_soak>)
-set_tests_properties(gui.soak PROPERTIES LABELS "gui;soak" TIMEOUT 600)
+set_tests_properties(gui.soak PROPERTIES LABELS "gui;soak" TIMEOUT 600 COST 60)
 seastate_needs_display(gui.soak)
 
 # The allocator settings of seastate-gui (no display needed).

@@ -6,5 +6,5 @@ foreach(case identical failing badinput signal singleton tiled)
   add_test(NAME mpi.${case}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run.sh" ${case} "$<TARGET_FILE:seastate>"
                    "${MPIEXEC_EXECUTABLE}")
-  set_tests_properties(mpi.${case} PROPERTIES LABELS mpi TIMEOUT 120)
+  set_tests_properties(mpi.${case} PROPERTIES LABELS mpi TIMEOUT 120 COST 10)
 endforeach()

@@ -17,7 +17,7 @@ foreach(part ${render_parts})
   add_test(NAME render.regression.${part}
            COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_render_tests>
                    "--gtest_filter=${render_filter_${part}}")
-  set_tests_properties(render.regression.${part} PROPERTIES LABELS render TIMEOUT 300)
+  set_tests_properties(render.regression.${part} PROPERTIES LABELS render TIMEOUT 300 COST 15)
   seastate_needs_display(render.regression.${part})
 endforeach()
 

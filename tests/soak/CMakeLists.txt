@@ -6,4 +6,5 @@ target_compile_definitions(seastate_soak_tests PRIVATE
   SEASTATE_REPORT_DIR="${CMAKE_BINARY_DIR}/reports")
 file(MAKE_DIRECTORY "${CMAKE_BINARY_DIR}/reports")
 seastate_configure_target(seastate_soak_tests)
-gtest_discover_tests(seastate_soak_tests PROPERTIES LABELS soak TIMEOUT 600 DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(seastate_soak_tests PROPERTIES LABELS soak TIMEOUT 600 COST 15
+                     DISCOVERY_TIMEOUT 60)
