@@ -47,6 +47,7 @@ add_library(seastate_cli STATIC
   cli/Cli.cpp
   cli/ModelOptions.cpp
   cli/TextOutput.cpp
+  cli/JsonText.cpp
   cli/SpectrumCommand.cpp
   cli/ComponentsCommand.cpp
   cli/ProbeCommand.cpp

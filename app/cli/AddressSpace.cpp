@@ -2,8 +2,10 @@
 
 #include <cstdio>
 #include <malloc.h>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -41,6 +43,29 @@ double threadStackBytes() {
     return static_cast<double>(stack.rlim_cur);
 }
 
+/// The reserve of holdMemoryReserveUnderLimit(): up to 16 MiB of address space (less when the
+/// limit leaves no room for that), mapped and never touched, so that it costs no memory, only room
+/// under the limit.
+constexpr std::size_t kReserveBytes = std::size_t{16} << 20U;
+constexpr std::size_t kLeastReserveBytes = std::size_t{1} << 20U;
+void* g_reserve = nullptr;
+std::size_t g_reserveBytes = 0;
+
+void releaseReserve() noexcept {
+    if (g_reserve != nullptr) {
+        ::munmap(g_reserve, g_reserveBytes);
+        g_reserve = nullptr;
+    }
+}
+
+/// The new_handler: the first failed allocation gives the reserve back and fails (rather than
+/// retry, which could use the reserve up before the unwinding that needs it).
+void onAllocationFailure() {
+    std::set_new_handler(nullptr);
+    releaseReserve();
+    throw std::bad_alloc();
+}
+
 std::string megabytes(double bytes) {
     char text[32];
     std::snprintf(text, sizeof text, "%.0f MB", bytes / 1.0e6);
@@ -63,7 +88,25 @@ void keepMallocToOneArenaUnderLimit() {
     }
 }
 
+void holdMemoryReserveUnderLimit() {
+    if (!addressSpaceLimit() || g_reserve != nullptr) {
+        return;
+    }
+    for (std::size_t bytes = kReserveBytes; bytes >= kLeastReserveBytes; bytes /= 2) {
+        void* reserve = ::mmap(nullptr, bytes, PROT_NONE,
+                               MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+        if (reserve != MAP_FAILED) {
+            g_reserve = reserve;
+            g_reserveBytes = bytes;
+            std::set_new_handler(onAllocationFailure);
+            return;
+        }
+    }
+}
+
 void checkAddressSpace(double runBytes, int threads) {
+    std::set_new_handler(nullptr);
+    releaseReserve();
     const std::optional<double> limit = addressSpaceLimit();
     if (!limit) {
         return;

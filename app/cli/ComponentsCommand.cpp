@@ -1,6 +1,7 @@
 // `seastate components`: the steady-state component set of a sea, or the live component set of a
 // scenario at a given time.
 #include "Commands.h"
+#include "JsonText.h"
 #include "ModelOptions.h"
 #include "TextOutput.h"
 #include "UsageError.h"
@@ -9,6 +10,7 @@
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/SeaSession.h>
 
+#include <initializer_list>
 #include <iostream>
 #include <memory>
 #include <scenario/ScenarioJson.h>
@@ -30,33 +32,102 @@ const std::vector<std::string> kModelOptionNames{
     "--wind", "--spectrum", "--fetch", "--gravity", "--direction", "--directions", "--spreading",
     "--s",    "--depth",    "--seed",  "--w-min",   "--w-max",     "--dw"};
 
-nlohmann::json componentsJson(const core::ComponentSet& set, const core::SeaDiagnostics& d) {
-    nlohmann::json list = nlohmann::json::array();
-    for (const core::WaveComponent& c : set.components) {
-        list.push_back({{"w", c.w},
-                        {"theta", c.theta},
-                        {"k", c.k},
-                        {"amplitude", c.amplitude},
-                        {"phase", c.phase},
-                        {"dw", c.dw},
-                        {"dtheta", c.dtheta}});
+/// `  "key": value,` lines of a JSON object, streamed: the value is appended by `value`.
+class JsonFields {
+public:
+    explicit JsonFields(std::string& out) : m_out(out) {}
+    void number(const char* key, double value) {
+        open(key);
+        appendJsonNumber(m_out, value);
     }
+    void integer(const char* key, long long value) {
+        open(key);
+        appendJsonInteger(m_out, value);
+    }
+    void text(const char* key, const std::string& value) {
+        open(key);
+        appendJsonString(m_out, value);
+    }
+    /// Opens `key` and leaves the value to the caller.
+    void open(const char* key) {
+        m_out += m_first ? "{\n  " : ",\n  ";
+        m_first = false;
+        appendJsonKey(m_out, key);
+    }
+
+private:
+    std::string& m_out;
+    bool m_first = true;
+};
+
+/// The fields of a component set's JSON document before its "components" list.
+void appendSetFields(JsonFields& fields, std::string& out, const core::ComponentSet& set,
+                     const core::SeaDiagnostics& d) {
     const core::SeaParams& p = set.params;
-    return {{"wind_speed", p.windSpeed},
-            {"direction_deg", core::radToDeg(p.direction)},
-            {"seed", p.seed},
-            {"class", set.seaStateClass},
-            {"band", bandJson(set.band)},
-            {"directions", p.directions},
-            {"spectrum", core::toString(p.spectrum)},
-            {"spreading", core::toString(p.spreading.model)},
-            {"gravity", p.gravity},
-            {"depth", p.depth}, // JSON null for deep water
-            {"w_peak", d.peakFrequency},
-            {"hs_full", d.hsFull},
-            {"hs_band", d.hsBand},
-            {"hs_components", d.hsComponents},
-            {"components", list}};
+    fields.number("wind_speed", p.windSpeed);
+    fields.number("direction_deg", core::radToDeg(p.direction));
+    fields.integer("seed", static_cast<long long>(p.seed));
+    fields.integer("class", set.seaStateClass);
+    fields.open("band");
+    appendBandJson(out, set.band);
+    fields.integer("directions", p.directions);
+    fields.text("spectrum", core::toString(p.spectrum));
+    fields.text("spreading", core::toString(p.spreading.model));
+    fields.number("gravity", p.gravity);
+    fields.open("depth");
+    if (p.depth == core::kDeepWater) {
+        out += "null"; // deep water
+    } else {
+        appendJsonNumber(out, p.depth);
+    }
+    fields.number("w_peak", d.peakFrequency);
+    fields.number("hs_full", d.hsFull);
+    fields.number("hs_band", d.hsBand);
+}
+
+/// One `{"key": number, ...}` line of a component list, led by `"id": id` when id >= 0.
+void appendComponentLine(std::string& out, bool first, long long id,
+                         std::initializer_list<std::pair<const char*, double>> values) {
+    out += first ? "\n    {" : ",\n    {";
+    bool firstValue = true;
+    if (id >= 0) {
+        appendJsonKey(out, "id");
+        appendJsonInteger(out, id);
+        firstValue = false;
+    }
+    for (const auto& [key, value] : values) {
+        out += firstValue ? "" : ", ";
+        firstValue = false;
+        appendJsonKey(out, key);
+        appendJsonNumber(out, value);
+    }
+    out += "}";
+}
+
+/// The steady set as JSON, streamed to standard output (its text can reach hundreds of MB).
+void writeComponentsJson(const core::ComponentSet& set, const core::SeaDiagnostics& d) {
+    StdoutWriter stream;
+    std::string& out = stream.text();
+    JsonFields fields(out);
+    appendSetFields(fields, out, set, d);
+    fields.number("hs_components", d.hsComponents);
+    fields.open("components");
+    out += "[";
+    bool first = true;
+    for (const core::WaveComponent& c : set.components) {
+        appendComponentLine(out, first, -1,
+                            {{"w", c.w},
+                             {"theta", c.theta},
+                             {"k", c.k},
+                             {"amplitude", c.amplitude},
+                             {"phase", c.phase},
+                             {"dw", c.dw},
+                             {"dtheta", c.dtheta}});
+        first = false;
+        stream.flushIfFull();
+    }
+    out += first ? "]\n}\n" : "\n  ]\n}\n";
+    stream.flush();
 }
 
 /// The live set of a scenario at o.at, in the JSON shape of the steady set plus time, id and
@@ -81,37 +152,43 @@ void runScenario(const ComponentsOptions& o) {
     const core::ComponentSet steady = core::buildComponents(model.currentSea());
     const core::SeaDiagnostics d = core::diagnose(steady);
     const core::WindModelDiagnostics live = model.diagnostics();
-    std::ostringstream out;
     const Format format = parseFormat(o.format);
     if (format == Format::Json) {
-        nlohmann::json list = nlohmann::json::array();
+        StdoutWriter stream;
+        std::string& text = stream.text();
+        JsonFields fields(text);
+        appendSetFields(fields, text, steady, d);
+        fields.text("scenario", o.scenario);
+        fields.number("time", sim.time());
+        fields.number("hs_components", live.hs);
+        fields.number("hs_target", live.hsTarget);
+        fields.open("components");
+        text += "[";
+        bool first = true;
         for (const core::LiveComponent& c : model.components()) {
-            list.push_back({{"id", c.id},
-                            {"w", c.wave.w},
-                            {"theta", c.wave.theta},
-                            {"k", c.wave.k},
-                            {"amplitude", c.wave.amplitude},
-                            {"target", c.target},
-                            {"phase", c.wave.phase},
-                            {"dw", c.wave.dw},
-                            {"dtheta", c.wave.dtheta}});
+            appendComponentLine(text, first, static_cast<long long>(c.id),
+                                {{"w", c.wave.w},
+                                 {"theta", c.wave.theta},
+                                 {"k", c.wave.k},
+                                 {"amplitude", c.wave.amplitude},
+                                 {"target", c.target},
+                                 {"phase", c.wave.phase},
+                                 {"dw", c.wave.dw},
+                                 {"dtheta", c.wave.dtheta}});
+            first = false;
+            stream.flushIfFull();
         }
-        nlohmann::json doc = componentsJson(steady, d);
-        doc["scenario"] = o.scenario;
-        doc["time"] = sim.time();
-        doc["hs_components"] = live.hs;
-        doc["hs_target"] = live.hsTarget;
-        doc["components"] = list;
-        out << doc.dump(2) << '\n';
-    } else {
-        NumberTable table(
-            {"id", "w", "theta", "k", "amplitude", "target", "phase", "dw", "dtheta"});
-        for (const core::LiveComponent& c : model.components()) {
-            table.addRow({static_cast<double>(c.id), c.wave.w, c.wave.theta, c.wave.k,
-                          c.wave.amplitude, c.target, c.wave.phase, c.wave.dw, c.wave.dtheta});
-        }
-        table.write(out, format);
+        text += first ? "]\n}\n" : "\n  ]\n}\n";
+        stream.flush();
+        return;
     }
+    std::ostringstream out;
+    NumberTable table({"id", "w", "theta", "k", "amplitude", "target", "phase", "dw", "dtheta"});
+    for (const core::LiveComponent& c : model.components()) {
+        table.addRow({static_cast<double>(c.id), c.wave.w, c.wave.theta, c.wave.k, c.wave.amplitude,
+                      c.target, c.wave.phase, c.wave.dw, c.wave.dtheta});
+    }
+    table.write(out, format);
     writeStdout(out.str());
 }
 
@@ -134,8 +211,10 @@ void run(const ComponentsOptions& o, const CLI::App& command) {
     std::ostringstream out;
     const Format format = parseFormat(o.format);
     if (format == Format::Json) {
-        out << componentsJson(set, d).dump(2) << '\n';
-    } else {
+        writeComponentsJson(set, d);
+        return;
+    }
+    {
         NumberTable table({"i", "j", "w", "theta", "k", "amplitude", "phase", "dw", "dtheta"});
         const int m = set.params.directions;
         for (std::size_t n = 0; n < set.components.size(); ++n) {

@@ -71,8 +71,9 @@ const char* signalName(int signal) {
     return "a signal";
 }
 
-/// Installs the stop handlers (and ignores SIGXFSZ, so a file-size limit is a write error, not a
-/// kill) for the lifetime of the object, restoring the previous ones afterwards.
+/// Installs the stop handlers on the stop signals that are not ignored (and ignores SIGXFSZ, so a
+/// file-size limit is a write error, not a kill) for the lifetime of the object, restoring the
+/// previous ones afterwards.
 class StopSignals {
 public:
     StopSignals() {
@@ -82,7 +83,12 @@ public:
         sigemptyset(&action.sa_mask);
         action.sa_flags = SA_RESTART; // interrupted writes resume instead of failing
         for (std::size_t i = 0; i < kStopSignals.size(); ++i) {
-            sigaction(kStopSignals[i].first, &action, &m_old[i]);
+            // A signal ignored when SeaState started (nohup's SIGHUP, a shell's background
+            // SIGINT) stays ignored: whoever started the run asked for that.
+            sigaction(kStopSignals[i].first, nullptr, &m_old[i]);
+            if (m_old[i].sa_handler != SIG_IGN) {
+                sigaction(kStopSignals[i].first, &action, nullptr);
+            }
         }
         struct sigaction ignore {};
         ignore.sa_handler = SIG_IGN;
@@ -195,7 +201,13 @@ FrameWindow frameWindow(const RunOptions& o, double duration, double fps) {
         throw UsageError("--every must be an integer in [1, " + maxFrames + "] (got " +
                          std::to_string(window.clock.every) + ")");
     }
-    const double from = requireTime("--from", o.from.value_or(0.0));
+    const double from = o.from.value_or(0.0);
+    if (!core::limits::kRunFromTime.contains(from)) {
+        throw UsageError(
+            "--from must be a time in " + core::limits::toString(core::limits::kRunFromTime) +
+            " s: the sea is simulated from t = 0 up to it before the first frame (got " +
+            formatNumber(from) + ")");
+    }
     // --frames counts from --from: no end to check then.
     const double end = o.frames ? from
                        : o.to   ? requireTime("--to", *o.to)
@@ -329,6 +341,7 @@ PreparedRun prepareRun(const RunOptions& o) {
 /// A session run of the prepared scenario, its grid held in place for --fixed-grid.
 std::unique_ptr<SeaRun> makeSeaRun(const RunOptions& o, const PreparedRun& p) {
     auto sea = std::make_unique<SeaRun>(p.scenario, p.window.clock, p.params);
+    sea->setStopRequest(stopRequested);
     if (o.grid.fixedGrid) {
         const auto centre = fixedGridCentre(p.scenario);
         sea->holdViewpoint(centre.x, centre.z);

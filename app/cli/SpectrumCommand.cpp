@@ -1,5 +1,6 @@
 // `seastate spectrum`: S(w) of a wind over a frequency range.
 #include "Commands.h"
+#include "JsonText.h"
 #include "ModelOptions.h"
 #include "TextOutput.h"
 #include "UsageError.h"
@@ -13,7 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <sstream>
+#include <utility>
 
 namespace seastate::app {
 namespace {
@@ -53,22 +54,47 @@ void run(const SpectrumOptions& o) {
                                               static_cast<double>(w.size() - 1);
         s[i] = spectrum->density(w[i]);
     }
-    std::ostringstream out;
     if (parseFormat(o.format) == Format::Json) {
-        nlohmann::json j = {{"spectrum", spectrum->name()},
-                            {"wind_speed", params.windSpeed},
-                            {"gravity", params.gravity},
-                            {"w_peak", spectrum->peakFrequency()},
-                            {"hs_full", core::significantHeight(spectrum->moment(0))},
-                            {"class", seaClass.number},
-                            {"band", bandJson(band)},
-                            {"w", w},
-                            {"S", s}};
+        // Streamed like the CSV: a document held whole would take many times its text.
+        StdoutWriter stream;
+        std::string& out = stream.text();
+        bool firstField = true;
+        const auto field = [&](const char* key) {
+            out += firstField ? "{\n  " : ",\n  ";
+            firstField = false;
+            appendJsonKey(out, key);
+        };
+        field("spectrum");
+        appendJsonString(out, spectrum->name());
+        field("wind_speed");
+        appendJsonNumber(out, params.windSpeed);
+        field("gravity");
+        appendJsonNumber(out, params.gravity);
         if (params.model == core::SpectrumModel::Jonswap) {
-            j["fetch"] = params.fetch;
+            field("fetch");
+            appendJsonNumber(out, params.fetch);
         }
-        out << j.dump(2) << '\n';
-        writeStdout(out.str());
+        field("w_peak");
+        appendJsonNumber(out, spectrum->peakFrequency());
+        field("hs_full");
+        appendJsonNumber(out, core::significantHeight(spectrum->moment(0)));
+        field("class");
+        appendJsonInteger(out, seaClass.number);
+        field("band");
+        appendBandJson(out, band);
+        for (const auto& [key, values] :
+             {std::pair<const char*, const std::vector<double>*>{"w", &w}, {"S", &s}}) {
+            field(key);
+            out += '[';
+            for (std::size_t i = 0; i < values->size(); ++i) {
+                out += i == 0 ? "" : ", ";
+                appendJsonNumber(out, (*values)[i]);
+                stream.flushIfFull();
+            }
+            out += ']';
+        }
+        out += "\n}\n";
+        stream.flush();
         return;
     }
     // Rows are streamed (up to 1e7 of them): a table held whole would take over 2 GB. The aligned

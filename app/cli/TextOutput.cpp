@@ -1,6 +1,8 @@
 // Plain-text output helpers of the command line.
 #include "TextOutput.h"
 
+#include "JsonText.h"
+
 #include <seastate/core/Angles.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SpectrumText.h>
@@ -109,8 +111,20 @@ void NumberTable::write(std::ostream& out, Format format) const {
     }
 }
 
-nlohmann::json bandJson(const core::FrequencyBand& band) {
-    return {{"w_min", band.wMin}, {"w_max", band.wMax}, {"dw", band.dw}, {"count", band.count}};
+void appendBandJson(std::string& out, const core::FrequencyBand& band) {
+    out += "{";
+    appendJsonKey(out, "w_min");
+    appendJsonNumber(out, band.wMin);
+    out += ", ";
+    appendJsonKey(out, "w_max");
+    appendJsonNumber(out, band.wMax);
+    out += ", ";
+    appendJsonKey(out, "dw");
+    appendJsonNumber(out, band.dw);
+    out += ", ";
+    appendJsonKey(out, "count");
+    appendJsonInteger(out, static_cast<long long>(band.count));
+    out += "}";
 }
 
 namespace {

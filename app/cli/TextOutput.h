@@ -54,8 +54,8 @@ private:
 /// A number as the CLI prints it: 12 significant digits, "inf"/"nan" spelled out.
 std::string formatNumber(double value);
 
-/// {"w_min", "w_max", "dw", "count"} of a band.
-nlohmann::json bandJson(const core::FrequencyBand& band);
+/// {"w_min", "w_max", "dw", "count"} of a band, appended as JSON text on one line.
+void appendBandJson(std::string& out, const core::FrequencyBand& band);
 
 /// The sea-state summary of a component set (used by `summary` and as a header elsewhere).
 void writeSeaSummary(std::ostream& out, const core::ComponentSet& set,

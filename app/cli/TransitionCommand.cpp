@@ -1,6 +1,7 @@
 // `seastate transition`: the time series of a scenario's wind transition, per component
 // (amplitude and target) or as totals (Hs, energy, component count).
 #include "Commands.h"
+#include "JsonText.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 
@@ -31,27 +32,43 @@ struct TransitionOptions {
 constexpr double kMaxSteps = 1e7;
 constexpr double kMaxRows = 2e7;
 
-nlohmann::json stepJson(const core::SeaSession& sim, bool totals) {
+/// One step as a JSON object on one line.
+void appendStepJson(std::string& out, const core::SeaSession& sim, bool totals) {
     const core::WindModelDiagnostics d = sim.model().diagnostics();
-    nlohmann::json step = {{"t", sim.time()},
-                           {"wind_speed", d.windSpeed},
-                           {"direction_deg", core::radToDeg(d.direction)},
-                           {"hs", d.hs},
-                           {"hs_target", d.hsTarget},
-                           {"energy", d.energy},
-                           {"components", d.componentCount}};
+    const auto number = [&](const char* key, double value, bool first = false) {
+        out += first ? "{" : ", ";
+        appendJsonKey(out, key);
+        appendJsonNumber(out, value);
+    };
+    number("t", sim.time(), true);
+    number("wind_speed", d.windSpeed);
+    number("direction_deg", core::radToDeg(d.direction));
+    number("hs", d.hs);
+    number("hs_target", d.hsTarget);
+    number("energy", d.energy);
+    out += ", ";
+    appendJsonKey(out, "components");
+    appendJsonInteger(out, static_cast<long long>(d.componentCount));
     if (!totals) {
-        nlohmann::json list = nlohmann::json::array();
+        out += ", ";
+        appendJsonKey(out, "amplitudes");
+        out += '[';
+        bool first = true;
         for (const core::LiveComponent& c : sim.model().components()) {
-            list.push_back({{"id", c.id},
-                            {"w", c.wave.w},
-                            {"theta", c.wave.theta},
-                            {"amplitude", c.wave.amplitude},
-                            {"target", c.target}});
+            out += first ? "" : ", ";
+            first = false;
+            out += "{";
+            appendJsonKey(out, "id");
+            appendJsonInteger(out, static_cast<long long>(c.id));
+            number("w", c.wave.w);
+            number("theta", c.wave.theta);
+            number("amplitude", c.wave.amplitude);
+            number("target", c.target);
+            out += "}";
         }
-        step["amplitudes"] = list;
+        out += ']';
     }
-    return step;
+    out += "}";
 }
 
 /// Appends one CSV line of numbers.
@@ -70,7 +87,7 @@ void appendStep(std::string& out, const core::SeaSession& sim, const TransitionO
                 bool firstStep) {
     if (parseFormat(o.format) == Format::Json) {
         out += firstStep ? "    " : ",\n    ";
-        out += stepJson(sim, o.totals).dump();
+        appendStepJson(out, sim, o.totals);
     } else if (o.totals) {
         const core::WindModelDiagnostics d = sim.model().diagnostics();
         appendRow(out, {sim.time(), d.windSpeed, core::radToDeg(d.direction), d.hs, d.hsTarget,
@@ -115,11 +132,20 @@ void run(const TransitionOptions& o) {
     // Streamed: memory stays that of one step whatever the length of the output.
     StdoutWriter out;
     if (parseFormat(o.format) == Format::Json) {
-        out.text() += "{\n  \"scenario\": " + nlohmann::json(o.scenario).dump() +
-                      ",\n  \"dt\": " + nlohmann::json(o.dt).dump() + ",\n  \"mode\": " +
-                      nlohmann::json(core::toString(scenario.transition.mode)).dump() +
-                      ",\n  \"rate\": " + nlohmann::json(scenario.transition.rate).dump() +
-                      ",\n  \"steps\": [\n";
+        std::string& text = out.text();
+        text += "{\n  ";
+        appendJsonKey(text, "scenario");
+        appendJsonString(text, o.scenario);
+        text += ",\n  ";
+        appendJsonKey(text, "dt");
+        appendJsonNumber(text, o.dt);
+        text += ",\n  ";
+        appendJsonKey(text, "mode");
+        appendJsonString(text, core::toString(scenario.transition.mode));
+        text += ",\n  ";
+        appendJsonKey(text, "rate");
+        appendJsonNumber(text, scenario.transition.rate);
+        text += ",\n  \"steps\": [\n";
     } else {
         out.text() += o.totals ? "t,wind_speed,direction_deg,hs,hs_target,energy,components\n"
                                : "t,id,w,theta,amplitude,target\n";

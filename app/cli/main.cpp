@@ -34,6 +34,7 @@ int finishOutput(int status) {
 
 int main(int argc, char** argv) {
     seastate::app::keepMallocToOneArenaUnderLimit();
+    seastate::app::holdMemoryReserveUnderLimit();
     seastate::vis::discardVtkMessages();
     return finishOutput(seastate::app::runCli(argc, argv, std::cout, std::cerr));
 }

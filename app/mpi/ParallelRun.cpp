@@ -34,8 +34,9 @@ void receive(const World& world, int from, Message& m) {
     }
 }
 
-std::unique_ptr<SeaRun> makeSea(const ParallelJob& job) {
+std::unique_ptr<SeaRun> makeSea(const ParallelJob& job, const ParallelHooks& hooks) {
     auto sea = std::make_unique<SeaRun>(job.scenario, job.clock, job.params);
+    sea->setStopRequest(hooks.stopRequested);
     if (job.fixedViewpoint) {
         sea->holdViewpoint(job.fixedViewpoint->x, job.fixedViewpoint->z);
     }
@@ -235,7 +236,7 @@ int runRoot(const World& world, const ParallelJob& job, vis::ParallelExport& exp
             return 1; // that rank said why; the series stays valid and empty
         }
     }
-    const std::unique_ptr<SeaRun> sea = makeSea(job);
+    const std::unique_ptr<SeaRun> sea = makeSea(job, hooks);
     Peers peers(world, hooks.stopRequested);
     FrameData data;
     const bool space = job.split == Split::Space;
@@ -281,7 +282,7 @@ int runRoot(const World& world, const ParallelJob& job, vis::ParallelExport& exp
 /// fails. Returns one past the last frame written.
 long long writeShare(const World& world, const ParallelJob& job, vis::FrameFilesWriter& files,
                      const ParallelHooks& hooks, bool& stop) {
-    const std::unique_ptr<SeaRun> sea = makeSea(job);
+    const std::unique_ptr<SeaRun> sea = makeSea(job, hooks);
     vis::ExportFrame frame(job.arrays);
     FrameData data;
     FrameSyncer syncer(files);
@@ -327,6 +328,10 @@ long long writeShare(const World& world, const ParallelJob& job, vis::FrameFiles
         try {
             sea->frame(index, frame.surface, data);
             files.write(static_cast<std::size_t>(index), data.info, frame.surface, data.components);
+        } catch (const vis::StopExport&) { // a signal during a long catch-up
+            finish();
+            world.send(0, message(Message::Stopped, hooks.stopSignal()));
+            return end;
         } catch (...) {
             finish();
             if (!failed) {

@@ -5,6 +5,7 @@
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
+#include <seastate/vis/ParallelExport.h>
 
 #include <algorithm>
 #include <cmath>
@@ -63,8 +64,14 @@ SeaRun::SeaRun(const core::Scenario& scenario, const FrameClock& clock,
 
 void SeaRun::advance(long long index) {
     const double t = frameTime(index);
-    if (t > m_session.time()) {
-        m_session.advanceTo(t);
+    // In pieces of 2000 model steps (a few milliseconds), so that a stop request ends a catch-up
+    // of millions of steps at once; the session's state does not depend on where it was stopped.
+    const double piece = 2000.0 * m_session.params().maxStep;
+    while (t > m_session.time()) {
+        if (m_stop && m_stop()) {
+            throw vis::StopExport();
+        }
+        m_session.advanceTo(std::min(t, m_session.time() + piece));
     }
 }
 

@@ -8,6 +8,7 @@
 #include <seastate/vis/SurfacePolyData.h>
 
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -47,6 +48,11 @@ public:
     SeaRun(const core::Scenario& scenario, const FrameClock& clock,
            const core::SessionParams& params = {}, std::vector<core::WindEdit> edits = {});
 
+    /// Asks `stop` between pieces of every long advance (a catch-up to a late first frame, a
+    /// long gap between frames): when it returns true, frame() and frameData() throw
+    /// vis::StopExport.
+    void setStopRequest(std::function<bool()> stop) { m_stop = std::move(stop); }
+
     /// Holds the viewpoint at (x, z) (m) instead of following the scenario's path.
     void holdViewpoint(double x, double z) { m_session.setViewpoint(x, z); }
 
@@ -71,6 +77,7 @@ private:
 
     FrameClock m_clock;
     core::SeaSession m_session;
+    std::function<bool()> m_stop;
     /// Which grid generation each surface was last given (a run alternates between a few).
     std::vector<std::pair<const vis::SurfacePolyData*, unsigned long long>> m_surfaceGrids;
 };

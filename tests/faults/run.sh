@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Faults during `seastate run`: a full file system, the output folder made read-only mid-run,
+# Faults during `seastate run` (and, for memory, every command): a full file system, the output folder made read-only mid-run,
 # SIGINT, SIGTERM, SIGHUP, SIGQUIT and SIGKILL at random frames, an index that must not fall behind
 # on tiny fast frames, the stop latency on large slow ones, and a hostile user planting symlinks at
 # every name a run uses. After each, the series left must open and list only complete frames
@@ -238,6 +238,66 @@ for limit in 100000 150000 180000 190000 200000 205000 210000 215000 220000 2250
     failures+=("oom-$limit: temporaries left: $(find "$out" -name '*.tmp')")
   elif [[ -d $out ]] && ! $check "$out" > /dev/null 2>&1; then
     failures+=("oom-$limit: series broken: $($check "$out" 2>&1)")
+  else
+    survived=$((survived + 1))
+  fi
+done
+
+# 8. Out of memory outside `run`: every command under address-space limits from too small to start
+# to enough, on outputs and inputs of tens of MB (JSON documents, a scenario at the value cap, a
+# long record). Each must exit 0, 1 with one line about memory, or 2 (bad input) with one line;
+# never abort (nlohmann's json allocates in its destructor: a document dropped while a bad_alloc
+# unwinds once ended the program).
+ndbc=$here/../../data/ndbc
+/usr/bin/python3 - "$work" <<'PY'
+import json, random, sys
+work = sys.argv[1]
+json.dump({"wind": [{"time": 0, "speed": 20, "direction": 0}], "spreading": {"directions": 1024},
+           "output": {"duration": 0.2}}, open(work + "/oom-transition.json", "w"))
+json.dump({"wind": [{"time": i * 0.001, "speed": 10, "direction": 0} for i in range(49000)],
+           "output": {"duration": 0.1}}, open(work + "/oom-schedule.json", "w"))
+random.seed(1)
+with open(work + "/oom-record.csv", "w") as f:
+    f.write("t,eta\n")
+    for i in range(300000):
+        f.write("%.1f,%.6f\n" % (i * 0.5, random.gauss(0, 1)))
+PY
+oom_commands=(
+  "summary --directions 1024"
+  "components --directions 1024 --format json"
+  "components --directions 1024 --format csv"
+  "components --spectrum-file $ndbc/41010w2019part.txt.gz --directions 1024 --format json"
+  "summary --spectrum-file $ndbc/41010w2019part.txt.gz --directions 1024"
+  "spectrum --samples 1000000 --format json"
+  "spectrum --samples 1000000 --format csv"
+  "transition --scenario $work/oom-transition.json --format json"
+  "transition --scenario $work/oom-schedule.json --totals --format json"
+  "probe --directions 1024 --duration 20"
+  "stats $work/oom-record.csv --format json"
+)
+for command in "${oom_commands[@]}"; do
+  injected=$((injected + 1))
+  bad=""
+  statuses=""
+  for limit in 80000 90000 100000 110000 130000 160000 200000 300000; do
+    # shellcheck disable=SC2086 # the command's words
+    (ulimit -v "$limit"; exec "$seastate" $command > /dev/null 2> "$work/err")
+    got=$?
+    statuses="$statuses $limit:$got"
+    lines=$(wc -l < "$work/err")
+    if [[ $got -ne 0 && $got -ne 1 && $got -ne 2 ]]; then
+      bad="under ulimit -v $limit exit status $got: $(head -c 200 "$work/err" | tr '\n' ' ')"
+    elif [[ $got -ne 0 && $lines -ne 1 ]]; then
+      bad="under ulimit -v $limit exit status $got with $lines lines: $(head -c 200 "$work/err" | tr '\n' ' ')"
+    elif [[ $got -eq 1 ]] && ! grep -qi "memory" "$work/err"; then
+      bad="under ulimit -v $limit exit 1 not about memory: $(head -c 200 "$work/err")"
+    fi
+    [[ -n $bad ]] && break
+  done
+  name="oom-${command%% *}"
+  echo "fault $name (${command:0:60}): exit statuses$statuses"
+  if [[ -n $bad ]]; then
+    failures+=("$name ($command): $bad")
   else
     survived=$((survived + 1))
   fi

@@ -31,10 +31,13 @@ constexpr const char* kSpectrumHeader = "t,w,S_target,S_effective";
 constexpr const char* kComponentsHeader = "t,id,w,theta,kx,kz,amplitude,target";
 
 /// Files of a SeaState series and their temporaries (OutputFolder::createTemporary, and the
-/// plain ".tmp" names of older versions): the only files --force removes.
+/// plain ".tmp" names of older versions): the only files --force removes. Frame numbers are the
+/// names frameFileName() makes ("%06zu": six digits, or seven to eight without a leading zero
+/// past frame 999999) and piece numbers those of surfacePieceName() ("%d", no leading zero), so
+/// that "surface_1.vtp" or "surface_00000.vtp" is somebody else's file.
 bool isSeriesFile(const std::string& name) {
     static const std::regex pattern(
-        R"(((surface|components)(\.pvd|_[0-9]+\.vtp)|surface_[0-9]+(_[0-9]+\.vtp|\.pvtp)|spectrum\.csv|components\.csv)(\.[A-Za-z0-9]{6})?(\.tmp)?)");
+        R"(((surface|components)(\.pvd|_([0-9]{6}|[1-9][0-9]{6,7})\.vtp)|surface_([0-9]{6}|[1-9][0-9]{6,7})(_(0|[1-9][0-9]{0,3})\.vtp|\.pvtp)|spectrum\.csv|components\.csv)(\.[A-Za-z0-9]{6})?(\.tmp)?)");
     return std::regex_match(name, pattern);
 }
 

@@ -85,6 +85,9 @@ inline constexpr IntRange kProbePoints{1, 1000};
 /// Times of `seastate probe --scenario` (s): its session is stepped every 0.05 s from 0, so the
 /// end time bounds the work (1e6 s, 11.6 days of sea, is 2e7 steps).
 inline constexpr RealRange kProbeScenarioTime{0.0, 1.0e6};
+/// The first frame's time of `seastate run --from` (s): the session is stepped to it from 0 every
+/// 0.05 s before anything is written, so it bounds the catch-up like probe's end time (2e7 steps).
+inline constexpr RealRange kRunFromTime{0.0, 1.0e6};
 /// The GUI's playback speed: simulated seconds per second of wall-clock time.
 inline constexpr RealRange kTimeScale{0.0, 100.0};
 
