@@ -18,6 +18,9 @@ injected=0
 survived=0
 failures=()
 RANDOM=${SEASTATE_FAULT_SEED:-$$}
+# A script's background commands start with SIGINT and SIGQUIT ignored, and seastate keeps a
+# signal ignored at its start ignored (as under nohup): the runs these faults signal get them back.
+background=(env --default-signal=INT,QUIT)
 
 cleanup() {
   for m in $(findmnt -rn -o TARGET | grep -F "$work" | sort -r); do umount "$m" 2>/dev/null; done
@@ -80,7 +83,7 @@ fi
 injected=$((injected + 1))
 out=$work/ro/out
 mkdir -p "$out"
-"$seastate" run --scenario "$scenario" --out "$out" --force > /dev/null 2> "$work/err" &
+"${background[@]}" "$seastate" run --scenario "$scenario" --out "$out" --force > /dev/null 2> "$work/err" &
 pid=$!
 wait_frames "$out" $((3 + RANDOM % 6)) "$pid"
 # The immutable attribute stops root too (no entry can be created or renamed in the folder); where
@@ -101,7 +104,7 @@ survives "read-only ($how)" "$out" 1 "$got"
 for signal in INT TERM KILL HUP QUIT KILL; do
   injected=$((injected + 1))
   out=$work/sig-$injected
-  "$seastate" run --scenario "$scenario" --out "$out" > /dev/null 2> "$work/err" &
+  "${background[@]}" "$seastate" run --scenario "$scenario" --out "$out" > /dev/null 2> "$work/err" &
   pid=$!
   wait_frames "$out" $((1 + RANDOM % 20)) "$pid"
   sleep "0.0$((RANDOM % 10))"
@@ -120,7 +123,7 @@ cat > "$work/tiny.json" <<'JSON'
 {"wind": [{"time": 0, "speed": 10, "direction": 0}], "grid": {"cells": 8, "levels": 1}, "output": {"fps": 100, "duration": 10000, "compression": "lz4"}}
 JSON
 sync # the earlier faults' dirty pages would make the first fsyncs take seconds
-"$seastate" run --scenario "$work/tiny.json" --out "$out" > /dev/null 2>&1 &
+"${background[@]}" "$seastate" run --scenario "$work/tiny.json" --out "$out" > /dev/null 2>&1 &
 pid=$!
 worst=0
 # 2 s, or up to 30 s while fewer than 20 frames are listed (a loaded disk can take seconds per
@@ -158,7 +161,7 @@ frame_ms=$((($(date +%s%N) - start) / 1000000))
 for signal in INT QUIT; do
   injected=$((injected + 1))
   out=$work/latency-$signal
-  "$seastate" run --scenario "$work/large.json" --out "$out" > /dev/null 2>&1 &
+  "${background[@]}" "$seastate" run --scenario "$work/large.json" --out "$out" > /dev/null 2>&1 &
   pid=$!
   wait_frames "$out" 2 "$pid"
   sleep "0.$((RANDOM % 10))"
@@ -190,7 +193,7 @@ chmod 600 "$secret"
 before=$(md5sum < "$secret")
 names="surface.pvd components.pvd spectrum.csv components.csv"
 for i in $(seq -f '%06g' 0 40); do names="$names surface_$i.vtp components_$i.vtp"; done
-"$seastate" run --scenario "$scenario" --out "$out" --frames 30 > /dev/null 2> "$work/err" &
+"${background[@]}" "$seastate" run --scenario "$scenario" --out "$out" --frames 30 > /dev/null 2> "$work/err" &
 pid=$!
 wait_frames "$out" 1 "$pid" # the folder is open: from now on every name is contested
 setpriv --reuid=nobody --regid=nogroup --clear-groups bash -c '
@@ -242,6 +245,73 @@ for limit in 100000 150000 180000 190000 200000 205000 210000 215000 220000 2250
     survived=$((survived + 1))
   fi
 done
+
+# 9. A stop during the catch-up to a late --from (1.8e7 model steps, several seconds, before the
+# first frame): SIGINT and SIGTERM must end it within 1 s, with a valid empty series.
+for signal in INT TERM; do
+  injected=$((injected + 1))
+  out=$work/catch-up-$signal
+  "${background[@]}" "$seastate" run --scenario "$scenario" --out "$out" --from 900000 --frames 2 > /dev/null 2>&1 &
+  pid=$!
+  while [[ ! -e $out/surface.pvd ]] && kill -0 "$pid" 2>/dev/null; do sleep 0.02; done
+  sleep 0.3
+  sent=$(date +%s%N)
+  kill -s "$signal" "$pid"
+  wait "$pid" 2>/dev/null
+  got=$?
+  latency_ms=$((($(date +%s%N) - sent) / 1000000))
+  echo "fault catch-up-SIG$signal: stopped $latency_ms ms after the signal (bound 1000 ms)"
+  if [[ $latency_ms -gt 1000 ]]; then
+    failures+=("catch-up-SIG$signal: $latency_ms ms after the signal, bound 1000 ms")
+  else
+    survives "catch-up-SIG$signal" "$out" $((128 + $(kill -l "$signal"))) "$got"
+  fi
+done
+
+# 10. A run started under nohup goes on after SIGHUP (a signal ignored at the start stays
+# ignored), and still stops on SIGINT.
+injected=$((injected + 1))
+out=$work/nohup
+nohup "${background[@]}" "$seastate" run --scenario "$scenario" --out "$out" > /dev/null 2> "$work/err" &
+pid=$!
+wait_frames "$out" 3 "$pid"
+kill -HUP "$pid"
+sleep 0.5
+if ! kill -0 "$pid" 2>/dev/null; then
+  wait "$pid"
+  failures+=("nohup: the run ended on SIGHUP (exit status $?): $(head -c 200 "$work/err")")
+else
+  before=$(frames_on_disk "$out")
+  wait_frames "$out" $((before + 2)) "$pid"
+  kill -INT "$pid"
+  wait "$pid"
+  got=$?
+  echo "fault nohup: went on after SIGHUP ($before, then $(frames_on_disk "$out") frames), exit status $got after SIGINT"
+  survives nohup "$out" 130 "$got"
+fi
+
+# 11. --force replaces only the names the series itself uses: files named almost like frames
+# (other digit counts, other piece numbers) are somebody else's and stay as they were.
+injected=$((injected + 1))
+out=$work/foreign
+mkdir -p "$out"
+"$seastate" run --scenario "$scenario" --out "$out" --frames 4 > /dev/null 2>&1
+foreign="surface_1.vtp components_2023.vtp surface_12.pvtp surface_00000.vtp surface_0000000.vtp
+         surface_000001_01.vtp surface.pvd.bak components_000001.vtp.old spectrum.csv.tmp.x"
+for name in $foreign; do printf 'not SeaState %s\n' "$name" > "$out/$name"; done
+"$seastate" run --scenario "$scenario" --out "$out" --frames 2 --force > /dev/null 2> "$work/err"
+got=$?
+lost=""
+for name in $foreign; do
+  [[ $(cat "$out/$name" 2>/dev/null) == "not SeaState $name" ]] || lost="$lost $name"
+done
+left=$(find "$out" -maxdepth 1 \( -name 'surface_??????.vtp' -o -name 'components_??????.vtp' \) | wc -l)
+echo "fault force-foreign: exit status $got, foreign files lost:${lost:- none}, $left frame files"
+if [[ $got -ne 0 || -n $lost || $left -ne 4 ]]; then
+  failures+=("force-foreign: exit status $got, removed or changed:${lost:- none}, $left frame files (expected 4): $(head -c 200 "$work/err")")
+else
+  survived=$((survived + 1))
+fi
 
 # 8. Out of memory outside `run`: every command under address-space limits from too small to start
 # to enough, on outputs and inputs of tens of MB (JSON documents, a scenario at the value cap, a
