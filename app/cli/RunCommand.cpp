@@ -278,6 +278,20 @@ int writerThreads(const RunOptions& o) {
     return std::min(runWriterThreads(o.grid, kDefault), kDefault);
 }
 
+/// The output folder's refusals (a file, a non-empty folder without --force, a foreign entry)
+/// as bad input, checked without touching anything (--dry-run).
+void checkFolder(const vis::ExportOptions& options) {
+    try {
+        vis::checkExportFolder(options);
+    } catch (const vis::DirectoryNotEmpty& error) {
+        throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
+    } catch (const vis::NotAFolder& error) {
+        throw UsageError(error.what());
+    } catch (const vis::ForeignFile& error) {
+        throw UsageError(error.what());
+    }
+}
+
 /// Opens the output folder; its refusals are bad input (exit 2, nothing changed).
 std::unique_ptr<vis::ParallelExport> openExport(const vis::ExportOptions& options, unsigned arrays,
                                                 int writers) {
@@ -461,18 +475,23 @@ void runOverMpi(const RunOptions& o) {
 void run(const RunOptions& o) {
     if (mpi::launchedInParallel()) {
         if (o.dryRun) {
+            if (!mpi::announcedFirstRank()) {
+                throw ExitStatus(kExitUsage); // the first rank says why, once
+            }
             throw UsageError("--dry-run estimates a run on one machine: run it without mpirun");
         }
         runOverMpi(o);
         return;
     }
     const PreparedRun p = prepareRun(o);
+    spaceSplit(o.grid, 1); // refused without MPI ranks
     if (o.dryRun) {
+        // Everything the run checks before it writes: the folder too, touching nothing.
+        checkFolder(p.options);
         std::cerr << gridCoverageWarning(p.cost);
         writeStdout(dryRunText(p.cost, p.plan));
         return;
     }
-    spaceSplit(o.grid, 1); // refused without MPI ranks
     const std::unique_ptr<SeaRun> sea = makeSeaRun(o, p);
     // The writers and the export's index syncer are still to start.
     checkAddressSpace(p.estimate.bytes - core::kBaseBytes, p.writers + 1);

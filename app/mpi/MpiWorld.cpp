@@ -27,6 +27,20 @@ long long announcedWorldSize() {
     return 1;
 }
 
+/// This process's rank as the launcher announces it, or 0.
+long long announcedRank() {
+    for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMI_RANK", "PMIX_RANK"}) {
+        if (const char* value = std::getenv(name)) {
+            char* end = nullptr;
+            const long long rank = std::strtoll(value, &end, 10);
+            if (end != value && *end == '\0') {
+                return rank;
+            }
+        }
+    }
+    return 0;
+}
+
 #ifdef SEASTATE_WITH_MPI
 constexpr int kTag = 17; // all messages: MPI keeps their order between two ranks
 #endif
@@ -47,6 +61,10 @@ std::string Message::textString() const {
 
 bool launchedInParallel() {
     return announcedWorldSize() > 1;
+}
+
+bool announcedFirstRank() {
+    return announcedRank() == 0;
 }
 
 World::World() {
@@ -103,6 +121,11 @@ void World::abort(int status) const {
 bool launchedInParallel() {
     (void)announcedWorldSize;
     return false;
+}
+
+bool announcedFirstRank() {
+    (void)announcedRank;
+    return true;
 }
 
 World::World() = default;

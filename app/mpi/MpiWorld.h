@@ -13,6 +13,9 @@ namespace seastate::app::mpi {
 /// environment names a world size above 1. A run started without a launcher, or with one process,
 /// stays a plain serial run and never starts MPI. False in a build without MPI.
 bool launchedInParallel();
+/// Whether the launcher announces this process as rank 0 (true without a launcher), known before
+/// MPI starts: for a refusal that only the first rank should print.
+bool announcedFirstRank();
 
 /// What ranks say to each other: one small fixed-size message.
 struct Message {

@@ -41,8 +41,9 @@ bool isSeriesFile(const std::string& name) {
     return std::regex_match(name, pattern);
 }
 
-/// Creates the output folder when it is missing. Throws NotAFolder or WriteError.
-void createFolder(const std::string& directory) {
+/// Whether the output folder exists; throws NotAFolder when the path names something else (a
+/// file, a FIFO, a symbolic link to nothing, which create_directories would call "File exists").
+bool folderExists(const std::string& directory) {
     const fs::path dir(directory);
     std::error_code error;
     const fs::file_status status = fs::status(dir, error);
@@ -51,7 +52,20 @@ void createFolder(const std::string& directory) {
             throw NotAFolder("cannot write to " + core::quotePath(directory) +
                              ": it is not a folder");
         }
-    } else if (!fs::create_directories(dir, error) && error) {
+        return true;
+    }
+    if (fs::is_symlink(fs::symlink_status(dir, error))) {
+        throw NotAFolder("cannot write to " + core::quotePath(directory) +
+                         ": it is a symbolic link to nothing (a dangling link)");
+    }
+    return false;
+}
+
+/// Creates the output folder when it is missing. Throws NotAFolder or WriteError.
+void createFolder(const std::string& directory) {
+    const fs::path dir(directory);
+    std::error_code error;
+    if (!folderExists(directory) && !fs::create_directories(dir, error) && error) {
         throw WriteError("cannot create folder " + core::quotePath(directory) + ": " +
                          error.message());
     }
@@ -286,6 +300,14 @@ struct ExportWriter::Impl {
         }
     }
 };
+
+void checkExportFolder(const ExportOptions& options) {
+    if (!folderExists(options.directory)) {
+        return; // the run creates it
+    }
+    const detail::OutputFolder folder(options.directory);
+    (void)earlierSeries(folder, options.force);
+}
 
 ExportWriter::ExportWriter(const ExportOptions& options) {
     createFolder(options.directory);

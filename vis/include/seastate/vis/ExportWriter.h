@@ -76,6 +76,12 @@ private:
     std::unique_ptr<Impl> m_impl;
 };
 
+/// Checks `options.directory` as ExportWriter's constructor does, without creating, writing or
+/// removing anything (`seastate run --dry-run`): throws NotAFolder (a file, or a symbolic link to
+/// nothing), DirectoryNotEmpty, ForeignFile, or WriteError when an existing folder cannot be
+/// opened.
+void checkExportFolder(const ExportOptions& options);
+
 /// Writes frames in order. The folder is opened once and every file is created in it exclusively
 /// under a fresh temporary name ("<name>.<6 random letters>.tmp"), never following a link, and
 /// renamed when complete; the .pvd files are rewritten atomically after each frame, so at any
