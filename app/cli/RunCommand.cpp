@@ -476,7 +476,7 @@ void run(const RunOptions& o) {
     if (mpi::launchedInParallel()) {
         if (o.dryRun) {
             if (!mpi::announcedFirstRank()) {
-                throw ExitStatus(kExitUsage); // the first rank says why, once
+                throw ExitStatus(kExitOk); // the first rank says why, once, and exits 2
             }
             throw UsageError("--dry-run estimates a run on one machine: run it without mpirun");
         }

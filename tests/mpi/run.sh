@@ -100,6 +100,13 @@ badinput)
   [[ $status -eq 2 ]] || fail "--cells 7: status $status"
   [[ $(grep -c "^seastate: --cells" "$work/err.txt") -eq 1 ]] || fail "--cells 7: not one message"
   [[ ! -e $work/out ]] || fail "the folder was created"
+  # A refusal known before MPI starts (--dry-run under mpirun) is printed once, by rank 0.
+  "${mpirun[@]}" -np 2 "$seastate" run --scenario "$scenario" --out "$work/out" --dry-run \
+    > /dev/null 2> "$work/err.txt"
+  status=$?
+  [[ $status -eq 2 ]] || fail "--dry-run: status $status"
+  [[ $(grep -c "^seastate: " "$work/err.txt") -eq 1 ]] || fail "--dry-run: not one message: $(cat "$work/err.txt")"
+  [[ ! -e $work/out ]] || fail "the folder was created"
   echo "bad input on one rank ended both with status 2, one message, nothing written"
   ;;
 signal)
