@@ -44,12 +44,26 @@ CLI::Validator decimalNumber(bool integer, bool isUnsigned) {
             ""};
 }
 
-/// Adds decimalNumber() to every numeric option of `app` and its subcommands.
+/// A text option given as "" (a file, a folder, a list, a name): never what a person meant, and
+/// an empty value must not stand for the option's absence (the default).
+CLI::Validator nonEmptyText() {
+    return {[](std::string& value) {
+                return value.empty() ? std::string("an empty value is not allowed; leave the "
+                                                   "option out for its default")
+                                     : std::string();
+            },
+            ""};
+}
+
+/// Adds decimalNumber() to every numeric option of `app` and its subcommands, and nonEmptyText()
+/// to every text option.
 void requireDecimalNumbers(CLI::App& app) {
     for (CLI::Option* option : app.get_options()) {
         const std::string type = option->get_type_name();
         if (type == "FLOAT" || type == "INT" || type == "UINT") {
             option->check(decimalNumber(type != "FLOAT", type == "UINT"));
+        } else if (type == "TEXT") {
+            option->check(nonEmptyText());
         }
     }
     for (CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {

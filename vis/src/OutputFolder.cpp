@@ -52,6 +52,22 @@ int writeAll(int fd, const char* data, std::size_t size) noexcept {
     return 0;
 }
 
+int writeAllAt(int fd, const char* data, std::size_t size, std::uint64_t offset) noexcept {
+    while (size > 0) {
+        const ssize_t written = ::pwrite(fd, data, size, static_cast<off_t>(offset));
+        if (written < 0) {
+            if (errno == EINTR) {
+                continue;
+            }
+            return errno;
+        }
+        data += written;
+        size -= static_cast<std::size_t>(written);
+        offset += static_cast<std::uint64_t>(written);
+    }
+    return 0;
+}
+
 OutputFolder::OutputFolder(std::string path) : m_path(std::move(path)) {
     m_fd = ::open(m_path.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
     if (m_fd < 0) {
@@ -96,20 +112,32 @@ void OutputFolder::rename(const std::string& from, const std::string& to) const 
 
 void OutputFolder::writeAtomically(const std::string& name, const std::string& content,
                                    bool durable) const {
+    const int fd = writeAtomicallyKeepOpen(name, content, durable);
+    if (::close(fd) != 0) {
+        throw WriteError(describeError("cannot write", describe(name), errno));
+    }
+}
+
+int OutputFolder::writeAtomicallyKeepOpen(const std::string& name, const std::string& content,
+                                          bool durable) const {
     std::string temporary;
     const int fd = createTemporary(name, temporary);
     int error = writeAll(fd, content.data(), content.size());
     if (error == 0 && durable && ::fsync(fd) != 0) {
         error = errno;
     }
-    if (::close(fd) != 0 && error == 0) {
-        error = errno;
-    }
     if (error != 0) {
+        ::close(fd);
         removeQuietly(temporary);
         throw WriteError(describeError("cannot write", describe(name), error));
     }
-    rename(temporary, name);
+    try {
+        rename(temporary, name);
+    } catch (...) {
+        ::close(fd);
+        throw;
+    }
+    return fd;
 }
 
 void OutputFolder::sync(const std::string& name) const {

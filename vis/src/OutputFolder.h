@@ -42,6 +42,10 @@ public:
     /// Writes `content` to `name` via a temporary: create, write, fsync when `durable`, rename.
     /// Throws WriteError; `name` then keeps its old content and the temporary is gone.
     void writeAtomically(const std::string& name, const std::string& content, bool durable) const;
+    /// writeAtomically, keeping the file open: returns its descriptor (write-only; the caller
+    /// closes it), for a file that then grows in place (PvdSeries).
+    int writeAtomicallyKeepOpen(const std::string& name, const std::string& content,
+                                bool durable) const;
     /// fsyncs the regular file `name` (opened without following a link, without blocking).
     /// Throws WriteError.
     void sync(const std::string& name) const;
@@ -68,5 +72,7 @@ std::string describeError(const std::string& what, const std::string& quotedPath
 
 /// Writes all of `data` to `fd` (retrying on EINTR and short writes). Returns 0 or the errno.
 int writeAll(int fd, const char* data, std::size_t size) noexcept;
+/// Writes all of `data` to `fd` at `offset` (pwrite, retrying likewise). Returns 0 or the errno.
+int writeAllAt(int fd, const char* data, std::size_t size, std::uint64_t offset) noexcept;
 
 } // namespace seastate::vis::detail

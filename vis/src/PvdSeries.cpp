@@ -1,31 +1,66 @@
-// Builds and writes ParaView .pvd collections with VTK's XML data elements.
+// Writes ParaView .pvd collections, growing them in place (PvdSeries.h).
 #include "PvdSeries.h"
 
 #include "OutputFolder.h"
 
-#include <vtkIndent.h>
-#include <vtkXMLUtilities.h>
+#include <seastate/vis/WriteError.h>
 
+#include <vtkEndian.h> // VTK_WORDS_BIGENDIAN
+
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
+#include <fcntl.h>
+#include <unistd.h>
 #include <utility>
 
 namespace seastate::vis::detail {
+namespace {
+
+#ifdef VTK_WORDS_BIGENDIAN
+constexpr const char* kHead =
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+    "byte_order=\"BigEndian\">\n  <Collection>\n";
+#else
+constexpr const char* kHead =
+    "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" "
+    "byte_order=\"LittleEndian\">\n  <Collection>\n";
+#endif
+constexpr const char* kTail = "  </Collection>\n</VTKFile>\n";
+
+/// `text` as an XML attribute value.
+std::string escaped(const std::string& text) {
+    std::string out;
+    for (const char c : text) {
+        switch (c) {
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        default:
+            out += c;
+        }
+    }
+    return out;
+}
+
+} // namespace
 
 PvdSeries::PvdSeries(const OutputFolder& folder, std::string name)
-    : m_folder(folder), m_name(std::move(name)), m_root(vtkSmartPointer<vtkXMLDataElement>::New()),
-      m_collection(vtkSmartPointer<vtkXMLDataElement>::New()) {
-    m_root->SetName("VTKFile");
-    m_root->SetAttribute("type", "Collection");
-    m_root->SetAttribute("version", "0.1");
-#ifdef VTK_WORDS_BIGENDIAN
-    m_root->SetAttribute("byte_order", "BigEndian");
-#else
-    m_root->SetAttribute("byte_order", "LittleEndian");
-#endif
-    m_collection->SetName("Collection");
-    m_root->AddNestedElement(m_collection);
+    : m_folder(folder), m_name(std::move(name)) {}
+
+PvdSeries::~PvdSeries() {
+    if (m_fd >= 0) {
+        ::close(m_fd);
+    }
 }
 
 void PvdSeries::add(double time, const std::string& file) {
@@ -37,36 +72,72 @@ void PvdSeries::add(double time, const std::string& file) {
             break;
         }
     }
-    auto dataSet = vtkSmartPointer<vtkXMLDataElement>::New();
-    dataSet->SetName("DataSet");
-    dataSet->SetAttribute("timestep", timestep);
-    dataSet->SetAttribute("group", "");
-    dataSet->SetAttribute("part", "0");
-    dataSet->SetAttribute("file", file.c_str());
-    m_collection->AddNestedElement(dataSet);
+    m_pending.push_back(std::string("    <DataSet timestep=\"") + timestep +
+                        "\" part=\"0\" file=\"" + escaped(file) + "\"/>\n");
 }
 
 void PvdSeries::removeLast() {
-    const int count = m_collection->GetNumberOfNestedElements();
-    if (count > 0) {
-        m_collection->RemoveNestedElement(m_collection->GetNestedElement(count - 1));
+    if (!m_pending.empty()) {
+        m_pending.pop_back();
+    } else if (!m_written.empty()) {
+        m_listedEnd = m_written.back(); // the next write puts the tail there
+        m_written.pop_back();
     }
 }
 
-std::size_t PvdSeries::size() const {
-    return static_cast<std::size_t>(m_collection->GetNumberOfNestedElements());
-}
-
-std::string PvdSeries::text() const {
-    std::ostringstream out;
-    out << "<?xml version=\"1.0\"?>\n";
-    vtkIndent indent;
-    vtkXMLUtilities::FlattenElement(m_root, out, &indent, 0);
-    return out.str();
-}
-
-void PvdSeries::write(bool durable) const {
-    m_folder.writeAtomically(m_name, text(), durable);
+void PvdSeries::write(bool durable) {
+    if (m_fd < 0) {
+        // The first time whole, via a temporary renamed over an earlier run's index.
+        std::string text = kHead;
+        std::vector<std::uint64_t> starts;
+        for (const std::string& line : m_pending) {
+            starts.push_back(text.size());
+            text += line;
+        }
+        const std::uint64_t listedEnd = text.size();
+        text += kTail;
+        m_fd = m_folder.writeAtomicallyKeepOpen(m_name, text, durable);
+        m_written = std::move(starts);
+        m_pending.clear();
+        m_listedEnd = listedEnd;
+        m_fileSize = text.size();
+        return;
+    }
+    std::string chunk;
+    std::vector<std::uint64_t> starts;
+    for (const std::string& line : m_pending) {
+        starts.push_back(m_listedEnd + chunk.size());
+        chunk += line;
+    }
+    const std::uint64_t listedEnd = m_listedEnd + chunk.size();
+    chunk += kTail;
+    const std::uint64_t end = m_listedEnd + chunk.size();
+    if (end < m_fileSize) {
+        // Shorter than before (a frame dropped after a failure): blanks after the root element
+        // are XML whitespace, so the file stays valid without a truncation in between.
+        chunk.append(static_cast<std::size_t>(m_fileSize - end), ' ');
+    }
+    // Blocks reserved first: a full disk fails here, before a byte of the index changes.
+    int error = 0;
+    if (end > m_fileSize &&
+        ::fallocate(m_fd, FALLOC_FL_KEEP_SIZE, static_cast<off_t>(m_fileSize),
+                    static_cast<off_t>(end - m_fileSize)) != 0 &&
+        errno != EOPNOTSUPP) {
+        error = errno;
+    }
+    if (error == 0) {
+        error = writeAllAt(m_fd, chunk.data(), chunk.size(), m_listedEnd);
+    }
+    if (error == 0 && durable && ::fdatasync(m_fd) != 0) {
+        error = errno;
+    }
+    if (error != 0) {
+        throw WriteError(describeError("cannot write", m_folder.describe(m_name), error));
+    }
+    m_written.insert(m_written.end(), starts.begin(), starts.end());
+    m_pending.clear();
+    m_listedEnd = listedEnd;
+    m_fileSize = std::max(m_fileSize, m_listedEnd + chunk.size());
 }
 
 } // namespace seastate::vis::detail
