@@ -5,6 +5,8 @@
 #include "Commands.h"
 #include "UsageError.h"
 
+#include <seastate/core/Quoted.h>
+
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
@@ -111,24 +113,24 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     } catch (const CLI::CallForVersion& version) {
         return app.exit(version, out, err);
     } catch (const CLI::ParseError& error) {
-        err << "seastate: " << error.what() << " (see seastate --help)\n";
+        err << "seastate: " << core::boundedLine(error.what()) << " (see seastate --help)\n";
         return kExitUsage;
     } catch (const ExitStatus& status) {
         return status.status();
     } catch (const ScenarioError& error) {
-        err << "seastate: " << error.what() << '\n';
+        err << "seastate: " << core::boundedLine(error.what()) << '\n';
         return kExitUsage;
     } catch (const UsageError& error) {
-        err << "seastate: " << error.what() << '\n';
+        err << "seastate: " << core::boundedLine(error.what()) << '\n';
         return kExitUsage;
     } catch (const std::invalid_argument& error) {
-        err << "seastate: " << error.what() << '\n';
+        err << "seastate: " << core::boundedLine(error.what()) << '\n';
         return kExitUsage;
     } catch (const std::bad_alloc&) {
         err << "seastate: error: out of memory\n";
         return kExitFailure;
     } catch (const std::exception& error) {
-        err << "seastate: error: " << error.what() << '\n';
+        err << "seastate: error: " << core::boundedLine(error.what()) << '\n';
         return kExitFailure;
     }
     return kExitOk;

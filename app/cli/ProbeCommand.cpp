@@ -8,6 +8,7 @@
 #include "UsageError.h"
 
 #include <seastate/core/Limits.h>
+#include <seastate/core/Quoted.h>
 #include <seastate/core/ReferenceEvaluator.h>
 #include <seastate/core/SeaSession.h>
 #include <seastate/core/SurfaceEvaluator.h>
@@ -61,7 +62,8 @@ void requireCoordinate(const std::string& name, double value) {
 
 /// "X,Z" (m) of --at; throws UsageError quoting the text.
 Point parsePoint(const std::string& text) {
-    const std::string usage = "--at expects X,Z in metres, such as 100,-20 (got \"" + text + "\")";
+    const std::string usage =
+        "--at expects X,Z in metres, such as 100,-20 (got " + core::quoteToken(text) + ")";
     const auto comma = text.find(',');
     if (comma == std::string::npos) {
         throw UsageError(usage);

@@ -149,7 +149,7 @@ public:
         throw ScenarioError(m_source, "",
                             (error.id / 100 == 1 ? "expected JSON, found a "
                                                  : "expected JSON with finite numbers, found a ") +
-                                withoutPrefix(error.what()));
+                                core::cutQuotedSpans(withoutPrefix(error.what()), '\''));
     }
 
 private:

@@ -81,4 +81,88 @@ std::string quotePath(const std::string& path) {
     return out + "\"";
 }
 
+namespace {
+
+/// The longest prefix of `text` of at most `bytes` bytes that does not split a UTF-8 sequence.
+std::size_t utf8Cut(const std::string& text, std::size_t bytes) {
+    if (bytes >= text.size()) {
+        return text.size();
+    }
+    std::size_t cut = bytes;
+    while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0U) == 0x80U) {
+        --cut;
+    }
+    return cut;
+}
+
+/// Control characters escaped as quotePath() does, everything else as it is.
+std::string escapeControls(const std::string& text) {
+    static const char* const kHex = "0123456789abcdef";
+    std::string out;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (byte < 0x20U || byte == 0x7FU) {
+            out += {'\\', 'x', kHex[byte >> 4U], kHex[byte & 0xFU]};
+        } else {
+            out += c;
+        }
+    }
+    return out;
+}
+
+} // namespace
+
+std::string quoteToken(const std::string& text, std::size_t maxBytes) {
+    const bool cut = text.size() > maxBytes;
+    const std::string shown = cut ? text.substr(0, utf8Cut(text, maxBytes)) : text;
+    std::string quoted = quotePath(shown);
+    if (quoted.empty() || quoted.front() != '"') {
+        quoted = "\"" + quoted + "\"";
+    }
+    if (cut) {
+        quoted.insert(quoted.size() - 1, "...");
+    }
+    return quoted;
+}
+
+std::string cutQuotedSpans(const std::string& message, char quote, std::size_t maxBytes) {
+    std::string out;
+    std::size_t at = 0;
+    while (at < message.size()) {
+        const std::size_t open = message.find(quote, at);
+        const std::size_t close =
+            open == std::string::npos ? std::string::npos : message.find(quote, open + 1);
+        if (close == std::string::npos) {
+            const std::string rest = message.substr(at);
+            // An unclosed quote: cut what follows it too.
+            if (open != std::string::npos && message.size() - open - 1 > maxBytes) {
+                const std::string span = message.substr(open + 1);
+                return out + message.substr(at, open + 1 - at) +
+                       span.substr(0, utf8Cut(span, maxBytes - 3)) + "...";
+            }
+            return out + rest;
+        }
+        const std::string span = message.substr(open + 1, close - open - 1);
+        out += message.substr(at, open + 1 - at);
+        out += span.size() > maxBytes ? span.substr(0, utf8Cut(span, maxBytes - 3)) + "..." : span;
+        out += quote;
+        at = close + 1;
+    }
+    return out;
+}
+
+std::string boundedLine(const std::string& message, std::size_t maxBytes) {
+    std::string line = escapeControls(message);
+    if (line.size() > maxBytes) {
+        line = line.substr(0, utf8Cut(line, maxBytes - 3)) + "...";
+    }
+    return line;
+}
+
 } // namespace seastate::core

@@ -4,6 +4,7 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/MeasuredSpectrum.h>
+#include <seastate/core/Quoted.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
 
@@ -126,13 +127,13 @@ void validateOutput(const OutputSettings& output) {
                 names += (names.empty() ? "one of " : ", ") + name;
             }
             throw ScenarioValueError(indexed("output.arrays", i), names,
-                                     "\"" + output.arrays[i] + "\"");
+                                     quoteToken(output.arrays[i]));
         }
         // Each array once: so the list is at most six long, and a frame writes each once.
         const auto n = static_cast<std::size_t>(it - known.begin());
         if (seen[n]) {
             throw ScenarioValueError(indexed("output.arrays", i), "each array named once",
-                                     "\"" + output.arrays[i] + "\" again");
+                                     quoteToken(output.arrays[i]) + " again");
         }
         seen[n] = true;
     }
@@ -172,7 +173,7 @@ void Scenario::validate() const {
             if (!record) {
                 throw ScenarioValueError(indexed("wind", i) + ".record",
                                          "a record read from " + measured.file,
-                                         "\"" + wind[i].record + "\" (not loaded)");
+                                         quoteToken(wind[i].record) + " (not loaded)");
             }
             try {
                 record->validate();

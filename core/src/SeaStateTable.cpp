@@ -1,6 +1,7 @@
 // The sea-state table: CSV parsing, validation and lookup by wind speed.
 #include "Validate.h"
 
+#include <seastate/core/Quoted.h>
 #include <seastate/core/SeaStateTable.h>
 
 #include <cmath>
@@ -65,7 +66,7 @@ double parseNumber(const std::string& text, int line, const char* column) {
     }
     if (used == 0 || used != text.size() || std::isnan(value)) {
         throw std::invalid_argument("sea-state table line " + std::to_string(line) + ", column " +
-                                    column + ": expected a number, found \"" + text + "\"");
+                                    column + ": expected a number, found " + quoteToken(text));
     }
     return value;
 }

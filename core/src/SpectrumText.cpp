@@ -1,5 +1,6 @@
 // Parsing NDBC spectral files and CSV spectra from text (see SpectrumText.h).
 #include <seastate/core/Angles.h>
+#include <seastate/core/Quoted.h>
 #include <seastate/core/SpectrumText.h>
 
 #include <cctype>
@@ -45,7 +46,7 @@ double number(const std::string& text, const std::string& source, int line,
     double value = 0.0;
     if (!toNumber(text, value)) {
         throw SpectrumFileError(source, line,
-                                "expected a number for " + what + ", found \"" + text + "\"");
+                                "expected a number for " + what + ", found " + quoteToken(text));
     }
     return value;
 }
@@ -134,7 +135,8 @@ std::string normaliseRecordTime(const std::string& text) {
             digits += c;
         } else {
             if (!digits.empty()) {
-                fields.push_back(std::stod(digits));
+                // A field of more than 4 digits is no part of a date (and would overflow stod).
+                fields.push_back(digits.size() > 4 ? -1.0 : std::stod(digits));
                 digits.clear();
             }
             if (c != ' ' && c != '-' && c != ':' && c != 'T' && c != '/' && c != '_' && c != 'Z') {
@@ -145,8 +147,8 @@ std::string normaliseRecordTime(const std::string& text) {
     }
     std::string out;
     if (!makeTime(fields, out) || fields[0] < 1000.0) {
-        throw std::invalid_argument("record time must look like \"YYYY-MM-DD hh:mm\" (got \"" +
-                                    text + "\")");
+        throw std::invalid_argument("record time must look like \"YYYY-MM-DD hh:mm\" (got " +
+                                    quoteToken(text) + ")");
     }
     return out;
 }
@@ -192,8 +194,8 @@ NdbcLayout parseNdbcHeader(const std::vector<std::string>& tokens, const std::st
     if (layout.dateColumns < 4 || layout.dateColumns > 5) {
         throw SpectrumFileError(source, lineNumber,
                                 "expected an NDBC header starting with the date columns "
-                                "(#YY MM DD hh mm or YYYY MM DD hh), found \"" +
-                                    line.substr(0, 40) + "\"");
+                                "(#YY MM DD hh mm or YYYY MM DD hh), found " +
+                                    quoteToken(line));
     }
     table.realTime = line.find("(freq") != std::string::npos;
     if (table.realTime) {
@@ -227,8 +229,8 @@ std::string ndbcRecordTime(const std::vector<std::string>& tokens, const std::st
     std::string time;
     if (!makeTime(date, time)) {
         throw SpectrumFileError(source, lineNumber,
-                                "expected a valid date and time, found \"" + line.substr(0, 16) +
-                                    "\"");
+                                "expected a valid date and time, found " +
+                                    quoteToken(line.substr(0, 16)));
     }
     return time;
 }
@@ -258,8 +260,8 @@ void realTimeValues(const std::vector<std::string>& tokens, const NdbcLayout& la
         const std::string& f = tokens[i + 1];
         if (f.size() < 3 || f.front() != '(' || f.back() != ')') {
             throw SpectrumFileError(source, lineNumber,
-                                    "expected a frequency in brackets, found \"" + f +
-                                        "\" (a truncated line?)");
+                                    "expected a frequency in brackets, found " + quoteToken(f) +
+                                        " (a truncated line?)");
         }
         frequencies.push_back(
             number(f.substr(1, f.size() - 2), source, lineNumber, "a frequency (Hz)"));

@@ -43,6 +43,25 @@ prepare() {
   mkdir "$w/bell"$'\a'".json"
 }
 
+# Files with one huge token, made only for the cases that name them (they take a moment): a speed
+# of 15 MiB of digits, a seed of 1 MiB of digits, 1 MiB strings unterminated, with a control
+# character, with a bad escape, a 1 MiB spectrum model name, a CSV spectrum whose S is 1 MiB of
+# digits.
+prepare_long() {
+  local w=$1 args=$2 digits
+  [[ $args == *long-* ]] || return 0
+  digits=$(head -c 1048576 /dev/zero | tr '\0' '9')
+  [[ $args == *long-speed.json* ]] && { printf '{"wind": [{"time": 0, "speed": '
+    head -c 15728640 /dev/zero | tr '\0' '9'; printf ', "direction": 0}]}'; } > "$w/long-speed.json"
+  [[ $args == *long-seed.json* ]] && printf '{"seed": %s}' "$digits" > "$w/long-seed.json"
+  [[ $args == *long-unterminated.json* ]] && printf '{"description": "%s' "$digits" > "$w/long-unterminated.json"
+  [[ $args == *long-control.json* ]] && printf '{"description": "%s\001"}' "$digits" > "$w/long-control.json"
+  [[ $args == *long-escape.json* ]] && printf '{"description": "%s\\q"}' "$digits" > "$w/long-escape.json"
+  [[ $args == *long-model.json* ]] && printf '{"spectrum": {"model": "%s"}}' "$digits" > "$w/long-model.json"
+  [[ $args == *long-spectrum.csv* ]] && printf 'f,S\n0.1,%sx\n' "$digits" > "$w/long-spectrum.csv"
+  return 0
+}
+
 snapshot() { # every path below $1 with its size and checksum
   (cd "$1" && find . -mindepth 1 -printf '%p %y %s\n' | sort && find . -type f -perm -u+r \
     -exec md5sum {} + 2>/dev/null | sort)
@@ -64,6 +83,7 @@ while IFS=$'\t' read -r name status message args; do
     argv[i]=${argv[i]//@BEL@/$'\a'}
   done
   message=${message//@W@/$w}
+  prepare_long "$w" "$args"
   before=$(snapshot "$w")
   runner=()
   if [[ "$args" == *unreadable.json* ]]; then
@@ -77,6 +97,8 @@ while IFS=$'\t' read -r name status message args; do
   [[ -s "$w.stdout" ]] && problems+=("stdout not empty: $(head -c 200 "$w.stdout")")
   grep -qF -- "$message" "$w.stderr" || problems+=("stderr lacks '$message'")
   [[ $(wc -l < "$w.stderr") -eq 1 ]] || problems+=("stderr is not one line")
+  # A message quotes a token cut short, never the whole of it.
+  [[ $(wc -c < "$w.stderr") -le 1000 ]] || problems+=("stderr is $(wc -c < "$w.stderr") bytes long")
   [[ "$before" == "$after" ]] || problems+=("files changed: $(diff <(echo "$before") <(echo "$after") | head -5 | tr '\n' ' ')")
   if [[ ${#problems[@]} -eq 0 ]]; then
     passed=$((passed + 1))

@@ -17,4 +17,18 @@ std::size_t firstBadByte(const std::string& text, bool& isNul);
 /// output. quotePath("a.json") == "a.json", quotePath("a\nb") == "\"a\\nb\"".
 std::string quotePath(const std::string& path);
 
+/// A token of user text (a number, a string, a record time) as a message shows it: in double
+/// quotes, escaped like quotePath(), and cut to its first `maxBytes` bytes (at a UTF-8 boundary)
+/// followed by "..." when longer, so that a 16 MiB token makes a short message.
+std::string quoteToken(const std::string& text, std::size_t maxBytes = 40);
+
+/// `message` with every span between two `quote` characters longer than `maxBytes` cut to its
+/// first maxBytes - 3 bytes and "..." (for library messages that quote a whole token, such as
+/// nlohmann's "last read: '...'").
+std::string cutQuotedSpans(const std::string& message, char quote, std::size_t maxBytes = 40);
+
+/// `message` cut to at most `maxBytes` bytes (at a UTF-8 boundary, ending in "...") and with
+/// line breaks and other control characters escaped: the last guard of every one-line message.
+std::string boundedLine(const std::string& message, std::size_t maxBytes = 1000);
+
 } // namespace seastate::core
