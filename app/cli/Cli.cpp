@@ -62,6 +62,18 @@ CLI::Validator nonEmptyText() {
 void requireDecimalNumbers(CLI::App& app) {
     for (CLI::Option* option : app.get_options()) {
         const std::string type = option->get_type_name();
+        if (type == "UINT") {
+            // -0 is the whole number 0: read it so, rather than call it negative.
+            option->transform(CLI::Validator(
+                [](std::string& value) {
+                    if (value.size() > 1 && value[0] == '-' &&
+                        value.find_first_not_of('0', 1) == std::string::npos) {
+                        value = "0";
+                    }
+                    return std::string();
+                },
+                ""));
+        }
         if (type == "FLOAT" || type == "INT" || type == "UINT") {
             option->check(decimalNumber(type != "FLOAT", type == "UINT"));
         } else if (type == "TEXT") {

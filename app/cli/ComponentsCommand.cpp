@@ -8,6 +8,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/SeaSession.h>
 
 #include <initializer_list>
@@ -137,8 +138,10 @@ void runScenario(const ComponentsOptions& o) {
     if (!std::isfinite(o.at) || o.at < 0.0 || o.at > 1e7) {
         throw UsageError("--at must be a time in [0, 1e7] s (got " + formatNumber(o.at) + ")");
     }
-    if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
-        throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
+    if (!core::limits::kSessionStep.contains(o.dt)) {
+        throw UsageError("--dt must be a time step in " +
+                         core::limits::toString(core::limits::kSessionStep) + " s (got " +
+                         formatNumber(o.dt) + ")");
     }
     if (o.at / o.dt > 1e8) {
         throw UsageError("--at / --dt gives more than 1e8 steps; raise --dt");

@@ -6,6 +6,7 @@
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/SeaSession.h>
 
@@ -103,8 +104,10 @@ void appendStep(std::string& out, const core::SeaSession& sim, const TransitionO
 void run(const TransitionOptions& o) {
     const core::Scenario scenario = loadScenarioFile(o.scenario);
     const double duration = o.durationGiven ? o.duration : scenario.output.duration;
-    if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
-        throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
+    if (!core::limits::kSessionStep.contains(o.dt)) {
+        throw UsageError("--dt must be a time step in " +
+                         core::limits::toString(core::limits::kSessionStep) + " s (got " +
+                         formatNumber(o.dt) + ")");
     }
     if (!std::isfinite(duration) || duration < 0.0) {
         throw UsageError("--duration must be a finite number >= 0 s (got " +

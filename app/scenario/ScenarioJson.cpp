@@ -315,10 +315,12 @@ public:
         }
         if (root.contains("seed")) {
             const json& seed = root["seed"];
-            if (!seed.is_number_unsigned()) { // JSON integers >= 0 parse as unsigned
+            // JSON integers >= 0 parse as unsigned, except -0, which is 0 too.
+            const bool minusZero = seed.is_number_integer() && seed.get<std::int64_t>() == 0;
+            if (!seed.is_number_unsigned() && !minusZero) {
                 fail("seed", "an integer in [0, 18446744073709551615]", seed);
             }
-            s.sea.seed = seed.get<std::uint64_t>();
+            s.sea.seed = minusZero ? 0 : seed.get<std::uint64_t>();
         }
         if (root.contains("gravity")) {
             s.sea.gravity = number(root["gravity"], "gravity");

@@ -26,7 +26,8 @@ std::string bound(double value) {
 }
 
 std::string toString(const RealRange& range) {
-    return (range.openLow ? "(0" : "[" + bound(range.lo)) + ", " + bound(range.hi) + "]";
+    // The real bounds, also for a range that stands for "> 0": "(0, 1000]" would call 1e-300 valid.
+    return "[" + bound(range.lo) + ", " + bound(range.hi) + "]";
 }
 
 std::string toString(const IntRange& range) {

@@ -32,7 +32,7 @@ void validateEdit(const WindEdit& edit) {
 }
 
 const SessionParams& validParams(const SessionParams& params) {
-    detail::requireInRange("session time step (s)", params.maxStep, 1e-12, 1e9, "in (0, 1e9]");
+    detail::requireIn("session time step (s)", params.maxStep, limits::kSessionStep);
     detail::requireInRange("wind edit run window (s)", params.editRunWindow, 0.0, 1e3,
                            "in [0, 1e3]");
     return params;

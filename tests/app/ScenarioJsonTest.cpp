@@ -134,7 +134,7 @@ TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {
         {R"({"seed": 1})", "bad.json: wind: missing"},
         {R"({"wind": [{"time": 0, "speed": 1e999}]})",
          "bad.json: expected JSON with finite numbers"},
-        {R"({"gravity": -9.8, )" + kWind + "}", "bad.json: gravity: expected a number in (0, 100]"},
+        {R"({"gravity": -9.8, )" + kWind + "}", "bad.json: gravity: expected a number in [1e-6, 100]"},
         {R"({"spreading": {"directions": 2.5}, )" + kWind + "}",
          "bad.json: spreading.directions: expected an integer, found the number 2.5"},
         {R"({"spectrum": {"model": "bretschneider"}, )" + kWind + "}",

@@ -15,7 +15,7 @@ failures=()
 
 # Tokens in the argument column: @IN@ the committed bad scenarios, @W@ the case's own folder
 # (made fresh for every case; seastate runs inside it), @OUT@ an output folder in it that must
-# not appear, @NL@ and @BEL@ a newline and a bell character inside an argument (the message
+# not appear, @EMPTY@ an empty argument, @NL@ and @BEL@ a newline and a bell character inside an argument (the message
 # column spells them \n and \x07, as seastate quotes them). The case's folder also holds:
 # binary.json (random bytes), huge.json (sparse, 17 MiB), adir.json (a directory),
 # unreadable.json (mode 000; the case runs as nobody, since root reads it anyway), full/ (an
@@ -81,6 +81,7 @@ while IFS=$'\t' read -r name status message args; do
   for i in "${!argv[@]}"; do
     argv[i]=${argv[i]//@NL@/$'\n'}
     argv[i]=${argv[i]//@BEL@/$'\a'}
+    [[ ${argv[i]} == @EMPTY@ ]] && argv[i]=""
   done
   message=${message//@W@/$w}
   prepare_long "$w" "$args"

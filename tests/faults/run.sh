@@ -313,6 +313,33 @@ else
   survived=$((survived + 1))
 fi
 
+# 12. The cost of a frame does not grow with the series (the index once was rewritten whole at
+# every frame: CPU time grew as frames^2). Tiny frames on a tmpfs (no disk waits), 500 and 4000 of
+# them: 8 times the frames must cost at most 11 times the CPU time (linear is 8, plus start-up;
+# the rewritten index took 14 to 15 times).
+injected=$((injected + 1))
+mkdir -p "$work/cpu"
+mount -t tmpfs -o size=512m tmpfs "$work/cpu" 2>/dev/null
+cat > "$work/cpu.json" <<'JSON'
+{"wind": [{"time": 0, "speed": 10, "direction": 0}], "grid": {"cells": 8, "levels": 1}, "output": {"fps": 100, "duration": 10000, "compression": "lz4"}}
+JSON
+cpu_of() { # CPU seconds (user + system) of a run of $1 tiny frames
+  /usr/bin/time -f "%U %S" -o "$work/cpu-time" "$seastate" run --scenario "$work/cpu.json" \
+    --out "$work/cpu/out-$1" --frames "$1" > /dev/null 2>&1
+  awk '{ printf "%.2f", $1 + $2 }' "$work/cpu-time"
+  rm -rf "$work/cpu/out-$1"
+}
+cpu_small=$(cpu_of 500)
+cpu_large=$(cpu_of 4000)
+ratio=$(awk -v a="$cpu_small" -v b="$cpu_large" 'BEGIN { printf "%.1f", (a > 0 ? b / a : 99) }')
+echo "fault cpu-per-frame: 500 frames $cpu_small s, 4000 frames $cpu_large s of CPU (x$ratio for x8 frames)"
+if awk -v r="$ratio" 'BEGIN { exit !(r > 11) }'; then
+  failures+=("cpu-per-frame: 8 times the frames took $ratio times the CPU time ($cpu_small s, $cpu_large s)")
+else
+  survived=$((survived + 1))
+fi
+umount "$work/cpu" 2>/dev/null
+
 # 8. Out of memory outside `run`: every command under address-space limits from too small to start
 # to enough, on outputs and inputs of tens of MB (JSON documents, a scenario at the value cap, a
 # long record). Each must exit 0, 1 with one line about memory, or 2 (bad input) with one line;

@@ -8,8 +8,8 @@
 
 namespace seastate::core::limits {
 
-/// A closed range [lo, hi] of real values. An `openLow` range is shown as (0, hi]: its lo is a
-/// floor far below any meaningful value, standing for "> 0".
+/// A closed range [lo, hi] of real values. An `openLow` range's lo is a floor far below any
+/// meaningful value, standing for "> 0"; messages still show it as it is ("[1e-6, 1000]").
 struct RealRange {
     double lo;
     double hi;
@@ -88,6 +88,8 @@ inline constexpr RealRange kProbeScenarioTime{0.0, 1.0e6};
 /// The first frame's time of `seastate run --from` (s): the session is stepped to it from 0 every
 /// 0.05 s before anything is written, so it bounds the catch-up like probe's end time (2e7 steps).
 inline constexpr RealRange kRunFromTime{0.0, 1.0e6};
+/// The wind model's time step (s) of a session (`--dt` of transition and components).
+inline constexpr RealRange kSessionStep{1.0e-12, 1.0e9, true};
 /// The GUI's playback speed: simulated seconds per second of wall-clock time.
 inline constexpr RealRange kTimeScale{0.0, 100.0};
 
