@@ -11,6 +11,7 @@ add_library(seastate_core
   src/Limits.cpp
   src/MeasuredSpectrum.cpp
   src/Quadrature.cpp
+  src/NumberText.cpp
   src/Quoted.cpp
   src/RecordStatistics.cpp
   src/ReferenceEvaluator.cpp

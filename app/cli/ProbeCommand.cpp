@@ -8,6 +8,7 @@
 #include "UsageError.h"
 
 #include <seastate/core/Limits.h>
+#include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/ReferenceEvaluator.h>
 #include <seastate/core/SeaSession.h>
@@ -71,11 +72,14 @@ Point parsePoint(const std::string& text) {
     Point p;
     for (const auto& [part, value] :
          {std::pair{text.substr(0, comma), &p.x}, {text.substr(comma + 1), &p.z}}) {
-        char* end = nullptr;
-        *value = std::strtod(part.c_str(), &end);
-        const bool blank = part.find_first_not_of(" \t") == std::string::npos;
-        if (blank || end == nullptr ||
-            std::string(end).find_first_not_of(" \t") != std::string::npos) {
+        // Plain decimals, like every other number SeaState reads (no 0x10, no inf).
+        const std::size_t first = part.find_first_not_of(" \t");
+        const std::size_t last = part.find_last_not_of(" \t");
+        const std::string word =
+            first == std::string::npos ? "" : part.substr(first, last - first + 1);
+        if (word == "nan" || word == "inf" || word == "-inf" || word == "+inf") {
+            *value = word == "nan" ? std::nan("") : word == "-inf" ? -HUGE_VAL : HUGE_VAL;
+        } else if (!core::readDecimal(word, *value)) {
             throw UsageError(usage);
         }
         requireCoordinate("--at", *value);

@@ -6,6 +6,7 @@
 #include "TextOutput.h"
 #include "UsageError.h"
 
+#include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/RecordStatistics.h>
 #include <seastate/vis/RecordPlots.h>
@@ -96,14 +97,8 @@ void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<doubl
                              std::to_string(fields.size()));
         }
         for (const std::size_t c : {tColumn, etaColumn}) {
-            std::size_t used = 0;
-            double value = 0.0;
-            try {
-                value = std::stod(fields[c], &used);
-            } catch (const std::exception&) {
-                used = 0;
-            }
-            if (used == 0 || used != fields[c].size() || !std::isfinite(value)) {
+            double value = 0.0; // plain decimals only, as every text SeaState reads
+            if (!core::readDecimal(fields[c], value)) {
                 throw UsageError(where + "expected a number, found \"" + fields[c] + "\"");
             }
             (c == tColumn ? t : eta).push_back(value);

@@ -7,6 +7,7 @@
 #include "MainWindow.h"
 #include "scenario/ScenarioJson.h"
 
+#include <seastate/core/Quoted.h>
 #include <seastate/vis/Colormaps.h>
 
 #include <QApplication>
@@ -20,7 +21,10 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QtGlobal>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <dlfcn.h>
 #include <exception>
 #include <utility>
 #include <vector>
@@ -142,6 +146,55 @@ void nameApplication() {
     QCoreApplication::setApplicationVersion(SEASTATE_VERSION);
 }
 
+/// Writes `text` to standard output and flushes it; false when that failed (a full disk,
+/// /dev/full, a closed pipe), with a message on stderr.
+bool writeStdout(const QString& text) {
+    const QByteArray bytes = text.toLocal8Bit();
+    errno = 0;
+    const bool ok = std::fwrite(bytes.constData(), 1, static_cast<std::size_t>(bytes.size()),
+                                stdout) == static_cast<std::size_t>(bytes.size()) &&
+                    std::fflush(stdout) == 0 && std::ferror(stdout) == 0;
+    if (!ok) {
+        const int error = errno;
+        std::fprintf(stderr, "seastate-gui: error: cannot write standard output: %s\n",
+                     error != 0 ? std::strerror(error) : "a write failed");
+    }
+    return ok;
+}
+
+/// Whether the X display that DISPLAY names accepts a connection. Qt's xcb platform aborts the
+/// program when it does not; libX11 (loaded here, VTK's GLX needs it anyway) just says no.
+/// True when libX11 cannot be loaded (Qt then reports for itself).
+bool displayAcceptsConnections() {
+    void* x11 = ::dlopen("libX11.so.6", RTLD_NOW | RTLD_LOCAL);
+    if (x11 == nullptr) {
+        return true;
+    }
+    using OpenDisplay = void* (*)(const char*);
+    using CloseDisplay = int (*)(void*);
+    const auto open = reinterpret_cast<OpenDisplay>(::dlsym(x11, "XOpenDisplay"));
+    const auto close = reinterpret_cast<CloseDisplay>(::dlsym(x11, "XCloseDisplay"));
+    bool accepts = true;
+    if (open != nullptr && close != nullptr) {
+        void* display = open(nullptr);
+        accepts = display != nullptr;
+        if (display != nullptr) {
+            close(display);
+        }
+    }
+    ::dlclose(x11);
+    return accepts;
+}
+
+/// The arguments as QCommandLineParser takes them, before any QCoreApplication exists.
+QStringList argumentList(int argc, char** argv) {
+    QStringList list;
+    for (int i = 0; i < argc; ++i) {
+        list << QString::fromLocal8Bit(argv[i]);
+    }
+    return list;
+}
+
 /// Whether the command line asks for the help or the version, which need no display.
 bool asksForHelpOrVersion(int argc, char** argv) {
     for (int i = 1; i < argc; ++i) {
@@ -164,14 +217,44 @@ int main(int argc, char** argv) {
         nameApplication();
         QCommandLineParser parser;
         cli.describe(parser);
-        parser.process(core); // prints the help or the version and exits
-        return 0;
+        if (!parser.parse(QCoreApplication::arguments())) {
+            return usageError(parser.errorText());
+        }
+        // Printed here rather than by process(), which exits 0 even when the text was not
+        // written.
+        const bool version = parser.isSet("version") && !parser.isSet("help");
+        const QString text = version ? QCoreApplication::applicationName() + " " +
+                                           QCoreApplication::applicationVersion() + "\n"
+                                     : parser.helpText();
+        return writeStdout(text) ? 0 : 1;
+    }
+    {
+        // The command line first, checked without a display: a stray word is bad input.
+        QCommandLineParser parser;
+        cli.describe(parser);
+        if (!parser.parse(argumentList(argc, argv))) {
+            return usageError(parser.errorText());
+        }
+        if (!parser.positionalArguments().isEmpty()) {
+            return usageError("unexpected argument \"" + parser.positionalArguments().front() +
+                              "\" (a scenario is opened with --scenario FILE)");
+        }
     }
     if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
         qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
         // Qt would abort; say what to do instead.
         std::fprintf(stderr, "seastate-gui: no display (DISPLAY is not set); run it on a desktop, "
                              "or headless under xvfb-run -a\n");
+        return 1;
+    }
+    const QString platform = qEnvironmentVariable("QT_QPA_PLATFORM");
+    if (!qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+        (platform.isEmpty() || platform == "xcb") && !displayAcceptsConnections()) {
+        std::fprintf(
+            stderr,
+            "seastate-gui: cannot open the display %s (DISPLAY); is an X server "
+            "running there? Headless, run it under xvfb-run -a\n",
+            seastate::core::quoteToken(qEnvironmentVariable("DISPLAY").toStdString()).c_str());
         return 1;
     }
     // VTK's widget needs its OpenGL format before the application exists.

@@ -136,14 +136,19 @@ std::string readTextFile(const std::string& path, std::size_t maxBytes) {
 MeasuredSource::MeasuredSource(const std::string& path) {
     m_files.push_back(path);
     const std::string ext = std::filesystem::path(path).extension().string();
+    const auto read = [this](const std::string& name) {
+        std::string text = readTextFile(name);
+        m_textBytes += static_cast<double>(text.size());
+        return text;
+    };
     if (ext == ".csv" || ext == ".CSV") {
         m_csv = true;
-        m_table = core::parseSpectrumCsv(readTextFile(path), path);
+        m_table = core::parseSpectrumCsv(read(path), path);
         return;
     }
-    m_ndbc.push_back(core::parseNdbcTable(readTextFile(path), path));
+    m_ndbc.push_back(core::parseNdbcTable(read(path), path));
     for (const std::string& companion : companions(path)) {
-        m_ndbc.push_back(core::parseNdbcTable(readTextFile(companion), companion));
+        m_ndbc.push_back(core::parseNdbcTable(read(companion), companion));
         m_files.push_back(companion);
     }
 }

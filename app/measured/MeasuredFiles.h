@@ -32,12 +32,16 @@ public:
     const std::vector<std::string>& files() const { return m_files; }
     /// Record times of the density file, in file order (one empty time for a CSV table).
     std::vector<std::string> times() const;
+    /// The text read from the files, after decompression (bytes): what reading them costs
+    /// (core::kBytesPerMeasuredTextByte per byte at the peak) however small the files are.
+    double textBytes() const { return m_textBytes; }
 
 private:
     bool m_csv = false;
     core::MeasuredSpectrum m_table;      ///< the CSV record
     std::vector<core::NdbcTable> m_ndbc; ///< density, then alpha1, alpha2, r1, r2 if found
     std::vector<std::string> m_files;
+    double m_textBytes = 0.0;
 };
 
 /// The whole content of a file, gunzipped when it starts with the gzip magic bytes. Throws

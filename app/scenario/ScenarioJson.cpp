@@ -402,6 +402,7 @@ private:
         } catch (const std::invalid_argument& error) {
             throw ScenarioError(m_source, "spectrum.file", error.what());
         }
+        s.measured.textBytes = source->textBytes();
         for (std::size_t i = 0; i < s.wind.size(); ++i) {
             core::WindPoint& point = s.wind[i];
             std::shared_ptr<const core::MeasuredSpectrum> record;

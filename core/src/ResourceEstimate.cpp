@@ -18,7 +18,10 @@ std::string show(double value) {
 }
 
 std::string describe(const ResourceEstimate& e) {
-    return show(e.gridPoints) + " grid points, up to " + show(e.components) + " components";
+    return show(e.gridPoints) + " grid points, up to " + show(e.components) + " components" +
+           (e.measuredBytes > 0.0
+                ? ", " + show(e.measuredBytes / 1e6) + " MB to read the measured records"
+                : "");
 }
 
 } // namespace
@@ -68,6 +71,10 @@ ResourceEstimate estimateResources(const Scenario& scenario) {
         kBytesPerGridPoint + kBytesPerArrayValue * arrayValuesPerPoint(scenario.output.arrays);
     e.bytes = kBaseBytes + e.gridPoints * perPoint +
               e.components * (m + 1.0) * levels * kBytesPerComponentRow;
+    if (scenario.sea.spectrum == SpectrumModel::Measured) {
+        e.measuredBytes = scenario.measured.textBytes * kBytesPerMeasuredTextByte;
+        e.bytes += e.measuredBytes;
+    }
     return e;
 }
 

@@ -1,6 +1,7 @@
 // The sea-state table: CSV parsing, validation and lookup by wind speed.
 #include "Validate.h"
 
+#include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/SeaStateTable.h>
 
@@ -57,14 +58,8 @@ double parseNumber(const std::string& text, int line, const char* column) {
     if (text == "inf") {
         return std::numeric_limits<double>::infinity();
     }
-    std::size_t used = 0;
     double value = 0.0;
-    try {
-        value = std::stod(text, &used);
-    } catch (const std::exception&) {
-        used = 0;
-    }
-    if (used == 0 || used != text.size() || std::isnan(value)) {
+    if (!readDecimal(text, value)) {
         throw std::invalid_argument("sea-state table line " + std::to_string(line) + ", column " +
                                     column + ": expected a number, found " + quoteToken(text));
     }

@@ -1,5 +1,6 @@
 // Parsing NDBC spectral files and CSV spectra from text (see SpectrumText.h).
 #include <seastate/core/Angles.h>
+#include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/SpectrumText.h>
 
@@ -27,18 +28,9 @@ std::vector<std::string> splitWhitespace(const std::string& line) {
     return tokens;
 }
 
-/// The whole token as a finite number, or false.
+/// The whole token as a finite plain decimal number (readDecimal: no hex, inf or nan), or false.
 bool toNumber(const std::string& text, double& value) {
-    if (text.empty()) {
-        return false;
-    }
-    std::size_t used = 0;
-    try {
-        value = std::stod(text, &used);
-    } catch (const std::exception&) {
-        return false;
-    }
-    return used == text.size() && std::isfinite(value);
+    return readDecimal(text, value);
 }
 
 double number(const std::string& text, const std::string& source, int line,
@@ -136,7 +128,11 @@ std::string normaliseRecordTime(const std::string& text) {
         } else {
             if (!digits.empty()) {
                 // A field of more than 4 digits is no part of a date (and would overflow stod).
-                fields.push_back(digits.size() > 4 ? -1.0 : std::stod(digits));
+                double field = -1.0;
+                if (digits.size() > 4 || !readDecimal(digits, field)) {
+                    field = -1.0;
+                }
+                fields.push_back(field);
                 digits.clear();
             }
             if (c != ' ' && c != '-' && c != ':' && c != 'T' && c != '/' && c != '_' && c != 'Z') {

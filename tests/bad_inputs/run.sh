@@ -62,6 +62,17 @@ prepare_long() {
   return 0
 }
 
+# Text inputs with a hexadecimal number in them, made for the cases that name them.
+prepare_hex() {
+  local w=$1 args=$2
+  [[ $args == *hex-spectrum.csv* ]] && printf 'f,S\n0.05,0.5\n0x10,1\n0.2,0.1\n' > "$w/hex-spectrum.csv"
+  [[ $args == *hex.data_spec* ]] && printf '%s\n%s\n' \
+    '#YY  MM DD hh mm Sep_Freq  < spec_1 (freq_1) spec_2 (freq_2) spec_3 (freq_3) ... >' \
+    '2020 06 08 03 50 0.225 0.100 (0.033) 0x10 (0.038) 0.200 (0.043)' > "$w/hex.data_spec"
+  [[ $args == *hex-record.csv* ]] && printf 't,eta\n0,0.1\n0.5,0x10\n1,0.2\n' > "$w/hex-record.csv"
+  return 0
+}
+
 snapshot() { # every path below $1 with its size and checksum
   (cd "$1" && find . -mindepth 1 -printf '%p %y %s\n' | sort && find . -type f -perm -u+r \
     -exec md5sum {} + 2>/dev/null | sort)
@@ -85,6 +96,7 @@ while IFS=$'\t' read -r name status message args; do
   done
   message=${message//@W@/$w}
   prepare_long "$w" "$args"
+  prepare_hex "$w" "$args"
   before=$(snapshot "$w")
   runner=()
   if [[ "$args" == *unreadable.json* ]]; then

@@ -3,5 +3,6 @@
 # python3-vtk9 to read the series back.
 add_test(NAME run_faults
          COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run.sh" "$<TARGET_FILE:seastate>"
-                 "${CMAKE_BINARY_DIR}/reports/faults.txt")
+                 "${CMAKE_BINARY_DIR}/reports/faults.txt"
+                 "$<$<TARGET_EXISTS:seastate-gui>:$<TARGET_FILE:seastate-gui>>")
 set_tests_properties(run_faults PROPERTIES LABELS "cli;faults" TIMEOUT 900 RUN_SERIAL ON)

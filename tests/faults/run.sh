@@ -5,11 +5,13 @@
 # every name a run uses. After each, the series left must open and list only complete frames
 # (check_series.py reads every listed file with VTK), the run's exit status must say what
 # happened, and a rerun with --force must succeed and leave no file of the old run behind.
-# Usage: run.sh SEASTATE REPORT_FILE   (runs as root: mounts a small tmpfs and a read-only bind)
+# Usage: run.sh SEASTATE REPORT_FILE [SEASTATE_GUI]   (runs as root: mounts a small tmpfs and a
+# read-only bind)
 set -uo pipefail
 
 seastate=$1
 report=$2
+gui=${3:-} # seastate-gui, for its own edges (section 13); left out when not built
 here=$(cd "$(dirname "$0")" && pwd)
 scenario=$here/fault-scenario.json
 check="/usr/bin/python3 $here/check_series.py"
@@ -339,6 +341,30 @@ else
   survived=$((survived + 1))
 fi
 umount "$work/cpu" 2>/dev/null
+
+# 13. seastate-gui's edges, without a display: its help written to a full device is a failure
+# (exit 1), a display that does not answer is a message and exit 1 (Qt's xcb platform aborts), a
+# stray word on its command line is bad input (exit 2). Each with one line on stderr.
+if [[ -n $gui ]]; then
+  gui_case() { # name expected-status expected-text stdout command...
+    local name=$1 expected=$2 text=$3 stdout=$4 got
+    shift 4
+    injected=$((injected + 1))
+    timeout 30 "$@" > "$stdout" 2> "$work/err"
+    got=$?
+    echo "fault gui-$name: exit status $got: $(head -c 150 "$work/err")"
+    if [[ $got -ne $expected || $(wc -l < "$work/err") -ne 1 ]] || ! grep -qF -- "$text" "$work/err"; then
+      failures+=("gui-$name: exit status $got (expected $expected), stderr: $(head -c 300 "$work/err")")
+    else
+      survived=$((survived + 1))
+    fi
+  }
+  gui_case help-full 1 "cannot write standard output" /dev/full "$gui" --help
+  gui_case version-full 1 "cannot write standard output" /dev/full "$gui" --version
+  gui_case no-x-server 1 "cannot open the display" /dev/null env DISPLAY=:999 QT_QPA_PLATFORM= "$gui"
+  gui_case stray-argument 2 'unexpected argument "bad.json"' /dev/null \
+    env -u DISPLAY "$gui" bad.json --screenshot "$work/s.png"
+fi
 
 # 8. Out of memory outside `run`: every command under address-space limits from too small to start
 # to enough, on outputs and inputs of tens of MB (JSON documents, a scenario at the value cap, a

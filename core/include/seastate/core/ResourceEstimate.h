@@ -19,6 +19,7 @@ struct ResourceEstimate {
     double components = 0.0;       ///< upper bound of the live components during the schedule
     double bytes = 0.0;            ///< peak memory (bytes): grid, two frame buffers, evaluator
     double pointEvaluations = 0.0; ///< component-point evaluations per frame, V * components
+    double measuredBytes = 0.0;    ///< of `bytes`: reading the measured records (bytes)
 };
 
 /// The caps. The defaults are what docs/limits.md documents.
@@ -42,6 +43,10 @@ inline constexpr double kBytesPerGridPoint = 390.0;
 /// Bytes per grid vertex per value of an exported point array (Displacement and Normals hold 3
 /// values, Height 1, ...): the three frame buffers and the writers' copies.
 inline constexpr double kBytesPerArrayValue = 7.5;
+/// Peak bytes per byte of measured-spectrum text (decompressed) while the application reads it:
+/// the text and every record of the file parsed. Measured: 60 MiB of NDBC historical text peaks
+/// at 345 MB, of real-time text at 261 MB (5.5 and 4.1 per byte); 6 covers both.
+inline constexpr double kBytesPerMeasuredTextByte = 6.0;
 /// Bytes per component and grid row: the evaluator's cos/sin tables (2 floats) over every level.
 inline constexpr double kBytesPerComponentRow = 8.0;
 /// What any run holds besides the above: libraries, the component pool, tables (bytes).

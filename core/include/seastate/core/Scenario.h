@@ -70,6 +70,10 @@ struct MeasuredSource {
     std::string file; ///< the file as the scenario names it (relative to the scenario's folder)
     /// The records the schedule names, each once, as the application read them from the file.
     std::vector<std::shared_ptr<const MeasuredSpectrum>> records;
+    /// The text the application read for them (bytes, after decompression, companions
+    /// included): a 100 kB .gz can hold 60 MiB of records, and reading it holds its parsed
+    /// tables whole (estimateResources counts kBytesPerMeasuredTextByte per byte).
+    double textBytes = 0.0;
 
     /// The record whose time is `time` (empty: the first loaded one); null if none.
     std::shared_ptr<const MeasuredSpectrum> find(const std::string& time) const;
