@@ -62,6 +62,16 @@ prepare_long() {
   return 0
 }
 
+# A measured scenario whose 38 kB .gz holds 3 MB of records, on a grid just under the memory cap
+# without them (for the cases that name it).
+prepare_measured() {
+  local w=$1 args=$2 ndbc=$here/../../data/ndbc/41010w2019part.txt.gz
+  [[ $args == *measured-many.json* ]] || return 0
+  { zcat "$ndbc" | head -1; yes "$(zcat "$ndbc" | sed -n 2p)" | head -n 9000; } | gzip -1 > "$w/41010w2001.txt.gz"
+  printf '%s\n' '{"spectrum": {"model": "measured", "file": "41010w2001.txt.gz"}, "wind": [{"time": 0}],' \
+    '"grid": {"cells": 1088, "levels": 5}, "output": {"arrays": ["Height"]}}' > "$w/measured-many.json"
+}
+
 # Text inputs with a hexadecimal number in them, made for the cases that name them.
 prepare_hex() {
   local w=$1 args=$2
@@ -97,6 +107,7 @@ while IFS=$'\t' read -r name status message args; do
   message=${message//@W@/$w}
   prepare_long "$w" "$args"
   prepare_hex "$w" "$args"
+  prepare_measured "$w" "$args"
   before=$(snapshot "$w")
   runner=()
   if [[ "$args" == *unreadable.json* ]]; then
