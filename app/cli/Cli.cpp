@@ -5,6 +5,8 @@
 #include "Commands.h"
 #include "UsageError.h"
 
+#include <seastate/core/Quoted.h>
+
 #include <CLI/CLI.hpp>
 
 #include <cerrno>
@@ -44,12 +46,38 @@ CLI::Validator decimalNumber(bool integer, bool isUnsigned) {
             ""};
 }
 
-/// Adds decimalNumber() to every numeric option of `app` and its subcommands.
+/// A text option given as "" (a file, a folder, a list, a name): never what a person meant, and
+/// an empty value must not stand for the option's absence (the default).
+CLI::Validator nonEmptyText() {
+    return {[](std::string& value) {
+                return value.empty() ? std::string("an empty value is not allowed; leave the "
+                                                   "option out for its default")
+                                     : std::string();
+            },
+            ""};
+}
+
+/// Adds decimalNumber() to every numeric option of `app` and its subcommands, and nonEmptyText()
+/// to every text option.
 void requireDecimalNumbers(CLI::App& app) {
     for (CLI::Option* option : app.get_options()) {
         const std::string type = option->get_type_name();
+        if (type == "UINT") {
+            // -0 is the whole number 0: read it so, rather than call it negative.
+            option->transform(CLI::Validator(
+                [](std::string& value) {
+                    if (value.size() > 1 && value[0] == '-' &&
+                        value.find_first_not_of('0', 1) == std::string::npos) {
+                        value = "0";
+                    }
+                    return std::string();
+                },
+                ""));
+        }
         if (type == "FLOAT" || type == "INT" || type == "UINT") {
             option->check(decimalNumber(type != "FLOAT", type == "UINT"));
+        } else if (type == "TEXT") {
+            option->check(nonEmptyText());
         }
     }
     for (CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
@@ -97,24 +125,24 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     } catch (const CLI::CallForVersion& version) {
         return app.exit(version, out, err);
     } catch (const CLI::ParseError& error) {
-        err << "seastate: " << error.what() << " (see seastate --help)\n";
+        err << "seastate: " << core::boundedLine(error.what()) << " (see seastate --help)\n";
         return kExitUsage;
     } catch (const ExitStatus& status) {
         return status.status();
     } catch (const ScenarioError& error) {
-        err << "seastate: " << error.what() << '\n';
+        err << "seastate: " << core::boundedLine(error.what()) << '\n';
         return kExitUsage;
     } catch (const UsageError& error) {
-        err << "seastate: " << error.what() << '\n';
+        err << "seastate: " << core::boundedLine(error.what()) << '\n';
         return kExitUsage;
     } catch (const std::invalid_argument& error) {
-        err << "seastate: " << error.what() << '\n';
+        err << "seastate: " << core::boundedLine(error.what()) << '\n';
         return kExitUsage;
     } catch (const std::bad_alloc&) {
         err << "seastate: error: out of memory\n";
         return kExitFailure;
     } catch (const std::exception& error) {
-        err << "seastate: error: " << error.what() << '\n';
+        err << "seastate: error: " << core::boundedLine(error.what()) << '\n';
         return kExitFailure;
     }
     return kExitOk;

@@ -149,7 +149,7 @@ public:
         throw ScenarioError(m_source, "",
                             (error.id / 100 == 1 ? "expected JSON, found a "
                                                  : "expected JSON with finite numbers, found a ") +
-                                withoutPrefix(error.what()));
+                                core::cutQuotedSpans(withoutPrefix(error.what()), '\''));
     }
 
 private:
@@ -315,10 +315,12 @@ public:
         }
         if (root.contains("seed")) {
             const json& seed = root["seed"];
-            if (!seed.is_number_unsigned()) { // JSON integers >= 0 parse as unsigned
+            // JSON integers >= 0 parse as unsigned, except -0, which is 0 too.
+            const bool minusZero = seed.is_number_integer() && seed.get<std::int64_t>() == 0;
+            if (!seed.is_number_unsigned() && !minusZero) {
                 fail("seed", "an integer in [0, 18446744073709551615]", seed);
             }
-            s.sea.seed = seed.get<std::uint64_t>();
+            s.sea.seed = minusZero ? 0 : seed.get<std::uint64_t>();
         }
         if (root.contains("gravity")) {
             s.sea.gravity = number(root["gravity"], "gravity");
@@ -400,6 +402,7 @@ private:
         } catch (const std::invalid_argument& error) {
             throw ScenarioError(m_source, "spectrum.file", error.what());
         }
+        s.measured.textBytes = source->textBytes();
         for (std::size_t i = 0; i < s.wind.size(); ++i) {
             core::WindPoint& point = s.wind[i];
             std::shared_ptr<const core::MeasuredSpectrum> record;

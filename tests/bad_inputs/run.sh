@@ -21,7 +21,7 @@ failures=()
 
 # Tokens in the argument column: @IN@ the committed bad scenarios, @W@ the case's own folder
 # (made fresh for every case; seastate runs inside it), @OUT@ an output folder in it that must
-# not appear, @NL@ and @BEL@ a newline and a bell character inside an argument (the message
+# not appear, @EMPTY@ an empty argument, @NL@ and @BEL@ a newline and a bell character inside an argument (the message
 # column spells them \n and \x07, as seastate quotes them). The case's folder also holds:
 # binary.json (random bytes), huge.json (sparse, 17 MiB), adir.json (a directory),
 # unreadable.json (mode 000; the case runs as nobody, since root reads it anyway), full/ (an
@@ -49,6 +49,46 @@ prepare() {
   mkdir "$w/bell"$'\a'".json"
 }
 
+# Files with one huge token, made only for the cases that name them (they take a moment): a speed
+# of 15 MiB of digits, a seed of 1 MiB of digits, 1 MiB strings unterminated, with a control
+# character, with a bad escape, a 1 MiB spectrum model name, a CSV spectrum whose S is 1 MiB of
+# digits.
+prepare_long() {
+  local w=$1 args=$2 digits
+  [[ $args == *long-* ]] || return 0
+  digits=$(head -c 1048576 /dev/zero | tr '\0' '9')
+  [[ $args == *long-speed.json* ]] && { printf '{"wind": [{"time": 0, "speed": '
+    head -c 15728640 /dev/zero | tr '\0' '9'; printf ', "direction": 0}]}'; } > "$w/long-speed.json"
+  [[ $args == *long-seed.json* ]] && printf '{"seed": %s}' "$digits" > "$w/long-seed.json"
+  [[ $args == *long-unterminated.json* ]] && printf '{"description": "%s' "$digits" > "$w/long-unterminated.json"
+  [[ $args == *long-control.json* ]] && printf '{"description": "%s\001"}' "$digits" > "$w/long-control.json"
+  [[ $args == *long-escape.json* ]] && printf '{"description": "%s\\q"}' "$digits" > "$w/long-escape.json"
+  [[ $args == *long-model.json* ]] && printf '{"spectrum": {"model": "%s"}}' "$digits" > "$w/long-model.json"
+  [[ $args == *long-spectrum.csv* ]] && printf 'f,S\n0.1,%sx\n' "$digits" > "$w/long-spectrum.csv"
+  return 0
+}
+
+# A measured scenario whose 38 kB .gz holds 3 MB of records, on a grid just under the memory cap
+# without them (for the cases that name it).
+prepare_measured() {
+  local w=$1 args=$2 ndbc=$here/../../data/ndbc/41010w2019part.txt.gz
+  [[ $args == *measured-many.json* ]] || return 0
+  { zcat "$ndbc" | head -1; yes "$(zcat "$ndbc" | sed -n 2p)" | head -n 9000; } | gzip -1 > "$w/41010w2001.txt.gz"
+  printf '%s\n' '{"spectrum": {"model": "measured", "file": "41010w2001.txt.gz"}, "wind": [{"time": 0}],' \
+    '"grid": {"cells": 1088, "levels": 5}, "output": {"arrays": ["Height"]}}' > "$w/measured-many.json"
+}
+
+# Text inputs with a hexadecimal number in them, made for the cases that name them.
+prepare_hex() {
+  local w=$1 args=$2
+  [[ $args == *hex-spectrum.csv* ]] && printf 'f,S\n0.05,0.5\n0x10,1\n0.2,0.1\n' > "$w/hex-spectrum.csv"
+  [[ $args == *hex.data_spec* ]] && printf '%s\n%s\n' \
+    '#YY  MM DD hh mm Sep_Freq  < spec_1 (freq_1) spec_2 (freq_2) spec_3 (freq_3) ... >' \
+    '2020 06 08 03 50 0.225 0.100 (0.033) 0x10 (0.038) 0.200 (0.043)' > "$w/hex.data_spec"
+  [[ $args == *hex-record.csv* ]] && printf 't,eta\n0,0.1\n0.5,0x10\n1,0.2\n' > "$w/hex-record.csv"
+  return 0
+}
+
 snapshot() { # every path below $1 with its size and checksum
   (cd "$1" && find . -mindepth 1 -printf '%p %y %s\n' | sort && find . -type f -perm -u+r \
     -exec md5sum {} + 2>/dev/null | sort)
@@ -70,8 +110,12 @@ while IFS=$'\t' read -r name status message args; do
   for i in "${!argv[@]}"; do
     argv[i]=${argv[i]//@NL@/$'\n'}
     argv[i]=${argv[i]//@BEL@/$'\a'}
+    [[ ${argv[i]} == @EMPTY@ ]] && argv[i]=""
   done
   message=${message//@W@/$w}
+  prepare_long "$w" "$args"
+  prepare_hex "$w" "$args"
+  prepare_measured "$w" "$args"
   before=$(snapshot "$w")
   runner=()
   if [[ "$args" == *unreadable.json* ]]; then
@@ -85,6 +129,8 @@ while IFS=$'\t' read -r name status message args; do
   [[ -s "$w.stdout" ]] && problems+=("stdout not empty: $(head -c 200 "$w.stdout")")
   grep -qF -- "$message" "$w.stderr" || problems+=("stderr lacks '$message'")
   [[ $(wc -l < "$w.stderr") -eq 1 ]] || problems+=("stderr is not one line")
+  # A message quotes a token cut short, never the whole of it.
+  [[ $(wc -c < "$w.stderr") -le 1000 ]] || problems+=("stderr is $(wc -c < "$w.stderr") bytes long")
   [[ "$before" == "$after" ]] || problems+=("files changed: $(diff <(echo "$before") <(echo "$after") | head -5 | tr '\n' ' ')")
   if [[ ${#problems[@]} -eq 0 ]]; then
     passed=$((passed + 1))

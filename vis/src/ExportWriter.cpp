@@ -31,15 +31,19 @@ constexpr const char* kSpectrumHeader = "t,w,S_target,S_effective";
 constexpr const char* kComponentsHeader = "t,id,w,theta,kx,kz,amplitude,target";
 
 /// Files of a SeaState series and their temporaries (OutputFolder::createTemporary, and the
-/// plain ".tmp" names of older versions): the only files --force removes.
+/// plain ".tmp" names of older versions): the only files --force removes. Frame numbers are the
+/// names frameFileName() makes ("%06zu": six digits, or seven to eight without a leading zero
+/// past frame 999999) and piece numbers those of surfacePieceName() ("%d", no leading zero), so
+/// that "surface_1.vtp" or "surface_00000.vtp" is somebody else's file.
 bool isSeriesFile(const std::string& name) {
     static const std::regex pattern(
-        R"(((surface|components)(\.pvd|_[0-9]+\.vtp)|surface_[0-9]+(_[0-9]+\.vtp|\.pvtp)|spectrum\.csv|components\.csv)(\.[A-Za-z0-9]{6})?(\.tmp)?)");
+        R"(((surface|components)(\.pvd|_([0-9]{6}|[1-9][0-9]{6,7})\.vtp)|surface_([0-9]{6}|[1-9][0-9]{6,7})(_(0|[1-9][0-9]{0,3})\.vtp|\.pvtp)|spectrum\.csv|components\.csv)(\.[A-Za-z0-9]{6})?(\.tmp)?)");
     return std::regex_match(name, pattern);
 }
 
-/// Creates the output folder when it is missing. Throws NotAFolder or WriteError.
-void createFolder(const std::string& directory) {
+/// Whether the output folder exists; throws NotAFolder when the path names something else (a
+/// file, a FIFO, a symbolic link to nothing, which create_directories would call "File exists").
+bool folderExists(const std::string& directory) {
     const fs::path dir(directory);
     std::error_code error;
     const fs::file_status status = fs::status(dir, error);
@@ -48,7 +52,20 @@ void createFolder(const std::string& directory) {
             throw NotAFolder("cannot write to " + core::quotePath(directory) +
                              ": it is not a folder");
         }
-    } else if (!fs::create_directories(dir, error) && error) {
+        return true;
+    }
+    if (fs::is_symlink(fs::symlink_status(dir, error))) {
+        throw NotAFolder("cannot write to " + core::quotePath(directory) +
+                         ": it is a symbolic link to nothing (a dangling link)");
+    }
+    return false;
+}
+
+/// Creates the output folder when it is missing. Throws NotAFolder or WriteError.
+void createFolder(const std::string& directory) {
+    const fs::path dir(directory);
+    std::error_code error;
+    if (!folderExists(directory) && !fs::create_directories(dir, error) && error) {
         throw WriteError("cannot create folder " + core::quotePath(directory) + ": " +
                          error.message());
     }
@@ -283,6 +300,14 @@ struct ExportWriter::Impl {
         }
     }
 };
+
+void checkExportFolder(const ExportOptions& options) {
+    if (!folderExists(options.directory)) {
+        return; // the run creates it
+    }
+    const detail::OutputFolder folder(options.directory);
+    (void)earlierSeries(folder, options.force);
+}
 
 ExportWriter::ExportWriter(const ExportOptions& options) {
     createFolder(options.directory);
