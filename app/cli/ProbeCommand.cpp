@@ -237,22 +237,18 @@ Record restPointRecord(const ProbeOptions& o, const std::vector<Point>& points, 
 /// Why a gauge has no reading, as one line.
 std::string gaugeFailure(std::size_t index, const Point& p, double t,
                          const core::GaugeReading& reading) {
-    const std::string where = "gauge " + std::to_string(index + 1) + " at (" + formatNumber(p.x) +
-                              ", " + formatNumber(p.z) + ") m, t = " + formatNumber(t) + " s: ";
-    if (reading.status == core::GaugeStatus::Folded) {
-        return where + "the surface folds over the gauge (Jacobian " +
-               formatNumber(reading.sample.jacobian) +
-               " <= 0), so it has no single height there (lower the wind or the steepness)";
-    }
-    return where + "no rest point found in " + std::to_string(reading.iterations) +
-           " Newton steps (residual " + formatNumber(reading.residual) + " m)";
+    return "gauge " + std::to_string(index + 1) + " at (" + formatNumber(p.x) + ", " +
+           formatNumber(p.z) + ") m, t = " + formatNumber(t) + " s: no rest point found in " +
+           std::to_string(reading.iterations) + " Newton steps nor by bracketing (residual " +
+           formatNumber(reading.residual) + " m)";
 }
 
-/// The Eulerian record: eta and the horizontal displacement of the particle at each gauge.
+/// The Eulerian record: eta (the highest surface crossing), the horizontal displacement of the
+/// particle there, and 1 in `folded` where the surface folds over the gauge (several crossings).
 Record gaugeRecord(const ProbeOptions& o, const std::vector<Point>& points, long long samples,
                    ProbeSea& sea) {
     Record r;
-    addColumns(r, {"eta", "dx", "dz"}, points.size(), true);
+    addColumns(r, {"eta", "dx", "dz", "folded"}, points.size(), true);
     std::vector<core::WaveGauge> gauges;
     gauges.reserve(points.size());
     for (const Point& p : points) {
@@ -264,12 +260,13 @@ Record gaugeRecord(const ProbeOptions& o, const std::vector<Point>& points, long
         r.columns[0].push_back(time);
         for (std::size_t p = 0; p < gauges.size(); ++p) {
             const core::GaugeReading reading = gauges[p].read(waves, time);
-            if (reading.status != core::GaugeStatus::Converged) {
+            if (reading.status == core::GaugeStatus::NotConverged) {
                 throw std::runtime_error(gaugeFailure(p, points[p], time, reading));
             }
-            r.columns[1 + 3 * p].push_back(reading.sample.dy);
-            r.columns[2 + 3 * p].push_back(reading.sample.dx);
-            r.columns[3 + 3 * p].push_back(reading.sample.dz);
+            r.columns[1 + 4 * p].push_back(reading.sample.dy);
+            r.columns[2 + 4 * p].push_back(reading.sample.dx);
+            r.columns[3 + 4 * p].push_back(reading.sample.dz);
+            r.columns[4 + 4 * p].push_back(reading.status == core::GaugeStatus::Folded ? 1.0 : 0.0);
         }
     }
     return r;
@@ -338,7 +335,7 @@ void addProbeCommand(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "probe", "The surface over time at points. Default: the displacement of one rest point "
                  "(Lagrangian), CSV header t,dx,dy,dz (m). --gauge: the elevation at fixed "
-                 "positions (Eulerian, a wave gauge), columns t,eta_1,dx_1,dz_1,... (m)");
+                 "positions (Eulerian, a wave gauge), columns t,eta_1,dx_1,dz_1,folded_1,... (m)");
     options->command = command;
     const std::size_t before = command->get_options().size();
     options->model.addModelOptions(*command);
@@ -356,8 +353,9 @@ void addProbeCommand(CLI::App& app) {
     auto* gauge = command->add_flag(
         "--gauge", options->gauge,
         "Eulerian wave gauges at the --at positions: the elevation eta and the horizontal "
-        "displacement (dx, dz) of the water found there, by Newton inversion of the horizontal "
-        "map in double precision; fails (exit 1) where the surface folds over a gauge");
+        "displacement (dx, dz) of the water found there, by inverting the horizontal map in "
+        "double precision; where the surface folds over a gauge, eta is its highest crossing "
+        "(what a wire gauge measures) and folded_N is 1");
     command->add_option("--scenario", options->scenario,
                         "Scenario file (JSON): the sea of its session from t = 0 (wind schedule, "
                         "transitions) instead of the model options, which it excludes");

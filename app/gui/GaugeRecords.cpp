@@ -18,6 +18,7 @@ void dropFront(GaugeRecord& record, std::size_t count) {
     record.eta.erase(record.eta.begin(), record.eta.begin() + n);
     record.dx.erase(record.dx.begin(), record.dx.begin() + n);
     record.dz.erase(record.dz.begin(), record.dz.begin() + n);
+    record.overhang.erase(record.overhang.begin(), record.overhang.begin() + n);
 }
 
 std::string number(double value) {
@@ -63,18 +64,21 @@ void GaugeRecords::sample(const std::vector<core::WaveComponent>& waves, double 
         if (!record.t.empty() && t <= record.t.back()) {
             continue;
         }
-        // Newton from the last sample's rest point (one to three steps), or from the gauge's
-        // position for the first sample (core::solveGauge); the choppiness is the current one.
-        const core::GaugeReading reading = core::solveGauge(
+        // From the last sample's rest point, or from the gauge's position for the first sample
+        // (core::readGauge: the highest crossing where the surface folds over the gauge); the
+        // choppiness is the current one.
+        const core::GaugeReading reading = core::readGauge(
             waves, record.x, record.z, t, record.t.empty() ? record.x : record.x - record.dx.back(),
             record.t.empty() ? record.z : record.z - record.dz.back(), params);
-        const bool ok = reading.status == core::GaugeStatus::Converged;
+        const bool ok = reading.status != core::GaugeStatus::NotConverged;
+        const bool folded = reading.status == core::GaugeStatus::Folded;
         const double nan = std::numeric_limits<double>::quiet_NaN();
         record.t.push_back(t);
         record.eta.push_back(ok ? reading.sample.dy : nan);
         record.dx.push_back(ok ? reading.sample.dx : 0.0);
         record.dz.push_back(ok ? reading.sample.dz : 0.0);
-        record.folded += ok ? 0U : 1U;
+        record.overhang.push_back(folded ? 1 : 0);
+        record.folded += folded ? 1U : 0U;
         const auto keep = static_cast<std::size_t>(kMaxSeconds / kInterval) + 1;
         if (record.t.size() > keep) {
             dropFront(record, record.t.size() - keep);
@@ -90,8 +94,9 @@ void GaugeRecords::truncateAfter(double t) {
         record.eta.resize(n);
         record.dx.resize(n);
         record.dz.resize(n);
-        record.folded = static_cast<std::size_t>(std::count_if(
-            record.eta.begin(), record.eta.end(), [](double value) { return std::isnan(value); }));
+        record.overhang.resize(n);
+        record.folded =
+            static_cast<std::size_t>(std::count(record.overhang.begin(), record.overhang.end(), 1));
     }
 }
 
@@ -105,7 +110,7 @@ GaugeRecords::Analysis GaugeRecords::analyse(std::size_t i) const {
         return analysis;
     }
     const GaugeRecord& record = m_gauges[i];
-    // The longest stretch at the end without a fold.
+    // The longest stretch at the end with a reading in every sample.
     std::size_t first = record.eta.size();
     while (first > 0 && !std::isnan(record.eta[first - 1])) {
         --first;
@@ -143,7 +148,7 @@ std::string GaugeRecords::csv() const {
     text += "\nt";
     for (std::size_t g = 1; g <= m_gauges.size(); ++g) {
         const std::string n = std::to_string(g);
-        text += ",eta_" + n + ",dx_" + n + ",dz_" + n;
+        text += ",eta_" + n + ",dx_" + n + ",dz_" + n + ",folded_" + n;
     }
     text += '\n';
     // Gauges added at different times start at different samples: rows cover the union of the
@@ -161,10 +166,10 @@ std::string GaugeRecords::csv() const {
             const GaugeRecord& record = m_gauges[g];
             if (at[g] < record.t.size() && record.t[at[g]] == t) {
                 text += "," + number(record.eta[at[g]]) + "," + number(record.dx[at[g]]) + "," +
-                        number(record.dz[at[g]]);
+                        number(record.dz[at[g]]) + "," + std::to_string(record.overhang[at[g]]);
                 ++at[g];
             } else {
-                text += ",,,";
+                text += ",,,,";
             }
         }
         text += '\n';

@@ -18,11 +18,14 @@ struct GaugeRecord {
     GaugeRecord(double atX, double atZ) : x(atX), z(atZ) {}
     double x; ///< the gauge's position (m)
     double z;
-    std::vector<double> t;   ///< sample times (s), every GaugeRecords::kInterval
-    std::vector<double> eta; ///< elevation at the gauge (m); NaN where the surface folds over it
-    std::vector<double> dx;  ///< horizontal displacement of the water found there (m)
+    std::vector<double> t; ///< sample times (s), every GaugeRecords::kInterval
+    /// Elevation at the gauge (m): the highest surface crossing where the surface folds over it;
+    /// NaN where no rest point was found.
+    std::vector<double> eta;
+    std::vector<double> dx; ///< horizontal displacement of the water found there (m)
     std::vector<double> dz;
-    std::size_t folded = 0; ///< samples where the surface folded over the gauge
+    std::vector<unsigned char> overhang; ///< 1 where the surface folds over the gauge, else 0
+    std::size_t folded = 0;              ///< samples where the surface folded over the gauge
 };
 
 class GaugeRecords {
@@ -62,8 +65,8 @@ public:
     };
     Analysis analyse(std::size_t i) const;
 
-    /// The records as CSV, the columns of `seastate probe --gauge`: t,eta_1,dx_1,dz_1,... with
-    /// the gauges' positions in a comment line first. Folded samples are written as nan.
+    /// The records as CSV, the columns of `seastate probe --gauge`, with
+    /// the gauges' positions in a comment line first: t,eta_1,dx_1,dz_1,folded_1,...
     std::string csv() const;
 
 private:

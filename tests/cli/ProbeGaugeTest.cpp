@@ -87,15 +87,15 @@ double rms(const Csv& csv, std::size_t column, double from, double to) {
 TEST(ProbeGauge, ColumnsArePerGaugeInTheOrderOfAt) {
     const Csv csv =
         probe({"--gauge", "--at", "0,0", "--at", "100,-20", "--duration", "2", "--dt", "0.5"});
-    EXPECT_EQ(csv.header,
-              (std::vector<std::string>{"t", "eta_1", "dx_1", "dz_1", "eta_2", "dx_2", "dz_2"}));
+    EXPECT_EQ(csv.header, (std::vector<std::string>{"t", "eta_1", "dx_1", "dz_1", "folded_1",
+                                                    "eta_2", "dx_2", "dz_2", "folded_2"}));
     ASSERT_EQ(csv.rows.size(), 5U);
     EXPECT_DOUBLE_EQ(csv.rows.back()[0], 2.0);
     // Each gauge's record is the one it gives alone.
     const Csv second = probe({"--gauge", "--at", "100,-20", "--duration", "2", "--dt", "0.5"});
     for (std::size_t i = 0; i < csv.rows.size(); ++i) {
-        for (std::size_t j = 0; j < 3; ++j) {
-            EXPECT_EQ(csv.rows[i][4 + j], second.rows[i][1 + j]);
+        for (std::size_t j = 0; j < 4; ++j) {
+            EXPECT_EQ(csv.rows[i][5 + j], second.rows[i][1 + j]);
         }
     }
 }
@@ -161,15 +161,25 @@ TEST(ProbeGauge, AGaugeRecordFeedsStats) {
     EXPECT_EQ(j.at("samples"), 3601);
 }
 
-TEST(ProbeGauge, AFoldOverTheGaugeFailsNamingIt) {
-    // One steep measured bin: k a = 1.5, so J < 0 under its crests.
+TEST(ProbeGauge, AFoldOverTheGaugeIsFlaggedAndTheRecordKept) {
+    // One steep measured bin: k a = 1.5, so the surface loops over its crests. The gauge at
+    // x = 0 is under the loop at t = 0 (three crossings; the loop's top is a = 1.5 / k above).
     const auto file = std::filesystem::path(testing::TempDir()) / "steep.csv";
     std::ofstream(file) << "w,S\n1.0,2000\n1.1,0.001\n";
     const test::CliResult r =
         runCli(seastateExecutable(), {"probe", "--gauge", "--at", "0,0", "--spectrum-file",
                                       file.string(), "--directions", "1", "--duration", "20"});
-    EXPECT_EQ(r.status, 1);
-    EXPECT_NE(r.err.find("gauge 1 at (0, 0) m, t = 0 s: the surface folds over the gauge"),
-              std::string::npos)
-        << r.err;
+    ASSERT_EQ(r.status, 0) << r.err;
+    std::istringstream lines(r.out);
+    std::string line;
+    std::getline(lines, line);
+    EXPECT_EQ(line, "t,eta_1,dx_1,dz_1,folded_1");
+    int rows = 0, folded = 0;
+    while (std::getline(lines, line)) {
+        ++rows;
+        folded += line.substr(line.rfind(',') + 1) == "1" ? 1 : 0;
+    }
+    EXPECT_EQ(rows, 201); // 20 s at the default 0.1 s
+    EXPECT_GT(folded, 0);
+    EXPECT_LT(folded, rows);
 }

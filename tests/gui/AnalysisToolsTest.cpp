@@ -335,9 +335,10 @@ private slots:
         controller.seek(8.0);
         const std::string csv = controller.gauges().csv();
         QVERIFY(csv.rfind("# SeaState wave gauges", 0) == 0);
-        QVERIFY(csv.find("\nt,eta_1,dx_1,dz_1,eta_2,dx_2,dz_2\n") != std::string::npos);
+        QVERIFY(csv.find("\nt,eta_1,dx_1,dz_1,folded_1,eta_2,dx_2,dz_2,folded_2\n") !=
+                std::string::npos);
         QVERIFY(csv.find("\n0.5,") != std::string::npos);
-        QVERIFY(csv.find(",,,\n") != std::string::npos); // gauge 2 before it was placed
+        QVERIFY(csv.find(",,,,\n") != std::string::npos); // gauge 2 before it was placed
         std::size_t rows = 0;
         for (const char c : csv) {
             rows += c == '\n' ? 1U : 0U;
