@@ -6,6 +6,7 @@
 #include "TextOutput.h"
 #include "UsageError.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/RecordStatistics.h>
 #include <seastate/vis/RecordPlots.h>
@@ -144,6 +145,10 @@ void run(const StatsOptions& o) {
         {"hs", s.hs, "m"},
         {"hm0", s.hm0, "m"},
         {"tp", s.tp, "s"},
+        {"df", s.df, "Hz"},
+        {"segment", s.segment, ""},
+        {"segments", s.segments, ""},
+        {"dof", s.dof, ""},
         {"tm02", s.tm02, "s"},
         {"tz", s.tz, "s"},
         {"waves", s.waves, ""},
@@ -158,12 +163,25 @@ void run(const StatsOptions& o) {
         {"repeat_lag", s.repeatLag, "s"},
         {"repeat_correlation", s.repeatCorrelation, ""},
     };
+    // A peak period the record cannot resolve is said so, not printed as a number.
+    const std::string unresolved =
+        "not resolved: the record (" + formatNumber(s.duration) + " s) is shorter than " +
+        formatNumber(core::limits::kResolvedRecordPeakPeriods) +
+        " peak periods at the spectrum's resolution (df " + formatNumber(s.df) + " Hz)";
+    const auto shown = [&](const std::string& name, double value) {
+        return name == "tp" && !s.tpResolved ? unresolved : formatNumber(value);
+    };
     std::ostringstream out;
     const Format format = parseFormat(o.format);
     if (format == Format::Json) {
         nlohmann::json j;
         for (const auto& [name, value, unit] : rows) {
             j[name] = value;
+        }
+        j["tp_resolved"] = s.tpResolved;
+        if (!s.tpResolved) {
+            j["tp"] = nullptr;
+            j["tp_note"] = unresolved;
         }
         const auto table = [](const std::vector<core::Exceedance>& list) {
             nlohmann::json a = nlohmann::json::array();
@@ -175,19 +193,28 @@ void run(const StatsOptions& o) {
         };
         j["heights"] = table(s.heights);
         j["crests"] = table(s.crests);
-        j["spectrum"] = {{"f", s.frequency}, {"S", s.density}};
+        j["spectrum"] = {{"f", s.frequency},
+                         {"S", s.density},
+                         {"S_low", s.densityLow},
+                         {"S_high", s.densityHigh},
+                         {"confidence", core::limits::kSpectrumConfidence},
+                         {"resolved", s.tpResolved}};
         out << j.dump(2) << '\n';
     } else if (format == Format::Csv) {
         out << "quantity,value,unit\n";
         for (const auto& [name, value, unit] : rows) {
-            out << name << ',' << formatNumber(value) << ',' << unit << '\n';
+            const std::string text = shown(name, value);
+            out << name << ',' << (text.find(',') == std::string::npos ? text : '"' + text + '"')
+                << ',' << unit << '\n';
         }
     } else {
         out << "SeaState record statistics: " << core::quotePath(o.file) << '\n';
         for (const auto& [name, value, unit] : rows) {
             std::string label = name;
             label.resize(24, ' ');
-            out << "  " << label << formatNumber(value) << (unit.empty() ? "" : " " + unit) << '\n';
+            const bool number = name != "tp" || s.tpResolved;
+            out << "  " << label << shown(name, value)
+                << (unit.empty() || !number ? "" : " " + unit) << '\n';
         }
         out << "  wave heights: P(H > x Hs) observed / Rayleigh exp(-2 x^2)\n";
         for (const core::Exceedance& e : s.heights) {

@@ -122,14 +122,9 @@ GaugeRecords::Analysis GaugeRecords::analyse(std::size_t i) const {
                                 record.t.end());
     const std::vector<double> eta(record.eta.begin() + static_cast<std::ptrdiff_t>(first),
                                   record.eta.end());
-    // Welch segments of a quarter of the record (a power of two, 16 to 4096 samples): about seven
-    // half-overlapping segments, so a record of a few minutes resolves the peak (dw = 2 pi / (n dt
-    // / 4): 0.1 rad/s after 4 minutes) where analyseRecord's default (an eighth) would not.
-    core::RecordOptions options;
-    options.segment = 16;
-    while (options.segment < 4096 && 2 * options.segment <= static_cast<int>(eta.size() / 4)) {
-        options.segment *= 2;
-    }
+    // Welch segments follow the record (core::RecordOptions: a quarter of it, about seven
+    // half-overlapping segments); the statistics say whether Tp is resolved yet.
+    const core::RecordOptions options;
     try {
         analysis.statistics = core::analyseRecord(t, eta, options);
         analysis.ok = true;

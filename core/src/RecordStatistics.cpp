@@ -2,6 +2,7 @@
 #include "Validate.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/RecordStatistics.h>
 
 #include <algorithm>
@@ -101,14 +102,14 @@ void checkRecord(const std::vector<double>& t, const std::vector<double>& eta,
     }
 }
 
-/// The Welch segment length: the one asked for, or about an eighth of the record (a power of two
-/// in [16, 4096]). Throws std::invalid_argument for a segment that is not a power of two in
+/// The Welch segment length: the one asked for, or about a quarter of the record (a power of two
+/// in [16, 65536]). Throws std::invalid_argument for a segment that is not a power of two in
 /// [16, 65536] or is longer than the record of n samples.
 int welchSegment(int asked, std::size_t n) {
     int segment = asked;
     if (segment == 0) {
         segment = 16;
-        while (segment * 2 <= static_cast<int>(n / 8) && segment < 4096) {
+        while (segment * 2 <= static_cast<int>(n / 4) && segment < 65536) {
             segment *= 2;
         }
     }
@@ -167,21 +168,42 @@ void welchSpectrum(const std::vector<double>& x, int segment, RecordStatistics& 
         ++segments;
     }
     const double df = fs / static_cast<double>(m);
+    s.df = df;
+    s.segment = segment;
+    s.segments = segments;
+    // Equivalent degrees of freedom (Percival and Walden 1993, eq. 292b): 2 K / (1 + 2 sum over
+    // lags j of (1 - j / K) rho(j)^2), rho(j) the window's correlation with itself shifted by j
+    // half-segments (only j = 1 overlaps at 50 %).
+    double rho = 0.0;
+    for (std::size_t i = 0; i + m / 2 < m; ++i) {
+        rho += window[i] * window[i + m / 2];
+    }
+    rho /= windowPower;
+    const double count = segments;
+    s.dof = 2.0 * count / (1.0 + 2.0 * (1.0 - 1.0 / count) * rho * rho);
+    const double tail = (1.0 - limits::kSpectrumConfidence) / 2.0;
+    const double lowFactor = s.dof / chiSquareQuantile(1.0 - tail, s.dof);
+    const double highFactor = s.dof / chiSquareQuantile(tail, s.dof);
     double m0 = 0.0;
     double m2 = 0.0;
     double best = -1.0;
+    std::size_t peakBin = 0;
     for (std::size_t k = 0; k <= m / 2; ++k) {
         psd[k] /= segments;
         const double f = static_cast<double>(k) * df;
         s.frequency.push_back(f);
         s.density.push_back(psd[k]);
+        s.densityLow.push_back(lowFactor * psd[k]);
+        s.densityHigh.push_back(highFactor * psd[k]);
         m0 += psd[k] * df;
         m2 += f * f * psd[k] * df;
         if (k > 0 && psd[k] > best) {
             best = psd[k];
             s.tp = 1.0 / f;
+            peakBin = k;
         }
     }
+    s.tpResolved = peakBin >= 3 && s.duration >= limits::kResolvedRecordPeakPeriods * s.tp;
     s.hm0 = 4.0 * std::sqrt(m0);
     s.tm02 = m2 > 0.0 ? std::sqrt(m0 / m2) : 0.0;
 }
@@ -204,6 +226,9 @@ void waveHeights(const std::vector<double>& heights, const std::vector<double>& 
         s.hThird = top / static_cast<double>(third);
         s.hrms = std::sqrt(squares / static_cast<double>(sorted.size()));
         s.crestMax = *std::max_element(crests.begin(), crests.end());
+        s.waveHeights = sorted;
+        s.crestHeights = crests;
+        std::sort(s.crestHeights.begin(), s.crestHeights.end(), std::greater<>());
     }
     s.heights = exceedances(heights, s.hs);
     s.crests = exceedances(crests, 0.5 * s.hs);
@@ -267,7 +292,63 @@ void repetition(const std::vector<double>& x, double minimumRepeatLag, RecordSta
     }
 }
 
+/// The regularised lower incomplete gamma function P(a, x) (Numerical Recipes, 2nd ed., 6.2):
+/// its series below x = a + 1, Lentz's continued fraction for Q = 1 - P above.
+double lowerGammaRatio(double a, double x) {
+    if (x <= 0.0) {
+        return 0.0;
+    }
+    const double logPrefactor = a * std::log(x) - x - std::lgamma(a);
+    if (x < a + 1.0) {
+        double term = 1.0 / a;
+        double sum = term;
+        for (int n = 1; n < 10000 && std::abs(term) > 1e-17 * std::abs(sum); ++n) {
+            term *= x / (a + n);
+            sum += term;
+        }
+        return sum * std::exp(logPrefactor);
+    }
+    constexpr double kTiny = 1e-300;
+    double b = x + 1.0 - a;
+    double c = 1.0 / kTiny;
+    double d = 1.0 / b;
+    double h = d;
+    for (int i = 1; i < 10000; ++i) {
+        const double an = -i * (i - a);
+        b += 2.0;
+        d = an * d + b;
+        d = std::abs(d) < kTiny ? kTiny : d;
+        c = b + an / c;
+        c = std::abs(c) < kTiny ? kTiny : c;
+        d = 1.0 / d;
+        const double delta = d * c;
+        h *= delta;
+        if (std::abs(delta - 1.0) < 1e-16) {
+            break;
+        }
+    }
+    return 1.0 - std::exp(logPrefactor) * h;
+}
+
 } // namespace
+
+double chiSquareQuantile(double p, double nu) {
+    if (!(p > 0.0 && p < 1.0) || !(nu > 0.0) || !std::isfinite(nu)) {
+        throw std::invalid_argument("chi-square quantile: p must be in (0, 1) and nu > 0 (got p " +
+                                    detail::formatValue(p) + ", nu " + detail::formatValue(nu) +
+                                    ")");
+    }
+    double lo = 0.0;
+    double hi = nu + 10.0 * std::sqrt(2.0 * nu) + 100.0;
+    while (lowerGammaRatio(nu / 2.0, hi / 2.0) < p) {
+        hi *= 2.0;
+    }
+    for (int i = 0; i < 200 && hi - lo > 1e-12 * hi; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (lowerGammaRatio(nu / 2.0, mid / 2.0) < p ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
 
 RecordStatistics analyseRecord(const std::vector<double>& t, const std::vector<double>& eta,
                                const RecordOptions& options) {

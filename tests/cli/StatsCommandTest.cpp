@@ -142,3 +142,24 @@ TEST(StatsCommand, PlotsAreTwoPngChartsAndNeedADisplay) {
         EXPECT_GT(bytes.size(), 8000U) << suffix << ": a blank page compresses to far less";
     }
 }
+
+TEST(StatsCommand, AShortRecordSaysItsPeakPeriodIsNotResolved) {
+    // 40 s of the 14 m/s sea (Tp 10.2 s): four peak periods, far under the 20 needed.
+    const test::CliResult probe =
+        runCli(seastateExecutable(), {"probe", "--wind", "14", "--duration", "40", "--dt", "0.1"});
+    ASSERT_EQ(probe.status, 0) << probe.err;
+    const std::string file = writeTemp("short.csv", probe.out);
+    const test::CliResult json = runCli(seastateExecutable(), {"stats", file, "--format", "json"});
+    ASSERT_EQ(json.status, 0) << json.err;
+    const nlohmann::json j = nlohmann::json::parse(json.out);
+    EXPECT_TRUE(j.at("tp").is_null());
+    EXPECT_FALSE(j.at("tp_resolved").get<bool>());
+    EXPECT_EQ(j.at("segment"), 64); // a quarter of 401 samples, as a power of two
+    EXPECT_DOUBLE_EQ(j.at("df").get<double>(), 1.0 / 6.4);
+    EXPECT_EQ(j.at("spectrum").at("S_low").size(), j.at("spectrum").at("S").size());
+    const test::CliResult table = runCli(seastateExecutable(), {"stats", file});
+    ASSERT_EQ(table.status, 0) << table.err;
+    EXPECT_NE(table.out.find("tp                      not resolved: the record (40 s)"),
+              std::string::npos)
+        << table.out;
+}

@@ -1,4 +1,5 @@
 // The two charts of seastate stats --plot, drawn by vtkChartXY in an offscreen context view.
+#include <seastate/core/Limits.h>
 #include <seastate/vis/RecordPlots.h>
 #include <seastate/vis/RenderUtils.h>
 
@@ -24,6 +25,7 @@
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -100,6 +102,20 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
     for (const double value : s.density) {
         peak = std::max(peak, value);
     }
+    // The chi-square band first (behind), then the estimate.
+    if (s.densityLow.size() == s.density.size() && s.densityHigh.size() == s.density.size()) {
+        const std::string label = threeDigits(100.0 * core::limits::kSpectrumConfidence) +
+                                  " % band (" + threeDigits(s.dof) + " dof)";
+        const auto band = makeTable(
+            {{"f (Hz)", s.frequency}, {"low", s.densityLow}, {label.c_str(), s.densityHigh}});
+        vtkPlot* area = spectrum->AddPlot(vtkChart::AREA);
+        area->SetInputData(band);
+        area->SetInputArray(0, "f (Hz)");
+        area->SetInputArray(1, "low");
+        area->SetInputArray(2, label.c_str());
+        area->SetColor(kBlue[0], kBlue[1], kBlue[2], 60);
+        area->SetLabel(label);
+    }
     const auto welch = makeTable({{"f (Hz)", s.frequency}, {"Welch S(f)", s.density}});
     addLine(spectrum, welch, 1, kBlue, 2.0F);
     // Up to where the density has fallen below 1 % of its peak for good (the tail to the Nyquist
@@ -113,47 +129,83 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
     }
     spectrum->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
     spectrum->GetAxis(vtkAxis::BOTTOM)->SetRange(0.0, fMax);
-    const double fp = s.tp > 0.0 ? 1.0 / s.tp : 0.0;
-    const auto tp = makeTable({{"f", {fp, fp}}, {"peak (Tp)", {0.0, peak}}});
-    addLine(spectrum, tp, 1, kGrey, 1.0F);
+    if (s.tpResolved) {
+        const double fp = s.tp > 0.0 ? 1.0 / s.tp : 0.0;
+        const auto tp = makeTable({{"f", {fp, fp}}, {"peak (Tp)", {0.0, peak}}});
+        addLine(spectrum, tp, 1, kGrey, 1.0F);
+    }
     const std::string spectrumTitle =
-        "Welch spectrum: Hm0 " + threeDigits(s.hm0) + " m, Tp " + threeDigits(s.tp) + " s";
+        "Welch spectrum: Hm0 " + threeDigits(s.hm0) + " m, " +
+        (s.tpResolved
+             ? "Tp " + threeDigits(s.tp) + " s"
+             : std::string("Tp not resolved (record under ") +
+                   threeDigits(core::limits::kResolvedRecordPeakPeriods) + " peak periods)") +
+        ", df " + threeDigits(s.df) + " Hz";
     renderChart(spectrum, spectrumTitle.c_str(), "f (Hz)", "S(f) (m^2/Hz)", spectrumPath);
 
     vtkNew<vtkChartXY> heights;
-    const auto column = [](const std::vector<core::Exceedance>& list, double core::Exceedance::*m) {
-        std::vector<double> values;
-        for (const core::Exceedance& e : list) {
-            values.push_back(e.*m);
+    // Every wave at its rank: P(H > H_i) ~ (i - 1/2) / N for the i-th highest of N, on a log
+    // axis so that the tail, where Rayleigh is tested, is visible; Rayleigh exp(-2 x^2) beside.
+    const auto ranked = [](const std::vector<double>& values, double reference) {
+        std::vector<double> x, p;
+        const double n = static_cast<double>(values.size());
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            if (values[i] > 0.0 && reference > 0.0) {
+                x.push_back(values[i] / reference);
+                p.push_back((static_cast<double>(i) + 0.5) / n);
+            }
         }
-        return values;
+        return std::pair{x, p};
     };
-    // Rayleigh as a smooth curve over the levels' range, the observed shares at their levels.
+    const auto [hx, hp] = ranked(s.waveHeights, s.hs);
+    const auto [cx, cp] = ranked(s.crestHeights, 0.5 * s.hs);
+    double top = 2.0;
+    for (const double v : hx) {
+        top = std::max(top, v);
+    }
+    for (const double v : cx) {
+        top = std::max(top, v);
+    }
+    const double floor = s.waveHeights.empty() ? 1e-3 : 0.5 / static_cast<double>(s.waves);
     std::vector<double> x;
     std::vector<double> rayleigh;
-    const double top = s.heights.empty() ? 2.0 : s.heights.back().level;
-    constexpr int kCurvePoints = 60;
+    constexpr int kCurvePoints = 120;
     for (int i = 0; i <= kCurvePoints; ++i) {
-        x.push_back(top * i / kCurvePoints);
-        rayleigh.push_back(std::exp(-2.0 * x.back() * x.back()));
+        const double level = top * i / kCurvePoints;
+        const double value = std::exp(-2.0 * level * level);
+        if (value < 0.3 * floor) {
+            break;
+        }
+        x.push_back(level);
+        rayleigh.push_back(value);
     }
     const auto curve = makeTable({{"x", x}, {"Rayleigh exp(-2 x^2)", rayleigh}});
     addLine(heights, curve, 1, kGrey, 2.0F);
-    const auto waves =
-        makeTable({{"x", column(s.heights, &core::Exceedance::level)},
-                   {"waves P(H > x Hs)", column(s.heights, &core::Exceedance::observed)},
-                   {"crests P(C > x Hs/2)", column(s.crests, &core::Exceedance::observed)}});
-    for (const auto& [index, colour] : {std::pair{1, kBlue}, {2, kGreen}}) {
-        auto* line = vtkPlotLine::SafeDownCast(addLine(heights, waves, index, colour, 2.5F));
-        if (line != nullptr) {
-            line->SetMarkerStyle(vtkPlotPoints::CIRCLE);
-            line->SetMarkerSize(9.0F);
+    for (const auto& [xs, ps, label, colour] :
+         {std::tuple{hx, hp, "waves P(H > x Hs)", kBlue},
+          std::tuple{cx, cp, "crests P(C > x Hs/2)", kGreen}}) {
+        if (xs.empty()) {
+            continue;
+        }
+        const auto table = makeTable({{"x", xs}, {label, ps}});
+        vtkPlot* points = heights->AddPlot(vtkChart::POINTS);
+        points->SetInputData(table, 0, 1);
+        points->SetColor(colour[0], colour[1], colour[2], 255);
+        if (auto* marks = vtkPlotPoints::SafeDownCast(points)) {
+            marks->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+            marks->SetMarkerSize(6.0F);
         }
     }
+    vtkAxis* probability = heights->GetAxis(vtkAxis::LEFT);
+    probability->SetLogScale(true);
+    probability->SetBehavior(vtkAxis::FIXED);
+    probability->SetUnscaledRange(0.3 * floor, 1.0);
+    heights->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+    heights->GetAxis(vtkAxis::BOTTOM)->SetRange(0.0, top * 1.05);
     const std::string heightsTitle = "Heights against Rayleigh: " + std::to_string(s.waves) +
                                      " waves, Hs " + threeDigits(s.hs) + " m";
     renderChart(heights, heightsTitle.c_str(), "x (H / Hs, or C / (Hs/2))",
-                "probability of exceedance", heightsPath);
+                "probability of exceedance (log)", heightsPath);
 }
 
 } // namespace seastate::vis

@@ -88,4 +88,11 @@ inline constexpr RealRange kProbeScenarioTime{0.0, 1.0e6};
 /// The GUI's playback speed: simulated seconds per second of wall-clock time.
 inline constexpr RealRange kTimeScale{0.0, 100.0};
 
+/// Record statistics (core/RecordStatistics.h): a record shorter than this many of its own peak
+/// periods does not resolve Tp or the spectrum (with Welch segments of a quarter of the record
+/// the peak lies below the fifth frequency bin, df = 4 / duration).
+inline constexpr double kResolvedRecordPeakPeriods = 20.0;
+/// Two-sided confidence of the Welch spectrum's chi-square band.
+inline constexpr double kSpectrumConfidence = 0.9;
+
 } // namespace seastate::core::limits
