@@ -162,11 +162,19 @@ void GaugeDock::refresh() {
             for (std::size_t i = 0; i < s.frequency.size(); ++i) {
                 gauge.w.push_back(kTwoPi * s.frequency[i]);
                 gauge.density.push_back(s.density[i] / kTwoPi);
+                gauge.densityLow.push_back(s.densityLow[i] / kTwoPi);
+                gauge.densityHigh.push_back(s.densityHigh[i] / kTwoPi);
             }
-            text += tr("Hs %1 m (4 sigma), Hm0 %2 m, Tp %3 s, mean %4 m over %5 s")
+            gauge.resolved = s.tpResolved;
+            const QString tp = s.tpResolved
+                                   ? tr("Tp %1 s").arg(s.tp, 0, 'f', 1)
+                                   : tr("Tp and spectrum not yet resolved (under %1 peak periods)")
+                                         .arg(core::limits::kResolvedRecordPeakPeriods, 0, 'f', 0);
+            text += tr("Hs %1 m (4 sigma), Hm0 %2 m, %3, dw %4 rad/s, mean %5 m over %6 s")
                         .arg(s.hs, 0, 'f', 2)
                         .arg(s.hm0, 0, 'f', 2)
-                        .arg(s.tp, 0, 'f', 1)
+                        .arg(tp)
+                        .arg(kTwoPi * s.df, 0, 'g', 2)
                         .arg(s.mean, 0, 'f', 3)
                         .arg(s.duration, 0, 'f', 0);
         } else {

@@ -9,6 +9,7 @@ add_executable(seastate_vis_tests
   CompressorsTest.cpp
   ExportWriterTest.cpp
   FrameFilesTest.cpp
+  GaugeMarkersTest.cpp
   ParallelExportTest.cpp
   OutputFolderTest.cpp
   SurfaceArraysTest.cpp

@@ -77,15 +77,16 @@ vtkPlot* addLine(vtkChartXY* chart, vtkTable* table, const std::string& label,
 } // namespace
 
 std::array<unsigned char, 3> gaugeColour(std::size_t i) {
+    // No red: the sea draws its folded crests in red, and a gauge must not look like one.
     static constexpr std::array<std::array<unsigned char, 3>, 8> kColours{{
-        {228, 26, 28},   // red
         {55, 126, 184},  // blue
+        {255, 127, 0},   // orange
         {77, 175, 74},   // green
         {152, 78, 163},  // purple
-        {255, 127, 0},   // orange
-        {166, 86, 40},   // brown
+        {255, 221, 0},   // yellow
+        {0, 160, 160},   // teal
         {247, 129, 191}, // pink
-        {80, 80, 80},    // grey
+        {20, 20, 20},    // black
     }};
     return kColours[i % kColours.size()];
 }
@@ -135,8 +136,34 @@ void GaugeCharts::setData(const GaugeChartData& data) {
                     gaugeColour(g), 1.5F);
         }
         if (gauge.w.size() >= 3) { // drawn from the second frequency on
-            addLine(m_spectrum, twoColumns("w", "S", gauge.w, gauge.density, 1), gauge.label,
-                    gaugeColour(g), 1.5F);
+            const std::array<unsigned char, 3> colour = gaugeColour(g);
+            if (gauge.densityLow.size() == gauge.w.size() &&
+                gauge.densityHigh.size() == gauge.w.size()) {
+                auto band = vtkSmartPointer<vtkTable>::New();
+                for (const auto& [name, values] : {std::pair{"w", &gauge.w},
+                                                   {"low", &gauge.densityLow},
+                                                   {"high", &gauge.densityHigh}}) {
+                    auto column = vtkSmartPointer<vtkDoubleArray>::New();
+                    column->SetName(name);
+                    for (std::size_t i = 1; i < values->size(); ++i) {
+                        column->InsertNextValue((*values)[i]);
+                    }
+                    band->AddColumn(column);
+                }
+                vtkPlot* area = m_spectrum->AddPlot(vtkChart::AREA);
+                area->SetInputData(band);
+                area->SetInputArray(0, "w");
+                area->SetInputArray(1, "low");
+                area->SetInputArray(2, "high");
+                area->SetColor(colour[0], colour[1], colour[2], 50);
+                area->SetLabel(gauge.label + ": 90 % band");
+            }
+            vtkPlot* line = addLine(
+                m_spectrum, twoColumns("w", "S", gauge.w, gauge.density, 1),
+                gauge.resolved ? gauge.label : gauge.label + " (not yet resolved)", colour, 1.5F);
+            if (!gauge.resolved) {
+                line->GetPen()->SetLineType(vtkPen::DOT_LINE);
+            }
         }
     }
     if (!data.w.empty()) {

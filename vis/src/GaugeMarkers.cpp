@@ -3,6 +3,7 @@
 #include <seastate/vis/GaugeMarkers.h>
 
 #include <vtkActor.h>
+#include <vtkBillboardTextActor3D.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCellPicker.h>
@@ -11,7 +12,10 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
+
+#include <string>
 
 namespace seastate::vis {
 
@@ -22,7 +26,8 @@ GaugeMarkers::GaugeMarkers()
     mapper->SetScalarModeToUseCellData();
     mapper->SetColorModeToDirectScalars();
     m_actor->SetMapper(mapper);
-    m_actor->GetProperty()->SetLineWidth(4.0F);
+    m_actor->GetProperty()->SetLineWidth(kStaffWidth);
+    m_actor->GetProperty()->SetRenderLinesAsTubes(true);
     m_actor->GetProperty()->SetLighting(false);
     m_actor->PickableOff();
     setGauges({}, 1.0);
@@ -40,6 +45,14 @@ vtkPolyData* GaugeMarkers::polyData() const {
 
 void GaugeMarkers::attach(vtkRenderer* renderer) {
     renderer->AddActor(m_actor);
+    m_renderer = renderer;
+    for (const auto& label : m_labels) {
+        renderer->AddActor(label);
+    }
+}
+
+const std::vector<vtkSmartPointer<vtkBillboardTextActor3D>>& GaugeMarkers::labels() const {
+    return m_labels;
 }
 
 void GaugeMarkers::setGauges(const std::vector<std::array<double, 2>>& positions,
@@ -49,13 +62,39 @@ void GaugeMarkers::setGauges(const std::vector<std::array<double, 2>>& positions
     auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
     colours->SetNumberOfComponents(3);
     colours->SetName("GaugeColour");
+    if (m_renderer != nullptr) {
+        for (const auto& label : m_labels) {
+            m_renderer->RemoveActor(label);
+        }
+    }
+    m_labels.clear();
     for (std::size_t i = 0; i < positions.size(); ++i) {
         const auto [x, z] = positions[i];
+        // A staff from below the troughs to well above the crests, so that it stands out of the
+        // sea seen from any side, with the gauge's number at its top.
+        const double top = kStaffTop * halfHeight;
         const vtkIdType ends[2] = {points->InsertNextPoint(x, -halfHeight, z),
-                                   points->InsertNextPoint(x, halfHeight, z)};
+                                   points->InsertNextPoint(x, top, z)};
         lines->InsertNextCell(2, ends);
         const std::array<unsigned char, 3> colour = gaugeColour(i);
         colours->InsertNextTypedTuple(colour.data());
+        auto label = vtkSmartPointer<vtkBillboardTextActor3D>::New();
+        label->SetInput(std::to_string(i + 1).c_str());
+        label->SetPosition(x, top, z);
+        label->SetDisplayOffset(0, 6);
+        label->PickableOff();
+        vtkTextProperty* text = label->GetTextProperty();
+        text->SetFontSize(18);
+        text->SetBold(true);
+        text->SetColor(colour[0] / 255.0, colour[1] / 255.0, colour[2] / 255.0);
+        text->SetBackgroundColor(1.0, 1.0, 1.0);
+        text->SetBackgroundOpacity(0.8);
+        text->SetJustificationToCentered();
+        text->SetVerticalJustificationToBottom();
+        if (m_renderer != nullptr) {
+            m_renderer->AddActor(label);
+        }
+        m_labels.push_back(label);
     }
     m_lines->SetPoints(points);
     m_lines->SetLines(lines);

@@ -25,9 +25,15 @@ struct GaugeChartData {
     struct Gauge {
         std::string label;       ///< e.g. "1 (12.5, -3.0) m"
         std::vector<double> t;   ///< sample times (s)
-        std::vector<double> eta; ///< elevation (m); NaN where the surface folds over the gauge
+        std::vector<double> eta; ///< elevation (m); NaN where the gauge has no reading
         std::vector<double> w; ///< Welch frequencies (rad/s); empty until the record is long enough
         std::vector<double> density; ///< Welch density (m^2 s/rad), at w
+        /// The chi-square confidence band of density (m^2 s/rad), at w (empty: none drawn)
+        std::vector<double> densityLow;
+        std::vector<double> densityHigh;
+        /// Whether the record resolves the spectrum (core::RecordStatistics::tpResolved); an
+        /// unresolved spectrum is drawn dotted and labelled so.
+        bool resolved = true;
     };
     std::vector<Gauge> gauges;
     std::vector<double> w;      ///< samples of the target spectrum (rad/s)
