@@ -100,6 +100,13 @@ void ModelOptions::addModelOptions(CLI::App& command) {
     fileOption->excludes("--spectrum")->excludes(wMinOption);
     command.add_option("--record", record, "Record time in --spectrum-file, \"YYYY-MM-DD hh:mm\"")
         ->needs(fileOption);
+    addNameOption<core::DirectionEstimator>(
+        command, "--direction-estimator", estimator,
+        "Directions of a measured bin from its four Fourier coefficients: maximum entropy, or the "
+        "truncated series clipped at 0 (broader)");
+    addNameOption<core::BinEdges>(command, "--bin-edges", edges,
+                                  "Widths of an NDBC file's bins: midpoints between frequencies, "
+                                  "or NDBC's published bandwidths");
 }
 
 core::SeaParams ModelOptions::toSpectrumSea() const {
@@ -130,6 +137,7 @@ core::SeaParams ModelOptions::toSeaParams() const {
                          "); omit it for deep water");
     }
     params.frequencies = core::parseName<core::FrequencySampling>(frequencies);
+    params.directionEstimator = core::parseName<core::DirectionEstimator>(estimator);
     if (given(m_command, "--w-min")) {
         requireRange("--w-min", wMin, limits::kBandFrequency, " rad/s");
         requireRange("--w-max", wMax, limits::kBandStep, " rad/s");
@@ -146,7 +154,8 @@ core::SeaParams ModelOptions::toSeaParams() const {
     }
     if (!spectrumFile.empty()) {
         try {
-            params.measured = MeasuredSource(spectrumFile).record(record);
+            params.measured =
+                MeasuredSource(spectrumFile).record(record, core::parseName<core::BinEdges>(edges));
         } catch (const std::invalid_argument& error) {
             throw UsageError(error.what());
         }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <seastate/core/SeaParams.h>
+#include <seastate/core/SpectrumText.h>
 
 #include <CLI/CLI.hpp>
 
@@ -20,6 +21,8 @@ struct ModelOptions {
     std::string spectrum = core::toString(sea.spectrum);
     std::string spreading = core::toString(sea.spreading.model);
     std::string frequencies = core::toString(sea.frequencies);
+    std::string estimator = core::toString(sea.directionEstimator);
+    std::string edges = core::toString(core::BinEdges::Midpoint);
     double wMin = -1.0, wMax = -1.0, dw = -1.0; ///< band override (rad/s); < 0 = not given
     std::string spectrumFile; ///< measured spectrum (NDBC or CSV); empty = the wind's spectrum
     std::string record;       ///< record time in spectrumFile; empty = its first record

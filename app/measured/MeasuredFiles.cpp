@@ -148,8 +148,8 @@ MeasuredSource::MeasuredSource(const std::string& path) {
     }
 }
 
-std::shared_ptr<const core::MeasuredSpectrum>
-MeasuredSource::record(const std::string& time) const {
+std::shared_ptr<const core::MeasuredSpectrum> MeasuredSource::record(const std::string& time,
+                                                                     core::BinEdges edges) const {
     if (m_csv) {
         if (!time.empty()) {
             throw SpectrumFileError(m_files.front(), 0,
@@ -165,7 +165,7 @@ MeasuredSource::record(const std::string& time) const {
         files.r1 = &m_ndbc[3];
         files.r2 = &m_ndbc[4];
     }
-    return std::make_shared<const core::MeasuredSpectrum>(core::ndbcRecord(files, time));
+    return std::make_shared<const core::MeasuredSpectrum>(core::ndbcRecord(files, time, edges));
 }
 
 std::vector<std::string> MeasuredSource::times() const {

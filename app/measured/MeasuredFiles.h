@@ -23,10 +23,12 @@ public:
     /// unreadable, larger than 64 MiB uncompressed, truncated or malformed.
     explicit MeasuredSource(const std::string& path);
 
-    /// The record at `time` ("YYYY-MM-DD hh:mm"; empty: the file's first record). Throws
+    /// The record at `time` ("YYYY-MM-DD hh:mm"; empty: the file's first record), an NDBC
+    /// record's bins with `edges` (a CSV table keeps its midpoints). Throws
     /// core::SpectrumFileError when there is no such record or it is malformed, and
-    /// std::invalid_argument for a time that cannot be read.
-    std::shared_ptr<const core::MeasuredSpectrum> record(const std::string& time) const;
+    /// std::invalid_argument for a time that cannot be read or NDBC bandwidths that overlap.
+    std::shared_ptr<const core::MeasuredSpectrum>
+    record(const std::string& time, core::BinEdges edges = core::BinEdges::Midpoint) const;
 
     /// The files in use (density first, then the companions if found).
     const std::vector<std::string>& files() const { return m_files; }

@@ -367,7 +367,8 @@ public:
 private:
     void readSpectrum(const json& value, core::Scenario& s) const {
         object(value, "spectrum");
-        requireKeys(value, "spectrum", {"model", "fetch", "file", "frequencies"});
+        requireKeys(value, "spectrum",
+                    {"model", "fetch", "file", "frequencies", "estimator", "edges"});
         if (value.contains("model")) {
             s.sea.spectrum = named<core::SpectrumModel>(value["model"], "spectrum.model");
         }
@@ -380,6 +381,13 @@ private:
         if (value.contains("frequencies")) {
             s.sea.frequencies =
                 named<core::FrequencySampling>(value["frequencies"], "spectrum.frequencies");
+        }
+        if (value.contains("estimator")) {
+            s.sea.directionEstimator =
+                named<core::DirectionEstimator>(value["estimator"], "spectrum.estimator");
+        }
+        if (value.contains("edges")) {
+            s.measured.edges = named<core::BinEdges>(value["edges"], "spectrum.edges");
         }
         if (s.sea.spectrum == core::SpectrumModel::Measured && s.measured.file.empty()) {
             throw ScenarioError(m_source, "spectrum.file",
@@ -404,7 +412,7 @@ private:
             core::WindPoint& point = s.wind[i];
             std::shared_ptr<const core::MeasuredSpectrum> record;
             try {
-                record = source->record(point.record);
+                record = source->record(point.record, s.measured.edges);
             } catch (const std::invalid_argument& error) {
                 throw ScenarioError(m_source, index("wind", i) + ".record", error.what());
             }
@@ -739,6 +747,8 @@ std::string scenarioToJson(const core::Scenario& s) {
     root["spectrum"] = {{"model", core::toString(s.sea.spectrum)}, {"fetch", s.sea.fetch}};
     if (s.sea.spectrum == core::SpectrumModel::Measured) {
         root["spectrum"]["file"] = s.measured.file;
+        root["spectrum"]["estimator"] = core::toString(s.sea.directionEstimator);
+        root["spectrum"]["edges"] = core::toString(s.measured.edges);
     }
     root["spectrum"]["frequencies"] = core::toString(s.sea.frequencies);
     root["spreading"] = {{"model", core::toString(s.sea.spreading.model)},

@@ -39,8 +39,12 @@ double componentAmplitude(const Spectrum& spectrum, double w, double dw, double 
 
 namespace {
 
+/// Points per direction cell at which a maximum entropy distribution is averaged.
+constexpr int kMemSubsamples = 8;
+
 /// A measured sea: the record's bins, 2 m directions of pi / m over the full circle around the
-/// sea's direction, each bin's own distribution clipped at 0 and renormalised (or the sea's
+/// sea's direction, each bin's own distribution (maximum entropy, or the Fourier series clipped
+/// at 0) renormalised over the cells (or the sea's
 /// spreading for bins without directions), amplitudes by eq. 6 with the bin's width. Every cell
 /// draws a phase in order, so a cell keeps its phase from record to record; cells without energy
 /// are left out.
@@ -68,10 +72,24 @@ ComponentSet buildMeasured(const SeaParams& params) {
     for (const MeasuredBin& bin : record.bins) {
         const double k = waveNumber(bin.w, params.gravity, params.depth);
         double sum = 0.0;
+        const bool mem = bin.directional == BinDirectional::Fourier &&
+                         params.directionEstimator == DirectionEstimator::MaximumEntropy;
         for (int j = 0; j < cells; ++j) {
-            const double d = bin.directional == BinDirectional::None
-                                 ? spreading->density(thetas[j] - params.direction)
-                                 : bin.directionDensity(thetas[j]);
+            double d = 0.0;
+            if (bin.directional == BinDirectional::None) {
+                d = spreading->density(thetas[j] - params.direction);
+            } else if (mem) {
+                // The cell's mean of the maximum entropy estimate, which can be narrower than
+                // a cell: kMemSubsamples midpoints across it.
+                for (int q = 0; q < kMemSubsamples; ++q) {
+                    d += bin.estimatedDensity(thetas[j] +
+                                                  dtheta * ((q + 0.5) / kMemSubsamples - 0.5),
+                                              DirectionEstimator::MaximumEntropy) /
+                         kMemSubsamples;
+                }
+            } else {
+                d = bin.directionDensity(thetas[j]);
+            }
             weights[j] = std::max(d, 0.0) * dtheta; // the truncated series is clipped at 0
             sum += weights[j];
         }

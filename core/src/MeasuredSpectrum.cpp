@@ -5,7 +5,9 @@
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/Spreading.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <limits>
 #include <stdexcept>
 
@@ -34,6 +36,47 @@ double MeasuredBin::directionDensity(double theta) const {
         break;
     }
     throw std::logic_error("a bin without directional data has no direction density");
+}
+
+bool MaximumEntropyDistribution::realisable() const {
+    // Positive definite Toeplitz matrix [[1, c1*, c2*], [c1, 1, c1*], [c2, c1, 1]]: |c1| < 1 and
+    // the prediction error 1 - phi1 c1* - phi2 c2* > 0.
+    const std::complex<double> c1(a1, b1), c2(a2, b2);
+    const double d = 1.0 - std::norm(c1);
+    if (!(d > 1e-12)) {
+        return false;
+    }
+    const std::complex<double> phi1 = (c1 - c2 * std::conj(c1)) / d;
+    const std::complex<double> phi2 = c2 - c1 * phi1;
+    return (1.0 - phi1 * std::conj(c1) - phi2 * std::conj(c2)).real() > 1e-12;
+}
+
+double MaximumEntropyDistribution::density(double theta) const {
+    const std::complex<double> c1(a1, b1), c2(a2, b2);
+    const std::complex<double> phi1 = (c1 - c2 * std::conj(c1)) / (1.0 - std::norm(c1));
+    const std::complex<double> phi2 = c2 - c1 * phi1;
+    const double numerator = (1.0 - phi1 * std::conj(c1) - phi2 * std::conj(c2)).real();
+    const std::complex<double> e1 = std::polar(1.0, -theta);
+    const double denominator = std::norm(1.0 - phi1 * e1 - phi2 * e1 * e1);
+    return numerator / (kTwoPi * denominator);
+}
+
+MaximumEntropyDistribution MeasuredBin::mem() const {
+    if (directional != BinDirectional::Fourier) {
+        throw std::logic_error("only a bin of Fourier coefficients has a maximum entropy estimate");
+    }
+    return {r1 * std::cos(alpha1), r1 * std::sin(alpha1), r2 * std::cos(2.0 * alpha2),
+            r2 * std::sin(2.0 * alpha2)};
+}
+
+double MeasuredBin::estimatedDensity(double theta, DirectionEstimator estimator) const {
+    if (directional == BinDirectional::Fourier && estimator == DirectionEstimator::MaximumEntropy) {
+        const MaximumEntropyDistribution m = mem();
+        if (m.realisable()) {
+            return m.density(theta);
+        }
+    }
+    return std::max(directionDensity(theta), 0.0);
 }
 
 void MeasuredBin::firstMoment(double& a1, double& b1) const {

@@ -2,6 +2,7 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/SpectrumText.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -469,7 +470,40 @@ void setNdbcDirections(const NdbcFiles& files, const NdbcTable& density, int den
 
 } // namespace
 
-MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time) {
+double ndbcBandwidth(double fHz) {
+    if (fHz < 0.025) {
+        return 0.010; // band 1, centred at 0.0201 Hz
+    }
+    if (fHz < 0.0975) {
+        return 0.005;
+    }
+    return fHz < 0.3575 ? 0.010 : 0.020;
+}
+
+void setNdbcBandwidths(std::vector<MeasuredBin>& bins) {
+    for (std::size_t i = 0; i < bins.size(); ++i) {
+        MeasuredBin& b = bins[i];
+        const double width = kTwoPi * ndbcBandwidth(b.w / kTwoPi);
+        // Centred, unless that overlaps the bin below (NDBC's real-time 0.093 Hz band, 0.005
+        // wide, reaches 0.0955 Hz, its 0.100 Hz band, 0.01 wide, starts at 0.095): then it
+        // starts where that one ends, keeping its width.
+        b.wLow = std::max(0.0, b.w - 0.5 * width);
+        if (i > 0) {
+            b.wLow = std::max(b.wLow, bins[i - 1].wHigh);
+        }
+        b.wHigh = b.wLow + width;
+        if (!(b.w >= b.wLow && b.w <= b.wHigh)) {
+            char text[200];
+            std::snprintf(text, sizeof text,
+                          "NDBC bandwidths: the bin at %g Hz cannot hold its frequency after the "
+                          "one at %g Hz (not NDBC's frequencies); use midpoint edges",
+                          b.w / kTwoPi, bins[i - 1].w / kTwoPi);
+            throw std::invalid_argument(text);
+        }
+    }
+}
+
+MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time, BinEdges edges) {
     const int directionalFiles = requireNdbcFiles(files);
     const NdbcTable& density = *files.density;
     const std::size_t record = density.find(time);
@@ -479,7 +513,11 @@ MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time) {
     out.source = density.source;
     out.time = recordTime;
     out.bins = densityBins(density, record);
-    setMidpointEdges(out.bins);
+    if (edges == BinEdges::Ndbc) {
+        setNdbcBandwidths(out.bins);
+    } else {
+        setMidpointEdges(out.bins);
+    }
     if (directionalFiles == 4) {
         setNdbcDirections(files, density, density.lines[record], recordTime,
                           density.frequencies[record], out.bins);

@@ -1,9 +1,11 @@
 // Scenario files naming a measured spectrum: the file is read relative to the scenario, each
 // wind point's record is loaded once, and bad files and records are errors naming the key.
+#include <seastate/core/Angles.h>
 #include <seastate/core/MeasuredSpectrum.h>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <scenario/ScenarioJson.h>
@@ -67,4 +69,31 @@ TEST(MeasuredScenario, ErrorsNameTheKey) {
     // Without a measured spectrum the speed stays required.
     EXPECT_EQ(errorOf(R"({"wind": [{"time": 0}]})"),
               kDir + "/bad.json: wind[0].speed: missing (expected a number)");
+}
+
+TEST(MeasuredScenario, EstimatorAndBinEdgesAreKeysOfTheSpectrum) {
+    const std::string spectrum =
+        R"({"spectrum": {"model": "measured", "file": "../ndbc/41010.data_spec", )";
+    const std::string wind = R"(}, "wind": [{"time": 0, "record": "2020-06-08 03:50"}]})";
+    const core::Scenario plain = app::parseScenarioText(
+        spectrum.substr(0, spectrum.size() - 2) + wind, kDir + "/plain.json");
+    EXPECT_EQ(plain.sea.directionEstimator, core::DirectionEstimator::MaximumEntropy);
+    EXPECT_EQ(plain.measured.edges, core::BinEdges::Midpoint);
+    const core::Scenario chosen = app::parseScenarioText(
+        spectrum + R"("estimator": "fourier", "edges": "ndbc")" + wind, kDir + "/chosen.json");
+    EXPECT_EQ(chosen.sea.directionEstimator, core::DirectionEstimator::Fourier);
+    EXPECT_EQ(chosen.measured.edges, core::BinEdges::Ndbc);
+    // NDBC's bandwidths: the 0.1 Hz bin is 0.01 Hz wide (midpoints: 0.00875 Hz).
+    const core::MeasuredSpectrum& record = *chosen.seaParams(10.0, 0.0).measured;
+    for (const core::MeasuredBin& b : record.bins) {
+        if (std::abs(b.w / core::kTwoPi - 0.1) < 1e-9) {
+            EXPECT_NEAR(b.dw() / core::kTwoPi, 0.01, 1e-12);
+        }
+    }
+    const core::Scenario back =
+        app::parseScenarioText(app::scenarioToJson(chosen), kDir + "/back.json");
+    EXPECT_EQ(back.sea.directionEstimator, core::DirectionEstimator::Fourier);
+    EXPECT_EQ(back.measured.edges, core::BinEdges::Ndbc);
+    EXPECT_NE(errorOf(spectrum + R"("estimator": "clipped")" + wind).find("spectrum.estimator"),
+              std::string::npos);
 }

@@ -185,3 +185,28 @@ TEST(MeasuredCommands, RecordNeedsAFileAndTheFileExcludesAModel) {
         EXPECT_FALSE(r.err.empty());
     }
 }
+
+TEST(MeasuredCommands, DirectionEstimatorAndBinEdgesAreOptions) {
+    const std::vector<std::string> record = {"--spectrum-file", kData + "41010.data_spec",
+                                             "--record", "2020-06-08 03:50"};
+    const auto run = [&](std::vector<std::string> args) {
+        args.insert(args.end(), record.begin(), record.end());
+        return runCli(seastateExecutable(), args);
+    };
+    const test::CliResult mem = run({"components", "--format", "csv"});
+    const test::CliResult named =
+        run({"components", "--format", "csv", "--direction-estimator", "mem"});
+    const test::CliResult fourier =
+        run({"components", "--format", "csv", "--direction-estimator", "fourier"});
+    ASSERT_EQ(mem.status, 0) << mem.err;
+    ASSERT_EQ(fourier.status, 0) << fourier.err;
+    EXPECT_EQ(mem.out, named.out); // maximum entropy is the default
+    EXPECT_NE(mem.out, fourier.out);
+    // NDBC's bandwidths hold a little more energy than the midpoints on this record.
+    const test::CliResult ndbc = run({"summary", "--bin-edges", "ndbc"});
+    ASSERT_EQ(ndbc.status, 0) << ndbc.err;
+    EXPECT_EQ(ndbc.out.find("Hs file (4 sqrt m0) 1.11884940899 m"), std::string::npos) << ndbc.out;
+    const test::CliResult bad = run({"summary", "--direction-estimator", "clipped"});
+    EXPECT_EQ(bad.status, 2);
+    EXPECT_TRUE(bad.out.empty());
+}

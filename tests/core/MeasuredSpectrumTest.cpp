@@ -8,7 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -37,11 +40,14 @@ struct RealTime {
     NdbcFiles files() const { return {&density, &alpha1, &alpha2, &r1, &r2}; }
 };
 
-SeaParams measuredSea(const MeasuredSpectrum& record, int directions = 16) {
+/// A measured sea; the tests of the clipped series ask for it by name (the default is MEM).
+SeaParams measuredSea(const MeasuredSpectrum& record, int directions = 16,
+                      DirectionEstimator estimator = DirectionEstimator::Fourier) {
     SeaParams p;
     p.spectrum = SpectrumModel::Measured;
     p.measured = std::make_shared<const MeasuredSpectrum>(record);
     p.directions = directions;
+    p.directionEstimator = estimator;
     return p;
 }
 
@@ -369,4 +375,177 @@ TEST(MeasuredSpectrum, CsvErrorsNameTheLine) {
     EXPECT_EQ(message("f,S\n0.1,1\n"), "t.csv: expected at least two frequency rows");
     EXPECT_EQ(message("f,S,direction_deg,spread_deg\n0.1,1,0,90\n0.2,1,0,10\n"),
               "t.csv line 2: expected a spread in [2.6, 81) deg, found 90");
+}
+
+namespace {
+
+/// Lygre and Krogstad (1986) in real arithmetic, by Cramer's rule on the Yule-Walker equations
+/// [[1, c1*], [c1, 1]] (phi1, phi2) = (c1, c2) (independent of core's complex form):
+/// D = (1 - Re(phi1 c1* + phi2 c2*)) / (2 pi |1 - phi1 e^-i theta - phi2 e^-2i theta|^2).
+double memByHand(double a1, double b1, double a2, double b2, double theta) {
+    const double det = 1.0 - a1 * a1 - b1 * b1;
+    // c1 - c1* c2 = (a1 + i b1) - (a1 - i b1)(a2 + i b2)
+    const double p1 = (a1 - (a1 * a2 + b1 * b2)) / det;
+    const double q1 = (b1 - (a1 * b2 - b1 * a2)) / det;
+    // c2 - c1^2
+    const double p2 = (a2 - (a1 * a1 - b1 * b1)) / det;
+    const double q2 = (b2 - 2.0 * a1 * b1) / det;
+    const double numerator = 1.0 - (p1 * a1 + q1 * b1) - (p2 * a2 + q2 * b2);
+    const double c = std::cos(theta), s = std::sin(theta);
+    const double c2 = std::cos(2.0 * theta), s2 = std::sin(2.0 * theta);
+    const double re = 1.0 - (p1 * c + q1 * s) - (p2 * c2 + q2 * s2);
+    const double im = -(q1 * c - p1 * s) - (q2 * c2 - p2 * s2);
+    return numerator / (2.0 * kPi * (re * re + im * im));
+}
+
+/// Every record of the real-time 41010 files.
+std::vector<MeasuredSpectrum> allRecords(const RealTime& rt) {
+    std::vector<MeasuredSpectrum> out;
+    for (const std::string& time : rt.density.times) {
+        out.push_back(ndbcRecord(rt.files(), time));
+    }
+    return out;
+}
+
+/// The components' resultant length |sum a^2 e^(i n theta)| / sum a^2 for the bin at w:
+/// r1 (n = 1) or r2 (n = 2) of the distribution the sea carries.
+double componentResultant(const ComponentSet& set, double w, int n) {
+    std::complex<double> sum = 0.0;
+    double variance = 0.0;
+    for (const WaveComponent& c : set.components) {
+        if (c.w == w) {
+            sum += c.amplitude * c.amplitude * std::polar(1.0, n * c.theta);
+            variance += c.amplitude * c.amplitude;
+        }
+    }
+    return variance > 0.0 ? std::abs(sum) / variance : 0.0;
+}
+
+} // namespace
+
+TEST(MeasuredSpectrum, MaximumEntropyIsThePublishedFormulaAndReproducesEachBinsCoefficients) {
+    const RealTime rt;
+    int bins = 0, negative = 0, notRealisable = 0;
+    double energy = 0.0, negativeEnergy = 0.0, worstMoment = 0.0, worstFormula = 0.0;
+    constexpr int kPoints = 4096; // the trapezoid rule on a periodic function: spectral accuracy
+    for (const MeasuredSpectrum& m : allRecords(rt)) {
+        for (const MeasuredBin& b : m.bins) {
+            if (b.density <= 0.0 || b.directional != BinDirectional::Fourier) {
+                continue;
+            }
+            ++bins;
+            energy += b.variance();
+            double lowest = 1.0;
+            for (int i = 0; i < 360; ++i) {
+                lowest = std::min(lowest, b.directionDensity(kTwoPi * i / 360.0));
+            }
+            negative += lowest < 0.0 ? 1 : 0;
+            negativeEnergy += lowest < 0.0 ? b.variance() : 0.0;
+            const MaximumEntropyDistribution mem = b.mem();
+            if (!mem.realisable()) {
+                ++notRealisable;
+                continue;
+            }
+            double moments[5] = {0, 0, 0, 0, 0};
+            for (int i = 0; i < kPoints; ++i) {
+                const double theta = kTwoPi * i / kPoints;
+                const double d = mem.density(theta);
+                ASSERT_GE(d, 0.0);
+                worstFormula = std::max(
+                    worstFormula,
+                    std::abs(d - memByHand(mem.a1, mem.b1, mem.a2, mem.b2, theta)) / (1.0 + d));
+                const double w = d * kTwoPi / kPoints;
+                moments[0] += w;
+                moments[1] += w * std::cos(theta);
+                moments[2] += w * std::sin(theta);
+                moments[3] += w * std::cos(2.0 * theta);
+                moments[4] += w * std::sin(2.0 * theta);
+            }
+            const double expected[5] = {1.0, b.r1 * std::cos(b.alpha1), b.r1 * std::sin(b.alpha1),
+                                        b.r2 * std::cos(2.0 * b.alpha2),
+                                        b.r2 * std::sin(2.0 * b.alpha2)};
+            for (int k = 0; k < 5; ++k) {
+                worstMoment = std::max(worstMoment, std::abs(moments[k] - expected[k]));
+            }
+        }
+    }
+    std::printf("41010: %d bins with energy, %.1f %% with negative Fourier lobes (%.1f %% of the "
+                "energy), %d not realisable; MEM moments within %.2g, formula within %.2g\n",
+                bins, 100.0 * negative / bins, 100.0 * negativeEnergy / energy, notRealisable,
+                worstMoment, worstFormula);
+    EXPECT_LT(worstFormula, 1e-12);
+    EXPECT_LT(worstMoment, 1e-9);
+    EXPECT_GT(static_cast<double>(negative) / bins, 0.8); // negative lobes are the rule
+    EXPECT_EQ(parseName<DirectionEstimator>("mem"), DirectionEstimator::MaximumEntropy);
+    EXPECT_EQ(parseName<DirectionEstimator>("fourier"), DirectionEstimator::Fourier);
+}
+
+TEST(MeasuredSpectrum, TheDefaultSeaKeepsTheFilesSpreadWhereClippingBroadensIt) {
+    // Per bin with energy, the components' r1 against the file's: maximum entropy (the default)
+    // keeps it to the discretisation of 2 m = 72 cells, clipping lowers it.
+    const RealTime rt;
+    std::vector<double> memError, clipDrop;
+    for (const char* time : {"2020-06-08 03:50", "2020-06-04 12:50", "2020-06-01 00:50"}) {
+        const MeasuredSpectrum m = ndbcRecord(rt.files(), time);
+        SeaParams p = measuredSea(m, 36, DirectionEstimator::Fourier);
+        p.directionEstimator = SeaParams{}.directionEstimator; // the default
+        const ComponentSet mem = buildComponents(p);
+        const ComponentSet clipped = buildComponents(measuredSea(m, 36));
+        double e = 0.0, r1File = 0.0, r1Mem = 0.0, r1Clip = 0.0, r2File = 0.0;
+        for (const MeasuredBin& b : m.bins) {
+            if (b.density <= 0.0 || !b.mem().realisable()) {
+                continue;
+            }
+            const double memR1 = componentResultant(mem, b.w, 1);
+            const double clipR1 = componentResultant(clipped, b.w, 1);
+            memError.push_back(std::abs(memR1 - b.r1));
+            clipDrop.push_back(b.r1 - clipR1);
+            e += b.variance();
+            r1File += b.variance() * b.r1;
+            r2File += b.variance() * b.r2;
+            r1Mem += b.variance() * memR1;
+            r1Clip += b.variance() * clipR1;
+        }
+        // Kuik et al. (1988)'s spread sqrt(2 (1 - r1)) of the energy-weighted r1, in degrees.
+        const auto spread = [](double r1) { return radToDeg(std::sqrt(2.0 * (1.0 - r1))); };
+        std::printf("%s: file r1 %.3f r2 %.3f; spread file %.1f, MEM %.1f, clipped %.1f deg\n",
+                    time, r1File / e, r2File / e, spread(r1File / e), spread(r1Mem / e),
+                    spread(r1Clip / e));
+    }
+    std::sort(memError.begin(), memError.end());
+    std::sort(clipDrop.begin(), clipDrop.end());
+    const double memMedian = memError[memError.size() / 2];
+    const double clipMedian = clipDrop[clipDrop.size() / 2];
+    std::printf("per bin: MEM |r1 error| median %.4f, largest %.4f; clipping lowers r1 by a "
+                "median %.4f\n",
+                memMedian, memError.back(), clipMedian);
+    EXPECT_LT(memError.back(), 0.01);
+    EXPECT_GT(clipMedian, 0.02);
+}
+
+TEST(MeasuredSpectrum, NdbcBandwidthsRaiseHsByAFifthOfAPercent) {
+    // Published bandwidths against midpoints: they differ at 0.1 Hz (0.01 against 0.00875 Hz)
+    // and at 0.35 / 0.365 Hz (0.01 / 0.02 against 0.0125 / 0.0175 Hz); the bins meet.
+    EXPECT_DOUBLE_EQ(ndbcBandwidth(0.0201), 0.010);
+    EXPECT_DOUBLE_EQ(ndbcBandwidth(0.0925), 0.005);
+    EXPECT_DOUBLE_EQ(ndbcBandwidth(0.1), 0.010);
+    EXPECT_DOUBLE_EQ(ndbcBandwidth(0.35), 0.010);
+    EXPECT_DOUBLE_EQ(ndbcBandwidth(0.365), 0.020);
+    const RealTime rt;
+    double smallest = 1.0, largest = 0.0, sum = 0.0;
+    int n = 0;
+    for (const std::string& time : rt.density.times) {
+        const MeasuredSpectrum mid = ndbcRecord(rt.files(), time);
+        const MeasuredSpectrum ndbc = ndbcRecord(rt.files(), time, BinEdges::Ndbc);
+        ndbc.validate();
+        const double ratio = std::sqrt(ndbc.variance() / mid.variance());
+        smallest = std::min(smallest, ratio - 1.0);
+        largest = std::max(largest, ratio - 1.0);
+        sum += ratio - 1.0;
+        ++n;
+    }
+    std::printf("NDBC bandwidths: Hs %+.3f %% on average (%+.3f to %+.3f %%) over %d records\n",
+                100.0 * sum / n, 100.0 * smallest, 100.0 * largest, n);
+    EXPECT_GT(sum / n, 0.0);
+    EXPECT_LT(sum / n, 0.01);
 }

@@ -3,8 +3,10 @@
 // reads it. Parsing the files' text lives in SpectrumText.h; reading files is the application's.
 #pragma once
 
+#include <seastate/core/Names.h>
 #include <seastate/core/Spectrum.h>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,39 @@ enum class BinDirectional {
     None,       ///< no directional data: the sea's spreading model around the sea's direction
     Fourier,    ///< first two Fourier coefficients (Longuet-Higgins et al. 1963), as NDBC publishes
     MeanSpread, ///< a mean direction and a circular spread (Kuik et al. 1988), as cos-2s
+};
+
+/// How a bin's directional distribution is estimated from its four Fourier coefficients
+/// (r1, alpha1, r2, alpha2: a1, b1, a2, b2).
+enum class DirectionEstimator {
+    /// Lygre and Krogstad (1986)'s maximum entropy estimate: non-negative, and its first two
+    /// Fourier coefficients are the bin's (where the four are realisable by any distribution).
+    MaximumEntropy,
+    /// The Fourier series truncated after the second harmonic (Longuet-Higgins et al. 1963),
+    /// negative lobes clipped at 0 and the rest renormalised (broader than the data say).
+    Fourier,
+};
+
+template <>
+struct NameTable<DirectionEstimator> {
+    static constexpr const char* kWhat = "direction estimator";
+    static constexpr std::array<NamedValue<DirectionEstimator>, 2> kTable{{
+        {DirectionEstimator::MaximumEntropy, "mem", "maximum entropy (Lygre and Krogstad 1986)"},
+        {DirectionEstimator::Fourier, "fourier", "truncated Fourier series, clipped at 0"},
+    }};
+};
+
+/// The maximum entropy directional distribution (Lygre and Krogstad 1986) of the circular
+/// Fourier coefficients c1 = a1 + i b1 = r1 exp(i alpha1), c2 = a2 + i b2 = r2 exp(2 i alpha2):
+///   phi1 = (c1 - c2 conj(c1)) / (1 - |c1|^2),  phi2 = c2 - c1 phi1,
+///   D(theta) = (1 / 2 pi) (1 - phi1 conj(c1) - phi2 conj(c2)) /
+///              |1 - phi1 exp(-i theta) - phi2 exp(-2 i theta)|^2   (1/rad).
+/// Defined when the coefficients are realisable (the Toeplitz matrix of 1, c1, c2 is positive
+/// definite: |c1| < 1 and a positive numerator); memRealisable says whether they are.
+struct MaximumEntropyDistribution {
+    double a1 = 0.0, b1 = 0.0, a2 = 0.0, b2 = 0.0;
+    bool realisable() const;
+    double density(double theta) const;
 };
 
 /// One frequency bin of a measured spectrum. Directions are SeaState's: the direction the waves
@@ -42,6 +77,13 @@ struct MeasuredBin {
     /// with s = 2 / sigma^2 - 1 (so that its circular spread sqrt(2 (1 - r1)) equals sigma).
     /// Not defined for None (throws std::logic_error).
     double directionDensity(double theta) const;
+    /// The distribution the sea uses, per `estimator`: for Fourier bins the maximum entropy
+    /// estimate of their four coefficients (the clipped series where those are not realisable:
+    /// see mem()), or the truncated series clipped at 0 (not renormalised here); MeanSpread
+    /// bins are cos-2s either way. Not defined for None (throws std::logic_error).
+    double estimatedDensity(double theta, DirectionEstimator estimator) const;
+    /// The maximum entropy distribution of a Fourier bin's coefficients.
+    MaximumEntropyDistribution mem() const;
     /// First circular moment (a1, b1) = integral of D(theta) (cos, sin)(theta) dtheta of the
     /// unclipped distribution: r1 (cos, sin)(alpha1) for Fourier, s/(s+1) (cos, sin) for
     /// MeanSpread. Not defined for None (throws std::logic_error).

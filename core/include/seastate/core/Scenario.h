@@ -8,6 +8,7 @@
 #include <seastate/core/Names.h>
 #include <seastate/core/SeaParams.h>
 #include <seastate/core/Spectrum.h>
+#include <seastate/core/SpectrumText.h>
 #include <seastate/core/Spreading.h>
 
 #include <array>
@@ -68,6 +69,7 @@ struct WindPoint {
 /// The measured spectrum a scenario follows (spectrum model Measured).
 struct MeasuredSource {
     std::string file; ///< the file as the scenario names it (relative to the scenario's folder)
+    BinEdges edges = BinEdges::Midpoint; ///< how an NDBC file's bins get their widths
     /// The records the schedule names, each once, as the application read them from the file.
     std::vector<std::shared_ptr<const MeasuredSpectrum>> records;
 

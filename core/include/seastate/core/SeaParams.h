@@ -2,6 +2,7 @@
 #pragma once
 
 #include <seastate/core/Dispersion.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/Spreading.h>
@@ -48,6 +49,9 @@ struct SeaParams {
     /// takes its bins from the record instead of the table, and its directions cover the full
     /// circle (2 m bins of pi / m around `direction`); see docs/measured-spectra.md.
     std::shared_ptr<const MeasuredSpectrum> measured = nullptr;
+    /// How a measured bin's four Fourier coefficients become its directional distribution:
+    /// maximum entropy (default) or the clipped truncated series (docs/measured-spectra.md).
+    DirectionEstimator directionEstimator = DirectionEstimator::MaximumEntropy;
 
     /// Throws std::invalid_argument naming the first parameter that is out of range.
     void validate() const;

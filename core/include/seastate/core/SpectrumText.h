@@ -4,7 +4,9 @@
 #pragma once
 
 #include <seastate/core/MeasuredSpectrum.h>
+#include <seastate/core/Names.h>
 
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -70,14 +72,42 @@ struct NdbcFiles {
     const NdbcTable* r2 = nullptr;      ///< r2 (as r1)
 };
 
+/// How an NDBC record's bins get their widths.
+enum class BinEdges {
+    Midpoint, ///< edges at the midpoints between neighbouring frequencies (end bins mirrored)
+    Ndbc,     ///< NDBC's published bandwidths (0.005, 0.01, 0.02 Hz) centred on each frequency
+};
+
+template <>
+struct NameTable<BinEdges> {
+    static constexpr const char* kWhat = "bin edges";
+    static constexpr std::array<NamedValue<BinEdges>, 2> kTable{{
+        {BinEdges::Midpoint, "midpoint", "midpoints between frequencies"},
+        {BinEdges::Ndbc, "ndbc", "NDBC's published bandwidths"},
+    }};
+};
+
+/// NDBC's published bandwidth (Hz) of the band centred at f (Hz), as NDBC's description of its
+/// wave spectra tabulates it: 0.01 Hz for its lowest band (0.0201 Hz), 0.005 Hz up to 0.0925 Hz,
+/// 0.01 Hz from 0.1 to 0.35 Hz and 0.02 Hz from 0.365 Hz on.
+double ndbcBandwidth(double fHz);
+
+/// Bins' widths from ndbcBandwidth (w in rad/s), each centred on its frequency unless that
+/// overlaps the bin below, which NDBC's rounded real-time frequencies do by 0.0005 Hz (0.093
+/// and 0.100 Hz): then it starts where that bin ends. Bins keep their frequency, density and
+/// published width. Throws std::invalid_argument when a bin could not hold its frequency.
+void setNdbcBandwidths(std::vector<MeasuredBin>& bins);
+
 /// The record at `time` (empty: the density file's first record) as a measured spectrum:
 /// w = 2 pi f, S(w) = S(f) / (2 pi), each bin from the midpoints between neighbouring
-/// frequencies (the end bins mirror their inner half), directions mapped by thetaFromNautical.
+/// frequencies (the end bins mirror their inner half) or NDBC's bandwidths (`edges`),
+/// directions mapped by thetaFromNautical.
 /// A bin whose coefficients are missing (999) gets r1 = r2 = 0 (isotropic). Throws
 /// SpectrumFileError when the record is missing from a file, when the files' frequencies differ
 /// at that record (naming the file and line), or for a missing density (999) or a coefficient
 /// outside [0, 1].
-MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time);
+MeasuredSpectrum ndbcRecord(const NdbcFiles& files, const std::string& time,
+                            BinEdges edges = BinEdges::Midpoint);
 
 /// Parses a plain CSV spectrum. '#' lines are comments; the header is `f,S` (f in Hz, S in
 /// m^2/Hz) or `w,S` (w in rad/s, S in m^2 s/rad), optionally followed by `direction_deg,
