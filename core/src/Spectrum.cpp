@@ -201,6 +201,18 @@ double Tma::depthFactor(double w) const {
     return 1.0;
 }
 
+double Tma::exactDepthFactor(double w) const {
+    if (!(w > 0.0)) {
+        return 0.0;
+    }
+    const double kh = waveNumber(w, gravity(), m_depth) * m_depth;
+    if (kh > 20.0) {
+        return 1.0; // deep water to 1e-16
+    }
+    const double t = std::tanh(kh);
+    return t * t / (1.0 + 2.0 * kh / std::sinh(2.0 * kh));
+}
+
 double Tma::density(double w) const {
     return m_jonswap.density(w) * depthFactor(w);
 }

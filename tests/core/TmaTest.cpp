@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <tuple>
 
 using namespace seastate::core;
 
@@ -56,4 +59,45 @@ TEST(Tma, NeedsAFiniteDepth) {
     EXPECT_LT(d.hsFull, diagnose(buildComponents(jonswap)).hsFull);
     EXPECT_EQ(parseName<SpectrumModel>("tma"), SpectrumModel::Tma);
     EXPECT_EQ(toString(SpectrumModel::Tma), "tma");
+}
+
+TEST(Tma, ThompsonAndVincentsPhiRaisesHsByAboutOnePercent) {
+    // The exact phi against its closed form at kh = 1 (w^2 = g k tanh kh), and the Hs of
+    // S_JONSWAP phi with either phi (trapezoid over 0.01 to 20 rad/s, 200000 steps).
+    JonswapParams j;
+    const double depth = 10.0;
+    const Tma tma(j, depth);
+    const double k = 1.0 / depth;
+    const double w = std::sqrt(9.8 * k * std::tanh(1.0));
+    EXPECT_NEAR(tma.exactDepthFactor(w), std::pow(std::tanh(1.0), 2) / (1.0 + 2.0 / std::sinh(2.0)),
+                1e-12);
+    for (const auto& [wind, fetch, h] :
+         {std::tuple{10.0, 1e5, 10.0}, {14.0, 5e4, 15.0}, {8.0, 2e4, 5.0}, {20.0, 2e5, 20.0}}) {
+        JonswapParams p;
+        p.windSpeed = wind;
+        p.fetch = fetch;
+        const Tma sea(p, h);
+        const Jonswap jonswap(p);
+        double approximate = 0.0, exact = 0.0, worst = 0.0;
+        constexpr int kSteps = 200000;
+        for (int i = 0; i <= kSteps; ++i) {
+            const double x = 0.01 + (20.0 - 0.01) * i / kSteps;
+            const double weight = (i == 0 || i == kSteps ? 0.5 : 1.0) * (20.0 - 0.01) / kSteps;
+            approximate += weight * jonswap.density(x) * sea.depthFactor(x);
+            exact += weight * jonswap.density(x) * sea.exactDepthFactor(x);
+            worst = std::max(worst, std::abs(sea.depthFactor(x) - sea.exactDepthFactor(x)));
+        }
+        const double ratio = std::sqrt(approximate / exact);
+        std::printf("%g m/s, %g km, %g m: Hs with Thompson-Vincent phi %.2f %% above the exact "
+                    "phi's; phi within %.3f\n",
+                    wind, fetch / 1e3, h, 100.0 * (ratio - 1.0), worst);
+        // Always above (phi_TV >= phi near the peak), by up to 1.1 %: most where the peak sits
+        // near w_h = 1, as for docs/model.md's example (10 m/s over 100 km on 10 m: 1.0 to 1.1 %).
+        EXPECT_GT(ratio, 1.001);
+        EXPECT_LT(ratio, 1.011);
+        if (wind == 10.0) {
+            EXPECT_GT(ratio, 1.010);
+        }
+        EXPECT_LT(worst, 0.025);
+    }
 }

@@ -151,8 +151,13 @@ public:
     /// shifts it up by at most a few per cent).
     double peakFrequency() const override;
     double moment(int n) const override;
-    /// phi(w_h) (dimensionless) at w (rad/s).
+    /// phi(w_h) (dimensionless) at w (rad/s), Thompson and Vincent (1983)'s approximation.
     double depthFactor(double w) const;
+    /// Kitaigorodskii et al. (1975)'s exact phi = (k^-3 dk/dw) / (k_deep^-3 dk_deep/dw) =
+    /// tanh^2(k h) / (1 + 2 k h / sinh(2 k h)) at w (rad/s), k from the finite-depth dispersion
+    /// relation. The approximation depthFactor is within 0.025 of it; a TMA sea's Hs is up to
+    /// 1.1 % higher with the approximation (docs/model.md).
+    double exactDepthFactor(double w) const;
 
 private:
     Jonswap m_jonswap;
