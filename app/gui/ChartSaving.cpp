@@ -3,6 +3,8 @@
 
 #include <QFileDialog>
 #include <QImage>
+#include <QInputDialog>
+#include <QLineEdit>
 #include <QMenu>
 #include <QSaveFile>
 #include <QWidget>
@@ -19,7 +21,7 @@ QImage cropChart(const QImage& framebuffer, float x, float y, float width, float
     return inside.width() > 1 && inside.height() > 1 ? framebuffer.copy(inside) : QImage();
 }
 
-QString saveChart(const SavableChart& chart, const QString& path) {
+QString saveChart(const SavableChart& chart, const QString& path, const QSize& size) {
     const bool png = path.endsWith(".png", Qt::CaseInsensitive);
     if (!png && !path.endsWith(".csv", Qt::CaseInsensitive)) {
         return QObject::tr("%1: the name must end in .png (a picture) or .csv (a table)").arg(path);
@@ -27,7 +29,7 @@ QString saveChart(const SavableChart& chart, const QString& path) {
     QImage picture;
     std::string csv;
     if (png) {
-        picture = chart.picture();
+        picture = chart.render && size.isValid() ? chart.render(size) : chart.picture();
         if (picture.isNull()) {
             return QObject::tr("The %1 chart is not shown: show it to save its picture")
                 .arg(chart.title);
@@ -80,12 +82,26 @@ void ChartSaving::offerOnRightClick(QWidget* view,
             });
 }
 
-bool ChartSaving::save(int index, const QString& path) {
+bool ChartSaving::pictureAvailable(int index) const {
     const SavableChart& chart = m_charts.at(static_cast<std::size_t>(index));
-    const QString error = saveChart(chart, path);
+    return chart.render != nullptr || !chart.picture().isNull();
+}
+
+bool ChartSaving::save(int index, const QString& path, const QSize& size) {
+    const SavableChart& chart = m_charts.at(static_cast<std::size_t>(index));
+    const QString error = saveChart(chart, path, size);
     if (!error.isEmpty()) {
         emit failed(tr("Save the %1 chart").arg(chart.title), error);
         return false;
+    }
+    if (path.endsWith(".png", Qt::CaseInsensitive)) {
+        const QImage written(path);
+        emit saved(tr("Saved the %1 chart to %2 (%3 x %4 pixels)")
+                       .arg(chart.title, path)
+                       .arg(written.width())
+                       .arg(written.height()));
+    } else {
+        emit saved(tr("Saved the %1 chart's data to %2").arg(chart.title, path));
     }
     return true;
 }
@@ -94,10 +110,19 @@ void ChartSaving::saveDialog(int index) {
     const SavableChart& chart = m_charts.at(static_cast<std::size_t>(index));
     const QString png = tr("PNG picture (*.png)");
     const QString csv = tr("CSV table of the data (*.csv)");
-    QString filter = png;
-    const QString suggested = chart.title.toLower().replace(' ', '-') + ".png";
-    QString path = QFileDialog::getSaveFileName(m_window, tr("Save the %1 chart").arg(chart.title),
-                                                suggested, png + ";;" + csv, &filter);
+    // Say before asking for a name when only the data can be saved now.
+    const bool picture = pictureAvailable(index);
+    if (!picture) {
+        emit failed(tr("Save the %1 chart").arg(chart.title),
+                    tr("The %1 chart is on a hidden tab or dock: only its data (CSV) can be saved "
+                       "until it is shown")
+                        .arg(chart.title));
+    }
+    QString filter = picture ? png : csv;
+    const QString suggested = chart.title.toLower().replace(' ', '-') + (picture ? ".png" : ".csv");
+    QString path =
+        QFileDialog::getSaveFileName(m_window, tr("Save the %1 chart").arg(chart.title), suggested,
+                                     picture ? png + ";;" + csv : csv, &filter);
     if (path.isEmpty()) {
         return;
     }
@@ -105,7 +130,27 @@ void ChartSaving::saveDialog(int index) {
         !path.endsWith(".csv", Qt::CaseInsensitive)) {
         path += filter == csv ? ".csv" : ".png";
     }
-    save(index, path);
+    QSize size;
+    if (chart.render && path.endsWith(".png", Qt::CaseInsensitive)) {
+        bool ok = false;
+        const QString text =
+            QInputDialog::getText(m_window, tr("Save the %1 chart").arg(chart.title),
+                                  tr("Picture size in pixels (width x height, 16 to 8192):"),
+                                  QLineEdit::Normal, QStringLiteral("1200x800"), &ok);
+        if (!ok) {
+            return;
+        }
+        const QStringList parts = text.toLower().remove(' ').split('x');
+        const int width = parts.size() == 2 ? parts[0].toInt() : 0;
+        const int height = parts.size() == 2 ? parts[1].toInt() : 0;
+        if (width < 16 || width > 8192 || height < 16 || height > 8192) {
+            emit failed(tr("Save the %1 chart").arg(chart.title),
+                        tr("%1: expected a size like 1200x800, each 16 to 8192 pixels").arg(text));
+            return;
+        }
+        size = QSize(width, height);
+    }
+    save(index, path, size);
 }
 
 } // namespace seastate::app

@@ -5,6 +5,7 @@
 #include <seastate/vis/ChartTable.h>
 
 #include <QObject>
+#include <QSize>
 #include <QString>
 
 #include <functional>
@@ -22,6 +23,9 @@ struct SavableChart {
     QString title;                          ///< "Spectrum": menu entries and file names
     std::function<QImage()> picture;        ///< as shown now; a null image while it is hidden
     std::function<vis::ChartTable()> table; ///< what it shows
+    /// The chart drawn alone at a chosen size (pixels), whether shown or not; empty when the
+    /// chart can only be grabbed from the screen (picture).
+    std::function<QImage(const QSize&)> render = nullptr;
 };
 
 /// The part of a view's `framebuffer` (device pixels, top row first) inside a chart's rectangle
@@ -29,8 +33,10 @@ struct SavableChart {
 QImage cropChart(const QImage& framebuffer, float x, float y, float width, float height);
 
 /// Writes `chart` to `path`: a PNG when the name ends in .png, a CSV table when it ends in .csv
-/// (any case). The file appears whole or not at all (QSaveFile). Returns "" or why it failed.
-QString saveChart(const SavableChart& chart, const QString& path);
+/// (any case). A PNG is `size` pixels when the chart can render itself (SavableChart::render)
+/// and size is valid, else the on-screen picture. The file appears whole or not at all
+/// (QSaveFile). Returns "" or why it failed.
+QString saveChart(const SavableChart& chart, const QString& path, const QSize& size = QSize());
 
 class ChartSaving : public QObject {
     Q_OBJECT
@@ -46,12 +52,17 @@ public:
     /// added) `chartsAt` returns for the clicked point (widget coordinates).
     void offerOnRightClick(QWidget* view, std::function<std::vector<int>(const QPoint&)> chartsAt);
 
-    /// Saves chart `index` to `path` (saveChart); emits failed on error.
-    bool save(int index, const QString& path);
+    /// Saves chart `index` to `path` (saveChart, at `size` where it can render itself); emits
+    /// saved with a one-line confirmation, or failed on error.
+    bool save(int index, const QString& path, const QSize& size = QSize());
+    /// Whether chart `index` can be saved as a picture now: it renders itself, or it is shown.
+    bool pictureAvailable(int index) const;
     const std::vector<SavableChart>& charts() const { return m_charts; }
 
 signals:
     void failed(const QString& title, const QString& text);
+    /// A chart was written: "Saved the Gauge spectra chart to ... (1200 x 800 pixels)".
+    void saved(const QString& message);
 
 private:
     void saveDialog(int index);

@@ -44,6 +44,9 @@ public:
 
     /// Chart 0 (elevation) or 1 (spectra) as shown now; null while the dock is hidden.
     QImage chartImage(int chart);
+    /// Chart 0 (elevation) or 1 (spectra) drawn alone at `size` pixels from the data shown,
+    /// whether the dock is on screen or not (vis::GaugeCharts::renderImage); null for a bad size.
+    QImage renderChart(int chart, const QSize& size);
     /// The chart under `at` (the view's coordinates), or both between them.
     std::vector<int> chartsAt(const QPoint& at) const;
     QVTKOpenGLNativeWidget* view() const { return m_view; }

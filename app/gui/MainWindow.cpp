@@ -141,9 +141,11 @@ void MainWindow::addSavableCharts() {
     const int firstGaugeChart = static_cast<int>(m_chartSaving->charts().size());
     const std::array<QString, 2> gaugeTitles{tr("Gauge elevation"), tr("Gauge spectra")};
     for (int chart = 0; chart < 2; ++chart) {
-        m_chartSaving->add({gaugeTitles.at(static_cast<std::size_t>(chart)),
-                            [this, chart] { return m_gauges->chartImage(chart); },
-                            [this, chart] { return m_gauges->charts().shownTable(chart); }});
+        m_chartSaving->add(
+            {gaugeTitles.at(static_cast<std::size_t>(chart)),
+             [this, chart] { return m_gauges->chartImage(chart); },
+             [this, chart] { return m_gauges->charts().shownTable(chart); },
+             [this, chart](const QSize& size) { return m_gauges->renderChart(chart, size); }});
     }
     m_chartSaving->offerOnRightClick(m_gauges->view(), [this, firstGaugeChart](const QPoint& at) {
         std::vector<int> charts = m_gauges->chartsAt(at);
@@ -159,6 +161,8 @@ void MainWindow::addSavableCharts() {
         return std::vector<int>{directionsChart};
     });
     connect(m_chartSaving, &ChartSaving::failed, this, &MainWindow::showError);
+    connect(m_chartSaving, &ChartSaving::saved, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
 }
 
 void MainWindow::buildMenus() {

@@ -58,7 +58,7 @@ seastate_add_qtests(seastate_chart_saving_tests ChartSavingTest.cpp gui.charts 1
     everyChartIsInTheSaveChartMenu spectrumSavesAsThePictureAndTheNumbersItShows
     spectrumAxisChoiceChangesTheChartAndItsTable
     badNamesAndHiddenChartsAreRefusedAndWriteNothing aRightClickOnAChartOffersToSaveThatChart
-    gaugeChartsSaveTheirCurves)
+    gaugeChartsSaveTheirCurves gaugeChartsSaveAtAChosenSizeEvenWhenHidden)
 
 # The 3D view: camera framing, presets and limits, the view readout and the wind arrow.
 seastate_add_qtests(seastate_view_tests ViewTest.cpp gui.view 180

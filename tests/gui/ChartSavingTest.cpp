@@ -325,6 +325,35 @@ private slots:
         QCOMPARE(readCsv(dir.filePath("s.csv")).header.last(),
                  QStringLiteral("target S (m^2 s/rad)"));
     }
+
+    void gaugeChartsSaveAtAChosenSizeEvenWhenHidden() {
+        const auto window = shownWindow(0);
+        QVERIFY(window);
+        app::GaugeDock* gauges = window->gauges();
+        QVERIFY(gauges->addGauge(3.0, -2.0));
+        for (int i = 0; i < 80; ++i) {
+            window->controller().advance(0.1);
+        }
+        gauges->hide(); // not on screen: the picture is drawn offscreen all the same
+        app::ChartSaving& saving = *window->chartSaving();
+        QStringList messages;
+        connect(&saving, &app::ChartSaving::saved, this,
+                [&messages](const QString& text) { messages << text; });
+        const int spectra = chartIndex(saving, "Gauge spectra");
+        QVERIFY(saving.pictureAvailable(spectra));
+        QTemporaryDir dir;
+        QVERIFY(saving.save(spectra, dir.filePath("s.png"), QSize(1200, 800)));
+        const QImage big(dir.filePath("s.png"));
+        QCOMPARE(big.size(), QSize(1200, 800));
+        QVERIFY(darkPixels(big) > 500);
+        QVERIFY(messages.last().contains("1200 x 800 pixels"));
+        QVERIFY(saving.save(chartIndex(saving, "Gauge elevation"), dir.filePath("e.png"),
+                            QSize(400, 300)));
+        QCOMPARE(QImage(dir.filePath("e.png")).size(), QSize(400, 300));
+        // The main charts still need to be on screen for a picture; the menu can tell first.
+        window->actions()->spectrumOverlay()->setChecked(false);
+        QVERIFY(!saving.pictureAvailable(0));
+    }
 };
 
 int main(int argc, char** argv) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 class vtkChartXY;
+class vtkImageData;
 class vtkContextScene;
 
 namespace seastate::vis {
@@ -62,6 +63,11 @@ public:
     /// gauges' curves joined on t or w (joinSeries). Throws std::invalid_argument for another.
     ChartTable shownTable(int chart) const;
 
+    /// Chart 0 or 1 of the data last shown, drawn alone offscreen at width x height pixels (each
+    /// in [16, 8192]) on white: a picture at any size, whether or not the charts are on screen.
+    /// VTK renders through GLX: needs an X display. Throws std::invalid_argument for another
+    /// chart or size.
+    vtkSmartPointer<vtkImageData> renderImage(int chart, int width, int height) const;
     vtkChartXY* elevationChart() const;
     vtkChartXY* spectrumChart() const;
 
