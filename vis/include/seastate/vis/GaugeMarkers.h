@@ -27,7 +27,7 @@ public:
     /// Staff line width (pixels), drawn as a tube.
     static constexpr float kStaffWidth = 6.0F;
     /// The staff's top, in units of halfHeight above the still water level.
-    static constexpr double kStaffTop = 2.5;
+    static constexpr double kStaffTop = 6.0;
 
     /// Adds the markers' actors (staffs and numbers) to `renderer` (the sea's).
     void attach(vtkRenderer* renderer);
