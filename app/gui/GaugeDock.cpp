@@ -20,6 +20,7 @@
 #include <vtkContextScene.h>
 #include <vtkContextView.h>
 #include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkRenderer.h>
 
@@ -162,11 +163,19 @@ void GaugeDock::refresh() {
             for (std::size_t i = 0; i < s.frequency.size(); ++i) {
                 gauge.w.push_back(kTwoPi * s.frequency[i]);
                 gauge.density.push_back(s.density[i] / kTwoPi);
+                gauge.densityLow.push_back(s.densityLow[i] / kTwoPi);
+                gauge.densityHigh.push_back(s.densityHigh[i] / kTwoPi);
             }
-            text += tr("Hs %1 m (4 sigma), Hm0 %2 m, Tp %3 s, mean %4 m over %5 s")
+            gauge.resolved = s.tpResolved;
+            const QString tp = s.tpResolved
+                                   ? tr("Tp %1 s").arg(s.tp, 0, 'f', 1)
+                                   : tr("Tp and spectrum not yet resolved (under %1 peak periods)")
+                                         .arg(core::limits::kResolvedRecordPeakPeriods, 0, 'f', 0);
+            text += tr("Hs %1 m (4 sigma), Hm0 %2 m, %3, dw %4 rad/s, mean %5 m over %6 s")
                         .arg(s.hs, 0, 'f', 2)
                         .arg(s.hm0, 0, 'f', 2)
-                        .arg(s.tp, 0, 'f', 1)
+                        .arg(tp)
+                        .arg(kTwoPi * s.df, 0, 'g', 2)
                         .arg(s.mean, 0, 'f', 3)
                         .arg(s.duration, 0, 'f', 0);
         } else {
@@ -219,6 +228,33 @@ QImage GaugeDock::chartImage(int chart) {
         (chart == 0 ? m_charts.elevationChart() : m_charts.spectrumChart())->GetSize();
     return cropChart(m_view->grabFramebuffer(), size.GetX(), size.GetY(), size.GetWidth(),
                      size.GetHeight());
+}
+
+QImage GaugeDock::renderChart(int chart, const QSize& size) {
+    refresh(); // the data shown now, also while the dock is hidden
+    vtkSmartPointer<vtkImageData> image;
+    try {
+        image = m_charts.renderImage(chart, size.width(), size.height());
+    } catch (const std::invalid_argument&) {
+        return {};
+    }
+    int dims[3] = {0, 0, 0};
+    image->GetDimensions(dims);
+    const int components = image->GetNumberOfScalarComponents();
+    QImage out(dims[0], dims[1], QImage::Format_RGB888);
+    const auto* pixels = static_cast<const unsigned char*>(image->GetScalarPointer());
+    for (int y = 0; y < dims[1]; ++y) {
+        // VTK's rows go bottom up.
+        const unsigned char* row =
+            pixels + static_cast<std::ptrdiff_t>(dims[1] - 1 - y) * dims[0] * components;
+        uchar* line = out.scanLine(y);
+        for (int x = 0; x < dims[0]; ++x) {
+            for (int c = 0; c < 3; ++c) {
+                line[3 * x + c] = row[components * x + c];
+            }
+        }
+    }
+    return out;
 }
 
 std::vector<int> GaugeDock::chartsAt(const QPoint& at) const {

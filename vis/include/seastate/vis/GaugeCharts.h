@@ -13,6 +13,7 @@
 #include <vector>
 
 class vtkChartXY;
+class vtkImageData;
 class vtkContextScene;
 
 namespace seastate::vis {
@@ -25,9 +26,15 @@ struct GaugeChartData {
     struct Gauge {
         std::string label;       ///< e.g. "1 (12.5, -3.0) m"
         std::vector<double> t;   ///< sample times (s)
-        std::vector<double> eta; ///< elevation (m); NaN where the surface folds over the gauge
+        std::vector<double> eta; ///< elevation (m); NaN where the gauge has no reading
         std::vector<double> w; ///< Welch frequencies (rad/s); empty until the record is long enough
         std::vector<double> density; ///< Welch density (m^2 s/rad), at w
+        /// The chi-square confidence band of density (m^2 s/rad), at w (empty: none drawn)
+        std::vector<double> densityLow;
+        std::vector<double> densityHigh;
+        /// Whether the record resolves the spectrum (core::RecordStatistics::tpResolved); an
+        /// unresolved spectrum is drawn dotted and labelled so.
+        bool resolved = true;
     };
     std::vector<Gauge> gauges;
     std::vector<double> w;      ///< samples of the target spectrum (rad/s)
@@ -56,6 +63,11 @@ public:
     /// gauges' curves joined on t or w (joinSeries). Throws std::invalid_argument for another.
     ChartTable shownTable(int chart) const;
 
+    /// Chart 0 or 1 of the data last shown, drawn alone offscreen at width x height pixels (each
+    /// in [16, 8192]) on white: a picture at any size, whether or not the charts are on screen.
+    /// VTK renders through GLX: needs an X display. Throws std::invalid_argument for another
+    /// chart or size.
+    vtkSmartPointer<vtkImageData> renderImage(int chart, int width, int height) const;
     vtkChartXY* elevationChart() const;
     vtkChartXY* spectrumChart() const;
 
