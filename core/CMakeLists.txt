@@ -6,6 +6,7 @@ add_library(seastate_core
   src/ComponentSet.cpp
   src/Diagnostics.cpp
   src/ExportEstimate.cpp
+  src/GridSpacing.cpp
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
   src/Limits.cpp

@@ -321,6 +321,7 @@ PreparedRun prepareRun(const RunOptions& o) {
     p.options = exportOptions(o, p.scenario);
     p.params = runSessionParams(o.grid);
     p.writers = writerThreads(o);
+    p.plan.gridFollowsSea = p.params.gridFollowsSea;
     p.cost = estimateRun(p.scenario, p.window.clock, p.window.frames, p.arrays,
                          p.options.compression, p.plan);
     return p;

@@ -42,7 +42,8 @@ void addRunGridOptions(CLI::App& command, RunGridOptions& options) {
                        "grid.spacing");
     command.add_flag("--fixed-grid", options.fixedGrid,
                      "Keep the grid where the scenario's viewpoint starts instead of following "
-                     "its path, so that probes of the series stay in place");
+                     "its path, and keep one automatic spacing (fine enough for every wind) "
+                     "instead of following the sea, so that probes of the series stay in place");
     command.add_option("--threads", options.threads,
                        "Threads per process (>= 1): N evaluator threads and min(N, 2) writer "
                        "threads; default: one evaluator thread per core and two writers");
@@ -75,6 +76,8 @@ core::Scenario applyRunGridOptions(const RunGridOptions& options, core::Scenario
 
 core::SessionParams runSessionParams(const RunGridOptions& options) {
     core::SessionParams params;
+    // A grid held in place keeps its vertices too: one spacing for the whole run.
+    params.gridFollowsSea = !options.fixedGrid;
     if (options.threads) {
         const int threads = *options.threads;
         if (threads < 1 || !core::limits::kEvaluatorThreads.contains(threads)) {

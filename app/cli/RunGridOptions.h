@@ -29,7 +29,8 @@ void addRunGridOptions(CLI::App& command, RunGridOptions& options);
 /// option (--cells, --levels, --spacing) whose value the scenario's limits refuse.
 core::Scenario applyRunGridOptions(const RunGridOptions& options, core::Scenario scenario);
 
-/// Session parameters for --threads (evaluator threads; the default when none). Throws
+/// Session parameters for --threads (evaluator threads; the default when none) and --fixed-grid
+/// (the automatic spacing does not follow the sea). Throws
 /// UsageError for a count outside core::limits::kEvaluatorThreads or 0.
 core::SessionParams runSessionParams(const RunGridOptions& options);
 

@@ -94,6 +94,8 @@ void SeaRun::describe(long long index, FrameData& data) const {
     const core::WindModelDiagnostics d = m_session.diagnostics();
     const core::Spectrum& spectrum = m_session.spectrum();
     data.info = describeFrame(d, frameTime(index), scenario.sea.seed);
+    data.info.gridSpacing = m_session.gridSpacing();
+    data.info.gridSpacingTime = m_session.gridSpacingTime();
     if (scenario.sea.depth != core::kDeepWater) {
         const core::DepthLimitation limit = core::depthLimitation(
             d.hs, spectrum.peakFrequency(), scenario.sea.depth, scenario.sea.gravity);

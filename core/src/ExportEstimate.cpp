@@ -1,7 +1,10 @@
 // The cost of an export before it starts: frames, size on disk and time from measured per-point
 // figures, and the grid's coverage of the longest waves of the run (docs/export.md).
 #include <seastate/core/Angles.h>
+#include <seastate/core/ComponentSet.h>
 #include <seastate/core/Dispersion.h>
+#include <seastate/core/GridSpacing.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/SeaSession.h>
 #include <seastate/core/Spectrum.h>
@@ -28,8 +31,10 @@ double peakWavelength(const SeaParams& sea) {
 }
 
 /// The longest peak wavelength of the winds from t = 0 to `until` (s): at every schedule point up
-/// to then and at `until` itself (a ramp may be under way); sets `when` to its wind's time.
-double longestPeakWavelength(const Scenario& scenario, double until, double& when) {
+/// to then and at `until` itself (a ramp may be under way); sets `when` to its wind's time and
+/// `longestSea` to its steady sea.
+double longestPeakWavelength(const Scenario& scenario, double until, double& when,
+                             SeaParams& longestSea) {
     const WindSchedule schedule(scenario.wind);
     double longest = 0.0;
     const auto consider = [&](double time, double speed, const std::string& record) {
@@ -42,6 +47,7 @@ double longestPeakWavelength(const Scenario& scenario, double until, double& whe
         if (wavelength > longest) {
             longest = wavelength;
             when = time;
+            longestSea = sea;
         }
     };
     std::string record;
@@ -56,13 +62,21 @@ double longestPeakWavelength(const Scenario& scenario, double until, double& whe
     return longest;
 }
 
-/// Side of the outermost level (m): M d 2^(L-1), d the grid's spacing or the automatic one for the
-/// scenario's highest band frequency (as SeaSession builds it).
-double gridSide(const Scenario& scenario, const GridSettings& grid) {
-    const double spacing =
-        grid.spacing > 0.0
-            ? grid.spacing
-            : automaticSpacing(highestSimulatedFrequency(scenario), scenario.sea.gravity);
+/// Side of the outermost level (m): M d 2^(L-1), d the grid's spacing or the automatic one as
+/// SeaSession chooses it: for a grid that follows the sea, the spacing of the steady sea `sea`
+/// with peak wavelength `wavelength` (m); otherwise the one for the scenario's highest band
+/// frequency.
+double gridSide(const Scenario& scenario, const GridSettings& grid, bool followsSea,
+                const SeaParams& sea, double wavelength) {
+    double spacing = grid.spacing;
+    if (!(spacing > 0.0)) {
+        const double wMax = sea.spectrum == SpectrumModel::Measured
+                                ? (sea.measured ? sea.measured->bins.back().wHigh : 0.0)
+                                : simulatedBand(sea).wMax;
+        spacing = followsSea && wMax > 0.0
+                      ? seaSpacing(wMax, wavelength, scenario.sea.gravity, grid.cells, grid.levels)
+                      : automaticSpacing(highestSimulatedFrequency(scenario), scenario.sea.gravity);
+    }
     return grid.cells * spacing * std::ldexp(1.0, grid.levels - 1);
 }
 
@@ -138,8 +152,10 @@ ExportEstimate estimateExport(const Scenario& scenario, const GridSettings& grid
     e.seconds = plan.frames == 0
                     ? 0.0
                     : kRunStartSeconds + e.secondsPerFrame * static_cast<double>(plan.frames);
-    e.gridSide = gridSide(scenario, grid);
-    e.peakWavelength = longestPeakWavelength(scenario, plan.lastTime, e.peakWavelengthTime);
+    SeaParams longestSea = scenario.seaParams(scenario.wind.front().speed, 0.0);
+    e.peakWavelength =
+        longestPeakWavelength(scenario, plan.lastTime, e.peakWavelengthTime, longestSea);
+    e.gridSide = gridSide(effective, grid, plan.gridFollowsSea, longestSea, e.peakWavelength);
     return e;
 }
 

@@ -3,6 +3,8 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/ComponentSet.h>
+#include <seastate/core/Dispersion.h>
+#include <seastate/core/GridSpacing.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaSession.h>
 
@@ -48,6 +50,26 @@ std::vector<WindEdit> validEdits(std::vector<WindEdit> edits) {
     return edits;
 }
 
+/// Wavelength (m) of frequency w (rad/s) on the sea's depth; 0 for no frequency (a calm sea).
+double wavelengthOf(double w, const SeaParams& sea) {
+    if (!(w > 0.0) || !std::isfinite(w)) {
+        return 0.0;
+    }
+    return kTwoPi / waveNumber(w, sea.gravity, sea.depth);
+}
+
+/// The highest simulated frequency of a steady sea (rad/s): its band's top, a record's last bin.
+double bandTop(const SeaParams& sea) {
+    if (sea.spectrum == SpectrumModel::Measured) {
+        return sea.measured ? sea.measured->bins.back().wHigh : 0.0;
+    }
+    return simulatedBand(sea).wMax;
+}
+
+bool calmSea(const SeaParams& sea) {
+    return sea.spectrum == SpectrumModel::Measured ? !sea.measured : !(sea.windSpeed > 0.0);
+}
+
 } // namespace
 
 /// The highest frequency any wind of the schedule simulates, so that the automatic grid spacing
@@ -80,6 +102,12 @@ SeaSession::SeaSession(const Scenario& scenario, const SessionParams& params,
     const ViewpointSettings::Position start = m_scenario.viewpoint.at(0.0);
     m_viewX = start.x;
     m_viewZ = start.z;
+    if (followsSea()) {
+        m_spacing = wantedSpacing(m_model);
+        if (!(m_spacing > 0.0)) {
+            m_spacing = automaticSpacing(m_gridWMax, m_scenario.sea.gravity);
+        }
+    }
     commitTo(0.0); // edits at t = 0
     refreshShown();
 }
@@ -121,8 +149,12 @@ void SeaSession::stepModel(WindModel& model, double& time, double to) const {
 
 void SeaSession::commitTo(double t) {
     // Edits at the model's own time (the constructor's at t = 0, setWind's right after a step).
+    const std::size_t applied = m_appliedEdits;
     while (m_appliedEdits < m_edits.size() && m_edits[m_appliedEdits].time <= m_modelTime) {
         applyEdit(m_appliedEdits++);
+    }
+    if (m_appliedEdits != applied) {
+        followSea(); // as a replay, which applies the edit on reaching its time, would
     }
     for (double next = nextCommitPoint(); next <= t + timeSlack(t); next = nextCommitPoint()) {
         stepModel(m_model, m_modelTime, next);
@@ -136,7 +168,72 @@ void SeaSession::commitTo(double t) {
         while (m_appliedEdits < m_edits.size() && m_edits[m_appliedEdits].time <= m_modelTime) {
             applyEdit(m_appliedEdits++);
         }
+        followSea();
     }
+}
+
+bool SeaSession::followsSea() const {
+    return m_scenario.grid.spacing <= 0.0 && m_params.gridFollowsSea;
+}
+
+double SeaSession::wantedSpacing(const WindModel& model) {
+    const SeaParams sea = model.currentSea();
+    if (sea.windSpeed != m_steadySpeed || sea.measured.get() != m_steadyRecord) {
+        m_steadySpeed = sea.windSpeed;
+        m_steadyRecord = sea.measured.get();
+        m_steadyWMax = bandTop(sea);
+        m_steadyWavelength =
+            calmSea(sea) ? 0.0
+                         : wavelengthOf(makeSpectrum(sea.spectrumParams())->peakFrequency(), sea);
+    }
+    if (!(m_steadyWMax > 0.0)) {
+        return 0.0;
+    }
+    const double live = wavelengthOf(livePeakFrequency(model.waves()), sea);
+    return seaSpacing(m_steadyWMax, std::max(m_steadyWavelength, live), m_scenario.sea.gravity,
+                      m_scenario.grid.cells, m_scenario.grid.levels);
+}
+
+void SeaSession::followSea() {
+    if (!followsSea()) {
+        return;
+    }
+    if (m_followedAt == m_modelTime) {
+        m_spacing = m_spacingBefore;
+        m_spacingTime = m_spacingTimeBefore;
+        m_spacingChanges = m_spacingChangesBefore;
+    } else {
+        m_followedAt = m_modelTime;
+        m_spacingBefore = m_spacing;
+        m_spacingTimeBefore = m_spacingTime;
+        m_spacingChangesBefore = m_spacingChanges;
+    }
+    const double wanted = wantedSpacing(m_model);
+    if (spacingNeedsRechoice(m_spacing, wanted)) {
+        m_spacing = wanted;
+        m_spacingTime = m_modelTime;
+        ++m_spacingChanges;
+    }
+}
+
+double SeaSession::gridSpacing() const {
+    if (m_scenario.grid.spacing > 0.0) {
+        return m_scenario.grid.spacing;
+    }
+    if (followsSea()) {
+        return m_spacing;
+    }
+    return automaticSpacing(m_gridWMax, m_scenario.sea.gravity);
+}
+
+double SeaSession::gridSide() const {
+    return m_scenario.grid.cells * gridSpacing() * std::ldexp(1.0, m_scenario.grid.levels - 1);
+}
+
+double SeaSession::peakWavelength() const {
+    const SeaParams sea = model().currentSea();
+    const double steady = calmSea(sea) ? 0.0 : wavelengthOf(m_spectrum->peakFrequency(), sea);
+    return std::max(steady, wavelengthOf(livePeakFrequency(m_waves), sea));
 }
 
 void SeaSession::applySchedule() {
@@ -259,16 +356,15 @@ unsigned long long SeaSession::gridGeneration() const {
 }
 
 void SeaSession::refreshGrid() const {
-    const bool spacingChanged =
-        m_grid && m_scenario.grid.spacing <= 0.0 &&
-        automaticSpacing(m_gridWMax, m_scenario.sea.gravity) != m_grid->spacing();
+    const double spacing = gridSpacing();
+    const bool spacingChanged = m_grid && spacing != m_grid->spacing();
     if (m_grid && !spacingChanged && m_grid->isCurrentFor(m_viewX, m_viewZ)) {
         return;
     }
     ViewGridParams params;
     params.cellsPerLevel = m_scenario.grid.cells;
     params.levels = m_scenario.grid.levels;
-    params.spacing = m_scenario.grid.spacing;
+    params.spacing = spacing;
     params.viewX = m_viewX;
     params.viewZ = m_viewZ;
     if (m_grid) {

@@ -185,6 +185,8 @@ TEST_F(RunTest, EveryFrameEqualsWhatCoreComputes) {
         core::ViewGridParams gridParams;
         gridParams.cellsPerLevel = scenario.grid.cells;
         gridParams.levels = scenario.grid.levels;
+        // The automatic spacing follows the sea (docs/grid.md): the session's at this time.
+        gridParams.spacing = simulation.gridSpacing();
         gridParams.viewX = view.x;
         gridParams.viewZ = view.z;
         const core::ViewGrid grid(gridParams, highestBandFrequency(scenario), scenario.sea.gravity);
@@ -241,6 +243,9 @@ TEST_F(RunTest, EveryFrameEqualsWhatCoreComputes) {
         EXPECT_EQ(fd->GetArray("HsTarget")->GetTuple1(0), d.hsTarget);
         EXPECT_EQ(fd->GetArray("ComponentCount")->GetTuple1(0), d.componentCount);
         EXPECT_EQ(fd->GetArray("Seed")->GetTuple1(0), 7.0);
+        ASSERT_NE(fd->GetArray("GridSpacing"), nullptr);
+        EXPECT_EQ(fd->GetArray("GridSpacing")->GetTuple1(0), grid.spacing());
+        EXPECT_EQ(fd->GetArray("GridSpacingTime")->GetTuple1(0), simulation.gridSpacingTime());
         EXPECT_EQ(fd->GetArray("SeaStateClass")->GetTuple1(0),
                   core::SeaStateTable::builtin().lookup(d.windSpeed).number);
     }
@@ -622,6 +627,43 @@ TEST_F(RunTest, GridOptionsOverrideTheScenariosGrid) {
               0)
         << err;
     EXPECT_EQ(readVtp(fs::path(two) / frameName("surface", 0))->GetNumberOfPoints(), 137);
+}
+
+TEST_F(RunTest, TheGridFollowsAGaleAndTheSeriesSaysWhereItsSpacingChanged) {
+    // calm-to-gale, a frame every 10 s to 100 s: the spacing grows with the sea, each frame's
+    // GridSpacingTime says when its spacing was chosen, and the grid (128 cells, 3 levels: 512
+    // finest cells across) covers two peak wavelengths of the wind at every frame.
+    const std::string scenario = SEASTATE_SOURCE_DIR "/data/scenarios/calm-to-gale.json";
+    std::string err;
+    ASSERT_EQ(run({"run", "--scenario", scenario, "--out", out, "--fps", "0.1", "--to", "100",
+                   "--arrays", "none"},
+                  &err),
+              0)
+        << err;
+    EXPECT_EQ(err, "");
+    const auto entries = vis::test::readPvd(fs::path(out) / "surface.pvd");
+    ASSERT_EQ(entries.size(), 11U);
+    double previousTime = -1.0;
+    double previousSpacing = 0.0;
+    int changes = 0;
+    for (const auto& [t, file] : entries) {
+        const auto data = readVtp(fs::path(out) / file);
+        vtkFieldData* fd = data->GetFieldData();
+        ASSERT_NE(fd->GetArray("GridSpacing"), nullptr);
+        const double spacing = fd->GetArray("GridSpacing")->GetTuple1(0);
+        const double since = fd->GetArray("GridSpacingTime")->GetTuple1(0);
+        EXPECT_LE(since, t);
+        if (previousTime >= 0.0 && spacing != previousSpacing) {
+            EXPECT_GT(since, previousTime) << "t = " << t; // the change is dated inside the gap
+            ++changes;
+        }
+        const double u = t <= 10.0 ? 3.0 : t >= 70.0 ? 20.0 : 3.0 + 17.0 * (t - 10.0) / 60.0;
+        const double wp = std::pow(4.0 * 0.74 / 5.0, 0.25) * 9.8 / u;
+        EXPECT_GE(512.0 * spacing, 2.0 * 2.0 * M_PI * 9.8 / (wp * wp)) << "t = " << t;
+        previousTime = t;
+        previousSpacing = spacing;
+    }
+    EXPECT_GE(changes, 2);
 }
 
 TEST_F(RunTest, AFixedGridStaysWhereTheViewpointStarts) {

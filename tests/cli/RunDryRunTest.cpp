@@ -58,12 +58,13 @@ TEST(RunDryRun, PrintsTheEstimateAndWritesNothing) {
     const fs::path out = dir.path() / "out";
     std::string text, err;
     ASSERT_EQ(test::runSeastate({"run", "--scenario", scenario, "--out", out.string(), "--dry-run",
-                                 "--frames", "25"},
+                                 "--frames", "25", "--fixed-grid"},
                                 text, err),
               0)
         << err;
-    // 32 cells, 2 levels at 1.23 m (an eighth of the 10 m/s band's shortest wave): 79 m, under
-    // two of its 83 m peak wavelength.
+    // A fixed grid of 32 cells, 2 levels at 1.23 m (an eighth of the 10 m/s band's shortest
+    // wave): 79 m, under two of its 83 m peak wavelength. (A grid that follows the sea would
+    // take 5.2 m, 4 peak wavelengths over 64 cells, and not be warned about.)
     EXPECT_EQ(err.rfind("seastate: warning: the grid covers 79 m, less than two peak wavelengths "
                         "(2 x 83 m) of the wind at t = 0 s",
                         0),
@@ -112,10 +113,10 @@ TEST(RunDryRun, AGridSmallerThanTwoPeakWavelengthsIsWarnedAboutInBothModes) {
     const std::string warning = "seastate: warning: the grid covers 109 m, less than two peak "
                                 "wavelengths (2 x 333 m) of the wind at t = 70 s";
     std::string text, err;
-    // The 3 m/s start sets the grid (0.21 m spacing, 128 cells, 3 levels); the 20 m/s end's peak
-    // wavelength is 2 pi g / w_p^2 with w_p = 8.596 / 20 rad/s.
+    // A grid held in place keeps the 3 m/s start's spacing (0.21 m, 128 cells, 3 levels); the
+    // 20 m/s end's peak wavelength is 2 pi g / w_p^2 with w_p = 8.596 / 20 rad/s.
     ASSERT_EQ(test::runSeastate({"run", "--scenario", kCalmToGale, "--out",
-                                 (dir.path() / "a").string(), "--dry-run"},
+                                 (dir.path() / "a").string(), "--dry-run", "--fixed-grid"},
                                 text, err),
               0);
     EXPECT_EQ(err.rfind(warning, 0), 0U) << err;
@@ -123,18 +124,33 @@ TEST(RunDryRun, AGridSmallerThanTwoPeakWavelengthsIsWarnedAboutInBothModes) {
     EXPECT_NEAR(std::stod(keyValues(text).at("peak_wavelength_m")), 2.0 * M_PI * 9.8 / (wp * wp),
                 0.05 + 1e-9); // printed to 0.1 m
     // The first 10 s are calm (3 m/s, 3.3 m): no warning for them.
+    ASSERT_EQ(
+        test::runSeastate({"run", "--scenario", kCalmToGale, "--out", (dir.path() / "b").string(),
+                           "--dry-run", "--duration", "9", "--fixed-grid"},
+                          text, err),
+        0);
+    EXPECT_EQ(err, "");
+    // A real run warns at its start, then runs.
+    ASSERT_EQ(
+        test::runSeastate({"run", "--scenario", kCalmToGale, "--out", (dir.path() / "c").string(),
+                           "--from", "100", "--frames", "1", "--fixed-grid"},
+                          text, err),
+        0);
+    EXPECT_EQ(err.rfind(warning, 0), 0U) << err;
+    EXPECT_TRUE(fs::exists(dir.path() / "c" / "surface.pvd"));
+}
+
+TEST(RunDryRun, AGridThatFollowsTheSeaIsNotWarnedAbout) {
+    const ScratchDir dir;
+    std::string text, err;
+    // Without --fixed-grid the spacing follows the gale: the grid at 20 m/s covers 4 of its 333 m
+    // peak wavelength, seaSpacing's max(lambda_min / 8, 4 lambda_p / 512).
     ASSERT_EQ(test::runSeastate({"run", "--scenario", kCalmToGale, "--out",
-                                 (dir.path() / "b").string(), "--dry-run", "--duration", "9"},
+                                 (dir.path() / "a").string(), "--dry-run"},
                                 text, err),
               0);
     EXPECT_EQ(err, "");
-    // A real run warns at its start, then runs.
-    ASSERT_EQ(test::runSeastate({"run", "--scenario", kCalmToGale, "--out",
-                                 (dir.path() / "c").string(), "--from", "100", "--frames", "1"},
-                                text, err),
-              0);
-    EXPECT_EQ(err.rfind(warning, 0), 0U) << err;
-    EXPECT_TRUE(fs::exists(dir.path() / "c" / "surface.pvd"));
+    EXPECT_GE(std::stod(keyValues(text).at("grid_side_m")), 4.0 * 333.0);
 }
 
 } // namespace seastate

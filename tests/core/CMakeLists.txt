@@ -6,6 +6,7 @@ add_executable(seastate_core_tests
   EffectiveSpectrumTest.cpp
   FiniteDepthTest.cpp
   FrequencySamplingTest.cpp
+  GridSpacingTest.cpp
   JonswapLimitsTest.cpp
   LimitsTest.cpp
   MeasuredSpectrumTest.cpp

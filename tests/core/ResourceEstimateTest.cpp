@@ -1,6 +1,7 @@
 // Resource estimates of a scenario and the caps that refuse it before it runs (docs/limits.md).
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/Scenario.h>
+#include <seastate/core/ViewGrid.h>
 
 #include <gtest/gtest.h>
 
@@ -139,7 +140,21 @@ TEST(ExportEstimate, GridSideAgainstThePeakWavelengthsOfTheRun) {
     e = estimateExport(s, s.grid, plan);
     EXPECT_NEAR(e.peakWavelength, pmPeakWavelength(20.0), 1e-6 * pmPeakWavelength(20.0));
     EXPECT_EQ(e.peakWavelengthTime, 70.0);
-    // The grid is made for the 3 m/s band (w_max 6 rad/s): 109.5 m < 2 x 333 m.
+    // A grid that follows the sea takes the gale's band spacing (w_max 1.2 rad/s, the eighth of
+    // its 42.8 m shortest wave, which covers more than 4 of its 333 m peak wavelength).
+    EXPECT_NEAR(e.gridSide, 128.0 * (2.0 * M_PI * 9.8 / 1.44 / 8.0) * 4.0, 1e-9);
+    EXPECT_FALSE(e.gridTooSmall());
+    // A fixed grid is made for the 3 m/s band (w_max 6 rad/s): 109.5 m < 2 x 333 m.
+    plan.gridFollowsSea = false;
+    e = estimateExport(s, s.grid, plan);
     EXPECT_NEAR(e.gridSide, 128.0 * (2.0 * M_PI * 9.8 / 36.0 / 8.0) * 4.0, 1e-9);
     EXPECT_TRUE(e.gridTooSmall());
+    // A small grid that follows the sea covers 4 peak wavelengths: 4 x 333 m over 32 cells.
+    plan.gridFollowsSea = true;
+    e = estimateExport(s, GridSettings{16, 2, 0.0}, plan);
+    EXPECT_NEAR(e.gridSide, kAutoSpacingMax * 32.0, 1e-9); // 41.7 m, clamped at 10 m
+    EXPECT_TRUE(e.gridTooSmall());
+    e = estimateExport(s, GridSettings{48, 3, 0.0}, plan); // 6.9 m > the band's 5.3 m
+    EXPECT_NEAR(e.gridSide, 4.0 * pmPeakWavelength(20.0), 1e-6 * pmPeakWavelength(20.0));
+    EXPECT_FALSE(e.gridTooSmall());
 }

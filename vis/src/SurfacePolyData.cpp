@@ -35,6 +35,7 @@ struct SurfacePolyData::Impl {
     vtkNew<vtkDoubleArray> time, timeValue, windSpeed, windDirection, hsNow, hsTarget;
     vtkNew<vtkIntArray> seaStateClass, componentCount, depthLimited;
     vtkNew<vtkDoubleArray> hsOverDepth;
+    vtkNew<vtkDoubleArray> gridSpacing, gridSpacingTime;
     vtkNew<vtkTypeUInt64Array> seed;
     vtkNew<vtkStringArray> version;
 };
@@ -273,6 +274,14 @@ void SurfacePolyData::update(const FrameInfo& info) {
         }
         d.depthLimited->SetValue(0, info.depthLimited ? 1 : 0);
         d.hsOverDepth->SetValue(0, info.hsOverDepth);
+    }
+    if (info.gridSpacing > 0.0) {
+        if (d.polyData->GetFieldData()->GetArray("GridSpacing") == nullptr) {
+            addField(d.polyData->GetFieldData(), d.gridSpacing.Get(), "GridSpacing");
+            addField(d.polyData->GetFieldData(), d.gridSpacingTime.Get(), "GridSpacingTime");
+        }
+        d.gridSpacing->SetValue(0, info.gridSpacing);
+        d.gridSpacingTime->SetValue(0, info.gridSpacingTime);
     }
     d.version->SetValue(0, info.version.empty() ? std::string(SEASTATE_VERSION) : info.version);
     // SetValue leaves an array's time stamp, and so the range cached for it (which the XML writer

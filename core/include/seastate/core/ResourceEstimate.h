@@ -68,6 +68,9 @@ struct ExportPlan {
     double lastTime = 0.0;  ///< simulated time of the last frame (s), >= firstTime
     std::vector<std::string> arrays = defaultOutputArrays(); ///< names from knownOutputArrays()
     Compression compression = OutputSettings{}.compression;
+    /// Whether an automatic spacing follows the sea (SessionParams::gridFollowsSea): the grid is
+    /// then judged at each wind with the spacing chosen for it.
+    bool gridFollowsSea = true;
 };
 
 /// The cost of an export before it starts (`seastate run --dry-run`, the GUI's export dialog) and
@@ -79,7 +82,9 @@ struct ExportEstimate {
     double diskBytes = 0.0;       ///< the whole folder (bytes)
     double secondsPerFrame = 0.0; ///< wall-clock time per frame on the reference machine (s)
     double seconds = 0.0;         ///< of the whole export (s)
-    double gridSide = 0.0;        ///< side of the grid's outermost level (m)
+    /// Side of the grid's outermost level (m); for a grid that follows the sea, its side at the
+    /// wind of peakWavelength (seaSpacing for that wind's steady sea).
+    double gridSide = 0.0;
     /// The longest peak wavelength (m) of the winds from t = 0 to the last frame (0 for a calm
     /// sea throughout), and the time (s) of the wind that gives it.
     double peakWavelength = 0.0;

@@ -39,10 +39,15 @@ struct SessionParams {
     double maxStep = kDefaultSessionStep;
     double editRunWindow = kEditRunWindow; ///< (s), finite, in [0, 1e3]
     EvaluatorParams evaluator;             ///< threads and choppiness of the surface evaluator
+    /// With an automatic spacing (grid.spacing 0): whether the spacing follows the sea, re-chosen
+    /// as it grows or calms (seaSpacing, with kSpacingHysteresis). False keeps one spacing for
+    /// the whole session, fine enough for every wind of the schedule (what a grid whose vertices
+    /// must stay in place, `seastate run --fixed-grid`, needs).
+    bool gridFollowsSea = true;
 };
 
 /// The highest band frequency (rad/s) of a scenario's winds (or records): what the automatic grid
-/// spacing is made for from t = 0.
+/// spacing of a session whose grid does not follow the sea is made for from t = 0.
 double highestSimulatedFrequency(const Scenario& scenario);
 
 /// A scenario's sea from t = 0, steady in the schedule's first wind.
@@ -109,11 +114,26 @@ public:
     /// The live components of model() as plain waves, as evaluate() uses them.
     const std::vector<WaveComponent>& waves() const { return m_waves; }
     /// The grid around the viewpoint; rebuilt only when the viewpoint moves to another snapped
-    /// position or a wind needs a finer automatic spacing. gridGeneration() counts the builds.
+    /// position or the automatic spacing is re-chosen (gridSpacing()). gridGeneration() counts
+    /// the builds.
     /// Built on first use, so that a run can check its memory before the grid takes its share.
     /// Throws std::invalid_argument when the grid settings give no valid grid.
     const ViewGrid& grid() const;
     unsigned long long gridGeneration() const;
+    /// The finest spacing of grid() at time() (m): the scenario's when it sets one; otherwise the
+    /// automatic spacing, which follows the sea when params().gridFollowsSea. It is re-chosen
+    /// only on the step grid (with the model), so a replay has the same spacing at every time.
+    double gridSpacing() const;
+    /// The time (s) the current automatic spacing was chosen (0 when it never changed).
+    double gridSpacingTime() const { return m_spacingTime; }
+    /// How many times the automatic spacing has been re-chosen since t = 0.
+    int gridSpacingChanges() const { return m_spacingChanges; }
+    /// The peak wavelength (m) the automatic spacing follows at time(): the longer of the current
+    /// wind's (or record's) steady sea and the live components' sea (livePeakFrequency), with
+    /// the sea's depth; 0 for a calm sea.
+    double peakWavelength() const;
+    /// Side of the grid's outer square (m), M d 2^(L-1).
+    double gridSide() const;
 
     /// The live state of the pool (Hs now and target, energy, counts) at time().
     WindModelDiagnostics diagnostics() const { return model().diagnostics(); }
@@ -134,6 +154,9 @@ private:
     void refreshShown();
     void refreshWind();
     void refreshGrid() const;
+    bool followsSea() const;
+    void followSea();
+    double wantedSpacing(const WindModel& model);
 
     Scenario m_scenario;
     SessionParams m_params;
@@ -158,8 +181,23 @@ private:
     bool m_userView = false;
     double m_viewX = 0.0;
     double m_viewZ = 0.0;
-    double m_gridWMax = 0.0;                ///< highest band frequency of the winds so far (rad/s)
-    mutable std::optional<ViewGrid> m_grid; // a cache of (viewpoint, m_gridWMax)
+    double m_gridWMax = 0.0;    ///< highest band frequency of the winds so far (rad/s)
+    double m_spacing = 0.0;     ///< automatic spacing (m) that follows the sea
+    double m_spacingTime = 0.0; ///< when m_spacing was chosen (s)
+    int m_spacingChanges = 0;
+    // The spacing state before the last followSea() and the model time it ran at: a second call
+    // at the same time (an edit applied at a step end) starts again from it, as a replay would.
+    double m_followedAt = -1.0;
+    double m_spacingBefore = 0.0;
+    double m_spacingTimeBefore = 0.0;
+    int m_spacingChangesBefore = 0;
+    // The steady sea of the committed model's wind (or record): its highest band frequency
+    // (rad/s) and peak wavelength (m), for the wind speed and record they were made for.
+    double m_steadySpeed = -1.0;
+    const void* m_steadyRecord = nullptr;
+    double m_steadyWMax = 0.0;
+    double m_steadyWavelength = 0.0;
+    mutable std::optional<ViewGrid> m_grid; // a cache of (viewpoint, spacing)
     mutable unsigned long long m_gridGeneration = 0;
     std::unique_ptr<SurfaceEvaluator> m_evaluator;
 };

@@ -24,6 +24,11 @@ struct FrameInfo {
     bool finiteDepth = false;
     bool depthLimited = false;
     double hsOverDepth = 0.0; ///< (dimensionless)
+    /// The grid's finest spacing (m) and the time (s) it was chosen at: a frame whose
+    /// gridSpacingTime is later than the previous frame's time starts a new spacing (the grid
+    /// follows the sea, docs/grid.md). Written only when gridSpacing > 0.
+    double gridSpacing = 0.0;
+    double gridSpacingTime = 0.0;
 };
 
 /// One wave component at one instant (a row of components.csv and a point of components.pvd).
