@@ -8,6 +8,7 @@ find_package(ZLIB REQUIRED)
 # their files; shared by the CLI and the GUI.
 add_library(seastate_scenario STATIC
   measured/MeasuredFiles.cpp
+  measured/RecordSummary.cpp
   scenario/ScenarioJson.cpp
 )
 target_include_directories(seastate_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"

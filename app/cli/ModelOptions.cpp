@@ -3,12 +3,14 @@
 
 #include "MeasuredFiles.h"
 #include "NameOption.h"
+#include "RecordSummary.h"
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Limits.h>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 namespace seastate::app {
@@ -156,6 +158,10 @@ core::SeaParams ModelOptions::toSeaParams() const {
         params.validate();
     } catch (const std::invalid_argument& error) {
         throw UsageError(error.what());
+    }
+    const std::string assumed = assumedDirectionNote(params);
+    if (!assumed.empty()) {
+        std::cerr << "seastate: note: " << assumed << "\n";
     }
     return params;
 }

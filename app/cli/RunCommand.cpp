@@ -6,6 +6,7 @@
 #include "MpiWorld.h"
 #include "NameOption.h"
 #include "ParallelRun.h"
+#include "RecordSummary.h"
 #include "RunEstimate.h"
 #include "RunGridOptions.h"
 #include "TextOutput.h"
@@ -455,6 +456,10 @@ void run(const RunOptions& o) {
         return;
     }
     const PreparedRun p = prepareRun(o);
+    const std::string assumed = assumedDirectionNote(p.scenario);
+    if (!assumed.empty()) {
+        std::cerr << "seastate: note: " << assumed << "\n";
+    }
     if (o.dryRun) {
         std::cerr << gridCoverageWarning(p.cost);
         writeStdout(dryRunText(p.cost, p.plan));

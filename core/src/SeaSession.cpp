@@ -340,7 +340,16 @@ void SeaSession::refreshWind() {
         return;
     }
     m_spectrum = makeSpectrum(sea.spectrumParams());
-    m_band = simulatedBand(sea);
+    if (sea.spectrum == SpectrumModel::Measured && sea.measured) {
+        // The record's own bins (uneven: dw 0), not the table band of the schedule's speed.
+        const MeasuredSpectrum& record = *sea.measured;
+        m_band = {};
+        m_band.wMin = record.bins.front().wLow;
+        m_band.wMax = record.bins.back().wHigh;
+        m_band.count = static_cast<int>(record.bins.size());
+    } else {
+        m_band = simulatedBand(sea);
+    }
     m_spectrumSpeed = sea.windSpeed;
     m_spectrumRecord = sea.measured.get(); // a measured sea changes with its record
 }

@@ -132,6 +132,18 @@ TEST(MeasuredCommands, SummaryNamesTheRecordAndItsDirections) {
     EXPECT_NE(r.out.find("Hs components       1.11884940899 m"), std::string::npos) << r.out;
 }
 
+TEST(MeasuredCommands, AFileWithoutDirectionsSaysOnStderrWhatWasAssumed) {
+    const test::CliResult r =
+        runCli(seastateExecutable(), {"summary", "--spectrum-file", kData + "44004w2000.txt",
+                                      "--direction", "90", "--spreading", "cos2s"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(r.err, "seastate: note: 44004w2000.txt has no directional data: cos-2s spreading "
+                     "assumed around toward 90 deg (bearing 180 deg), from 0 deg true (N)\n");
+    const test::CliResult directional =
+        runCli(seastateExecutable(), {"summary", "--spectrum-file", kData + "41010.data_spec"});
+    EXPECT_EQ(directional.err, "");
+}
+
 TEST_F(MeasuredFiles, CsvTableBuildsTheSea) {
     const std::string path = write("s.csv", "f,S,dir_from_deg,spread_deg\n0.08,1,270,25\n"
                                             "0.1,3,270,25\n0.12,1,270,25\n");

@@ -142,7 +142,8 @@ public:
     SeaDiagnostics seaDiagnostics() const;
     /// S(w) of the current wind (or record).
     const Spectrum& spectrum() const { return *m_spectrum; }
-    /// The simulated band of the current wind (or record).
+    /// The simulated band of the current wind, or the edges of the current record's bins (dw 0:
+    /// the bins are uneven; count is the number of bins).
     const FrequencyBand& band() const { return m_band; }
 
 private:
