@@ -27,6 +27,7 @@
 #include <climits>
 
 #include <cmath>
+#include <initializer_list>
 
 namespace seastate::app {
 namespace {
@@ -115,7 +116,12 @@ QWidget* ControlsDock::buildWind() {
     directionRow->addWidget(m_directionDial);
     directionRow->addWidget(m_directionBox);
     directionRow->addStretch(1);
-    form->addRow(tr("Toward (from +x to +z)"), directionRow);
+    form->addRow(tr("Toward (deg, clockwise from +x = east)"), directionRow);
+    m_windSource = new QLabel;
+    m_windSource->setObjectName("windSource");
+    m_windSource->setWordWrap(true);
+    m_windSource->hide();
+    form->addRow(m_windSource);
 
     connect(m_speedSlider, &QSlider::valueChanged, this, [this](int value) {
         const double speed = kSliderMax * value / kSliderSteps;
@@ -277,7 +283,30 @@ void ControlsDock::updateWindLabels() {
         tr("class %1 (%2)").arg(seaClass.number).arg(QString::fromStdString(seaClass.name)));
 }
 
+void ControlsDock::showMeasured(const QString& record, const QString& facts) {
+    m_measured = true;
+    for (QWidget* control : std::initializer_list<QWidget*>{m_speedSlider, m_speedBox,
+                                                            m_directionDial, m_directionBox}) {
+        control->setEnabled(false);
+    }
+    m_beaufort->setText(tr("- (no wind: a measured sea)"));
+    m_seaClass->setText(tr("record %1").arg(record.isEmpty() ? tr("of a table") : record));
+    m_windSource->setText(tr("The sea comes from a buoy record (%1), not from a wind: the wind "
+                             "controls are off. For a wind sea choose a spectrum under Sea model "
+                             "and Apply.")
+                              .arg(facts));
+    m_windSource->show();
+}
+
 void ControlsDock::showWind(double speed, double directionDeg) {
+    if (m_measured) {
+        m_measured = false;
+        for (QWidget* control : std::initializer_list<QWidget*>{m_speedSlider, m_speedBox,
+                                                                m_directionDial, m_directionBox}) {
+            control->setEnabled(true);
+        }
+        m_windSource->hide();
+    }
     const QSignalBlocker b1(m_speedSlider);
     const QSignalBlocker b2(m_speedBox);
     const QSignalBlocker b3(m_directionDial);

@@ -26,8 +26,14 @@ class ControlsDock : public QDockWidget {
 public:
     explicit ControlsDock(QWidget* parent = nullptr);
 
-    /// Shows the wind (speed (m/s), direction (deg)) without emitting edits.
+    /// Shows the wind (speed (m/s), direction (deg)) without emitting edits, the wind controls
+    /// enabled.
     void showWind(double speed, double directionDeg);
+    /// Shows that the sea comes from a measured record (its time and "Hs .. Tp .. from .."), not
+    /// from a wind: the wind controls are disabled and a note says how to get a wind sea.
+    void showMeasured(const QString& record, const QString& facts);
+    /// Whether the wind controls are shown for a measured record (showMeasured).
+    bool showingMeasured() const { return m_measured; }
     /// Shows the settings of a scenario that need a restart (transition, spectrum, spreading,
     /// directions, seed, grid) without emitting edits.
     void showSeaSettings(const core::Scenario& scenario);
@@ -68,6 +74,8 @@ private:
     QLabel* m_seaClass = nullptr;
     QDial* m_directionDial = nullptr;
     QSpinBox* m_directionBox = nullptr;
+    QLabel* m_windSource = nullptr; ///< shown for a measured sea
+    bool m_measured = false;
     QComboBox* m_transitionMode = nullptr;
     QDoubleSpinBox* m_transitionRate = nullptr;
     QComboBox* m_spectrum = nullptr;

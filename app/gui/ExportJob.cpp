@@ -41,6 +41,8 @@ ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& ses
         request.scenario.grid = *request.grid;
     }
     request.session = session.params();
+    // A grid held in place keeps one spacing too, as `seastate run --fixed-grid` does.
+    request.session.gridFollowsSea = session.params().gridFollowsSea && !request.fixedGrid;
     request.edits = session.edits();
     if (session.viewpointSetByUser() || request.fixedGrid) {
         request.viewpoint = core::ViewpointSettings::Position{session.viewX(), session.viewZ()};

@@ -2,6 +2,7 @@
 #include "GuiDialogs.h"
 
 #include "measured/MeasuredFiles.h"
+#include "measured/RecordSummary.h"
 #include "scenario/ScenarioJson.h"
 
 #include <seastate/vis/RenderUtils.h>
@@ -54,21 +55,26 @@ QString askSavePath(QWidget* parent, const QString& title, const QString& folder
 }
 
 std::optional<QString> askBuoyRecord(QWidget* parent, const QString& path) {
-    QStringList times;
-    for (const std::string& time : MeasuredSource(path.toStdString()).times()) {
-        times << QString::fromStdString(time);
-    }
-    if (times.size() <= 1) {
+    // Each time with its Hs, Tp and mean direction, so the sea can be chosen, not only the hour.
+    const std::vector<RecordChoice> choices = recordChoices(MeasuredSource(path.toStdString()));
+    if (choices.size() <= 1) {
         return QString();
     }
+    QStringList labels;
+    for (const RecordChoice& choice : choices) {
+        labels << QString::fromStdString(choice.label);
+    }
     bool chosen = false;
-    const QString record = QInputDialog::getItem(
+    const QString label = QInputDialog::getItem(
         parent, QObject::tr("Open buoy spectrum"),
-        QObject::tr("Record (%1 in the file):").arg(times.size()), times, 0, false, &chosen);
-    if (!chosen) {
+        QObject::tr("Record (%1 in the file; directions are where the waves come from):")
+            .arg(labels.size()),
+        labels, 0, false, &chosen);
+    const int index = labels.indexOf(label);
+    if (!chosen || index < 0) {
         return std::nullopt;
     }
-    return record;
+    return QString::fromStdString(choices[static_cast<std::size_t>(index)].time);
 }
 
 void showKeyboardHelp(QWidget* parent) {

@@ -1,9 +1,13 @@
 // The info dock's rows.
 #include "InfoPanel.h"
 
+#include "measured/RecordSummary.h"
+
 #include <QFormLayout>
 #include <QLabel>
 #include <QWidget>
+
+#include <cmath>
 
 namespace seastate::app {
 
@@ -20,14 +24,17 @@ InfoPanel::InfoPanel(QWidget* parent) : QDockWidget(tr("Sea"), parent) {
     addRow("hsTarget", tr("Hs target"));
     addRow("hsTheory", tr("Hs theory band / full"));
     addRow("tp", tr("Tp, w_peak"));
+    addRow("direction", tr("Direction"));
     addRow("transition", tr("Transition"));
     addRow("vertices", tr("Vertices, spacing"));
+    addRow("grid", tr("Grid side"));
     addRow("ms", tr("ms per frame"));
     setWidget(content);
 }
 
 QLabel* InfoPanel::addRow(const QString& key, const QString& label) {
     auto* value = new QLabel(QStringLiteral("-"));
+    value->setWordWrap(true);
     value->setObjectName(key);
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
     m_form->addRow(label, value);
@@ -59,8 +66,35 @@ void InfoPanel::showInfo(const SeaInfo& info, double simulationMs, double render
     } else {
         set("tp", tr("calm"));
     }
+    if (info.measured) {
+        set("direction",
+            std::isnan(info.meanDirection)
+                ? tr("assumed: %1").arg(QString::fromStdString(info.assumedDirections))
+                : tr("waves %1").arg(QString::fromStdString(directionText(info.meanDirection))));
+    } else {
+        set("direction",
+            tr("wind %1").arg(QString::fromStdString(directionText(info.arrowDirection))));
+    }
     set("transition", info.settled ? tr("settled") : tr("running"));
     set("vertices", tr("%1, %2 m").arg(info.vertices).arg(info.spacing, 0, 'f', 3));
+    // The grid must hold two peak wavelengths, or the longest waves repeat across it.
+    const bool small = info.gridSide < 2.0 * info.peakWavelength;
+    if (auto* grid = findChild<QLabel*>(QStringLiteral("grid"))) {
+        grid->setStyleSheet(small ? QStringLiteral("color: #b00000; font-weight: bold")
+                                  : QString());
+    }
+    if (small) {
+        set("grid", tr("%1 m: less than two peak wavelengths (2 x %2 m), the longest waves repeat "
+                       "across it")
+                        .arg(info.gridSide, 0, 'f', 0)
+                        .arg(info.peakWavelength, 0, 'f', 0));
+    } else if (info.peakWavelength > 0.0) {
+        set("grid", tr("%1 m, %2 peak wavelengths")
+                        .arg(info.gridSide, 0, 'f', 0)
+                        .arg(info.gridSide / info.peakWavelength, 0, 'f', 1));
+    } else {
+        set("grid", tr("%1 m").arg(info.gridSide, 0, 'f', 0));
+    }
     set("ms", tr("sim+VTK %1, render %2").arg(simulationMs, 0, 'f', 2).arg(renderMs, 0, 'f', 1));
 }
 

@@ -21,6 +21,7 @@
 #include "WheelGuard.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Compass.h>
 #include <seastate/vis/SurfaceArrays.h>
 #include <seastate/vis/SurfacePolyData.h>
 
@@ -48,8 +49,19 @@
 #include <functional>
 #include <initializer_list>
 #include <optional>
+#include <string>
 
 namespace seastate::app {
+namespace {
+
+/// "159 deg true (SSE)": the bearing things travelling toward theta (rad) come from.
+std::string compassText(double theta) {
+    const double from = core::bearingFrom(theta);
+    return std::to_string(static_cast<int>(std::lround(from)) % 360) + " deg true (" +
+           core::compassPoint(from) + ")";
+}
+
+} // namespace
 
 MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     : QMainWindow(parent), m_controller(std::make_unique<SimulationController>(scenario)),
@@ -383,17 +395,40 @@ CameraLimits MainWindow::cameraLimits() const {
 }
 
 QString MainWindow::viewReadout() const {
-    const double degrees = core::radToDeg(m_controller->windDirection());
-    return tr("viewpoint (%1, %2) m  camera %3 m  wind %4 m/s toward %5 deg")
-        .arg(m_controller->viewX(), 0, 'f', 0)
-        .arg(m_controller->viewZ(), 0, 'f', 0)
-        .arg(m_scene->renderer()->GetActiveCamera()->GetDistance(), 0, 'f', 0)
+    const SeaInfo info = m_controller->info();
+    const QString where =
+        tr("viewpoint (%1, %2) m  camera %3 m")
+            .arg(m_controller->viewX(), 0, 'f', 0)
+            .arg(m_controller->viewZ(), 0, 'f', 0)
+            .arg(m_scene->renderer()->GetActiveCamera()->GetDistance(), 0, 'f', 0);
+    if (info.measured) {
+        // A measured sea has no wind: the record says what the sea is.
+        return tr("%1  measured record %2: %3")
+            .arg(where,
+                 QString::fromStdString(info.recordTime.empty() ? "of a table" : info.recordTime),
+                 QString::fromStdString(info.recordFacts));
+    }
+    const double direction = m_controller->windDirection();
+    return tr("%1  wind %2 m/s toward %3 deg, from %4")
+        .arg(where)
         .arg(m_controller->windSpeed(), 0, 'f', 1)
-        .arg(std::fmod(std::fmod(degrees, 360.0) + 360.0, 360.0), 0, 'f', 0);
+        .arg(core::wrapDegrees(core::radToDeg(direction)), 0, 'f', 0)
+        .arg(QString::fromStdString(compassText(direction)));
 }
 
 void MainWindow::showViewState() {
-    m_scene->setWind(m_controller->windSpeed(), m_controller->windDirection());
+    const SeaInfo info = m_controller->info();
+    if (info.measured) {
+        // The arrow shows where the record's waves go, at the length of a 10 m/s wind's.
+        constexpr double kMeasuredArrowSpeed = 10.0;
+        m_scene->setWind(kMeasuredArrowSpeed, info.arrowDirection);
+        m_scene->setArrowLabel(
+            (std::isnan(info.meanDirection) ? "waves (assumed) from " : "mean waves from ") +
+            compassText(info.arrowDirection));
+    } else {
+        m_scene->setWind(m_controller->windSpeed(), m_controller->windDirection());
+        m_scene->setArrowLabel("wind from " + compassText(m_controller->windDirection()));
+    }
     m_viewLabel->setText(viewReadout());
 }
 
@@ -477,6 +512,13 @@ void MainWindow::refreshOverlays() {
 }
 
 void MainWindow::changeWind(double speed, double direction) {
+    if (m_controller->info().measured) {
+        statusBar()->showMessage(
+            tr("The wind does nothing here: this sea comes from a measured record, not from a "
+               "wind (choose a spectrum under Sea model and Apply for a wind sea)"),
+            8000);
+        return;
+    }
     m_controller->setWind(speed, direction);
     refreshOverlays();
     showState();
@@ -580,10 +622,15 @@ void MainWindow::showState() {
     const double speed = m_controller->windSpeed();
     const double degrees = core::radToDeg(m_controller->windDirection());
     const double dialDegrees = std::fmod(std::round(std::fmod(degrees, 360.0) + 360.0), 360.0);
-    if (speed != m_controls->windSpeed() || dialDegrees != m_controls->windDirectionDeg()) {
+    const SeaInfo info = m_controller->info();
+    if (info.measured) {
+        m_controls->showMeasured(QString::fromStdString(info.recordTime),
+                                 QString::fromStdString(info.recordFacts));
+    } else if (m_controls->showingMeasured() || speed != m_controls->windSpeed() ||
+               dialDegrees != m_controls->windDirectionDeg()) {
         m_controls->showWind(speed, degrees);
     }
-    m_info->showInfo(m_controller->info(), stats.simulationMs + stats.vtkMs, stats.renderMs);
+    m_info->showInfo(info, stats.simulationMs + stats.vtkMs, stats.renderMs);
     m_actions->showPaused(m_controller->paused());
     reframeIfSeaChanged();
     showViewState();

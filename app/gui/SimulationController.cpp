@@ -1,6 +1,7 @@
 // The GUI's per-frame simulation: Qt timing of the session, the surface poly data and chart data.
 #include "SimulationController.h"
 
+#include "measured/RecordSummary.h"
 #include "run/SeaRun.h"
 
 #include <seastate/core/Angles.h>
@@ -337,6 +338,9 @@ SeaInfo SimulationController::info() const {
     info.vertices = grid().vertexCount();
     info.spacing = grid().spacing();
     info.settled = live.settled;
+    info.gridSide = m_session->gridSide();
+    info.peakWavelength = m_session->peakWavelength();
+    info.arrowDirection = sea.direction;
     if (sea.spectrum == core::SpectrumModel::Measured && sea.measured) {
         // A measured sea has no wind class: its bins (uneven) over the full circle (2m).
         const core::MeasuredSpectrum& record = *sea.measured;
@@ -347,6 +351,14 @@ SeaInfo SimulationController::info() const {
         info.dw = 0.0;
         info.frequencies = static_cast<int>(record.bins.size());
         info.directions = 2 * sea.directions;
+        const RecordSummary summary = summarizeRecord(record);
+        info.measured = true;
+        info.recordTime = record.time;
+        info.recordFacts = recordFacts(summary);
+        info.meanDirection = summary.meanDirection;
+        info.assumedDirections = assumedDirectionNote(sea);
+        info.arrowDirection =
+            std::isnan(summary.meanDirection) ? sea.direction : summary.meanDirection;
     }
     return info;
 }

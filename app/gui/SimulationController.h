@@ -38,8 +38,19 @@ struct SeaInfo {
     double tp = 0.0;           ///< peak period (s); 0 for a calm sea
     double wPeak = 0.0;        ///< peak frequency (rad/s); 0 for a calm sea
     std::size_t vertices = 0;
-    double spacing = 0.0; ///< finest grid spacing (m)
-    bool settled = true;  ///< no transition running
+    double spacing = 0.0;        ///< finest grid spacing (m)
+    bool settled = true;         ///< no transition running
+    double gridSide = 0.0;       ///< side of the grid's outer square (m)
+    double peakWavelength = 0.0; ///< the peak wavelength the grid follows (m); 0 calm
+    /// A measured sea: the record, not the wind, makes it. recordFacts is "Hs .. Tp .. from ..",
+    /// meanDirection the direction its waves travel toward (rad, NaN without directional data;
+    /// assumedDirections then says what was assumed) and arrowDirection what the arrow shows.
+    bool measured = false;
+    std::string recordTime;
+    std::string recordFacts;
+    double meanDirection = 0.0;
+    std::string assumedDirections;
+    double arrowDirection = 0.0; ///< (rad, toward)
 };
 
 /// Per-frame cost of the last frame (ms).

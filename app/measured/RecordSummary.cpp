@@ -1,6 +1,8 @@
 // Lines about measured records, in the compass convention of docs/directions.md.
 #include "RecordSummary.h"
 
+#include "MeasuredFiles.h"
+
 #include <seastate/core/Compass.h>
 #include <seastate/core/Names.h>
 #include <seastate/core/Spreading.h>
@@ -76,6 +78,20 @@ std::string assumedDirectionNote(const core::Scenario& scenario) {
         }
     }
     return {};
+}
+
+} // namespace seastate::app
+
+namespace seastate::app {
+
+std::vector<RecordChoice> recordChoices(const MeasuredSource& source) {
+    std::vector<RecordChoice> choices;
+    for (const std::string& time : source.times()) {
+        const auto record = source.record(time);
+        choices.push_back({time, (time.empty() ? std::string("table") : time) + "   " +
+                                     recordFacts(summarizeRecord(*record))});
+    }
+    return choices;
 }
 
 } // namespace seastate::app

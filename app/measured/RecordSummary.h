@@ -8,6 +8,7 @@
 #include <seastate/core/SeaParams.h>
 
 #include <string>
+#include <vector>
 
 namespace seastate::app {
 
@@ -35,5 +36,16 @@ std::string assumedDirectionNote(const core::SeaParams& sea);
 /// The note for the first record of a measured scenario that has no directional data (its
 /// schedule's first direction and the scenario's spreading); empty if every record has them.
 std::string assumedDirectionNote(const core::Scenario& scenario);
+
+class MeasuredSource;
+
+/// One line of a record picker: the record's time and "time  Hs .. Tp .. from ..".
+struct RecordChoice {
+    std::string time;
+    std::string label;
+};
+/// The records of a source, in file order, each with its facts. Throws like
+/// MeasuredSource::record for a malformed record.
+std::vector<RecordChoice> recordChoices(const MeasuredSource& source);
 
 } // namespace seastate::app

@@ -44,6 +44,23 @@ TEST(RecordSummary, GivesHsTpAndTheMeanDirectionFromTheRecord) {
     EXPECT_NE(facts.find("Tp "), std::string::npos) << facts;
 }
 
+TEST(RecordSummary, ThePickerListsEveryRecordWithItsFacts) {
+    const MeasuredSource source(kNdbc + "41010.data_spec");
+    const std::vector<RecordChoice> choices = recordChoices(source);
+    ASSERT_EQ(choices.size(), source.times().size());
+    bool found = false;
+    for (const RecordChoice& choice : choices) {
+        EXPECT_EQ(choice.label.rfind(choice.time + "   Hs ", 0), 0U) << choice.label;
+        if (choice.time == "2020-06-08 03:50") {
+            found = true;
+            EXPECT_EQ(choice.label, "2020-06-08 03:50   " +
+                                        recordFacts(summarizeRecord(*source.record(choice.time))));
+            EXPECT_NE(choice.label.find("from 159 deg true (SSE)"), std::string::npos);
+        }
+    }
+    EXPECT_TRUE(found);
+}
+
 TEST(RecordSummary, AFileWithoutDirectionsSaysWhatWasAssumed) {
     const MeasuredSource source(kNdbc + "44004w2000.txt");
     core::SeaParams sea;

@@ -19,6 +19,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Dispersion.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/vis/ChartMath.h>
 #include <seastate/vis/ParallelExport.h>
@@ -33,12 +34,14 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -347,6 +350,56 @@ private slots:
             box->close();
         }
         QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
+    }
+
+    void aMeasuredSeaShowsTheRecordNotAWind() {
+        const QString buoy = QStringLiteral(SEASTATE_SOURCE_DIR "/data/ndbc/41010.data_spec");
+        QVERIFY(m_window->loadBuoySpectrum(buoy, QStringLiteral("2020-06-08 03:50")));
+        m_window->frame();
+        // The wind controls say the sea comes from a record, and are off.
+        auto* speed = m_window->controls()->findChild<QDoubleSpinBox*>("windSpeed");
+        QVERIFY(speed != nullptr && !speed->isEnabled());
+        auto* source = m_window->controls()->findChild<QLabel*>("windSource");
+        QVERIFY(source != nullptr && source->isVisible());
+        QVERIFY2(source->text().contains("buoy record"), qPrintable(source->text()));
+        QVERIFY2(source->text().contains("from 159 deg true (SSE)"), qPrintable(source->text()));
+        auto* beaufort = m_window->controls()->findChild<QLabel*>("beaufort");
+        QVERIFY2(!beaufort->text().contains(QStringLiteral("5")), qPrintable(beaufort->text()));
+        // The status bar, the Sea dock and the spectrum's band come from the record.
+        auto* readout = m_window->findChild<QLabel*>("viewReadout");
+        QVERIFY2(readout->text().contains("measured record 2020-06-08 03:50: Hs 1.12 m"),
+                 qPrintable(readout->text()));
+        QVERIFY2(!readout->text().contains("m/s"), qPrintable(readout->text()));
+        const QString direction = m_window->infoPanel()->rowText("direction");
+        QVERIFY2(direction.contains("from 159 deg true (SSE)"), qPrintable(direction));
+        const auto& record = *m_window->controller().model().currentSea().measured;
+        QCOMPARE(m_window->controller().spectrumChart().bandMin, record.bins.front().wLow);
+        QCOMPARE(m_window->controller().spectrumChart().bandMax, record.bins.back().wHigh);
+        // The arrow points along the record's mean direction and names its bearing.
+        double arrow[3];
+        double length = 0.0;
+        QVERIFY(m_window->scene().windArrow(arrow, length));
+        const double mean = record.meanDirection();
+        QVERIFY(std::abs(arrow[0] - std::cos(mean)) < 1e-9);
+        QVERIFY(std::abs(arrow[2] - std::sin(mean)) < 1e-9);
+        QCOMPARE(QString::fromStdString(m_window->scene().arrowLabel()),
+                 QStringLiteral("mean waves from 159 deg true (SSE)"));
+        // A wind key changes nothing and says why.
+        const double before = m_window->controller().windSpeed();
+        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QCOMPARE(m_window->controller().windSpeed(), before);
+        QVERIFY(m_window->controller().followingSchedule());
+        QVERIFY2(m_window->statusBar()->currentMessage().contains("measured record"),
+                 qPrintable(m_window->statusBar()->currentMessage()));
+        // Back to a wind sea, the controls are on again.
+        core::Scenario wind;
+        m_window->controller().load(wind);
+        m_window->frame();
+        m_window->refreshOverlays();
+        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QCOMPARE(m_window->controller().windSpeed(), 11.0);
+        QVERIFY(speed->isEnabled());
+        QVERIFY(!source->isVisible());
     }
 
     void exportDialogWarnsOfAGridSmallerThanTheSea() {

@@ -260,7 +260,8 @@ private slots:
         QVERIFY(label != nullptr);
         const double distance = distanceOf(cameraPose(*m_window));
         QCOMPARE(label->text(),
-                 QString("viewpoint (0, 0) m  camera %1 m  wind 10.0 m/s toward 0 deg")
+                 QString("viewpoint (0, 0) m  camera %1 m  wind 10.0 m/s toward 0 deg, from 270 "
+                         "deg true (W)")
                      .arg(distance, 0, 'f', 0));
         QTest::keyClick(m_window->view(), Qt::Key_BracketRight);
         QTest::keyClick(m_window->view(), Qt::Key_Minus);

@@ -53,7 +53,8 @@ SceneMarkers::SceneMarkers(vtkRenderer* renderer)
     : m_renderer(renderer), m_arrow(vtkSmartPointer<vtkActor>::New()),
       m_arrowTransform(vtkSmartPointer<vtkTransform>::New()),
       m_bar(vtkSmartPointer<vtkActor2D>::New()), m_barPoints(vtkSmartPointer<vtkPoints>::New()),
-      m_label(vtkSmartPointer<vtkTextActor>::New()) {
+      m_label(vtkSmartPointer<vtkTextActor>::New()),
+      m_arrowLabel(vtkSmartPointer<vtkTextActor>::New()) {
     vtkNew<vtkArrowSource> source; // along +x from 0 to 1
     source->SetTipLength(0.3);
     source->SetTipRadius(0.12);
@@ -101,6 +102,30 @@ SceneMarkers::SceneMarkers(vtkRenderer* renderer)
     text->ShadowOff();
     text->BoldOn();
     renderer->AddActor2D(m_label);
+    vtkTextProperty* arrowText = m_arrowLabel->GetTextProperty();
+    arrowText->SetColor(0.05, 0.05, 0.10);
+    arrowText->SetBackgroundColor(1.0, 1.0, 1.0);
+    arrowText->SetBackgroundOpacity(0.6);
+    arrowText->SetFontSize(13);
+    arrowText->SetJustificationToLeft();
+    arrowText->SetVerticalJustificationToCentered();
+    arrowText->BoldOn();
+    m_arrowLabel->VisibilityOff();
+    m_arrowLabel->PickableOff();
+    renderer->AddActor2D(m_arrowLabel);
+}
+
+void SceneMarkers::setArrowLabel(const std::string& label) {
+    m_arrowText = label;
+    m_arrowLabel->SetInput(label.c_str());
+}
+
+bool SceneMarkers::arrowOnScreen(double tail[2], double tip[2]) const {
+    tail[0] = m_tail[0];
+    tail[1] = m_tail[1];
+    tip[0] = m_tip[0];
+    tip[1] = m_tip[1];
+    return arrowVisible();
 }
 
 double SceneMarkers::arrowLength(double speed, double distance) {
@@ -125,6 +150,22 @@ void SceneMarkers::update(double viewX, double viewZ) {
                                 viewZ - 0.5 * m_arrowLength * dz);
     m_arrowTransform->RotateY(-m_direction * 180.0 / kPi); // +x turned toward +z
     m_arrowTransform->Scale(m_arrowLength, m_arrowLength, m_arrowLength);
+    // The arrow's ends on screen, and its label just past the tip.
+    const double above = 0.1 * m_arrowLength + 1.0;
+    const double ends[2][3] = {
+        {viewX - 0.5 * m_arrowLength * dx, above, viewZ - 0.5 * m_arrowLength * dz},
+        {viewX + 0.5 * m_arrowLength * dx, above, viewZ + 0.5 * m_arrowLength * dz}};
+    for (int e = 0; e < 2; ++e) {
+        m_renderer->SetWorldPoint(ends[e][0], ends[e][1], ends[e][2], 1.0);
+        m_renderer->WorldToDisplay();
+        double display[3];
+        m_renderer->GetDisplayPoint(display);
+        double* out = e == 0 ? m_tail : m_tip;
+        out[0] = display[0];
+        out[1] = display[1];
+    }
+    m_arrowLabel->SetVisibility(m_arrowLength > 0.0 && !m_arrowText.empty());
+    m_arrowLabel->SetDisplayPosition(static_cast<int>(m_tip[0] + 8.0), static_cast<int>(m_tip[1]));
 
     // Metres per pixel at the focal point: the view's height there over its height in pixels.
     const int* size = m_renderer->GetSize();

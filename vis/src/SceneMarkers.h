@@ -22,6 +22,13 @@ public:
     /// The wind: speed (m/s) and the direction it blows toward (rad, from +x toward +z). A calm
     /// wind hides the arrow.
     void setWind(double speed, double direction);
+    /// The label drawn beside the arrow's tip (empty: none), e.g. the compass bearing of a
+    /// measured sea's mean wave direction.
+    void setArrowLabel(const std::string& label);
+    const std::string& arrowLabel() const { return m_arrowText; }
+    /// Where the arrow's tail and tip were last drawn, in display pixels (x right, y up, of the
+    /// render window); false when the arrow is hidden.
+    bool arrowOnScreen(double tail[2], double tip[2]) const;
     /// Places the arrow at the viewpoint (m) and sizes arrow and scale bar for the renderer's
     /// camera and viewport; called before each render.
     void update(double viewX, double viewZ);
@@ -44,6 +51,10 @@ private:
     vtkSmartPointer<vtkActor2D> m_bar;
     vtkSmartPointer<vtkPoints> m_barPoints;
     vtkSmartPointer<vtkTextActor> m_label;
+    vtkSmartPointer<vtkTextActor> m_arrowLabel;
+    std::string m_arrowText;
+    double m_tail[2] = {0.0, 0.0};
+    double m_tip[2] = {0.0, 0.0};
     double m_speed = 0.0;
     double m_direction = 0.0;
     double m_arrowLength = 0.0;

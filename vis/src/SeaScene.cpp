@@ -283,6 +283,18 @@ void SeaScene::setWind(double speed, double direction) {
     m_markers->setWind(speed, direction);
 }
 
+void SeaScene::setArrowLabel(const std::string& label) {
+    m_markers->setArrowLabel(label);
+}
+
+std::string SeaScene::arrowLabel() const {
+    return m_markers->arrowLabel();
+}
+
+bool SeaScene::windArrowOnScreen(double tail[2], double tip[2]) const {
+    return m_markers->arrowOnScreen(tail, tip);
+}
+
 bool SeaScene::windArrow(double direction[3], double& length) const {
     m_markers->arrow(direction, length);
     return m_markers->arrowVisible();

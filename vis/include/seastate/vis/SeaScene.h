@@ -9,6 +9,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 
 class vtkActor;
 class vtkCallbackCommand;
@@ -85,6 +86,12 @@ public:
     /// The wind arrow as drawn: its direction (unit, on the sea plane) and length (m); false when
     /// it is hidden (calm).
     bool windArrow(double direction[3], double& length) const;
+    /// The label beside the arrow's tip (empty: none): the compass bearing of what it shows.
+    void setArrowLabel(const std::string& label);
+    std::string arrowLabel() const;
+    /// The arrow's tail and tip as last drawn, in display pixels (x right, y up); false when it
+    /// is hidden.
+    bool windArrowOnScreen(double tail[2], double tip[2]) const;
     /// The scale bar's length (m) as last drawn.
     double scaleBarLength() const;
 
