@@ -136,8 +136,10 @@ CameraPose presetPose(ViewPreset preset, double viewX, double viewZ, double dist
     CameraPose pose;
     pose.focal = {viewX, 0.0, viewZ};
     if (preset == ViewPreset::Top) {
+        // North (-z) up, like a map: +x (east) right, +z (south) down, so directions turn
+        // clockwise on screen as on the dial and the Directions chart (docs/directions.md).
         pose.position = {viewX, distance, viewZ};
-        pose.viewUp = {wx, 0.0, wz};
+        pose.viewUp = {0.0, 0.0, -1.0};
         return pose;
     }
     const double across = distance * std::cos(radians(elevation));

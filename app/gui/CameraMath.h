@@ -34,7 +34,7 @@ struct CameraPose {
 
 /// The views of the View menu. Oblique is the default view.
 enum class ViewPreset {
-    Top,      ///< straight down, the wind blowing up the screen
+    Top,      ///< straight down, north (-z) up: +x (east) right, +z (south) down, as on a map
     Oblique,  ///< kObliqueElevationDeg down, from upwind: the waves run away from the viewer
     Downwind, ///< low (kDownwindElevationDeg), from upwind, looking downwind toward the horizon
     Across,   ///< kAcrossElevationDeg down, looking across the wind, which blows left to right

@@ -41,6 +41,17 @@ constexpr double kMaxInteractiveSpacing = 100.0; // (m)
 
 namespace limits = core::limits;
 
+// A wrapping QDial puts its minimum at the bottom and grows clockwise (QDial::valueFromPoint).
+// SeaState's directions are seen from above with +x (east) right and +z (south) down
+// (docs/directions.md): theta = 0 points right and 90 deg down. So the dial's value is theta turned
+// by 270 deg.
+int dialValue(int directionDeg) {
+    return (directionDeg % 360 + 270) % 360;
+}
+int dialDirection(int value) {
+    return (value % 360 + 90) % 360;
+}
+
 QDoubleSpinBox* doubleBox(double lo, double hi, double step, int decimals, const QString& suffix) {
     auto* box = new QDoubleSpinBox;
     box->setRange(lo, hi);
@@ -104,10 +115,14 @@ QWidget* ControlsDock::buildWind() {
     form->addRow(tr("Beaufort"), m_beaufort);
     form->addRow(tr("Sea state"), m_seaClass);
     m_directionDial = new QDial;
-    m_directionDial->setRange(0, 359);
+    m_directionDial->setRange(0, 360); // 360 is 0 again: one degree per degree of arc
     m_directionDial->setWrapping(true);
     m_directionDial->setNotchesVisible(true);
     m_directionDial->setFixedSize(72, 72);
+    m_directionDial->setObjectName("windDial");
+    m_directionDial->setToolTip(
+        tr("Seen from above, north up: 0 deg toward +x (east) on the right, "
+           "90 deg toward +z (south) at the bottom"));
     m_directionBox = intBox(0, 359, 5);
     m_directionBox->setWrapping(true);
     m_directionBox->setSuffix(tr(" deg"));
@@ -143,16 +158,17 @@ QWidget* ControlsDock::buildWind() {
                 emit windSpeedEdited(speed);
             });
     connect(m_directionDial, &QDial::valueChanged, this, [this](int value) {
+        const int degrees = dialDirection(value);
         {
             const QSignalBlocker blocker(m_directionBox);
-            m_directionBox->setValue(value);
+            m_directionBox->setValue(degrees);
         }
-        emit windDirectionEdited(value);
+        emit windDirectionEdited(degrees);
     });
     connect(m_directionBox, qOverload<int>(&QSpinBox::valueChanged), this, [this](int value) {
         {
             const QSignalBlocker blocker(m_directionDial);
-            m_directionDial->setValue(value);
+            m_directionDial->setValue(dialValue(value));
         }
         emit windDirectionEdited(value);
     });
@@ -317,7 +333,7 @@ void ControlsDock::showWind(double speed, double directionDeg) {
     const int degrees =
         static_cast<int>(std::lround(std::fmod(std::fmod(directionDeg, 360.0) + 360.0, 360.0))) %
         360;
-    m_directionDial->setValue(degrees);
+    m_directionDial->setValue(dialValue(degrees));
     m_directionBox->setValue(degrees);
     updateWindLabels();
 }

@@ -101,7 +101,7 @@ std::pair<double, int> meanPlottedDirection(const vis::DirectionChart& chart,
         vtkTable* table = chart.statePlot(state, size)->GetInput();
         for (vtkIdType row = 0; row < table->GetNumberOfRows(); ++row) {
             const double x = table->GetValue(row, 0).ToDouble();
-            const double z = table->GetValue(row, 1).ToDouble();
+            const double z = -table->GetValue(row, 1).ToDouble(); // drawn with +z down
             const double r = std::hypot(x, z);
             sx += x / r;
             sz += z / r;

@@ -68,6 +68,10 @@ seastate_add_qtests(seastate_view_tests ViewTest.cpp gui.view 180
     bigSeaChangeReframesButNotDuringADrag dragsAndWheelStayInsideTheLimits
     statusBarReadsViewpointDistanceAndWind windArrowFollowsTheWind)
 
+# One convention for directions on screen: the dial, the 3D view's top preset, the Directions chart.
+seastate_add_qtests(seastate_direction_convention_tests DirectionConventionTest.cpp gui.directions 120
+  TESTS ninetyDegreesPointsDownEverywhere)
+
 # The command line's first look: help and version without a display, a clear message without one,
 # a first window that fits a 1024x700 screen.
 if(XVFB_RUN)

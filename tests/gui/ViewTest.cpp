@@ -140,7 +140,8 @@ private slots:
         const double wz = std::sin(wind);
         const auto top = app::presetPose(app::ViewPreset::Top, 5.0, 7.0, 100.0, wind);
         QCOMPARE(top.position, (std::array<double, 3>{5.0, 100.0, 7.0}));
-        QVERIFY(std::abs(top.viewUp[0] - wx) < 1e-12 && std::abs(top.viewUp[2] - wz) < 1e-12);
+        // North up whatever the wind (docs/directions.md): +x right, +z down.
+        QCOMPARE(top.viewUp, (std::array<double, 3>{0.0, 0.0, -1.0}));
         for (const auto preset : {app::ViewPreset::Oblique, app::ViewPreset::Downwind}) {
             const auto pose = app::presetPose(preset, 5.0, 7.0, 100.0, wind);
             const auto look = lookDirection(pose);

@@ -9,11 +9,13 @@
 #include <vtkAxis.h>
 #include <vtkChartXY.h>
 #include <vtkContextView.h>
+#include <vtkDoubleArray.h>
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPlot.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
+#include <vtkStringArray.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
 
@@ -99,7 +101,8 @@ TEST(DirectionChart, PutsEachComponentAtItsDirectionInThePlotOfItsState) {
         vtkTable* table = fixture.chart().statePlot(state, size)->GetInput();
         ASSERT_EQ(table->GetNumberOfRows(), 1) << "component " << c;
         EXPECT_NEAR(table->GetValue(0, 0).ToDouble(), data.w[c] * std::cos(data.theta[c]), 1e-12);
-        EXPECT_NEAR(table->GetValue(0, 1).ToDouble(), data.w[c] * std::sin(data.theta[c]), 1e-12);
+        // +z (south) is down the screen: the chart's y is -z.
+        EXPECT_NEAR(table->GetValue(0, 1).ToDouble(), -data.w[c] * std::sin(data.theta[c]), 1e-12);
         for (int other = 0; other < vis::DirectionChart::kSizeClasses; ++other) {
             if (other != size) {
                 EXPECT_EQ(fixture.chart().statePlot(state, other)->GetInput()->GetNumberOfRows(),
@@ -154,6 +157,53 @@ TEST(DirectionChart, HasEqualScalesOnASquarePlotAtAnySize) {
         EXPECT_GE(y->GetPoint1()[1], 35.0F);
         EXPECT_LE(x->GetPoint2()[0], static_cast<float>(width) - 110.0F);
         EXPECT_LE(y->GetPoint2()[1], static_cast<float>(height) - 36.0F - 6.0F);
+    }
+}
+
+// As seen from above (docs/directions.md): theta = 90 deg (+z, south) is drawn below the centre,
+// 0 deg to its right, and the tick labels carry the signs of w cos theta and w sin theta.
+TEST(DirectionChart, NinetyDegreesPointsDownAndTicksAreSigned) {
+    DirectionFixture fixture(848, 240);
+    vis::AmplitudeChartData data = fourStates(0.0);
+    data.theta = {0.0, kPi / 2.0, kPi, -kPi / 2.0};
+    fixture.chart().setData(data, kPi / 2.0);
+    fixture.window()->Render();
+    vtkChartXY* chart = fixture.chart().chart();
+    const std::array<double, 2> centre = vis::chartPixel(chart, 0.0, 0.0);
+    const auto pixelOf = [&](std::size_t c) {
+        const std::array<double, 2> p = vis::DirectionChart::position(data, c);
+        return vis::chartPixel(chart, p[0], p[1]);
+    };
+    EXPECT_GT(pixelOf(0)[0], centre[0] + 10.0); // 0 deg: right
+    EXPECT_NEAR(pixelOf(0)[1], centre[1], 0.5);
+    EXPECT_LT(pixelOf(1)[1], centre[1] - 10.0); // 90 deg: down (scene y is up)
+    EXPECT_NEAR(pixelOf(1)[0], centre[0], 0.5);
+    EXPECT_LT(pixelOf(2)[0], centre[0] - 10.0); // 180 deg: left
+    EXPECT_GT(pixelOf(3)[1], centre[1] + 10.0); // -90 deg: up
+    // The wind ray (the plot's second row) ends below the centre for a 90 deg wind.
+    vtkTable* ray = nullptr;
+    for (int p = 0; p < chart->GetNumberOfPlots(); ++p) {
+        if (std::string(chart->GetPlot(p)->GetLabel()) == "wind") {
+            ray = chart->GetPlot(p)->GetInput();
+        }
+    }
+    ASSERT_NE(ray, nullptr);
+    const std::array<double, 2> tip =
+        vis::chartPixel(chart, ray->GetValue(1, 0).ToDouble(), ray->GetValue(1, 1).ToDouble());
+    EXPECT_LT(tip[1], centre[1] - 10.0);
+    // Ticks: the bottom axis reads w cos theta from -r on the left, the left axis w sin theta,
+    // positive below the centre; negative values have their minus sign.
+    for (const auto& [side, sign] : {std::pair{vtkAxis::BOTTOM, 1.0}, {vtkAxis::LEFT, -1.0}}) {
+        vtkAxis* axis = chart->GetAxis(side);
+        vtkDoubleArray* positions = axis->GetTickPositions();
+        vtkStringArray* labels = axis->GetTickLabels();
+        ASSERT_GE(positions->GetNumberOfTuples(), 3);
+        ASSERT_EQ(labels->GetNumberOfValues(), positions->GetNumberOfTuples());
+        for (vtkIdType i = 0; i < positions->GetNumberOfTuples(); ++i) {
+            const double shown = sign * positions->GetValue(i);
+            EXPECT_NEAR(std::stod(labels->GetValue(i)), shown, 1e-9) << labels->GetValue(i);
+            EXPECT_EQ(labels->GetValue(i).find('-') == 0, shown < 0.0) << labels->GetValue(i);
+        }
     }
 }
 

@@ -70,14 +70,17 @@ void styleAxis(vtkAxis* axis, const char* title) {
     axis->SetBehavior(vtkAxis::FIXED);
 }
 
-// Ticks at -radius .. radius where the rings cross the axis, labelled with their w (rad/s).
-void setRingTicks(vtkAxis* axis, const std::vector<double>& rings, double radius) {
+// Ticks at -radius .. radius where the rings cross the axis, labelled with the signed value of
+// the axis's quantity there: `sign` times the plotted coordinate (-1 on the vertical axis, which
+// is drawn with +z down).
+void setRingTicks(vtkAxis* axis, const std::vector<double>& rings, double radius, double sign) {
     auto positions = vtkSmartPointer<vtkDoubleArray>::New();
     auto labels = vtkSmartPointer<vtkStringArray>::New();
     const auto add = [&](double value) {
         positions->InsertNextValue(value);
         char text[32];
-        std::snprintf(text, sizeof text, "%g", std::abs(value));
+        const double shown = sign * value;
+        std::snprintf(text, sizeof text, "%g", shown == 0.0 ? 0.0 : shown); // no "-0"
         labels->InsertNextValue(text);
     };
     for (auto r = rings.rbegin(); r != rings.rend(); ++r) {
@@ -105,8 +108,10 @@ DirectionChart::DirectionChart()
     m_chart->SetTitle("");
     m_chart->SetInteractive(false); // no panning or zooming away from the equal scales
     m_chart->GetBackgroundBrush()->SetColorF(1.0, 1.0, 1.0, 0.0);
-    styleAxis(m_chart->GetAxis(vtkAxis::BOTTOM), "w cos theta (rad/s)");
-    styleAxis(m_chart->GetAxis(vtkAxis::LEFT), "w sin theta (rad/s)");
+    // As seen from above (docs/directions.md): +x (east) to the right, +z (south) down, so theta
+    // turns clockwise and 90 deg points down, as in the 3D view's top preset and the dial.
+    styleAxis(m_chart->GetAxis(vtkAxis::BOTTOM), "w cos theta (rad/s), +x (east) right");
+    styleAxis(m_chart->GetAxis(vtkAxis::LEFT), "w sin theta (rad/s), +z (south) down");
     m_chart->SetShowLegend(true);
     vtkChartLegend* legend = m_chart->GetLegend();
     legend->GetLabelProperties()->SetFontSize(10);
@@ -207,7 +212,7 @@ void DirectionChart::layout(int width, int height) {
 }
 
 std::array<double, 2> DirectionChart::position(const AmplitudeChartData& data, std::size_t c) {
-    return {data.w[c] * std::cos(data.theta[c]), data.w[c] * std::sin(data.theta[c])};
+    return {data.w[c] * std::cos(data.theta[c]), -data.w[c] * std::sin(data.theta[c])};
 }
 
 int DirectionChart::sizeClass(double amplitude, double largest) {
@@ -240,8 +245,8 @@ void DirectionChart::fillGrid(double radius) {
         setPoint(m_grid, row++, m_radius * std::cos(a), m_radius * std::sin(a));
     }
     m_grid->Modified();
-    setRingTicks(m_chart->GetAxis(vtkAxis::BOTTOM), rings, m_radius);
-    setRingTicks(m_chart->GetAxis(vtkAxis::LEFT), rings, m_radius);
+    setRingTicks(m_chart->GetAxis(vtkAxis::BOTTOM), rings, m_radius, 1.0);
+    setRingTicks(m_chart->GetAxis(vtkAxis::LEFT), rings, m_radius, -1.0);
 }
 
 void DirectionChart::setData(const AmplitudeChartData& data, double windDirection) {
@@ -297,7 +302,7 @@ void DirectionChart::fillComponents() {
     }
     m_windRay->SetNumberOfRows(2);
     setPoint(m_windRay, 0, 0.0, 0.0);
-    setPoint(m_windRay, 1, m_radius * std::cos(m_wind), m_radius * std::sin(m_wind));
+    setPoint(m_windRay, 1, m_radius * std::cos(m_wind), -m_radius * std::sin(m_wind)); // +z down
     m_windRay->Modified();
 }
 
@@ -311,7 +316,9 @@ ChartTable DirectionChart::shownTable() const {
     for (std::size_t s = 0; s < kComponentStates; ++s) {
         states += (s > 0 ? ", " : " ") + std::to_string(s) + " " + kStateLabels[s];
     }
-    table.notes = {"theta: propagation direction from +x toward +z", wind, states};
+    table.notes = {"theta: propagation direction from +x (east) toward +z (south), clockwise seen "
+                   "from above (docs/directions.md)",
+                   wind, states};
     table.columns = {"id",         "w (rad/s)", "theta (deg)", "kx (rad/m)",
                      "kz (rad/m)", "a (m)",     "target (m)",  "state"};
     for (std::size_t c = 0; c < m_data.w.size(); ++c) {

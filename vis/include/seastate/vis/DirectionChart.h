@@ -1,9 +1,10 @@
 // The directional chart of the live components (the GUI's Directions dock): every component as a
 // marker at radius w and angle theta, its propagation direction (x = w cos theta, z = w sin
-// theta), coloured by its state, sized by its amplitude, with a "+" where its target is non-zero;
-// rings of constant w, spokes every 45 degrees and a line along the wind. It takes plain data;
-// computing it is the caller's job. generation() tells the view's owner when anything changed,
-// so it renders the view only then.
+// theta) as seen from above with +x (east) to the right and +z (south) down, so that theta turns
+// clockwise like the 3D view's top preset and the dial (docs/directions.md); coloured by its state,
+// sized by its amplitude, with a "+" where its target is non-zero; rings of constant w, spokes
+// every 45 degrees and a line along the wind. It takes plain data; computing it is the caller's
+// job. generation() tells the view's owner when anything changed, so it renders the view only then.
 #pragma once
 
 #include <seastate/vis/ChartOverlays.h>
@@ -52,7 +53,8 @@ public:
     /// Counts every change of what the chart shows (data, layout).
     unsigned long long generation() const { return m_generation; }
 
-    /// Where component c of `data` is drawn (rad/s): (w cos theta, w sin theta).
+    /// Where component c of `data` is drawn (rad/s), in the chart's data coordinates (y up):
+    /// (w cos theta, -w sin theta), +z being down the screen.
     static std::array<double, 2> position(const AmplitudeChartData& data, std::size_t c);
     /// The size class (0 .. kSizeClasses - 1) of amplitude a (m) when the largest shown is
     /// `largest` (m).
