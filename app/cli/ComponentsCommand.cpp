@@ -6,6 +6,7 @@
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Compass.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/SeaSession.h>
 
@@ -30,16 +31,21 @@ const std::vector<std::string> kModelOptionNames{
     "--wind", "--spectrum", "--fetch", "--gravity", "--direction", "--directions", "--spreading",
     "--s",    "--depth",    "--seed",  "--w-min",   "--w-max",     "--dw"};
 
+/// A direction (rad) as printed: degrees in [0, 360), from +x toward +z (docs/directions.md).
+double degrees(double theta) {
+    return core::wrapDegrees(core::radToDeg(theta));
+}
+
 nlohmann::json componentsJson(const core::ComponentSet& set, const core::SeaDiagnostics& d) {
     nlohmann::json list = nlohmann::json::array();
     for (const core::WaveComponent& c : set.components) {
         list.push_back({{"w", c.w},
-                        {"theta", c.theta},
+                        {"theta_deg", degrees(c.theta)},
                         {"k", c.k},
                         {"amplitude", c.amplitude},
                         {"phase", c.phase},
                         {"dw", c.dw},
-                        {"dtheta", c.dtheta}});
+                        {"dtheta_deg", core::radToDeg(c.dtheta)}});
     }
     const core::SeaParams& p = set.params;
     return {{"wind_speed", p.windSpeed},
@@ -88,13 +94,13 @@ void runScenario(const ComponentsOptions& o) {
         for (const core::LiveComponent& c : model.components()) {
             list.push_back({{"id", c.id},
                             {"w", c.wave.w},
-                            {"theta", c.wave.theta},
+                            {"theta_deg", degrees(c.wave.theta)},
                             {"k", c.wave.k},
                             {"amplitude", c.wave.amplitude},
                             {"target", c.target},
                             {"phase", c.wave.phase},
                             {"dw", c.wave.dw},
-                            {"dtheta", c.wave.dtheta}});
+                            {"dtheta_deg", core::radToDeg(c.wave.dtheta)}});
         }
         nlohmann::json doc = componentsJson(steady, d);
         doc["scenario"] = o.scenario;
@@ -105,10 +111,11 @@ void runScenario(const ComponentsOptions& o) {
         out << doc.dump(2) << '\n';
     } else {
         NumberTable table(
-            {"id", "w", "theta", "k", "amplitude", "target", "phase", "dw", "dtheta"});
+            {"id", "w", "theta_deg", "k", "amplitude", "target", "phase", "dw", "dtheta_deg"});
         for (const core::LiveComponent& c : model.components()) {
-            table.addRow({static_cast<double>(c.id), c.wave.w, c.wave.theta, c.wave.k,
-                          c.wave.amplitude, c.target, c.wave.phase, c.wave.dw, c.wave.dtheta});
+            table.addRow({static_cast<double>(c.id), c.wave.w, degrees(c.wave.theta), c.wave.k,
+                          c.wave.amplitude, c.target, c.wave.phase, c.wave.dw,
+                          core::radToDeg(c.wave.dtheta)});
         }
         table.write(out, format);
     }
@@ -136,14 +143,15 @@ void run(const ComponentsOptions& o, const CLI::App& command) {
     if (format == Format::Json) {
         out << componentsJson(set, d).dump(2) << '\n';
     } else {
-        NumberTable table({"i", "j", "w", "theta", "k", "amplitude", "phase", "dw", "dtheta"});
+        NumberTable table(
+            {"i", "j", "w", "theta_deg", "k", "amplitude", "phase", "dw", "dtheta_deg"});
         const int m = set.params.directions;
         for (std::size_t n = 0; n < set.components.size(); ++n) {
             const core::WaveComponent& c = set.components[n];
             const std::size_t i = n / m + 1; // frequency bin, from 1
             const std::size_t j = n % m + 1; // direction bin, from 1
-            table.addRow({static_cast<double>(i), static_cast<double>(j), c.w, c.theta, c.k,
-                          c.amplitude, c.phase, c.dw, c.dtheta});
+            table.addRow({static_cast<double>(i), static_cast<double>(j), c.w, degrees(c.theta),
+                          c.k, c.amplitude, c.phase, c.dw, core::radToDeg(c.dtheta)});
         }
         if (format == Format::Table) {
             writeSeaSummary(out, set, d);

@@ -5,6 +5,7 @@
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Compass.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/SeaSession.h>
 
@@ -45,7 +46,7 @@ nlohmann::json stepJson(const core::SeaSession& sim, bool totals) {
         for (const core::LiveComponent& c : sim.model().components()) {
             list.push_back({{"id", c.id},
                             {"w", c.wave.w},
-                            {"theta", c.wave.theta},
+                            {"theta_deg", core::wrapDegrees(core::radToDeg(c.wave.theta))},
                             {"amplitude", c.wave.amplitude},
                             {"target", c.target}});
         }
@@ -77,8 +78,9 @@ void appendStep(std::string& out, const core::SeaSession& sim, const TransitionO
                         d.energy, static_cast<double>(d.componentCount)});
     } else {
         for (const core::LiveComponent& c : sim.model().components()) {
-            appendRow(out, {sim.time(), static_cast<double>(c.id), c.wave.w, c.wave.theta,
-                            c.wave.amplitude, c.target});
+            appendRow(out, {sim.time(), static_cast<double>(c.id), c.wave.w,
+                            core::wrapDegrees(core::radToDeg(c.wave.theta)), c.wave.amplitude,
+                            c.target});
         }
     }
 }
@@ -122,7 +124,7 @@ void run(const TransitionOptions& o) {
                       ",\n  \"steps\": [\n";
     } else {
         out.text() += o.totals ? "t,wind_speed,direction_deg,hs,hs_target,energy,components\n"
-                               : "t,id,w,theta,amplitude,target\n";
+                               : "t,id,w,theta_deg,amplitude,target\n";
     }
     const auto n = static_cast<long long>(steps);
     for (long long i = 0; i <= n; ++i) {

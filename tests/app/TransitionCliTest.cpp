@@ -1,6 +1,7 @@
 // `seastate transition` and `seastate components --scenario` run as a process: their output
 // agrees with the library, and bad scenarios exit with status 2, a message and nothing on stdout.
 #include <seastate/core/Angles.h>
+#include <seastate/core/Compass.h>
 #include <seastate/core/SeaSession.h>
 
 #include <gtest/gtest.h>
@@ -110,7 +111,7 @@ TEST(TransitionCli, ComponentRowsAndJsonAgreeWithTheLibrary) {
     ASSERT_EQ(json.status, 0) << json.err;
     std::string header;
     const auto rows = parseCsv(csv.out, header);
-    EXPECT_EQ(header, "t,id,w,theta,amplitude,target");
+    EXPECT_EQ(header, "t,id,w,theta_deg,amplitude,target");
     const nlohmann::json doc = nlohmann::json::parse(json.out);
     ASSERT_EQ(doc["steps"].size(), 3U); // t = 0, 15, 30
 
@@ -128,7 +129,7 @@ TEST(TransitionCli, ComponentRowsAndJsonAgreeWithTheLibrary) {
             expectPrinted(rows[row][0], sim.time());
             EXPECT_EQ(rows[row][1], static_cast<double>(c.id));
             expectPrinted(rows[row][2], c.wave.w);
-            expectPrinted(rows[row][3], c.wave.theta);
+            expectPrinted(rows[row][3], core::wrapDegrees(core::radToDeg(c.wave.theta)));
             expectPrinted(rows[row][4], c.wave.amplitude);
             expectPrinted(rows[row][5], c.target);
             EXPECT_EQ(s["amplitudes"][n]["id"].get<std::uint64_t>(), c.id);

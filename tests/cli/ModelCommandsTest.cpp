@@ -2,6 +2,7 @@
 #include "CliRunner.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Compass.h>
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/ReferenceEvaluator.h>
@@ -51,12 +52,13 @@ TEST(ComponentsCommand, JsonAgreesWithTheLibraryExactly) {
     for (std::size_t n = 0; n < list.size(); ++n) {
         const core::WaveComponent& c = set.components[n];
         EXPECT_EQ(list[n].at("w").get<double>(), c.w);
-        EXPECT_EQ(list[n].at("theta").get<double>(), c.theta);
+        EXPECT_EQ(list[n].at("theta_deg").get<double>(),
+                  core::wrapDegrees(core::radToDeg(c.theta)));
         EXPECT_EQ(list[n].at("k").get<double>(), c.k);
         EXPECT_EQ(list[n].at("amplitude").get<double>(), c.amplitude);
         EXPECT_EQ(list[n].at("phase").get<double>(), c.phase);
         EXPECT_EQ(list[n].at("dw").get<double>(), c.dw);
-        EXPECT_EQ(list[n].at("dtheta").get<double>(), c.dtheta);
+        EXPECT_EQ(list[n].at("dtheta_deg").get<double>(), core::radToDeg(c.dtheta));
     }
 }
 
@@ -66,7 +68,7 @@ TEST(ComponentsCommand, CsvHasOneRowPerComponent) {
     std::istringstream in(r.out);
     std::string line;
     std::getline(in, line);
-    EXPECT_EQ(line, "i,j,w,theta,k,amplitude,phase,dw,dtheta");
+    EXPECT_EQ(line, "i,j,w,theta_deg,k,amplitude,phase,dw,dtheta_deg");
     int rows = 0;
     while (std::getline(in, line)) {
         ++rows;

@@ -263,12 +263,12 @@ TEST_F(RunTest, ComponentsAndTablesAgreeWithTransition) {
                                 transition, err),
               0)
         << err;
-    // transition: t,id,w,theta,amplitude,target; components.csv:
-    // t,id,w,theta,kx,kz,amplitude,target
+    // transition: t,id,w,theta_deg,amplitude,target; components.csv:
+    // t,id,w,theta_deg,kx,kz,amplitude,target
     std::istringstream in(transition);
     std::string line;
     std::getline(in, line);
-    ASSERT_EQ(line, "t,id,w,theta,amplitude,target");
+    ASSERT_EQ(line, "t,id,w,theta_deg,amplitude,target");
     std::map<std::pair<int, long long>, std::vector<double>> expected;
     for (; std::getline(in, line);) {
         const auto row = vis::test::parseRow(line);
@@ -276,7 +276,7 @@ TEST_F(RunTest, ComponentsAndTablesAgreeWithTransition) {
     }
     const auto csv = vis::test::readLines(fs::path(out) / "components.csv");
     ASSERT_EQ(csv.size(), expected.size() + 1);
-    EXPECT_EQ(csv[0], "t,id,w,theta,kx,kz,amplitude,target");
+    EXPECT_EQ(csv[0], "t,id,w,theta_deg,kx,kz,amplitude,target");
     // Both print 12 significant digits of the same doubles; the times differ in the last bit at
     // most (i / 10 against i * 0.1), which may change the 12th digit of nothing else.
     const auto near = [](double a, double b) {

@@ -3,6 +3,7 @@
 #include "ExportTestUtil.h"
 #include "TestMesh.h"
 
+#include <seastate/core/Compass.h>
 #include <seastate/vis/ExportWriter.h>
 
 #include <gtest/gtest.h>
@@ -161,7 +162,7 @@ TEST(ExportWriter, TablesHoldOneBlockOfRowsPerFrame) {
 
     const auto components = test::readLines(dir.path() / "components.csv");
     ASSERT_EQ(components.size(), 1U + 4U * 5U);
-    EXPECT_EQ(components[0], "t,id,w,theta,kx,kz,amplitude,target");
+    EXPECT_EQ(components[0], "t,id,w,theta_deg,kx,kz,amplitude,target");
     const auto c = test::parseRow(components[1 + 5 * 3 + 4]); // frame 3, last component
     const ComponentRow want = componentRows(0.75)[4];
     ASSERT_EQ(c.size(), 8U);
@@ -169,7 +170,7 @@ TEST(ExportWriter, TablesHoldOneBlockOfRowsPerFrame) {
     EXPECT_EQ(c[1], 14.0);
     // 12 significant digits: relative error below 5e-12.
     for (const auto& [got, expected] : {std::pair{c[2], want.w},
-                                        {c[3], want.theta},
+                                        {c[3], core::wrapDegrees(core::radToDeg(want.theta))},
                                         {c[4], want.kx},
                                         {c[5], want.kz},
                                         {c[6], want.amplitude},

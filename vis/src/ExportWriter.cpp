@@ -6,6 +6,7 @@
 #include "PvdSeries.h"
 #include "SurfacePieces.h"
 
+#include <seastate/core/Compass.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/vis/ExportWriter.h>
 
@@ -28,7 +29,11 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr const char* kSpectrumHeader = "t,w,S_target,S_effective";
-constexpr const char* kComponentsHeader = "t,id,w,theta,kx,kz,amplitude,target";
+// theta in degrees in [0, 360), like every CSV and JSON output (docs/directions.md).
+double thetaDegrees(double theta) {
+    return core::wrapDegrees(core::radToDeg(theta));
+}
+constexpr const char* kComponentsHeader = "t,id,w,theta_deg,kx,kz,amplitude,target";
 
 /// Files of a SeaState series and their temporaries (OutputFolder::createTemporary, and the
 /// plain ".tmp" names of older versions): the only files --force removes.
@@ -466,7 +471,7 @@ void ExportWriter::commitFrame(std::size_t index, const FrameInfo& info,
             appendNumber(d.componentChunk, info.time);
             d.componentChunk += ',' + std::to_string(row.id);
             for (const double value :
-                 {row.w, row.theta, row.kx, row.kz, row.amplitude, row.target}) {
+                 {row.w, thetaDegrees(row.theta), row.kx, row.kz, row.amplitude, row.target}) {
                 d.componentChunk += ',';
                 appendNumber(d.componentChunk, value);
             }
