@@ -4,6 +4,7 @@
 #include "Beaufort.h"
 #include "NameCombo.h"
 
+#include <seastate/core/Compass.h>
 #include <seastate/core/Dispersion.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/SeaStateTable.h>
@@ -299,8 +300,15 @@ void ControlsDock::updateWindLabels() {
         tr("class %1 (%2)").arg(seaClass.number).arg(QString::fromStdString(seaClass.name)));
 }
 
-void ControlsDock::showMeasured(const QString& record, const QString& facts) {
+void ControlsDock::showMeasured(const QString& record, const QString& facts, double directionDeg) {
     m_measured = true;
+    {
+        const QSignalBlocker b1(m_directionDial);
+        const QSignalBlocker b2(m_directionBox);
+        const int degrees = static_cast<int>(std::lround(core::wrapDegrees(directionDeg))) % 360;
+        m_directionDial->setValue(dialValue(degrees));
+        m_directionBox->setValue(degrees);
+    }
     for (QWidget* control : std::initializer_list<QWidget*>{m_speedSlider, m_speedBox,
                                                             m_directionDial, m_directionBox}) {
         control->setEnabled(false);

@@ -31,7 +31,8 @@ public:
     void showWind(double speed, double directionDeg);
     /// Shows that the sea comes from a measured record (its time and "Hs .. Tp .. from .."), not
     /// from a wind: the wind controls are disabled and a note says how to get a wind sea.
-    void showMeasured(const QString& record, const QString& facts);
+    /// The dial and box show the direction its mean waves travel toward (deg).
+    void showMeasured(const QString& record, const QString& facts, double directionDeg);
     /// Whether the wind controls are shown for a measured record (showMeasured).
     bool showingMeasured() const { return m_measured; }
     /// Shows the settings of a scenario that need a restart (transition, spectrum, spreading,

@@ -343,6 +343,7 @@ double MainWindow::timelineEnd() const {
 
 void MainWindow::attachSurface() {
     m_scene->setSurface(m_controller->surface().polyData());
+    m_surfaceSpacing = m_controller->grid().spacing();
     m_scene->followViewpoint(m_controller->viewX(), m_controller->viewZ());
 }
 
@@ -625,12 +626,16 @@ void MainWindow::showState() {
     const SeaInfo info = m_controller->info();
     if (info.measured) {
         m_controls->showMeasured(QString::fromStdString(info.recordTime),
-                                 QString::fromStdString(info.recordFacts));
+                                 QString::fromStdString(info.recordFacts),
+                                 core::radToDeg(info.arrowDirection));
     } else if (m_controls->showingMeasured() || speed != m_controls->windSpeed() ||
                dialDegrees != m_controls->windDirectionDeg()) {
         m_controls->showWind(speed, degrees);
     }
     m_info->showInfo(info, stats.simulationMs + stats.vtkMs, stats.renderMs);
+    if (m_controller->grid().spacing() != m_surfaceSpacing) {
+        attachSurface(); // the grid followed the sea: the scene measures its new size
+    }
     m_actions->showPaused(m_controller->paused());
     reframeIfSeaChanged();
     showViewState();

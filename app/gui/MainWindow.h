@@ -174,6 +174,7 @@ private:
     QLabel* m_viewLabel = nullptr;
     SeaInteractorStyle* m_style = nullptr; // owned by the interactor
     vtkSmartPointer<vtkOrientationMarkerWidget> m_triad;
+    double m_surfaceSpacing = 0.0; ///< the grid spacing the scene's surface was attached with (m)
     double m_framedWavelength = 0.0;
     QString m_lastError;
 };

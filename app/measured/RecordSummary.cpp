@@ -31,9 +31,9 @@ RecordSummary summarizeRecord(const core::MeasuredSpectrum& record) {
 
 std::string directionText(double theta) {
     char text[128];
-    std::snprintf(text, sizeof text, "toward %.0f deg (bearing %.0f deg), from %.0f deg true (%s)",
-                  core::wrapDegrees(core::radToDeg(theta)), core::bearingToward(theta),
-                  core::bearingFrom(theta), core::compassPoint(core::bearingFrom(theta)));
+    std::snprintf(text, sizeof text, "toward %.0f deg, from %.0f deg true (%s)",
+                  core::wrapDegrees(core::radToDeg(theta)), core::bearingFrom(theta),
+                  core::compassPoint(core::bearingFrom(theta)));
     return text;
 }
 

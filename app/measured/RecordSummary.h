@@ -26,11 +26,11 @@ RecordSummary summarizeRecord(const core::MeasuredSpectrum& record);
 /// direction.
 std::string recordFacts(const RecordSummary& summary);
 
-/// The mean direction as "toward 249 deg (bearing 339 deg), from 159 deg true (SSE)".
+/// A direction theta (rad) as "toward 249 deg, from 159 deg true (SSE)".
 std::string directionText(double theta);
 
 /// Empty for a directional record; otherwise "<file> has no directional data: <spreading>
-/// spreading assumed around toward 0 deg (bearing 90 deg), from 270 deg true (W)" for the sea's
+/// spreading assumed around toward 0 deg, from 270 deg true (W)" for the sea's
 /// spreading model and direction. Throws nothing.
 std::string assumedDirectionNote(const core::SeaParams& sea);
 /// The note for the first record of a measured scenario that has no directional data (its

@@ -71,7 +71,7 @@ TEST(RecordSummary, AFileWithoutDirectionsSaysWhatWasAssumed) {
               std::string::npos);
     EXPECT_EQ(assumedDirectionNote(sea),
               "44004w2000.txt has no directional data: ITTC cos^2 spreading assumed around "
-              "toward 0 deg (bearing 90 deg), from 270 deg true (W)");
+              "toward 0 deg, from 270 deg true (W)");
     const MeasuredSource directional(kNdbc + "41010.data_spec");
     sea.measured = directional.record("");
     EXPECT_EQ(assumedDirectionNote(sea), "");

@@ -138,7 +138,7 @@ TEST(MeasuredCommands, AFileWithoutDirectionsSaysOnStderrWhatWasAssumed) {
                                       "--direction", "90", "--spreading", "cos2s"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err, "seastate: note: 44004w2000.txt has no directional data: cos-2s spreading "
-                     "assumed around toward 90 deg (bearing 180 deg), from 0 deg true (N)\n");
+                     "assumed around toward 90 deg, from 0 deg true (N)\n");
     const test::CliResult directional =
         runCli(seastateExecutable(), {"summary", "--spectrum-file", kData + "41010.data_spec"});
     EXPECT_EQ(directional.err, "");

@@ -33,7 +33,7 @@ seastate_add_qtests(seastate_gui_tests MainWindowTest.cpp gui 180
     controllerStepsTheSession wheelOverTheDocksChangesNothing windowOpens
     keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
     amplitudeOverlayFollowsModel malformedScenarioChangesNothing buoySpectrumBecomesTheSea
-    aMeasuredSeaShowsTheRecordNotAWind
+    aMeasuredSeaShowsTheRecordNotAWind theGridFollowsTheSeaOnTheTimeline
     seaSettingsReachTheModel exportDialogRefusesBadValues
     exportDialogWarnsOfAGridSmallerThanTheSea cameraMathMovesAlongTheViewOnTheSeaPlane
     colourMenusTickTheCurrentChoice pauseActionButtonAndKeyAreOneState

@@ -41,6 +41,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
@@ -352,6 +353,35 @@ private slots:
         QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
     }
 
+    void theGridFollowsTheSeaOnTheTimeline() {
+        QVERIFY(m_window->loadScenario(
+            QStringLiteral(SEASTATE_SOURCE_DIR "/data/scenarios/calm-to-gale.json")));
+        const double calm = m_window->controller().grid().spacing();
+        // The timeline's seek: forward by stepping, then back by replaying, the same grid.
+        m_window->controller().seek(80.0);
+        m_window->frame();
+        const double gale = m_window->controller().grid().spacing();
+        const app::SeaInfo info = m_window->controller().info();
+        QVERIFY2(
+            info.gridSide >= 2.0 * info.peakWavelength,
+            qPrintable(QString("%1 m, peak %2 m").arg(info.gridSide).arg(info.peakWavelength)));
+        QVERIFY(gale > 4.0 * calm);
+        const QString row = m_window->infoPanel()->rowText("grid");
+        QVERIFY2(row.contains("peak wavelengths") && !row.contains("less than"), qPrintable(row));
+        m_window->controller().seek(20.0);
+        m_window->controller().seek(80.0);
+        QCOMPARE(m_window->controller().grid().spacing(), gale);
+        // A spacing given by hand is kept, and a grid too small for the sea is warned about.
+        core::Scenario fixed = m_window->controller().scenario();
+        fixed.grid.spacing = 0.2;
+        m_window->controller().load(fixed);
+        m_window->controller().seek(80.0);
+        m_window->infoPanel()->showInfo(m_window->controller().info(), 0.0, 0.0);
+        QCOMPARE(m_window->controller().grid().spacing(), 0.2);
+        QVERIFY2(m_window->infoPanel()->rowText("grid").contains("less than two peak wavelengths"),
+                 qPrintable(m_window->infoPanel()->rowText("grid")));
+    }
+
     void aMeasuredSeaShowsTheRecordNotAWind() {
         const QString buoy = QStringLiteral(SEASTATE_SOURCE_DIR "/data/ndbc/41010.data_spec");
         QVERIFY(m_window->loadBuoySpectrum(buoy, QStringLiteral("2020-06-08 03:50")));
@@ -384,6 +414,10 @@ private slots:
         QVERIFY(std::abs(arrow[2] - std::sin(mean)) < 1e-9);
         QCOMPARE(QString::fromStdString(m_window->scene().arrowLabel()),
                  QStringLiteral("mean waves from 159 deg true (SSE)"));
+        // The disabled direction box shows where the mean waves go.
+        auto* toward = m_window->controls()->findChild<QSpinBox*>("windDirection");
+        QCOMPARE(toward->value(),
+                 static_cast<int>(std::lround(std::fmod(core::radToDeg(mean) + 360.0, 360.0))));
         // A wind key changes nothing and says why.
         const double before = m_window->controller().windSpeed();
         QTest::keyClick(m_window->view(), Qt::Key_Plus);
