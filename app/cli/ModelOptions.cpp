@@ -71,7 +71,8 @@ void ModelOptions::addModelOptions(CLI::App& command) {
     addSpectrumOptions(command);
     command
         .add_option("--direction", directionDeg,
-                    "Direction the wind blows toward (deg, from +x toward +z)")
+                    "Direction the wind blows toward (deg, from +x = east toward +z = south, "
+                    "clockwise seen from above: 90 is a wind from the north)")
         ->capture_default_str();
     command
         .add_option("--directions", sea.directions,
