@@ -120,8 +120,9 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     grid->addWidget(m_spacing, 1);
     form->addRow(tr("Grid"), grid);
     m_fixedGrid = new QCheckBox(tr("Fixed analysis grid (stays where the view shows it)"));
-    m_fixedGrid->setToolTip(tr("The grid does not follow the viewpoint path, so that ParaView's "
-                               "probes stay in place"));
+    m_fixedGrid->setToolTip(tr("The grid does not follow the viewpoint path and keeps one spacing "
+                               "instead of following the sea, so that ParaView's probes stay in "
+                               "place"));
     form->addRow(m_fixedGrid);
 
     m_directory = new QLineEdit(folder);
@@ -160,6 +161,7 @@ ExportDialog::ExportDialog(const core::Scenario& scenario, const QString& folder
     for (const auto& [flag, box] : m_arrays) {
         connect(box, &QCheckBox::toggled, this, &ExportDialog::showFrames);
     }
+    connect(m_fixedGrid, &QCheckBox::toggled, this, &ExportDialog::showFrames);
     showFrames();
     connect(browse, &QPushButton::clicked, this, [this] {
         const QString chosen =
@@ -287,6 +289,7 @@ void ExportDialog::showFrames() {
     plan.lastTime = frames.clock.time(last);
     plan.arrays = vis::surfaceArrayNames(r.arrays);
     plan.compression = r.compression;
+    plan.gridFollowsSea = !r.fixedGrid; // a fixed grid keeps one spacing (docs/grid.md)
     try {
         core::Scenario scenario = r.scenario;
         scenario.grid = *r.grid;

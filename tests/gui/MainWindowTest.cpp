@@ -447,6 +447,18 @@ private slots:
         dialog.setGrid(512, 6, 0.0);
         QVERIFY(!dialog.framesText().contains(QStringLiteral("peak wavelengths")));
         QVERIFY(dialog.framesText().contains(QStringLiteral("MB on disk")));
+        // A calm that becomes a gale: the grid that follows the sea is large enough, a fixed one
+        // (one spacing, made for the calm) is not.
+        core::Scenario rising;
+        rising.wind = {{0.0, 3.0, 0.0, core::WindChange::Step},
+                       {60.0, 20.0, 0.0, core::WindChange::Ramp}};
+        app::ExportDialog growing(rising, dir.filePath("out2"));
+        growing.setWindow(0.0, 100.0);
+        QVERIFY2(!growing.framesText().contains(QStringLiteral("peak wavelengths")),
+                 qPrintable(growing.framesText()));
+        growing.setFixedGrid(true);
+        QVERIFY2(growing.framesText().contains(QStringLiteral("less than two peak wavelengths")),
+                 qPrintable(growing.framesText()));
     }
 
     void seaSettingsReachTheModel() {
