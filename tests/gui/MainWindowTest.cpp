@@ -425,6 +425,17 @@ private slots:
         QVERIFY(m_window->controller().followingSchedule());
         QVERIFY2(m_window->statusBar()->currentMessage().contains("measured record"),
                  qPrintable(m_window->statusBar()->currentMessage()));
+        // A file without directional data says what was assumed, in the Sea dock and the arrow.
+        QVERIFY(m_window->loadBuoySpectrum(
+            QStringLiteral(SEASTATE_SOURCE_DIR "/data/ndbc/44004w2000.txt"), QString()));
+        m_window->frame();
+        m_window->infoPanel()->showInfo(m_window->controller().info(), 0.0, 0.0);
+        const QString assumed = m_window->infoPanel()->rowText("direction");
+        QVERIFY2(assumed.contains("44004w2000.txt has no directional data: ITTC cos^2 spreading "
+                                  "assumed around toward 0 deg, from 270 deg true (W)"),
+                 qPrintable(assumed));
+        QVERIFY2(m_window->scene().arrowLabel().rfind("waves (assumed) from 270 deg true", 0) == 0,
+                 m_window->scene().arrowLabel().c_str());
         // Back to a wind sea, the controls are on again.
         core::Scenario wind;
         m_window->controller().load(wind);
