@@ -3,12 +3,14 @@
 
 #include "MeasuredFiles.h"
 #include "NameOption.h"
+#include "RecordSummary.h"
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Limits.h>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 
 namespace seastate::app {
@@ -69,7 +71,8 @@ void ModelOptions::addModelOptions(CLI::App& command) {
     addSpectrumOptions(command);
     command
         .add_option("--direction", directionDeg,
-                    "Direction the wind blows toward (deg, from +x toward +z)")
+                    "Direction the wind blows toward (deg, from +x = east toward +z = south, "
+                    "clockwise seen from above: 90 is a wind from the north)")
         ->capture_default_str();
     command
         .add_option("--directions", sea.directions,
@@ -165,6 +168,10 @@ core::SeaParams ModelOptions::toSeaParams() const {
         params.validate();
     } catch (const std::invalid_argument& error) {
         throw UsageError(error.what());
+    }
+    const std::string assumed = assumedDirectionNote(params);
+    if (!assumed.empty()) {
+        std::cerr << "seastate: note: " << assumed << "\n";
     }
     return params;
 }

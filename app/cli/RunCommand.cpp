@@ -6,6 +6,7 @@
 #include "MpiWorld.h"
 #include "NameOption.h"
 #include "ParallelRun.h"
+#include "RecordSummary.h"
 #include "RunEstimate.h"
 #include "RunGridOptions.h"
 #include "TextOutput.h"
@@ -347,6 +348,7 @@ PreparedRun prepareRun(const RunOptions& o) {
     p.options = exportOptions(o, p.scenario);
     p.params = runSessionParams(o.grid);
     p.writers = writerThreads(o);
+    p.plan.gridFollowsSea = p.params.gridFollowsSea;
     p.cost = estimateRun(p.scenario, p.window.clock, p.window.frames, p.arrays,
                          p.options.compression, p.plan);
     return p;
@@ -485,6 +487,10 @@ void run(const RunOptions& o) {
     }
     const PreparedRun p = prepareRun(o);
     spaceSplit(o.grid, 1); // refused without MPI ranks
+    const std::string assumed = assumedDirectionNote(p.scenario);
+    if (!assumed.empty()) {
+        std::cerr << "seastate: note: " << assumed << "\n";
+    }
     if (o.dryRun) {
         // Everything the run checks before it writes: the folder too, touching nothing.
         checkFolder(p.options);

@@ -6,6 +6,7 @@
 #include "UsageError.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Compass.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/ResourceEstimate.h>
 #include <seastate/core/SeaSession.h>
@@ -62,7 +63,7 @@ void appendStepJson(std::string& out, const core::SeaSession& sim, bool totals) 
             appendJsonKey(out, "id");
             appendJsonInteger(out, static_cast<long long>(c.id));
             number("w", c.wave.w);
-            number("theta", c.wave.theta);
+            number("theta_deg", core::wrapDegrees(core::radToDeg(c.wave.theta)));
             number("amplitude", c.wave.amplitude);
             number("target", c.target);
             out += "}";
@@ -95,8 +96,9 @@ void appendStep(std::string& out, const core::SeaSession& sim, const TransitionO
                         d.energy, static_cast<double>(d.componentCount)});
     } else {
         for (const core::LiveComponent& c : sim.model().components()) {
-            appendRow(out, {sim.time(), static_cast<double>(c.id), c.wave.w, c.wave.theta,
-                            c.wave.amplitude, c.target});
+            appendRow(out, {sim.time(), static_cast<double>(c.id), c.wave.w,
+                            core::wrapDegrees(core::radToDeg(c.wave.theta)), c.wave.amplitude,
+                            c.target});
         }
     }
 }
@@ -151,7 +153,7 @@ void run(const TransitionOptions& o) {
         text += ",\n  \"steps\": [\n";
     } else {
         out.text() += o.totals ? "t,wind_speed,direction_deg,hs,hs_target,energy,components\n"
-                               : "t,id,w,theta,amplitude,target\n";
+                               : "t,id,w,theta_deg,amplitude,target\n";
     }
     const auto n = static_cast<long long>(steps);
     for (long long i = 0; i <= n; ++i) {

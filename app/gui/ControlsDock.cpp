@@ -4,6 +4,7 @@
 #include "Beaufort.h"
 #include "NameCombo.h"
 
+#include <seastate/core/Compass.h>
 #include <seastate/core/Dispersion.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/SeaStateTable.h>
@@ -27,6 +28,7 @@
 #include <climits>
 
 #include <cmath>
+#include <initializer_list>
 
 namespace seastate::app {
 namespace {
@@ -39,6 +41,17 @@ constexpr int kMaxInteractiveLevels = 8;
 constexpr double kMaxInteractiveSpacing = 100.0; // (m)
 
 namespace limits = core::limits;
+
+// A wrapping QDial puts its minimum at the bottom and grows clockwise (QDial::valueFromPoint).
+// SeaState's directions are seen from above with +x (east) right and +z (south) down
+// (docs/directions.md): theta = 0 points right and 90 deg down. So the dial's value is theta turned
+// by 270 deg.
+int dialValue(int directionDeg) {
+    return (directionDeg % 360 + 270) % 360;
+}
+int dialDirection(int value) {
+    return (value % 360 + 90) % 360;
+}
 
 QDoubleSpinBox* doubleBox(double lo, double hi, double step, int decimals, const QString& suffix) {
     auto* box = new QDoubleSpinBox;
@@ -103,10 +116,14 @@ QWidget* ControlsDock::buildWind() {
     form->addRow(tr("Beaufort"), m_beaufort);
     form->addRow(tr("Sea state"), m_seaClass);
     m_directionDial = new QDial;
-    m_directionDial->setRange(0, 359);
+    m_directionDial->setRange(0, 360); // 360 is 0 again: one degree per degree of arc
     m_directionDial->setWrapping(true);
     m_directionDial->setNotchesVisible(true);
     m_directionDial->setFixedSize(72, 72);
+    m_directionDial->setObjectName("windDial");
+    m_directionDial->setToolTip(
+        tr("Seen from above, north up: 0 deg toward +x (east) on the right, "
+           "90 deg toward +z (south) at the bottom"));
     m_directionBox = intBox(0, 359, 5);
     m_directionBox->setWrapping(true);
     m_directionBox->setSuffix(tr(" deg"));
@@ -115,7 +132,12 @@ QWidget* ControlsDock::buildWind() {
     directionRow->addWidget(m_directionDial);
     directionRow->addWidget(m_directionBox);
     directionRow->addStretch(1);
-    form->addRow(tr("Toward (from +x to +z)"), directionRow);
+    form->addRow(tr("Toward (deg, clockwise from +x = east)"), directionRow);
+    m_windSource = new QLabel;
+    m_windSource->setObjectName("windSource");
+    m_windSource->setWordWrap(true);
+    m_windSource->hide();
+    form->addRow(m_windSource);
 
     connect(m_speedSlider, &QSlider::valueChanged, this, [this](int value) {
         const double speed = kSliderMax * value / kSliderSteps;
@@ -137,16 +159,17 @@ QWidget* ControlsDock::buildWind() {
                 emit windSpeedEdited(speed);
             });
     connect(m_directionDial, &QDial::valueChanged, this, [this](int value) {
+        const int degrees = dialDirection(value);
         {
             const QSignalBlocker blocker(m_directionBox);
-            m_directionBox->setValue(value);
+            m_directionBox->setValue(degrees);
         }
-        emit windDirectionEdited(value);
+        emit windDirectionEdited(degrees);
     });
     connect(m_directionBox, qOverload<int>(&QSpinBox::valueChanged), this, [this](int value) {
         {
             const QSignalBlocker blocker(m_directionDial);
-            m_directionDial->setValue(value);
+            m_directionDial->setValue(dialValue(value));
         }
         emit windDirectionEdited(value);
     });
@@ -277,7 +300,37 @@ void ControlsDock::updateWindLabels() {
         tr("class %1 (%2)").arg(seaClass.number).arg(QString::fromStdString(seaClass.name)));
 }
 
+void ControlsDock::showMeasured(const QString& record, const QString& facts, double directionDeg) {
+    m_measured = true;
+    {
+        const QSignalBlocker b1(m_directionDial);
+        const QSignalBlocker b2(m_directionBox);
+        const int degrees = static_cast<int>(std::lround(core::wrapDegrees(directionDeg))) % 360;
+        m_directionDial->setValue(dialValue(degrees));
+        m_directionBox->setValue(degrees);
+    }
+    for (QWidget* control : std::initializer_list<QWidget*>{m_speedSlider, m_speedBox,
+                                                            m_directionDial, m_directionBox}) {
+        control->setEnabled(false);
+    }
+    m_beaufort->setText(tr("- (no wind: a measured sea)"));
+    m_seaClass->setText(tr("record %1").arg(record.isEmpty() ? tr("of a table") : record));
+    m_windSource->setText(tr("The sea comes from a buoy record (%1), not from a wind: the wind "
+                             "controls are off. For a wind sea choose a spectrum under Sea model "
+                             "and Apply.")
+                              .arg(facts));
+    m_windSource->show();
+}
+
 void ControlsDock::showWind(double speed, double directionDeg) {
+    if (m_measured) {
+        m_measured = false;
+        for (QWidget* control : std::initializer_list<QWidget*>{m_speedSlider, m_speedBox,
+                                                                m_directionDial, m_directionBox}) {
+            control->setEnabled(true);
+        }
+        m_windSource->hide();
+    }
     const QSignalBlocker b1(m_speedSlider);
     const QSignalBlocker b2(m_speedBox);
     const QSignalBlocker b3(m_directionDial);
@@ -288,7 +341,7 @@ void ControlsDock::showWind(double speed, double directionDeg) {
     const int degrees =
         static_cast<int>(std::lround(std::fmod(std::fmod(directionDeg, 360.0) + 360.0, 360.0))) %
         360;
-    m_directionDial->setValue(degrees);
+    m_directionDial->setValue(dialValue(degrees));
     m_directionBox->setValue(degrees);
     updateWindLabels();
 }

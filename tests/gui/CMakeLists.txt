@@ -31,6 +31,10 @@ seastate_add_qtests(seastate_chart_saving_tests ChartSavingTest.cpp gui.charts 1
 # The 3D view: camera framing, presets and limits, the view readout and the wind arrow.
 seastate_add_qtests(seastate_view_tests ViewTest.cpp gui.view 180)
 
+# One convention for directions on screen: the dial, the 3D view's top preset, the Directions chart.
+seastate_add_qtests(seastate_direction_convention_tests DirectionConventionTest.cpp gui.directions
+                    120)
+
 # The command line's first look: help and version without a display, a clear message without one,
 # a first window that fits a 1024x700 screen.
 if(XVFB_RUN)

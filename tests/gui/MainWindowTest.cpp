@@ -19,6 +19,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/Dispersion.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/vis/ChartMath.h>
 #include <seastate/vis/ParallelExport.h>
@@ -33,12 +34,15 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
@@ -349,6 +353,100 @@ private slots:
         QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
     }
 
+    void theGridFollowsTheSeaOnTheTimeline() {
+        QVERIFY(m_window->loadScenario(
+            QStringLiteral(SEASTATE_SOURCE_DIR "/data/scenarios/calm-to-gale.json")));
+        const double calm = m_window->controller().grid().spacing();
+        // The timeline's seek: forward by stepping, then back by replaying, the same grid.
+        m_window->controller().seek(80.0);
+        m_window->frame();
+        const double gale = m_window->controller().grid().spacing();
+        const app::SeaInfo info = m_window->controller().info();
+        QVERIFY2(
+            info.gridSide >= 2.0 * info.peakWavelength,
+            qPrintable(QString("%1 m, peak %2 m").arg(info.gridSide).arg(info.peakWavelength)));
+        QVERIFY(gale > 4.0 * calm);
+        const QString row = m_window->infoPanel()->rowText("grid");
+        QVERIFY2(row.contains("peak wavelengths") && !row.contains("less than"), qPrintable(row));
+        m_window->controller().seek(20.0);
+        m_window->controller().seek(80.0);
+        QCOMPARE(m_window->controller().grid().spacing(), gale);
+        // A spacing given by hand is kept, and a grid too small for the sea is warned about.
+        core::Scenario fixed = m_window->controller().scenario();
+        fixed.grid.spacing = 0.2;
+        m_window->controller().load(fixed);
+        m_window->controller().seek(80.0);
+        m_window->infoPanel()->showInfo(m_window->controller().info(), 0.0, 0.0);
+        QCOMPARE(m_window->controller().grid().spacing(), 0.2);
+        QVERIFY2(m_window->infoPanel()->rowText("grid").contains("less than two peak wavelengths"),
+                 qPrintable(m_window->infoPanel()->rowText("grid")));
+    }
+
+    void aMeasuredSeaShowsTheRecordNotAWind() {
+        const QString buoy = QStringLiteral(SEASTATE_SOURCE_DIR "/data/ndbc/41010.data_spec");
+        QVERIFY(m_window->loadBuoySpectrum(buoy, QStringLiteral("2020-06-08 03:50")));
+        m_window->frame();
+        // The wind controls say the sea comes from a record, and are off.
+        auto* speed = m_window->controls()->findChild<QDoubleSpinBox*>("windSpeed");
+        QVERIFY(speed != nullptr && !speed->isEnabled());
+        auto* source = m_window->controls()->findChild<QLabel*>("windSource");
+        QVERIFY(source != nullptr && source->isVisible());
+        QVERIFY2(source->text().contains("buoy record"), qPrintable(source->text()));
+        QVERIFY2(source->text().contains("from 159 deg true (SSE)"), qPrintable(source->text()));
+        auto* beaufort = m_window->controls()->findChild<QLabel*>("beaufort");
+        QVERIFY2(!beaufort->text().contains(QStringLiteral("5")), qPrintable(beaufort->text()));
+        // The status bar, the Sea dock and the spectrum's band come from the record.
+        auto* readout = m_window->findChild<QLabel*>("viewReadout");
+        QVERIFY2(readout->text().contains("measured record 2020-06-08 03:50: Hs 1.12 m"),
+                 qPrintable(readout->text()));
+        QVERIFY2(!readout->text().contains("m/s"), qPrintable(readout->text()));
+        const QString direction = m_window->infoPanel()->rowText("direction");
+        QVERIFY2(direction.contains("from 159 deg true (SSE)"), qPrintable(direction));
+        const auto& record = *m_window->controller().model().currentSea().measured;
+        QCOMPARE(m_window->controller().spectrumChart().bandMin, record.bins.front().wLow);
+        QCOMPARE(m_window->controller().spectrumChart().bandMax, record.bins.back().wHigh);
+        // The arrow points along the record's mean direction and names its bearing.
+        double arrow[3];
+        double length = 0.0;
+        QVERIFY(m_window->scene().windArrow(arrow, length));
+        const double mean = record.meanDirection();
+        QVERIFY(std::abs(arrow[0] - std::cos(mean)) < 1e-9);
+        QVERIFY(std::abs(arrow[2] - std::sin(mean)) < 1e-9);
+        QCOMPARE(QString::fromStdString(m_window->scene().arrowLabel()),
+                 QStringLiteral("mean waves from 159 deg true (SSE)"));
+        // The disabled direction box shows where the mean waves go.
+        auto* toward = m_window->controls()->findChild<QSpinBox*>("windDirection");
+        QCOMPARE(toward->value(),
+                 static_cast<int>(std::lround(std::fmod(core::radToDeg(mean) + 360.0, 360.0))));
+        // A wind key changes nothing and says why.
+        const double before = m_window->controller().windSpeed();
+        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QCOMPARE(m_window->controller().windSpeed(), before);
+        QVERIFY(m_window->controller().followingSchedule());
+        QVERIFY2(m_window->statusBar()->currentMessage().contains("measured record"),
+                 qPrintable(m_window->statusBar()->currentMessage()));
+        // A file without directional data says what was assumed, in the Sea dock and the arrow.
+        QVERIFY(m_window->loadBuoySpectrum(
+            QStringLiteral(SEASTATE_SOURCE_DIR "/data/ndbc/44004w2000.txt"), QString()));
+        m_window->frame();
+        m_window->infoPanel()->showInfo(m_window->controller().info(), 0.0, 0.0);
+        const QString assumed = m_window->infoPanel()->rowText("direction");
+        QVERIFY2(assumed.contains("44004w2000.txt has no directional data: ITTC cos^2 spreading "
+                                  "assumed around toward 0 deg, from 270 deg true (W)"),
+                 qPrintable(assumed));
+        QVERIFY2(m_window->scene().arrowLabel().rfind("waves (assumed) from 270 deg true", 0) == 0,
+                 m_window->scene().arrowLabel().c_str());
+        // Back to a wind sea, the controls are on again.
+        core::Scenario wind;
+        m_window->controller().load(wind);
+        m_window->frame();
+        m_window->refreshOverlays();
+        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QCOMPARE(m_window->controller().windSpeed(), 11.0);
+        QVERIFY(speed->isEnabled());
+        QVERIFY(!source->isVisible());
+    }
+
     void exportDialogWarnsOfAGridSmallerThanTheSea() {
         // A gale (25 m/s: a peak wavelength of about 370 m) on a 16-cell, 2-level grid.
         core::Scenario gale;
@@ -360,6 +458,18 @@ private slots:
         dialog.setGrid(512, 6, 0.0);
         QVERIFY(!dialog.framesText().contains(QStringLiteral("peak wavelengths")));
         QVERIFY(dialog.framesText().contains(QStringLiteral("MB on disk")));
+        // A calm that becomes a gale: the grid that follows the sea is large enough, a fixed one
+        // (one spacing, made for the calm) is not.
+        core::Scenario rising;
+        rising.wind = {{0.0, 3.0, 0.0, core::WindChange::Step},
+                       {60.0, 20.0, 0.0, core::WindChange::Ramp}};
+        app::ExportDialog growing(rising, dir.filePath("out2"));
+        growing.setWindow(0.0, 100.0);
+        QVERIFY2(!growing.framesText().contains(QStringLiteral("peak wavelengths")),
+                 qPrintable(growing.framesText()));
+        growing.setFixedGrid(true);
+        QVERIFY2(growing.framesText().contains(QStringLiteral("less than two peak wavelengths")),
+                 qPrintable(growing.framesText()));
     }
 
     void seaSettingsReachTheModel() {
