@@ -40,5 +40,11 @@ function(seastate_discover_qtests target prefix timeout)
             -P "${PROJECT_SOURCE_DIR}/cmake/DiscoverQtTests.cmake"
     BYPRODUCTS "${ctest_file}"
     VERBATIM)
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${ctest_file}")
+  # ctest reads the list through a guard, as gtest_discover_tests does: a target not built yet
+  # shows as one failing test instead of stopping ctest.
+  set(include_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake")
+  file(WRITE "${include_file}"
+       "if(EXISTS \"${ctest_file}\")\n  include(\"${ctest_file}\")\nelse()\n"
+       "  add_test(${prefix}.NOT_BUILT ${target}_NOT_BUILT)\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include_file}")
 endfunction()
