@@ -26,9 +26,10 @@ add_executable(seastate_direction_chart_tests DirectionChartTest.cpp)
 target_link_libraries(seastate_direction_chart_tests PRIVATE SeaState::vis GTest::gtest_main)
 vtk_module_autoinit(TARGETS seastate_direction_chart_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_direction_chart_tests)
-# One test per suite, each in its own process: in one process, the picking suite's first window
-# failed to reach the X server about one run in fifteen after the chart suite's windows (VTK:
-# "bad X server connection"); each suite alone passed 30 runs of 30.
+# One test per suite, each in its own process. (Under xvfb-run, in one process, the picking
+# suite's first window sometimes failed to reach the X server after the chart suite's windows:
+# an X server without -noreset resets when its last client leaves. The shared display has
+# -noreset.)
 foreach(suite DirectionChart ChartPicking)
   add_test(NAME render.${suite}
            COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_direction_chart_tests>

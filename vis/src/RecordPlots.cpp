@@ -64,9 +64,9 @@ std::string threeDigits(double value) {
     return text;
 }
 
-/// Renders `chart` alone on a white page of the plot size and writes it to `path`.
-void renderChart(vtkChartXY* chart, const char* title, const char* xTitle, const char* yTitle,
-                 const std::string& path) {
+/// Renders `chart` alone on `view`'s white page and writes it to `path`.
+void renderChart(vtkContextView* view, vtkChartXY* chart, const char* title, const char* xTitle,
+                 const char* yTitle, const std::string& path) {
     chart->SetTitle(title);
     chart->GetTitleProperties()->SetFontSize(18);
     chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
@@ -77,13 +77,9 @@ void renderChart(vtkChartXY* chart, const char* title, const char* xTitle, const
     }
     chart->SetShowLegend(true);
     chart->GetLegend()->GetLabelProperties()->SetFontSize(13);
-    const vtkSmartPointer<vtkRenderWindow> window =
-        makeOffscreenWindow(kRecordPlotWidth, kRecordPlotHeight);
-    vtkNew<vtkContextView> view;
-    view->SetRenderWindow(window);
-    view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+    view->GetScene()->ClearItems();
     view->GetScene()->AddItem(chart);
-    writePng(captureImage(window), path);
+    writePng(captureImage(view->GetRenderWindow()), path);
 }
 
 } // namespace
@@ -93,6 +89,13 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
     if (s.frequency.empty() || s.frequency.size() != s.density.size()) {
         throw std::runtime_error("the record has no spectrum to plot");
     }
+    // One window for both charts: an X server started without -noreset (xvfb-run's default)
+    // resets when its last client leaves, and a second window opened then cannot reach it.
+    const vtkSmartPointer<vtkRenderWindow> window =
+        makeOffscreenWindow(kRecordPlotWidth, kRecordPlotHeight);
+    vtkNew<vtkContextView> view;
+    view->SetRenderWindow(window);
+    view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
     static constexpr unsigned char kBlue[3] = {31, 119, 180};
     static constexpr unsigned char kGrey[3] = {90, 90, 90};
     static constexpr unsigned char kGreen[3] = {44, 160, 44};
@@ -141,7 +144,7 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
              : std::string("Tp not resolved (record under ") +
                    threeDigits(core::limits::kResolvedRecordPeakPeriods) + " peak periods)") +
         ", df " + threeDigits(s.df) + " Hz";
-    renderChart(spectrum, spectrumTitle.c_str(), "f (Hz)", "S(f) (m^2/Hz)", spectrumPath);
+    renderChart(view, spectrum, spectrumTitle.c_str(), "f (Hz)", "S(f) (m^2/Hz)", spectrumPath);
 
     vtkNew<vtkChartXY> heights;
     // Every wave at its rank: P(H > H_i) ~ (i - 1/2) / N for the i-th highest of N, on a log
@@ -204,7 +207,7 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
     heights->GetAxis(vtkAxis::BOTTOM)->SetRange(0.0, top * 1.05);
     const std::string heightsTitle = "Heights against Rayleigh: " + std::to_string(s.waves) +
                                      " waves, Hs " + threeDigits(s.hs) + " m";
-    renderChart(heights, heightsTitle.c_str(), "x (H / Hs, or C / (Hs/2))",
+    renderChart(view, heights, heightsTitle.c_str(), "x (H / Hs, or C / (Hs/2))",
                 "probability of exceedance (log)", heightsPath);
 }
 
