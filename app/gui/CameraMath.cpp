@@ -16,7 +16,7 @@ double radians(double degrees) {
 }
 
 double outerSize(const core::ViewGrid& grid) {
-    return grid.maxX() - grid.minX();
+    return grid.detailSize();
 }
 
 } // namespace

@@ -43,6 +43,10 @@ enum class ViewPreset {
 constexpr double kObliqueElevationDeg = 30.0;
 constexpr double kDownwindElevationDeg = 12.0;
 constexpr double kAcrossElevationDeg = 22.0;
+/// Levels the view's grid has beyond the scenario's (core::SessionParams::horizonLevels): 4
+/// make it 16 times as wide, so that from the farthest camera (cameraLimits) the grid's edge is
+/// 8 camera distances away, where the fog (vis FarField) has turned it to the far sea's haze.
+constexpr int kHorizonLevels = 4;
 /// The 3D view's vertical view angle (deg).
 constexpr double kViewAngleDeg = 40.0;
 /// Peak wavelengths the default framing shows across the view's height at the focal point.
@@ -64,8 +68,8 @@ struct CameraLimits {
 };
 
 /// The limits for a grid and a sea of significant wave height `hs` (m): distance from 4 finest
-/// spacings to the grid's outer size (M d 2^(L-1)), height above the crests (hs) and at least 2
-/// finest spacings and 1 m.
+/// spacings to the size of the grid's detail levels (M d 2^(L-1), horizon levels left out), height
+/// above the crests (hs) and at least 2 finest spacings and 1 m.
 CameraLimits cameraLimits(const core::ViewGrid& grid, double hs);
 
 /// `pose` moved into `limits`: the focal point goes down or up to the mean surface, keeping x and
@@ -77,7 +81,7 @@ CameraPose clampPose(const CameraPose& pose, const CameraLimits& limits);
 bool insideLimits(const CameraPose& pose, const CameraLimits& limits);
 
 /// The distance (m) that frames kFramedWavelengths peak wavelengths (m) across the view's height
-/// at the focal point; a calm sea (wavelength 0) is framed by a quarter of the grid's outer size.
+/// at the focal point; a calm sea (wavelength 0) is framed by a quarter of the grid's detail size.
 /// Clamped to `limits`.
 double framingDistance(double wavelength, const core::ViewGrid& grid, const CameraLimits& limits);
 

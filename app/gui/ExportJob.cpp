@@ -41,6 +41,7 @@ ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& ses
         request.scenario.grid = *request.grid;
     }
     request.session = session.params();
+    request.session.horizonLevels = 0; // the view's far field is not exported
     request.edits = session.edits();
     if (session.viewpointSetByUser() || request.fixedGrid) {
         request.viewpoint = core::ViewpointSettings::Position{session.viewX(), session.viewZ()};

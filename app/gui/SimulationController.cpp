@@ -1,6 +1,7 @@
 // The GUI's per-frame simulation: Qt timing of the session, the surface poly data and chart data.
 #include "SimulationController.h"
 
+#include "CameraMath.h"
 #include "run/SeaRun.h"
 
 #include <seastate/core/Angles.h>
@@ -47,7 +48,8 @@ SimulationController::SimulationController(const core::Scenario& scenario) {
 SimulationController::~SimulationController() = default;
 
 void SimulationController::start(const core::Scenario& scenario) {
-    core::SessionParams params; // steps of kDefaultSessionStep, the default edit window
+    core::SessionParams params;            // steps of kDefaultSessionStep, the default edit window
+    params.horizonLevels = kHorizonLevels; // the sea on to the horizon
     if (m_session) {
         params.evaluator = m_session->evaluatorParams(); // choppiness and threads stay
     }

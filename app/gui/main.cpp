@@ -14,14 +14,17 @@
 #include <QCoreApplication>
 #include <QGuiApplication>
 #include <QScreen>
+#include <QSettings>
 #include <QSize>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QtGlobal>
 
 #include <cstdio>
 #include <exception>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -121,6 +124,10 @@ struct GuiOptions {
         "gauge", "Place a wave gauge at X,Z (m) from the start; may be repeated.", "X,Z"};
     QCommandLineOption tab{
         "tab", "The tab in front under the view: charts (default) or directions.", "NAME"};
+    QCommandLineOption view{
+        "view", "Camera preset at start: top, oblique (default), downwind, across.", "NAME"};
+    QCommandLineOption resetSettings{
+        "reset-settings", "Forget the saved window layout, colouring and folders, then start."};
     QCommandLineOption size{"size",
                             "Window size in pixels (default 1280x800, or the screen's available "
                             "size when it is smaller).",
@@ -131,8 +138,8 @@ struct GuiOptions {
                                          "components (keyboard: Help > Keyboard).");
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions(
-            {scenario, screenshot, after, benchmark, field, colormap, gauge, tab, size, threads});
+        parser.addOptions({scenario, screenshot, after, benchmark, field, colormap, gauge, tab,
+                           view, size, threads, resetSettings});
     }
 };
 
@@ -222,6 +229,34 @@ int main(int argc, char** argv) {
     if (tab != "charts" && tab != "directions") {
         return usageError("--tab must be charts or directions");
     }
+    std::optional<seastate::app::ViewPreset> view;
+    if (parser.isSet(cli.view)) {
+        const QString name = parser.value(cli.view);
+        const std::pair<const char*, seastate::app::ViewPreset> presets[] = {
+            {"top", seastate::app::ViewPreset::Top},
+            {"oblique", seastate::app::ViewPreset::Oblique},
+            {"downwind", seastate::app::ViewPreset::Downwind},
+            {"across", seastate::app::ViewPreset::Across}};
+        for (const auto& [key, preset] : presets) {
+            if (name == QLatin1String(key)) {
+                view = preset;
+            }
+        }
+        if (!view) {
+            return usageError("--view must be top, oblique, downwind or across");
+        }
+    }
+    // A scripted run (a screenshot, a benchmark) shows what its command line says, whatever an
+    // interactive session left: its settings live in a scratch folder for the run only.
+    QTemporaryDir scratchSettings;
+    if (parser.isSet(cli.screenshot) || parser.isSet(cli.benchmark)) {
+        if (!scratchSettings.isValid()) {
+            return usageError("cannot make a scratch folder for the settings of a scripted run");
+        }
+        QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, scratchSettings.path());
+    } else if (parser.isSet(cli.resetSettings)) {
+        QSettings().clear();
+    }
     const int threads = parser.value(cli.threads).toInt(&ok);
     if (!ok || threads < 0 || threads > 256) {
         return usageError("--threads must be an integer in [0, 256]");
@@ -273,7 +308,10 @@ int main(int argc, char** argv) {
     int status = 0;
     // Once the window's layout is in place: a dock shown before that would stand beside the charts
     // (and widen the window), a tab raised before that would not stay in front.
-    QTimer::singleShot(0, window.get(), [&window, &status, gauges, tab] {
+    QTimer::singleShot(0, window.get(), [&window, &status, gauges, tab, view] {
+        if (view) {
+            window->applyViewPreset(*view);
+        }
         for (const auto& [x, z] : gauges) {
             if (!window->gauges()->addGauge(x, z)) {
                 std::fprintf(stderr, "seastate-gui: --gauge %g,%g: %s\n", x, z,

@@ -3,11 +3,13 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/ComponentSet.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaSession.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 namespace seastate::core {
@@ -35,6 +37,8 @@ const SessionParams& validParams(const SessionParams& params) {
     detail::requireInRange("session time step (s)", params.maxStep, 1e-12, 1e9, "in (0, 1e9]");
     detail::requireInRange("wind edit run window (s)", params.editRunWindow, 0.0, 1e3,
                            "in [0, 1e3]");
+    detail::requireInRange("horizon levels", params.horizonLevels, 0, kMaxHorizonLevels,
+                           "in [0, " + std::to_string(kMaxHorizonLevels) + "]");
     return params;
 }
 
@@ -268,6 +272,9 @@ void SeaSession::refreshGrid() const {
     ViewGridParams params;
     params.cellsPerLevel = m_scenario.grid.cells;
     params.levels = m_scenario.grid.levels;
+    params.horizonLevels =
+        std::clamp(std::min(m_params.horizonLevels, limits::kGridLevels.hi - params.levels), 0,
+                   kMaxHorizonLevels);
     params.spacing = m_scenario.grid.spacing;
     params.viewX = m_viewX;
     params.viewZ = m_viewZ;

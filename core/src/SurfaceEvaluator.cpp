@@ -619,8 +619,8 @@ void SurfaceEvaluator::evaluateGrid(const std::vector<WaveComponent>& components
                                     const ViewGrid& grid, double t, unsigned fields,
                                     const SurfaceOutput& out) {
     std::vector<double>& spacings = m_impl->gridSpacings;
-    spacings.resize(grid.params().levels);
-    for (int level = 0; level < grid.params().levels; ++level) {
+    spacings.resize(grid.levelCount());
+    for (int level = 0; level < grid.levelCount(); ++level) {
         spacings[level] = grid.levelSpacing(level);
     }
     evaluateBlocks(components, grid.blocks(), grid.fade().empty() ? nullptr : grid.fade().data(),

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 
 namespace seastate::core {
 
@@ -110,9 +111,18 @@ void validateParams(const ViewGridParams& params) {
         detail::fail("levels", "an integer in " + limits::toString(limits::kGridLevels),
                      params.levels);
     }
+    if (params.horizonLevels < 0 || params.horizonLevels > kMaxHorizonLevels ||
+        !limits::kGridLevels.contains(params.levels + params.horizonLevels)) {
+        detail::fail("horizonLevels",
+                     "an integer in [0, " + std::to_string(kMaxHorizonLevels) +
+                         "] with levels + horizonLevels in " +
+                         limits::toString(limits::kGridLevels),
+                     params.horizonLevels);
+    }
+    const int levels = params.levels + params.horizonLevels;
     // V = (M+1)^2 + (L-1)(3 M^2/4 + M) (docs/grid.md), capped so a typo cannot ask for gigabytes.
     const double vertices =
-        (cells + 1.0) * (cells + 1.0) + (params.levels - 1.0) * (0.75 * cells * cells + cells);
+        (cells + 1.0) * (cells + 1.0) + (levels - 1.0) * (0.75 * cells * cells + cells);
     if (vertices > kMaxVertices) {
         detail::fail("cellsPerLevel and levels", "such that the grid has at most 2^25 vertices",
                      vertices);
@@ -232,7 +242,7 @@ ViewGrid::ViewGrid(const ViewGridParams& params, double wMax, double gravity) {
 std::uint32_t ViewGrid::addBlock(int level, int ix0, int iz0, int nx, int nz, std::size_t& next,
                                  const std::vector<float>& fadeOfDistance) {
     const int cells = m_params.cellsPerLevel;
-    const int levels = m_params.levels;
+    const int levels = m_levels;
     const auto li = static_cast<std::size_t>(level);
     const double s = levelSpacing(level);
     const bool outermost = level == levels - 1;
@@ -273,7 +283,8 @@ void ViewGrid::rebuild(const ViewGridParams& params, double wMax, double gravity
     m_params = params;
     m_spacing = spacing;
     m_fadeBand = std::max(1, cells / 8);
-    const int levels = params.levels;
+    m_levels = params.levels + params.horizonLevels;
+    const int levels = m_levels;
     const int half = cells / 2;
     const int row = cells + 1;
     snapLevels(params.viewX, m_spacing, cells, levels, m_fadeBand, m_originX);
@@ -348,12 +359,12 @@ int ViewGrid::levelsKept(double waveNumber) const {
     // Kept at level i while the wavelength 2 pi / k is at least two spacings: k s_i <= pi. The
     // 1e-12 keeps a wave of exactly two spacings (the automatic spacing makes the shortest wave
     // exactly 2 s_2) on the kept side whatever the rounding of k.
-    for (int level = 0; level < m_params.levels; ++level) {
+    for (int level = 0; level < m_levels; ++level) {
         if (waveNumber * levelSpacing(level) > kPi * (1.0 + 1e-12)) {
             return level;
         }
     }
-    return m_params.levels;
+    return m_levels;
 }
 
 bool ViewGrid::isCurrentFor(double viewX, double viewZ) const {

@@ -300,3 +300,20 @@ TEST(SeaSession, RejectsBadEditsAndSteps) {
     session.advanceTo(6.0);
     EXPECT_EQ(session.model().windSpeed(), 9.0);
 }
+
+// A view's horizon levels widen the session's grid beyond the scenario's levels, and no further
+// than 16 levels in all; a bad count is rejected by name.
+TEST(SeaSession, HorizonLevelsWidenTheGrid) {
+    Scenario scenario = steady(10.0);
+    SessionParams params = stepOf(0.1);
+    params.horizonLevels = 4;
+    const SeaSession session(scenario, params);
+    EXPECT_EQ(session.grid().levelCount(), scenario.grid.levels + 4);
+    EXPECT_DOUBLE_EQ(session.grid().detailSize(),
+                     session.grid().levelSize(scenario.grid.levels - 1));
+    scenario.grid.levels = 14;
+    scenario.grid.cells = 8;
+    EXPECT_EQ(SeaSession(scenario, params).grid().levelCount(), 16);
+    params.horizonLevels = kMaxHorizonLevels + 1;
+    EXPECT_THROW(SeaSession(scenario, params), std::invalid_argument);
+}

@@ -582,3 +582,47 @@ TEST(ViewGrid, RejectsBadParameters) {
         EXPECT_NE(std::string(e.what()).find("cellsPerLevel"), std::string::npos);
     }
 }
+
+// Horizon levels are levels like the others: a grid of L levels and H horizon levels is the grid
+// of L + H levels, vertex for vertex, and only its detail size remembers L.
+TEST(ViewGridHorizon, HorizonLevelsExtendTheGridOutward) {
+    ViewGridParams detail;
+    detail.cellsPerLevel = 16;
+    detail.levels = 3;
+    detail.spacing = 0.5;
+    detail.viewX = 13.7;
+    detail.viewZ = -4.2;
+    ViewGridParams horizon = detail;
+    horizon.horizonLevels = 4;
+    ViewGridParams whole = detail;
+    whole.levels = 7;
+    const ViewGrid withHorizon(horizon, 1.0, 9.8);
+    const ViewGrid plain(whole, 1.0, 9.8);
+    EXPECT_EQ(withHorizon.levelCount(), 7);
+    EXPECT_EQ(withHorizon.restX(), plain.restX());
+    EXPECT_EQ(withHorizon.restZ(), plain.restZ());
+    EXPECT_EQ(withHorizon.triangles(), plain.triangles());
+    EXPECT_EQ(withHorizon.fade(), plain.fade());
+    EXPECT_DOUBLE_EQ(withHorizon.maxX() - withHorizon.minX(), 16 * 0.5 * 64);
+    // The detail size is the 3 levels' square, M d 2^2; the whole grid is 16 times as wide.
+    EXPECT_DOUBLE_EQ(withHorizon.detailSize(), 16 * 0.5 * 4);
+    EXPECT_DOUBLE_EQ(plain.detailSize(), 16 * 0.5 * 64);
+    // A wave of 2 spacings of level 6 is kept on all 7 levels.
+    const double k = 3.14159265358979323846 / withHorizon.levelSpacing(6);
+    EXPECT_EQ(withHorizon.levelsKept(k), 7);
+}
+
+TEST(ViewGridHorizon, RejectsHorizonLevelsOutOfRange) {
+    ViewGridParams params;
+    params.cellsPerLevel = 8;
+    params.spacing = 1.0;
+    params.horizonLevels = -1;
+    EXPECT_THROW(ViewGrid(params, 1.0, 9.8), std::invalid_argument);
+    params.horizonLevels = kMaxHorizonLevels + 1;
+    EXPECT_THROW(ViewGrid(params, 1.0, 9.8), std::invalid_argument);
+    params.levels = 10;
+    params.horizonLevels = 7; // 17 levels in all
+    EXPECT_THROW(ViewGrid(params, 1.0, 9.8), std::invalid_argument);
+    params.horizonLevels = 6;
+    EXPECT_NO_THROW(ViewGrid(params, 1.0, 9.8));
+}

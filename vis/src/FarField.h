@@ -1,30 +1,49 @@
-// The far field of the sea surface: a fog that blends the surface into the sky behind it toward
-// the grid's edge, so the grid ends in haze rather than in a jagged edge against the sky.
+// The far field of the sea: aerial perspective (a fog by distance from the camera that turns the
+// surface into the haze of the far sea) and the far sea itself, mean sea level drawn behind the
+// surface out to the horizon, with the sky above the horizon, by one full-window quad whose
+// fragments cast their view ray against the plane y = 0. So below the horizon there is water from
+// every camera, the grid's edge lies in the haze, and the sky's gradient follows elevation, not
+// the window's rows.
 #pragma once
 
+#include <vtkSmartPointer.h>
+
 class vtkActor;
+class vtkCamera;
 
 namespace seastate::vis {
 
-/// Where the fog lies and what it blends to. Distances are horizontal from the centre (m).
+/// The fog and the far sea's colours. Distances are horizontal, from the camera (m).
 struct FogParams {
-    double centreX = 0.0;
-    double centreZ = 0.0;
-    double start = 1.0e30; ///< no fog nearer than this (m)
-    double end = 2.0e30;   ///< all sky from here on (m)
-    /// The sky's gradient background: colour at the viewport's bottom and top rows, and the
-    /// viewport's bottom row and height (window pixels).
-    double skyBottom[3] = {0.0, 0.0, 0.0};
-    double skyTop[3] = {0.0, 0.0, 0.0};
-    double viewportY = 0.0;
-    double viewportHeight = 1.0;
+    double cameraX = 0.0;
+    double cameraZ = 0.0;
+    /// Fog length L (m): fog(d) = 1 - exp(-(d / L)^2), the share of haze at distance d.
+    double length = 1.0e30;
+    double haze[3] = {0.66, 0.74, 0.82};       ///< the far sea at the horizon
+    double seaFar[3] = {0.10, 0.25, 0.36};     ///< mean sea level before the haze
+    double skyHorizon[3] = {0.84, 0.89, 0.94}; ///< the sky just above the horizon
+    double skyZenith[3] = {0.30, 0.52, 0.78};  ///< the sky overhead
 };
 
-/// Adds the fog to the actor's shaders (its mapper must be set) (VTK's polydata shaders through
-/// shader replacements): after lighting and colouring, the fragment's colour is mixed with the
-/// sky's colour at its row by smoothstep(start, end, r), r its horizontal distance from the centre.
+/// The fog length (m) that turns the surface to haze (fog 0.95) at `reach` (m): reach / sqrt(3).
+double fogLength(double reach);
+/// fog(d) = 1 - exp(-(d / length)^2) for a horizontal distance d (m).
+double fogAt(double distance, double length);
+
+/// Adds the fog to the surface actor's shaders (its mapper must be set): after lighting and
+/// colouring, the fragment's colour is mixed with the haze by fog(d), d its horizontal distance
+/// from the camera.
 void installFog(vtkActor* actor);
 /// Sets the fog's uniforms (cheap: no shader rebuild).
 void setFog(vtkActor* actor, const FogParams& fog);
+
+/// The far sea and sky: an actor to add to the sea's renderer before the surface. It is drawn at
+/// the far end of the depth range, so everything else covers it; it has no bounds (the camera's
+/// clipping range ignores it) and cannot be picked.
+vtkSmartPointer<vtkActor> makeFarSea();
+/// Sets the far sea's uniforms for `camera` and a viewport of `width` x `height` pixels whose
+/// lower left corner is the window pixel (x0, y0).
+void setFarSea(vtkActor* farSea, vtkCamera* camera, const FogParams& fog, double x0, double y0,
+               double width, double height);
 
 } // namespace seastate::vis

@@ -8,6 +8,7 @@
 #include <vtkActor.h>
 #include <vtkCallbackCommand.h>
 #include <vtkCamera.h>
+#include <vtkCullerCollection.h>
 #include <vtkDataArray.h>
 #include <vtkFloatArray.h>
 #include <vtkLight.h>
@@ -29,9 +30,9 @@
 namespace seastate::vis {
 namespace {
 
-// The fog's start and end, of the distance from the viewpoint to the grid's edge.
-constexpr double kFogStart = 0.45;
-constexpr double kFogEnd = 0.95;
+// The near clipping plane's share of the far plane's distance at least: small, so that a camera
+// low over the sea sees the water under it; beforeRender moves it out when the camera is high.
+constexpr double kNearTolerance = 1e-5;
 
 // Fills (or creates) a float point array `name` of one component with f(i) for every point.
 template <typename F>
@@ -58,16 +59,20 @@ void fillDerived(vtkPolyData* surface, const char* name, F f) {
 
 SeaScene::SeaScene()
     : m_renderer(vtkSmartPointer<vtkRenderer>::New()), m_actor(vtkSmartPointer<vtkActor>::New()),
-      m_mapper(vtkSmartPointer<vtkPolyDataMapper>::New()),
+      m_farSea(makeFarSea()), m_mapper(vtkSmartPointer<vtkPolyDataMapper>::New()),
       m_scalarBar(std::make_unique<detail::ScalarBar>()), m_sun(vtkSmartPointer<vtkLight>::New()),
       m_overlays(std::make_unique<ChartOverlays>()) {
     m_renderer->SetLayer(0);
     // No FXAA: it would smooth the stair steps of the crests' silhouettes at grazing angles, but
     // costs a third more render time on a software rasteriser (docs/gui.md, Performance).
-    // A sky that is deeper blue overhead and hazy at the horizon.
-    m_renderer->GradientBackgroundOn();
-    m_renderer->SetBackground(0.84, 0.89, 0.94);
-    m_renderer->SetBackground2(0.30, 0.52, 0.78);
+    // The sky and the far sea are drawn by m_farSea (FarField.h); the background is only seen
+    // if it is not.
+    const FogParams colours;
+    m_renderer->SetBackground(colours.skyHorizon[0], colours.skyHorizon[1], colours.skyHorizon[2]);
+    m_renderer->SetNearClippingPlaneTolerance(kNearTolerance);
+    // The far sea has no bounds for the frustum culler to judge it by: nothing here is culled.
+    m_renderer->GetCullers()->RemoveAllItems();
+    m_renderer->AddActor(m_farSea);
 
     m_mapper->SetScalarModeToUsePointFieldData();
     m_mapper->ScalarVisibilityOn();
@@ -294,26 +299,37 @@ double SeaScene::scaleBarLength() const {
 
 void SeaScene::beforeRender() {
     m_markers->update(m_viewX, m_viewZ);
+    vtkCamera* camera = m_renderer->GetActiveCamera();
+    double eye[3];
+    camera->GetPosition(eye);
     FogParams fog;
+    fog.cameraX = eye[0];
+    fog.cameraZ = eye[2];
     if (m_gridHalfSize > 0.0) {
-        // Haze from half the way to the grid's edge, all sky just inside it: the square's edge
-        // and its corners are never seen.
-        fog.centreX = m_viewX;
-        fog.centreZ = m_viewZ;
-        fog.start = kFogStart * m_gridHalfSize;
-        fog.end = kFogEnd * m_gridHalfSize;
+        // Haze 0.95 at the grid's edge: there the far sea's colour and the surface's are one.
+        fog.length = fogLength(m_gridHalfSize);
     }
-    m_renderer->GetBackground(fog.skyBottom);
-    m_renderer->GetBackground2(fog.skyTop);
-    fog.viewportY = m_renderer->GetOrigin()[1];
-    fog.viewportHeight = m_renderer->GetSize()[1];
-    const std::array<double, 12> shown{fog.centreX,      fog.centreZ,      fog.start,
-                                       fog.end,          fog.skyBottom[0], fog.skyBottom[1],
-                                       fog.skyBottom[2], fog.skyTop[0],    fog.skyTop[1],
-                                       fog.skyTop[2],    fog.viewportY,    fog.viewportHeight};
+    const std::array<double, 3> shown{fog.cameraX, fog.cameraZ, fog.length};
     if (shown != m_fogShown) {
         setFog(m_actor, fog);
         m_fogShown = shown;
+    }
+    const int* size = m_renderer->GetSize();
+    const int* origin = m_renderer->GetOrigin();
+    setFarSea(m_farSea, camera, fog, origin[0], origin[1], size[0], size[1]);
+    // VTK puts the near plane at kNearTolerance of the far plane's distance when the scene's
+    // box holds the camera's foot; nothing is nearer than the camera's height above the box's
+    // top, so the near plane goes out to half of that and the depth buffer keeps its precision.
+    double range[2];
+    m_renderer->ResetCameraClippingRange();
+    camera->GetClippingRange(range);
+    double bounds[6];
+    m_renderer->ComputeVisiblePropBounds(bounds);
+    if (bounds[0] <= bounds[1] && eye[1] > bounds[3]) {
+        const double nearest = 0.5 * (eye[1] - bounds[3]);
+        if (nearest > range[0] && nearest < range[1]) {
+            camera->SetClippingRange(nearest, range[1]);
+        }
     }
 }
 

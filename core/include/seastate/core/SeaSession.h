@@ -39,6 +39,10 @@ struct SessionParams {
     double maxStep = kDefaultSessionStep;
     double editRunWindow = kEditRunWindow; ///< (s), finite, in [0, 1e3]
     EvaluatorParams evaluator;             ///< threads and choppiness of the surface evaluator
+    /// Horizon levels of grid() beyond the scenario's levels (ViewGridParams::horizonLevels),
+    /// in [0, kMaxHorizonLevels]; fewer when the scenario's levels leave no room (at most 16 in
+    /// all). A view's far field: 0 for a run, so an export holds the scenario's grid.
+    int horizonLevels = 0;
 };
 
 /// The highest band frequency (rad/s) of a scenario's winds (or records): what the automatic grid

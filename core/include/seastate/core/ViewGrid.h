@@ -17,7 +17,14 @@ struct ViewGridParams {
         0.0;            ///< finest spacing d (m), in [1e-3, 1e4]; 0 = automatic (automaticSpacing)
     double viewX = 0.0; ///< viewpoint x (m), |viewX| <= 1e9
     double viewZ = 0.0; ///< viewpoint z (m), |viewZ| <= 1e9
+    /// H extra outer levels, each twice as coarse as the one inside it, that carry the sea on to
+    /// the horizon (a view's far field; an export has none), in [0, kMaxHorizonLevels], with
+    /// L + H <= 16. The grid then has L + H levels: every formula below uses levelCount().
+    int horizonLevels = 0;
 };
+
+/// At most this many horizon levels: 8 make a grid 256 times as wide as its L levels.
+constexpr int kMaxHorizonLevels = 8;
 
 /// Fraction of the shortest simulated wavelength used as the automatic finest spacing: 1/8 gives
 /// the shortest wave 8 vertices per wavelength on level 0 (4 times the Nyquist limit of 2).
@@ -87,6 +94,11 @@ public:
     void rebuild(const ViewGridParams& params, double wMax, double gravity);
 
     const ViewGridParams& params() const { return m_params; }
+    /// Levels of the built grid: params().levels + params().horizonLevels.
+    int levelCount() const { return m_levels; }
+    /// Side (m) of the outermost of the params().levels detail levels: the grid's size without
+    /// its horizon levels.
+    double detailSize() const { return levelSize(m_params.levels - 1); }
     /// The finest spacing actually used (m).
     double spacing() const { return m_spacing; }
     /// Spacing of level i (m): spacing() * 2^i.
@@ -139,6 +151,7 @@ private:
     ViewGridParams m_params;
     double m_spacing = 0.0;
     int m_fadeBand = 1;
+    int m_levels = 1;
     // Lower corner of each level in units of that level's spacing (always even).
     std::vector<std::int64_t> m_originX, m_originZ;
     std::vector<double> m_restX, m_restZ;

@@ -96,11 +96,13 @@ public:
 
 private:
     void applyLookupTable(double lo, double hi);
-    /// Before each render: markers sized for the camera, fog uniforms for the viewport.
+    /// Before each render: markers sized for the camera, fog and far sea for the camera, and a
+    /// near clipping plane as far out as the scene above the sea allows (depth precision).
     void beforeRender();
 
     vtkSmartPointer<vtkRenderer> m_renderer;
     vtkSmartPointer<vtkActor> m_actor;
+    vtkSmartPointer<vtkActor> m_farSea; ///< mean sea level to the horizon, and the sky
     vtkSmartPointer<vtkPolyDataMapper> m_mapper;
     std::unique_ptr<detail::ScalarBar> m_scalarBar;
     vtkSmartPointer<vtkLight> m_sun;
@@ -114,8 +116,8 @@ private:
     double m_rangeHi = 1.0;
     double m_viewX = 0.0;
     double m_viewZ = 0.0;
-    double m_gridHalfSize = 0.0;         ///< of the surface's rest square (m); 0 = no fog
-    std::array<double, 12> m_fogShown{}; ///< the fog uniforms last set
+    double m_gridHalfSize = 0.0;        ///< of the surface's rest square (m); 0 = no fog
+    std::array<double, 3> m_fogShown{}; ///< the surface's fog uniforms last set
 };
 
 } // namespace seastate::vis
