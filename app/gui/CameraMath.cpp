@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace seastate::app {
 namespace {
@@ -107,6 +108,118 @@ bool needsReframe(double framed, double current) {
         return framedCalm != currentCalm;
     }
     return std::max(framed, current) / std::min(framed, current) > kReframeRatio;
+}
+
+double elevationDeg(const CameraPose& pose) {
+    const double dx = pose.position[0] - pose.focal[0];
+    const double dy = pose.position[1] - pose.focal[1];
+    const double dz = pose.position[2] - pose.focal[2];
+    return std::atan2(dy, std::hypot(dx, dz)) * 180.0 / kPi;
+}
+
+namespace {
+
+// The horizontal unit vector (x, z) from the camera toward the focal point; looking straight
+// down, the horizontal part of the view-up (or +x).
+std::array<double, 2> viewHeading(const CameraPose& pose) {
+    double hx = pose.focal[0] - pose.position[0];
+    double hz = pose.focal[2] - pose.position[2];
+    double length = std::hypot(hx, hz);
+    const double distance = std::hypot(length, pose.focal[1] - pose.position[1]);
+    if (length <= 1e-9 * std::max(distance, 1.0)) {
+        hx = pose.viewUp[0];
+        hz = pose.viewUp[2];
+        length = std::hypot(hx, hz);
+        if (length <= 1e-12) {
+            return {1.0, 0.0};
+        }
+    }
+    return {hx / length, hz / length};
+}
+
+// The camera at `distance` from `focal` seen at elevation e (deg) along heading h: looking along
+// h, down by e, with up = sin(e) h + cos(e) y (perpendicular to the view, in its vertical plane).
+CameraPose poseAt(const std::array<double, 3>& focal, const std::array<double, 2>& heading,
+                  double elevation, double distance) {
+    const double e = radians(elevation);
+    const double across = distance * std::cos(e);
+    CameraPose pose;
+    pose.focal = focal;
+    pose.position = {focal[0] - across * heading[0], focal[1] + distance * std::sin(e),
+                     focal[2] - across * heading[1]};
+    pose.viewUp = {std::sin(e) * heading[0], std::cos(e), std::sin(e) * heading[1]};
+    return pose;
+}
+
+double distanceOf(const CameraPose& pose) {
+    const double dx = pose.position[0] - pose.focal[0];
+    const double dy = pose.position[1] - pose.focal[1];
+    const double dz = pose.position[2] - pose.focal[2];
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+}
+
+} // namespace
+
+CameraPose levelled(const CameraPose& pose) {
+    return poseAt(pose.focal, viewHeading(pose), elevationDeg(pose), distanceOf(pose));
+}
+
+CameraPose orbit(const CameraPose& pose, double dAzimuthDeg, double dElevationDeg) {
+    const std::array<double, 2> h = viewHeading(pose);
+    // A rotation by +a about +y (counter-clockwise seen from above, right-handed with y up) maps
+    // (x, z) to (x cos a + z sin a, -x sin a + z cos a).
+    const double a = radians(dAzimuthDeg);
+    const std::array<double, 2> turned{h[0] * std::cos(a) + h[1] * std::sin(a),
+                                       -h[0] * std::sin(a) + h[1] * std::cos(a)};
+    const double elevation = std::clamp(elevationDeg(pose) + dElevationDeg, kMinElevationDeg, 90.0);
+    return poseAt(pose.focal, turned, elevation, distanceOf(pose));
+}
+
+bool seaPlaneHit(const double origin[3], const double direction[3], double hit[3]) {
+    if (!(direction[1] < 0.0) || !(origin[1] > 0.0)) {
+        return false;
+    }
+    const double t = -origin[1] / direction[1];
+    hit[0] = origin[0] + t * direction[0];
+    hit[1] = 0.0;
+    hit[2] = origin[2] + t * direction[2];
+    return std::isfinite(hit[0]) && std::isfinite(hit[2]);
+}
+
+CameraPose zoomToward(const CameraPose& pose, const double target[3], double factor) {
+    CameraPose out = pose;
+    if (!(factor > 0.0) || !std::isfinite(factor)) {
+        return out;
+    }
+    for (int i = 0; i < 3; ++i) {
+        out.position[i] = target[i] + (pose.position[i] - target[i]) / factor;
+        out.focal[i] = target[i] + (pose.focal[i] - target[i]) / factor;
+    }
+    return out;
+}
+
+double rollDeg(const CameraPose& pose) {
+    const double d[3] = {pose.focal[0] - pose.position[0], pose.focal[1] - pose.position[1],
+                         pose.focal[2] - pose.position[2]};
+    // The normal of the vertical plane through the view: d x y = (-dz, 0, dx).
+    const double n[3] = {-d[2], 0.0, d[0]};
+    const double nLength = std::hypot(n[0], n[2]);
+    const double upLength =
+        std::sqrt(pose.viewUp[0] * pose.viewUp[0] + pose.viewUp[1] * pose.viewUp[1] +
+                  pose.viewUp[2] * pose.viewUp[2]);
+    if (nLength <= 1e-9 * std::max(distanceOf(pose), 1.0) || upLength <= 0.0) {
+        return 0.0;
+    }
+    const double out = (n[0] * pose.viewUp[0] + n[2] * pose.viewUp[2]) / (nLength * upLength);
+    return std::asin(std::clamp(out, -1.0, 1.0)) * 180.0 / kPi;
+}
+
+double horizonRow(double elevationDeg, double viewAngleDeg, double height) {
+    if (elevationDeg >= 90.0) {
+        return -std::numeric_limits<double>::infinity();
+    }
+    return 0.5 * height *
+           (1.0 - std::tan(radians(elevationDeg)) / std::tan(0.5 * radians(viewAngleDeg)));
 }
 
 CameraPose presetPose(ViewPreset preset, double viewX, double viewZ, double distance,

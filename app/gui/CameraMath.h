@@ -90,6 +90,44 @@ double framingDistance(double wavelength, const core::ViewGrid& grid, const Came
 /// the other not.
 bool needsReframe(double framed, double current);
 
+/// The lowest elevation (deg) of the camera above the sea plane, seen from the focal point: a
+/// turntable orbit stops here, so the view never goes grazing.
+constexpr double kMinElevationDeg = 5.0;
+/// Degrees of orbit per pixel of drag.
+constexpr double kOrbitDegPerPixel = 0.4;
+
+/// The elevation (deg) of the camera above its focal point: 90 straight down, 0 level.
+double elevationDeg(const CameraPose& pose);
+
+/// `pose` with its view-up set for a turntable: in the vertical plane through the camera and the
+/// focal point, perpendicular to the view (roll 0: the horizon is level). Looking straight down,
+/// up is the horizontal direction of `pose`'s view-up (or +x when that is vertical).
+CameraPose levelled(const CameraPose& pose);
+
+/// A turntable orbit of `pose` about its focal point: the camera turns by dAzimuthDeg about the
+/// vertical through the focal point (positive: counter-clockwise seen from above) and rises by
+/// dElevationDeg, its elevation kept in [kMinElevationDeg, 90]; distance kept, roll 0.
+CameraPose orbit(const CameraPose& pose, double dAzimuthDeg, double dElevationDeg);
+
+/// Where the ray from `origin` along `direction` meets the sea plane y = 0 (m); false when it
+/// does not (it rises or runs level).
+bool seaPlaneHit(const double origin[3], const double direction[3], double hit[3]);
+
+/// `pose` zoomed by `factor` (> 1 nearer) toward `target` (a point of the sea plane, m): camera
+/// and focal point move along their lines to the target, so the target stays under the pointer,
+/// the focal point on the sea and the view direction unchanged.
+CameraPose zoomToward(const CameraPose& pose, const double target[3], double factor);
+
+/// The camera's roll (deg): the angle of its view-up out of the vertical plane through the view
+/// direction (0 for a level horizon). Looking straight down, 0.
+double rollDeg(const CameraPose& pose);
+
+/// The row (pixels from the top, a real number) of the horizon, the level direction, in a view
+/// `height` pixels high with vertical view angle a = viewAngleDeg, for a level camera (roll 0)
+/// looking down by e = elevationDeg: (height / 2) (1 - tan(e) / tan(a / 2)). Negative when the
+/// horizon is above the view (e > a / 2); -infinity looking straight down.
+double horizonRow(double elevationDeg, double viewAngleDeg, double height);
+
 /// The camera of `preset` looking at the viewpoint (viewX, 0, viewZ) from `distance` (m), for a
 /// wind blowing toward `windDirection` (rad, from +x toward +z).
 CameraPose presetPose(ViewPreset preset, double viewX, double viewZ, double distance,

@@ -65,6 +65,7 @@ seastate_add_qtests(seastate_view_tests ViewTest.cpp gui.view 180
   TESTS
     cameraMathFramesAndLimits presetsLookWhereTheyAreNamed resetFramesSeveralPeakWavelengths
     bigSeaChangeReframesButNotDuringADrag dragsAndWheelStayInsideTheLimits
+    leftDragsTurnTheCameraWithoutRoll everyPresetShowsSeaBelowTheHorizon
     statusBarReadsViewpointDistanceAndWind windArrowFollowsTheWind)
 
 # The command line's first look: help and version without a display, a clear message without one,
@@ -91,6 +92,12 @@ else()
 endif()
 set_tests_properties(gui.soak PROPERTIES LABELS "gui;soak" TIMEOUT 600
                  ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+
+# The turntable camera's and the horizon's geometry (no display needed).
+add_executable(seastate_camera_math_tests CameraMathTest.cpp)
+target_link_libraries(seastate_camera_math_tests PRIVATE seastate_gui GTest::gtest_main)
+seastate_configure_target(seastate_camera_math_tests)
+gtest_discover_tests(seastate_camera_math_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
 # The allocator settings of seastate-gui (no display needed).
 add_executable(seastate_heap_settings_tests HeapSettingsTest.cpp)

@@ -8,6 +8,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/ViewGrid.h>
+#include <seastate/vis/FarField.h>
 #include <seastate/vis/ScaleBar.h>
 
 #include <QAction>
@@ -24,6 +25,7 @@
 #include <vtkCamera.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace seastate;
@@ -53,11 +55,6 @@ std::array<double, 2> lookDirection(const app::CameraPose& pose) {
     const double z = pose.focal[2] - pose.position[2];
     const double n = std::hypot(x, z);
     return {x / n, z / n};
-}
-
-double elevationDeg(const app::CameraPose& pose) {
-    const double rise = pose.position[1] - pose.focal[1];
-    return std::asin(rise / distanceOf(pose)) * 180.0 / kPi;
 }
 
 void mouse(QWidget* widget, QEvent::Type type, QPoint at, Qt::MouseButton button,
@@ -95,6 +92,10 @@ private slots:
         const app::CameraLimits limits = app::cameraLimits(grid, 2.0);
         QCOMPARE(limits.minDistance, 4.0);
         QCOMPARE(limits.maxDistance, 512.0); // 128 cells x 1 m x 2^2
+        // Horizon levels widen the grid, not the camera's reach.
+        core::ViewGridParams wide = params;
+        wide.horizonLevels = app::kHorizonLevels;
+        QCOMPARE(app::cameraLimits(core::ViewGrid(wide, 2.0, 9.8), 2.0).maxDistance, 512.0);
         QCOMPARE(limits.minHeight, 2.0);
         const double view = 2.0 * std::tan(0.5 * app::kViewAngleDeg * kPi / 180.0);
         QVERIFY(app::framingDistance(80.0, grid, limits) * view >= 3.0 * 80.0);
@@ -161,17 +162,17 @@ private slots:
         }
         QTest::keyClick(m_window->view(), Qt::Key_1);
         app::CameraPose pose = cameraPose(*m_window);
-        QVERIFY(elevationDeg(pose) > 89.0);
+        QVERIFY(app::elevationDeg(pose) > 89.0);
         QTest::keyClick(m_window->view(), Qt::Key_3);
         pose = cameraPose(*m_window);
-        QVERIFY(std::abs(elevationDeg(pose) - app::kDownwindElevationDeg) < 1e-6);
+        QVERIFY(std::abs(app::elevationDeg(pose) - app::kDownwindElevationDeg) < 1e-6);
         QVERIFY(lookDirection(pose)[0] > 0.999); // the default wind blows toward +x
         QTest::keyClick(m_window->view(), Qt::Key_4);
         pose = cameraPose(*m_window);
         QVERIFY(std::abs(lookDirection(pose)[0]) < 1e-9);
         QTest::keyClick(m_window->view(), Qt::Key_2);
         pose = cameraPose(*m_window);
-        QVERIFY(std::abs(elevationDeg(pose) - app::kObliqueElevationDeg) < 1e-6);
+        QVERIFY(std::abs(app::elevationDeg(pose) - app::kObliqueElevationDeg) < 1e-6);
     }
 
     void resetFramesSeveralPeakWavelengths() {
@@ -180,7 +181,7 @@ private slots:
         const double wavelength = m_window->peakWavelength();
         QVERIFY(wavelength > 50.0); // 10 m/s: w_p about 0.86 rad/s
         const app::CameraPose pose = cameraPose(*m_window);
-        QVERIFY(std::abs(elevationDeg(pose) - app::kObliqueElevationDeg) < 1e-6);
+        QVERIFY(std::abs(app::elevationDeg(pose) - app::kObliqueElevationDeg) < 1e-6);
         const double viewHeight =
             2.0 * distanceOf(pose) * std::tan(0.5 * app::kViewAngleDeg * kPi / 180.0);
         QVERIFY2(viewHeight >= 3.0 * wavelength,
@@ -230,9 +231,11 @@ private slots:
         drag(Qt::LeftButton, QPoint(0, 40), 15);
         const app::CameraPose orbited = cameraPose(*m_window);
         QVERIFY(orbited.position != start.position);
-        // It went as low as the limits allow.
-        QVERIFY(orbited.position[1] - std::max(orbited.focal[1], 0.0) <
-                1.01 * m_window->cameraLimits().minHeight);
+        // It went as low as the turntable and the limits allow.
+        const double lowest =
+            std::max(m_window->cameraLimits().minHeight,
+                     distanceOf(orbited) * std::sin(app::kMinElevationDeg * kPi / 180.0));
+        QVERIFY(orbited.position[1] - std::max(orbited.focal[1], 0.0) < 1.01 * lowest);
         drag(Qt::LeftButton, QPoint(0, -40), 15);
         drag(Qt::MiddleButton, QPoint(30, -30), 10);
         drag(Qt::RightButton, QPoint(0, 50), 10);
@@ -253,6 +256,123 @@ private slots:
             QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
         }
         QVERIFY(distanceOf(cameraPose(*m_window)) > 0.999 * m_window->cameraLimits().maxDistance);
+    }
+
+    void leftDragsTurnTheCameraWithoutRoll() {
+        // Short and long drags in eight directions: up stays up (roll 0), the elevation stays in
+        // [kMinElevationDeg, 90], and two far points of the sea left and right of the view's
+        // line stand on one row (the horizon is level).
+        QWidget* view = m_window->view();
+        const QPoint centre(view->width() / 2, view->height() / 2);
+        vtkRenderer* renderer = m_window->scene().renderer();
+        const QPoint directions[] = {{1, 0},  {1, 1},   {0, 1},  {-1, 1},
+                                     {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+        for (const int length : {3, 250}) {
+            for (const QPoint& direction : directions) {
+                mouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+                const QPoint end = centre + direction * length;
+                mouse(view, QEvent::MouseMove, end, Qt::NoButton, Qt::LeftButton);
+                mouse(view, QEvent::MouseButtonRelease, end, Qt::LeftButton, Qt::NoButton);
+                const app::CameraPose pose = cameraPose(*m_window);
+                QVERIFY2(std::abs(app::rollDeg(pose)) < 1e-6,
+                         qPrintable(QString("roll %1 deg").arg(app::rollDeg(pose))));
+                const double elevation = app::elevationDeg(pose);
+                QVERIFY2(elevation >= app::kMinElevationDeg - 1e-6 && elevation <= 90.0 + 1e-6,
+                         qPrintable(QString("elevation %1 deg").arg(elevation)));
+                if (elevation > 89.0) {
+                    continue; // straight down there is no horizon
+                }
+                const auto look = lookDirection(pose);
+                double rows[2];
+                for (int side = 0; side < 2; ++side) {
+                    const double across = side == 0 ? -0.2 : 0.2;
+                    renderer->SetWorldPoint(
+                        pose.position[0] + 1e5 * (look[0] - across * look[1]), 0.0,
+                        pose.position[2] + 1e5 * (look[1] + across * look[0]), 1.0);
+                    renderer->WorldToDisplay();
+                    rows[side] = renderer->GetDisplayPoint()[1];
+                }
+                QVERIFY2(std::abs(rows[0] - rows[1]) < 0.5,
+                         qPrintable(QString("horizon rows %1 and %2").arg(rows[0]).arg(rows[1])));
+            }
+        }
+    }
+
+    void everyPresetShowsSeaBelowTheHorizon() {
+        // For a calm, a strong and a storm wind, from every preset and from the lowest orbit:
+        // the rows of the 3D view below the horizon (computed from the camera's elevation and
+        // view angle, with a margin of 2 % of the height for the haze) show no bare sky, i.e. no
+        // pixel on the sky's gradient from its horizon colour to its zenith colour.
+        m_window.reset();
+        const vis::FogParams sky;
+        const auto isSky = [&sky](QRgb pixel) {
+            const double c[3] = {qRed(pixel) / 255.0, qGreen(pixel) / 255.0, qBlue(pixel) / 255.0};
+            double along = 0.0;
+            double length = 0.0;
+            for (int i = 0; i < 3; ++i) {
+                along += (c[i] - sky.skyHorizon[i]) * (sky.skyZenith[i] - sky.skyHorizon[i]);
+                length += std::pow(sky.skyZenith[i] - sky.skyHorizon[i], 2);
+            }
+            const double t = std::clamp(along / length, 0.0, 1.0);
+            double off = 0.0;
+            for (int i = 0; i < 3; ++i) {
+                off += std::pow(
+                    c[i] - (sky.skyHorizon[i] + t * (sky.skyZenith[i] - sky.skyHorizon[i])), 2);
+            }
+            return std::sqrt(off) < 0.04;
+        };
+        for (const double speed : {3.0, 14.0, 30.0}) {
+            core::Scenario scenario;
+            scenario.wind = {{0.0, speed, 0.0, core::WindChange::Step}};
+            auto window = test::shownWindow(scenario, QSize(1024, 700));
+            QVERIFY(window);
+            // The scalar bar is drawn over the sea, and its light blues lie on the sky's gradient.
+            vis::ColoringOptions colouring = window->scene().coloring();
+            colouring.showScalarBar = false;
+            window->applyColoring(colouring);
+            auto* view = static_cast<QVTKOpenGLNativeWidget*>(window->view());
+            const auto check = [&](const QString& name) {
+                window->frame();
+                const QImage image = view->grabFramebuffer();
+                vtkCamera* camera = window->scene().renderer()->GetActiveCamera();
+                const double horizon = app::horizonRow(app::elevationDeg(cameraPose(*window)),
+                                                       camera->GetViewAngle(), image.height());
+                const int first =
+                    std::max(0, static_cast<int>(std::ceil(horizon + 0.02 * image.height())) + 1);
+                long bare = 0;
+                long checked = 0;
+
+                for (int row = first; row < image.height(); ++row) {
+                    for (int column = 0; column < image.width(); ++column) {
+                        bare += isSky(image.pixel(column, row)) ? 1 : 0;
+                        ++checked;
+                    }
+                }
+                QVERIFY2(checked > 0 && bare <= checked / 1000,
+                         qPrintable(QString("%1 m/s, %2: %3 of %4 pixels below the horizon (row "
+                                            "%5) are sky")
+                                        .arg(speed)
+                                        .arg(name)
+                                        .arg(bare)
+                                        .arg(checked)
+                                        .arg(horizon)));
+            };
+            for (const auto preset : {app::ViewPreset::Top, app::ViewPreset::Oblique,
+                                      app::ViewPreset::Downwind, app::ViewPreset::Across}) {
+                window->applyViewPreset(preset);
+                check(QString("preset %1").arg(static_cast<int>(preset)));
+            }
+            // As low and as far as the camera goes.
+            vtkRenderer* renderer = window->scene().renderer();
+            app::CameraPose low = app::orbit(cameraPose(*window), 0.0, -90.0);
+            low = app::clampPose(app::zoomToward(low, low.focal.data(), 1e-3),
+                                 window->cameraLimits());
+            low = app::levelled(low);
+            renderer->GetActiveCamera()->SetPosition(low.position.data());
+            renderer->GetActiveCamera()->SetFocalPoint(low.focal.data());
+            renderer->GetActiveCamera()->SetViewUp(low.viewUp.data());
+            check("lowest and farthest");
+        }
     }
 
     void statusBarReadsViewpointDistanceAndWind() {

@@ -1,6 +1,6 @@
 // The fog of the sea's far field and the far sea behind the surface, as shader replacements of
 // VTK's polydata mapper.
-#include "FarField.h"
+#include <seastate/vis/FarField.h>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>

@@ -1,8 +1,8 @@
 // The sea's renderer: surface colouring, scalar bar, sun and sky, camera following the viewpoint.
-#include "FarField.h"
 #include "ScalarBar.h"
 #include "SceneMarkers.h"
 
+#include <seastate/vis/FarField.h>
 #include <seastate/vis/SeaScene.h>
 
 #include <vtkActor.h>

@@ -19,7 +19,7 @@ struct FogParams {
     double cameraZ = 0.0;
     /// Fog length L (m): fog(d) = 1 - exp(-(d / L)^2), the share of haze at distance d.
     double length = 1.0e30;
-    double haze[3] = {0.66, 0.74, 0.82};       ///< the far sea at the horizon
+    double haze[3] = {0.60, 0.67, 0.73};       ///< the far sea at the horizon (greyer than the sky)
     double seaFar[3] = {0.10, 0.25, 0.36};     ///< mean sea level before the haze
     double skyHorizon[3] = {0.84, 0.89, 0.94}; ///< the sky just above the horizon
     double skyZenith[3] = {0.30, 0.52, 0.78};  ///< the sky overhead

@@ -1,0 +1,134 @@
+// The turntable camera's geometry (CameraMath, no display): orbits keep up up and the elevation in
+// range, zooms keep the target under the pointer, and the horizon's row follows the elevation.
+#include "CameraMath.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace seastate::app;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double distanceOf(const CameraPose& pose) {
+    return std::sqrt(std::pow(pose.position[0] - pose.focal[0], 2) +
+                     std::pow(pose.position[1] - pose.focal[1], 2) +
+                     std::pow(pose.position[2] - pose.focal[2], 2));
+}
+
+double dot(const std::array<double, 3>& a, const double b[3]) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+CameraPose rolled() {
+    // A camera 30 degrees up, looking along +x, its up tilted 20 degrees out of the vertical.
+    CameraPose pose;
+    pose.focal = {5.0, 0.0, -3.0};
+    const double e = 30.0 * kPi / 180.0;
+    pose.position = {5.0 - 100.0 * std::cos(e), 100.0 * std::sin(e), -3.0};
+    const double r = 20.0 * kPi / 180.0;
+    pose.viewUp = {std::sin(e) * std::cos(r), std::cos(e) * std::cos(r), std::sin(r)};
+    return pose;
+}
+
+} // namespace
+
+TEST(CameraTurntable, LevelledHasNoRollAndKeepsTheView) {
+    const CameraPose pose = rolled();
+    EXPECT_NEAR(rollDeg(pose), 20.0, 1e-9);
+    const CameraPose level = levelled(pose);
+    EXPECT_NEAR(rollDeg(level), 0.0, 1e-9);
+    for (int i = 0; i < 3; ++i) {
+        EXPECT_NEAR(level.position[i], pose.position[i], 1e-9);
+        EXPECT_NEAR(level.focal[i], pose.focal[i], 1e-12);
+    }
+    // Up is perpendicular to the view and has a positive y.
+    const double view[3] = {pose.focal[0] - pose.position[0], pose.focal[1] - pose.position[1],
+                            pose.focal[2] - pose.position[2]};
+    EXPECT_NEAR(dot(level.viewUp, view), 0.0, 1e-9);
+    EXPECT_GT(level.viewUp[1], 0.0);
+}
+
+TEST(CameraTurntable, OrbitsKeepDistanceRollAndElevationRange) {
+    CameraPose pose = levelled(rolled());
+    const double distance = distanceOf(pose);
+    const double steps[][2] = {{37.0, 0.0},   {0.0, 25.0}, {-80.0, -70.0}, {10.0, 200.0},
+                               {0.0, -500.0}, {1.0, 1.0},  {-1.0, -1.0},   {181.0, 45.0}};
+    for (const auto& step : steps) {
+        const double before = elevationDeg(pose);
+        pose = orbit(pose, step[0], step[1]);
+        EXPECT_NEAR(distanceOf(pose), distance, 1e-9 * distance);
+        EXPECT_NEAR(rollDeg(pose), 0.0, 1e-9);
+        const double expected = std::clamp(before + step[1], kMinElevationDeg, 90.0);
+        EXPECT_NEAR(elevationDeg(pose), expected, 1e-9);
+        EXPECT_DOUBLE_EQ(pose.focal[0], 5.0);
+        EXPECT_DOUBLE_EQ(pose.focal[2], -3.0);
+    }
+}
+
+TEST(CameraTurntable, AzimuthTurnsAboutTheVertical) {
+    CameraPose pose;
+    pose.focal = {0.0, 0.0, 0.0};
+    pose.position = {-100.0, 100.0, 0.0}; // looking along +x, 45 degrees down
+    const CameraPose turned = orbit(pose, 90.0, 0.0);
+    // +90 degrees about +y (counter-clockwise from above) takes the heading +x to -z.
+    EXPECT_NEAR(turned.position[0], 0.0, 1e-9);
+    EXPECT_NEAR(turned.position[2], 100.0, 1e-9);
+    EXPECT_NEAR(turned.position[1], 100.0, 1e-9);
+}
+
+TEST(CameraTurntable, StraightDownKeepsTheHeadingAsUp) {
+    CameraPose pose;
+    pose.focal = {0.0, 0.0, 0.0};
+    pose.position = {0.0, 50.0, 0.0};
+    pose.viewUp = {0.0, 0.0, 1.0};
+    const CameraPose level = levelled(pose);
+    EXPECT_NEAR(level.viewUp[2], 1.0, 1e-12);
+    EXPECT_NEAR(level.position[1], 50.0, 1e-12);
+    const CameraPose lowered = orbit(level, 0.0, -30.0);
+    EXPECT_NEAR(elevationDeg(lowered), 60.0, 1e-9);
+    // Lowered toward the old up: the camera moves to -z and looks toward +z.
+    EXPECT_LT(lowered.position[2], 0.0);
+}
+
+TEST(CameraTurntable, ZoomTowardKeepsTheTargetOnTheLineOfSight) {
+    CameraPose pose;
+    pose.focal = {0.0, 0.0, 0.0};
+    pose.position = {-60.0, 80.0, 0.0};
+    const double target[3] = {30.0, 0.0, 40.0};
+    const CameraPose zoomed = zoomToward(pose, target, 2.0);
+    EXPECT_NEAR(distanceOf(zoomed), 50.0, 1e-9);
+    EXPECT_DOUBLE_EQ(zoomed.focal[1], 0.0);
+    // The direction from the camera to the target is unchanged (it stays under the pointer).
+    for (int i = 0; i < 3; ++i) {
+        const double before = (target[i] - pose.position[i]) / 2.0;
+        EXPECT_NEAR(target[i] - zoomed.position[i], before, 1e-9);
+    }
+}
+
+TEST(CameraTurntable, SeaPlaneHitOnlyBelowTheHorizon) {
+    const double origin[3] = {1.0, 10.0, 2.0};
+    const double down[3] = {1.0, -1.0, 0.5};
+    double hit[3];
+    ASSERT_TRUE(seaPlaneHit(origin, down, hit));
+    EXPECT_DOUBLE_EQ(hit[0], 11.0);
+    EXPECT_DOUBLE_EQ(hit[1], 0.0);
+    EXPECT_DOUBLE_EQ(hit[2], 7.0);
+    const double level[3] = {1.0, 0.0, 0.0};
+    EXPECT_FALSE(seaPlaneHit(origin, level, hit));
+    const double up[3] = {1.0, 0.1, 0.0};
+    EXPECT_FALSE(seaPlaneHit(origin, up, hit));
+}
+
+TEST(CameraTurntable, HorizonRowFollowsTheElevation) {
+    // Level: the horizon halves the view; looking down by half the view angle, the top row.
+    EXPECT_DOUBLE_EQ(horizonRow(0.0, 40.0, 600.0), 300.0);
+    EXPECT_NEAR(horizonRow(20.0, 40.0, 600.0), 0.0, 1e-9);
+    EXPECT_NEAR(horizonRow(10.0, 40.0, 600.0),
+                300.0 * (1.0 - std::tan(10.0 * kPi / 180.0) / std::tan(20.0 * kPi / 180.0)), 1e-9);
+    EXPECT_LT(horizonRow(30.0, 40.0, 600.0), 0.0);
+    EXPECT_TRUE(std::isinf(horizonRow(90.0, 40.0, 600.0)));
+}
