@@ -17,7 +17,7 @@ public:
     using QObject::QObject;
 
     /// Installs one guard, owned by `root`, on every spin box, slider, dial and combo box inside
-    /// `root` (created so far).
+    /// `root` (created so far), but not on scroll bars: the wheel scrolls the docks.
     static void protect(QWidget* root);
 
 protected:

@@ -37,6 +37,8 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSurfaceFormat>
@@ -168,7 +170,7 @@ private slots:
 
     void wheelOverTheDocksChangesNothing() {
         // Scrolling over the docks to reach a section must not edit what passes under the
-        // pointer; a control that has focus still takes the wheel.
+        // pointer, and it scrolls the dock; a control that has focus still takes the wheel.
         const auto wheel = [](QWidget* widget, int notches) {
             const QPointF centre(widget->width() / 2.0, widget->height() / 2.0);
             QWheelEvent event(centre, QPointF(widget->mapToGlobal(centre.toPoint())), QPoint(),
@@ -192,7 +194,8 @@ private slots:
         for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
             for (QWidget* widget : dock->findChildren<QWidget*>()) {
                 const QString before = state(widget);
-                if (before.isNull() || !widget->isEnabled()) {
+                if (before.isNull() || !widget->isEnabled() ||
+                    qobject_cast<QScrollBar*>(widget) != nullptr) {
                     continue;
                 }
                 ++controls;
@@ -203,6 +206,19 @@ private slots:
         }
         QVERIFY(controls >= 8);
         QCOMPARE(m_window->controller().windSpeed(), 10.0);
+        // Over the wind speed's box, the wheel scrolls the Controls dock down and back.
+        auto* scroll = m_window->controls()->findChild<QScrollArea*>();
+        QVERIFY(scroll != nullptr);
+        QScrollBar* bar = scroll->verticalScrollBar();
+        QVERIFY2(bar->maximum() > 0, "the Controls dock has nothing to scroll at this size");
+        bar->setValue(0);
+        auto* box = m_window->controls()->findChild<QDoubleSpinBox*>("windSpeed");
+        QVERIFY(box != nullptr);
+        const QString speedBefore = state(box);
+        wheel(box, -3);
+        QVERIFY2(bar->value() > 0, "the wheel did not scroll the Controls dock");
+        QCOMPARE(state(box), speedBefore);
+        bar->setValue(0);
 
         m_window->activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(m_window.get()));

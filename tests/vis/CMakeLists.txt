@@ -5,6 +5,7 @@ add_executable(seastate_vis_tests
   BufferedBase64Test.cpp
   ChartMathTest.cpp
   ChartTableTest.cpp
+  ComponentStatesTest.cpp
   SpectrumAxisTest.cpp
   CompressorsTest.cpp
   ExportWriterTest.cpp

@@ -319,7 +319,7 @@ void ChartOverlays::buildAmplitudeChart() {
         plot->SetInputData(table, 0, 1);
         plot->SetColor(kStateColours[s][0], kStateColours[s][1], kStateColours[s][2], 255);
         plot->SetLabel(kStateLabels[s]);
-        static_cast<vtkPlotPoints*>(plot)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+        static_cast<vtkPlotPoints*>(plot)->SetMarkerStyle(kStateMarkers[s]);
         static_cast<vtkPlotPoints*>(plot)->SetMarkerSize(5.0F);
         m_stateTables.push_back(table);
     }

@@ -145,7 +145,7 @@ DirectionChart::DirectionChart()
             m_tables[s][m] = xyTable(listed ? kStateLabels[s] : "");
             vtkPlotPoints* plot =
                 addPoints(m_chart, m_tables[s][m], listed ? kStateLabels[s] : "", kStateColours[s],
-                          vtkPlotPoints::CIRCLE, kMarkerSizes[m]);
+                          kStateMarkers[s], kMarkerSizes[m]);
             plot->SetLegendVisibility(listed);
             m_plots[s][m] = plot;
         }

@@ -35,12 +35,12 @@ void setFogUniforms(vtkUniforms* uniforms, const FogParams& fog) {
 } // namespace
 
 double fogLength(double reach) {
-    return reach / std::sqrt(3.0); // 1 - exp(-3) = 0.95
+    return reach / std::pow(3.0, 0.25); // 1 - exp(-3) = 0.95
 }
 
 double fogAt(double distance, double length) {
     const double q = distance / length;
-    return 1.0 - std::exp(-q * q);
+    return 1.0 - std::exp(-(q * q) * (q * q));
 }
 
 void installFog(vtkActor* actor) {
@@ -68,7 +68,7 @@ void installFog(vtkActor* actor) {
         "//VTK::TCoord::Impl\n"
         "  {\n"
         "    float q = distance(seaPlaneMC, fogCentre) / fogLength;\n"
-        "    gl_FragData[0].rgb = mix(gl_FragData[0].rgb, haze, 1.0 - exp(-q * q));\n"
+        "    gl_FragData[0].rgb = mix(gl_FragData[0].rgb, haze, 1.0 - exp(-(q * q) * (q * q)));\n"
         "  }\n",
         false);
     setFog(actor, FogParams{});
@@ -121,7 +121,7 @@ vtkSmartPointer<vtkActor> makeFarSea() {
         "    if (ray.y < 0.0) {\n"
         "      float d = max(farEyeHeight, 1e-3) * length(ray.xz) / -ray.y;\n"
         "      float q = d / fogLength;\n"
-        "      colour = mix(seaFar, haze, 1.0 - exp(-q * q));\n"
+        "      colour = mix(seaFar, haze, 1.0 - exp(-(q * q) * (q * q)));\n"
         "    } else {\n"
         "      colour = mix(skyHorizon, skyZenith, sqrt(ray.y / length(ray)));\n"
         "    }\n"

@@ -1,6 +1,8 @@
 // What a live wave component is doing (steady, growing, approaching its target, dying), and the
-// colour and name every chart of the components gives each state.
+// colour, marker shape and name every chart of the components gives each state.
 #pragma once
+
+#include <vtkRenderingCoreEnums.h>
 
 #include <array>
 #include <cstddef>
@@ -26,13 +28,20 @@ ComponentState classifyComponent(double amplitude, double target, double toleran
 /// targets (below what a chart can show).
 ComponentState componentState(double amplitude, double target);
 
-/// The colour (RGB, 0..255) and the name of each state, indexed by ComponentState.
+/// The colour (RGB, 0..255) of each state, indexed by ComponentState: Okabe and Ito's
+/// colour-blind-safe palette (2008), the four of it that stay furthest apart under simulated
+/// deuteranopia and protanopia (Machado et al. 2009), and each state has its own marker shape too
+/// (kStateMarkers), so that no state is told from another by colour alone.
 inline constexpr std::array<std::array<unsigned char, 3>, kComponentStates> kStateColours{{
-    {{50, 100, 200}}, // steady: blue
-    {{20, 160, 60}},  // growing: green
-    {{235, 150, 20}}, // approaching: orange
-    {{210, 30, 40}},  // dying: red
+    {{0, 114, 178}},  // steady: blue
+    {{0, 158, 115}},  // growing: bluish green
+    {{86, 180, 233}}, // approaching: sky blue
+    {{213, 94, 0}},   // dying: vermillion
 }};
+/// The marker of each state (vtkPlotPoints' marker styles; VTK has no triangle): steady round,
+/// growing square, approaching a diamond, dying a cross.
+inline constexpr std::array<int, kComponentStates> kStateMarkers{
+    VTK_MARKER_CIRCLE, VTK_MARKER_SQUARE, VTK_MARKER_DIAMOND, VTK_MARKER_CROSS};
 inline constexpr std::array<const char*, kComponentStates> kStateLabels{"steady", "growing",
                                                                         "approaching", "dying"};
 

@@ -17,7 +17,8 @@ namespace seastate::vis {
 struct FogParams {
     double cameraX = 0.0;
     double cameraZ = 0.0;
-    /// Fog length L (m): fog(d) = 1 - exp(-(d / L)^2), the share of haze at distance d.
+    /// Fog length L (m): fog(d) = 1 - exp(-(d / L)^4), the share of haze at distance d: clear
+    /// near the camera (2 % at L / 2.6), all haze soon after L.
     double length = 1.0e30;
     double haze[3] = {0.60, 0.67, 0.73};       ///< the far sea at the horizon (greyer than the sky)
     double seaFar[3] = {0.10, 0.25, 0.36};     ///< mean sea level before the haze
@@ -25,9 +26,9 @@ struct FogParams {
     double skyZenith[3] = {0.30, 0.52, 0.78};  ///< the sky overhead
 };
 
-/// The fog length (m) that turns the surface to haze (fog 0.95) at `reach` (m): reach / sqrt(3).
+/// The fog length (m) that turns the surface to haze (fog 0.95) at `reach` (m): reach / 3^(1/4).
 double fogLength(double reach);
-/// fog(d) = 1 - exp(-(d / length)^2) for a horizontal distance d (m).
+/// fog(d) = 1 - exp(-(d / length)^4) for a horizontal distance d (m).
 double fogAt(double distance, double length);
 
 /// Adds the fog to the surface actor's shaders (its mapper must be set): after lighting and
