@@ -32,6 +32,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
@@ -50,6 +51,19 @@
 #include <optional>
 
 namespace seastate::app {
+namespace {
+
+// `content` in a frameless scroll area that scrolls when it is narrower or lower than the
+// content's minimum size, so that a dock never sets the window's minimum width.
+QScrollArea* scrolledSideways(QWidget* content) {
+    auto* scroll = new QScrollArea;
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(content);
+    return scroll;
+}
+
+} // namespace
 
 MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     : QMainWindow(parent), m_controller(std::make_unique<SimulationController>(scenario)),
@@ -81,6 +95,9 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea); // the charts span the 3D view only
     addDockWidget(Qt::BottomDockWidgetArea, m_charts);
     m_gauges = new GaugeDock(*m_controller, this);
+    // Its row of buttons and boxes would otherwise make the window wider than asked (1178 px
+    // for 1024 at three gauges): narrower, it scrolls sideways.
+    m_gauges->setWidget(scrolledSideways(m_gauges->widget()));
     addDockWidget(Qt::BottomDockWidgetArea, m_gauges);
     tabifyDockWidget(m_charts, m_gauges); // a tab beside the charts, raised when a gauge is placed
     m_gauges->hide();

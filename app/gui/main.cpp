@@ -22,6 +22,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <QtGlobal>
 
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <optional>
@@ -279,6 +280,12 @@ int main(int argc, char** argv) {
         }
         if (!okW || !okH || width < 320 || height < 240 || width > 8192 || height > 8192) {
             return usageError("--size must be WxH with W in [320, 8192] and H in [240, 8192]");
+        }
+        if (QGuiApplication::primaryScreen() != nullptr) {
+            // Never larger than the screen: the rest would be off it.
+            const QSize screen = QGuiApplication::primaryScreen()->availableGeometry().size();
+            width = std::min(width, screen.width());
+            height = std::min(height, screen.height());
         }
     }
 

@@ -22,6 +22,15 @@ xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --screenshot "$work/first.png" --a
 size=$(/usr/bin/python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print('%dx%d' % struct.unpack('>II', d[16:24]))" "$work/first.png" 2>/dev/null)
 [[ $size == "1024x700" ]] || fail "first window on a 1024x700 screen is ${size:-not drawn}"
 
+# No window is wider or taller than asked, whatever its docks hold, nor than its screen.
+xvfb-run -a -s "-screen 0 1920x1080x24" "$gui" --size 1024x700 --gauge 0,0 --gauge 20,0 --gauge 40,10 --screenshot "$work/gauges.png" --after 1 > /dev/null 2>&1
+size=$(/usr/bin/python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print('%dx%d' % struct.unpack('>II', d[16:24]))" "$work/gauges.png" 2>/dev/null)
+[[ $size == "1024x700" ]] || fail "--size 1024x700 with three gauges gives a window of ${size:-nothing}"
+xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --size 1280x800 --gauge 0,0 --gauge 20,0 --gauge 40,10 --screenshot "$work/screen.png" --after 1 > /dev/null 2>&1
+size=$(/usr/bin/python3 -c "import struct,sys; d=open(sys.argv[1],'rb').read(24); print('%dx%d' % struct.unpack('>II', d[16:24]))" "$work/screen.png" 2>/dev/null)
+width=${size%x*}
+[[ -n $size && $width -le 1024 ]] || fail "--size 1280x800 with three gauges on a 1024x700 screen gives a window of ${size:-nothing}"
+
 xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --tab nowhere > "$work/tab" 2>&1
 got=$?
 [[ $got -eq 2 && $(grep -c -- "--tab must be charts or directions" "$work/tab") -eq 1 ]] || fail "--tab nowhere: exit $got: $(head -c 200 "$work/tab")"
