@@ -69,6 +69,7 @@ ControlsDock::ControlsDock(QWidget* parent) : QDockWidget(tr("Controls"), parent
     layout->addWidget(buildColoring());
     layout->addWidget(buildSea());
     layout->addStretch(1);
+    addToolTips();
     auto* scroll = new QScrollArea;
     scroll->setWidget(content);
     scroll->setWidgetResizable(true);
@@ -266,6 +267,40 @@ QWidget* ControlsDock::buildSea() {
     form->addRow(m_apply);
     connect(m_apply, &QPushButton::clicked, this, &ControlsDock::seaSettingsApplied);
     return group;
+}
+
+void ControlsDock::addToolTips() {
+    const auto tip = [](QWidget* widget, const QString& text) {
+        if (widget->toolTip().isEmpty()) {
+            widget->setToolTip(text);
+        }
+    };
+    tip(m_speedSlider, tr("Wind speed at 19.5 m above the sea (m/s); [ and ] step it"));
+    tip(m_speedBox, tr("Wind speed at 19.5 m above the sea (m/s); [ and ] step it"));
+    tip(m_directionDial, tr("The direction the wind blows toward (deg, from +x toward +z)"));
+    tip(m_directionBox, tr("The direction the wind blows toward (deg, from +x toward +z)"));
+    tip(m_play, tr("Play or pause the simulation (Space)"));
+    tip(m_reset, tr("Back to t = 0 with the scenario's wind"));
+    tip(m_timeScale, tr("Simulated seconds per second of wall time"));
+    tip(m_choppiness,
+        tr("Choppiness lambda: scales the waves' horizontal motion (1 = pure Gerstner)"));
+    tip(m_field, tr("The field the sea is coloured by"));
+    tip(m_colormap, tr("The colours the field is mapped to"));
+    tip(m_autoRange, tr("Fit the colour range to the field in view at every frame"));
+    tip(m_rangeMin, tr("The field's value at the colormap's first colour"));
+    tip(m_rangeMax, tr("The field's value at the colormap's last colour"));
+    tip(m_transitionMode, tr("How the components follow a wind change"));
+    tip(m_transitionRate, tr("The growth rate da0 of the paper's wind model ((m/s) per m/s)"));
+    tip(m_spreading, tr("How the waves' energy spreads over directions around the wind"));
+    tip(m_directions, tr("Directions m simulated across the half-plane downwind"));
+    tip(m_depth, tr("Water depth (m); 0 is deep water"));
+    tip(m_gravity, tr("Gravitational acceleration g (m/s^2)"));
+    tip(m_seed, tr("Seed of the components' random phases: the same seed, the same sea"));
+    tip(m_cells, tr("Cells M along each side of a grid level"));
+    tip(m_levels, tr("Grid levels L around the viewpoint, each twice as coarse (the view adds "
+                     "levels to the horizon)"));
+    tip(m_spacing, tr("The finest level's spacing (m); automatic follows the shortest wave"));
+    tip(m_apply, tr("Restart the sea at t = 0 with these settings"));
 }
 
 void ControlsDock::updateWindLabels() {

@@ -60,6 +60,8 @@ private:
     QWidget* buildSea();
     QWidget* buildPlayback();
     QWidget* buildColoring();
+    /// Says what each control does when the pointer rests on it.
+    void addToolTips();
     void updateWindLabels();
 
     QSlider* m_speedSlider = nullptr;

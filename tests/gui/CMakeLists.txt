@@ -30,7 +30,7 @@ endfunction()
 seastate_add_qtests(seastate_gui_tests MainWindowTest.cpp gui 180
   DEFINITIONS SEASTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESTS
-    controllerStepsTheSession wheelOverTheDocksChangesNothing windowOpens
+    controllerStepsTheSession wheelOverTheDocksChangesNothing everyControlHasATooltip windowOpens
     keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
     amplitudeOverlayFollowsModel malformedScenarioChangesNothing buoySpectrumBecomesTheSea
     seaSettingsReachTheModel exportDialogRefusesBadValues

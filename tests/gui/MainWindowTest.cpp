@@ -12,6 +12,7 @@
 #include "ExportDialog.h"
 #include "ExportJob.h"
 #include "FramePresenter.h"
+#include "GaugeDock.h"
 #include "InfoPanel.h"
 #include "ShownWindow.h"
 #include "SimulationController.h"
@@ -24,6 +25,7 @@
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
+#include <QAbstractButton>
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -44,6 +46,7 @@
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolBar>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 #include <QXmlStreamReader>
@@ -229,6 +232,48 @@ private slots:
         const QString before = state(speed);
         wheel(speed, 1);
         QVERIFY(state(speed) != before);
+    }
+
+    void everyControlHasATooltip() {
+        // Every button, box, slider, dial and combo box of the docks and the timeline says what it
+        // does when the pointer rests on it.
+        QStringList missing;
+        QList<QWidget*> roots;
+        for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
+            // The Gauges dock's controls are not yet covered.
+            if (dock != static_cast<QDockWidget*>(m_window->gauges())) {
+                roots.append(dock);
+            }
+        }
+        for (QToolBar* bar : m_window->findChildren<QToolBar*>()) {
+            roots.append(bar);
+        }
+        int controls = 0;
+        for (QWidget* root : roots) {
+            for (QWidget* widget : root->findChildren<QWidget*>()) {
+                const bool control = qobject_cast<QAbstractButton*>(widget) != nullptr ||
+                                     qobject_cast<QAbstractSpinBox*>(widget) != nullptr ||
+                                     (qobject_cast<QAbstractSlider*>(widget) != nullptr &&
+                                      qobject_cast<QScrollBar*>(widget) == nullptr) ||
+                                     qobject_cast<QComboBox*>(widget) != nullptr;
+                // The docks' own float and close buttons are Qt's.
+                if (!control || widget->objectName().startsWith("qt_")) {
+                    continue;
+                }
+                ++controls;
+                if (widget->toolTip().trimmed().isEmpty()) {
+                    QString name = widget->objectName();
+                    if (auto* button = qobject_cast<QAbstractButton*>(widget)) {
+                        name += " '" + button->text() + "'";
+                    }
+                    missing << QString("%1 %2 in %3")
+                                   .arg(widget->metaObject()->className(), name,
+                                        root->windowTitle());
+                }
+            }
+        }
+        QVERIFY(controls >= 20);
+        QVERIFY2(missing.isEmpty(), qPrintable(missing.join("; ")));
     }
 
     void windowOpens() {
