@@ -42,6 +42,7 @@
 #include <vtkOrientationMarkerWidget.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkVersion.h>
 
 #include <algorithm>
 #include <cmath>
@@ -117,6 +118,15 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     connect(m_directions, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         if (visible) {
             refreshOverlays();
+            // Raised: tall enough for its square polar chart; a timer, as the tab's geometry is
+            // settled only once the event that raised it is done.
+            QTimer::singleShot(0, this, &MainWindow::fitDirections);
+        }
+    });
+    connect(m_charts, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible && m_directionsEnlarged) {
+            m_directionsEnlarged = false;
+            resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
         }
     });
     m_export = new ExportRunner(this);
@@ -198,12 +208,25 @@ void MainWindow::buildMenus() {
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(
         tr("&Keyboard..."), this, [this] { showKeyboardHelp(this); }, QKeySequence::HelpContents);
-    help->addAction(tr("&About SeaState"), this, [this] {
-        QMessageBox::about(this, tr("About SeaState"),
-                           tr("<b>SeaState</b> %1<br>Wind-driven ocean waves as a sum of "
-                              "spectrum-based Gerstner waves (Liu, Zou, Zhou and Zhu 2006).")
-                               .arg(QStringLiteral(SEASTATE_VERSION)));
-    });
+    help->addAction(tr("&About SeaState"), this,
+                    [this] { QMessageBox::about(this, tr("About SeaState"), aboutText()); });
+}
+
+QString MainWindow::aboutText() const {
+    // The OpenGL version as the driver reports it, e.g. "4.5 (Core Profile) Mesa 22.3.6".
+    QString openGl = tr("unknown");
+    const QStringList report = QString::fromUtf8(m_renderWindow->ReportCapabilities()).split('\n');
+    for (const QString& line : report) {
+        if (line.contains("OpenGL version string:")) {
+            openGl = line.section(':', 1).trimmed();
+        }
+    }
+    return tr("<b>SeaState</b> %1<br>Wind-driven ocean waves as a sum of spectrum-based Gerstner "
+              "waves (Liu, Zou, Zhou and Zhu 2006).<br><br>Qt %2, VTK %3, OpenGL %4<br>Licence: "
+              "%5")
+        .arg(QStringLiteral(SEASTATE_VERSION), QString::fromLatin1(qVersion()),
+             QString::fromLatin1(vtkVersion::GetVTKVersion()), openGl.toHtmlEscaped(),
+             tr("not stated in this source tree"));
 }
 
 void MainWindow::buildStatusBar() {
@@ -473,6 +496,23 @@ void MainWindow::resetLayout() {
     m_charts->setVisible(charts.spectrumVisible() || charts.amplitudesVisible());
     m_charts->raise();
     resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
+}
+
+void MainWindow::fitDirections() {
+    if (m_directions->isFloating() || m_directions->widget() == nullptr) {
+        return;
+    }
+    // The square's side, plus the chart's title and axis labels (DirectionChart::layout, 80 px)
+    // and what the dock has around its view (title, margins: 30 px measured under Xvfb), but never
+    // more than 55 % of the window.
+    constexpr int kSide = 250;
+    constexpr int kChartRoom = 80 + 30;
+    const int overhead = m_directions->height() - m_directions->widget()->height();
+    const int wanted = std::min(kSide + kChartRoom + overhead, height() * 55 / 100);
+    if (m_directions->height() < wanted) {
+        resizeDocks({m_directions}, {wanted}, Qt::Vertical);
+        m_directionsEnlarged = true;
+    }
 }
 
 void MainWindow::setSpectrumOverlay(bool visible) {

@@ -106,6 +106,11 @@ public:
     /// Step of one viewpoint key press (m).
     double viewpointStep() const;
 
+    /// Makes the bottom docks tall enough for the Directions chart's square to be 250 px (at most
+    /// half the window's height), while the Directions tab is in front.
+    void fitDirections();
+    /// The About box's text: SeaState's version, Qt's, VTK's and OpenGL's, and the licence.
+    QString aboutText() const;
     /// Puts the camera at a view preset, framing the current sea (CameraMath's framingDistance).
     void applyViewPreset(ViewPreset preset);
     /// Where the camera may be for the current grid and sea.
@@ -156,6 +161,7 @@ private:
     std::unique_ptr<vis::SeaScene> m_scene;
     QVTKOpenGLNativeWidget* m_view = nullptr;
     vtkGenericOpenGLRenderWindow* m_renderWindow = nullptr; // owned by m_view
+    bool m_directionsEnlarged = false; ///< fitDirections made the bottom docks taller
     ControlsDock* m_controls = nullptr;
     ChartsDock* m_charts = nullptr;
     InfoPanel* m_info = nullptr;

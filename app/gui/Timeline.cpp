@@ -16,11 +16,11 @@ namespace seastate::app {
 Timeline::Timeline(QAction* pause, QWidget* parent) : QToolBar(tr("Timeline"), parent) {
     setObjectName(QStringLiteral("timeline"));
     m_stepBack =
-        new QAction(style()->standardIcon(QStyle::SP_MediaSeekBackward), tr("Step &back"), this);
+        new QAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), tr("Step &back"), this);
     m_stepBack->setShortcut(QKeySequence(Qt::Key_Comma));
     m_stepBack->setToolTip(tr("Pause and show the sea %1 s earlier (,)").arg(kStep));
     m_stepForward =
-        new QAction(style()->standardIcon(QStyle::SP_MediaSeekForward), tr("Step &forward"), this);
+        new QAction(style()->standardIcon(QStyle::SP_MediaSkipForward), tr("Step &forward"), this);
     m_stepForward->setShortcut(QKeySequence(Qt::Key_Period));
     m_stepForward->setToolTip(tr("Pause and show the sea %1 s later (.)").arg(kStep));
     m_exportFrame = new QAction(tr("Export this &frame..."), this);
@@ -31,6 +31,16 @@ Timeline::Timeline(QAction* pause, QWidget* parent) : QToolBar(tr("Timeline"), p
     addAction(m_stepBack);
     addAction(pause);
     addAction(m_stepForward);
+    // The button says what a click does: Play while paused, Pause while playing (the menu keeps
+    // its checkable "Pause").
+    const auto showPlayState = [this, pause](bool paused) {
+        pause->setIconText(paused ? tr("Play") : tr("Pause"));
+        pause->setIcon(
+            style()->standardIcon(paused ? QStyle::SP_MediaPlay : QStyle::SP_MediaPause));
+        pause->setToolTip(paused ? tr("Play (Space)") : tr("Pause (Space)"));
+    };
+    connect(pause, &QAction::toggled, this, showPlayState);
+    showPlayState(pause->isChecked());
     m_slider = new QSlider(Qt::Horizontal);
     m_slider->setObjectName(QStringLiteral("timelineSlider"));
     m_slider->setFocusPolicy(Qt::ClickFocus); // the wheel guard and the keys leave it alone

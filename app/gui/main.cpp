@@ -12,6 +12,7 @@
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QFileInfo>
 #include <QGuiApplication>
 #include <QScreen>
 #include <QSettings>
@@ -292,6 +293,10 @@ int main(int argc, char** argv) {
     std::unique_ptr<seastate::app::MainWindow> window;
     try {
         window = std::make_unique<seastate::app::MainWindow>(scenario);
+        if (parser.isSet(cli.scenario)) {
+            window->setWindowTitle(QStringLiteral("SeaState - %1")
+                                       .arg(QFileInfo(parser.value(cli.scenario)).fileName()));
+        }
         window->controller().setThreads(threads);
         if (parser.isSet(cli.field) || parser.isSet(cli.colormap)) {
             seastate::vis::ColoringOptions options = window->scene().coloring();

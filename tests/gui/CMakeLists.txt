@@ -31,6 +31,7 @@ seastate_add_qtests(seastate_gui_tests MainWindowTest.cpp gui 180
   DEFINITIONS SEASTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   TESTS
     controllerStepsTheSession wheelOverTheDocksChangesNothing everyControlHasATooltip windowOpens
+    timelineAndAboutFollowQtConventions directionsChartIsSquareAndLargeAt1280x800
     keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
     amplitudeOverlayFollowsModel malformedScenarioChangesNothing buoySpectrumBecomesTheSea
     seaSettingsReachTheModel exportDialogRefusesBadValues

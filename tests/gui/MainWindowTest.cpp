@@ -9,6 +9,7 @@
 #include "CameraMath.h"
 #include "ChartsDock.h"
 #include "ControlsDock.h"
+#include "DirectionsDock.h"
 #include "ExportDialog.h"
 #include "ExportJob.h"
 #include "FramePresenter.h"
@@ -43,10 +44,12 @@
 #include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QStyle>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QToolBar>
+#include <QToolButton>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 #include <QXmlStreamReader>
@@ -274,6 +277,66 @@ private slots:
         }
         QVERIFY(controls >= 20);
         QVERIFY2(missing.isEmpty(), qPrintable(missing.join("; ")));
+    }
+
+    void timelineAndAboutFollowQtConventions() {
+        // The play button says what a click does; the step buttons show steps (|< >|), not
+        // fast-forward; About names the versions of SeaState, Qt, VTK and OpenGL, and the licence.
+        auto* timeline = m_window->findChild<QToolBar*>("timeline");
+        QVERIFY(timeline != nullptr);
+        QToolButton* play = nullptr;
+        QToolButton* back = nullptr;
+        QToolButton* forward = nullptr;
+        for (QToolButton* button : timeline->findChildren<QToolButton*>()) {
+            QAction* action = button->defaultAction();
+            if (action == nullptr) {
+                continue;
+            }
+            if (action->text() == tr("&Pause")) {
+                play = button;
+            } else if (action->text() == tr("Step &back")) {
+                back = button;
+            } else if (action->text() == tr("Step &forward")) {
+                forward = button;
+            }
+        }
+        QVERIFY(play != nullptr && back != nullptr && forward != nullptr);
+        QCOMPARE(play->text(), QString("Pause"));
+        play->defaultAction()->trigger();
+        QCOMPARE(play->text(), QString("Play"));
+        play->defaultAction()->trigger();
+        QCOMPARE(play->text(), QString("Pause"));
+        const auto looksLike = [this](QToolButton* button, QStyle::StandardPixmap pixmap) {
+            return button->icon().pixmap(16).toImage() ==
+                   m_window->style()->standardIcon(pixmap).pixmap(16).toImage();
+        };
+        QVERIFY(looksLike(back, QStyle::SP_MediaSkipBackward));
+        QVERIFY(looksLike(forward, QStyle::SP_MediaSkipForward));
+        QVERIFY(!looksLike(forward, QStyle::SP_MediaSeekForward));
+        const QString about = m_window->aboutText();
+        for (const QString& part : {QString("SeaState"), QString("Qt ") + qVersion(),
+                                    QString("VTK 9."), QString("OpenGL 4."), QString("Licence")}) {
+            QVERIFY2(about.contains(part), qPrintable(part + " missing from: " + about));
+        }
+    }
+
+    void directionsChartIsSquareAndLargeAt1280x800() {
+        m_window.reset();
+        auto window = test::shownWindow(core::Scenario{}, QSize(1280, 800));
+        QVERIFY(window);
+        window->directions()->show();
+        window->directions()->raise();
+        QTest::qWait(300);
+        window->frame();
+        QTest::qWait(100);
+        const vtkRectf plot = window->directions()->chart().chart()->GetSize();
+        QVERIFY2(plot.GetWidth() == plot.GetHeight() && plot.GetWidth() >= 250.0F,
+                 qPrintable(QString("plot %1 x %2 px").arg(plot.GetWidth()).arg(plot.GetHeight())));
+        // Back to the Charts tab, the 3D view gets its height back.
+        const int view = window->view()->height();
+        window->charts()->raise();
+        QTest::qWait(300);
+        QVERIFY(window->view()->height() > view);
     }
 
     void windowOpens() {

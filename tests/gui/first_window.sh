@@ -43,5 +43,20 @@ for bad in "a,b" "1" "1e300,0"; do
   [[ $got -eq 2 && $(grep -c -- "--gauge" "$work/gauge") -ge 1 ]] || fail "--gauge $bad: exit $got: $(head -c 200 "$work/gauge")"
 done
 
+# A scripted run ignores the saved settings: a Shaded field left by an interactive session does
+# not change a screenshot (coloured by height, its reds show), and the settings file is untouched.
+mkdir -p "$work/config/SeaState"
+printf '[view]\nfield=shaded\ncolormap=viridis\n' > "$work/config/SeaState/seastate-gui.conf"
+cp "$work/config/SeaState/seastate-gui.conf" "$work/saved.conf"
+XDG_CONFIG_HOME="$work/config" xvfb-run -a -s "-screen 0 1024x700x24" "$gui" --screenshot "$work/scripted.png" --after 1 > /dev/null 2>&1
+reds=$(/usr/bin/python3 -c "
+import sys, vtk
+r = vtk.vtkPNGReader(); r.SetFileName(sys.argv[1]); r.Update()
+from vtk.util.numpy_support import vtk_to_numpy
+a = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).astype(int)
+print(int(((a[:, 0] > 150) & (a[:, 1] < 90) & (a[:, 2] < 90)).sum()))" "$work/scripted.png" 2>/dev/null)
+[[ -n $reds && $reds -gt 100 ]] || fail "a scripted screenshot followed the saved Shaded field (${reds:-no} red pixels)"
+cmp -s "$work/config/SeaState/seastate-gui.conf" "$work/saved.conf" || fail "a scripted run changed the saved settings"
+
 echo "first window: $failures failures"
 exit $((failures > 0))
