@@ -7,6 +7,7 @@
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStyle>
+#include <QToolButton>
 
 #include <algorithm>
 #include <cmath>
@@ -41,6 +42,9 @@ Timeline::Timeline(QAction* pause, QWidget* parent) : QToolBar(tr("Timeline"), p
     };
     connect(pause, &QAction::toggled, this, showPlayState);
     showPlayState(pause->isChecked());
+    if (auto* button = qobject_cast<QToolButton*>(widgetForAction(pause))) {
+        button->setToolButtonStyle(Qt::ToolButtonTextBesideIcon); // the word, not only the icon
+    }
     m_slider = new QSlider(Qt::Horizontal);
     m_slider->setObjectName(QStringLiteral("timelineSlider"));
     m_slider->setFocusPolicy(Qt::ClickFocus); // the wheel guard and the keys leave it alone

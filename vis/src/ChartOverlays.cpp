@@ -79,7 +79,8 @@ void styleChart(vtkChartXY* chart, const char* xTitle, const char* yTitle) {
     detail::styleAxis(chart->GetAxis(vtkAxis::LEFT), yTitle);
     chart->SetShowLegend(true);
     vtkChartLegend* legend = chart->GetLegend();
-    legend->GetLabelProperties()->SetFontSize(10);
+    // 9 points: at 10 the legend took nearly half a chart in a 1024 px window.
+    legend->GetLabelProperties()->SetFontSize(9);
     legend->GetBrush()->SetColorF(1.0, 1.0, 1.0, 1.0);
     // Outside the data area, right of it: the chart narrows its plot to make room.
     legend->SetInline(false);
