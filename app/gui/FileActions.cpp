@@ -11,6 +11,8 @@
 #include <QFileInfo>
 #include <QKeySequence>
 #include <QMenu>
+#include <QSettings>
+#include <QVariant>
 #include <QWidget>
 
 #include <exception>
@@ -26,6 +28,10 @@ FileActions::FileActions(SimulationController& controller, ExportRunner& exporte
 void FileActions::fillFileMenu(QMenu* menu, QMenu* saveChart) {
     menu->addAction(tr("&Open scenario..."), this, &FileActions::openScenarioDialog,
                     QKeySequence::Open);
+    QMenu* recent = menu->addMenu(tr("Open &recent"));
+    recent->setObjectName("recentScenarios");
+    connect(recent, &QMenu::aboutToShow, this, [this, recent] { fillRecentMenu(recent); });
+    fillRecentMenu(recent);
     menu->addAction(tr("Open &buoy spectrum..."), this, &FileActions::openBuoyDialog,
                     QKeySequence(tr("Ctrl+B")));
     menu->addAction(tr("&Save scenario..."), this, &FileActions::saveScenarioDialog,
@@ -58,7 +64,36 @@ void FileActions::remember(const QString& path) {
 }
 
 bool FileActions::loadScenario(const QString& path) {
-    return load(tr("Open scenario"), path, [&] { return loadScenarioFile(path.toStdString()); });
+    if (!load(tr("Open scenario"), path, [&] { return loadScenarioFile(path.toStdString()); })) {
+        return false;
+    }
+    rememberScenario(path);
+    return true;
+}
+
+QStringList FileActions::recentScenarios() {
+    return QSettings().value("files/recentScenarios").toStringList().mid(0, kMaxRecent);
+}
+
+void FileActions::rememberScenario(const QString& path) {
+    const QString absolute = QFileInfo(path).absoluteFilePath();
+    QStringList recent = recentScenarios();
+    recent.removeAll(absolute);
+    recent.prepend(absolute);
+    QSettings().setValue("files/recentScenarios", QVariant(recent.mid(0, kMaxRecent)));
+}
+
+void FileActions::fillRecentMenu(QMenu* menu) {
+    menu->clear();
+    const QStringList recent = recentScenarios();
+    for (int i = 0; i < recent.size(); ++i) {
+        const QString path = recent[i];
+        QAction* action = menu->addAction(tr("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()),
+                                          this, [this, path] { loadScenario(path); });
+        action->setToolTip(path);
+        action->setStatusTip(path);
+    }
+    menu->setEnabled(!recent.isEmpty());
 }
 
 bool FileActions::loadBuoySpectrum(const QString& path, const QString& record) {

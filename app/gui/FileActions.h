@@ -6,6 +6,7 @@
 
 #include <QObject>
 #include <QString>
+#include <QStringList>
 
 #include <functional>
 
@@ -41,6 +42,9 @@ public:
     /// The export dialog set to write the one frame the view shows.
     void exportFrameDialog();
     const QString& lastFolder() const { return m_lastFolder; }
+    /// The scenarios opened last, newest first (at most kMaxRecent; kept in the settings).
+    static QStringList recentScenarios();
+    static constexpr int kMaxRecent = 8;
     void setLastFolder(const QString& folder) { m_lastFolder = folder; }
 
 signals:
@@ -55,6 +59,10 @@ private:
     bool load(const QString& title, const QString& path,
               const std::function<core::Scenario()>& read);
     void remember(const QString& path);
+    /// Puts `path` first in the recent scenarios.
+    static void rememberScenario(const QString& path);
+    /// Fills the File > Open recent menu from recentScenarios().
+    void fillRecentMenu(QMenu* menu);
     void openScenarioDialog();
     void openBuoyDialog();
     void saveScenarioDialog();

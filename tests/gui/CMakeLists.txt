@@ -32,6 +32,7 @@ seastate_add_qtests(seastate_gui_tests MainWindowTest.cpp gui 180
   TESTS
     controllerStepsTheSession wheelOverTheDocksChangesNothing everyControlHasATooltip windowOpens
     timelineAndAboutFollowQtConventions directionsChartIsSquareAndLargeAt1280x800
+    openedScenariosAreInTheRecentMenu
     keysChangeWindSpeedAndDirection viewpointMovesGridBySnappedSteps
     amplitudeOverlayFollowsModel malformedScenarioChangesNothing buoySpectrumBecomesTheSea
     seaSettingsReachTheModel exportDialogRefusesBadValues

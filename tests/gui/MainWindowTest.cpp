@@ -12,6 +12,7 @@
 #include "DirectionsDock.h"
 #include "ExportDialog.h"
 #include "ExportJob.h"
+#include "FileActions.h"
 #include "FramePresenter.h"
 #include "GaugeDock.h"
 #include "InfoPanel.h"
@@ -36,6 +37,7 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -337,6 +339,27 @@ private slots:
         window->charts()->raise();
         QTest::qWait(300);
         QVERIFY(window->view()->height() > view);
+    }
+
+    void openedScenariosAreInTheRecentMenu() {
+        const QString moderate = QString(SEASTATE_SOURCE_DIR) + "/data/scenarios/gale-drops.json";
+        const QString calm = QString(SEASTATE_SOURCE_DIR) + "/data/scenarios/calm-to-gale.json";
+        QVERIFY(m_window->loadScenario(moderate));
+        QVERIFY(m_window->windowTitle().contains("gale-drops.json"));
+        QVERIFY(m_window->loadScenario(calm));
+        QVERIFY(m_window->loadScenario(moderate)); // once only, first again
+        const QStringList recent = app::FileActions::recentScenarios();
+        QVERIFY(recent.size() >= 2);
+        QCOMPARE(QFileInfo(recent[0]).fileName(), QString("gale-drops.json"));
+        QCOMPARE(QFileInfo(recent[1]).fileName(), QString("calm-to-gale.json"));
+        QCOMPARE(recent.count(recent[0]), 1);
+        auto* menu = m_window->findChild<QMenu*>("recentScenarios");
+        QVERIFY(menu != nullptr);
+        emit menu->aboutToShow();
+        QVERIFY(menu->actions().size() >= 2);
+        QVERIFY(menu->actions()[1]->text().contains("calm-to-gale.json"));
+        menu->actions()[1]->trigger();
+        QVERIFY(m_window->windowTitle().contains("calm-to-gale.json"));
     }
 
     void windowOpens() {
