@@ -23,6 +23,7 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/Dispersion.h>
 #include <seastate/core/Spectrum.h>
+#include <seastate/core/ViewGrid.h>
 #include <seastate/vis/ChartMath.h>
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
@@ -1000,20 +1001,28 @@ private slots:
         reader->SetFileName(QDir(request.directory).filePath(entries.front().second).toUtf8());
         reader->Update();
         vtkPolyData* exported = reader->GetOutput();
-        QCOMPARE(exported->GetNumberOfPoints(), shown->GetNumberOfPoints());
+        // The export holds the scenario's grid: the view's horizon levels are left out, and the
+        // vertices of the scenario's levels come first in the view's grid, in the same order.
+        // Those of all but the last level are bit for bit the same; the last one's outer band
+        // differs, since in the view it fades the waves the horizon levels drop.
+        const core::ViewGridParams params{16, 2, controller.grid().spacing(), 0.0, 0.0};
+        const core::ViewGrid scenarioGrid(params, 1.0, 9.8);
+        QCOMPARE(exported->GetNumberOfPoints(), static_cast<vtkIdType>(scenarioGrid.vertexCount()));
+        QVERIFY(shown->GetNumberOfPoints() > exported->GetNumberOfPoints());
+        const vtkIdType same = 17 * 17; // level 0 of M = 16
         QVERIFY(shown->GetPointData()->GetNumberOfArrays() >= 3);
         for (int k = 0; k < shown->GetPointData()->GetNumberOfArrays(); ++k) {
             vtkDataArray* a = shown->GetPointData()->GetArray(k);
             vtkDataArray* b = exported->GetPointData()->GetArray(a->GetName());
             QVERIFY2(b != nullptr, a->GetName());
             QCOMPARE(b->GetNumberOfComponents(), a->GetNumberOfComponents());
-            for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
+            for (vtkIdType i = 0; i < same; ++i) {
                 for (int c = 0; c < a->GetNumberOfComponents(); ++c) {
                     QCOMPARE(b->GetComponent(i, c), a->GetComponent(i, c));
                 }
             }
         }
-        for (vtkIdType i = 0; i < shown->GetNumberOfPoints(); ++i) {
+        for (vtkIdType i = 0; i < same; ++i) {
             double p[3];
             double q[3];
             shown->GetPoint(i, p);
