@@ -143,9 +143,8 @@ DirectionChart::DirectionChart()
             // would be listed under its column's name).
             const bool listed = m == 1;
             m_tables[s][m] = xyTable(listed ? kStateLabels[s] : "");
-            vtkPlotPoints* plot =
-                addPoints(m_chart, m_tables[s][m], listed ? kStateLabels[s] : "", kStateColours[s],
-                          kStateMarkers[s], kMarkerSizes[m]);
+            vtkPlotPoints* plot = addPoints(m_chart, m_tables[s][m], listed ? kStateLabels[s] : "",
+                                            kStateColours[s], kStateMarkers[s], kMarkerSizes[m]);
             plot->SetLegendVisibility(listed);
             m_plots[s][m] = plot;
         }
