@@ -43,6 +43,7 @@ ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& ses
     request.session = session.params();
     // A grid held in place keeps one spacing too, as `seastate run --fixed-grid` does.
     request.session.gridFollowsSea = session.params().gridFollowsSea && !request.fixedGrid;
+    request.session.horizonLevels = 0; // the view's far field is not exported
     request.edits = session.edits();
     if (session.viewpointSetByUser() || request.fixedGrid) {
         request.viewpoint = core::ViewpointSettings::Position{session.viewX(), session.viewZ()};

@@ -33,6 +33,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMouseEvent>
+#include <QScrollArea>
 #include <QStatusBar>
 #include <QTimer>
 #include <QVTKOpenGLNativeWidget.h>
@@ -42,6 +43,7 @@
 #include <vtkOrientationMarkerWidget.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkVersion.h>
 
 #include <algorithm>
 #include <cmath>
@@ -59,6 +61,16 @@ std::string compassText(double theta) {
     const double from = core::bearingFrom(theta);
     return std::to_string(static_cast<int>(std::lround(from)) % 360) + " deg true (" +
            core::compassPoint(from) + ")";
+}
+
+// `content` in a frameless scroll area that scrolls when it is narrower or lower than the
+// content's minimum size, so that a dock never sets the window's minimum width.
+QScrollArea* scrolledSideways(QWidget* content) {
+    auto* scroll = new QScrollArea;
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setWidget(content);
+    return scroll;
 }
 
 } // namespace
@@ -93,6 +105,9 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea); // the charts span the 3D view only
     addDockWidget(Qt::BottomDockWidgetArea, m_charts);
     m_gauges = new GaugeDock(*m_controller, this);
+    // Its row of buttons and boxes would otherwise make the window wider than asked (1178 px
+    // for 1024 at three gauges): narrower, it scrolls sideways.
+    m_gauges->setWidget(scrolledSideways(m_gauges->widget()));
     addDockWidget(Qt::BottomDockWidgetArea, m_gauges);
     tabifyDockWidget(m_charts, m_gauges); // a tab beside the charts, raised when a gauge is placed
     m_gauges->hide();
@@ -112,6 +127,15 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     connect(m_directions, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         if (visible) {
             refreshOverlays();
+            // Raised: tall enough for its square polar chart; a timer, as the tab's geometry is
+            // settled only once the event that raised it is done.
+            QTimer::singleShot(0, this, &MainWindow::fitDirections);
+        }
+    });
+    connect(m_charts, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible && m_directionsEnlarged) {
+            m_directionsEnlarged = false;
+            resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
         }
     });
     m_export = new ExportRunner(this);
@@ -197,12 +221,25 @@ void MainWindow::buildMenus() {
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(
         tr("&Keyboard..."), this, [this] { showKeyboardHelp(this); }, QKeySequence::HelpContents);
-    help->addAction(tr("&About SeaState"), this, [this] {
-        QMessageBox::about(this, tr("About SeaState"),
-                           tr("<b>SeaState</b> %1<br>Wind-driven ocean waves as a sum of "
-                              "spectrum-based Gerstner waves (Liu, Zou, Zhou and Zhu 2006).")
-                               .arg(QStringLiteral(SEASTATE_VERSION)));
-    });
+    help->addAction(tr("&About SeaState"), this,
+                    [this] { QMessageBox::about(this, tr("About SeaState"), aboutText()); });
+}
+
+QString MainWindow::aboutText() const {
+    // The OpenGL version as the driver reports it, e.g. "4.5 (Core Profile) Mesa 22.3.6".
+    QString openGl = tr("unknown");
+    const QStringList report = QString::fromUtf8(m_renderWindow->ReportCapabilities()).split('\n');
+    for (const QString& line : report) {
+        if (line.contains("OpenGL version string:")) {
+            openGl = line.section(':', 1).trimmed();
+        }
+    }
+    return tr("<b>SeaState</b> %1<br>Wind-driven ocean waves as a sum of spectrum-based Gerstner "
+              "waves (Liu, Zou, Zhou and Zhu 2006).<br><br>Qt %2, VTK %3, OpenGL %4<br>Licence: "
+              "%5")
+        .arg(QStringLiteral(SEASTATE_VERSION), QString::fromLatin1(qVersion()),
+             QString::fromLatin1(vtkVersion::GetVTKVersion()), openGl.toHtmlEscaped(),
+             tr("not stated in this source tree"));
 }
 
 void MainWindow::buildStatusBar() {
@@ -496,6 +533,23 @@ void MainWindow::resetLayout() {
     m_charts->setVisible(charts.spectrumVisible() || charts.amplitudesVisible());
     m_charts->raise();
     resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
+}
+
+void MainWindow::fitDirections() {
+    if (m_directions->isFloating() || m_directions->widget() == nullptr) {
+        return;
+    }
+    // The square's side, plus the chart's title and axis labels (DirectionChart::layout, 80 px)
+    // and what the dock has around its view (title, margins: 30 px measured under Xvfb), but never
+    // more than 55 % of the window.
+    constexpr int kSide = 250;
+    constexpr int kChartRoom = 80 + 30;
+    const int overhead = m_directions->height() - m_directions->widget()->height();
+    const int wanted = std::min(kSide + kChartRoom + overhead, height() * 55 / 100);
+    if (m_directions->height() < wanted) {
+        resizeDocks({m_directions}, {wanted}, Qt::Vertical);
+        m_directionsEnlarged = true;
+    }
 }
 
 void MainWindow::setSpectrumOverlay(bool visible) {

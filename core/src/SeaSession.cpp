@@ -5,11 +5,13 @@
 #include <seastate/core/ComponentSet.h>
 #include <seastate/core/Dispersion.h>
 #include <seastate/core/GridSpacing.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/SeaSession.h>
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <utility>
 
 namespace seastate::core {
@@ -37,6 +39,8 @@ const SessionParams& validParams(const SessionParams& params) {
     detail::requireIn("session time step (s)", params.maxStep, limits::kSessionStep);
     detail::requireInRange("wind edit run window (s)", params.editRunWindow, 0.0, 1e3,
                            "in [0, 1e3]");
+    detail::requireInRange("horizon levels", params.horizonLevels, 0, kMaxHorizonLevels,
+                           "in [0, " + std::to_string(kMaxHorizonLevels) + "]");
     return params;
 }
 
@@ -373,6 +377,9 @@ void SeaSession::refreshGrid() const {
     ViewGridParams params;
     params.cellsPerLevel = m_scenario.grid.cells;
     params.levels = m_scenario.grid.levels;
+    params.horizonLevels =
+        std::clamp(std::min(m_params.horizonLevels, limits::kGridLevels.hi - params.levels), 0,
+                   kMaxHorizonLevels);
     params.spacing = spacing;
     params.viewX = m_viewX;
     params.viewZ = m_viewZ;

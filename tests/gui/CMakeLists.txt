@@ -55,6 +55,12 @@ add_test(NAME gui.soak COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_g
 set_tests_properties(gui.soak PROPERTIES LABELS "gui;soak" TIMEOUT 600 COST 60)
 seastate_needs_display(gui.soak)
 
+# The turntable camera's and the horizon's geometry (no display needed).
+add_executable(seastate_camera_math_tests CameraMathTest.cpp)
+target_link_libraries(seastate_camera_math_tests PRIVATE seastate_gui GTest::gtest_main)
+seastate_configure_target(seastate_camera_math_tests)
+gtest_discover_tests(seastate_camera_math_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+
 # The allocator settings of seastate-gui (no display needed).
 add_executable(seastate_heap_settings_tests HeapSettingsTest.cpp)
 target_link_libraries(seastate_heap_settings_tests PRIVATE seastate_gui GTest::gtest_main)

@@ -9,9 +9,12 @@
 #include "CameraMath.h"
 #include "ChartsDock.h"
 #include "ControlsDock.h"
+#include "DirectionsDock.h"
 #include "ExportDialog.h"
 #include "ExportJob.h"
+#include "FileActions.h"
 #include "FramePresenter.h"
+#include "GaugeDock.h"
 #include "InfoPanel.h"
 #include "ShownWindow.h"
 #include "SimulationController.h"
@@ -21,10 +24,12 @@
 #include <seastate/core/Dispersion.h>
 #include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/Spectrum.h>
+#include <seastate/core/ViewGrid.h>
 #include <seastate/vis/ChartMath.h>
 #include <seastate/vis/ParallelExport.h>
 #include <seastate/vis/SurfaceArrays.h>
 
+#include <QAbstractButton>
 #include <QAbstractSlider>
 #include <QAbstractSpinBox>
 #include <QAction>
@@ -34,18 +39,24 @@
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStatusBar>
+#include <QStyle>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <QTest>
+#include <QToolBar>
+#include <QToolButton>
 #include <QVTKOpenGLNativeWidget.h>
 #include <QWheelEvent>
 #include <QXmlStreamReader>
@@ -172,7 +183,7 @@ private slots:
 
     void wheelOverTheDocksChangesNothing() {
         // Scrolling over the docks to reach a section must not edit what passes under the
-        // pointer; a control that has focus still takes the wheel.
+        // pointer, and it scrolls the dock; a control that has focus still takes the wheel.
         const auto wheel = [](QWidget* widget, int notches) {
             const QPointF centre(widget->width() / 2.0, widget->height() / 2.0);
             QWheelEvent event(centre, QPointF(widget->mapToGlobal(centre.toPoint())), QPoint(),
@@ -196,7 +207,8 @@ private slots:
         for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
             for (QWidget* widget : dock->findChildren<QWidget*>()) {
                 const QString before = state(widget);
-                if (before.isNull() || !widget->isEnabled()) {
+                if (before.isNull() || !widget->isEnabled() ||
+                    qobject_cast<QScrollBar*>(widget) != nullptr) {
                     continue;
                 }
                 ++controls;
@@ -207,6 +219,19 @@ private slots:
         }
         QVERIFY(controls >= 8);
         QCOMPARE(m_window->controller().windSpeed(), 10.0);
+        // Over the wind speed's box, the wheel scrolls the Controls dock down and back.
+        auto* scroll = m_window->controls()->findChild<QScrollArea*>();
+        QVERIFY(scroll != nullptr);
+        QScrollBar* bar = scroll->verticalScrollBar();
+        QVERIFY2(bar->maximum() > 0, "the Controls dock has nothing to scroll at this size");
+        bar->setValue(0);
+        auto* box = m_window->controls()->findChild<QDoubleSpinBox*>("windSpeed");
+        QVERIFY(box != nullptr);
+        const QString speedBefore = state(box);
+        wheel(box, -3);
+        QVERIFY2(bar->value() > 0, "the wheel did not scroll the Controls dock");
+        QCOMPARE(state(box), speedBefore);
+        bar->setValue(0);
 
         m_window->activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
@@ -217,6 +242,129 @@ private slots:
         const QString before = state(speed);
         wheel(speed, 1);
         QVERIFY(state(speed) != before);
+    }
+
+    void everyControlHasATooltip() {
+        // Every button, box, slider, dial and combo box of the docks and the timeline says what it
+        // does when the pointer rests on it.
+        QStringList missing;
+        QList<QWidget*> roots;
+        for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
+            // The Gauges dock's controls are not yet covered.
+            if (dock != static_cast<QDockWidget*>(m_window->gauges())) {
+                roots.append(dock);
+            }
+        }
+        for (QToolBar* bar : m_window->findChildren<QToolBar*>()) {
+            roots.append(bar);
+        }
+        int controls = 0;
+        for (QWidget* root : roots) {
+            for (QWidget* widget : root->findChildren<QWidget*>()) {
+                const bool control = qobject_cast<QAbstractButton*>(widget) != nullptr ||
+                                     qobject_cast<QAbstractSpinBox*>(widget) != nullptr ||
+                                     (qobject_cast<QAbstractSlider*>(widget) != nullptr &&
+                                      qobject_cast<QScrollBar*>(widget) == nullptr) ||
+                                     qobject_cast<QComboBox*>(widget) != nullptr;
+                // The docks' own float and close buttons are Qt's.
+                if (!control || widget->objectName().startsWith("qt_")) {
+                    continue;
+                }
+                ++controls;
+                if (widget->toolTip().trimmed().isEmpty()) {
+                    QString name = widget->objectName();
+                    if (auto* button = qobject_cast<QAbstractButton*>(widget)) {
+                        name += " '" + button->text() + "'";
+                    }
+                    missing << QString("%1 %2 in %3")
+                                   .arg(widget->metaObject()->className(), name,
+                                        root->windowTitle());
+                }
+            }
+        }
+        QVERIFY(controls >= 20);
+        QVERIFY2(missing.isEmpty(), qPrintable(missing.join("; ")));
+    }
+
+    void timelineAndAboutFollowQtConventions() {
+        // The play button says what a click does; the step buttons show steps (|< >|), not
+        // fast-forward; About names the versions of SeaState, Qt, VTK and OpenGL, and the licence.
+        auto* timeline = m_window->findChild<QToolBar*>("timeline");
+        QVERIFY(timeline != nullptr);
+        QToolButton* play = nullptr;
+        QToolButton* back = nullptr;
+        QToolButton* forward = nullptr;
+        for (QToolButton* button : timeline->findChildren<QToolButton*>()) {
+            QAction* action = button->defaultAction();
+            if (action == nullptr) {
+                continue;
+            }
+            if (action->text() == tr("&Pause")) {
+                play = button;
+            } else if (action->text() == tr("Step &back")) {
+                back = button;
+            } else if (action->text() == tr("Step &forward")) {
+                forward = button;
+            }
+        }
+        QVERIFY(play != nullptr && back != nullptr && forward != nullptr);
+        QCOMPARE(play->text(), QString("Pause"));
+        play->defaultAction()->trigger();
+        QCOMPARE(play->text(), QString("Play"));
+        play->defaultAction()->trigger();
+        QCOMPARE(play->text(), QString("Pause"));
+        const auto looksLike = [this](QToolButton* button, QStyle::StandardPixmap pixmap) {
+            return button->icon().pixmap(16).toImage() ==
+                   m_window->style()->standardIcon(pixmap).pixmap(16).toImage();
+        };
+        QVERIFY(looksLike(back, QStyle::SP_MediaSkipBackward));
+        QVERIFY(looksLike(forward, QStyle::SP_MediaSkipForward));
+        QVERIFY(!looksLike(forward, QStyle::SP_MediaSeekForward));
+        const QString about = m_window->aboutText();
+        for (const QString& part : {QString("SeaState"), QString("Qt ") + qVersion(),
+                                    QString("VTK 9."), QString("OpenGL 4."), QString("Licence")}) {
+            QVERIFY2(about.contains(part), qPrintable(part + " missing from: " + about));
+        }
+    }
+
+    void directionsChartIsSquareAndLargeAt1280x800() {
+        m_window.reset();
+        auto window = test::shownWindow(core::Scenario{}, QSize(1280, 800));
+        QVERIFY(window);
+        window->directions()->show();
+        window->directions()->raise();
+        QTest::qWait(300);
+        window->frame();
+        QTest::qWait(100);
+        const vtkRectf plot = window->directions()->chart().chart()->GetSize();
+        QVERIFY2(plot.GetWidth() == plot.GetHeight() && plot.GetWidth() >= 250.0F,
+                 qPrintable(QString("plot %1 x %2 px").arg(plot.GetWidth()).arg(plot.GetHeight())));
+        // Back to the Charts tab, the 3D view gets its height back.
+        const int view = window->view()->height();
+        window->charts()->raise();
+        QTest::qWait(300);
+        QVERIFY(window->view()->height() > view);
+    }
+
+    void openedScenariosAreInTheRecentMenu() {
+        const QString moderate = QString(SEASTATE_SOURCE_DIR) + "/data/scenarios/gale-drops.json";
+        const QString calm = QString(SEASTATE_SOURCE_DIR) + "/data/scenarios/calm-to-gale.json";
+        QVERIFY(m_window->loadScenario(moderate));
+        QVERIFY(m_window->windowTitle().contains("gale-drops.json"));
+        QVERIFY(m_window->loadScenario(calm));
+        QVERIFY(m_window->loadScenario(moderate)); // once only, first again
+        const QStringList recent = app::FileActions::recentScenarios();
+        QVERIFY(recent.size() >= 2);
+        QCOMPARE(QFileInfo(recent[0]).fileName(), QString("gale-drops.json"));
+        QCOMPARE(QFileInfo(recent[1]).fileName(), QString("calm-to-gale.json"));
+        QCOMPARE(recent.count(recent[0]), 1);
+        auto* menu = m_window->findChild<QMenu*>("recentScenarios");
+        QVERIFY(menu != nullptr);
+        emit menu->aboutToShow();
+        QVERIFY(menu->actions().size() >= 2);
+        QVERIFY(menu->actions()[1]->text().contains("calm-to-gale.json"));
+        menu->actions()[1]->trigger();
+        QVERIFY(m_window->windowTitle().contains("calm-to-gale.json"));
     }
 
     void windowOpens() {
@@ -963,20 +1111,28 @@ private slots:
         reader->SetFileName(QDir(request.directory).filePath(entries.front().second).toUtf8());
         reader->Update();
         vtkPolyData* exported = reader->GetOutput();
-        QCOMPARE(exported->GetNumberOfPoints(), shown->GetNumberOfPoints());
+        // The export holds the scenario's grid: the view's horizon levels are left out, and the
+        // vertices of the scenario's levels come first in the view's grid, in the same order.
+        // Those of all but the last level are bit for bit the same; the last one's outer band
+        // differs, since in the view it fades the waves the horizon levels drop.
+        const core::ViewGridParams params{16, 2, controller.grid().spacing(), 0.0, 0.0};
+        const core::ViewGrid scenarioGrid(params, 1.0, 9.8);
+        QCOMPARE(exported->GetNumberOfPoints(), static_cast<vtkIdType>(scenarioGrid.vertexCount()));
+        QVERIFY(shown->GetNumberOfPoints() > exported->GetNumberOfPoints());
+        const vtkIdType same = 17 * 17; // level 0 of M = 16
         QVERIFY(shown->GetPointData()->GetNumberOfArrays() >= 3);
         for (int k = 0; k < shown->GetPointData()->GetNumberOfArrays(); ++k) {
             vtkDataArray* a = shown->GetPointData()->GetArray(k);
             vtkDataArray* b = exported->GetPointData()->GetArray(a->GetName());
             QVERIFY2(b != nullptr, a->GetName());
             QCOMPARE(b->GetNumberOfComponents(), a->GetNumberOfComponents());
-            for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i) {
+            for (vtkIdType i = 0; i < same; ++i) {
                 for (int c = 0; c < a->GetNumberOfComponents(); ++c) {
                     QCOMPARE(b->GetComponent(i, c), a->GetComponent(i, c));
                 }
             }
         }
-        for (vtkIdType i = 0; i < shown->GetNumberOfPoints(); ++i) {
+        for (vtkIdType i = 0; i < same; ++i) {
             double p[3];
             double q[3];
             shown->GetPoint(i, p);

@@ -79,7 +79,8 @@ void styleChart(vtkChartXY* chart, const char* xTitle, const char* yTitle) {
     detail::styleAxis(chart->GetAxis(vtkAxis::LEFT), yTitle);
     chart->SetShowLegend(true);
     vtkChartLegend* legend = chart->GetLegend();
-    legend->GetLabelProperties()->SetFontSize(10);
+    // 9 points: at 10 the legend took nearly half a chart in a 1024 px window.
+    legend->GetLabelProperties()->SetFontSize(9);
     legend->GetBrush()->SetColorF(1.0, 1.0, 1.0, 1.0);
     // Outside the data area, right of it: the chart narrows its plot to make room.
     legend->SetInline(false);
@@ -319,7 +320,7 @@ void ChartOverlays::buildAmplitudeChart() {
         plot->SetInputData(table, 0, 1);
         plot->SetColor(kStateColours[s][0], kStateColours[s][1], kStateColours[s][2], 255);
         plot->SetLabel(kStateLabels[s]);
-        static_cast<vtkPlotPoints*>(plot)->SetMarkerStyle(vtkPlotPoints::CIRCLE);
+        static_cast<vtkPlotPoints*>(plot)->SetMarkerStyle(kStateMarkers[s]);
         static_cast<vtkPlotPoints*>(plot)->SetMarkerSize(5.0F);
         m_stateTables.push_back(table);
     }

@@ -44,6 +44,11 @@ struct SessionParams {
     /// the whole session, fine enough for every wind of the schedule (what a grid whose vertices
     /// must stay in place, `seastate run --fixed-grid`, needs).
     bool gridFollowsSea = true;
+
+    /// Horizon levels of grid() beyond the scenario's levels (ViewGridParams::horizonLevels),
+    /// in [0, kMaxHorizonLevels]; fewer when the scenario's levels leave no room (at most 16 in
+    /// all). A view's far field: 0 for a run, so an export holds the scenario's grid.
+    int horizonLevels = 0;
 };
 
 /// The highest band frequency (rad/s) of a scenario's winds (or records): what the automatic grid
