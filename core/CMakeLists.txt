@@ -8,6 +8,7 @@ add_library(seastate_core
   src/ExportEstimate.cpp
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
+  src/Kinematics.cpp
   src/Limits.cpp
   src/MeasuredSpectrum.cpp
   src/Quadrature.cpp

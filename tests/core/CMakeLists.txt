@@ -7,6 +7,7 @@ add_executable(seastate_core_tests
   FiniteDepthTest.cpp
   FrequencySamplingTest.cpp
   JonswapLimitsTest.cpp
+  KinematicsTest.cpp
   LimitsTest.cpp
   MeasuredSpectrumTest.cpp
   NamesTest.cpp
