@@ -100,6 +100,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addTransitionCommand(app);
     addRunCommand(app);
     addStatsCommand(app);
+    addKinematicsCommand(app);
     requireDecimalNumbers(app);
     try {
         // CLI11 reports a missing subcommand before an unknown first word; name the word instead.

@@ -14,5 +14,6 @@ void addProbeCommand(CLI::App& app);
 void addTransitionCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addStatsCommand(CLI::App& app);
+void addKinematicsCommand(CLI::App& app);
 
 } // namespace seastate::app

@@ -5,6 +5,7 @@ add_executable(seastate_cli_tests
   BadInputTest.cpp
   CliRunner.cpp
   FrequencyOptionTest.cpp
+  KinematicsCommandTest.cpp
   MeasuredCommandsTest.cpp
   ModelCommandsTest.cpp
   NameOptionsTest.cpp

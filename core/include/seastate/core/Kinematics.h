@@ -3,6 +3,7 @@
 // (docs/model.md, "Kinematics below the surface").
 #pragma once
 
+#include <seastate/core/Diagnostics.h>
 #include <seastate/core/Dispersion.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/WaveComponent.h>
@@ -12,9 +13,6 @@
 
 namespace seastate::core {
 
-/// Density of sea water (kg/m^3), the default of KinematicsParams::density (as in Diagnostics'
-/// energy).
-inline constexpr double kSeaWaterDensity = 1025.0;
 /// The densities Kinematics accepts (kg/m^3): > 0, at most 1e5 (beyond any liquid).
 inline constexpr limits::RealRange kDensityRange{1.0e-6, 1.0e5, true};
 

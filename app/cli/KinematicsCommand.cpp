@@ -1,0 +1,264 @@
+// `seastate kinematics`: water particle velocity, acceleration and dynamic pressure below the
+// surface over time, at fixed points (Eulerian, default) or of the particles with given rest
+// positions (--lagrangian), from core::Kinematics (docs/model.md, "Kinematics below the
+// surface").
+#include "Commands.h"
+#include "JsonText.h"
+#include "ModelOptions.h"
+#include "TextOutput.h"
+#include "UsageError.h"
+
+#include <seastate/core/ComponentSet.h>
+#include <seastate/core/Kinematics.h>
+#include <seastate/core/Limits.h>
+#include <seastate/core/NumberText.h>
+#include <seastate/core/Quoted.h>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace seastate::app {
+namespace {
+
+struct KinematicsOptions {
+    ModelOptions model;
+    std::vector<std::string> at; ///< "X,Y,Z" points (m)
+    double t0 = 0.0;             ///< first time (s)
+    double duration = 60.0;      ///< (s)
+    double dt = 0.1;             ///< (s)
+    bool lagrangian = false;     ///< rest positions of particles instead of fixed points
+    bool wheeler = false;        ///< Wheeler stretching of the Eulerian column
+    double density = core::kSeaWaterDensity; ///< (kg/m^3)
+    std::string format;
+};
+
+/// Values (samples times points times columns) a record may hold, as for `seastate probe`.
+constexpr double kMaxValues = 1e7;
+
+using Point = std::array<double, 3>; ///< (m)
+
+/// The per-point quantities, in column order; Eulerian records add `dry`.
+const std::vector<const char*> kQuantities{"u", "v", "w", "ax", "ay", "az", "p_dyn"};
+
+/// A plain decimal (no 0x10, no inf), as every number SeaState reads.
+bool readPart(const std::string& part, double& value) {
+    const std::size_t first = part.find_first_not_of(" \t");
+    const std::size_t last = part.find_last_not_of(" \t");
+    const std::string word = first == std::string::npos ? "" : part.substr(first, last - first + 1);
+    return core::readDecimal(word, value);
+}
+
+/// "X,Y,Z" (m) of --at; throws UsageError quoting the text.
+Point parsePoint(const std::string& text) {
+    const std::string usage = "--at expects X,Y,Z in metres (Y up, <= 0 below the mean level), "
+                              "such as 10,-5,0 (got " +
+                              core::quoteToken(text) + ")";
+    Point p{};
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < 3; ++i) {
+        const std::size_t comma = text.find(',', start);
+        if ((i < 2) != (comma != std::string::npos)) {
+            throw UsageError(usage);
+        }
+        const std::string part = text.substr(start, i < 2 ? comma - start : std::string::npos);
+        if (!readPart(part, p[i]) || !std::isfinite(p[i]) || std::abs(p[i]) > 1e9) {
+            throw UsageError(usage + "; each coordinate a finite number in [-1e9, 1e9]");
+        }
+        start = comma + 1;
+    }
+    return p;
+}
+
+/// Every --at, checked against the bed (and the mean level for rest positions).
+std::vector<Point> kinematicsPoints(const KinematicsOptions& o, double depth) {
+    if (o.at.empty()) {
+        throw UsageError("kinematics needs the points: --at X,Y,Z (repeatable)");
+    }
+    if (o.at.size() > static_cast<std::size_t>(core::limits::kProbePoints.hi)) {
+        throw UsageError("--at is given " + std::to_string(o.at.size()) + " times; at most " +
+                         std::to_string(core::limits::kProbePoints.hi) + " points are allowed");
+    }
+    std::vector<Point> points;
+    for (const std::string& text : o.at) {
+        const Point p = parsePoint(text);
+        if (p[1] < -depth) {
+            throw UsageError("--at " + core::quoteToken(text) + ": Y = " + formatNumber(p[1]) +
+                             " m is below the bed (depth " + formatNumber(depth) + " m)");
+        }
+        if (o.lagrangian && p[1] > 0.0) {
+            throw UsageError("--at " + core::quoteToken(text) + ": Y = " + formatNumber(p[1]) +
+                             " m is above the mean level; with --lagrangian a point is a rest "
+                             "position, Y <= 0");
+        }
+        points.push_back(p);
+    }
+    return points;
+}
+
+/// Sample count of the time options; throws UsageError for a bad range.
+long long sampleCount(const KinematicsOptions& o, std::size_t valuesPerSample) {
+    if (!std::isfinite(o.t0) || std::abs(o.t0) > 1e9) {
+        throw UsageError("--t0 must be a finite number in [-1e9, 1e9] s (got " +
+                         formatNumber(o.t0) + ")");
+    }
+    if (!std::isfinite(o.duration) || o.duration < 0.0) {
+        throw UsageError("--duration must be a finite number >= 0 s (got " +
+                         formatNumber(o.duration) + ")");
+    }
+    if (!std::isfinite(o.dt) || !(o.dt > 0.0)) {
+        throw UsageError("--dt must be a finite number > 0 s (got " + formatNumber(o.dt) + ")");
+    }
+    const double steps = std::floor(o.duration / o.dt * (1.0 + 1e-12));
+    const double values = (steps + 1.0) * static_cast<double>(valuesPerSample);
+    if (values > kMaxValues) {
+        throw UsageError("--duration / --dt gives " + formatNumber(steps + 1.0) + " samples of " +
+                         std::to_string(valuesPerSample) +
+                         " values; at most 1e7 values are allowed");
+    }
+    return static_cast<long long>(steps) + 1;
+}
+
+/// The JSON form's leading keys: the description and the points.
+std::string recordHeader(const KinematicsOptions& o, const std::vector<Point>& points) {
+    std::string out = "{\"description\": ";
+    appendJsonString(out, o.lagrangian ? "lagrangian" : "eulerian");
+    out += ", \"stretching\": ";
+    appendJsonString(out, o.wheeler ? "wheeler" : "none");
+    out += ", \"density\": ";
+    appendJsonNumber(out, o.density);
+    out += ", \"points\": [";
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        out += i == 0 ? "{" : ", {";
+        const char* names[3] = {"x", "y", "z"};
+        for (std::size_t j = 0; j < 3; ++j) {
+            out += j == 0 ? "" : ", ";
+            appendJsonKey(out, std::string(names[j]) + (o.lagrangian ? "0" : ""));
+            appendJsonNumber(out, points[i][j]);
+        }
+        out += "}";
+    }
+    return out + "]";
+}
+
+void run(const KinematicsOptions& o) {
+    const Format format = parseFormat(o.format);
+    const core::SeaParams sea = o.model.toSeaParams();
+    if (!core::kDensityRange.contains(o.density) || !std::isfinite(o.density)) {
+        throw UsageError("--density must be in " + core::limits::toString(core::kDensityRange) +
+                         " kg/m^3 (got " + formatNumber(o.density) + ")");
+    }
+    const std::vector<Point> points = kinematicsPoints(o, sea.depth);
+    const std::size_t perPoint = kQuantities.size() + (o.lagrangian ? 0 : 1);
+    const long long samples = sampleCount(o, points.size() * perPoint);
+    core::KinematicsParams params;
+    params.gravity = sea.gravity;
+    params.depth = sea.depth;
+    params.density = o.density;
+    params.wheeler = o.wheeler;
+    const core::Kinematics kinematics(core::buildComponents(sea).components, params);
+
+    std::vector<std::string> names{"t"};
+    for (std::size_t p = 0; p < points.size(); ++p) {
+        for (const char* q : kQuantities) {
+            names.push_back(std::string(q) + "_" + std::to_string(p + 1));
+        }
+        if (!o.lagrangian) {
+            names.push_back("dry_" + std::to_string(p + 1));
+        }
+    }
+    // Held whole before anything is written (the JSON form is by column), then streamed.
+    std::vector<std::vector<double>> columns(names.size());
+    for (std::vector<double>& column : columns) {
+        column.reserve(static_cast<std::size_t>(samples));
+    }
+    for (long long i = 0; i < samples; ++i) {
+        const double time = o.t0 + static_cast<double>(i) * o.dt;
+        columns[0].push_back(time);
+        for (std::size_t p = 0; p < points.size(); ++p) {
+            const Point& at = points[p];
+            const core::KinematicsSample s = o.lagrangian
+                                                 ? kinematics.ofParticle(at[0], at[1], at[2], time)
+                                                 : kinematics.atPoint(at[0], at[1], at[2], time);
+            const double values[8] = {s.velocity[0],     s.velocity[1],     s.velocity[2],
+                                      s.acceleration[0], s.acceleration[1], s.acceleration[2],
+                                      s.dynamicPressure, s.wet ? 0.0 : 1.0};
+            for (std::size_t j = 0; j < perPoint; ++j) {
+                columns[1 + p * perPoint + j].push_back(values[j]);
+            }
+        }
+    }
+    StdoutWriter out;
+    if (format == Format::Json) {
+        out.text() += recordHeader(o, points);
+        for (std::size_t c = 0; c < names.size(); ++c) {
+            out.text() += ",\n ";
+            appendJsonKey(out.text(), names[c]);
+            out.text() += '[';
+            for (std::size_t i = 0; i < columns[c].size(); ++i) {
+                out.text() += i == 0 ? "" : ", ";
+                appendJsonNumber(out.text(), columns[c][i]);
+                out.flushIfFull();
+            }
+            out.text() += ']';
+        }
+        out.text() += "}\n";
+    } else {
+        for (const std::string& name : names) {
+            out.text() += name + ',';
+        }
+        out.text().back() = '\n';
+        for (std::size_t i = 0; i < columns[0].size(); ++i) {
+            for (const std::vector<double>& column : columns) {
+                out.text() += formatNumber(column[i]);
+                out.text() += ',';
+            }
+            out.text().back() = '\n';
+            out.flushIfFull();
+        }
+    }
+    out.flush();
+}
+
+} // namespace
+
+void addKinematicsCommand(CLI::App& app) {
+    auto options = std::make_shared<KinematicsOptions>();
+    CLI::App* command = app.add_subcommand(
+        "kinematics",
+        "Water particle velocity (m/s), acceleration (m/s^2) and dynamic pressure (Pa) below the "
+        "surface over time, linear theory from the sea's components: at fixed points (Eulerian), "
+        "or of the particles with the given rest positions (--lagrangian). Columns t, then per "
+        "point u_N,v_N,w_N (m/s, along x, y up, z), ax_N,ay_N,az_N (m/s^2), p_dyn_N (Pa) and, "
+        "Eulerian, dry_N (1 above the local surface, the values then 0)");
+    options->model.addModelOptions(*command);
+    command
+        ->add_option("--at", options->at,
+                     "A point X,Y,Z (m), Y up from the mean level, >= -depth; repeatable (up to "
+                     "1000); with --lagrangian a rest position, Y <= 0")
+        ->required();
+    command->add_option("--t0", options->t0, "First time (s)")->capture_default_str();
+    command->add_option("--duration", options->duration, "Time span (s)")->capture_default_str();
+    command->add_option("--dt", options->dt, "Time step (s), > 0")->capture_default_str();
+    auto* lagrangian =
+        command->add_flag("--lagrangian", options->lagrangian,
+                          "The particles whose rest positions are the --at points: the time "
+                          "derivatives of the Gerstner displacement with linear theory's depth "
+                          "factors (at Y = 0 the surface particle of `seastate probe`)");
+    command
+        ->add_flag("--wheeler", options->wheeler,
+                   "Wheeler stretching of the Eulerian column: the field at y is linear "
+                   "theory's at h (y - eta) / (h + eta) (deep water y - eta)")
+        ->excludes(lagrangian);
+    command
+        ->add_option("--density", options->density,
+                     "Water density rho (kg/m^3) of the dynamic pressure, in " +
+                         core::limits::toString(core::kDensityRange))
+        ->capture_default_str();
+    addFormatOption(*command, options->format, {Format::Csv, Format::Json});
+    command->callback([options] { run(*options); });
+}
+
+} // namespace seastate::app
