@@ -25,12 +25,13 @@ namespace {
 
 struct KinematicsOptions {
     ModelOptions model;
-    std::vector<std::string> at; ///< "X,Y,Z" points (m)
-    double t0 = 0.0;             ///< first time (s)
-    double duration = 60.0;      ///< (s)
-    double dt = 0.1;             ///< (s)
-    bool lagrangian = false;     ///< rest positions of particles instead of fixed points
-    bool wheeler = false;        ///< Wheeler stretching of the Eulerian column
+    std::vector<std::string> at;     ///< "X,Y,Z" points (m)
+    std::vector<std::string> column; ///< "X,Z,DEPTH,N" vertical lines of points
+    double t0 = 0.0;                 ///< first time (s)
+    double duration = 60.0;          ///< (s)
+    double dt = 0.1;                 ///< (s)
+    bool lagrangian = false;         ///< rest positions of particles instead of fixed points
+    bool wheeler = false;            ///< Wheeler stretching of the Eulerian column
     double density = core::kSeaWaterDensity; ///< (kg/m^3)
     std::string format;
 };
@@ -49,6 +50,62 @@ bool readPart(const std::string& part, double& value) {
     const std::size_t last = part.find_last_not_of(" \t");
     const std::string word = first == std::string::npos ? "" : part.substr(first, last - first + 1);
     return core::readDecimal(word, value);
+}
+
+/// `count` comma-separated plain decimals; false when the text has another shape.
+bool readNumbers(const std::string& text, std::size_t count, std::vector<double>& out) {
+    out.clear();
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t comma = text.find(',', start);
+        if ((i + 1 < count) != (comma != std::string::npos)) {
+            return false;
+        }
+        double value = 0.0;
+        if (!readPart(text.substr(start, i + 1 < count ? comma - start : std::string::npos),
+                      value)) {
+            return false;
+        }
+        out.push_back(value);
+        start = comma + 1;
+    }
+    return true;
+}
+
+/// The N points of --column X,Z,DEPTH,N: from the mean level (y = 0) down to y = -DEPTH, evenly
+/// spaced; throws UsageError quoting the text.
+std::vector<Point> parseColumn(const std::string& text, double depth) {
+    const std::string usage = "--column expects X,Z,DEPTH,N: N points (2 to 1000) from the mean "
+                              "level down to DEPTH metres below it, such as 0,0,20,11 (got " +
+                              core::quoteToken(text) + ")";
+    std::vector<double> v;
+    if (!readNumbers(text, 4, v)) {
+        throw UsageError(usage);
+    }
+    if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || std::abs(v[0]) > 1e9 ||
+        std::abs(v[1]) > 1e9) {
+        throw UsageError(usage + "; X and Z finite numbers in [-1e9, 1e9]");
+    }
+    if (!(v[2] > 0.0) || !std::isfinite(v[2])) {
+        throw UsageError(usage + "; DEPTH a finite number > 0");
+    }
+    if (v[2] > depth) {
+        throw UsageError("--column " + core::quoteToken(text) + ": DEPTH " + formatNumber(v[2]) +
+                         " m reaches below the bed (depth " + formatNumber(depth) + " m)");
+    }
+    if (v[3] != std::floor(v[3]) || v[3] < 2.0 || v[3] > core::limits::kProbePoints.hi) {
+        throw UsageError(usage + "; N a whole number in [2, " +
+                         std::to_string(core::limits::kProbePoints.hi) + "]");
+    }
+    const auto n = static_cast<std::size_t>(v[3]);
+    std::vector<Point> points;
+    for (std::size_t i = 0; i < n; ++i) {
+        // The last point is -DEPTH exactly, not a rounded sum.
+        const double y =
+            i + 1 == n ? -v[2] : -v[2] * static_cast<double>(i) / static_cast<double>(n - 1);
+        points.push_back({v[0], y, v[1]});
+    }
+    return points;
 }
 
 /// "X,Y,Z" (m) of --at; throws UsageError quoting the text.
@@ -74,12 +131,14 @@ Point parsePoint(const std::string& text) {
 
 /// Every --at, checked against the bed (and the mean level for rest positions).
 std::vector<Point> kinematicsPoints(const KinematicsOptions& o, double depth) {
-    if (o.at.empty()) {
-        throw UsageError("kinematics needs the points: --at X,Y,Z (repeatable)");
+    if (o.at.empty() && o.column.empty()) {
+        throw UsageError("kinematics needs the points: --at X,Y,Z or --column X,Z,DEPTH,N "
+                         "(repeatable)");
     }
-    if (o.at.size() > static_cast<std::size_t>(core::limits::kProbePoints.hi)) {
+    const auto limit = static_cast<std::size_t>(core::limits::kProbePoints.hi);
+    if (o.at.size() > limit) {
         throw UsageError("--at is given " + std::to_string(o.at.size()) + " times; at most " +
-                         std::to_string(core::limits::kProbePoints.hi) + " points are allowed");
+                         std::to_string(limit) + " points are allowed");
     }
     std::vector<Point> points;
     for (const std::string& text : o.at) {
@@ -94,6 +153,14 @@ std::vector<Point> kinematicsPoints(const KinematicsOptions& o, double depth) {
                              "position, Y <= 0");
         }
         points.push_back(p);
+    }
+    for (const std::string& text : o.column) {
+        const std::vector<Point> line = parseColumn(text, depth);
+        if (points.size() + line.size() > limit) {
+            throw UsageError("--at and --column give more than " + std::to_string(limit) +
+                             " points");
+        }
+        points.insert(points.end(), line.begin(), line.end());
     }
     return points;
 }
@@ -234,11 +301,13 @@ void addKinematicsCommand(CLI::App& app) {
         "point u_N,v_N,w_N (m/s, along x, y up, z), ax_N,ay_N,az_N (m/s^2), p_dyn_N (Pa) and, "
         "Eulerian, dry_N (1 above the local surface, the values then 0)");
     options->model.addModelOptions(*command);
-    command
-        ->add_option("--at", options->at,
-                     "A point X,Y,Z (m), Y up from the mean level, >= -depth; repeatable (up to "
-                     "1000); with --lagrangian a rest position, Y <= 0")
-        ->required();
+    command->add_option("--at", options->at,
+                        "A point X,Y,Z (m), Y up from the mean level, >= -depth; repeatable (up to "
+                        "1000); with --lagrangian a rest position, Y <= 0");
+    command->add_option("--column", options->column,
+                        "A vertical line X,Z,DEPTH,N (m, m, m, count): N points from the mean "
+                        "level down to DEPTH below it, evenly spaced, numbered after the --at "
+                        "points top down; repeatable");
     command->add_option("--t0", options->t0, "First time (s)")->capture_default_str();
     command->add_option("--duration", options->duration, "Time span (s)")->capture_default_str();
     command->add_option("--dt", options->dt, "Time step (s), > 0")->capture_default_str();

@@ -152,9 +152,34 @@ TEST(KinematicsCommand, LagrangianMatchesCoreAndTheProbesRate) {
               << " m/s (tolerance 2e-6)\n";
 }
 
+TEST(KinematicsCommand, ColumnIsAVerticalLineOfPoints) {
+    // --column 4,-2,12,4 is the points y = 0, -4, -8, -12 under (4, -2), after the --at points.
+    const nlohmann::json line = kinematicsJson(
+        {"--depth", "12", "--at", "1,-1,1", "--column", "4,-2,12,4", "--duration", "3"});
+    const nlohmann::json apart =
+        kinematicsJson({"--depth", "12", "--at", "1,-1,1", "--at", "4,0,-2", "--at", "4,-4,-2",
+                        "--at", "4,-8,-2", "--at", "4,-12,-2", "--duration", "3"});
+    ASSERT_EQ(line["points"].size(), 5U);
+    EXPECT_EQ(line["points"][4]["y"], -12.0);
+    EXPECT_EQ(line, apart);
+    const test::CliResult csv = kinematics({"--column", "0,0,5,2", "--lagrangian", "--dt", "1"});
+    ASSERT_EQ(csv.status, 0) << csv.err;
+    EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')),
+              "t,u_1,v_1,w_1,ax_1,ay_1,az_1,p_dyn_1,u_2,v_2,w_2,ax_2,ay_2,az_2,p_dyn_2");
+}
+
 TEST(KinematicsCommand, BadInputIsOneLineAndNoOutput) {
     const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
-        {{"--duration", "1"}, "--at is required"},
+        {{"--duration", "1"}, "kinematics needs the points"},
+        {{"--column", "0,0,10"}, "--column expects X,Z,DEPTH,N"},
+        {{"--column", "0,0,-10,5"}, "DEPTH a finite number > 0"},
+        {{"--column", "0,0,10,1"}, "N a whole number in [2, 1000]"},
+        {{"--column", "0,0,10,2.5"}, "N a whole number"},
+        {{"--column", "0,0,10,1001"}, "N a whole number"},
+        {{"--column", "nan,0,10,3"}, "--column expects X,Z,DEPTH,N"},
+        {{"--column", "2e9,0,10,3"}, "X and Z finite"},
+        {{"--depth", "20", "--column", "0,0,20.5,3"}, "below the bed"},
+        {{"--column", "0,0,10,600", "--column", "0,0,10,401"}, "more than 1000 points"},
         {{"--at", "1,2"}, "--at expects X,Y,Z"},
         {{"--at", "1,2,3,4"}, "--at expects X,Y,Z"},
         {{"--at", "1,x,3"}, "--at expects X,Y,Z"},
