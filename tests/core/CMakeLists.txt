@@ -8,6 +8,7 @@ add_executable(seastate_core_tests
   FrequencySamplingTest.cpp
   GridSpacingTest.cpp
   JonswapLimitsTest.cpp
+  KinematicsTest.cpp
   LimitsTest.cpp
   MeasuredSpectrumTest.cpp
   NamesTest.cpp
