@@ -26,6 +26,18 @@ include(CMakeDependentOption)
 cmake_dependent_option(SEASTATE_MPI "Run `seastate run` over MPI ranks (mpirun)" ON "MPI_C_FOUND"
                        OFF)
 
+# The Python module (python/): Debian's Python 3 and pybind11 by default (the python3 first on
+# PATH may be another installation without NumPy); -DPython3_EXECUTABLE chooses another.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 3.8 COMPONENTS Interpreter Development.Module)
+if(Python3_FOUND)
+  find_package(pybind11 2.10 CONFIG)
+endif()
+cmake_dependent_option(SEASTATE_PYTHON "Build the Python module seastate (pybind11, NumPy)" ON
+                       "Python3_FOUND;pybind11_FOUND" OFF)
+
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 # VTK once for the whole tree, with every module any folder uses: its imported targets are then
@@ -52,4 +64,7 @@ endif()
 if(SEASTATE_BUILD_FUZZERS)
   enable_testing()
   add_subdirectory(tests/fuzz)
+endif()
+if(SEASTATE_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -1,0 +1,46 @@
+# The Python module `seastate` (pybind11, NumPy arrays): core's spectra, seas, evaluators, gauges
+# and record statistics. The sea options are read by the command line's own ModelOptions (and
+# measured files by app/measured), so the module accepts and rejects what the CLI does, with the
+# same messages.
+find_package(CLI11 REQUIRED)
+find_package(ZLIB REQUIRED)
+
+pybind11_add_module(seastate_python MODULE NO_EXTRAS
+  src/Module.cpp
+  src/SeaOptions.cpp
+  src/BindSpectra.cpp
+  src/BindSea.cpp
+  src/BindRecords.cpp
+  "${PROJECT_SOURCE_DIR}/app/cli/ModelOptions.cpp"
+  "${PROJECT_SOURCE_DIR}/app/measured/MeasuredFiles.cpp"
+)
+set_target_properties(seastate_python PROPERTIES OUTPUT_NAME seastate
+                                                 LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+target_include_directories(seastate_python PRIVATE "${PROJECT_SOURCE_DIR}/app/cli"
+                                                   "${PROJECT_SOURCE_DIR}/app/measured")
+target_link_libraries(seastate_python PRIVATE SeaState::core CLI11::CLI11 ZLIB::ZLIB)
+seastate_configure_target(seastate_python)
+# A shared module links core's objects: they must be position independent.
+set_property(TARGET seastate_core PROPERTY POSITION_INDEPENDENT_CODE ON)
+
+# Relative to the install prefix; the default is on Debian's sys.path for the prefix /usr/local.
+set(SEASTATE_PYTHON_INSTALL_DIR
+    "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+    CACHE STRING "Where cmake --install puts the Python module, relative to the prefix")
+install(TARGETS seastate_python LIBRARY DESTINATION "${SEASTATE_PYTHON_INSTALL_DIR}"
+        COMPONENT python)
+
+# pytest suites under the interpreter the module was built for, with the module and the CLI of
+# this build (label python). Not under the sanitizers: the interpreter is not instrumented.
+if(SEASTATE_BUILD_TESTS AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  file(GLOB SEASTATE_PYTHON_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py")
+  foreach(test_file IN LISTS SEASTATE_PYTHON_TESTS)
+    get_filename_component(test_name "${test_file}" NAME_WE)
+    add_test(NAME "python.${test_name}"
+             COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${test_file}"
+             WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+    set_tests_properties("python.${test_name}" PROPERTIES
+      LABELS python
+      ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};SEASTATE_CLI=$<TARGET_FILE:seastate>;SEASTATE_SOURCE=${PROJECT_SOURCE_DIR}")
+  endforeach()
+endif()

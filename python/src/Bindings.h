@@ -1,0 +1,17 @@
+// The parts of the Python module, each binding one area of core.
+#pragma once
+
+#include <seastate/core/SeaStateTable.h>
+
+#include <pybind11/pybind11.h>
+
+namespace seastate::python {
+
+/// A band as a dict: w_min, w_max, dw (rad/s) and count.
+pybind11::dict bandDict(const core::FrequencyBand& band);
+
+void bindSpectra(pybind11::module_& module);
+void bindSea(pybind11::module_& module);
+void bindRecords(pybind11::module_& module);
+
+} // namespace seastate::python

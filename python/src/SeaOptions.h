@@ -1,0 +1,28 @@
+// The sea options of the Python module, read by the command line's ModelOptions so that a call
+// accepts, rejects and defaults exactly as the same options of `seastate summary` do.
+#pragma once
+
+#include <seastate/core/SeaParams.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace seastate::python {
+
+/// The model options of the command line as Python keywords; an empty field is an option not
+/// given (the CLI's default). Units as on the command line: direction in degrees from +x toward
+/// +z (the direction the wind blows toward), everything else SI.
+struct SeaOptions {
+    std::optional<double> wind, direction, fetch, s, depth, gravity, wMin, wMax, dw;
+    std::optional<int> directions;
+    std::optional<std::uint64_t> seed;
+    std::optional<std::string> spectrum, spreading, frequencies, spectrumFile, record;
+
+    /// The sea these options describe, as `seastate summary` builds it (a measured record is
+    /// read from spectrumFile). Throws seastate::app::UsageError or CLI::ParseError with the
+    /// command line's message.
+    core::SeaParams toSeaParams() const;
+};
+
+} // namespace seastate::python
