@@ -11,6 +11,7 @@
 #include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/core/WaveGauge.h>
 
+#include <chrono>
 #include <memory>
 #include <mutex>
 #include <pybind11/stl.h>
@@ -174,6 +175,26 @@ py::dict gauge(const Sea& sea, double x, double z, const py::object& t, double c
     return out;
 }
 
+/// Seconds per call of the fast evaluator on the points at time t, called from C++ `repeats`
+/// times (the Python call's cost without Python, for docs/python.md's comparison).
+double evaluateSeconds(Sea& sea, const py::object& x0, const py::object& z0, double t,
+                       int repeats) {
+    const auto [x, z] = viewPair(x0, "x0", z0, "z0");
+    if (repeats < 1) {
+        throw py::value_error("repeats must be >= 1 (got " + std::to_string(repeats) + ")");
+    }
+    std::vector<double> dx(x.size), dy(x.size), dz(x.size);
+    const std::vector<double> times{t};
+    py::gil_scoped_release release;
+    evaluateFast(sea, x, z, times, 1.0, dx.data(), dy.data(), dz.data()); // warm: threads, buffers
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < repeats; ++i) {
+        evaluateFast(sea, x, z, times, 1.0, dx.data(), dy.data(), dz.data());
+    }
+    const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - start;
+    return elapsed.count() / repeats;
+}
+
 std::unique_ptr<Sea> makeSea(const SeaOptions& options) {
     const core::SeaParams params = options.toSeaParams();
     auto sea = std::make_unique<Sea>();
@@ -313,7 +334,12 @@ evaluator: "fast" (core SurfaceEvaluator: float sums, within a few 1e-6 m of the
 Each time, Newton steps find the rest point (x0, z0) whose displaced position is (x, z)
 (core WaveGauge, docs/gauges.md), starting from the previous time's. Returns a dict: eta
 (m, the elevation at the gauge), x0, z0 (m), converged (bool), status (names). Runs without the
-GIL.)doc");
+GIL.)doc")
+        .def(
+            "_evaluate_seconds", &evaluateSeconds, py::arg("x0"), py::arg("z0"), py::arg("t"),
+            py::arg("repeats") = 100,
+            R"doc(Seconds per call of the fast evaluation of surface(x0, z0, t) made from C++, without
+Python (the same evaluator, widening included): a measurement aid for docs/python.md.)doc");
 }
 
 } // namespace seastate::python

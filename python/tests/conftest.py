@@ -1,0 +1,39 @@
+# Shared helpers of the module's tests: the seastate CLI of the same build (SEASTATE_CLI, set by
+# ctest) and the source tree (SEASTATE_SOURCE).
+import json
+import os
+import pathlib
+import subprocess
+
+import pytest
+
+SOURCE = pathlib.Path(os.environ.get("SEASTATE_SOURCE", pathlib.Path(__file__).parents[2]))
+
+
+def cli_path():
+    path = os.environ.get("SEASTATE_CLI")
+    if not path:
+        pytest.skip("SEASTATE_CLI is not set (ctest sets it)")
+    return path
+
+
+def run_cli(*args):
+    """Runs `seastate ARGS` in the source tree; returns (exit status, stdout, stderr)."""
+    done = subprocess.run([cli_path(), *args], cwd=SOURCE, capture_output=True, text=True,
+                          timeout=60)
+    return done.returncode, done.stdout, done.stderr
+
+
+def cli_json(*args):
+    status, out, err = run_cli(*args)
+    assert status == 0, err
+    return json.loads(out)
+
+
+def cli_error(*args):
+    """The one-line message of a command the CLI rejects as bad input, without `seastate: `."""
+    status, out, err = run_cli(*args)
+    assert status == 2 and out == "", (status, out, err)
+    line = err.strip()
+    assert line.startswith("seastate: ") and "\n" not in line, err
+    return line[len("seastate: "):]
