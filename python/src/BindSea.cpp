@@ -195,6 +195,13 @@ double evaluateSeconds(Sea& sea, const py::object& x0, const py::object& z0, dou
     return elapsed.count() / repeats;
 }
 
+std::optional<std::string> decimal(const std::optional<py::int_>& value) {
+    if (!value) {
+        return std::nullopt;
+    }
+    return std::string(py::repr(*value));
+}
+
 std::unique_ptr<Sea> makeSea(const SeaOptions& options) {
     const core::SeaParams params = options.toSeaParams();
     auto sea = std::make_unique<Sea>();
@@ -222,10 +229,10 @@ as keywords; an option left at None takes the CLI's default:
 Frequencies w_i at bin centres, directions by eq. 7, amplitudes by eq. 6
 a = sqrt(2 S(w) D(theta) dw dtheta), k by the dispersion relation w^2 = g k tanh(k h).)doc")
         .def(py::init([](std::optional<double> wind, std::optional<double> direction,
-                         std::optional<int> directions, std::optional<std::string> spectrum,
+                         std::optional<py::int_> directions, std::optional<std::string> spectrum,
                          std::optional<double> fetch, std::optional<std::string> spreading,
                          std::optional<double> s, std::optional<double> depth,
-                         std::optional<double> gravity, std::optional<std::uint64_t> seed,
+                         std::optional<double> gravity, std::optional<py::int_> seed,
                          std::optional<std::string> frequencies, std::optional<double> wMin,
                          std::optional<double> wMax, std::optional<double> dw,
                          std::optional<std::string> spectrumFile,
@@ -233,14 +240,14 @@ a = sqrt(2 S(w) D(theta) dw dtheta), k by the dispersion relation w^2 = g k tanh
                  SeaOptions o;
                  o.wind = wind;
                  o.direction = direction;
-                 o.directions = directions;
+                 o.directions = decimal(directions);
                  o.spectrum = std::move(spectrum);
                  o.fetch = fetch;
                  o.spreading = std::move(spreading);
                  o.s = s;
                  o.depth = depth;
                  o.gravity = gravity;
-                 o.seed = seed;
+                 o.seed = decimal(seed);
                  o.frequencies = std::move(frequencies);
                  o.wMin = wMin;
                  o.wMax = wMax;

@@ -4,7 +4,6 @@
 
 #include <seastate/core/SeaParams.h>
 
-#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -15,8 +14,8 @@ namespace seastate::python {
 /// +z (the direction the wind blows toward), everything else SI.
 struct SeaOptions {
     std::optional<double> wind, direction, fetch, s, depth, gravity, wMin, wMax, dw;
-    std::optional<int> directions;
-    std::optional<std::uint64_t> seed;
+    /// Integers as decimal text (Python's ints are unbounded: the CLI's parse checks them).
+    std::optional<std::string> directions, seed;
     std::optional<std::string> spectrum, spreading, frequencies, spectrumFile, record;
 
     /// The sea these options describe, as `seastate summary` builds it (a measured record is

@@ -31,9 +31,10 @@ def cli_json(*args):
 
 
 def cli_error(*args):
-    """The one-line message of a command the CLI rejects as bad input, without `seastate: `."""
+    """The one-line message of a command the CLI rejects as bad input, without `seastate: ` and
+    the ` (see seastate --help)` of parse errors."""
     status, out, err = run_cli(*args)
     assert status == 2 and out == "", (status, out, err)
     line = err.strip()
     assert line.startswith("seastate: ") and "\n" not in line, err
-    return line[len("seastate: "):]
+    return line[len("seastate: "):].removesuffix(" (see seastate --help)")
