@@ -35,8 +35,9 @@ find_package(Python3 3.8 COMPONENTS Interpreter Development.Module)
 if(Python3_FOUND)
   find_package(pybind11 2.10 CONFIG)
 endif()
+# Not under the sanitizers: the interpreter is not instrumented, so the module would not load.
 cmake_dependent_option(SEASTATE_PYTHON "Build the Python module seastate (pybind11, NumPy)" ON
-                       "Python3_FOUND;pybind11_FOUND" OFF)
+                       "Python3_FOUND;pybind11_FOUND;NOT CMAKE_CXX_FLAGS MATCHES sanitize" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)

@@ -31,8 +31,8 @@ install(TARGETS seastate_python LIBRARY DESTINATION "${SEASTATE_PYTHON_INSTALL_D
         COMPONENT python)
 
 # pytest suites under the interpreter the module was built for, with the module and the CLI of
-# this build (label python). Not under the sanitizers: the interpreter is not instrumented.
-if(SEASTATE_BUILD_TESTS AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+# this build (label python).
+if(SEASTATE_BUILD_TESTS)
   file(GLOB SEASTATE_PYTHON_TESTS CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/tests/test_*.py")
   foreach(test_file IN LISTS SEASTATE_PYTHON_TESTS)
     get_filename_component(test_name "${test_file}" NAME_WE)

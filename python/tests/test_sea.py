@@ -76,6 +76,8 @@ def test_surface_is_eq_5(options):
             np.testing.assert_allclose(got_ref[row], want, rtol=0, atol=1e-12)
             # The fast evaluator sums in float: a few 1e-6 m (docs/evaluator.md).
             np.testing.assert_allclose(got_fast[row], want, rtol=0, atol=2e-5)
+    # The C++-side timing of the same evaluation (python/bench/surface_cost.py) runs.
+    assert sea._evaluate_seconds(x0, z0, 1.25, repeats=2) > 0.0
     # One time as a number: outputs shaped like the points.
     dy = sea.surface(x0, z0, 1.25)[1]
     assert dy.shape == (50,) and np.array_equal(dy, fast[1][1])
