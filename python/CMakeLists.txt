@@ -4,6 +4,7 @@
 # same messages.
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
 
 pybind11_add_module(seastate_python MODULE NO_EXTRAS
   src/Module.cpp
@@ -11,14 +12,18 @@ pybind11_add_module(seastate_python MODULE NO_EXTRAS
   src/BindSpectra.cpp
   src/BindSea.cpp
   src/BindRecords.cpp
+  src/BindSession.cpp
   "${PROJECT_SOURCE_DIR}/app/cli/ModelOptions.cpp"
   "${PROJECT_SOURCE_DIR}/app/measured/MeasuredFiles.cpp"
+  "${PROJECT_SOURCE_DIR}/app/scenario/ScenarioJson.cpp"
 )
 set_target_properties(seastate_python PROPERTIES OUTPUT_NAME seastate
                                                  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-target_include_directories(seastate_python PRIVATE "${PROJECT_SOURCE_DIR}/app/cli"
+target_include_directories(seastate_python PRIVATE "${PROJECT_SOURCE_DIR}/app"
+                                                   "${PROJECT_SOURCE_DIR}/app/cli"
                                                    "${PROJECT_SOURCE_DIR}/app/measured")
-target_link_libraries(seastate_python PRIVATE SeaState::core CLI11::CLI11 ZLIB::ZLIB)
+target_link_libraries(seastate_python PRIVATE SeaState::core CLI11::CLI11 ZLIB::ZLIB
+                                             nlohmann_json::nlohmann_json)
 seastate_configure_target(seastate_python)
 # A shared module links core's objects: they must be position independent.
 set_property(TARGET seastate_core PROPERTY POSITION_INDEPENDENT_CODE ON)

@@ -2,6 +2,7 @@
 // paper eq. 5, and its Eulerian gauges.
 #include "Arrays.h"
 #include "Bindings.h"
+#include "SeaObject.h"
 #include "SeaOptions.h"
 
 #include <seastate/core/Angles.h>
@@ -13,21 +14,10 @@
 
 #include <chrono>
 #include <memory>
-#include <mutex>
 #include <pybind11/stl.h>
 
 namespace seastate::python {
 namespace {
-
-/// A steady sea: its component set, its diagnostics, and one fast evaluator kept between calls
-/// (it owns threads and buffers; one call at a time).
-struct Sea {
-    core::ComponentSet set;
-    core::SeaDiagnostics diagnostics;
-    std::mutex mutex;
-    std::unique_ptr<core::SurfaceEvaluator> evaluator;
-    double evaluatorChoppiness = -1.0;
-};
 
 /// One field of every component, as a new array (components are stored as structs: a copy).
 py::array_t<double> field(const Sea& sea, double core::WaveComponent::*member) {
@@ -202,6 +192,8 @@ std::optional<std::string> decimal(const std::optional<py::int_>& value) {
     return std::string(py::repr(*value));
 }
 
+} // namespace
+
 std::unique_ptr<Sea> makeSea(const SeaOptions& options) {
     const core::SeaParams params = options.toSeaParams();
     auto sea = std::make_unique<Sea>();
@@ -212,8 +204,6 @@ std::unique_ptr<Sea> makeSea(const SeaOptions& options) {
     }
     return sea;
 }
-
-} // namespace
 
 void bindSea(py::module_& m) {
     py::class_<Sea>(m, "Sea", R"doc(A steady sea: the components of seed paper section 3.1.

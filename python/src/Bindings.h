@@ -13,5 +13,6 @@ pybind11::dict bandDict(const core::FrequencyBand& band);
 void bindSpectra(pybind11::module_& module);
 void bindSea(pybind11::module_& module);
 void bindRecords(pybind11::module_& module);
+void bindSession(pybind11::module_& module);
 
 } // namespace seastate::python

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <UsageError.h>
+#include <scenario/ScenarioJson.h>
 
 namespace py = pybind11;
 
@@ -24,9 +25,12 @@ PYBIND11_MODULE(seastate, module) {
             PyErr_SetString(PyExc_ValueError, usage.what());
         } catch (const CLI::ParseError& parse) {
             PyErr_SetString(PyExc_ValueError, parse.what());
+        } catch (const seastate::app::ScenarioError& scenario) {
+            PyErr_SetString(PyExc_ValueError, scenario.what());
         }
     });
     seastate::python::bindSpectra(module);
     seastate::python::bindSea(module);
     seastate::python::bindRecords(module);
+    seastate::python::bindSession(module);
 }
