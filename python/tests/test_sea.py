@@ -157,3 +157,27 @@ def test_summary_agrees_with_the_cli(args):
     assert summary_numbers(out, "peak frequency")[0] == pytest.approx(d["w_peak"], rel=1e-11)
     assert summary_numbers(out, "Tp / Tm01 / Tm02") == pytest.approx(
         [d["tp"], d["tm01"], d["tm02"]], rel=1e-11)
+
+
+def test_a_long_evaluation_releases_the_gil():
+    # While a reference evaluation runs in a thread, Python code runs on in this one: a call
+    # holding the GIL would let it make no steps between the start and the end flags.
+    import threading
+    sea = seastate.Sea(wind=10.0)
+    x0 = np.linspace(0.0, 1000.0, 4000)
+    flags = {"started": False, "done": False}
+
+    def work():
+        flags["started"] = True
+        sea.surface(x0, x0, 0.0, evaluator="reference")
+        flags["done"] = True
+
+    thread = threading.Thread(target=work)
+    thread.start()
+    while not flags["started"]:
+        pass
+    steps = 0
+    while not flags["done"]:
+        steps += 1
+    thread.join()
+    assert steps > 1000
