@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import seastate
-from conftest import cli_json, run_cli
+from conftest import SOURCE, cli_json, run_cli
 
 G = 9.8
 
@@ -119,7 +119,6 @@ def keywords(args):
 
 @pytest.mark.parametrize("args", CASES)
 def test_components_agree_with_the_cli(args):
-    from conftest import SOURCE
     options = keywords(args)
     if "spectrum_file" in options:
         options["spectrum_file"] = str(SOURCE / options["spectrum_file"])
