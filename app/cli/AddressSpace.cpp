@@ -93,8 +93,8 @@ void holdMemoryReserveUnderLimit() {
         return;
     }
     for (std::size_t bytes = kReserveBytes; bytes >= kLeastReserveBytes; bytes /= 2) {
-        void* reserve = ::mmap(nullptr, bytes, PROT_NONE,
-                               MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+        void* reserve =
+            ::mmap(nullptr, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
         if (reserve != MAP_FAILED) {
             g_reserve = reserve;
             g_reserveBytes = bytes;

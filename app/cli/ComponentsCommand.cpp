@@ -11,6 +11,7 @@
 #include <seastate/core/Limits.h>
 #include <seastate/core/SeaSession.h>
 
+#include <cmath>
 #include <initializer_list>
 #include <iostream>
 #include <memory>
@@ -105,8 +106,21 @@ void appendComponentLine(std::string& out, bool first, long long id,
     out += "}";
 }
 
+/// Throws std::runtime_error unless every component's numbers are finite: checked before a
+/// streamed output starts, so that a non-finite value is a failure, not half a document.
+void requireFinite(const core::WaveComponent& c) {
+    for (const double value : {c.w, c.theta, c.k, c.amplitude, c.phase, c.dw, c.dtheta}) {
+        if (!std::isfinite(value)) {
+            throw std::runtime_error("the model gave a non-finite component; nothing was written");
+        }
+    }
+}
+
 /// The steady set as JSON, streamed to standard output (its text can reach hundreds of MB).
 void writeComponentsJson(const core::ComponentSet& set, const core::SeaDiagnostics& d) {
+    for (const core::WaveComponent& c : set.components) {
+        requireFinite(c);
+    }
     StdoutWriter stream;
     std::string& out = stream.text();
     JsonFields fields(out);
@@ -157,6 +171,12 @@ void runScenario(const ComponentsOptions& o) {
     const core::WindModelDiagnostics live = model.diagnostics();
     const Format format = parseFormat(o.format);
     if (format == Format::Json) {
+        for (const core::LiveComponent& c : model.components()) {
+            requireFinite(c.wave);
+            if (!std::isfinite(c.target)) {
+                throw std::runtime_error("the model gave a non-finite target; nothing was written");
+            }
+        }
         StdoutWriter stream;
         std::string& text = stream.text();
         JsonFields fields(text);

@@ -297,6 +297,15 @@ std::string recordHeader(const ProbeOptions& o, const std::vector<Point>& points
 
 // Streamed in chunks: the output may be 1e7 values, far more than it should take to hold.
 void writeRecord(const Record& r, Format format) {
+    // Checked whole before a byte is written: a non-finite value is a failure, not output.
+    for (std::size_t c = 0; c < r.columns.size(); ++c) {
+        for (std::size_t i = 0; i < r.columns[c].size(); ++i) {
+            if (!std::isfinite(r.columns[c][i])) {
+                throw std::runtime_error("the model gave a non-finite " + r.names[c] + " at t = " +
+                                         formatNumber(r.columns[0][i]) + " s; nothing was written");
+            }
+        }
+    }
     StdoutWriter out;
     if (format == Format::Json) {
         out.text() += r.header;

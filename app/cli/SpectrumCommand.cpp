@@ -53,6 +53,10 @@ void run(const SpectrumOptions& o) {
                                  : from + (to - from) * static_cast<double>(i) /
                                               static_cast<double>(w.size() - 1);
         s[i] = spectrum->density(w[i]);
+        if (!std::isfinite(s[i])) { // checked before a byte of the streamed output is written
+            throw std::runtime_error("the spectrum is not finite at w = " + formatNumber(w[i]) +
+                                     " rad/s; nothing was written");
+        }
     }
     if (parseFormat(o.format) == Format::Json) {
         // Streamed like the CSV: a document held whole would take many times its text.

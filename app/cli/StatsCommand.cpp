@@ -6,6 +6,7 @@
 #include "TextOutput.h"
 #include "UsageError.h"
 
+#include <seastate/core/Limits.h>
 #include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/RecordStatistics.h>
@@ -99,7 +100,15 @@ void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<doubl
         for (const std::size_t c : {tColumn, etaColumn}) {
             double value = 0.0; // plain decimals only, as every text SeaState reads
             if (!core::readDecimal(fields[c], value)) {
-                throw UsageError(where + "expected a number, found \"" + fields[c] + "\"");
+                throw UsageError(where + "expected a number, found " + core::quoteToken(fields[c]));
+            }
+            // Bounded, so that no statistic of the record overflows to inf.
+            const core::limits::RealRange& range =
+                c == tColumn ? core::limits::kRecordTime : core::limits::kRecordElevation;
+            if (!range.contains(value)) {
+                throw UsageError(where + (c == tColumn ? "t" : "eta") + " must be in " +
+                                 core::limits::toString(range) + (c == tColumn ? " s" : " m") +
+                                 " (got " + fields[c] + ")");
             }
             (c == tColumn ? t : eta).push_back(value);
         }

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -60,6 +61,12 @@ void StdoutWriter::flush() {
 void NumberTable::addRow(std::vector<double> row) {
     if (row.size() != m_columns.size()) {
         throw std::logic_error("NumberTable: row width differs from the column count");
+    }
+    for (std::size_t c = 0; c < row.size(); ++c) {
+        if (!std::isfinite(row[c])) { // the table is written whole later: nothing is written
+            throw std::runtime_error("the model gave a non-finite " + m_columns[c] +
+                                     "; nothing was written");
+        }
     }
     m_rows.push_back(std::move(row));
 }

@@ -61,9 +61,11 @@ void MeasuredSpectrum::validate() const {
     for (std::size_t i = 0; i < bins.size(); ++i) {
         const MeasuredBin& b = bins[i];
         const std::string name = binName(i);
-        detail::requirePositive(name + " frequency (rad/s)", b.w);
+        detail::requireIn(name + " frequency (rad/s)", b.w, limits::kMeasuredFrequency);
         detail::requireNonNegative(name + " lower edge (rad/s)", b.wLow);
-        detail::requirePositive(name + " upper edge (rad/s)", b.wHigh);
+        detail::requireInRange(
+            name + " upper edge (rad/s)", b.wHigh, 0.0, 2.0 * limits::kMeasuredFrequency.hi,
+            "in (0, " + limits::bound(2.0 * limits::kMeasuredFrequency.hi) + "]");
         if (!(b.wLow <= b.w && b.w <= b.wHigh && b.wLow < b.wHigh)) {
             throw std::invalid_argument(name + ": edges must satisfy w_low <= w <= w_high and " +
                                         "w_low < w_high (got " + detail::formatValue(b.wLow) +
@@ -74,7 +76,7 @@ void MeasuredSpectrum::validate() const {
             throw std::invalid_argument(name + ": frequencies must increase and bins must not " +
                                         "overlap");
         }
-        detail::requireNonNegative(name + " density (m^2 s/rad)", b.density);
+        detail::requireIn(name + " density (m^2 s/rad)", b.density, limits::kMeasuredDensity);
         if (b.directional == BinDirectional::Fourier) {
             detail::requireFinite(name + " alpha1 (rad)", b.alpha1);
             detail::requireFinite(name + " alpha2 (rad)", b.alpha2);

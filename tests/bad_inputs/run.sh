@@ -80,6 +80,14 @@ prepare_hex() {
     '#YY  MM DD hh mm Sep_Freq  < spec_1 (freq_1) spec_2 (freq_2) spec_3 (freq_3) ... >' \
     '2020 06 08 03 50 0.225 0.100 (0.033) 0x10 (0.038) 0.200 (0.043)' > "$w/hex.data_spec"
   [[ $args == *hex-record.csv* ]] && printf 't,eta\n0,0.1\n0.5,0x10\n1,0.2\n' > "$w/hex-record.csv"
+  # Inputs that once made the model's outputs NaN or inf.
+  [[ $args == *huge-density.csv* ]] && printf 'f,S\n0.05,1e100\n0.1,1e100\n0.2,1e100\n' > "$w/huge-density.csv"
+  [[ $args == *huge-frequency.csv* ]] && printf 'f,S\n0.05,1\n0.1,1\n1e300,1\n' > "$w/huge-frequency.csv"
+  [[ $args == *huge-density-scenario.json* ]] && printf '%s\n' \
+    '{"spectrum": {"model": "measured", "file": "huge-density.csv"}, "wind": [{"time": 0}]}' \
+    > "$w/huge-density-scenario.json" &&
+    printf 'f,S\n0.05,1e100\n0.1,1e100\n0.2,1e100\n' > "$w/huge-density.csv"
+  [[ $args == *huge-record.csv* ]] && printf 't,eta\n0,1e200\n0.5,-1e200\n1,1e200\n1.5,-1e200\n' > "$w/huge-record.csv"
   return 0
 }
 

@@ -58,6 +58,16 @@ inline constexpr RealRange kBandStep{1.0e-9, 1000.0, true};
 inline constexpr int kMaxBandBins = 10000;
 inline constexpr long long kMaxSeaComponents = 1000000;
 
+/// A measured spectrum's bin frequencies (rad/s, the upper edge up to twice this) and densities
+/// (m^2 s/rad): the band's range, and densities 1e4 times the worst recorded storm's peak, which
+/// keep every amplitude, steepness and Jacobian of the sea far inside double range (S = 1e100
+/// m^2/Hz or f = 1e300 Hz once made the surface NaN).
+inline constexpr RealRange kMeasuredFrequency{1.0e-4, 1000.0};
+inline constexpr RealRange kMeasuredDensity{0.0, 1.0e6};
+/// An elevation record's values for `seastate stats` (m), and its times (s).
+inline constexpr RealRange kRecordElevation{-1.0e4, 1.0e4};
+inline constexpr RealRange kRecordTime{-1.0e12, 1.0e12};
+
 /// The relaxation transition's speed-up factor on nature's growth rate (dimensionless).
 inline constexpr RealRange kTransitionSpeedup{1.0e-12, 1.0e9, true};
 
