@@ -10,15 +10,15 @@ namespace {
 
 TEST(Limits, RangesReadAsWritten) {
     EXPECT_EQ(toString(kWindSpeed), "[0, 100]");
-    EXPECT_EQ(toString(kGravity), "(0, 100]");
+    EXPECT_EQ(toString(kGravity), "[1e-6, 100]");
     EXPECT_EQ(toString(kFetch), "[1, 1e8]");
     EXPECT_EQ(toString(kDepth), "[0.01, 1e5]");
-    EXPECT_EQ(toString(kSpreadingS), "(0, 1000]");
+    EXPECT_EQ(toString(kSpreadingS), "[1e-9, 1000]");
     EXPECT_EQ(toString(kGridSpacing), "[1e-3, 1e4]");
-    EXPECT_EQ(toString(kTransitionSpeedup), "(0, 1e9]");
+    EXPECT_EQ(toString(kTransitionSpeedup), "[1e-12, 1e9]");
     EXPECT_EQ(toString(kWindDirectionDeg), "[-1e6, 1e6]");
     EXPECT_EQ(toString(kViewpoint), "[-1e9, 1e9]");
-    EXPECT_EQ(toString(kFps), "(0, 1000]");
+    EXPECT_EQ(toString(kFps), "[1e-6, 1000]");
     EXPECT_EQ(toString(kDirections), "[1, 1024]");
     EXPECT_EQ(toString(kGridCells), "[8, 4096]");
 }
