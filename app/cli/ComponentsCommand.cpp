@@ -82,7 +82,8 @@ void appendSetFields(JsonFields& fields, std::string& out, const core::Component
     } else {
         appendJsonNumber(out, p.depth);
     }
-    fields.number("w_peak", d.peakFrequency);
+    fields.open("w_peak");
+    appendJsonNumberOrInfinity(out, d.peakFrequency); // null (+inf) for a calm sea
     fields.number("hs_full", d.hsFull);
     fields.number("hs_band", d.hsBand);
 }

@@ -23,6 +23,14 @@ void appendJsonNumber(std::string& out, double value) {
     }
 }
 
+void appendJsonNumberOrInfinity(std::string& out, double value) {
+    if (std::isinf(value) && value > 0.0) {
+        out += "null";
+        return;
+    }
+    appendJsonNumber(out, value);
+}
+
 void appendJsonInteger(std::string& out, long long value) {
     out += std::to_string(value);
 }

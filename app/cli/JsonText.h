@@ -11,6 +11,9 @@ namespace seastate::app {
 /// "2.0", "1e-05"). Throws std::runtime_error (exit status 1) for NaN or an infinity, which JSON
 /// cannot hold and SeaState never writes.
 void appendJsonNumber(std::string& out, double value);
+/// Appends `value`, or null for +inf where the quantity is documented to be infinite (the peak
+/// frequency of a calm sea, deep water's depth); NaN still throws.
+void appendJsonNumberOrInfinity(std::string& out, double value);
 /// Appends an integer.
 void appendJsonInteger(std::string& out, long long value);
 /// Appends `text` as a JSON string: quoted, with quotes, backslashes and control characters

@@ -79,7 +79,7 @@ void run(const SpectrumOptions& o) {
             appendJsonNumber(out, params.fetch);
         }
         field("w_peak");
-        appendJsonNumber(out, spectrum->peakFrequency());
+        appendJsonNumberOrInfinity(out, spectrum->peakFrequency()); // +inf for a calm sea
         field("hs_full");
         appendJsonNumber(out, core::significantHeight(spectrum->moment(0)));
         field("class");
