@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
+#include <sys/resource.h>
 #include <unistd.h>
 #include <utility>
 
@@ -85,6 +86,17 @@ void PvdSeries::removeLast() {
     }
 }
 
+void PvdSeries::restoreTail() noexcept {
+    // The old tail where it was, blanks up to the old size, and the file cut back to it: every
+    // byte of this lies inside what the file held before.
+    std::string tail = kTail;
+    if (m_fileSize > m_listedEnd + tail.size()) {
+        tail.append(static_cast<std::size_t>(m_fileSize - m_listedEnd - tail.size()), ' ');
+    }
+    (void)writeAllAt(m_fd, tail.data(), tail.size(), m_listedEnd);
+    (void)::ftruncate(m_fd, static_cast<off_t>(m_fileSize));
+}
+
 void PvdSeries::write(bool durable) {
     if (m_fd < 0) {
         // The first time whole, via a temporary renamed over an earlier run's index.
@@ -117,9 +129,16 @@ void PvdSeries::write(bool durable) {
         // are XML whitespace, so the file stays valid without a truncation in between.
         chunk.append(static_cast<std::size_t>(m_fileSize - end), ' ');
     }
-    // Blocks reserved first: a full disk fails here, before a byte of the index changes.
+    // Checked first, so that a full disk or a file-size limit fails before a byte of the index
+    // changes: the limit (a reservation beyond it succeeds, the write would stop short there),
+    // then the blocks, reserved.
     int error = 0;
-    if (end > m_fileSize &&
+    rlimit limit{};
+    if (end > m_fileSize && ::getrlimit(RLIMIT_FSIZE, &limit) == 0 &&
+        limit.rlim_cur != RLIM_INFINITY && end > static_cast<std::uint64_t>(limit.rlim_cur)) {
+        error = EFBIG;
+    }
+    if (error == 0 && end > m_fileSize &&
         ::fallocate(m_fd, FALLOC_FL_KEEP_SIZE, static_cast<off_t>(m_fileSize),
                     static_cast<off_t>(end - m_fileSize)) != 0 &&
         errno != EOPNOTSUPP) {
@@ -127,6 +146,9 @@ void PvdSeries::write(bool durable) {
     }
     if (error == 0) {
         error = writeAllAt(m_fd, chunk.data(), chunk.size(), m_listedEnd);
+        if (error != 0) {
+            restoreTail(); // a write stopped short: the old index back, as far as it goes
+        }
     }
     if (error == 0 && durable && ::fdatasync(m_fd) != 0) {
         error = errno;

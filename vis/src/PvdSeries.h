@@ -34,6 +34,9 @@ public:
     const std::string& name() const { return m_name; }
 
 private:
+    /// After a write that stopped short: puts the old tail back (best effort).
+    void restoreTail() noexcept;
+
     const OutputFolder& m_folder;
     std::string m_name;
     int m_fd = -1;                        ///< the index file, from the first write on
