@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 namespace seastate::app {
@@ -40,6 +41,26 @@ std::vector<vis::ComponentRow> componentRows(const core::WindModel& model) {
         rows.push_back(row);
     }
     return rows;
+}
+
+/// Throws std::runtime_error when a value of the frame is not finite, before anything of the frame
+/// is written: the export ends with the frames before it (exit status 1), never a NaN in a file.
+void requireFinite(const vis::SurfacePolyData& surface, const FrameData& data, double t) {
+    const core::SurfaceOutput& out = surface.output();
+    bool finite = std::isfinite(data.info.hsNow) && std::isfinite(data.info.hsTarget);
+    for (const float* field : {out.dx, out.dy, out.dz, out.nx, out.ny, out.nz, out.jacobian}) {
+        for (std::size_t i = 0; field != nullptr && finite && i < surface.vertexCount(); ++i) {
+            finite = std::isfinite(field[i]);
+        }
+    }
+    for (const vis::ComponentRow& row : data.components) {
+        finite = finite && std::isfinite(row.amplitude) && std::isfinite(row.target);
+    }
+    if (!finite) {
+        char text[96];
+        std::snprintf(text, sizeof text, "the sea is not finite at t = %.12g s", t);
+        throw std::runtime_error(text);
+    }
 }
 
 } // namespace
@@ -88,6 +109,7 @@ void SeaRun::frame(long long index, vis::SurfacePolyData& surface, FrameData& da
     }
     m_session.evaluate(surface.evaluatorFields(), surface.output());
     describe(index, data);
+    requireFinite(surface, data, frameTime(index));
     surface.update(data.info);
 }
 
