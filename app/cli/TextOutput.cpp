@@ -5,6 +5,7 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/MeasuredSpectrum.h>
+#include <seastate/core/Quoted.h>
 #include <seastate/core/SpectrumText.h>
 
 #include <algorithm>
@@ -189,8 +190,8 @@ void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
                formatNumber(core::nauticalFromTheta(theta)) + " deg true)";
     };
     out << "SeaState sea state (measured spectrum)\n"
-        << "  source              " << m.source << (m.time.empty() ? "" : ", record " + m.time)
-        << '\n'
+        << "  source              " << core::quotePath(m.source)
+        << (m.time.empty() ? "" : ", record " + m.time) << '\n'
         << "  bins                n = " << m.bins.size() << ", " << formatNumber(set.band.wMin)
         << " to " << formatNumber(set.band.wMax)
         << " rad/s, uneven (edges at midpoints between the file's frequencies)\n"

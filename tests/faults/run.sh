@@ -366,6 +366,21 @@ if [[ -n $gui ]]; then
     env -u DISPLAY "$gui" bad.json --screenshot "$work/s.png"
 fi
 
+# 14. Names in output are escaped: a measured file or a record whose name holds a newline is
+# printed on one line, as "...\n...".
+injected=$((injected + 1))
+named=$work/$'sp\nec.data_spec'
+cp "$here/../../data/ndbc/41010.data_spec" "$named"
+"$seastate" summary --spectrum-file "$named" > "$work/out" 2> "$work/err"
+got=$?
+source_line=$(grep -F "source" "$work/out")
+echo "fault name-in-output: exit status $got, $source_line"
+if [[ $got -ne 0 || $(grep -c "ec.data_spec" "$work/out") -ne 1 || $source_line != *'sp\nec.data_spec'* ]]; then
+  failures+=("name-in-output: exit status $got, the name not escaped on one line: $(head -c 300 "$work/out")")
+else
+  survived=$((survived + 1))
+fi
+
 # 8. Out of memory outside `run`: every command under address-space limits from too small to start
 # to enough, on outputs and inputs of tens of MB (JSON documents, a scenario at the value cap, a
 # long record). Each must exit 0, 1 with one line about memory, or 2 (bad input) with one line;
