@@ -12,7 +12,9 @@
 #include <map>
 #include <scenario/ScenarioJson.h>
 #include <sstream>
+#include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 using namespace seastate;
 
@@ -32,7 +34,9 @@ struct RunResult {
 
 /// Runs seastate with the arguments (already shell-quoted), capturing stdout and stderr.
 RunResult runSeastate(const std::string& arguments) {
-    const std::string errPath = testing::TempDir() + "seastate_stderr.txt";
+    // One file per process: ctest runs these tests in parallel, each in its own process.
+    const std::string errPath =
+        testing::TempDir() + "seastate_stderr_" + std::to_string(::getpid()) + ".txt";
     const std::string command =
         std::string("'") + SEASTATE_EXECUTABLE + "' " + arguments + " 2>'" + errPath + "'";
     RunResult result;
