@@ -5,10 +5,12 @@
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/MeasuredSpectrum.h>
+#include <seastate/core/Quoted.h>
 #include <seastate/core/SpectrumText.h>
 
 #include <algorithm>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -60,6 +62,12 @@ void StdoutWriter::flush() {
 void NumberTable::addRow(std::vector<double> row) {
     if (row.size() != m_columns.size()) {
         throw std::logic_error("NumberTable: row width differs from the column count");
+    }
+    for (std::size_t c = 0; c < row.size(); ++c) {
+        if (!std::isfinite(row[c])) { // the table is written whole later: nothing is written
+            throw std::runtime_error("the model gave a non-finite " + m_columns[c] +
+                                     "; nothing was written");
+        }
     }
     m_rows.push_back(std::move(row));
 }
@@ -182,8 +190,8 @@ void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
                formatNumber(core::nauticalFromTheta(theta)) + " deg true)";
     };
     out << "SeaState sea state (measured spectrum)\n"
-        << "  source              " << m.source << (m.time.empty() ? "" : ", record " + m.time)
-        << '\n'
+        << "  source              " << core::quotePath(m.source)
+        << (m.time.empty() ? "" : ", record " + m.time) << '\n'
         << "  bins                n = " << m.bins.size() << ", " << formatNumber(set.band.wMin)
         << " to " << formatNumber(set.band.wMax)
         << " rad/s, uneven (edges at midpoints between the file's frequencies)\n"
