@@ -37,7 +37,24 @@ show build/asan/reports/fuzz-scenario.txt "fuzz scenario"
 show build/asan/reports/fuzz-cli.txt "fuzz cli"
 battery build/ci/reports "ci "
 battery build/asan/reports "asan "
-show build/ci/reports/faults.txt "faults"
+faults() { # "faults: N injected, M survived" added up over the fault tests' reports in $1
+  local injected=0 survived=0 tests=0 line
+  for report in "$1"/faults-*.txt; do
+    [[ -f $report ]] || continue
+    line=$(cat "$report")
+    if [[ $line =~ ([0-9]+)\ injected,\ ([0-9]+)\ survived ]]; then
+      injected=$((injected + BASH_REMATCH[1]))
+      survived=$((survived + BASH_REMATCH[2]))
+      tests=$((tests + 1))
+    fi
+  done
+  if [[ $tests -eq 0 ]]; then
+    echo "faults: not run"
+  else
+    echo "faults: $injected injected, $survived survived ($tests tests)"
+  fi
+}
+faults build/ci/reports
 show build/ci/reports/soak-wind.txt "wind soak"
 show build/ci/reports/soak-gui.txt "gui soak"
 echo "==============================="

@@ -5,13 +5,18 @@
 # every name a run uses. After each, the series left must open and list only complete frames
 # (check_series.py reads every listed file with VTK), the run's exit status must say what
 # happened, and a rerun with --force must succeed and leave no file of the old run behind.
-# Usage: run.sh SEASTATE REPORT_FILE [SEASTATE_GUI]   (runs as root: mounts a small tmpfs and a
-# read-only bind)
+# Usage: run.sh SEASTATE REPORT_FILE [SEASTATE_GUI [SECTION...]]   (runs as root: mounts a small
+# tmpfs and a read-only bind). With SECTIONs (numbers) it runs only those, so that ctest can run
+# the sections as tests of their own side by side; each section stands alone. The sections are
+# not indented inside their `if`, so that their here-documents keep their closing word at the
+# line's start.
 set -uo pipefail
 
 seastate=$1
 report=$2
 gui=${3:-} # seastate-gui, for its own edges (section 13); left out when not built
+sections=("${@:4}")
+wanted() { [[ ${#sections[@]} -eq 0 || " ${sections[*]} " == *" $1 "* ]]; }
 here=$(cd "$(dirname "$0")" && pwd)
 scenario=$here/fault-scenario.json
 check="/usr/bin/python3 $here/check_series.py"
@@ -67,6 +72,14 @@ survives() { # name folder expected-status got-status
   echo "fault $name: survived, $listed complete frames listed"
 }
 
+# Frames that take a while (a 256-cell, 4-level grid, every array, zlib): sections 5 and 7.
+cat > "$work/large.json" <<'JSON'
+{"wind": [{"time": 0, "speed": 10, "direction": 0}], "grid": {"cells": 256, "levels": 4},
+ "output": {"fps": 10, "duration": 1000, "compression": "zlib",
+            "arrays": ["Displacement", "Height", "HorizontalDisplacement", "Jacobian", "Normals", "RestPosition"]}}
+JSON
+
+if wanted 1; then
 # 1. A full file system: a 4 MB tmpfs (or, where mounting is not allowed, a 4 MB file-size limit).
 injected=$((injected + 1))
 mkdir -p "$work/small"
@@ -81,6 +94,9 @@ else
   survives full-fs-rlimit "$work/small/out" 1 $?
 fi
 
+fi # section 1
+
+if wanted 2; then
 # 2. The folder made read-only mid-run (chmod does not stop root).
 injected=$((injected + 1))
 out=$work/ro/out
@@ -101,6 +117,9 @@ got=$?
 if [[ $how == immutable ]]; then chattr -i "$out"; else umount "$out"; fi
 survives "read-only ($how)" "$out" 1 "$got"
 
+fi # section 2
+
+if wanted 3; then
 # 3. Signals at random frames: SIGINT and SIGTERM stop cleanly (128 + signal), SIGKILL leaves what
 # the atomic renames left.
 for signal in INT TERM KILL HUP QUIT KILL; do
@@ -116,6 +135,9 @@ for signal in INT TERM KILL HUP QUIT KILL; do
   survives "SIG$signal" "$out" $((128 + $(kill -l "$signal"))) "$got"
 done
 
+fi # section 3
+
+if wanted 4; then
 # 4. The index keeps up: tiny lz4 frames written as fast as the disk allows. Sampled for 2 s, the
 # frame files on disk never run more than 4 ahead of surface.pvd (2 waiting for their fsync, 2 in
 # the hands of the writer threads); a SIGKILL then leaves at most 4 unlisted frames.
@@ -150,13 +172,11 @@ else
   survives index-lag "$out" 137 137
 fi
 
+fi # section 4
+
+if wanted 5; then
 # 5. Stop latency: frames that take a while (a 256-cell, 4-level grid, every array, zlib). SIGINT
 # and SIGQUIT must end the run within 1 s plus the time of one frame (measured as a 1-frame run).
-cat > "$work/large.json" <<'JSON'
-{"wind": [{"time": 0, "speed": 10, "direction": 0}], "grid": {"cells": 256, "levels": 4},
- "output": {"fps": 10, "duration": 1000, "compression": "zlib",
-            "arrays": ["Displacement", "Height", "HorizontalDisplacement", "Jacobian", "Normals", "RestPosition"]}}
-JSON
 start=$(date +%s%N)
 "$seastate" run --scenario "$work/large.json" --out "$work/one" --frames 1 > /dev/null 2>&1
 frame_ms=$((($(date +%s%N) - start) / 1000000))
@@ -180,6 +200,9 @@ for signal in INT QUIT; do
   fi
 done
 
+fi # section 5
+
+if wanted 6; then
 # 6. A hostile user who can write to the output folder keeps planting symlinks to a root-only file
 # at every name a run uses (and swaps any temporary it sees for one). The file must stay as it was;
 # the run may fail (exit 1) but never writes through a link, crashes or hangs.
@@ -195,7 +218,9 @@ chmod 600 "$secret"
 before=$(md5sum < "$secret")
 names="surface.pvd components.pvd spectrum.csv components.csv"
 for i in $(seq -f '%06g' 0 40); do names="$names surface_$i.vtp components_$i.vtp"; done
-"${background[@]}" "$seastate" run --scenario "$scenario" --out "$out" --frames 30 > /dev/null 2> "$work/err" &
+# A run still going after 120 s counts as hung: timeout kills it (exit 137).
+"${background[@]}" timeout --signal=KILL 120 "$seastate" run --scenario "$scenario" --out "$out" \
+  --frames 30 > /dev/null 2> "$work/err" &
 pid=$!
 wait_frames "$out" 1 "$pid" # the folder is open: from now on every name is contested
 setpriv --reuid=nobody --regid=nogroup --clear-groups bash -c '
@@ -205,11 +230,8 @@ setpriv --reuid=nobody --regid=nogroup --clear-groups bash -c '
     for t in "$out"/*.tmp; do [[ -L $t ]] || { rm -f "$t"; ln -sfn "$secret" "$t"; } 2>/dev/null; done
   done' attacker "$out" "$secret" $names &
 attacker=$!
-( sleep 120; kill -KILL "$pid" 2>/dev/null ) &
-watchdog=$!
 wait "$pid"
 got=$?
-kill "$watchdog" 2>/dev/null
 kill "$attacker" 2>/dev/null; wait "$attacker" 2>/dev/null
 after=$(md5sum < "$secret")
 echo "fault symlink-attack: run exit status $got, $(find "$out" -maxdepth 1 -type l | wc -l) planted links left untouched"
@@ -222,6 +244,9 @@ else
 fi
 rm -rf "$attack"
 
+fi # section 6
+
+if wanted 7; then
 # 7. Out of memory: address-space limits (KiB) from too small to start, through the ones a run is
 # refused under (VTK's compressor once died at 180 to 225 MB), to just above what it is asked for.
 # Each run must end with exit 1 and one line saying so (or succeed), never abort, and leave a valid
@@ -248,6 +273,9 @@ for limit in 100000 150000 180000 190000 200000 205000 210000 215000 220000 2250
   fi
 done
 
+fi # section 7
+
+if wanted 9; then
 # 9. A stop during the catch-up to a late --from (1.8e7 model steps, several seconds, before the
 # first frame): SIGINT and SIGTERM must end it within 1 s, with a valid empty series.
 for signal in INT TERM; do
@@ -270,6 +298,9 @@ for signal in INT TERM; do
   fi
 done
 
+fi # section 9
+
+if wanted 10; then
 # 10. A run started under nohup goes on after SIGHUP (a signal ignored at the start stays
 # ignored), and still stops on SIGINT.
 injected=$((injected + 1))
@@ -292,6 +323,9 @@ else
   survives nohup "$out" 130 "$got"
 fi
 
+fi # section 10
+
+if wanted 11; then
 # 11. --force replaces only the names the series itself uses: files named almost like frames
 # (other digit counts, other piece numbers) are somebody else's and stay as they were.
 injected=$((injected + 1))
@@ -315,6 +349,9 @@ else
   survived=$((survived + 1))
 fi
 
+fi # section 11
+
+if wanted 12; then
 # 12. The cost of a frame does not grow with the series (the index once was rewritten whole at
 # every frame: CPU time grew as frames^2). Tiny frames on a tmpfs (no disk waits), 500 and 4000 of
 # them: 8 times the frames must cost at most 11 times the CPU time (linear is 8, plus start-up;
@@ -342,6 +379,9 @@ else
 fi
 umount "$work/cpu" 2>/dev/null
 
+fi # section 12
+
+if wanted 13; then
 # 13. seastate-gui's edges, without a display: its help written to a full device is a failure
 # (exit 1), a display that does not answer is a message and exit 1 (Qt's xcb platform aborts), a
 # stray word on its command line is bad input (exit 2). Each with one line on stderr.
@@ -366,6 +406,9 @@ if [[ -n $gui ]]; then
     env -u DISPLAY "$gui" bad.json --screenshot "$work/s.png"
 fi
 
+fi # section 13
+
+if wanted 14; then
 # 14. Names in output are escaped: a measured file or a record whose name holds a newline is
 # printed on one line, as "...\n...".
 injected=$((injected + 1))
@@ -381,6 +424,9 @@ else
   survived=$((survived + 1))
 fi
 
+fi # section 14
+
+if wanted 8; then
 # 8. Out of memory outside `run`: every command under address-space limits from too small to start
 # to enough, on outputs and inputs of tens of MB (JSON documents, a scenario at the value cap, a
 # long record). Each must exit 0, 1 with one line about memory, or 2 (bad input) with one line;
@@ -440,6 +486,7 @@ for command in "${oom_commands[@]}"; do
     survived=$((survived + 1))
   fi
 done
+fi # section 8
 
 for f in "${failures[@]}"; do
   echo "FAIL $f"
