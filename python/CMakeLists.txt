@@ -1,7 +1,7 @@
 # The Python module `seastate` (pybind11, NumPy arrays): core's spectra, seas, evaluators, gauges
 # and record statistics. The sea options are read by the command line's own ModelOptions (and
-# measured files by app/measured), so the module accepts and rejects what the CLI does, with the
-# same messages.
+# measured files and scenarios by seastate_scenario), so the module accepts and rejects what the
+# CLI does, with the same messages.
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -14,19 +14,18 @@ pybind11_add_module(seastate_python MODULE NO_EXTRAS
   src/BindRecords.cpp
   src/BindSession.cpp
   "${PROJECT_SOURCE_DIR}/app/cli/ModelOptions.cpp"
-  "${PROJECT_SOURCE_DIR}/app/measured/MeasuredFiles.cpp"
-  "${PROJECT_SOURCE_DIR}/app/scenario/ScenarioJson.cpp"
 )
 set_target_properties(seastate_python PROPERTIES OUTPUT_NAME seastate
                                                  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 target_include_directories(seastate_python PRIVATE "${PROJECT_SOURCE_DIR}/app"
                                                    "${PROJECT_SOURCE_DIR}/app/cli"
                                                    "${PROJECT_SOURCE_DIR}/app/measured")
-target_link_libraries(seastate_python PRIVATE SeaState::core CLI11::CLI11 ZLIB::ZLIB
-                                             nlohmann_json::nlohmann_json)
+target_link_libraries(seastate_python PRIVATE seastate_scenario SeaState::core CLI11::CLI11
+                                             ZLIB::ZLIB nlohmann_json::nlohmann_json)
 seastate_configure_target(seastate_python)
-# A shared module links core's objects: they must be position independent.
-set_property(TARGET seastate_core PROPERTY POSITION_INDEPENDENT_CODE ON)
+# A shared module links core's and the scenario library's objects: they must be position
+# independent.
+set_property(TARGET seastate_core seastate_scenario PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 # Relative to the install prefix; the default is on Debian's sys.path for the prefix /usr/local.
 set(SEASTATE_PYTHON_INSTALL_DIR

@@ -7,11 +7,10 @@ import numpy as np
 import pytest
 
 import seastate
-from conftest import SOURCE, cli_json, run_cli
+from conftest import SOURCE, assert_components_match_cli, cli_json, run_cli
 
 G = 9.8
 
-FIELDS = ("w", "theta", "k", "amplitude", "phase", "dw", "dtheta")
 
 
 def pm(w, u):
@@ -125,9 +124,7 @@ def test_components_agree_with_the_cli(args):
     sea = seastate.Sea(**options)
     cli = cli_json("components", "--format", "json", *args)
     assert len(sea) == len(cli["components"]) > 0
-    for name in FIELDS:
-        want = np.array([c[name] for c in cli["components"]])
-        np.testing.assert_allclose(getattr(sea, name), want, rtol=1e-12, atol=0, err_msg=name)
+    assert_components_match_cli(sea, cli["components"])
     assert sea.sea_state_class == cli["class"]
     assert sea.spectrum == cli["spectrum"]
     for key in ("w_min", "w_max", "dw", "count"):

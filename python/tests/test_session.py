@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import seastate
-from conftest import SOURCE, cli_error, cli_json
+from conftest import SOURCE, assert_components_match_cli, cli_error, cli_json
 
 SCENARIO = "data/scenarios/moderate-to-rough.json"
 
@@ -18,9 +18,7 @@ def test_live_components_agree_with_the_cli(at):
     sea = session.sea()
     assert len(sea) == len(cli["components"]) > 0
     np.testing.assert_array_equal(session.ids, [c["id"] for c in cli["components"]])
-    for name in ("w", "theta", "k", "amplitude", "phase", "dw", "dtheta"):
-        want = np.array([c[name] for c in cli["components"]])
-        np.testing.assert_allclose(getattr(sea, name), want, rtol=1e-12, atol=0, err_msg=name)
+    assert_components_match_cli(sea, cli["components"])
     np.testing.assert_allclose(session.target, [c["target"] for c in cli["components"]],
                                rtol=1e-12, atol=0)
     assert session.hs == pytest.approx(cli["hs_components"], rel=1e-12)
