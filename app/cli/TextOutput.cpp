@@ -178,7 +178,8 @@ void writeMeasuredSummary(std::ostream& out, const core::ComponentSet& set,
     std::string directions = "the sea's spreading " + core::toString(p.spreading.model) +
                              " around " + formatNumber(core::radToDeg(p.direction)) + " deg";
     if (!m.bins.empty() && m.bins.front().directional == core::BinDirectional::Fourier) {
-        directions = "the file's Fourier coefficients (r1, r2, alpha1, alpha2)";
+        directions = "the file's Fourier coefficients (r1, r2, alpha1, alpha2), " +
+                     core::labelOf(p.directionEstimator);
     } else if (!m.bins.empty() && m.bins.front().directional == core::BinDirectional::MeanSpread) {
         directions = "the file's mean direction and spread (cos-2s)";
     }

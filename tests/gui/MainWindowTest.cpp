@@ -483,9 +483,9 @@ private slots:
         QVERIFY(scenario.sea.spectrum == core::SpectrumModel::Measured);
         QCOMPARE(QString::fromStdString(scenario.wind.front().record),
                  QStringLiteral("2020-06-08 03:50"));
-        // 46 bins over the full circle of 2 x 16 directions, less the cells clipping leaves empty
-        // (973 for this record, as `seastate summary --spectrum-file` reports).
-        QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
+        // 46 bins over the full circle of 2 x 16 directions, less the cells of the bins without
+        // energy (1152 for this record, as `seastate summary --spectrum-file` reports).
+        QCOMPARE(m_window->controller().model().components().size(), std::size_t{1152});
         QVERIFY(m_window->windowTitle().contains(QStringLiteral("41010.data_spec")));
         // A file that is not a buoy spectrum changes nothing and says why.
         QTemporaryDir dir;
