@@ -5,11 +5,13 @@
 #include "GaugeDock.h"
 #include "HeapSettings.h"
 #include "MainWindow.h"
+#include "ViewActions.h"
 #include "scenario/ScenarioJson.h"
 
 #include <seastate/core/Quoted.h>
 #include <seastate/vis/Colormaps.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QCoreApplication>
@@ -117,6 +119,10 @@ struct GuiOptions {
     QCommandLineOption screenshot{
         "screenshot", "Save a PNG of the window after --after seconds, then exit.", "FILE"};
     QCommandLineOption after{"after", "Seconds before the screenshot (default 2).", "SECONDS", "2"};
+    QCommandLineOption at{"at",
+                          "Start paused at time T (s, at most 3600) of the scenario, the session "
+                          "replayed to it (space plays on).",
+                          "T"};
     QCommandLineOption benchmark{"benchmark-frames",
                                  "Measure N frames (render only, overlays off, overlays on), "
                                  "print ms per frame and fps, then exit.",
@@ -144,8 +150,8 @@ struct GuiOptions {
                                          "components (keyboard: Help > Keyboard).");
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions({scenario, screenshot, after, benchmark, field, colormap, gauge, tab,
-                           view, size, threads, resetSettings});
+        parser.addOptions({scenario, screenshot, after, at, benchmark, field, colormap, gauge,
+                           tab, view, size, threads, resetSettings});
     }
 };
 
@@ -290,6 +296,14 @@ int main(int argc, char** argv) {
     if (!ok || !(after >= 0.0) || after > 3600.0) {
         return usageError("--after must be a number of seconds in [0, 3600]");
     }
+    std::optional<double> startAt;
+    if (parser.isSet(cli.at)) {
+        // Replaying the session to T costs T / kDefaultSessionStep model steps: an hour takes seconds.
+        startAt = parser.value(cli.at).toDouble(&ok);
+        if (!ok || !(*startAt >= 0.0) || *startAt > 3600.0) {
+            return usageError("--at must be a time in [0, 3600] s");
+        }
+    }
     int benchmarkFrames = 0;
     if (parser.isSet(cli.benchmark)) {
         benchmarkFrames = parser.value(cli.benchmark).toInt(&ok);
@@ -403,9 +417,13 @@ int main(int argc, char** argv) {
     int status = 0;
     // Once the window's layout is in place: a dock shown before that would stand beside the charts
     // (and widen the window), a tab raised before that would not stay in front.
-    QTimer::singleShot(0, window.get(), [&window, &status, gauges, tab, view] {
+    QTimer::singleShot(0, window.get(), [&window, &status, gauges, tab, view, startAt] {
         if (view) {
             window->applyViewPreset(*view);
+        }
+        if (startAt) {
+            window->actions()->pause()->setChecked(true);
+            window->seek(*startAt);
         }
         for (const auto& [x, z] : gauges) {
             if (!window->gauges()->addGauge(x, z)) {
