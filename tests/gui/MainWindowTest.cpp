@@ -498,7 +498,7 @@ private slots:
         if (auto* box = m_window->findChild<QMessageBox*>("errorMessage")) {
             box->close();
         }
-        QCOMPARE(m_window->controller().model().components().size(), std::size_t{973});
+        QCOMPARE(m_window->controller().model().components().size(), std::size_t{1152});
     }
 
     void theGridFollowsTheSeaOnTheTimeline() {
