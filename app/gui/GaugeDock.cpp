@@ -33,8 +33,9 @@ namespace {
 constexpr double kTwoPi = 6.28318530717958647692;
 constexpr int kRefreshMs = 250; // the charts of FramePresenter refresh at 4 Hz too
 
-QDoubleSpinBox* positionBox(const QString& prefix) {
+QDoubleSpinBox* positionBox(const QString& prefix, const QString& tip) {
     auto* box = new QDoubleSpinBox;
+    box->setToolTip(tip);
     box->setRange(-1.0e6, 1.0e6);
     box->setDecimals(1);
     box->setPrefix(prefix);
@@ -61,11 +62,15 @@ GaugeDock::GaugeDock(SimulationController& controller, QWidget* parent)
     auto* placeButton = new QToolButton;
     placeButton->setDefaultAction(m_place);
     row->addWidget(placeButton);
-    m_x = positionBox(QStringLiteral("x "));
-    m_z = positionBox(QStringLiteral("z "));
+    m_x = positionBox(QStringLiteral("x "), tr("x of the next gauge that Add at places (m, east)"));
+    m_z =
+        positionBox(QStringLiteral("z "), tr("z of the next gauge that Add at places (m, south)"));
     auto* add = new QPushButton(tr("Add at"));
+    add->setToolTip(tr("Place a wave gauge at the fixed position x, z"));
     auto* remove = new QPushButton(tr("Remove last"));
+    remove->setToolTip(tr("Remove the gauge placed last, with its record"));
     auto* save = new QPushButton(tr("Save CSV..."));
+    save->setToolTip(tr("Save every gauge's record (time, elevation, displacement) as CSV"));
     add->setObjectName(QStringLiteral("addGauge"));
     row->addWidget(add);
     row->addWidget(m_x);

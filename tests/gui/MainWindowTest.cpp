@@ -250,10 +250,7 @@ private slots:
         QStringList missing;
         QList<QWidget*> roots;
         for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
-            // The Gauges dock's controls are not yet covered.
-            if (dock != static_cast<QDockWidget*>(m_window->gauges())) {
-                roots.append(dock);
-            }
+            roots.append(dock);
         }
         for (QToolBar* bar : m_window->findChildren<QToolBar*>()) {
             roots.append(bar);
