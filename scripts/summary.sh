@@ -11,21 +11,22 @@ tests_line() { # "N tests passed of M" from a ctest log
   fi
 }
 show() { [[ -f $1 ]] && sed "s/^/${3:-}/" "$1" || echo "$2: not run"; }
-battery() { # "bad inputs: N tried, M passed" added up over the battery's shards in $1
-  local tried=0 passed=0 shards=0 line
-  for report in "$1"/bad-inputs-*.txt; do
+added_up() { # "WHAT: N FIRST, M SECOND" added up over the reports matching PATTERN
+  # Usage: added_up PATTERN WHAT FIRST SECOND   (each report a line "...: N FIRST, M SECOND")
+  local pattern=$1 what=$2 first=$3 second=$4 a=0 b=0 reports=0 line
+  for report in $pattern; do
     [[ -f $report ]] || continue
     line=$(cat "$report")
-    if [[ $line =~ ([0-9]+)\ tried,\ ([0-9]+)\ passed ]]; then
-      tried=$((tried + BASH_REMATCH[1]))
-      passed=$((passed + BASH_REMATCH[2]))
-      shards=$((shards + 1))
+    if [[ $line =~ ([0-9]+)\ $first,\ ([0-9]+)\ $second ]]; then
+      a=$((a + BASH_REMATCH[1]))
+      b=$((b + BASH_REMATCH[2]))
+      reports=$((reports + 1))
     fi
   done
-  if [[ $shards -eq 0 ]]; then
-    echo "$2bad inputs: not run"
+  if [[ $reports -eq 0 ]]; then
+    echo "$what: not run"
   else
-    echo "$2bad inputs: $tried tried, $passed passed ($shards shards)"
+    echo "$what: $a $first, $b $second ($reports tests)"
   fi
 }
 
@@ -35,30 +36,13 @@ echo "ci tests:        $(tests_line build/ci/reports/ctest.log)"
 echo "sanitizer tests: $(tests_line build/asan/reports/ctest.log) (ASan + UBSan, halt on error; with the fuzz corpora)"
 show build/asan/reports/fuzz-scenario.txt "fuzz scenario"
 show build/asan/reports/fuzz-cli.txt "fuzz cli"
-battery build/ci/reports "ci "
-battery build/asan/reports "asan "
-faults() { # "faults: N injected, M survived" added up over the fault tests' reports in $1
-  local injected=0 survived=0 tests=0 line
-  for report in "$1"/faults-*.txt; do
-    [[ -f $report ]] || continue
-    line=$(cat "$report")
-    if [[ $line =~ ([0-9]+)\ injected,\ ([0-9]+)\ survived ]]; then
-      injected=$((injected + BASH_REMATCH[1]))
-      survived=$((survived + BASH_REMATCH[2]))
-      tests=$((tests + 1))
-    fi
-  done
-  if [[ $tests -eq 0 ]]; then
-    echo "faults: not run"
-  else
-    echo "faults: $injected injected, $survived survived ($tests tests)"
-  fi
-}
-faults build/ci/reports
+added_up "build/ci/reports/bad-inputs-*.txt" "ci bad inputs" tried passed
+added_up "build/asan/reports/bad-inputs-*.txt" "asan bad inputs" tried passed
+added_up "build/ci/reports/faults-*.txt" faults injected survived
 show build/ci/reports/soak-wind.txt "wind soak"
 show build/ci/reports/soak-gui.txt "gui soak"
 echo "==============================="
-# One plain closing line over the three ctest runs.
+# One plain closing line over the two ctest runs.
 passed=0
 failed=0
 for log in build/ci/reports/ctest.log build/asan/reports/ctest.log; do
