@@ -41,6 +41,7 @@ added_up "build/asan/reports/bad-inputs-*.txt" "asan bad inputs" tried passed
 added_up "build/ci/reports/faults-*.txt" faults injected survived
 show build/ci/reports/soak-wind.txt "wind soak"
 show build/ci/reports/soak-gui.txt "gui soak"
+[[ -f build/ci/reports/tidy.txt ]] && tail -1 build/ci/reports/tidy.txt || echo "clang-tidy: not run"
 echo "==============================="
 # One plain closing line over the two ctest runs.
 passed=0

@@ -86,8 +86,12 @@ void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<doubl
             }
             etaColumn = find(wanted);
             if (tColumn == fields.size() || etaColumn == fields.size()) {
-                throw UsageError(where + "expected a header with a t column and a " + wanted +
-                                 " column (found \"" + line.substr(0, 60) + "\")");
+                std::string message = where;
+                message +=
+                    "expected a header with a t column and a " + wanted + " column (found \"";
+                message += line.substr(0, 60);
+                message += "\")";
+                throw UsageError(message);
             }
             columns = fields.size();
             header = true;

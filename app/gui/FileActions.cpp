@@ -87,7 +87,7 @@ void FileActions::fillRecentMenu(QMenu* menu) {
     menu->clear();
     const QStringList recent = recentScenarios();
     for (int i = 0; i < recent.size(); ++i) {
-        const QString path = recent[i];
+        const QString& path = recent[i];
         QAction* action = menu->addAction(tr("&%1 %2").arg(i + 1).arg(QFileInfo(path).fileName()),
                                           this, [this, path] { loadScenario(path); });
         action->setToolTip(path);

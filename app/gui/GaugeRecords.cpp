@@ -143,7 +143,10 @@ std::string GaugeRecords::csv() const {
     text += "\nt";
     for (std::size_t g = 1; g <= m_gauges.size(); ++g) {
         const std::string n = std::to_string(g);
-        text += ",eta_" + n + ",dx_" + n + ",dz_" + n + ",folded_" + n;
+        for (const char* column : {",eta_", ",dx_", ",dz_", ",folded_"}) {
+            text += column;
+            text += n;
+        }
     }
     text += '\n';
     // Gauges added at different times start at different samples: rows cover the union of the

@@ -72,7 +72,7 @@ std::string assumedDirectionNote(const core::Scenario& scenario) {
                                              core::degToRad(scenario.wind.front().directionDeg));
     for (const auto& record : scenario.measured.records) {
         sea.measured = record;
-        const std::string note = assumedDirectionNote(sea);
+        std::string note = assumedDirectionNote(sea);
         if (!note.empty()) {
             return note;
         }

@@ -156,8 +156,8 @@ void setFarSea(vtkActor* farSea, vtkCamera* camera, const FogParams& fog, double
     float f[3];
     float r[3];
     float u[3];
-    for (int i = 0; i < 3; ++i) {
-        right[i] /= std::max(rightLength, 1e-12);
+    for (double& component : right) {
+        component /= std::max(rightLength, 1e-12);
     }
     // up = right x forward
     const double trueUp[3] = {right[1] * forward[2] - right[2] * forward[1],

@@ -73,8 +73,8 @@ void PvdSeries::add(double time, const std::string& file) {
             break;
         }
     }
-    m_pending.push_back(std::string("    <DataSet timestep=\"") + timestep +
-                        "\" part=\"0\" file=\"" + escaped(file) + "\"/>\n");
+    m_pending.push_back(std::string(R"(    <DataSet timestep=")") + timestep +
+                        R"(" part="0" file=")" + escaped(file) + "\"/>\n");
 }
 
 void PvdSeries::removeLast() {

@@ -151,7 +151,7 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
     // axis so that the tail, where Rayleigh is tested, is visible; Rayleigh exp(-2 x^2) beside.
     const auto ranked = [](const std::vector<double>& values, double reference) {
         std::vector<double> x, p;
-        const double n = static_cast<double>(values.size());
+        const auto n = static_cast<double>(values.size());
         for (std::size_t i = 0; i < values.size(); ++i) {
             if (values[i] > 0.0 && reference > 0.0) {
                 x.push_back(values[i] / reference);

@@ -63,6 +63,7 @@ std::string labelOf(E value) {
 template <typename E>
 std::vector<E> valuesOf() {
     std::vector<E> values;
+    values.reserve(NameTable<E>::kTable.size());
     for (const NamedValue<E>& row : NameTable<E>::kTable) {
         values.push_back(row.value);
     }
