@@ -16,6 +16,8 @@ packages=(
   # Fuzzing (libFuzzer with clang), and the fault tests' mounts and immutable folders
   # (util-linux, mount, e2fsprogs).
   clang libclang-rt-14-dev util-linux mount e2fsprogs
+  # clang-tidy (scripts/tidy.sh, the last stage of scripts/test.sh).
+  clang-tidy
   # The Python module (SEASTATE_PYTHON) and its tests.
   python3-dev pybind11-dev python3-numpy python3-pytest
 )
