@@ -1,6 +1,7 @@
 // The viewpoint moves, framing, presets and limits of the GUI's camera.
 #include "CameraMath.h"
 
+#include <seastate/core/Angles.h>
 #include <seastate/core/ViewGrid.h>
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 namespace seastate::app {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 double radians(double degrees) {
     return degrees * kPi / 180.0;

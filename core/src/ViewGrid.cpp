@@ -2,6 +2,7 @@
 // triangulation of the rings and the anti-aliasing fade (docs/grid.md derives every formula).
 #include "Validate.h"
 
+#include <seastate/core/Angles.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/ViewGrid.h>
 
@@ -14,7 +15,6 @@ namespace seastate::core {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kMaxView = limits::kMaxViewpoint; // (m)
 constexpr double kMaxVertices = 33554432.0;        // 2^25: about 0.7 GB of vertex and index arrays
 

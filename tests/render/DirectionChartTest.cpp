@@ -1,5 +1,6 @@
 // The directional chart (vis::DirectionChart) and the charts' hover hit test (vis/ChartPicking):
 // drawn offscreen, where components land, equal axis scales, the table it shows, and the picks.
+#include <seastate/core/Angles.h>
 #include <seastate/vis/ChartOverlays.h>
 #include <seastate/vis/ChartPicking.h>
 #include <seastate/vis/DirectionChart.h>
@@ -28,7 +29,7 @@ using namespace seastate;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using seastate::core::kPi;
 
 // Four components, one in each state, in four directions; amplitudes 0.2 .. 0.8 m.
 vis::AmplitudeChartData fourStates(double wind) {

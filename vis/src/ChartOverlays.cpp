@@ -3,6 +3,7 @@
 #include "CachedLayerPass.h"
 #include "ChartStyle.h"
 
+#include <seastate/core/Angles.h>
 #include <seastate/vis/ChartOverlays.h>
 
 #include <vtkAxis.h>
@@ -35,7 +36,7 @@
 namespace seastate::vis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 // Tick intervals of the value axes: at most this many, round (niceTicks).
 constexpr int kValueIntervals = 4;

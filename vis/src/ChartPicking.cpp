@@ -1,4 +1,5 @@
 // The charts' hit tests and the components' readouts.
+#include <seastate/core/Angles.h>
 #include <seastate/vis/ChartPicking.h>
 #include <seastate/vis/DirectionChart.h>
 
@@ -13,7 +14,7 @@
 namespace seastate::vis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 // The pixel of `value` along `axis` (component `dim` of its end points), linear between them.
 double axisPixel(vtkAxis* axis, int dim, double value) {

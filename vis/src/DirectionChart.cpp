@@ -1,6 +1,7 @@
 // The directional chart of the live components, in a vtkChartXY whose axes are laid on a square.
 #include "ChartStyle.h"
 
+#include <seastate/core/Angles.h>
 #include <seastate/vis/ChartMath.h>
 #include <seastate/vis/DirectionChart.h>
 
@@ -27,7 +28,7 @@
 namespace seastate::vis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 constexpr int kRingIntervals = 4;     // at most this many rings, at round w
 constexpr int kRingSegments = 72;     // each ring drawn as this many chords
 constexpr float kTitleHeight = 36.0F; // two lines, as the other charts' titles

@@ -1,5 +1,6 @@
 // The fog of the sea's far field and the far sea behind the surface, as shader replacements of
 // VTK's polydata mapper.
+#include <seastate/core/Angles.h>
 #include <seastate/vis/FarField.h>
 
 #include <vtkActor.h>
@@ -19,7 +20,7 @@
 namespace seastate::vis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 void setColour(vtkUniforms* uniforms, const char* name, const double colour[3]) {
     uniforms->SetUniform3f(name, colour);

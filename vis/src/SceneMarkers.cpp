@@ -1,6 +1,7 @@
 // The wind arrow and the scale bar of the 3D view.
 #include "SceneMarkers.h"
 
+#include <seastate/core/Angles.h>
 #include <seastate/vis/ScaleBar.h>
 
 #include <vtkActor.h>
@@ -29,7 +30,7 @@
 namespace seastate::vis {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 constexpr double kBarMaxFraction = 0.18; // longest bar, of the viewport's width
 constexpr double kBarRightMargin = 0.03; // fraction of the width
 constexpr double kBarBottom = 30.0;      // pixels above the viewport's bottom
