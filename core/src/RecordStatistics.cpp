@@ -11,42 +11,25 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <unsupported/Eigen/FFT>
+#include <vector>
 
 namespace seastate::core {
 namespace {
 
 using Complex = std::complex<double>;
 
-/// In-place radix-2 FFT (Cooley and Tukey 1965); a.size() must be a power of two.
+/// The discrete Fourier transform of `a` in place: forward X_k = sum_n x_n e^{-2 pi i k n / N}, or
+/// inverse with the 1/N factor (Eigen's FFT module, its kissfft backend).
 void fft(std::vector<Complex>& a, bool inverse) {
-    const std::size_t n = a.size();
-    for (std::size_t i = 1, j = 0; i < n; ++i) {
-        std::size_t bit = n >> 1U;
-        for (; (j & bit) != 0U; bit >>= 1U) {
-            j ^= bit;
-        }
-        j ^= bit;
-        if (i < j) {
-            std::swap(a[i], a[j]);
-        }
-    }
-    for (std::size_t length = 2; length <= n; length <<= 1U) {
-        const double angle = (inverse ? kTwoPi : -kTwoPi) / static_cast<double>(length);
-        for (std::size_t i = 0; i < n; i += length) {
-            for (std::size_t k = 0; k < length / 2; ++k) {
-                const Complex w = std::polar(1.0, angle * static_cast<double>(k));
-                const Complex u = a[i + k];
-                const Complex v = a[i + k + length / 2] * w;
-                a[i + k] = u + v;
-                a[i + k + length / 2] = u - v;
-            }
-        }
-    }
+    Eigen::FFT<double> transform;
+    std::vector<Complex> out(a.size());
     if (inverse) {
-        for (Complex& x : a) {
-            x /= static_cast<double>(n);
-        }
+        transform.inv(out, a);
+    } else {
+        transform.fwd(out, a);
     }
+    a.swap(out);
 }
 
 bool powerOfTwo(int n) {
