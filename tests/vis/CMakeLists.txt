@@ -13,6 +13,7 @@ add_executable(seastate_vis_tests
   GaugeMarkersTest.cpp
   ParallelExportTest.cpp
   OutputFolderTest.cpp
+  PvdSeriesTest.cpp
   SurfaceArraysTest.cpp
   SurfacePolyDataTest.cpp
 )

@@ -8,6 +8,7 @@
 #include <vtkEndian.h> // VTK_WORDS_BIGENDIAN
 
 #include <cerrno>
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <fcntl.h>
@@ -65,15 +66,10 @@ PvdSeries::~PvdSeries() {
 }
 
 void PvdSeries::add(double time, const std::string& file) {
-    // The shortest of 15, 16, 17 significant digits that reads back as the same double.
+    // The shortest text that reads back as the same double (std::to_chars' round-trip form).
     char timestep[32];
-    for (int digits = 15; digits <= 17; ++digits) {
-        std::snprintf(timestep, sizeof timestep, "%.*g", digits, time);
-        if (std::strtod(timestep, nullptr) == time) {
-            break;
-        }
-    }
-    m_pending.push_back(std::string(R"(    <DataSet timestep=")") + timestep +
+    const std::to_chars_result end = std::to_chars(timestep, timestep + sizeof timestep, time);
+    m_pending.push_back(std::string(R"(    <DataSet timestep=")") + std::string(timestep, end.ptr) +
                         R"(" part="0" file=")" + escaped(file) + "\"/>\n");
 }
 
