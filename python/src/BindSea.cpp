@@ -4,6 +4,7 @@
 #include "Bindings.h"
 #include "SeaObject.h"
 #include "SeaOptions.h"
+#include "Times.h"
 
 #include <seastate/core/Angles.h>
 #include <seastate/core/ComponentSet.h>
@@ -27,36 +28,6 @@ py::array_t<double> field(const Sea& sea, double core::WaveComponent::*member) {
         values.push_back(c.*member);
     }
     return toArray(values);
-}
-
-/// Times: a number (one time, outputs shaped like the points) or a 1-D array (outputs of shape
-/// (len(t), len(x0))).
-struct Times {
-    std::vector<double> values;
-    bool scalar = false;
-};
-
-Times readTimes(const py::object& t) {
-    Times times;
-    if (py::isinstance<py::float_>(t) || py::isinstance<py::int_>(t)) {
-        const double value = t.cast<double>();
-        if (!std::isfinite(value)) {
-            throw py::value_error("t must be finite (got " + std::string(py::str(t)) + ")");
-        }
-        times.values = {value};
-        times.scalar = true;
-        return times;
-    }
-    const ArrayView view = viewArray(t, "t");
-    times.values.assign(view.data, view.data + view.size);
-    return times;
-}
-
-std::vector<py::ssize_t> shapeOf(const Times& times, std::size_t points) {
-    if (times.scalar) {
-        return {static_cast<py::ssize_t>(points)};
-    }
-    return {static_cast<py::ssize_t>(times.values.size()), static_cast<py::ssize_t>(points)};
 }
 
 /// core evaluateReference at every point and time, into rows of `out` per time.
@@ -218,34 +189,34 @@ as keywords; an option left at None takes the CLI's default:
   ("YYYY-MM-DD hh:mm"), for a measured sea.
 Frequencies w_i at bin centres, directions by eq. 7, amplitudes by eq. 6
 a = sqrt(2 S(w) D(theta) dw dtheta), k by the dispersion relation w^2 = g k tanh(k h).)doc")
-        .def(py::init([](std::optional<double> wind, std::optional<double> direction,
-                         std::optional<py::int_> directions, std::optional<std::string> spectrum,
-                         std::optional<double> fetch, std::optional<std::string> spreading,
-                         std::optional<double> s, std::optional<double> depth,
-                         std::optional<double> gravity, std::optional<py::int_> seed,
-                         std::optional<std::string> frequencies, std::optional<double> wMin,
-                         std::optional<double> wMax, std::optional<double> dw,
-                         std::optional<std::string> spectrumFile,
-                         std::optional<std::string> record) {
-                 SeaOptions o;
-                 o.wind = wind;
-                 o.direction = direction;
-                 o.directions = decimal(directions);
-                 o.spectrum = std::move(spectrum);
-                 o.fetch = fetch;
-                 o.spreading = std::move(spreading);
-                 o.s = s;
-                 o.depth = depth;
-                 o.gravity = gravity;
-                 o.seed = decimal(seed);
-                 o.frequencies = std::move(frequencies);
-                 o.wMin = wMin;
-                 o.wMax = wMax;
-                 o.dw = dw;
-                 o.spectrumFile = std::move(spectrumFile);
-                 o.record = std::move(record);
-                 return makeSea(o);
-             }),
+        .def(py::init(
+                 [](std::optional<double> wind, std::optional<double> direction,
+                    const std::optional<py::int_>& directions, std::optional<std::string> spectrum,
+                    std::optional<double> fetch, std::optional<std::string> spreading,
+                    std::optional<double> s, std::optional<double> depth,
+                    std::optional<double> gravity, const std::optional<py::int_>& seed,
+                    std::optional<std::string> frequencies, std::optional<double> wMin,
+                    std::optional<double> wMax, std::optional<double> dw,
+                    std::optional<std::string> spectrumFile, std::optional<std::string> record) {
+                     SeaOptions o;
+                     o.wind = wind;
+                     o.direction = direction;
+                     o.directions = decimal(directions);
+                     o.spectrum = std::move(spectrum);
+                     o.fetch = fetch;
+                     o.spreading = std::move(spreading);
+                     o.s = s;
+                     o.depth = depth;
+                     o.gravity = gravity;
+                     o.seed = decimal(seed);
+                     o.frequencies = std::move(frequencies);
+                     o.wMin = wMin;
+                     o.wMax = wMax;
+                     o.dw = dw;
+                     o.spectrumFile = std::move(spectrumFile);
+                     o.record = std::move(record);
+                     return makeSea(o);
+                 }),
              py::kw_only(), py::arg("wind") = py::none(), py::arg("direction") = py::none(),
              py::arg("directions") = py::none(), py::arg("spectrum") = py::none(),
              py::arg("fetch") = py::none(), py::arg("spreading") = py::none(),

@@ -12,6 +12,8 @@ pybind11::dict bandDict(const core::FrequencyBand& band);
 
 void bindSpectra(pybind11::module_& module);
 void bindSea(pybind11::module_& module);
+/// Sea.kinematics and Sea.particle_kinematics (after bindSea).
+void bindKinematics(pybind11::module_& module);
 void bindRecords(pybind11::module_& module);
 void bindSession(pybind11::module_& module);
 

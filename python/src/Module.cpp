@@ -16,6 +16,8 @@ PYBIND11_MODULE(seastate, module) {
         "NumPy arrays. Invalid input raises ValueError with the command line's message.";
     // The command line's bad-input errors, with its messages. core's std::invalid_argument
     // (SpectrumFileError among them) is a ValueError already.
+    // pybind11's translators take the exception_ptr by value (its ExceptionTranslator type).
+    // NOLINTNEXTLINE(performance-unnecessary-value-param)
     py::register_exception_translator([](std::exception_ptr error) {
         try {
             if (error) {
@@ -31,6 +33,7 @@ PYBIND11_MODULE(seastate, module) {
     });
     seastate::python::bindSpectra(module);
     seastate::python::bindSea(module);
+    seastate::python::bindKinematics(module);
     seastate::python::bindRecords(module);
     seastate::python::bindSession(module);
 }
