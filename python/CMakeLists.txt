@@ -12,6 +12,8 @@ pybind11_add_module(seastate_python MODULE NO_EXTRAS
   src/BindSpectra.cpp
   src/BindSea.cpp
   src/BindKinematics.cpp
+  src/BindDirectional.cpp
+  src/BindKinematics.cpp
   src/BindRecords.cpp
   src/BindSession.cpp
   "${PROJECT_SOURCE_DIR}/app/cli/ModelOptions.cpp"

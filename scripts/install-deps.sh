@@ -20,6 +20,8 @@ packages=(
   clang-tidy
   # The Python module (SEASTATE_PYTHON) and its tests.
   python3-dev pybind11-dev python3-numpy python3-pytest
+  # Sea.to_xarray (optional in the module; its test skips without it).
+  python3-xarray
 )
 
 missing=()

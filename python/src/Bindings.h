@@ -14,6 +14,8 @@ void bindSpectra(pybind11::module_& module);
 void bindSea(pybind11::module_& module);
 /// Sea.kinematics and Sea.particle_kinematics (after bindSea).
 void bindKinematics(pybind11::module_& module);
+/// Sea.directional_spectrum and Sea.to_xarray (after bindSea).
+void bindDirectional(pybind11::module_& module);
 void bindRecords(pybind11::module_& module);
 void bindSession(pybind11::module_& module);
 

@@ -34,6 +34,7 @@ PYBIND11_MODULE(seastate, module) {
     seastate::python::bindSpectra(module);
     seastate::python::bindSea(module);
     seastate::python::bindKinematics(module);
+    seastate::python::bindDirectional(module);
     seastate::python::bindRecords(module);
     seastate::python::bindSession(module);
 }
