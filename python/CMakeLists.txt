@@ -1,7 +1,8 @@
-# The Python module `seastate` (pybind11, NumPy arrays): core's spectra, seas, evaluators, gauges
-# and record statistics. The sea options are read by the command line's own ModelOptions (and
-# measured files and scenarios by seastate_scenario), so the module accepts and rejects what the
-# CLI does, with the same messages.
+# The Python module `seastate` (pybind11, NumPy arrays): core's spectra, seas, evaluators, gauges,
+# kinematics and record statistics, and vis's ParaView series (the frame loop of `seastate run`,
+# seastate_run). The sea options are read by the command line's own ModelOptions (and measured
+# files and scenarios by seastate_scenario), so the module accepts and rejects what the CLI does,
+# with the same messages.
 find_package(CLI11 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -13,9 +14,9 @@ pybind11_add_module(seastate_python MODULE NO_EXTRAS
   src/BindSea.cpp
   src/BindKinematics.cpp
   src/BindDirectional.cpp
-  src/BindKinematics.cpp
   src/BindRecords.cpp
   src/BindSession.cpp
+  src/BindSeries.cpp
   "${PROJECT_SOURCE_DIR}/app/cli/ModelOptions.cpp"
 )
 set_target_properties(seastate_python PROPERTIES OUTPUT_NAME seastate
@@ -23,12 +24,17 @@ set_target_properties(seastate_python PROPERTIES OUTPUT_NAME seastate
 target_include_directories(seastate_python PRIVATE "${PROJECT_SOURCE_DIR}/app"
                                                    "${PROJECT_SOURCE_DIR}/app/cli"
                                                    "${PROJECT_SOURCE_DIR}/app/measured")
-target_link_libraries(seastate_python PRIVATE seastate_scenario SeaState::core CLI11::CLI11
-                                             ZLIB::ZLIB nlohmann_json::nlohmann_json)
+target_link_libraries(seastate_python PRIVATE seastate_scenario seastate_run SeaState::core
+                                             SeaState::vis CLI11::CLI11 ZLIB::ZLIB
+                                             nlohmann_json::nlohmann_json)
+# write_series writes through vis (VTK's XML writers): VTK's object factories must be initialised.
+find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
+vtk_module_autoinit(TARGETS seastate_python MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_python)
-# A shared module links core's and the scenario library's objects: they must be position
-# independent.
-set_property(TARGET seastate_core seastate_scenario PROPERTY POSITION_INDEPENDENT_CODE ON)
+# A shared module links core's, vis's, the scenario and the run libraries' objects: they must be
+# position independent.
+set_property(TARGET seastate_core seastate_vis seastate_scenario seastate_run
+             PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 # Relative to the install prefix; the default is on Debian's sys.path for the prefix /usr/local.
 set(SEASTATE_PYTHON_INSTALL_DIR

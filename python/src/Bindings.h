@@ -18,5 +18,6 @@ void bindKinematics(pybind11::module_& module);
 void bindDirectional(pybind11::module_& module);
 void bindRecords(pybind11::module_& module);
 void bindSession(pybind11::module_& module);
+void bindSeries(pybind11::module_& module);
 
 } // namespace seastate::python

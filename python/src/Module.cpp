@@ -37,4 +37,5 @@ PYBIND11_MODULE(seastate, module) {
     seastate::python::bindDirectional(module);
     seastate::python::bindRecords(module);
     seastate::python::bindSession(module);
+    seastate::python::bindSeries(module);
 }
