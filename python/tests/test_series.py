@@ -78,7 +78,24 @@ def test_the_series_is_the_surface_of_the_session(tmp_path):
         np.testing.assert_allclose(displacement, want, rtol=0, atol=2e-5)
         field = data.GetFieldData()
         assert vtk_to_numpy(field.GetArray("TimeValue"))[0] == pytest.approx(t, abs=1e-12)
-    assert (out / "components.pvd").is_file() and (out / "spectrum.csv").is_file()
+    # The component points of each frame are the session's live components then.
+    session = seastate.Session(str(scenario))
+    components = read_pvd(out / "components.pvd")
+    assert [t for t, _ in components] == [t for t, _ in frames]
+    for t, name in components:
+        data = read_vtp(out / name)
+        session.advance_to(t)
+        sea = session.sea()
+        np.testing.assert_array_equal(point_array(data, "Id"), session.ids)
+        # float32 or float64 in the file: to float32's rounding.
+        for array, want in (("Amplitude", sea.amplitude), ("Frequency", sea.w),
+                            ("Direction", sea.theta), ("TargetAmplitude", session.target)):
+            np.testing.assert_allclose(point_array(data, array), want, rtol=2e-7, atol=1e-12,
+                                       err_msg=array)
+        points = vtk_to_numpy(data.GetPoints().GetData())
+        np.testing.assert_allclose(points[:, 0], sea.k * np.cos(sea.theta), rtol=2e-7, atol=1e-7)
+        np.testing.assert_allclose(points[:, 2], sea.k * np.sin(sea.theta), rtol=2e-7, atol=1e-7)
+    assert (out / "spectrum.csv").is_file()
 
 
 def test_the_files_are_those_of_seastate_run(tmp_path):
