@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import seastate
-from conftest import cli_json
+from conftest import SOURCE, cli_json
 
 RHO = 1025.0
 
@@ -139,6 +139,18 @@ def test_a_point_above_the_surface_is_dry():
     np.testing.assert_array_equal(got["wet"], [False, True])
     np.testing.assert_array_equal(got["velocity"][0], 0.0)
     assert got["dynamic_pressure"][0] == 0.0 and got["dynamic_pressure"][1] != 0.0
+
+
+def test_a_sessions_live_sea_has_its_kinematics():
+    # At t = 0 a scenario's session holds the steady sea of its first wind (8 m/s, seed 4).
+    session = seastate.Session(str(SOURCE / "data/scenarios/moderate-to-rough.json"))
+    x = np.array([0.0, 25.0])
+    y = np.array([-2.0, -9.0])
+    z = np.array([5.0, -3.0])
+    live = session.sea().kinematics(x, y, z, 0.0)
+    steady = seastate.Sea(wind=8.0, seed=4).kinematics(x, y, z, 0.0)
+    for name in ("velocity", "acceleration", "dynamic_pressure", "elevation"):
+        np.testing.assert_allclose(live[name], steady[name], rtol=1e-12, atol=1e-12, err_msg=name)
 
 
 POINTS = ["--at", "5,-3,2", "--at", "-40,0,12.5", "--column", "3,4,18,4"]

@@ -118,8 +118,11 @@ def test_duration_fps_and_force(tmp_path):
     out = tmp_path / "series"
     assert seastate.write_series(str(scenario), str(out), duration=1.0, fps=2.0)["frames"] == 3
     assert [t for t, _ in read_pvd(out / "surface.pvd")] == [0.0, 0.5, 1.0]
-    with pytest.raises(ValueError, match="use force=True to write there anyway"):
+    with pytest.raises(ValueError, match="use force=True to write there anyway") as error:
         seastate.write_series(str(scenario), str(out), frames=1)
+    # The command line's message, with the keyword for its option.
+    cli = cli_error("run", "--scenario", str(scenario), "--out", str(out), "--frames", "1")
+    assert str(error.value) == cli.replace("--force", "force=True")
     assert len(read_pvd(out / "surface.pvd")) == 3  # untouched
     assert seastate.write_series(str(scenario), str(out), frames=1, force=True)["frames"] == 1
     assert len(read_pvd(out / "surface.pvd")) == 1
