@@ -14,6 +14,7 @@ add_library(seastate_core
   src/MeasuredSpectrum.cpp
   src/Quadrature.cpp
   src/NumberText.cpp
+  src/OpenFoamWaves.cpp
   src/Quoted.cpp
   src/RecordStatistics.cpp
   src/ReferenceEvaluator.cpp
