@@ -18,6 +18,9 @@ packages=(
   clang libclang-rt-14-dev util-linux mount e2fsprogs
   # clang-tidy (scripts/tidy.sh, the last stage of scripts/test.sh).
   clang-tidy
+  # OpenFOAM v1912 (interFoam, blockMesh, setFields, postProcess): the `interop` tests run
+  # SeaState's waveProperties through its irregularMultiDirectional wave model.
+  openfoam
   # The Python module (SEASTATE_PYTHON) and its tests.
   python3-dev pybind11-dev python3-numpy python3-pytest
 )
