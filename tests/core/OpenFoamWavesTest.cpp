@@ -82,7 +82,7 @@ FoamWaves readWaves(const std::string& text, const std::string& patch) {
     }
     EXPECT_LT(i, t.size()) << "no dictionary for patch " << patch;
     for (i += 2; i < t.size() && t[i] != "}";) {
-        const std::string key = t[i++];
+        const std::string& key = t[i++];
         if (key == "wavePeriods") {
             w.periods = nestedList(t, i);
         } else if (key == "waveHeights") {
@@ -92,7 +92,7 @@ FoamWaves readWaves(const std::string& text, const std::string& patch) {
         } else if (key == "waveDirs") {
             w.dirs = nestedList(t, i);
         } else {
-            const std::string value = t.at(i++);
+            const std::string& value = t.at(i++);
             EXPECT_EQ(t.at(i++), ";");
             if (key == "waveModel") {
                 w.model = value;

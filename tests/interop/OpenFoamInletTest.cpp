@@ -211,8 +211,10 @@ private:
 /// [1] a face's alpha against its wet fraction (h + eta - zMin) / dz;
 /// [2] U on the faces wholly below min(h + eta, h) against SeaState's velocity at the face centre
 ///     (m/s); v1912 holds the velocity of faces above the mean level at its value there;
-/// [3] |U| on dry faces (m/s), which must be 0.
-std::array<double, 4> inletDifference(const fs::path& dir, const ComponentSet& sea,
+/// [3] |U| on dry faces (m/s), which must be 0;
+/// [4] U on wet faces above the mean level against the wet fraction times SeaState's velocity at
+///     the mean level (m/s).
+std::array<double, 5> inletDifference(const fs::path& dir, const ComponentSet& sea,
                                       const OpenFoamWaveOptions& o) {
     const std::size_t faces = static_cast<std::size_t>(kCellsY) * kCellsZ;
     const auto centres = inletValues(dir / "0/C", faces);
@@ -220,7 +222,7 @@ std::array<double, 4> inletDifference(const fs::path& dir, const ComponentSet& s
     kp.gravity = o.gravity;
     kp.depth = o.waterDepth;
     const Kinematics kinematics(sea.components, kp);
-    std::array<double, 4> worst{};
+    std::array<double, 5> worst{};
     for (const char* time : kTimes) {
         const double t = std::stod(time);
         const auto alpha = inletValues(dir / time / "alpha.water", faces);
@@ -252,6 +254,14 @@ std::array<double, 4> inletDifference(const fs::path& dir, const ComponentSet& s
                 }
             } else if (zMin > level) {
                 worst[3] = std::max(worst[3], std::hypot(u[0], u[1], u[2]));
+            } else if (level >= o.waterDepth && zMax >= o.waterDepth) {
+                // v1912 gives a wet face above the mean level the velocity there, times its wet
+                // fraction.
+                const KinematicsSample s = kinematics.atPoint(x, 0.0, z, ts);
+                const std::array<double, 3> expected{s.velocity[0], -s.velocity[2], s.velocity[1]};
+                for (int i = 0; i < 3; ++i) {
+                    worst[4] = std::max(worst[4], std::abs(u[i] - fraction * expected[i]));
+                }
             }
         }
         for (int column = 0; column < kCellsY; ++column) {
@@ -283,11 +293,13 @@ TEST(OpenFoamInlet, InterFoamInletIsSeaStatesSea) {
     ASSERT_EQ(failure, "");
     const auto worst = inletDifference(tank.dir(), sea, o);
     std::cout << "inlet vs SeaState: eta " << worst[0] << " m, alpha " << worst[1] << ", U "
-              << worst[2] << " m/s, dry U " << worst[3] << " m/s\n";
+              << worst[2] << " m/s, dry U " << worst[3] << " m/s, U above the mean level "
+              << worst[4] << " m/s\n";
     EXPECT_LT(worst[0], kEtaTolerance);
     EXPECT_LT(worst[1], kEtaTolerance / kFaceHeight);
     EXPECT_LT(worst[2], kVelocityTolerance);
     EXPECT_EQ(worst[3], 0.0);
+    EXPECT_LT(worst[4], kVelocityTolerance);
 }
 
 // The same check fails for a file whose phases follow the opposite convention (w t - k x + phi:
