@@ -10,6 +10,7 @@ add_library(seastate_core
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
   src/Kinematics.cpp
+  src/KinematicsVolume.cpp
   src/Limits.cpp
   src/MeasuredSpectrum.cpp
   src/Quadrature.cpp

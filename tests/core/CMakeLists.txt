@@ -9,6 +9,7 @@ add_executable(seastate_core_tests
   GridSpacingTest.cpp
   JonswapLimitsTest.cpp
   KinematicsTest.cpp
+  KinematicsVolumeTest.cpp
   LimitsTest.cpp
   MeasuredSpectrumTest.cpp
   NamesTest.cpp

@@ -110,4 +110,11 @@ inline constexpr double kResolvedRecordPeakPeriods = 20.0;
 /// Two-sided confidence of the Welch spectrum's chi-square band.
 inline constexpr double kSpectrumConfidence = 0.9;
 
+/// The kinematics volume series (`seastate kinematics --volume`): cells per axis of its grid, and
+/// the points of one frame and of the whole series it may hold (a frame of 1e6 points is about
+/// 40 MB of float arrays before compression).
+inline constexpr IntRange kVolumeCells{1, 1000};
+inline constexpr long long kMaxVolumePoints = 1'000'000;
+inline constexpr double kMaxVolumeSeriesPoints = 1.0e9;
+
 } // namespace seastate::core::limits
