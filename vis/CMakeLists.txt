@@ -57,6 +57,7 @@ add_library(seastate_vis
   src/SurfacePieces.cpp
   src/SurfacePolyData.cpp
   src/VtkMessages.cpp
+  src/VolumeSeries.cpp
   src/vtkBufferedBase64OutputStream.cpp
   src/vtkCheckedCompressors.cpp
 )
