@@ -4,7 +4,9 @@
 // surface").
 #include "Commands.h"
 #include "JsonText.h"
+#include "KinematicsVolumeOutput.h"
 #include "ModelOptions.h"
+#include "NameOption.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 
@@ -34,6 +36,7 @@ struct KinematicsOptions {
     bool wheeler = false;            ///< Wheeler stretching of the Eulerian column
     double density = core::kSeaWaterDensity; ///< (kg/m^3)
     std::string format;
+    VolumeCliOptions volume; ///< --volume DIR and its options
 };
 
 /// Values (samples times points times columns) a record may hold, as for `seastate probe`.
@@ -217,6 +220,20 @@ void run(const KinematicsOptions& o) {
         throw UsageError("--density must be in " + core::limits::toString(core::kDensityRange) +
                          " kg/m^3 (got " + formatNumber(o.density) + ")");
     }
+    if (!o.volume.out.empty()) {
+        (void)sampleCount(o, 1);
+        core::KinematicsParams params;
+        params.gravity = sea.gravity;
+        params.depth = sea.depth;
+        params.density = o.density;
+        params.wheeler = o.wheeler;
+        writeKinematicsVolume(o.volume, sea, params, o.t0, o.duration, o.dt);
+        return;
+    }
+    if (!o.volume.area.empty() || !o.volume.cells.empty() || !o.volume.depth.empty() ||
+        o.volume.force) {
+        throw UsageError("--area, --cells, --volume-depth and --force need --volume DIR");
+    }
     const std::vector<Point> points = kinematicsPoints(o, sea.depth);
     const std::size_t perPoint = kQuantities.size() + (o.lagrangian ? 0 : 1);
     const long long samples = sampleCount(o, points.size() * perPoint);
@@ -327,6 +344,29 @@ void addKinematicsCommand(CLI::App& app) {
                          core::limits::toString(core::kDensityRange))
         ->capture_default_str();
     addFormatOption(*command, options->format, {Format::Csv, Format::Json});
+    auto* volume = command->add_option(
+        "--volume", options->volume.out,
+        "Write the water column under a fixed grid as a ParaView series to this folder instead "
+        "(volume.pvd, one .vts per time: Velocity, Acceleration, DynamicPressure; created if "
+        "missing, refused if it holds other files unless --force)");
+    volume->excludes(lagrangian)
+        ->excludes(command->get_option("--format"))
+        ->excludes(command->get_option("--at"))
+        ->excludes(command->get_option("--column"));
+    command->add_option("--area", options->volume.area,
+                        "The volume's horizontal rectangle X0,Z0,LX,LZ (m): corner and lengths "
+                        "along x and z [-50,-50,100,100]");
+    command->add_option(
+        "--cells", options->volume.cells,
+        "The volume's cells NX,NY,NZ along x, up the column and along z [20,10,20]");
+    command->add_option("--volume-depth", options->volume.depth,
+                        "How far below the mean level the volume reaches (m) [the depth; deep "
+                        "water: half the longest wavelength]");
+    addNameOption<core::Compression>(*command, "--compression", options->volume.compression,
+                                     "Compression of the volume's .vts data blocks");
+    command->add_flag("--force", options->volume.force,
+                      "Write the volume into a folder that holds other files (replacing an "
+                      "earlier volume series there)");
     command->callback([options] { run(*options); });
 }
 

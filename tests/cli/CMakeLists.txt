@@ -34,6 +34,7 @@ set_tests_properties(cli.probe.reference PROPERTIES LABELS cli PASS_REGULAR_EXPR
 # `seastate run`: the export read back with VTK and compared with core.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOXML IOXMLParser)
 add_executable(seastate_run_tests
+  KinematicsVolumeCommandTest.cpp
   MemoryEstimateTest.cpp
   OutputErrorsTest.cpp
   Process.cpp
