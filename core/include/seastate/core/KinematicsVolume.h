@@ -1,5 +1,5 @@
 // The water column under a fixed horizontal grid, sampled with core::Kinematics: the frames of the
-// kinematics volume series for ParaView (docs/model.md, "The volume series").
+// kinematics volume series for ParaView (docs/export.md, "The kinematics volume series").
 #pragma once
 
 #include <seastate/core/Kinematics.h>

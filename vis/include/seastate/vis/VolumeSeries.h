@@ -1,6 +1,7 @@
 // The kinematics volume series for ParaView: a folder with volume.pvd and one structured grid
 // (.vts, inline binary like the surface export) per frame, the water column under a fixed grid
-// with its velocity, acceleration and dynamic pressure (docs/export.md, "The volume series").
+// with its velocity, acceleration and dynamic pressure (docs/export.md, "The kinematics volume
+// series").
 #pragma once
 
 #include <seastate/core/KinematicsVolume.h>
