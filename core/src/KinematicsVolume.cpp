@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace seastate::core {
 
@@ -38,32 +39,34 @@ void VolumeGrid::validate(double seaDepth) const {
     }
 }
 
-VolumeFrame sampleVolume(const Kinematics& kinematics, const VolumeGrid& grid, double t) {
-    grid.validate(kinematics.params().depth);
+namespace {
+
+/// The frame of columns at `horizontal(i, k)` (x, z), `cellsY` cells from -depth to eta.
+template <typename Horizontal>
+VolumeFrame sampleColumns(const Kinematics& kinematics, int pointsX, int pointsZ, int cellsY,
+                          double depth, double t, Horizontal horizontal) {
     if (!std::isfinite(t)) {
         throw std::invalid_argument("volume time t must be finite (s)");
     }
     VolumeFrame f;
-    f.pointsX = grid.cellsX + 1;
-    f.pointsY = grid.cellsY + 1;
-    f.pointsZ = grid.cellsZ + 1;
-    const auto n = static_cast<std::size_t>(grid.points());
+    f.pointsX = pointsX;
+    f.pointsY = cellsY + 1;
+    f.pointsZ = pointsZ;
+    const auto n = static_cast<std::size_t>(pointsX) * f.pointsY * pointsZ;
     f.positions.resize(3 * n);
     f.velocity.resize(3 * n);
     f.acceleration.resize(3 * n);
     f.pressure.resize(n);
     f.elevation.resize(static_cast<std::size_t>(f.pointsX) * f.pointsZ);
     for (int k = 0; k < f.pointsZ; ++k) {
-        const double z = grid.z0 + grid.lengthZ * k / grid.cellsZ;
         for (int i = 0; i < f.pointsX; ++i) {
-            const double x = grid.x0 + grid.lengthX * i / grid.cellsX;
-            const double eta = kinematics.atPoint(x, -grid.depth, z, t).elevation;
+            const auto [x, z] = horizontal(i, k);
+            const double eta = kinematics.atPoint(x, -depth, z, t).elevation;
             f.elevation[static_cast<std::size_t>(k) * f.pointsX + i] = eta;
-            const double top = std::max(eta, -grid.depth);
+            const double top = std::max(eta, -depth);
             for (int j = 0; j < f.pointsY; ++j) {
                 // The top point is eta exactly (wet), not a rounded sum.
-                const double y =
-                    j == grid.cellsY ? top : -grid.depth + (top + grid.depth) * j / grid.cellsY;
+                const double y = j == cellsY ? top : -depth + (top + depth) * j / cellsY;
                 const KinematicsSample s = kinematics.atPoint(x, y, z, t);
                 const std::size_t p = (static_cast<std::size_t>(k) * f.pointsY + j) * f.pointsX + i;
                 for (int c = 0; c < 3; ++c) {
@@ -76,6 +79,42 @@ VolumeFrame sampleVolume(const Kinematics& kinematics, const VolumeGrid& grid, d
         }
     }
     return f;
+}
+
+} // namespace
+
+VolumeFrame sampleVolume(const Kinematics& kinematics, const VolumeGrid& grid, double t) {
+    grid.validate(kinematics.params().depth);
+    return sampleColumns(kinematics, grid.cellsX + 1, grid.cellsZ + 1, grid.cellsY, grid.depth, t,
+                         [&grid](int i, int k) {
+                             return std::pair<double, double>{
+                                 grid.x0 + grid.lengthX * i / grid.cellsX,
+                                 grid.z0 + grid.lengthZ * k / grid.cellsZ};
+                         });
+}
+
+VolumeFrame sampleSection(const Kinematics& kinematics, const SectionLine& line, double t) {
+    if (!std::isfinite(line.direction)) {
+        throw std::invalid_argument("section direction must be finite (rad)");
+    }
+    // The section's checks are a volume's with one column across.
+    VolumeGrid grid;
+    grid.x0 = line.centreX;
+    grid.z0 = line.centreZ;
+    grid.lengthX = line.length;
+    grid.lengthZ = line.length;
+    grid.depth = line.depth;
+    grid.cellsX = line.cellsAlong;
+    grid.cellsY = line.cellsDown;
+    grid.cellsZ = 1;
+    grid.validate(kinematics.params().depth);
+    const double cx = std::cos(line.direction);
+    const double cz = std::sin(line.direction);
+    return sampleColumns(
+        kinematics, line.cellsAlong + 1, 1, line.cellsDown, line.depth, t, [&](int i, int /*k*/) {
+            const double s = line.length * (static_cast<double>(i) / line.cellsAlong - 0.5);
+            return std::pair<double, double>{line.centreX + s * cx, line.centreZ + s * cz};
+        });
 }
 
 } // namespace seastate::core

@@ -97,3 +97,43 @@ TEST(KinematicsVolume, RefusesBadGrids) {
     refuses([](VolumeGrid& g) { g.cellsX = g.cellsZ = 1000; }, "points");
     EXPECT_THROW((void)sampleVolume(sea, smallGrid(), INFINITY), std::invalid_argument);
 }
+
+// The section: points along the line through the centre, columns as the volume's.
+TEST(KinematicsVolume, SectionRunsAlongItsLine) {
+    const Kinematics sea = seaOn(kDeepWater);
+    SectionLine line;
+    line.centreX = 30.0;
+    line.centreZ = -20.0;
+    line.direction = 0.5;
+    line.length = 80.0;
+    line.depth = 25.0;
+    line.cellsAlong = 8;
+    line.cellsDown = 4;
+    const double t = 12.0;
+    const VolumeFrame f = sampleSection(sea, line, t);
+    ASSERT_EQ(f.pointsX, 9);
+    ASSERT_EQ(f.pointsY, 5);
+    ASSERT_EQ(f.pointsZ, 1);
+    for (int i = 0; i < 9; ++i) {
+        const double s = -40.0 + 10.0 * i;
+        const double x = 30.0 + s * std::cos(0.5);
+        const double z = -20.0 + s * std::sin(0.5);
+        const double eta = sea.atPoint(x, 0.0, z, t).elevation;
+        EXPECT_NEAR(f.elevation[static_cast<std::size_t>(i)], eta, 1e-12);
+        for (int j = 0; j < 5; ++j) {
+            const std::size_t p = static_cast<std::size_t>(j * 9 + i);
+            EXPECT_NEAR(f.positions[3 * p], x, 1e-9);
+            EXPECT_NEAR(f.positions[3 * p + 2], z, 1e-9);
+            EXPECT_NEAR(f.positions[3 * p + 1], -25.0 + (eta + 25.0) * j / 4.0, 1e-9);
+            const KinematicsSample k =
+                sea.atPoint(f.positions[3 * p], f.positions[3 * p + 1], f.positions[3 * p + 2], t);
+            EXPECT_EQ(f.velocity[3 * p + 1], k.velocity[1]);
+            EXPECT_EQ(f.pressure[p], k.dynamicPressure);
+        }
+    }
+    line.direction = std::nan("");
+    EXPECT_THROW((void)sampleSection(sea, line, t), std::invalid_argument);
+    line.direction = 0.0;
+    line.cellsDown = 0;
+    EXPECT_THROW((void)sampleSection(sea, line, t), std::invalid_argument);
+}

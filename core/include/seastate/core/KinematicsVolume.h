@@ -41,6 +41,23 @@ struct VolumeFrame {
     std::vector<double> elevation;    ///< eta per column, x fastest (m)
 };
 
+/// A vertical section: a horizontal line through a centre and the water under it.
+struct SectionLine {
+    double centreX = 0.0;   ///< (m)
+    double centreZ = 0.0;   ///< (m)
+    double direction = 0.0; ///< of the line, from +x toward +z (rad), finite
+    double length = 200.0;  ///< (m), in (0, 1e9]
+    double depth = 30.0;    ///< below the mean level (m), > 0 and at most the sea's depth
+    int cellsAlong = 60;    ///< in limits::kVolumeCells
+    int cellsDown = 15;     ///< in limits::kVolumeCells
+};
+
+/// The section as a frame with pointsZ = 1: point (i, j) at s_i = -length/2 + length i / cellsAlong
+/// along the line from the centre, y_j from -depth up to the linear elevation there as in
+/// sampleVolume. Throws std::invalid_argument naming the field out of range, or for a non-finite
+/// t.
+VolumeFrame sampleSection(const Kinematics& kinematics, const SectionLine& line, double t);
+
 /// Samples `kinematics` (Eulerian: atPoint, with its Wheeler option) on `grid` at time t (s). A
 /// column whose trough reaches below -depth is held at -depth (its points then dry, values 0).
 /// Throws std::invalid_argument as VolumeGrid::validate (against the kinematics' depth) and for a
