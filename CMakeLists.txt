@@ -46,7 +46,7 @@ find_package(Threads REQUIRED)
 # finds the dependencies (X11, GLEW, Freetype, Qt5::OpenGL) of its own components only, and a
 # fresh configure fails at generation.
 set(SEASTATE_VTK_COMPONENTS CommonCore CommonDataModel CommonMisc CommonExecutionModel IOCore
-    IOXML IOXMLParser FiltersCore ChartsCore CommonColor IOImage InteractionStyle
+    IOXML IOXMLParser FiltersCore FiltersSources ChartsCore CommonColor IOImage InteractionStyle
     RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 RenderingCore
     RenderingFreeType RenderingOpenGL2 RenderingUI ViewsContext2D)
 if(SEASTATE_BUILD_GUI)

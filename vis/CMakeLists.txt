@@ -9,6 +9,9 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   IOCore
   IOXML
   IOXMLParser
+  # The GUI's vertical section: velocity glyphs (vtkGlyph3D, vtkArrowSource).
+  FiltersCore
+  FiltersSources
   # The 3D scene, colormaps, charts and offscreen rendering of the GUI:
   ChartsCore
   CommonColor
@@ -43,6 +46,7 @@ add_library(seastate_vis
   src/RenderUtils.cpp
   src/ScalarBar.cpp
   src/SeaScene.cpp
+  src/SectionView.cpp
   src/SceneMarkers.cpp
   src/FarField.cpp
   src/ComponentPoints.cpp

@@ -37,3 +37,15 @@ foreach(suite DirectionChart ChartPicking)
   set_tests_properties(render.${suite} PROPERTIES LABELS render TIMEOUT 120)
   seastate_needs_display(render.${suite})
 endforeach()
+
+# The GUI's vertical section, drawn offscreen.
+add_executable(seastate_section_tests SectionViewTest.cpp)
+target_link_libraries(seastate_section_tests PRIVATE SeaState::vis GTest::gtest_main)
+target_compile_definitions(seastate_section_tests PRIVATE
+  SEASTATE_RENDER_OUTPUT="${CMAKE_CURRENT_BINARY_DIR}/render-output")
+vtk_module_autoinit(TARGETS seastate_section_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_section_tests)
+add_test(NAME render.SectionView
+         COMMAND ${SEASTATE_WITH_DISPLAY} $<TARGET_FILE:seastate_section_tests>)
+set_tests_properties(render.SectionView PROPERTIES LABELS render TIMEOUT 120)
+seastate_needs_display(render.SectionView)

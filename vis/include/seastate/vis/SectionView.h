@@ -1,0 +1,58 @@
+// The GUI's vertical section under the surface: the water column under a line, coloured by speed
+// or dynamic pressure, with velocity glyphs, drawn as a cutaway over the 3D view's sea.
+#pragma once
+
+#include <seastate/core/KinematicsVolume.h>
+
+#include <vtkSmartPointer.h>
+
+#include <memory>
+
+class vtkActor;
+class vtkRenderWindow;
+class vtkRenderer;
+
+namespace seastate::vis {
+
+/// What colours the section.
+enum class SectionField {
+    Speed,           ///< |velocity| (m/s), viridis from 0
+    DynamicPressure, ///< p + rho g y (Pa), blue-white-red symmetric about 0
+};
+
+/// The section's renderer (a layer above the sea's, sharing its camera, so that the opaque
+/// surface does not hide the water under it), its coloured sheet and its glyphs. Hidden until
+/// setVisible(true). Not thread-safe: use from the rendering thread.
+class SectionView {
+public:
+    SectionView();
+    ~SectionView();
+    SectionView(const SectionView&) = delete;
+    SectionView& operator=(const SectionView&) = delete;
+
+    /// Adds the section's layer to `window` above `sea` (the sea scene's renderer), whose camera
+    /// it shares. Both must outlive the view's use of them.
+    void attach(vtkRenderWindow* window, vtkRenderer* sea);
+    void setVisible(bool visible);
+    bool visible() const;
+    void setField(SectionField field);
+    SectionField field() const { return m_field; }
+
+    /// Draws `frame` (a sampleSection or sampleVolume frame): the sheet of its points coloured by
+    /// the field over [0, max speed] or [-max |p|, max |p|] of the frame, and an arrow along the
+    /// velocity at every other point each way, the fastest two cells long.
+    void update(const core::VolumeFrame& frame);
+    /// The colour range of the last update (field unit).
+    void currentRange(double& lo, double& hi) const;
+
+    vtkRenderer* renderer() const;
+    vtkActor* sheetActor() const;
+    vtkActor* glyphActor() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+    SectionField m_field = SectionField::Speed;
+};
+
+} // namespace seastate::vis
