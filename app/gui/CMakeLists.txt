@@ -29,6 +29,7 @@ add_library(seastate_gui STATIC
   OrientationTriad.cpp
   SimulationController.cpp
   SeaInteractorStyle.cpp
+  SectionPresenter.cpp
   Timeline.cpp
   ViewActions.cpp
   WheelGuard.cpp

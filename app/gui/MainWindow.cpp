@@ -16,6 +16,7 @@
 #include "KeyTable.h"
 #include "OrientationTriad.h"
 #include "SeaInteractorStyle.h"
+#include "SectionPresenter.h"
 #include "Timeline.h"
 #include "ViewActions.h"
 #include "WheelGuard.h"
@@ -123,6 +124,7 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     WheelGuard::protect(m_gauges);
     m_presenter = new FramePresenter(*m_controller, *m_scene, m_renderWindow, m_charts, this);
     m_presenter->setDirections(m_directions);
+    m_section = new SectionPresenter(*m_controller, m_renderWindow, m_scene->renderer(), this);
     // A tab raised shows the current components at once, not at the next refresh.
     connect(m_directions, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         if (visible) {
@@ -206,6 +208,8 @@ void MainWindow::buildMenus() {
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     m_actions->fillViewMenu(view);
+    view->addSeparator();
+    m_section->fillMenu(view);
     view->addSeparator();
     view->addAction(m_controls->toggleViewAction());
     view->addAction(m_info->toggleViewAction());

@@ -36,6 +36,7 @@ class DirectionsDock;
 class GaugeDock;
 class Timeline;
 class SeaInteractorStyle;
+class SectionPresenter;
 class ViewActions;
 
 class MainWindow : public QMainWindow {
@@ -89,6 +90,7 @@ public:
     QVTKOpenGLNativeWidget* view() const { return m_view; }
     FramePresenter& presenter() { return *m_presenter; }
     ViewActions* actions() const { return m_actions; }
+    SectionPresenter* section() const { return m_section; }
     Timeline* timeline() const { return m_timeline; }
     GaugeDock* gauges() const { return m_gauges; }
     /// File > Save chart and the charts' right-click menus.
@@ -171,6 +173,7 @@ private:
     DirectionsDock* m_directions = nullptr;
     std::unique_ptr<vis::GaugeMarkers> m_gaugeMarkers;
     FramePresenter* m_presenter = nullptr;
+    SectionPresenter* m_section = nullptr; ///< View > Vertical section
     ExportRunner* m_export = nullptr;
     FileActions* m_files = nullptr;
     ChartSaving* m_chartSaving = nullptr;

@@ -35,6 +35,9 @@ seastate_add_qtests(seastate_view_tests ViewTest.cpp gui.view 180)
 seastate_add_qtests(seastate_direction_convention_tests DirectionConventionTest.cpp gui.directions
                     120)
 
+# The 3D view's vertical section: off by default, toggled from the View menu.
+seastate_add_qtests(seastate_section_gui_tests SectionTest.cpp gui.section 120)
+
 # The command line's first look: help and version without a display, a clear message without one,
 # a first window that fits a 1024x700 screen.
 if(XVFB_RUN)

@@ -100,9 +100,9 @@ TEST(SectionView, HiddenByDefaultAndDrawsTheWaterWhenShown) {
     w.view.currentRange(lo, hi);
     EXPECT_EQ(lo, 0.0);
     EXPECT_GT(hi, 0.1) << "a 10 m/s sea moves its water at tenths of a metre per second";
-    // An arrow at every other point of the 61 x 16 section: 31 x 8 arrows of many points each.
+    // An arrow at every third point of the 61 x 16 section: 21 x 6 arrows of many points each.
     w.view.glyphActor()->GetMapper()->Update();
-    EXPECT_GT(w.view.glyphActor()->GetMapper()->GetInput()->GetNumberOfPoints(), 31 * 8 * 10);
+    EXPECT_GT(w.view.glyphActor()->GetMapper()->GetInput()->GetNumberOfPoints(), 21 * 6 * 10);
 
     w.view.setField(vis::SectionField::DynamicPressure);
     const auto pressure = w.render();

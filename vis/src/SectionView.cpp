@@ -78,6 +78,8 @@ SectionView::SectionView() : m_impl(std::make_unique<Impl>()) {
     d.sheet->GetProperty()->SetAmbient(0.6);
     d.sheet->GetProperty()->SetDiffuse(0.4);
     d.arrow->SetTipResolution(8);
+    d.arrow->SetTipRadius(0.2);
+    d.arrow->SetShaftRadius(0.06);
     d.arrow->SetShaftResolution(8);
     d.arrowVectors->SetName("Velocity");
     d.arrowVectors->SetNumberOfComponents(3);
@@ -164,12 +166,12 @@ void SectionView::update(const core::VolumeFrame& frame) {
     d.velocity->Modified();
     d.speed->Modified();
     d.pressure->Modified();
-    // Arrows at every other point each way, the fastest two cells along the section long.
+    // Arrows at every third point each way, three cells long at s95.
     vtkNew<vtkPoints> arrowPoints;
     d.arrowVectors->SetNumberOfTuples(0);
-    for (int k = 0; k < frame.pointsZ; k += 2) {
-        for (int j = 0; j < frame.pointsY; j += 2) {
-            for (int i = 0; i < frame.pointsX; i += 2) {
+    for (int k = 0; k < frame.pointsZ; k += 3) {
+        for (int j = 0; j < frame.pointsY; j += 3) {
+            for (int i = 0; i < frame.pointsX; i += 3) {
                 const vtkIdType p = i + static_cast<vtkIdType>(frame.pointsX) *
                                             (j + static_cast<vtkIdType>(frame.pointsY) * k);
                 arrowPoints->InsertNextPoint(points->GetPoint(p));
@@ -186,7 +188,7 @@ void SectionView::update(const core::VolumeFrame& frame) {
         const double dz = frame.positions[5] - frame.positions[2];
         spacing = std::max(std::hypot(dx, dz), 1e-6);
     }
-    d.glyphs->SetScaleFactor(d.maxSpeed > 0.0 ? 2.0 * spacing / d.maxSpeed : 0.0);
+    d.glyphs->SetScaleFactor(d.maxSpeed > 0.0 ? 3.0 * spacing / d.maxSpeed : 0.0);
     d.grid->Modified();
     setField(m_field);
 }

@@ -39,8 +39,9 @@ public:
     SectionField field() const { return m_field; }
 
     /// Draws `frame` (a sampleSection or sampleVolume frame): the sheet of its points coloured by
-    /// the field over [0, max speed] or [-max |p|, max |p|] of the frame, and an arrow along the
-    /// velocity at every other point each way, the fastest two cells long.
+    /// the field over [0, s95] or [-p95, p95] (the 95th percentiles of the frame's speed and
+    /// |p|; faster points take the top colour), and an arrow along the velocity at every third
+    /// point each way, three cells long at s95.
     void update(const core::VolumeFrame& frame);
     /// The colour range of the last update (field unit).
     void currentRange(double& lo, double& hi) const;
