@@ -10,10 +10,12 @@ add_library(seastate_core
   src/Dispersion.cpp
   src/EffectiveSpectrum.cpp
   src/Kinematics.cpp
+  src/KinematicsVolume.cpp
   src/Limits.cpp
   src/MeasuredSpectrum.cpp
   src/Quadrature.cpp
   src/NumberText.cpp
+  src/OpenFoamWaves.cpp
   src/Quoted.cpp
   src/RecordStatistics.cpp
   src/ReferenceEvaluator.cpp

@@ -9,9 +9,11 @@ add_executable(seastate_core_tests
   GridSpacingTest.cpp
   JonswapLimitsTest.cpp
   KinematicsTest.cpp
+  KinematicsVolumeTest.cpp
   LimitsTest.cpp
   MeasuredSpectrumTest.cpp
   NamesTest.cpp
+  OpenFoamWavesTest.cpp
   QuadratureTest.cpp
   QuotedTest.cpp
   RecordStatisticsTest.cpp
