@@ -7,6 +7,8 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # FFTW (single precision), the peer bench_evaluate times beside the evaluator (optional).
+  libfftw3-dev
   libvtk9-dev python3-vtk9
   # `mpirun -np N seastate run` (SEASTATE_MPI): OpenMPI, which libvtk9-dev pulls in as well.
   openmpi-bin libopenmpi-dev

@@ -8,8 +8,17 @@
 // one vertex at a time over a subset: median per-vertex time, scaled), pct_fma_peak (achieved float
 // FLOP/s over the FMA loop's on the same thread count; a grid field costs one FMA = 2 flops per
 // component-point).
+//
+// Dense seas beside FFTW (when the build finds it): FFTW's 512^2 complex-to-real transforms, 3
+// (displacement) or 8 (all fields) per frame with the spectrum copied in before each (the least a
+// per-frame FFT step does), and the evaluator on seas of K = 336 (default), 960 (the 41010
+// record closest to 973), 2688 (128 directions) and 21504 (1024 directions) over 128- and 256-cell
+// grids, one thread each. x_fftw is FFTW's ms_min for the same field count over the evaluator's
+// (above 1: SeaState is faster).
 #include <seastate/core/ComponentSet.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/ReferenceEvaluator.h>
+#include <seastate/core/SpectrumText.h>
 #include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/core/ViewGrid.h>
 
@@ -17,10 +26,22 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <immintrin.h>
 #include <map>
+#include <memory>
+#include <sstream>
+#include <string>
 #include <thread>
+#include <utility>
 #include <vector>
+
+#if defined(SEASTATE_HAVE_FFTW)
+#include <fftw3.h>
+#endif
 
 using namespace seastate::core;
 using Clock = std::chrono::steady_clock;
@@ -267,6 +288,160 @@ BENCHMARK(pointPath)
     ->Args({kDisplacement, 2})
     ->Args({kAllFields, 1})
     ->Args({kAllFields, 2})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// ---- dense seas and the FFT peer ---------------------------------------------------------
+
+std::map<int, double>& fftwSeconds() { // FFTW's best frame per field count (3 or 8)
+    static std::map<int, double> seconds;
+    return seconds;
+}
+
+#if defined(SEASTATE_HAVE_FFTW)
+// One thread, 512 x 512 real output per field from 512 x 257 complex coefficients.
+void fftwPeer(benchmark::State& state) {
+    constexpr int kN = 512;
+    constexpr std::size_t kSpectrum = static_cast<std::size_t>(kN) * (kN / 2 + 1);
+    const int transforms = static_cast<int>(state.range(0));
+    const auto allocComplex = [](std::size_t n) {
+        return std::unique_ptr<fftwf_complex, decltype(&fftwf_free)>(fftwf_alloc_complex(n),
+                                                                     &fftwf_free);
+    };
+    auto pristine = allocComplex(kSpectrum);
+    auto work = allocComplex(kSpectrum);
+    std::unique_ptr<float, decltype(&fftwf_free)> out(
+        fftwf_alloc_real(static_cast<std::size_t>(kN) * kN * transforms), &fftwf_free);
+    fftwf_plan plan = fftwf_plan_dft_c2r_2d(kN, kN, work.get(), out.get(), FFTW_MEASURE);
+    for (std::size_t i = 0; i < kSpectrum; ++i) { // after planning: MEASURE overwrites the arrays
+        pristine.get()[i][0] = static_cast<float>(std::sin(0.37 * static_cast<double>(i)));
+        pristine.get()[i][1] = static_cast<float>(std::cos(0.11 * static_cast<double>(i)));
+    }
+    Timings timings;
+    for (auto _ : state) {
+        const auto start = Clock::now();
+        for (int f = 0; f < transforms; ++f) {
+            std::memcpy(work.get(), pristine.get(), sizeof(fftwf_complex) * kSpectrum);
+            fftwf_execute_dft_c2r(plan, work.get(),
+                                  out.get() + static_cast<std::size_t>(f) * kN * kN);
+        }
+        timings.seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        benchmark::DoNotOptimize(out.get());
+    }
+    fftwf_destroy_plan(plan);
+    double& stored = fftwSeconds()[transforms];
+    stored = stored > 0.0 ? std::min(stored, timings.min()) : timings.min();
+    state.counters["ms_min"] = timings.min() * 1e3;
+    state.counters["ms_median"] = timings.median() * 1e3;
+}
+BENCHMARK(fftwPeer)
+    ->ArgName("transforms")
+    ->Arg(3)
+    ->Arg(8)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+#endif
+
+std::string readNdbc(const std::string& name) {
+    std::ifstream in(std::string(SEASTATE_DATA_DIR) + "/ndbc/" + name, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// The record of the real-time 41010 files whose sea (16 directions, maximum entropy) has the
+// number of components closest to 973, a typical dense measured sea (the densest has 1216).
+SeaParams measuredSea973() {
+    const NdbcTable density = parseNdbcTable(readNdbc("41010.data_spec"), "41010.data_spec");
+    const NdbcTable alpha1 = parseNdbcTable(readNdbc("41010.swdir"), "41010.swdir");
+    const NdbcTable alpha2 = parseNdbcTable(readNdbc("41010.swdir2"), "41010.swdir2");
+    const NdbcTable r1 = parseNdbcTable(readNdbc("41010.swr1"), "41010.swr1");
+    const NdbcTable r2 = parseNdbcTable(readNdbc("41010.swr2"), "41010.swr2");
+    constexpr long kTarget = 973;
+    SeaParams best;
+    long bestDistance = -1;
+    for (const std::string& time : density.times) {
+        SeaParams p;
+        p.spectrum = SpectrumModel::Measured;
+        p.measured = std::make_shared<const MeasuredSpectrum>(
+            ndbcRecord({&density, &alpha1, &alpha2, &r1, &r2}, time));
+        const auto k = static_cast<long>(buildComponents(p).components.size());
+        if (bestDistance < 0 || std::abs(k - kTarget) < bestDistance) {
+            bestDistance = std::abs(k - kTarget);
+            best = p;
+        }
+    }
+    return best;
+}
+
+enum class DenseSea { Default, Measured41010, Directions128, Directions1024 };
+
+SeaParams denseSeaParams(DenseSea sea) {
+    SeaParams p;
+    p.windSpeed = 10.0;
+    switch (sea) {
+    case DenseSea::Default:
+        p.directions = 16;
+        break;
+    case DenseSea::Measured41010:
+        return measuredSea973();
+    case DenseSea::Directions128:
+        p.directions = 128;
+        break;
+    case DenseSea::Directions1024:
+        p.directions = 1024;
+        break;
+    }
+    return p;
+}
+
+struct DenseScene {
+    ComponentSet set;
+    ViewGrid grid;
+    DenseScene(const SeaParams& sea, int cells)
+        : set(buildComponents(sea)),
+          grid(ViewGridParams{cells}, set.band.wMax, set.params.gravity) {}
+};
+
+const DenseScene& denseScene(DenseSea sea, int cells) {
+    static std::map<std::pair<int, int>, std::unique_ptr<DenseScene>> scenes;
+    auto& slot = scenes[{static_cast<int>(sea), cells}];
+    if (!slot) {
+        slot = std::make_unique<DenseScene>(denseSeaParams(sea), cells);
+    }
+    return *slot;
+}
+
+void denseSea(benchmark::State& state) {
+    const auto sea = static_cast<DenseSea>(state.range(0));
+    const int cells = static_cast<int>(state.range(1));
+    const auto fields = static_cast<unsigned>(state.range(2));
+    const DenseScene& s = denseScene(sea, cells);
+    SurfaceEvaluator evaluator(EvaluatorParams{1, 1.0});
+    Buffers out(s.grid.vertexCount());
+    double t = 0.0;
+    Timings timings;
+    evaluator.evaluateGrid(s.set.components, s.grid, t, fields, out.output());
+    for (auto _ : state) {
+        const auto start = Clock::now();
+        evaluator.evaluateGrid(s.set.components, s.grid, t, fields, out.output());
+        timings.seconds.push_back(std::chrono::duration<double>(Clock::now() - start).count());
+        t += 1.0 / 60.0;
+        benchmark::DoNotOptimize(out.dy.data());
+    }
+    const double best = timings.min();
+    state.counters["K"] = static_cast<double>(s.set.components.size());
+    state.counters["vertices"] = static_cast<double>(s.grid.vertexCount());
+    state.counters["ms_min"] = best * 1e3;
+    state.counters["ms_median"] = timings.median() * 1e3;
+    const auto peer = fftwSeconds().find(fieldCount(fields));
+    if (peer != fftwSeconds().end()) {
+        state.counters["x_fftw"] = peer->second / best;
+    }
+}
+BENCHMARK(denseSea)
+    ->ArgNames({"sea", "cells", "fields"})
+    ->ArgsProduct({{0, 1, 2, 3}, {128, 256}, {kDisplacement, kAllFields}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
