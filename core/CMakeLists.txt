@@ -28,6 +28,7 @@ add_library(seastate_core
   src/SurfaceFields.cpp
   src/PointKernel.cpp
   src/ProductKernel.cpp
+  src/ProductKernelAvx512.cpp
   src/WorkerPool.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp

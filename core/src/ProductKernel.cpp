@@ -1,6 +1,7 @@
 // The evaluator's matrix product: a 16 x 6 register block of float FMAs (12 accumulators, two
 // row vectors of A and one broadcast of B per step), reading A's columns and B's six column
-// streams directly, so no packing pass runs; Eigen's product is the fallback.
+// streams directly, so no packing pass runs; Eigen's product is the fallback. multiply picks the
+// AVX-512 form (ProductKernelAvx512.cpp) at run time where the CPU has it.
 #include "ProductKernel.h"
 
 #include "Sincos.h" // SEASTATE_HAVE_AVX2
@@ -25,61 +26,7 @@ void multiplyEigen(const float* a, std::size_t lda, const float* b, std::size_t 
                        Const(b, depth, cols, Stride(static_cast<Eigen::Index>(ldb)));
 }
 
-#if defined(__AVX512F__)
-namespace {
-
-// The AVX-512 form of the AVX2 block below: Rows 16 or 32 (one or two vectors) x 6 columns.
-template <int Rows>
-void block512(int cols, const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
-              std::size_t ldc, int depth) {
-    __m512 lo[6], hi[6];
-    for (int j = 0; j < 6; ++j) {
-        lo[j] = _mm512_setzero_ps();
-        hi[j] = _mm512_setzero_ps();
-    }
-    const float* column[6];
-    for (int j = 0; j < 6; ++j) {
-        column[j] = b + static_cast<std::size_t>(j < cols ? j : 0) * ldb;
-    }
-    for (int k = 0; k < depth; ++k) {
-        const __m512 a0 = _mm512_loadu_ps(a);
-        const __m512 a1 = Rows == 32 ? _mm512_loadu_ps(a + 16) : a0;
-        a += lda;
-#pragma GCC unroll 6
-        for (int j = 0; j < 6; ++j) {
-            const __m512 bv = _mm512_set1_ps(column[j][k]);
-            lo[j] = _mm512_fmadd_ps(a0, bv, lo[j]);
-            if constexpr (Rows == 32) {
-                hi[j] = _mm512_fmadd_ps(a1, bv, hi[j]);
-            }
-        }
-    }
-    for (int j = 0; j < cols; ++j) {
-        _mm512_storeu_ps(c + j * ldc, lo[j]);
-        if constexpr (Rows == 32) {
-            _mm512_storeu_ps(c + j * ldc + 16, hi[j]);
-        }
-    }
-}
-
-} // namespace
-
-void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
-              std::size_t ldc, int rows, int cols, int depth) {
-    for (int j0 = 0; j0 < cols; j0 += 6) {
-        const int nc = std::min(6, cols - j0);
-        const float* bj = b + static_cast<std::size_t>(j0) * ldb;
-        float* cj = c + static_cast<std::size_t>(j0) * ldc;
-        int r0 = 0;
-        for (; r0 + 32 <= rows; r0 += 32) {
-            block512<32>(nc, a + r0, lda, bj, ldb, cj + r0, ldc, depth);
-        }
-        for (; r0 + 16 <= rows; r0 += 16) {
-            block512<16>(nc, a + r0, lda, bj, ldb, cj + r0, ldc, depth);
-        }
-    }
-}
-#elif defined(SEASTATE_HAVE_AVX2)
+#if defined(SEASTATE_HAVE_AVX2)
 namespace {
 
 // A Rows x Cols block (Rows 8 or 16, Cols 1..6) with named accumulators: GCC keeps an array of
@@ -162,8 +109,8 @@ void blockColumns(int cols, const float* a, std::size_t lda, const float* b, std
 
 } // namespace
 
-void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
-              std::size_t ldc, int rows, int cols, int depth) {
+void multiplyAvx2(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
+                  std::size_t ldc, int rows, int cols, int depth) {
     // Column panels outside, row panels inside: the six B columns (depth floats each) stay in L1
     // while A's row panels stream from L2.
     for (int j0 = 0; j0 < cols; j0 += 6) {
@@ -179,9 +126,23 @@ void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, 
         }
     }
 }
-#else
+
 void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
-              std::size_t ldc, int rows, int cols, int depth) {
+              std::size_t ldc, int rows, int cols, int depth, bool wide) {
+    if (wide && hasAvx512()) {
+        multiplyAvx512(a, lda, b, ldb, c, ldc, rows, cols, depth);
+    } else {
+        multiplyAvx2(a, lda, b, ldb, c, ldc, rows, cols, depth);
+    }
+}
+#else
+void multiplyAvx2(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
+                  std::size_t ldc, int rows, int cols, int depth) {
+    multiplyEigen(a, lda, b, ldb, c, ldc, rows, cols, depth);
+}
+
+void multiply(const float* a, std::size_t lda, const float* b, std::size_t ldb, float* c,
+              std::size_t ldc, int rows, int cols, int depth, bool /*wide*/) {
     multiplyEigen(a, lda, b, ldb, c, ldc, rows, cols, depth);
 }
 #endif

@@ -304,6 +304,7 @@ struct SurfaceEvaluator::Impl {
     int threads = 1;
     double choppiness = 1.0;
     bool eigenProducts = false;
+    bool wideVectors = true;
     std::unique_ptr<detail::WorkerPool> pool;
     detail::PreparedComponents prep;
     detail::PointScratch points;
@@ -337,7 +338,7 @@ struct SurfaceEvaluator::Impl {
         if (eigenProducts) {
             detail::multiplyEigen(a, lda, b, ldb, c, ldc, rows, cols, depth);
         } else {
-            detail::multiply(a, lda, b, ldb, c, ldc, rows, cols, depth);
+            detail::multiply(a, lda, b, ldb, c, ldc, rows, cols, depth, wideVectors);
         }
     }
 };
@@ -603,6 +604,7 @@ SurfaceEvaluator::SurfaceEvaluator(const EvaluatorParams& params)
         params.threads > 0 ? params.threads : static_cast<int>(std::max(1U, hardware));
     m_impl->choppiness = params.choppiness;
     m_impl->eigenProducts = params.eigenProducts;
+    m_impl->wideVectors = params.wideVectors;
     m_impl->workspaces.resize(m_impl->threads);
     m_impl->pool = std::make_unique<detail::WorkerPool>(m_impl->threads);
 }

@@ -5,9 +5,10 @@
 // Counters: ms_min and ms_median (wall time per call: the machine is shared, the minimum is the
 // least disturbed call), and from ms_min: comp_pts_s (component-point evaluations per second),
 // x_reference (reference time for the same work / fast time; the reference runs on one thread,
-// one vertex at a time over a subset: median per-vertex time, scaled), pct_fma_peak (achieved float
-// FLOP/s over the FMA loop's on the same thread count; a grid field costs one FMA = 2 flops per
-// component-point).
+// one vertex at a time over a subset: median per-vertex time, scaled), pct_avx2_peak and
+// pct_avx512_peak (achieved float FLOP/s over the 256- and 512-bit FMA loops' on the same thread
+// count; a grid field costs one FMA = 2 flops per component-point). gridPath's `wide` 1 lets the
+// evaluator use AVX-512 where the CPU has it, 0 keeps AVX2.
 //
 // Dense seas beside FFTW (when the build finds it): FFTW's 512^2 complex-to-real transforms, 3
 // (displacement) or 8 (all fields) per frame with the spectrum copied in before each (the least a
@@ -50,19 +51,11 @@ namespace {
 
 // ---- float FMA peak ----------------------------------------------------------------------
 
-// 2 * 12 independent chains of vector FMAs: enough to cover the FMA latency on two pipes.
-float fmaLoop(long iterations, float seed) {
-#if defined(__AVX512F__)
-    using V = __m512;
-    const auto set1 = [](float v) { return _mm512_set1_ps(v); };
-    const auto fma = [](V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); };
-    constexpr int kWidth = 16;
-#else
-    using V = __m256;
-    const auto set1 = [](float v) { return _mm256_set1_ps(v); };
-    const auto fma = [](V a, V b, V c) { return _mm256_fmadd_ps(a, b, c); };
-    constexpr int kWidth = 8;
-#endif
+// 12 independent chains of vector FMAs: enough to cover the FMA latency on two pipes. One loop
+// per vector width, the AVX-512 one compiled for it by a target attribute and run only where the
+// CPU has AVX-512 (as the evaluator's kernels are).
+template <typename V, typename Set1, typename Fma>
+float fmaChains(long iterations, float seed, Set1 set1, Fma fma, float (*first)(V)) {
     V acc[12];
     for (int i = 0; i < 12; ++i) {
         acc[i] = set1(seed + static_cast<float>(i));
@@ -73,33 +66,57 @@ float fmaLoop(long iterations, float seed) {
             x = fma(x, a, b);
         }
     }
-    float out[kWidth];
     V sum = acc[0];
     for (int i = 1; i < 12; ++i) {
         sum = fma(sum, a, acc[i]);
     }
-#if defined(__AVX512F__)
-    _mm512_storeu_ps(out, sum);
-#else
-    _mm256_storeu_ps(out, sum);
-#endif
-    return out[0];
+    return first(sum);
 }
 
-#if defined(__AVX512F__)
-constexpr double kFlopsPerLoop = 12.0 * 16 * 2;
-#else
-constexpr double kFlopsPerLoop = 12.0 * 8 * 2;
-#endif
+float fmaLoop256(long iterations, float seed) {
+    return fmaChains<__m256>(
+        iterations, seed, [](float v) { return _mm256_set1_ps(v); },
+        [](__m256 a, __m256 b, __m256 c) { return _mm256_fmadd_ps(a, b, c); },
+        [](__m256 v) { return _mm256_cvtss_f32(v); });
+}
 
-std::map<int, double>& peakFlops() { // GFLOP/s per thread count, filled by fmaPeak
-    static std::map<int, double> peak;
+// Written out rather than through fmaChains: a lambda does not inherit the target attribute.
+__attribute__((target("avx512f"))) float fmaLoop512(long iterations, float seed) {
+    __m512 acc[12];
+    for (int i = 0; i < 12; ++i) {
+        acc[i] = _mm512_set1_ps(seed + static_cast<float>(i));
+    }
+    const __m512 a = _mm512_set1_ps(0.999999F), b = _mm512_set1_ps(1e-7F);
+    for (long n = 0; n < iterations; ++n) {
+        for (__m512& x : acc) {
+            x = _mm512_fmadd_ps(x, a, b);
+        }
+    }
+    __m512 sum = acc[0];
+    for (int i = 1; i < 12; ++i) {
+        sum = _mm512_fmadd_ps(sum, a, acc[i]);
+    }
+    return _mm512_cvtss_f32(sum);
+}
+
+bool cpuHasAvx512() {
+    return __builtin_cpu_supports("avx512f") != 0;
+}
+
+std::map<std::pair<int, int>, double>& peakFlops() { // GFLOP/s per (width, threads), by fmaPeak
+    static std::map<std::pair<int, int>, double> peak;
     return peak;
 }
 
 void fmaPeak(benchmark::State& state) {
-    const int threads = static_cast<int>(state.range(0));
+    const int width = static_cast<int>(state.range(0)); // bits: 256 or 512
+    const int threads = static_cast<int>(state.range(1));
+    if (width == 512 && !cpuHasAvx512()) {
+        state.SkipWithError("no AVX-512 on this CPU");
+        return;
+    }
     constexpr long kLoops = 2'000'000;
+    const double flopsPerLoop = 12.0 * (width / 32.0) * 2; // 12 chains of width/32 floats
     double best = 0.0;
     for (auto _ : state) {
         const auto start = Clock::now();
@@ -107,20 +124,27 @@ void fmaPeak(benchmark::State& state) {
         pool.reserve(static_cast<std::size_t>(threads));
         std::vector<float> sink(threads);
         for (int i = 0; i < threads; ++i) {
-            pool.emplace_back([&, i] { sink[i] = fmaLoop(kLoops, static_cast<float>(i)); });
+            pool.emplace_back([&, i] {
+                sink[i] = width == 512 ? fmaLoop512(kLoops, static_cast<float>(i))
+                                       : fmaLoop256(kLoops, static_cast<float>(i));
+            });
         }
         for (std::thread& t : pool) {
             t.join();
         }
         benchmark::DoNotOptimize(sink.data());
         const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
-        best = std::max(best, kFlopsPerLoop * kLoops * threads / seconds * 1e-9);
+        best = std::max(best, flopsPerLoop * kLoops * threads / seconds * 1e-9);
     }
-    double& stored = peakFlops()[threads];
+    double& stored = peakFlops()[{width, threads}];
     stored = std::max(stored, best);
     state.counters["GFLOPs"] = best;
 }
-BENCHMARK(fmaPeak)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(fmaPeak)
+    ->ArgNames({"bits", "threads"})
+    ->ArgsProduct({{256, 512}, {1, 2}})
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
 
 // ---- scene -------------------------------------------------------------------------------
 
@@ -220,9 +244,12 @@ void report(benchmark::State& state, int threads, Timings& timings, double compo
     state.counters["ms_median"] = timings.median() * 1e3;
     state.counters["comp_pts_s"] = componentPoints / best;
     state.counters["x_reference"] = referenceSeconds / best;
-    const auto peak = peakFlops().find(threads);
-    if (peak != peakFlops().end() && flopsPerFrame > 0.0) {
-        state.counters["pct_fma_peak"] = 100.0 * flopsPerFrame / best * 1e-9 / peak->second;
+    for (const int width : {256, 512}) {
+        const auto peak = peakFlops().find({width, threads});
+        if (peak != peakFlops().end() && flopsPerFrame > 0.0) {
+            state.counters[width == 256 ? "pct_avx2_peak" : "pct_avx512_peak"] =
+                100.0 * flopsPerFrame / best * 1e-9 / peak->second;
+        }
     }
 }
 
@@ -232,7 +259,9 @@ void gridPath(benchmark::State& state) {
     const Scene& s = scene();
     const auto fields = static_cast<unsigned>(state.range(0));
     const int threads = static_cast<int>(state.range(1));
-    SurfaceEvaluator evaluator(EvaluatorParams{threads, 1.0, state.range(2) != 0});
+    EvaluatorParams params{threads, 1.0, state.range(2) != 0};
+    params.wideVectors = state.range(3) != 0;
+    SurfaceEvaluator evaluator(params);
     Buffers out(s.grid.vertexCount());
     double t = 0.0;
     Timings timings;
@@ -248,15 +277,12 @@ void gridPath(benchmark::State& state) {
            s.componentPoints * 2.0 * fieldCount(fields));
 }
 BENCHMARK(gridPath)
-    ->ArgNames({"fields", "threads", "eigen"})
-    ->Args({kDisplacement, 1, 0})
-    ->Args({kDisplacement, 2, 0})
-    ->Args({kAllFields, 1, 0})
-    ->Args({kAllFields, 2, 0})
-    ->Args({kDisplacement, 1, 1})
-    ->Args({kDisplacement, 2, 1})
-    ->Args({kAllFields, 1, 1})
-    ->Args({kAllFields, 2, 1})
+    ->ArgNames({"fields", "threads", "eigen", "wide"})
+    ->ArgsProduct({{kDisplacement, kAllFields}, {1, 2}, {0}, {0, 1}})
+    ->Args({kDisplacement, 1, 1, 0})
+    ->Args({kDisplacement, 2, 1, 0})
+    ->Args({kAllFields, 1, 1, 0})
+    ->Args({kAllFields, 2, 1, 0})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 

@@ -12,6 +12,7 @@ add_executable(seastate_core_tests
   LimitsTest.cpp
   MeasuredSpectrumTest.cpp
   NamesTest.cpp
+  ProductKernelTest.cpp
   QuadratureTest.cpp
   QuotedTest.cpp
   RecordStatisticsTest.cpp

@@ -299,6 +299,27 @@ TEST(SurfaceEvaluator, EigenProductsGiveTheSameSurface) {
     }
 }
 
+TEST(SurfaceEvaluator, WideVectorsGiveTheSameSurfaceBitForBit) {
+    // AVX-512 products where the CPU has them against the AVX2 ones: the same FMA chains, so
+    // the same floats (on a CPU without AVX-512 both evaluators run AVX2 and this holds too).
+    const ComponentSet set = tenMetreSea();
+    const ViewGrid grid = gridFor(set, 64, 3, kFadingSpacing, 130.0, -260.0);
+    const std::size_t n = grid.vertexCount();
+    Fields wide(n), narrow(n);
+    EvaluatorParams params{2, 0.8};
+    params.wideVectors = true;
+    SurfaceEvaluator(params).evaluateGrid(set.components, grid, 4e4, kAllFields, wide.output());
+    params.wideVectors = false;
+    SurfaceEvaluator(params).evaluateGrid(set.components, grid, 4e4, kAllFields, narrow.output());
+    EXPECT_EQ(wide.dx, narrow.dx);
+    EXPECT_EQ(wide.dy, narrow.dy);
+    EXPECT_EQ(wide.dz, narrow.dz);
+    EXPECT_EQ(wide.nx, narrow.nx);
+    EXPECT_EQ(wide.ny, narrow.ny);
+    EXPECT_EQ(wide.nz, narrow.nz);
+    EXPECT_EQ(wide.j, narrow.j);
+}
+
 TEST(SurfaceEvaluator, ChoppinessScalesTheHorizontalTerms) {
     const ComponentSet set = tenMetreSea();
     const double x[] = {3.0, -50.0, 1234.5};

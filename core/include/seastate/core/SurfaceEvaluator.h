@@ -37,6 +37,10 @@ struct EvaluatorParams {
     /// Use Eigen's matrix product instead of the built-in AVX2 kernel on the grid (slower here;
     /// kept for comparison, see docs/evaluator.md). Builds without AVX2 always use Eigen.
     bool eigenProducts = false;
+    /// Run the grid's matrix products on AVX-512 where the CPU has it (checked at run time; the
+    /// AVX2 kernel otherwise). false keeps AVX2 on any CPU, for comparison and tests: both give
+    /// bit-identical results (docs/evaluator.md).
+    bool wideVectors = true;
 };
 
 /// The anti-aliasing rule shared by the evaluator and its tests: the weight of a component of
