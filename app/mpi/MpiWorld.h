@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,12 @@ struct Message {
 
 /// MPI started for the lifetime of the object (MPI_Init_thread, funneled: only the thread that
 /// made it calls MPI) and finalised by its destructor.
+///
+/// No call spins in MPI's progress loop while it waits for another rank: sends return at once
+/// (their completion is checked on later calls), and the collectives and the end wait by testing
+/// a non-blocking operation between sleeps of 50 us growing to 1 ms (docs/export.md, "Waiting
+/// ranks"). OpenMPI's blocking calls poll shared memory on a full core until the other rank
+/// takes part, which a rank busy with a frame may not do for tens of milliseconds.
 class World {
 public:
     /// Throws std::runtime_error when MPI cannot start.
@@ -51,7 +58,8 @@ public:
     std::vector<int> gather(int value) const;
     /// Rank 0's `value` on every rank (a collective).
     int broadcast(int value) const;
-    /// Sends `message` to `to` (small: it never waits for the receiver).
+    /// Sends `message` to `to` without waiting for the receiver: the message is copied and the
+    /// send completes in the background (messages to one rank arrive in the order sent).
     void send(int to, const Message& message) const;
     /// Takes a message from `from` (or any rank when -1) if one has arrived; returns whether one
     /// did, and who sent it in `sender`.
@@ -60,8 +68,10 @@ public:
     [[noreturn]] void abort(int status) const;
 
 private:
+    struct Pending; // sends in flight: their messages and requests
     int m_rank = 0;
     int m_size = 1;
+    std::unique_ptr<Pending> m_pending;
 };
 
 } // namespace seastate::app::mpi

@@ -2,7 +2,7 @@
 if(NOT SEASTATE_MPI OR NOT MPIEXEC_EXECUTABLE)
   return()
 endif()
-foreach(case identical failing badinput signal singleton tiled)
+foreach(case identical failing badinput signal singleton tiled idle)
   add_test(NAME mpi.${case}
            COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/run.sh" ${case} "$<TARGET_FILE:seastate>"
                    "${MPIEXEC_EXECUTABLE}")

@@ -8,6 +8,8 @@
 #   signal     SIGTERM to one rank stops both: status 143, a valid series, no orphan frame
 #   singleton  without mpirun, and with one rank, the run is a serial one
 #   tiled      --split space writes one .pvtp per frame whose pieces read back as the serial grid
+#   idle       a rank that waits (rank 1 for its frame turn while rank 0 is held, rank 0 for
+#              rank 1's frame while rank 1 is held) uses under 5 % of a core meanwhile
 set -uo pipefail
 
 case_name=$1
@@ -157,6 +159,52 @@ tiled)
     fail "serial run over the tiled series"
   [[ -z $(find "$work/tiled" -name '*.pvtp' -o -name 'surface_*_*.vtp') ]] ||
     fail "--force left pieces of the tiled series"
+  ;;
+idle)
+  "${mpirun[@]}" -np 2 "$seastate" run --scenario "$scenario" --out "$work/out" --frames 100000 \
+    --compression none --threads 1 > /dev/null 2> "$work/err.txt" &
+  launcher=$!
+  while [[ $(find "$work/out" -maxdepth 1 -name 'surface_*.vtp' 2>/dev/null | wc -l) -lt 6 ]]; do
+    kill -0 $launcher 2>/dev/null || fail "the run ended early: $(cat "$work/err.txt")"
+    sleep 0.05
+  done
+  declare -A rank_pid
+  for pid in $(pgrep -P $launcher); do
+    for r in 0 1; do
+      if tr '\0' '\n' < "/proc/$pid/environ" | grep -qx "OMPI_COMM_WORLD_RANK=$r"; then
+        rank_pid[$r]=$pid
+      fi
+    done
+  done
+  # On any failure below: resume both ranks and end the run before the folder is removed.
+  trap 'kill -CONT "${rank_pid[@]}" 2>/dev/null; kill -TERM "${rank_pid[@]}" 2>/dev/null;
+        wait $launcher; rm -rf "$work"' EXIT
+  [[ -n ${rank_pid[0]:-} && -n ${rank_pid[1]:-} ]] || fail "ranks not found"
+  cpu_ns() { # time on a CPU of every thread of process $1 (ns, from the scheduler's own count)
+    cat /proc/"$1"/task/*/schedstat | awk '{ ns += $1 } END { printf "%d\n", ns }'
+  }
+  window_s=2
+  for held in 0 1; do
+    waiting=$((1 - held))
+    kill -STOP "${rank_pid[$held]}"
+    sleep 0.5 # the waiting rank writes the frames it may write ahead, then waits
+    before=$(cpu_ns "${rank_pid[$waiting]}")
+    start=$(date +%s%N)
+    sleep $window_s
+    used_ms=$((($(cpu_ns "${rank_pid[$waiting]}") - before) / 1000000))
+    wall_ms=$((($(date +%s%N) - start) / 1000000))
+    kill -CONT "${rank_pid[$held]}"
+    echo "rank $waiting waiting for rank $held: $used_ms ms of CPU in $wall_ms ms"
+    # Sleeping waits cost 0.5-2.5 % of a core here; a rank spinning in OpenMPI's polling takes
+    # a whole core when one is free, and 10-15 % even on this loaded 2-core machine.
+    [[ $((used_ms * 20)) -lt $wall_ms ]] ||
+      fail "rank $waiting used $used_ms ms of CPU in $wall_ms ms while it waited"
+    sleep 0.3
+  done
+  kill -TERM "${rank_pid[1]}"
+  wait $launcher
+  status=$?
+  [[ $status -eq 143 ]] || fail "status $status, expected 143: $(cat "$work/err.txt")"
   ;;
 *)
   fail "unknown case $case_name"
