@@ -14,6 +14,7 @@ add_executable(seastate_core_tests
   MeasuredSpectrumTest.cpp
   NamesTest.cpp
   OpenFoamWavesTest.cpp
+  ProductKernelTest.cpp
   QuadratureTest.cpp
   QuotedTest.cpp
   RecordStatisticsTest.cpp
