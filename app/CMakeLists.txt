@@ -59,6 +59,7 @@ add_library(seastate_cli STATIC
   cli/RunGridOptions.cpp
   cli/StatsCommand.cpp
   cli/KinematicsCommand.cpp
+  cli/ExportInputsCommand.cpp
 )
 target_include_directories(seastate_cli PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/cli")
 target_link_libraries(seastate_cli PUBLIC SeaState::core SeaState::vis seastate_scenario seastate_run

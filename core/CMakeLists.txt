@@ -14,6 +14,8 @@ add_library(seastate_core
   src/MeasuredSpectrum.cpp
   src/Quadrature.cpp
   src/NumberText.cpp
+  src/OlaFlowWaves.cpp
+  src/OpenFastWaves.cpp
   src/Quoted.cpp
   src/RecordStatistics.cpp
   src/ReferenceEvaluator.cpp
@@ -29,9 +31,12 @@ add_library(seastate_core
   src/PointKernel.cpp
   src/ProductKernel.cpp
   src/WorkerPool.cpp
+  src/ToolWaves.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
   src/WaveGauge.cpp
+  src/Waves2FoamWaves.cpp
+  src/WecSimWaves.cpp
   src/WindModel.cpp
   src/WindModelRecords.cpp
   src/WindSchedule.cpp

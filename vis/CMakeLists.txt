@@ -26,6 +26,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 
 add_library(seastate_vis
   src/OutputFolder.cpp
+  src/TextFolder.cpp
   src/CachedLayerPass.cpp
   src/ChartMath.cpp
   src/ChartOverlays.cpp

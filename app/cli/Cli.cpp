@@ -101,6 +101,7 @@ int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err)
     addRunCommand(app);
     addStatsCommand(app);
     addKinematicsCommand(app);
+    addExportInputsCommand(app);
     requireDecimalNumbers(app);
     try {
         // CLI11 reports a missing subcommand before an unknown first word; name the word instead.

@@ -15,5 +15,6 @@ void addTransitionCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addStatsCommand(CLI::App& app);
 void addKinematicsCommand(CLI::App& app);
+void addExportInputsCommand(CLI::App& app);
 
 } // namespace seastate::app

@@ -88,7 +88,13 @@ void ModelOptions::addModelOptions(CLI::App& command) {
         ->capture_default_str();
     addNameOption<core::FrequencySampling>(
         command, "--frequencies", frequencies,
-        "Component frequencies: bin centres, or seeded random ones inside each bin");
+        "Component frequencies: bin centres, seeded random ones inside each bin, or periodic: "
+        "each component its own multiple of 2 pi / --frequency-period inside its bin");
+    command
+        .add_option("--frequency-period", sea.repeatPeriod,
+                    "Period T (s) of --frequencies periodic (OpenFAST's WaveTMax), in " +
+                        limits::toString(limits::kRepeatPeriod))
+        ->capture_default_str();
     auto* wMinOption =
         command.add_option("--w-min", wMin, "Override the band: lowest frequency (rad/s)");
     auto* wMaxOption =
@@ -140,6 +146,7 @@ core::SeaParams ModelOptions::toSeaParams() const {
                          "); omit it for deep water");
     }
     params.frequencies = core::parseName<core::FrequencySampling>(frequencies);
+    requireRange("--frequency-period", sea.repeatPeriod, limits::kRepeatPeriod, " s");
     params.directionEstimator = core::parseName<core::DirectionEstimator>(estimator);
     if (given(m_command, "--w-min")) {
         requireRange("--w-min", wMin, limits::kBandFrequency, " rad/s");

@@ -227,6 +227,13 @@ private:
         if (t.sea.frequencies == FrequencySampling::Random) {
             c.wave.w = m_w + (m_frequencies.nextUnit() - 0.5) * t.band.dw;
             c.wave.k = waveNumber(c.wave.w, t.sea.gravity, t.sea.depth);
+        } else if (t.sea.frequencies == FrequencySampling::Periodic) {
+            // A multiple of 2 pi / T inside the bin, drawn alone: a component created by a wind
+            // change may share its multiple with another (docs/interop.md says what then).
+            c.wave.w = periodicFrequencies(m_w - 0.5 * t.band.dw, m_w + 0.5 * t.band.dw, 1,
+                                           t.sea.repeatPeriod, m_frequencies)
+                           .front();
+            c.wave.k = waveNumber(c.wave.w, t.sea.gravity, t.sea.depth);
         }
         c.wave.horizontalScale = orbitHorizontalScale(c.wave.k, t.sea.depth);
         c.wave.theta = centred ? m_theta : wrapAngle(m_theta + middle);

@@ -37,6 +37,40 @@ double componentAmplitude(const Spectrum& spectrum, double w, double dw, double 
     return std::sqrt(2.0 * spectrum.density(w) * dw * directionWeight); // eq. 6
 }
 
+std::vector<double> periodicFrequencies(double wLow, double wHigh, int count, double period,
+                                        PhaseSource& draws) {
+    const double step = 2.0 * kPi / period;
+    // Multiples n step in [wLow, wHigh): bins that share an edge never share a multiple. The
+    // tolerance keeps an edge that is a multiple up to rounding on one side only.
+    const auto first = static_cast<long long>(std::ceil(wLow / step - 1e-9));
+    const auto end = static_cast<long long>(std::ceil(wHigh / step - 1e-9));
+    const long long available = end - first;
+    if (available < count) {
+        const double needed = 2.0 * kPi * count / (wHigh - wLow);
+        throw std::invalid_argument(
+            "periodic frequencies: the bin [" + std::to_string(wLow) + ", " +
+            std::to_string(wHigh) + ") rad/s holds " + std::to_string(std::max(available, 0LL)) +
+            " multiples of 2 pi / " + std::to_string(period) + " s for its " +
+            std::to_string(count) + " components; the frequency period must be at least " +
+            std::to_string(static_cast<long long>(std::ceil(needed))) + " s");
+    }
+    std::vector<long long> free;
+    free.reserve(static_cast<std::size_t>(available));
+    for (long long n = first; n < end; ++n) {
+        free.push_back(n);
+    }
+    std::vector<double> w;
+    w.reserve(static_cast<std::size_t>(count));
+    for (int j = 0; j < count; ++j) {
+        // One draw per component picks among the multiples still free (without replacement).
+        auto pick = static_cast<std::size_t>(draws.nextUnit() * static_cast<double>(free.size()));
+        pick = std::min(pick, free.size() - 1);
+        w.push_back(static_cast<double>(free[pick]) * step);
+        free.erase(free.begin() + static_cast<std::ptrdiff_t>(pick));
+    }
+    return w;
+}
+
 namespace {
 
 /// Points per direction cell at which a maximum entropy distribution is averaged.
@@ -69,8 +103,13 @@ ComponentSet buildMeasured(const SeaParams& params) {
     PhaseSource frequencies(frequencySeed(params.seed));
     const bool random = params.frequencies == FrequencySampling::Random;
     std::vector<double> weights(cells);
+    const bool periodic = params.frequencies == FrequencySampling::Periodic;
     for (const MeasuredBin& bin : record.bins) {
         const double k = waveNumber(bin.w, params.gravity, params.depth);
+        const std::vector<double> multiples =
+            periodic
+                ? periodicFrequencies(bin.wLow, bin.wHigh, cells, params.repeatPeriod, frequencies)
+                : std::vector<double>();
         double sum = 0.0;
         const bool mem = bin.directional == BinDirectional::Fourier &&
                          params.directionEstimator == DirectionEstimator::MaximumEntropy;
@@ -97,7 +136,9 @@ ComponentSet buildMeasured(const SeaParams& params) {
             bin.directional != BinDirectional::None || spreading->normaliseDiscrete();
         for (int j = 0; j < cells; ++j) {
             const double phase = phases.next();
-            const double w = random ? bin.wLow + frequencies.nextUnit() * bin.dw() : bin.w;
+            const double w = periodic ? multiples[static_cast<std::size_t>(j)]
+                             : random ? bin.wLow + frequencies.nextUnit() * bin.dw()
+                                      : bin.w;
             const double weight = normalise && sum > 0.0 ? weights[j] / sum : weights[j];
             const double amplitude = std::sqrt(2.0 * bin.density * bin.dw() * weight); // eq. 6
             if (!(amplitude > 0.0)) {
@@ -107,7 +148,7 @@ ComponentSet buildMeasured(const SeaParams& params) {
             c.w = w;
             c.wBin = bin.w;
             c.theta = thetas[j];
-            c.k = random ? waveNumber(w, params.gravity, params.depth) : k;
+            c.k = random || periodic ? waveNumber(w, params.gravity, params.depth) : k;
             c.horizontalScale = orbitHorizontalScale(c.k, params.depth);
             c.phase = phase;
             c.amplitude = amplitude;
@@ -169,18 +210,27 @@ ComponentSet buildComponents(const SeaParams& params) {
     PhaseSource frequencies(frequencySeed(params.seed));
     const bool random = params.frequencies == FrequencySampling::Random;
 
+    const bool periodic = params.frequencies == FrequencySampling::Periodic;
+
     set.components.reserve(static_cast<std::size_t>(set.band.count) * params.directions);
     for (int i = 0; i < set.band.count; ++i) {
         const double w = set.band.centre(i);
         const double k = waveNumber(w, params.gravity, params.depth);
+        const std::vector<double> multiples =
+            periodic ? periodicFrequencies(w - 0.5 * set.band.dw, w + 0.5 * set.band.dw,
+                                           params.directions, params.repeatPeriod, frequencies)
+                     : std::vector<double>();
         for (int j = 0; j < params.directions; ++j) {
             WaveComponent c;
-            // Random: a uniform draw in [w - dw/2, w + dw/2); the amplitude keeps the bin's
-            // energy S(w) dw (eq. 6 at the centre), so Hs does not depend on the sampling.
-            c.w = random ? w + (frequencies.nextUnit() - 0.5) * set.band.dw : w;
+            // Random: a uniform draw in [w - dw/2, w + dw/2); periodic: the bin's own multiple
+            // of 2 pi / T for this component. The amplitude keeps the bin's energy S(w) dw
+            // (eq. 6 at the centre), so Hs does not depend on the sampling.
+            c.w = periodic ? multiples[static_cast<std::size_t>(j)]
+                  : random ? w + (frequencies.nextUnit() - 0.5) * set.band.dw
+                           : w;
             c.wBin = w;
             c.theta = wrapAngle(params.direction + bins.relative[j]);
-            c.k = random ? waveNumber(c.w, params.gravity, params.depth) : k;
+            c.k = random || periodic ? waveNumber(c.w, params.gravity, params.depth) : k;
             c.horizontalScale = orbitHorizontalScale(c.k, params.depth);
             c.phase = phases.next();
             c.amplitude = componentAmplitude(*spectrum, w, set.band.dw, bins.weights[j]);

@@ -35,6 +35,9 @@ void SeaParams::validate() const {
                                         std::to_string(limits::kMaxSeaComponents));
         }
     }
+    if (frequencies == FrequencySampling::Periodic) {
+        detail::requireIn("frequency period (s)", repeatPeriod, limits::kRepeatPeriod);
+    }
     if (spreading.model == SpreadingModel::Cos2s) {
         detail::requireIn("cos-2s parameter s", spreading.s, limits::kSpreadingS);
     }

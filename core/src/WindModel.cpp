@@ -24,8 +24,8 @@ WindModel::WindModel(const SeaParams& sea, const TransitionParams& transition)
     m_components.reserve(set.components.size());
     for (const WaveComponent& wave : set.components) {
         m_phases.next(); // keep the sources in step with the draws buildComponents made
-        if (sea.frequencies == FrequencySampling::Random) {
-            m_frequencies.nextUnit();
+        if (sea.frequencies != FrequencySampling::Centre) {
+            m_frequencies.nextUnit(); // one draw per component, random and periodic alike
         }
         LiveComponent c;
         c.id = m_nextId++;

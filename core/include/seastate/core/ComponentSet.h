@@ -25,6 +25,13 @@ DirectionBins directionBins(const Spreading& spreading, int directions);
 /// weight (already normalised). (m)
 double componentAmplitude(const Spectrum& spectrum, double w, double dw, double directionWeight);
 
+/// FrequencySampling::Periodic for one bin [wLow, wHigh) (rad/s) of `count` components: each gets
+/// its own integer multiple of 2 pi / period (period in s) inside the bin, chosen without
+/// replacement by one draw from `draws` per component. Throws std::invalid_argument naming the
+/// period it needs when the bin holds fewer than `count` multiples. (rad/s)
+std::vector<double> periodicFrequencies(double wLow, double wHigh, int count, double period,
+                                        PhaseSource& draws);
+
 /// Share of the spectrum's variance m0 below which a JONSWAP sea leaves the table's band.
 inline constexpr double kMinBandEnergyShare = 0.95;
 

@@ -55,6 +55,10 @@ inline constexpr RealRange kDepth{0.01, 1.0e5};
 /// (frequency bins x directions) a sea may have.
 inline constexpr RealRange kBandFrequency{0.0, 1000.0};
 inline constexpr RealRange kBandStep{1.0e-9, 1000.0, true};
+/// Period of periodic frequency sampling (s): 2 pi / T is the frequency step (SeaParams).
+inline constexpr RealRange kRepeatPeriod{1.0, 1.0e7};
+/// Most values (time steps x nodes x quantities) the tool input files of one export may hold.
+inline constexpr double kMaxToolValues = 1.0e7;
 inline constexpr int kMaxBandBins = 10000;
 inline constexpr long long kMaxSeaComponents = 1000000;
 

@@ -18,14 +18,19 @@ namespace seastate::core {
 enum class FrequencySampling {
     Centre, ///< the bin centre (seed paper section 3.1; a point's record repeats after 4 pi / dw)
     Random, ///< one seeded uniform draw inside the bin per component (no repetition)
+    /// Integer multiples of 2 pi / SeaParams::repeatPeriod inside the bin, a different one per
+    /// component (seeded): the sea repeats exactly after the period and no frequency appears
+    /// twice, as OpenFAST's WaveMod 7 requires (docs/interop.md).
+    Periodic,
 };
 
 template <>
 struct NameTable<FrequencySampling> {
     static constexpr const char* kWhat = "frequencies";
-    static constexpr std::array<NamedValue<FrequencySampling>, 2> kTable{{
+    static constexpr std::array<NamedValue<FrequencySampling>, 3> kTable{{
         {FrequencySampling::Centre, "centre", "bin centres"},
         {FrequencySampling::Random, "random", "random in each bin"},
+        {FrequencySampling::Periodic, "periodic", "own multiple of 2 pi / period in each bin"},
     }};
 };
 
@@ -43,6 +48,9 @@ struct SeaParams {
     /// Bin centres (default) or a seeded random frequency inside each bin; amplitudes keep the
     /// bin's energy S(w_bin) dw either way (docs/model.md).
     FrequencySampling frequencies = FrequencySampling::Centre;
+    /// The period T (s) of FrequencySampling::Periodic: every w is an integer multiple of
+    /// 2 pi / T (OpenFAST's WaveTMax). In limits::kRepeatPeriod; ignored by the other samplings.
+    double repeatPeriod = 3600.0;
     /// Frequency band override; when empty the sea-state table's band for the wind is used.
     std::optional<FrequencyBand> band;
     /// The record of SpectrumModel::Measured (required then, ignored otherwise). A measured sea
