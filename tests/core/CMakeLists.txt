@@ -12,6 +12,7 @@ add_executable(seastate_core_tests
   LimitsTest.cpp
   MeasuredSpectrumTest.cpp
   NamesTest.cpp
+  PeriodicSamplingTest.cpp
   QuadratureTest.cpp
   QuotedTest.cpp
   RecordStatisticsTest.cpp
