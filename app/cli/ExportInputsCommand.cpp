@@ -157,6 +157,12 @@ std::vector<vis::TextFile> writeTool(InputTool tool, const ToolSea& sea,
     std::vector<vis::TextFile> files;
     std::string readme = "SeaState inputs for " + core::labelOf(tool) + "\n\n" +
                          commonNotes(sea, waves.size()) + "\nSettings:\n";
+    if ((tool == InputTool::OpenFastElevation || tool == InputTool::WecSimElevation) &&
+        o.timing.waveTMax / o.timing.waveDt + 1.0 > core::limits::kMaxToolValues) {
+        throw UsageError("--wave-tmax / --wave-dt gives more than " +
+                         formatNumber(core::limits::kMaxToolValues) +
+                         " samples: lower --wave-tmax or raise --wave-dt");
+    }
     const std::string tmax = formatNumber(o.timing.waveTMax);
     const std::string wdt = formatNumber(o.timing.waveDt);
     switch (tool) {
