@@ -265,7 +265,7 @@ std::vector<vis::TextFile> writeTool(InputTool tool, const ToolSea& sea,
 }
 
 void run(const ExportInputsOptions& o, const CLI::App& command) {
-    const InputTool tool = core::parseName<InputTool>(o.tool);
+    const auto tool = core::parseName<InputTool>(o.tool);
     const ToolSea sea = seaOf(o, command);
     if (!core::kDensityRange.contains(o.density) || !std::isfinite(o.density)) {
         throw UsageError("--density must be in " + core::limits::toString(core::kDensityRange) +
@@ -278,6 +278,7 @@ void run(const ExportInputsOptions& o, const CLI::App& command) {
         throw UsageError(error.what());
     }
     std::vector<std::string> names;
+    names.reserve(files.size());
     for (const vis::TextFile& f : files) {
         names.push_back(f.name);
     }

@@ -160,6 +160,10 @@ std::string componentAndPeriodRows(const core::SeaParams& p, const core::SeaDiag
     std::ostringstream out;
     out << "  components          K = " << d.componentCount << ", seed " << p.seed
         << (p.frequencies == core::FrequencySampling::Random ? ", random in-bin frequencies" : "")
+        << (p.frequencies == core::FrequencySampling::Periodic
+                ? ", periodic frequencies (multiples of 2 pi / " + formatNumber(p.repeatPeriod) +
+                      " s)"
+                : std::string())
         << '\n'
         << "  depth               "
         << (p.depth == core::kDeepWater ? std::string("deep water") : formatNumber(p.depth) + " m")

@@ -21,6 +21,7 @@ void append(std::string& out, double v) {
 
 std::vector<WecSimRow> wecSimSpectrum(const std::vector<ToolWave>& waves) {
     std::vector<std::pair<double, std::complex<double>>> lines; // w, sum a e^{-i phi}
+    lines.reserve(waves.size());
     for (const ToolWave& c : waves) {
         lines.emplace_back(c.w, std::polar(c.amplitude, -c.phase));
     }

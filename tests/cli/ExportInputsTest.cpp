@@ -553,3 +553,12 @@ TEST(ExportInputs, OutputFolderRulesAsRun) {
         EXPECT_EQ(entry.path().filename(), "README.txt"); // no temporary left behind
     }
 }
+
+TEST(ExportInputs, SummarySaysThePeriodicSampling) {
+    const test::CliResult r =
+        runCli(seastateExecutable(), {"summary", "--wind", "12", "--frequencies", "periodic",
+                                      "--frequency-period", "1800"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_NE(r.out.find("periodic frequencies (multiples of 2 pi / 1800 s)"), std::string::npos)
+        << r.out;
+}

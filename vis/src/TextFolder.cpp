@@ -72,6 +72,7 @@ void checkTextFolder(const std::string& directory, const std::vector<std::string
 void writeTextFolder(const std::string& directory, const std::vector<TextFile>& files, bool force,
                      bool durable) {
     std::vector<std::string> names;
+    names.reserve(files.size());
     for (const TextFile& file : files) {
         names.push_back(file.name);
     }
