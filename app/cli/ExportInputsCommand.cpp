@@ -244,14 +244,24 @@ std::vector<vis::TextFile> writeTool(InputTool tool, const ToolSea& sea,
                   "water, g = (0 0 -" +
                   formatNumber(sea.gravity) + ")); wave numbers are given, so any g works.\n";
         break;
-    case InputTool::WecSimSpectrum:
+    case InputTool::WecSimSpectrum: {
         files.push_back(
             {"spectrumImport.txt", core::wecSimSpectrumText(core::wecSimSpectrum(waves))});
+        const bool longCrested =
+            std::all_of(waves.begin(), waves.end(), [&](const core::ToolWave& c) {
+                return c.headingDeg == waves.front().headingDeg;
+            });
         readme += "  waves = waveClass('spectrumImport'); waves.spectrumFile = "
-                  "'spectrumImport.txt'; waves.direction = 0;\n  the BEM frequency range must "
-                  "hold every f (WEC-Sim drops the others); one direction only: the record at "
-                  "(0, 0) is SeaState's.\n";
+                  "'spectrumImport.txt'; waves.direction = " +
+                  (longCrested ? formatNumber(waves.front().headingDeg) +
+                                     ";\n  a long-crested sea: WEC-Sim's is SeaState's everywhere"
+                               : std::string("the mean heading;\n  a directional sea in one "
+                                             "direction: only the record at (0, 0) is "
+                                             "SeaState's")) +
+                  ".\n  The BEM frequency range must hold every f (WEC-Sim drops the others); "
+                  "WEC-Sim computes k from its g and water depth: set them to SeaState's.\n";
         break;
+    }
     case InputTool::WecSimElevation:
         files.push_back({"elevationImport.txt",
                          core::wecSimElevationText(waves, o.timing.waveTMax, o.timing.waveDt)});
@@ -259,6 +269,8 @@ std::vector<vis::TextFile> writeTool(InputTool tool, const ToolSea& sea,
                   "'elevationImport.txt';\n  the elevation at (0, 0) every " +
                   wdt + " s for " + tmax + " s; simu.endTime <= " + tmax + ".\n";
         break;
+        // case InputTool::OpenFoam: (waveProperties, irregularMultiDirectional) goes here: the
+        // OpenFoam* writer's function gives its file, and README.txt its settings.
     }
     files.push_back({"README.txt", readme});
     return files;
