@@ -15,6 +15,7 @@ add_executable(seastate_vis_tests
   OutputFolderTest.cpp
   SurfaceArraysTest.cpp
   SurfacePolyDataTest.cpp
+  TextFolderTest.cpp
 )
 # White-box tests of vis internals include their private headers.
 target_include_directories(seastate_vis_tests PRIVATE "${PROJECT_SOURCE_DIR}/vis/src")
