@@ -228,6 +228,16 @@ TEST(ExportInputs, OpenFastElevationIsTheRecordAtTheOrigin) {
     ASSERT_EQ(r.status, 0) << r.err;
     const auto rows = numberRows(readText(dir / "out/seastate.Elev"));
     ASSERT_EQ(rows.size(), 201U); // 0 .. WaveTMax at WaveDT: N + 1 lines
+    // OpenFAST keeps the record only if N is even with N / 2 a product of primes <= 23.
+    long long half = static_cast<long long>(rows.size() - 1) / 2;
+    EXPECT_EQ((rows.size() - 1) % 2, 0U);
+    for (const long long prime : {2, 3, 5, 7, 11, 13, 17, 19, 23}) {
+        while (half % prime == 0) {
+            half /= prime;
+        }
+    }
+    EXPECT_EQ(half, 1);
+    EXPECT_NEAR(rows.back()[0], 100.0, 1e-12); // the last line is WaveTMax
     const core::Kinematics sea = seaKinematics(seaParams());
     for (std::size_t i = 0; i < rows.size(); ++i) {
         ASSERT_EQ(rows[i].size(), 2U);
