@@ -437,13 +437,19 @@ TEST(ExportInputs, Waves2FoamIrregularInletWithItsPhaseLag) {
 TEST(ExportInputs, WecSimSpectrumLongCrestedEverywhereDirectionalAtTheOrigin) {
     // Long-crested (one direction, toward +x = heading 0): WEC-Sim's sea is SeaState's everywhere.
     TempDir dir;
-    const test::CliResult r = exportInputs("wecsim-spectrum", dir / "out",
-                                           {"--wind", "12", "--directions", "1", "--seed", "5"});
+    const test::CliResult r =
+        exportInputs("wecsim-spectrum", dir / "out",
+                     {"--wind", "12", "--directions", "1", "--seed", "5", "--direction", "30"});
     ASSERT_EQ(r.status, 0) << r.err;
     core::SeaParams p;
     p.windSpeed = 12.0;
     p.directions = 1;
     p.seed = 5;
+    p.direction = core::degToRad(30.0);
+    // WEC-Sim's waves.direction for theta = 30 deg: the heading -30 deg (Y = -z), which the
+    // README gives.
+    EXPECT_NE(readText(dir / "out/README.txt").find("waves.direction = -30;"), std::string::npos);
+    const double heading = -30.0 * kPi / 180.0;
     const auto wecSimEta = [](const std::vector<std::vector<double>>& rows, double x, double t) {
         const std::size_t n = rows.size();
         double eta = 0.0; // WEC-Sim: sqrt(2 S(w) dw) cos(w t - k Xt + phase), S(w) = S_f / 2 pi
@@ -461,7 +467,8 @@ TEST(ExportInputs, WecSimSpectrumLongCrestedEverywhereDirectionalAtTheOrigin) {
     const core::Kinematics sea = seaKinematics(p);
     for (const auto& place : kPlaces) {
         for (const double t : kTimes) {
-            EXPECT_NEAR(wecSimEta(rows, place[0], t), seaElevation(sea, place[0], place[1], t),
+            const double along = place[0] * std::cos(heading) + place[1] * std::sin(heading);
+            EXPECT_NEAR(wecSimEta(rows, along, t), seaElevation(sea, place[0], place[1], t),
                         kTolerance);
         }
     }
