@@ -158,6 +158,7 @@ std::vector<vis::TextFile> writeTool(InputTool tool, const ToolSea& sea,
     std::string readme = "SeaState inputs for " + core::labelOf(tool) + "\n\n" +
                          commonNotes(sea, waves.size()) + "\nSettings:\n";
     if ((tool == InputTool::OpenFastElevation || tool == InputTool::WecSimElevation) &&
+        o.timing.waveDt > 0.0 && std::isfinite(o.timing.waveDt) &&
         o.timing.waveTMax / o.timing.waveDt + 1.0 > core::limits::kMaxToolValues) {
         throw UsageError("--wave-tmax / --wave-dt gives more than " +
                          formatNumber(core::limits::kMaxToolValues) +
