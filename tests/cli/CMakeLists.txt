@@ -4,6 +4,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(seastate_cli_tests
   BadInputTest.cpp
   CliRunner.cpp
+  ExportInputsFoamWecSimTest.cpp
   ExportInputsTest.cpp
   FrequencyOptionTest.cpp
   KinematicsCommandTest.cpp
