@@ -36,10 +36,11 @@ std::string openFastElevation(const std::vector<ToolWave>& waves, const OpenFast
 /// OpenFAST's wave kinematics grid (SeaState input file: NX, NY, NZ, X_HalfWidth, Y_HalfWidth,
 /// Z_Depth): 2 NX - 1 nodes over [-X_HalfWidth, X_HalfWidth], 2 NY - 1 over Y, and NZ nodes at
 /// Z = Z_Depth (cos(n dtheta) - 1), dtheta = pi / (2 (NZ - 1)), the deepest first.
+/// The defaults (3 x 3 x 5 nodes) keep an hour at WaveDT 0.25 s under limits::kMaxToolValues.
 struct OpenFastGrid {
-    int nx = 3;
-    int ny = 3;
-    int nz = 10;
+    int nx = 2;
+    int ny = 2;
+    int nz = 5;
     double xHalfWidth = 10.0; ///< (m)
     double yHalfWidth = 10.0; ///< (m)
     double zDepth = 20.0;     ///< (m)
