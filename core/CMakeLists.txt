@@ -16,6 +16,8 @@ add_library(seastate_core
   src/Quadrature.cpp
   src/NumberText.cpp
   src/OpenFoamWaves.cpp
+  src/OlaFlowWaves.cpp
+  src/OpenFastWaves.cpp
   src/Quoted.cpp
   src/RecordStatistics.cpp
   src/ReferenceEvaluator.cpp
@@ -32,9 +34,12 @@ add_library(seastate_core
   src/ProductKernel.cpp
   src/ProductKernelAvx512.cpp
   src/WorkerPool.cpp
+  src/ToolWaves.cpp
   src/ViewGrid.cpp
   src/WaveComponent.cpp
   src/WaveGauge.cpp
+  src/Waves2FoamWaves.cpp
+  src/WecSimWaves.cpp
   src/WindModel.cpp
   src/WindModelRecords.cpp
   src/WindSchedule.cpp

@@ -15,6 +15,7 @@ add_executable(seastate_core_tests
   NamesTest.cpp
   OpenFoamWavesTest.cpp
   ProductKernelTest.cpp
+  PeriodicSamplingTest.cpp
   QuadratureTest.cpp
   QuotedTest.cpp
   RecordStatisticsTest.cpp

@@ -17,6 +17,7 @@ add_executable(seastate_vis_tests
   SurfaceArraysTest.cpp
   SurfacePolyDataTest.cpp
   VolumeSeriesTest.cpp
+  TextFolderTest.cpp
 )
 # White-box tests of vis internals include their private headers.
 target_include_directories(seastate_vis_tests PRIVATE "${PROJECT_SOURCE_DIR}/vis/src")
