@@ -15,6 +15,7 @@
 #include <seastate/core/Kinematics.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/OlaFlowWaves.h>
+#include <seastate/core/OpenFoamWaves.h>
 #include <seastate/core/OpenFastWaves.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/SeaSession.h>
@@ -270,8 +271,26 @@ std::vector<vis::TextFile> writeTool(InputTool tool, const ToolSea& sea,
                   "'elevationImport.txt';\n  the elevation at (0, 0) every " +
                   wdt + " s for " + tmax + " s; simu.endTime <= " + tmax + ".\n";
         break;
-        // case InputTool::OpenFoam: (waveProperties, irregularMultiDirectional) goes here: the
-        // OpenFoam* writer's function gives its file, and README.txt its settings.
+    case InputTool::OpenFoam: {
+        if (sea.depth == core::kDeepWater) {
+            throw UsageError("OpenFOAM's wave model needs the tank's still water depth: give "
+                             "--depth (m)");
+        }
+        core::OpenFoamWaveOptions foam;
+        foam.waterDepth = sea.depth;
+        foam.gravity = sea.gravity;
+        foam.startTime = sea.timeOrigin;
+        files.push_back({"waveProperties", core::openFoamWaveProperties(sea.components, foam)});
+        readme += "  constant/waveProperties as written (v1912 libwaveModels, patch \"" +
+                  foam.patch + "\", field " + foam.alpha +
+                  "); the inlet patch's waveVelocity and waveAlpha boundary conditions;\n"
+                  "  still water depth " +
+                  formatNumber(sea.depth) + " m above the inlet's lowest point, g = (0 0 -" +
+                  formatNumber(sea.gravity) + "), the inlet facing +X;\n  rampTime " +
+                  formatNumber(foam.rampTime) +
+                  " s: the sea grows from calm over the first second (docs/openfoam.md).\n";
+        break;
+    }
     }
     files.push_back({"README.txt", readme});
     return files;
@@ -318,8 +337,8 @@ void addExportInputsCommand(CLI::App& app) {
     auto options = std::make_shared<ExportInputsOptions>();
     CLI::App* command = app.add_subcommand(
         "export-inputs",
-        "Write ready-to-use wave inputs for an engineering tool (OpenFAST, olaFlow, waves2Foam, "
-        "WEC-Sim) from the linear sea of SeaState's components, with a README.txt of the "
+        "Write ready-to-use wave inputs for an engineering tool (OpenFAST, OpenFOAM, olaFlow, "
+        "waves2Foam, WEC-Sim) from the linear sea of SeaState's components, with a README.txt of the "
         "settings it needs, into a folder (docs/interop.md)");
     options->model.addModelOptions(*command);
     addNameOption<InputTool>(*command, "--tool", options->tool, "The tool to write for")

@@ -16,8 +16,7 @@ enum class InputTool {
     Waves2Foam,         ///< waves2Foam irregular inletCoeffs
     WecSimSpectrum,     ///< WEC-Sim spectrumImport
     WecSimElevation,    ///< WEC-Sim elevationImport
-    // OpenFOAM waveProperties (irregularMultiDirectional): its row and its case in
-    // ExportInputsCommand.cpp's writeTool() come with the OpenFoam* writer.
+    OpenFoam,           ///< OpenFOAM v1912 waveProperties, irregularMultiDirectional
 };
 
 } // namespace seastate::app
@@ -26,7 +25,7 @@ template <>
 struct seastate::core::NameTable<seastate::app::InputTool> {
     using Tool = seastate::app::InputTool;
     static constexpr const char* kWhat = "tool";
-    static constexpr std::array<NamedValue<Tool>, 7> kTable{{
+    static constexpr std::array<NamedValue<Tool>, 8> kTable{{
         {Tool::OpenFastComponents, "openfast-components", "OpenFAST WaveMod 7 .Comp"},
         {Tool::OpenFastElevation, "openfast-elevation", "OpenFAST WaveMod 5 .Elev"},
         {Tool::OpenFastKinematics, "openfast-kinematics", "OpenFAST WaveMod 6 kinematics"},
@@ -34,5 +33,6 @@ struct seastate::core::NameTable<seastate::app::InputTool> {
         {Tool::Waves2Foam, "waves2foam", "waves2Foam irregular inletCoeffs"},
         {Tool::WecSimSpectrum, "wecsim-spectrum", "WEC-Sim spectrumImport"},
         {Tool::WecSimElevation, "wecsim-elevation", "WEC-Sim elevationImport"},
+        {Tool::OpenFoam, "openfoam", "OpenFOAM waveProperties (irregularMultiDirectional)"},
     }};
 };

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <regex>
+
 using namespace seastate;
 using namespace seastate::test::inputs;
 using test::runCli;
@@ -262,4 +264,77 @@ TEST(ExportInputs, SummarySaysThePeriodicSampling) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("periodic frequencies (multiples of 2 pi / 1800 s)"), std::string::npos)
         << r.out;
+}
+
+TEST(ExportInputs, OpenFoamWavePropertiesWithV1912sOwnFormula) {
+    TempDir dir;
+    const double depth = 30.0;
+    const test::CliResult r = exportInputs("openfoam", dir / "out", seaArgs(depth));
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::string text = readText(dir / "out/waveProperties");
+    EXPECT_NE(text.find("waveModel       irregularMultiDirectional;"), std::string::npos);
+    EXPECT_NE(text.find("waterDepthRef   30;"), std::string::npos);
+    // The reader: "key N ( (v v ...) (v ...) ... );", a row of values per frequency.
+    const auto list = [&text](const std::string& key) {
+        const std::size_t from = text.find("    " + key + "\n");
+        EXPECT_NE(from, std::string::npos) << key;
+        const std::string body = text.substr(from, text.find(';', from) - from);
+        std::istringstream head(body.substr(key.size() + 4));
+        std::size_t count = 0;
+        head >> count;
+        std::vector<std::vector<double>> rows;
+        const std::regex row(R"(\(([^()]*)\))");
+        for (auto m = std::sregex_iterator(body.begin(), body.end(), row);
+             m != std::sregex_iterator(); ++m) {
+            std::istringstream values((*m)[1].str());
+            rows.emplace_back();
+            for (double v = 0.0; values >> v;) {
+                rows.back().push_back(v);
+            }
+        }
+        EXPECT_EQ(rows.size(), count) << key;
+        return rows;
+    };
+    const auto periods = list("wavePeriods");
+    const auto heights = list("waveHeights");
+    const auto phases = list("wavePhases");
+    const auto dirs = list("waveDirs");
+    const core::SeaParams params = seaParams(depth);
+    const core::Kinematics sea = seaKinematics(params);
+    const std::size_t components = core::buildComponents(params).components.size();
+    std::vector<double> T;
+    std::vector<double> H;
+    std::vector<double> psi;
+    std::vector<double> beta;
+    for (std::size_t r = 0; r < periods.size(); ++r) {
+        ASSERT_EQ(heights.at(r).size(), periods[r].size());
+        ASSERT_EQ(phases.at(r).size(), periods[r].size());
+        ASSERT_EQ(dirs.at(r).size(), periods[r].size());
+        for (std::size_t i = 0; i < periods[r].size(); ++i) {
+            T.push_back(periods[r][i]);
+            H.push_back(heights[r][i]);
+            psi.push_back(phases[r][i]);
+            beta.push_back(dirs[r][i]);
+        }
+    }
+    ASSERT_EQ(T.size(), components);
+    for (const auto& place : kPlaces) {
+        for (const double t : kTimes) {
+            double eta = 0.0; // v1912: H/2 cos(K (X cos b + Y sin b) - 2 pi t / T + psi)
+            for (std::size_t i = 0; i < T.size(); ++i) {
+                const double K = waveNumber(2.0 * kPi / T[i], 9.8, depth);
+                const double b = beta[i] * kPi / 180.0;
+                eta += 0.5 * H[i] *
+                       std::cos(K * (place[0] * std::cos(b) + place[1] * std::sin(b)) -
+                                2.0 * kPi / T[i] * t + psi[i]);
+            }
+            EXPECT_NEAR(eta, seaElevation(sea, place[0], place[1], t), kTolerance)
+                << "X " << place[0] << " Y " << place[1] << " t " << t;
+        }
+    }
+    EXPECT_NE(readText(dir / "out/README.txt").find("irregularMultiDirectional"),
+              std::string::npos);
+    TempDir bad;
+    EXPECT_EQ(exportInputs("openfoam", bad / "out", seaArgs()).status, 2); // deep water
+    EXPECT_FALSE(fs::exists(bad / "out"));
 }
