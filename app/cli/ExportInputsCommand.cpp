@@ -15,8 +15,8 @@
 #include <seastate/core/Kinematics.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/OlaFlowWaves.h>
-#include <seastate/core/OpenFoamWaves.h>
 #include <seastate/core/OpenFastWaves.h>
+#include <seastate/core/OpenFoamWaves.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/SeaSession.h>
 #include <seastate/core/ToolWaves.h>
@@ -338,7 +338,8 @@ void addExportInputsCommand(CLI::App& app) {
     CLI::App* command = app.add_subcommand(
         "export-inputs",
         "Write ready-to-use wave inputs for an engineering tool (OpenFAST, OpenFOAM, olaFlow, "
-        "waves2Foam, WEC-Sim) from the linear sea of SeaState's components, with a README.txt of the "
+        "waves2Foam, WEC-Sim) from the linear sea of SeaState's components, with a README.txt of "
+        "the "
         "settings it needs, into a folder (docs/interop.md)");
     options->model.addModelOptions(*command);
     addNameOption<InputTool>(*command, "--tool", options->tool, "The tool to write for")

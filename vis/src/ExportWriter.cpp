@@ -46,60 +46,6 @@ bool isSeriesFile(const std::string& name) {
     return std::regex_match(name, pattern);
 }
 
-/// Whether the output folder exists; throws NotAFolder when the path names something else (a
-/// file, a FIFO, a symbolic link to nothing, which create_directories would call "File exists").
-bool folderExists(const std::string& directory) {
-    const fs::path dir(directory);
-    std::error_code error;
-    const fs::file_status status = fs::status(dir, error);
-    if (fs::exists(status)) {
-        if (!fs::is_directory(status)) {
-            throw NotAFolder("cannot write to " + core::quotePath(directory) +
-                             ": it is not a folder");
-        }
-        return true;
-    }
-    if (fs::is_symlink(fs::symlink_status(dir, error))) {
-        throw NotAFolder("cannot write to " + core::quotePath(directory) +
-                         ": it is a symbolic link to nothing (a dangling link)");
-    }
-    return false;
-}
-
-/// Creates the output folder when it is missing. Throws NotAFolder or WriteError.
-void createFolder(const std::string& directory) {
-    const fs::path dir(directory);
-    std::error_code error;
-    if (!folderExists(directory) && !fs::create_directories(dir, error) && error) {
-        throw WriteError("cannot create folder " + core::quotePath(directory) + ": " +
-                         error.message());
-    }
-}
-
-/// The series files of an earlier run in the folder, which --force replaces. Throws
-/// DirectoryNotEmpty when the folder holds anything and force is off, ForeignFile when an entry
-/// with a series name is not a regular file (SeaState never removes or follows one).
-std::vector<std::string> earlierSeries(const detail::OutputFolder& folder, bool force) {
-    std::vector<std::string> files;
-    bool other = false;
-    for (const std::string& name : folder.list()) {
-        if (!isSeriesFile(name)) {
-            other = true;
-        } else if (folder.kind(name) == detail::EntryKind::RegularFile) {
-            files.push_back(name);
-        } else if (folder.kind(name) != detail::EntryKind::Missing) {
-            throw ForeignFile(folder.describe(name) +
-                              " is not a regular file; SeaState replaces only its own files: "
-                              "move it away first");
-        }
-    }
-    if ((other || !files.empty()) && !force) {
-        throw DirectoryNotEmpty("output folder " + core::quotePath(folder.path()) +
-                                " is not empty");
-    }
-    return files;
-}
-
 /// %.12g, the precision of SeaState's other CSV output.
 void appendNumber(std::string& out, double value) {
     char buffer[32];
@@ -307,15 +253,15 @@ struct ExportWriter::Impl {
 };
 
 void checkExportFolder(const ExportOptions& options) {
-    if (!folderExists(options.directory)) {
+    if (!detail::folderExists(options.directory)) {
         return; // the run creates it
     }
     const detail::OutputFolder folder(options.directory);
-    (void)earlierSeries(folder, options.force);
+    (void)detail::earlierFiles(folder, options.force, isSeriesFile);
 }
 
 ExportWriter::ExportWriter(const ExportOptions& options) {
-    createFolder(options.directory);
+    detail::createFolder(options.directory);
     try {
         m_impl = std::make_unique<Impl>(options);
     } catch (const WriteError& error) {
@@ -326,7 +272,8 @@ ExportWriter::ExportWriter(const ExportOptions& options) {
         throw;
     }
     Impl& d = *m_impl;
-    const std::vector<std::string> earlier = earlierSeries(d.folder, options.force);
+    const std::vector<std::string> earlier =
+        detail::earlierFiles(d.folder, options.force, isSeriesFile);
     // Empty indexes replace an earlier run's first, so the folder is a valid series at every
     // moment: the earlier one, then an empty one, then the new one growing. Only then do the
     // earlier run's files (now listed nowhere) go.

@@ -2,12 +2,14 @@
 #include "OutputFolder.h"
 
 #include <seastate/core/Quoted.h>
+#include <seastate/vis/ExportWriter.h>
 #include <seastate/vis/WriteError.h>
 
 #include <cerrno>
 #include <cstring>
 #include <dirent.h>
 #include <fcntl.h>
+#include <filesystem>
 #include <random>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -217,6 +219,55 @@ std::vector<std::string> OutputFolder::list() const {
         throw WriteError(describeError("cannot read folder", core::quotePath(m_path), error));
     }
     return names;
+}
+
+bool folderExists(const std::string& directory) {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    const fs::file_status status = fs::status(directory, error);
+    if (fs::exists(status)) {
+        if (!fs::is_directory(status)) {
+            throw NotAFolder("cannot write to " + core::quotePath(directory) +
+                             ": it is not a folder");
+        }
+        return true;
+    }
+    if (fs::is_symlink(fs::symlink_status(directory, error))) {
+        throw NotAFolder("cannot write to " + core::quotePath(directory) +
+                         ": it is a symbolic link to nothing (a dangling link)");
+    }
+    return false;
+}
+
+void createFolder(const std::string& directory) {
+    std::error_code error;
+    if (!folderExists(directory) && !std::filesystem::create_directories(directory, error) &&
+        error) {
+        throw WriteError("cannot create folder " + core::quotePath(directory) + ": " +
+                         error.message());
+    }
+}
+
+std::vector<std::string> earlierFiles(const OutputFolder& folder, bool force,
+                                      const std::function<bool(const std::string&)>& isOurs) {
+    std::vector<std::string> files;
+    bool other = false;
+    for (const std::string& name : folder.list()) {
+        if (!isOurs(name)) {
+            other = true;
+        } else if (folder.kind(name) == EntryKind::RegularFile) {
+            files.push_back(name);
+        } else if (folder.kind(name) != EntryKind::Missing) {
+            throw ForeignFile(folder.describe(name) +
+                              " is not a regular file; SeaState replaces only its own files: "
+                              "move it away first");
+        }
+    }
+    if ((other || !files.empty()) && !force) {
+        throw DirectoryNotEmpty("output folder " + core::quotePath(folder.path()) +
+                                " is not empty");
+    }
+    return files;
 }
 
 } // namespace seastate::vis::detail

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -66,6 +67,19 @@ private:
     std::string m_path;
     int m_fd = -1;
 };
+
+/// Whether the output folder `directory` exists; throws NotAFolder when the path names something
+/// else (a file, a FIFO, a symbolic link to nothing, which create_directories would call "File
+/// exists").
+bool folderExists(const std::string& directory);
+/// Creates the output folder (and its parents) when it is missing. Throws NotAFolder or WriteError.
+void createFolder(const std::string& directory);
+/// The files of an earlier SeaState run in `folder` (the regular files whose names `isOurs`
+/// accepts), which force replaces. Throws DirectoryNotEmpty when the folder holds anything and
+/// force is off, ForeignFile when an entry with one of our names is not a regular file (SeaState
+/// never removes or follows one).
+std::vector<std::string> earlierFiles(const OutputFolder& folder, bool force,
+                                      const std::function<bool(const std::string&)>& isOurs);
 
 /// "<what> <quoted path>: <strerror(error)>", for WriteError messages.
 std::string describeError(const std::string& what, const std::string& quotedPath, int error);

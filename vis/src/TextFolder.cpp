@@ -6,32 +6,13 @@
 #include <seastate/vis/TextFolder.h>
 #include <seastate/vis/WriteError.h>
 
+#include <algorithm>
 #include <cerrno>
-#include <filesystem>
+#include <functional>
 #include <unistd.h>
 
 namespace seastate::vis {
 namespace {
-
-namespace fs = std::filesystem;
-
-/// Whether the folder exists; throws NotAFolder when the path names something else.
-bool existingFolder(const std::string& directory) {
-    std::error_code error;
-    const fs::file_status status = fs::status(directory, error);
-    if (fs::exists(status)) {
-        if (!fs::is_directory(status)) {
-            throw NotAFolder("cannot write to " + core::quotePath(directory) +
-                             ": it is not a folder");
-        }
-        return true;
-    }
-    if (fs::is_symlink(fs::symlink_status(directory, error))) {
-        throw NotAFolder("cannot write to " + core::quotePath(directory) +
-                         ": it is a symbolic link to nothing");
-    }
-    return false;
-}
 
 void checkNames(const std::vector<std::string>& names) {
     for (const std::string& name : names) {
@@ -41,20 +22,11 @@ void checkNames(const std::vector<std::string>& names) {
     }
 }
 
-void checkOpenFolder(const detail::OutputFolder& folder, const std::vector<std::string>& names,
-                     bool force) {
-    for (const std::string& name : names) {
-        const detail::EntryKind kind = folder.kind(name);
-        if (kind == detail::EntryKind::Other) {
-            throw ForeignFile(folder.describe(name) +
-                              " is not a regular file; SeaState replaces only its own files: "
-                              "move it away first");
-        }
-    }
-    if (!force && !folder.list().empty()) {
-        throw DirectoryNotEmpty("output folder " + core::quotePath(folder.path()) +
-                                " is not empty");
-    }
+/// The set's own names: the only entries force replaces.
+std::function<bool(const std::string&)> ours(const std::vector<std::string>& names) {
+    return [&names](const std::string& name) {
+        return std::find(names.begin(), names.end(), name) != names.end();
+    };
 }
 
 } // namespace
@@ -62,11 +34,11 @@ void checkOpenFolder(const detail::OutputFolder& folder, const std::vector<std::
 void checkTextFolder(const std::string& directory, const std::vector<std::string>& names,
                      bool force) {
     checkNames(names);
-    if (!existingFolder(directory)) {
+    if (!detail::folderExists(directory)) {
         return;
     }
     const detail::OutputFolder folder(directory);
-    checkOpenFolder(folder, names, force);
+    (void)detail::earlierFiles(folder, force, ours(names));
 }
 
 void writeTextFolder(const std::string& directory, const std::vector<TextFile>& files, bool force,
@@ -77,15 +49,9 @@ void writeTextFolder(const std::string& directory, const std::vector<TextFile>& 
         names.push_back(file.name);
     }
     checkNames(names);
-    if (!existingFolder(directory)) {
-        std::error_code error;
-        if (!fs::create_directories(directory, error) && error) {
-            throw WriteError("cannot create folder " + core::quotePath(directory) + ": " +
-                             error.message());
-        }
-    }
+    detail::createFolder(directory);
     const detail::OutputFolder folder(directory);
-    checkOpenFolder(folder, names, force);
+    (void)detail::earlierFiles(folder, force, ours(names));
     std::vector<std::string> temporaries;
     try {
         for (const TextFile& file : files) {

@@ -20,14 +20,12 @@
 #include <vtkXMLStructuredGridWriter.h>
 
 #include <cstdio>
-#include <filesystem>
 #include <optional>
 #include <regex>
 #include <system_error>
 #include <vector>
 
 namespace seastate::vis {
-namespace fs = std::filesystem;
 
 namespace {
 
@@ -39,50 +37,6 @@ bool isVolumeFile(const std::string& name) {
     static const std::regex pattern(
         R"((volume\.pvd|volume_([0-9]{6}|[1-9][0-9]{6,7})\.vts)(\.[A-Za-z0-9]{6})?(\.tmp)?)");
     return std::regex_match(name, pattern);
-}
-
-/// Creates the folder when missing; throws NotAFolder for a file or a dangling link, WriteError.
-void createFolder(const std::string& directory, bool create) {
-    const fs::path dir(directory);
-    std::error_code error;
-    const fs::file_status status = fs::status(dir, error);
-    if (fs::exists(status)) {
-        if (!fs::is_directory(status)) {
-            throw NotAFolder("cannot write to " + core::quotePath(directory) +
-                             ": it is not a folder");
-        }
-        return;
-    }
-    if (fs::is_symlink(fs::symlink_status(dir, error))) {
-        throw NotAFolder("cannot write to " + core::quotePath(directory) +
-                         ": it is a symbolic link to nothing (a dangling link)");
-    }
-    if (create && !fs::create_directories(dir, error) && error) {
-        throw WriteError("cannot create folder " + core::quotePath(directory) + ": " +
-                         error.message());
-    }
-}
-
-/// The series files of an earlier run; throws DirectoryNotEmpty or ForeignFile.
-std::vector<std::string> earlierFiles(const detail::OutputFolder& folder, bool force) {
-    std::vector<std::string> files;
-    bool other = false;
-    for (const std::string& name : folder.list()) {
-        if (!isVolumeFile(name)) {
-            other = true;
-        } else if (folder.kind(name) == detail::EntryKind::RegularFile) {
-            files.push_back(name);
-        } else if (folder.kind(name) != detail::EntryKind::Missing) {
-            throw ForeignFile(folder.describe(name) +
-                              " is not a regular file; SeaState replaces only its own files: "
-                              "move it away first");
-        }
-    }
-    if ((other || !files.empty()) && !force) {
-        throw DirectoryNotEmpty("output folder " + core::quotePath(folder.path()) +
-                                " is not empty");
-    }
-    return files;
 }
 
 vtkNew<vtkFloatArray> floatArray(const char* name, int components,
@@ -106,12 +60,11 @@ std::string volumeFrameName(std::size_t index) {
 }
 
 void checkVolumeFolder(const VolumeSeriesOptions& options) {
-    createFolder(options.directory, false);
-    if (!fs::exists(options.directory)) {
+    if (!detail::folderExists(options.directory)) {
         return;
     }
     const detail::OutputFolder folder(options.directory);
-    (void)earlierFiles(folder, options.force);
+    (void)detail::earlierFiles(folder, options.force, isVolumeFile);
 }
 
 struct VolumeSeriesWriter::Impl {
@@ -123,10 +76,11 @@ struct VolumeSeriesWriter::Impl {
 };
 
 VolumeSeriesWriter::VolumeSeriesWriter(const VolumeSeriesOptions& options) {
-    createFolder(options.directory, true);
+    detail::createFolder(options.directory);
     m_impl = std::make_unique<Impl>(options);
     Impl& d = *m_impl;
-    const std::vector<std::string> earlier = earlierFiles(d.folder, options.force);
+    const std::vector<std::string> earlier =
+        detail::earlierFiles(d.folder, options.force, isVolumeFile);
     d.index.emplace(d.folder, kIndexName);
     d.index->write(options.durable);
     for (const std::string& name : earlier) {
