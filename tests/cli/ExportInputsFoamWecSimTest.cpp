@@ -306,15 +306,15 @@ TEST(ExportInputs, OpenFoamWavePropertiesWithV1912sOwnFormula) {
     std::vector<double> H;
     std::vector<double> psi;
     std::vector<double> beta;
-    for (std::size_t r = 0; r < periods.size(); ++r) {
-        ASSERT_EQ(heights.at(r).size(), periods[r].size());
-        ASSERT_EQ(phases.at(r).size(), periods[r].size());
-        ASSERT_EQ(dirs.at(r).size(), periods[r].size());
-        for (std::size_t i = 0; i < periods[r].size(); ++i) {
-            T.push_back(periods[r][i]);
-            H.push_back(heights[r][i]);
-            psi.push_back(phases[r][i]);
-            beta.push_back(dirs[r][i]);
+    for (std::size_t row = 0; row < periods.size(); ++row) {
+        ASSERT_EQ(heights.at(row).size(), periods[row].size());
+        ASSERT_EQ(phases.at(row).size(), periods[row].size());
+        ASSERT_EQ(dirs.at(row).size(), periods[row].size());
+        for (std::size_t i = 0; i < periods[row].size(); ++i) {
+            T.push_back(periods[row][i]);
+            H.push_back(heights[row][i]);
+            psi.push_back(phases[row][i]);
+            beta.push_back(dirs[row][i]);
         }
     }
     ASSERT_EQ(T.size(), components);
