@@ -9,10 +9,12 @@ find_package(ZLIB REQUIRED)
 add_library(seastate_scenario STATIC
   measured/MeasuredFiles.cpp
   measured/RecordSummary.cpp
+  scenario/CappedFile.cpp
   scenario/ScenarioJson.cpp
 )
 target_include_directories(seastate_scenario PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
-                                                    "${CMAKE_CURRENT_SOURCE_DIR}/measured")
+                                                    "${CMAKE_CURRENT_SOURCE_DIR}/measured"
+                                                    "${CMAKE_CURRENT_SOURCE_DIR}/scenario")
 target_link_libraries(seastate_scenario PUBLIC SeaState::core
                                         PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 seastate_configure_target(seastate_scenario)
@@ -57,6 +59,7 @@ add_library(seastate_cli STATIC
   cli/RunCommand.cpp
   cli/RunEstimate.cpp
   cli/RunGridOptions.cpp
+  cli/ScenarioAt.cpp
   cli/StatsCommand.cpp
   cli/KinematicsCommand.cpp
 )

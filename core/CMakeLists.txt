@@ -4,6 +4,7 @@ seastate_embed_text("${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 
 add_library(seastate_core
   src/ComponentSet.cpp
+  src/CsvText.cpp
   src/Diagnostics.cpp
   src/ExportEstimate.cpp
   src/GridSpacing.cpp

@@ -3,87 +3,20 @@
 #include "Cli.h"
 
 #include "Commands.h"
+#include "ModelOptions.h"
 #include "UsageError.h"
 
 #include <seastate/core/Quoted.h>
 
 #include <CLI/CLI.hpp>
 
-#include <cerrno>
-#include <cstdlib>
 #include <exception>
 #include <new>
 #include <ostream>
-#include <regex>
 #include <scenario/ScenarioJson.h>
 
 namespace seastate::app {
 namespace {
-
-/// Numbers on the command line are plain decimals: CLI11 would also take 0x1F, 0b101, 0o17 or
-/// 1'000 and (for unsigned options) wrap a sign, which are never what a person meant.
-CLI::Validator decimalNumber(bool integer, bool isUnsigned) {
-    static const std::regex real(R"([+-]?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][+-]?[0-9]+)?)");
-    static const std::regex whole(R"([+-]?[0-9]+)");
-    static const std::regex natural(R"([0-9]+)");
-    const std::regex& pattern = isUnsigned ? natural : integer ? whole : real;
-    const char* what = isUnsigned ? "a whole number >= 0"
-                       : integer  ? "a whole number"
-                                  : "a decimal number";
-    return {[&pattern, what, integer, isUnsigned](std::string& value) {
-                if (!std::regex_match(value, pattern)) {
-                    return "'" + value + "' is not " + what;
-                }
-                // strto* saturate on overflow; say so instead of using the saturated value.
-                errno = 0;
-                if (isUnsigned) {
-                    (void)std::strtoull(value.c_str(), nullptr, 10);
-                } else if (integer) {
-                    (void)std::strtoll(value.c_str(), nullptr, 10);
-                }
-                return errno == ERANGE ? "'" + value + "' is out of range" : std::string();
-            },
-            ""};
-}
-
-/// A text option given as "" (a file, a folder, a list, a name): never what a person meant, and
-/// an empty value must not stand for the option's absence (the default).
-CLI::Validator nonEmptyText() {
-    return {[](std::string& value) {
-                return value.empty() ? std::string("an empty value is not allowed; leave the "
-                                                   "option out for its default")
-                                     : std::string();
-            },
-            ""};
-}
-
-/// Adds decimalNumber() to every numeric option of `app` and its subcommands, and nonEmptyText()
-/// to every text option.
-void requireDecimalNumbers(CLI::App& app) {
-    for (CLI::Option* option : app.get_options()) {
-        const std::string type = option->get_type_name();
-        if (type == "UINT") {
-            // -0 is the whole number 0: read it so, rather than call it negative.
-            option->transform(CLI::Validator(
-                [](std::string& value) {
-                    if (value.size() > 1 && value[0] == '-' &&
-                        value.find_first_not_of('0', 1) == std::string::npos) {
-                        value = "0";
-                    }
-                    return std::string();
-                },
-                ""));
-        }
-        if (type == "FLOAT" || type == "INT" || type == "UINT") {
-            option->check(decimalNumber(type != "FLOAT", type == "UINT"));
-        } else if (type == "TEXT") {
-            option->check(nonEmptyText());
-        }
-    }
-    for (CLI::App* command : app.get_subcommands([](const CLI::App*) { return true; })) {
-        requireDecimalNumbers(*command);
-    }
-}
 
 int run(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
     CLI::App app{

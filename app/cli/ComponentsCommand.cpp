@@ -3,6 +3,7 @@
 #include "Commands.h"
 #include "JsonText.h"
 #include "ModelOptions.h"
+#include "ScenarioAt.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 
@@ -12,6 +13,7 @@
 #include <seastate/core/Limits.h>
 #include <seastate/core/SeaSession.h>
 
+#include <algorithm>
 #include <cmath>
 #include <initializer_list>
 #include <iostream>
@@ -28,45 +30,42 @@ struct ComponentsOptions {
     std::string scenario; ///< empty = build a steady sea from the model options
     double at = 0.0;      ///< scenario time (s)
     double dt = 0.1;      ///< scenario time step (s)
+    int digits = 6;       ///< --precision of the table and CSV
 };
-
-/// Options that describe a steady sea and so cannot be combined with --scenario.
-const std::vector<std::string> kModelOptionNames{
-    "--wind", "--spectrum", "--fetch", "--gravity", "--direction", "--directions", "--spreading",
-    "--s",    "--depth",    "--seed",  "--w-min",   "--w-max",     "--dw"};
 
 /// A direction (rad) as printed: degrees in [0, 360), from +x toward +z (docs/directions.md).
 double degrees(double theta) {
     return core::wrapDegrees(core::radToDeg(theta));
 }
 
-/// `  "key": value,` lines of a JSON object, streamed: the value is appended by `value`.
-class JsonFields {
-public:
-    explicit JsonFields(std::string& out) : m_out(out) {}
-    void number(const char* key, double value) {
-        open(key);
-        appendJsonNumber(m_out, value);
-    }
-    void integer(const char* key, long long value) {
-        open(key);
-        appendJsonInteger(m_out, value);
-    }
-    void text(const char* key, const std::string& value) {
-        open(key);
-        appendJsonString(m_out, value);
-    }
-    /// Opens `key` and leaves the value to the caller.
-    void open(const char* key) {
-        m_out += m_first ? "{\n  " : ",\n  ";
-        m_first = false;
-        appendJsonKey(m_out, key);
-    }
+/// The columns of the steady set and of a scenario's live set (also the JSON list's keys).
+const std::vector<Column> kSteadyColumns{
+    {"i", ""},          {"j", ""},        {"w", "rad/s"},  {"theta_deg", "deg"}, {"k", "rad/m"},
+    {"amplitude", "m"}, {"phase", "rad"}, {"dw", "rad/s"}, {"dtheta_deg", "deg"}};
+const std::vector<Column> kLiveColumns{{"id", ""},       {"w", "rad/s"},     {"theta_deg", "deg"},
+                                       {"k", "rad/m"},   {"amplitude", "m"}, {"target", "m"},
+                                       {"phase", "rad"}, {"dw", "rad/s"},    {"dtheta_deg", "deg"}};
+/// The units of the set's own JSON fields (appendSetFields, hs_components, time, hs_target).
+const std::vector<Column> kSetUnits{
+    {"wind_speed", "m/s"}, {"direction_deg", "deg"}, {"w_min", "rad/s"},     {"w_max", "rad/s"},
+    {"dw", "rad/s"},       {"gravity", "m/s^2"},     {"depth", "m"},         {"w_peak", "rad/s"},
+    {"hs_full", "m"},      {"hs_band", "m"},         {"hs_components", "m"}, {"time", "s"},
+    {"hs_target", "m"}};
 
-private:
-    std::string& m_out;
-    bool m_first = true;
-};
+/// The "units" of a component set's JSON document: its fields', then its list's.
+void appendUnits(JsonFields& fields, std::string& out, const std::vector<Column>& list) {
+    std::vector<Column> all = kSetUnits;
+    for (const Column& column : list) {
+        const bool listed = std::any_of(all.begin(), all.end(), [&column](const Column& known) {
+            return known.name == column.name;
+        });
+        if (!listed) {
+            all.push_back(column);
+        }
+    }
+    fields.open("units");
+    appendJsonUnits(out, all);
+}
 
 /// The fields of a component set's JSON document before its "components" list.
 void appendSetFields(JsonFields& fields, std::string& out, const core::ComponentSet& set,
@@ -82,14 +81,8 @@ void appendSetFields(JsonFields& fields, std::string& out, const core::Component
     fields.text("spectrum", core::toString(p.spectrum));
     fields.text("spreading", core::toString(p.spreading.model));
     fields.number("gravity", p.gravity);
-    fields.open("depth");
-    if (p.depth == core::kDeepWater) {
-        out += "null"; // deep water
-    } else {
-        appendJsonNumber(out, p.depth);
-    }
-    fields.open("w_peak");
-    appendJsonNumberOrInfinity(out, d.peakFrequency); // null (+inf) for a calm sea
+    fields.numberOrNull("depth", p.depth);          // null for deep water (+inf)
+    fields.numberOrNull("w_peak", d.peakFrequency); // null for a calm sea (+inf)
     fields.number("hs_full", d.hsFull);
     fields.number("hs_band", d.hsBand);
 }
@@ -133,6 +126,7 @@ void writeComponentsJson(const core::ComponentSet& set, const core::SeaDiagnosti
     JsonFields fields(out);
     appendSetFields(fields, out, set, d);
     fields.number("hs_components", d.hsComponents);
+    appendUnits(fields, out, kSteadyColumns);
     fields.open("components");
     out += "[";
     bool first = true;
@@ -155,22 +149,8 @@ void writeComponentsJson(const core::ComponentSet& set, const core::SeaDiagnosti
 /// The live set of a scenario at o.at, in the JSON shape of the steady set plus time, id and
 /// target.
 void runScenario(const ComponentsOptions& o) {
-    const core::Scenario scenario = loadScenarioFile(o.scenario);
-    if (!std::isfinite(o.at) || o.at < 0.0 || o.at > 1e7) {
-        throw UsageError("--at must be a time in [0, 1e7] s (got " + formatNumber(o.at) + ")");
-    }
-    if (!core::limits::kSessionStep.contains(o.dt)) {
-        throw UsageError("--dt must be a time step in " +
-                         core::limits::toString(core::limits::kSessionStep) + " s (got " +
-                         formatNumber(o.dt) + ")");
-    }
-    if (o.at / o.dt > 1e8) {
-        throw UsageError("--at / --dt gives more than 1e8 steps; raise --dt");
-    }
-    core::SessionParams params;
-    params.maxStep = o.dt;
-    core::SeaSession sim(scenario, params);
-    sim.advanceTo(o.at);
+    const auto session = scenarioSessionAt(o.scenario, o.at, o.dt);
+    const core::SeaSession& sim = *session;
     const core::WindModel& model = sim.model();
     // The steady set of the current wind gives the band, class and spectrum diagnostics.
     const core::ComponentSet steady = core::buildComponents(model.currentSea());
@@ -192,6 +172,7 @@ void runScenario(const ComponentsOptions& o) {
         fields.number("time", sim.time());
         fields.number("hs_components", live.hs);
         fields.number("hs_target", live.hsTarget);
+        appendUnits(fields, text, kLiveColumns);
         fields.open("components");
         text += "[";
         bool first = true;
@@ -213,8 +194,7 @@ void runScenario(const ComponentsOptions& o) {
         return;
     }
     std::ostringstream out;
-    NumberTable table(
-        {"id", "w", "theta_deg", "k", "amplitude", "target", "phase", "dw", "dtheta_deg"});
+    NumberTable table(kLiveColumns, o.digits);
     for (const core::LiveComponent& c : model.components()) {
         table.addRow({static_cast<double>(c.id), c.wave.w, degrees(c.wave.theta), c.wave.k,
                       c.wave.amplitude, c.target, c.wave.phase, c.wave.dw,
@@ -226,12 +206,7 @@ void runScenario(const ComponentsOptions& o) {
 
 void run(const ComponentsOptions& o, const CLI::App& command) {
     if (!o.scenario.empty()) {
-        for (const std::string& name : kModelOptionNames) {
-            if (command.count(name) > 0) {
-                throw UsageError(name +
-                                 " cannot be combined with --scenario (the scenario sets the sea)");
-            }
-        }
+        o.model.refuseWithScenario();
         runScenario(o);
         return;
     }
@@ -247,8 +222,7 @@ void run(const ComponentsOptions& o, const CLI::App& command) {
         return;
     }
     {
-        NumberTable table(
-            {"i", "j", "w", "theta_deg", "k", "amplitude", "phase", "dw", "dtheta_deg"});
+        NumberTable table(kSteadyColumns, o.digits);
         const int m = set.params.directions;
         for (std::size_t n = 0; n < set.components.size(); ++n) {
             const core::WaveComponent& c = set.components[n];
@@ -258,7 +232,7 @@ void run(const ComponentsOptions& o, const CLI::App& command) {
                           c.k, c.amplitude, c.phase, c.dw, core::radToDeg(c.dtheta)});
         }
         if (format == Format::Table) {
-            writeSeaSummary(out, set, d);
+            writeSeaSummary(out, set, d, o.digits);
             out << '\n';
         }
         table.write(out, format);
@@ -274,6 +248,7 @@ void addComponentsCommand(CLI::App& app) {
         "components", "List the wave components (w, theta, k, amplitude, phase) of a sea");
     options->model.addModelOptions(*command);
     addFormatOption(*command, options->format, {Format::Table, Format::Csv, Format::Json});
+    addPrecisionOption(*command, options->digits);
     command->add_option("--scenario", options->scenario,
                         "Scenario file (JSON): list its live components at --at instead");
     command->add_option("--at", options->at, "Scenario time (s), >= 0")->capture_default_str();

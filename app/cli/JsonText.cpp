@@ -36,32 +36,45 @@ void appendJsonInteger(std::string& out, long long value) {
 }
 
 void appendJsonString(std::string& out, const std::string& text) {
-    static const char* const kHex = "0123456789abcdef";
-    bool isNul = false;
-    const bool utf8 = core::firstBadByte(text, isNul) == std::string::npos;
     out += '"';
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += {'\\', c};
-        } else if (c == '\n') {
-            out += "\\n";
-        } else if (c == '\t') {
-            out += "\\t";
-        } else if (c == '\r') {
-            out += "\\r";
-        } else if (byte < 0x20U || (byte >= 0x80U && !utf8)) {
-            out += {'\\', 'u', '0', '0', kHex[byte >> 4U], kHex[byte & 0xFU]};
-        } else {
-            out += c;
-        }
-    }
+    core::appendEscaped(out, text, core::EscapeStyle::Json);
     out += '"';
 }
 
 void appendJsonKey(std::string& out, const std::string& key) {
     appendJsonString(out, key);
     out += ": ";
+}
+
+void JsonFields::number(const char* key, double value) {
+    open(key);
+    appendJsonNumber(m_out, value);
+}
+
+void JsonFields::numberOrNull(const char* key, double value) {
+    open(key);
+    appendJsonNumberOrInfinity(m_out, value);
+}
+
+void JsonFields::integer(const char* key, long long value) {
+    open(key);
+    appendJsonInteger(m_out, value);
+}
+
+void JsonFields::text(const char* key, const std::string& value) {
+    open(key);
+    appendJsonString(m_out, value);
+}
+
+void JsonFields::open(const char* key) {
+    m_out += m_first ? "{\n  " : ",\n  ";
+    m_first = false;
+    appendJsonKey(m_out, key);
+}
+
+void JsonFields::close() {
+    m_out += m_first ? "{}\n" : "\n}\n";
+    m_first = false;
 }
 
 } // namespace seastate::app

@@ -23,4 +23,24 @@ void appendJsonString(std::string& out, const std::string& text);
 /// Appends `"key": ` (with the key escaped).
 void appendJsonKey(std::string& out, const std::string& key);
 
+/// The `  "key": value` lines of a JSON object, appended to a string as they come (streamed):
+/// the first one opens the object, close() ends it.
+class JsonFields {
+public:
+    explicit JsonFields(std::string& out) : m_out(out) {}
+    void number(const char* key, double value);
+    /// The number, or null for +inf (appendJsonNumberOrInfinity).
+    void numberOrNull(const char* key, double value);
+    void integer(const char* key, long long value);
+    void text(const char* key, const std::string& value);
+    /// Opens `key` and leaves the value to the caller.
+    void open(const char* key);
+    /// Ends the object ("\n}\n"; "{}\n" when it has no field).
+    void close();
+
+private:
+    std::string& m_out;
+    bool m_first = true;
+};
+
 } // namespace seastate::app

@@ -34,6 +34,7 @@ struct KinematicsOptions {
     bool wheeler = false;            ///< Wheeler stretching of the Eulerian column
     double density = core::kSeaWaterDensity; ///< (kg/m^3)
     std::string format;
+    int digits = core::limits::kDefaultPrecision; ///< --precision of the CSV
 };
 
 /// Values (samples times points times columns) a record may hold, as for `seastate probe`.
@@ -42,7 +43,9 @@ constexpr double kMaxValues = 1e7;
 using Point = std::array<double, 3>; ///< (m)
 
 /// The per-point quantities, in column order; Eulerian records add `dry`.
-const std::vector<const char*> kQuantities{"u", "v", "w", "ax", "ay", "az", "p_dyn"};
+const std::vector<Column> kQuantities{{"u", "m/s"},    {"v", "m/s"},    {"w", "m/s"},
+                                      {"ax", "m/s^2"}, {"ay", "m/s^2"}, {"az", "m/s^2"},
+                                      {"p_dyn", "Pa"}};
 
 /// A plain decimal (no 0x10, no inf), as every number SeaState reads.
 bool readPart(const std::string& part, double& value) {
@@ -227,17 +230,19 @@ void run(const KinematicsOptions& o) {
     params.wheeler = o.wheeler;
     const core::Kinematics kinematics(core::buildComponents(sea).components, params);
 
-    std::vector<std::string> names{"t"};
+    ColumnRecord record;
+    record.columns.push_back({"t", "s"});
     for (std::size_t p = 0; p < points.size(); ++p) {
-        for (const char* q : kQuantities) {
-            names.push_back(std::string(q) + "_" + std::to_string(p + 1));
+        for (const Column& q : kQuantities) {
+            record.columns.push_back({q.name + "_" + std::to_string(p + 1), q.unit});
         }
         if (!o.lagrangian) {
-            names.push_back("dry_" + std::to_string(p + 1));
+            record.columns.push_back({"dry_" + std::to_string(p + 1), ""});
         }
     }
     // Held whole before anything is written (the JSON form is by column), then streamed.
-    std::vector<std::vector<double>> columns(names.size());
+    std::vector<std::vector<double>>& columns = record.values;
+    columns.resize(record.columns.size());
     for (std::vector<double>& column : columns) {
         column.reserve(static_cast<std::size_t>(samples));
     }
@@ -257,36 +262,13 @@ void run(const KinematicsOptions& o) {
             }
         }
     }
-    StdoutWriter out;
-    if (format == Format::Json) {
-        out.text() += recordHeader(o, points);
-        for (std::size_t c = 0; c < names.size(); ++c) {
-            out.text() += ",\n ";
-            appendJsonKey(out.text(), names[c]);
-            out.text() += '[';
-            for (std::size_t i = 0; i < columns[c].size(); ++i) {
-                out.text() += i == 0 ? "" : ", ";
-                appendJsonNumber(out.text(), columns[c][i]);
-                out.flushIfFull();
-            }
-            out.text() += ']';
-        }
-        out.text() += "}\n";
-    } else {
-        for (const std::string& name : names) {
-            out.text() += name + ',';
-        }
-        out.text().back() = '\n';
-        for (std::size_t i = 0; i < columns[0].size(); ++i) {
-            for (const std::vector<double>& column : columns) {
-                out.text() += formatNumber(column[i]);
-                out.text() += ',';
-            }
-            out.text().back() = '\n';
-            out.flushIfFull();
-        }
-    }
-    out.flush();
+    record.jsonHeader = recordHeader(o, points);
+    const char* origin = o.lagrangian ? "0" : "";
+    record.headerUnits = {{"density", "kg/m^3"},
+                          {std::string("x") + origin, "m"},
+                          {std::string("y") + origin, "m"},
+                          {std::string("z") + origin, "m"}};
+    writeColumnRecord(record, format, o.digits);
 }
 
 } // namespace
@@ -327,6 +309,7 @@ void addKinematicsCommand(CLI::App& app) {
                          core::limits::toString(core::kDensityRange))
         ->capture_default_str();
     addFormatOption(*command, options->format, {Format::Csv, Format::Json});
+    addPrecisionOption(*command, options->digits);
     command->callback([options] { run(*options); });
 }
 

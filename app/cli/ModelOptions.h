@@ -27,21 +27,33 @@ struct ModelOptions {
     std::string spectrumFile; ///< measured spectrum (NDBC or CSV); empty = the wind's spectrum
     std::string record;       ///< record time in spectrumFile; empty = its first record
 
-    /// Registers the spectrum options (--wind, --spectrum, --fetch, --gravity) on a command.
+    /// Registers the options S(w) depends on (--wind, --spectrum, --fetch, --gravity, --depth for
+    /// tma, --spectrum-file with --record and --bin-edges) on a command.
     void addSpectrumOptions(CLI::App& command);
-    /// Registers every model option (spectrum ones plus direction, spreading, band, depth, seed).
+    /// Registers every model option (the spectrum ones plus direction, spreading, band, seed,
+    /// frequencies, direction estimator).
     void addModelOptions(CLI::App& command);
     /// Checks every value and builds the sea. Throws UsageError naming the option and range.
     core::SeaParams toSeaParams() const;
-    /// Checks the spectrum options only and gives the sea they describe (the other fields keep
-    /// their defaults). Throws UsageError.
+    /// Checks the spectrum options only and gives the sea they describe, with its measured record
+    /// when --spectrum-file is given (the other fields keep their defaults). Throws UsageError.
     core::SeaParams toSpectrumSea() const;
     /// toSpectrumSea()'s spectrum parameters. Throws UsageError.
     core::SpectrumParams toSpectrumParams() const { return toSpectrumSea().spectrumParams(); }
+    /// Throws UsageError "--wind cannot be combined with --scenario ..." when any of the
+    /// registered options was given: a scenario file sets the sea itself.
+    void refuseWithScenario() const;
 
 private:
     CLI::App* m_command = nullptr;
+    std::vector<std::string> m_names; ///< the options registered, in order
 };
+
+/// Adds the plain-decimal check to every numeric option of `app` and its subcommands (CLI11 would
+/// also take 0x1F, 0b101, 1'000, inf, and wrap a sign for unsigned options; -0 reads as 0), and
+/// a non-empty check to every text option: the one reader of typed numbers of the command line
+/// and of the Python module. Messages: "'0x1F' is not a decimal number", "... is out of range".
+void requireDecimalNumbers(CLI::App& app);
 
 /// Output formats a command may offer.
 enum class Format { Table, Csv, Json };
@@ -50,6 +62,9 @@ enum class Format { Table, Csv, Json };
 void addFormatOption(CLI::App& command, std::string& value, const std::vector<Format>& offered);
 /// The format a --format value names (one addFormatOption checked).
 Format parseFormat(const std::string& value);
+/// Registers --precision N: significant digits of the numbers in tables, CSV and text, in
+/// core::limits::kPrecision (default kDefaultPrecision); JSON numbers stay exact.
+void addPrecisionOption(CLI::App& command, int& digits);
 
 } // namespace seastate::app
 

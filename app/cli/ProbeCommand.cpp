@@ -3,6 +3,7 @@
 // a wave gauge or a moored buoy, docs/gauges.md). The sea is the model options' steady sea or a
 // scenario's session (--scenario), so a record can run through a wind transition.
 #include "Commands.h"
+#include "JsonText.h"
 #include "ModelOptions.h"
 #include "TextOutput.h"
 #include "UsageError.h"
@@ -29,8 +30,6 @@ namespace {
 
 struct ProbeOptions {
     ModelOptions model;
-    std::vector<std::string> modelOptionNames; ///< the options --scenario replaces
-    const CLI::App* command = nullptr;
     double x0 = 0.0, z0 = 0.0;   ///< rest point (m)
     std::vector<std::string> at; ///< "X,Z" points (m)
     bool gauge = false;          ///< Eulerian: fixed positions instead of rest points
@@ -39,8 +38,9 @@ struct ProbeOptions {
     double duration = 60.0;      ///< (s)
     double dt = 0.1;             ///< (s)
     std::string format;
-    bool reference = false;      ///< evaluate with the reference evaluator
-    bool checkReference = false; ///< evaluate with both and fail when they differ
+    int digits = core::limits::kDefaultPrecision; ///< --precision of the CSV
+    bool reference = false;                       ///< evaluate with the reference evaluator
+    bool checkReference = false;                  ///< evaluate with both and fail when they differ
 };
 
 // The fast path's accuracy contract against the reference (docs/evaluator.md): 1e-5 m.
@@ -117,12 +117,7 @@ public:
             m_set = core::buildComponents(o.model.toSeaParams());
             return;
         }
-        for (const std::string& name : o.modelOptionNames) {
-            if (o.command->count(name) > 0) {
-                throw UsageError(name + " cannot be used with --scenario: the scenario file sets "
-                                        "the sea (wind, spectrum, spreading, depth, seed)");
-            }
-        }
+        o.model.refuseWithScenario();
         m_session.emplace(loadScenarioFile(o.scenario));
     }
     /// The components at time t (s), non-decreasing from call to call.
@@ -140,11 +135,7 @@ private:
 };
 
 /// Named columns of numbers, the first one t.
-struct Record {
-    std::vector<std::string> names;
-    std::vector<std::vector<double>> columns;
-    std::string header; ///< the JSON form's leading keys (points, gauges), without the closing }
-};
+using Record = ColumnRecord;
 
 /// Sample count of the time options; throws UsageError for a bad range.
 long long sampleCount(const ProbeOptions& o, std::size_t points) {
@@ -183,22 +174,22 @@ std::string columnName(const std::string& quantity, std::size_t point, bool numb
     return numbered ? quantity + "_" + std::to_string(point + 1) : quantity;
 }
 
-void addColumns(Record& r, const std::vector<const char*>& quantities, std::size_t points,
+void addColumns(Record& r, const std::vector<Column>& quantities, std::size_t points,
                 bool numbered) {
-    r.names.emplace_back("t");
+    r.columns.push_back({"t", "s"});
     for (std::size_t p = 0; p < points; ++p) {
-        for (const char* q : quantities) {
-            r.names.push_back(columnName(q, p, numbered));
+        for (const Column& q : quantities) {
+            r.columns.push_back({columnName(q.name, p, numbered), q.unit});
         }
     }
-    r.columns.resize(r.names.size());
+    r.values.resize(r.columns.size());
 }
 
 /// The Lagrangian record: dx, dy, dz of each rest point.
 Record restPointRecord(const ProbeOptions& o, const std::vector<Point>& points, long long samples,
                        ProbeSea& sea) {
     Record r;
-    addColumns(r, {"dx", "dy", "dz"}, points.size(), !o.at.empty());
+    addColumns(r, {{"dx", "m"}, {"dy", "m"}, {"dz", "m"}}, points.size(), !o.at.empty());
     std::vector<double> x0, z0;
     x0.reserve(points.size());
     z0.reserve(points.size());
@@ -217,7 +208,7 @@ Record restPointRecord(const ProbeOptions& o, const std::vector<Point>& points, 
             evaluator.evaluatePoints(waves, x0.data(), z0.data(), n, time, core::kDisplacement,
                                      core::SurfaceOutput{&fast[0], &fast[n], &fast[2 * n]});
         }
-        r.columns[0].push_back(time);
+        r.values[0].push_back(time);
         for (std::size_t p = 0; p < n; ++p) {
             double sample[3] = {fast[p], fast[n + p], fast[2 * n + p]};
             if (o.reference || o.checkReference) {
@@ -229,7 +220,7 @@ Record restPointRecord(const ProbeOptions& o, const std::vector<Point>& points, 
                 }
             }
             for (int j = 0; j < 3; ++j) {
-                r.columns[1 + 3 * p + static_cast<std::size_t>(j)].push_back(sample[j]);
+                r.values[1 + 3 * p + static_cast<std::size_t>(j)].push_back(sample[j]);
             }
         }
     }
@@ -254,7 +245,7 @@ std::string gaugeFailure(std::size_t index, const Point& p, double t,
 Record gaugeRecord(const ProbeOptions& o, const std::vector<Point>& points, long long samples,
                    ProbeSea& sea) {
     Record r;
-    addColumns(r, {"eta", "dx", "dz", "folded"}, points.size(), true);
+    addColumns(r, {{"eta", "m"}, {"dx", "m"}, {"dz", "m"}, {"folded", ""}}, points.size(), true);
     std::vector<core::WaveGauge> gauges;
     gauges.reserve(points.size());
     for (const Point& p : points) {
@@ -263,16 +254,16 @@ Record gaugeRecord(const ProbeOptions& o, const std::vector<Point>& points, long
     for (long long i = 0; i < samples; ++i) {
         const double time = o.t0 + static_cast<double>(i) * o.dt;
         const std::vector<core::WaveComponent>& waves = sea.at(time);
-        r.columns[0].push_back(time);
+        r.values[0].push_back(time);
         for (std::size_t p = 0; p < gauges.size(); ++p) {
             const core::GaugeReading reading = gauges[p].read(waves, time);
             if (reading.status == core::GaugeStatus::NotConverged) {
                 throw std::runtime_error(gaugeFailure(p, points[p], time, reading));
             }
-            r.columns[1 + 4 * p].push_back(reading.sample.dy);
-            r.columns[2 + 4 * p].push_back(reading.sample.dx);
-            r.columns[3 + 4 * p].push_back(reading.sample.dz);
-            r.columns[4 + 4 * p].push_back(reading.status == core::GaugeStatus::Folded ? 1.0 : 0.0);
+            r.values[1 + 4 * p].push_back(reading.sample.dy);
+            r.values[2 + 4 * p].push_back(reading.sample.dx);
+            r.values[3 + 4 * p].push_back(reading.sample.dz);
+            r.values[4 + 4 * p].push_back(reading.status == core::GaugeStatus::Folded ? 1.0 : 0.0);
         }
     }
     return r;
@@ -292,46 +283,6 @@ std::string recordHeader(const ProbeOptions& o, const std::vector<Point>& points
     return std::string("{\"") + (o.gauge ? "gauges" : "points") + "\": " + list.dump();
 }
 
-// Streamed in chunks: the output may be 1e7 values, far more than it should take to hold.
-void writeRecord(const Record& r, Format format) {
-    // Checked whole before a byte is written: a non-finite value is a failure, not output.
-    for (std::size_t c = 0; c < r.columns.size(); ++c) {
-        for (std::size_t i = 0; i < r.columns[c].size(); ++i) {
-            if (!std::isfinite(r.columns[c][i])) {
-                throw std::runtime_error("the model gave a non-finite " + r.names[c] + " at t = " +
-                                         formatNumber(r.columns[0][i]) + " s; nothing was written");
-            }
-        }
-    }
-    StdoutWriter out;
-    if (format == Format::Json) {
-        out.text() += r.header;
-        for (std::size_t c = 0; c < r.names.size(); ++c) {
-            out.text() += ",\n " + nlohmann::json(r.names[c]).dump() + ": [";
-            for (std::size_t i = 0; i < r.columns[c].size(); ++i) {
-                out.text() += (i == 0 ? "" : ", ") + nlohmann::json(r.columns[c][i]).dump();
-                out.flushIfFull();
-            }
-            out.text() += "]";
-        }
-        out.text() += "}\n";
-    } else {
-        for (const std::string& name : r.names) {
-            out.text() += name + ',';
-        }
-        out.text().back() = '\n';
-        for (std::size_t i = 0; i < r.columns[0].size(); ++i) {
-            for (const std::vector<double>& column : r.columns) {
-                out.text() += formatNumber(column[i]);
-                out.text() += ',';
-            }
-            out.text().back() = '\n';
-            out.flushIfFull();
-        }
-    }
-    out.flush();
-}
-
 void run(const ProbeOptions& o) {
     const Format format = parseFormat(o.format);
     const std::vector<Point> points = probePoints(o);
@@ -339,8 +290,13 @@ void run(const ProbeOptions& o) {
     ProbeSea sea(o);
     Record record =
         o.gauge ? gaugeRecord(o, points, samples, sea) : restPointRecord(o, points, samples, sea);
-    record.header = recordHeader(o, points);
-    writeRecord(record, format);
+    record.jsonHeader = recordHeader(o, points);
+    const std::string x = o.gauge ? "x" : "x0";
+    const std::string z = o.gauge ? "z" : "z0";
+    record.headerUnits.push_back({x, "m"});
+    record.headerUnits.push_back({z, "m"});
+    // Streamed in chunks: the output may be 1e7 values.
+    writeColumnRecord(record, format, o.digits);
 }
 
 } // namespace
@@ -349,14 +305,10 @@ void addProbeCommand(CLI::App& app) {
     auto options = std::make_shared<ProbeOptions>();
     CLI::App* command = app.add_subcommand(
         "probe", "The surface over time at points. Default: the displacement of one rest point "
-                 "(Lagrangian), CSV header t,dx,dy,dz (m). --gauge: the elevation at fixed "
-                 "positions (Eulerian, a wave gauge), columns t,eta_1,dx_1,dz_1,folded_1,... (m)");
-    options->command = command;
-    const std::size_t before = command->get_options().size();
+                 "(Lagrangian), CSV header t (s),dx (m),dy (m),dz (m). --gauge: the elevation at "
+                 "fixed positions (Eulerian, a wave gauge), columns t, eta_1, dx_1, dz_1, "
+                 "folded_1, ...");
     options->model.addModelOptions(*command);
-    for (std::size_t i = before; i < command->get_options().size(); ++i) {
-        options->modelOptionNames.push_back(command->get_options()[i]->get_name());
-    }
     auto* x0 = command->add_option("--x0", options->x0, "Rest point x (m)")->capture_default_str();
     auto* z0 = command->add_option("--z0", options->z0, "Rest point z (m)")->capture_default_str();
     command
@@ -387,6 +339,7 @@ void addProbeCommand(CLI::App& app) {
                    "more than 1e-5 m")
         ->excludes(gauge);
     addFormatOption(*command, options->format, {Format::Csv, Format::Json});
+    addPrecisionOption(*command, options->digits);
     command->callback([options] { run(*options); });
 }
 

@@ -475,6 +475,9 @@ void runOverMpi(const RunOptions& o) {
 }
 
 void run(const RunOptions& o) {
+    if (o.out.empty() && !o.dryRun) {
+        throw UsageError("--out is required: the output folder (only --dry-run goes without it)");
+    }
     if (mpi::launchedInParallel()) {
         if (o.dryRun) {
             if (!mpi::announcedFirstRank()) {
@@ -492,8 +495,11 @@ void run(const RunOptions& o) {
         std::cerr << "seastate: note: " << assumed << "\n";
     }
     if (o.dryRun) {
-        // Everything the run checks before it writes: the folder too, touching nothing.
-        checkFolder(p.options);
+        // Everything the run checks before it writes: the folder too (when given), touching
+        // nothing.
+        if (!o.out.empty()) {
+            checkFolder(p.options);
+        }
         std::cerr << gridCoverageWarning(p.cost);
         writeStdout(dryRunText(p.cost, p.plan));
         return;
@@ -532,7 +538,8 @@ void addRunCommand(CLI::App& app) {
                ".vtp per frame, components.pvd, spectrum.csv and components.csv; started "
                "by mpirun -np N, the ranks share the frames (--split)");
     command->add_option("--scenario", options->scenario, "Scenario file (JSON)")->required();
-    command->add_option("--out", options->out, "Output folder (created if missing)")->required();
+    command->add_option("--out", options->out,
+                        "Output folder (created if missing); not needed with --dry-run");
     auto* duration = command->add_option(
         "--duration", options->duration,
         "Simulated time (s); frames at 0, 1/fps, ... up to it; default: the scenario's");

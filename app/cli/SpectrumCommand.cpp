@@ -5,8 +5,10 @@
 #include "TextOutput.h"
 #include "UsageError.h"
 
+#include <seastate/core/ComponentSet.h>
 #include <seastate/core/Diagnostics.h>
-#include <seastate/core/SeaStateTable.h>
+#include <seastate/core/Limits.h>
+#include <seastate/core/MeasuredSpectrum.h>
 #include <seastate/core/Spectrum.h>
 
 #include <algorithm>
@@ -25,7 +27,16 @@ struct SpectrumOptions {
     std::optional<double> to;   ///< (rad/s); none = the simulated band's upper edge
     long long samples = 200;
     std::string format;
+    int digits = core::limits::kDefaultPrecision;
 };
+
+/// The columns of the table and CSV, and the JSON arrays' keys.
+const std::vector<Column> kColumns{{"w", "rad/s"}, {"S", "m^2 s/rad"}};
+/// The units of the JSON document's numbers.
+const std::vector<Column> kUnits{{"wind_speed", "m/s"}, {"gravity", "m/s^2"}, {"fetch", "m"},
+                                 {"depth", "m"},        {"w_peak", "rad/s"},  {"hs_full", "m"},
+                                 {"w_min", "rad/s"},    {"w_max", "rad/s"},   {"dw", "rad/s"},
+                                 {"w", "rad/s"},        {"S", "m^2 s/rad"}};
 
 constexpr long long kMaxSamples = 10'000'000;
 
@@ -33,8 +44,10 @@ void run(const SpectrumOptions& o) {
     const core::SeaParams sea = o.model.toSpectrumSea();
     const core::SpectrumParams params = sea.spectrumParams();
     const auto spectrum = core::makeSpectrum(params);
-    const core::SeaStateClass& seaClass = core::SeaStateTable::builtin().lookup(params.windSpeed);
-    const core::FrequencyBand band = core::simulatedBand(sea);
+    // The band and class as `summary` shows them (a measured record's: its bins, no class).
+    const core::ComponentSet set = core::buildComponents(sea);
+    const core::FrequencyBand band = set.band;
+    const bool measured = params.model == core::SpectrumModel::Measured;
     const double from = o.from.value_or(band.wMin);
     const double to = o.to.value_or(band.wMax);
     if (!(from >= 0.0) || !std::isfinite(to) || !(from < to)) {
@@ -62,33 +75,34 @@ void run(const SpectrumOptions& o) {
         // Streamed like the CSV: a document held whole would take many times its text.
         StdoutWriter stream;
         std::string& out = stream.text();
-        bool firstField = true;
-        const auto field = [&](const char* key) {
-            out += firstField ? "{\n  " : ",\n  ";
-            firstField = false;
-            appendJsonKey(out, key);
-        };
-        field("spectrum");
-        appendJsonString(out, spectrum->name());
-        field("wind_speed");
-        appendJsonNumber(out, params.windSpeed);
-        field("gravity");
-        appendJsonNumber(out, params.gravity);
-        if (params.model == core::SpectrumModel::Jonswap) {
-            field("fetch");
-            appendJsonNumber(out, params.fetch);
+        JsonFields fields(out);
+        fields.text("spectrum", spectrum->name());
+        if (measured) {
+            fields.text("source", params.measured->source);
+            fields.text("record", params.measured->time);
+        } else {
+            fields.number("wind_speed", params.windSpeed);
         }
-        field("w_peak");
-        appendJsonNumberOrInfinity(out, spectrum->peakFrequency()); // +inf for a calm sea
-        field("hs_full");
-        appendJsonNumber(out, core::significantHeight(spectrum->moment(0)));
-        field("class");
-        appendJsonInteger(out, seaClass.number);
-        field("band");
+        fields.number("gravity", params.gravity);
+        if (params.model == core::SpectrumModel::Jonswap ||
+            params.model == core::SpectrumModel::Tma) {
+            fields.number("fetch", params.fetch);
+        }
+        if (params.model == core::SpectrumModel::Tma) {
+            fields.number("depth", params.depth);
+        }
+        fields.numberOrNull("w_peak", spectrum->peakFrequency()); // null for a calm sea
+        fields.number("hs_full", core::significantHeight(spectrum->moment(0)));
+        if (!measured) {
+            fields.integer("class", set.seaStateClass);
+        }
+        fields.open("band");
         appendBandJson(out, band);
+        fields.open("units");
+        appendJsonUnits(out, kUnits);
         for (const auto& [key, values] :
              {std::pair<const char*, const std::vector<double>*>{"w", &w}, {"S", &s}}) {
-            field(key);
+            fields.open(key);
             out += '[';
             for (std::size_t i = 0; i < values->size(); ++i) {
                 out += i == 0 ? "" : ", ";
@@ -104,21 +118,23 @@ void run(const SpectrumOptions& o) {
     // Rows are streamed (up to 1e7 of them): a table held whole would take over 2 GB. The aligned
     // table's widths come from a first pass over the formatted numbers.
     const bool csv = parseFormat(o.format) == Format::Csv;
-    std::size_t widthW = 1;
-    std::size_t widthS = 1;
+    const auto fmt = [&o](double value) { return formatNumber(value, o.digits); };
+    std::size_t widthW = headerCell(kColumns[0]).size();
+    std::size_t widthS = headerCell(kColumns[1]).size();
     for (std::size_t i = 0; i < w.size() && !csv; ++i) {
-        widthW = std::max(widthW, formatNumber(w[i]).size());
-        widthS = std::max(widthS, formatNumber(s[i]).size());
+        widthW = std::max(widthW, fmt(w[i]).size());
+        widthS = std::max(widthS, fmt(s[i]).size());
     }
     const auto cell = [](const std::string& text, std::size_t width) {
         return std::string(width - std::min(width, text.size()), ' ') + text;
     };
     StdoutWriter stream;
-    stream.text() += csv ? "w,S\n" : cell("w", widthW) + "  " + cell("S", widthS) + "\n";
+    stream.text() += csv ? headerLine(kColumns) + "\n"
+                         : cell(headerCell(kColumns[0]), widthW) + "  " +
+                               cell(headerCell(kColumns[1]), widthS) + "\n";
     for (std::size_t i = 0; i < w.size(); ++i) {
-        stream.text() +=
-            csv ? formatNumber(w[i]) + "," + formatNumber(s[i])
-                : cell(formatNumber(w[i]), widthW) + "  " + cell(formatNumber(s[i]), widthS);
+        stream.text() += csv ? fmt(w[i]) + "," + fmt(s[i])
+                             : cell(fmt(w[i]), widthW) + "  " + cell(fmt(s[i]), widthS);
         stream.text() += '\n';
         stream.flushIfFull();
     }
@@ -130,7 +146,8 @@ void run(const SpectrumOptions& o) {
 void addSpectrumCommand(CLI::App& app) {
     auto options = std::make_shared<SpectrumOptions>();
     CLI::App* command = app.add_subcommand(
-        "spectrum", "Tabulate the frequency spectrum S(w) (m^2 s/rad) of a wind");
+        "spectrum", "Tabulate the frequency spectrum S(w) (m^2 s/rad) of a wind or of a measured "
+                    "record (--spectrum-file)");
     options->model.addSpectrumOptions(*command);
     command->add_option("--from", options->from,
                         "First frequency (rad/s); default: the class band's w_min");
@@ -139,6 +156,7 @@ void addSpectrumCommand(CLI::App& app) {
     command->add_option("--samples", options->samples, "Number of frequencies, 2 to 1e7")
         ->capture_default_str();
     addFormatOption(*command, options->format, {Format::Table, Format::Csv, Format::Json});
+    addPrecisionOption(*command, options->digits);
     command->callback([options] { run(*options); });
 }
 

@@ -6,6 +6,7 @@
 #include "TextOutput.h"
 #include "UsageError.h"
 
+#include <seastate/core/CsvText.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
@@ -14,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -26,30 +28,69 @@ namespace {
 
 struct StatsOptions {
     std::string file;
-    std::string column; ///< eta column; empty = "eta", else "dy"
+    std::string column; ///< elevation column; empty = chosen from the header (elevationColumn)
     int segment = 0;
     std::string format;
-    std::string plot; ///< prefix of the PNG charts; empty = none
+    std::string plot;                             ///< prefix of the PNG charts; empty = none
+    int digits = core::limits::kDefaultPrecision; ///< --precision of the table and CSV
 };
 
-std::vector<std::string> splitCsv(const std::string& line) {
-    std::vector<std::string> fields;
-    std::istringstream in(line);
-    std::string field;
-    while (std::getline(in, field, ',')) {
-        const auto a = field.find_first_not_of(" \t\r");
-        const auto b = field.find_last_not_of(" \t\r");
-        fields.push_back(a == std::string::npos ? "" : field.substr(a, b - a + 1));
+/// A header cell's name: "eta_1 (m)" -> "eta_1" (SeaState's CSV names their unit so).
+std::string cellName(const std::string& cell) {
+    const std::size_t unit = cell.find(" (");
+    return unit != std::string::npos && cell.back() == ')' ? cell.substr(0, unit) : cell;
+}
+
+/// Whether `name` is `quantity` or a numbered one, `quantity_N` (probe's columns of point N).
+bool isNumbered(const std::string& name, const std::string& quantity) {
+    return name.size() > quantity.size() + 1 && name.compare(0, quantity.size(), quantity) == 0 &&
+           name[quantity.size()] == '_' &&
+           name.find_first_not_of("0123456789", quantity.size() + 1) == std::string::npos;
+}
+
+/// The elevation column of a header's names: --column when given, else eta (a gauge record's
+/// eta_N when it holds one gauge), else dy (a rest-point record's dy_N when it holds one point).
+/// Returns names.size() when there is none; throws UsageError when the choice is ambiguous.
+std::size_t elevationColumn(const std::vector<std::string>& names, const std::string& wanted,
+                            const std::string& where) {
+    const auto find = [&names](const std::string& name) {
+        return static_cast<std::size_t>(std::find(names.begin(), names.end(), name) -
+                                        names.begin());
+    };
+    if (!wanted.empty()) {
+        return find(cellName(wanted));
     }
-    // getline yields no field after a final comma; the empty cell is a column all the same.
-    if (!line.empty() && line.back() == ',') {
-        fields.emplace_back();
+    for (const char* quantity : {"eta", "dy"}) {
+        if (find(quantity) < names.size()) {
+            return find(quantity);
+        }
+        std::vector<std::size_t> numbered;
+        for (std::size_t i = 0; i < names.size(); ++i) {
+            if (isNumbered(names[i], quantity)) {
+                numbered.push_back(i);
+            }
+        }
+        if (numbered.size() == 1) {
+            return numbered.front();
+        }
+        if (numbered.size() > 1) {
+            std::string list;
+            for (std::size_t i = 0; i < numbered.size() && i < 4; ++i) {
+                list += (i > 0 ? ", " : "") + names[numbered[i]];
+            }
+            throw UsageError(where + "the record has " + std::to_string(numbered.size()) + " " +
+                             quantity + " columns (" + list + (numbered.size() > 4 ? ", ..." : "") +
+                             "): choose one with --column, such as --column " +
+                             names[numbered.front()]);
+        }
     }
-    return fields;
+    return names.size();
 }
 
 /// Reads the t and eta columns; throws UsageError naming the file and line.
-void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<double>& eta) {
+/// `column` is set to the elevation column's name.
+void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<double>& eta,
+                std::string& column) {
     std::string text;
     try {
         text = readTextFile(o.file);
@@ -68,31 +109,25 @@ void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<doubl
         if (line.find_first_not_of(" \t\r") == std::string::npos || line[0] == '#') {
             continue;
         }
-        const std::vector<std::string> fields = splitCsv(line);
+        const std::vector<std::string> fields = core::splitCsvLine(line);
         const std::string where = o.file + " line " + std::to_string(number) + ": ";
         if (!header) {
-            const auto find = [&fields](const std::string& name) {
-                for (std::size_t i = 0; i < fields.size(); ++i) {
-                    if (fields[i] == name) {
-                        return i;
-                    }
-                }
-                return fields.size();
-            };
-            tColumn = find("t");
-            std::string wanted = o.column;
-            if (wanted.empty()) {
-                wanted = find("eta") < fields.size() ? "eta" : "dy";
+            std::vector<std::string> names;
+            for (const std::string& field : fields) {
+                names.push_back(cellName(field));
             }
-            etaColumn = find(wanted);
+            tColumn = static_cast<std::size_t>(std::find(names.begin(), names.end(), "t") -
+                                               names.begin());
+            etaColumn = elevationColumn(names, o.column, where);
             if (tColumn == fields.size() || etaColumn == fields.size()) {
                 std::string message = where;
-                message +=
-                    "expected a header with a t column and a " + wanted + " column (found \"";
-                message += line.substr(0, 60);
-                message += "\")";
+                message += "expected a header with a t column and " +
+                           (o.column.empty() ? std::string("an eta (or eta_1, dy) column")
+                                             : "a " + core::quoteToken(o.column) + " column") +
+                           " (found " + core::quoteToken(line, 60) + ")";
                 throw UsageError(message);
             }
+            column = names[etaColumn];
             columns = fields.size();
             header = true;
             continue;
@@ -131,7 +166,8 @@ void run(const StatsOptions& o) {
     }
     std::vector<double> t;
     std::vector<double> eta;
-    readRecord(o, t, eta);
+    std::string column;
+    readRecord(o, t, eta, column);
     core::RecordOptions options;
     options.segment = o.segment;
     core::RecordStatistics s;
@@ -171,20 +207,31 @@ void run(const StatsOptions& o) {
         {"repeat_correlation", s.repeatCorrelation, ""},
     };
     // A peak period the record cannot resolve is said so, not printed as a number.
+    const auto fmt = [&o](double value) { return formatNumber(value, o.digits); };
     const std::string unresolved =
-        "not resolved: the record (" + formatNumber(s.duration) + " s) is shorter than " +
-        formatNumber(core::limits::kResolvedRecordPeakPeriods) +
-        " peak periods at the spectrum's resolution (df " + formatNumber(s.df) + " Hz)";
+        "not resolved: the record (" + fmt(s.duration) + " s) is shorter than " +
+        fmt(core::limits::kResolvedRecordPeakPeriods) +
+        " peak periods at the spectrum's resolution (df " + fmt(s.df) + " Hz)";
     const auto shown = [&](const std::string& name, double value) {
-        return name == "tp" && !s.tpResolved ? unresolved : formatNumber(value);
+        return name == "tp" && !s.tpResolved ? unresolved : fmt(value);
     };
     std::ostringstream out;
     const Format format = parseFormat(o.format);
     if (format == Format::Json) {
         nlohmann::json j;
+        j["column"] = column;
+        nlohmann::json units = nlohmann::json::object();
         for (const auto& [name, value, unit] : rows) {
             j[name] = value;
+            if (!unit.empty()) {
+                units[name] = unit;
+            }
         }
+        units["f"] = "Hz";
+        for (const char* density : {"S", "S_low", "S_high"}) {
+            units[density] = "m^2/Hz";
+        }
+        j["units"] = units;
         j["tp_resolved"] = s.tpResolved;
         if (!s.tpResolved) {
             j["tp"] = nullptr;
@@ -206,16 +253,23 @@ void run(const StatsOptions& o) {
                          {"S_high", s.densityHigh},
                          {"confidence", core::limits::kSpectrumConfidence},
                          {"resolved", s.tpResolved}};
-        out << j.dump(2) << '\n';
+        // A column name that is not UTF-8 is written with U+FFFD, not refused.
+        out << j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
     } else if (format == Format::Csv) {
-        out << "quantity,value,unit\n";
+        // One row under a header of named units, as every CSV SeaState writes; a peak period
+        // the record does not resolve is an empty cell, flagged by tp_resolved.
+        std::vector<Column> columns;
+        std::string values;
         for (const auto& [name, value, unit] : rows) {
-            const std::string text = shown(name, value);
-            out << name << ',' << (text.find(',') == std::string::npos ? text : '"' + text + '"')
-                << ',' << unit << '\n';
+            columns.push_back({name, unit});
+            values += (values.empty() ? "" : ",") +
+                      (name == "tp" && !s.tpResolved ? std::string() : fmt(value));
         }
+        columns.push_back({"tp_resolved", ""});
+        out << headerLine(columns) << '\n' << values << ',' << (s.tpResolved ? 1 : 0) << '\n';
     } else {
-        out << "SeaState record statistics: " << core::quotePath(o.file) << '\n';
+        out << "SeaState record statistics: " << core::quotePath(o.file) << ", column "
+            << core::quoteToken(column) << '\n';
         for (const auto& [name, value, unit] : rows) {
             std::string label = name;
             label.resize(24, ' ');
@@ -225,17 +279,17 @@ void run(const StatsOptions& o) {
         }
         out << "  wave heights: P(H > x Hs) observed / Rayleigh exp(-2 x^2)\n";
         for (const core::Exceedance& e : s.heights) {
-            out << "    x = " << formatNumber(e.level) << "  " << formatNumber(e.observed) << " / "
-                << formatNumber(e.rayleigh) << '\n';
+            out << "    x = " << fmt(e.level) << "  " << fmt(e.observed) << " / " << fmt(e.rayleigh)
+                << '\n';
         }
         out << "  crests: P(C > x Hs / 2) observed / Rayleigh exp(-2 x^2)\n";
         for (const core::Exceedance& e : s.crests) {
-            out << "    x = " << formatNumber(e.level) << "  " << formatNumber(e.observed) << " / "
-                << formatNumber(e.rayleigh) << '\n';
+            out << "    x = " << fmt(e.level) << "  " << fmt(e.observed) << " / " << fmt(e.rayleigh)
+                << '\n';
         }
         if (s.repeatCorrelation > 0.9) {
-            out << "  the record repeats itself: correlation " << formatNumber(s.repeatCorrelation)
-                << " at a lag of " << formatNumber(s.repeatLag)
+            out << "  the record repeats itself: correlation " << fmt(s.repeatCorrelation)
+                << " at a lag of " << fmt(s.repeatLag)
                 << " s (bin-centre frequencies repeat after 4 pi / dw; try --frequencies "
                 << core::toString(core::FrequencySampling::Random) << ")\n";
         }
@@ -251,12 +305,16 @@ void addStatsCommand(CLI::App& app) {
         "stats", "Statistics of an elevation record: a CSV with t and eta (or dy) columns");
     command->add_option("file", o->file, "CSV record (e.g. seastate probe output), plain or gzip")
         ->required();
-    command->add_option("--column", o->column, "Elevation column (default eta, else dy)");
+    command->add_option("--column", o->column,
+                        "Elevation column; default: eta, or the one eta_N of a one-gauge "
+                        "`probe --gauge` record, else dy or the one dy_N (a record of several "
+                        "points needs it)");
     command
         ->add_option("--segment", o->segment,
                      "Welch segment length (samples), a power of two; 0 = automatic")
         ->capture_default_str();
     addFormatOption(*command, o->format, {Format::Table, Format::Csv, Format::Json});
+    addPrecisionOption(*command, o->digits);
     command->add_option("--plot", o->plot,
                         "Also write PREFIX-spectrum.png (Welch spectrum) and PREFIX-heights.png "
                         "(heights and crests against Rayleigh); needs an X display (xvfb-run)");

@@ -29,7 +29,16 @@ struct TransitionOptions {
     int every = 10;
     std::string format;
     bool totals = false;
+    int digits = core::limits::kDefaultPrecision; ///< --precision of the CSV
 };
+
+/// The CSV columns of the component rows and of --totals (also the JSON steps' keys).
+const std::vector<Column> kComponentColumns{{"t", "s"},         {"id", ""},
+                                            {"w", "rad/s"},     {"theta_deg", "deg"},
+                                            {"amplitude", "m"}, {"target", "m"}};
+const std::vector<Column> kTotalColumns{
+    {"t", "s"},         {"wind_speed", "m/s"}, {"direction_deg", "deg"}, {"hs", "m"},
+    {"hs_target", "m"}, {"energy", "J/m^2"},   {"components", ""}};
 
 constexpr double kMaxSteps = 1e7;
 constexpr double kMaxRows = 2e7;
@@ -73,17 +82,6 @@ void appendStepJson(std::string& out, const core::SeaSession& sim, bool totals) 
     out += "}";
 }
 
-/// Appends one CSV line of numbers.
-void appendRow(std::string& out, std::initializer_list<double> values) {
-    bool first = true;
-    for (const double value : values) {
-        out += first ? "" : ",";
-        out += formatNumber(value);
-        first = false;
-    }
-    out += '\n';
-}
-
 /// The lines of one output step: a JSON step object, one totals row, or one row per component.
 void appendStep(std::string& out, const core::SeaSession& sim, const TransitionOptions& o,
                 bool firstStep) {
@@ -92,13 +90,17 @@ void appendStep(std::string& out, const core::SeaSession& sim, const TransitionO
         appendStepJson(out, sim, o.totals);
     } else if (o.totals) {
         const core::WindModelDiagnostics d = sim.model().diagnostics();
-        appendRow(out, {sim.time(), d.windSpeed, core::radToDeg(d.direction), d.hs, d.hsTarget,
-                        d.energy, static_cast<double>(d.componentCount)});
+        appendCsvRow(out,
+                     {sim.time(), d.windSpeed, core::radToDeg(d.direction), d.hs, d.hsTarget,
+                      d.energy, static_cast<double>(d.componentCount)},
+                     o.digits);
     } else {
         for (const core::LiveComponent& c : sim.model().components()) {
-            appendRow(out, {sim.time(), static_cast<double>(c.id), c.wave.w,
-                            core::wrapDegrees(core::radToDeg(c.wave.theta)), c.wave.amplitude,
-                            c.target});
+            appendCsvRow(out,
+                         {sim.time(), static_cast<double>(c.id), c.wave.w,
+                          core::wrapDegrees(core::radToDeg(c.wave.theta)), c.wave.amplitude,
+                          c.target},
+                         o.digits);
         }
     }
 }
@@ -150,10 +152,15 @@ void run(const TransitionOptions& o) {
         text += ",\n  ";
         appendJsonKey(text, "rate");
         appendJsonNumber(text, scenario.transition.rate);
+        text += ",\n  ";
+        appendJsonKey(text, "units");
+        std::vector<Column> units{{"dt", "s"}, {"rate", "(m/s)/(m/s)"}};
+        units.insert(units.end(), kTotalColumns.begin(), kTotalColumns.end());
+        units.insert(units.end(), kComponentColumns.begin() + 2, kComponentColumns.end());
+        appendJsonUnits(text, units);
         text += ",\n  \"steps\": [\n";
     } else {
-        out.text() += o.totals ? "t,wind_speed,direction_deg,hs,hs_target,energy,components\n"
-                               : "t,id,w,theta_deg,amplitude,target\n";
+        out.text() += headerLine(o.totals ? kTotalColumns : kComponentColumns) + '\n';
     }
     const auto n = static_cast<long long>(steps);
     for (long long i = 0; i <= n; ++i) {
@@ -185,9 +192,10 @@ void addTransitionCommand(CLI::App& app) {
     command->add_option("--every", options->every, "Print every N-th step, N >= 1")
         ->capture_default_str();
     addFormatOption(*command, options->format, {Format::Csv, Format::Json});
+    addPrecisionOption(*command, options->digits);
     command->add_flag("--totals", options->totals,
-                      "Print t,wind_speed,direction_deg,hs,hs_target,energy,components per step "
-                      "instead of one row per component");
+                      "Print t, wind_speed, direction_deg, hs, hs_target, energy, components per "
+                      "step instead of one row per component");
     command->callback([options, command] {
         options->durationGiven = command->count("--duration") > 0;
         run(*options);

@@ -1,6 +1,8 @@
 // Measured spectra from files: reading, gunzip, finding the directional companions.
 #include "MeasuredFiles.h"
 
+#include "CappedFile.h"
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -90,38 +92,31 @@ std::vector<std::string> companions(const std::string& path) {
 } // namespace
 
 std::string readTextFile(const std::string& path, std::size_t maxBytes) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) {
-        throw SpectrumFileError(path, 0, "expected a spectrum file, found no such file");
-    }
-    if (std::filesystem::is_directory(status)) {
-        throw SpectrumFileError(path, 0, "expected a spectrum file, found a directory");
-    }
-    if (!std::filesystem::is_regular_file(status)) {
-        // A device or pipe could block or never end.
-        throw SpectrumFileError(path, 0, "expected a spectrum file, found a special file");
-    }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw SpectrumFileError(path, 0,
-                                std::string("cannot open the file (") + std::strerror(errno) + ")");
-    }
-    // Read in blocks up to one byte past the cap, so /dev/zero or a huge file cannot exhaust
-    // memory (and a small file does not allocate the cap).
     std::string content;
-    char block[1 << 16];
-    while (in && content.size() <= maxBytes) {
-        in.read(block, sizeof block);
-        content.append(block, static_cast<std::size_t>(in.gcount()));
-    }
-    if (in.bad()) {
-        throw SpectrumFileError(path, 0, "cannot read the file");
-    }
-    if (content.size() > maxBytes) {
-        throw SpectrumFileError(path, 0,
-                                "expected at most " + std::to_string(maxBytes >> 20U) +
-                                    " MiB, found a larger file");
+    try {
+        content = readCappedFile(path, maxBytes);
+    } catch (const CappedFileError& error) {
+        switch (error.problem()) {
+        case FileProblem::Missing:
+            throw SpectrumFileError(path, 0, "expected a spectrum file, found no such file");
+        case FileProblem::LinkLoop:
+            throw SpectrumFileError(path, 0,
+                                    "expected a spectrum file, found too many levels of symbolic "
+                                    "links (a symbolic link loop)");
+        case FileProblem::Unopenable:
+            throw SpectrumFileError(path, 0, "cannot open the file (" + error.reason() + ")");
+        case FileProblem::Directory:
+            throw SpectrumFileError(path, 0, "expected a spectrum file, found a directory");
+        case FileProblem::Special: // a device or pipe could block or never end
+            throw SpectrumFileError(path, 0, "expected a spectrum file, found a special file");
+        case FileProblem::TooLarge:
+            throw SpectrumFileError(path, 0,
+                                    "expected at most " + std::to_string(maxBytes >> 20U) +
+                                        " MiB, found a larger file");
+        case FileProblem::Unreadable:
+            break;
+        }
+        throw SpectrumFileError(path, 0, "cannot read the file (" + error.reason() + ")");
     }
     if (content.size() >= 2 && static_cast<unsigned char>(content[0]) == 0x1f &&
         static_cast<unsigned char>(content[1]) == 0x8b) {

@@ -3,6 +3,7 @@
 #include "ParallelRun.h"
 
 #include <seastate/vis/FrameFiles.h>
+#include <seastate/vis/ParallelExport.h>
 
 #include <chrono>
 #include <condition_variable>
@@ -49,18 +50,6 @@ Message message(Message::Kind kind, long long index, const std::string& text = {
     m.index = index;
     m.setText(text);
     return m;
-}
-
-std::string describe(const std::exception_ptr& error) {
-    try {
-        std::rethrow_exception(error);
-    } catch (const std::bad_alloc&) {
-        return "out of memory";
-    } catch (const std::exception& e) {
-        return e.what();
-    } catch (...) {
-        return "unknown error";
-    }
 }
 
 /// Rank 0's side of the other ranks: waits for their frames, acknowledges them, stops them and
@@ -201,7 +190,7 @@ private:
             try {
                 m_files.sync(static_cast<std::size_t>(index));
             } catch (...) {
-                failure = describe(std::current_exception());
+                failure = vis::describeFailure(std::current_exception());
                 m_files.discard(static_cast<std::size_t>(index));
             }
             lock.lock();
@@ -335,7 +324,8 @@ long long writeShare(const World& world, const ParallelJob& job, vis::FrameFiles
         } catch (...) {
             finish();
             if (!failed) {
-                world.send(0, message(Message::Failed, index, describe(std::current_exception())));
+                world.send(0, message(Message::Failed, index,
+                                      vis::describeFailure(std::current_exception())));
             }
             return end;
         }
@@ -354,7 +344,7 @@ int runRank(const World& world, const ParallelJob& job, const ParallelHooks& hoo
         files = std::make_unique<vis::FrameFilesWriter>(
             job.options, job.split == Split::Space ? world.rank() : 0);
     } catch (...) {
-        failure = describe(std::current_exception());
+        failure = vis::describeFailure(std::current_exception());
     }
     const std::vector<int> opened = world.gather(failure.empty() ? 0 : 1);
     if (!failure.empty()) {
@@ -389,7 +379,7 @@ int runParallel(const World& world, const ParallelJob& job, vis::ParallelExport*
         // Out of step with the others (an error outside a frame): end every rank now rather
         // than leave them waiting.
         std::cerr << "seastate: error: rank " << world.rank() << ": "
-                  << describe(std::current_exception()) << '\n';
+                  << vis::describeFailure(std::current_exception()) << '\n';
         world.abort(1);
     }
 }

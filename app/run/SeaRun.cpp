@@ -4,12 +4,13 @@
 #include <seastate/core/Angles.h>
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/EffectiveSpectrum.h>
+#include <seastate/core/Limits.h>
+#include <seastate/core/NumberText.h>
 #include <seastate/core/SeaStateTable.h>
 #include <seastate/vis/ParallelExport.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 
 namespace seastate::app {
@@ -57,9 +58,8 @@ void requireFinite(const vis::SurfacePolyData& surface, const FrameData& data, d
         finite = finite && std::isfinite(row.amplitude) && std::isfinite(row.target);
     }
     if (!finite) {
-        char text[96];
-        std::snprintf(text, sizeof text, "the sea is not finite at t = %.12g s", t);
-        throw std::runtime_error(text);
+        throw std::runtime_error("the sea is not finite at t = " +
+                                 core::formatDecimal(t, core::limits::kMessageDigits) + " s");
     }
 }
 

@@ -2,6 +2,7 @@
 // of the right type here; value ranges are checked once, by core::Scenario::validate().
 #include "ScenarioJson.h"
 
+#include "CappedFile.h"
 #include "measured/MeasuredFiles.h"
 
 #include <seastate/core/Quoted.h>
@@ -611,102 +612,31 @@ Scenario parseScenarioText(const std::string& text, const std::string& sourceNam
 
 namespace {
 
-/// A file descriptor closed when it goes out of scope.
-class FileDescriptor {
-public:
-    explicit FileDescriptor(int fd) : m_fd(fd) {}
-    FileDescriptor(const FileDescriptor&) = delete;
-    FileDescriptor& operator=(const FileDescriptor&) = delete;
-    ~FileDescriptor() {
-        if (m_fd >= 0) {
-            ::close(m_fd);
-        }
-    }
-    int get() const { return m_fd; }
-
-private:
-    int m_fd;
-};
-
-/// What a file that is not a regular file is, for "found ...".
-std::string kindOf(mode_t mode) {
-    if (S_ISDIR(mode)) {
-        return "a directory";
-    }
-    if (S_ISFIFO(mode)) {
-        return "a FIFO (named pipe), not a regular file";
-    }
-    if (S_ISCHR(mode)) {
-        return "a character device, not a regular file";
-    }
-    if (S_ISBLK(mode)) {
-        return "a block device, not a regular file";
-    }
-    if (S_ISSOCK(mode)) {
-        return "a socket, not a regular file";
-    }
-    return "something that is not a regular file";
-}
-
-[[noreturn]] void failToOpen(const std::string& path, int error) {
-    if (error == ENOENT) {
-        throw ScenarioError(path, "", "expected a scenario file, found no such file");
-    }
-    if (error == ELOOP) {
-        throw ScenarioError(path, "",
-                            "expected a scenario file, found too many levels of symbolic links "
-                            "(a symbolic link loop)");
-    }
-    throw ScenarioError(path, "",
-                        std::string("cannot open the file (") + std::strerror(error) + ")");
-}
-
-/// The whole content of a regular file of at most kMaxScenarioBytes.
+/// The whole content of a regular file of at most kMaxScenarioBytes (readCappedFile).
 std::string readScenarioBytes(const std::string& path) {
-    // O_NONBLOCK: opening a FIFO must not wait for a writer; O_NOCTTY: a terminal stays ours.
-    const FileDescriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC));
-    if (fd.get() < 0) {
-        failToOpen(path, errno);
-    }
-    struct stat status {};
-    if (::fstat(fd.get(), &status) != 0) {
-        failToOpen(path, errno);
-    }
-    if (!S_ISREG(status.st_mode)) {
-        throw ScenarioError(path, "", "expected a scenario file, found " + kindOf(status.st_mode));
-    }
-    const auto tooLarge = [&] {
-        return ScenarioError(path, "",
-                             "expected a scenario file of at most 16 MiB, found a larger one");
-    };
-    if (static_cast<std::uintmax_t>(status.st_size) > kMaxScenarioBytes) {
-        throw tooLarge();
-    }
-    // Read at most one byte past the cap: the file may grow while it is read.
-    std::string content(static_cast<std::size_t>(status.st_size) + 1, '\0');
-    std::size_t got = 0;
-    while (got <= kMaxScenarioBytes) {
-        if (got == content.size()) {
-            content.resize(std::min(2 * content.size(), kMaxScenarioBytes + 1));
-        }
-        const ssize_t n = ::read(fd.get(), content.data() + got, content.size() - got);
-        if (n < 0 && errno == EINTR) {
-            continue;
-        }
-        if (n < 0) {
+    try {
+        return readCappedFile(path, kMaxScenarioBytes);
+    } catch (const CappedFileError& error) {
+        switch (error.problem()) {
+        case FileProblem::Missing:
+            throw ScenarioError(path, "", "expected a scenario file, found no such file");
+        case FileProblem::LinkLoop:
             throw ScenarioError(path, "",
-                                std::string("cannot read the file (") + std::strerror(errno) + ")");
-        }
-        if (n == 0) {
+                                "expected a scenario file, found too many levels of symbolic "
+                                "links (a symbolic link loop)");
+        case FileProblem::Unopenable:
+            throw ScenarioError(path, "", "cannot open the file (" + error.reason() + ")");
+        case FileProblem::Directory:
+        case FileProblem::Special:
+            throw ScenarioError(path, "", "expected a scenario file, found " + error.kind());
+        case FileProblem::TooLarge:
+            throw ScenarioError(path, "",
+                                "expected a scenario file of at most 16 MiB, found a larger one");
+        case FileProblem::Unreadable:
             break;
         }
-        got += static_cast<std::size_t>(n);
+        throw ScenarioError(path, "", "cannot read the file (" + error.reason() + ")");
     }
-    if (got > kMaxScenarioBytes) {
-        throw tooLarge();
-    }
-    content.resize(got);
-    return content;
 }
 
 } // namespace

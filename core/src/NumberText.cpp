@@ -1,6 +1,7 @@
 // Plain decimal numbers read from text (NumberText.h).
 #include <seastate/core/NumberText.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <system_error>
@@ -70,6 +71,18 @@ bool readDecimal(std::string_view text, double& value) {
     }
     value = read;
     return true;
+}
+
+std::string formatDecimal(double value, int significant) {
+    if (std::isnan(value)) {
+        return "nan"; // not "-nan"
+    }
+    // std::to_chars is %g in the C locale whatever the program's locale (Qt sets the user's).
+    char text[40];
+    const std::to_chars_result end =
+        std::to_chars(text, text + sizeof text, value, std::chars_format::general,
+                      std::clamp(significant, 1, 17));
+    return {text, end.ptr};
 }
 
 } // namespace seastate::core

@@ -49,6 +49,31 @@ std::size_t firstBadByte(const std::string& text, bool& isNul) {
     return std::string::npos;
 }
 
+void appendEscaped(std::string& out, const std::string& text, EscapeStyle style) {
+    static const char* const kHex = "0123456789abcdef";
+    const bool quotes = style != EscapeStyle::Controls;
+    bool isNul = false;
+    const bool utf8 = !quotes || firstBadByte(text, isNul) == std::string::npos;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (quotes && (c == '"' || c == '\\')) {
+            out += {'\\', c};
+        } else if (c == '\n') {
+            out += "\\n";
+        } else if (c == '\t') {
+            out += "\\t";
+        } else if (c == '\r') {
+            out += "\\r";
+        } else if (byte < 0x20U || (byte == 0x7FU && style != EscapeStyle::Json) ||
+                   (byte >= 0x80U && !utf8)) {
+            out += style == EscapeStyle::Json ? std::string{'\\', 'u', '0', '0'} : "\\x";
+            out += {kHex[byte >> 4U], kHex[byte & 0xFU]};
+        } else {
+            out += c;
+        }
+    }
+}
+
 std::string quotePath(const std::string& path) {
     bool isNul = false;
     const bool utf8 = firstBadByte(path, isNul) == std::string::npos;
@@ -60,24 +85,8 @@ std::string quotePath(const std::string& path) {
     if (plain) {
         return path;
     }
-    static const char* const kHex = "0123456789abcdef";
     std::string out = "\"";
-    for (const char c : path) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (c == '"' || c == '\\') {
-            out += {'\\', c};
-        } else if (c == '\n') {
-            out += "\\n";
-        } else if (c == '\t') {
-            out += "\\t";
-        } else if (c == '\r') {
-            out += "\\r";
-        } else if (byte < 0x20U || byte == 0x7FU || (byte >= 0x80U && !utf8)) {
-            out += {'\\', 'x', kHex[byte >> 4U], kHex[byte & 0xFU]};
-        } else {
-            out += c;
-        }
-    }
+    appendEscaped(out, path, EscapeStyle::Message);
     return out + "\"";
 }
 
@@ -97,22 +106,8 @@ std::size_t utf8Cut(const std::string& text, std::size_t bytes) {
 
 /// Control characters escaped as quotePath() does, everything else as it is.
 std::string escapeControls(const std::string& text) {
-    static const char* const kHex = "0123456789abcdef";
     std::string out;
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (c == '\n') {
-            out += "\\n";
-        } else if (c == '\t') {
-            out += "\\t";
-        } else if (c == '\r') {
-            out += "\\r";
-        } else if (byte < 0x20U || byte == 0x7FU) {
-            out += {'\\', 'x', kHex[byte >> 4U], kHex[byte & 0xFU]};
-        } else {
-            out += c;
-        }
-    }
+    appendEscaped(out, text, EscapeStyle::Controls);
     return out;
 }
 

@@ -1,6 +1,7 @@
 // The sea-state table: CSV parsing, validation and lookup by wind speed.
 #include "Validate.h"
 
+#include <seastate/core/CsvText.h>
 #include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/SeaStateTable.h>
@@ -41,18 +42,6 @@ FrequencyBand FrequencyBand::fromEdges(double wMin, double wMax, double dw, int 
 }
 
 namespace {
-
-std::vector<std::string> splitCsvLine(const std::string& line) {
-    std::vector<std::string> fields;
-    std::string field;
-    std::istringstream in(line);
-    while (std::getline(in, field, ',')) {
-        const auto first = field.find_first_not_of(" \t\r");
-        const auto last = field.find_last_not_of(" \t\r");
-        fields.push_back(first == std::string::npos ? "" : field.substr(first, last - first + 1));
-    }
-    return fields;
-}
 
 double parseNumber(const std::string& text, int line, const char* column) {
     if (text == "inf") {

@@ -1,5 +1,6 @@
 // Parsing NDBC spectral files and CSV spectra from text (see SpectrumText.h).
 #include <seastate/core/Angles.h>
+#include <seastate/core/CsvText.h>
 #include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/SpectrumText.h>
@@ -533,22 +534,6 @@ struct CsvLayout {
     std::size_t columns = 0;
 };
 
-/// A CSV line's fields, each trimmed of spaces and tabs; a trailing comma gives an empty field.
-std::vector<std::string> splitCsvFields(const std::string& line) {
-    std::vector<std::string> fields;
-    std::istringstream split(line);
-    std::string field;
-    while (std::getline(split, field, ',')) {
-        const auto a = field.find_first_not_of(" \t");
-        const auto b = field.find_last_not_of(" \t");
-        fields.push_back(a == std::string::npos ? "" : field.substr(a, b - a + 1));
-    }
-    if (!line.empty() && line.back() == ',') {
-        fields.emplace_back();
-    }
-    return fields;
-}
-
 /// The header's fields. Throws SpectrumFileError.
 CsvLayout parseCsvHeader(const std::vector<std::string>& fields, const std::string& source,
                          int lineNumber) {
@@ -629,7 +614,7 @@ MeasuredSpectrum parseSpectrumCsv(std::string_view text, const std::string& sour
         if (line.find_first_not_of(" \t") == std::string::npos || line[0] == '#') {
             continue;
         }
-        const std::vector<std::string> fields = splitCsvFields(line);
+        const std::vector<std::string> fields = splitCsvLine(line);
         if (!layout) {
             layout = parseCsvHeader(fields, source, lineNumber);
             continue;

@@ -5,10 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <ModelOptions.h>
-#include <cerrno>
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <vector>
 
 namespace seastate::python {
@@ -21,36 +18,11 @@ std::string exact(double value) {
     return text;
 }
 
-/// The command line's own check of typed numbers (Cli.cpp's decimalNumber, which only takes plain
-/// decimals) for what a Python value can hold that a decimal cannot: NaN and infinities, and
-/// integers outside 64 bits or signed for an unsigned option. Same messages.
-void requireDecimal(const char* name, double value) {
-    if (!std::isfinite(value)) {
-        throw CLI::ValidationError(name, "'" + exact(value) + "' is not a decimal number");
-    }
-}
-
-void requireWhole(const char* name, const std::string& value, bool isUnsigned) {
-    if (isUnsigned && !value.empty() && value.front() == '-') {
-        throw CLI::ValidationError(name, "'" + value + "' is not a whole number >= 0");
-    }
-    errno = 0;
-    if (isUnsigned) {
-        (void)std::strtoull(value.c_str(), nullptr, 10);
-    } else {
-        (void)std::strtoll(value.c_str(), nullptr, 10);
-    }
-    if (errno == ERANGE) {
-        throw CLI::ValidationError(name, "'" + value + "' is out of range");
-    }
-}
-
 /// The arguments of the given options, "--name value" each.
 std::vector<std::string> arguments(const SeaOptions& o) {
     std::vector<std::string> args{"seastate"};
     const auto real = [&args](const char* name, const std::optional<double>& value) {
         if (value) {
-            requireDecimal(name, *value);
             args.insert(args.end(), {name, exact(*value)});
         }
     };
@@ -64,16 +36,10 @@ std::vector<std::string> arguments(const SeaOptions& o) {
     real("--fetch", o.fetch);
     real("--gravity", o.gravity);
     real("--direction", o.direction);
-    if (o.directions) {
-        requireWhole("--directions", *o.directions, false);
-    }
     text("--directions", o.directions);
     text("--spreading", o.spreading);
     real("--s", o.s);
     real("--depth", o.depth);
-    if (o.seed) {
-        requireWhole("--seed", *o.seed, true);
-    }
     text("--seed", o.seed);
     text("--frequencies", o.frequencies);
     real("--w-min", o.wMin);
@@ -92,6 +58,7 @@ core::SeaParams SeaOptions::toSeaParams() const {
     CLI::App command;
     app::ModelOptions model;
     model.addModelOptions(command);
+    app::requireDecimalNumbers(command); // the command line's checks and messages
     const std::vector<std::string> args = arguments(*this);
     std::vector<const char*> argv;
     for (const std::string& arg : args) {

@@ -17,10 +17,10 @@ def summary_value(text, label):
 
 def test_ndbc_hs_equals_the_summarys():
     sea = seastate.Sea(spectrum_file=str(SOURCE / NDBC))
-    status, out, err = run_cli("summary", "--spectrum-file", NDBC)
+    status, out, err = run_cli("summary", "--spectrum-file", NDBC, "--precision", "12")
     assert status == 0, err
     assert sea.spectrum == "measured"
-    # 12 significant digits printed.
+    # 12 significant digits printed (--precision 12).
     assert sea.diagnostics["hs_full"] == pytest.approx(
         summary_value(out, "Hs file (4 sqrt m0)"), rel=1e-11)
     assert sea.diagnostics["hs_components"] == pytest.approx(
@@ -46,7 +46,8 @@ def test_ndbc_hs_is_4_sqrt_m0_of_the_file(tmp_path):
 def test_csv_table_agrees_with_the_summary(tmp_path):
     table = tmp_path / "spectrum.csv"
     table.write_text("# f (Hz), S (m^2/Hz)\nf,S\n0.08,0.5\n0.1,2.0\n0.12,1.0\n0.14,0.25\n")
-    status, out, err = run_cli("summary", "--spectrum-file", str(table), "--directions", "4")
+    status, out, err = run_cli("summary", "--spectrum-file", str(table), "--directions", "4",
+                               "--precision", "12")
     assert status == 0, err
     sea = seastate.Sea(spectrum_file=str(table), directions=4)
     assert sea.diagnostics["hs_full"] == pytest.approx(summary_value(out, "Hs file (4 sqrt m0)"),

@@ -142,10 +142,10 @@ def summary_numbers(text, label):
 @pytest.mark.parametrize("args", CASES[:2])
 def test_summary_agrees_with_the_cli(args):
     sea = seastate.Sea(**keywords(args))
-    status, out, err = run_cli("summary", *args)
+    status, out, err = run_cli("summary", *args, "--precision", "12")
     assert status == 0, err
     d = sea.diagnostics
-    # The summary prints 12 significant digits.
+    # The summary prints 12 significant digits with --precision 12.
     assert summary_numbers(out, "Hs full spectrum")[0] == pytest.approx(d["hs_full"], rel=1e-11)
     assert summary_numbers(out, "Hs simulated band")[0] == pytest.approx(d["hs_band"], rel=1e-11)
     assert summary_numbers(out, "Hs components")[0] == pytest.approx(d["hs_components"],

@@ -76,7 +76,7 @@ std::vector<std::vector<double>> parseCsv(const std::string& text, std::string& 
 
 const std::string kScenario = std::string(SEASTATE_SCENARIO_DIR) + "/wind-turns-90.json";
 
-// The CLI prints 12 significant digits: values agree to 1e-11 relative (plus 1e-14 absolute for
+// Printed with --precision 12: values agree to 1e-11 relative (plus 1e-14 absolute for
 // amplitudes that are 0 or rounding-small).
 void expectPrinted(double printed, double exact) {
     EXPECT_NEAR(printed, exact, 1e-11 * std::abs(exact) + 1e-14);
@@ -86,11 +86,12 @@ void expectPrinted(double printed, double exact) {
 
 TEST(TransitionCli, TotalsAgreeWithTheLibrary) {
     const RunResult r = runSeastate("transition --scenario '" + kScenario +
-                                    "' --dt 0.1 --duration 60 --every 50 --totals");
+                                    "' --dt 0.1 --duration 60 --every 50 --totals --precision 12");
     ASSERT_EQ(r.status, 0) << r.err;
     std::string header;
     const auto rows = parseCsv(r.out, header);
-    EXPECT_EQ(header, "t,wind_speed,direction_deg,hs,hs_target,energy,components");
+    EXPECT_EQ(header, "t (s),wind_speed (m/s),direction_deg (deg),hs (m),hs_target (m),"
+                      "energy (J/m^2),components");
     ASSERT_EQ(rows.size(), 13U); // t = 0, 5, ..., 60
     core::SeaSession sim(app::loadScenarioFile(kScenario), stepOf(0.1));
     for (std::size_t i = 0; i < rows.size(); ++i) {
@@ -107,15 +108,15 @@ TEST(TransitionCli, TotalsAgreeWithTheLibrary) {
 }
 
 TEST(TransitionCli, ComponentRowsAndJsonAgreeWithTheLibrary) {
-    const RunResult csv =
-        runSeastate("transition --scenario '" + kScenario + "' --dt 0.5 --duration 30 --every 30");
+    const RunResult csv = runSeastate("transition --scenario '" + kScenario +
+                                      "' --dt 0.5 --duration 30 --every 30 --precision 12");
     const RunResult json = runSeastate("transition --scenario '" + kScenario +
                                        "' --dt 0.5 --duration 30 --every 30 --format json");
     ASSERT_EQ(csv.status, 0) << csv.err;
     ASSERT_EQ(json.status, 0) << json.err;
     std::string header;
     const auto rows = parseCsv(csv.out, header);
-    EXPECT_EQ(header, "t,id,w,theta_deg,amplitude,target");
+    EXPECT_EQ(header, "t (s),id,w (rad/s),theta_deg (deg),amplitude (m),target (m)");
     const nlohmann::json doc = nlohmann::json::parse(json.out);
     ASSERT_EQ(doc["steps"].size(), 3U); // t = 0, 15, 30
 

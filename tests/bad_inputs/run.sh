@@ -86,6 +86,7 @@ prepare_hex() {
     '#YY  MM DD hh mm Sep_Freq  < spec_1 (freq_1) spec_2 (freq_2) spec_3 (freq_3) ... >' \
     '2020 06 08 03 50 0.225 0.100 (0.033) 0x10 (0.038) 0.200 (0.043)' > "$w/hex.data_spec"
   [[ $args == *hex-record.csv* ]] && printf 't,eta\n0,0.1\n0.5,0x10\n1,0.2\n' > "$w/hex-record.csv"
+  [[ $args == *two-gauges.csv* ]] && printf 't (s),eta_1 (m),dx_1 (m),dz_1 (m),folded_1,eta_2 (m),dx_2 (m),dz_2 (m),folded_2\n0,0.1,0,0,0,0.2,0,0,0\n' > "$w/two-gauges.csv"
   # Inputs that once made the model's outputs NaN or inf.
   [[ $args == *huge-density.csv* ]] && printf 'f,S\n0.05,1e100\n0.1,1e100\n0.2,1e100\n' > "$w/huge-density.csv"
   [[ $args == *huge-frequency.csv* ]] && printf 'f,S\n0.05,1\n0.1,1\n1e300,1\n' > "$w/huge-frequency.csv"

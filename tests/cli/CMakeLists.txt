@@ -4,11 +4,13 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(seastate_cli_tests
   BadInputTest.cpp
   CliRunner.cpp
+  CommandMatrixTest.cpp
   FrequencyOptionTest.cpp
   KinematicsCommandTest.cpp
   MeasuredCommandsTest.cpp
   ModelCommandsTest.cpp
   NameOptionsTest.cpp
+  OutputConventionsTest.cpp
   ProbeGaugeTest.cpp
   ScenarioShapesTest.cpp
   StatsCommandTest.cpp
@@ -29,7 +31,7 @@ add_test(NAME cli.probe.agrees COMMAND seastate probe --check-reference --x0 1e6
                                        --t0 1e6 --duration 20 --dt 0.5)
 set_tests_properties(cli.probe.agrees PROPERTIES LABELS cli)
 add_test(NAME cli.probe.reference COMMAND seastate probe --reference --duration 1)
-set_tests_properties(cli.probe.reference PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^t,dx,dy,dz")
+set_tests_properties(cli.probe.reference PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^t \\(s\\),dx \\(m\\),dy \\(m\\),dz \\(m\\)")
 
 # `seastate run`: the export read back with VTK and compared with core.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOXML IOXMLParser)

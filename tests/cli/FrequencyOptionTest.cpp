@@ -48,7 +48,7 @@ TEST(DepthWarning, SummaryWarnsOnlyForADepthLimitedSea) {
     const test::CliResult shallow = runCli(seastateExecutable(), {"summary", "--depth", "4"});
     ASSERT_EQ(shallow.status, 0) << shallow.err;
     EXPECT_NE(shallow.out.find("depth               4 m; WARNING depth-limited sea (Hs/h = "
-                               "0.529153071936 > 0.42: the highest waves break)"),
+                               "0.529153 > 0.42: the highest waves break)"),
               std::string::npos)
         << shallow.out;
     const test::CliResult deep = runCli(seastateExecutable(), {"summary", "--depth", "40"});

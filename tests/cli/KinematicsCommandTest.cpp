@@ -61,11 +61,15 @@ TEST(KinematicsCommand, CsvColumnsPerPoint) {
     ASSERT_EQ(e.status, 0) << e.err;
     EXPECT_EQ(
         e.out.substr(0, e.out.find('\n')),
-        "t,u_1,v_1,w_1,ax_1,ay_1,az_1,p_dyn_1,dry_1,u_2,v_2,w_2,ax_2,ay_2,az_2,p_dyn_2,dry_2");
+        "t (s),u_1 (m/s),v_1 (m/s),w_1 (m/s),ax_1 (m/s^2),ay_1 (m/s^2),az_1 (m/s^2),p_dyn_1 (Pa),"
+        "dry_1,u_2 (m/s),v_2 (m/s),w_2 (m/s),ax_2 (m/s^2),ay_2 (m/s^2),az_2 (m/s^2),p_dyn_2 (Pa),"
+        "dry_2");
     EXPECT_EQ(std::count(e.out.begin(), e.out.end(), '\n'), 12); // header and t = 0, 0.1, ... 1
     const test::CliResult l = kinematics({"--at", "0,-5,0", "--lagrangian", "--duration", "0"});
     ASSERT_EQ(l.status, 0) << l.err;
-    EXPECT_EQ(l.out.substr(0, l.out.find('\n')), "t,u_1,v_1,w_1,ax_1,ay_1,az_1,p_dyn_1");
+    EXPECT_EQ(l.out.substr(0, l.out.find('\n')),
+              "t (s),u_1 (m/s),v_1 (m/s),w_1 (m/s),ax_1 (m/s^2),ay_1 (m/s^2),az_1 (m/s^2),"
+              "p_dyn_1 (Pa)");
 }
 
 TEST(KinematicsCommand, EulerianMatchesCoreWithWheelerAndDryPoints) {
@@ -122,13 +126,14 @@ TEST(KinematicsCommand, LagrangianMatchesCoreAndTheProbesRate) {
     // 0.5 m, 1e-9 m/s after dividing by 2 dt) carry dt^2 / 6 sum a w^3 = 5e-7 m/s of
     // truncation for this sea (tests/core/KinematicsTest.cpp measures the bound): 2e-6 m/s.
     const test::CliResult probe =
-        runCli(seastateExecutable(), {"probe", "--reference", "--x0", "12", "--z0", "-30", "--t0",
-                                      "40.999", "--duration", "0.002", "--dt", "0.001"});
+        runCli(seastateExecutable(),
+               {"probe", "--reference", "--x0", "12", "--z0", "-30", "--t0", "40.999", "--duration",
+                "0.002", "--dt", "0.001", "--precision", "12"});
     ASSERT_EQ(probe.status, 0) << probe.err;
     std::istringstream lines(probe.out);
     std::string line;
     std::getline(lines, line);
-    ASSERT_EQ(line, "t,dx,dy,dz");
+    ASSERT_EQ(line, "t (s),dx (m),dy (m),dz (m)");
     std::vector<std::vector<double>> rows;
     while (std::getline(lines, line)) {
         std::vector<double> row;
@@ -165,7 +170,9 @@ TEST(KinematicsCommand, ColumnIsAVerticalLineOfPoints) {
     const test::CliResult csv = kinematics({"--column", "0,0,5,2", "--lagrangian", "--dt", "1"});
     ASSERT_EQ(csv.status, 0) << csv.err;
     EXPECT_EQ(csv.out.substr(0, csv.out.find('\n')),
-              "t,u_1,v_1,w_1,ax_1,ay_1,az_1,p_dyn_1,u_2,v_2,w_2,ax_2,ay_2,az_2,p_dyn_2");
+              "t (s),u_1 (m/s),v_1 (m/s),w_1 (m/s),ax_1 (m/s^2),ay_1 (m/s^2),az_1 (m/s^2),"
+              "p_dyn_1 (Pa),u_2 (m/s),v_2 (m/s),w_2 (m/s),ax_2 (m/s^2),ay_2 (m/s^2),"
+              "az_2 (m/s^2),p_dyn_2 (Pa)");
 }
 
 TEST(KinematicsCommand, BadInputIsOneLineAndNoOutput) {

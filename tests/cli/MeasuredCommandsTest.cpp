@@ -128,8 +128,8 @@ TEST(MeasuredCommands, SummaryNamesTheRecordAndItsDirections) {
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("record 2020-06-08 03:50"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("Fourier coefficients"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("Hs file (4 sqrt m0) 1.11884940899 m"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("Hs components       1.11884940899 m"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Hs file (4 sqrt m0) 1.11885 m"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Hs components       1.11885 m"), std::string::npos) << r.out;
 }
 
 TEST(MeasuredCommands, AFileWithoutDirectionsSaysOnStderrWhatWasAssumed) {

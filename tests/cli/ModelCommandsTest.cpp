@@ -68,7 +68,8 @@ TEST(ComponentsCommand, CsvHasOneRowPerComponent) {
     std::istringstream in(r.out);
     std::string line;
     std::getline(in, line);
-    EXPECT_EQ(line, "i,j,w,theta_deg,k,amplitude,phase,dw,dtheta_deg");
+    EXPECT_EQ(line, "i,j,w (rad/s),theta_deg (deg),k (rad/m),amplitude (m),phase (rad),"
+                    "dw (rad/s),dtheta_deg (deg)");
     int rows = 0;
     while (std::getline(in, line)) {
         ++rows;
@@ -106,8 +107,9 @@ TEST(SpectrumCommand, JonswapAndCalmSea) {
 
 TEST(ProbeCommand, CsvMatchesTheReferenceEvaluator) {
     const test::CliResult r =
-        runCli(seastateExecutable(), {"probe", "--wind", "9", "--x0", "12", "--z0", "-3", "--t0",
-                                      "100", "--duration", "2", "--dt", "0.5", "--reference"});
+        runCli(seastateExecutable(),
+               {"probe", "--wind", "9", "--x0", "12", "--z0", "-3", "--t0", "100", "--duration",
+                "2", "--dt", "0.5", "--reference", "--precision", "12"});
     ASSERT_EQ(r.status, 0) << r.err;
     core::SeaParams p;
     p.windSpeed = 9.0;
@@ -115,7 +117,7 @@ TEST(ProbeCommand, CsvMatchesTheReferenceEvaluator) {
     std::istringstream in(r.out);
     std::string line;
     std::getline(in, line);
-    EXPECT_EQ(line, "t,dx,dy,dz");
+    EXPECT_EQ(line, "t (s),dx (m),dy (m),dz (m)");
     int rows = 0;
     while (std::getline(in, line)) {
         double t = 0, dx = 0, dy = 0, dz = 0;
@@ -135,7 +137,7 @@ TEST(SummaryCommand, PrintsTheSeaState) {
     const test::CliResult r = runCli(seastateExecutable(), {"summary"});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("sea-state class     3 (moderate)"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("Hs full spectrum    2.13516071162 m"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("Hs full spectrum    2.13516 m"), std::string::npos) << r.out;
 }
 
 TEST(Cli, HelpAndVersion) {

@@ -20,7 +20,8 @@ using test::seastateExecutable;
 namespace {
 
 struct Csv {
-    std::vector<std::string> header;
+    std::vector<std::string> header; ///< the columns' names, "eta_1" of "eta_1 (m)"
+    std::vector<std::string> units;  ///< their units, "m" ("" for a flag)
     std::vector<std::vector<double>> rows;
 };
 
@@ -39,7 +40,12 @@ Csv parseCsv(const std::string& text) {
     std::istringstream in(text);
     std::string line;
     std::getline(in, line);
-    csv.header = split(line);
+    for (const std::string& cell : split(line)) {
+        const std::size_t unit = cell.find(" (");
+        csv.header.push_back(cell.substr(0, unit));
+        csv.units.push_back(
+            unit == std::string::npos ? "" : cell.substr(unit + 2, cell.size() - unit - 3));
+    }
     while (std::getline(in, line)) {
         std::vector<double> row;
         for (const std::string& field : split(line)) {
@@ -51,7 +57,7 @@ Csv parseCsv(const std::string& text) {
 }
 
 Csv probe(const std::vector<std::string>& args) {
-    std::vector<std::string> all{"probe"};
+    std::vector<std::string> all{"probe", "--precision", "17"}; // every value exactly
     all.insert(all.end(), args.begin(), args.end());
     const test::CliResult r = runCli(seastateExecutable(), all);
     EXPECT_EQ(r.status, 0) << r.err;
@@ -89,6 +95,7 @@ TEST(ProbeGauge, ColumnsArePerGaugeInTheOrderOfAt) {
         probe({"--gauge", "--at", "0,0", "--at", "100,-20", "--duration", "2", "--dt", "0.5"});
     EXPECT_EQ(csv.header, (std::vector<std::string>{"t", "eta_1", "dx_1", "dz_1", "folded_1",
                                                     "eta_2", "dx_2", "dz_2", "folded_2"}));
+    EXPECT_EQ(csv.units, (std::vector<std::string>{"s", "m", "m", "m", "", "m", "m", "m", ""}));
     ASSERT_EQ(csv.rows.size(), 5U);
     EXPECT_DOUBLE_EQ(csv.rows.back()[0], 2.0);
     // Each gauge's record is the one it gives alone.
@@ -173,7 +180,7 @@ TEST(ProbeGauge, AFoldOverTheGaugeIsFlaggedAndTheRecordKept) {
     std::istringstream lines(r.out);
     std::string line;
     std::getline(lines, line);
-    EXPECT_EQ(line, "t,eta_1,dx_1,dz_1,folded_1");
+    EXPECT_EQ(line, "t (s),eta_1 (m),dx_1 (m),dz_1 (m),folded_1");
     int rows = 0, folded = 0;
     while (std::getline(lines, line)) {
         ++rows;

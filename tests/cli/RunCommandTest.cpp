@@ -259,7 +259,7 @@ TEST_F(RunTest, ComponentsAndTablesAgreeWithTransition) {
     // The run's session steps 0.05 s (core::kDefaultSessionStep); transition prints every second
     // step of the same grid.
     ASSERT_EQ(test::runSeastate({"transition", "--scenario", scenarioPath, "--dt", "0.05",
-                                 "--duration", "1", "--every", "2"},
+                                 "--duration", "1", "--every", "2", "--precision", "12"},
                                 transition, err),
               0)
         << err;
@@ -268,7 +268,7 @@ TEST_F(RunTest, ComponentsAndTablesAgreeWithTransition) {
     std::istringstream in(transition);
     std::string line;
     std::getline(in, line);
-    ASSERT_EQ(line, "t,id,w,theta_deg,amplitude,target");
+    ASSERT_EQ(line, "t (s),id,w (rad/s),theta_deg (deg),amplitude (m),target (m)");
     std::map<std::pair<int, long long>, std::vector<double>> expected;
     for (; std::getline(in, line);) {
         const auto row = vis::test::parseRow(line);
@@ -276,7 +276,8 @@ TEST_F(RunTest, ComponentsAndTablesAgreeWithTransition) {
     }
     const auto csv = vis::test::readLines(fs::path(out) / "components.csv");
     ASSERT_EQ(csv.size(), expected.size() + 1);
-    EXPECT_EQ(csv[0], "t,id,w,theta_deg,kx,kz,amplitude,target");
+    EXPECT_EQ(csv[0], "t (s),id,w (rad/s),theta_deg (deg),kx (rad/m),kz (rad/m),amplitude (m),"
+                      "target (m)");
     // Both print 12 significant digits of the same doubles; the times differ in the last bit at
     // most (i / 10 against i * 0.1), which may change the 12th digit of nothing else.
     const auto near = [](double a, double b) {
@@ -325,7 +326,7 @@ TEST_F(RunTest, ComponentsAndTablesAgreeWithTransition) {
     // the scenario's steady start, frame 0 has S_effective = S_target (eq. 6 inverted).
     const auto spectrum = vis::test::readLines(fs::path(out) / "spectrum.csv");
     ASSERT_GT(spectrum.size(), 1U);
-    EXPECT_EQ(spectrum[0], "t,w,S_target,S_effective");
+    EXPECT_EQ(spectrum[0], "t (s),w (rad/s),S_target (m^2 s/rad),S_effective (m^2 s/rad)");
     std::size_t firstFrameRows = 0;
     for (std::size_t r = 1; r < spectrum.size(); ++r) {
         const auto row = vis::test::parseRow(spectrum[r]);

@@ -55,8 +55,8 @@ TEST(StatsCommand, BadRecordsAreUsageErrors) {
     const std::string badNumber = writeTemp("bad2.csv", "t,eta\n0,1\n0.5,x\n");
     const std::string tooShort = writeTemp("bad3.csv", "t,eta\n0,1\n0.5,2\n");
     for (const auto& [file, message] :
-         {std::pair{noColumn, noColumn + " line 1: expected a header with a t column and a dy "
-                                         "column (found \"time,height\")"},
+         {std::pair{noColumn, noColumn + " line 1: expected a header with a t column and an eta "
+                                         "(or eta_1, dy) column (found \"time,height\")"},
           {badNumber, badNumber + " line 3: expected a number, found \"x\""},
           {tooShort, tooShort + ": record: at least 64 samples are needed (got 2)"}}) {
         const test::CliResult r = runCli(seastateExecutable(), {"stats", file});

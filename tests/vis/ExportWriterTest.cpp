@@ -152,7 +152,7 @@ TEST(ExportWriter, TablesHoldOneBlockOfRowsPerFrame) {
     writeRun(dir.str(), 4, Compression::Lz4, test::makeLattice(3, 3, 1.0));
     const auto spectrum = test::readLines(dir.path() / "spectrum.csv");
     ASSERT_EQ(spectrum.size(), 1U + 4U * 3U);
-    EXPECT_EQ(spectrum[0], "t,w,S_target,S_effective");
+    EXPECT_EQ(spectrum[0], "t (s),w (rad/s),S_target (m^2 s/rad),S_effective (m^2 s/rad)");
     const auto row = test::parseRow(spectrum[1 + 3 * 2 + 1]); // frame 2, second frequency
     ASSERT_EQ(row.size(), 4U);
     EXPECT_EQ(row[0], 0.5);
@@ -162,7 +162,8 @@ TEST(ExportWriter, TablesHoldOneBlockOfRowsPerFrame) {
 
     const auto components = test::readLines(dir.path() / "components.csv");
     ASSERT_EQ(components.size(), 1U + 4U * 5U);
-    EXPECT_EQ(components[0], "t,id,w,theta_deg,kx,kz,amplitude,target");
+    EXPECT_EQ(components[0], "t (s),id,w (rad/s),theta_deg (deg),kx (rad/m),kz (rad/m),"
+                             "amplitude (m),target (m)");
     const auto c = test::parseRow(components[1 + 5 * 3 + 4]); // frame 3, last component
     const ComponentRow want = componentRows(0.75)[4];
     ASSERT_EQ(c.size(), 8U);

@@ -1,24 +1,18 @@
 // A chart's table as CSV.
+#include <seastate/core/Limits.h>
+#include <seastate/core/NumberText.h>
 #include <seastate/vis/ChartTable.h>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 
 namespace seastate::vis {
 namespace {
 
+/// 12 significant digits ("nan" for a gap, "inf" spelled out), as SeaState's other data tables.
 std::string cell(double value) {
-    if (std::isnan(value)) {
-        return "nan";
-    }
-    if (std::isinf(value)) {
-        return value > 0.0 ? "inf" : "-inf";
-    }
-    char text[32];
-    std::snprintf(text, sizeof text, "%.12g", value);
-    return text;
+    return core::formatDecimal(value, core::limits::kMessageDigits);
 }
 
 std::string quoted(const std::string& name) {

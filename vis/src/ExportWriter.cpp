@@ -7,6 +7,8 @@
 #include "SurfacePieces.h"
 
 #include <seastate/core/Compass.h>
+#include <seastate/core/Limits.h>
+#include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/vis/ExportWriter.h>
 
@@ -28,12 +30,15 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr const char* kSpectrumHeader = "t,w,S_target,S_effective";
+// Each column names its unit, as every CSV SeaState writes (the GUI's charts, the command line).
+constexpr const char* kSpectrumHeader =
+    "t (s),w (rad/s),S_target (m^2 s/rad),S_effective (m^2 s/rad)";
 // theta in degrees in [0, 360), like every CSV and JSON output (docs/directions.md).
 double thetaDegrees(double theta) {
     return core::wrapDegrees(core::radToDeg(theta));
 }
-constexpr const char* kComponentsHeader = "t,id,w,theta_deg,kx,kz,amplitude,target";
+constexpr const char* kComponentsHeader = "t (s),id,w (rad/s),theta_deg (deg),kx (rad/m),"
+                                          "kz (rad/m),amplitude (m),target (m)";
 
 /// Files of a SeaState series and their temporaries (OutputFolder::createTemporary, and the
 /// plain ".tmp" names of older versions): the only files --force removes. Frame numbers are the
@@ -100,11 +105,9 @@ std::vector<std::string> earlierSeries(const detail::OutputFolder& folder, bool 
     return files;
 }
 
-/// %.12g, the precision of SeaState's other CSV output.
+/// 12 significant digits: the tables of a series are data for other tools, kept close to exact.
 void appendNumber(std::string& out, double value) {
-    char buffer[32];
-    const int length = std::snprintf(buffer, sizeof buffer, "%.12g", value);
-    out.append(buffer, static_cast<std::size_t>(length));
+    out += core::formatDecimal(value, core::limits::kMessageDigits);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point start) {

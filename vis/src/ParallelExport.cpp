@@ -191,7 +191,8 @@ private:
     std::vector<std::thread> m_threads; // last: they start after the members they use
 };
 
-/// The message of a failure of the work.
+} // namespace
+
 std::string describeFailure(const std::exception_ptr& error) {
     try {
         std::rethrow_exception(error);
@@ -203,8 +204,6 @@ std::string describeFailure(const std::exception_ptr& error) {
         return "unknown error";
     }
 }
-
-} // namespace
 
 FrameNumbers exportFrameNumbers(double from, double to, double fps) {
     return {std::ceil(from * fps * (1.0 - 1e-12)), std::floor(to * fps * (1.0 + 1e-12))};

@@ -103,6 +103,14 @@ inline constexpr RealRange kSessionStep{1.0e-12, 1.0e9, true};
 /// The GUI's playback speed: simulated seconds per second of wall-clock time.
 inline constexpr RealRange kTimeScale{0.0, 100.0};
 
+/// Significant digits of the numbers the command line prints in tables, CSV and text
+/// (`--precision`): 6 by default, as a person reads them; 17 give every double back exactly.
+/// JSON numbers are always exact (the shortest text that reads back as the same double).
+inline constexpr IntRange kPrecision{1, 17};
+inline constexpr int kDefaultPrecision = 6;
+/// Significant digits of the numbers in messages (the values a person gave, echoed back).
+inline constexpr int kMessageDigits = 12;
+
 /// Record statistics (core/RecordStatistics.h): a record shorter than this many of its own peak
 /// periods does not resolve Tp or the spectrum (with Welch segments of a quarter of the record
 /// the peak lies below the fifth frequency bin, df = 4 / duration).

@@ -1,8 +1,9 @@
 // The one reader of numbers in text SeaState is handed (CSV and NDBC spectra, stats records, the
 // sea-state table, the command line's coordinate pairs): plain decimals only, as a person writes
-// them and as SeaState writes them.
+// them and as SeaState writes them; and the one writer of numbers as text (tables, CSV, messages).
 #pragma once
 
+#include <string>
 #include <string_view>
 
 namespace seastate::core {
@@ -13,5 +14,10 @@ namespace seastate::core {
 /// locale. Returns false for anything else and for a value beyond double's range (1e400, 1e-400),
 /// leaving `value` unchanged then.
 bool readDecimal(std::string_view text, double& value);
+
+/// `value` with `significant` significant digits, as printf's %g writes it ("0.1", "1.5e-07",
+/// "1e+06"), independent of the locale; "inf", "-inf" and "nan" spelled out. `significant` is
+/// clamped to [1, 17] (17 digits read back as the same double).
+std::string formatDecimal(double value, int significant);
 
 } // namespace seastate::core

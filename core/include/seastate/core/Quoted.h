@@ -11,6 +11,19 @@ namespace seastate::core {
 /// the text is clean UTF-8.
 std::size_t firstBadByte(const std::string& text, bool& isNul);
 
+/// How appendEscaped() writes what it escapes.
+enum class EscapeStyle {
+    Message,  ///< `"` `\` as \" \\, \n \t \r, other controls, DEL and bytes of non-UTF-8 text as
+              ///< \xHH
+    Json,     ///< the same as JSON spells it: other controls and non-UTF-8 bytes as \u00XX
+    Controls, ///< only line breaks, tabs, other controls and DEL, as Message does
+};
+
+/// Appends `text` to `out` with what `style` escapes escaped: the one escaper of quoted text
+/// (file names in messages, JSON strings, the last guard of one-line messages). "Non-UTF-8
+/// bytes": every byte from 0x80 up when the text as a whole is not UTF-8.
+void appendEscaped(std::string& out, const std::string& text, EscapeStyle style);
+
 /// A file name as messages show it: as is when it is plain printable UTF-8 text, else in double
 /// quotes with quotes, backslashes and control characters escaped (\n, \t, \r, \xHH, and \xHH
 /// for every byte of a name that is not UTF-8), so that no name can split or forge a line of

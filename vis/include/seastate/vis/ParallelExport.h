@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <string>
@@ -27,6 +28,10 @@ struct FrameNumbers {
     double last = 0.0;
 };
 FrameNumbers exportFrameNumbers(double from, double to, double fps);
+
+/// A failed frame's or run's exception as the one line a run reports: its what(), "out of
+/// memory" for std::bad_alloc, "unknown error" for anything else. Does not throw.
+std::string describeFailure(const std::exception_ptr& error);
 
 /// Frames of an export of `duration` (s) at `fps` (1/s): t = 0, 1/fps, ... up to and including
 /// the duration, exportFrameNumbers(0, duration, fps).last + 1.
