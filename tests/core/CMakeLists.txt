@@ -24,6 +24,7 @@ add_executable(seastate_core_tests
   SpectrumTest.cpp
   SpreadingTest.cpp
   SurfaceEvaluatorTest.cpp
+  TextFormsTest.cpp
   TmaTest.cpp
   ViewGridTest.cpp
   WindModelRecordsTest.cpp
