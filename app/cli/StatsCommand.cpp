@@ -74,14 +74,16 @@ std::size_t elevationColumn(const std::vector<std::string>& names, const std::st
             return numbered.front();
         }
         if (numbered.size() > 1) {
-            std::string list;
+            std::string message = where;
+            message += "the record has " + std::to_string(numbered.size()) + " ";
+            message += quantity;
+            message += " columns (";
             for (std::size_t i = 0; i < numbered.size() && i < 4; ++i) {
-                list += (i > 0 ? ", " : "") + names[numbered[i]];
+                message += (i > 0 ? ", " : "") + names[numbered[i]];
             }
-            throw UsageError(where + "the record has " + std::to_string(numbered.size()) + " " +
-                             quantity + " columns (" + list + (numbered.size() > 4 ? ", ..." : "") +
-                             "): choose one with --column, such as --column " +
-                             names[numbered.front()]);
+            message += numbered.size() > 4 ? ", ...)" : ")";
+            message += ": choose one with --column, such as --column " + names[numbered.front()];
+            throw UsageError(message);
         }
     }
     return names.size();
@@ -113,6 +115,7 @@ void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<doubl
         const std::string where = o.file + " line " + std::to_string(number) + ": ";
         if (!header) {
             std::vector<std::string> names;
+            names.reserve(fields.size());
             for (const std::string& field : fields) {
                 names.push_back(cellName(field));
             }
