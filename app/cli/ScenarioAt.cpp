@@ -11,8 +11,7 @@
 
 namespace seastate::app {
 
-std::unique_ptr<core::SeaSession> scenarioSessionAt(const std::string& path, double at,
-                                                    double dt) {
+std::unique_ptr<core::SeaSession> scenarioSessionAt(const std::string& path, double at, double dt) {
     const core::Scenario scenario = loadScenarioFile(path);
     if (!std::isfinite(at) || at < 0.0 || at > 1e7) {
         throw UsageError("--at must be a time in [0, 1e7] s (got " + formatNumber(at) + ")");
