@@ -6,11 +6,13 @@ add_executable(seastate_cli_tests
   CliRunner.cpp
   ExportInputsFoamWecSimTest.cpp
   ExportInputsTest.cpp
+  CommandMatrixTest.cpp
   FrequencyOptionTest.cpp
   KinematicsCommandTest.cpp
   MeasuredCommandsTest.cpp
   ModelCommandsTest.cpp
   NameOptionsTest.cpp
+  OutputConventionsTest.cpp
   ProbeGaugeTest.cpp
   ScenarioShapesTest.cpp
   StatsCommandTest.cpp
@@ -31,7 +33,7 @@ add_test(NAME cli.probe.agrees COMMAND seastate probe --check-reference --x0 1e6
                                        --t0 1e6 --duration 20 --dt 0.5)
 set_tests_properties(cli.probe.agrees PROPERTIES LABELS cli)
 add_test(NAME cli.probe.reference COMMAND seastate probe --reference --duration 1)
-set_tests_properties(cli.probe.reference PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^t,dx,dy,dz")
+set_tests_properties(cli.probe.reference PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "^t \\(s\\),dx \\(m\\),dy \\(m\\),dz \\(m\\)")
 
 # `seastate run`: the export read back with VTK and compared with core.
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOXML IOXMLParser)
