@@ -36,6 +36,9 @@ add_library(seastate_core
   src/WindModelRecords.cpp
   src/WindSchedule.cpp
   src/SeaSession.cpp
+  src/SessionEdits.cpp
+  src/SessionRecord.cpp
+  src/GaugeRecords.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 )
 add_library(SeaState::core ALIAS seastate_core)

@@ -18,7 +18,6 @@ add_library(seastate_gui STATIC
   FileActions.cpp
   FrameBenchmark.cpp
   GaugeDock.cpp
-  GaugeRecords.cpp
   FramePresenter.cpp
   GuiDialogs.cpp
   GuiSettings.cpp

@@ -22,10 +22,11 @@ effectiveSpectrum(const std::vector<WaveComponent>& components) {
     for (const WaveComponent* c : sorted) {
         const double w = binFrequency(*c); // components drawn inside a bin share its point
         if (points.empty() || std::abs(w - points.back().w) > 1e-9 * std::abs(w)) {
-            points.push_back({w, 0.0, 0});
+            points.push_back({w, 0.0, 0, 0.0});
         }
         points.back().density += c->amplitude * c->amplitude / (2.0 * c->dw); // eq. 6 inverted
         ++points.back().components;
+        points.back().dw = std::max(points.back().dw, c->dw);
     }
     return points;
 }

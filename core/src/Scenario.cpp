@@ -200,6 +200,7 @@ void Scenario::validate() const {
     validateGrid(grid);
     validateViewpoint(viewpoint);
     validateOutput(output);
+    validateEdits(edits);
     // Last: the estimate needs every value in range.
     try {
         checkResourceLimits(estimateResources(*this));

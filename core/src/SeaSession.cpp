@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <string>
 #include <utility>
 
@@ -29,29 +30,12 @@ double timeSlack(double t) {
     return 1e-9 * std::max(1.0, t);
 }
 
-void validateEdit(const WindEdit& edit) {
-    detail::requireInRange("wind edit time (s)", edit.time, 0.0, 1e9, "in [0, 1e9]");
-    detail::requireInRange("wind edit speed (m/s)", edit.speed, 0.0, 100.0, "in [0, 100]");
-    detail::requireFinite("wind edit direction (rad)", edit.direction);
-}
-
 const SessionParams& validParams(const SessionParams& params) {
     detail::requireIn("session time step (s)", params.maxStep, limits::kSessionStep);
-    detail::requireInRange("wind edit run window (s)", params.editRunWindow, 0.0, 1e3,
-                           "in [0, 1e3]");
+    detail::requireIn("wind edit run window (s)", params.editRunWindow, limits::kEditWindow);
     detail::requireInRange("horizon levels", params.horizonLevels, 0, kMaxHorizonLevels,
                            "in [0, " + std::to_string(kMaxHorizonLevels) + "]");
     return params;
-}
-
-std::vector<WindEdit> validEdits(std::vector<WindEdit> edits) {
-    for (std::size_t n = 0; n < edits.size(); ++n) {
-        validateEdit(edits[n]);
-        if (n > 0 && edits[n].time < edits[n - 1].time) {
-            detail::fail("wind edit time (s)", "not before the previous edit's", edits[n].time);
-        }
-    }
-    return edits;
 }
 
 /// Wavelength (m) of frequency w (rad/s) on the sea's depth; 0 for no frequency (a calm sea).
@@ -93,19 +77,15 @@ double highestSimulatedFrequency(const Scenario& scenario) {
     return wMax;
 }
 
-SeaSession::SeaSession(const Scenario& scenario, const SessionParams& params,
-                       std::vector<WindEdit> edits)
+SeaSession::SeaSession(const Scenario& scenario, const SessionParams& params)
     : m_scenario(scenario), m_params(validParams(params)), m_schedule(scenario.wind),
-      m_breakpoints(m_schedule.breakpoints()), m_edits(validEdits(std::move(edits))),
-      m_model(initialSea(scenario), scenario.transition),
+      m_breakpoints(m_schedule.breakpoints()), m_model(initialSea(scenario), scenario.transition),
       m_gridWMax(highestSimulatedFrequency(scenario)),
       m_evaluator(std::make_unique<SurfaceEvaluator>(params.evaluator)) {
     while (m_nextBreakpoint < m_breakpoints.size() && m_breakpoints[m_nextBreakpoint] <= 0.0) {
         ++m_nextBreakpoint;
     }
-    const ViewpointSettings::Position start = m_scenario.viewpoint.at(0.0);
-    m_viewX = start.x;
-    m_viewZ = start.z;
+    refreshViewpoint();
     if (followsSea()) {
         m_spacing = wantedSpacing(m_model);
         if (!(m_spacing > 0.0)) {
@@ -117,7 +97,7 @@ SeaSession::SeaSession(const Scenario& scenario, const SessionParams& params,
 }
 
 SeaSession SeaSession::replay() const {
-    return SeaSession(m_scenario, m_params, m_edits);
+    return SeaSession(m_scenario, m_params);
 }
 
 double SeaSession::nextCommitPoint() const {
@@ -132,8 +112,8 @@ double SeaSession::nextCommitPoint() const {
     if (followingSchedule() && m_nextBreakpoint < m_breakpoints.size()) {
         next = std::min(next, m_breakpoints[m_nextBreakpoint]);
     }
-    if (m_appliedEdits < m_edits.size()) {
-        next = std::min(next, m_edits[m_appliedEdits].time);
+    if (m_appliedEdits < m_scenario.edits.wind.size()) {
+        next = std::min(next, m_scenario.edits.wind[m_appliedEdits].time);
     }
     return next;
 }
@@ -154,7 +134,8 @@ void SeaSession::stepModel(WindModel& model, double& time, double to) const {
 void SeaSession::commitTo(double t) {
     // Edits at the model's own time (the constructor's at t = 0, setWind's right after a step).
     const std::size_t applied = m_appliedEdits;
-    while (m_appliedEdits < m_edits.size() && m_edits[m_appliedEdits].time <= m_modelTime) {
+    while (m_appliedEdits < m_scenario.edits.wind.size() &&
+           m_scenario.edits.wind[m_appliedEdits].time <= m_modelTime) {
         applyEdit(m_appliedEdits++);
     }
     if (m_appliedEdits != applied) {
@@ -169,7 +150,8 @@ void SeaSession::commitTo(double t) {
         if (followingSchedule()) {
             applySchedule();
         }
-        while (m_appliedEdits < m_edits.size() && m_edits[m_appliedEdits].time <= m_modelTime) {
+        while (m_appliedEdits < m_scenario.edits.wind.size() &&
+               m_scenario.edits.wind[m_appliedEdits].time <= m_modelTime) {
             applyEdit(m_appliedEdits++);
         }
         followSea();
@@ -261,9 +243,9 @@ void SeaSession::applySchedule() {
 }
 
 void SeaSession::applyEdit(std::size_t n) {
-    const WindEdit& edit = m_edits[n];
-    const bool joinsRun =
-        n > 0 && m_runStart && edit.time - m_edits[n - 1].time <= m_params.editRunWindow;
+    const WindEdit& edit = m_scenario.edits.wind[n];
+    const bool joinsRun = n > 0 && m_runStart &&
+                          edit.time - m_scenario.edits.wind[n - 1].time <= m_params.editRunWindow;
     if (!joinsRun) {
         m_runStart = m_model; // the state the run's one change starts from
         m_runTime = m_modelTime;
@@ -287,12 +269,46 @@ void SeaSession::advanceTo(double t) {
     }
     commitTo(t);
     m_time = t;
-    if (!m_userView) {
-        const ViewpointSettings::Position view = m_scenario.viewpoint.at(t);
-        m_viewX = view.x;
-        m_viewZ = view.z;
-    }
+    refreshViewpoint();
     refreshShown();
+}
+
+void SeaSession::refreshViewpoint() {
+    // The last move by hand at or before now, else the scenario's path.
+    const std::vector<ViewpointEdit>& moves = m_scenario.edits.viewpoint;
+    const auto next =
+        std::upper_bound(moves.begin(), moves.end(), m_time,
+                         [](double t, const ViewpointEdit& edit) { return t < edit.time; });
+    m_userView = next != moves.begin();
+    if (m_userView) {
+        m_viewX = std::prev(next)->x;
+        m_viewZ = std::prev(next)->z;
+        return;
+    }
+    const ViewpointSettings::Position view = m_scenario.viewpoint.at(m_time);
+    m_viewX = view.x;
+    m_viewZ = view.z;
+}
+
+bool SeaSession::hasEditsAfterNow() const {
+    const std::vector<WindEdit>& winds = m_scenario.edits.wind;
+    const std::vector<ViewpointEdit>& moves = m_scenario.edits.viewpoint;
+    return (!winds.empty() && winds.back().time > std::max(m_time, m_modelTime)) ||
+           (!moves.empty() && moves.back().time > m_time);
+}
+
+void SeaSession::dropEditsAfterNow() {
+    // Wind edits up to the model's time are applied (setWind's note on the rounding slack);
+    // the later ones are not, so dropping them leaves the state as a replay without them has it.
+    std::vector<WindEdit>& winds = m_scenario.edits.wind;
+    const double windNow = std::max(m_time, m_modelTime);
+    while (!winds.empty() && winds.back().time > windNow) {
+        winds.pop_back();
+    }
+    std::vector<ViewpointEdit>& moves = m_scenario.edits.viewpoint;
+    while (!moves.empty() && moves.back().time > m_time) {
+        moves.pop_back();
+    }
 }
 
 void SeaSession::setWind(double speed, double direction) {
@@ -301,20 +317,25 @@ void SeaSession::setWind(double speed, double direction) {
     // The model may already stand a rounding slack past time() (at a step end): the edit is
     // then at the model's time, so that a replay, which steps to the edit, does the same.
     const double time = std::max(m_time, m_modelTime);
-    if (!m_edits.empty() && m_edits.back().time > time) {
-        detail::fail("wind edit time (s)", "not before the last edit's", time);
-    }
-    m_edits.push_back({time, std::clamp(speed, 0.0, 100.0), wrapAngle(direction)});
+    dropEditsAfterNow();
+    m_scenario.edits.wind.push_back(
+        {time, std::clamp(speed, limits::kWindSpeed.lo, limits::kWindSpeed.hi),
+         wrapAngle(direction)});
     commitTo(m_time);
     refreshShown();
 }
 
 void SeaSession::setViewpoint(double x, double z) {
-    detail::requireInRange("viewpoint x (m)", x, -1e9, 1e9, "in [-1e9, 1e9]");
-    detail::requireInRange("viewpoint z (m)", z, -1e9, 1e9, "in [-1e9, 1e9]");
-    m_userView = true;
-    m_viewX = x;
-    m_viewZ = z;
+    detail::requireIn("viewpoint x (m)", x, limits::kViewpoint);
+    detail::requireIn("viewpoint z (m)", z, limits::kViewpoint);
+    dropEditsAfterNow();
+    std::vector<ViewpointEdit>& moves = m_scenario.edits.viewpoint;
+    if (!moves.empty() && moves.back().time == m_time) {
+        moves.back() = {m_time, x, z}; // a drag within one frame is one move
+    } else {
+        moves.push_back({m_time, x, z});
+    }
+    refreshViewpoint();
 }
 
 void SeaSession::setEvaluator(const EvaluatorParams& params) {

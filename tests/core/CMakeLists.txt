@@ -19,6 +19,8 @@ add_executable(seastate_core_tests
   ResourceEstimateTest.cpp
   ScenarioTest.cpp
   SeaSessionTest.cpp
+  SessionEditsTest.cpp
+  SessionRecordTest.cpp
   SeaStateTableTest.cpp
   SincosTest.cpp
   SpectrumTest.cpp

@@ -38,4 +38,7 @@ TEST(EffectiveSpectrum, UsesEachComponentsOwnBinWidthAndSortsByFrequency) {
     EXPECT_DOUBLE_EQ(points[1].w, 1.0);
     EXPECT_NEAR(points[1].density, 0.3, 1e-15);
     EXPECT_EQ(points[1].components, 2);
+    // Each point's cell is its components' bin (the widest of two grids sharing a frequency).
+    EXPECT_EQ(points[0].dw, 0.05);
+    EXPECT_EQ(points[1].dw, 0.1);
 }

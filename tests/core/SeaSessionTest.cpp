@@ -289,16 +289,37 @@ TEST(SeaSession, DiagnosticsAreThoseOfTheLiveModel) {
     EXPECT_LT(session.diagnostics().hs, target.hsComponents - 0.5);
 }
 
+Scenario withEdits(Scenario scenario, std::vector<WindEdit> winds) {
+    scenario.edits.wind = std::move(winds);
+    return scenario;
+}
+
 TEST(SeaSession, RejectsBadEditsAndSteps) {
     EXPECT_THROW(SeaSession(steady(8.0), stepOf(0.0)), std::invalid_argument);
-    EXPECT_THROW(SeaSession(steady(8.0), {}, {{2.0, 9.0, 0.0}, {1.0, 9.0, 0.0}}),
+    EXPECT_THROW(SeaSession(withEdits(steady(8.0), {{2.0, 9.0, 0.0}, {1.0, 9.0, 0.0}})),
                  std::invalid_argument);
-    EXPECT_THROW(SeaSession(steady(8.0), {}, {{1.0, 120.0, 0.0}}), std::invalid_argument);
-    SeaSession session(steady(8.0), {}, {{5.0, 9.0, 0.0}});
-    EXPECT_THROW(session.setWind(10.0, 0.0), std::invalid_argument); // before a given edit
+    EXPECT_THROW(SeaSession(withEdits(steady(8.0), {{1.0, 120.0, 0.0}})), std::invalid_argument);
+    SeaSession session(withEdits(steady(8.0), {{5.0, 9.0, 0.0}}));
     EXPECT_THROW(session.advanceTo(-1.0), std::invalid_argument);
     session.advanceTo(6.0);
     EXPECT_EQ(session.model().windSpeed(), 9.0);
+}
+
+// An edit made before a later one (after going back in time) rewrites the session from then on:
+// the later edit is dropped, and the session is the one a replay of the kept edits gives.
+TEST(SeaSession, AnEditBeforeALaterOneDropsIt) {
+    SeaSession session(withEdits(steady(8.0), {{5.0, 9.0, 0.0}}), stepOf(0.1));
+    session.advanceTo(2.0);
+    EXPECT_TRUE(session.hasEditsAfterNow());
+    session.setWind(12.0, 0.0);
+    EXPECT_FALSE(session.hasEditsAfterNow());
+    ASSERT_EQ(session.edits().size(), 1U);
+    EXPECT_EQ(session.edits().front().time, 2.0);
+    session.advanceTo(7.0);
+    EXPECT_EQ(session.model().windSpeed(), 12.0);
+    SeaSession replayed = session.replay();
+    replayed.advanceTo(7.0);
+    expectSamePool(replayed.model(), session.model(), 0.0);
 }
 
 // A view's horizon levels widen the session's grid beyond the scenario's levels, and no further

@@ -13,6 +13,11 @@ struct EffectiveSpectrumPoint {
     double w = 0.0;       ///< frequency (rad/s)
     double density = 0.0; ///< S_eff(w) = sum over the components at w of a^2 / (2 dw) (m^2 s/rad)
     int components = 0;   ///< how many components share this frequency
+    /// The bin width (rad/s) of the point's components (the widest, should components of two
+    /// frequency grids share a frequency): the point's cell is [w - dw/2, w + dw/2], over which
+    /// its density is what the components carry, so the cells drawn as steps show the set's
+    /// spectrum without gaps during a change (kept components on the old grid, new on the new).
+    double dw = 0.0;
 };
 
 /// S_eff(w_i) = sum_j a_ij^2 / (2 dw_ij) over the components at frequency w_i (each with its own

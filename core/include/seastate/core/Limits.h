@@ -100,6 +100,11 @@ inline constexpr RealRange kProbeScenarioTime{0.0, 1.0e6};
 inline constexpr RealRange kRunFromTime{0.0, 1.0e6};
 /// The wind model's time step (s) of a session (`--dt` of transition and components).
 inline constexpr RealRange kSessionStep{1.0e-12, 1.0e9, true};
+/// A session's edit run window (s): edits closer than it form one wind change (SeaSession).
+inline constexpr RealRange kEditWindow{0.0, 1.0e3};
+/// The most edits (wind and viewpoint together) a scenario's `edits` may hold: a key press a
+/// second for 14 hours fits; more would only make every replay slower.
+inline constexpr long long kMaxSessionEdits = 50000;
 /// The GUI's playback speed: simulated seconds per second of wall-clock time.
 inline constexpr RealRange kTimeScale{0.0, 100.0};
 

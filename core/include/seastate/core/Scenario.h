@@ -7,6 +7,7 @@
 #include <seastate/core/Dispersion.h>
 #include <seastate/core/Names.h>
 #include <seastate/core/SeaParams.h>
+#include <seastate/core/SessionEdits.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/SpectrumText.h>
 #include <seastate/core/Spreading.h>
@@ -91,6 +92,12 @@ inline constexpr std::size_t kMaxViewpointKeys = 50000;
 /// [-1e6, 1e6] deg, the first point a step. Throws ScenarioValueError naming the first bad value.
 /// O(n) in the number of points.
 void validateWind(const std::vector<WindPoint>& wind);
+
+/// Checks a session's edits as Scenario::validate() does: at most limits::kMaxSessionEdits in all,
+/// times in [0, 1e9] s and non-decreasing within each kind, wind speeds in [0, 100] m/s, wind
+/// directions finite, viewpoints within +-1e9 m. Throws ScenarioValueError naming the first bad
+/// value ("edits.wind[3].time"). O(n) in the number of edits.
+void validateEdits(const SessionEdits& edits);
 
 /// How component amplitudes move toward their targets after a wind change (see WindModel.h).
 enum class TransitionMode {
@@ -183,11 +190,14 @@ struct Scenario {
     GridSettings grid;
     ViewpointSettings viewpoint;
     OutputSettings output;
+    /// The user's timed edits (winds set and viewpoints moved by hand) a saved session replays.
+    SessionEdits edits;
 
     /// Throws ScenarioValueError (a std::invalid_argument) for the first value out of range,
     /// naming it by its key path in a scenario file, e.g. "wind[2].time: expected a time greater
     /// than wind[1].time (5), found 3", or for more than kMaxWindPoints wind points, more than
-    /// kMaxViewpointKeys path keys, or an output array named twice. O(n) in the number of points.
+    /// kMaxViewpointKeys path keys, an output array named twice, or edits out of range, out of
+    /// time order or more than limits::kMaxSessionEdits. O(n) in the number of points.
     void validate() const;
 
     /// The steady sea of this scenario under a wind (speed (m/s), direction (rad)); a measured

@@ -6,6 +6,7 @@
 #include <seastate/core/Diagnostics.h>
 #include <seastate/core/Scenario.h>
 #include <seastate/core/SeaStateTable.h>
+#include <seastate/core/SessionEdits.h>
 #include <seastate/core/Spectrum.h>
 #include <seastate/core/SurfaceEvaluator.h>
 #include <seastate/core/ViewGrid.h>
@@ -17,13 +18,6 @@
 #include <vector>
 
 namespace seastate::core {
-
-/// A wind set by hand at a moment of simulated time.
-struct WindEdit {
-    double time = 0.0;      ///< simulated time of the edit (s), finite and >= 0
-    double speed = 0.0;     ///< wind speed at 19.5 m (m/s), in [0, 100]
-    double direction = 0.0; ///< direction the wind blows toward (rad), finite
-};
 
 /// Edits closer than this in simulated time (s) to the previous edit form one run, and a run is
 /// one wind change from the wind before its first edit to the wind of its last (docs/wind-model.md
@@ -37,7 +31,7 @@ struct SessionParams {
     /// Longest wind-model step (s), in (0, 1e9]. Steps end at multiples of maxStep,
     /// at schedule breakpoints and at edit times, whatever times advanceTo is called with.
     double maxStep = kDefaultSessionStep;
-    double editRunWindow = kEditRunWindow; ///< (s), finite, in [0, 1e3]
+    double editRunWindow = kEditRunWindow; ///< (s), in limits::kEditWindow
     EvaluatorParams evaluator;             ///< threads and choppiness of the surface evaluator
     /// With an automatic spacing (grid.spacing 0): whether the spacing follows the sea, re-chosen
     /// as it grows or calms (seaSpacing, with kSpacingHysteresis). False keeps one spacing for
@@ -68,24 +62,29 @@ double highestSimulatedFrequency(const Scenario& scenario);
 /// a time between grid points is shown by a copy stepped from the last grid point. So the state
 /// at time t is a pure function of (scenario, params, edits), whatever times advanceTo was called
 /// with: replay() gives a session that reproduces it bit for bit. Not thread-safe.
+///
+/// The edits (the scenario's `edits`, then those made by setWind and setViewpoint) are applied as
+/// the session reaches their times. An edit made after the session went back in time (a replay
+/// advanced to an earlier time) rewrites the session from then on: later edits are dropped.
 class SeaSession {
 public:
-    /// Throws std::invalid_argument (ScenarioValueError) when the scenario does not validate,
-    /// std::invalid_argument for params out of range or edits that are out of range or not in
-    /// non-decreasing time order. The edits are applied as the session reaches their times.
-    explicit SeaSession(const Scenario& scenario, const SessionParams& params = {},
-                        std::vector<WindEdit> edits = {});
+    /// Throws std::invalid_argument (ScenarioValueError) when the scenario, its edits included,
+    /// does not validate, std::invalid_argument for params out of range.
+    explicit SeaSession(const Scenario& scenario, const SessionParams& params = {});
 
     /// Advances to time t (s), finite and >= time(). Throws std::invalid_argument otherwise.
     void advanceTo(double t);
 
-    /// Records an edit at time(): the wind (speed (m/s) clamped to [0, 100], direction (rad),
-    /// finite) from now on. Throws std::invalid_argument for a non-finite value, and when an
-    /// edit given to the constructor lies later than now.
+    /// Records an edit at time(): the wind from now on. The one check of a wind set by hand:
+    /// speed (m/s) clamped to limits::kWindSpeed, direction (rad) wrapped. Throws
+    /// std::invalid_argument for a non-finite value. Drops the edits later than now.
     void setWind(double speed, double direction);
-    /// Every edit, applied or not yet reached, in time order: with the scenario and params they
-    /// define the session.
-    const std::vector<WindEdit>& edits() const { return m_edits; }
+    /// Every wind edit, applied or not yet reached, in time order.
+    const std::vector<WindEdit>& edits() const { return m_scenario.edits.wind; }
+    /// Every viewpoint edit, applied or not yet reached, in time order.
+    const std::vector<ViewpointEdit>& viewpointEdits() const { return m_scenario.edits.viewpoint; }
+    /// Whether an edit (wind or viewpoint) lies later than now: what an edit now would drop.
+    bool hasEditsAfterNow() const;
     /// The model just before the first edit of the latest run of edits (null before any edit):
     /// the sea, and the wind, that the change by hand started from.
     const WindModel* runStart() const { return m_runStart ? &*m_runStart : nullptr; }
@@ -93,11 +92,13 @@ public:
     bool followingSchedule() const { return m_appliedEdits == 0; }
 
     /// A new session of the same scenario, params and edits at t = 0: advanced to any t it equals
-    /// this one at t bit for bit (amplitudes, components, surface at the same viewpoint).
+    /// this one at t bit for bit (amplitudes, components, viewpoint, surface).
     SeaSession replay() const;
 
-    /// Sets the viewpoint (m, finite; throws std::invalid_argument otherwise); from now on it
-    /// stays where the user puts it instead of following the scenario's path.
+    /// Records a viewpoint edit at time() (m, in limits::kViewpoint; throws std::invalid_argument
+    /// otherwise): from now on the viewpoint stays where the user puts it instead of following
+    /// the scenario's path. A second move at the same time replaces the first. Drops the edits
+    /// later than now.
     void setViewpoint(double x, double z);
     bool viewpointSetByUser() const { return m_userView; }
     double viewX() const { return m_viewX; }
@@ -112,6 +113,7 @@ public:
     void evaluate(unsigned fields, const SurfaceOutput& out);
 
     double time() const { return m_time; }
+    /// The scenario with every edit so far (scenario().edits): what a saved session holds.
     const Scenario& scenario() const { return m_scenario; }
     const SessionParams& params() const { return m_params; }
     /// The wind model at time().
@@ -159,6 +161,8 @@ private:
     void applyEdit(std::size_t n);
     void refreshShown();
     void refreshWind();
+    void refreshViewpoint();
+    void dropEditsAfterNow();
     void refreshGrid() const;
     bool followsSea() const;
     void followSea();
@@ -169,9 +173,8 @@ private:
     WindSchedule m_schedule;
     std::vector<double> m_breakpoints;
     std::size_t m_nextBreakpoint = 0;
-    std::vector<WindEdit> m_edits;
-    std::size_t m_appliedEdits = 0;
-    WindModel m_model; ///< on the step grid, at m_modelTime
+    std::size_t m_appliedEdits = 0; ///< of m_scenario.edits.wind
+    WindModel m_model;              ///< on the step grid, at m_modelTime
     double m_modelTime = 0.0;
     std::optional<WindModel> m_shown;    ///< m_model stepped to m_time when that is off the grid
     std::optional<WindModel> m_runStart; ///< the model just before the current run's first edit

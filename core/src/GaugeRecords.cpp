@@ -1,6 +1,5 @@
-// Sampling, trimming and writing the GUI's gauge records.
-#include "GaugeRecords.h"
-
+// Sampling, trimming and writing the gauge records of a session.
+#include <seastate/core/GaugeRecords.h>
 #include <seastate/core/Limits.h>
 
 #include <algorithm>
@@ -9,7 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
-namespace seastate::app {
+namespace seastate::core {
 namespace {
 
 void dropFront(GaugeRecord& record, std::size_t count) {
@@ -37,9 +36,9 @@ std::size_t GaugeRecords::add(double x, double z) {
         throw std::invalid_argument("at most " + std::to_string(kMaxGauges) +
                                     " gauges can be shown at once");
     }
-    if (!core::limits::kViewpoint.contains(x) || !core::limits::kViewpoint.contains(z)) {
+    if (!limits::kViewpoint.contains(x) || !limits::kViewpoint.contains(z)) {
         throw std::invalid_argument("a gauge position must be finite, within " +
-                                    core::limits::toString(core::limits::kViewpoint) + " m");
+                                    limits::toString(limits::kViewpoint) + " m");
     }
     m_gauges.emplace_back(x, z);
     return m_gauges.size() - 1;
@@ -56,22 +55,21 @@ long long GaugeRecords::firstSampleAt(double t) {
     return static_cast<long long>(std::ceil(t / kInterval * (1.0 - 1.0e-12)));
 }
 
-void GaugeRecords::sample(const std::vector<core::WaveComponent>& waves, double t,
-                          double choppiness) {
-    core::GaugeSolverParams params;
+void GaugeRecords::sample(const std::vector<WaveComponent>& waves, double t, double choppiness) {
+    GaugeSolverParams params;
     params.choppiness = choppiness;
     for (GaugeRecord& record : m_gauges) {
         if (!record.t.empty() && t <= record.t.back()) {
             continue;
         }
         // From the last sample's rest point, or from the gauge's position for the first sample
-        // (core::readGauge: the highest crossing where the surface folds over the gauge); the
+        // (readGauge: the highest crossing where the surface folds over the gauge); the
         // choppiness is the current one.
-        const core::GaugeReading reading = core::readGauge(
+        const GaugeReading reading = readGauge(
             waves, record.x, record.z, t, record.t.empty() ? record.x : record.x - record.dx.back(),
             record.t.empty() ? record.z : record.z - record.dz.back(), params);
-        const bool ok = reading.status != core::GaugeStatus::NotConverged;
-        const bool folded = reading.status == core::GaugeStatus::Folded;
+        const bool ok = reading.status != GaugeStatus::NotConverged;
+        const bool folded = reading.status == GaugeStatus::Folded;
         const double nan = std::numeric_limits<double>::quiet_NaN();
         record.t.push_back(t);
         record.eta.push_back(ok ? reading.sample.dy : nan);
@@ -122,11 +120,11 @@ GaugeRecords::Analysis GaugeRecords::analyse(std::size_t i) const {
                                 record.t.end());
     const std::vector<double> eta(record.eta.begin() + static_cast<std::ptrdiff_t>(first),
                                   record.eta.end());
-    // Welch segments follow the record (core::RecordOptions: a quarter of it, about seven
+    // Welch segments follow the record (RecordOptions: a quarter of it, about seven
     // half-overlapping segments); the statistics say whether Tp is resolved yet.
-    const core::RecordOptions options;
+    const RecordOptions options;
     try {
-        analysis.statistics = core::analyseRecord(t, eta, options);
+        analysis.statistics = analyseRecord(t, eta, options);
         analysis.ok = true;
     } catch (const std::invalid_argument&) {
         analysis.ok = false; // uneven steps cannot happen on the sample grid; nothing to show
@@ -175,4 +173,4 @@ std::string GaugeRecords::csv() const {
     return text;
 }
 
-} // namespace seastate::app
+} // namespace seastate::core
