@@ -25,7 +25,14 @@ add_library(seastate_gui STATIC
   InfoPanel.cpp
   KeyTable.cpp
   MainWindow.cpp
+  MainWindowAnalysis.cpp
+  MainWindowCamera.cpp
+  MainWindowKeys.cpp
+  MainWindowMenus.cpp
+  MainWindowSettings.cpp
   OrientationTriad.cpp
+  SeaInfo.cpp
+  SessionCharts.cpp
   SimulationController.cpp
   SeaInteractorStyle.cpp
   Timeline.cpp

@@ -41,13 +41,6 @@ double viewpointStep(const core::ViewGrid& grid) {
     return 8.0 * grid.spacing();
 }
 
-double peakWavelength(double wPeak, double gravity) {
-    if (!std::isfinite(wPeak) || wPeak <= 0.0) {
-        return 0.0;
-    }
-    return 2.0 * kPi * gravity / (wPeak * wPeak);
-}
-
 CameraLimits cameraLimits(const core::ViewGrid& grid, double hs) {
     CameraLimits limits;
     limits.minDistance = 4.0 * grid.spacing();

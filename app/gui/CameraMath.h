@@ -55,10 +55,6 @@ constexpr double kFramedWavelengths = 3.5;
 /// sea again.
 constexpr double kReframeRatio = 2.0;
 
-/// The deep-water wavelength (m) of the spectral peak w_p (rad/s): L = 2 pi g / w_p^2; 0 for a
-/// calm sea (w_p <= 0 or not finite).
-double peakWavelength(double wPeak, double gravity);
-
 /// Where the camera may be: looking at a point of the mean surface (focal y = 0), from a distance
 /// in [minDistance, maxDistance] (m), at least minHeight (m) above it.
 struct CameraLimits {

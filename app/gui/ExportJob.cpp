@@ -36,7 +36,7 @@ ExportFrames exportFrames(const ExportRequest& request) {
 }
 
 ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& session) {
-    request.scenario = session.scenario();
+    request.scenario = session.scenario(); // with the user's edits, replayed from t = 0
     if (request.grid) {
         request.scenario.grid = *request.grid;
     }
@@ -44,7 +44,6 @@ ExportRequest exportOfSession(ExportRequest request, const core::SeaSession& ses
     // A grid held in place keeps one spacing too, as `seastate run --fixed-grid` does.
     request.session.gridFollowsSea = session.params().gridFollowsSea && !request.fixedGrid;
     request.session.horizonLevels = 0; // the view's far field is not exported
-    request.edits = session.edits();
     if (session.viewpointSetByUser() || request.fixedGrid) {
         request.viewpoint = core::ViewpointSettings::Position{session.viewX(), session.viewZ()};
     }
@@ -63,7 +62,7 @@ void ExportJob::run() {
         const ExportFrames frames = exportFrames(m_request);
         core::SessionParams params = m_request.session;
         params.evaluator.threads = 1; // the view keeps the other core
-        SeaRun sea(m_request.scenario, frames.clock, params, m_request.edits);
+        SeaRun sea(m_request.scenario, frames.clock, params);
         if (m_request.viewpoint) {
             sea.holdViewpoint(m_request.viewpoint->x, m_request.viewpoint->z);
         }

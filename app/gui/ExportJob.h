@@ -17,7 +17,7 @@
 
 namespace seastate::app {
 
-/// What to export: a scenario with the user's wind edits, replayed by a session with the GUI's
+/// What to export: a scenario with the user's edits (Scenario::edits), replayed by a session with the GUI's
 /// parameters, the frames on the grid t = origin + n / fps (s) from `from` to `to`, every
 /// `every`-th one (exportFrames).
 struct ExportRequest {
@@ -36,8 +36,6 @@ struct ExportRequest {
     /// The GUI session's step, edit window and evaluator (choppiness); the export evaluates on
     /// one thread of its own.
     core::SessionParams session;
-    /// The user's wind edits, replayed from t = 0 as the GUI's session applied them.
-    std::vector<core::WindEdit> edits;
     /// A viewpoint the user moved by hand: the export holds it there; none = the scenario's path.
     std::optional<core::ViewpointSettings::Position> viewpoint;
     /// A fixed analysis grid: the grid stays where the view shows it (the viewpoint held there),

@@ -36,6 +36,8 @@ void FileActions::fillFileMenu(QMenu* menu, QMenu* saveChart) {
                     QKeySequence(tr("Ctrl+B")));
     menu->addAction(tr("&Save scenario..."), this, &FileActions::saveScenarioDialog,
                     QKeySequence::Save);
+    menu->addAction(tr("Save sessio&n..."), this, &FileActions::saveSessionDialog,
+                    QKeySequence(tr("Ctrl+Shift+S")));
     menu->addSeparator();
     menu->addAction(
         tr("&Export time series..."), this, [this] { exportDialog(); }, QKeySequence(tr("Ctrl+E")));
@@ -119,6 +121,15 @@ bool FileActions::saveScenario(const QString& path) {
     return true;
 }
 
+bool FileActions::saveSession(const QString& path) {
+    if (!guarded(tr("Save session"),
+                 [&] { writeScenarioFile(path, m_controller.session().scenario()); })) {
+        return false;
+    }
+    remember(path);
+    return true;
+}
+
 bool FileActions::saveScreenshot(const QString& path, bool view) {
     if (!guarded(tr("Screenshot"),
                  [&] { writeScreenshot(path, view, m_window, m_renderWindow); })) {
@@ -147,6 +158,14 @@ void FileActions::openBuoyDialog() {
     if (guarded(tr("Open buoy spectrum"), [&] { record = askBuoyRecord(m_window, path); }) &&
         record) {
         loadBuoySpectrum(path, *record);
+    }
+}
+
+void FileActions::saveSessionDialog() {
+    const QString path = askSavePath(m_window, tr("Save session"), m_lastFolder,
+                                     tr("Scenarios (*.json)"), QStringLiteral("json"));
+    if (!path.isEmpty()) {
+        saveSession(path);
     }
 }
 

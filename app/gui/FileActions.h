@@ -36,6 +36,9 @@ public:
     bool loadBuoySpectrum(const QString& path, const QString& record);
     /// Writes the current scenario as JSON; reports an error and returns false when it cannot.
     bool saveScenario(const QString& path);
+    /// Writes the session as a scenario with its edits (the scenario's `edits` key), so that
+    /// opening it, or `seastate run` on it, replays what was watched; false (reported) on error.
+    bool saveSession(const QString& path);
     /// Saves the 3D view (view = true) or the whole window as PNG.
     bool saveScreenshot(const QString& path, bool view);
 
@@ -66,6 +69,7 @@ private:
     void openScenarioDialog();
     void openBuoyDialog();
     void saveScenarioDialog();
+    void saveSessionDialog();
     void screenshotDialog(bool view);
     /// The export dialog; `shownFrame` sets it to the frame the view shows.
     void exportDialog(bool shownFrame = false);

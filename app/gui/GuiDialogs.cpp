@@ -8,6 +8,7 @@
 #include <seastate/vis/RenderUtils.h>
 
 #include <QFile>
+#include <QSaveFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
@@ -86,11 +87,14 @@ void showKeyboardHelp(QWidget* parent) {
 
 void writeScenarioFile(const QString& path, const core::Scenario& scenario) {
     const std::string json = scenarioToJson(scenario);
-    QFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text) ||
+    // Written beside the target and renamed over it: a failed write leaves the old file whole.
+    QSaveFile file(path);
+    if (!file.open(QIODevice::WriteOnly) ||
         file.write(json.data(), static_cast<qint64>(json.size())) !=
-            static_cast<qint64>(json.size())) {
-        throw std::runtime_error("cannot write " + path.toStdString());
+            static_cast<qint64>(json.size()) ||
+        !file.commit()) {
+        throw std::runtime_error("cannot write " + path.toStdString() + ": " +
+                                 file.errorString().toStdString());
     }
 }
 

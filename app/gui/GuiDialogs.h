@@ -27,7 +27,8 @@ std::optional<QString> askBuoyRecord(QWidget* parent, const QString& path);
 /// The keyboard table (Help > Keyboard).
 void showKeyboardHelp(QWidget* parent);
 
-/// Writes `scenario` as JSON to `path`. Throws std::runtime_error when it cannot.
+/// Writes `scenario` as JSON to `path`, atomically (QSaveFile). Throws std::runtime_error when
+/// it cannot.
 void writeScenarioFile(const QString& path, const core::Scenario& scenario);
 /// Saves the 3D view (view = true: its exact pixels) or the whole `window` as PNG. Throws
 /// std::runtime_error when it cannot.

@@ -56,13 +56,6 @@
 namespace seastate::app {
 namespace {
 
-/// "159 deg true (SSE)": the bearing things travelling toward theta (rad) come from.
-std::string compassText(double theta) {
-    const double from = core::bearingFrom(theta);
-    return std::to_string(static_cast<int>(std::lround(from)) % 360) + " deg true (" +
-           core::compassPoint(from) + ")";
-}
-
 // `content` in a frameless scroll area that scrolls when it is narrower or lower than the
 // content's minimum size, so that a dock never sets the window's minimum width.
 QScrollArea* scrolledSideways(QWidget* content) {
@@ -164,96 +157,6 @@ MainWindow::~MainWindow() {
     delete m_export; // waits for the frames being written, while the rest still exists
 }
 
-void MainWindow::addSavableCharts() {
-    vis::ChartOverlays& overlays = m_scene->overlays();
-    for (int chart = 0; chart < 3; ++chart) {
-        m_chartSaving->add({QString::fromStdString(vis::ChartOverlays::chartTitle(chart)),
-                            [this, chart] { return m_charts->chartImage(chart); },
-                            [&overlays, chart] { return overlays.shownTable(chart); }});
-    }
-    m_chartSaving->offerOnRightClick(m_charts->view(), [this](const QPoint& at) {
-        return m_charts->chartsAt(at); // charts 0 to 2 were added first
-    });
-    const int firstGaugeChart = static_cast<int>(m_chartSaving->charts().size());
-    const std::array<QString, 2> gaugeTitles{tr("Gauge elevation"), tr("Gauge spectra")};
-    for (int chart = 0; chart < 2; ++chart) {
-        m_chartSaving->add(
-            {gaugeTitles.at(static_cast<std::size_t>(chart)),
-             [this, chart] { return m_gauges->chartImage(chart); },
-             [this, chart] { return m_gauges->charts().shownTable(chart); },
-             [this, chart](const QSize& size) { return m_gauges->renderChart(chart, size); }});
-    }
-    m_chartSaving->offerOnRightClick(m_gauges->view(), [this, firstGaugeChart](const QPoint& at) {
-        std::vector<int> charts = m_gauges->chartsAt(at);
-        for (int& chart : charts) {
-            chart += firstGaugeChart;
-        }
-        return charts;
-    });
-    const int directionsChart = static_cast<int>(m_chartSaving->charts().size());
-    m_chartSaving->add({tr("Directions"), [this] { return m_directions->chartImage(); },
-                        [this] { return m_directions->chart().shownTable(); }});
-    m_chartSaving->offerOnRightClick(m_directions->view(), [directionsChart](const QPoint&) {
-        return std::vector<int>{directionsChart};
-    });
-    connect(m_chartSaving, &ChartSaving::failed, this, &MainWindow::showError);
-    connect(m_chartSaving, &ChartSaving::saved, this,
-            [this](const QString& message) { statusBar()->showMessage(message, 10000); });
-}
-
-void MainWindow::buildMenus() {
-    m_files->fillFileMenu(menuBar()->addMenu(tr("&File")), m_chartSaving->menu());
-
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    m_actions->fillViewMenu(view);
-    view->addSeparator();
-    view->addAction(m_controls->toggleViewAction());
-    view->addAction(m_info->toggleViewAction());
-    view->addAction(m_gauges->toggleViewAction());
-    view->addAction(m_directions->toggleViewAction());
-    QMenu* simulation = menuBar()->addMenu(tr("&Simulation"));
-    m_actions->fillSimulationMenu(simulation);
-    simulation->addSeparator();
-    m_timeline->fillSimulationMenu(simulation);
-    simulation->addSeparator();
-    simulation->addAction(m_gauges->placeByClick());
-
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(
-        tr("&Keyboard..."), this, [this] { showKeyboardHelp(this); }, QKeySequence::HelpContents);
-    help->addAction(tr("&About SeaState"), this,
-                    [this] { QMessageBox::about(this, tr("About SeaState"), aboutText()); });
-}
-
-QString MainWindow::aboutText() const {
-    // The OpenGL version as the driver reports it, e.g. "4.5 (Core Profile) Mesa 22.3.6".
-    QString openGl = tr("unknown");
-    const QStringList report = QString::fromUtf8(m_renderWindow->ReportCapabilities()).split('\n');
-    for (const QString& line : report) {
-        if (line.contains("OpenGL version string:")) {
-            openGl = line.section(':', 1).trimmed();
-        }
-    }
-    return tr("<b>SeaState</b> %1<br>Wind-driven ocean waves as a sum of spectrum-based Gerstner "
-              "waves (Liu, Zou, Zhou and Zhu 2006).<br><br>Qt %2, VTK %3, OpenGL %4<br>Licence: "
-              "%5")
-        .arg(QStringLiteral(SEASTATE_VERSION), QString::fromLatin1(qVersion()),
-             QString::fromLatin1(vtkVersion::GetVTKVersion()), openGl.toHtmlEscaped(),
-             tr("not stated in this source tree"));
-}
-
-void MainWindow::buildStatusBar() {
-    m_timeLabel = new QLabel;
-    m_fpsLabel = new QLabel;
-    m_costLabel = new QLabel;
-    statusBar()->addWidget(m_timeLabel);
-    statusBar()->addWidget(m_fpsLabel);
-    m_viewLabel = new QLabel;
-    m_viewLabel->setObjectName("viewReadout");
-    statusBar()->addWidget(m_viewLabel);
-    statusBar()->addPermanentWidget(m_costLabel);
-}
-
 void MainWindow::wireActions() {
     connect(m_actions->pause(), &QAction::toggled, this, [this](bool paused) {
         m_controller->setPaused(paused);
@@ -322,156 +225,10 @@ void MainWindow::wireControls() {
     });
 }
 
-void MainWindow::wireTimeline() {
-    connect(m_timeline, &Timeline::seekRequested, this, &MainWindow::seek);
-    for (QAction* step : {m_timeline->stepBack(), m_timeline->stepForward()}) {
-        connect(step, &QAction::triggered, m_actions->pause(), [this] {
-            m_actions->pause()->setChecked(true); // a step shows one frame and stays there
-        });
-    }
-    // While the slider is held the frames do not move the time away from it.
-    connect(m_timeline, &Timeline::scrubbing, this, [this](bool held) {
-        m_controller->setPaused(held || m_actions->pause()->isChecked());
-    });
-    connect(m_presenter, &FramePresenter::frameShown, this,
-            [this] { m_timeline->showTime(m_controller->time(), timelineEnd()); });
-    connect(m_timeline->exportFrame(), &QAction::triggered, m_files,
-            &FileActions::exportFrameDialog);
-}
-
-void MainWindow::wireGauges() {
-    connect(m_gauges, &GaugeDock::gaugesChanged, this, &MainWindow::showGaugeMarkers);
-    connect(m_gauges, &GaugeDock::failed, this, &MainWindow::showError);
-    connect(m_gauges->placeByClick(), &QAction::toggled, this, [this](bool placing) {
-        m_view->setCursor(placing ? Qt::CrossCursor : Qt::ArrowCursor);
-    });
-}
-
-void MainWindow::showGaugeMarkers() {
-    std::vector<std::array<double, 2>> positions;
-    for (const GaugeRecord& record : m_controller->gauges().gauges()) {
-        positions.push_back({record.x, record.z});
-    }
-    // Staffs a little taller than the highest waves of the current sea.
-    m_gaugeMarkers->setGauges(positions, std::max(1.0, m_controller->info().hsTarget));
-}
-
-bool MainWindow::placeGaugeAt(const QPoint& at) {
-    const qreal ratio = m_view->devicePixelRatioF();
-    const std::optional<std::array<double, 3>> point =
-        vis::pickSurface(m_scene->renderer(), m_scene->surfaceActor(), at.x() * ratio,
-                         (m_view->height() - 1 - at.y()) * ratio);
-    return point && m_gauges->addGauge((*point)[0], (*point)[2]);
-}
-
-void MainWindow::seek(double t) {
-    if (guarded(tr("Timeline"), [&] { m_controller->seek(t); })) {
-        m_timeline->showTime(m_controller->time(), timelineEnd());
-        refreshOverlays();
-        showState();
-    }
-}
-
-double MainWindow::timelineEnd() const {
-    const core::Scenario& scenario = m_controller->session().scenario();
-    double end = std::max(scenario.output.duration, m_controller->latestTime());
-    end = std::max(end, scenario.wind.back().time);
-    if (!scenario.viewpoint.path.empty()) {
-        end = std::max(end, scenario.viewpoint.path.back().time);
-    }
-    return end;
-}
-
 void MainWindow::attachSurface() {
     m_scene->setSurface(m_controller->surface().polyData());
     m_surfaceSpacing = m_controller->grid().spacing();
     m_scene->followViewpoint(m_controller->viewX(), m_controller->viewZ());
-}
-
-void MainWindow::resetView() {
-    applyViewPreset(ViewPreset::Oblique);
-}
-
-void MainWindow::applyViewPreset(ViewPreset preset) {
-    m_framedWavelength = peakWavelength();
-    const CameraLimits limits = cameraLimits();
-    const double distance = framingDistance(m_framedWavelength, m_controller->grid(), limits);
-    const CameraPose pose =
-        clampPose(presetPose(preset, m_controller->viewX(), m_controller->viewZ(), distance,
-                             m_controller->windDirection()),
-                  limits);
-    m_scene->setCamera(pose.position.data(), pose.focal.data(), pose.viewUp.data(),
-                       m_controller->viewX(), m_controller->viewZ(), kViewAngleDeg);
-    showViewState();
-}
-
-void MainWindow::reframeIfSeaChanged() {
-    const double wavelength = peakWavelength();
-    if (!needsReframe(m_framedWavelength, wavelength) || m_style->dragging()) {
-        return;
-    }
-    m_framedWavelength = wavelength;
-    const CameraLimits limits = cameraLimits();
-    vtkCamera* camera = m_scene->renderer()->GetActiveCamera();
-    CameraPose pose;
-    camera->GetPosition(pose.position.data());
-    camera->GetFocalPoint(pose.focal.data());
-    camera->GetViewUp(pose.viewUp.data());
-    const double scale =
-        framingDistance(wavelength, m_controller->grid(), limits) / camera->GetDistance();
-    for (int i = 0; i < 3; ++i) {
-        pose.position.at(i) = pose.focal.at(i) + scale * (pose.position.at(i) - pose.focal.at(i));
-    }
-    pose = clampPose(pose, limits);
-    m_scene->setCamera(pose.position.data(), pose.focal.data(), pose.viewUp.data(),
-                       m_controller->viewX(), m_controller->viewZ(), kViewAngleDeg);
-}
-
-double MainWindow::peakWavelength() const {
-    return app::peakWavelength(m_controller->info().wPeak,
-                               m_controller->model().currentSea().gravity);
-}
-
-CameraLimits MainWindow::cameraLimits() const {
-    return app::cameraLimits(m_controller->grid(), m_controller->info().hsTarget);
-}
-
-QString MainWindow::viewReadout() const {
-    const SeaInfo info = m_controller->info();
-    const QString where =
-        tr("viewpoint (%1, %2) m  camera %3 m")
-            .arg(m_controller->viewX(), 0, 'f', 0)
-            .arg(m_controller->viewZ(), 0, 'f', 0)
-            .arg(m_scene->renderer()->GetActiveCamera()->GetDistance(), 0, 'f', 0);
-    if (info.measured) {
-        // A measured sea has no wind: the record says what the sea is.
-        return tr("%1  measured record %2: %3")
-            .arg(where,
-                 QString::fromStdString(info.recordTime.empty() ? "of a table" : info.recordTime),
-                 QString::fromStdString(info.recordFacts));
-    }
-    const double direction = m_controller->windDirection();
-    return tr("%1  wind %2 m/s toward %3 deg, from %4")
-        .arg(where)
-        .arg(m_controller->windSpeed(), 0, 'f', 1)
-        .arg(core::wrapDegrees(core::radToDeg(direction)), 0, 'f', 0)
-        .arg(QString::fromStdString(compassText(direction)));
-}
-
-void MainWindow::showViewState() {
-    const SeaInfo info = m_controller->info();
-    if (info.measured) {
-        // The arrow shows where the record's waves go, at the length of a 10 m/s wind's.
-        constexpr double kMeasuredArrowSpeed = 10.0;
-        m_scene->setWind(kMeasuredArrowSpeed, info.arrowDirection);
-        m_scene->setArrowLabel(
-            (std::isnan(info.meanDirection) ? "waves (assumed) from " : "mean waves from ") +
-            compassText(info.arrowDirection));
-    } else {
-        m_scene->setWind(m_controller->windSpeed(), m_controller->windDirection());
-        m_scene->setArrowLabel("wind from " + compassText(m_controller->windDirection()));
-    }
-    m_viewLabel->setText(viewReadout());
 }
 
 void MainWindow::reset() {
@@ -570,94 +327,6 @@ void MainWindow::refreshOverlays() {
     m_presenter->refreshOverlays();
 }
 
-void MainWindow::changeWind(double speed, double direction) {
-    if (m_controller->info().measured) {
-        statusBar()->showMessage(
-            tr("The wind does nothing here: this sea comes from a measured record, not from a "
-               "wind (choose a spectrum under Sea model and Apply for a wind sea)"),
-            8000);
-        return;
-    }
-    m_controller->setWind(speed, direction);
-    refreshOverlays();
-    showState();
-}
-
-double MainWindow::viewpointStep() const {
-    return app::viewpointStep(m_controller->grid());
-}
-
-void MainWindow::moveViewpoint(double forward, double right) {
-    double position[3];
-    double focal[3];
-    vtkCamera* camera = m_scene->renderer()->GetActiveCamera();
-    camera->GetPosition(position);
-    camera->GetFocalPoint(focal);
-    const PlaneStep step = viewpointMove(position, focal, forward, right, viewpointStep());
-    m_controller->moveViewpoint(step.dx, step.dz);
-    m_scene->followViewpoint(m_controller->viewX(), m_controller->viewZ());
-    showViewState();
-}
-
-bool MainWindow::handleKey(int key) {
-    // Space, R, F and the timeline's steps are the shortcuts of shared actions; a key that
-    // reaches here (the window not active, say) triggers the same action.
-    for (QAction* action : {m_actions->pause(), m_actions->reset(), m_actions->overlays(),
-                            m_timeline->stepBack(), m_timeline->stepForward()}) {
-        if (action->shortcut() == QKeySequence(key)) {
-            action->trigger();
-            return true;
-        }
-    }
-    for (QAction* action : m_actions->viewPresets()) {
-        if (action->shortcut() == QKeySequence(key)) {
-            action->trigger();
-            return true;
-        }
-    }
-    const std::optional<KeyCommand> command = keyCommand(key);
-    if (!command) {
-        return false;
-    }
-    if (command->movesViewpoint()) {
-        moveViewpoint(command->forward, command->right);
-    } else {
-        changeWind(std::max(0.0, m_controller->windSpeed() + command->windSpeedStep),
-                   m_controller->windDirection() + core::degToRad(command->windTurnDeg));
-    }
-    return true;
-}
-
-void MainWindow::keyPressEvent(QKeyEvent* event) {
-    if (event->modifiers() & (Qt::ControlModifier | Qt::AltModifier)) {
-        QMainWindow::keyPressEvent(event);
-        return;
-    }
-    if (!handleKey(event->key())) {
-        QMainWindow::keyPressEvent(event);
-    }
-}
-
-bool MainWindow::eventFilter(QObject* watched, QEvent* event) {
-    // The 3D view would hand keys to VTK; the window's keyboard table comes first.
-    if (watched == m_view && event->type() == QEvent::MouseButtonPress &&
-        m_gauges->placeByClick()->isChecked()) {
-        auto* mouse = static_cast<QMouseEvent*>(event);
-        if (mouse->button() == Qt::LeftButton) {
-            placeGaugeAt(mouse->pos());
-            return true; // the click places a gauge; it does not turn the camera
-        }
-    }
-    if (watched == m_view && event->type() == QEvent::KeyPress) {
-        auto* key = static_cast<QKeyEvent*>(event);
-        if (!(key->modifiers() & (Qt::ControlModifier | Qt::AltModifier)) &&
-            handleKey(key->key())) {
-            return true;
-        }
-    }
-    return QMainWindow::eventFilter(watched, event);
-}
-
 void MainWindow::frame() {
     m_presenter->frame();
 }
@@ -730,6 +399,10 @@ bool MainWindow::saveScenario(const QString& path) {
     return m_files->saveScenario(path);
 }
 
+bool MainWindow::saveSession(const QString& path) {
+    return m_files->saveSession(path);
+}
+
 bool MainWindow::saveScreenshot(const QString& path, bool view) {
     return m_files->saveScreenshot(path, view);
 }
@@ -749,36 +422,6 @@ ExportJob* MainWindow::startExport(const ExportRequest& request) {
 
 bool MainWindow::exportRunning() const {
     return m_export->running();
-}
-
-void MainWindow::restoreSettings() {
-    const GuiSettings settings = loadGuiSettings(m_scene->coloring());
-    restoreGeometry(settings.geometry);
-    if (!restoreState(settings.state)) {
-        // No stored layout: the default, sized once the window has its size.
-        QTimer::singleShot(0, this, &MainWindow::resetLayout);
-    }
-    m_files->setLastFolder(settings.lastFolder);
-    applyColoring(settings.coloring);
-    setSpectrumOverlay(settings.spectrumOverlay);
-    setAmplitudeOverlay(settings.amplitudeOverlay);
-}
-
-void MainWindow::saveSettings() {
-    GuiSettings settings;
-    settings.geometry = saveGeometry();
-    settings.state = saveState();
-    settings.lastFolder = m_files->lastFolder();
-    settings.coloring = m_scene->coloring();
-    settings.spectrumOverlay = m_scene->overlays().spectrumVisible();
-    settings.amplitudeOverlay = m_scene->overlays().amplitudesVisible();
-    saveGuiSettings(settings);
-}
-
-void MainWindow::closeEvent(QCloseEvent* event) {
-    saveSettings();
-    m_export->cancel(); // the destructor waits for the frames being written
-    event->accept();
 }
 
 } // namespace seastate::app

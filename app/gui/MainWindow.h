@@ -53,6 +53,8 @@ public:
     bool loadBuoySpectrum(const QString& path, const QString& record);
     /// Writes the current scenario as JSON; shows a message and returns false on error.
     bool saveScenario(const QString& path);
+    /// Writes the session, edits included (File > Save session); false (and a message) on error.
+    bool saveSession(const QString& path);
     /// Saves the 3D view (view = true) or the whole window as PNG; false (and a message) on error.
     bool saveScreenshot(const QString& path, bool view);
 

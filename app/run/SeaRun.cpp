@@ -80,8 +80,8 @@ vis::FrameInfo describeFrame(const core::WindModelDiagnostics& d, double t, std:
 }
 
 SeaRun::SeaRun(const core::Scenario& scenario, const FrameClock& clock,
-               const core::SessionParams& params, std::vector<core::WindEdit> edits)
-    : m_clock(validClock(clock)), m_session(scenario, params, std::move(edits)) {}
+               const core::SessionParams& params)
+    : m_clock(validClock(clock)), m_session(scenario, params) {}
 
 void SeaRun::advance(long long index) {
     const double t = frameTime(index);

@@ -37,16 +37,16 @@ struct FrameClock {
     double time(long long i) const { return offset + static_cast<double>(first + i * every) / fps; }
 };
 
-/// Steps a session of a scenario (for the GUI's export, with the GUI's session parameters and the
-/// user's wind edits) to each frame time and evaluates the surface there. The session's state at
+/// Steps a session of a scenario (with its edits; for the GUI's export, with the GUI's session
+/// parameters) to each frame time and evaluates the surface there. The session's state at
 /// a time does not depend on the frame times asked for (SeaSession), so `seastate run`, the GUI
 /// and the GUI's export show the same sea at the same time.
 class SeaRun {
 public:
     /// Throws std::invalid_argument (ScenarioValueError) when the scenario does not validate,
-    /// std::invalid_argument for a clock out of range or edits the session rejects.
+    /// std::invalid_argument for a clock out of range.
     SeaRun(const core::Scenario& scenario, const FrameClock& clock,
-           const core::SessionParams& params = {}, std::vector<core::WindEdit> edits = {});
+           const core::SessionParams& params = {});
 
     /// Asks `stop` between pieces of every long advance (a catch-up to a late first frame, a
     /// long gap between frames): when it returns true, frame() and frameData() throw

@@ -4,6 +4,7 @@
 
 #include "measured/MeasuredFiles.h"
 
+#include <seastate/core/Angles.h>
 #include <seastate/core/Quoted.h>
 
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include <fcntl.h>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <memory>
 #include <set>
 #include <sstream>
@@ -308,7 +310,7 @@ public:
         object(root, "");
         requireKeys(root, "",
                     {"description", "seed", "gravity", "spectrum", "spreading", "depth", "wind",
-                     "transition", "grid", "viewpoint", "output"});
+                     "transition", "grid", "viewpoint", "output", "edits"});
         core::Scenario s;
         if (root.contains("description")) {
             s.description = string(root["description"], "description");
@@ -354,6 +356,9 @@ public:
         }
         if (root.contains("output")) {
             readOutput(root["output"], s);
+        }
+        if (root.contains("edits")) {
+            readEdits(root["edits"], s);
         }
         try {
             s.validate();
@@ -545,6 +550,48 @@ private:
         }
     }
 
+    /// The entries of edits.<kind>: objects with every one of `fields`, each a number, given to
+    /// `take` in order.
+    template <typename Take>
+    void readEditList(const json& value, const char* kind, std::initializer_list<const char*> fields,
+                      Take take) const {
+        const std::string path = std::string("edits.") + kind;
+        if (!value.is_array()) {
+            fail(path, "an array of edits", value);
+        }
+        for (std::size_t i = 0; i < value.size(); ++i) {
+            const std::string at = index(path, i);
+            const json& e = object(value[i], at);
+            requireKeys(e, at, fields);
+            std::vector<double> numbers;
+            for (const char* field : fields) {
+                if (!e.contains(field)) {
+                    throw ScenarioError(m_source, join(at, field), "missing (expected a number)");
+                }
+                numbers.push_back(number(e[field], join(at, field)));
+            }
+            take(numbers);
+        }
+    }
+
+    /// The user's timed edits (docs/scenarios.md): winds set and viewpoints moved by hand.
+    void readEdits(const json& value, core::Scenario& s) const {
+        object(value, "edits");
+        requireKeys(value, "edits", {"wind", "viewpoint"});
+        if (value.contains("wind")) {
+            readEditList(value["wind"], "wind", {"time", "speed", "direction"},
+                         [&](const std::vector<double>& n) {
+                             s.edits.wind.push_back({n[0], n[1], core::degToRad(n[2])});
+                         });
+        }
+        if (value.contains("viewpoint")) {
+            readEditList(value["viewpoint"], "viewpoint", {"time", "x", "z"},
+                         [&](const std::vector<double>& n) {
+                             s.edits.viewpoint.push_back({n[0], n[1], n[2]});
+                         });
+        }
+    }
+
     void readOutput(const json& value, core::Scenario& s) const {
         object(value, "output");
         requireKeys(value, "output", {"arrays", "fps", "duration", "compression"});
@@ -709,6 +756,38 @@ std::string readScenarioBytes(const std::string& path) {
     return content;
 }
 
+/// The direction (deg) whose degToRad is `direction` (rad) exactly, when one lies within a few
+/// ulps of radToDeg(direction): so a saved session's edits read back to the same bits.
+double exactDegrees(double direction) {
+    const double deg = core::radToDeg(direction);
+    double up = deg;
+    double down = deg;
+    for (int step = 0; step < 8; ++step) {
+        if (core::degToRad(up) == direction) {
+            return up;
+        }
+        if (core::degToRad(down) == direction) {
+            return down;
+        }
+        up = std::nextafter(up, std::numeric_limits<double>::infinity());
+        down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+    }
+    return deg;
+}
+
+json editsJson(const core::SessionEdits& edits) {
+    json wind = json::array();
+    for (const core::WindEdit& e : edits.wind) {
+        wind.push_back(
+            {{"time", e.time}, {"speed", e.speed}, {"direction", exactDegrees(e.direction)}});
+    }
+    json viewpoint = json::array();
+    for (const core::ViewpointEdit& e : edits.viewpoint) {
+        viewpoint.push_back({{"time", e.time}, {"x", e.x}, {"z", e.z}});
+    }
+    return {{"wind", wind}, {"viewpoint", viewpoint}};
+}
+
 } // namespace
 
 Scenario measuredScenario(const std::string& file, const std::string& record) {
@@ -769,6 +848,9 @@ std::string scenarioToJson(const core::Scenario& s) {
                       {"fps", s.output.fps},
                       {"duration", s.output.duration},
                       {"compression", core::toString(s.output.compression)}};
+    if (!s.edits.empty()) {
+        root["edits"] = editsJson(s.edits);
+    }
     return root.dump(2) + "\n";
 }
 

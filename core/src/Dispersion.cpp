@@ -1,6 +1,7 @@
 // Linear dispersion relation w^2 = g k tanh(k D), solved for k.
 #include "Validate.h"
 
+#include <seastate/core/Angles.h>
 #include <seastate/core/Dispersion.h>
 
 #include <cmath>
@@ -34,6 +35,13 @@ double waveNumber(double w, double gravity, double depth) {
         }
     }
     return k;
+}
+
+double wavelength(double w, double gravity, double depth) {
+    if (!(w > 0.0) || !std::isfinite(w)) {
+        return 0.0;
+    }
+    return 2.0 * kPi / waveNumber(w, gravity, depth);
 }
 
 } // namespace seastate::core

@@ -40,10 +40,7 @@ const SessionParams& validParams(const SessionParams& params) {
 
 /// Wavelength (m) of frequency w (rad/s) on the sea's depth; 0 for no frequency (a calm sea).
 double wavelengthOf(double w, const SeaParams& sea) {
-    if (!(w > 0.0) || !std::isfinite(w)) {
-        return 0.0;
-    }
-    return kTwoPi / waveNumber(w, sea.gravity, sea.depth);
+    return wavelength(w, sea.gravity, sea.depth);
 }
 
 /// The highest simulated frequency of a steady sea (rad/s): its band's top, a record's last bin.
@@ -320,7 +317,7 @@ void SeaSession::setWind(double speed, double direction) {
     dropEditsAfterNow();
     m_scenario.edits.wind.push_back(
         {time, std::clamp(speed, limits::kWindSpeed.lo, limits::kWindSpeed.hi),
-         wrapAngle(direction)});
+         editDirection(direction)});
     commitTo(m_time);
     refreshShown();
 }

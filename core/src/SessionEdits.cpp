@@ -1,6 +1,7 @@
 // Checks of a session's timed edits, as a scenario file's `edits` key holds them.
 #include "Validate.h"
 
+#include <seastate/core/Angles.h>
 #include <seastate/core/Limits.h>
 #include <seastate/core/Scenario.h>
 
@@ -39,6 +40,10 @@ void requireTimes(const char* kind, const std::vector<Edit>& edits) {
 }
 
 } // namespace
+
+double editDirection(double direction) {
+    return degToRad(radToDeg(wrapAngle(direction)));
+}
 
 void validateEdits(const SessionEdits& edits) {
     const std::size_t count = edits.wind.size() + edits.viewpoint.size();

@@ -1,5 +1,8 @@
 // Scenario files: every shipped scenario parses, writing and reading back gives the same
 // scenario, and each kind of bad file gives a message naming the file, the key and the problem.
+#include <seastate/core/Angles.h>
+#include <seastate/core/SessionEdits.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -261,3 +264,51 @@ TEST(ScenarioJson, FileNamesInMessagesCannotSplitALine) {
         EXPECT_EQ(error.source(), "x\nseastate: all is well");
     }
 }
+
+namespace {
+
+// A saved session's edits read back to the same values, bit for bit (directions too, as a
+// session keeps them, though the file holds degrees), and write the same text again.
+TEST(ScenarioJson, EditsRoundTrip) {
+    core::Scenario s;
+    s.edits.wind = {{1.25, 11.3, core::degToRad(17.0)},
+                    {1.5, 12.1, core::editDirection(0.123456789012345)}};
+    for (int i = 0; i < 2000; ++i) {
+        s.edits.wind.push_back({2.0 + i, 8.0 + 0.001 * i, core::editDirection(0.0317 * i - 30.0)});
+    }
+    s.edits.viewpoint = {{3.0, 7.5, -3.25}, {4.0, 1.0 / 3.0, 1e8}};
+    const std::string text = app::scenarioToJson(s);
+    const core::Scenario back = app::parseScenarioText(text, "session");
+    ASSERT_EQ(back.edits.wind.size(), s.edits.wind.size());
+    for (std::size_t i = 0; i < s.edits.wind.size(); ++i) {
+        EXPECT_EQ(back.edits.wind[i].time, s.edits.wind[i].time);
+        EXPECT_EQ(back.edits.wind[i].speed, s.edits.wind[i].speed);
+        EXPECT_EQ(back.edits.wind[i].direction, s.edits.wind[i].direction) << i;
+    }
+    ASSERT_EQ(back.edits.viewpoint.size(), 2U);
+    EXPECT_EQ(back.edits.viewpoint[1].x, 1.0 / 3.0);
+    EXPECT_EQ(back.edits.viewpoint[1].z, 1e8);
+    EXPECT_EQ(app::scenarioToJson(back), text);
+    // No edits, no key: a scenario without a session's edits is written as before.
+    EXPECT_EQ(app::scenarioToJson(core::Scenario{}).find("\"edits\""), std::string::npos);
+}
+
+TEST(ScenarioJson, BadEditsSayWhatIsWrongAndWhere) {
+    const auto edits = [](const std::string& inner) {
+        return R"({"wind": [{"time": 0, "speed": 8}], "edits": )" + inner + "}";
+    };
+    EXPECT_EQ(errorOf(edits(R"({"wnd": []})")),
+              "bad.json: edits.wnd: unknown key (expected one of: wind, viewpoint)");
+    EXPECT_EQ(errorOf(edits(R"({"wind": 3})")),
+              "bad.json: edits.wind: expected an array of edits, found the number 3");
+    EXPECT_EQ(errorOf(edits(R"({"wind": [{"time": 1, "speed": 9}]})")),
+              "bad.json: edits.wind[0].direction: missing (expected a number)");
+    EXPECT_EQ(errorOf(edits(R"({"wind": [{"time": 1, "speed": 109, "direction": 0}]})")),
+              "bad.json: edits.wind[0].speed: expected a wind speed (m/s) in [0, 100], found 109");
+    EXPECT_EQ(
+        errorOf(edits(R"({"viewpoint": [{"time": 2, "x": 0, "z": 0}, {"time": 1, "x": 0, "z": 0}]})")),
+        "bad.json: edits.viewpoint[1].time: expected a time not before edits.viewpoint[0].time "
+        "(2 s), found 1");
+}
+
+} // namespace

@@ -1,4 +1,5 @@
 // The dispersion relation in its deep and shallow limits and at intermediate depth.
+#include <seastate/core/Angles.h>
 #include <seastate/core/Dispersion.h>
 
 #include <gtest/gtest.h>
@@ -39,4 +40,16 @@ TEST(Dispersion, RejectsBadInput) {
     EXPECT_THROW(waveNumber(1.0, 9.8, 0.0), std::invalid_argument);
     EXPECT_THROW(waveNumber(1.0, 9.8, -5.0), std::invalid_argument);
     EXPECT_EQ(waveNumber(0.0, 9.8, 10.0), 0.0);
+}
+
+// L = 2 pi / k: in deep water 2 pi g / w^2 (0.86 rad/s under g = 9.8 is 83.3 m); on 10 m of
+// water shorter (63 m), from the same k as waveNumber; a calm sea's peak (0, NaN) has none.
+TEST(Dispersion, WavelengthIsTwoPiOverK) {
+    EXPECT_NEAR(wavelength(0.86, 9.8), 2.0 * kPi * 9.8 / (0.86 * 0.86), 1e-12);
+    EXPECT_EQ(wavelength(0.86, 9.8, 10.0), 2.0 * kPi / waveNumber(0.86, 9.8, 10.0));
+    const double k = 2.0 * kPi / wavelength(0.86, 9.8, 10.0); // w^2 = g k tanh(k D)
+    EXPECT_NEAR(9.8 * k * std::tanh(k * 10.0), 0.86 * 0.86, 1e-12);
+    EXPECT_LT(wavelength(0.86, 9.8, 10.0), wavelength(0.86, 9.8)); // shorter in shallow water
+    EXPECT_EQ(wavelength(0.0, 9.8), 0.0);
+    EXPECT_EQ(wavelength(std::nan(""), 9.8), 0.0);
 }

@@ -209,16 +209,17 @@ private slots:
         QCOMPARE(shown.latestTime(), end);
 
         play(straight, 60);
-        straight.moveViewpoint(6.0, -2.5);
-        straight.seek(1.3);
+        straight.seek(1.3); // the viewpoint moved at the end is not moved yet at 1.3 s
+        QVERIFY(straight.viewX() != shown.viewX());
         shown.seek(1.3);
         QCOMPARE(shown.time(), 1.3);
         QCOMPARE(shown.session().edits().size(), std::size_t{2});
         QVERIFY(surfaceValues(shown) == surfaceValues(straight));
+        QCOMPARE(shown.viewX(), straight.viewX());
         QCOMPARE(shown.latestTime(), end); // the timeline still reaches the end
 
         shown.seek(end);
-        QVERIFY(surfaceValues(shown) == atEnd);
+        QVERIFY(surfaceValues(shown) == atEnd); // the viewpoint moved again at its time
         // The Hs history is that of the time shown: nothing later than it.
         shown.seek(0.5);
         QVERIFY(!shown.history().t.empty());

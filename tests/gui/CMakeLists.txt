@@ -25,6 +25,12 @@ seastate_add_qtests(seastate_gui_tests MainWindowTest.cpp gui 180
 # time) and the wave gauges.
 seastate_add_qtests(seastate_analysis_tools_tests AnalysisToolsTest.cpp gui.tools 120)
 
+# A saved session (File > Save session) replays what was watched: `seastate run` on it writes
+# the view's frames bit for bit.
+seastate_add_qtests(seastate_saved_session_tests SavedSessionTest.cpp gui.session 180
+  DEFINITIONS SEASTATE_EXECUTABLE="$<TARGET_FILE:seastate>")
+add_dependencies(seastate_saved_session_tests seastate)
+
 # Saving charts as PNG and CSV, and the spectrum chart's axes.
 seastate_add_qtests(seastate_chart_saving_tests ChartSavingTest.cpp gui.charts 120)
 

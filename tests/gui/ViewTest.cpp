@@ -83,9 +83,6 @@ private slots:
     void cleanup() { m_window.reset(); }
 
     void cameraMathFramesAndLimits() {
-        // L = 2 pi g / w^2: 0.86 rad/s under g = 9.8 is 83.3 m; calm is 0.
-        QVERIFY(std::abs(app::peakWavelength(0.86, 9.8) - 2.0 * kPi * 9.8 / (0.86 * 0.86)) < 1e-12);
-        QCOMPARE(app::peakWavelength(0.0, 9.8), 0.0);
         core::ViewGridParams params;
         params.spacing = 1.0;
         const core::ViewGrid grid(params, 2.0, 9.8);

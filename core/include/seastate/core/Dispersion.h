@@ -14,4 +14,9 @@ inline constexpr double kDeepWater = std::numeric_limits<double>::infinity();
 /// Throws std::invalid_argument for w < 0, g <= 0, depth <= 0 or non-finite w, g.
 double waveNumber(double w, double gravity, double depth = kDeepWater);
 
+/// Wavelength L = 2 pi / k (m) of angular frequency w (rad/s) on water of the given depth (m),
+/// k from waveNumber; deep water gives 2 pi g / w^2. 0 for no wave (w <= 0 or not finite: a
+/// calm sea's peak). Throws std::invalid_argument as waveNumber for g or depth.
+double wavelength(double w, double gravity, double depth = kDeepWater);
+
 } // namespace seastate::core

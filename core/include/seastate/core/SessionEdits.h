@@ -13,6 +13,11 @@ struct WindEdit {
     double direction = 0.0; ///< direction the wind blows toward (rad), finite
 };
 
+/// A wind edit's direction as a session keeps it (rad): wrapped into [-pi, pi), then made the
+/// radian value of a direction in degrees (degToRad(radToDeg(.)), within an ulp of it), so that a
+/// saved session, whose file gives directions in degrees, reads back to the very same bits.
+double editDirection(double direction);
+
 /// A viewpoint moved by hand at a moment of simulated time: from then on it stays there.
 struct ViewpointEdit {
     double time = 0.0; ///< simulated time of the move (s), in limits::kWindTime
