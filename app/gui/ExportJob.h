@@ -17,8 +17,8 @@
 
 namespace seastate::app {
 
-/// What to export: a scenario with the user's edits (Scenario::edits), replayed by a session with the GUI's
-/// parameters, the frames on the grid t = origin + n / fps (s) from `from` to `to`, every
+/// What to export: a scenario with the user's edits (Scenario::edits), replayed by a session with
+/// the GUI's parameters, the frames on the grid t = origin + n / fps (s) from `from` to `to`, every
 /// `every`-th one (exportFrames).
 struct ExportRequest {
     core::Scenario scenario;

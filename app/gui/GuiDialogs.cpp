@@ -8,11 +8,11 @@
 #include <seastate/vis/RenderUtils.h>
 
 #include <QFile>
-#include <QSaveFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QInputDialog>
 #include <QMessageBox>
+#include <QSaveFile>
 #include <QStringList>
 #include <QWidget>
 #include <vtkImageData.h>

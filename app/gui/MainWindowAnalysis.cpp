@@ -1,9 +1,8 @@
 // The main window's analysis tools: the timeline (seeks of the session) and the wave gauges.
-#include "MainWindow.h"
-
 #include "FileActions.h"
 #include "FramePresenter.h"
 #include "GaugeDock.h"
+#include "MainWindow.h"
 #include "Timeline.h"
 #include "ViewActions.h"
 

@@ -1,8 +1,7 @@
 // The main window's camera: view presets, framing the sea, the camera's limits, moving the
 // viewpoint and the status bar's view readout.
-#include "MainWindow.h"
-
 #include "CameraMath.h"
+#include "MainWindow.h"
 #include "SeaInteractorStyle.h"
 
 #include <seastate/core/Angles.h>

@@ -1,10 +1,9 @@
 // The main window's keyboard: the key table's commands, wind changes by key, and the 3D view's
 // key and mouse events.
-#include "MainWindow.h"
-
 #include "CameraMath.h"
 #include "GaugeDock.h"
 #include "KeyTable.h"
+#include "MainWindow.h"
 #include "Timeline.h"
 #include "ViewActions.h"
 

@@ -1,6 +1,4 @@
 // The main window's menus, About box and status bar, and the charts File > Save chart offers.
-#include "MainWindow.h"
-
 #include "ChartSaving.h"
 #include "ChartsDock.h"
 #include "ControlsDock.h"
@@ -9,6 +7,7 @@
 #include "GaugeDock.h"
 #include "GuiDialogs.h"
 #include "InfoPanel.h"
+#include "MainWindow.h"
 #include "Timeline.h"
 #include "ViewActions.h"
 

@@ -1,9 +1,8 @@
 // The main window's settings (geometry, docks, folders) kept between runs, saved on close.
-#include "MainWindow.h"
-
 #include "ExportRunner.h"
 #include "FileActions.h"
 #include "GuiSettings.h"
+#include "MainWindow.h"
 
 #include <QCloseEvent>
 #include <QTimer>

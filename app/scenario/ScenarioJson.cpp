@@ -553,8 +553,8 @@ private:
     /// The entries of edits.<kind>: objects with every one of `fields`, each a number, given to
     /// `take` in order.
     template <typename Take>
-    void readEditList(const json& value, const char* kind, std::initializer_list<const char*> fields,
-                      Take take) const {
+    void readEditList(const json& value, const char* kind,
+                      std::initializer_list<const char*> fields, Take take) const {
         const std::string path = std::string("edits.") + kind;
         if (!value.is_array()) {
             fail(path, "an array of edits", value);

@@ -306,7 +306,8 @@ TEST(ScenarioJson, BadEditsSayWhatIsWrongAndWhere) {
     EXPECT_EQ(errorOf(edits(R"({"wind": [{"time": 1, "speed": 109, "direction": 0}]})")),
               "bad.json: edits.wind[0].speed: expected a wind speed (m/s) in [0, 100], found 109");
     EXPECT_EQ(
-        errorOf(edits(R"({"viewpoint": [{"time": 2, "x": 0, "z": 0}, {"time": 1, "x": 0, "z": 0}]})")),
+        errorOf(
+            edits(R"({"viewpoint": [{"time": 2, "x": 0, "z": 0}, {"time": 1, "x": 0, "z": 0}]})")),
         "bad.json: edits.viewpoint[1].time: expected a time not before edits.viewpoint[0].time "
         "(2 s), found 1");
 }
