@@ -54,7 +54,7 @@ public:
     void setStopRequest(std::function<bool()> stop) { m_stop = std::move(stop); }
 
     /// Holds the viewpoint at (x, z) (m) instead of following the scenario's path.
-    void holdViewpoint(double x, double z) { m_session.setViewpoint(x, z); }
+    void holdViewpoint(double x, double z) { m_session.holdViewpoint(x, z); }
 
     /// Time of frame i (s).
     double frameTime(long long index) const { return m_clock.time(index); }

@@ -94,7 +94,11 @@ SeaSession::SeaSession(const Scenario& scenario, const SessionParams& params)
 }
 
 SeaSession SeaSession::replay() const {
-    return SeaSession(m_scenario, m_params);
+    SeaSession session(m_scenario, m_params);
+    if (m_held) {
+        session.holdViewpoint(m_held->x, m_held->z);
+    }
+    return session;
 }
 
 double SeaSession::nextCommitPoint() const {
@@ -270,7 +274,20 @@ void SeaSession::advanceTo(double t) {
     refreshShown();
 }
 
+void SeaSession::holdViewpoint(double x, double z) {
+    detail::requireIn("viewpoint x (m)", x, limits::kViewpoint);
+    detail::requireIn("viewpoint z (m)", z, limits::kViewpoint);
+    m_held = ViewpointSettings::Position{x, z};
+    refreshViewpoint();
+}
+
 void SeaSession::refreshViewpoint() {
+    if (m_held) {
+        m_userView = true;
+        m_viewX = m_held->x;
+        m_viewZ = m_held->z;
+        return;
+    }
     // The last move by hand at or before now, else the scenario's path.
     const std::vector<ViewpointEdit>& moves = m_scenario.edits.viewpoint;
     const auto next =

@@ -62,5 +62,22 @@ TEST(SessionEdits, ViewpointMovesReplay) {
     EXPECT_THROW(live.setViewpoint(2e9, 0.0), std::invalid_argument);
 }
 
+// Holding the viewpoint (an export's fixed grid) is not an edit: the wind edits stay, the held
+// position wins over the path and the moves, and a replay holds it too.
+TEST(SessionEdits, AHeldViewpointKeepsTheEdits) {
+    Scenario scenario;
+    scenario.edits.wind = {{1.0, 12.0, 0.0}};
+    scenario.edits.viewpoint = {{0.5, 9.0, 9.0}};
+    SeaSession session(scenario);
+    session.holdViewpoint(-4.0, 2.0);
+    EXPECT_EQ(session.edits().size(), 1U);
+    EXPECT_EQ(session.viewpointEdits().size(), 1U);
+    session.advanceTo(2.0);
+    EXPECT_EQ(session.model().windSpeed(), 12.0);
+    EXPECT_EQ(session.viewX(), -4.0);
+    SeaSession replayed = session.replay();
+    EXPECT_EQ(replayed.viewZ(), 2.0);
+}
+
 } // namespace
 } // namespace seastate::core

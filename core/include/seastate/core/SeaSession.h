@@ -101,6 +101,10 @@ public:
     /// later than now.
     void setViewpoint(double x, double z);
     bool viewpointSetByUser() const { return m_userView; }
+    /// Holds the viewpoint at (x, m; z, m; in limits::kViewpoint, std::invalid_argument
+    /// otherwise) at every time, whatever the scenario's path and the viewpoint edits say: an
+    /// export's fixed grid. Not an edit (no edit is dropped); replay() keeps it.
+    void holdViewpoint(double x, double z);
     double viewX() const { return m_viewX; }
     double viewZ() const { return m_viewZ; }
 
@@ -188,6 +192,7 @@ private:
     const void* m_spectrumRecord = nullptr;
     // Viewpoint and grid.
     bool m_userView = false;
+    std::optional<ViewpointSettings::Position> m_held; ///< holdViewpoint's position
     double m_viewX = 0.0;
     double m_viewZ = 0.0;
     double m_gridWMax = 0.0;    ///< highest band frequency of the winds so far (rad/s)
