@@ -11,6 +11,7 @@ add_library(seastate_gui STATIC
   ComponentTooltip.cpp
   ControlsDock.cpp
   DirectionsDock.cpp
+  DockLayout.cpp
   ExportDialog.cpp
   CameraMath.cpp
   ExportJob.cpp

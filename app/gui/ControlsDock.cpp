@@ -33,6 +33,14 @@
 namespace seastate::app {
 namespace {
 
+// A form whose fields go under their labels when the dock is too narrow for both on one line, so
+// that the side docks can take their share of a small window (DockLayout).
+QFormLayout* narrowForm(QWidget* group) {
+    auto* form = new QFormLayout(group);
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
+    return form;
+}
+
 // The speed slider works in tenths of m/s up to 40 m/s (the spin box goes to the wind limit).
 constexpr int kSliderSteps = 400;
 constexpr double kSliderMax = 40.0;
@@ -101,9 +109,10 @@ ControlsDock::ControlsDock(QWidget* parent) : QDockWidget(tr("Controls"), parent
 
 QWidget* ControlsDock::buildWind() {
     auto* group = new QGroupBox(tr("Wind"));
-    auto* form = new QFormLayout(group);
+    auto* form = narrowForm(group);
     m_speedSlider = new QSlider(Qt::Horizontal);
     m_speedSlider->setRange(0, kSliderSteps);
+    m_speedSlider->setMinimumWidth(90); // beside the box, not squeezed to a knob
     m_speedBox = doubleBox(limits::kWindSpeed.lo, limits::kWindSpeed.hi, 0.5, 1, tr(" m/s"));
     m_speedBox->setObjectName("windSpeed");
     auto* speedRow = new QHBoxLayout;
@@ -133,7 +142,8 @@ QWidget* ControlsDock::buildWind() {
     directionRow->addWidget(m_directionDial);
     directionRow->addWidget(m_directionBox);
     directionRow->addStretch(1);
-    form->addRow(tr("Toward (deg, clockwise from +x = east)"), directionRow);
+    // On two lines: on one it alone made the side docks 480 px wide.
+    form->addRow(tr("Toward (deg,\nclockwise from\n+x = east)"), directionRow);
     m_windSource = new QLabel;
     m_windSource->setObjectName("windSource");
     m_windSource->setWordWrap(true);
@@ -179,7 +189,7 @@ QWidget* ControlsDock::buildWind() {
 
 QWidget* ControlsDock::buildPlayback() {
     auto* group = new QGroupBox(tr("Playback"));
-    auto* form = new QFormLayout(group);
+    auto* form = narrowForm(group);
     m_play = new QPushButton(tr("Pause"));
     m_play->setObjectName("playButton");
     m_play->setCheckable(true);
@@ -207,7 +217,7 @@ QWidget* ControlsDock::buildPlayback() {
 
 QWidget* ControlsDock::buildColoring() {
     auto* group = new QGroupBox(tr("Colour"));
-    auto* form = new QFormLayout(group);
+    auto* form = narrowForm(group);
     m_field = new QComboBox;
     for (const vis::ColorField field : vis::allColorFields()) {
         m_field->addItem(QString::fromStdString(vis::fieldTitle(field)),
@@ -221,13 +231,14 @@ QWidget* ControlsDock::buildColoring() {
     m_autoRange = new QCheckBox(tr("automatic"));
     m_rangeMin = doubleBox(-1e4, 1e4, 0.1, 3, QString());
     m_rangeMax = doubleBox(-1e4, 1e4, 0.1, 3, QString());
+    // The bounds on a row of their own: beside the check box they made the dock 440 px wide.
     auto* range = new QHBoxLayout;
-    range->addWidget(m_autoRange);
     range->addWidget(m_rangeMin);
     range->addWidget(m_rangeMax);
     form->addRow(tr("Field"), m_field);
     form->addRow(tr("Colormap"), m_colormap);
-    form->addRow(tr("Range"), range);
+    form->addRow(tr("Range"), m_autoRange);
+    form->addRow(tr("from, to"), range);
     connect(m_field, qOverload<int>(&QComboBox::activated), this, [this] {
         // A new field gets the map that suits it; the user may change it afterwards.
         const auto field = vis::parseColorField(m_field->currentData().toString().toStdString());
@@ -251,7 +262,7 @@ QWidget* ControlsDock::buildColoring() {
 
 QWidget* ControlsDock::buildSea() {
     auto* group = new QGroupBox(tr("Sea model (Apply restarts at t = 0)"));
-    auto* form = new QFormLayout(group);
+    auto* form = narrowForm(group);
     m_transitionMode = nameCombo<core::TransitionMode>();
     m_transitionRate = doubleBox(1e-5, 1.0, 1e-4, 5, tr(" (m/s)/(m/s)"));
     // A measured sea needs a file: File > Open buoy spectrum makes one.

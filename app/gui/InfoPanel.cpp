@@ -5,6 +5,7 @@
 
 #include <QFormLayout>
 #include <QLabel>
+#include <QScrollArea>
 #include <QWidget>
 
 #include <cmath>
@@ -29,7 +30,14 @@ InfoPanel::InfoPanel(QWidget* parent) : QDockWidget(tr("Sea"), parent) {
     addRow("vertices", tr("Vertices, spacing"));
     addRow("grid", tr("Grid side"));
     addRow("ms", tr("ms per frame"));
-    setWidget(content);
+    // Scrolled when the window is low: its wrapped values then keep their second line, and the
+    // dock takes its share of the side column (DockLayout) instead of its rows' height.
+    auto* scroll = new QScrollArea;
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidgetResizable(true);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    scroll->setWidget(content);
+    setWidget(scroll);
 }
 
 QLabel* InfoPanel::addRow(const QString& key, const QString& label) {

@@ -6,6 +6,7 @@
 #include "ChartsDock.h"
 #include "ControlsDock.h"
 #include "DirectionsDock.h"
+#include "DockLayout.h"
 #include "ExportRunner.h"
 #include "FileActions.h"
 #include "FramePresenter.h"
@@ -135,7 +136,7 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     connect(m_charts, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         if (visible && m_directionsEnlarged) {
             m_directionsEnlarged = false;
-            resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
+            resizeDocks({m_charts}, {dockSizes(size()).bottomHeight}, Qt::Vertical);
         }
     });
     m_export = new ExportRunner(this);
@@ -246,6 +247,7 @@ void MainWindow::buildStatusBar() {
     m_timeLabel = new QLabel;
     m_fpsLabel = new QLabel;
     m_costLabel = new QLabel;
+    m_costLabel->setObjectName("costReadout");
     statusBar()->addWidget(m_timeLabel);
     statusBar()->addWidget(m_fpsLabel);
     m_viewLabel = new QLabel;
@@ -532,7 +534,7 @@ void MainWindow::resetLayout() {
     const vis::ChartOverlays& charts = m_scene->overlays();
     m_charts->setVisible(charts.spectrumVisible() || charts.amplitudesVisible());
     m_charts->raise();
-    resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
+    applyDockLayout(*this);
 }
 
 void MainWindow::fitDirections() {

@@ -35,6 +35,10 @@ seastate_add_qtests(seastate_view_tests ViewTest.cpp gui.view 180)
 seastate_add_qtests(seastate_direction_convention_tests DirectionConventionTest.cpp gui.directions
                     120)
 
+# How the docks share the window at 1024x700, 1280x800 and 1920x1080 (DockLayout).
+seastate_add_qtests(seastate_dock_layout_tests DockLayoutTest.cpp gui.layout 120
+  DEFINITIONS SEASTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
 # The command line's first look: help and version without a display, a clear message without one,
 # a first window that fits a 1024x700 screen.
 if(XVFB_RUN)

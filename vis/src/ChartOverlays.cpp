@@ -79,8 +79,11 @@ void styleChart(vtkChartXY* chart, const char* xTitle, const char* yTitle) {
     detail::styleAxis(chart->GetAxis(vtkAxis::LEFT), yTitle);
     chart->SetShowLegend(true);
     vtkChartLegend* legend = chart->GetLegend();
-    // 9 points: at 10 the legend took nearly half a chart in a 1024 px window.
+    // 9 points, short symbols and little padding: with 10 points and VTK's 25 px symbols the
+    // legend took 40 % of a chart in a 1024 px window; now at most about a quarter.
     legend->GetLabelProperties()->SetFontSize(9);
+    legend->SetSymbolWidth(14.0F);
+    legend->SetPadding(3.0F);
     legend->GetBrush()->SetColorF(1.0, 1.0, 1.0, 1.0);
     // Outside the data area, right of it: the chart narrows its plot to make room.
     legend->SetInline(false);
@@ -344,11 +347,13 @@ void ChartOverlays::buildHistoryChart() {
 }
 
 void ChartOverlays::layout(int width, int height) {
+    constexpr float kNarrowChart = 320.0F; // pixels
     const float w = static_cast<float>(std::max(width, 100));
     const float h = static_cast<float>(std::max(height, 60));
     const float margin = 4.0F;
-    // Shares of the width: the spectrum (with its legend) the most, the strip the least.
-    std::array<float, 3> share{0.41F, 0.36F, 0.23F};
+    // Shares of the width: the spectrum and the amplitudes (each with its legend) the most, the
+    // strip (no legend) the least.
+    std::array<float, 3> share{0.40F, 0.42F, 0.18F};
     if (!m_amplitudesVisible) {
         share = {1.0F, 0.0F, 0.0F};
     } else if (!m_spectrumVisible) {
@@ -367,6 +372,9 @@ void ChartOverlays::layout(int width, int height) {
                                    panel.GetWidth(), kTitleHeight);
         charts[i]->SetSize(vtkRectf(panel.GetX(), panel.GetY(), panel.GetWidth(),
                                     std::max(panel.GetHeight() - kTitleHeight, 1.0F)));
+        // A point smaller on a narrow chart (a 1024 px window), so that the legend stays about a
+        // quarter of it.
+        charts[i]->GetLegend()->GetLabelProperties()->SetFontSize(cw < kNarrowChart ? 8 : 9);
         if (share[i] > 0.0F) {
             x += cw + margin;
         }
