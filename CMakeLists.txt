@@ -48,7 +48,8 @@ find_package(Threads REQUIRED)
 set(SEASTATE_VTK_COMPONENTS CommonCore CommonDataModel CommonMisc CommonExecutionModel IOCore
     IOXML IOXMLParser FiltersCore ChartsCore CommonColor IOImage InteractionStyle
     RenderingAnnotation RenderingContext2D RenderingContextOpenGL2 RenderingCore
-    RenderingFreeType RenderingOpenGL2 RenderingUI ViewsContext2D)
+    RenderingFreeType RenderingOpenGL2 RenderingUI ViewsContext2D IOExportGL2PS
+    RenderingGL2PSOpenGL2)
 if(SEASTATE_BUILD_GUI)
   list(APPEND SEASTATE_VTK_COMPONENTS GUISupportQt)
 endif()

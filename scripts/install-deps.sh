@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libvtk9-dev python3-vtk9
+  # Charts saved as SVG, PDF or EPS: VTK's GL2PS exporter links the system gl2ps.
+  libgl2ps-dev
   # `mpirun -np N seastate run` (SEASTATE_MPI): OpenMPI, which libvtk9-dev pulls in as well.
   openmpi-bin libopenmpi-dev
   # The GUI (Qt 5 with VTK's Qt widget) and what renders it here: Debian's VTK uses GLX only, so

@@ -22,14 +22,19 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   RenderingOpenGL2
   RenderingUI
   ViewsContext2D
+  # Charts saved as SVG, PDF or EPS (vis/ChartFiles.h):
+  IOExportGL2PS
+  RenderingGL2PSOpenGL2
 )
 
 add_library(seastate_vis
   src/OutputFolder.cpp
   src/CachedLayerPass.cpp
+  src/ChartFiles.cpp
   src/ChartMath.cpp
   src/ChartOverlays.cpp
   src/ChartOverlayTables.cpp
+  src/ChartPages.cpp
   src/ChartStyle.cpp
   src/ChartPicking.cpp
   src/ChartTable.cpp

@@ -28,6 +28,7 @@ add_library(seastate_gui STATIC
   KeyTable.cpp
   MainWindow.cpp
   OrientationTriad.cpp
+  SavableCharts.cpp
   SimulationController.cpp
   SeaInteractorStyle.cpp
   Timeline.cpp

@@ -1,5 +1,6 @@
-// Saving the GUI's charts: each chart as a PNG picture of what it shows or a CSV table of its
-// data (vis::ChartTable), from File > Save chart and from a right click on the chart.
+// Saving the GUI's charts: each chart as a PNG picture of what it shows (at its on-screen pixels or
+// at a chosen size or scale), an SVG, PDF or EPS vector drawing, or a CSV table of its data
+// (vis::ChartTable), from File > Save chart and from a right click on the chart.
 #pragma once
 
 #include <seastate/vis/ChartTable.h>
@@ -12,6 +13,7 @@
 #include <vector>
 
 class QImage;
+class vtkImageData;
 class QMenu;
 class QPoint;
 class QWidget;
@@ -26,16 +28,33 @@ struct SavableChart {
     /// The chart drawn alone at a chosen size (pixels), whether shown or not; empty when the
     /// chart can only be grabbed from the screen (picture).
     std::function<QImage(const QSize&)> render = nullptr;
+    /// Writes the chart drawn alone on a page of the size given (pixels) to the path given, as
+    /// SVG, PDF or EPS by its extension (vis/ChartFiles.h), whether shown or not; throws
+    /// std::exception with the reason on failure. Empty: no vector format.
+    std::function<void(const QSize&, const QString&)> vector = nullptr;
 };
+
+/// The page of a vector file saved without a size (pixels).
+inline const QSize kDefaultChartPage(900, 600);
+
+/// A size typed in the save dialog: "1200x800" (pixels, each 16 to 8192), or a scale of the
+/// on-screen size, "2x" (0.25 to 16; `onScreen` must then be valid). An invalid QSize when the
+/// text is neither or out of range.
+QSize parseChartSize(const QString& text, const QSize& onScreen);
+
+/// QImage of a VTK image (RGB or RGBA, bottom row first); null for a null or empty image.
+QImage toQImage(vtkImageData* image);
 
 /// The part of a view's `framebuffer` (device pixels, top row first) inside a chart's rectangle
 /// x, y, width, height in VTK's pixels (origin bottom left); null when it is empty.
 QImage cropChart(const QImage& framebuffer, float x, float y, float width, float height);
 
-/// Writes `chart` to `path`: a PNG when the name ends in .png, a CSV table when it ends in .csv
-/// (any case). A PNG is `size` pixels when the chart can render itself (SavableChart::render)
-/// and size is valid, else the on-screen picture. The file appears whole or not at all
-/// (QSaveFile). Returns "" or why it failed.
+/// Writes `chart` to `path` by its extension (any case): .png a picture, .csv a table, .svg, .pdf
+/// or .eps a vector drawing (SavableChart::vector, on a page of `size`, kDefaultChartPage when
+/// size is invalid). A PNG is `size` pixels when the chart can render itself
+/// (SavableChart::render) and size is valid, else the on-screen picture, or, on a hidden tab or
+/// dock, the chart rendered at kDefaultChartPage. The file appears whole or not at all. Returns
+/// "" or why it failed.
 QString saveChart(const SavableChart& chart, const QString& path, const QSize& size = QSize());
 
 class ChartSaving : public QObject {

@@ -237,29 +237,11 @@ QImage GaugeDock::chartImage(int chart) {
 
 QImage GaugeDock::renderChart(int chart, const QSize& size) {
     refresh(); // the data shown now, also while the dock is hidden
-    vtkSmartPointer<vtkImageData> image;
     try {
-        image = m_charts.renderImage(chart, size.width(), size.height());
+        return toQImage(m_charts.renderImage(chart, size.width(), size.height()));
     } catch (const std::invalid_argument&) {
         return {};
     }
-    int dims[3] = {0, 0, 0};
-    image->GetDimensions(dims);
-    const int components = image->GetNumberOfScalarComponents();
-    QImage out(dims[0], dims[1], QImage::Format_RGB888);
-    const auto* pixels = static_cast<const unsigned char*>(image->GetScalarPointer());
-    for (int y = 0; y < dims[1]; ++y) {
-        // VTK's rows go bottom up.
-        const unsigned char* row =
-            pixels + static_cast<std::ptrdiff_t>(dims[1] - 1 - y) * dims[0] * components;
-        uchar* line = out.scanLine(y);
-        for (int x = 0; x < dims[0]; ++x) {
-            for (int c = 0; c < 3; ++c) {
-                line[3 * x + c] = row[components * x + c];
-            }
-        }
-    }
-    return out;
 }
 
 std::vector<int> GaugeDock::chartsAt(const QPoint& at) const {

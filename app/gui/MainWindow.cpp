@@ -16,6 +16,7 @@
 #include "InfoPanel.h"
 #include "KeyTable.h"
 #include "OrientationTriad.h"
+#include "SavableCharts.h"
 #include "SeaInteractorStyle.h"
 #include "Timeline.h"
 #include "ViewActions.h"
@@ -166,37 +167,8 @@ MainWindow::~MainWindow() {
 }
 
 void MainWindow::addSavableCharts() {
-    vis::ChartOverlays& overlays = m_scene->overlays();
-    for (int chart = 0; chart < 3; ++chart) {
-        m_chartSaving->add({QString::fromStdString(vis::ChartOverlays::chartTitle(chart)),
-                            [this, chart] { return m_charts->chartImage(chart); },
-                            [&overlays, chart] { return overlays.shownTable(chart); }});
-    }
-    m_chartSaving->offerOnRightClick(m_charts->view(), [this](const QPoint& at) {
-        return m_charts->chartsAt(at); // charts 0 to 2 were added first
-    });
-    const int firstGaugeChart = static_cast<int>(m_chartSaving->charts().size());
-    const std::array<QString, 2> gaugeTitles{tr("Gauge elevation"), tr("Gauge spectra")};
-    for (int chart = 0; chart < 2; ++chart) {
-        m_chartSaving->add(
-            {gaugeTitles.at(static_cast<std::size_t>(chart)),
-             [this, chart] { return m_gauges->chartImage(chart); },
-             [this, chart] { return m_gauges->charts().shownTable(chart); },
-             [this, chart](const QSize& size) { return m_gauges->renderChart(chart, size); }});
-    }
-    m_chartSaving->offerOnRightClick(m_gauges->view(), [this, firstGaugeChart](const QPoint& at) {
-        std::vector<int> charts = m_gauges->chartsAt(at);
-        for (int& chart : charts) {
-            chart += firstGaugeChart;
-        }
-        return charts;
-    });
-    const int directionsChart = static_cast<int>(m_chartSaving->charts().size());
-    m_chartSaving->add({tr("Directions"), [this] { return m_directions->chartImage(); },
-                        [this] { return m_directions->chart().shownTable(); }});
-    m_chartSaving->offerOnRightClick(m_directions->view(), [directionsChart](const QPoint&) {
-        return std::vector<int>{directionsChart};
-    });
+    registerSavableCharts(*m_chartSaving, *m_controller, m_scene->overlays(), *m_charts, *m_gauges,
+                          *m_directions);
     connect(m_chartSaving, &ChartSaving::failed, this, &MainWindow::showError);
     connect(m_chartSaving, &ChartSaving::saved, this,
             [this](const QString& message) { statusBar()->showMessage(message, 10000); });

@@ -127,6 +127,9 @@ void SimulationController::stepTo(double t) {
         // samples are those of a session stepped straight to each sample time.
         for (long long n = GaugeRecords::firstSampleAt(m_session->time());
              GaugeRecords::sampleTime(n) <= t; ++n) {
+            if (GaugeRecords::sampleTime(n) < m_session->time()) {
+                continue; // a hair behind (firstSampleAt's rounding): taken by the last step
+            }
             m_session->advanceTo(GaugeRecords::sampleTime(n));
             m_gauges.sample(m_session->waves(), m_session->time(), choppiness());
         }

@@ -254,11 +254,13 @@ private slots:
         QVERIFY(!QFile::exists(dir.filePath("spectrum.txt")));
         QVERIFY(!saving.save(0, dir.filePath("missing/spectrum.csv")));
         QVERIFY(errors.last().contains("could not be written"));
-        // A hidden chart has no picture, but its numbers still save.
+        // A hidden chart has no picture on screen: it is drawn at the default page, and its
+        // numbers save as ever.
         window->actions()->spectrumOverlay()->setChecked(false);
-        QVERIFY(!saving.save(0, dir.filePath("hidden.png")));
-        QVERIFY(errors.last().contains("not shown"));
-        QVERIFY(!QFile::exists(dir.filePath("hidden.png")));
+        QVERIFY(saving.save(0, dir.filePath("hidden.png")));
+        QCOMPARE(QImage(dir.filePath("hidden.png")).size(), app::kDefaultChartPage);
+        QVERIFY(!saving.save(3, dir.filePath("gauge.svgz")));
+        QVERIFY(errors.last().contains(".svg, .pdf or .eps"));
         QVERIFY(saving.save(0, dir.filePath("hidden.csv")));
         QVERIFY(!readCsv(dir.filePath("hidden.csv")).rows.empty());
         QVERIFY(saving.save(1, dir.filePath("amplitudes.png"))); // still shown
@@ -350,9 +352,73 @@ private slots:
         QVERIFY(saving.save(chartIndex(saving, "Gauge elevation"), dir.filePath("e.png"),
                             QSize(400, 300)));
         QCOMPARE(QImage(dir.filePath("e.png")).size(), QSize(400, 300));
-        // The main charts still need to be on screen for a picture; the menu can tell first.
+        // The main charts draw themselves too, shown or not.
         window->actions()->spectrumOverlay()->setChecked(false);
-        QVERIFY(!saving.pictureAvailable(0));
+        QVERIFY(saving.pictureAvailable(0));
+    }
+
+    void sizesAreTypedAsPixelsOrAsAScale() {
+        QCOMPARE(app::parseChartSize("1200x800", QSize()), QSize(1200, 800));
+        QCOMPARE(app::parseChartSize(" 640 X 480 ", QSize()), QSize(640, 480));
+        QCOMPARE(app::parseChartSize("2x", QSize(300, 200)), QSize(600, 400));
+        QCOMPARE(app::parseChartSize("x1.5", QSize(300, 200)), QSize(450, 300));
+        QVERIFY(!app::parseChartSize("2x", QSize()).isValid()); // no chart on screen to scale
+        QVERIFY(!app::parseChartSize("0.1x", QSize(300, 200)).isValid());
+        QVERIFY(!app::parseChartSize("9000x100", QSize()).isValid());
+        QVERIFY(!app::parseChartSize("10x800", QSize()).isValid());
+        QVERIFY(!app::parseChartSize("big", QSize()).isValid());
+        QVERIFY(!app::parseChartSize("1200x800x3", QSize()).isValid());
+    }
+
+    // Every chart, its dock hidden or its tab behind another, saves at a chosen size and as SVG,
+    // PDF and EPS drawings holding its own text, and the status bar says so.
+    void everyChartSavesAtASizeAndAsADrawingEvenWhenHidden() {
+        const auto window = shownWindow(3);
+        QVERIFY(window);
+        QVERIFY(window->gauges()->addGauge(3.0, -2.0));
+        for (int i = 0; i < 60; ++i) {
+            window->controller().advance(0.1);
+        }
+        window->charts()->hide(); // the Charts dock hidden, the Directions tab not raised
+        window->gauges()->hide();
+        QCoreApplication::processEvents();
+        app::ChartSaving& saving = *window->chartSaving();
+        QStringList messages;
+        connect(&saving, &app::ChartSaving::saved, this,
+                [&messages](const QString& text) { messages << text; });
+        connect(&saving, &app::ChartSaving::failed, this,
+                [](const QString&, const QString& text) { qWarning() << text; });
+        const std::vector<std::pair<QString, QString>> charts{
+            {"Spectrum", "Spectrum"},         {"Component amplitudes", "Component amplitudes"},
+            {"Hs history", "Hs (m)"},         {"Gauge elevation", "t (s)"},
+            {"Gauge spectra", "target S(w)"}, {"Directions", "Directions"}};
+        QCOMPARE(static_cast<std::size_t>(saving.charts().size()), charts.size());
+        QTemporaryDir dir;
+        for (std::size_t c = 0; c < charts.size(); ++c) {
+            const int index = static_cast<int>(c);
+            QCOMPARE(saving.charts()[c].title, charts[c].first);
+            const QString stem = dir.filePath(QString("chart-%1").arg(index));
+            QVERIFY2(saving.save(index, stem + ".png", QSize(640, 480)), qPrintable(stem));
+            const QImage picture(stem + ".png");
+            QCOMPARE(picture.size(), QSize(640, 480));
+            QVERIFY2(darkPixels(picture) > 100, qPrintable(charts[c].first));
+            for (const auto& [extension, header] : std::vector<std::pair<QString, QByteArray>>{
+                     {".svg", "<svg"}, {".pdf", "%PDF-"}, {".eps", "%!PS-Adobe"}}) {
+                QVERIFY2(saving.save(index, stem + extension, QSize(800, 500)),
+                         qPrintable(stem + extension));
+                QFile file(stem + extension);
+                QVERIFY(file.open(QIODevice::ReadOnly));
+                const QByteArray bytes = file.readAll();
+                QVERIFY2(bytes.left(400).contains(header), qPrintable(stem + extension));
+                QVERIFY(bytes.size() > 2000 && bytes.size() < 20'000'000);
+                if (extension != ".pdf") {
+                    QVERIFY2(bytes.contains(charts[c].second.toUtf8()),
+                             qPrintable(stem + extension + " lacks " + charts[c].second));
+                }
+                QVERIFY(messages.last().contains(extension.mid(1).toUpper()));
+                QVERIFY(messages.last().contains("800 x 500"));
+            }
+        }
     }
 };
 

@@ -37,3 +37,13 @@ foreach(suite DirectionChart ChartPicking)
   set_tests_properties(render.${suite} PROPERTIES LABELS render TIMEOUT 120)
   seastate_needs_display(render.${suite})
 endforeach()
+
+# Charts saved at a chosen size and as SVG, PDF and EPS, read back.
+add_executable(seastate_chart_files_tests ChartFilesTest.cpp)
+target_link_libraries(seastate_chart_files_tests PRIVATE SeaState::vis GTest::gtest_main)
+vtk_module_autoinit(TARGETS seastate_chart_files_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_chart_files_tests)
+add_test(NAME render.ChartFiles COMMAND ${SEASTATE_WITH_DISPLAY}
+                                        $<TARGET_FILE:seastate_chart_files_tests>)
+set_tests_properties(render.ChartFiles PROPERTIES LABELS render TIMEOUT 120)
+seastate_needs_display(render.ChartFiles)

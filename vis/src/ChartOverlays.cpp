@@ -359,6 +359,19 @@ void ChartOverlays::layout(int width, int height) {
     } else if (!m_spectrumVisible) {
         share = {0.0F, 0.6F, 0.4F};
     }
+    if (m_alone >= 0) {
+        share = {0.0F, 0.0F, 0.0F};
+        share.at(static_cast<std::size_t>(m_alone)) = 1.0F;
+        for (std::size_t i = 0; i < share.size(); ++i) {
+            const bool shown = share[i] > 0.0F;
+            (i == 0   ? m_spectrumChart
+             : i == 1 ? m_amplitudeChart
+                      : m_historyChart)
+                ->SetVisible(shown);
+            m_backdrops[i]->SetVisible(shown);
+            m_titles[i]->SetVisible(shown);
+        }
+    }
     const std::array<vtkChartXY*, 3> charts{m_spectrumChart, m_amplitudeChart, m_historyChart};
     float x = margin;
     const float usable = w - margin * 4.0F;

@@ -189,26 +189,6 @@ void GaugeCharts::setData(const GaugeChartData& data) {
     m_spectrum->RecalculateBounds();
 }
 
-vtkSmartPointer<vtkImageData> GaugeCharts::renderImage(int chart, int width, int height) const {
-    if (chart != 0 && chart != 1) {
-        throw std::invalid_argument("gauge chart " + std::to_string(chart) + ": not 0 or 1");
-    }
-    if (width < 16 || width > 8192 || height < 16 || height > 8192) {
-        throw std::invalid_argument("a chart picture must be 16 to 8192 pixels wide and high");
-    }
-    // A chart of its own, from the data shown: the live one stays in its scene untouched.
-    GaugeCharts copy;
-    copy.setData(m_data);
-    vtkChartXY* drawn = chart == 0 ? copy.elevationChart() : copy.spectrumChart();
-    drawn->SetSize(vtkRectf(0.0F, 0.0F, static_cast<float>(width), static_cast<float>(height)));
-    const vtkSmartPointer<vtkRenderWindow> window = makeOffscreenWindow(width, height);
-    vtkNew<vtkContextView> view;
-    view->SetRenderWindow(window);
-    view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-    view->GetScene()->AddItem(drawn);
-    return captureImage(window);
-}
-
 ChartTable GaugeCharts::shownTable(int chart) const {
     if (chart != 0 && chart != 1) {
         throw std::invalid_argument("gauge chart " + std::to_string(chart) + ": not 0 or 1");

@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,7 @@ class vtkBlockItem;
 class vtkChartXY;
 class vtkContextActor;
 class vtkContextScene;
+class vtkImageData;
 class vtkRenderWindow;
 class vtkRenderer;
 class vtkTable;
@@ -119,12 +121,25 @@ public:
     vtkChartXY* amplitudeChart() const;
     vtkChartXY* historyChart() const;
 
+    /// Chart 0 (spectrum), 1 (amplitudes) or 2 (Hs strip) of the data last shown, with its title
+    /// and legend and the same axis options, drawn alone offscreen on a white page of width x
+    /// height pixels (each in [kChartPageMin, kChartPageMax], ChartFiles.h), whether or not the
+    /// charts are on screen: as pixels (renderImage) or as an SVG, PDF or EPS file by the path's
+    /// extension (writeVector). VTK renders through GLX: needs an X display. Throw
+    /// std::invalid_argument for another chart, size or extension, writeVector
+    /// std::runtime_error when the file cannot be written.
+    vtkSmartPointer<vtkImageData> renderImage(int chart, int width, int height) const;
+    void writeVector(int chart, int width, int height, const std::string& path) const;
+
     /// How many times the layers have been drawn (into their textures) so far, and the wall-clock
     /// seconds that took.
     int chartRenders() const;
     double chartRenderSeconds() const;
 
 private:
+    /// Draws `chart` alone on a page (renderImage) and hands `use` the rendered window.
+    void onPage(int chart, int width, int height,
+                const std::function<void(vtkRenderWindow*)>& use) const;
     void buildSpectrumChart();
     void buildAmplitudeChart();
     void buildHistoryChart();
@@ -165,6 +180,7 @@ private:
     bool m_hasHistory = false;
     bool m_spectrumVisible = true;
     bool m_amplitudesVisible = true;
+    int m_alone = -1; // a page of one chart (onPage): the only chart laid out and shown
     bool m_logScale = false;
     SpectrumAxis m_axis = SpectrumAxis::AngularFrequency;
     unsigned long long m_generation = 0;

@@ -15,11 +15,13 @@
 
 #include <array>
 #include <cstddef>
+#include <string>
 #include <vector>
 
 class vtkBlockItem;
 class vtkChartXY;
 class vtkContextScene;
+class vtkImageData;
 class vtkPlot;
 class vtkTable;
 
@@ -61,6 +63,13 @@ public:
     static int sizeClass(double amplitude, double largest);
 
     vtkChartXY* chart() const;
+    /// The chart of the data last shown, title and legend included, drawn alone offscreen on a
+    /// white page of width x height pixels (each in [kChartPageMin, kChartPageMax], ChartFiles.h):
+    /// as pixels, or as an SVG, PDF or EPS file by the path's extension. Needs an X display (GLX).
+    /// Throw std::invalid_argument for another size or extension, writeVector std::runtime_error
+    /// when the file cannot be written.
+    vtkSmartPointer<vtkImageData> renderImage(int width, int height) const;
+    void writeVector(int width, int height, const std::string& path) const;
     /// The plot of the components in `state` and size class `size`, and that of the "+" marks of
     /// the non-zero targets of size class `size`.
     vtkPlot* statePlot(ComponentState state, int size) const;

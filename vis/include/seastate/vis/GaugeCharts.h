@@ -68,6 +68,10 @@ public:
     /// VTK renders through GLX: needs an X display. Throws std::invalid_argument for another
     /// chart or size.
     vtkSmartPointer<vtkImageData> renderImage(int chart, int width, int height) const;
+    /// The same page as an SVG, PDF or EPS file by the path's extension (ChartFiles.h). Throws
+    /// std::invalid_argument for another chart, size or extension, std::runtime_error when the
+    /// file cannot be written.
+    void writeVector(int chart, int width, int height, const std::string& path) const;
     vtkChartXY* elevationChart() const;
     vtkChartXY* spectrumChart() const;
 
