@@ -10,6 +10,8 @@
 #include <seastate/core/NumberText.h>
 #include <seastate/core/Quoted.h>
 #include <seastate/core/RecordStatistics.h>
+#include <seastate/core/Spectrum.h>
+#include <seastate/core/WindSchedule.h>
 #include <seastate/vis/RecordPlots.h>
 
 #include <nlohmann/json.hpp>
@@ -18,6 +20,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <scenario/ScenarioJson.h>
 #include <sstream>
 #include <stdexcept>
 
@@ -29,8 +32,40 @@ struct StatsOptions {
     std::string column; ///< eta column; empty = "eta", else "dy"
     int segment = 0;
     std::string format;
-    std::string plot; ///< prefix of the PNG charts; empty = none
+    std::string plot;     ///< prefix of the PNG charts; empty = none
+    std::string scenario; ///< --plot's target: the scenario the record was taken of; empty = none
 };
+
+/// The target S(f) (m^2/Hz) of `scenario`'s steady sea under its wind at time t (s), at the
+/// Welch frequencies f (Hz): S(f) = 2 pi S(w) at w = 2 pi f.
+vis::RecordTarget plotTarget(const std::string& path, double t, const std::vector<double>& f) {
+    core::Scenario scenario;
+    try {
+        scenario = loadScenarioFile(path);
+    } catch (const std::exception& error) {
+        throw UsageError("--scenario: " + std::string(error.what()));
+    }
+    const core::WindState wind = core::WindSchedule(scenario.wind).at(t);
+    std::unique_ptr<core::Spectrum> spectrum;
+    try {
+        spectrum =
+            core::makeSpectrum(scenario.seaParams(wind.speed, wind.direction).spectrumParams());
+    } catch (const std::exception& error) {
+        throw UsageError("--scenario " + core::quotePath(path) +
+                         ": no target spectrum: " + error.what());
+    }
+    constexpr double kTwoPi = 6.28318530717958647692;
+    vis::RecordTarget target;
+    for (const double frequency : f) {
+        if (frequency > 0.0) {
+            target.frequency.push_back(frequency);
+            target.density.push_back(kTwoPi * spectrum->density(kTwoPi * frequency));
+        }
+    }
+    target.label =
+        "target S(f), " + formatNumber(wind.speed) + " m/s at t = " + formatNumber(t) + " s";
+    return target;
+}
 
 std::vector<std::string> splitCsv(const std::string& line) {
     std::vector<std::string> fields;
@@ -123,6 +158,9 @@ void readRecord(const StatsOptions& o, std::vector<double>& t, std::vector<doubl
 }
 
 void run(const StatsOptions& o) {
+    if (!o.scenario.empty() && o.plot.empty()) {
+        throw UsageError("--scenario gives --plot its target: it needs --plot PREFIX");
+    }
     if (!o.plot.empty() && std::getenv("DISPLAY") == nullptr) {
         // Checked before any work: Debian's VTK renders only through GLX.
         throw std::runtime_error("--plot needs an X display (VTK renders through GLX here); "
@@ -141,7 +179,13 @@ void run(const StatsOptions& o) {
         throw UsageError(core::quotePath(o.file) + ": " + error.what());
     }
     if (!o.plot.empty()) {
-        vis::writeRecordPlots(s, o.plot + "-spectrum.png", o.plot + "-heights.png");
+        // The target of the wind at the record's end: a record taken during a wind change is
+        // compared with the sea the wind was making then.
+        const vis::RecordTarget target = o.scenario.empty()
+                                             ? vis::RecordTarget{}
+                                             : plotTarget(o.scenario, t.back(), s.frequency);
+        vis::writeRecordPlots(s, o.plot + "-spectrum.png", o.plot + "-heights.png",
+                              o.scenario.empty() ? nullptr : &target);
     }
     const std::vector<std::tuple<std::string, double, std::string>> rows = {
         {"samples", s.samples, ""},
@@ -260,6 +304,11 @@ void addStatsCommand(CLI::App& app) {
     command->add_option("--plot", o->plot,
                         "Also write PREFIX-spectrum.png (Welch spectrum) and PREFIX-heights.png "
                         "(heights and crests against Rayleigh); needs an X display (xvfb-run)");
+    command->add_option(
+        "--scenario", o->scenario,
+        "With --plot: the scenario the record was taken of (seastate probe "
+        "--scenario FILE); its target S(f) at the record's last time is drawn beside "
+        "the Welch spectrum");
     command->callback([o] { run(*o); });
 }
 

@@ -47,3 +47,13 @@ add_test(NAME render.ChartFiles COMMAND ${SEASTATE_WITH_DISPLAY}
                                         $<TARGET_FILE:seastate_chart_files_tests>)
 set_tests_properties(render.ChartFiles PROPERTIES LABELS render TIMEOUT 120)
 seastate_needs_display(render.ChartFiles)
+
+# The charts of stats --plot: the band against chi-square quantiles, the target, drawn offscreen.
+add_executable(seastate_record_plots_tests RecordPlotsTest.cpp)
+target_link_libraries(seastate_record_plots_tests PRIVATE SeaState::vis GTest::gtest_main)
+vtk_module_autoinit(TARGETS seastate_record_plots_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_record_plots_tests)
+add_test(NAME render.RecordPlots COMMAND ${SEASTATE_WITH_DISPLAY}
+                                         $<TARGET_FILE:seastate_record_plots_tests>)
+set_tests_properties(render.RecordPlots PROPERTIES LABELS render TIMEOUT 120)
+seastate_needs_display(render.RecordPlots)

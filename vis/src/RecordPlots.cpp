@@ -32,6 +32,11 @@
 namespace seastate::vis {
 namespace {
 
+constexpr unsigned char kBlue[3] = {31, 119, 180};
+constexpr unsigned char kBlack[3] = {20, 20, 20};
+constexpr unsigned char kGrey[3] = {90, 90, 90};
+constexpr unsigned char kGreen[3] = {44, 160, 44};
+
 /// A table of named columns of equal length.
 vtkSmartPointer<vtkTable>
 makeTable(const std::vector<std::pair<const char*, std::vector<double>>>& columns) {
@@ -64,9 +69,8 @@ std::string threeDigits(double value) {
     return text;
 }
 
-/// Renders `chart` alone on `view`'s white page and writes it to `path`.
-void renderChart(vtkContextView* view, vtkChartXY* chart, const char* title, const char* xTitle,
-                 const char* yTitle, const std::string& path) {
+/// The titles, fonts and legend of a record chart.
+void styleChart(vtkChartXY* chart, const char* title, const char* xTitle, const char* yTitle) {
     chart->SetTitle(title);
     chart->GetTitleProperties()->SetFontSize(18);
     chart->GetAxis(vtkAxis::BOTTOM)->SetTitle(xTitle);
@@ -77,6 +81,10 @@ void renderChart(vtkContextView* view, vtkChartXY* chart, const char* title, con
     }
     chart->SetShowLegend(true);
     chart->GetLegend()->GetLabelProperties()->SetFontSize(13);
+}
+
+/// Renders `chart` alone on `view`'s white page and writes it to `path`.
+void renderChart(vtkContextView* view, vtkChartXY* chart, const std::string& path) {
     view->GetScene()->ClearItems();
     view->GetScene()->AddItem(chart);
     writePng(captureImage(view->GetRenderWindow()), path);
@@ -84,23 +92,12 @@ void renderChart(vtkContextView* view, vtkChartXY* chart, const char* title, con
 
 } // namespace
 
-void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectrumPath,
-                      const std::string& heightsPath) {
+vtkSmartPointer<vtkChartXY> makeRecordSpectrumChart(const core::RecordStatistics& s,
+                                                    const RecordTarget* target) {
     if (s.frequency.empty() || s.frequency.size() != s.density.size()) {
         throw std::runtime_error("the record has no spectrum to plot");
     }
-    // One window for both charts: an X server started without -noreset (xvfb-run's default)
-    // resets when its last client leaves, and a second window opened then cannot reach it.
-    const vtkSmartPointer<vtkRenderWindow> window =
-        makeOffscreenWindow(kRecordPlotWidth, kRecordPlotHeight);
-    vtkNew<vtkContextView> view;
-    view->SetRenderWindow(window);
-    view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
-    static constexpr unsigned char kBlue[3] = {31, 119, 180};
-    static constexpr unsigned char kGrey[3] = {90, 90, 90};
-    static constexpr unsigned char kGreen[3] = {44, 160, 44};
-
-    vtkNew<vtkChartXY> spectrum;
+    auto spectrum = vtkSmartPointer<vtkChartXY>::New();
     double peak = 0.0;
     for (const double value : s.density) {
         peak = std::max(peak, value);
@@ -121,6 +118,18 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
     }
     const auto welch = makeTable({{"f (Hz)", s.frequency}, {"Welch S(f)", s.density}});
     addLine(spectrum, welch, 1, kBlue, 2.0F);
+    // The sea's target, dashed, as the GUI's gauge spectra draw it.
+    if (target != nullptr && !target->frequency.empty() &&
+        target->frequency.size() == target->density.size()) {
+        const std::string label = target->label.empty() ? "target S(f)" : target->label;
+        const auto curve =
+            makeTable({{"f (Hz)", target->frequency}, {label.c_str(), target->density}});
+        vtkPlot* line = addLine(spectrum, curve, 1, kBlack, 2.0F);
+        line->GetPen()->SetLineType(vtkPen::DASH_LINE);
+        for (const double value : target->density) {
+            peak = std::max(peak, value);
+        }
+    }
     // Up to where the density has fallen below 1 % of its peak for good (the tail to the Nyquist
     // frequency is empty and would squeeze the sea into a corner), with a margin.
     double fMax = s.frequency.back();
@@ -144,7 +153,25 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
              : std::string("Tp not resolved (record under ") +
                    threeDigits(core::limits::kResolvedRecordPeakPeriods) + " peak periods)") +
         ", df " + threeDigits(s.df) + " Hz";
-    renderChart(view, spectrum, spectrumTitle.c_str(), "f (Hz)", "S(f) (m^2/Hz)", spectrumPath);
+    styleChart(spectrum, spectrumTitle.c_str(), "f (Hz)", "S(f) (m^2/Hz)");
+    return spectrum;
+}
+
+void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectrumPath,
+                      const std::string& heightsPath, const RecordTarget* target) {
+    if (s.frequency.empty() || s.frequency.size() != s.density.size()) {
+        throw std::runtime_error("the record has no spectrum to plot");
+    }
+    // One window for both charts: an X server started without -noreset (xvfb-run's default)
+    // resets when its last client leaves, and a second window opened then cannot reach it.
+    const vtkSmartPointer<vtkRenderWindow> window =
+        makeOffscreenWindow(kRecordPlotWidth, kRecordPlotHeight);
+    vtkNew<vtkContextView> view;
+    view->SetRenderWindow(window);
+    view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+
+    const vtkSmartPointer<vtkChartXY> spectrum = makeRecordSpectrumChart(s, target);
+    renderChart(view, spectrum, spectrumPath);
 
     vtkNew<vtkChartXY> heights;
     // Every wave at its rank: P(H > H_i) ~ (i - 1/2) / N for the i-th highest of N, on a log
@@ -207,8 +234,9 @@ void writeRecordPlots(const core::RecordStatistics& s, const std::string& spectr
     heights->GetAxis(vtkAxis::BOTTOM)->SetRange(0.0, top * 1.05);
     const std::string heightsTitle = "Heights against Rayleigh: " + std::to_string(s.waves) +
                                      " waves, Hs " + threeDigits(s.hs) + " m";
-    renderChart(view, heights, heightsTitle.c_str(), "x (H / Hs, or C / (Hs/2))",
-                "probability of exceedance (log)", heightsPath);
+    styleChart(heights, heightsTitle.c_str(), "x (H / Hs, or C / (Hs/2))",
+               "probability of exceedance (log)");
+    renderChart(view, heights, heightsPath);
 }
 
 } // namespace seastate::vis
