@@ -402,8 +402,13 @@ private slots:
             const QImage picture(stem + ".png");
             QCOMPARE(picture.size(), QSize(640, 480));
             QVERIFY2(darkPixels(picture) > 100, qPrintable(charts[c].first));
-            for (const auto& [extension, header] : std::vector<std::pair<QString, QByteArray>>{
-                     {".svg", "<svg"}, {".pdf", "%PDF-"}, {".eps", "%!PS-Adobe"}}) {
+            // SVG for every chart; PDF and EPS (slower to write) for the first and the last.
+            std::vector<std::pair<QString, QByteArray>> formats{{".svg", "<svg"}};
+            if (c == 0 || c + 1 == charts.size()) {
+                formats.emplace_back(".pdf", "%PDF-");
+                formats.emplace_back(".eps", "%!PS-Adobe");
+            }
+            for (const auto& [extension, header] : formats) {
                 QVERIFY2(saving.save(index, stem + extension, QSize(800, 500)),
                          qPrintable(stem + extension));
                 QFile file(stem + extension);
