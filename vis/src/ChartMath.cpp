@@ -1,6 +1,8 @@
 // Round ticks and the step outline of the effective spectrum.
 #include <seastate/vis/ChartMath.h>
 
+#include <vtkAxis.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,15 +14,13 @@ double niceStep(double span, int maxIntervals) {
     if (!(span > 0.0) || !std::isfinite(span) || maxIntervals < 1) {
         return 1.0;
     }
-    const double raw = span / maxIntervals;
+    // vtkAxis::NiceNumber(f, true) takes the step's leading factor f in [1, 10) to the least of
+    // 1, 2, 5 or 10 at or above it, as vtkAxis's own ticks do. A relative slack of 1e-9 keeps an
+    // exact multiple that division left a hair above it (0.3 / 3 = 0.10000000000000002) from
+    // moving up a step.
+    const double raw = span / maxIntervals * (1.0 - 1e-9);
     const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-    for (const double m : {1.0, 2.0, 5.0, 10.0}) {
-        // A relative slack of 1e-9 keeps an exact multiple (0.5 / 5 = 0.1) from moving up a step.
-        if (m * decade >= raw * (1.0 - 1e-9)) {
-            return m * decade;
-        }
-    }
-    return 10.0 * decade;
+    return vtkAxis::NiceNumber(raw / decade, true) * decade;
 }
 
 std::vector<double> niceTicks(double lo, double hi, int maxIntervals, bool inside) {
