@@ -3,6 +3,14 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
   InteractionWidgets RenderingAnnotation)
 
+# The window's logic that needs no widgets (the camera's geometry, the gauges' records, the
+# keyboard table): core and QtCore only, so its tests run without a display.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
+add_library(seastate_gui_logic STATIC CameraMath.cpp GaugeRecords.cpp KeyTable.cpp)
+target_include_directories(seastate_gui_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(seastate_gui_logic PUBLIC SeaState::core Qt5::Core)
+seastate_configure_target(seastate_gui_logic)
+
 # Everything but main(), so the GUI tests link the same window.
 add_library(seastate_gui STATIC
   ChartDock.cpp
@@ -13,19 +21,16 @@ add_library(seastate_gui STATIC
   DirectionsDock.cpp
   DockLayout.cpp
   ExportDialog.cpp
-  CameraMath.cpp
   ExportJob.cpp
   ExportRunner.cpp
   FileActions.cpp
   FrameBenchmark.cpp
   GaugeDock.cpp
-  GaugeRecords.cpp
   FramePresenter.cpp
   GuiDialogs.cpp
   GuiSettings.cpp
   HeapSettings.cpp
   InfoPanel.cpp
-  KeyTable.cpp
   MainWindow.cpp
   OrientationTriad.cpp
   SavableCharts.cpp
@@ -38,7 +43,7 @@ add_library(seastate_gui STATIC
 set_target_properties(seastate_gui PROPERTIES AUTOMOC ON)
 target_include_directories(seastate_gui PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}"
                                                 "${CMAKE_CURRENT_SOURCE_DIR}/..")
-target_link_libraries(seastate_gui PUBLIC SeaState::vis seastate_scenario seastate_run Qt5::Widgets
+target_link_libraries(seastate_gui PUBLIC seastate_gui_logic SeaState::vis seastate_scenario seastate_run Qt5::Widgets
                                           ${VTK_LIBRARIES})
 target_compile_definitions(seastate_gui PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS seastate_gui MODULES ${VTK_LIBRARIES})

@@ -61,7 +61,7 @@ seastate_needs_display(gui.soak)
 
 # The turntable camera's and the horizon's geometry (no display needed).
 add_executable(seastate_camera_math_tests CameraMathTest.cpp)
-target_link_libraries(seastate_camera_math_tests PRIVATE seastate_gui GTest::gtest_main)
+target_link_libraries(seastate_camera_math_tests PRIVATE seastate_gui_logic GTest::gtest_main)
 seastate_configure_target(seastate_camera_math_tests)
 gtest_discover_tests(seastate_camera_math_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
@@ -70,3 +70,9 @@ add_executable(seastate_heap_settings_tests HeapSettingsTest.cpp)
 target_link_libraries(seastate_heap_settings_tests PRIVATE seastate_gui GTest::gtest_main)
 seastate_configure_target(seastate_heap_settings_tests)
 gtest_discover_tests(seastate_heap_settings_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+
+# The keyboard table and the gauges' records (no display, no widgets: seastate_gui_logic).
+add_executable(seastate_gui_logic_tests GuiLogicTest.cpp)
+target_link_libraries(seastate_gui_logic_tests PRIVATE seastate_gui_logic GTest::gtest_main)
+seastate_configure_target(seastate_gui_logic_tests)
+gtest_discover_tests(seastate_gui_logic_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
