@@ -1,6 +1,7 @@
 // File choosers, the buoy record chooser, the keyboard help and the writes behind Save.
 #include "GuiDialogs.h"
 
+#include "KeyTable.h"
 #include "measured/MeasuredFiles.h"
 #include "measured/RecordSummary.h"
 #include "scenario/ScenarioJson.h"
@@ -21,24 +22,6 @@
 #include <string>
 
 namespace seastate::app {
-namespace {
-
-const char* kKeyboardHelp = R"(<table cellpadding="3">
-<tr><td><b>W</b> / <b>Up</b></td><td>move the viewpoint forward (the grid follows, snapped)</td></tr>
-<tr><td><b>S</b> / <b>Down</b></td><td>move the viewpoint back</td></tr>
-<tr><td><b>A</b> / <b>Left</b>, <b>D</b> / <b>Right</b></td><td>move the viewpoint left / right</td></tr>
-<tr><td><b>+</b> / <b>-</b></td><td>wind speed up / down by 1 m/s</td></tr>
-<tr><td><b>[</b> / <b>]</b></td><td>turn the wind by -15 / +15 degrees</td></tr>
-<tr><td><b>Space</b></td><td>pause / play</td></tr>
-<tr><td><b>,</b> / <b>.</b></td><td>pause and step back / forward by 0.05 s (the timeline)</td></tr>
-<tr><td><b>R</b></td><td>reset the sea to t = 0 and the camera</td></tr>
-<tr><td><b>1</b> / <b>2</b></td><td>top view / oblique view (the default)</td></tr>
-<tr><td><b>3</b> / <b>4</b></td><td>looking downwind / across the wind</td></tr>
-<tr><td><b>F</b></td><td>show / hide the Charts dock</td></tr>
-<tr><td>mouse</td><td>left drag orbits, right drag or wheel zooms, middle drag pans</td></tr>
-</table>)";
-
-} // namespace
 
 QString askOpenPath(QWidget* parent, const QString& title, const QString& folder,
                     const QString& filter) {
@@ -78,8 +61,8 @@ std::optional<QString> askBuoyRecord(QWidget* parent, const QString& path) {
 }
 
 void showKeyboardHelp(QWidget* parent) {
-    QMessageBox box(QMessageBox::Information, QObject::tr("Keyboard"),
-                    QString::fromUtf8(kKeyboardHelp), QMessageBox::Ok, parent);
+    QMessageBox box(QMessageBox::Information, QObject::tr("Keyboard"), keyboardHelpHtml(),
+                    QMessageBox::Ok, parent);
     box.setTextFormat(Qt::RichText);
     box.exec();
 }

@@ -1,6 +1,7 @@
 // The keyboard table of the GUI.
 #include "KeyTable.h"
 
+#include <QStringList>
 #include <Qt>
 
 namespace seastate::app {
@@ -48,6 +49,53 @@ std::optional<KeyCommand> keyCommand(int key) {
         return std::nullopt;
     }
     return command;
+}
+
+int actionKey(KeyAction action) {
+    static constexpr std::array<int, kKeyActions> kKeys{
+        Qt::Key_Space, Qt::Key_Comma, Qt::Key_Period, Qt::Key_R, Qt::Key_F,
+        Qt::Key_1,     Qt::Key_2,     Qt::Key_3,      Qt::Key_4};
+    return kKeys.at(static_cast<std::size_t>(action));
+}
+
+const std::array<KeyRow, 12>& keyRows() {
+    static constexpr std::array<KeyRow, 12> kRows{{
+        {"W / Up", "move the viewpoint forward (the grid follows, snapped)"},
+        {"S / Down", "move the viewpoint back"},
+        {"A / Left; D / Right", "move the viewpoint left / right"},
+        {"+ / -", "wind speed up / down by 1 m/s"},
+        {"[ / ]", "turn the wind by -15 / +15 degrees"},
+        {"Space", "pause / play"},
+        {", / .", "pause and step back / forward by 0.05 s (the timeline)"},
+        {"R", "reset the sea to t = 0 and the camera"},
+        {"1 / 2", "top view / oblique view (the default)"},
+        {"3 / 4", "looking downwind / across the wind"},
+        {"F", "show / hide the Charts dock"},
+        {"mouse", "left drag orbits, right drag or wheel zooms, middle drag pans"},
+    }};
+    return kRows;
+}
+
+QString keyboardHelpHtml() {
+    QString html = QStringLiteral("<table cellpadding=\"3\">\n");
+    for (const KeyRow& row : keyRows()) {
+        const QString keys = QString::fromLatin1(row.keys).toHtmlEscaped();
+        // Each key bold, the separators plain: "<b>W</b> / <b>Up</b>".
+        QStringList parts;
+        for (const QString& alternative : keys.split(QStringLiteral("; "))) {
+            QStringList names;
+            for (const QString& name : alternative.split(QStringLiteral(" / "))) {
+                names << (QString::fromLatin1(row.keys) == QStringLiteral("mouse")
+                              ? name
+                              : QStringLiteral("<b>%1</b>").arg(name));
+            }
+            parts << names.join(QStringLiteral(" / "));
+        }
+        html += QStringLiteral("<tr><td>%1</td><td>%2</td></tr>\n")
+                    .arg(parts.join(QStringLiteral(", ")),
+                         QString::fromLatin1(row.does).toHtmlEscaped());
+    }
+    return html + QStringLiteral("</table>");
 }
 
 } // namespace seastate::app

@@ -1,6 +1,8 @@
 // The timeline's widgets and actions.
 #include "Timeline.h"
 
+#include "KeyTable.h"
+
 #include <QAction>
 #include <QLabel>
 #include <QMenu>
@@ -18,11 +20,11 @@ Timeline::Timeline(QAction* pause, QWidget* parent) : QToolBar(tr("Timeline"), p
     setObjectName(QStringLiteral("timeline"));
     m_stepBack =
         new QAction(style()->standardIcon(QStyle::SP_MediaSkipBackward), tr("Step &back"), this);
-    m_stepBack->setShortcut(QKeySequence(Qt::Key_Comma));
+    m_stepBack->setShortcut(QKeySequence(actionKey(KeyAction::StepBack)));
     m_stepBack->setToolTip(tr("Pause and show the sea %1 s earlier (,)").arg(kStep));
     m_stepForward =
         new QAction(style()->standardIcon(QStyle::SP_MediaSkipForward), tr("Step &forward"), this);
-    m_stepForward->setShortcut(QKeySequence(Qt::Key_Period));
+    m_stepForward->setShortcut(QKeySequence(actionKey(KeyAction::StepForward)));
     m_stepForward->setToolTip(tr("Pause and show the sea %1 s later (.)").arg(kStep));
     m_exportFrame = new QAction(tr("Export this &frame..."), this);
     m_exportFrame->setToolTip(tr("Export the frame shown, through the export dialog"));

@@ -1,6 +1,8 @@
 // The shared actions of the GUI and the menus made of them.
 #include "ViewActions.h"
 
+#include "KeyTable.h"
+
 #include <QAction>
 #include <QActionGroup>
 #include <QMenu>
@@ -35,9 +37,11 @@ void checkData(QActionGroup* group, const QString& value) {
 } // namespace
 
 ViewActions::ViewActions(QWidget* window)
-    : QObject(window), m_pause(checkable(window, tr("&Pause"), false, QKeySequence(Qt::Key_Space))),
+    : QObject(window),
+      m_pause(checkable(window, tr("&Pause"), false, QKeySequence(actionKey(KeyAction::Pause)))),
       m_reset(new QAction(tr("&Reset"), window)),
-      m_overlays(checkable(window, tr("C&harts"), true, QKeySequence(Qt::Key_F))),
+      m_overlays(
+          checkable(window, tr("C&harts"), true, QKeySequence(actionKey(KeyAction::Charts)))),
       m_spectrum(checkable(window, tr("&Spectrum chart"), true)),
       m_amplitudes(checkable(window, tr("&Component amplitude charts"), true)),
       m_scalarBar(checkable(window, tr("Scalar &bar"), true)),
@@ -46,7 +50,7 @@ ViewActions::ViewActions(QWidget* window)
       m_fixedRange(checkable(window, tr("Fi&xed colour range"), false)),
       m_resetLayout(new QAction(tr("Reset &layout"), window)), m_fields(new QActionGroup(this)),
       m_colormaps(new QActionGroup(this)), m_spectrumAxes(new QActionGroup(this)) {
-    m_reset->setShortcut(QKeySequence(Qt::Key_R));
+    m_reset->setShortcut(QKeySequence(actionKey(KeyAction::Reset)));
     window->addAction(m_reset);
     for (const vis::ColorField field : vis::allColorFields()) {
         QAction* action = m_fields->addAction(QString::fromStdString(vis::fieldTitle(field)));
@@ -89,7 +93,8 @@ ViewActions::ViewActions(QWidget* window)
     }};
     for (const auto& [preset, text] : presets) {
         auto* action = new QAction(text, window);
-        action->setShortcut(QKeySequence(Qt::Key_1 + static_cast<int>(presetIndex(preset))));
+        action->setShortcut(QKeySequence(actionKey(static_cast<KeyAction>(
+            static_cast<std::size_t>(KeyAction::PresetTop) + presetIndex(preset)))));
         window->addAction(action);
         connect(action, &QAction::triggered, this,
                 [this, preset = preset] { emit viewPresetChosen(preset); });

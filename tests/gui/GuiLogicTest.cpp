@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 using namespace seastate;
@@ -67,4 +68,27 @@ TEST(GaugeRecords, gaugesAndTheirRecordsAreCapped) {
     EXPECT_NEAR(record.t.back(), app::GaugeRecords::kMaxSeconds + 50.0, 1e-6);
     EXPECT_NEAR(record.t.front(), 50.0, 1e-6);
     EXPECT_EQ(record.eta.back(), 0.0);
+}
+
+TEST(KeyTable, theActionsKeysAndTheHelpComeFromOneTable) {
+    // Each shared action's key, and Help shows each under the same name.
+    const std::vector<std::pair<app::KeyAction, const char*>> named{
+        {app::KeyAction::Pause, "<b>Space</b>"},   {app::KeyAction::StepBack, "<b>,</b>"},
+        {app::KeyAction::StepForward, "<b>.</b>"}, {app::KeyAction::Reset, "<b>R</b>"},
+        {app::KeyAction::Charts, "<b>F</b>"},      {app::KeyAction::PresetTop, "<b>1</b>"},
+        {app::KeyAction::PresetAcross, "<b>4</b>"}};
+    const QString help = app::keyboardHelpHtml();
+    EXPECT_EQ(app::actionKey(app::KeyAction::Pause), Qt::Key_Space);
+    EXPECT_EQ(app::actionKey(app::KeyAction::StepBack), Qt::Key_Comma);
+    EXPECT_EQ(app::actionKey(app::KeyAction::PresetTop), Qt::Key_1);
+    EXPECT_EQ(app::actionKey(app::KeyAction::PresetAcross), Qt::Key_4);
+    for (const auto& [action, name] : named) {
+        EXPECT_TRUE(help.contains(QString::fromLatin1(name))) << name;
+        // No action's key is also a keyCommand key.
+        EXPECT_FALSE(app::keyCommand(app::actionKey(action))) << name;
+    }
+    EXPECT_EQ(help.count(QStringLiteral("<tr>")), static_cast<int>(app::keyRows().size()));
+    EXPECT_TRUE(help.contains(QStringLiteral("<b>W</b> / <b>Up</b>")));
+    EXPECT_TRUE(help.contains(QStringLiteral("<b>A</b> / <b>Left</b>, <b>D</b> / <b>Right</b>")));
+    EXPECT_TRUE(help.contains(QStringLiteral("<td>mouse</td>")));
 }
