@@ -10,6 +10,8 @@ packages=(
   # FFTW (single precision), the peer bench_evaluate times beside the evaluator (optional).
   libfftw3-dev
   libvtk9-dev python3-vtk9
+  # Charts saved as SVG, PDF or EPS: VTK's GL2PS exporter links the system gl2ps.
+  libgl2ps-dev
   # `mpirun -np N seastate run` (SEASTATE_MPI): OpenMPI, which libvtk9-dev pulls in as well.
   openmpi-bin libopenmpi-dev
   # The GUI (Qt 5 with VTK's Qt widget) and what renders it here: Debian's VTK uses GLX only, so

@@ -6,6 +6,7 @@
 #include "ChartsDock.h"
 #include "ControlsDock.h"
 #include "DirectionsDock.h"
+#include "DockLayout.h"
 #include "ExportRunner.h"
 #include "FileActions.h"
 #include "FramePresenter.h"
@@ -130,7 +131,7 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
     connect(m_charts, &QDockWidget::visibilityChanged, this, [this](bool visible) {
         if (visible && m_directionsEnlarged) {
             m_directionsEnlarged = false;
-            resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
+            resizeDocks({m_charts}, {dockSizes(size()).bottomHeight}, Qt::Vertical);
         }
     });
     m_export = new ExportRunner(this);
@@ -291,7 +292,7 @@ void MainWindow::resetLayout() {
     const vis::ChartOverlays& charts = m_scene->overlays();
     m_charts->setVisible(charts.spectrumVisible() || charts.amplitudesVisible());
     m_charts->raise();
-    resizeDocks({m_charts}, {std::max(200, height() / 3)}, Qt::Vertical);
+    applyDockLayout(*this);
 }
 
 void MainWindow::fitDirections() {

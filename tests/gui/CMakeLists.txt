@@ -43,6 +43,9 @@ seastate_add_qtests(seastate_direction_convention_tests DirectionConventionTest.
 
 # The 3D view's vertical section: off by default, toggled from the View menu.
 seastate_add_qtests(seastate_section_gui_tests SectionTest.cpp gui.section 120)
+# How the docks share the window at 1024x700, 1280x800 and 1920x1080 (DockLayout).
+seastate_add_qtests(seastate_dock_layout_tests DockLayoutTest.cpp gui.layout 120
+  DEFINITIONS SEASTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The command line's first look: help and version without a display, a clear message without one,
 # a first window that fits a 1024x700 screen.
@@ -66,7 +69,7 @@ seastate_needs_display(gui.soak)
 
 # The turntable camera's and the horizon's geometry (no display needed).
 add_executable(seastate_camera_math_tests CameraMathTest.cpp)
-target_link_libraries(seastate_camera_math_tests PRIVATE seastate_gui GTest::gtest_main)
+target_link_libraries(seastate_camera_math_tests PRIVATE seastate_gui_logic GTest::gtest_main)
 seastate_configure_target(seastate_camera_math_tests)
 gtest_discover_tests(seastate_camera_math_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
@@ -75,3 +78,9 @@ add_executable(seastate_heap_settings_tests HeapSettingsTest.cpp)
 target_link_libraries(seastate_heap_settings_tests PRIVATE seastate_gui GTest::gtest_main)
 seastate_configure_target(seastate_heap_settings_tests)
 gtest_discover_tests(seastate_heap_settings_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+
+# The keyboard table and the gauges' records (no display, no widgets: seastate_gui_logic).
+add_executable(seastate_gui_logic_tests GuiLogicTest.cpp)
+target_link_libraries(seastate_gui_logic_tests PRIVATE seastate_gui_logic GTest::gtest_main)
+seastate_configure_target(seastate_gui_logic_tests)
+gtest_discover_tests(seastate_gui_logic_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)

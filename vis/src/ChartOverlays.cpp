@@ -80,8 +80,11 @@ void styleChart(vtkChartXY* chart, const char* xTitle, const char* yTitle) {
     detail::styleAxis(chart->GetAxis(vtkAxis::LEFT), yTitle);
     chart->SetShowLegend(true);
     vtkChartLegend* legend = chart->GetLegend();
-    // 9 points: at 10 the legend took nearly half a chart in a 1024 px window.
+    // 9 points, short symbols and little padding: with 10 points and VTK's 25 px symbols the
+    // legend took 40 % of a chart in a 1024 px window; now at most about a quarter.
     legend->GetLabelProperties()->SetFontSize(9);
+    legend->SetSymbolWidth(14.0F);
+    legend->SetPadding(3.0F);
     legend->GetBrush()->SetColorF(1.0, 1.0, 1.0, 1.0);
     // Outside the data area, right of it: the chart narrows its plot to make room.
     legend->SetInline(false);
@@ -345,15 +348,30 @@ void ChartOverlays::buildHistoryChart() {
 }
 
 void ChartOverlays::layout(int width, int height) {
+    constexpr float kNarrowChart = 320.0F; // pixels
     const float w = static_cast<float>(std::max(width, 100));
     const float h = static_cast<float>(std::max(height, 60));
     const float margin = 4.0F;
-    // Shares of the width: the spectrum (with its legend) the most, the strip the least.
-    std::array<float, 3> share{0.41F, 0.36F, 0.23F};
+    // Shares of the width: the spectrum and the amplitudes (each with its legend) the most, the
+    // strip (no legend) the least.
+    std::array<float, 3> share{0.40F, 0.42F, 0.18F};
     if (!m_amplitudesVisible) {
         share = {1.0F, 0.0F, 0.0F};
     } else if (!m_spectrumVisible) {
         share = {0.0F, 0.6F, 0.4F};
+    }
+    if (m_alone >= 0) {
+        share = {0.0F, 0.0F, 0.0F};
+        share.at(static_cast<std::size_t>(m_alone)) = 1.0F;
+        for (std::size_t i = 0; i < share.size(); ++i) {
+            const bool shown = share[i] > 0.0F;
+            (i == 0   ? m_spectrumChart
+             : i == 1 ? m_amplitudeChart
+                      : m_historyChart)
+                ->SetVisible(shown);
+            m_backdrops[i]->SetVisible(shown);
+            m_titles[i]->SetVisible(shown);
+        }
     }
     const std::array<vtkChartXY*, 3> charts{m_spectrumChart, m_amplitudeChart, m_historyChart};
     float x = margin;
@@ -368,6 +386,9 @@ void ChartOverlays::layout(int width, int height) {
                                    panel.GetWidth(), kTitleHeight);
         charts[i]->SetSize(vtkRectf(panel.GetX(), panel.GetY(), panel.GetWidth(),
                                     std::max(panel.GetHeight() - kTitleHeight, 1.0F)));
+        // A point smaller on a narrow chart (a 1024 px window), so that the legend stays about a
+        // quarter of it.
+        charts[i]->GetLegend()->GetLabelProperties()->SetFontSize(cw < kNarrowChart ? 8 : 9);
         if (share[i] > 0.0F) {
             x += cw + margin;
         }
