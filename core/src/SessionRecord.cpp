@@ -128,18 +128,23 @@ SpectrumCurves SessionRecord::spectrum(const SeaSession& session) const {
     const WindModel* runStart = session.runStart();
     const double settled = m_history.empty() ? -1.0 : m_history.back().settledWind;
     const double fromSpeed = runStart != nullptr ? runStart->windSpeed() : settled;
-    std::unique_ptr<Spectrum> previous;
+    SpectrumCurves curves;
+    curves.live = effectiveSpectrum(session.waves());
+    // The axis reaches the band's top and the highest cell the live components still hold (the
+    // dying ones of the wind a change comes from), not the whole band of that wind: a calm's band
+    // to 7 rad/s would otherwise squeeze a gale's spectrum into a fifth of the chart long after
+    // its components have gone.
     double wTop = band.wMax;
-    if (fromSpeed >= 0.0 && fromSpeed != sea.windSpeed) {
-        SeaParams old = sea;
+    if (!curves.live.empty()) {
+        wTop = std::max(wTop, curves.live.back().w + 0.5 * curves.live.back().dw);
+    }
+    std::unique_ptr<Spectrum> previous;
+    if (fromSpeed >= 0.0 && fromSpeed != sea.windSpeed && !live.settled) {
+        SeaParams old = sea; // the previous wind's curve only while a change runs
         old.windSpeed = fromSpeed;
-        wTop = std::max(wTop, simulatedBand(old).wMax);
-        if (!live.settled) { // the previous wind's curve only while a change runs
-            previous = makeSpectrum(old.spectrumParams());
-        }
+        previous = makeSpectrum(old.spectrumParams());
     }
     wTop *= 1.15;
-    SpectrumCurves curves;
     for (int i = 0; i < kCurveSamples; ++i) {
         const double w = wTop * (i + 1) / kCurveSamples;
         curves.w.push_back(w);
@@ -148,7 +153,6 @@ SpectrumCurves SessionRecord::spectrum(const SeaSession& session) const {
             curves.previous.push_back(previous->density(w));
         }
     }
-    curves.live = effectiveSpectrum(session.waves());
     curves.bandMin = band.wMin;
     curves.bandMax = band.wMax;
     const SeaDiagnostics d = session.seaDiagnostics();

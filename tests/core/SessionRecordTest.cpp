@@ -1,8 +1,10 @@
 // The record of a session: seeking back and forth gives the record of a straight run, bit for bit.
+#include <seastate/core/ComponentSet.h>
 #include <seastate/core/SessionRecord.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace seastate::core {
@@ -121,6 +123,43 @@ TEST(SessionRecord, AGaugeRecordsFromTheTimeItIsAdded) {
     EXPECT_NEAR(gauge.t.front(), 0.4, 1e-12);
     EXPECT_THROW(record.seek(session, -1.0), std::invalid_argument);
     EXPECT_THROW(record.advance(session, 0.5), std::invalid_argument);
+}
+
+} // namespace
+} // namespace seastate::core
+
+namespace seastate::core {
+namespace {
+
+// A calm building to a gale: the spectrum's w axis spans what the sea holds (the gale's band and
+// the calm's components that have not died yet), so a gale's peak is not squeezed into the left
+// fifth of the chart by the whole of the calm's band once its components are gone.
+TEST(SessionRecord, TheSpectrumsAxisSpansWhatTheLiveSeaHolds) {
+    Scenario scenario;
+    scenario.wind = {{0.0, 3.0, 0.0, WindChange::Step}, {1.0, 20.0, 0.0, WindChange::Step}};
+    SeaSession session(scenario);
+    SessionRecord record(session);
+    const double calmTop = simulatedBand(scenario.seaParams(3.0, 0.0)).wMax;
+    const double galeTop = simulatedBand(scenario.seaParams(20.0, 0.0)).wMax;
+    ASSERT_GT(calmTop, 2.0 * galeTop);
+    const auto highestCell = [](const SpectrumCurves& c) {
+        double top = 0.0;
+        for (const EffectiveSpectrumPoint& p : c.live) {
+            top = std::max(top, p.w + 0.5 * p.dw);
+        }
+        return top;
+    };
+    record.advance(session, 1.5); // the calm's components still live: the axis holds them
+    SpectrumCurves curves = record.spectrum(session);
+    EXPECT_GE(curves.w.back(), highestCell(curves));
+    EXPECT_GT(curves.w.back(), calmTop);
+    for (double t = 2.0; t <= 600.0 && highestCell(record.spectrum(session)) > galeTop; t += 2.0) {
+        record.advance(session, t);
+    }
+    curves = record.spectrum(session);
+    ASSERT_LE(highestCell(curves), galeTop) << "the calm's components never died";
+    EXPECT_NEAR(curves.w.back(), 1.15 * galeTop, 1e-12);
+    EXPECT_LT(curves.w.back(), calmTop);
 }
 
 } // namespace

@@ -27,7 +27,8 @@ struct HsSample {
 /// The spectrum chart's data of the current sea: S(w) of the current wind (and, while a change
 /// runs, of the wind it comes from) sampled on w, and the live components' effective spectrum.
 struct SpectrumCurves {
-    std::vector<double> w;        ///< (rad/s), evenly from wTop / n to 1.15 times the band's top
+    std::vector<double>
+        w; ///< (rad/s), evenly up to 1.15 times the band's top or the live components' highest cell
     std::vector<double> target;   ///< S(w) of the current wind (m^2 s/rad)
     std::vector<double> previous; ///< S(w) of the wind the change comes from; empty when settled
     std::vector<EffectiveSpectrumPoint> live; ///< effectiveSpectrum of the live components
