@@ -247,8 +247,10 @@ void zeroCrossingWaves(const std::vector<double>& t, const std::vector<double>& 
     waveHeights(heights, crests, s);
 }
 
-/// Repetition: the autocorrelation r(L) = sum x_i x_(i+L) / ((n - L) sigma^2) from a zero-padded
-/// FFT, its maximum over lags from the minimum to half the record. Needs sigma > 0.
+/// Repetition: the correlation of the record with itself L samples later over their overlap,
+/// r(L) = sum x_i x_(i+L) / sqrt(sum x_i^2 sum x_(i+L)^2) (i < n - L; the products from a
+/// zero-padded FFT, the sums of squares from prefix sums; at most 1 by Cauchy-Schwarz), its maximum
+/// over lags from the minimum to half the record. Needs sigma > 0.
 void repetition(const std::vector<double>& x, double minimumRepeatLag, RecordStatistics& s) {
     const std::size_t n = x.size();
     std::size_t size = 1;
@@ -266,8 +268,17 @@ void repetition(const std::vector<double>& x, double minimumRepeatLag, RecordSta
     fft(spectrum, true);
     const double minimumLag = minimumRepeatLag > 0.0 ? minimumRepeatLag : 20.0 * s.tz;
     const auto first = static_cast<std::size_t>(std::ceil(minimumLag / s.dt));
+    std::vector<double> squares(n + 1, 0.0); // squares[i] = sum of x_j^2 for j < i
+    for (std::size_t i = 0; i < n; ++i) {
+        squares[i + 1] = squares[i] + x[i] * x[i];
+    }
     for (std::size_t lag = std::max<std::size_t>(first, 1); lag <= n / 2; ++lag) {
-        const double r = spectrum[lag].real() / (static_cast<double>(n - lag) * s.sigma * s.sigma);
+        const double head = squares[n - lag];
+        const double tail = squares[n] - squares[lag];
+        if (!(head > 0.0 && tail > 0.0)) {
+            continue;
+        }
+        const double r = std::min(1.0, spectrum[lag].real() / std::sqrt(head * tail));
         if (r > s.repeatCorrelation) {
             s.repeatCorrelation = r;
             s.repeatLag = static_cast<double>(lag) * s.dt;

@@ -70,10 +70,10 @@ def test_the_model_spectrum_in_hz_and_degrees_coming_from():
 def test_hs_the_wavespectra_way_is_the_summarys(options, args):
     sea = seastate.Sea(**options)
     s = sea.directional_spectrum()
-    status, out, err = run_cli("summary", *args)
+    status, out, err = run_cli("summary", "--precision", "12", *args)
     assert status == 0, err
     want = summary_value(out, "Hs components")
-    # The summary prints 12 significant digits.
+    # The summary prints 12 significant digits with --precision 12.
     assert wavespectra_hs(s["efth"], s["freq"], s["dir"]) == pytest.approx(want, rel=1e-11)
     exact = 4.0 * math.sqrt(float(np.sum(s["efth"] * s["dfreq"][:, None] * s["ddir"])))
     assert exact == pytest.approx(sea.diagnostics["hs_components"], rel=1e-13)
@@ -82,7 +82,7 @@ def test_hs_the_wavespectra_way_is_the_summarys(options, args):
 def test_the_measured_mean_direction_is_the_summarys():
     sea = seastate.Sea(spectrum_file=str(SOURCE / NDBC))
     s = sea.directional_spectrum()
-    status, out, err = run_cli("summary", "--spectrum-file", NDBC)
+    status, out, err = run_cli("summary", "--precision", "12", "--spectrum-file", NDBC)
     assert status == 0, err
     line = next(x for x in out.splitlines() if x.strip().startswith("mean direction sea"))
     coming_from = float(line.split("waves from ")[1].split(" deg")[0])

@@ -196,7 +196,7 @@ TEST(ExportInputs, ScenarioAtATimeStartsTheToolsClockThere) {
     // components `seastate components --scenario` lists (the CLI's own scenario reader).
     const test::CliResult list =
         runCli(seastateExecutable(), {"components", "--scenario", scenario, "--at", "30", "--dt",
-                                      "0.1", "--format", "csv"});
+                                      "0.1", "--format", "csv", "--precision", "17"});
     ASSERT_EQ(list.status, 0) << list.err;
     std::vector<core::WaveComponent> live;
     const auto rows = lines(list.out);

@@ -56,8 +56,9 @@ TEST(RecordStatistics, SinusoidGivesTheTextbookValues) {
     EXPECT_TRUE(s.tpResolved);
     // A periodic record repeats: lag a multiple of 10 s, correlation 1 to rounding.
     EXPECT_NEAR(std::remainder(s.repeatLag, 10.0), 0.0, 1e-9);
-    // Normalised by the whole record's variance: the overlap holds a partial period, O(1e-4).
-    EXPECT_NEAR(s.repeatCorrelation, 1.0, 1e-3);
+    // Normalised over the overlap itself: a correlation, 1 to rounding and never above it.
+    EXPECT_NEAR(s.repeatCorrelation, 1.0, 1e-9);
+    EXPECT_LE(s.repeatCorrelation, 1.0);
 }
 
 TEST(RecordStatistics, BadRecordsAreRefused) {

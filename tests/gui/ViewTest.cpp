@@ -324,8 +324,11 @@ private slots:
             scenario.wind = {{0.0, speed, 0.0, core::WindChange::Step}};
             auto window = test::shownWindow(scenario, QSize(1024, 700));
             QVERIFY(window);
-            // The scalar bar is drawn over the sea, and its light blues lie on the sky's gradient.
+            // The balance colormap's light blues (the scalar bar's, and the sea's at slightly
+            // negative heights, lit) lie on the sky's gradient: the sea is coloured by viridis,
+            // which has no colour near it, and the scalar bar is hidden.
             vis::ColoringOptions colouring = window->scene().coloring();
+            colouring.colormap = vis::Colormap::Viridis;
             colouring.showScalarBar = false;
             window->applyColoring(colouring);
             auto* view = static_cast<QVTKOpenGLNativeWidget*>(window->view());
