@@ -36,7 +36,7 @@ struct KinematicsOptions {
     bool wheeler = false;            ///< Wheeler stretching of the Eulerian column
     double density = core::kSeaWaterDensity; ///< (kg/m^3)
     std::string format;
-    VolumeCliOptions volume; ///< --volume DIR and its options
+    VolumeCliOptions volume;                      ///< --volume DIR and its options
     int digits = core::limits::kDefaultPrecision; ///< --precision of the CSV
 };
 
