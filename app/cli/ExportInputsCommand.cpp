@@ -3,6 +3,7 @@
 // buoy record), with a README.txt of the settings each needs, written into an output folder with
 // the export's file rules (docs/interop.md).
 #include "Commands.h"
+#include "FolderRefusals.h"
 #include "InputTools.h"
 #include "ModelOptions.h"
 #include "NameOption.h"
@@ -314,16 +315,10 @@ void run(const ExportInputsOptions& o, const CLI::App& command) {
     for (const vis::TextFile& f : files) {
         names.push_back(f.name);
     }
-    try {
+    refusalsAsUsage([&] {
         vis::checkTextFolder(o.out, names, o.force);
         vis::writeTextFolder(o.out, files, o.force);
-    } catch (const vis::DirectoryNotEmpty& error) {
-        throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
-    } catch (const vis::NotAFolder& error) {
-        throw UsageError(error.what());
-    } catch (const vis::ForeignFile& error) {
-        throw UsageError(error.what());
-    }
+    });
     std::string summary;
     for (const std::string& name : names) {
         summary += "wrote " + core::quotePath(o.out + "/" + name) + "\n";

@@ -1,6 +1,7 @@
 // `seastate kinematics --volume DIR`: options, checks, the frames and a one-line summary.
 #include "KinematicsVolumeOutput.h"
 
+#include "FolderRefusals.h"
 #include "TextOutput.h"
 #include "UsageError.h"
 
@@ -121,15 +122,7 @@ void writeKinematicsVolume(const VolumeCliOptions& o, const core::SeaParams& sea
     options.directory = o.out;
     options.compression = core::parseName<core::Compression>(o.compression);
     options.force = o.force;
-    try {
-        vis::checkVolumeFolder(options);
-    } catch (const vis::DirectoryNotEmpty& error) {
-        throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
-    } catch (const vis::NotAFolder& error) {
-        throw UsageError(error.what());
-    } catch (const vis::ForeignFile& error) {
-        throw UsageError(error.what());
-    }
+    refusalsAsUsage([&options] { vis::checkVolumeFolder(options); });
     const core::Kinematics kinematics(waves, params);
     vis::VolumeSeriesWriter writer(options);
     const auto count = static_cast<long long>(frames);

@@ -3,6 +3,7 @@
 // after the frames being written (queued ones are dropped), leaving a valid series.
 #include "AddressSpace.h"
 #include "Commands.h"
+#include "FolderRefusals.h"
 #include "MpiWorld.h"
 #include "NameOption.h"
 #include "ParallelRun.h"
@@ -282,29 +283,14 @@ int writerThreads(const RunOptions& o) {
 /// The output folder's refusals (a file, a non-empty folder without --force, a foreign entry)
 /// as bad input, checked without touching anything (--dry-run).
 void checkFolder(const vis::ExportOptions& options) {
-    try {
-        vis::checkExportFolder(options);
-    } catch (const vis::DirectoryNotEmpty& error) {
-        throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
-    } catch (const vis::NotAFolder& error) {
-        throw UsageError(error.what());
-    } catch (const vis::ForeignFile& error) {
-        throw UsageError(error.what());
-    }
+    refusalsAsUsage([&options] { vis::checkExportFolder(options); });
 }
 
 /// Opens the output folder; its refusals are bad input (exit 2, nothing changed).
 std::unique_ptr<vis::ParallelExport> openExport(const vis::ExportOptions& options, unsigned arrays,
                                                 int writers) {
-    try {
-        return std::make_unique<vis::ParallelExport>(options, arrays, writers);
-    } catch (const vis::DirectoryNotEmpty& error) {
-        throw UsageError(std::string(error.what()) + "; use --force to write there anyway");
-    } catch (const vis::NotAFolder& error) {
-        throw UsageError(error.what());
-    } catch (const vis::ForeignFile& error) {
-        throw UsageError(error.what());
-    }
+    return refusalsAsUsage(
+        [&] { return std::make_unique<vis::ParallelExport>(options, arrays, writers); });
 }
 
 /// The export estimate of a run (core::estimateExport), and in `plan` what it estimates.
