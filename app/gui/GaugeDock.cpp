@@ -136,7 +136,7 @@ void GaugeDock::removeLastGauge() {
 }
 
 void GaugeDock::refresh() {
-    const GaugeRecords& records = m_controller.gauges();
+    const core::GaugeRecords& records = m_controller.gauges();
     vis::GaugeChartData shown;
     const vis::SpectrumChartData curves = m_controller.spectrumChart();
     shown.w = curves.w;
@@ -144,7 +144,7 @@ void GaugeDock::refresh() {
     shown.now = m_controller.time();
     QString text;
     for (std::size_t g = 0; g < records.gauges().size(); ++g) {
-        const GaugeRecord& record = records.gauges()[g];
+        const core::GaugeRecord& record = records.gauges()[g];
         vis::GaugeChartData::Gauge gauge;
         gauge.label = QStringLiteral("%1 (%2, %3) m")
                           .arg(g + 1)
@@ -153,7 +153,7 @@ void GaugeDock::refresh() {
                           .toStdString();
         gauge.t = record.t;
         gauge.eta = record.eta;
-        const GaugeRecords::Analysis analysis = records.analyse(g);
+        const core::GaugeRecords::Analysis analysis = records.analyse(g);
         const std::array<unsigned char, 3> colour = vis::gaugeColour(g);
         text += QStringLiteral(
                     "<span style=\"color:rgb(%1,%2,%3)\">&#9632;</span> <b>%4</b> (%5, %6) m: ")

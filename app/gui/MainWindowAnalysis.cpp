@@ -65,7 +65,7 @@ void MainWindow::wireGauges() {
 
 void MainWindow::showGaugeMarkers() {
     std::vector<std::array<double, 2>> positions;
-    for (const GaugeRecord& record : m_controller->gauges().gauges()) {
+    for (const core::GaugeRecord& record : m_controller->gauges().gauges()) {
         positions.push_back({record.x, record.z});
     }
     // Staffs a little taller than the highest waves of the current sea.

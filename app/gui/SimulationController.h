@@ -3,9 +3,9 @@
 // data it is evaluated into, and the record adapted to what the charts and the info panel take.
 #pragma once
 
-#include "GaugeRecords.h"
 #include "SeaInfo.h"
 
+#include <seastate/core/GaugeRecords.h>
 #include <seastate/core/Scenario.h>
 #include <seastate/core/SeaSession.h>
 #include <seastate/core/SessionRecord.h>
@@ -118,7 +118,7 @@ public:
     /// GaugeRecords::kInterval of simulated time. Throws std::invalid_argument (GaugeRecords::add).
     std::size_t addGauge(double x, double z) { return m_record.addGauge(*m_session, x, z); }
     void removeGauge(std::size_t i) { m_record.removeGauge(i); }
-    const GaugeRecords& gauges() const { return m_record.gauges(); }
+    const core::GaugeRecords& gauges() const { return m_record.gauges(); }
 
     /// Seconds of history kept for the Hs strip chart.
     static constexpr double kHistorySeconds = 120.0;

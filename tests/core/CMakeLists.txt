@@ -37,6 +37,7 @@ add_executable(seastate_core_tests
   WindModelTest.cpp
   WindScheduleTest.cpp
   WaveGaugeTest.cpp
+  GaugeRecordsTest.cpp
   WorkerPoolTest.cpp
 )
 target_link_libraries(seastate_core_tests PRIVATE SeaState::core GTest::gtest_main)

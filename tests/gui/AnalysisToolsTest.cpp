@@ -299,7 +299,7 @@ private slots:
         for (int i = 0; i < 90; ++i) {
             controller.advance(0.013 + 0.011 * (i % 3));
         }
-        const app::GaugeRecord& record = controller.gauges().gauges().front();
+        const core::GaugeRecord& record = controller.gauges().gauges().front();
         QVERIFY(record.t.size() >= 15);
         QCOMPARE(record.t.front(), 0.0);
         core::SeaSession straight(smallScenario());
@@ -345,7 +345,7 @@ private slots:
             rows += c == '\n' ? 1U : 0U;
         }
         QCOMPARE(rows, std::size_t{2 + 81}); // comment, header, t = 0 ... 8 s
-        const app::GaugeRecords::Analysis analysis = controller.gauges().analyse(0);
+        const core::GaugeRecords::Analysis analysis = controller.gauges().analyse(0);
         QVERIFY(analysis.ok);
         QCOMPARE(analysis.statistics.samples, 81);
         QVERIFY(analysis.statistics.hs > 0.0);
@@ -356,7 +356,7 @@ private slots:
         // second), the older samples dropped.
         app::SimulationController controller(smallScenario());
         controller.addGauge(0.0, 0.0);
-        for (std::size_t i = 1; i < app::GaugeRecords::kMaxGauges; ++i) {
+        for (std::size_t i = 1; i < core::GaugeRecords::kMaxGauges; ++i) {
             controller.removeGauge(i); // out of range: ignored
             controller.addGauge(static_cast<double>(i), 0.0);
         }
@@ -365,13 +365,13 @@ private slots:
             controller.removeGauge(controller.gauges().gauges().size() - 1);
         }
         QVERIFY_EXCEPTION_THROWN(controller.addGauge(std::nan(""), 0.0), std::invalid_argument);
-        controller.seek(app::GaugeRecords::kMaxSeconds + 50.0);
-        const app::GaugeRecord& record = controller.gauges().gauges().front();
-        const auto kept = static_cast<std::size_t>(app::GaugeRecords::kMaxSeconds /
-                                                   app::GaugeRecords::kInterval) +
+        controller.seek(core::GaugeRecords::kMaxSeconds + 50.0);
+        const core::GaugeRecord& record = controller.gauges().gauges().front();
+        const auto kept = static_cast<std::size_t>(core::GaugeRecords::kMaxSeconds /
+                                                   core::GaugeRecords::kInterval) +
                           1;
         QCOMPARE(record.t.size(), kept);
-        QVERIFY(std::abs(record.t.back() - (app::GaugeRecords::kMaxSeconds + 50.0)) < 1e-6);
+        QVERIFY(std::abs(record.t.back() - (core::GaugeRecords::kMaxSeconds + 50.0)) < 1e-6);
         QVERIFY(std::abs(record.t.front() - 50.0) < 1e-6);
     }
 
@@ -390,7 +390,7 @@ private slots:
         QCOMPARE(window->controller().gauges().gauges().size(), std::size_t{1});
         QVERIFY(!dock->placeByClick()->isChecked()); // one gauge per click
         QVERIFY(dock->isVisible());
-        const app::GaugeRecord& gauge = window->controller().gauges().gauges().front();
+        const core::GaugeRecord& gauge = window->controller().gauges().gauges().front();
         const core::ViewGrid& grid = window->controller().grid();
         QVERIFY(std::abs(gauge.x - window->controller().viewX()) < grid.levelSize(0));
         QVERIFY(std::abs(gauge.z - window->controller().viewZ()) < grid.levelSize(0));

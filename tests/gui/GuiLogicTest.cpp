@@ -1,13 +1,9 @@
-// The GUI's logic that needs no display (seastate_gui_logic): the keyboard table's commands and
-// the gauges' records (sample times, caps, the window of kept samples).
-#include "GaugeRecords.h"
+// The GUI's logic that needs no display (seastate_gui_logic): the keyboard table's commands.
 #include "KeyTable.h"
 
 #include <Qt>
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -33,41 +29,6 @@ TEST(KeyTable, viewpointKeysMoveAndWindKeysChangeTheWind) {
     for (const int key : {Qt::Key_Space, Qt::Key_R, Qt::Key_F, Qt::Key_1, Qt::Key_Q}) {
         EXPECT_FALSE(app::keyCommand(key)) << key;
     }
-}
-
-TEST(GaugeRecords, sampleTimesAreOnTheGridAndATimeOnItKeepsItsSample) {
-    EXPECT_EQ(app::GaugeRecords::firstSampleAt(0.0), 0);
-    EXPECT_EQ(app::GaugeRecords::firstSampleAt(0.05), 1);
-    EXPECT_EQ(app::GaugeRecords::firstSampleAt(1.5), 15);
-    // 0.1 + 0.2 is a hair above 0.3: still sample 3.
-    EXPECT_EQ(app::GaugeRecords::firstSampleAt(0.1 + 0.2), 3);
-    EXPECT_EQ(app::GaugeRecords::firstSampleAt(0.31), 4);
-    EXPECT_DOUBLE_EQ(app::GaugeRecords::sampleTime(15), 1.5);
-}
-
-TEST(GaugeRecords, gaugesAndTheirRecordsAreCapped) {
-    app::GaugeRecords records;
-    for (std::size_t i = 0; i < app::GaugeRecords::kMaxGauges; ++i) {
-        EXPECT_EQ(records.add(static_cast<double>(i), 0.0), i);
-    }
-    EXPECT_THROW(records.add(99.0, 0.0), std::invalid_argument);
-    while (records.gauges().size() > 1) {
-        records.remove(records.gauges().size() - 1);
-    }
-    EXPECT_THROW(records.add(std::nan(""), 0.0), std::invalid_argument);
-    // A calm sea (no components): every sample reads 0; the record keeps its last kMaxSeconds.
-    const std::vector<core::WaveComponent> calm;
-    const long long last = app::GaugeRecords::firstSampleAt(app::GaugeRecords::kMaxSeconds + 50.0);
-    for (long long n = 0; n <= last; ++n) {
-        records.sample(calm, app::GaugeRecords::sampleTime(n), 1.0);
-    }
-    const app::GaugeRecord& record = records.gauges().front();
-    const auto kept =
-        static_cast<std::size_t>(app::GaugeRecords::kMaxSeconds / app::GaugeRecords::kInterval) + 1;
-    EXPECT_EQ(record.t.size(), kept);
-    EXPECT_NEAR(record.t.back(), app::GaugeRecords::kMaxSeconds + 50.0, 1e-6);
-    EXPECT_NEAR(record.t.front(), 50.0, 1e-6);
-    EXPECT_EQ(record.eta.back(), 0.0);
 }
 
 TEST(KeyTable, theActionsKeysAndTheHelpComeFromOneTable) {
