@@ -25,3 +25,16 @@ function(seastate_embed_text output_cpp input_file symbol)
   configure_file("${PROJECT_SOURCE_DIR}/cmake/EmbeddedText.cpp.in" "${output_cpp}" @ONLY)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${input_file}")
 endfunction()
+
+# One of app/'s libraries, from its folder: app/LIB/src/*.cpp and app/LIB/include/seastate/app/LIB/
+# (included as <seastate/app/LIB/...>). The headers are listed too, so that AUTOMOC finds the Qt
+# classes among them.
+#   seastate_add_library(NAME SOURCES src/... HEADERS include/... [PUBLIC libs] [PRIVATE libs])
+function(seastate_add_library name)
+  cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "SOURCES;HEADERS;PUBLIC;PRIVATE")
+  add_library(${name} STATIC ${ARG_SOURCES} ${ARG_HEADERS})
+  target_include_directories(${name} PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}/include")
+  target_link_libraries(${name} PUBLIC ${ARG_PUBLIC} PRIVATE ${ARG_PRIVATE})
+  target_compile_definitions(${name} PRIVATE SEASTATE_VERSION="${PROJECT_VERSION}")
+  seastate_configure_target(${name})
+endfunction()

@@ -3,56 +3,57 @@ seastate_embed_text("${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
                     "${PROJECT_SOURCE_DIR}/data/sea_states.csv" seaStatesCsv)
 
 add_library(seastate_core
-  src/ComponentSet.cpp
-  src/CsvText.cpp
-  src/Diagnostics.cpp
-  src/ExportEstimate.cpp
-  src/GridSpacing.cpp
-  src/Dispersion.cpp
-  src/EffectiveSpectrum.cpp
-  src/Kinematics.cpp
-  src/KinematicsVolume.cpp
-  src/Limits.cpp
-  src/MeasuredSpectrum.cpp
-  src/Quadrature.cpp
-  src/NumberText.cpp
-  src/OpenFoamWaves.cpp
-  src/OlaFlowWaves.cpp
-  src/OpenFastWaves.cpp
-  src/Quoted.cpp
-  src/RecordStatistics.cpp
-  src/ReferenceEvaluator.cpp
-  src/ResourceEstimate.cpp
-  src/Scenario.cpp
-  src/SeaParams.cpp
-  src/SeaStateTable.cpp
-  src/Spectrum.cpp
-  src/SpectrumText.cpp
-  src/Spreading.cpp
-  src/SurfaceEvaluator.cpp
-  src/SurfaceFields.cpp
-  src/PointKernel.cpp
-  src/ProductKernel.cpp
-  src/ProductKernelAvx512.cpp
-  src/WorkerPool.cpp
-  src/ToolWaves.cpp
-  src/ViewGrid.cpp
-  src/WaveComponent.cpp
-  src/WaveGauge.cpp
-  src/Waves2FoamWaves.cpp
-  src/WecSimWaves.cpp
-  src/WindModel.cpp
-  src/WindModelRecords.cpp
-  src/WindSchedule.cpp
-  src/SeaSession.cpp
-  src/SessionEdits.cpp
-  src/SessionRecord.cpp
-  src/GaugeRecords.cpp
+  src/spectra/ComponentSet.cpp
+  src/common/CsvText.cpp
+  src/spectra/Diagnostics.cpp
+  src/common/ExportEstimate.cpp
+  src/grid/GridSpacing.cpp
+  src/spectra/Dispersion.cpp
+  src/spectra/EffectiveSpectrum.cpp
+  src/evaluation/Kinematics.cpp
+  src/evaluation/KinematicsVolume.cpp
+  src/common/Limits.cpp
+  src/measured/MeasuredSpectrum.cpp
+  src/spectra/Quadrature.cpp
+  src/common/NumberText.cpp
+  src/interop/OpenFoamWaves.cpp
+  src/interop/OlaFlowWaves.cpp
+  src/interop/OpenFastWaves.cpp
+  src/common/Quoted.cpp
+  src/records/RecordStatistics.cpp
+  src/evaluation/ReferenceEvaluator.cpp
+  src/common/ResourceEstimate.cpp
+  src/session/Scenario.cpp
+  src/spectra/SeaParams.cpp
+  src/spectra/SeaStateTable.cpp
+  src/spectra/Spectrum.cpp
+  src/measured/SpectrumText.cpp
+  src/spectra/Spreading.cpp
+  src/evaluation/SurfaceEvaluator.cpp
+  src/evaluation/SurfaceFields.cpp
+  src/evaluation/PointKernel.cpp
+  src/evaluation/ProductKernel.cpp
+  src/evaluation/ProductKernelAvx512.cpp
+  src/evaluation/WorkerPool.cpp
+  src/interop/ToolWaves.cpp
+  src/grid/ViewGrid.cpp
+  src/spectra/WaveComponent.cpp
+  src/records/WaveGauge.cpp
+  src/interop/Waves2FoamWaves.cpp
+  src/interop/WecSimWaves.cpp
+  src/wind/WindModel.cpp
+  src/wind/WindModelRecords.cpp
+  src/wind/WindSchedule.cpp
+  src/session/SeaSession.cpp
+  src/session/SessionEdits.cpp
+  src/session/SessionRecord.cpp
+  src/records/GaugeRecords.cpp
   "${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
 )
 add_library(SeaState::core ALIAS seastate_core)
-target_include_directories(seastate_core PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
+target_include_directories(seastate_core
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(seastate_core PUBLIC Eigen3::Eigen Threads::Threads)
 # The evaluator runs its own threads (WorkerPool); Eigen must not start any inside them.
 target_compile_definitions(seastate_core PRIVATE EIGEN_DONT_PARALLELIZE)

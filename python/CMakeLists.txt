@@ -17,13 +17,11 @@ pybind11_add_module(seastate_python MODULE NO_EXTRAS
   src/BindRecords.cpp
   src/BindSession.cpp
   src/BindSeries.cpp
-  "${PROJECT_SOURCE_DIR}/app/cli/ModelOptions.cpp"
+  "${PROJECT_SOURCE_DIR}/app/cli/src/ModelOptions.cpp"
 )
 set_target_properties(seastate_python PROPERTIES OUTPUT_NAME seastate
                                                  LIBRARY_OUTPUT_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
-target_include_directories(seastate_python PRIVATE "${PROJECT_SOURCE_DIR}/app"
-                                                   "${PROJECT_SOURCE_DIR}/app/cli"
-                                                   "${PROJECT_SOURCE_DIR}/app/measured")
+target_include_directories(seastate_python PRIVATE "${PROJECT_SOURCE_DIR}/app/cli/include")
 target_link_libraries(seastate_python PRIVATE seastate_scenario seastate_run SeaState::core
                                              SeaState::vis CLI11::CLI11 ZLIB::ZLIB
                                              nlohmann_json::nlohmann_json)
@@ -31,10 +29,10 @@ target_link_libraries(seastate_python PRIVATE seastate_scenario seastate_run Sea
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
 vtk_module_autoinit(TARGETS seastate_python MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_python)
-# A shared module links core's, vis's, the scenario and the run libraries' objects: they must be
+# A shared module links core's, vis's, the input, measured, scenario and run libraries' objects: they must be
 # position independent.
-set_property(TARGET seastate_core seastate_vis seastate_scenario seastate_run
-             PROPERTY POSITION_INDEPENDENT_CODE ON)
+set_property(TARGET seastate_core seastate_vis seastate_input seastate_measured seastate_scenario
+                    seastate_run PROPERTY POSITION_INDEPENDENT_CODE ON)
 
 # Relative to the install prefix; the default is on Debian's sys.path for the prefix /usr/local.
 set(SEASTATE_PYTHON_INSTALL_DIR

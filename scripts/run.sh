@@ -16,10 +16,10 @@ if [ "${1:-}" = cli ]; then
   if [ $# -eq 0 ]; then
     set -- summary
   fi
-  exec build/release/app/seastate "$@"
+  exec build/release/bin/seastate "$@"
 fi
 
-gui=build/release/app/gui/seastate-gui
+gui=build/release/bin/seastate-gui
 scenario=data/scenarios/moderate-to-rough.json
 if [ $# -eq 0 ] && [ -f "$scenario" ]; then
   set -- --scenario "$scenario"

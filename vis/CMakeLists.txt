@@ -31,50 +31,51 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 )
 
 add_library(seastate_vis
-  src/OutputFolder.cpp
-  src/TextFolder.cpp
-  src/CachedLayerPass.cpp
-  src/ChartFiles.cpp
-  src/ChartMath.cpp
-  src/ChartOverlays.cpp
-  src/ChartOverlayTables.cpp
-  src/ChartPages.cpp
-  src/ChartStyle.cpp
-  src/ChartPicking.cpp
-  src/ChartTable.cpp
-  src/ComponentStates.cpp
-  src/DirectionChart.cpp
-  src/SpectrumAxis.cpp
-  src/Colormaps.cpp
-  src/GaugeCharts.cpp
-  src/GaugeMarkers.cpp
-  src/RecordPlots.cpp
-  src/RenderUtils.cpp
-  src/ScalarBar.cpp
-  src/SeaScene.cpp
-  src/SectionView.cpp
-  src/SceneMarkers.cpp
-  src/FarField.cpp
-  src/ComponentPoints.cpp
-  src/CsvAppender.cpp
-  src/ExportWriter.cpp
-  src/FrameFiles.cpp
-  src/ParallelExport.cpp
-  src/FileStreamBuf.cpp
-  src/PolyDataFile.cpp
-  src/PvdSeries.cpp
-  src/SurfaceArrays.cpp
-  src/SurfacePieces.cpp
-  src/SurfacePolyData.cpp
-  src/VtkMessages.cpp
-  src/VolumeSeries.cpp
-  src/vtkBufferedBase64OutputStream.cpp
-  src/vtkCheckedCompressors.cpp
+  src/export/OutputFolder.cpp
+  src/export/TextFolder.cpp
+  src/scene/CachedLayerPass.cpp
+  src/charts/ChartFiles.cpp
+  src/charts/ChartMath.cpp
+  src/charts/ChartOverlays.cpp
+  src/charts/ChartOverlayTables.cpp
+  src/charts/ChartPages.cpp
+  src/charts/ChartStyle.cpp
+  src/charts/ChartPicking.cpp
+  src/charts/ChartTable.cpp
+  src/charts/ComponentStates.cpp
+  src/charts/DirectionChart.cpp
+  src/charts/SpectrumAxis.cpp
+  src/scene/Colormaps.cpp
+  src/charts/GaugeCharts.cpp
+  src/scene/GaugeMarkers.cpp
+  src/charts/RecordPlots.cpp
+  src/scene/RenderUtils.cpp
+  src/scene/ScalarBar.cpp
+  src/scene/SeaScene.cpp
+  src/scene/SectionView.cpp
+  src/scene/SceneMarkers.cpp
+  src/scene/FarField.cpp
+  src/datasets/ComponentPoints.cpp
+  src/export/CsvAppender.cpp
+  src/export/ExportWriter.cpp
+  src/export/FrameFiles.cpp
+  src/export/ParallelExport.cpp
+  src/export/FileStreamBuf.cpp
+  src/export/PolyDataFile.cpp
+  src/export/PvdSeries.cpp
+  src/datasets/SurfaceArrays.cpp
+  src/datasets/SurfacePieces.cpp
+  src/datasets/SurfacePolyData.cpp
+  src/datasets/VtkMessages.cpp
+  src/export/VolumeSeries.cpp
+  src/export/vtkBufferedBase64OutputStream.cpp
+  src/export/vtkCheckedCompressors.cpp
 )
 add_library(SeaState::vis ALIAS seastate_vis)
-target_include_directories(seastate_vis PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
-# libdeflate writes the zlib-format blocks of exported files (vis/src/vtkCheckedCompressors.h).
+target_include_directories(seastate_vis
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
+# libdeflate writes the zlib-format blocks of exported files (vis/src/export/vtkCheckedCompressors.h).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 target_link_libraries(seastate_vis PUBLIC SeaState::core ${VTK_LIBRARIES}

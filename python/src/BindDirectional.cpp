@@ -4,8 +4,8 @@
 #include "Bindings.h"
 #include "SeaObject.h"
 
-#include <seastate/core/Angles.h>
-#include <seastate/core/Compass.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/common/Compass.h>
 
 #include <algorithm>
 #include <numeric>

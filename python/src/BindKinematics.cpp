@@ -5,8 +5,8 @@
 #include "SeaObject.h"
 #include "Times.h"
 
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/Kinematics.h>
+#include <seastate/core/evaluation/Kinematics.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <array>
 #include <string>

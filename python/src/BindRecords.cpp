@@ -2,7 +2,7 @@
 #include "Arrays.h"
 #include "Bindings.h"
 
-#include <seastate/core/RecordStatistics.h>
+#include <seastate/core/records/RecordStatistics.h>
 
 namespace seastate::python {
 namespace {

@@ -6,12 +6,12 @@
 #include "SeaOptions.h"
 #include "Times.h"
 
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/ReferenceEvaluator.h>
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/core/WaveGauge.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/records/WaveGauge.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <chrono>
 #include <memory>

@@ -2,17 +2,17 @@
 // into vis ParallelExport), so the folder holds the files the command writes (docs/export.md).
 #include "Bindings.h"
 
-#include <seastate/core/Limits.h>
-#include <seastate/vis/ExportWriter.h>
-#include <seastate/vis/ParallelExport.h>
-#include <seastate/vis/SurfaceArrays.h>
+#include <seastate/app/run/SeaRun.h>
+#include <seastate/app/run/SeaRunSource.h>
+#include <seastate/app/scenario/ScenarioJson.h>
+#include <seastate/core/common/Limits.h>
+#include <seastate/vis/datasets/SurfaceArrays.h>
+#include <seastate/vis/export/ExportWriter.h>
+#include <seastate/vis/export/ParallelExport.h>
 
 #include <memory>
 #include <optional>
 #include <pybind11/stl.h>
-#include <run/SeaRun.h>
-#include <run/SeaRunSource.h>
-#include <scenario/ScenarioJson.h>
 #include <string>
 
 namespace seastate::python {

@@ -3,12 +3,12 @@
 #include "Bindings.h"
 #include "SeaObject.h"
 
-#include <seastate/core/Angles.h>
-#include <seastate/core/SeaSession.h>
+#include <seastate/app/scenario/ScenarioJson.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/session/SeaSession.h>
 
 #include <memory>
 #include <mutex>
-#include <scenario/ScenarioJson.h>
 
 namespace seastate::python {
 namespace {

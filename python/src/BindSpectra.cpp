@@ -3,9 +3,9 @@
 #include "Bindings.h"
 #include "SeaOptions.h"
 
-#include <seastate/core/SeaStateTable.h>
-#include <seastate/core/Spectrum.h>
-#include <seastate/core/Spreading.h>
+#include <seastate/core/spectra/SeaStateTable.h>
+#include <seastate/core/spectra/Spectrum.h>
+#include <seastate/core/spectra/Spreading.h>
 
 #include <memory>
 #include <pybind11/stl.h>

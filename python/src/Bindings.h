@@ -1,7 +1,7 @@
 // The parts of the Python module, each binding one area of core.
 #pragma once
 
-#include <seastate/core/SeaStateTable.h>
+#include <seastate/core/spectra/SeaStateTable.h>
 
 #include <pybind11/pybind11.h>
 

@@ -1,10 +1,10 @@
 // The Python module `seastate`: SeaState's core from Python, with NumPy arrays (docs/python.md).
 #include "Bindings.h"
 
-#include <CLI/CLI.hpp>
+#include <seastate/app/cli/UsageError.h>
+#include <seastate/app/scenario/ScenarioJson.h>
 
-#include <UsageError.h>
-#include <scenario/ScenarioJson.h>
+#include <CLI/CLI.hpp>
 
 namespace py = pybind11;
 

@@ -3,9 +3,9 @@
 
 #include "SeaOptions.h"
 
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/SurfaceEvaluator.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <memory>
 #include <mutex>

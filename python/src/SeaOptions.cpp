@@ -2,9 +2,10 @@
 // a parse by the same CLI11 options, so ranges, defaults and messages are the CLI's.
 #include "SeaOptions.h"
 
+#include <seastate/app/cli/ModelOptions.h>
+
 #include <CLI/CLI.hpp>
 
-#include <ModelOptions.h>
 #include <cstdio>
 #include <vector>
 

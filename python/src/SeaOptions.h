@@ -2,7 +2,7 @@
 // accepts, rejects and defaults exactly as the same options of `seastate summary` do.
 #pragma once
 
-#include <seastate/core/SeaParams.h>
+#include <seastate/core/spectra/SeaParams.h>
 
 #include <optional>
 #include <string>

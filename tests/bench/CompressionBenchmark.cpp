@@ -2,12 +2,12 @@
 // point arrays of a 10 m/s sea) compressed in VTK's 32 KiB blocks by each block
 // compressor of the export and by VTK's own zlib compressor (the reference), at levels 1, 3 and 5.
 // Counters: MB/s of input and the compression ratio (input / output bytes).
-#include "vtkCheckedCompressors.h"
+#include "export/vtkCheckedCompressors.h"
 
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/core/ViewGrid.h>
-#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/vis/datasets/SurfacePolyData.h>
 
 #include <benchmark/benchmark.h>
 #include <vtkCellArray.h>

@@ -16,12 +16,12 @@
 // record closest to 973), 2688 (128 directions) and 21504 (1024 directions) over 128- and 256-cell
 // grids, one thread each. x_fftw is FFTW's ms_min for the same field count over the evaluator's
 // (above 1: SeaState is faster).
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/MeasuredSpectrum.h>
-#include <seastate/core/ReferenceEvaluator.h>
-#include <seastate/core/SpectrumText.h>
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/core/ViewGrid.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/measured/MeasuredSpectrum.h>
+#include <seastate/core/measured/SpectrumText.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <benchmark/benchmark.h>
 

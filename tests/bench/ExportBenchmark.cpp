@@ -2,12 +2,12 @@
 // 3 levels) and a steady 10 m/s sea, per compression, with and without fsync; counters split the
 // time between evaluation, the surface file, the component file, the tables and the .pvd index,
 // and give the bytes per frame and the compression ratio (raw surface data over bytes written).
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/SeaStateTable.h>
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/core/ViewGrid.h>
-#include <seastate/vis/ExportWriter.h>
-#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/SeaStateTable.h>
+#include <seastate/vis/datasets/SurfacePolyData.h>
+#include <seastate/vis/export/ExportWriter.h>
 
 #include <benchmark/benchmark.h>
 #include <vtkCellArray.h>

@@ -3,9 +3,10 @@
 // long. Each must be accepted or refused in time linear in its size (docs/limits.md).
 #include "../cli/ScenarioShapes.h"
 
+#include <seastate/app/scenario/ScenarioJson.h>
+
 #include <benchmark/benchmark.h>
 
-#include <scenario/ScenarioJson.h>
 #include <string>
 
 namespace {

@@ -1,5 +1,5 @@
 // Cost of building the view grid, which happens whenever the viewpoint crosses a snap step.
-#include <seastate/core/ViewGrid.h>
+#include <seastate/core/grid/ViewGrid.h>
 
 #include <benchmark/benchmark.h>
 

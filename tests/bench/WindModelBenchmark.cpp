@@ -1,8 +1,8 @@
 // The wind model's retarget (WindModel::setWind) when the wind turns: the worst case is the most
 // directions (1024) in the widest band (class 6, 20 frequencies) with a wind turning 90 degrees
 // in small steps, so every step keeps, kills and creates cells. Reports time per setWind + step.
-#include <seastate/core/Angles.h>
-#include <seastate/core/WindModel.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/wind/WindModel.h>
 
 #include <benchmark/benchmark.h>
 

@@ -2,6 +2,7 @@
 find_package(nlohmann_json 3.10 REQUIRED)
 
 add_executable(seastate_cli_tests
+  TransitionCliTest.cpp
   BadInputTest.cpp
   CliRunner.cpp
   ExportInputsFoamWecSimTest.cpp
@@ -18,11 +19,12 @@ add_executable(seastate_cli_tests
   StatsCommandTest.cpp
 )
 find_package(ZLIB REQUIRED)
-target_link_libraries(seastate_cli_tests PRIVATE SeaState::core nlohmann_json::nlohmann_json
+target_link_libraries(seastate_cli_tests PRIVATE seastate_scenario SeaState::core nlohmann_json::nlohmann_json
                                                  ZLIB::ZLIB GTest::gtest_main)
 target_compile_definitions(seastate_cli_tests PRIVATE
   SEASTATE_EXECUTABLE="$<TARGET_FILE:seastate>"
-  SEASTATE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  SEASTATE_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+  SEASTATE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 add_dependencies(seastate_cli_tests seastate)
 seastate_configure_target(seastate_cli_tests)
 gtest_discover_tests(seastate_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

@@ -5,9 +5,9 @@
 
 #include "CliRunner.h"
 
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Kinematics.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/Kinematics.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 // `seastate probe`'s displacement, and bad input (exit 2, one line, nothing on stdout).
 #include "CliRunner.h"
 
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Kinematics.h>
+#include <seastate/core/evaluation/Kinematics.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

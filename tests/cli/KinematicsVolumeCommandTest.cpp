@@ -4,8 +4,8 @@
 #include "ExportTestUtil.h"
 #include "Process.h"
 
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Kinematics.h>
+#include <seastate/core/evaluation/Kinematics.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 #include <vtkDataArray.h>

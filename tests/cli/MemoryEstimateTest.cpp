@@ -3,15 +3,15 @@
 // compressions: it must be within 20 % of what is measured.
 #include "Process.h"
 
-#include <seastate/core/ResourceEstimate.h>
-#include <seastate/core/Scenario.h>
+#include <seastate/app/scenario/ScenarioJson.h>
+#include <seastate/core/common/ResourceEstimate.h>
+#include <seastate/core/session/Scenario.h>
 
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <scenario/ScenarioJson.h>
 #include <string>
 #include <unistd.h>
 

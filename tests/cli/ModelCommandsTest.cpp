@@ -1,11 +1,11 @@
 // The summary, spectrum, components and probe commands against the core library.
 #include "CliRunner.h"
 
-#include <seastate/core/Angles.h>
-#include <seastate/core/Compass.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/ReferenceEvaluator.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/common/Compass.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

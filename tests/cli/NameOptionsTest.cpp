@@ -2,10 +2,10 @@
 // enum's core name table.
 #include "CliRunner.h"
 
-#include <seastate/core/Compression.h>
-#include <seastate/core/SeaParams.h>
-#include <seastate/core/Spectrum.h>
-#include <seastate/core/Spreading.h>
+#include <seastate/core/common/Compression.h>
+#include <seastate/core/spectra/SeaParams.h>
+#include <seastate/core/spectra/Spectrum.h>
+#include <seastate/core/spectra/Spreading.h>
 
 #include <gtest/gtest.h>
 

@@ -4,10 +4,10 @@
 // as it is, run --dry-run without --out.
 #include "CliRunner.h"
 
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/NumberText.h>
-#include <seastate/core/Spectrum.h>
+#include <seastate/core/common/NumberText.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
+#include <seastate/core/spectra/Spectrum.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>

@@ -4,10 +4,11 @@
 #include "ExportTestUtil.h"
 #include "Process.h"
 
-#include <seastate/core/SeaSession.h>
-#include <seastate/core/SeaStateTable.h>
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/core/ViewGrid.h>
+#include <seastate/app/scenario/ScenarioJson.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/session/SeaSession.h>
+#include <seastate/core/spectra/SeaStateTable.h>
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
@@ -28,7 +29,6 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <scenario/ScenarioJson.h>
 #include <sys/stat.h>
 #include <thread>
 #include <unistd.h>

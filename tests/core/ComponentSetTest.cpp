@@ -1,7 +1,7 @@
 // The steady component set: frequencies, directions, amplitudes (eq. 6), wave numbers, phases.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Diagnostics of a steady sea against the spectrum's closed forms.
-#include <seastate/core/Angles.h>
-#include <seastate/core/Diagnostics.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <gtest/gtest.h>
 

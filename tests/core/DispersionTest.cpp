@@ -1,6 +1,6 @@
 // The dispersion relation in its deep and shallow limits and at intermediate depth.
-#include <seastate/core/Angles.h>
-#include <seastate/core/Dispersion.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/spectra/Dispersion.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The effective spectrum of a component set: eq. 6 inverted and summed over directions.
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/EffectiveSpectrum.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/EffectiveSpectrum.h>
 
 #include <gtest/gtest.h>
 

@@ -1,12 +1,12 @@
 // Finite depth: linear theory's surface orbits (horizontal semi-axis a coth(k h), vertical a) in
 // every evaluator path and their derivatives, and the depth-limited criteria.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/Dispersion.h>
-#include <seastate/core/ReferenceEvaluator.h>
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/core/ViewGrid.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
+#include <seastate/core/spectra/Dispersion.h>
 
 #include <gtest/gtest.h>
 

@@ -1,15 +1,15 @@
 // Random in-bin frequencies: one seeded draw per component inside its bin, the same phases and
 // amplitudes as bin centres, evaluators that still agree with the reference, and a point record
 // that no longer repeats after 4 pi / dw.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/EffectiveSpectrum.h>
-#include <seastate/core/ReferenceEvaluator.h>
-#include <seastate/core/SpectrumText.h>
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/core/ViewGrid.h>
-#include <seastate/core/WindModel.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/measured/SpectrumText.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
+#include <seastate/core/spectra/EffectiveSpectrum.h>
+#include <seastate/core/wind/WindModel.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The wave gauges' records of a session (core::GaugeRecords): sample times on the record's grid,
 // the caps on gauges and samples, the window of kept samples.
-#include <seastate/core/GaugeRecords.h>
+#include <seastate/core/records/GaugeRecords.h>
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // The automatic grid spacing follows the sea: the formula (resolution and coverage), its
 // hysteresis, the live peak, and a session whose grid grows with a gale and is the same on replay.
-#include <seastate/core/Angles.h>
-#include <seastate/core/EffectiveSpectrum.h>
-#include <seastate/core/GridSpacing.h>
-#include <seastate/core/SeaSession.h>
-#include <seastate/core/ViewGrid.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/grid/GridSpacing.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/session/SeaSession.h>
+#include <seastate/core/spectra/EffectiveSpectrum.h>
 
 #include <gtest/gtest.h>
 

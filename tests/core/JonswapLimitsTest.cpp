@@ -1,9 +1,9 @@
 // JONSWAP's growth limits: the fetch stops at the fully developed sea (Hs never above
 // Pierson-Moskowitz's for the same wind), and the simulated band follows a peak that leaves the
 // table's band, so the components keep at least 95 % of the spectrum's energy.
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/Spectrum.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
+#include <seastate/core/spectra/Spectrum.h>
 
 #include <gtest/gtest.h>
 

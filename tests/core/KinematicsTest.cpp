@@ -2,12 +2,12 @@
 // against the closed form on one component, against finite differences of the surface
 // evaluators (the Lagrangian velocity is the time derivative of the Gerstner displacement), the
 // finite-depth profile and its deep-water limit, Wheeler stretching and bad input.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Dispersion.h>
-#include <seastate/core/Kinematics.h>
-#include <seastate/core/ReferenceEvaluator.h>
-#include <seastate/core/SurfaceEvaluator.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/Kinematics.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Dispersion.h>
 
 #include <gtest/gtest.h>
 

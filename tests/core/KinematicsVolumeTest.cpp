@@ -1,8 +1,8 @@
 // The kinematics volume frame: the grid's layout (x fastest, then up the column, then z), each
 // column from -depth to the linear elevation, the values those of Kinematics::atPoint, and bad
 // grids.
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/KinematicsVolume.h>
+#include <seastate/core/evaluation/KinematicsVolume.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 

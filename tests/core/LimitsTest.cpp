@@ -1,5 +1,5 @@
 // The limits' range texts read as people write them, and as the messages always showed them.
-#include <seastate/core/Limits.h>
+#include <seastate/core/common/Limits.h>
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // Measured spectra: NDBC and CSV text into records, records into component sets (Hs from the
 // file's own bins, directions from the Fourier coefficients), and errors that name the line.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/MeasuredSpectrum.h>
-#include <seastate/core/SpectrumText.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/measured/MeasuredSpectrum.h>
+#include <seastate/core/measured/SpectrumText.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // Every enum's name table: names round-trip, are unique, and an unknown name is rejected with the
 // list of accepted ones.
-#include <seastate/core/Compression.h>
-#include <seastate/core/Names.h>
-#include <seastate/core/Scenario.h>
-#include <seastate/core/SeaParams.h>
-#include <seastate/core/Spectrum.h>
-#include <seastate/core/Spreading.h>
+#include <seastate/core/common/Compression.h>
+#include <seastate/core/common/Names.h>
+#include <seastate/core/session/Scenario.h>
+#include <seastate/core/spectra/SeaParams.h>
+#include <seastate/core/spectra/Spectrum.h>
+#include <seastate/core/spectra/Spreading.h>
 
 #include <gtest/gtest.h>
 

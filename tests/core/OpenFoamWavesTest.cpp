@@ -2,11 +2,11 @@
 // summed with irregularMultiDirectional's formula (its wavelength iteration included) and compared
 // with SeaState's linear elevation and velocity (core Kinematics), the conversions on one
 // component, and bad options.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Dispersion.h>
-#include <seastate/core/Kinematics.h>
-#include <seastate/core/OpenFoamWaves.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/Kinematics.h>
+#include <seastate/core/interop/OpenFoamWaves.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Dispersion.h>
 
 #include <gtest/gtest.h>
 

@@ -2,11 +2,11 @@
 // 2 pi / T inside its own bin, no multiple twice, the same phases and amplitudes as bin centres,
 // measured bins too, a period too short refused with the period it needs, the sea repeating
 // exactly after T, and the wind model creating its new components on multiples inside the bin.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/SpectrumText.h>
-#include <seastate/core/WindModel.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/measured/SpectrumText.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
+#include <seastate/core/wind/WindModel.h>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The evaluator's matrix product kernels: the AVX-512 kernel (run where the CPU has it) and the
 // AVX2 kernel against a double-precision product and against each other, and the run-time CPU
 // check against the kernel's own flags in /proc/cpuinfo.
-#include "ProductKernel.h"
+#include "evaluation/ProductKernel.h"
 
 #include <gtest/gtest.h>
 

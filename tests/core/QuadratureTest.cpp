@@ -1,5 +1,5 @@
 // Adaptive Gauss-Kronrod quadrature on integrals with known values.
-#include <seastate/core/Quadrature.h>
+#include <seastate/core/spectra/Quadrature.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // File names in one-line messages (core/Quoted.h): plain names as they are, anything that could
 // split or forge a line quoted and escaped; UTF-8 checking.
-#include <seastate/core/Quoted.h>
+#include <seastate/core/common/Quoted.h>
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // Record statistics: exact values for a sinusoid, and the seed paper's sea at a point: with random
 // in-bin frequencies 30 half-hour records average to the spectrum's Hs, with bin centres every
 // record repeats itself after 4 pi / dw.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/RecordStatistics.h>
-#include <seastate/core/ReferenceEvaluator.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/records/RecordStatistics.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <gtest/gtest.h>
 

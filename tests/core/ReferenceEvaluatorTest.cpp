@@ -1,7 +1,7 @@
 // The reference evaluator of eq. 5: circular orbits, analytic derivatives, normals and folding.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/ReferenceEvaluator.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Resource estimates of a scenario and the caps that refuse it before it runs (docs/limits.md).
-#include <seastate/core/ResourceEstimate.h>
-#include <seastate/core/Scenario.h>
-#include <seastate/core/ViewGrid.h>
+#include <seastate/core/common/ResourceEstimate.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/session/Scenario.h>
 
 #include <gtest/gtest.h>
 

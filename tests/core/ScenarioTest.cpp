@@ -1,5 +1,5 @@
 // Scenario values: defaults are valid, each bad value is named by its key path; the viewpoint path.
-#include <seastate/core/Scenario.h>
+#include <seastate/core/session/Scenario.h>
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // The session every view steps: schedule and edits through the wind model, the grid around the
 // viewpoint, replay, and runs of wind edits as one change.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/SeaSession.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/session/SeaSession.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
 
 #include <gtest/gtest.h>
 

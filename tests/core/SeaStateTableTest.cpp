@@ -1,5 +1,5 @@
 // The compiled-in sea-state table (paper Table 1 with the class-6 step corrected).
-#include <seastate/core/SeaStateTable.h>
+#include <seastate/core/spectra/SeaStateTable.h>
 
 #include <gtest/gtest.h>
 

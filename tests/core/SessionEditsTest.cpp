@@ -1,7 +1,7 @@
 // A session's timed edits: checked by key path as a scenario's values are, and replayed.
-#include <seastate/core/Limits.h>
-#include <seastate/core/Scenario.h>
-#include <seastate/core/SeaSession.h>
+#include <seastate/core/common/Limits.h>
+#include <seastate/core/session/Scenario.h>
+#include <seastate/core/session/SeaSession.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The record of a session: seeking back and forth gives the record of a straight run, bit for bit.
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/SessionRecord.h>
+#include <seastate/core/session/SessionRecord.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 

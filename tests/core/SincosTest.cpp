@@ -1,5 +1,5 @@
 // The evaluator's vectorised sincos and angle reductions against the C library.
-#include "Sincos.h"
+#include "evaluation/Sincos.h"
 
 #include <gtest/gtest.h>
 

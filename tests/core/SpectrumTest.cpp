@@ -1,6 +1,6 @@
 // Pierson-Moskowitz and JONSWAP against independently computed values and closed forms.
-#include <seastate/core/Quadrature.h>
-#include <seastate/core/Spectrum.h>
+#include <seastate/core/spectra/Quadrature.h>
+#include <seastate/core/spectra/Spectrum.h>
 
 #include <gtest/gtest.h>
 

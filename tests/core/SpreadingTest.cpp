@@ -1,8 +1,8 @@
 // Every spreading model's integral over its range and its discrete weights.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Quadrature.h>
-#include <seastate/core/Spreading.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Quadrature.h>
+#include <seastate/core/spectra/Spreading.h>
 
 #include <gtest/gtest.h>
 

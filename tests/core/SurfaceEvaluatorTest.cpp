@@ -1,8 +1,8 @@
 // The fast evaluator against evaluateReference: grid blocks with per-level component weights,
 // arbitrary points, large times and far viewpoints, field selection and argument checks.
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/ReferenceEvaluator.h>
-#include <seastate/core/SurfaceEvaluator.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 

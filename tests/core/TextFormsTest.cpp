@@ -1,8 +1,8 @@
 // The one number formatter, CSV splitter and escaper of core (NumberText.h, CsvText.h,
 // Quoted.h): their exact forms.
-#include <seastate/core/CsvText.h>
-#include <seastate/core/NumberText.h>
-#include <seastate/core/Quoted.h>
+#include <seastate/core/common/CsvText.h>
+#include <seastate/core/common/NumberText.h>
+#include <seastate/core/common/Quoted.h>
 
 #include <gtest/gtest.h>
 

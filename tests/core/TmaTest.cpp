@@ -1,7 +1,7 @@
 // TMA (Bouws et al. 1985): JONSWAP times Kitaigorodskii's depth function.
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/Spectrum.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
+#include <seastate/core/spectra/Spectrum.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The view grid: counts, crack- and T-junction-free topology, winding, blocks, snapping without
 // swimming, extent, the anti-aliasing fade and the automatic spacing.
-#include <seastate/core/ViewGrid.h>
+#include <seastate/core/grid/ViewGrid.h>
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Eulerian wave gauges: the Newton inversion against a brute-force search of rest points, folding,
 // and the mean level at a fixed position against the set-down formula of docs/gauges.md.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/ReferenceEvaluator.h>
-#include <seastate/core/WaveGauge.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/records/WaveGauge.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 
@@ -314,8 +314,8 @@ TEST(WaveGauge, EveryPreImageOfASteepSeaMatchesABruteForceSearch) {
     EXPECT_GE(single, 10); // both kinds of sample occur in two periods
     EXPECT_GE(triple, 5);
     EXPECT_LT(largest, 1e-9);
-    std::printf("steep sea: %d single, %d triple of 120; largest eta error %.3g m\n", single, triple,
-                largest);
+    std::printf("steep sea: %d single, %d triple of 120; largest eta error %.3g m\n", single,
+                triple, largest);
 }
 
 TEST(WaveGauge, ARecordStartedInsideAFoldReadsTheSameAsOneStartedBefore) {

@@ -1,12 +1,12 @@
 // The wind model following measured records: targets from each record's steady set, the paper's
 // rule for approach, decay and creation, and a finished change equal to the new record's sea.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/MeasuredSpectrum.h>
-#include <seastate/core/SeaSession.h>
-#include <seastate/core/SpectrumText.h>
-#include <seastate/core/WindModel.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/measured/MeasuredSpectrum.h>
+#include <seastate/core/measured/SpectrumText.h>
+#include <seastate/core/session/SeaSession.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
+#include <seastate/core/wind/WindModel.h>
 
 #include <gtest/gtest.h>
 

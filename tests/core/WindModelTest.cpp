@@ -1,10 +1,10 @@
 // The wind model (seed paper section 3.2): transitions end in the new wind's steady state, move
 // monotonically at the paper's rates, keep the surface continuous and survive long random runs.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Diagnostics.h>
-#include <seastate/core/ReferenceEvaluator.h>
-#include <seastate/core/WindModel.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/ReferenceEvaluator.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/Diagnostics.h>
+#include <seastate/core/wind/WindModel.h>
 
 #include <gtest/gtest.h>
 

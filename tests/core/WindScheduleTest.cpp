@@ -1,6 +1,6 @@
 // Wind schedules: steps and ramps between schedule points.
-#include <seastate/core/Angles.h>
-#include <seastate/core/WindSchedule.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/wind/WindSchedule.h>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The evaluator's worker pool: every item runs exactly once per call, on a valid slot.
-#include "WorkerPool.h"
+#include "evaluation/WorkerPool.h"
 
 #include <gtest/gtest.h>
 

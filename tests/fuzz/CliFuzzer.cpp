@@ -4,7 +4,7 @@
 // fuzzer must never write anywhere. Inputs that ask for long but legitimate work (up to the caps:
 // 1e7 spectrum samples take 12 s and 1 GB, 1e7 transition steps 30 s) are skipped too, so that a
 // 10 s timeout means a hang; the bad-input battery checks the caps themselves.
-#include <Cli.h>
+#include <seastate/app/cli/Cli.h>
 
 #include <algorithm>
 #include <cctype>

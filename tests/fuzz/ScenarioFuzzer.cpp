@@ -2,12 +2,12 @@
 // is within the resource caps or is refused by them, and writes back to JSON that reads back to
 // the same JSON; or it is refused with a ScenarioError. Any other exception, crash or sanitizer
 // report is a failure.
-#include <seastate/core/ResourceEstimate.h>
+#include <seastate/app/scenario/ScenarioJson.h>
+#include <seastate/core/common/ResourceEstimate.h>
 
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <scenario/ScenarioJson.h>
 #include <stdexcept>
 #include <string>
 

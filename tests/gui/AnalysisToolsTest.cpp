@@ -2,23 +2,23 @@
 // showed, a wind set after a seek back rewrites the later edits, and the window's steps, slider
 // and charts follow the time. The wave gauges: their records are the surface at the gauge at each
 // sample time, they follow seeks, a click on the sea places one, and their CSV reads back.
-#include "ChartSaving.h"
-#include "ChartsDock.h"
-#include "DirectionsDock.h"
-#include "GaugeDock.h"
-#include "MainWindow.h"
 #include "ShownWindow.h"
-#include "SimulationController.h"
-#include "Timeline.h"
-#include "ViewActions.h"
 
-#include <seastate/core/RecordStatistics.h>
-#include <seastate/core/WaveGauge.h>
-#include <seastate/vis/ChartOverlays.h>
-#include <seastate/vis/ChartPicking.h>
-#include <seastate/vis/DirectionChart.h>
-#include <seastate/vis/SurfaceArrays.h>
-#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/app/gui/docks/ChartsDock.h>
+#include <seastate/app/gui/docks/DirectionsDock.h>
+#include <seastate/app/gui/docks/GaugeDock.h>
+#include <seastate/app/gui/docks/Timeline.h>
+#include <seastate/app/gui/files/ChartSaving.h>
+#include <seastate/app/gui/view/ViewActions.h>
+#include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/SimulationController.h>
+#include <seastate/core/records/RecordStatistics.h>
+#include <seastate/core/records/WaveGauge.h>
+#include <seastate/vis/charts/ChartOverlays.h>
+#include <seastate/vis/charts/ChartPicking.h>
+#include <seastate/vis/charts/DirectionChart.h>
+#include <seastate/vis/datasets/SurfaceArrays.h>
+#include <seastate/vis/datasets/SurfacePolyData.h>
 
 #include <QAction>
 #include <QApplication>

@@ -1,6 +1,6 @@
 // The turntable camera's geometry (CameraMath, no display): orbits keep up up and the elevation in
 // range, zooms keep the target under the pointer, and the horizon's row follows the elevation.
-#include "CameraMath.h"
+#include <seastate/app/gui/view/CameraMath.h>
 
 #include <gtest/gtest.h>
 

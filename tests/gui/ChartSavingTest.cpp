@@ -1,15 +1,14 @@
 // Saving charts: every chart as a PNG of what it shows and a CSV of its data, from File > Save
 // chart and a right click; the spectrum chart on w, f and T.
-#include "ChartSaving.h"
-
-#include "ChartsDock.h"
-#include "GaugeDock.h"
-#include "MainWindow.h"
 #include "ShownWindow.h"
-#include "SimulationController.h"
-#include "ViewActions.h"
 
-#include <seastate/vis/ChartOverlays.h>
+#include <seastate/app/gui/docks/ChartsDock.h>
+#include <seastate/app/gui/docks/GaugeDock.h>
+#include <seastate/app/gui/files/ChartSaving.h>
+#include <seastate/app/gui/view/ViewActions.h>
+#include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/SimulationController.h>
+#include <seastate/vis/charts/ChartOverlays.h>
 
 #include <QAction>
 #include <QActionGroup>

@@ -1,16 +1,16 @@
 // One convention for directions on screen (docs/directions.md): a wind toward 90 deg (+z, south)
 // points down in the dial, in the 3D view's top preset and in the Directions chart, each read back
 // from what the widget or the renderer put on screen.
-#include "ControlsDock.h"
-#include "DirectionsDock.h"
-#include "MainWindow.h"
 #include "ShownWindow.h"
-#include "ViewActions.h"
 
-#include <seastate/core/Angles.h>
-#include <seastate/vis/ChartPicking.h>
-#include <seastate/vis/DirectionChart.h>
-#include <seastate/vis/SeaScene.h>
+#include <seastate/app/gui/docks/ControlsDock.h>
+#include <seastate/app/gui/docks/DirectionsDock.h>
+#include <seastate/app/gui/view/ViewActions.h>
+#include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/vis/charts/ChartPicking.h>
+#include <seastate/vis/charts/DirectionChart.h>
+#include <seastate/vis/scene/SeaScene.h>
 
 #include <QAction>
 #include <QApplication>

@@ -3,16 +3,15 @@
 // view most of it, the Directions chart is a square of at least 250 px from 1280x800, the charts'
 // legends take at most about a quarter of their chart, and the status bar's view readout is not
 // cut off on a buoy record. Each is measured on the shown window.
-#include "DockLayout.h"
-
-#include "ChartsDock.h"
-#include "DirectionsDock.h"
-#include "MainWindow.h"
 #include "ShownWindow.h"
 
-#include <seastate/vis/ChartOverlays.h>
-#include <seastate/vis/DirectionChart.h>
-#include <seastate/vis/SeaScene.h>
+#include <seastate/app/gui/docks/ChartsDock.h>
+#include <seastate/app/gui/docks/DirectionsDock.h>
+#include <seastate/app/gui/docks/DockLayout.h>
+#include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/vis/charts/ChartOverlays.h>
+#include <seastate/vis/charts/DirectionChart.h>
+#include <seastate/vis/scene/SeaScene.h>
 
 #include <QApplication>
 #include <QDockWidget>

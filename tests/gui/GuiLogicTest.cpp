@@ -1,5 +1,5 @@
 // The GUI's logic that needs no display (seastate_gui_logic): the keyboard table's commands.
-#include "KeyTable.h"
+#include <seastate/app/gui/view/KeyTable.h>
 
 #include <Qt>
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // frames with random keys of the keyboard table and random wind changes from the controls. It
 // must not crash, the wind must stay in range, and the resident memory must grow by less than
 // kRssGrowthBound after a warm-up. Writes its figures to SEASTATE_REPORT_DIR/soak-gui.txt.
-#include "ControlsDock.h"
-#include "MainWindow.h"
+#include <seastate/app/gui/docks/ControlsDock.h>
+#include <seastate/app/gui/window/MainWindow.h>
 
 #include <QApplication>
 #include <QElapsedTimer>

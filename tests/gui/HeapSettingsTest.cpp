@@ -1,6 +1,6 @@
 // seastate-gui's allocator settings: memory freed at the heap's top stays in the process, so the
 // next frame's buffers do not fault fresh pages in.
-#include "HeapSettings.h"
+#include <seastate/app/gui/window/HeapSettings.h>
 
 #include <gtest/gtest.h>
 

@@ -4,30 +4,29 @@
 // overlays are one state each for the menu, the button and the key; the Charts dock leaves the sea
 // visible and renders only when its charts change; Reset layout, the spectrum's log scale, the
 // previous wind of a ramp, the gapless effective spectrum and the fixed colour range.
-#include "MainWindow.h"
-
-#include "CameraMath.h"
-#include "ChartsDock.h"
-#include "ControlsDock.h"
-#include "DirectionsDock.h"
-#include "ExportDialog.h"
-#include "ExportJob.h"
-#include "FileActions.h"
-#include "FramePresenter.h"
-#include "GaugeDock.h"
-#include "InfoPanel.h"
 #include "ShownWindow.h"
-#include "SimulationController.h"
-#include "ViewActions.h"
 
-#include <seastate/core/Angles.h>
-#include <seastate/core/Dispersion.h>
-#include <seastate/core/MeasuredSpectrum.h>
-#include <seastate/core/Spectrum.h>
-#include <seastate/core/ViewGrid.h>
-#include <seastate/vis/ChartMath.h>
-#include <seastate/vis/ParallelExport.h>
-#include <seastate/vis/SurfaceArrays.h>
+#include <seastate/app/gui/docks/ChartsDock.h>
+#include <seastate/app/gui/docks/ControlsDock.h>
+#include <seastate/app/gui/docks/DirectionsDock.h>
+#include <seastate/app/gui/docks/GaugeDock.h>
+#include <seastate/app/gui/docks/InfoPanel.h>
+#include <seastate/app/gui/files/ExportDialog.h>
+#include <seastate/app/gui/files/ExportJob.h>
+#include <seastate/app/gui/files/FileActions.h>
+#include <seastate/app/gui/view/CameraMath.h>
+#include <seastate/app/gui/view/FramePresenter.h>
+#include <seastate/app/gui/view/ViewActions.h>
+#include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/SimulationController.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/measured/MeasuredSpectrum.h>
+#include <seastate/core/spectra/Dispersion.h>
+#include <seastate/core/spectra/Spectrum.h>
+#include <seastate/vis/charts/ChartMath.h>
+#include <seastate/vis/datasets/SurfaceArrays.h>
+#include <seastate/vis/export/ParallelExport.h>
 
 #include <QAbstractButton>
 #include <QAbstractSlider>

@@ -1,12 +1,11 @@
 // A saved session keeps what was watched: File > Save session writes the scenario with the user's
 // timed edits, and `seastate run` on that file writes, frame for frame, the surface the view
 // showed, bit for bit.
-#include "MainWindow.h"
-#include "SimulationController.h"
-
-#include <seastate/core/ViewGrid.h>
-#include <seastate/vis/SurfaceArrays.h>
-#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/SimulationController.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/vis/datasets/SurfaceArrays.h>
+#include <seastate/vis/datasets/SurfacePolyData.h>
 
 #include <QApplication>
 #include <QDir>

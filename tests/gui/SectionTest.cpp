@@ -1,10 +1,11 @@
 // The 3D view's vertical section (QTest): off by default, View > Vertical section shows the water
 // under the viewpoint along the wind over the sea, coloured by speed or dynamic pressure, and
 // follows the frames; unchecked it is gone.
-#include "MainWindow.h"
-#include "SectionPresenter.h"
 #include "ShownWindow.h"
-#include "ViewActions.h"
+
+#include <seastate/app/gui/view/SectionPresenter.h>
+#include <seastate/app/gui/view/ViewActions.h>
+#include <seastate/app/gui/window/MainWindow.h>
 
 #include <QAction>
 #include <QApplication>

@@ -1,7 +1,7 @@
 // The GUI tests' window: a MainWindow on a scenario, shown at a size and past its first frame.
 #pragma once
 
-#include "MainWindow.h"
+#include <seastate/app/gui/window/MainWindow.h>
 
 #include <QSize>
 #include <QTest>

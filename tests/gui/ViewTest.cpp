@@ -1,15 +1,15 @@
 // GUI tests of the 3D view (QTest): the camera's framing, presets and limits (CameraMath and the
 // window), the status bar's view readout and the wind arrow.
-#include "CameraMath.h"
-#include "MainWindow.h"
-#include "SeaInteractorStyle.h"
 #include "ShownWindow.h"
-#include "ViewActions.h"
 
-#include <seastate/core/Angles.h>
-#include <seastate/core/ViewGrid.h>
-#include <seastate/vis/FarField.h>
-#include <seastate/vis/ScaleBar.h>
+#include <seastate/app/gui/view/CameraMath.h>
+#include <seastate/app/gui/view/SeaInteractorStyle.h>
+#include <seastate/app/gui/view/ViewActions.h>
+#include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/vis/scene/FarField.h>
+#include <seastate/vis/scene/ScaleBar.h>
 
 #include <QAction>
 #include <QApplication>

@@ -3,10 +3,10 @@
 // steps of interFoam, and the inlet's face values compared with SeaState's linear elevation and
 // velocity (core Kinematics) at the faces' centres and the written times. A file with a phase or a
 // direction converted wrongly must fail the same comparison.
-#include <seastate/core/Angles.h>
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/Kinematics.h>
-#include <seastate/core/OpenFoamWaves.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/evaluation/Kinematics.h>
+#include <seastate/core/interop/OpenFoamWaves.h>
+#include <seastate/core/spectra/ComponentSet.h>
 
 #include <gtest/gtest.h>
 

@@ -2,10 +2,10 @@
 // the Charts dock, the gauges' and the Directions chart drawn alone on a page of the size asked,
 // and written as SVG, PDF and EPS, each read back: the picture's size and that it is not blank;
 // the file's header, a sensible size, and the chart's own text inside it.
-#include <seastate/vis/ChartFiles.h>
-#include <seastate/vis/ChartOverlays.h>
-#include <seastate/vis/DirectionChart.h>
-#include <seastate/vis/GaugeCharts.h>
+#include <seastate/vis/charts/ChartFiles.h>
+#include <seastate/vis/charts/ChartOverlays.h>
+#include <seastate/vis/charts/DirectionChart.h>
+#include <seastate/vis/charts/GaugeCharts.h>
 
 #include <gtest/gtest.h>
 #include <vtkImageData.h>

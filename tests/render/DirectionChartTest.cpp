@@ -1,10 +1,10 @@
 // The directional chart (vis::DirectionChart) and the charts' hover hit test (vis/ChartPicking):
 // drawn offscreen, where components land, equal axis scales, the table it shows, and the picks.
-#include <seastate/core/Angles.h>
-#include <seastate/vis/ChartOverlays.h>
-#include <seastate/vis/ChartPicking.h>
-#include <seastate/vis/DirectionChart.h>
-#include <seastate/vis/RenderUtils.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/vis/charts/ChartOverlays.h>
+#include <seastate/vis/charts/ChartPicking.h>
+#include <seastate/vis/charts/DirectionChart.h>
+#include <seastate/vis/scene/RenderUtils.h>
 
 #include <gtest/gtest.h>
 #include <vtkAxis.h>

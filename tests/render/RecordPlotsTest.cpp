@@ -2,10 +2,10 @@
 // chi-square band, whose bounds are checked against chi-square quantiles computed here
 // (Wilson-Hilferty), and the target S(f) when one is given; both charts are drawn offscreen and
 // read back.
-#include <seastate/core/Limits.h>
-#include <seastate/core/RecordStatistics.h>
-#include <seastate/vis/RecordPlots.h>
-#include <seastate/vis/RenderUtils.h>
+#include <seastate/core/common/Limits.h>
+#include <seastate/core/records/RecordStatistics.h>
+#include <seastate/vis/charts/RecordPlots.h>
+#include <seastate/vis/scene/RenderUtils.h>
 
 #include <gtest/gtest.h>
 #include <vtkChartXY.h>

@@ -2,17 +2,17 @@
 // field/colormap pair, compared with data/baselines/; the charts in their own window at the sizes
 // the Charts dock has in 1024x700, 1280x800 and 1920x1080 windows, compared with baselines and
 // probed for titles, legends and ticks that stay in place.
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/EffectiveSpectrum.h>
-#include <seastate/core/SeaParams.h>
-#include <seastate/core/Spectrum.h>
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/core/ViewGrid.h>
-#include <seastate/vis/ChartMath.h>
-#include <seastate/vis/ChartOverlays.h>
-#include <seastate/vis/RenderUtils.h>
-#include <seastate/vis/SeaScene.h>
-#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/core/grid/ViewGrid.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/core/spectra/EffectiveSpectrum.h>
+#include <seastate/core/spectra/SeaParams.h>
+#include <seastate/core/spectra/Spectrum.h>
+#include <seastate/vis/charts/ChartMath.h>
+#include <seastate/vis/charts/ChartOverlays.h>
+#include <seastate/vis/datasets/SurfacePolyData.h>
+#include <seastate/vis/scene/RenderUtils.h>
+#include <seastate/vis/scene/SeaScene.h>
 
 #include <gtest/gtest.h>
 #include <vtkAxis.h>

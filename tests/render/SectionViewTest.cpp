@@ -1,10 +1,10 @@
 // The vertical section drawn offscreen: the sheet and its arrows cover the water under the line,
 // the colour follows the field (speed from 0, pressure symmetric), the section draws over an
 // opaque sea in front of it, and hidden it draws nothing.
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/KinematicsVolume.h>
-#include <seastate/vis/RenderUtils.h>
-#include <seastate/vis/SectionView.h>
+#include <seastate/core/evaluation/KinematicsVolume.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/vis/scene/RenderUtils.h>
+#include <seastate/vis/scene/SectionView.h>
 
 #include <gtest/gtest.h>
 #include <vtkActor.h>

@@ -1,8 +1,8 @@
 // Soak of the wind model: 1e6 steps under random wind changes. No amplitude may become NaN or
 // negative, the variance must stay under a bound that holds for any schedule, and the resident
 // memory must stay flat. Writes its figures to SEASTATE_REPORT_DIR/soak-wind.txt.
-#include <seastate/core/Angles.h>
-#include <seastate/core/WindModel.h>
+#include <seastate/core/common/Angles.h>
+#include <seastate/core/wind/WindModel.h>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Tests that the buffered base64 stream writes the same bytes as VTK's own vtkBase64OutputStream.
-#include "vtkBufferedBase64OutputStream.h"
+#include "export/vtkBufferedBase64OutputStream.h"
 
 #include <gtest/gtest.h>
 #include <vtkDoubleArray.h>

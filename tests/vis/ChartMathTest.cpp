@@ -1,5 +1,5 @@
 // Round ticks of the charts and the scalar bar, and the step outline of the effective spectrum.
-#include <seastate/vis/ChartMath.h>
+#include <seastate/vis/charts/ChartMath.h>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // A chart's table as CSV: the header, the notes, the numbers and the awkward names.
-#include <seastate/vis/ChartTable.h>
+#include <seastate/vis/charts/ChartTable.h>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The component states' look: every state has its own marker shape, and their colours stay apart
 // for viewers with deuteranopia or protanopia (simulated with Machado, Oliveira and Fernandes 2009,
 // severity 1, in linear RGB).
-#include <seastate/vis/ComponentStates.h>
+#include <seastate/vis/charts/ComponentStates.h>
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // Tests that the export's zlib blocks (written by libdeflate) are zlib streams VTK's own
 // compressor, which readers use, decompresses to the same bytes, at every level; and that the
 // compressors name VTK's classes, which readers instantiate from a file's `compressor` attribute.
-#include "vtkCheckedCompressors.h"
+#include "export/vtkCheckedCompressors.h"
 
 #include <gtest/gtest.h>
 #include <vtkNew.h>

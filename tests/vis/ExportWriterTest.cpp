@@ -3,8 +3,8 @@
 #include "ExportTestUtil.h"
 #include "TestMesh.h"
 
-#include <seastate/core/Compass.h>
-#include <seastate/vis/ExportWriter.h>
+#include <seastate/core/common/Compass.h>
+#include <seastate/vis/export/ExportWriter.h>
 
 #include <gtest/gtest.h>
 #include <vtkFieldData.h>

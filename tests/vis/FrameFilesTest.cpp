@@ -3,11 +3,11 @@
 // the export like a stop request, and a surface cut into row pieces covers every triangle once,
 // with the pieces sharing only their edge vertices, in a .pvtp that VTK reads back whole.
 #include "ExportTestUtil.h"
-#include "SurfacePieces.h"
 #include "TestMesh.h"
+#include "datasets/SurfacePieces.h"
 
-#include <seastate/vis/FrameFiles.h>
-#include <seastate/vis/ParallelExport.h>
+#include <seastate/vis/export/FrameFiles.h>
+#include <seastate/vis/export/ParallelExport.h>
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>

@@ -1,14 +1,14 @@
 // The gauges' markers: a numbered staff per gauge standing out of the sea, in the gauge's colour,
 // never the red of the folded crests.
-#include <seastate/vis/GaugeCharts.h>
-#include <seastate/vis/GaugeMarkers.h>
+#include <seastate/vis/charts/GaugeCharts.h>
+#include <seastate/vis/scene/GaugeMarkers.h>
 
 #include <gtest/gtest.h>
-#include <vtkPropCollection.h>
 #include <vtkBillboardTextActor3D.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPropCollection.h>
 #include <vtkRenderer.h>
 
 #include <string>

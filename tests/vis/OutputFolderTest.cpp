@@ -1,10 +1,10 @@
-// The export folder's file operations (vis/src/OutputFolder.h): nothing planted in the folder is
-// ever followed, truncated or removed unless it is one of SeaState's own regular files.
-#include "OutputFolder.h"
+// The export folder's file operations (vis/src/export/OutputFolder.h): nothing planted in the
+// folder is ever followed, truncated or removed unless it is one of SeaState's own regular files.
+#include "export/OutputFolder.h"
 
 #include "ExportTestUtil.h"
 
-#include <seastate/vis/WriteError.h>
+#include <seastate/vis/export/WriteError.h>
 
 #include <gtest/gtest.h>
 

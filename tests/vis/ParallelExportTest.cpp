@@ -3,8 +3,8 @@
 #include "ExportTestUtil.h"
 #include "TestMesh.h"
 
-#include <seastate/core/Limits.h>
-#include <seastate/vis/ParallelExport.h>
+#include <seastate/core/common/Limits.h>
+#include <seastate/vis/export/ParallelExport.h>
 
 #include <gtest/gtest.h>
 #include <vtkFieldData.h>

@@ -1,9 +1,9 @@
-// The .pvd index's time steps (vis/src/PvdSeries.h): each is the shortest decimal text that reads
-// back as the frame's time, so ParaView shows the times the run computed.
-#include "PvdSeries.h"
+// The .pvd index's time steps (vis/src/export/PvdSeries.h): each is the shortest decimal text that
+// reads back as the frame's time, so ParaView shows the times the run computed.
+#include "export/PvdSeries.h"
 
 #include "ExportTestUtil.h"
-#include "OutputFolder.h"
+#include "export/OutputFolder.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The spectrum chart on w, f and T: positions, densities, the order of the samples and the
 // names of the axes.
-#include <seastate/vis/SpectrumAxis.h>
+#include <seastate/vis/charts/SpectrumAxis.h>
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // Tests the --arrays parsing and the evaluator fields an array selection needs.
-#include <seastate/core/SurfaceEvaluator.h>
-#include <seastate/vis/SurfaceArrays.h>
+#include <seastate/core/evaluation/SurfaceEvaluator.h>
+#include <seastate/vis/datasets/SurfaceArrays.h>
 
 #include <gtest/gtest.h>
 

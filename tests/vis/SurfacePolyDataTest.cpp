@@ -2,7 +2,7 @@
 // them in place and reallocates only when the grid changes size.
 #include "TestMesh.h"
 
-#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/vis/datasets/SurfacePolyData.h>
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>

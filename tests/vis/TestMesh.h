@@ -1,7 +1,7 @@
 // A small regular lattice mesh and filled evaluator buffers for vis tests that need no view grid.
 #pragma once
 
-#include <seastate/vis/SurfacePolyData.h>
+#include <seastate/vis/datasets/SurfacePolyData.h>
 
 #include <cmath>
 #include <cstdint>

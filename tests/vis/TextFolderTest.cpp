@@ -1,8 +1,8 @@
 // vis::writeTextFolder: files written whole and read back, a non-empty folder only with force
 // (other files kept), entries that are not regular files never followed or replaced, names that
 // are not plain file names refused, and nothing left behind by a refusal.
-#include <seastate/vis/ExportWriter.h>
-#include <seastate/vis/TextFolder.h>
+#include <seastate/vis/export/ExportWriter.h>
+#include <seastate/vis/export/TextFolder.h>
 
 #include <gtest/gtest.h>
 

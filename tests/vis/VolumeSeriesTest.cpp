@@ -3,10 +3,10 @@
 // and the folder safety of the surface export.
 #include "ExportTestUtil.h"
 
-#include <seastate/core/ComponentSet.h>
-#include <seastate/core/KinematicsVolume.h>
-#include <seastate/vis/ExportWriter.h>
-#include <seastate/vis/VolumeSeries.h>
+#include <seastate/core/evaluation/KinematicsVolume.h>
+#include <seastate/core/spectra/ComponentSet.h>
+#include <seastate/vis/export/ExportWriter.h>
+#include <seastate/vis/export/VolumeSeries.h>
 
 #include <gtest/gtest.h>
 #include <vtkDataArray.h>
