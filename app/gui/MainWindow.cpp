@@ -15,6 +15,7 @@
 #include "GuiSettings.h"
 #include "InfoPanel.h"
 #include "KeyTable.h"
+#include "MainWindowParts.h"
 #include "OrientationTriad.h"
 #include "SeaInteractorStyle.h"
 #include "SectionPresenter.h"
@@ -158,6 +159,21 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
 
 MainWindow::~MainWindow() {
     delete m_export; // waits for the frames being written, while the rest still exists
+}
+
+MainWindowParts MainWindow::parts() const {
+    MainWindowParts parts;
+    parts.controls = m_controls;
+    parts.charts = m_charts;
+    parts.infoPanel = m_info;
+    parts.view = m_view;
+    parts.presenter = m_presenter;
+    parts.section = m_section;
+    parts.timeline = m_timeline;
+    parts.chartSaving = m_chartSaving;
+    parts.interactorStyle = m_style;
+    parts.framedWavelength = m_framedWavelength;
+    return parts;
 }
 
 void MainWindow::wireActions() {

@@ -28,15 +28,16 @@ namespace seastate::app {
 class ChartSaving;
 class ChartsDock;
 class ControlsDock;
+class DirectionsDock;
 class ExportRunner;
 class FileActions;
 class FramePresenter;
-class InfoPanel;
-class DirectionsDock;
 class GaugeDock;
-class Timeline;
+class InfoPanel;
+struct MainWindowParts;
 class SeaInteractorStyle;
 class SectionPresenter;
+class Timeline;
 class ViewActions;
 
 class MainWindow : public QMainWindow {
@@ -79,25 +80,11 @@ public:
     /// FramePresenter::kChartHz times a second).
     void refreshOverlays();
 
-    SimulationController& controller() { return *m_controller; }
-    vis::SeaScene& scene() { return *m_scene; }
-    ControlsDock* controls() const { return m_controls; }
-    ChartsDock* charts() const { return m_charts; }
     /// The docks where and how large they are by default (View > Reset layout): Controls and Sea
     /// on the left, Charts under the 3D view, a third of the window high.
     void resetLayout();
     /// Freezes the colour range at the current one (true) or lets it follow each frame.
     void setFixedColourRange(bool fixed);
-    InfoPanel* infoPanel() const { return m_info; }
-    QVTKOpenGLNativeWidget* view() const { return m_view; }
-    FramePresenter& presenter() { return *m_presenter; }
-    ViewActions* actions() const { return m_actions; }
-    SectionPresenter* section() const { return m_section; }
-    Timeline* timeline() const { return m_timeline; }
-    GaugeDock* gauges() const { return m_gauges; }
-    /// File > Save chart and the charts' right-click menus.
-    ChartSaving* chartSaving() const { return m_chartSaving; }
-    DirectionsDock* directions() const { return m_directions; }
     /// Places a gauge where the 3D view shows the sea at widget position `at` (pixels); false
     /// when no sea is under it.
     bool placeGaugeAt(const QPoint& at);
@@ -105,8 +92,6 @@ public:
     void seek(double t);
     /// How far the timeline reaches (s): the scenario's end or the latest time shown.
     double timelineEnd() const;
-    /// The text of the last error message shown (empty if none).
-    const QString& lastError() const { return m_lastError; }
     /// Step of one viewpoint key press (m).
     double viewpointStep() const;
 
@@ -119,13 +104,22 @@ public:
     void applyViewPreset(ViewPreset preset);
     /// Where the camera may be for the current grid and sea.
     CameraLimits cameraLimits() const;
-    /// The peak wavelength of the current sea (m; 0 when calm) and the one the view was last
-    /// framed for.
+    /// The peak wavelength of the current sea (m; 0 when calm).
     double peakWavelength() const;
-    double framedWavelength() const { return m_framedWavelength; }
-    SeaInteractorStyle* interactorStyle() const { return m_style; }
     /// The status bar's view readout: viewpoint, camera distance and wind.
     QString viewReadout() const;
+
+    /// What the command line drives (main.cpp): the sea, its scene, the shared actions, the
+    /// gauges and the Directions dock; and the text of the last error message shown (empty if
+    /// none).
+    SimulationController& controller() { return *m_controller; }
+    vis::SeaScene& scene() { return *m_scene; }
+    ViewActions* actions() const { return m_actions; }
+    GaugeDock* gauges() const { return m_gauges; }
+    DirectionsDock* directions() const { return m_directions; }
+    const QString& lastError() const { return m_lastError; }
+    /// Everything else the tests and benchmarks reach inside the window (MainWindowParts.h).
+    MainWindowParts parts() const;
 
 protected:
     void keyPressEvent(QKeyEvent* event) override;

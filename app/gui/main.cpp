@@ -5,6 +5,7 @@
 #include "GaugeDock.h"
 #include "HeapSettings.h"
 #include "MainWindow.h"
+#include "MainWindowParts.h"
 #include "ViewActions.h"
 #include "scenario/ScenarioJson.h"
 
@@ -57,10 +58,12 @@ void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) 
 /// throughout, so the 3D view keeps its size; "off" empties it, and its window is rendered (and
 /// timed, as part of render) whenever its charts changed.
 void runBenchmark(seastate::app::MainWindow& w, int frames) {
+    const seastate::app::MainWindowParts parts = w.parts();
     std::printf(
         "benchmark: %d frames each, %zu vertices, %d components, view %dx%d, charts %dx%d\n",
-        frames, w.controller().info().vertices, w.controller().info().components, w.view()->width(),
-        w.view()->height(), w.charts()->view()->width(), w.charts()->view()->height());
+        frames, w.controller().info().vertices, w.controller().info().components,
+        parts.view->width(), parts.view->height(), parts.charts->view()->width(),
+        parts.charts->view()->height());
     const auto showOverlays = [&w](bool spectrum, bool amplitudes) {
         w.scene().overlays().setSpectrumVisible(spectrum);
         w.scene().overlays().setAmplitudesVisible(amplitudes);
@@ -150,8 +153,8 @@ struct GuiOptions {
                                          "components (keyboard: Help > Keyboard).");
         parser.addHelpOption();
         parser.addVersionOption();
-        parser.addOptions({scenario, screenshot, after, at, benchmark, field, colormap, gauge,
-                           tab, view, size, threads, resetSettings});
+        parser.addOptions({scenario, screenshot, after, at, benchmark, field, colormap, gauge, tab,
+                           view, size, threads, resetSettings});
     }
 };
 
@@ -298,7 +301,8 @@ int main(int argc, char** argv) {
     }
     std::optional<double> startAt;
     if (parser.isSet(cli.at)) {
-        // Replaying the session to T costs T / kDefaultSessionStep model steps: an hour takes seconds.
+        // Replaying the session to T costs T / kDefaultSessionStep model steps: an hour takes
+        // seconds.
         startAt = parser.value(cli.at).toDouble(&ok);
         if (!ok || !(*startAt >= 0.0) || *startAt > 3600.0) {
             return usageError("--at must be a time in [0, 3600] s");

@@ -7,6 +7,7 @@
 #include "DirectionsDock.h"
 #include "GaugeDock.h"
 #include "MainWindow.h"
+#include "MainWindowParts.h"
 #include "ShownWindow.h"
 #include "SimulationController.h"
 #include "Timeline.h"
@@ -254,19 +255,19 @@ private slots:
         for (int i = 0; i < 10; ++i) {
             window->frame();
         }
-        app::Timeline* timeline = window->timeline();
+        app::Timeline* timeline = window->parts().timeline;
         QAction* pause = window->actions()->pause();
         QVERIFY(!pause->isChecked());
 
         const double before = window->controller().time();
-        QTest::keyClick(window->view(), Qt::Key_Period);
+        QTest::keyClick(window->parts().view, Qt::Key_Period);
         QVERIFY(pause->isChecked()); // a step pauses on its frame
         QCOMPARE(window->controller().time(), before + app::Timeline::kStep);
         window->frame();
         window->frame();
         QCOMPARE(window->controller().time(), before + app::Timeline::kStep);
-        QTest::keyClick(window->view(), Qt::Key_Comma);
-        QTest::keyClick(window->view(), Qt::Key_Comma);
+        QTest::keyClick(window->parts().view, Qt::Key_Comma);
+        QTest::keyClick(window->parts().view, Qt::Key_Comma);
         QCOMPARE(window->controller().time(), before - app::Timeline::kStep);
 
         // The slider reaches the scenario's end and shows the time it is set to; the charts
@@ -382,7 +383,7 @@ private slots:
         QVERIFY(!dock->isVisible());
         // The camera looks at the viewpoint: the view's centre shows the sea near it.
         dock->placeByClick()->setChecked(true);
-        QWidget* view = window->view();
+        QWidget* view = window->parts().view;
         vtkCamera* camera = window->scene().renderer()->GetActiveCamera();
         double before[3];
         camera->GetPosition(before);
@@ -454,7 +455,7 @@ private slots:
         QCOMPARE(dock->chart().windDirection(), window->controller().windDirection());
 
         // File > Save chart writes what it shows: a row per component, and its picture.
-        const std::vector<app::SavableChart>& savable = window->chartSaving()->charts();
+        const std::vector<app::SavableChart>& savable = window->parts().chartSaving->charts();
         const auto directions = std::find_if(savable.begin(), savable.end(), [](const auto& c) {
             return c.title == QStringLiteral("Directions");
         });
@@ -471,7 +472,7 @@ private slots:
         // its charts (nor the Gauges dock refresh) while the other tab is in front.
         const auto window = test::shownWindow(smallScenario());
         QVERIFY(window);
-        app::ChartsDock* charts = window->charts();
+        app::ChartsDock* charts = window->parts().charts;
         QVERIFY(charts->shown());
         QVERIFY(window->gauges()->addGauge(1.0, 2.0)); // raises the Gauges tab over the charts
         QTest::qWait(50);

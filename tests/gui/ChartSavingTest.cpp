@@ -5,6 +5,7 @@
 #include "ChartsDock.h"
 #include "GaugeDock.h"
 #include "MainWindow.h"
+#include "MainWindowParts.h"
 #include "ShownWindow.h"
 #include "SimulationController.h"
 #include "ViewActions.h"
@@ -133,18 +134,18 @@ private slots:
     void everyChartIsInTheSaveChartMenu() {
         app::MainWindow window(smallScenario());
         QStringList titles;
-        for (const app::SavableChart& chart : window.chartSaving()->charts()) {
+        for (const app::SavableChart& chart : window.parts().chartSaving->charts()) {
             titles << chart.title;
         }
         QCOMPARE(titles, (QStringList{"Spectrum", "Component amplitudes", "Hs history",
                                       "Gauge elevation", "Gauge spectra", "Directions"}));
-        QCOMPARE(window.chartSaving()->menu()->actions().size(), titles.size());
+        QCOMPARE(window.parts().chartSaving->menu()->actions().size(), titles.size());
     }
 
     void spectrumSavesAsThePictureAndTheNumbersItShows() {
         const auto window = shownWindow(5);
         QVERIFY(window);
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         const int spectrum = chartIndex(saving, "Spectrum");
         QTemporaryDir dir;
 
@@ -187,7 +188,7 @@ private slots:
     void spectrumAxisChoiceChangesTheChartAndItsTable() {
         const auto window = shownWindow(3);
         QVERIFY(window);
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         const int spectrum = chartIndex(saving, "Spectrum");
         const vis::ChartOverlays& overlays = window->scene().overlays();
         const vis::SpectrumChartData& shown = overlays.spectrum();
@@ -195,7 +196,7 @@ private slots:
 
         // On a log scale the decade ticks lie on the axis (VTK places them in log10 units).
         window->actions()->spectrumLogScale()->setChecked(true);
-        QVERIFY(!window->charts()->chartImage(0).isNull()); // lays the axis out
+        QVERIFY(!window->parts().charts->chartImage(0).isNull()); // lays the axis out
         vtkAxis* yAxis = overlays.spectrumChart()->GetAxis(vtkAxis::LEFT);
         QCOMPARE(yAxis->GetTickPositions()->GetNumberOfTuples(), vtkIdType{5});
         for (vtkIdType i = 0; i < 5; ++i) {
@@ -244,7 +245,7 @@ private slots:
     void badNamesAndHiddenChartsAreRefusedAndWriteNothing() {
         const auto window = shownWindow(3);
         QVERIFY(window);
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         QStringList errors;
         connect(&saving, &app::ChartSaving::failed, this,
                 [&errors](const QString&, const QString& text) { errors << text; });
@@ -279,7 +280,7 @@ private slots:
     void aRightClickOnAChartOffersToSaveThatChart() {
         const auto window = shownWindow(3);
         QVERIFY(window);
-        QWidget* view = window->charts()->view();
+        QWidget* view = window->parts().charts->view();
         const vtkRectf panel = window->scene().overlays().panel(1); // amplitudes
         const qreal ratio = view->devicePixelRatioF();
         const QPoint inside(qRound((panel.GetX() + 0.5 * panel.GetWidth()) / ratio),
@@ -310,7 +311,7 @@ private slots:
             QTest::qWait(2);
         }
         gauges->refresh();
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         QTemporaryDir dir;
         QVERIFY(saving.save(chartIndex(saving, "Gauge elevation"), dir.filePath("eta.csv")));
         const Csv eta = readCsv(dir.filePath("eta.csv"));
@@ -337,7 +338,7 @@ private slots:
             window->controller().advance(0.1);
         }
         gauges->hide(); // not on screen: the picture is drawn offscreen all the same
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         QStringList messages;
         connect(&saving, &app::ChartSaving::saved, this,
                 [&messages](const QString& text) { messages << text; });
@@ -379,10 +380,10 @@ private slots:
         for (int i = 0; i < 60; ++i) {
             window->controller().advance(0.1);
         }
-        window->charts()->hide(); // the Charts dock hidden, the Directions tab not raised
+        window->parts().charts->hide(); // the Charts dock hidden, the Directions tab not raised
         window->gauges()->hide();
         QCoreApplication::processEvents();
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         QStringList messages;
         connect(&saving, &app::ChartSaving::saved, this,
                 [&messages](const QString& text) { messages << text; });

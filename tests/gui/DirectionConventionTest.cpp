@@ -4,6 +4,7 @@
 #include "ControlsDock.h"
 #include "DirectionsDock.h"
 #include "MainWindow.h"
+#include "MainWindowParts.h"
 #include "ShownWindow.h"
 #include "ViewActions.h"
 
@@ -38,8 +39,8 @@ private slots:
     void ninetyDegreesPointsDownEverywhere() {
         const auto window = test::shownWindow(core::Scenario{}, QSize(1024, 700));
         QVERIFY(window);
-        auto* dial = window->controls()->findChild<QDial*>("windDial");
-        auto* box = window->controls()->findChild<QSpinBox*>("windDirection");
+        auto* dial = window->parts().controls->findChild<QDial*>("windDial");
+        auto* box = window->parts().controls->findChild<QSpinBox*>("windDirection");
         QVERIFY(dial != nullptr && box != nullptr);
         // The dial: a click right of its centre is 0 deg, one below it 90 deg (QDial's own
         // mapping of a point to a value, as a user's click).
@@ -53,9 +54,9 @@ private slots:
         QVERIFY(std::abs(window->controller().windDirection() - core::degToRad(90.0)) < 1e-12);
         // Shown the other way round, the wind set elsewhere puts the dial's value where a click
         // below its centre gives.
-        window->controls()->showWind(10.0, 0.0);
+        window->parts().controls->showWind(10.0, 0.0);
         QCOMPARE(box->value(), 0);
-        window->controls()->showWind(10.0, 90.0);
+        window->parts().controls->showWind(10.0, 90.0);
         QCOMPARE(box->value(), 90);
         const int shown = dial->value() % 360; // 360 is 0, at the bottom
         QTest::mouseClick(dial, Qt::LeftButton, Qt::NoModifier,

@@ -8,6 +8,7 @@
 #include "ChartsDock.h"
 #include "DirectionsDock.h"
 #include "MainWindow.h"
+#include "MainWindowParts.h"
 #include "ShownWindow.h"
 
 #include <seastate/vis/ChartOverlays.h>
@@ -82,14 +83,14 @@ private slots:
                                 .arg(wanted.sideWidth)));
         QCOMPARE(info->width(), controls->width());
         // The bottom docks' height includes their tab bar (about 30 px).
-        QVERIFY2(window->charts()->height() <= wanted.bottomHeight + 8 &&
-                     window->charts()->height() >= wanted.bottomHeight - 40,
+        QVERIFY2(window->parts().charts->height() <= wanted.bottomHeight + 8 &&
+                     window->parts().charts->height() >= wanted.bottomHeight - 40,
                  qPrintable(QString("charts %1 px, wanted %2")
-                                .arg(window->charts()->height())
+                                .arg(window->parts().charts->height())
                                 .arg(wanted.bottomHeight)));
-        QVERIFY2(window->view()->width() >= size.width() * 6 / 10,
-                 qPrintable(QString("3D view %1 px wide").arg(window->view()->width())));
-        QVERIFY(window->view()->height() >= size.height() / 2);
+        QVERIFY2(window->parts().view->width() >= size.width() * 6 / 10,
+                 qPrintable(QString("3D view %1 px wide").arg(window->parts().view->width())));
+        QVERIFY(window->parts().view->height() >= size.height() / 2);
         // Sea no taller than its share or, in a low window, its rows.
         QVERIFY2(info->height() <=
                      std::max(info->minimumSizeHint().height(), wanted.infoHeight) + 8,
@@ -103,7 +104,7 @@ private slots:
         QVERIFY(window);
         QTest::qWait(200);
         window->refreshOverlays();
-        window->charts()->renderWindow()->Render();
+        window->parts().charts->renderWindow()->Render();
         vis::ChartOverlays& charts = window->scene().overlays();
         for (vtkChartXY* chart : {charts.spectrumChart(), charts.amplitudeChart()}) {
             const double share = legendShare(chart);

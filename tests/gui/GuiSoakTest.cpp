@@ -4,6 +4,7 @@
 // kRssGrowthBound after a warm-up. Writes its figures to SEASTATE_REPORT_DIR/soak-gui.txt.
 #include "ControlsDock.h"
 #include "MainWindow.h"
+#include "MainWindowParts.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -78,13 +79,13 @@ private slots:
         while (static_cast<double>(clock.elapsed()) < seconds * 1000.0) {
             const auto draw = random() % 8;
             if (draw < 2) {
-                QTest::keyClick(window.view(), keys[random() % keys.size()]);
+                QTest::keyClick(window.parts().view, keys[random() % keys.size()]);
                 ++keyPresses;
             } else if (draw == 2) {
                 const double speed = static_cast<double>(random() % 3001) / 100.0; // 0..30 m/s
                 const auto direction = static_cast<double>(random() % 360);
-                emit window.controls()->windSpeedEdited(speed);
-                emit window.controls()->windDirectionEdited(direction);
+                emit window.parts().controls->windSpeedEdited(speed);
+                emit window.parts().controls->windDirectionEdited(direction);
                 ++windChanges;
             }
             window.frame();

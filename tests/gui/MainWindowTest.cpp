@@ -16,6 +16,7 @@
 #include "FramePresenter.h"
 #include "GaugeDock.h"
 #include "InfoPanel.h"
+#include "MainWindowParts.h"
 #include "ShownWindow.h"
 #include "SimulationController.h"
 #include "ViewActions.h"
@@ -220,12 +221,12 @@ private slots:
         QVERIFY(controls >= 8);
         QCOMPARE(m_window->controller().windSpeed(), 10.0);
         // Over the wind speed's box, the wheel scrolls the Controls dock down and back.
-        auto* scroll = m_window->controls()->findChild<QScrollArea*>();
+        auto* scroll = m_window->parts().controls->findChild<QScrollArea*>();
         QVERIFY(scroll != nullptr);
         QScrollBar* bar = scroll->verticalScrollBar();
         QVERIFY2(bar->maximum() > 0, "the Controls dock has nothing to scroll at this size");
         bar->setValue(0);
-        auto* box = m_window->controls()->findChild<QDoubleSpinBox*>("windSpeed");
+        auto* box = m_window->parts().controls->findChild<QDoubleSpinBox*>("windSpeed");
         QVERIFY(box != nullptr);
         const QString speedBefore = state(box);
         wheel(box, -3);
@@ -235,7 +236,7 @@ private slots:
 
         m_window->activateWindow();
         QVERIFY(QTest::qWaitForWindowActive(m_window.get()));
-        auto* speed = m_window->controls()->findChild<QDoubleSpinBox*>("windSpeed");
+        auto* speed = m_window->parts().controls->findChild<QDoubleSpinBox*>("windSpeed");
         QVERIFY(speed != nullptr);
         speed->setFocus();
         QVERIFY(speed->hasFocus());
@@ -337,10 +338,10 @@ private slots:
         QVERIFY2(plot.GetWidth() == plot.GetHeight() && plot.GetWidth() >= 250.0F,
                  qPrintable(QString("plot %1 x %2 px").arg(plot.GetWidth()).arg(plot.GetHeight())));
         // Back to the Charts tab, the 3D view gets its height back.
-        const int view = window->view()->height();
-        window->charts()->raise();
+        const int view = window->parts().view->height();
+        window->parts().charts->raise();
         QTest::qWait(300);
-        QVERIFY(window->view()->height() > view);
+        QVERIFY(window->parts().view->height() > view);
     }
 
     void openedScenariosAreInTheRecentMenu() {
@@ -367,25 +368,25 @@ private slots:
     void windowOpens() {
         QVERIFY(m_window->isVisible());
         QVERIFY(m_window->controller().grid().vertexCount() > 1000);
-        QCOMPARE(m_window->controls()->windSpeed(), 10.0);
+        QCOMPARE(m_window->parts().controls->windSpeed(), 10.0);
     }
 
     void keysChangeWindSpeedAndDirection() {
-        QTest::keyClick(m_window->view(), Qt::Key_Plus);
-        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Plus);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Plus);
         QCOMPARE(m_window->controller().windSpeed(), 12.0);
-        QCOMPARE(m_window->controls()->windSpeed(), 12.0);
-        QTest::keyClick(m_window->view(), Qt::Key_Minus);
+        QCOMPARE(m_window->parts().controls->windSpeed(), 12.0);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Minus);
         QCOMPARE(m_window->controller().windSpeed(), 11.0);
-        QCOMPARE(m_window->controls()->windSpeed(), 11.0);
-        QTest::keyClick(m_window->view(), Qt::Key_BracketRight);
+        QCOMPARE(m_window->parts().controls->windSpeed(), 11.0);
+        QTest::keyClick(m_window->parts().view, Qt::Key_BracketRight);
         // 15 degrees in radians; the model stores what it was given, wrapped to (-pi, pi].
         QVERIFY(std::abs(m_window->controller().windDirection() - core::degToRad(15.0)) < 1e-12);
-        QCOMPARE(m_window->controls()->windDirectionDeg(), 15.0);
-        QTest::keyClick(m_window->view(), Qt::Key_BracketLeft);
-        QTest::keyClick(m_window->view(), Qt::Key_BracketLeft);
+        QCOMPARE(m_window->parts().controls->windDirectionDeg(), 15.0);
+        QTest::keyClick(m_window->parts().view, Qt::Key_BracketLeft);
+        QTest::keyClick(m_window->parts().view, Qt::Key_BracketLeft);
         QVERIFY(std::abs(m_window->controller().windDirection() - core::degToRad(-15.0)) < 1e-12);
-        QCOMPARE(m_window->controls()->windDirectionDeg(), 345.0);
+        QCOMPARE(m_window->parts().controls->windDirectionDeg(), 345.0);
         QVERIFY(!m_window->controller().followingSchedule());
     }
 
@@ -394,9 +395,9 @@ private slots:
         const double x0 = m_window->controller().viewX();
         const double z0 = m_window->controller().viewZ();
         for (int i = 0; i < 5; ++i) {
-            QTest::keyClick(m_window->view(), Qt::Key_W);
+            QTest::keyClick(m_window->parts().view, Qt::Key_W);
         }
-        QTest::keyClick(m_window->view(), Qt::Key_D);
+        QTest::keyClick(m_window->parts().view, Qt::Key_D);
         const core::ViewGrid& after = m_window->controller().grid();
         const double moved =
             std::hypot(m_window->controller().viewX() - x0, m_window->controller().viewZ() - z0);
@@ -431,7 +432,7 @@ private slots:
     void amplitudeOverlayFollowsModel() {
         m_window->setAmplitudeOverlay(true);
         for (int i = 0; i < 5; ++i) {
-            QTest::keyClick(m_window->view(), Qt::Key_Plus); // 10 -> 15 m/s
+            QTest::keyClick(m_window->parts().view, Qt::Key_Plus); // 10 -> 15 m/s
         }
         for (int i = 0; i < 3; ++i) {
             m_window->frame();
@@ -511,7 +512,7 @@ private slots:
             info.gridSide >= 2.0 * info.peakWavelength,
             qPrintable(QString("%1 m, peak %2 m").arg(info.gridSide).arg(info.peakWavelength)));
         QVERIFY(gale > 4.0 * calm);
-        const QString row = m_window->infoPanel()->rowText("grid");
+        const QString row = m_window->parts().infoPanel->rowText("grid");
         QVERIFY2(row.contains("peak wavelengths") && !row.contains("less than"), qPrintable(row));
         m_window->controller().seek(20.0);
         m_window->controller().seek(80.0);
@@ -521,10 +522,11 @@ private slots:
         fixed.grid.spacing = 0.2;
         m_window->controller().load(fixed);
         m_window->controller().seek(80.0);
-        m_window->infoPanel()->showInfo(m_window->controller().info(), 0.0, 0.0);
+        m_window->parts().infoPanel->showInfo(m_window->controller().info(), 0.0, 0.0);
         QCOMPARE(m_window->controller().grid().spacing(), 0.2);
-        QVERIFY2(m_window->infoPanel()->rowText("grid").contains("less than two peak wavelengths"),
-                 qPrintable(m_window->infoPanel()->rowText("grid")));
+        QVERIFY2(
+            m_window->parts().infoPanel->rowText("grid").contains("less than two peak wavelengths"),
+            qPrintable(m_window->parts().infoPanel->rowText("grid")));
     }
 
     void aMeasuredSeaShowsTheRecordNotAWind() {
@@ -532,20 +534,20 @@ private slots:
         QVERIFY(m_window->loadBuoySpectrum(buoy, QStringLiteral("2020-06-08 03:50")));
         m_window->frame();
         // The wind controls say the sea comes from a record, and are off.
-        auto* speed = m_window->controls()->findChild<QDoubleSpinBox*>("windSpeed");
+        auto* speed = m_window->parts().controls->findChild<QDoubleSpinBox*>("windSpeed");
         QVERIFY(speed != nullptr && !speed->isEnabled());
-        auto* source = m_window->controls()->findChild<QLabel*>("windSource");
+        auto* source = m_window->parts().controls->findChild<QLabel*>("windSource");
         QVERIFY(source != nullptr && source->isVisible());
         QVERIFY2(source->text().contains("buoy record"), qPrintable(source->text()));
         QVERIFY2(source->text().contains("from 159 deg true (SSE)"), qPrintable(source->text()));
-        auto* beaufort = m_window->controls()->findChild<QLabel*>("beaufort");
+        auto* beaufort = m_window->parts().controls->findChild<QLabel*>("beaufort");
         QVERIFY2(!beaufort->text().contains(QStringLiteral("5")), qPrintable(beaufort->text()));
         // The status bar, the Sea dock and the spectrum's band come from the record.
         auto* readout = m_window->findChild<QLabel*>("viewReadout");
         QVERIFY2(readout->text().contains("measured record 2020-06-08 03:50: Hs 1.12 m"),
                  qPrintable(readout->text()));
         QVERIFY2(!readout->text().contains("m/s"), qPrintable(readout->text()));
-        const QString direction = m_window->infoPanel()->rowText("direction");
+        const QString direction = m_window->parts().infoPanel->rowText("direction");
         QVERIFY2(direction.contains("from 159 deg true (SSE)"), qPrintable(direction));
         const auto& record = *m_window->controller().model().currentSea().measured;
         QCOMPARE(m_window->controller().spectrumChart().bandMin, record.bins.front().wLow);
@@ -560,12 +562,12 @@ private slots:
         QCOMPARE(QString::fromStdString(m_window->scene().arrowLabel()),
                  QStringLiteral("mean waves from 159 deg true (SSE)"));
         // The disabled direction box shows where the mean waves go.
-        auto* toward = m_window->controls()->findChild<QSpinBox*>("windDirection");
+        auto* toward = m_window->parts().controls->findChild<QSpinBox*>("windDirection");
         QCOMPARE(toward->value(),
                  static_cast<int>(std::lround(std::fmod(core::radToDeg(mean) + 360.0, 360.0))));
         // A wind key changes nothing and says why.
         const double before = m_window->controller().windSpeed();
-        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Plus);
         QCOMPARE(m_window->controller().windSpeed(), before);
         QVERIFY(m_window->controller().followingSchedule());
         QVERIFY2(m_window->statusBar()->currentMessage().contains("measured record"),
@@ -574,8 +576,8 @@ private slots:
         QVERIFY(m_window->loadBuoySpectrum(
             QStringLiteral(SEASTATE_SOURCE_DIR "/data/ndbc/44004w2000.txt"), QString()));
         m_window->frame();
-        m_window->infoPanel()->showInfo(m_window->controller().info(), 0.0, 0.0);
-        const QString assumed = m_window->infoPanel()->rowText("direction");
+        m_window->parts().infoPanel->showInfo(m_window->controller().info(), 0.0, 0.0);
+        const QString assumed = m_window->parts().infoPanel->rowText("direction");
         QVERIFY2(assumed.contains("44004w2000.txt has no directional data: ITTC cos^2 spreading "
                                   "assumed around toward 0 deg, from 270 deg true (W)"),
                  qPrintable(assumed));
@@ -586,7 +588,7 @@ private slots:
         m_window->controller().load(wind);
         m_window->frame();
         m_window->refreshOverlays();
-        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Plus);
         QCOMPARE(m_window->controller().windSpeed(), 11.0);
         QVERIFY(speed->isEnabled());
         QVERIFY(!source->isVisible());
@@ -629,7 +631,7 @@ private slots:
         wanted.sea.depth = 30.0;
         wanted.sea.gravity = 9.81;
         wanted.sea.seed = 42;
-        app::ControlsDock* dock = m_window->controls();
+        app::ControlsDock* dock = m_window->parts().controls;
         dock->showSeaSettings(wanted);
         auto* apply = dock->findChild<QPushButton*>("applySea");
         QVERIFY(apply != nullptr);
@@ -731,7 +733,7 @@ private slots:
 
     void pauseActionButtonAndKeyAreOneState() {
         QAction* pause = m_window->actions()->pause();
-        auto* button = m_window->controls()->findChild<QPushButton*>("playButton");
+        auto* button = m_window->parts().controls->findChild<QPushButton*>("playButton");
         const auto* simulation = m_window->findChild<QMenu*>("simulationMenu");
         QVERIFY(button != nullptr && simulation != nullptr);
         QVERIFY(simulation->actions().contains(pause)); // the menu shows this action's shortcut
@@ -743,7 +745,7 @@ private slots:
             QCOMPARE(button->text(), paused ? QString("Play") : QString("Pause"));
         };
         expectPaused(false);
-        QTest::keyClick(m_window->view(), Qt::Key_Space); // one toggle, not two
+        QTest::keyClick(m_window->parts().view, Qt::Key_Space); // one toggle, not two
         expectPaused(true);
         QTest::mouseClick(button, Qt::LeftButton);
         expectPaused(false);
@@ -753,7 +755,7 @@ private slots:
         expectPaused(false);
         // Time moves only while playing.
         const double before = m_window->controller().time();
-        QTest::keyClick(m_window->view(), Qt::Key_Space);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Space);
         QTest::qWait(50);
         m_window->frame();
         QCOMPARE(m_window->controller().time(), before + 0.0);
@@ -764,36 +766,36 @@ private slots:
         QCOMPARE(overlays->shortcut(), QKeySequence(Qt::Key_F));
         const vis::ChartOverlays& charts = m_window->scene().overlays();
         QVERIFY(overlays->isChecked() && charts.spectrumVisible() && charts.amplitudesVisible());
-        QTest::keyClick(m_window->view(), Qt::Key_F);
+        QTest::keyClick(m_window->parts().view, Qt::Key_F);
         QVERIFY(!overlays->isChecked() && !charts.spectrumVisible() && !charts.amplitudesVisible());
         QVERIFY(!m_window->actions()->spectrumOverlay()->isChecked());
         m_window->actions()->spectrumOverlay()->trigger(); // one chart back: the overlays show
         QVERIFY(overlays->isChecked() && charts.spectrumVisible() && !charts.amplitudesVisible());
         overlays->trigger();
         QVERIFY(!charts.spectrumVisible() && !charts.amplitudesVisible());
-        QTest::keyClick(m_window->view(), Qt::Key_F);
+        QTest::keyClick(m_window->parts().view, Qt::Key_F);
         QVERIFY(overlays->isChecked() && charts.spectrumVisible() && charts.amplitudesVisible());
     }
 
     void chartsDockLeavesTheSeaVisible() {
-        app::ChartsDock* dock = m_window->charts();
+        app::ChartsDock* dock = m_window->parts().charts;
         QVERIFY(dock != nullptr && dock->isVisible());
         QCOMPARE(m_window->dockWidgetArea(dock), Qt::BottomDockWidgetArea);
-        const QRect sea(m_window->view()->mapTo(m_window.get(), QPoint(0, 0)),
-                        m_window->view()->size());
+        const QRect sea(m_window->parts().view->mapTo(m_window.get(), QPoint(0, 0)),
+                        m_window->parts().view->size());
         const QRect charts(dock->mapTo(m_window.get(), QPoint(0, 0)), dock->size());
         QVERIFY2(!sea.intersects(charts), "the charts cover the 3D view");
         QVERIFY(sea.height() > m_window->height() / 2);
         // The 3D view's window holds the sea's renderer (and the orientation triad's), none of
         // the charts': they have their own window.
-        vtkRendererCollection* renderers = m_window->view()->renderWindow()->GetRenderers();
+        vtkRendererCollection* renderers = m_window->parts().view->renderWindow()->GetRenderers();
         QVERIFY(renderers->IsItemPresent(m_window->scene().renderer()) != 0);
         for (vtkRenderer* chart : m_window->scene().overlays().renderers()) {
             QCOMPARE(renderers->IsItemPresent(chart), 0);
         }
         QCOMPARE(dock->renderWindow()->GetNumberOfLayers(), 3);
         // Rendered when the charts change, not in every frame.
-        app::FramePresenter& presenter = m_window->presenter();
+        app::FramePresenter& presenter = *m_window->parts().presenter;
         presenter.renderCharts();
         QVERIFY(!presenter.renderCharts());
         m_window->frame();
@@ -802,15 +804,15 @@ private slots:
         m_window->refreshOverlays();
         QVERIFY(presenter.renderCharts());
         QVERIFY(!presenter.renderCharts());
-        QTest::keyClick(m_window->view(), Qt::Key_F);
+        QTest::keyClick(m_window->parts().view, Qt::Key_F);
         QVERIFY(!dock->isVisible());
-        QTest::keyClick(m_window->view(), Qt::Key_F);
+        QTest::keyClick(m_window->parts().view, Qt::Key_F);
         QVERIFY(dock->isVisible());
     }
 
     void resetLayoutRestoresTheDocks() {
-        app::ChartsDock* dock = m_window->charts();
-        auto* info = m_window->infoPanel();
+        app::ChartsDock* dock = m_window->parts().charts;
+        auto* info = m_window->parts().infoPanel;
         m_window->addDockWidget(Qt::TopDockWidgetArea, dock);
         info->setFloating(true);
         info->hide();
@@ -899,7 +901,7 @@ private slots:
         // 10 -> 15 m/s: kept cells of the old grid and new cells of the new one; drawn each with
         // its width, the live spectrum covers the live cells' whole range without gaps.
         for (int i = 0; i < 5; ++i) {
-            QTest::keyClick(m_window->view(), Qt::Key_Plus);
+            QTest::keyClick(m_window->parts().view, Qt::Key_Plus);
         }
         for (int i = 0; i < 10; ++i) {
             m_window->frame();

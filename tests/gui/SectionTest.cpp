@@ -2,6 +2,7 @@
 // under the viewpoint along the wind over the sea, coloured by speed or dynamic pressure, and
 // follows the frames; unchecked it is gone.
 #include "MainWindow.h"
+#include "MainWindowParts.h"
 #include "SectionPresenter.h"
 #include "ShownWindow.h"
 #include "ViewActions.h"
@@ -61,7 +62,7 @@ private slots:
     void cleanup() { m_window.reset(); }
 
     void offByDefaultThenShownFollowsAndHides() {
-        app::SectionPresenter* section = m_window->section();
+        app::SectionPresenter* section = m_window->parts().section;
         QVERIFY(section != nullptr);
         QVERIFY(!section->toggle()->isChecked());
         QVERIFY(!section->view().visible());
@@ -116,7 +117,7 @@ private:
     }
     QImage grab() {
         m_window->frame();
-        return m_window->view()->grabFramebuffer();
+        return m_window->parts().view->grabFramebuffer();
     }
     static void saveShot(const QImage& image, const char* name) {
         const char* dir = std::getenv("SEASTATE_SCREENSHOT_DIR");

@@ -2,6 +2,7 @@
 // window), the status bar's view readout and the wind arrow.
 #include "CameraMath.h"
 #include "MainWindow.h"
+#include "MainWindowParts.h"
 #include "SeaInteractorStyle.h"
 #include "ShownWindow.h"
 #include "ViewActions.h"
@@ -158,23 +159,23 @@ private slots:
         for (int i = 0; i < 4; ++i) {
             QCOMPARE(menu->actions().at(i)->shortcut(), QKeySequence(Qt::Key_1 + i));
         }
-        QTest::keyClick(m_window->view(), Qt::Key_1);
+        QTest::keyClick(m_window->parts().view, Qt::Key_1);
         app::CameraPose pose = cameraPose(*m_window);
         QVERIFY(app::elevationDeg(pose) > 89.0);
-        QTest::keyClick(m_window->view(), Qt::Key_3);
+        QTest::keyClick(m_window->parts().view, Qt::Key_3);
         pose = cameraPose(*m_window);
         QVERIFY(std::abs(app::elevationDeg(pose) - app::kDownwindElevationDeg) < 1e-6);
         QVERIFY(lookDirection(pose)[0] > 0.999); // the default wind blows toward +x
-        QTest::keyClick(m_window->view(), Qt::Key_4);
+        QTest::keyClick(m_window->parts().view, Qt::Key_4);
         pose = cameraPose(*m_window);
         QVERIFY(std::abs(lookDirection(pose)[0]) < 1e-9);
-        QTest::keyClick(m_window->view(), Qt::Key_2);
+        QTest::keyClick(m_window->parts().view, Qt::Key_2);
         pose = cameraPose(*m_window);
         QVERIFY(std::abs(app::elevationDeg(pose) - app::kObliqueElevationDeg) < 1e-6);
     }
 
     void resetFramesSeveralPeakWavelengths() {
-        QTest::keyClick(m_window->view(), Qt::Key_3);
+        QTest::keyClick(m_window->parts().view, Qt::Key_3);
         m_window->actions()->resetCamera()->trigger();
         const double wavelength = m_window->peakWavelength();
         QVERIFY(wavelength > 50.0); // 10 m/s: w_p about 0.86 rad/s
@@ -185,33 +186,33 @@ private slots:
         QVERIFY2(viewHeight >= 3.0 * wavelength,
                  qPrintable(QString("%1 m for L = %2 m").arg(viewHeight).arg(wavelength)));
         QVERIFY(app::insideLimits(pose, m_window->cameraLimits()));
-        QCOMPARE(m_window->framedWavelength(), wavelength);
+        QCOMPARE(m_window->parts().framedWavelength, wavelength);
         // R resets sea and camera alike.
-        QTest::keyClick(m_window->view(), Qt::Key_1);
-        QTest::keyClick(m_window->view(), Qt::Key_R);
+        QTest::keyClick(m_window->parts().view, Qt::Key_1);
+        QTest::keyClick(m_window->parts().view, Qt::Key_R);
         QVERIFY(std::abs(elevationDeg(cameraPose(*m_window)) - app::kObliqueElevationDeg) < 1e-6);
     }
 
     void bigSeaChangeReframesButNotDuringADrag() {
         const double before = distanceOf(cameraPose(*m_window));
-        const double framed = m_window->framedWavelength();
-        QWidget* view = m_window->view();
+        const double framed = m_window->parts().framedWavelength;
+        QWidget* view = m_window->parts().view;
         const QPoint centre(view->width() / 2, view->height() / 2);
         // Wind 10 -> 20 m/s: the peak wavelength grows 4 times. No new framing while dragging.
         mouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
-        QVERIFY(m_window->interactorStyle()->dragging());
+        QVERIFY(m_window->parts().interactorStyle->dragging());
         QTest::keyClicks(view, QString(10, '+'));
         QCOMPARE(m_window->controller().windSpeed(), 20.0);
-        QCOMPARE(m_window->framedWavelength(), framed);
+        QCOMPARE(m_window->parts().framedWavelength, framed);
         mouse(view, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
         QTest::keyClick(view, Qt::Key_Plus); // any refresh of the state after the drag
-        QVERIFY(m_window->framedWavelength() > 2.0 * framed);
+        QVERIFY(m_window->parts().framedWavelength > 2.0 * framed);
         QVERIFY(distanceOf(cameraPose(*m_window)) > 1.5 * before);
         QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
     }
 
     void dragsAndWheelStayInsideTheLimits() {
-        QWidget* view = m_window->view();
+        QWidget* view = m_window->parts().view;
         const QPoint centre(view->width() / 2, view->height() / 2);
         const app::CameraPose start = cameraPose(*m_window);
         // Orbit down hard (dragging down lowers the camera toward the horizon and below), up
@@ -238,7 +239,7 @@ private slots:
         drag(Qt::MiddleButton, QPoint(30, -30), 10);
         drag(Qt::RightButton, QPoint(0, 50), 10);
         // A notch zooms by 1.1^(factor / 5): 1.46 here, so 20 notches pass either limit.
-        m_window->interactorStyle()->SetMouseWheelMotionFactor(20.0);
+        m_window->parts().interactorStyle->SetMouseWheelMotionFactor(20.0);
         for (int i = 0; i < 20; ++i) {
             wheel(view, 1);
             QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
@@ -260,7 +261,7 @@ private slots:
         // Short and long drags in eight directions: up stays up (roll 0), the elevation stays in
         // [kMinElevationDeg, 90], and two far points of the sea left and right of the view's
         // line stand on one row (the horizon is level).
-        QWidget* view = m_window->view();
+        QWidget* view = m_window->parts().view;
         const QPoint centre(view->width() / 2, view->height() / 2);
         vtkRenderer* renderer = m_window->scene().renderer();
         const QPoint directions[] = {{1, 0},  {1, 1},   {0, 1},  {-1, 1},
@@ -331,7 +332,7 @@ private slots:
             colouring.colormap = vis::Colormap::Viridis;
             colouring.showScalarBar = false;
             window->applyColoring(colouring);
-            auto* view = static_cast<QVTKOpenGLNativeWidget*>(window->view());
+            auto* view = static_cast<QVTKOpenGLNativeWidget*>(window->parts().view);
             const auto check = [&](const QString& name) {
                 window->frame();
                 const QImage image = view->grabFramebuffer();
@@ -384,9 +385,9 @@ private slots:
                  QString("viewpoint (0, 0) m  camera %1 m  wind 10.0 m/s toward 0 deg, from 270 "
                          "deg true (W)")
                      .arg(distance, 0, 'f', 0));
-        QTest::keyClick(m_window->view(), Qt::Key_BracketRight);
-        QTest::keyClick(m_window->view(), Qt::Key_Minus);
-        QTest::keyClick(m_window->view(), Qt::Key_W);
+        QTest::keyClick(m_window->parts().view, Qt::Key_BracketRight);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Minus);
+        QTest::keyClick(m_window->parts().view, Qt::Key_W);
         m_window->frame();
         QVERIFY2(label->text().contains("wind 9.0 m/s toward 15 deg"), qPrintable(label->text()));
         QVERIFY2(!label->text().startsWith("viewpoint (0, 0)"), qPrintable(label->text()));
@@ -400,9 +401,9 @@ private slots:
         QVERIFY(std::abs(direction[0] - 1.0) < 1e-9 && std::abs(direction[2]) < 1e-9);
         const double slow = length;
         for (int i = 0; i < 6; ++i) {
-            QTest::keyClick(m_window->view(), Qt::Key_BracketRight); // +90 degrees in all
+            QTest::keyClick(m_window->parts().view, Qt::Key_BracketRight); // +90 degrees in all
         }
-        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Plus);
         m_window->frame();
         QVERIFY(m_window->scene().windArrow(direction, length));
         QVERIFY(std::abs(direction[0]) < 1e-9 && std::abs(direction[2] - 1.0) < 1e-9);
