@@ -439,8 +439,4 @@ ExportJob* MainWindow::startExport(const ExportRequest& request) {
     return m_export->start(request);
 }
 
-bool MainWindow::exportRunning() const {
-    return m_export->running();
-}
-
 } // namespace seastate::app

@@ -70,7 +70,6 @@ public:
     /// Starts exporting on a worker thread with a progress dialog; returns the job (owned by the
     /// window until it finishes) or null when an export is already running.
     ExportJob* startExport(const ExportRequest& request);
-    bool exportRunning() const;
 
     /// Shows or hides the overlays (View menu).
     void setSpectrumOverlay(bool visible);
@@ -83,11 +82,6 @@ public:
     /// The docks where and how large they are by default (View > Reset layout): Controls and Sea
     /// on the left, Charts under the 3D view, a third of the window high.
     void resetLayout();
-    /// Freezes the colour range at the current one (true) or lets it follow each frame.
-    void setFixedColourRange(bool fixed);
-    /// Places a gauge where the 3D view shows the sea at widget position `at` (pixels); false
-    /// when no sea is under it.
-    bool placeGaugeAt(const QPoint& at);
     /// Shows time t (s) of the session (SimulationController::seek); a message on a bad t.
     void seek(double t);
     /// How far the timeline reaches (s): the scenario's end or the latest time shown.
@@ -95,9 +89,6 @@ public:
     /// Step of one viewpoint key press (m).
     double viewpointStep() const;
 
-    /// Makes the bottom docks tall enough for the Directions chart's square to be 250 px (at most
-    /// half the window's height), while the Directions tab is in front.
-    void fitDirections();
     /// The About box's text: SeaState's version, Qt's, VTK's and OpenGL's, and the licence.
     QString aboutText() const;
     /// Puts the camera at a view preset, framing the current sea (CameraMath's framingDistance).
@@ -127,6 +118,14 @@ protected:
     void closeEvent(QCloseEvent* event) override;
 
 private:
+    /// Freezes the colour range at the current one (true) or lets it follow each frame.
+    void setFixedColourRange(bool fixed);
+    /// Places a gauge where the 3D view shows the sea at widget position `at` (pixels); false
+    /// when no sea is under it.
+    bool placeGaugeAt(const QPoint& at);
+    /// Makes the bottom docks tall enough for the Directions chart's square to be 250 px (at most
+    /// half the window's height), while the Directions tab is in front.
+    void fitDirections();
     /// Registers every chart with File > Save chart and the charts' right-click menus.
     void addSavableCharts();
     void buildMenus();
