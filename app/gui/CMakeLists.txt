@@ -3,10 +3,11 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
   InteractionWidgets RenderingAnnotation)
 
-# The window's logic that needs no widgets (the camera's geometry, the keyboard table; the
-# gauges' records are core's): core and QtCore only, so its tests run without a display.
+# The window's logic that needs no widgets (the camera's geometry, the keyboard table, the
+# timeline's scale; the gauges' records are core's): core and QtCore only, so its tests run
+# without a display.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Core)
-add_library(seastate_gui_logic STATIC CameraMath.cpp KeyTable.cpp)
+add_library(seastate_gui_logic STATIC CameraMath.cpp KeyTable.cpp TimelineScale.cpp)
 target_include_directories(seastate_gui_logic PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(seastate_gui_logic PUBLIC SeaState::core Qt5::Core)
 seastate_configure_target(seastate_gui_logic)

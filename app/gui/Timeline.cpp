@@ -11,9 +11,6 @@
 #include <QStyle>
 #include <QToolButton>
 
-#include <algorithm>
-#include <cmath>
-
 namespace seastate::app {
 
 Timeline::Timeline(QAction* pause, QWidget* parent) : QToolBar(tr("Timeline"), parent) {
@@ -74,20 +71,21 @@ void Timeline::fillSimulationMenu(QMenu* menu) const {
 }
 
 void Timeline::showTime(double t, double end) {
+    const TimelineScale scale(t, end);
     m_shown = t;
-    m_end = std::clamp(std::max(end, t), 0.0, kMaxEnd);
+    m_end = scale.end();
     const QSignalBlocker blocker(m_slider);
-    m_slider->setRange(0, static_cast<int>(std::ceil(m_end / kTick)));
-    m_slider->setValue(static_cast<int>(std::lround(std::min(t, m_end) / kTick)));
+    m_slider->setRange(0, scale.lastTick());
+    m_slider->setValue(scale.tick());
     m_label->setText(tr("%1 / %2 s").arg(t, 0, 'f', 2).arg(m_end, 0, 'f', 2));
 }
 
 double Timeline::sliderTime() const {
-    return m_slider->value() * kTick;
+    return TimelineScale::timeOf(m_slider->value());
 }
 
 void Timeline::step(double by) {
-    emit seekRequested(std::max(0.0, m_shown + by));
+    emit seekRequested(TimelineScale::stepped(m_shown, by));
 }
 
 } // namespace seastate::app

@@ -3,6 +3,8 @@
 // time already simulated, or ahead of it, can be shown and paused on; the charts follow.
 #pragma once
 
+#include "TimelineScale.h"
+
 #include <QToolBar>
 
 class QAction;
@@ -30,12 +32,8 @@ public:
     QAction* exportFrame() const { return m_exportFrame; }
     QSlider* slider() const { return m_slider; }
 
-    /// One step (s): the session's step, so each step shows a new state of the wind model.
-    static constexpr double kStep = 0.05;
-    /// The slider's resolution (s).
-    static constexpr double kTick = kStep;
-    /// The farthest the slider reaches (s), so that its ticks fit an int.
-    static constexpr double kMaxEnd = 1.0e7;
+    /// One step (s) back or forward (TimelineScale::kStep).
+    static constexpr double kStep = TimelineScale::kStep;
 
 signals:
     /// The user asked to show time t (s): by the slider or a step.

@@ -11,6 +11,7 @@
 #include "ShownWindow.h"
 #include "SimulationController.h"
 #include "Timeline.h"
+#include "TimelineScale.h"
 #include "ViewActions.h"
 
 #include <seastate/core/RecordStatistics.h>
@@ -275,9 +276,9 @@ private slots:
         // sea's Hs.
         QSlider* slider = timeline->slider();
         QCOMPARE(slider->maximum(),
-                 static_cast<int>(std::ceil(window->timelineEnd() / app::Timeline::kTick)));
+                 app::TimelineScale(window->controller().time(), window->timelineEnd()).lastTick());
         slider->setValue(60); // 3 s
-        QCOMPARE(window->controller().time(), 60 * app::Timeline::kTick);
+        QCOMPARE(window->controller().time(), 60 * app::TimelineScale::kTick);
         QCOMPARE(window->controller().windSpeed(), 12.0);
         window->frame();
         QCOMPARE(window->scene().overlays().spectrum().hs,
