@@ -1,10 +1,14 @@
-// The turntable camera's geometry (CameraMath, no display): orbits keep up up and the elevation in
-// range, zooms keep the target under the pointer, and the horizon's row follows the elevation.
+// The camera's geometry (CameraMath, no display): viewpoint moves on the sea plane, the camera's
+// limits and the framing of the sea; the turntable's orbits keep up up and the elevation in range,
+// zooms keep the target under the pointer, and the horizon's row follows the elevation.
 #include "CameraMath.h"
+
+#include <seastate/core/ViewGrid.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 using namespace seastate::app;
@@ -17,6 +21,14 @@ double distanceOf(const CameraPose& pose) {
     return std::sqrt(std::pow(pose.position[0] - pose.focal[0], 2) +
                      std::pow(pose.position[1] - pose.focal[1], 2) +
                      std::pow(pose.position[2] - pose.focal[2], 2));
+}
+
+// The horizontal unit direction the camera looks along.
+std::array<double, 2> lookDirection(const CameraPose& pose) {
+    const double x = pose.focal[0] - pose.position[0];
+    const double z = pose.focal[2] - pose.position[2];
+    const double n = std::hypot(x, z);
+    return {x / n, z / n};
 }
 
 double dot(const std::array<double, 3>& a, const double b[3]) {
@@ -35,6 +47,74 @@ CameraPose rolled() {
 }
 
 } // namespace
+
+TEST(CameraMath, ViewpointMovesAlongTheViewOnTheSeaPlane) {
+    // Looking from (0, 10, 0) at (3, 0, 4): forward on the sea plane is (0.6, 0.8), right is
+    // forward x up = (-0.8, 0.6); exact in binary to within a few ulps.
+    const double position[3] = {0.0, 10.0, 0.0};
+    const double focal[3] = {3.0, 0.0, 4.0};
+    const PlaneStep forward = viewpointMove(position, focal, 1.0, 0.0, 2.0);
+    EXPECT_NEAR(forward.dx, 1.2, 1e-12);
+    EXPECT_NEAR(forward.dz, 1.6, 1e-12);
+    const PlaneStep right = viewpointMove(position, focal, 0.0, 1.0, 2.0);
+    EXPECT_NEAR(right.dx, -1.6, 1e-12);
+    EXPECT_NEAR(right.dz, 1.2, 1e-12);
+    // Straight down there is no view direction on the plane: forward is +x.
+    const double below[3] = {0.0, 0.0, 0.0};
+    const PlaneStep down = viewpointMove(position, below, 1.0, 0.0, 1.0);
+    EXPECT_EQ(down.dx, 1.0);
+    EXPECT_EQ(down.dz, 0.0);
+}
+
+TEST(CameraMath, LimitsAndFramingFollowTheGridAndTheSea) {
+    seastate::core::ViewGridParams params;
+    params.spacing = 1.0;
+    const seastate::core::ViewGrid grid(params, 2.0, 9.8);
+    const CameraLimits limits = cameraLimits(grid, 2.0);
+    EXPECT_EQ(limits.minDistance, 4.0);
+    EXPECT_EQ(limits.maxDistance, 512.0); // 128 cells x 1 m x 2^2
+    // Horizon levels widen the grid, not the camera's reach.
+    seastate::core::ViewGridParams wide = params;
+    wide.horizonLevels = kHorizonLevels;
+    EXPECT_EQ(cameraLimits(seastate::core::ViewGrid(wide, 2.0, 9.8), 2.0).maxDistance, 512.0);
+    EXPECT_EQ(limits.minHeight, 2.0);
+    const double view = 2.0 * std::tan(0.5 * kViewAngleDeg * kPi / 180.0);
+    EXPECT_GE(framingDistance(80.0, grid, limits) * view, 3.0 * 80.0);
+    EXPECT_EQ(framingDistance(0.0, grid, limits), 128.0);
+    EXPECT_EQ(framingDistance(1e6, grid, limits), limits.maxDistance);
+    EXPECT_FALSE(needsReframe(80.0, 150.0));
+    EXPECT_TRUE(needsReframe(80.0, 170.0));
+    EXPECT_TRUE(needsReframe(80.0, 39.0));
+    EXPECT_TRUE(needsReframe(0.0, 10.0));
+    EXPECT_FALSE(needsReframe(0.0, 0.0));
+}
+
+TEST(CameraMath, PosesOutsideTheLimitsAreMovedInsideKeepingTheirHeading) {
+    seastate::core::ViewGridParams params;
+    params.spacing = 1.0;
+    const CameraLimits limits = cameraLimits(seastate::core::ViewGrid(params, 2.0, 9.8), 2.0);
+    // Under the sea, too close, too far, looking at a point above the sea: each is moved inside,
+    // keeping the focal point's x and z and the horizontal direction.
+    const std::array<CameraPose, 4> outside{{
+        {{-100.0, -5.0, 0.0}, {0.0, 0.0, 0.0}},
+        {{-1.0, 0.5, 1.0}, {0.0, 0.0, 0.0}},
+        {{-900.0, 300.0, -900.0}, {0.0, 0.0, 0.0}},
+        {{50.0, 11.0, 0.0}, {0.0, 10.0, 0.0}},
+    }};
+    for (const CameraPose& pose : outside) {
+        EXPECT_FALSE(insideLimits(pose, limits));
+        const CameraPose clamped = clampPose(pose, limits);
+        EXPECT_TRUE(insideLimits(clamped, limits));
+        EXPECT_EQ(clamped.focal, (std::array<double, 3>{pose.focal[0], 0.0, pose.focal[2]}));
+        const auto before = lookDirection(pose);
+        const auto after = lookDirection(clamped);
+        EXPECT_LT(std::abs(before[0] * after[1] - before[1] * after[0]), 1e-9);
+        EXPECT_GT(before[0] * after[0] + before[1] * after[1], 0.0);
+    }
+    const CameraPose inside{{-100.0, 60.0, 0.0}, {0.0, 0.0, 0.0}};
+    EXPECT_TRUE(insideLimits(inside, limits));
+    EXPECT_EQ(clampPose(inside, limits).position, inside.position);
+}
 
 TEST(CameraTurntable, LevelledHasNoRollAndKeepsTheView) {
     const CameraPose pose = rolled();

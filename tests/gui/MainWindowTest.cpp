@@ -689,20 +689,8 @@ private slots:
         QVERIFY(dialog.validationError().isEmpty());
     }
 
-    void cameraMathMovesAlongTheViewOnTheSeaPlane() {
-        // Looking from (0, 10, 0) at (3, 0, 4): forward on the sea plane is (0.6, 0.8), right is
-        // forward x up = (-0.8, 0.6); exact in binary to within a few ulps.
-        const double position[3] = {0.0, 10.0, 0.0};
-        const double focal[3] = {3.0, 0.0, 4.0};
-        const app::PlaneStep forward = app::viewpointMove(position, focal, 1.0, 0.0, 2.0);
-        QVERIFY(std::abs(forward.dx - 1.2) < 1e-12 && std::abs(forward.dz - 1.6) < 1e-12);
-        const app::PlaneStep right = app::viewpointMove(position, focal, 0.0, 1.0, 2.0);
-        QVERIFY(std::abs(right.dx + 1.6) < 1e-12 && std::abs(right.dz - 1.2) < 1e-12);
-        // Straight down there is no view direction on the plane: forward is +x.
-        const double below[3] = {0.0, 0.0, 0.0};
-        const app::PlaneStep down = app::viewpointMove(position, below, 1.0, 0.0, 1.0);
-        QCOMPARE(down.dx, 1.0);
-        QCOMPARE(down.dz, 0.0);
+    void viewpointKeysStepByTheGridsStep() {
+        // The move itself is CameraMath's viewpointMove (CameraMathTest).
         QCOMPARE(m_window->viewpointStep(), app::viewpointStep(m_window->controller().grid()));
     }
 

@@ -1,5 +1,5 @@
-// GUI tests of the 3D view (QTest): the camera's framing, presets and limits (CameraMath and the
-// window), the status bar's view readout and the wind arrow.
+// GUI tests of the 3D view (QTest): the window's camera framing, presets and limits (their
+// geometry is CameraMathTest's), the status bar's view readout and the wind arrow.
 #include "CameraMath.h"
 #include "MainWindow.h"
 #include "MainWindowParts.h"
@@ -8,9 +8,7 @@
 #include "ViewActions.h"
 
 #include <seastate/core/Angles.h>
-#include <seastate/core/ViewGrid.h>
 #include <seastate/vis/FarField.h>
-#include <seastate/vis/ScaleBar.h>
 
 #include <QAction>
 #include <QApplication>
@@ -82,56 +80,6 @@ private slots:
         QVERIFY(m_window);
     }
     void cleanup() { m_window.reset(); }
-
-    void cameraMathFramesAndLimits() {
-        core::ViewGridParams params;
-        params.spacing = 1.0;
-        const core::ViewGrid grid(params, 2.0, 9.8);
-        const app::CameraLimits limits = app::cameraLimits(grid, 2.0);
-        QCOMPARE(limits.minDistance, 4.0);
-        QCOMPARE(limits.maxDistance, 512.0); // 128 cells x 1 m x 2^2
-        // Horizon levels widen the grid, not the camera's reach.
-        core::ViewGridParams wide = params;
-        wide.horizonLevels = app::kHorizonLevels;
-        QCOMPARE(app::cameraLimits(core::ViewGrid(wide, 2.0, 9.8), 2.0).maxDistance, 512.0);
-        QCOMPARE(limits.minHeight, 2.0);
-        const double view = 2.0 * std::tan(0.5 * app::kViewAngleDeg * kPi / 180.0);
-        QVERIFY(app::framingDistance(80.0, grid, limits) * view >= 3.0 * 80.0);
-        QCOMPARE(app::framingDistance(0.0, grid, limits), 128.0);
-        QCOMPARE(app::framingDistance(1e6, grid, limits), limits.maxDistance);
-        QVERIFY(!app::needsReframe(80.0, 150.0));
-        QVERIFY(app::needsReframe(80.0, 170.0));
-        QVERIFY(app::needsReframe(80.0, 39.0));
-        QVERIFY(app::needsReframe(0.0, 10.0));
-        QVERIFY(!app::needsReframe(0.0, 0.0));
-
-        // Under the sea, too close, too far, looking at a point above the sea: each is moved
-        // inside, keeping the focal point's x and z and the horizontal direction.
-        const std::array<app::CameraPose, 4> outside{{
-            {{-100.0, -5.0, 0.0}, {0.0, 0.0, 0.0}},
-            {{-1.0, 0.5, 1.0}, {0.0, 0.0, 0.0}},
-            {{-900.0, 300.0, -900.0}, {0.0, 0.0, 0.0}},
-            {{50.0, 11.0, 0.0}, {0.0, 10.0, 0.0}},
-        }};
-        for (const app::CameraPose& pose : outside) {
-            QVERIFY(!app::insideLimits(pose, limits));
-            const app::CameraPose clamped = app::clampPose(pose, limits);
-            QVERIFY(app::insideLimits(clamped, limits));
-            QCOMPARE(clamped.focal, (std::array<double, 3>{pose.focal[0], 0.0, pose.focal[2]}));
-            const auto before = lookDirection(pose);
-            const auto after = lookDirection(clamped);
-            QVERIFY(std::abs(before[0] * after[1] - before[1] * after[0]) < 1e-9);
-            QVERIFY(before[0] * after[0] + before[1] * after[1] > 0.0);
-        }
-        const app::CameraPose inside{{-100.0, 60.0, 0.0}, {0.0, 0.0, 0.0}};
-        QVERIFY(app::insideLimits(inside, limits));
-        QCOMPARE(app::clampPose(inside, limits).position, inside.position);
-
-        QCOMPARE(vis::roundScaleLength(73.0), 50.0);
-        QCOMPARE(vis::roundScaleLength(20.0), 20.0);
-        QCOMPARE(vis::roundScaleLength(199.0), 100.0);
-        QCOMPARE(vis::roundScaleLength(0.0), 0.0);
-    }
 
     void presetsLookWhereTheyAreNamed() {
         const double wind = core::degToRad(60.0);

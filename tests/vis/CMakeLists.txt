@@ -5,6 +5,7 @@ add_executable(seastate_vis_tests
   BufferedBase64Test.cpp
   ChartMathTest.cpp
   ChartTableTest.cpp
+  ScaleBarTest.cpp
   ComponentStatesTest.cpp
   SpectrumAxisTest.cpp
   CompressorsTest.cpp
