@@ -1,7 +1,7 @@
-// The analysis tools of the GUI. The timeline: a seek back replays the session to the very sea it
-// showed, a wind set after a seek back rewrites the later edits, and the window's steps, slider
-// and charts follow the time. The wave gauges: their records are the surface at the gauge at each
-// sample time, they follow seeks, a click on the sea places one, and their CSV reads back.
+// The analysis tools in the window. The timeline: the window's steps, slider and charts follow the
+// time. The wave gauges: a click on the sea places one. The Directions and Charts docks. What
+// SimulationController does without a window (seeks replay the session, the gauges' records and
+// their CSV) is SimulationControllerTest's; the timeline's arithmetic is TimelineScaleTest's.
 #include "ChartSaving.h"
 #include "ChartsDock.h"
 #include "DirectionsDock.h"
@@ -14,13 +14,10 @@
 #include "TimelineScale.h"
 #include "ViewActions.h"
 
-#include <seastate/core/RecordStatistics.h>
-#include <seastate/core/WaveGauge.h>
+#include <seastate/core/SeaSession.h>
 #include <seastate/vis/ChartOverlays.h>
 #include <seastate/vis/ChartPicking.h>
 #include <seastate/vis/DirectionChart.h>
-#include <seastate/vis/SurfaceArrays.h>
-#include <seastate/vis/SurfacePolyData.h>
 
 #include <QAction>
 #include <QApplication>
@@ -35,11 +32,7 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
 #include <vtkChartXY.h>
-#include <vtkDataArray.h>
 #include <vtkPlot.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
 #include <vtkRenderer.h>
 #include <vtkTable.h>
 #include <vtkVariant.h>
@@ -62,27 +55,6 @@ core::Scenario smallScenario() {
     scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
                      {0.8, 12.0, 0.4, core::WindChange::Ramp}};
     return scenario;
-}
-
-/// The surface's points and every point array, in order.
-std::vector<double> surfaceValues(app::SimulationController& controller) {
-    controller.updateSurface();
-    vtkPolyData* data = controller.surface().polyData();
-    std::vector<double> values;
-    for (vtkIdType i = 0; i < data->GetNumberOfPoints(); ++i) {
-        double p[3];
-        data->GetPoint(i, p);
-        values.insert(values.end(), p, p + 3);
-    }
-    for (int k = 0; k < data->GetPointData()->GetNumberOfArrays(); ++k) {
-        vtkDataArray* array = data->GetPointData()->GetArray(k);
-        for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i) {
-            values.push_back(
-                array->GetComponent(i / array->GetNumberOfComponents(),
-                                    static_cast<int>(i % array->GetNumberOfComponents())));
-        }
-    }
-    return values;
 }
 
 constexpr double kPi = 3.14159265358979323846;
@@ -187,68 +159,6 @@ class AnalysisToolsTest : public QObject {
     Q_OBJECT
 
 private slots:
-    void seekBackReplaysTheSeaItShowed() {
-        // Frames of irregular length with a run of wind edits and a viewpoint moved by hand; a
-        // seek back to 1.3 s shows, bit for bit, what a controller stepped straight there shows,
-        // and a seek forward again the sea of the first pass.
-        app::SimulationController shown(smallScenario());
-        app::SimulationController straight(smallScenario());
-        shown.setSurfaceArrays(vis::kAllSurfaceArrays);
-        straight.setSurfaceArrays(vis::kAllSurfaceArrays);
-        const auto play = [](app::SimulationController& c, int frames) {
-            for (int i = 0; i < frames; ++i) {
-                c.advance(0.013 + 0.011 * (i % 3));
-                if (i == 40 || i == 41) {
-                    c.setWind(13.0 + 0.5 * (i - 40), 0.2);
-                }
-            }
-        };
-        play(shown, 120); // about 2.7 s
-        shown.moveViewpoint(6.0, -2.5);
-        const double end = shown.time();
-        const std::vector<double> atEnd = surfaceValues(shown);
-        QVERIFY(end > 2.0);
-        QCOMPARE(shown.latestTime(), end);
-
-        play(straight, 60);
-        straight.seek(1.3); // the viewpoint moved at the end is not moved yet at 1.3 s
-        QVERIFY(straight.viewX() != shown.viewX());
-        shown.seek(1.3);
-        QCOMPARE(shown.time(), 1.3);
-        QCOMPARE(shown.session().edits().size(), std::size_t{2});
-        QVERIFY(surfaceValues(shown) == surfaceValues(straight));
-        QCOMPARE(shown.viewX(), straight.viewX());
-        QCOMPARE(shown.latestTime(), end); // the timeline still reaches the end
-
-        shown.seek(end);
-        QVERIFY(surfaceValues(shown) == atEnd); // the viewpoint moved again at its time
-        // The Hs history is that of the time shown: nothing later than it.
-        shown.seek(0.5);
-        QVERIFY(!shown.history().t.empty());
-        QVERIFY(shown.history().t.back() <= 0.5);
-        QVERIFY_EXCEPTION_THROWN(shown.seek(-1.0), std::invalid_argument);
-    }
-
-    void aWindSetAfterASeekBackRewritesTheLaterEdits() {
-        app::SimulationController controller(smallScenario());
-        for (int i = 0; i < 60; ++i) {
-            controller.advance(1.0 / 30.0);
-            if (i == 10 || i == 50) {
-                controller.setWind(9.0 + i / 10.0, 0.0);
-            }
-        }
-        QCOMPARE(controller.session().edits().size(), std::size_t{2});
-        const double editTime = controller.session().edits().front().time;
-        controller.seek(1.0); // between the two edits
-        controller.setWind(15.0, 0.5);
-        const auto& edits = controller.session().edits();
-        QCOMPARE(edits.size(), std::size_t{2});
-        QCOMPARE(edits.front().time, editTime);
-        QCOMPARE(edits.back().time, 1.0);
-        QCOMPARE(edits.back().speed, 15.0);
-        QCOMPARE(controller.latestTime(), 1.0);
-    }
-
     void stepsAndSliderMoveTheWindowsTime() {
         QTemporaryDir settings;
         const auto window = test::shownWindow(smallScenario(), QSize(1024, 700));
@@ -291,90 +201,6 @@ private slots:
         QCOMPARE(window->scene().overlays().spectrum().hs,
                  window->controller().info().hsComponents);
         QCOMPARE(slider->value(), 10);
-    }
-
-    void gaugesRecordTheSurfaceAtTheirPositionAtEachSampleTime() {
-        // Frames of irregular length through a ramp; each sample is the Eulerian gauge of a
-        // session stepped straight to the sample's time (to the solver's tolerance), every 0.1 s.
-        app::SimulationController controller(smallScenario());
-        controller.addGauge(3.7, -2.2);
-        for (int i = 0; i < 90; ++i) {
-            controller.advance(0.013 + 0.011 * (i % 3));
-        }
-        const app::GaugeRecord& record = controller.gauges().gauges().front();
-        QVERIFY(record.t.size() >= 15);
-        QCOMPARE(record.t.front(), 0.0);
-        core::SeaSession straight(smallScenario());
-        for (std::size_t i = 0; i < record.t.size(); ++i) {
-            QVERIFY(std::abs(record.t[i] - 0.1 * static_cast<double>(i)) < 1e-12);
-            straight.advanceTo(record.t[i]);
-            const core::GaugeReading reading =
-                core::solveGauge(straight.waves(), 3.7, -2.2, record.t[i], 3.7, -2.2);
-            QVERIFY(reading.status == core::GaugeStatus::Converged);
-            QVERIFY2(std::abs(record.eta[i] - reading.sample.dy) < 1e-8,
-                     qPrintable(QString::number(record.t[i])));
-            QVERIFY(std::abs(record.dx[i] - reading.sample.dx) < 1e-8);
-        }
-        QVERIFY(record.t.back() <= controller.time());
-
-        // A seek back drops the later samples; stepping on records them again, the same.
-        const std::vector<double> eta = record.eta;
-        const double last = record.t.back();
-        controller.seek(0.75);
-        QCOMPARE(controller.gauges().gauges().front().t.back(), 0.7);
-        controller.seek(last + 0.01);
-        QCOMPARE(controller.gauges().gauges().front().eta.size(), eta.size());
-        for (std::size_t i = 0; i < eta.size(); ++i) {
-            QVERIFY(std::abs(controller.gauges().gauges().front().eta[i] - eta[i]) < 1e-8);
-        }
-    }
-
-    void gaugeCsvHasTheProbesColumnsAndReadsBack() {
-        // Gauge 2 is placed 1 s after gauge 1: its cells before its first sample are empty.
-        app::SimulationController controller(smallScenario());
-        controller.addGauge(0.0, 0.0);
-        controller.seek(1.0);
-        controller.addGauge(5.0, 5.0);
-        controller.seek(8.0);
-        const std::string csv = controller.gauges().csv();
-        QVERIFY(csv.rfind("# SeaState wave gauges", 0) == 0);
-        QVERIFY(csv.find("\nt,eta_1,dx_1,dz_1,folded_1,eta_2,dx_2,dz_2,folded_2\n") !=
-                std::string::npos);
-        QVERIFY(csv.find("\n0.5,") != std::string::npos);
-        QVERIFY(csv.find(",,,,\n") != std::string::npos); // gauge 2 before it was placed
-        std::size_t rows = 0;
-        for (const char c : csv) {
-            rows += c == '\n' ? 1U : 0U;
-        }
-        QCOMPARE(rows, std::size_t{2 + 81}); // comment, header, t = 0 ... 8 s
-        const app::GaugeRecords::Analysis analysis = controller.gauges().analyse(0);
-        QVERIFY(analysis.ok);
-        QCOMPARE(analysis.statistics.samples, 81);
-        QVERIFY(analysis.statistics.hs > 0.0);
-    }
-
-    void gaugesAndTheirRecordsAreCapped() {
-        // At most kMaxGauges gauges; a record keeps its last kMaxSeconds (one sample a tenth of a
-        // second), the older samples dropped.
-        app::SimulationController controller(smallScenario());
-        controller.addGauge(0.0, 0.0);
-        for (std::size_t i = 1; i < app::GaugeRecords::kMaxGauges; ++i) {
-            controller.removeGauge(i); // out of range: ignored
-            controller.addGauge(static_cast<double>(i), 0.0);
-        }
-        QVERIFY_EXCEPTION_THROWN(controller.addGauge(99.0, 0.0), std::invalid_argument);
-        while (controller.gauges().gauges().size() > 1) {
-            controller.removeGauge(controller.gauges().gauges().size() - 1);
-        }
-        QVERIFY_EXCEPTION_THROWN(controller.addGauge(std::nan(""), 0.0), std::invalid_argument);
-        controller.seek(app::GaugeRecords::kMaxSeconds + 50.0);
-        const app::GaugeRecord& record = controller.gauges().gauges().front();
-        const auto kept = static_cast<std::size_t>(app::GaugeRecords::kMaxSeconds /
-                                                   app::GaugeRecords::kInterval) +
-                          1;
-        QCOMPARE(record.t.size(), kept);
-        QVERIFY(std::abs(record.t.back() - (app::GaugeRecords::kMaxSeconds + 50.0)) < 1e-6);
-        QVERIFY(std::abs(record.t.front() - 50.0) < 1e-6);
     }
 
     void aClickOnTheSeaPlacesAGaugeThere() {

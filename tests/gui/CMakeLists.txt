@@ -73,6 +73,15 @@ target_link_libraries(seastate_camera_math_tests PRIVATE seastate_gui_logic GTes
 seastate_configure_target(seastate_camera_math_tests)
 gtest_discover_tests(seastate_camera_math_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
+# The window's logic in seastate_gui that needs no display: the simulation controller's seeks and
+# gauges, the docks' sizing rule and the save-chart sizes.
+add_executable(seastate_gui_nodisplay_tests SimulationControllerTest.cpp DockSizesTest.cpp
+                                            ChartSizeTest.cpp)
+target_link_libraries(seastate_gui_nodisplay_tests PRIVATE seastate_gui GTest::gtest_main)
+vtk_module_autoinit(TARGETS seastate_gui_nodisplay_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_gui_nodisplay_tests)
+gtest_discover_tests(seastate_gui_nodisplay_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+
 # The allocator settings of seastate-gui (no display needed).
 add_executable(seastate_heap_settings_tests HeapSettingsTest.cpp)
 target_link_libraries(seastate_heap_settings_tests PRIVATE seastate_gui GTest::gtest_main)

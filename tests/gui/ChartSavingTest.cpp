@@ -358,19 +358,6 @@ private slots:
         QVERIFY(saving.pictureAvailable(0));
     }
 
-    void sizesAreTypedAsPixelsOrAsAScale() {
-        QCOMPARE(app::parseChartSize("1200x800", QSize()), QSize(1200, 800));
-        QCOMPARE(app::parseChartSize(" 640 X 480 ", QSize()), QSize(640, 480));
-        QCOMPARE(app::parseChartSize("2x", QSize(300, 200)), QSize(600, 400));
-        QCOMPARE(app::parseChartSize("x1.5", QSize(300, 200)), QSize(450, 300));
-        QVERIFY(!app::parseChartSize("2x", QSize()).isValid()); // no chart on screen to scale
-        QVERIFY(!app::parseChartSize("0.1x", QSize(300, 200)).isValid());
-        QVERIFY(!app::parseChartSize("9000x100", QSize()).isValid());
-        QVERIFY(!app::parseChartSize("10x800", QSize()).isValid());
-        QVERIFY(!app::parseChartSize("big", QSize()).isValid());
-        QVERIFY(!app::parseChartSize("1200x800x3", QSize()).isValid());
-    }
-
     // Every chart, its dock hidden or its tab behind another, saves at a chosen size and as SVG,
     // PDF and EPS drawings holding its own text, and the status bar says so.
     void everyChartSavesAtASizeAndAsADrawingEvenWhenHidden() {

@@ -52,18 +52,6 @@ void addSizes() {
 class DockLayoutTest : public QObject {
     Q_OBJECT
 private slots:
-    void theRuleIsAShareWithinBounds() {
-        const app::DockSizes small = app::dockSizes(QSize(1024, 700));
-        QCOMPARE(small.sideWidth, app::kSideMin); // 24 % of 1024 is under the minimum
-        QCOMPARE(small.bottomHeight, 224);        // 32 % of 700
-        QCOMPARE(small.controlsHeight + small.infoHeight, 700);
-        const app::DockSizes wide = app::dockSizes(QSize(1920, 1080));
-        QCOMPARE(wide.sideWidth, app::kSideMax);
-        QCOMPARE(wide.bottomHeight, 346);
-        QCOMPARE(app::dockSizes(QSize(1280, 800)).sideWidth, 307);
-        QCOMPARE(app::dockSizes(QSize(1280, 800)).bottomHeight, 256);
-    }
-
     void docksShareTheWindowInProportion_data() { addSizes(); }
     void docksShareTheWindowInProportion() {
         QFETCH(QSize, size);
