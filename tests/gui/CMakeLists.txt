@@ -88,9 +88,9 @@ target_link_libraries(seastate_heap_settings_tests PRIVATE seastate_gui GTest::g
 seastate_configure_target(seastate_heap_settings_tests)
 gtest_discover_tests(seastate_heap_settings_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
-# The keyboard table, the gauges' records and the timeline's scale (no display, no widgets:
-# seastate_gui_logic).
-add_executable(seastate_gui_logic_tests GuiLogicTest.cpp TimelineScaleTest.cpp)
+# The keyboard table, the gauges' records, the timeline's scale and the Beaufort force (no display,
+# no widgets: seastate_gui_logic).
+add_executable(seastate_gui_logic_tests GuiLogicTest.cpp TimelineScaleTest.cpp BeaufortTest.cpp)
 target_link_libraries(seastate_gui_logic_tests PRIVATE seastate_gui_logic GTest::gtest_main)
 seastate_configure_target(seastate_gui_logic_tests)
 gtest_discover_tests(seastate_gui_logic_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
