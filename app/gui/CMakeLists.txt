@@ -4,13 +4,16 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets)
 find_package(VTK 9.1 REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 InteractionStyle
   InteractionWidgets RenderingAnnotation)
 
-# The window's logic that needs no widgets (the camera's geometry, the keyboard table; the
-# gauges' records are core's): core and QtCore only, so its tests run without a display.
+# The window's logic that needs no widgets (the camera's geometry, the keyboard table, the
+# timeline's scale; the gauges' records are core's): core and QtCore only, so its tests run
+# without a display.
 seastate_add_library(seastate_gui_logic
   SOURCES
+    src/docks/TimelineScale.cpp
     src/view/CameraMath.cpp
     src/view/KeyTable.cpp
   HEADERS
+    include/seastate/app/gui/docks/TimelineScale.h
     include/seastate/app/gui/view/CameraMath.h
     include/seastate/app/gui/view/KeyTable.h
   PUBLIC SeaState::core Qt5::Core
@@ -84,6 +87,7 @@ seastate_add_library(seastate_gui
     include/seastate/app/gui/window/GuiSettings.h
     include/seastate/app/gui/window/HeapSettings.h
     include/seastate/app/gui/window/MainWindow.h
+    include/seastate/app/gui/window/MainWindowParts.h
     include/seastate/app/gui/window/SimulationController.h
   PUBLIC seastate_gui_logic SeaState::vis seastate_scenario seastate_run Qt5::Widgets ${VTK_LIBRARIES}
 )

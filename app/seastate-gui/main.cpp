@@ -6,6 +6,7 @@
 #include <seastate/app/gui/view/ViewActions.h>
 #include <seastate/app/gui/window/HeapSettings.h>
 #include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/MainWindowParts.h>
 #include <seastate/app/scenario/ScenarioJson.h>
 #include <seastate/core/common/Quoted.h>
 #include <seastate/vis/scene/Colormaps.h>
@@ -56,10 +57,12 @@ void printBenchmark(const char* label, const seastate::app::BenchmarkResult& r) 
 /// throughout, so the 3D view keeps its size; "off" empties it, and its window is rendered (and
 /// timed, as part of render) whenever its charts changed.
 void runBenchmark(seastate::app::MainWindow& w, int frames) {
+    const seastate::app::MainWindowParts parts = w.parts();
     std::printf(
         "benchmark: %d frames each, %zu vertices, %d components, view %dx%d, charts %dx%d\n",
-        frames, w.controller().info().vertices, w.controller().info().components, w.view()->width(),
-        w.view()->height(), w.charts()->view()->width(), w.charts()->view()->height());
+        frames, w.controller().info().vertices, w.controller().info().components,
+        parts.view->width(), parts.view->height(), parts.charts->view()->width(),
+        parts.charts->view()->height());
     const auto showOverlays = [&w](bool spectrum, bool amplitudes) {
         w.scene().overlays().setSpectrumVisible(spectrum);
         w.scene().overlays().setAmplitudesVisible(amplitudes);

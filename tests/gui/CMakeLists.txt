@@ -73,14 +73,24 @@ target_link_libraries(seastate_camera_math_tests PRIVATE seastate_gui_logic GTes
 seastate_configure_target(seastate_camera_math_tests)
 gtest_discover_tests(seastate_camera_math_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
+# The window's logic in seastate_gui that needs no display: the simulation controller's seeks and
+# gauges, the docks' sizing rule and the save-chart sizes.
+add_executable(seastate_gui_nodisplay_tests SimulationControllerTest.cpp DockSizesTest.cpp
+                                            ChartSizeTest.cpp)
+target_link_libraries(seastate_gui_nodisplay_tests PRIVATE seastate_gui GTest::gtest_main)
+vtk_module_autoinit(TARGETS seastate_gui_nodisplay_tests MODULES ${VTK_LIBRARIES})
+seastate_configure_target(seastate_gui_nodisplay_tests)
+gtest_discover_tests(seastate_gui_nodisplay_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
+
 # The allocator settings of seastate-gui (no display needed).
 add_executable(seastate_heap_settings_tests HeapSettingsTest.cpp)
 target_link_libraries(seastate_heap_settings_tests PRIVATE seastate_gui GTest::gtest_main)
 seastate_configure_target(seastate_heap_settings_tests)
 gtest_discover_tests(seastate_heap_settings_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)
 
-# The keyboard table and the gauges' records (no display, no widgets: seastate_gui_logic).
-add_executable(seastate_gui_logic_tests GuiLogicTest.cpp)
+# The keyboard table, the gauges' records, the timeline's scale and the Beaufort force (no display,
+# no widgets: seastate_gui_logic).
+add_executable(seastate_gui_logic_tests GuiLogicTest.cpp TimelineScaleTest.cpp BeaufortTest.cpp)
 target_link_libraries(seastate_gui_logic_tests PRIVATE seastate_gui_logic GTest::gtest_main)
 seastate_configure_target(seastate_gui_logic_tests)
 gtest_discover_tests(seastate_gui_logic_tests PROPERTIES LABELS gui DISCOVERY_TIMEOUT 60)

@@ -7,6 +7,7 @@
 #include <seastate/app/gui/files/ChartSaving.h>
 #include <seastate/app/gui/view/ViewActions.h>
 #include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/MainWindowParts.h>
 #include <seastate/app/gui/window/SimulationController.h>
 #include <seastate/vis/charts/ChartOverlays.h>
 
@@ -132,18 +133,18 @@ private slots:
     void everyChartIsInTheSaveChartMenu() {
         app::MainWindow window(smallScenario());
         QStringList titles;
-        for (const app::SavableChart& chart : window.chartSaving()->charts()) {
+        for (const app::SavableChart& chart : window.parts().chartSaving->charts()) {
             titles << chart.title;
         }
         QCOMPARE(titles, (QStringList{"Spectrum", "Component amplitudes", "Hs history",
                                       "Gauge elevation", "Gauge spectra", "Directions"}));
-        QCOMPARE(window.chartSaving()->menu()->actions().size(), titles.size());
+        QCOMPARE(window.parts().chartSaving->menu()->actions().size(), titles.size());
     }
 
     void spectrumSavesAsThePictureAndTheNumbersItShows() {
         const auto window = shownWindow(5);
         QVERIFY(window);
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         const int spectrum = chartIndex(saving, "Spectrum");
         QTemporaryDir dir;
 
@@ -186,7 +187,7 @@ private slots:
     void spectrumAxisChoiceChangesTheChartAndItsTable() {
         const auto window = shownWindow(3);
         QVERIFY(window);
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         const int spectrum = chartIndex(saving, "Spectrum");
         const vis::ChartOverlays& overlays = window->scene().overlays();
         const vis::SpectrumChartData& shown = overlays.spectrum();
@@ -194,7 +195,7 @@ private slots:
 
         // On a log scale the decade ticks lie on the axis (VTK places them in log10 units).
         window->actions()->spectrumLogScale()->setChecked(true);
-        QVERIFY(!window->charts()->chartImage(0).isNull()); // lays the axis out
+        QVERIFY(!window->parts().charts->chartImage(0).isNull()); // lays the axis out
         vtkAxis* yAxis = overlays.spectrumChart()->GetAxis(vtkAxis::LEFT);
         QCOMPARE(yAxis->GetTickPositions()->GetNumberOfTuples(), vtkIdType{5});
         for (vtkIdType i = 0; i < 5; ++i) {
@@ -243,7 +244,7 @@ private slots:
     void badNamesAndHiddenChartsAreRefusedAndWriteNothing() {
         const auto window = shownWindow(3);
         QVERIFY(window);
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         QStringList errors;
         connect(&saving, &app::ChartSaving::failed, this,
                 [&errors](const QString&, const QString& text) { errors << text; });
@@ -278,7 +279,7 @@ private slots:
     void aRightClickOnAChartOffersToSaveThatChart() {
         const auto window = shownWindow(3);
         QVERIFY(window);
-        QWidget* view = window->charts()->view();
+        QWidget* view = window->parts().charts->view();
         const vtkRectf panel = window->scene().overlays().panel(1); // amplitudes
         const qreal ratio = view->devicePixelRatioF();
         const QPoint inside(qRound((panel.GetX() + 0.5 * panel.GetWidth()) / ratio),
@@ -309,12 +310,12 @@ private slots:
             QTest::qWait(2);
         }
         gauges->refresh();
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         QTemporaryDir dir;
         QVERIFY(saving.save(chartIndex(saving, "Gauge elevation"), dir.filePath("eta.csv")));
         const Csv eta = readCsv(dir.filePath("eta.csv"));
         QCOMPARE(eta.header, (QStringList{"t (s)", "eta_1 (m)"}));
-        const core::GaugeRecord& record = window->controller().gauges().gauges().front();
+        const app::GaugeRecord& record = window->controller().gauges().gauges().front();
         QCOMPARE(eta.rows.size(), record.t.size());
         for (std::size_t i = 0; i < eta.rows.size(); ++i) {
             QVERIFY(std::abs(eta.rows[i][1] - record.eta[i]) <=
@@ -336,7 +337,7 @@ private slots:
             window->controller().advance(0.1);
         }
         gauges->hide(); // not on screen: the picture is drawn offscreen all the same
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         QStringList messages;
         connect(&saving, &app::ChartSaving::saved, this,
                 [&messages](const QString& text) { messages << text; });
@@ -356,19 +357,6 @@ private slots:
         QVERIFY(saving.pictureAvailable(0));
     }
 
-    void sizesAreTypedAsPixelsOrAsAScale() {
-        QCOMPARE(app::parseChartSize("1200x800", QSize()), QSize(1200, 800));
-        QCOMPARE(app::parseChartSize(" 640 X 480 ", QSize()), QSize(640, 480));
-        QCOMPARE(app::parseChartSize("2x", QSize(300, 200)), QSize(600, 400));
-        QCOMPARE(app::parseChartSize("x1.5", QSize(300, 200)), QSize(450, 300));
-        QVERIFY(!app::parseChartSize("2x", QSize()).isValid()); // no chart on screen to scale
-        QVERIFY(!app::parseChartSize("0.1x", QSize(300, 200)).isValid());
-        QVERIFY(!app::parseChartSize("9000x100", QSize()).isValid());
-        QVERIFY(!app::parseChartSize("10x800", QSize()).isValid());
-        QVERIFY(!app::parseChartSize("big", QSize()).isValid());
-        QVERIFY(!app::parseChartSize("1200x800x3", QSize()).isValid());
-    }
-
     // Every chart, its dock hidden or its tab behind another, saves at a chosen size and as SVG,
     // PDF and EPS drawings holding its own text, and the status bar says so.
     void everyChartSavesAtASizeAndAsADrawingEvenWhenHidden() {
@@ -378,10 +366,10 @@ private slots:
         for (int i = 0; i < 60; ++i) {
             window->controller().advance(0.1);
         }
-        window->charts()->hide(); // the Charts dock hidden, the Directions tab not raised
+        window->parts().charts->hide(); // the Charts dock hidden, the Directions tab not raised
         window->gauges()->hide();
         QCoreApplication::processEvents();
-        app::ChartSaving& saving = *window->chartSaving();
+        app::ChartSaving& saving = *window->parts().chartSaving;
         QStringList messages;
         connect(&saving, &app::ChartSaving::saved, this,
                 [&messages](const QString& text) { messages << text; });

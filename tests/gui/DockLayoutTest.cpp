@@ -9,6 +9,7 @@
 #include <seastate/app/gui/docks/DirectionsDock.h>
 #include <seastate/app/gui/docks/DockLayout.h>
 #include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/MainWindowParts.h>
 #include <seastate/vis/charts/ChartOverlays.h>
 #include <seastate/vis/charts/DirectionChart.h>
 #include <seastate/vis/scene/SeaScene.h>
@@ -50,18 +51,6 @@ void addSizes() {
 class DockLayoutTest : public QObject {
     Q_OBJECT
 private slots:
-    void theRuleIsAShareWithinBounds() {
-        const app::DockSizes small = app::dockSizes(QSize(1024, 700));
-        QCOMPARE(small.sideWidth, app::kSideMin); // 24 % of 1024 is under the minimum
-        QCOMPARE(small.bottomHeight, 224);        // 32 % of 700
-        QCOMPARE(small.controlsHeight + small.infoHeight, 700);
-        const app::DockSizes wide = app::dockSizes(QSize(1920, 1080));
-        QCOMPARE(wide.sideWidth, app::kSideMax);
-        QCOMPARE(wide.bottomHeight, 346);
-        QCOMPARE(app::dockSizes(QSize(1280, 800)).sideWidth, 307);
-        QCOMPARE(app::dockSizes(QSize(1280, 800)).bottomHeight, 256);
-    }
-
     void docksShareTheWindowInProportion_data() { addSizes(); }
     void docksShareTheWindowInProportion() {
         QFETCH(QSize, size);
@@ -81,14 +70,14 @@ private slots:
                                 .arg(wanted.sideWidth)));
         QCOMPARE(info->width(), controls->width());
         // The bottom docks' height includes their tab bar (about 30 px).
-        QVERIFY2(window->charts()->height() <= wanted.bottomHeight + 8 &&
-                     window->charts()->height() >= wanted.bottomHeight - 40,
+        QVERIFY2(window->parts().charts->height() <= wanted.bottomHeight + 8 &&
+                     window->parts().charts->height() >= wanted.bottomHeight - 40,
                  qPrintable(QString("charts %1 px, wanted %2")
-                                .arg(window->charts()->height())
+                                .arg(window->parts().charts->height())
                                 .arg(wanted.bottomHeight)));
-        QVERIFY2(window->view()->width() >= size.width() * 6 / 10,
-                 qPrintable(QString("3D view %1 px wide").arg(window->view()->width())));
-        QVERIFY(window->view()->height() >= size.height() / 2);
+        QVERIFY2(window->parts().view->width() >= size.width() * 6 / 10,
+                 qPrintable(QString("3D view %1 px wide").arg(window->parts().view->width())));
+        QVERIFY(window->parts().view->height() >= size.height() / 2);
         // Sea no taller than its share or, in a low window, its rows.
         QVERIFY2(info->height() <=
                      std::max(info->minimumSizeHint().height(), wanted.infoHeight) + 8,
@@ -102,7 +91,7 @@ private slots:
         QVERIFY(window);
         QTest::qWait(200);
         window->refreshOverlays();
-        window->charts()->renderWindow()->Render();
+        window->parts().charts->renderWindow()->Render();
         vis::ChartOverlays& charts = window->scene().overlays();
         for (vtkChartXY* chart : {charts.spectrumChart(), charts.amplitudeChart()}) {
             const double share = legendShare(chart);

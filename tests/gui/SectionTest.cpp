@@ -6,6 +6,7 @@
 #include <seastate/app/gui/view/SectionPresenter.h>
 #include <seastate/app/gui/view/ViewActions.h>
 #include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/MainWindowParts.h>
 
 #include <QAction>
 #include <QApplication>
@@ -62,7 +63,7 @@ private slots:
     void cleanup() { m_window.reset(); }
 
     void offByDefaultThenShownFollowsAndHides() {
-        app::SectionPresenter* section = m_window->section();
+        app::SectionPresenter* section = m_window->parts().section;
         QVERIFY(section != nullptr);
         QVERIFY(!section->toggle()->isChecked());
         QVERIFY(!section->view().visible());
@@ -117,7 +118,7 @@ private:
     }
     QImage grab() {
         m_window->frame();
-        return m_window->view()->grabFramebuffer();
+        return m_window->parts().view->grabFramebuffer();
     }
     static void saveShot(const QImage& image, const char* name) {
         const char* dir = std::getenv("SEASTATE_SCREENSHOT_DIR");

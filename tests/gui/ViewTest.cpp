@@ -1,15 +1,14 @@
-// GUI tests of the 3D view (QTest): the camera's framing, presets and limits (CameraMath and the
-// window), the status bar's view readout and the wind arrow.
+// GUI tests of the 3D view (QTest): the window's camera framing, presets and limits (their
+// geometry is CameraMathTest's), the status bar's view readout and the wind arrow.
 #include "ShownWindow.h"
 
 #include <seastate/app/gui/view/CameraMath.h>
 #include <seastate/app/gui/view/SeaInteractorStyle.h>
 #include <seastate/app/gui/view/ViewActions.h>
 #include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/MainWindowParts.h>
 #include <seastate/core/common/Angles.h>
-#include <seastate/core/grid/ViewGrid.h>
 #include <seastate/vis/scene/FarField.h>
-#include <seastate/vis/scene/ScaleBar.h>
 
 #include <QAction>
 #include <QApplication>
@@ -82,56 +81,6 @@ private slots:
     }
     void cleanup() { m_window.reset(); }
 
-    void cameraMathFramesAndLimits() {
-        core::ViewGridParams params;
-        params.spacing = 1.0;
-        const core::ViewGrid grid(params, 2.0, 9.8);
-        const app::CameraLimits limits = app::cameraLimits(grid, 2.0);
-        QCOMPARE(limits.minDistance, 4.0);
-        QCOMPARE(limits.maxDistance, 512.0); // 128 cells x 1 m x 2^2
-        // Horizon levels widen the grid, not the camera's reach.
-        core::ViewGridParams wide = params;
-        wide.horizonLevels = app::kHorizonLevels;
-        QCOMPARE(app::cameraLimits(core::ViewGrid(wide, 2.0, 9.8), 2.0).maxDistance, 512.0);
-        QCOMPARE(limits.minHeight, 2.0);
-        const double view = 2.0 * std::tan(0.5 * app::kViewAngleDeg * kPi / 180.0);
-        QVERIFY(app::framingDistance(80.0, grid, limits) * view >= 3.0 * 80.0);
-        QCOMPARE(app::framingDistance(0.0, grid, limits), 128.0);
-        QCOMPARE(app::framingDistance(1e6, grid, limits), limits.maxDistance);
-        QVERIFY(!app::needsReframe(80.0, 150.0));
-        QVERIFY(app::needsReframe(80.0, 170.0));
-        QVERIFY(app::needsReframe(80.0, 39.0));
-        QVERIFY(app::needsReframe(0.0, 10.0));
-        QVERIFY(!app::needsReframe(0.0, 0.0));
-
-        // Under the sea, too close, too far, looking at a point above the sea: each is moved
-        // inside, keeping the focal point's x and z and the horizontal direction.
-        const std::array<app::CameraPose, 4> outside{{
-            {{-100.0, -5.0, 0.0}, {0.0, 0.0, 0.0}},
-            {{-1.0, 0.5, 1.0}, {0.0, 0.0, 0.0}},
-            {{-900.0, 300.0, -900.0}, {0.0, 0.0, 0.0}},
-            {{50.0, 11.0, 0.0}, {0.0, 10.0, 0.0}},
-        }};
-        for (const app::CameraPose& pose : outside) {
-            QVERIFY(!app::insideLimits(pose, limits));
-            const app::CameraPose clamped = app::clampPose(pose, limits);
-            QVERIFY(app::insideLimits(clamped, limits));
-            QCOMPARE(clamped.focal, (std::array<double, 3>{pose.focal[0], 0.0, pose.focal[2]}));
-            const auto before = lookDirection(pose);
-            const auto after = lookDirection(clamped);
-            QVERIFY(std::abs(before[0] * after[1] - before[1] * after[0]) < 1e-9);
-            QVERIFY(before[0] * after[0] + before[1] * after[1] > 0.0);
-        }
-        const app::CameraPose inside{{-100.0, 60.0, 0.0}, {0.0, 0.0, 0.0}};
-        QVERIFY(app::insideLimits(inside, limits));
-        QCOMPARE(app::clampPose(inside, limits).position, inside.position);
-
-        QCOMPARE(vis::roundScaleLength(73.0), 50.0);
-        QCOMPARE(vis::roundScaleLength(20.0), 20.0);
-        QCOMPARE(vis::roundScaleLength(199.0), 100.0);
-        QCOMPARE(vis::roundScaleLength(0.0), 0.0);
-    }
-
     void presetsLookWhereTheyAreNamed() {
         const double wind = core::degToRad(60.0);
         const double wx = std::cos(wind);
@@ -158,23 +107,23 @@ private slots:
         for (int i = 0; i < 4; ++i) {
             QCOMPARE(menu->actions().at(i)->shortcut(), QKeySequence(Qt::Key_1 + i));
         }
-        QTest::keyClick(m_window->view(), Qt::Key_1);
+        QTest::keyClick(m_window->parts().view, Qt::Key_1);
         app::CameraPose pose = cameraPose(*m_window);
         QVERIFY(app::elevationDeg(pose) > 89.0);
-        QTest::keyClick(m_window->view(), Qt::Key_3);
+        QTest::keyClick(m_window->parts().view, Qt::Key_3);
         pose = cameraPose(*m_window);
         QVERIFY(std::abs(app::elevationDeg(pose) - app::kDownwindElevationDeg) < 1e-6);
         QVERIFY(lookDirection(pose)[0] > 0.999); // the default wind blows toward +x
-        QTest::keyClick(m_window->view(), Qt::Key_4);
+        QTest::keyClick(m_window->parts().view, Qt::Key_4);
         pose = cameraPose(*m_window);
         QVERIFY(std::abs(lookDirection(pose)[0]) < 1e-9);
-        QTest::keyClick(m_window->view(), Qt::Key_2);
+        QTest::keyClick(m_window->parts().view, Qt::Key_2);
         pose = cameraPose(*m_window);
         QVERIFY(std::abs(app::elevationDeg(pose) - app::kObliqueElevationDeg) < 1e-6);
     }
 
     void resetFramesSeveralPeakWavelengths() {
-        QTest::keyClick(m_window->view(), Qt::Key_3);
+        QTest::keyClick(m_window->parts().view, Qt::Key_3);
         m_window->actions()->resetCamera()->trigger();
         const double wavelength = m_window->peakWavelength();
         QVERIFY(wavelength > 50.0); // 10 m/s: w_p about 0.86 rad/s
@@ -185,33 +134,33 @@ private slots:
         QVERIFY2(viewHeight >= 3.0 * wavelength,
                  qPrintable(QString("%1 m for L = %2 m").arg(viewHeight).arg(wavelength)));
         QVERIFY(app::insideLimits(pose, m_window->cameraLimits()));
-        QCOMPARE(m_window->framedWavelength(), wavelength);
+        QCOMPARE(m_window->parts().framedWavelength, wavelength);
         // R resets sea and camera alike.
-        QTest::keyClick(m_window->view(), Qt::Key_1);
-        QTest::keyClick(m_window->view(), Qt::Key_R);
+        QTest::keyClick(m_window->parts().view, Qt::Key_1);
+        QTest::keyClick(m_window->parts().view, Qt::Key_R);
         QVERIFY(std::abs(elevationDeg(cameraPose(*m_window)) - app::kObliqueElevationDeg) < 1e-6);
     }
 
     void bigSeaChangeReframesButNotDuringADrag() {
         const double before = distanceOf(cameraPose(*m_window));
-        const double framed = m_window->framedWavelength();
-        QWidget* view = m_window->view();
+        const double framed = m_window->parts().framedWavelength;
+        QWidget* view = m_window->parts().view;
         const QPoint centre(view->width() / 2, view->height() / 2);
         // Wind 10 -> 20 m/s: the peak wavelength grows 4 times. No new framing while dragging.
         mouse(view, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
-        QVERIFY(m_window->interactorStyle()->dragging());
+        QVERIFY(m_window->parts().interactorStyle->dragging());
         QTest::keyClicks(view, QString(10, '+'));
         QCOMPARE(m_window->controller().windSpeed(), 20.0);
-        QCOMPARE(m_window->framedWavelength(), framed);
+        QCOMPARE(m_window->parts().framedWavelength, framed);
         mouse(view, QEvent::MouseButtonRelease, centre, Qt::LeftButton, Qt::NoButton);
         QTest::keyClick(view, Qt::Key_Plus); // any refresh of the state after the drag
-        QVERIFY(m_window->framedWavelength() > 2.0 * framed);
+        QVERIFY(m_window->parts().framedWavelength > 2.0 * framed);
         QVERIFY(distanceOf(cameraPose(*m_window)) > 1.5 * before);
         QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
     }
 
     void dragsAndWheelStayInsideTheLimits() {
-        QWidget* view = m_window->view();
+        QWidget* view = m_window->parts().view;
         const QPoint centre(view->width() / 2, view->height() / 2);
         const app::CameraPose start = cameraPose(*m_window);
         // Orbit down hard (dragging down lowers the camera toward the horizon and below), up
@@ -238,7 +187,7 @@ private slots:
         drag(Qt::MiddleButton, QPoint(30, -30), 10);
         drag(Qt::RightButton, QPoint(0, 50), 10);
         // A notch zooms by 1.1^(factor / 5): 1.46 here, so 20 notches pass either limit.
-        m_window->interactorStyle()->SetMouseWheelMotionFactor(20.0);
+        m_window->parts().interactorStyle->SetMouseWheelMotionFactor(20.0);
         for (int i = 0; i < 20; ++i) {
             wheel(view, 1);
             QVERIFY(app::insideLimits(cameraPose(*m_window), m_window->cameraLimits()));
@@ -260,7 +209,7 @@ private slots:
         // Short and long drags in eight directions: up stays up (roll 0), the elevation stays in
         // [kMinElevationDeg, 90], and two far points of the sea left and right of the view's
         // line stand on one row (the horizon is level).
-        QWidget* view = m_window->view();
+        QWidget* view = m_window->parts().view;
         const QPoint centre(view->width() / 2, view->height() / 2);
         vtkRenderer* renderer = m_window->scene().renderer();
         const QPoint directions[] = {{1, 0},  {1, 1},   {0, 1},  {-1, 1},
@@ -331,7 +280,7 @@ private slots:
             colouring.colormap = vis::Colormap::Viridis;
             colouring.showScalarBar = false;
             window->applyColoring(colouring);
-            auto* view = static_cast<QVTKOpenGLNativeWidget*>(window->view());
+            auto* view = static_cast<QVTKOpenGLNativeWidget*>(window->parts().view);
             const auto check = [&](const QString& name) {
                 window->frame();
                 const QImage image = view->grabFramebuffer();
@@ -384,9 +333,9 @@ private slots:
                  QString("viewpoint (0, 0) m  camera %1 m  wind 10.0 m/s toward 0 deg, from 270 "
                          "deg true (W)")
                      .arg(distance, 0, 'f', 0));
-        QTest::keyClick(m_window->view(), Qt::Key_BracketRight);
-        QTest::keyClick(m_window->view(), Qt::Key_Minus);
-        QTest::keyClick(m_window->view(), Qt::Key_W);
+        QTest::keyClick(m_window->parts().view, Qt::Key_BracketRight);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Minus);
+        QTest::keyClick(m_window->parts().view, Qt::Key_W);
         m_window->frame();
         QVERIFY2(label->text().contains("wind 9.0 m/s toward 15 deg"), qPrintable(label->text()));
         QVERIFY2(!label->text().startsWith("viewpoint (0, 0)"), qPrintable(label->text()));
@@ -400,9 +349,9 @@ private slots:
         QVERIFY(std::abs(direction[0] - 1.0) < 1e-9 && std::abs(direction[2]) < 1e-9);
         const double slow = length;
         for (int i = 0; i < 6; ++i) {
-            QTest::keyClick(m_window->view(), Qt::Key_BracketRight); // +90 degrees in all
+            QTest::keyClick(m_window->parts().view, Qt::Key_BracketRight); // +90 degrees in all
         }
-        QTest::keyClick(m_window->view(), Qt::Key_Plus);
+        QTest::keyClick(m_window->parts().view, Qt::Key_Plus);
         m_window->frame();
         QVERIFY(m_window->scene().windArrow(direction, length));
         QVERIFY(std::abs(direction[0]) < 1e-9 && std::abs(direction[2] - 1.0) < 1e-9);

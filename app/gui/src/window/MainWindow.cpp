@@ -20,6 +20,7 @@
 #include <seastate/app/gui/window/GuiDialogs.h>
 #include <seastate/app/gui/window/GuiSettings.h>
 #include <seastate/app/gui/window/MainWindow.h>
+#include <seastate/app/gui/window/MainWindowParts.h>
 #include <seastate/core/common/Angles.h>
 #include <seastate/core/common/Compass.h>
 #include <seastate/vis/datasets/SurfaceArrays.h>
@@ -156,6 +157,21 @@ MainWindow::MainWindow(const core::Scenario& scenario, QWidget* parent)
 
 MainWindow::~MainWindow() {
     delete m_export; // waits for the frames being written, while the rest still exists
+}
+
+MainWindowParts MainWindow::parts() const {
+    MainWindowParts parts;
+    parts.controls = m_controls;
+    parts.charts = m_charts;
+    parts.infoPanel = m_info;
+    parts.view = m_view;
+    parts.presenter = m_presenter;
+    parts.section = m_section;
+    parts.timeline = m_timeline;
+    parts.chartSaving = m_chartSaving;
+    parts.interactorStyle = m_style;
+    parts.framedWavelength = m_framedWavelength;
+    return parts;
 }
 
 void MainWindow::wireActions() {
@@ -419,10 +435,6 @@ void MainWindow::showLoaded(const QString& path) {
 
 ExportJob* MainWindow::startExport(const ExportRequest& request) {
     return m_export->start(request);
-}
-
-bool MainWindow::exportRunning() const {
-    return m_export->running();
 }
 
 } // namespace seastate::app
