@@ -218,7 +218,7 @@ private slots:
         QCOMPARE(window->controller().gauges().gauges().size(), std::size_t{1});
         QVERIFY(!dock->placeByClick()->isChecked()); // one gauge per click
         QVERIFY(dock->isVisible());
-        const app::GaugeRecord& gauge = window->controller().gauges().gauges().front();
+        const core::GaugeRecord& gauge = window->controller().gauges().gauges().front();
         const core::ViewGrid& grid = window->controller().grid();
         QVERIFY(std::abs(gauge.x - window->controller().viewX()) < grid.levelSize(0));
         QVERIFY(std::abs(gauge.z - window->controller().viewZ()) < grid.levelSize(0));

@@ -315,7 +315,7 @@ private slots:
         QVERIFY(saving.save(chartIndex(saving, "Gauge elevation"), dir.filePath("eta.csv")));
         const Csv eta = readCsv(dir.filePath("eta.csv"));
         QCOMPARE(eta.header, (QStringList{"t (s)", "eta_1 (m)"}));
-        const app::GaugeRecord& record = window->controller().gauges().gauges().front();
+        const core::GaugeRecord& record = window->controller().gauges().gauges().front();
         QCOMPARE(eta.rows.size(), record.t.size());
         for (std::size_t i = 0; i < eta.rows.size(); ++i) {
             QVERIFY(std::abs(eta.rows[i][1] - record.eta[i]) <=

@@ -126,7 +126,7 @@ TEST(SimulationControllerGauges, recordTheSurfaceAtTheirPositionAtEachSampleTime
     for (int i = 0; i < 90; ++i) {
         controller.advance(0.013 + 0.011 * (i % 3));
     }
-    const app::GaugeRecord& record = controller.gauges().gauges().front();
+    const core::GaugeRecord& record = controller.gauges().gauges().front();
     ASSERT_GE(record.t.size(), 15U);
     ASSERT_DOUBLE_EQ(record.t.front(), 0.0);
     core::SeaSession straight(smallScenario());
@@ -171,7 +171,7 @@ TEST(SimulationControllerGauges, csvHasTheProbesColumnsAndReadsBack) {
         rows += c == '\n' ? 1U : 0U;
     }
     ASSERT_EQ(rows, std::size_t{2 + 81}); // comment, header, t = 0 ... 8 s
-    const app::GaugeRecords::Analysis analysis = controller.gauges().analyse(0);
+    const core::GaugeRecords::Analysis analysis = controller.gauges().analyse(0);
     ASSERT_TRUE(analysis.ok);
     ASSERT_EQ(analysis.statistics.samples, 81);
     ASSERT_GT(analysis.statistics.hs, 0.0);
@@ -182,7 +182,7 @@ TEST(SimulationControllerGauges, gaugesAndTheirRecordsAreCapped) {
     // second), the older samples dropped.
     app::SimulationController controller(smallScenario());
     controller.addGauge(0.0, 0.0);
-    for (std::size_t i = 1; i < app::GaugeRecords::kMaxGauges; ++i) {
+    for (std::size_t i = 1; i < core::GaugeRecords::kMaxGauges; ++i) {
         controller.removeGauge(i); // out of range: ignored
         controller.addGauge(static_cast<double>(i), 0.0);
     }
@@ -191,11 +191,12 @@ TEST(SimulationControllerGauges, gaugesAndTheirRecordsAreCapped) {
         controller.removeGauge(controller.gauges().gauges().size() - 1);
     }
     ASSERT_THROW(controller.addGauge(std::nan(""), 0.0), std::invalid_argument);
-    controller.seek(app::GaugeRecords::kMaxSeconds + 50.0);
-    const app::GaugeRecord& record = controller.gauges().gauges().front();
+    controller.seek(core::GaugeRecords::kMaxSeconds + 50.0);
+    const core::GaugeRecord& record = controller.gauges().gauges().front();
     const auto kept =
-        static_cast<std::size_t>(app::GaugeRecords::kMaxSeconds / app::GaugeRecords::kInterval) + 1;
+        static_cast<std::size_t>(core::GaugeRecords::kMaxSeconds / core::GaugeRecords::kInterval) +
+        1;
     ASSERT_EQ(record.t.size(), kept);
-    ASSERT_NEAR(record.t.back(), app::GaugeRecords::kMaxSeconds + 50.0, 1e-6);
+    ASSERT_NEAR(record.t.back(), core::GaugeRecords::kMaxSeconds + 50.0, 1e-6);
     ASSERT_NEAR(record.t.front(), 50.0, 1e-6);
 }
