@@ -25,7 +25,7 @@
 namespace seastate::test::inputs {
 
 namespace fs = std::filesystem;
-inline constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 inline constexpr double kTolerance = 1e-6; // m (and m/s)
 
 /// A fresh folder of its own, removed at the end.

@@ -14,6 +14,7 @@
 #include <seastate/app/gui/window/MainWindow.h>
 #include <seastate/app/gui/window/MainWindowParts.h>
 #include <seastate/app/gui/window/SimulationController.h>
+#include <seastate/core/common/Angles.h>
 #include <seastate/core/session/SeaSession.h>
 #include <seastate/vis/charts/ChartOverlays.h>
 #include <seastate/vis/charts/ChartPicking.h>
@@ -57,7 +58,7 @@ core::Scenario smallScenario() {
     return scenario;
 }
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 /// |a - b| as an angle, in [0, pi] (rad).
 double angleBetween(double a, double b) {

@@ -2,6 +2,7 @@
 // limits and the framing of the sea; the turntable's orbits keep up up and the elevation in range,
 // zooms keep the target under the pointer, and the horizon's row follows the elevation.
 #include <seastate/app/gui/view/CameraMath.h>
+#include <seastate/core/common/Angles.h>
 #include <seastate/core/grid/ViewGrid.h>
 
 #include <gtest/gtest.h>
@@ -14,7 +15,7 @@ using namespace seastate::app;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using seastate::core::kPi;
 
 double distanceOf(const CameraPose& pose) {
     return std::sqrt(std::pow(pose.position[0] - pose.focal[0], 2) +

@@ -31,7 +31,7 @@ using namespace seastate;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using core::kPi;
 
 app::CameraPose cameraPose(app::MainWindow& window) {
     vtkCamera* camera = window.scene().renderer()->GetActiveCamera();
