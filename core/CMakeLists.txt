@@ -1,4 +1,5 @@
-# seastate_core: the physics of SeaState. Depends on the C++ standard library and Eigen only.
+# seastate_core: the physics of SeaState. Depends on the C++ standard library, Eigen and FFTW
+# (double precision, the grid evaluator's non-uniform FFT path).
 seastate_embed_text("${CMAKE_CURRENT_BINARY_DIR}/generated/SeaStatesCsv.cpp"
                     "${PROJECT_SOURCE_DIR}/data/sea_states.csv" seaStatesCsv)
 
@@ -14,6 +15,8 @@ add_library(seastate_core
   src/KinematicsVolume.cpp
   src/Limits.cpp
   src/MeasuredSpectrum.cpp
+  src/NonUniformFft.cpp
+  src/NufftGrid.cpp
   src/Quadrature.cpp
   src/NumberText.cpp
   src/OpenFoamWaves.cpp
@@ -54,6 +57,9 @@ add_library(SeaState::core ALIAS seastate_core)
 target_include_directories(seastate_core PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(seastate_core PUBLIC Eigen3::Eigen Threads::Threads)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+target_link_libraries(seastate_core PRIVATE PkgConfig::FFTW3)
 # The evaluator runs its own threads (WorkerPool); Eigen must not start any inside them.
 target_compile_definitions(seastate_core PRIVATE EIGEN_DONT_PARALLELIZE)
 seastate_configure_target(seastate_core)

@@ -7,7 +7,8 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev nlohmann-json3-dev libcli11-dev zlib1g-dev libdeflate-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  # FFTW (single precision), the peer bench_evaluate times beside the evaluator (optional).
+  # FFTW: double precision for the grid evaluator's non-uniform FFT path (required), single
+  # precision for the peer bench_evaluate times beside the evaluator.
   libfftw3-dev
   libvtk9-dev python3-vtk9
   # Charts saved as SVG, PDF or EPS: VTK's GL2PS exporter links the system gl2ps.

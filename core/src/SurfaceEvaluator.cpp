@@ -1,5 +1,6 @@
 // The fast evaluator: separable matrix products on the grid blocks (DESIGN.md section 5,
 // docs/evaluator.md), the anti-aliasing weights per level, and the point path's entry.
+#include "NufftGrid.h"
 #include "PointKernel.h"
 #include "ProductKernel.h"
 #include "Sincos.h"
@@ -316,9 +317,17 @@ struct SurfaceEvaluator::Impl {
     std::vector<Workspace> workspaces;
     std::vector<double> gridSpacings; // evaluateGrid's level spacings
     std::vector<int> kept;
+    GridPath gridPath = GridPath::automatic;
+    detail::NufftSettings nufft;
+    std::vector<GridPath> levelPaths; // the path of each level in the current call
+    std::vector<detail::LevelLattice> lattices;
+    std::vector<detail::NufftLevel> nufftLevels;
+    std::vector<int> nufftOrder; // levels on the NUFFT path
+    std::vector<std::size_t> levelVertices;
 
     void plan(const std::vector<GridBlock>& blocks, const std::vector<double>& levelSpacings,
               int fieldCount);
+    void choosePaths(const std::vector<GridBlock>& blocks, int levels, int fieldCount);
     void countKept(const std::vector<double>& levelSpacings);
     void planBlock(const GridBlock& g, const std::vector<double>& levelSpacings,
                    BlockPlan& b) const;
@@ -354,9 +363,13 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
     }
     plans.resize(blocks.size());
     items.clear();
+    choosePaths(blocks, static_cast<int>(levelSpacings.size()), fieldCount);
     for (std::size_t i = 0; i < blocks.size(); ++i) {
         BlockPlan& b = plans[i];
         planBlock(blocks[i], levelSpacings, b);
+        if (levelPaths[blocks[i].level] == GridPath::nufft) {
+            continue; // on its level's lattice, no tables
+        }
         b.table = findOrAddTable(b);
         addItems(static_cast<int>(i), b, multiple);
     }
@@ -365,6 +378,44 @@ void SurfaceEvaluator::Impl::plan(const std::vector<GridBlock>& blocks,
     sortItems();
     cosU.resize(size);
     sinU.resize(size);
+}
+
+// Per level, the direct sum or the NUFFT (forced by EvaluatorParams::gridPath, else the cheaper
+// by the cost model of NufftGrid.h), and the level's lattice for the NUFFT.
+void SurfaceEvaluator::Impl::choosePaths(const std::vector<GridBlock>& blocks, int levels,
+                                         int fieldCount) {
+    levelPaths.assign(static_cast<std::size_t>(levels), GridPath::direct);
+    lattices.resize(static_cast<std::size_t>(levels));
+    nufftOrder.clear();
+    std::vector<std::size_t>& vertices = levelVertices;
+    vertices.assign(static_cast<std::size_t>(levels), 0);
+    for (const GridBlock& g : blocks) {
+        if (g.level >= 0 && g.level < levels && g.nx > 0 && g.nz > 0) {
+            vertices[g.level] += static_cast<std::size_t>(g.nx) * g.nz;
+        }
+    }
+    for (int level = 0; level < levels; ++level) {
+        if (vertices[level] == 0 || kept[level] == 0 || gridPath == GridPath::direct) {
+            continue;
+        }
+        lattices[level] = detail::latticeOf(blocks, level);
+        const int kKeep = level + 1 < levels ? kept[level + 1] : kept[level];
+        bool useNufft = gridPath == GridPath::nufft;
+        if (gridPath == GridPath::automatic) {
+            const double direct =
+                detail::directCost(kept[level], vertices[level], fieldCount, threads);
+            const double fast = detail::nufftCost(kept[level], lattices[level].modes, fieldCount,
+                                                  kKeep < kept[level], nufft);
+            useNufft = fast < direct;
+        }
+        if (useNufft) {
+            levelPaths[level] = GridPath::nufft;
+            nufftOrder.push_back(level);
+        }
+    }
+    if (nufftLevels.size() < static_cast<std::size_t>(levels)) {
+        nufftLevels.resize(static_cast<std::size_t>(levels));
+    }
 }
 
 // Components kept per level: a prefix of the order of increasing k.
@@ -605,6 +656,13 @@ SurfaceEvaluator::SurfaceEvaluator(const EvaluatorParams& params)
     m_impl->choppiness = params.choppiness;
     m_impl->eigenProducts = params.eigenProducts;
     m_impl->wideVectors = params.wideVectors;
+    const auto path = static_cast<int>(params.gridPath);
+    if (path < 0 || path > static_cast<int>(GridPath::nufft)) {
+        throw std::invalid_argument(
+            "EvaluatorParams::gridPath must be GridPath::automatic, direct or nufft (got " +
+            std::to_string(path) + ")");
+    }
+    m_impl->gridPath = params.gridPath;
     m_impl->workspaces.resize(m_impl->threads);
     m_impl->pool = std::make_unique<detail::WorkerPool>(m_impl->threads);
 }
@@ -615,6 +673,12 @@ SurfaceEvaluator& SurfaceEvaluator::operator=(SurfaceEvaluator&&) noexcept = def
 
 int SurfaceEvaluator::threads() const {
     return m_impl->threads;
+}
+
+GridPath SurfaceEvaluator::lastGridPath(int level) const {
+    const std::vector<GridPath>& paths = m_impl->levelPaths;
+    return level >= 0 && level < static_cast<int>(paths.size()) ? paths[level]
+                                                                : GridPath::automatic;
 }
 
 void SurfaceEvaluator::evaluateGrid(const std::vector<WaveComponent>& components,
@@ -672,6 +736,25 @@ void SurfaceEvaluator::evaluateBlocks(const std::vector<WaveComponent>& componen
         impl.evaluateItem(impl.items[i], set, fade, fields, out, impl.workspaces[slot]);
     };
     impl.pool->run(impl.items.size(), evaluate);
+    if (impl.nufftOrder.empty()) {
+        return;
+    }
+    // One item per NUFFT level (each has its own transforms), then the blocks from the lattices.
+    const int levels = static_cast<int>(levelSpacings.size());
+    auto transform = [&](std::size_t i, int) {
+        const int level = impl.nufftOrder[i];
+        const int kKeep = level + 1 < levels ? impl.kept[level + 1] : impl.kept[level];
+        impl.nufftLevels[level].evaluate(impl.prep, impl.lattices[level], impl.kept[level], kKeep,
+                                         set, impl.nufft);
+    };
+    impl.pool->run(impl.nufftOrder.size(), transform);
+    auto write = [&](std::size_t i, int) {
+        const GridBlock& g = blocks[i];
+        if (g.nx > 0 && g.nz > 0 && impl.levelPaths[g.level] == GridPath::nufft) {
+            impl.nufftLevels[g.level].writeBlock(g, fade, fields, out);
+        }
+    };
+    impl.pool->run(blocks.size(), write);
 }
 
 void SurfaceEvaluator::evaluatePoints(const std::vector<WaveComponent>& components,

@@ -12,6 +12,8 @@ add_executable(seastate_core_tests
   KinematicsVolumeTest.cpp
   LimitsTest.cpp
   MeasuredSpectrumTest.cpp
+  NonUniformFftTest.cpp
+  NufftGridTest.cpp
   NamesTest.cpp
   OpenFoamWavesTest.cpp
   ProductKernelTest.cpp

@@ -31,6 +31,12 @@ struct SurfaceOutput {
     float* jacobian = nullptr; ///< J (dimensionless)
 };
 
+/// How the grid's levels are evaluated: by the direct (separable) sum, whose cost grows with
+/// components x vertices, or by a non-uniform FFT per level, whose cost grows with components
+/// only through spreading (docs/evaluator.md, "The NUFFT path"). automatic picks per level from a
+/// cost model; the others force one path (tests, benchmarks). Points always use the direct sum.
+enum class GridPath { automatic, direct, nufft };
+
 struct EvaluatorParams {
     int threads = 0; ///< worker threads, in [0, 256]; 0 = std::thread::hardware_concurrency()
     double choppiness = 1.0; ///< lambda on the horizontal terms, in [0, 10]
@@ -41,6 +47,8 @@ struct EvaluatorParams {
     /// AVX2 kernel otherwise). false keeps AVX2 on any CPU, for comparison and tests: both give
     /// bit-identical results (docs/evaluator.md).
     bool wideVectors = true;
+    /// The grid's path per level (GridPath): automatic, direct or nufft.
+    GridPath gridPath = GridPath::automatic;
 };
 
 /// The anti-aliasing rule shared by the evaluator and its tests: the weight of a component of
@@ -72,6 +80,10 @@ public:
 
     /// The number of worker threads used.
     int threads() const;
+
+    /// The path (direct or nufft) the last grid call used at `level`; GridPath::automatic for a
+    /// level it did not evaluate.
+    GridPath lastGridPath(int level) const;
 
     /// Fills `out` for every vertex of `grid` at time t (s). Components whose wavelength is below
     /// two spacings of a level do not contribute there; those a level keeps but the next coarser

@@ -1,0 +1,142 @@
+// The type-1 non-uniform FFT against its defining sum: the kernel fit, the width rule, random
+// sources with Hermitian mirrors over several widths and oversamplings, and a negative control
+// (a too narrow kernel misses the tolerance).
+#include "NonUniformFft.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <random>
+#include <vector>
+
+using seastate::core::detail::NonUniformFft2d;
+using seastate::core::detail::nufftGridSize;
+using seastate::core::detail::nufftWidth;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Sources {
+    std::vector<double> x, z;
+    std::vector<std::complex<double>> plus, minus; // planes per source
+};
+
+Sources randomSources(int count, int planes, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> xi(-kPi, kPi);
+    std::normal_distribution<double> q(0.0, 1.0);
+    Sources s;
+    for (int c = 0; c < count; ++c) {
+        s.x.push_back(xi(rng));
+        s.z.push_back(xi(rng));
+        for (int p = 0; p < planes; ++p) {
+            s.plus.emplace_back(q(rng), q(rng));
+            s.minus.emplace_back(q(rng), q(rng));
+        }
+    }
+    // The Nyquist edge itself (k s = pi, kept by the anti-aliasing rule).
+    s.x[0] = kPi;
+    s.z[1] = -kPi;
+    return s;
+}
+
+// Largest error over all outputs relative to sum |q| (the bound of every output).
+double relativeError(NonUniformFft2d& fft, const Sources& s) {
+    const int planes = fft.planes();
+    const auto count = static_cast<int>(s.x.size());
+    fft.clear();
+    for (int c = 0; c < count; ++c) {
+        fft.spreadPair(s.x[c], s.z[c], &s.plus[static_cast<std::size_t>(c) * planes],
+                       &s.minus[static_cast<std::size_t>(c) * planes]);
+    }
+    fft.transform();
+    double norm = 0.0;
+    for (const auto& q : s.plus) {
+        norm += std::abs(q);
+    }
+    for (const auto& q : s.minus) {
+        norm += std::abs(q);
+    }
+    norm /= planes;
+    const int half = (fft.modes() - 1) / 2;
+    double worst = 0.0;
+    // Every fifth output row and column, and the corners, against the direct sum.
+    for (int iz = 0; iz < fft.modes(); iz += (iz == fft.modes() - 2 ? 1 : 5)) {
+        for (int ix = 0; ix < fft.modes(); ix += (ix == fft.modes() - 2 ? 1 : 5)) {
+            for (int p = 0; p < planes; ++p) {
+                std::complex<double> sum;
+                for (int c = 0; c < count; ++c) {
+                    const double arg = s.x[c] * (ix - half) + s.z[c] * (iz - half);
+                    const std::complex<double> e(std::cos(arg), std::sin(arg));
+                    const std::size_t q = static_cast<std::size_t>(c) * planes + p;
+                    sum += s.plus[q] * e + s.minus[q] * std::conj(e);
+                }
+                worst = std::max(worst, std::abs(sum - fft.value(ix, iz, p)) / norm);
+            }
+        }
+    }
+    return worst;
+}
+
+} // namespace
+
+TEST(NonUniformFft, KernelTapsMatchTheKernel) {
+    for (const int w : {4, 7, 10, 13}) {
+        const NonUniformFft2d fft(9, 1, w, 2.0);
+        double worst = 0.0;
+        double taps[16];
+        for (int i = 0; i < 200; ++i) {
+            const double frac = i / 200.0;
+            fft.kernelTaps(frac, taps);
+            for (int j = 0; j < w; ++j) {
+                worst = std::max(worst,
+                                 std::abs(taps[j] - fft.kernel((frac + j - 0.5 * w) / (0.5 * w))));
+            }
+        }
+        // The fit must take at most a tenth of the width rule's error budget 10^-(w-1).
+        EXPECT_LT(worst, 0.1 * std::pow(10.0, 1 - w)) << "width " << w;
+    }
+}
+
+TEST(NonUniformFft, WidthFollowsTheToleranceRule) {
+    // sigma = 2: w = ceil(log10(1/tol)) + 1.
+    EXPECT_EQ(nufftWidth(1e-6, 2.0), 7);
+    EXPECT_EQ(nufftWidth(1e-7, 2.0), 8);
+    EXPECT_EQ(nufftWidth(1e-3, 2.0), 4);
+    // sigma = 1.25 converges more slowly per tap: sqrt(0.5 / 0.2) = 1.58 times the taps.
+    EXPECT_EQ(nufftWidth(1e-6, 1.25), 11);
+    EXPECT_THROW(nufftWidth(0.0, 2.0), std::invalid_argument);
+    EXPECT_THROW(nufftWidth(1e-6, 3.0), std::invalid_argument);
+    EXPECT_EQ(nufftGridSize(129, 2.0, 7), 270);
+    EXPECT_EQ(nufftGridSize(129, 1.25, 11), 162);
+}
+
+TEST(NonUniformFft, MatchesTheDirectSumToTheWidthRule) {
+    const Sources s = randomSources(300, 3, 7U);
+    for (const double sigma : {2.0, 1.25}) {
+        for (const double tol : {1e-4, 1e-6, 1e-9}) {
+            NonUniformFft2d fft(65, 3, nufftWidth(tol, sigma), sigma);
+            const double error = relativeError(fft, s);
+            // The rule's tolerance bounds the error relative to sum |q| (the worst case; random
+            // phases give a smaller error).
+            EXPECT_LT(error, tol) << "sigma " << sigma << " tolerance " << tol;
+            std::printf("sigma %.2f width %2d grid %3d: relative error %.2e (tolerance %.0e)\n",
+                        sigma, fft.width(), fft.gridSize(), error, tol);
+        }
+    }
+}
+
+TEST(NonUniformFft, TooNarrowAKernelMissesTheTolerance) {
+    // Negative control: the comparison above can fail. Three taps where the rule asks for seven.
+    const Sources s = randomSources(300, 1, 11U);
+    NonUniformFft2d narrow(65, 1, 3, 2.0);
+    EXPECT_GT(relativeError(narrow, s), 1e-6);
+}
+
+TEST(NonUniformFft, RejectsBadShapes) {
+    EXPECT_THROW(NonUniformFft2d(64, 1, 7, 2.0), std::invalid_argument);
+    EXPECT_THROW(NonUniformFft2d(65, 0, 7, 2.0), std::invalid_argument);
+    EXPECT_THROW(NonUniformFft2d(65, 1, 1, 2.0), std::invalid_argument);
+}
