@@ -2,6 +2,8 @@
 // (double precision), deconvolution by the kernel's numerically integrated Fourier transform.
 #include "NonUniformFft.h"
 
+#include "Sincos.h"
+
 #include <seastate/core/Angles.h>
 #include <seastate/core/Quadrature.h>
 
@@ -15,6 +17,8 @@
 namespace seastate::core::detail {
 
 namespace {
+
+constexpr int kMaxTaps = 16;
 
 // Degree of the Chebyshev fit of each tap's weight over the fractional offset [0, 1): the
 // weights are entire but for the e^-beta-small sqrt edge, so w + 6 terms reach 1e-12
@@ -102,6 +106,28 @@ NonUniformFft2d::NonUniformFft2d(int modes, int planes, int width, double sigma)
         }
         m_cheb[j] *= 0.5;
     }
+    // The same polynomials in monomial form for Horner's rule (T_d by T_{d+1} = 2 x T_d - T_{d-1};
+    // the coefficients stay below 2^degree, so the conversion loses under 1e-12).
+    m_poly.assign(static_cast<std::size_t>(nodes) * kMaxTaps, 0.0);
+    std::vector<double> tPrev(static_cast<std::size_t>(nodes), 0.0), tCur(tPrev), tNext(tPrev);
+    tPrev[0] = 1.0; // T_0
+    tCur[1] = 1.0;  // T_1
+    for (int d = 0; d < nodes; ++d) {
+        const std::vector<double>& t = d == 0 ? tPrev : tCur;
+        for (int e = 0; e <= d; ++e) {
+            for (int j = 0; j < width; ++j) {
+                m_poly[static_cast<std::size_t>(e) * kMaxTaps + j] +=
+                    m_cheb[static_cast<std::size_t>(d) * width + j] * t[e];
+            }
+        }
+        if (d >= 1) {
+            for (int e = 0; e < nodes; ++e) {
+                tNext[e] = (e > 0 ? 2.0 * tCur[e - 1] : 0.0) - tPrev[e];
+            }
+            tPrev.swap(tCur);
+            tCur.swap(tNext);
+        }
+    }
 
     // Deconvolution (Barnett et al. 2019, eq. 1.10-1.12): spreading phi((xi - l h) / alpha),
     // alpha = w h / 2, h = 2 pi / grid, then sum_l b_l e^{i n l h} = (1/h) e^{i n xi} psi(n) per
@@ -154,25 +180,45 @@ double NonUniformFft2d::kernel(double z) const {
     return std::exp(m_beta * (std::sqrt(1.0 - z * z) - 1.0));
 }
 
-// The w tap weights at fractional offset frac in [0, 1) by Clenshaw's recurrence, taps inner
-// so that the loop vectorises.
+// The w tap weights at fractional offset frac in [0, 1) by Horner's rule in x = 2 frac - 1, taps
+// inner so that the loop vectorises.
 void NonUniformFft2d::kernelTaps(double frac, double* taps) const {
-    const int w = m_width;
-    const int degree = chebDegree(w);
-    const double x2 = 2.0 * (2.0 * frac - 1.0);
-    double b1[16] = {};
-    double b2[16] = {};
-    for (int d = degree; d >= 1; --d) {
-        const double* c = m_cheb.data() + static_cast<std::size_t>(d) * w;
-        for (int j = 0; j < w; ++j) {
-            const double b0 = x2 * b1[j] - b2[j] + c[j];
-            b2[j] = b1[j];
-            b1[j] = b0;
+    // All 16 lanes (the unused ones have zero coefficients): a fixed trip count vectorises.
+    const int degree = chebDegree(m_width);
+    const double x = 2.0 * frac - 1.0;
+    const double* top = m_poly.data() + static_cast<std::size_t>(degree) * kMaxTaps;
+    alignas(32) double acc[kMaxTaps];
+#ifdef SEASTATE_HAVE_AVX2
+    // Four independent Horner chains of four lanes (GCC leaves the loop below scalar).
+    const __m256d vx = _mm256_set1_pd(x);
+    __m256d a0 = _mm256_loadu_pd(top), a1 = _mm256_loadu_pd(top + 4);
+    __m256d a2 = _mm256_loadu_pd(top + 8), a3 = _mm256_loadu_pd(top + 12);
+    const bool wide = m_width > 8;
+    for (int d = degree - 1; d >= 0; --d) {
+        const double* c = m_poly.data() + static_cast<std::size_t>(d) * kMaxTaps;
+        a0 = _mm256_fmadd_pd(a0, vx, _mm256_loadu_pd(c));
+        a1 = _mm256_fmadd_pd(a1, vx, _mm256_loadu_pd(c + 4));
+        if (wide) {
+            a2 = _mm256_fmadd_pd(a2, vx, _mm256_loadu_pd(c + 8));
+            a3 = _mm256_fmadd_pd(a3, vx, _mm256_loadu_pd(c + 12));
         }
     }
-    for (int j = 0; j < w; ++j) {
-        taps[j] = 0.5 * x2 * b1[j] - b2[j] + m_cheb[j];
+    _mm256_store_pd(acc, a0);
+    _mm256_store_pd(acc + 4, a1);
+    _mm256_store_pd(acc + 8, a2);
+    _mm256_store_pd(acc + 12, a3);
+#else
+    for (int j = 0; j < kMaxTaps; ++j) {
+        acc[j] = top[j];
     }
+    for (int d = degree - 1; d >= 0; --d) {
+        const double* c = m_poly.data() + static_cast<std::size_t>(d) * kMaxTaps;
+        for (int j = 0; j < kMaxTaps; ++j) {
+            acc[j] = std::fma(acc[j], x, c[j]);
+        }
+    }
+#endif
+    std::copy(acc, acc + m_width, taps);
 }
 
 void NonUniformFft2d::clear() {
@@ -180,11 +226,54 @@ void NonUniformFft2d::clear() {
               std::complex<double>());
 }
 
+namespace {
+
+// Adds tapZ[jz] tapX[jx] q[p] to plane p of the cell (indexZ[jz], indexX[jx]) (planes
+// interleaved: a cell's planes are adjacent, 2 Planes doubles, so each tap is one or two vector
+// FMAs; GCC leaves the generic loop scalar, hence the intrinsics).
+template <int Planes>
+void spreadTaps(std::complex<double>* data, int nf, int w, const double* tapZ, const double* tapX,
+                const int* indexZ, const int* indexX, const std::complex<double>* q, int planes) {
+    const int np = Planes > 0 ? Planes : planes;
+    alignas(32) double qz[2 * 16];
+    for (int jz = 0; jz < w; ++jz) {
+        for (int p = 0; p < np; ++p) {
+            qz[2 * p] = tapZ[jz] * q[p].real();
+            qz[2 * p + 1] = tapZ[jz] * q[p].imag();
+        }
+        auto* row =
+            reinterpret_cast<double*>(data + static_cast<std::size_t>(indexZ[jz]) * nf * np);
+#ifdef SEASTATE_HAVE_AVX2
+        if constexpr (Planes == 2 || Planes == 4) {
+            const __m256d q0 = _mm256_load_pd(qz);
+            const __m256d q1 = Planes == 4 ? _mm256_load_pd(qz + 4) : q0;
+            for (int jx = 0; jx < w; ++jx) {
+                double* cell = row + static_cast<std::size_t>(2 * Planes) * indexX[jx];
+                const __m256d t = _mm256_broadcast_sd(tapX + jx);
+                _mm256_storeu_pd(cell, _mm256_fmadd_pd(t, q0, _mm256_loadu_pd(cell)));
+                if constexpr (Planes == 4) {
+                    _mm256_storeu_pd(cell + 4, _mm256_fmadd_pd(t, q1, _mm256_loadu_pd(cell + 4)));
+                }
+            }
+            continue;
+        }
+#endif
+        for (int jx = 0; jx < w; ++jx) {
+            double* cell = row + static_cast<std::size_t>(2 * np) * indexX[jx];
+            const double t = tapX[jx];
+            for (int e = 0; e < 2 * np; ++e) {
+                cell[e] += t * qz[e];
+            }
+        }
+    }
+}
+
+} // namespace
+
 void NonUniformFft2d::spreadPair(double xiX, double xiZ, const std::complex<double>* plus,
                                  const std::complex<double>* minus) {
     const int w = m_width;
     const int nf = m_grid;
-    const int np = m_planes;
     const double toGrid = nf / (2.0 * kPi);
     const double half = 0.5 * w;
     double tapX[16], tapZ[16];
@@ -194,32 +283,32 @@ void NonUniformFft2d::spreadPair(double xiX, double xiZ, const std::complex<doub
         const double start = std::ceil(u - half);
         kernelTaps(start - (u - half), taps);
         // Grid indices mod nf; the mirror source -u has the same weights at -(l0 + j).
-        int l = static_cast<int>(start) + 2 * nf;
+        int l = static_cast<int>(start); // in [-nf/2 - w/2, nf/2]
+        l += l < 0 ? nf : 0;
         for (int j = 0; j < w; ++j, ++l) {
-            index[j] = l % nf;
-            mirror[j] = (nf - index[j]) % nf;
+            l -= l >= nf ? nf : 0;
+            index[j] = l;
+            mirror[j] = l == 0 ? 0 : nf - l;
         }
     };
     setUp(xiX, tapX, indexX, mirrorX);
     setUp(xiZ, tapZ, indexZ, mirrorZ);
-    std::complex<double>* data = m_data;
-    for (int jz = 0; jz < w; ++jz) {
-        std::complex<double>* row = data + static_cast<std::size_t>(indexZ[jz]) * nf * np;
-        std::complex<double>* mirrorRow = data + static_cast<std::size_t>(mirrorZ[jz]) * nf * np;
-        for (int jx = 0; jx < w; ++jx) {
-            const double weight = tapZ[jz] * tapX[jx];
-            std::complex<double>* cell = row + static_cast<std::size_t>(indexX[jx]) * np;
-            for (int p = 0; p < np; ++p) {
-                cell[p] += weight * plus[p];
-            }
-            if (minus != nullptr) {
-                std::complex<double>* mcell =
-                    mirrorRow + static_cast<std::size_t>(mirrorX[jx]) * np;
-                for (int p = 0; p < np; ++p) {
-                    mcell[p] += weight * minus[p];
-                }
-            }
+    const auto spread = [&](const int* iz, const int* ix, const std::complex<double>* q) {
+        switch (m_planes) {
+        case 2:
+            spreadTaps<2>(m_data, nf, w, tapZ, tapX, iz, ix, q, 2);
+            break;
+        case 4:
+            spreadTaps<4>(m_data, nf, w, tapZ, tapX, iz, ix, q, 4);
+            break;
+        default:
+            spreadTaps<0>(m_data, nf, w, tapZ, tapX, iz, ix, q, m_planes);
+            break;
         }
+    };
+    spread(indexZ, indexX, plus);
+    if (minus != nullptr) {
+        spread(mirrorZ, mirrorX, minus);
     }
 }
 

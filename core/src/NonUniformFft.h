@@ -70,8 +70,9 @@ private:
     // Per tap j, Chebyshev coefficients of tap j's weight as a function of the fractional offset
     // (kDegree + 1 each, tap-major by degree: m_cheb[d * width + j]).
     std::vector<double> m_cheb;
+    std::vector<double> m_poly;       // the same in monomials of x = 2 frac - 1 (Horner)
     std::vector<double> m_deconvolve; // 1 / phi_hat(n) (with the grid step), n = 0..(modes-1)/2
-    std::complex<double>* m_data = nullptr; // fftw_malloc'd grid^2 x planes, plane-interleaved
+    std::complex<double>* m_data = nullptr; // fftw_malloc'd planes x grid^2, plane-major
     void* m_plan = nullptr;                 // fftw_plan
     std::vector<std::complex<double>> m_out;
 };

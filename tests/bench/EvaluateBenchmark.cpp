@@ -442,8 +442,19 @@ void denseSea(benchmark::State& state) {
     const auto sea = static_cast<DenseSea>(state.range(0));
     const int cells = static_cast<int>(state.range(1));
     const auto fields = static_cast<unsigned>(state.range(2));
+    const auto path = static_cast<GridPath>(state.range(3));
     const DenseScene& s = denseScene(sea, cells);
-    SurfaceEvaluator evaluator(EvaluatorParams{1, 1.0});
+    // What the chooser picks for this case: the number of levels it puts on the NUFFT path.
+    int chosen = 0;
+    {
+        SurfaceEvaluator automatic(EvaluatorParams{1, 1.0});
+        Buffers scratch(s.grid.vertexCount());
+        automatic.evaluateGrid(s.set.components, s.grid, 0.0, fields, scratch.output());
+        for (int level = 0; level < s.grid.levelCount(); ++level) {
+            chosen += automatic.lastGridPath(level) == GridPath::nufft ? 1 : 0;
+        }
+    }
+    SurfaceEvaluator evaluator(EvaluatorParams{1, 1.0, false, true, path});
     Buffers out(s.grid.vertexCount());
     double t = 0.0;
     Timings timings;
@@ -460,14 +471,22 @@ void denseSea(benchmark::State& state) {
     state.counters["vertices"] = static_cast<double>(s.grid.vertexCount());
     state.counters["ms_min"] = best * 1e3;
     state.counters["ms_median"] = timings.median() * 1e3;
+    state.counters["auto_nufft_levels"] = chosen;
+    // Against FFTW's 3 transforms (a height field and its two slopes, what an FFT ocean makes
+    // per frame) whatever SeaState computes, and against the same field count.
+    const auto three = fftwSeconds().find(3);
+    if (three != fftwSeconds().end()) {
+        state.counters["x_fftw3"] = three->second / best;
+    }
     const auto peer = fftwSeconds().find(fieldCount(fields));
     if (peer != fftwSeconds().end()) {
         state.counters["x_fftw"] = peer->second / best;
     }
 }
+// path: 0 automatic, 1 direct, 2 nufft (GridPath).
 BENCHMARK(denseSea)
-    ->ArgNames({"sea", "cells", "fields"})
-    ->ArgsProduct({{0, 1, 2, 3}, {128, 256}, {kDisplacement, kAllFields}})
+    ->ArgNames({"sea", "cells", "fields", "path"})
+    ->ArgsProduct({{0, 1, 2, 3}, {128, 256}, {kDisplacement, kAllFields}, {1, 2}})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
