@@ -49,7 +49,8 @@ void NufftLevel::evaluate(const PreparedComponents& prep, const LevelLattice& la
     const int width = nufftWidth(settings.relativeTolerance, settings.sigma);
     const auto fits = [&](const std::unique_ptr<NonUniformFft2d>& fft) {
         return fft && fft->modes() == lattice.modes && fft->planes() == planes &&
-               fft->width() == width;
+               fft->width() == width &&
+               fft->gridSize() == nufftGridSize(lattice.modes, settings.sigma, width);
     };
     if (!fits(m_keep)) {
         m_keep = std::make_unique<NonUniformFft2d>(lattice.modes, planes, width, settings.sigma);
@@ -134,34 +135,57 @@ void NufftLevel::writeBlock(const GridBlock& g, const float* fade, unsigned fiel
     }
 }
 
-// Cost model, measured with bench_evaluate on the reference machine (2-core AMD EPYC Zen 5,
-// default x86-64-v3 build, one thread, shared with other builds): see docs/evaluator.md.
+// Cost model. Constants from bench_evaluate's denseSea cases on the reference machine (2-core AMD
+// EPYC Zen 5, default x86-64-v3 build with the run-time AVX-512 product kernel, one thread,
+// other builds running; docs/evaluator.md, "The NUFFT path"):
+//  - direct: 1.44 ms for K = 336 and 8 fields on 41 473 vertices (1.3e-11 s per
+//    component-vertex-field), rising to 2.5-3.7e-11 at K = 2688 as the tables outgrow the caches
+//    (the 1 + K / 3000 factor);
+//  - NUFFT (sigma 2, 8 taps): 2.24 / 4.84 ms at K = 336 for 2 / 4 planes on 3 levels (about
+//    0.37 ms per plane and level of 270^2 cells: 3.1e-10 s per cell and log2(cells), with the
+//    grid's zeroing and the deconvolution), 12.6 / 18.5 ms at K = 21 504: per component and level
+//    1.4e-8 s per tap per dimension (kernel fit, phases, indices) plus 4e-10 s per tap^2 and plane;
+//  - writing a vertex from the lattice (normals normalised): 8e-9 s.
 namespace {
-// Direct sum: seconds per component-vertex-field (2 flops at ~70 % of one core's AVX2 FMA peak).
-constexpr double kDirectPerTerm = 1.0 / 50e9;
-// NUFFT: seconds per kernel tap per complex plane (a source and its mirror), per FFT
-// cell-plane per log2(cells), and per lattice vertex-plane for deconvolution and writing.
-constexpr double kSpreadPerTap = 1.0e-9;
-constexpr double kFftPerCellLog = 0.6e-9;
-constexpr double kOutputPerVertex = 5e-9;
+constexpr double kDirectPerTerm = 1.3e-11;
+constexpr double kDirectCacheComponents = 3000.0;
+constexpr double kSpreadPerComponentTap = 1.4e-8;
+constexpr double kSpreadPerTapPlane = 4e-10;
+constexpr double kFftPerCellLog = 3.1e-10;
+constexpr double kWritePerVertex = 8e-9;
 } // namespace
 
 double directCost(int components, std::size_t vertices, int fieldCount, int threads) {
-    return kDirectPerTerm * components * static_cast<double>(vertices) * fieldCount /
-           std::max(1, threads);
+    return kDirectPerTerm * (1.0 + components / kDirectCacheComponents) * components *
+           static_cast<double>(vertices) * fieldCount / std::max(1, threads);
 }
 
-double nufftCost(int components, int modes, int fieldCount, bool fades,
+double nufftCost(int components, int modes, std::size_t vertices, int fieldCount, bool fades,
                  const NufftSettings& settings) {
     const int width = nufftWidth(settings.relativeTolerance, settings.sigma);
     const int grid = nufftGridSize(modes, settings.sigma, width);
     const int planes = (fieldCount + 1) / 2;
     const double cells = static_cast<double>(grid) * grid;
     const int transforms = fades ? 2 : 1;
-    return kSpreadPerTap * components * width * width * planes +
-           transforms * planes *
-               (kFftPerCellLog * cells * std::log2(cells) +
-                kOutputPerVertex * static_cast<double>(modes) * modes);
+    return components *
+               (kSpreadPerComponentTap * width + kSpreadPerTapPlane * width * width * planes) +
+           transforms * planes * kFftPerCellLog * cells * std::log2(cells) +
+           kWritePerVertex * static_cast<double>(vertices);
+}
+
+NufftSettings cheaperSettings(int components, int modes, std::size_t vertices, int fieldCount,
+                              bool fades, double relativeTolerance) {
+    NufftSettings best{relativeTolerance, kNufftSigmas[0]};
+    double bestCost = nufftCost(components, modes, vertices, fieldCount, fades, best);
+    for (const double sigma : kNufftSigmas) {
+        const NufftSettings s{relativeTolerance, sigma};
+        const double cost = nufftCost(components, modes, vertices, fieldCount, fades, s);
+        if (cost < bestCost) {
+            best = s;
+            bestCost = cost;
+        }
+    }
+    return best;
 }
 
 } // namespace seastate::core::detail

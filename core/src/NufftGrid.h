@@ -57,12 +57,19 @@ private:
     std::vector<std::complex<double>> m_plus, m_minus;
 };
 
+/// The oversamplings the grid path chooses from: 2 (narrow kernel, larger FFT) and 1.25 (wider
+/// kernel, an FFT 2.8 times smaller), whichever the cost model finds cheaper for the level.
+inline constexpr double kNufftSigmas[2] = {2.0, 1.25};
+
 /// Estimated time (s) of one level by each path, from the constants measured on the reference
 /// machine (NufftGrid.cpp): K components, `vertices` of the level, a lattice of `modes` per side,
-/// `fieldCount` real fields, `threads` threads for the direct sum (the NUFFT levels run one per
-/// thread).
+/// `fieldCount` real fields, `threads` threads for the direct sum, `fades` when the level has a
+/// faded part (a second set of transforms).
 double directCost(int components, std::size_t vertices, int fieldCount, int threads);
-double nufftCost(int components, int modes, int fieldCount, bool fades,
+double nufftCost(int components, int modes, std::size_t vertices, int fieldCount, bool fades,
                  const NufftSettings& settings);
+/// The settings of kNufftSigmas with the lower nufftCost.
+NufftSettings cheaperSettings(int components, int modes, std::size_t vertices, int fieldCount,
+                              bool fades, double relativeTolerance);
 
 } // namespace seastate::core::detail

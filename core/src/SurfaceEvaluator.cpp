@@ -318,8 +318,9 @@ struct SurfaceEvaluator::Impl {
     std::vector<double> gridSpacings; // evaluateGrid's level spacings
     std::vector<int> kept;
     GridPath gridPath = GridPath::automatic;
-    detail::NufftSettings nufft;
-    std::vector<GridPath> levelPaths; // the path of each level in the current call
+    double nufftTolerance = detail::NufftSettings{}.relativeTolerance;
+    std::vector<detail::NufftSettings> levelSettings; // per level, the cheaper oversampling
+    std::vector<GridPath> levelPaths;                 // the path of each level in the current call
     std::vector<detail::LevelLattice> lattices;
     std::vector<detail::NufftLevel> nufftLevels;
     std::vector<int> nufftOrder; // levels on the NUFFT path
@@ -386,6 +387,7 @@ void SurfaceEvaluator::Impl::choosePaths(const std::vector<GridBlock>& blocks, i
                                          int fieldCount) {
     levelPaths.assign(static_cast<std::size_t>(levels), GridPath::direct);
     lattices.resize(static_cast<std::size_t>(levels));
+    levelSettings.resize(static_cast<std::size_t>(levels));
     nufftOrder.clear();
     std::vector<std::size_t>& vertices = levelVertices;
     vertices.assign(static_cast<std::size_t>(levels), 0);
@@ -400,12 +402,19 @@ void SurfaceEvaluator::Impl::choosePaths(const std::vector<GridBlock>& blocks, i
         }
         lattices[level] = detail::latticeOf(blocks, level);
         const int kKeep = level + 1 < levels ? kept[level + 1] : kept[level];
+        const bool fades = kKeep < kept[level];
+        levelSettings[level] = detail::cheaperSettings(
+            kept[level], lattices[level].modes, vertices[level], fieldCount, fades, nufftTolerance);
         bool useNufft = gridPath == GridPath::nufft;
         if (gridPath == GridPath::automatic) {
+            // The direct sum runs on every thread; the NUFFT levels one per thread.
+            const int parallel = std::max(1, std::min(threads, levels));
             const double direct =
                 detail::directCost(kept[level], vertices[level], fieldCount, threads);
-            const double fast = detail::nufftCost(kept[level], lattices[level].modes, fieldCount,
-                                                  kKeep < kept[level], nufft);
+            const double fast =
+                detail::nufftCost(kept[level], lattices[level].modes, vertices[level], fieldCount,
+                                  fades, levelSettings[level]) /
+                parallel;
             useNufft = fast < direct;
         }
         if (useNufft) {
@@ -745,7 +754,7 @@ void SurfaceEvaluator::evaluateBlocks(const std::vector<WaveComponent>& componen
         const int level = impl.nufftOrder[i];
         const int kKeep = level + 1 < levels ? impl.kept[level + 1] : impl.kept[level];
         impl.nufftLevels[level].evaluate(impl.prep, impl.lattices[level], impl.kept[level], kKeep,
-                                         set, impl.nufft);
+                                         set, impl.levelSettings[level]);
     };
     impl.pool->run(impl.nufftOrder.size(), transform);
     auto write = [&](std::size_t i, int) {

@@ -1,6 +1,7 @@
 // The grid evaluator's NUFFT path against its direct sum: every field on every vertex across
 // seas (calm to gale, 16 to 128 directions, a dense sea of several thousand components), depths,
-// levels (with and without fading), times and far viewpoints; the chooser; a negative control.
+// levels (with and without fading), times and far viewpoints, both oversamplings; the chooser;
+// a negative control.
 #include "NufftGrid.h"
 
 #include <seastate/core/ComponentSet.h>
@@ -162,9 +163,9 @@ TEST(NufftGrid, ChooserPicksTheNufftForDenseSeasAndTheDirectSumForSparseOnes) {
     // The model itself: the crossover lies between these.
     const detail::NufftSettings settings;
     EXPECT_LT(detail::directCost(100, 16641, 8, 1),
-              detail::nufftCost(100, 129, 8, false, settings));
+              detail::nufftCost(100, 129, 16641, 8, false, settings));
     EXPECT_GT(detail::directCost(5000, 16641, 8, 1),
-              detail::nufftCost(5000, 129, 8, false, settings));
+              detail::nufftCost(5000, 129, 16641, 8, false, settings));
 }
 
 TEST(NufftGrid, ATooNarrowKernelFailsTheComparison) {
@@ -177,9 +178,9 @@ TEST(NufftGrid, ATooNarrowKernelFailsTheComparison) {
     const detail::LevelLattice lattice = detail::latticeOf(grid.blocks(), 0);
     const detail::FieldSet fields = detail::activeFields(kDisplacement);
     const auto kAll = static_cast<int>(prep.size());
-    const auto worst = [&](double relativeTolerance) {
+    const auto worst = [&](double relativeTolerance, double sigma = 2.0) {
         detail::NufftLevel level;
-        level.evaluate(prep, lattice, kAll, kAll, fields, {relativeTolerance, 2.0});
+        level.evaluate(prep, lattice, kAll, kAll, fields, {relativeTolerance, sigma});
         Fields fast(grid.vertexCount()), exact(grid.vertexCount());
         level.writeBlock(grid.blocks()[0], nullptr, kDisplacement, fast.output());
         SurfaceEvaluator direct(EvaluatorParams{1, 1.0, false, true, GridPath::direct});
@@ -192,7 +193,8 @@ TEST(NufftGrid, ATooNarrowKernelFailsTheComparison) {
     };
     const double tolerance = displacementTolerance(set.components);
     EXPECT_LE(worst(1e-7), tolerance);
-    EXPECT_GT(worst(1e-2), tolerance); // nufftWidth(1e-2, 2) = 3 taps
+    EXPECT_LE(worst(1e-7, 1.25), tolerance); // both oversamplings the chooser picks from
+    EXPECT_GT(worst(1e-2), tolerance);       // nufftWidth(1e-2, 2) = 3 taps
     std::printf("one level, 8 taps: %.2e m, 3 taps: %.2e m (tolerance %.2e m)\n", worst(1e-7),
                 worst(1e-2), tolerance);
 }
