@@ -153,8 +153,9 @@ NonUniformFft2d::NonUniformFft2d(int modes, int planes, int width, double sigma)
     }
     const int n[2] = {m_grid, m_grid};
     auto* data = reinterpret_cast<fftw_complex*>(m_data);
-    // FFTW_MEASURE: planning costs 0.1-0.3 s once per size and the transforms run about 20 %
-    // faster than with FFTW_ESTIMATE (measured with bench_evaluate, docs/evaluator.md).
+    // FFTW_MEASURE: the transforms run 1.5-1.8 times faster than with FFTW_ESTIMATE (270^2 x 2
+    // planes: 0.66 against 1.15 ms; 162^2 x 4: 0.50 against 0.75 ms), for 0.4-0.8 s of planning
+    // once per shape instead of 10-50 ms (measured on the reference machine under load).
     m_plan = fftw_plan_many_dft(2, n, m_planes, data, nullptr, m_planes, 1, data, nullptr, m_planes,
                                 1, FFTW_BACKWARD, FFTW_MEASURE);
     if (m_plan == nullptr) {
