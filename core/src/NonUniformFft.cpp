@@ -239,8 +239,8 @@ void spreadTaps(std::complex<double>* data, int nf, int w, const double* tapZ, c
     alignas(32) double qz[2 * 16];
     for (int jz = 0; jz < w; ++jz) {
         for (int p = 0; p < np; ++p) {
-            qz[2 * p] = tapZ[jz] * q[p].real();
-            qz[2 * p + 1] = tapZ[jz] * q[p].imag();
+            qz[2 * static_cast<std::size_t>(p)] = tapZ[jz] * q[p].real();
+            qz[2 * static_cast<std::size_t>(p) + 1] = tapZ[jz] * q[p].imag();
         }
         auto* row =
             reinterpret_cast<double*>(data + static_cast<std::size_t>(indexZ[jz]) * nf * np);

@@ -1,5 +1,6 @@
-// The fast evaluator of seed paper eq. 5 on the whole view grid (separable matrix products, see
-// DESIGN.md section 5 and docs/evaluator.md) and at arbitrary points.
+// The fast evaluator of seed paper eq. 5 on the whole view grid (per level, separable matrix
+// products or, for dense seas, a non-uniform FFT of the level's lattice; DESIGN.md section 5 and
+// docs/evaluator.md) and at arbitrary points.
 #pragma once
 
 #include <seastate/core/ViewGrid.h>
