@@ -9,6 +9,7 @@
 #include "WorkerPool.h"
 
 #include <seastate/core/Angles.h>
+#include <seastate/core/Limits.h>
 #include <seastate/core/SurfaceEvaluator.h>
 
 #include <algorithm>
@@ -401,6 +402,9 @@ void SurfaceEvaluator::Impl::choosePaths(const std::vector<GridBlock>& blocks, i
             continue;
         }
         lattices[level] = detail::latticeOf(blocks, level);
+        if (lattices[level].modes > limits::kMaxNufftLattice) {
+            continue; // scattered blocks: the lattice would be far larger than the level
+        }
         const int kKeep = level + 1 < levels ? kept[level + 1] : kept[level];
         const bool fades = kKeep < kept[level];
         levelSettings[level] = detail::cheaperSettings(

@@ -203,3 +203,16 @@ TEST(NufftGrid, RejectsAnUnknownPath) {
     EXPECT_THROW(SurfaceEvaluator(EvaluatorParams{1, 1.0, false, true, static_cast<GridPath>(7)}),
                  std::invalid_argument);
 }
+
+TEST(NufftGrid, ScatteredBlocksStayOnTheDirectSum) {
+    // Two 9 x 9 blocks 1e5 spacings apart on one level: their lattice would have 1e5 vertices a
+    // side, so even a forced NUFFT takes the direct sum (limits::kMaxNufftLattice).
+    const ComponentSet set = sea(10.0, 16);
+    const double s = 2.0;
+    const std::vector<GridBlock> blocks = {{0, 0.0, 0.0, s, 9, 9, 0},
+                                           {0, 1e5 * s, 0.0, s, 9, 9, 81}};
+    SurfaceEvaluator nufft(EvaluatorParams{1, 1.0, false, true, GridPath::nufft});
+    Fields f(162);
+    nufft.evaluateBlocks(set.components, blocks, nullptr, {s}, 0.0, kAllFields, f.output());
+    EXPECT_EQ(nufft.lastGridPath(0), GridPath::direct);
+}

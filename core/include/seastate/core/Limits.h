@@ -87,6 +87,10 @@ inline constexpr RealRange kViewpoint{-kMaxViewpoint, kMaxViewpoint};
 
 /// Worker threads of a surface evaluator; 0 means one per hardware thread.
 inline constexpr IntRange kEvaluatorThreads{0, 256};
+/// The largest level lattice (vertices per side) the grid evaluator's NUFFT path transforms: a
+/// view grid's level has at most kGridCells.hi + 1; blocks spread wider than that (evaluateBlocks
+/// with scattered blocks) take the direct sum even when GridPath::nufft is asked for.
+inline constexpr int kMaxNufftLattice = kGridCells.hi + 1;
 
 /// Frames per second of simulated time of an export (1/s).
 inline constexpr RealRange kFps{1.0e-6, 1000.0, true};

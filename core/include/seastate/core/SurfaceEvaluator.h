@@ -35,7 +35,8 @@ struct SurfaceOutput {
 /// How the grid's levels are evaluated: by the direct (separable) sum, whose cost grows with
 /// components x vertices, or by a non-uniform FFT per level, whose cost grows with components
 /// only through spreading (docs/evaluator.md, "The NUFFT path"). automatic picks per level from a
-/// cost model; the others force one path (tests, benchmarks). Points always use the direct sum.
+/// cost model; the others force one path (tests, benchmarks). Points always use the direct sum,
+/// and so do levels whose blocks span more than limits::kMaxNufftLattice vertices per side.
 enum class GridPath { automatic, direct, nufft };
 
 struct EvaluatorParams {
