@@ -75,30 +75,48 @@ void NufftLevel::run(const PreparedComponents& prep, int first, int last, NonUni
     const std::size_t n = prep.size();
     const double s = m_lattice.spacing;
     const int planes = fft.planes();
-    const double* weights = prep.weight().data();
-    fft.clear();
-    for (int c = first; c < last; ++c) {
-        const double psi =
+    const auto count = static_cast<std::size_t>(last - first);
+    // The phases of all components first (double, reduced), then their sines and cosines four at
+    // a time (sincosArray), then the coefficients and the spreading.
+    m_psi.resize(count);
+    m_sinPsi.resize(count);
+    m_cosPsi.resize(count);
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t c = first + i;
+        m_psi[i] =
             reduceTwoPi(productModTwoPi(prep.kx()[c], m_lattice.centreX) +
                         productModTwoPi(prep.kz()[c], m_lattice.centreZ) + prep.phaseAtT()[c]);
-        double sinPsi = 0.0, cosPsi = 0.0;
-        sincos(psi, sinPsi, cosPsi);
-        const std::complex<double> e(cosPsi, sinPsi);
+    }
+    sincosArray(m_psi.data(), count, m_sinPsi.data(), m_cosPsi.data());
+    // Per slot (two per plane): the field's weights and type; a missing second field is 0.
+    const double* weight[2 * kFieldCount] = {};
+    bool sine[2 * kFieldCount] = {};
+    for (int slot = 0; slot < 2 * planes; ++slot) {
+        if (slot < m_set.count) {
+            const int id = m_set.ids[slot];
+            weight[slot] = prep.weight().data() + static_cast<std::size_t>(id) * n;
+            sine[slot] = kSineField[id];
+        }
+    }
+    fft.clear();
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::size_t c = first + i;
+        const double cosPsi = m_cosPsi[i], sinPsi = m_sinPsi[i];
         for (int p = 0; p < planes; ++p) {
-            std::complex<double> q[2];
+            // q = w e^{i psi} (cosine type) or -i w e^{i psi} = w (sin psi - i cos psi) (sine).
+            double re[2] = {}, im[2] = {};
             for (int h = 0; h < 2; ++h) {
                 const int slot = 2 * p + h;
-                if (slot >= m_set.count) {
-                    q[h] = 0.0;
+                if (weight[slot] == nullptr) {
                     continue;
                 }
-                const int id = m_set.ids[slot];
-                const double w = weights[static_cast<std::size_t>(id) * n + c];
-                q[h] = kSineField[id] ? std::complex<double>(0.0, -w) * e : w * e;
+                const double w = weight[slot][c];
+                re[h] = sine[slot] ? w * sinPsi : w * cosPsi;
+                im[h] = sine[slot] ? -w * cosPsi : w * sinPsi;
             }
-            const std::complex<double> i(0.0, 1.0);
-            m_plus[p] = 0.5 * (q[0] + i * q[1]);
-            m_minus[p] = 0.5 * (std::conj(q[0]) + i * std::conj(q[1]));
+            // (q1 + i q2) / 2 and (conj q1 + i conj q2) / 2.
+            m_plus[p] = {0.5 * (re[0] - im[1]), 0.5 * (im[0] + re[1])};
+            m_minus[p] = {0.5 * (re[0] + im[1]), 0.5 * (re[1] - im[0])};
         }
         fft.spreadPair(prep.kx()[c] * s, prep.kz()[c] * s, m_plus.data(), m_minus.data());
     }
@@ -141,16 +159,17 @@ void NufftLevel::writeBlock(const GridBlock& g, const float* fade, unsigned fiel
 //  - direct: 1.44 ms for K = 336 and 8 fields on 41 473 vertices (1.3e-11 s per
 //    component-vertex-field), rising to 2.5-3.7e-11 at K = 2688 as the tables outgrow the caches
 //    (the 1 + K / 3000 factor);
-//  - NUFFT (sigma 2, 8 taps): 2.24 / 4.84 ms at K = 336 for 2 / 4 planes on 3 levels (about
-//    0.37 ms per plane and level of 270^2 cells: 3.1e-10 s per cell and log2(cells), with the
-//    grid's zeroing and the deconvolution), 12.6 / 18.5 ms at K = 21 504: per component and level
-//    1.4e-8 s per tap per dimension (kernel fit, phases, indices) plus 4e-10 s per tap^2 and plane;
+//  - NUFFT (sigma 2, 8 taps), one level of the default grid timed alone: 0.74 / 1.34 ms at K = 336
+//    for 2 / 4 planes (about 0.34 ms per plane of 270^2 cells: 3.1e-10 s per cell and log2(cells),
+//    with the grid's zeroing and the deconvolution), 3.2 / 4.8 ms at K = 21 504: per component
+//    9e-9 s per tap per dimension (kernel fit, phases, indices) plus 3.5e-10 s per tap^2 and
+//    plane; at sigma = 1.25 (13 taps) the same constants give 0.33 / 5.3 ms against 0.38 / 6.0;
 //  - writing a vertex from the lattice (normals normalised): 8e-9 s.
 namespace {
 constexpr double kDirectPerTerm = 1.3e-11;
 constexpr double kDirectCacheComponents = 3000.0;
-constexpr double kSpreadPerComponentTap = 1.4e-8;
-constexpr double kSpreadPerTapPlane = 4e-10;
+constexpr double kSpreadPerComponentTap = 9e-9;
+constexpr double kSpreadPerTapPlane = 3.5e-10;
 constexpr double kFftPerCellLog = 3.1e-10;
 constexpr double kWritePerVertex = 8e-9;
 } // namespace

@@ -55,6 +55,7 @@ private:
     bool m_hasFade = false;
     std::unique_ptr<NonUniformFft2d> m_keep, m_fade;
     std::vector<std::complex<double>> m_plus, m_minus;
+    std::vector<double> m_psi, m_sinPsi, m_cosPsi; // per component of a run
 };
 
 /// The oversamplings the grid path chooses from: 2 (narrow kernel, larger FFT) and 1.25 (wider
