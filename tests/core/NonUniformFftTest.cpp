@@ -3,6 +3,8 @@
 // (a too narrow kernel misses the tolerance).
 #include "NonUniformFft.h"
 
+#include <seastate/core/Angles.h>
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,13 +12,12 @@
 #include <random>
 #include <vector>
 
+using seastate::core::kPi;
 using seastate::core::detail::NonUniformFft2d;
 using seastate::core::detail::nufftGridSize;
 using seastate::core::detail::nufftWidth;
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Sources {
     std::vector<double> x, z;
