@@ -463,7 +463,9 @@ for command in "${oom_commands[@]}"; do
   injected=$((injected + 1))
   bad=""
   statuses=""
-  for limit in 80000 90000 100000 110000 130000 160000 200000 300000; do
+  # The smallest limit is just above what the loader needs to map the program and its shared
+  # libraries (about 85 MB with FFTW; below it the loader fails before SeaState runs).
+  for limit in 90000 100000 110000 130000 160000 200000 300000; do
     # shellcheck disable=SC2086 # the command's words
     (ulimit -v "$limit"; exec "$seastate" $command > /dev/null 2> "$work/err")
     got=$?
