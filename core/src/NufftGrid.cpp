@@ -40,6 +40,27 @@ LevelLattice latticeOf(const std::vector<GridBlock>& blocks, int level) {
     return lattice;
 }
 
+// A cached transform of this shape for role 0 (A) or 1 (B), made if there is none. Every shape
+// the level has used is kept (at most kMaxShapes, the oldest replaced): a sea whose component
+// count wanders about the cost model's switch between the oversamplings, or a request switching
+// between field sets, must not re-plan FFTW (0.4-0.8 s with FFTW_MEASURE) on every switch.
+NonUniformFft2d& NufftLevel::transformFor(int modes, int planes, int width, double sigma,
+                                          int role) {
+    const int grid = nufftGridSize(modes, sigma, width);
+    for (Shape& shape : m_shapes) {
+        const NonUniformFft2d& f = *shape.fft;
+        if (shape.role == role && f.modes() == modes && f.planes() == planes &&
+            f.width() == width && f.gridSize() == grid) {
+            return *shape.fft;
+        }
+    }
+    if (m_shapes.size() >= kMaxShapes) {
+        m_shapes.erase(m_shapes.begin());
+    }
+    m_shapes.push_back({role, std::make_unique<NonUniformFft2d>(modes, planes, width, sigma)});
+    return *m_shapes.back().fft;
+}
+
 void NufftLevel::evaluate(const PreparedComponents& prep, const LevelLattice& lattice, int kAll,
                           int kKeep, const FieldSet& set, const NufftSettings& settings) {
     m_lattice = lattice;
@@ -47,17 +68,8 @@ void NufftLevel::evaluate(const PreparedComponents& prep, const LevelLattice& la
     m_hasFade = kAll > kKeep;
     const int planes = (set.count + 1) / 2;
     const int width = nufftWidth(settings.relativeTolerance, settings.sigma);
-    const auto fits = [&](const std::unique_ptr<NonUniformFft2d>& fft) {
-        return fft && fft->modes() == lattice.modes && fft->planes() == planes &&
-               fft->width() == width &&
-               fft->gridSize() == nufftGridSize(lattice.modes, settings.sigma, width);
-    };
-    if (!fits(m_keep)) {
-        m_keep = std::make_unique<NonUniformFft2d>(lattice.modes, planes, width, settings.sigma);
-    }
-    if (m_hasFade && !fits(m_fade)) {
-        m_fade = std::make_unique<NonUniformFft2d>(lattice.modes, planes, width, settings.sigma);
-    }
+    m_keep = &transformFor(lattice.modes, planes, width, settings.sigma, 0);
+    m_fade = m_hasFade ? &transformFor(lattice.modes, planes, width, settings.sigma, 1) : nullptr;
     m_plus.resize(static_cast<std::size_t>(planes));
     m_minus.resize(static_cast<std::size_t>(planes));
     run(prep, 0, kKeep, *m_keep);

@@ -34,8 +34,8 @@ struct NufftSettings {
     double sigma = 2.0;
 };
 
-/// One level's transforms and their outputs. Keeps its transforms while the lattice size, the
-/// field count and the kernel stay the same (FFTW plans are made once per size).
+/// One level's transforms and their outputs. Keeps every transform shape it has used (lattice
+/// size, field count, kernel; up to 8), so FFTW plans are made once per shape.
 class NufftLevel {
 public:
     /// Computes the fields of `set` on `lattice` for components [0, kKeep) (weight 1) and
@@ -47,13 +47,25 @@ public:
     void writeBlock(const GridBlock& g, const float* fade, unsigned fields,
                     const SurfaceOutput& out) const;
 
+    /// The transform shapes kept (each with its FFTW plan).
+    std::size_t shapeCount() const { return m_shapes.size(); }
+
 private:
     void run(const PreparedComponents& prep, int first, int last, NonUniformFft2d& fft);
 
     LevelLattice m_lattice;
     FieldSet m_set;
     bool m_hasFade = false;
-    std::unique_ptr<NonUniformFft2d> m_keep, m_fade;
+    struct Shape {
+        int role = 0; // 0: the components the coarser level keeps (A), 1: those it drops (B)
+        std::unique_ptr<NonUniformFft2d> fft;
+    };
+    static constexpr std::size_t kMaxShapes = 8;
+    NonUniformFft2d& transformFor(int modes, int planes, int width, double sigma, int role);
+
+    std::vector<Shape> m_shapes;
+    NonUniformFft2d* m_keep = nullptr; // the transforms of the last evaluate, in m_shapes
+    NonUniformFft2d* m_fade = nullptr;
     std::vector<std::complex<double>> m_plus, m_minus;
     std::vector<double> m_psi, m_sinPsi, m_cosPsi; // per component of a run
 };

@@ -216,3 +216,22 @@ TEST(NufftGrid, ScatteredBlocksStayOnTheDirectSum) {
     nufft.evaluateBlocks(set.components, blocks, nullptr, {s}, 0.0, kAllFields, f.output());
     EXPECT_EQ(nufft.lastGridPath(0), GridPath::direct);
 }
+
+TEST(NufftGrid, SwitchingOversamplingsReusesTheirPlans) {
+    // A sea whose component count wanders about the cost model's switch between sigma = 2 and
+    // 1.25 alternates between two shapes: each is planned once, then reused.
+    const ComponentSet set = sea(10.0, 16);
+    const ViewGrid grid({64, 1}, set.band.wMax, set.params.gravity);
+    detail::PreparedComponents prep;
+    prep.prepare(set.components, 0.0, 1.0);
+    const detail::LevelLattice lattice = detail::latticeOf(grid.blocks(), 0);
+    const auto kAll = static_cast<int>(prep.size());
+    detail::NufftLevel level;
+    for (int i = 0; i < 4; ++i) {
+        level.evaluate(prep, lattice, kAll, kAll, detail::activeFields(kDisplacement),
+                       {1e-7, i % 2 == 0 ? 2.0 : 1.25});
+    }
+    EXPECT_EQ(level.shapeCount(), 2U);
+    level.evaluate(prep, lattice, kAll, kAll, detail::activeFields(kAllFields), {1e-7, 2.0});
+    EXPECT_EQ(level.shapeCount(), 3U); // another plane count is another shape
+}
