@@ -1,5 +1,6 @@
 // The fast evaluator: separable matrix products on the grid blocks (DESIGN.md section 5,
-// docs/evaluator.md), the anti-aliasing weights per level, and the point path's entry.
+// docs/evaluator.md), the anti-aliasing weights per level, the choice per level between them and
+// the NUFFT path (NufftGrid.h), and the point path's entry.
 #include "NufftGrid.h"
 #include "PointKernel.h"
 #include "ProductKernel.h"
