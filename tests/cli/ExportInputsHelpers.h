@@ -4,6 +4,7 @@
 #pragma once
 
 #include "CliRunner.h"
+#include "TempDir.h"
 
 #include <seastate/core/common/Angles.h>
 #include <seastate/core/evaluation/Kinematics.h>
@@ -28,19 +29,7 @@ namespace fs = std::filesystem;
 inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kTolerance = 1e-6; // m (and m/s)
 
-/// A fresh folder of its own, removed at the end.
-struct TempDir {
-    TempDir() {
-        std::string pattern = (fs::temp_directory_path() / "seastate-inputs-XXXXXX").string();
-        path = ::mkdtemp(pattern.data());
-    }
-    ~TempDir() {
-        std::error_code error;
-        fs::remove_all(path, error);
-    }
-    std::string operator/(const std::string& name) const { return path + "/" + name; }
-    std::string path;
-};
+using test::TempDir;
 
 inline std::string readText(const std::string& path) {
     std::ifstream in(path);

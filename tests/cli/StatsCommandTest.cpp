@@ -1,6 +1,7 @@
 // `seastate stats` on records written by `seastate probe`: the spectrum's Hs comes back, bin
 // centres are reported as repeating, random in-bin frequencies are not; bad records exit 2.
 #include "CliRunner.h"
+#include "TempDir.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -15,21 +16,36 @@
 using namespace seastate;
 using test::runCli;
 using test::seastateExecutable;
+using test::TempDir;
 
 namespace {
 
-std::string writeTemp(const std::string& name, const std::string& content) {
-    const std::filesystem::path path = std::filesystem::path(testing::TempDir()) / name;
+// Whether this build runs under AddressSanitizer (gcc defines the macro, clang has the feature).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kAddressSanitizer = true;
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+#else
+constexpr bool kAddressSanitizer = false;
+#endif
+
+std::string writeTemp(const TempDir& dir, const std::string& name, const std::string& content) {
+    const std::string path = dir / name;
     std::ofstream(path, std::ios::binary) << content;
-    return path.string();
+    return path;
 }
 
-nlohmann::json statsOfProbe(const std::string& sampling, const std::string& name) {
+nlohmann::json statsOfProbe(const TempDir& dir, const std::string& sampling,
+                            const std::string& name) {
     const test::CliResult probe =
         runCli(seastateExecutable(), {"probe", "--duration", "1800", "--dt", "0.5", "--frequencies",
                                       sampling, "--seed", "11"});
     EXPECT_EQ(probe.status, 0) << probe.err;
-    const std::string file = writeTemp(name, probe.out);
+    const std::string file = writeTemp(dir, name, probe.out);
     const test::CliResult stats = runCli(seastateExecutable(), {"stats", file, "--format", "json"});
     EXPECT_EQ(stats.status, 0) << stats.err;
     return nlohmann::json::parse(stats.out);
@@ -38,8 +54,9 @@ nlohmann::json statsOfProbe(const std::string& sampling, const std::string& name
 } // namespace
 
 TEST(StatsCommand, ProbeRecordsShowRepetitionOnlyWithBinCentres) {
-    const nlohmann::json centre = statsOfProbe("centre", "centre.csv");
-    const nlohmann::json random = statsOfProbe("random", "random.csv");
+    const TempDir dir;
+    const nlohmann::json centre = statsOfProbe(dir, "centre", "centre.csv");
+    const nlohmann::json random = statsOfProbe(dir, "random", "random.csv");
     // One record's Hs: within 15 % of the spectrum's 2.1166 m (sampling error ~4 %, 3.5 sigma).
     EXPECT_NEAR(random.at("hs").get<double>(), 2.1166, 0.15 * 2.1166);
     EXPECT_EQ(random.at("samples"), 3601);
@@ -51,9 +68,10 @@ TEST(StatsCommand, ProbeRecordsShowRepetitionOnlyWithBinCentres) {
 }
 
 TEST(StatsCommand, BadRecordsAreUsageErrors) {
-    const std::string noColumn = writeTemp("bad1.csv", "time,height\n0,1\n");
-    const std::string badNumber = writeTemp("bad2.csv", "t,eta\n0,1\n0.5,x\n");
-    const std::string tooShort = writeTemp("bad3.csv", "t,eta\n0,1\n0.5,2\n");
+    const TempDir dir;
+    const std::string noColumn = writeTemp(dir, "bad1.csv", "time,height\n0,1\n");
+    const std::string badNumber = writeTemp(dir, "bad2.csv", "t,eta\n0,1\n0.5,x\n");
+    const std::string tooShort = writeTemp(dir, "bad3.csv", "t,eta\n0,1\n0.5,2\n");
     for (const auto& [file, message] :
          {std::pair{noColumn, noColumn + " line 1: expected a header with a t column and an eta "
                                          "(or eta_1, dy) column (found \"time,height\")"},
@@ -76,7 +94,8 @@ TEST(StatsCommand, AGaugeColumnIsReadBesideAGaugeWithEmptyCells) {
         csv +=
             std::to_string(0.1 * i) + "," + eta + ",0,0," + (i < 10 ? ",," : eta + ",0,0") + "\n";
     }
-    const std::string file = writeTemp("gauges.csv", csv);
+    const TempDir dir;
+    const std::string file = writeTemp(dir, "gauges.csv", csv);
     const test::CliResult first =
         runCli(seastateExecutable(), {"stats", file, "--column", "eta_1", "--format", "json"});
     EXPECT_EQ(first.status, 0) << first.err;
@@ -93,11 +112,9 @@ TEST(StatsCommand, PlotsAreTwoPngChartsAndNeedADisplay) {
     const test::CliResult probe =
         runCli(seastateExecutable(), {"probe", "--duration", "600", "--dt", "0.5"});
     ASSERT_EQ(probe.status, 0) << probe.err;
-    const std::string file = writeTemp("plotted.csv", probe.out);
-    const std::string prefix = (std::filesystem::path(testing::TempDir()) / "plot").string();
-    for (const char* suffix : {"-spectrum.png", "-heights.png"}) {
-        std::filesystem::remove(prefix + suffix);
-    }
+    const TempDir dir;
+    const std::string file = writeTemp(dir, "plotted.csv", probe.out);
+    const std::string prefix = dir / "plot";
 
     const char* display = std::getenv("DISPLAY");
     const std::string saved = display != nullptr ? display : "";
@@ -112,11 +129,11 @@ TEST(StatsCommand, PlotsAreTwoPngChartsAndNeedADisplay) {
     EXPECT_TRUE(headless.out.empty());
     EXPECT_FALSE(std::filesystem::exists(prefix + "-spectrum.png"));
 
-#if defined(__SANITIZE_ADDRESS__)
-    // Under LeakSanitizer the X server's and Mesa's own allocations would fail the drawing run;
-    // the drawing is tested by the ci preset.
-    GTEST_SKIP() << "charts are drawn through Mesa, which a sanitizer build does not check";
-#endif
+    if (kAddressSanitizer) {
+        // Under LeakSanitizer the X server's and Mesa's own allocations would fail the drawing
+        // run; the drawing is tested by the ci preset.
+        GTEST_SKIP() << "charts are drawn through Mesa, which a sanitizer build does not check";
+    }
     if (std::system("command -v xvfb-run > /dev/null") != 0) {
         GTEST_SKIP() << "no xvfb-run to draw the charts with";
     }
@@ -148,7 +165,8 @@ TEST(StatsCommand, AShortRecordSaysItsPeakPeriodIsNotResolved) {
     const test::CliResult probe =
         runCli(seastateExecutable(), {"probe", "--wind", "14", "--duration", "40", "--dt", "0.1"});
     ASSERT_EQ(probe.status, 0) << probe.err;
-    const std::string file = writeTemp("short.csv", probe.out);
+    const TempDir dir;
+    const std::string file = writeTemp(dir, "short.csv", probe.out);
     const test::CliResult json = runCli(seastateExecutable(), {"stats", file, "--format", "json"});
     ASSERT_EQ(json.status, 0) << json.err;
     const nlohmann::json j = nlohmann::json::parse(json.out);
