@@ -4,6 +4,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_executable(seastate_cli_tests
   TransitionCliTest.cpp
   BadInputTest.cpp
+  BandOptionTest.cpp
   CliRunner.cpp
   ExportInputsFoamWecSimTest.cpp
   ExportInputsTest.cpp

@@ -239,7 +239,7 @@ core::SeaParams ModelOptions::toSeaParams() const {
     params.directionEstimator = core::parseName<core::DirectionEstimator>(estimator);
     if (given(m_command, "--w-min")) {
         requireRange("--w-min", wMin, limits::kBandFrequency, " rad/s");
-        requireRange("--w-max", wMax, limits::kBandStep, " rad/s");
+        requireRange("--w-max", wMax, limits::kBandFrequency, " rad/s");
         requireRange("--dw", dw, limits::kBandStep, " rad/s");
         if (!(wMin < wMax)) {
             throw UsageError("--w-min must be below --w-max (got " + show(wMin) + " and " +
