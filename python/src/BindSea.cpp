@@ -184,47 +184,51 @@ as keywords; an option left at None takes the CLI's default:
   wind (m/s at 19.5 m), direction (deg: where the wind blows toward, from +x toward +z),
   directions (m, bins over the half-plane), spectrum ("pm", "jonswap", "tma"), fetch (m),
   spreading ("ittc", "paper-literal", "cos2s"), s, depth (m), gravity (m/s^2), seed,
-  frequencies ("centre", "random"), w_min, w_max, dw (rad/s: a band override, all three),
+  frequencies ("centre", "random", "periodic"), frequency_period (s: T of "periodic", each
+  component its own multiple of 2 pi / T), w_min, w_max, dw (rad/s: a band override, all three),
   spectrum_file (an NDBC .data_spec or historical file, or a CSV table) and record
   ("YYYY-MM-DD hh:mm"), for a measured sea.
 Frequencies w_i at bin centres, directions by eq. 7, amplitudes by eq. 6
 a = sqrt(2 S(w) D(theta) dw dtheta), k by the dispersion relation w^2 = g k tanh(k h).)doc")
-        .def(py::init(
-                 [](std::optional<double> wind, std::optional<double> direction,
-                    const std::optional<py::int_>& directions, std::optional<std::string> spectrum,
-                    std::optional<double> fetch, std::optional<std::string> spreading,
-                    std::optional<double> s, std::optional<double> depth,
-                    std::optional<double> gravity, const std::optional<py::int_>& seed,
-                    std::optional<std::string> frequencies, std::optional<double> wMin,
-                    std::optional<double> wMax, std::optional<double> dw,
-                    std::optional<std::string> spectrumFile, std::optional<std::string> record) {
-                     SeaOptions o;
-                     o.wind = wind;
-                     o.direction = direction;
-                     o.directions = decimal(directions);
-                     o.spectrum = std::move(spectrum);
-                     o.fetch = fetch;
-                     o.spreading = std::move(spreading);
-                     o.s = s;
-                     o.depth = depth;
-                     o.gravity = gravity;
-                     o.seed = decimal(seed);
-                     o.frequencies = std::move(frequencies);
-                     o.wMin = wMin;
-                     o.wMax = wMax;
-                     o.dw = dw;
-                     o.spectrumFile = std::move(spectrumFile);
-                     o.record = std::move(record);
-                     return makeSea(o);
-                 }),
-             py::kw_only(), py::arg("wind") = py::none(), py::arg("direction") = py::none(),
-             py::arg("directions") = py::none(), py::arg("spectrum") = py::none(),
-             py::arg("fetch") = py::none(), py::arg("spreading") = py::none(),
-             py::arg("s") = py::none(), py::arg("depth") = py::none(),
-             py::arg("gravity") = py::none(), py::arg("seed") = py::none(),
-             py::arg("frequencies") = py::none(), py::arg("w_min") = py::none(),
-             py::arg("w_max") = py::none(), py::arg("dw") = py::none(),
-             py::arg("spectrum_file") = py::none(), py::arg("record") = py::none())
+        .def(
+            py::init(
+                [](std::optional<double> wind, std::optional<double> direction,
+                   const std::optional<py::int_>& directions, std::optional<std::string> spectrum,
+                   std::optional<double> fetch, std::optional<std::string> spreading,
+                   std::optional<double> s, std::optional<double> depth,
+                   std::optional<double> gravity, const std::optional<py::int_>& seed,
+                   std::optional<std::string> frequencies, std::optional<double> frequencyPeriod,
+                   std::optional<double> wMin, std::optional<double> wMax, std::optional<double> dw,
+                   std::optional<std::string> spectrumFile, std::optional<std::string> record) {
+                    SeaOptions o;
+                    o.wind = wind;
+                    o.direction = direction;
+                    o.directions = decimal(directions);
+                    o.spectrum = std::move(spectrum);
+                    o.fetch = fetch;
+                    o.spreading = std::move(spreading);
+                    o.s = s;
+                    o.depth = depth;
+                    o.gravity = gravity;
+                    o.seed = decimal(seed);
+                    o.frequencies = std::move(frequencies);
+                    o.frequencyPeriod = frequencyPeriod;
+                    o.wMin = wMin;
+                    o.wMax = wMax;
+                    o.dw = dw;
+                    o.spectrumFile = std::move(spectrumFile);
+                    o.record = std::move(record);
+                    return makeSea(o);
+                }),
+            py::kw_only(), py::arg("wind") = py::none(), py::arg("direction") = py::none(),
+            py::arg("directions") = py::none(), py::arg("spectrum") = py::none(),
+            py::arg("fetch") = py::none(), py::arg("spreading") = py::none(),
+            py::arg("s") = py::none(), py::arg("depth") = py::none(),
+            py::arg("gravity") = py::none(), py::arg("seed") = py::none(),
+            py::arg("frequencies") = py::none(), py::arg("frequency_period") = py::none(),
+            py::arg("w_min") = py::none(), py::arg("w_max") = py::none(),
+            py::arg("dw") = py::none(), py::arg("spectrum_file") = py::none(),
+            py::arg("record") = py::none())
         .def("__len__", [](const Sea& sea) { return sea.set.components.size(); })
         .def_property_readonly(
             "w", [](const Sea& sea) { return field(sea, &core::WaveComponent::w); },

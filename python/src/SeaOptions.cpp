@@ -43,6 +43,7 @@ std::vector<std::string> arguments(const SeaOptions& o) {
     real("--depth", o.depth);
     text("--seed", o.seed);
     text("--frequencies", o.frequencies);
+    real("--frequency-period", o.frequencyPeriod);
     real("--w-min", o.wMin);
     real("--w-max", o.wMax);
     real("--dw", o.dw);

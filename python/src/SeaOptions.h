@@ -13,7 +13,8 @@ namespace seastate::python {
 /// given (the CLI's default). Units as on the command line: direction in degrees from +x toward
 /// +z (the direction the wind blows toward), everything else SI.
 struct SeaOptions {
-    std::optional<double> wind, direction, fetch, s, depth, gravity, wMin, wMax, dw;
+    std::optional<double> wind, direction, fetch, s, depth, gravity, frequencyPeriod, wMin, wMax,
+        dw;
     /// Integers as decimal text (Python's ints are unbounded: the CLI's parse checks them).
     std::optional<std::string> directions, seed;
     std::optional<std::string> spectrum, spreading, frequencies, spectrumFile, record;

@@ -99,6 +99,8 @@ CASES = [
      "--direction", "-135"],
     ["--spectrum-file", "data/ndbc/41010w2019part.txt.gz", "--record", "2019-02-06 01:40",
      "--directions", "6"],
+    ["--wind", "10", "--frequencies", "periodic", "--frequency-period", "2400", "--directions",
+     "4", "--seed", "5"],
 ]
 
 
@@ -177,3 +179,14 @@ def test_a_long_evaluation_releases_the_gil():
         steps += 1
     thread.join()
     assert steps > 1000
+
+
+def test_periodic_frequencies_are_multiples_of_two_pi_over_the_period():
+    # Each w is n 2 pi / T for a whole n, a different one per component; T = 2400 s, not the
+    # default 3600 s, whose multiples these are not all.
+    sea = seastate.Sea(wind=10.0, frequencies="periodic", frequency_period=2400.0, directions=4)
+    multiples = sea.w * 2400.0 / (2.0 * np.pi)
+    np.testing.assert_allclose(multiples, np.round(multiples), atol=1e-6)
+    assert len(set(np.round(multiples).astype(int))) == len(sea)
+    default = sea.w * 3600.0 / (2.0 * np.pi)
+    assert np.max(np.abs(default - np.round(default))) > 0.1

@@ -102,6 +102,8 @@ TEST(ScenarioJson, WritesWhatItReads) {
     s.sea.spreading.s = 7.25;
     s.sea.directions = 9;
     s.sea.depth = 33.3;
+    s.sea.frequencies = core::FrequencySampling::Periodic;
+    s.sea.repeatPeriod = 1234.5;
     s.wind = {{0.0, 3.3, -10.0, core::WindChange::Step}, {0.1, 17.7, 95.5, core::WindChange::Ramp}};
     s.transition = {core::TransitionMode::Synchronized, 0.0123};
     s.grid = {64, 2, 0.37};
@@ -115,6 +117,36 @@ TEST(ScenarioJson, WritesWhatItReads) {
     EXPECT_EQ(back.wind[1].speed, 17.7);
     EXPECT_EQ(back.sea.seed, s.sea.seed);
     EXPECT_EQ(back.sea.depth, 33.3);
+    EXPECT_EQ(back.sea.frequencies, core::FrequencySampling::Periodic);
+    EXPECT_EQ(back.sea.repeatPeriod, 1234.5);
+}
+
+TEST(ScenarioJson, TheFrequencyPeriodIsReadAndCheckedAsOnTheCommandLine) {
+    const core::Scenario s = app::parseScenarioText(
+        R"({"spectrum": {"frequencies": "periodic", "frequency_period": 900}, )" + kWind + "}",
+        "periodic");
+    EXPECT_EQ(s.sea.frequencies, core::FrequencySampling::Periodic);
+    EXPECT_EQ(s.sea.repeatPeriod, 900.0);
+    EXPECT_EQ(s.seaParams(8.0, 0.0).repeatPeriod, 900.0);
+    // The range ends [1, 1e7] s are accepted.
+    for (const char* period : {"1", "1e7"}) {
+        EXPECT_EQ(errorOf(R"({"spectrum": {"frequency_period": )" + std::string(period) + "}, " +
+                          kWind + "}"),
+                  "")
+            << period;
+    }
+    // Past them, and whatever the sampling (as --frequency-period is checked), it is refused.
+    for (const auto& [period, shown] :
+         {std::pair{"0.5", "0.5"}, {"1.0000001e7", "10000001"}, {"-3600", "-3600"}, {"0", "0"}}) {
+        EXPECT_EQ(errorOf(R"({"spectrum": {"frequency_period": )" + std::string(period) + "}, " +
+                          kWind + "}"),
+                  std::string("bad.json: spectrum.frequency_period: expected a period in [1, 1e7] "
+                              "s, found ") +
+                      shown)
+            << period;
+    }
+    EXPECT_EQ(errorOf(R"({"spectrum": {"frequency_period": "3600"}, )" + kWind + "}"),
+              "bad.json: spectrum.frequency_period: expected a number, found the string \"3600\"");
 }
 
 TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {

@@ -373,8 +373,9 @@ public:
 private:
     void readSpectrum(const json& value, core::Scenario& s) const {
         object(value, "spectrum");
-        requireKeys(value, "spectrum",
-                    {"model", "fetch", "file", "frequencies", "estimator", "edges"});
+        requireKeys(
+            value, "spectrum",
+            {"model", "fetch", "file", "frequencies", "frequency_period", "estimator", "edges"});
         if (value.contains("model")) {
             s.sea.spectrum = named<core::SpectrumModel>(value["model"], "spectrum.model");
         }
@@ -387,6 +388,9 @@ private:
         if (value.contains("frequencies")) {
             s.sea.frequencies =
                 named<core::FrequencySampling>(value["frequencies"], "spectrum.frequencies");
+        }
+        if (value.contains("frequency_period")) {
+            s.sea.repeatPeriod = number(value["frequency_period"], "spectrum.frequency_period");
         }
         if (value.contains("estimator")) {
             s.sea.directionEstimator =
@@ -761,6 +765,9 @@ std::string scenarioToJson(const core::Scenario& s) {
         root["spectrum"]["edges"] = core::toString(s.measured.edges);
     }
     root["spectrum"]["frequencies"] = core::toString(s.sea.frequencies);
+    if (s.sea.frequencies == core::FrequencySampling::Periodic) {
+        root["spectrum"]["frequency_period"] = s.sea.repeatPeriod;
+    }
     root["spreading"] = {{"model", core::toString(s.sea.spreading.model)},
                          {"directions", s.sea.directions},
                          {"s", s.sea.spreading.s}};

@@ -183,6 +183,10 @@ void Scenario::validate() const {
             }
         }
     }
+    // Checked whatever the sampling, as --frequency-period is: a bad period is a mistake even
+    // where it is not used.
+    requireRange("spectrum.frequency_period", sea.repeatPeriod, limits::kRepeatPeriod, "a period",
+                 " s");
     requireRange("spreading.directions", sea.directions, limits::kDirections);
     if (sea.spreading.model == SpreadingModel::Cos2s) {
         requireRange("spreading.s", sea.spreading.s, limits::kSpreadingS, "a number");
