@@ -6,7 +6,7 @@ add_library(seastate_core
   src/spectra/ComponentSet.cpp
   src/common/CsvText.cpp
   src/spectra/Diagnostics.cpp
-  src/common/ExportEstimate.cpp
+  src/grid/GridCoverage.cpp
   src/grid/GridSpacing.cpp
   src/spectra/Dispersion.cpp
   src/spectra/EffectiveSpectrum.cpp

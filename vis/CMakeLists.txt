@@ -57,6 +57,7 @@ add_library(seastate_vis
   src/scene/FarField.cpp
   src/datasets/ComponentPoints.cpp
   src/export/CsvAppender.cpp
+  src/export/ExportEstimate.cpp
   src/export/ExportWriter.cpp
   src/export/FrameFiles.cpp
   src/export/ParallelExport.cpp

@@ -1,4 +1,4 @@
-// `seastate run --dry-run`: the estimate (core::estimateExport) printed as key: value lines
+// `seastate run --dry-run`: the estimate (vis::estimateExport) printed as key: value lines
 // without touching the output folder, its size on disk against real runs' folders, and the warning
 // for a grid smaller than two peak wavelengths, which a real run prints too.
 #include "ExportTestUtil.h"

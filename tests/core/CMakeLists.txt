@@ -6,6 +6,7 @@ add_executable(seastate_core_tests
   EffectiveSpectrumTest.cpp
   FiniteDepthTest.cpp
   FrequencySamplingTest.cpp
+  GridCoverageTest.cpp
   GridSpacingTest.cpp
   JonswapLimitsTest.cpp
   KinematicsTest.cpp

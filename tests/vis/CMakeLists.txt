@@ -9,6 +9,7 @@ add_executable(seastate_vis_tests
   ComponentStatesTest.cpp
   SpectrumAxisTest.cpp
   CompressorsTest.cpp
+  ExportEstimateTest.cpp
   ExportWriterTest.cpp
   FrameFilesTest.cpp
   GaugeMarkersTest.cpp

@@ -292,16 +292,16 @@ std::unique_ptr<vis::ParallelExport> openExport(const vis::ExportOptions& option
         [&] { return std::make_unique<vis::ParallelExport>(options, arrays, writers); });
 }
 
-/// The export estimate of a run (core::estimateExport), and in `plan` what it estimates.
-core::ExportEstimate estimateRun(const core::Scenario& scenario, const FrameClock& clock,
-                                 long long frames, unsigned arrays, core::Compression compression,
-                                 core::ExportPlan& plan) {
+/// The export estimate of a run (vis::estimateExport), and in `plan` what it estimates.
+vis::ExportEstimate estimateRun(const core::Scenario& scenario, const FrameClock& clock,
+                                long long frames, unsigned arrays, core::Compression compression,
+                                vis::ExportPlan& plan) {
     plan.frames = frames;
     plan.firstTime = clock.time(0);
     plan.lastTime = clock.time(frames - 1);
     plan.arrays = vis::surfaceArrayNames(arrays);
     plan.compression = compression;
-    return core::estimateExport(scenario, scenario.grid, plan);
+    return vis::estimateExport(scenario, scenario.grid, plan);
 }
 
 /// A run checked in full before the folder is touched.
@@ -310,8 +310,8 @@ struct PreparedRun {
     FrameWindow window;
     unsigned arrays = 0;
     core::ResourceEstimate estimate;
-    core::ExportPlan plan;
-    core::ExportEstimate cost; ///< frames, size on disk and time (--dry-run; the grid warning)
+    vis::ExportPlan plan;
+    vis::ExportEstimate cost; ///< frames, size on disk and time (--dry-run; the grid warning)
     vis::ExportOptions options;
     core::SessionParams params;
     int writers = vis::ParallelExport::kDefaultWriterThreads;

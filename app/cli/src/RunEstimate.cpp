@@ -41,7 +41,7 @@ std::string line(const std::string& key, const std::string& value) {
 
 } // namespace
 
-std::string dryRunText(const core::ExportEstimate& e, const core::ExportPlan& plan) {
+std::string dryRunText(const vis::ExportEstimate& e, const vis::ExportPlan& plan) {
     std::string arrays;
     for (const std::string& name : plan.arrays) {
         arrays += (arrays.empty() ? "" : ",") + name;
@@ -51,7 +51,7 @@ std::string dryRunText(const core::ExportEstimate& e, const core::ExportPlan& pl
     text += line("first_frame_time_s", formatNumber(plan.firstTime));
     text += line("last_frame_time_s", formatNumber(plan.lastTime));
     text += line("grid_points", formatNumber(e.resources.gridPoints));
-    text += line("grid_side_m", formatNumber(std::round(e.gridSide * 10.0) / 10.0));
+    text += line("grid_side_m", formatNumber(std::round(e.coverage.gridSide * 10.0) / 10.0));
     text += line("components_max", formatNumber(e.resources.components));
     text += line("arrays", arrays.empty() ? "none" : arrays);
     text += line("compression", core::toString(plan.compression));
@@ -61,17 +61,19 @@ std::string dryRunText(const core::ExportEstimate& e, const core::ExportPlan& pl
     text += line("disk_size", humanBytes(e.diskBytes));
     text += line("seconds", formatNumber(std::round(e.seconds * 10.0) / 10.0));
     text += line("time", clockTime(e.seconds) + " (measured on 2 cores; machine-dependent)");
-    text += line("peak_wavelength_m", formatNumber(std::round(e.peakWavelength * 10.0) / 10.0));
+    text += line("peak_wavelength_m",
+                 formatNumber(std::round(e.coverage.peakWavelength * 10.0) / 10.0));
     return text;
 }
 
-std::string gridCoverageWarning(const core::ExportEstimate& e) {
-    if (!e.gridTooSmall()) {
+std::string gridCoverageWarning(const vis::ExportEstimate& e) {
+    if (!e.coverage.tooSmall()) {
         return {};
     }
-    return "seastate: warning: the grid covers " + formatNumber(std::round(e.gridSide)) +
-           " m, less than two peak wavelengths (2 x " + formatNumber(std::round(e.peakWavelength)) +
-           " m) of the wind at t = " + formatNumber(e.peakWavelengthTime) +
+    return "seastate: warning: the grid covers " + formatNumber(std::round(e.coverage.gridSide)) +
+           " m, less than two peak wavelengths (2 x " +
+           formatNumber(std::round(e.coverage.peakWavelength)) +
+           " m) of the wind at t = " + formatNumber(e.coverage.peakWavelengthTime) +
            " s; the longest waves will repeat across it (raise grid.cells, grid.levels or "
            "grid.spacing)\n";
 }

@@ -2,8 +2,8 @@
 #include <seastate/app/gui/docks/NameCombo.h>
 #include <seastate/app/gui/files/ExportDialog.h>
 #include <seastate/core/common/Limits.h>
-#include <seastate/core/common/ResourceEstimate.h>
 #include <seastate/vis/datasets/SurfaceArrays.h>
+#include <seastate/vis/export/ExportEstimate.h>
 #include <seastate/vis/export/ParallelExport.h>
 
 #include <QCheckBox>
@@ -280,8 +280,8 @@ void ExportDialog::showFrames() {
                        .arg(frames.frames, 0, 'f', 0)
                        .arg(frames.clock.time(0), 0, 'f', 2)
                        .arg(frames.clock.time(last), 0, 'f', 2);
-    // The estimate of `seastate run --dry-run` (core::estimateExport), for the fields' grid.
-    core::ExportPlan plan;
+    // The estimate of `seastate run --dry-run` (vis::estimateExport), for the fields' grid.
+    vis::ExportPlan plan;
     plan.frames = static_cast<long long>(std::min(frames.frames, 1.0e15));
     plan.firstTime = frames.clock.time(0);
     plan.lastTime = frames.clock.time(last);
@@ -292,17 +292,17 @@ void ExportDialog::showFrames() {
         core::Scenario scenario = r.scenario;
         scenario.grid = *r.grid;
         scenario.validate();
-        const core::ExportEstimate estimate = core::estimateExport(scenario, scenario.grid, plan);
+        const vis::ExportEstimate estimate = vis::estimateExport(scenario, scenario.grid, plan);
         text += tr("<br>about %1 MB on disk and %2 s to write (on a 2-core machine)")
                     .arg(estimate.diskBytes / 1.0e6, 0, 'f', 1)
                     .arg(estimate.seconds, 0, 'f', 0);
-        if (estimate.gridTooSmall()) {
+        if (estimate.coverage.tooSmall()) {
             text +=
                 tr("<br><font color=\"#b00020\">The grid covers %1 m, less than two peak "
                    "wavelengths (2 x %2 m) of the wind at t = %3 s: add levels or cells.</font>")
-                    .arg(estimate.gridSide, 0, 'f', 0)
-                    .arg(estimate.peakWavelength, 0, 'f', 0)
-                    .arg(estimate.peakWavelengthTime, 0, 'g', 6);
+                    .arg(estimate.coverage.gridSide, 0, 'f', 0)
+                    .arg(estimate.coverage.peakWavelength, 0, 'f', 0)
+                    .arg(estimate.coverage.peakWavelengthTime, 0, 'g', 6);
         }
     } catch (const std::exception&) {
         // The grid fields are out of range: validationError() says so.
