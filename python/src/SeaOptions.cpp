@@ -63,6 +63,7 @@ core::SeaParams SeaOptions::toSeaParams() const {
     app::requireDecimalNumbers(command); // the command line's checks and messages
     const std::vector<std::string> args = arguments(*this);
     std::vector<const char*> argv;
+    argv.reserve(args.size());
     for (const std::string& arg : args) {
         argv.push_back(arg.c_str());
     }

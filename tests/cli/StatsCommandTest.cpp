@@ -34,7 +34,7 @@ constexpr bool kAddressSanitizer = false;
 #endif
 
 std::string writeTemp(const TempDir& dir, const std::string& name, const std::string& content) {
-    const std::string path = dir / name;
+    std::string path = dir / name;
     std::ofstream(path, std::ios::binary) << content;
     return path;
 }
