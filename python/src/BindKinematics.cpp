@@ -68,34 +68,47 @@ core::KinematicsParams paramsOf(const Sea& sea, double density) {
     return params;
 }
 
-/// Every point at every time through `sample(kinematics, i, t)`, without the GIL.
-template <typename Sample>
-void fill(const core::Kinematics& kinematics, const PointViews& points, const Times& times,
-          const Outputs& out, Sample sample) {
-    py::gil_scoped_release release;
-    for (std::size_t n = 0; n < times.values.size(); ++n) {
-        for (std::size_t i = 0; i < points.x.size; ++i) {
-            out.store(n * points.x.size + i, sample(kinematics, i, times.values[n]));
+/// Kinematics::atPoint or ofParticle: a sample at (x, y, z) (m) and time t (s).
+using Sampler = core::KinematicsSample (core::Kinematics::*)(double, double, double, double) const;
+
+/// The sea's kinematics with `params` by `sample` at every point of (x, y, z) (named `names` in
+/// messages) and every time of t; the loop runs without the GIL.
+Outputs sampleAll(const Sea& sea, const core::KinematicsParams& params, const py::object& x,
+                  const py::object& y, const py::object& z, const std::array<const char*, 3>& names,
+                  const py::object& t, Sampler sample) {
+    const PointViews points = viewPoints(x, y, z, names);
+    const Times times = readTimes(t);
+    const core::Kinematics kinematics(sea.set.components, params);
+    Outputs out(times, points.x.size);
+    {
+        py::gil_scoped_release release;
+        for (std::size_t n = 0; n < times.values.size(); ++n) {
+            for (std::size_t i = 0; i < points.x.size; ++i) {
+                out.store(n * points.x.size + i,
+                          (kinematics.*sample)(points.x.data[i], points.y.data[i], points.z.data[i],
+                                               times.values[n]));
+            }
         }
     }
+    return out;
 }
 
-py::dict eulerian(const Sea& sea, const py::object& x, const py::object& y, const py::object& z,
-                  const py::object& t, bool wheeler, double density) {
-    const PointViews points = viewPoints(x, y, z, {"x", "y", "z"});
-    const Times times = readTimes(t);
-    core::KinematicsParams params = paramsOf(sea, density);
-    params.wheeler = wheeler;
-    const core::Kinematics kinematics(sea.set.components, params);
-    const Outputs out(times, points.x.size);
-    fill(kinematics, points, times, out,
-         [&points](const core::Kinematics& k, std::size_t i, double time) {
-             return k.atPoint(points.x.data[i], points.y.data[i], points.z.data[i], time);
-         });
+/// What both calls return: velocity, acceleration and dynamic pressure.
+py::dict motion(const Outputs& out) {
     py::dict result;
     result["velocity"] = out.velocity;
     result["acceleration"] = out.acceleration;
     result["dynamic_pressure"] = out.pressure;
+    return result;
+}
+
+py::dict eulerian(const Sea& sea, const py::object& x, const py::object& y, const py::object& z,
+                  const py::object& t, bool wheeler, double density) {
+    core::KinematicsParams params = paramsOf(sea, density);
+    params.wheeler = wheeler;
+    const Outputs out =
+        sampleAll(sea, params, x, y, z, {"x", "y", "z"}, t, &core::Kinematics::atPoint);
+    py::dict result = motion(out);
     result["elevation"] = out.elevation;
     result["wet"] = out.wet;
     return result;
@@ -103,20 +116,11 @@ py::dict eulerian(const Sea& sea, const py::object& x, const py::object& y, cons
 
 py::dict lagrangian(const Sea& sea, const py::object& x0, const py::object& y0,
                     const py::object& z0, const py::object& t, double choppiness, double density) {
-    const PointViews points = viewPoints(x0, y0, z0, {"x0", "y0", "z0"});
-    const Times times = readTimes(t);
     core::KinematicsParams params = paramsOf(sea, density);
     params.choppiness = choppiness;
-    const core::Kinematics kinematics(sea.set.components, params);
-    const Outputs out(times, points.x.size);
-    fill(kinematics, points, times, out,
-         [&points](const core::Kinematics& k, std::size_t i, double time) {
-             return k.ofParticle(points.x.data[i], points.y.data[i], points.z.data[i], time);
-         });
-    py::dict result;
-    result["velocity"] = out.velocity;
-    result["acceleration"] = out.acceleration;
-    result["dynamic_pressure"] = out.pressure;
+    const Outputs out =
+        sampleAll(sea, params, x0, y0, z0, {"x0", "y0", "z0"}, t, &core::Kinematics::ofParticle);
+    py::dict result = motion(out);
     result["displacement"] = out.elevation;
     result["position"] = out.position;
     return result;

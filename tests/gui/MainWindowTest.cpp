@@ -4,6 +4,9 @@
 // overlays are one state each for the menu, the button and the key; the Charts dock leaves the sea
 // visible and renders only when its charts change; Reset layout, the spectrum's log scale, the
 // previous wind of a ramp, the gapless effective spectrum and the fixed colour range.
+#include "GuiTestMain.h"
+#include "PvdEntries.h"
+#include "ReplayScenario.h"
 #include "ShownWindow.h"
 
 #include <seastate/app/gui/docks/ChartsDock.h>
@@ -74,26 +77,9 @@
 #include <cmath>
 
 using namespace seastate;
+using test::readPvd;
 
 namespace {
-
-// The (time, file) entries of a .pvd collection.
-QList<QPair<double, QString>> readPvd(const QString& path) {
-    QList<QPair<double, QString>> entries;
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        return entries;
-    }
-    QXmlStreamReader xml(&file);
-    while (!xml.atEnd()) {
-        if (xml.readNext() == QXmlStreamReader::StartElement &&
-            xml.name() == QLatin1String("DataSet")) {
-            entries.append({xml.attributes().value("timestep").toDouble(),
-                            xml.attributes().value("file").toString()});
-        }
-    }
-    return xml.hasError() ? QList<QPair<double, QString>>{} : entries;
-}
 
 // Every frame of a surface series reads back with points and a Height array.
 void checkSeries(const QString& directory, int expectedFrames) {
@@ -1057,11 +1043,7 @@ private slots:
         // A frame exported from the time shown equals, bit for bit, the surface the view
         // evaluated there: the same session (schedule, a run of wind edits, a viewpoint moved by
         // hand) replayed with the GUI's step and edit window.
-        core::Scenario scenario;
-        scenario.grid.cells = 16;
-        scenario.grid.levels = 2;
-        scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
-                         {0.7, 11.0, 0.3, core::WindChange::Ramp}};
+        const core::Scenario scenario = test::replayScenario();
         app::SimulationController controller(scenario);
         controller.setSurfaceArrays(vis::kAllSurfaceArrays);
         for (int i = 0; i < 40; ++i) {
@@ -1160,14 +1142,7 @@ private:
 };
 
 int main(int argc, char** argv) {
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-    QApplication application(argc, argv);
-    QApplication::setOrganizationName("SeaStateTests");
-    QApplication::setApplicationName("seastate-gui-tests");
-    const QTemporaryDir settings;
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
-    MainWindowTest test;
-    return QTest::qExec(&test, argc, argv);
+    return seastate::test::runGuiTests<MainWindowTest>(argc, argv, "seastate-gui-tests");
 }
 
 #include "MainWindowTest.moc"

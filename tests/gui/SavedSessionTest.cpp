@@ -1,6 +1,10 @@
 // A saved session keeps what was watched: File > Save session writes the scenario with the user's
 // timed edits, and `seastate run` on that file writes, frame for frame, the surface the view
 // showed, bit for bit.
+#include "GuiTestMain.h"
+#include "PvdEntries.h"
+#include "ReplayScenario.h"
+
 #include <seastate/app/gui/window/MainWindow.h>
 #include <seastate/app/gui/window/SimulationController.h>
 #include <seastate/core/grid/ViewGrid.h>
@@ -55,35 +59,13 @@ std::vector<double> firstVertices(vtkPolyData* surface, vtkIdType count) {
     return values;
 }
 
-/// The series' frames: time (s) to file name.
-QMap<double, QString> readPvd(const QString& path) {
-    QMap<double, QString> entries;
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        return entries;
-    }
-    QXmlStreamReader xml(&file);
-    while (!xml.atEnd()) {
-        if (xml.readNext() == QXmlStreamReader::StartElement &&
-            xml.name() == QLatin1String("DataSet")) {
-            entries.insert(xml.attributes().value("timestep").toDouble(),
-                           xml.attributes().value("file").toString());
-        }
-    }
-    return entries;
-}
-
 } // namespace
 
 class SavedSessionTest : public QObject {
     Q_OBJECT
 private slots:
     void seastateRunOnASavedSessionWritesWhatTheViewShowed() {
-        core::Scenario scenario;
-        scenario.grid.cells = 16;
-        scenario.grid.levels = 2;
-        scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
-                         {0.7, 11.0, 0.3, core::WindChange::Ramp}};
+        const core::Scenario scenario = test::replayScenario();
         app::MainWindow window(scenario);
         app::SimulationController& controller = window.controller();
         controller.setSurfaceArrays(vis::kAllSurfaceArrays);
@@ -124,10 +106,12 @@ private slots:
         QVERIFY2(run.exitCode() == 0, run.readAllStandardError().constData());
 
         const QDir series(dir.filePath("series"));
-        const QMap<double, QString> written = readPvd(series.filePath("surface.pvd"));
-        QCOMPARE(written.size(), 35); // frames 0 .. 34
+        const auto written = test::readPvd(series.filePath("surface.pvd"));
+        QCOMPARE(written.size(), 35); // frames 0 .. 34, in order
         for (std::size_t k = 0; k < frames.size(); ++k) {
-            const QString file = series.filePath(written.value(frames[k] / 10.0));
+            const auto& [time, name] = written.at(frames[k]);
+            QCOMPARE(time, frames[k] / 10.0);
+            const QString file = series.filePath(name);
             QVERIFY2(QFile::exists(file), qPrintable(file));
             auto reader = vtkSmartPointer<vtkXMLPolyDataReader>::New();
             reader->SetFileName(file.toUtf8());
@@ -178,14 +162,8 @@ private slots:
 };
 
 int main(int argc, char** argv) {
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-    QApplication application(argc, argv);
-    QApplication::setOrganizationName("SeaStateTests");
-    QApplication::setApplicationName("seastate-saved-session-tests");
-    const QTemporaryDir settings;
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
-    SavedSessionTest test;
-    return QTest::qExec(&test, argc, argv);
+    return seastate::test::runGuiTests<SavedSessionTest>(argc, argv,
+                                                         "seastate-saved-session-tests");
 }
 
 #include "SavedSessionTest.moc"

@@ -1,5 +1,6 @@
 // GUI tests of the 3D view (QTest): the window's camera framing, presets and limits (their
 // geometry is CameraMathTest's), the status bar's view readout and the wind arrow.
+#include "GuiTestMain.h"
 #include "ShownWindow.h"
 
 #include <seastate/app/gui/view/CameraMath.h>
@@ -365,14 +366,7 @@ private:
 };
 
 int main(int argc, char** argv) {
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
-    QApplication application(argc, argv);
-    QApplication::setOrganizationName("SeaStateTests");
-    QApplication::setApplicationName("seastate-view-tests");
-    const QTemporaryDir settings;
-    QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
-    ViewTest test;
-    return QTest::qExec(&test, argc, argv);
+    return seastate::test::runGuiTests<ViewTest>(argc, argv, "seastate-view-tests");
 }
 
 #include "ViewTest.moc"

@@ -70,6 +70,35 @@ void writeRun(const std::string& dir, int frames, Compression compression,
     EXPECT_EQ(writer.frameCount(), static_cast<std::size_t>(frames));
 }
 
+/// Runs `write` in a child process whose files may not grow past `bytes` (writes past it fail
+/// with EFBIG, like a full disk), so that the limit does not touch the test runner. Returns the
+/// child's exit status: 3 when `write` threw WriteError, 0 when it returned; -1 when the child
+/// could not start or did not exit.
+template <typename Write>
+int exitStatusUnderFileSizeLimit(rlim_t bytes, Write write) {
+    const pid_t child = ::fork();
+    if (child < 0) {
+        return -1;
+    }
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{bytes, bytes};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        try {
+            write();
+        } catch (const WriteError& error) {
+            std::fprintf(stderr, "%s\n", error.what());
+            std::_Exit(3);
+        }
+        std::_Exit(0);
+    }
+    int status = 0;
+    if (::waitpid(child, &status, 0) != child || !WIFEXITED(status)) {
+        return -1;
+    }
+    return WEXITSTATUS(status);
+}
+
 class ExportWriterCompression : public ::testing::TestWithParam<Compression> {};
 
 TEST_P(ExportWriterCompression, FilesNameVtksOwnCompressor) {
@@ -244,32 +273,15 @@ TEST(ExportWriter, CreatesMissingFoldersAndRejectsFiles) {
     EXPECT_THROW(ExportWriter{options}, WriteError);
 }
 
-// A file-size limit makes every write past it fail (EFBIG), like a full disk. The run happens in a
-// child process so the limit does not touch the test runner.
+// A file-size limit makes every write past it fail (EFBIG), like a full disk.
 TEST(ExportWriter, AFullDiskLeavesAValidSeriesAndNoTemporaries) {
     test::ScratchDir dir;
     const test::Lattice mesh = test::makeLattice(10, 10, 1.0);
-    const pid_t child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-        std::signal(SIGXFSZ, SIG_IGN);
-        // A frame file is about 10 kB; components.csv grows by about 400 bytes a frame and reaches
-        // the limit after some 60 frames.
-        const rlimit limit{24UL * 1024, 24UL * 1024};
-        ::setrlimit(RLIMIT_FSIZE, &limit);
-        try {
-            writeRun(dir.str(), 100000, Compression::None, mesh);
-        } catch (const WriteError& error) {
-            std::fprintf(stderr, "%s\n", error.what());
-            std::_Exit(3);
-        }
-        std::_Exit(0);
-    }
-    int status = 0;
-    ASSERT_EQ(::waitpid(child, &status, 0), child);
-    ASSERT_TRUE(WIFEXITED(status));
-    ASSERT_EQ(WEXITSTATUS(status), 3);
-
+    // A frame file is about 10 kB; components.csv grows by about 400 bytes a frame and reaches the
+    // limit after some 60 frames.
+    ASSERT_EQ(exitStatusUnderFileSizeLimit(
+                  24UL * 1024, [&] { writeRun(dir.str(), 100000, Compression::None, mesh); }),
+              3);
     EXPECT_TRUE(test::temporaries(dir.path()).empty());
     const auto entries = test::readPvd(dir.path() / "surface.pvd");
     ASSERT_GT(entries.size(), 0U);
@@ -331,24 +343,10 @@ TEST(ExportWriter, FramesWrittenByWorkersAreListedInOrder) {
 TEST(ExportWriter, AFailedIndexWriteKeepsTheLastIndexAndRemovesUnlistedFrames) {
     test::ScratchDir dir;
     const test::Lattice mesh = test::makeLattice(4, 4, 1.0);
-    const pid_t child = ::fork();
-    ASSERT_GE(child, 0);
-    if (child == 0) {
-        std::signal(SIGXFSZ, SIG_IGN);
-        const rlimit limit{10UL * 1024, 10UL * 1024};
-        ::setrlimit(RLIMIT_FSIZE, &limit);
-        try {
-            writeRun(dir.str(), 100000, Compression::None, mesh, false, false);
-        } catch (const WriteError& error) {
-            std::fprintf(stderr, "%s\n", error.what());
-            std::_Exit(3);
-        }
-        std::_Exit(0);
-    }
-    int status = 0;
-    ASSERT_EQ(::waitpid(child, &status, 0), child);
-    ASSERT_TRUE(WIFEXITED(status));
-    ASSERT_EQ(WEXITSTATUS(status), 3);
+    ASSERT_EQ(exitStatusUnderFileSizeLimit(
+                  10UL * 1024,
+                  [&] { writeRun(dir.str(), 100000, Compression::None, mesh, false, false); }),
+              3);
     EXPECT_TRUE(test::temporaries(dir.path()).empty());
     const auto entries = test::readPvd(dir.path() / "surface.pvd");
     // The index trails the frames by however many the sync thread has not committed yet, and a

@@ -139,20 +139,12 @@ void run(const TransitionOptions& o) {
     StdoutWriter out;
     if (parseFormat(o.format) == Format::Json) {
         std::string& text = out.text();
-        text += "{\n  ";
-        appendJsonKey(text, "scenario");
-        appendJsonString(text, o.scenario);
-        text += ",\n  ";
-        appendJsonKey(text, "dt");
-        appendJsonNumber(text, o.dt);
-        text += ",\n  ";
-        appendJsonKey(text, "mode");
-        appendJsonString(text, core::toString(scenario.transition.mode));
-        text += ",\n  ";
-        appendJsonKey(text, "rate");
-        appendJsonNumber(text, scenario.transition.rate);
-        text += ",\n  ";
-        appendJsonKey(text, "units");
+        JsonFields header(text);
+        header.text("scenario", o.scenario);
+        header.number("dt", o.dt);
+        header.text("mode", core::toString(scenario.transition.mode));
+        header.number("rate", scenario.transition.rate);
+        header.open("units");
         std::vector<Column> units{{"dt", "s"}, {"rate", "(m/s)/(m/s)"}};
         units.insert(units.end(), kTotalColumns.begin(), kTotalColumns.end());
         units.insert(units.end(), kComponentColumns.begin() + 2, kComponentColumns.end());
