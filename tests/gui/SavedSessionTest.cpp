@@ -71,7 +71,8 @@ private slots:
         controller.setSurfaceArrays(vis::kAllSurfaceArrays);
         // Frames 5..30 at 10 per second, with edits between them: a drag of the wind (one run),
         // a viewpoint move, and a second wind change later.
-        const vtkIdType same = 17 * 17; // level 0 of M = 16: the view's horizon levels come after
+        const vtkIdType same =
+            vtkIdType{17} * 17; // level 0 of M = 16: the view's horizon levels come after
         std::vector<std::vector<double>> shown;
         const std::vector<int> frames{5, 10, 15, 20, 25, 30};
         for (const int n : frames) {

@@ -221,7 +221,6 @@ TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {
 }
 
 TEST(ScenarioJson, UnknownNamesListEveryNameOfTheirTable) {
-    const std::string kWind = R"("wind": [{"time": 0, "speed": 8}])";
     const std::string bogus = R"(, found the string "bogus")";
     const auto expected = [&](const std::string& key, const std::string& names) {
         return "bad.json: " + key + ": expected one of " + names + bogus;
