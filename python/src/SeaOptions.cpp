@@ -43,6 +43,7 @@ std::vector<std::string> arguments(const SeaOptions& o) {
     real("--depth", o.depth);
     text("--seed", o.seed);
     text("--frequencies", o.frequencies);
+    real("--frequency-period", o.frequencyPeriod);
     real("--w-min", o.wMin);
     real("--w-max", o.wMax);
     real("--dw", o.dw);
@@ -62,6 +63,7 @@ core::SeaParams SeaOptions::toSeaParams() const {
     app::requireDecimalNumbers(command); // the command line's checks and messages
     const std::vector<std::string> args = arguments(*this);
     std::vector<const char*> argv;
+    argv.reserve(args.size());
     for (const std::string& arg : args) {
         argv.push_back(arg.c_str());
     }
