@@ -257,11 +257,11 @@ fs::path ownFolder(const std::string& name) {
     return dir;
 }
 
-const std::string kScenario = kData + "/scenarios/wind-turns-90.json";
+const std::string kTurningScenario = kData + "/scenarios/wind-turns-90.json";
 
 TEST(CommandMatrix, TransitionInEveryFormatWithUnits) {
     for (const Args& extra : {Args{}, Args{"--totals"}}) {
-        Args args{"transition", "--scenario", kScenario, "--duration", "1", "--dt", "0.5"};
+        Args args{"transition", "--scenario", kTurningScenario, "--duration", "1", "--dt", "0.5"};
         args.insert(args.end(), extra.begin(), extra.end());
         for (const char* format : {"csv", "json"}) {
             expectOutput(args, format);
@@ -271,13 +271,13 @@ TEST(CommandMatrix, TransitionInEveryFormatWithUnits) {
 
 TEST(CommandMatrix, ScenarioCommandsInEveryFormatWithUnits) {
     for (const char* format : {"table", "csv", "json"}) {
-        expectOutput({"components", "--scenario", kScenario, "--at", "2"}, format);
+        expectOutput({"components", "--scenario", kTurningScenario, "--at", "2"}, format);
     }
     for (const char* format : {"table", "json"}) {
-        expectOutput({"summary", "--scenario", kScenario, "--at", "2"}, format);
+        expectOutput({"summary", "--scenario", kTurningScenario, "--at", "2"}, format);
     }
     for (const char* format : {"csv", "json"}) {
-        expectOutput({"probe", "--scenario", kScenario, "--duration", "1"}, format);
+        expectOutput({"probe", "--scenario", kTurningScenario, "--duration", "1"}, format);
     }
 }
 
@@ -299,7 +299,7 @@ TEST(CommandMatrix, StatsOfEveryRecordKindInEveryFormatWithUnits) {
 
 TEST(CommandMatrix, RunDryRunSucceedsWithoutAnOutputFolder) {
     const seastate::test::CliResult r =
-        runCli(seastateExecutable(), {"run", "--scenario", kScenario, "--dry-run"});
+        runCli(seastateExecutable(), {"run", "--scenario", kTurningScenario, "--dry-run"});
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_NE(r.out.find("frames: "), std::string::npos) << r.out;
     expectNoInfinity("run --dry-run", r.out);

@@ -17,7 +17,7 @@ using test::runCli;
 using test::seastateExecutable;
 
 namespace {
-nlohmann::json runJson(const std::vector<std::string>& args) {
+nlohmann::json runModelJson(const std::vector<std::string>& args) {
     const test::CliResult r = runCli(seastateExecutable(), args);
     EXPECT_EQ(r.status, 0) << r.err;
     EXPECT_TRUE(r.err.empty()) << r.err;
@@ -26,8 +26,8 @@ nlohmann::json runJson(const std::vector<std::string>& args) {
 } // namespace
 
 TEST(ComponentsCommand, JsonAgreesWithTheLibraryExactly) {
-    const nlohmann::json j = runJson({"components", "--wind", "12.5", "--direction", "30",
-                                      "--directions", "8", "--seed", "7", "--format", "json"});
+    const nlohmann::json j = runModelJson({"components", "--wind", "12.5", "--direction", "30",
+                                           "--directions", "8", "--seed", "7", "--format", "json"});
     core::SeaParams p;
     p.windSpeed = 12.5;
     p.direction = core::wrapAngle(core::degToRad(30.0));
@@ -78,8 +78,8 @@ TEST(ComponentsCommand, CsvHasOneRowPerComponent) {
 }
 
 TEST(SpectrumCommand, JsonAgreesWithTheLibrary) {
-    const nlohmann::json j = runJson({"spectrum", "--wind", "15", "--from", "0.2", "--to", "2",
-                                      "--samples", "10", "--format", "json"});
+    const nlohmann::json j = runModelJson({"spectrum", "--wind", "15", "--from", "0.2", "--to", "2",
+                                           "--samples", "10", "--format", "json"});
     const auto pm = core::makeSpectrum({core::SpectrumModel::PiersonMoskowitz, 15.0, 9.8, 1e5});
     EXPECT_EQ(j.at("spectrum"), "pm");
     EXPECT_EQ(j.at("class").get<int>(), 5);
@@ -96,11 +96,11 @@ TEST(SpectrumCommand, JsonAgreesWithTheLibrary) {
 }
 
 TEST(SpectrumCommand, JonswapAndCalmSea) {
-    const nlohmann::json j = runJson({"spectrum", "--wind", "10", "--spectrum", "jonswap",
-                                      "--fetch", "50000", "--format", "json"});
+    const nlohmann::json j = runModelJson({"spectrum", "--wind", "10", "--spectrum", "jonswap",
+                                           "--fetch", "50000", "--format", "json"});
     EXPECT_EQ(j.at("spectrum"), "jonswap");
     EXPECT_EQ(j.at("fetch").get<double>(), 50000.0);
-    const nlohmann::json calm = runJson({"spectrum", "--wind", "0", "--format", "json"});
+    const nlohmann::json calm = runModelJson({"spectrum", "--wind", "0", "--format", "json"});
     EXPECT_TRUE(calm.at("w_peak").is_null()); // +inf has no JSON spelling
     EXPECT_EQ(calm.at("hs_full").get<double>(), 0.0);
 }

@@ -25,8 +25,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kData = SEASTATE_DATA_DIR;
-const std::string kScenario = kData + "/scenarios/wind-turns-90.json";
+const std::string kConventionsData = SEASTATE_DATA_DIR;
+const std::string kScenario = kConventionsData + "/scenarios/wind-turns-90.json";
 
 test::CliResult ok(const std::vector<std::string>& args) {
     test::CliResult r = runCli(seastateExecutable(), args);
@@ -53,7 +53,7 @@ std::vector<std::pair<double, double>> pairs(const std::string& csv, std::string
     return rows;
 }
 
-void expectUsageError(const std::vector<std::string>& args, const std::string& part) {
+void expectConventionsUsageError(const std::vector<std::string>& args, const std::string& part) {
     const test::CliResult r = runCli(seastateExecutable(), args);
     EXPECT_EQ(r.status, 2) << r.out;
     EXPECT_TRUE(r.out.empty());
@@ -86,11 +86,11 @@ TEST(OutputConventions, SpectrumTakesTheDepthTmaNeedsAndAgreesWithCore) {
     for (const auto& [w, s] : rows) {
         EXPECT_EQ(s, tma->density(w)) << w; // 17 digits read back exactly
     }
-    expectUsageError({"spectrum", "--spectrum", "tma"}, "--spectrum tma needs --depth");
+    expectConventionsUsageError({"spectrum", "--spectrum", "tma"}, "--spectrum tma needs --depth");
 }
 
 TEST(OutputConventions, SpectrumOfAMeasuredRecordCarriesItsHs) {
-    const std::string file = kData + "/ndbc/41010.data_spec";
+    const std::string file = kConventionsData + "/ndbc/41010.data_spec";
     const nlohmann::json spectrum =
         json({"spectrum", "--spectrum-file", file, "--record", "2020-06-08 03:50"});
     const nlohmann::json summary =
@@ -135,9 +135,9 @@ TEST(OutputConventions, SummaryOfAScenarioIsItsLiveSeaAtTheTime) {
     EXPECT_EQ(summary.at("hs_full").get<double>(), live.at("hs_full").get<double>());
     const std::string text = ok({"summary", "--scenario", kScenario, "--at", "25"}).out;
     EXPECT_NE(text.find("t = 25 s"), std::string::npos) << text;
-    expectUsageError({"summary", "--scenario", kScenario, "--wind", "5"},
-                     "--wind cannot be combined with --scenario");
-    expectUsageError({"summary", "--at", "5"}, "--at needs --scenario");
+    expectConventionsUsageError({"summary", "--scenario", kScenario, "--wind", "5"},
+                                "--wind cannot be combined with --scenario");
+    expectConventionsUsageError({"summary", "--at", "5"}, "--at needs --scenario");
 }
 
 TEST(OutputConventions, NumbersPrintAtSixDigitsUnlessToldOtherwise) {
@@ -160,9 +160,9 @@ TEST(OutputConventions, NumbersPrintAtSixDigitsUnlessToldOtherwise) {
     }
     const std::string summary = ok({"summary"}).out;
     EXPECT_NE(summary.find("Hs full spectrum    2.13516 m\n"), std::string::npos) << summary;
-    expectUsageError({"spectrum", "--precision", "0"}, "--precision");
-    expectUsageError({"probe", "--precision", "18"}, "--precision");
-    expectUsageError({"stats", "x.csv", "--precision", "0x10"}, "--precision");
+    expectConventionsUsageError({"spectrum", "--precision", "0"}, "--precision");
+    expectConventionsUsageError({"probe", "--precision", "18"}, "--precision");
+    expectConventionsUsageError({"stats", "x.csv", "--precision", "0x10"}, "--precision");
 }
 
 TEST(OutputConventions, ACalmSeaPrintsNoInfinity) {
@@ -184,9 +184,10 @@ TEST(OutputConventions, StatsReadsAOneGaugeRecordAsItIs) {
     const test::CliResult two =
         ok({"probe", "--gauge", "--at", "5,5", "--at", "9,9", "--duration", "400"});
     const fs::path both = ownFile("two-gauges.csv", two.out);
-    expectUsageError({"stats", both.string()},
-                     "the record has 2 eta columns (eta_1, eta_2): choose one with --column, "
-                     "such as --column eta_1");
+    expectConventionsUsageError(
+        {"stats", both.string()},
+        "the record has 2 eta columns (eta_1, eta_2): choose one with --column, "
+        "such as --column eta_1");
     EXPECT_EQ(json({"stats", both.string(), "--column", "eta_2"}).at("column"), "eta_2");
     fs::remove(single);
     fs::remove(both);
@@ -195,5 +196,5 @@ TEST(OutputConventions, StatsReadsAOneGaugeRecordAsItIs) {
 TEST(OutputConventions, RunDryRunNeedsNoOutputFolder) {
     const test::CliResult r = ok({"run", "--scenario", kScenario, "--dry-run", "--frames", "3"});
     EXPECT_NE(r.out.find("frames: 3\n"), std::string::npos) << r.out;
-    expectUsageError({"run", "--scenario", kScenario}, "--out is required");
+    expectConventionsUsageError({"run", "--scenario", kScenario}, "--out is required");
 }

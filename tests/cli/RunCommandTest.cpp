@@ -42,7 +42,7 @@ using vis::test::readVtp;
 using vis::test::ScratchDir;
 
 // A small grid, a wind change at 0.35 s with a fast rate, and a moving viewpoint: 11 frames in 1 s.
-constexpr const char* kScenario = R"({
+constexpr const char* kRunScenario = R"({
   "seed": 7,
   "wind": [
     {"time": 0, "speed": 10, "direction": 30},
@@ -56,7 +56,7 @@ constexpr const char* kScenario = R"({
 constexpr int kFrames = 11;
 constexpr double kFps = 10.0;
 
-std::string writeScenario(const ScratchDir& dir, const std::string& text = kScenario) {
+std::string writeScenario(const ScratchDir& dir, const std::string& text = kRunScenario) {
     std::string path = (dir.path() / "scenario.json").string();
     std::ofstream(path) << text;
     return path;
@@ -485,7 +485,7 @@ TEST_F(RunTest, ANonEmptyFolderNeedsForce) {
 }
 
 TEST_F(RunTest, TheDefaultCompressionIsLz4AndEveryOneCanBeChosen) {
-    std::string text = kScenario;
+    std::string text = kRunScenario;
     const std::string setting = R"(, "compression": "lz4")";
     text.erase(text.find(setting), setting.size());
     const std::string path = writeScenario(scratch, text);

@@ -22,7 +22,7 @@ using namespace seastate::core;
 
 namespace {
 
-constexpr double kG = 9.8;
+constexpr double kOpenFoamGravity = 9.8;
 
 /// The four nested lists of one patch dictionary, as OpenFOAM would read them.
 struct FoamWaves {
@@ -108,7 +108,7 @@ FoamWaves readWaves(const std::string& text, const std::string& patch) {
 
 /// irregularMultiDirectional::waveLength of v1912: 100 fixed-point steps L = L0 tanh(2 pi h / L).
 double foamWaveLength(double h, double period) {
-    const double l0 = kG * period * period / kTwoPi;
+    const double l0 = kOpenFoamGravity * period * period / kTwoPi;
     double l = l0;
     for (int i = 1; i <= 100; ++i) {
         l = l0 * std::tanh(kTwoPi * h / l);
@@ -229,7 +229,7 @@ TEST(OpenFoamWaves, RandomFrequenciesGiveOneRowPerComponent) {
 TEST(OpenFoamWaves, ConvertsOneComponent) {
     WaveComponent c;
     c.w = 1.2;
-    c.k = waveNumber(c.w, kG, 10.0);
+    c.k = waveNumber(c.w, kOpenFoamGravity, 10.0);
     c.theta = degToRad(60.0);
     c.phase = 1.0;
     c.amplitude = 0.4;

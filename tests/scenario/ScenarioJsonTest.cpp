@@ -23,7 +23,7 @@ std::string writeFile(const std::string& name, const std::string& content) {
 }
 
 /// The message parseScenarioText gives for text, or "" when it parses.
-std::string errorOf(const std::string& text) {
+std::string jsonErrorOf(const std::string& text) {
     try {
         app::parseScenarioText(text, "bad.json");
     } catch (const app::ScenarioError& error) {
@@ -182,7 +182,7 @@ TEST(ScenarioJson, MalformedScenariosSayWhatIsWrongAndWhere) {
          "bad.json: output.arrays[9]: expected a scenario of at most 500000 JSON values"},
     };
     for (const Case& c : cases) {
-        const std::string message = errorOf(c.text);
+        const std::string message = jsonErrorOf(c.text);
         EXPECT_EQ(message.rfind(c.message, 0), 0U)
             << "input: " << c.text << "\n got: " << message << "\n want: " << c.message << "...";
     }
@@ -194,17 +194,17 @@ TEST(ScenarioJson, UnknownNamesListEveryNameOfTheirTable) {
     const auto expected = [&](const std::string& key, const std::string& names) {
         return "bad.json: " + key + ": expected one of " + names + bogus;
     };
-    EXPECT_EQ(errorOf(R"({"spectrum": {"model": "bogus"}, )" + kWind + "}"),
+    EXPECT_EQ(jsonErrorOf(R"({"spectrum": {"model": "bogus"}, )" + kWind + "}"),
               expected("spectrum.model", core::joinedNames<core::SpectrumModel>("\"")));
-    EXPECT_EQ(errorOf(R"({"spectrum": {"frequencies": "bogus"}, )" + kWind + "}"),
+    EXPECT_EQ(jsonErrorOf(R"({"spectrum": {"frequencies": "bogus"}, )" + kWind + "}"),
               expected("spectrum.frequencies", core::joinedNames<core::FrequencySampling>("\"")));
-    EXPECT_EQ(errorOf(R"({"spreading": {"model": "bogus"}, )" + kWind + "}"),
+    EXPECT_EQ(jsonErrorOf(R"({"spreading": {"model": "bogus"}, )" + kWind + "}"),
               expected("spreading.model", core::joinedNames<core::SpreadingModel>("\"")));
-    EXPECT_EQ(errorOf(R"({"transition": {"mode": "bogus"}, )" + kWind + "}"),
+    EXPECT_EQ(jsonErrorOf(R"({"transition": {"mode": "bogus"}, )" + kWind + "}"),
               expected("transition.mode", core::joinedNames<core::TransitionMode>("\"")));
-    EXPECT_EQ(errorOf(R"({"output": {"compression": "bogus"}, )" + kWind + "}"),
+    EXPECT_EQ(jsonErrorOf(R"({"output": {"compression": "bogus"}, )" + kWind + "}"),
               expected("output.compression", core::joinedNames<core::Compression>("\"")));
-    EXPECT_EQ(errorOf(R"({"wind": [{"time": 0, "speed": 8, "change": "bogus"}]})"),
+    EXPECT_EQ(jsonErrorOf(R"({"wind": [{"time": 0, "speed": 8, "change": "bogus"}]})"),
               expected("wind[0].change", core::joinedNames<core::WindChange>("\"")));
 }
 
@@ -297,16 +297,16 @@ TEST(ScenarioJson, BadEditsSayWhatIsWrongAndWhere) {
     const auto edits = [](const std::string& inner) {
         return R"({"wind": [{"time": 0, "speed": 8}], "edits": )" + inner + "}";
     };
-    EXPECT_EQ(errorOf(edits(R"({"wnd": []})")),
+    EXPECT_EQ(jsonErrorOf(edits(R"({"wnd": []})")),
               "bad.json: edits.wnd: unknown key (expected one of: wind, viewpoint)");
-    EXPECT_EQ(errorOf(edits(R"({"wind": 3})")),
+    EXPECT_EQ(jsonErrorOf(edits(R"({"wind": 3})")),
               "bad.json: edits.wind: expected an array of edits, found the number 3");
-    EXPECT_EQ(errorOf(edits(R"({"wind": [{"time": 1, "speed": 9}]})")),
+    EXPECT_EQ(jsonErrorOf(edits(R"({"wind": [{"time": 1, "speed": 9}]})")),
               "bad.json: edits.wind[0].direction: missing (expected a number)");
-    EXPECT_EQ(errorOf(edits(R"({"wind": [{"time": 1, "speed": 109, "direction": 0}]})")),
+    EXPECT_EQ(jsonErrorOf(edits(R"({"wind": [{"time": 1, "speed": 109, "direction": 0}]})")),
               "bad.json: edits.wind[0].speed: expected a wind speed (m/s) in [0, 100], found 109");
     EXPECT_EQ(
-        errorOf(
+        jsonErrorOf(
             edits(R"({"viewpoint": [{"time": 2, "x": 0, "z": 0}, {"time": 1, "x": 0, "z": 0}]})")),
         "bad.json: edits.viewpoint[1].time: expected a time not before edits.viewpoint[0].time "
         "(2 s), found 1");

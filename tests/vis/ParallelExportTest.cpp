@@ -45,7 +45,7 @@ private:
     std::vector<const ExportFrame*> m_meshed;
 };
 
-ExportOptions options(const test::ScratchDir& dir) {
+ExportOptions parallelOptions(const test::ScratchDir& dir) {
     ExportOptions o;
     o.directory = dir.str();
     o.compression = Compression::Zlib;
@@ -88,7 +88,7 @@ TEST(ExportFrameCount, CountsBothEndsAndSurvivesRounding) {
 TEST(ParallelExport, WritesEveryFrameInOrderWithRealTimings) {
     test::ScratchDir dir;
     constexpr long long kFrames = 12;
-    ParallelExport exporter(options(dir), kArrayHeight | kArrayNormals, 2);
+    ParallelExport exporter(parallelOptions(dir), kArrayHeight | kArrayNormals, 2);
     std::vector<ExportProgress> seen;
     const ExportResult result = exporter.run(
         kFrames, TestSource(), {}, [&](const ExportProgress& now) { seen.push_back(now); });
@@ -121,7 +121,7 @@ TEST(ParallelExport, WritesEveryFrameInOrderWithRealTimings) {
 
 TEST(ParallelExport, AStopRequestEndsWithAValidSeries) {
     test::ScratchDir dir;
-    ParallelExport exporter(options(dir), kAllSurfaceArrays, 2);
+    ParallelExport exporter(parallelOptions(dir), kAllSurfaceArrays, 2);
     std::atomic<bool> stop{false};
     const ExportResult result = exporter.run(
         1000, TestSource(), [&] { return stop.load(); },
@@ -141,7 +141,7 @@ TEST(ParallelExport, AStopRequestEndsWithAValidSeries) {
 
 TEST(ParallelExport, AFailureKeepsEveryFrameBeforeIt) {
     test::ScratchDir dir;
-    ParallelExport exporter(options(dir), kArrayHeight, 2);
+    ParallelExport exporter(parallelOptions(dir), kArrayHeight, 2);
     const ExportResult result = exporter.run(20, TestSource(7));
     EXPECT_EQ(result.failure, "test source failed at frame 7");
     EXPECT_FALSE(result.stopped);
@@ -152,7 +152,7 @@ TEST(ParallelExport, AFailureKeepsEveryFrameBeforeIt) {
 
 TEST(ParallelExport, OneWriterThreadWritesTheSameSeries) {
     test::ScratchDir dir;
-    ParallelExport exporter(options(dir), kArrayHeight, 1);
+    ParallelExport exporter(parallelOptions(dir), kArrayHeight, 1);
     const ExportResult result = exporter.run(5, TestSource());
     EXPECT_TRUE(result.failure.empty()) << result.failure;
     expectSeriesInOrder(dir, 5);
@@ -161,7 +161,7 @@ TEST(ParallelExport, OneWriterThreadWritesTheSameSeries) {
 
 TEST(ParallelExport, RefusesNoWriterThreads) {
     test::ScratchDir dir;
-    EXPECT_THROW(ParallelExport(options(dir), kArrayHeight, 0), std::invalid_argument);
+    EXPECT_THROW(ParallelExport(parallelOptions(dir), kArrayHeight, 0), std::invalid_argument);
 }
 
 } // namespace

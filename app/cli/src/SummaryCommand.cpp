@@ -36,17 +36,17 @@ struct LiveState {
 };
 
 /// The units of the JSON document's numbers.
-const std::vector<Column> kUnits{{"wind_speed", "m/s"},  {"direction_deg", "deg"},
-                                 {"gravity", "m/s^2"},   {"fetch", "m"},
-                                 {"depth", "m"},         {"w_min", "rad/s"},
-                                 {"w_max", "rad/s"},     {"dw", "rad/s"},
-                                 {"w_peak", "rad/s"},    {"tp", "s"},
-                                 {"tm01", "s"},          {"tm02", "s"},
-                                 {"hs_full", "m"},       {"hs_band", "m"},
-                                 {"hs_components", "m"}, {"variance", "m^2"},
-                                 {"energy", "J/m^2"},    {"steepness", ""},
-                                 {"time", "s"},          {"hs_live", "m"},
-                                 {"hs_target", "m"}};
+const std::vector<Column> kSummaryUnits{{"wind_speed", "m/s"},  {"direction_deg", "deg"},
+                                        {"gravity", "m/s^2"},   {"fetch", "m"},
+                                        {"depth", "m"},         {"w_min", "rad/s"},
+                                        {"w_max", "rad/s"},     {"dw", "rad/s"},
+                                        {"w_peak", "rad/s"},    {"tp", "s"},
+                                        {"tm01", "s"},          {"tm02", "s"},
+                                        {"hs_full", "m"},       {"hs_band", "m"},
+                                        {"hs_components", "m"}, {"variance", "m^2"},
+                                        {"energy", "J/m^2"},    {"steepness", ""},
+                                        {"time", "s"},          {"hs_live", "m"},
+                                        {"hs_target", "m"}};
 
 /// A period (s), or null for a calm sea (which has none).
 void period(JsonFields& fields, const char* key, double value, bool calm) {
@@ -98,7 +98,7 @@ std::string summaryJson(const core::ComponentSet& set, const core::SeaDiagnostic
         fields.number("hs_target", live->model.hsTarget);
     }
     fields.open("units");
-    appendJsonUnits(out, kUnits);
+    appendJsonUnits(out, kSummaryUnits);
     fields.close();
     return out;
 }
