@@ -18,6 +18,25 @@ function(seastate_configure_target target)
   endif()
 endfunction()
 
+# Unity builds for the targets whose files share heavy headers (CLI11, GoogleTest, Eigen,
+# nlohmann/json): their sources are compiled 8 at a time, so that those headers are parsed, and
+# their inline functions and static objects generated, once per batch instead of once per file.
+# Names at file scope (anonymous namespaces, statics) must then be unique within the target.
+# SEASTATE_UNITY_BUILD=OFF compiles file by file (scripts/tidy.sh checks file by file either way).
+option(SEASTATE_UNITY_BUILD "Compile the targets with heavy headers in batches of 8 sources" ON)
+function(seastate_unity_build target)
+  if(NOT SEASTATE_UNITY_BUILD)
+    return()
+  endif()
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  # GCC's -Wsubobject-linkage flags a type from an anonymous namespace used in an included file
+  # (meant for headers); in a batch every source is an included file, so every test fixture in an
+  # anonymous namespace would be flagged.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+  endif()
+endfunction()
+
 # Embeds a text file from data/ as a C++ string so the library needs no data files at run time.
 function(seastate_embed_text output_cpp input_file symbol)
   file(READ "${input_file}" SEASTATE_EMBED_CONTENT)

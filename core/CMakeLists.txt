@@ -58,3 +58,4 @@ target_link_libraries(seastate_core PUBLIC Eigen3::Eigen Threads::Threads)
 # The evaluator runs its own threads (WorkerPool); Eigen must not start any inside them.
 target_compile_definitions(seastate_core PRIVATE EIGEN_DONT_PARALLELIZE)
 seastate_configure_target(seastate_core)
+seastate_unity_build(seastate_core)

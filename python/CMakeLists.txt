@@ -29,6 +29,7 @@ target_link_libraries(seastate_python PRIVATE seastate_scenario seastate_run Sea
 find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore IOXML)
 vtk_module_autoinit(TARGETS seastate_python MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_python)
+seastate_unity_build(seastate_python)
 # A shared module links core's, vis's, the input, measured, scenario and run libraries' objects: they must be
 # position independent.
 set_property(TARGET seastate_core seastate_vis seastate_input seastate_measured seastate_scenario

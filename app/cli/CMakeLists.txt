@@ -38,3 +38,5 @@ seastate_add_library(seastate_cli
   PUBLIC SeaState::core SeaState::vis seastate_input seastate_scenario seastate_run seastate_mpi CLI11::CLI11
          nlohmann_json::nlohmann_json Threads::Threads
 )
+# Every command includes CLI11 (about 6 s per file at -O2): compiled in batches.
+seastate_unity_build(seastate_cli)

@@ -27,6 +27,7 @@ target_compile_definitions(seastate_cli_tests PRIVATE
   SEASTATE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 add_dependencies(seastate_cli_tests seastate)
 seastate_configure_target(seastate_cli_tests)
+seastate_unity_build(seastate_cli_tests)
 gtest_discover_tests(seastate_cli_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)
 add_test(NAME cli.smoke COMMAND seastate summary)
 set_tests_properties(cli.smoke PROPERTIES LABELS cli)
@@ -55,4 +56,5 @@ target_compile_definitions(seastate_run_tests PRIVATE SEASTATE_EXECUTABLE="$<TAR
 add_dependencies(seastate_run_tests seastate)
 vtk_module_autoinit(TARGETS seastate_run_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_run_tests)
+seastate_unity_build(seastate_run_tests)
 gtest_discover_tests(seastate_run_tests PROPERTIES LABELS cli DISCOVERY_TIMEOUT 60)

@@ -46,4 +46,5 @@ target_include_directories(seastate_core_tests PRIVATE "${PROJECT_SOURCE_DIR}/co
 # MeasuredSpectrumTest reads the NDBC samples in data/ndbc.
 target_compile_definitions(seastate_core_tests PRIVATE SEASTATE_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 seastate_configure_target(seastate_core_tests)
+seastate_unity_build(seastate_core_tests)
 gtest_discover_tests(seastate_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)

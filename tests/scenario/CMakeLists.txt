@@ -11,4 +11,5 @@ target_compile_definitions(seastate_scenario_tests PRIVATE
   SEASTATE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios"
   SEASTATE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 seastate_configure_target(seastate_scenario_tests)
+seastate_unity_build(seastate_scenario_tests)
 gtest_discover_tests(seastate_scenario_tests PROPERTIES LABELS app DISCOVERY_TIMEOUT 60)

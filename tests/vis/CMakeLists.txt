@@ -25,5 +25,6 @@ target_include_directories(seastate_vis_tests PRIVATE "${PROJECT_SOURCE_DIR}/vis
 target_link_libraries(seastate_vis_tests PRIVATE SeaState::vis ${VTK_LIBRARIES} GTest::gtest_main)
 vtk_module_autoinit(TARGETS seastate_vis_tests MODULES ${VTK_LIBRARIES})
 seastate_configure_target(seastate_vis_tests)
+seastate_unity_build(seastate_vis_tests)
 gtest_discover_tests(seastate_vis_tests PROPERTIES LABELS vis DISCOVERY_TIMEOUT 60)
 
