@@ -2,6 +2,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 include(SeaStateTests)
+# The soak and OpenFOAM tests (labels soak, interop): the asan preset runs neither, so it does not
+# build them.
+option(SEASTATE_BUILD_SOAK_AND_INTEROP_TESTS "Build the soak and OpenFOAM interop tests" ON)
 
 add_subdirectory(display)
 
@@ -18,9 +21,13 @@ add_subdirectory(scenario)
 add_subdirectory(measured)
 add_subdirectory(bad_inputs)
 add_subdirectory(faults)
-add_subdirectory(interop)
+if(SEASTATE_BUILD_SOAK_AND_INTEROP_TESTS)
+  add_subdirectory(interop)
+endif()
 add_subdirectory(mpi)
-add_subdirectory(soak)
+if(SEASTATE_BUILD_SOAK_AND_INTEROP_TESTS)
+  add_subdirectory(soak)
+endif()
 if(SEASTATE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
