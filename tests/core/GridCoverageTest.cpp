@@ -13,7 +13,7 @@ using namespace seastate::core;
 namespace {
 
 /// Deep-water PM peak wavelength 2 pi g / w_p^2, w_p = (4 beta / 5)^(1/4) g / u (DESIGN.md 2.1).
-double pmPeakWavelength(double u, double g = 9.8) {
+double pmPeakWavelengthWithG(double u, double g = 9.8) {
     const double wp = std::pow(4.0 * 0.74 / 5.0, 0.25) * g / u;
     return 2.0 * M_PI * g / (wp * wp);
 }
@@ -27,7 +27,7 @@ TEST(GridCoverage, GridSideAgainstThePeakWavelengthsOfTheRun) {
     GridCoverage e = gridCoverage(s, s.grid, until, followsSea);
     // M d 2^(L-1) with d = (2 pi g / w_max^2) / 8.
     EXPECT_NEAR(e.gridSide, 128.0 * (2.0 * M_PI * 9.8 / 6.25 / 8.0) * 4.0, 1e-9);
-    EXPECT_NEAR(e.peakWavelength, pmPeakWavelength(10.0), 1e-6 * pmPeakWavelength(10.0));
+    EXPECT_NEAR(e.peakWavelength, pmPeakWavelengthWithG(10.0), 1e-6 * pmPeakWavelengthWithG(10.0));
     EXPECT_FALSE(e.tooSmall());
     GridSettings fixed{64, 2, 0.5}; // 64 cells of 0.5 m, 2 levels: 64 m
     e = gridCoverage(s, fixed, until, followsSea);
@@ -39,11 +39,11 @@ TEST(GridCoverage, GridSideAgainstThePeakWavelengthsOfTheRun) {
               {70.0, 20.0, 0.0, WindChange::Ramp}};
     until = 40.0; // half way up the ramp: 11.5 m/s
     e = gridCoverage(s, s.grid, until, followsSea);
-    EXPECT_NEAR(e.peakWavelength, pmPeakWavelength(11.5), 1e-6 * pmPeakWavelength(11.5));
+    EXPECT_NEAR(e.peakWavelength, pmPeakWavelengthWithG(11.5), 1e-6 * pmPeakWavelengthWithG(11.5));
     EXPECT_EQ(e.peakWavelengthTime, 40.0);
     until = 180.0;
     e = gridCoverage(s, s.grid, until, followsSea);
-    EXPECT_NEAR(e.peakWavelength, pmPeakWavelength(20.0), 1e-6 * pmPeakWavelength(20.0));
+    EXPECT_NEAR(e.peakWavelength, pmPeakWavelengthWithG(20.0), 1e-6 * pmPeakWavelengthWithG(20.0));
     EXPECT_EQ(e.peakWavelengthTime, 70.0);
     // A grid that follows the sea takes the gale's band spacing (w_max 1.2 rad/s, the eighth of
     // its 42.8 m shortest wave, which covers more than 4 of its 333 m peak wavelength).
@@ -60,6 +60,6 @@ TEST(GridCoverage, GridSideAgainstThePeakWavelengthsOfTheRun) {
     EXPECT_NEAR(e.gridSide, kAutoSpacingMax * 32.0, 1e-9); // 41.7 m, clamped at 10 m
     EXPECT_TRUE(e.tooSmall());
     e = gridCoverage(s, GridSettings{48, 3, 0.0}, until, followsSea); // 6.9 m > the band's 5.3 m
-    EXPECT_NEAR(e.gridSide, 4.0 * pmPeakWavelength(20.0), 1e-6 * pmPeakWavelength(20.0));
+    EXPECT_NEAR(e.gridSide, 4.0 * pmPeakWavelengthWithG(20.0), 1e-6 * pmPeakWavelengthWithG(20.0));
     EXPECT_FALSE(e.tooSmall());
 }

@@ -10,7 +10,7 @@
 namespace seastate::core {
 namespace {
 
-std::string show(double value) {
+std::string showFigure(double value) {
     std::ostringstream out;
     out.precision(3);
     out << value;
@@ -18,9 +18,9 @@ std::string show(double value) {
 }
 
 std::string describe(const ResourceEstimate& e) {
-    return show(e.gridPoints) + " grid points, up to " + show(e.components) + " components" +
+    return showFigure(e.gridPoints) + " grid points, up to " + showFigure(e.components) + " components" +
            (e.measuredBytes > 0.0
-                ? ", " + show(e.measuredBytes / 1e6) + " MB to read the measured records"
+                ? ", " + showFigure(e.measuredBytes / 1e6) + " MB to read the measured records"
                 : "");
 }
 
@@ -80,14 +80,14 @@ ResourceEstimate estimateResources(const Scenario& scenario) {
 
 void checkResourceLimits(const ResourceEstimate& e, const ResourceLimits& limits) {
     if (e.bytes > limits.maxBytes) {
-        throw ResourceLimitError("needs an estimated " + show(e.bytes / 1e9) + " GB of memory (" +
-                                 describe(e) + "); the cap is " + show(limits.maxBytes / 1e9) +
+        throw ResourceLimitError("needs an estimated " + showFigure(e.bytes / 1e9) + " GB of memory (" +
+                                 describe(e) + "); the cap is " + showFigure(limits.maxBytes / 1e9) +
                                  " GB (docs/limits.md)");
     }
     if (e.pointEvaluations > limits.maxPointEvaluations) {
-        throw ResourceLimitError("needs an estimated " + show(e.pointEvaluations) +
+        throw ResourceLimitError("needs an estimated " + showFigure(e.pointEvaluations) +
                                  " component-point evaluations per frame (" + describe(e) +
-                                 "); the cap is " + show(limits.maxPointEvaluations) +
+                                 "); the cap is " + showFigure(limits.maxPointEvaluations) +
                                  " (docs/limits.md)");
     }
 }
