@@ -130,22 +130,22 @@ TEST(ScenarioJson, TheFrequencyPeriodIsReadAndCheckedAsOnTheCommandLine) {
     EXPECT_EQ(s.seaParams(8.0, 0.0).repeatPeriod, 900.0);
     // The range ends [1, 1e7] s are accepted.
     for (const char* period : {"1", "1e7"}) {
-        EXPECT_EQ(errorOf(R"({"spectrum": {"frequency_period": )" + std::string(period) + "}, " +
-                          kWind + "}"),
+        EXPECT_EQ(jsonErrorOf(R"({"spectrum": {"frequency_period": )" + std::string(period) +
+                              "}, " + kWind + "}"),
                   "")
             << period;
     }
     // Past them, and whatever the sampling (as --frequency-period is checked), it is refused.
     for (const auto& [period, shown] :
          {std::pair{"0.5", "0.5"}, {"1.0000001e7", "10000001"}, {"-3600", "-3600"}, {"0", "0"}}) {
-        EXPECT_EQ(errorOf(R"({"spectrum": {"frequency_period": )" + std::string(period) + "}, " +
-                          kWind + "}"),
+        EXPECT_EQ(jsonErrorOf(R"({"spectrum": {"frequency_period": )" + std::string(period) +
+                              "}, " + kWind + "}"),
                   std::string("bad.json: spectrum.frequency_period: expected a period in [1, 1e7] "
                               "s, found ") +
                       shown)
             << period;
     }
-    EXPECT_EQ(errorOf(R"({"spectrum": {"frequency_period": "3600"}, )" + kWind + "}"),
+    EXPECT_EQ(jsonErrorOf(R"({"spectrum": {"frequency_period": "3600"}, )" + kWind + "}"),
               "bad.json: spectrum.frequency_period: expected a number, found the string \"3600\"");
 }
 
