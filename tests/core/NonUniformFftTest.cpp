@@ -10,10 +10,12 @@
 #include <cmath>
 #include <complex>
 #include <random>
+#include <utility>
 #include <vector>
 
 using seastate::core::kPi;
 using seastate::core::detail::NonUniformFft2d;
+using seastate::core::detail::nufftGridCandidates;
 using seastate::core::detail::nufftGridSize;
 using seastate::core::detail::nufftWidth;
 
@@ -43,14 +45,16 @@ Sources randomSources(int count, int planes, unsigned seed) {
     return s;
 }
 
-// Largest error over all outputs relative to sum |q| (the bound of every output).
-double relativeError(NonUniformFft2d& fft, const Sources& s) {
+// Largest error over all outputs relative to sum |q| (the bound of every output), with the
+// mirrors on the first `mirrored` planes (-1: all).
+double relativeError(NonUniformFft2d& fft, const Sources& s, int mirrored = -1) {
     const int planes = fft.planes();
+    mirrored = mirrored < 0 ? planes : mirrored;
     const auto count = static_cast<int>(s.x.size());
     fft.clear();
     for (int c = 0; c < count; ++c) {
         fft.spreadPair(s.x[c], s.z[c], &s.plus[static_cast<std::size_t>(c) * planes],
-                       &s.minus[static_cast<std::size_t>(c) * planes]);
+                       &s.minus[static_cast<std::size_t>(c) * planes], mirrored);
     }
     fft.transform();
     double norm = 0.0;
@@ -72,7 +76,7 @@ double relativeError(NonUniformFft2d& fft, const Sources& s) {
                     const double arg = s.x[c] * (ix - half) + s.z[c] * (iz - half);
                     const std::complex<double> e(std::cos(arg), std::sin(arg));
                     const std::size_t q = static_cast<std::size_t>(c) * planes + p;
-                    sum += s.plus[q] * e + s.minus[q] * std::conj(e);
+                    sum += s.plus[q] * e + (p < mirrored ? s.minus[q] * std::conj(e) : 0.0);
                 }
                 worst = std::max(worst, std::abs(sum - fft.value(ix, iz, p)) / norm);
             }
@@ -110,14 +114,24 @@ TEST(NonUniformFft, WidthFollowsTheToleranceRule) {
     EXPECT_EQ(nufftWidth(1e-6, 1.25), 11);
     EXPECT_THROW(nufftWidth(0.0, 2.0), std::invalid_argument);
     EXPECT_THROW(nufftWidth(1e-6, 3.0), std::invalid_argument);
-    EXPECT_EQ(nufftGridSize(129, 2.0, 7), 270);
-    EXPECT_EQ(nufftGridSize(129, 1.25, 11), 162);
+    EXPECT_THROW(nufftWidth(1e-6, 1.2), std::invalid_argument);
+    // The FFT sizes skip 270 = 2 3^3 5 and 162 = 2 3^4 (slow per cell) and 250 = 2 5^3.
+    EXPECT_EQ(nufftGridSize(129, 2.0, 7), 288);
+    EXPECT_EQ(nufftGridSize(129, 1.25, 11), 180);
+    EXPECT_EQ(nufftGridSize(9, 2.0, 13), 30); // at least two kernel widths
+    EXPECT_EQ(nufftGridCandidates(129), (std::vector<int>{180, 192, 200, 240, 256, 288, 300, 320}));
+    // An exact ratio n / modes gives n back.
+    for (const int n : nufftGridCandidates(129)) {
+        EXPECT_EQ(nufftGridSize(129, static_cast<double>(n) / 129, 8), n);
+    }
 }
 
 TEST(NonUniformFft, MatchesTheDirectSumToTheWidthRule) {
     const Sources s = randomSources(300, 3, 7U);
-    for (const double sigma : {2.0, 1.25}) {
-        for (const double tol : {1e-4, 1e-6, 1e-9}) {
+    // Every oversampling the chooser may pick for this size (1.38 to 2.46), each exactly.
+    for (const int grid : nufftGridCandidates(65)) {
+        const double sigma = grid / 65.0;
+        for (const double tol : {1e-4, 1e-6, 1e-7, 1e-9}) {
             NonUniformFft2d fft(65, 3, nufftWidth(tol, sigma), sigma);
             const double error = relativeError(fft, s);
             // The rule's tolerance bounds the error relative to sum |q| (the worst case; random
@@ -126,6 +140,18 @@ TEST(NonUniformFft, MatchesTheDirectSumToTheWidthRule) {
             std::printf("sigma %.2f width %2d grid %3d: relative error %.2e (tolerance %.0e)\n",
                         sigma, fft.width(), fft.gridSize(), error, tol);
         }
+    }
+}
+
+TEST(NonUniformFft, EveryPlaneShapeMatchesTheDirectSum) {
+    // The vector kernels of the field counts a frame asks for (2 planes: displacement, one
+    // mirrored; 4: all fields, three mirrored) and the generic loop, with and without mirrors.
+    const std::pair<int, int> shapes[] = {{2, 2}, {2, 1}, {4, 4}, {4, 3}, {3, 1}, {1, 0}};
+    for (const auto& [planes, mirrored] : shapes) {
+        const Sources s = randomSources(200, planes, 13U);
+        NonUniformFft2d fft(65, planes, nufftWidth(1e-7, 2.0), 2.0);
+        EXPECT_LT(relativeError(fft, s, mirrored), 1e-7)
+            << planes << " planes, " << mirrored << " mirrored";
     }
 }
 

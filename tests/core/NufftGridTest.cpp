@@ -193,7 +193,7 @@ TEST(NufftGrid, ATooNarrowKernelFailsTheComparison) {
     };
     const double tolerance = displacementTolerance(set.components);
     EXPECT_LE(worst(1e-7), tolerance);
-    EXPECT_LE(worst(1e-7, 1.25), tolerance); // both oversamplings the chooser picks from
+    EXPECT_LE(worst(1e-7, 1.25), tolerance); // the narrowest FFT the chooser picks from
     EXPECT_GT(worst(1e-2), tolerance);       // nufftWidth(1e-2, 2) = 3 taps
     std::printf("one level, 8 taps: %.2e m, 3 taps: %.2e m (tolerance %.2e m)\n", worst(1e-7),
                 worst(1e-2), tolerance);
@@ -234,4 +234,32 @@ TEST(NufftGrid, SwitchingOversamplingsReusesTheirPlans) {
     EXPECT_EQ(level.shapeCount(), 2U);
     level.evaluate(prep, lattice, kAll, kAll, detail::activeFields(kAllFields), {1e-7, 2.0});
     EXPECT_EQ(level.shapeCount(), 3U); // another plane count is another shape
+}
+
+TEST(NufftGrid, ALevelKeepsItsOversamplingWhileItIsNearlyTheCheapest) {
+    // A component count drifting across the boundary between two candidates must not re-plan
+    // FFTW on every frame: the last frame's settings stay while within kKeepShape of the best.
+    const int modes = 129;
+    const std::size_t vertices = 16641;
+    int kept = 0, replaced = 0;
+    for (const int components : {300, 3000, 30000}) {
+        const detail::NufftSettings best =
+            detail::cheaperSettings(components, modes, vertices, 3, false, 1e-7);
+        const double bestCost = detail::nufftCost(components, modes, vertices, 3, false, best);
+        for (const int grid : detail::nufftGridCandidates(modes)) {
+            const detail::NufftSettings previous{1e-7, static_cast<double>(grid) / modes};
+            const detail::NufftSettings chosen =
+                detail::cheaperSettings(components, modes, vertices, 3, false, 1e-7, &previous);
+            const double cost = detail::nufftCost(components, modes, vertices, 3, false, previous);
+            if (cost <= detail::kKeepShape * bestCost) {
+                EXPECT_EQ(chosen.sigma, previous.sigma) << components << " components, " << grid;
+                kept += chosen.sigma != best.sigma ? 1 : 0;
+            } else {
+                EXPECT_EQ(chosen.sigma, best.sigma) << components << " components, " << grid;
+                ++replaced;
+            }
+        }
+    }
+    EXPECT_GT(kept, 0);     // a near-best other shape was kept
+    EXPECT_GT(replaced, 0); // and a far one replaced
 }

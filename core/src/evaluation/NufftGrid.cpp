@@ -2,6 +2,7 @@
 // non-uniform FFTs of the components, two real fields per complex transform.
 #include "evaluation/NufftGrid.h"
 
+#include "evaluation/NufftSpread.h"
 #include "evaluation/Sincos.h"
 
 #include <algorithm>
@@ -82,7 +83,8 @@ void NufftLevel::evaluate(const PreparedComponents& prep, const LevelLattice& la
 // phi - w t, q = w e^{i psi} (cosine type) or -i w e^{i psi} (sine type). Two real fields F1, F2
 // pack into one complex sum: Re(Z) = (Z + conj Z) / 2 gives
 //   F1 + i F2 = sum_c (q1 + i q2)/2 e^{i xi . n} + (conj q1 + i conj q2)/2 e^{-i xi . n},
-// a source at xi and its mirror at -xi (one kernel evaluation for both).
+// a source at xi and its mirror at -xi (one kernel evaluation for both). An odd field count's
+// last field is the real part of sum_c q1 e^{i xi . n} alone: no mirror, half the spreading.
 void NufftLevel::run(const PreparedComponents& prep, int first, int last, NonUniformFft2d& fft) {
     const std::size_t n = prep.size();
     const double s = m_lattice.spacing;
@@ -110,6 +112,7 @@ void NufftLevel::run(const PreparedComponents& prep, int first, int last, NonUni
             sine[slot] = kSineField[id];
         }
     }
+    const int mirrored = m_set.count / 2; // the planes that hold two fields
     fft.clear();
     for (std::size_t i = 0; i < count; ++i) {
         const std::size_t c = first + i;
@@ -126,11 +129,14 @@ void NufftLevel::run(const PreparedComponents& prep, int first, int last, NonUni
                 re[h] = sine[slot] ? w * sinPsi : w * cosPsi;
                 im[h] = sine[slot] ? -w * cosPsi : w * sinPsi;
             }
-            // (q1 + i q2) / 2 and (conj q1 + i conj q2) / 2.
-            m_plus[p] = {0.5 * (re[0] - im[1]), 0.5 * (im[0] + re[1])};
-            m_minus[p] = {0.5 * (re[0] + im[1]), 0.5 * (re[1] - im[0])};
+            if (p < mirrored) { // (q1 + i q2) / 2 and (conj q1 + i conj q2) / 2
+                m_plus[p] = {0.5 * (re[0] - im[1]), 0.5 * (im[0] + re[1])};
+                m_minus[p] = {0.5 * (re[0] + im[1]), 0.5 * (re[1] - im[0])};
+            } else { // q1 alone
+                m_plus[p] = {re[0], im[0]};
+            }
         }
-        fft.spreadPair(prep.kx()[c] * s, prep.kz()[c] * s, m_plus.data(), m_minus.data());
+        fft.spreadPair(prep.kx()[c] * s, prep.kz()[c] * s, m_plus.data(), m_minus.data(), mirrored);
     }
     fft.transform();
 }
@@ -142,23 +148,28 @@ void NufftLevel::writeBlock(const GridBlock& g, const float* fade, unsigned fiel
     const int oz = static_cast<int>(std::lround((g.originZ - m_lattice.minZ) / s));
     const int modes = m_lattice.modes;
     const int planes = m_keep->planes();
-    const std::complex<double>* keep = m_keep->values();
-    const std::complex<double>* faded = m_hasFade ? m_fade->values() : nullptr;
+    // Slot k is the real (even k) or imaginary part of plane k / 2: double k / 2 * 2 + k % 2 of
+    // a cell read as doubles.
+    const auto* keep = reinterpret_cast<const double*>(m_keep->values());
+    const auto* faded = m_hasFade ? reinterpret_cast<const double*>(m_fade->values()) : nullptr;
+    const int count = m_set.count;
     double f[kFieldCount] = {};
     for (int iz = 0; iz < g.nz; ++iz) {
+        const std::size_t row = g.firstVertex + static_cast<std::size_t>(iz) * g.nx;
+        const std::size_t first = 2 * (static_cast<std::size_t>(oz + iz) * modes + ox) * planes;
         for (int ix = 0; ix < g.nx; ++ix) {
-            const std::size_t v = g.firstVertex + static_cast<std::size_t>(iz) * g.nx + ix;
-            const std::size_t cell =
-                (static_cast<std::size_t>(oz + iz) * modes + (ox + ix)) * planes;
-            const double weight = faded != nullptr ? fade[v] : 0.0;
-            for (int slot = 0; slot < m_set.count; ++slot) {
-                const std::complex<double> a = keep[cell + slot / 2];
-                double value = slot % 2 == 0 ? a.real() : a.imag();
-                if (faded != nullptr) {
-                    const std::complex<double> b = faded[cell + slot / 2];
-                    value += weight * (slot % 2 == 0 ? b.real() : b.imag());
+            const std::size_t v = row + ix;
+            const double* a = keep + first + static_cast<std::size_t>(2 * planes) * ix;
+            if (faded == nullptr) {
+                for (int slot = 0; slot < count; ++slot) {
+                    f[m_set.ids[slot]] = a[slot];
                 }
-                f[m_set.ids[slot]] = value;
+            } else {
+                const double* b = faded + first + static_cast<std::size_t>(2 * planes) * ix;
+                const double weight = fade[v];
+                for (int slot = 0; slot < count; ++slot) {
+                    f[m_set.ids[slot]] = a[slot] + weight * b[slot];
+                }
             }
             writeOutputs(f, v, fields, out);
         }
@@ -166,23 +177,23 @@ void NufftLevel::writeBlock(const GridBlock& g, const float* fade, unsigned fiel
 }
 
 // Cost model. Constants from bench_evaluate's denseSea cases on the reference machine (2-core AMD
-// EPYC Zen 5, default x86-64-v3 build with the run-time AVX-512 product kernel, one thread,
-// other builds running; docs/evaluator.md, "The NUFFT path"):
+// EPYC Zen 5, default x86-64-v3 build with the run-time AVX-512 product kernel, one thread;
+// docs/evaluator.md, "The NUFFT path"):
 //  - direct: 1.44 ms for K = 336 and 8 fields on 41 473 vertices (1.3e-11 s per
 //    component-vertex-field), rising to 2.5-3.7e-11 at K = 2688 as the tables outgrow the caches
 //    (the 1 + K / 3000 factor);
-//  - NUFFT (sigma 2, 8 taps), one level of the default grid timed alone: 0.74 / 1.34 ms at K = 336
-//    for 2 / 4 planes (about 0.34 ms per plane of 270^2 cells: 3.1e-10 s per cell and log2(cells),
-//    with the grid's zeroing and the deconvolution), 3.2 / 4.8 ms at K = 21 504: per component
-//    9e-9 s per tap per dimension (kernel fit, phases, indices) plus 3.5e-10 s per tap^2 and
-//    plane; at sigma = 1.25 (13 taps) the same constants give 0.33 / 5.3 ms against 0.38 / 6.0;
+//  - NUFFT, one level's transform timed alone with 21 504 sources and 2 planes: spreading 90,
+//    124, 129 and 151 ns a source for w = 8, 9, 10 and 11 (the x taps padded to the unrolled
+//    width: 8, 10, 10, 12), 4.65e-9 s per tap per dimension (kernel fit, indices) plus 4.1e-10 s
+//    per tap^2 and plane; the FFT with its deconvolution 0.26, 0.42, 0.48 and 0.69 ms for 180^2,
+//    240^2, 256^2 and 300^2 (2.3-2.6e-10 s per cell, log2(cells) and plane);
 //  - writing a vertex from the lattice (normals normalised): 8e-9 s.
 namespace {
 constexpr double kDirectPerTerm = 1.3e-11;
 constexpr double kDirectCacheComponents = 3000.0;
-constexpr double kSpreadPerComponentTap = 9e-9;
-constexpr double kSpreadPerTapPlane = 3.5e-10;
-constexpr double kFftPerCellLog = 3.1e-10;
+constexpr double kSpreadPerComponentTap = 4.65e-9;
+constexpr double kSpreadPerTapPlane = 4.1e-10;
+constexpr double kFftPerCellLog = 2.35e-10;
 constexpr double kWritePerVertex = 8e-9;
 } // namespace
 
@@ -198,23 +209,32 @@ double nufftCost(int components, int modes, std::size_t vertices, int fieldCount
     const int planes = (fieldCount + 1) / 2;
     const double cells = static_cast<double>(grid) * grid;
     const int transforms = fades ? 2 : 1;
-    return components *
-               (kSpreadPerComponentTap * width + kSpreadPerTapPlane * width * width * planes) +
+    return components * (kSpreadPerComponentTap * width +
+                         kSpreadPerTapPlane * width * spread::unrolledWidth(width) * planes) +
            transforms * planes * kFftPerCellLog * cells * std::log2(cells) +
            kWritePerVertex * static_cast<double>(vertices);
 }
 
 NufftSettings cheaperSettings(int components, int modes, std::size_t vertices, int fieldCount,
-                              bool fades, double relativeTolerance) {
-    NufftSettings best{relativeTolerance, kNufftSigmas[0]};
-    double bestCost = nufftCost(components, modes, vertices, fieldCount, fades, best);
-    for (const double sigma : kNufftSigmas) {
-        const NufftSettings s{relativeTolerance, sigma};
+                              bool fades, double relativeTolerance, const NufftSettings* previous) {
+    NufftSettings best{relativeTolerance, 2.0};
+    double bestCost = std::numeric_limits<double>::infinity();
+    for (const int grid : nufftGridCandidates(modes)) {
+        const NufftSettings s{relativeTolerance, static_cast<double>(grid) / modes};
         const double cost = nufftCost(components, modes, vertices, fieldCount, fades, s);
         if (cost < bestCost) {
             best = s;
             bestCost = cost;
         }
+    }
+    // Hysteresis: a new shape costs an FFTW plan (0.3-0.4 s with FFTW_MEASURE), so the level keeps
+    // its oversampling while that stays within kKeepShape of the best, and a component count
+    // drifting across a boundary between two candidates does not re-plan.
+    if (previous != nullptr && previous->relativeTolerance == relativeTolerance &&
+        previous->sigma >= kNufftMinSigma && previous->sigma <= kNufftMaxSigma &&
+        nufftCost(components, modes, vertices, fieldCount, fades, *previous) <=
+            kKeepShape * bestCost) {
+        return *previous;
     }
     return best;
 }

@@ -70,10 +70,6 @@ private:
     std::vector<double> m_psi, m_sinPsi, m_cosPsi; // per component of a run
 };
 
-/// The oversamplings the grid path chooses from: 2 (narrow kernel, larger FFT) and 1.25 (wider
-/// kernel, an FFT 2.8 times smaller), whichever the cost model finds cheaper for the level.
-inline constexpr double kNufftSigmas[2] = {2.0, 1.25};
-
 /// Estimated time (s) of one level by each path, from the constants measured on the reference
 /// machine (NufftGrid.cpp): K components, `vertices` of the level, a lattice of `modes` per side,
 /// `fieldCount` real fields, `threads` threads for the direct sum, `fades` when the level has a
@@ -81,8 +77,14 @@ inline constexpr double kNufftSigmas[2] = {2.0, 1.25};
 double directCost(int components, std::size_t vertices, int fieldCount, int threads);
 double nufftCost(int components, int modes, std::size_t vertices, int fieldCount, bool fades,
                  const NufftSettings& settings);
-/// The settings of kNufftSigmas with the lower nufftCost.
+/// The settings of the lowest nufftCost over the oversamplings n / modes of nufftGridCandidates:
+/// a narrow kernel on a larger FFT for many components, a wider one on a smaller FFT for few.
+/// `previous` (null: none), the level's settings of the last frame, is kept while its cost is
+/// within kKeepShape of the lowest.
 NufftSettings cheaperSettings(int components, int modes, std::size_t vertices, int fieldCount,
-                              bool fades, double relativeTolerance);
+                              bool fades, double relativeTolerance,
+                              const NufftSettings* previous = nullptr);
+/// How much dearer than the cheapest the last frame's settings may be and still be kept.
+inline constexpr double kKeepShape = 1.2;
 
 } // namespace seastate::core::detail

@@ -322,6 +322,7 @@ struct SurfaceEvaluator::Impl {
     GridPath gridPath = GridPath::automatic;
     double nufftTolerance = detail::NufftSettings{}.relativeTolerance;
     std::vector<detail::NufftSettings> levelSettings; // per level, the cheaper oversampling
+    std::vector<char> settingsChosen;                 // per level, whether it has one yet
     std::vector<GridPath> levelPaths;                 // the path of each level in the current call
     std::vector<detail::LevelLattice> lattices;
     std::vector<detail::NufftLevel> nufftLevels;
@@ -390,6 +391,7 @@ void SurfaceEvaluator::Impl::choosePaths(const std::vector<GridBlock>& blocks, i
     levelPaths.assign(static_cast<std::size_t>(levels), GridPath::direct);
     lattices.resize(static_cast<std::size_t>(levels));
     levelSettings.resize(static_cast<std::size_t>(levels));
+    settingsChosen.resize(static_cast<std::size_t>(levels), 0);
     nufftOrder.clear();
     std::vector<std::size_t>& vertices = levelVertices;
     vertices.assign(static_cast<std::size_t>(levels), 0);
@@ -408,8 +410,11 @@ void SurfaceEvaluator::Impl::choosePaths(const std::vector<GridBlock>& blocks, i
         }
         const int kKeep = level + 1 < levels ? kept[level + 1] : kept[level];
         const bool fades = kKeep < kept[level];
+        const bool chosen = settingsChosen[level] != 0;
         levelSettings[level] = detail::cheaperSettings(
-            kept[level], lattices[level].modes, vertices[level], fieldCount, fades, nufftTolerance);
+            kept[level], lattices[level].modes, vertices[level], fieldCount, fades, nufftTolerance,
+            chosen ? &levelSettings[level] : nullptr);
+        settingsChosen[level] = 1;
         bool useNufft = gridPath == GridPath::nufft;
         if (gridPath == GridPath::automatic) {
             // The direct sum runs on every thread; the NUFFT levels one per thread.
