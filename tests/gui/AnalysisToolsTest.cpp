@@ -3,6 +3,7 @@
 // SimulationController does without a window (seeks replay the session, the gauges' records and
 // their CSV) is SimulationControllerTest's; the timeline's arithmetic is TimelineScaleTest's.
 #include "ShownWindow.h"
+#include "SmallScenario.h"
 
 #include <seastate/app/gui/docks/ChartsDock.h>
 #include <seastate/app/gui/docks/DirectionsDock.h>
@@ -48,15 +49,6 @@
 using namespace seastate;
 
 namespace {
-
-core::Scenario smallScenario() {
-    core::Scenario scenario;
-    scenario.grid.cells = 16;
-    scenario.grid.levels = 2;
-    scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
-                     {0.8, 12.0, 0.4, core::WindChange::Ramp}};
-    return scenario;
-}
 
 using core::kPi;
 
@@ -162,7 +154,7 @@ class AnalysisToolsTest : public QObject {
 private slots:
     void stepsAndSliderMoveTheWindowsTime() {
         QTemporaryDir settings;
-        const auto window = test::shownWindow(smallScenario(), QSize(1024, 700));
+        const auto window = test::shownWindow(test::smallScenario(), QSize(1024, 700));
         QVERIFY(window);
         for (int i = 0; i < 10; ++i) {
             window->frame();
@@ -195,7 +187,7 @@ private slots:
         QCOMPARE(window->scene().overlays().spectrum().hs,
                  window->controller().info().hsComponents);
         slider->setValue(10); // 0.5 s, in the ramp from 8 to 12 m/s that ends at 0.8 s
-        core::SeaSession reference(smallScenario());
+        core::SeaSession reference(test::smallScenario());
         reference.advanceTo(0.5);
         QCOMPARE(window->controller().windSpeed(), reference.model().windSpeed());
         QVERIFY(window->controller().windSpeed() < 12.0);
@@ -205,7 +197,7 @@ private slots:
     }
 
     void aClickOnTheSeaPlacesAGaugeThere() {
-        const auto window = test::shownWindow(smallScenario());
+        const auto window = test::shownWindow(test::smallScenario());
         QVERIFY(window);
         app::GaugeDock* dock = window->gauges();
         QVERIFY(!dock->isVisible());
@@ -298,7 +290,7 @@ private slots:
     void chartsBehindAnotherTabAreNotDrawn() {
         // A dock behind another's tab stays "visible" as a widget: the Charts dock must not draw
         // its charts (nor the Gauges dock refresh) while the other tab is in front.
-        const auto window = test::shownWindow(smallScenario());
+        const auto window = test::shownWindow(test::smallScenario());
         QVERIFY(window);
         app::ChartsDock* charts = window->parts().charts;
         QVERIFY(charts->shown());

@@ -2,6 +2,8 @@
 // sea it showed, a wind set after a seek back rewrites the later edits, and the wave gauges'
 // records are the surface at the gauge at each sample time, follow seeks, are capped and write a
 // CSV that reads back.
+#include "SmallScenario.h"
+
 #include <seastate/app/gui/window/SimulationController.h>
 #include <seastate/core/records/RecordStatistics.h>
 #include <seastate/core/records/WaveGauge.h>
@@ -23,15 +25,6 @@
 using namespace seastate;
 
 namespace {
-
-core::Scenario smallScenario() {
-    core::Scenario scenario;
-    scenario.grid.cells = 16;
-    scenario.grid.levels = 2;
-    scenario.wind = {{0.0, 8.0, 0.0, core::WindChange::Step},
-                     {0.8, 12.0, 0.4, core::WindChange::Ramp}};
-    return scenario;
-}
 
 /// The surface's points and every point array, in order.
 std::vector<double> surfaceValues(app::SimulationController& controller) {
@@ -60,8 +53,8 @@ TEST(SimulationController, seekBackReplaysTheSeaItShowed) {
     // Frames of irregular length with a run of wind edits and a viewpoint moved by hand; a
     // seek back to 1.3 s shows, bit for bit, what a controller stepped straight there shows,
     // and a seek forward again the sea of the first pass.
-    app::SimulationController shown(smallScenario());
-    app::SimulationController straight(smallScenario());
+    app::SimulationController shown(test::smallScenario());
+    app::SimulationController straight(test::smallScenario());
     shown.setSurfaceArrays(vis::kAllSurfaceArrays);
     straight.setSurfaceArrays(vis::kAllSurfaceArrays);
     const auto play = [](app::SimulationController& c, int frames) {
@@ -99,7 +92,7 @@ TEST(SimulationController, seekBackReplaysTheSeaItShowed) {
 }
 
 TEST(SimulationController, aWindSetAfterASeekBackRewritesTheLaterEdits) {
-    app::SimulationController controller(smallScenario());
+    app::SimulationController controller(test::smallScenario());
     for (int i = 0; i < 60; ++i) {
         controller.advance(1.0 / 30.0);
         if (i == 10 || i == 50) {
@@ -121,7 +114,7 @@ TEST(SimulationController, aWindSetAfterASeekBackRewritesTheLaterEdits) {
 TEST(SimulationControllerGauges, recordTheSurfaceAtTheirPositionAtEachSampleTime) {
     // Frames of irregular length through a ramp; each sample is the Eulerian gauge of a
     // session stepped straight to the sample's time (to the solver's tolerance), every 0.1 s.
-    app::SimulationController controller(smallScenario());
+    app::SimulationController controller(test::smallScenario());
     controller.addGauge(3.7, -2.2);
     for (int i = 0; i < 90; ++i) {
         controller.advance(0.013 + 0.011 * (i % 3));
@@ -129,7 +122,7 @@ TEST(SimulationControllerGauges, recordTheSurfaceAtTheirPositionAtEachSampleTime
     const core::GaugeRecord& record = controller.gauges().gauges().front();
     ASSERT_GE(record.t.size(), 15U);
     ASSERT_DOUBLE_EQ(record.t.front(), 0.0);
-    core::SeaSession straight(smallScenario());
+    core::SeaSession straight(test::smallScenario());
     for (std::size_t i = 0; i < record.t.size(); ++i) {
         ASSERT_NEAR(record.t[i], 0.1 * static_cast<double>(i), 1e-12);
         straight.advanceTo(record.t[i]);
@@ -155,7 +148,7 @@ TEST(SimulationControllerGauges, recordTheSurfaceAtTheirPositionAtEachSampleTime
 
 TEST(SimulationControllerGauges, csvHasTheProbesColumnsAndReadsBack) {
     // Gauge 2 is placed 1 s after gauge 1: its cells before its first sample are empty.
-    app::SimulationController controller(smallScenario());
+    app::SimulationController controller(test::smallScenario());
     controller.addGauge(0.0, 0.0);
     controller.seek(1.0);
     controller.addGauge(5.0, 5.0);
@@ -180,7 +173,7 @@ TEST(SimulationControllerGauges, csvHasTheProbesColumnsAndReadsBack) {
 TEST(SimulationControllerGauges, gaugesAndTheirRecordsAreCapped) {
     // At most kMaxGauges gauges; a record keeps its last kMaxSeconds (one sample a tenth of a
     // second), the older samples dropped.
-    app::SimulationController controller(smallScenario());
+    app::SimulationController controller(test::smallScenario());
     controller.addGauge(0.0, 0.0);
     for (std::size_t i = 1; i < core::GaugeRecords::kMaxGauges; ++i) {
         controller.removeGauge(i); // out of range: ignored
