@@ -131,7 +131,7 @@ bool tooltipNamesTheComponent(QWidget* view, const std::vector<std::array<double
     const std::array<double, 2> mouse = moveMouseTo(view, pixels[loneliestPoint(pixels)]);
     const QString named = QStringLiteral("id %1\n").arg(ids[nearestTo(pixels, mouse)]);
     if (!QToolTip::text().contains(named)) {
-        qWarning("tooltip \"%s\" does not name \"%s\"", qPrintable(QToolTip::text()),
+        qWarning(R"(tooltip "%s" does not name "%s")", qPrintable(QToolTip::text()),
                  qPrintable(named));
         return false;
     }
@@ -334,7 +334,7 @@ private slots:
                                 vis::amplitudeChartX(shown.w[c], shown.dw[c], shown.relative[c]),
                                 shown.amplitude[c]));
         }
-        QWidget* chartsView = window->findChild<QWidget*>(QStringLiteral("chartsView"));
+        auto* chartsView = window->findChild<QWidget*>(QStringLiteral("chartsView"));
         QVERIFY(chartsView != nullptr);
         QVERIFY(tooltipNamesTheComponent(chartsView, pixels, shown.id));
         // Far from every marker: no tooltip.
