@@ -51,3 +51,13 @@ target_compile_definitions(seastate_core_tests PRIVATE SEASTATE_DATA_DIR="${PROJ
 seastate_configure_target(seastate_core_tests)
 seastate_unity_build(seastate_core_tests)
 gtest_discover_tests(seastate_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+
+# The grid evaluator's frames allocate nothing after the first (the NUFFT case disabled until it
+# holds): its own executable, since it replaces malloc for the whole process (never in a unity
+# batch). Not under the sanitizers, whose runtimes own malloc.
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_executable(seastate_frame_allocation_tests FrameAllocationTest.cpp)
+  target_link_libraries(seastate_frame_allocation_tests PRIVATE SeaState::core GTest::gtest_main)
+  seastate_configure_target(seastate_frame_allocation_tests)
+  gtest_discover_tests(seastate_frame_allocation_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
+endif()
