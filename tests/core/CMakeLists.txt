@@ -58,6 +58,7 @@ gtest_discover_tests(seastate_core_tests PROPERTIES LABELS core DISCOVERY_TIMEOU
 if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_executable(seastate_frame_allocation_tests FrameAllocationTest.cpp)
   target_link_libraries(seastate_frame_allocation_tests PRIVATE SeaState::core GTest::gtest_main)
+  target_include_directories(seastate_frame_allocation_tests PRIVATE "${PROJECT_SOURCE_DIR}/core/src")
   seastate_configure_target(seastate_frame_allocation_tests)
   gtest_discover_tests(seastate_frame_allocation_tests PROPERTIES LABELS core DISCOVERY_TIMEOUT 60)
 endif()

@@ -4,6 +4,8 @@
 // by counters that forward to glibc's own allocator, which catches operator new (libstdc++ calls
 // malloc), Eigen's buffers (malloc) and FFTW's (memalign) alike. The replacement holds for the
 // whole process, so this file is an executable of its own (never batched in a unity build).
+#include "evaluation/NonUniformFft.h"
+
 #include <seastate/core/evaluation/SurfaceEvaluator.h>
 #include <seastate/core/grid/ViewGrid.h>
 #include <seastate/core/spectra/ComponentSet.h>
@@ -14,12 +16,14 @@
 
 #include <atomic>
 #include <cerrno>
+#include <complex>
 #include <cstddef>
 #include <cstdio>
 #include <cstdlib>
 #include <malloc.h>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace seastate::core;
@@ -221,10 +225,38 @@ TEST(FrameAllocations, directPathFramesAllocateNothingAfterTheFirst) {
     expectNoAllocationAfterTheFirstFrame(GridPath::direct);
 }
 
-// Disabled: the NUFFT path still allocates on every frame. FFTW_MEASURE picks dft-buffered plans
-// for the interleaved planes of NonUniformFft2d, and their execute allocates its copy buffers
-// each time (fftw_malloc, by memalign): grid side + 1 allocations per transform, 815 per frame
-// here. Enable it with the change that removes them (docs/evaluator.md, "No allocation per frame").
-TEST(FrameAllocations, DISABLED_nufftPathFramesAllocateNothingAfterTheFirst) {
+// The NUFFT's FFTW plans are made without buffered algorithms, whose execute allocates a copy
+// buffer per plane each time (815 allocations a frame here with the buffered in-place plans).
+TEST(FrameAllocations, nufftPathFramesAllocateNothingAfterTheFirst) {
     expectNoAllocationAfterTheFirstFrame(GridPath::nufft);
+}
+
+TEST(FrameAllocations, everyNufftShapeTransformsWithoutAllocating) {
+    // Every FFT size the chooser may pick for the default 128-cell lattice, and a 256-cell one's
+    // ends, at every plane count: FFTW's plan for it must not allocate on execute, whatever
+    // algorithm FFTW_MEASURE settles on.
+    using seastate::core::detail::NonUniformFft2d;
+    using seastate::core::detail::nufftGridCandidates;
+    using seastate::core::detail::nufftWidth;
+    std::vector<std::pair<int, int>> shapes; // modes, grid
+    for (const int grid : nufftGridCandidates(129)) {
+        shapes.emplace_back(129, grid);
+    }
+    const std::vector<int> large = nufftGridCandidates(257);
+    shapes.emplace_back(257, large.front());
+    shapes.emplace_back(257, large.back());
+    for (const auto& [modes, grid] : shapes) {
+        for (const int planes : {1, 2, 3, 4}) {
+            const double sigma = static_cast<double>(grid) / modes;
+            NonUniformFft2d fft(modes, planes, nufftWidth(1e-7, sigma), sigma);
+            fft.transform(); // a first execute may set things up
+            const std::size_t before = allocationCount.load();
+            fft.clear();
+            const std::complex<double> q[4] = {{1.0, 0.5}, {0.25, -1.0}, {0.5, 0.5}, {-1.0, 0.0}};
+            fft.spreadPair(0.3, -1.2, q, q, planes);
+            fft.transform();
+            EXPECT_EQ(allocationCount.load() - before, 0U)
+                << modes << " modes, grid " << grid << ", " << planes << " planes";
+        }
+    }
 }

@@ -37,23 +37,6 @@ std::mutex& plannerMutex() {
     return mutex;
 }
 
-// FFTW runs fastest per cell on sizes 2^a 3^b 5^c with few threes and fives: measured here
-// (2 planes, FFTW_MEASURE), 3.1-3.4 ns a cell for 160, 180, 192, 200, 240 and 256, but 4.2-4.3
-// for 162 = 2 3^4 and 270 = 2 3^3 5, and 3.8 for 216 = 2^3 3^3.
-bool fftFriendly(int n) {
-    int threes = 0, fives = 0;
-    while (n % 2 == 0) {
-        n /= 2;
-    }
-    for (; n % 3 == 0; n /= 3) {
-        ++threes;
-    }
-    for (; n % 5 == 0; n /= 5) {
-        ++fives;
-    }
-    return n == 1 && threes <= 2 && fives <= 2;
-}
-
 } // namespace
 
 int nufftWidth(double tolerance, double sigma) {
@@ -72,22 +55,46 @@ int nufftWidth(double tolerance, double sigma) {
     return std::clamp(w, 2, 16);
 }
 
+// FFTW runs fastest per cell on sizes 2^a 3^b 5^c with few threes and fives: measured here
+// (2 planes, FFTW_MEASURE), 3.1-3.4 ns a cell for 160, 180, 192, 200, 240 and 256, but 4.2-4.3
+// for 162 = 2 3^4 and 270 = 2 3^3 5, and 3.8 for 216 = 2^3 3^3.
+bool nufftFastSize(int n) {
+    if (n <= 0 || n % 2 != 0) {
+        return false;
+    }
+    int threes = 0, fives = 0;
+    while (n % 2 == 0) {
+        n /= 2;
+    }
+    for (; n % 3 == 0; n /= 3) {
+        ++threes;
+    }
+    for (; n % 5 == 0; n /= 5) {
+        ++fives;
+    }
+    return n == 1 && threes <= 2 && fives <= 2;
+}
+
 int nufftGridSize(int modes, double sigma, int width) {
     // sigma may be an exact ratio n / modes (nufftGridCandidates): the margin keeps n.
     int n = std::max(static_cast<int>(std::ceil(sigma * modes - 1e-9)), 2 * width);
     n += n % 2;
-    while (!fftFriendly(n)) {
+    while (!nufftFastSize(n)) {
         n += 2;
     }
     return n;
 }
 
+std::pair<int, int> nufftGridRange(int modes) {
+    const auto lowest = static_cast<int>(std::ceil(kNufftMinSigma * modes - 1e-9));
+    return {lowest + lowest % 2, static_cast<int>(std::floor(kNufftMaxSigma * modes + 1e-9))};
+}
+
 std::vector<int> nufftGridCandidates(int modes) {
     std::vector<int> sizes;
-    const auto lowest = static_cast<int>(std::ceil(kNufftMinSigma * modes - 1e-9));
-    const auto highest = static_cast<int>(std::floor(kNufftMaxSigma * modes + 1e-9));
-    for (int n = lowest + lowest % 2; n <= highest; n += 2) {
-        if (fftFriendly(n)) {
+    const auto [lowest, highest] = nufftGridRange(modes);
+    for (int n = lowest; n <= highest; n += 2) {
+        if (nufftFastSize(n)) {
             sizes.push_back(n);
         }
     }
@@ -195,12 +202,16 @@ NonUniformFft2d::NonUniformFft2d(int modes, int planes, int width, double sigma)
     // FFTW_MEASURE: the transforms run 1.5-1.8 times faster than with FFTW_ESTIMATE (270^2 x 2
     // planes: 0.66 against 1.15 ms; 162^2 x 4: 0.50 against 0.75 ms), for 0.4-0.8 s of planning
     // once per shape instead of 10-50 ms (measured on the reference machine under load).
-    // Out of place, from the interleaved spreading grid to one plane after another: 10-20 % faster
-    // than in place (180^2 x 2: 0.18 against 0.22 ms; 240^2 x 2: 0.30 against 0.39). The input
-    // is zeroed before each spreading anyway, so FFTW may overwrite it.
+    // Out of place, from the interleaved spreading grid to one plane after another, and without
+    // FFTW's buffered algorithms: those allocate a copy buffer per plane on every execute (the
+    // grid path promises no allocation per frame; FrameAllocationTest). Measured here (2 planes):
+    // 180^2 0.26 ms, 240^2 0.38, 300^2 0.63 (buffered: 0.18, 0.32, 0.57; in place and buffered as
+    // before: 0.22, 0.39, 0.65). The input is zeroed before each spreading, so FFTW may overwrite
+    // it.
     const int grid2 = m_grid * m_grid;
-    m_plan = fftw_plan_many_dft(2, n, m_planes, data, nullptr, m_planes, 1, fft, nullptr, 1, grid2,
-                                FFTW_BACKWARD, FFTW_MEASURE | FFTW_DESTROY_INPUT);
+    m_plan =
+        fftw_plan_many_dft(2, n, m_planes, data, nullptr, m_planes, 1, fft, nullptr, 1, grid2,
+                           FFTW_BACKWARD, FFTW_MEASURE | FFTW_DESTROY_INPUT | FFTW_NO_BUFFERING);
     if (m_plan == nullptr) {
         fftw_free(m_data);
         fftw_free(m_fft);

@@ -8,6 +8,7 @@
 
 #include <complex>
 #include <cstddef>
+#include <utility>
 #include <vector>
 
 namespace seastate::core::detail {
@@ -27,8 +28,12 @@ int nufftWidth(double tolerance, double sigma);
 /// (even, 2^a 3^b 5^c with b, c <= 2) at least sigma * modes and at least 2 * width.
 int nufftGridSize(int modes, double sigma, int width);
 
-/// Every such fast size n in [kNufftMinSigma modes, kNufftMaxSigma modes], ascending: the
-/// oversamplings n / modes the grid path chooses from.
+/// Whether FFTW transforms a grid of this side fast: even, 2^a 3^b 5^c with b, c <= 2.
+bool nufftFastSize(int n);
+/// The even sizes [lowest, highest] from kNufftMinSigma modes to kNufftMaxSigma modes.
+std::pair<int, int> nufftGridRange(int modes);
+/// Every fast size in that range, ascending: the oversamplings n / modes the grid path chooses
+/// from (cheaperSettings walks the range itself: it runs every frame and must not allocate).
 std::vector<int> nufftGridCandidates(int modes);
 
 /// One transform shape: `modes` (odd) outputs per side, centred (n in [-(modes-1)/2,

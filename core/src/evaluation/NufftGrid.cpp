@@ -219,7 +219,11 @@ NufftSettings cheaperSettings(int components, int modes, std::size_t vertices, i
                               bool fades, double relativeTolerance, const NufftSettings* previous) {
     NufftSettings best{relativeTolerance, 2.0};
     double bestCost = std::numeric_limits<double>::infinity();
-    for (const int grid : nufftGridCandidates(modes)) {
+    const auto [lowest, highest] = nufftGridRange(modes);
+    for (int grid = lowest; grid <= highest; grid += 2) {
+        if (!nufftFastSize(grid)) {
+            continue;
+        }
         const NufftSettings s{relativeTolerance, static_cast<double>(grid) / modes};
         const double cost = nufftCost(components, modes, vertices, fieldCount, fades, s);
         if (cost < bestCost) {

@@ -64,9 +64,9 @@ double componentLevelWeight(double k, int level, const std::vector<double>& leve
                             float fade);
 
 /// Evaluates a component set on a view grid or at arbitrary points. Keeps its work buffers and
-/// threads between calls, so repeated calls with the same sizes allocate nothing on the direct
-/// path (the NUFFT path's FFTW transforms still allocate on every call: docs/evaluator.md). One
-/// call at a time per evaluator (use one evaluator per calling thread).
+/// threads between calls, so repeated calls with the same sizes allocate nothing, on either grid
+/// path (FrameAllocationTest counts). One call at a time per evaluator (use one evaluator per
+/// calling thread).
 ///
 /// Precision: phases are split into a per-component part (time, w t mod 2 pi, k . origin), kept
 /// in double, and small origin-relative per-point parts; per-point sums are float. The result
