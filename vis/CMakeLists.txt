@@ -33,6 +33,7 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
 add_library(seastate_vis
   src/export/OutputFolder.cpp
   src/export/TextFolder.cpp
+  src/export/VtkThreads.cpp
   src/scene/CachedLayerPass.cpp
   src/charts/ChartFiles.cpp
   src/charts/ChartMath.cpp

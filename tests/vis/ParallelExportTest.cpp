@@ -1,17 +1,28 @@
-// Tests the exporter with writer threads: every frame listed in order, real timings and progress,
-// a stop request ends it with a valid series, and a failure keeps every frame before it.
+// Tests the exporter with writer threads and without (frames written on the calling thread): every
+// frame listed in order, the same files either way, real timings and progress, a stop request
+// ends it with a valid series, and a failure keeps every frame before it.
 #include "ExportTestUtil.h"
 #include "TestMesh.h"
 
 #include <seastate/core/common/Limits.h>
 #include <seastate/vis/export/ParallelExport.h>
+#include <seastate/vis/export/VtkThreads.h>
 
 #include <gtest/gtest.h>
 #include <vtkFieldData.h>
 
 #include <algorithm>
 #include <atomic>
+#include <csignal>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <map>
 #include <stdexcept>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
 
 namespace seastate::vis {
 namespace {
@@ -45,29 +56,68 @@ private:
     std::vector<const ExportFrame*> m_meshed;
 };
 
-ExportOptions parallelOptions(const test::ScratchDir& dir) {
+ExportOptions parallelOptions(const fs::path& dir) {
     ExportOptions o;
-    o.directory = dir.str();
+    o.directory = dir.string();
     o.compression = Compression::Zlib;
     return o;
 }
 
 /// The listed frames have times 0, 0.25, ... in order and name existing files.
-void expectSeriesInOrder(const test::ScratchDir& dir, std::size_t frames) {
-    const auto entries = test::readPvd(dir.path() / "surface.pvd");
+void expectSeriesInOrder(const fs::path& dir, std::size_t frames) {
+    const auto entries = test::readPvd(dir / "surface.pvd");
     ASSERT_EQ(entries.size(), frames);
     for (std::size_t i = 0; i < entries.size(); ++i) {
         EXPECT_EQ(entries[i].first, 0.25 * static_cast<double>(i));
         EXPECT_EQ(entries[i].second, frameFileName("surface", i));
-        EXPECT_EQ(test::readVtp(dir.path() / entries[i].second)
-                      ->GetFieldData()
-                      ->GetArray("Time")
-                      ->GetTuple1(0),
-                  entries[i].first);
+        EXPECT_EQ(
+            test::readVtp(dir / entries[i].second)->GetFieldData()->GetArray("Time")->GetTuple1(0),
+            entries[i].first);
     }
-    EXPECT_EQ(test::readPvd(dir.path() / "components.pvd").size(), frames);
-    EXPECT_EQ(test::readLines(dir.path() / "spectrum.csv").size(), 1 + frames);
-    EXPECT_TRUE(test::temporaries(dir.path()).empty());
+    EXPECT_EQ(test::readPvd(dir / "components.pvd").size(), frames);
+    EXPECT_EQ(test::readLines(dir / "spectrum.csv").size(), 1 + frames);
+    EXPECT_TRUE(test::temporaries(dir).empty());
+}
+
+/// Threads of this process now (the entries of /proc/self/task).
+std::size_t threadsNow() {
+    const fs::directory_iterator tasks("/proc/self/task");
+    return static_cast<std::size_t>(std::distance(begin(tasks), end(tasks)));
+}
+
+/// Every file of a folder by name, with its bytes.
+std::map<std::string, std::string> folderBytes(const fs::path& dir) {
+    std::map<std::string, std::string> files;
+    for (const auto& entry : fs::directory_iterator(dir)) {
+        std::ifstream in(entry.path(), std::ios::binary);
+        files[entry.path().filename().string()] =
+            std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    return files;
+}
+
+/// What a run saw of itself while its frames were produced.
+struct Observed {
+    ExportResult result;
+    std::vector<std::size_t> threads;              ///< threads of the process, per frame produced
+    std::vector<std::thread::id> producers;        ///< the thread that produced each frame
+    std::vector<std::size_t> listedBeforeProduced; ///< frames listed when each was produced
+};
+
+/// Exports `frames` frames into `dir` with `writerThreads` writer threads and watches it.
+Observed observedRun(const fs::path& dir, int writerThreads, long long frames, bool durable) {
+    ExportOptions options = parallelOptions(dir);
+    options.durable = durable;
+    ParallelExport exporter(options, kArrayHeight | kArrayNormals, writerThreads);
+    Observed seen;
+    TestSource source;
+    seen.result = exporter.run(frames, [&](long long index, ExportFrame& frame) {
+        seen.threads.push_back(threadsNow());
+        seen.producers.push_back(std::this_thread::get_id());
+        seen.listedBeforeProduced.push_back(exporter.writer().frameCount());
+        source(index, frame);
+    });
+    return seen;
 }
 
 TEST(ExportFrameCount, CountsBothEndsAndSurvivesRounding) {
@@ -88,7 +138,7 @@ TEST(ExportFrameCount, CountsBothEndsAndSurvivesRounding) {
 TEST(ParallelExport, WritesEveryFrameInOrderWithRealTimings) {
     test::ScratchDir dir;
     constexpr long long kFrames = 12;
-    ParallelExport exporter(parallelOptions(dir), kArrayHeight | kArrayNormals, 2);
+    ParallelExport exporter(parallelOptions(dir.path()), kArrayHeight | kArrayNormals, 2);
     std::vector<ExportProgress> seen;
     const ExportResult result = exporter.run(
         kFrames, TestSource(), {}, [&](const ExportProgress& now) { seen.push_back(now); });
@@ -96,7 +146,7 @@ TEST(ParallelExport, WritesEveryFrameInOrderWithRealTimings) {
     EXPECT_FALSE(result.stopped);
     EXPECT_EQ(result.frames, static_cast<std::size_t>(kFrames));
     EXPECT_EQ(result.bytes, exporter.writer().bytesWritten());
-    expectSeriesInOrder(dir, kFrames);
+    expectSeriesInOrder(dir.path(), kFrames);
 
     // Each stage's time is measured (the writer threads' file times are summed), and the
     // per-thread sums cannot exceed the threads' share of the wall-clock time.
@@ -119,9 +169,72 @@ TEST(ParallelExport, WritesEveryFrameInOrderWithRealTimings) {
     EXPECT_EQ(seen.back().writing.surface, result.writing.surface);
 }
 
-TEST(ParallelExport, AStopRequestEndsWithAValidSeries) {
+TEST(ParallelExport, NoWriterThreadWritesTheThreadedRunsFilesOnTheCallingThread) {
     test::ScratchDir dir;
-    ParallelExport exporter(parallelOptions(dir), kAllSurfaceArrays, 2);
+    constexpr long long kFrames = 12;
+    runVtkLoopsOnCallingThread(); // or VTK's XML writer starts a thread pool for array ranges
+    const std::size_t before = threadsNow();
+    // Not durable: ExportWriter's index syncer (a thread of its own, waiting on fsync) stays out.
+    const Observed threaded = observedRun(dir.path() / "threaded", 2, kFrames, false);
+    const Observed alone = observedRun(dir.path() / "inline", 0, kFrames, false);
+    ASSERT_TRUE(threaded.result.failure.empty()) << threaded.result.failure;
+    ASSERT_TRUE(alone.result.failure.empty()) << alone.result.failure;
+    expectSeriesInOrder(dir.path() / "inline", kFrames);
+
+    // The two writer threads are seen while the frames are produced; without them, no thread but
+    // the caller, which writes and lists each frame before it produces the next.
+    ASSERT_EQ(threaded.threads.size(), static_cast<std::size_t>(kFrames));
+    ASSERT_EQ(alone.threads.size(), static_cast<std::size_t>(kFrames));
+    for (std::size_t i = 0; i < alone.threads.size(); ++i) {
+        EXPECT_EQ(threaded.threads[i], before + 2) << "frame " << i;
+        EXPECT_EQ(alone.threads[i], before) << "frame " << i;
+        EXPECT_EQ(alone.producers[i], std::this_thread::get_id());
+        EXPECT_EQ(alone.listedBeforeProduced[i], i);
+    }
+    EXPECT_EQ(threadsNow(), before);
+
+    // The same files, byte for byte.
+    const auto expected = folderBytes(dir.path() / "threaded");
+    const auto actual = folderBytes(dir.path() / "inline");
+    ASSERT_EQ(actual.size(), expected.size());
+    for (const auto& [name, bytes] : expected) {
+        const auto found = actual.find(name);
+        ASSERT_NE(found, actual.end()) << name;
+        EXPECT_TRUE(found->second == bytes) << name;
+    }
+    EXPECT_EQ(alone.result.bytes, threaded.result.bytes);
+
+    // Every stage is timed, and on one thread the stages add up to no more than the run.
+    const ExportResult& r = alone.result;
+    EXPECT_GT(r.writing.surface, 0.0);
+    EXPECT_GT(r.writing.components, 0.0);
+    EXPECT_GT(r.writing.tables, 0.0);
+    EXPECT_GT(r.writing.index, 0.0);
+    EXPECT_GT(r.produce, 0.0);
+    EXPECT_LE(r.produce + r.writing.surface + r.writing.components + r.writing.tables +
+                  r.writing.index,
+              r.seconds);
+}
+
+TEST(ParallelExport, NoWriterThreadLeavesDurableSyncingToTheIndexSyncer) {
+    test::ScratchDir dir;
+    runVtkLoopsOnCallingThread();
+    const std::size_t before = threadsNow();
+    const Observed alone = observedRun(dir.path(), 0, 6, true);
+    ASSERT_TRUE(alone.result.failure.empty()) << alone.result.failure;
+    expectSeriesInOrder(dir.path(), 6);
+    for (std::size_t i = 0; i < alone.threads.size(); ++i) {
+        EXPECT_EQ(alone.threads[i], before + 1) << "frame " << i; // ExportWriter's syncer only
+        EXPECT_EQ(alone.producers[i], std::this_thread::get_id());
+    }
+}
+
+/// The exporter with 0, 1 and 2 writer threads.
+class ParallelExportWriters : public ::testing::TestWithParam<int> {};
+
+TEST_P(ParallelExportWriters, AStopRequestEndsWithAValidSeries) {
+    test::ScratchDir dir;
+    ParallelExport exporter(parallelOptions(dir.path()), kAllSurfaceArrays, GetParam());
     std::atomic<bool> stop{false};
     const ExportResult result = exporter.run(
         1000, TestSource(), [&] { return stop.load(); },
@@ -134,34 +247,102 @@ TEST(ParallelExport, AStopRequestEndsWithAValidSeries) {
     EXPECT_TRUE(result.stopped);
     EXPECT_GE(result.frames, 3U);
     EXPECT_LT(result.frames, 1000U);
-    expectSeriesInOrder(dir, result.frames);
+    expectSeriesInOrder(dir.path(), result.frames);
     // No file of a dropped frame is left behind.
     EXPECT_FALSE(fs::exists(dir.path() / frameFileName("surface", result.frames)));
 }
 
-TEST(ParallelExport, AFailureKeepsEveryFrameBeforeIt) {
+TEST_P(ParallelExportWriters, AFailureKeepsEveryFrameBeforeIt) {
     test::ScratchDir dir;
-    ParallelExport exporter(parallelOptions(dir), kArrayHeight, 2);
+    ParallelExport exporter(parallelOptions(dir.path()), kArrayHeight, GetParam());
     const ExportResult result = exporter.run(20, TestSource(7));
     EXPECT_EQ(result.failure, "test source failed at frame 7");
     EXPECT_FALSE(result.stopped);
     EXPECT_EQ(result.frames, 7U);
-    expectSeriesInOrder(dir, 7);
+    expectSeriesInOrder(dir.path(), 7);
     EXPECT_FALSE(fs::exists(dir.path() / frameFileName("surface", 7)));
 }
 
-TEST(ParallelExport, OneWriterThreadWritesTheSameSeries) {
+TEST_P(ParallelExportWriters, WritesTheSeriesOnce) {
     test::ScratchDir dir;
-    ParallelExport exporter(parallelOptions(dir), kArrayHeight, 1);
+    ParallelExport exporter(parallelOptions(dir.path()), kArrayHeight, GetParam());
     const ExportResult result = exporter.run(5, TestSource());
     EXPECT_TRUE(result.failure.empty()) << result.failure;
-    expectSeriesInOrder(dir, 5);
+    expectSeriesInOrder(dir.path(), 5);
     EXPECT_THROW(exporter.run(5, TestSource()), std::invalid_argument); // once only
 }
 
-TEST(ParallelExport, RefusesNoWriterThreads) {
+INSTANTIATE_TEST_SUITE_P(WriterThreads, ParallelExportWriters, ::testing::Values(0, 1, 2));
+
+/// Exports up to 200 frames into `dir` with `writerThreads` writer threads in a child process
+/// whose files may not grow past `bytes` (writes past it fail with EFBIG, like a full disk), so
+/// that the limit does not touch the test runner. Returns the frames the child listed, -1 when it
+/// did not exit; its failure message is in `failure`.
+long long framesUnderFileSizeLimit(const fs::path& dir, int writerThreads, rlim_t bytes,
+                                   std::string& failure) {
+    const fs::path message = dir.string() + ".failure";
+    const pid_t child = ::fork();
+    if (child < 0) {
+        return -1;
+    }
+    if (child == 0) {
+        std::signal(SIGXFSZ, SIG_IGN);
+        const rlimit limit{bytes, bytes};
+        ::setrlimit(RLIMIT_FSIZE, &limit);
+        try {
+            ParallelExport exporter(parallelOptions(dir), kArrayHeight, writerThreads);
+            const ExportResult result = exporter.run(200, TestSource());
+            std::ofstream(message) << result.failure << '\n';
+            std::_Exit(static_cast<int>(result.frames));
+        } catch (...) {
+            std::_Exit(255); // the folder could not be opened
+        }
+    }
+    int status = 0;
+    if (::waitpid(child, &status, 0) != child || !WIFEXITED(status)) {
+        return -1;
+    }
+    const std::vector<std::string> lines = test::readLines(message);
+    failure = lines.empty() ? std::string() : lines.front();
+    return WEXITSTATUS(status) == 255 ? -1 : WEXITSTATUS(status);
+}
+
+TEST(ParallelExport, AWriteErrorEndsTheRunAtTheSameFrameWithOrWithoutWriterThreads) {
     test::ScratchDir dir;
-    EXPECT_THROW(ParallelExport(parallelOptions(dir), kArrayHeight, 0), std::invalid_argument);
+    {
+        ParallelExport probe(parallelOptions(dir.path() / "probe"), kArrayHeight, 0);
+        ASSERT_TRUE(probe.run(1, TestSource()).failure.empty());
+    }
+    // Room for a frame's files; the indexes and tables, which grow by a line a frame, reach the
+    // limit some tens of frames later.
+    const auto frameBytes = fs::file_size(dir.path() / "probe" / frameFileName("surface", 0));
+    const rlim_t limit = frameBytes + 2000;
+    std::string threadedFailure;
+    std::string aloneFailure;
+    const long long threaded =
+        framesUnderFileSizeLimit(dir.path() / "threaded", 2, limit, threadedFailure);
+    const long long alone = framesUnderFileSizeLimit(dir.path() / "inline", 0, limit, aloneFailure);
+    ASSERT_GT(alone, 0);
+    ASSERT_LT(alone, 200);
+    EXPECT_EQ(alone, threaded);
+    EXPECT_FALSE(aloneFailure.empty());
+    // The same message, but for the folder it names.
+    std::string expected = threadedFailure;
+    const std::string threadedName = "threaded";
+    if (const auto at = expected.find(threadedName); at != std::string::npos) {
+        expected.replace(at, threadedName.size(), "inline");
+    }
+    EXPECT_EQ(aloneFailure, expected);
+    const auto listed = static_cast<std::size_t>(alone);
+    expectSeriesInOrder(dir.path() / "inline", listed);
+    EXPECT_FALSE(fs::exists(dir.path() / "inline" / frameFileName("surface", listed)));
+    EXPECT_FALSE(fs::exists(dir.path() / "inline" / frameFileName("components", listed)));
+}
+
+TEST(ParallelExport, RefusesANegativeWriterCount) {
+    test::ScratchDir dir;
+    EXPECT_THROW(ParallelExport(parallelOptions(dir.path()), kArrayHeight, -1),
+                 std::invalid_argument);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
-// Frames written by writer threads while the next one is produced, listed in frame order; the
-// first failure stops the writers and every frame before it is kept.
+// Frames written by writer threads while the next one is produced (or, with no writer thread, on
+// the thread that produced them), listed in frame order; the first failure stops the writers and
+// every frame before it is kept.
 #include <seastate/vis/export/ParallelExport.h>
 
 #include <algorithm>
@@ -39,16 +40,19 @@ void addWriterTimings(ExportTimings& sum, const ExportTimings& worker) {
 }
 
 /// Writes slots on worker threads, several at once (VTK's compression runs on one thread per
-/// file); frames are listed in order. The first error stops the workers; frames after it are
-/// discarded and the error is rethrown by waitFor/finish.
+/// file), or inline: a pushed slot is written on the pushing thread before push returns. Frames
+/// are listed in order. The first error stops the workers; frames after it are discarded and the
+/// error is rethrown by waitFor/finish.
 class FrameWriter {
 public:
-    /// Starts one thread per worker, or as many as a thread or memory limit allows. Throws
-    /// std::system_error or std::bad_alloc when not one can be started.
-    FrameWriter(ExportWriter& writer, std::vector<std::unique_ptr<FrameFileWriter>>& workers)
-        : m_writer(writer), m_workers(workers), m_timings(workers.size()) {
+    /// With `threaded`, starts one thread per worker, or as many as a thread or memory limit
+    /// allows; throws std::system_error or std::bad_alloc when not one can be started. Without,
+    /// starts none and writes with the first worker on the thread that pushes.
+    FrameWriter(ExportWriter& writer, std::vector<std::unique_ptr<FrameFileWriter>>& workers,
+                bool threaded)
+        : m_writer(writer), m_workers(workers), m_timings(workers.size()), m_inline(!threaded) {
         m_active.reserve(workers.size()); // the workers never allocate
-        for (std::size_t i = 0; i < workers.size(); ++i) {
+        for (std::size_t i = 0; threaded && i < workers.size(); ++i) {
             try {
                 m_threads.emplace_back([this, i] { work(i); });
             } catch (...) {
@@ -85,7 +89,17 @@ public:
         std::lock_guard lock(m_mutex);
         m_queue.clear();
     }
+    /// Queues `slot` for a worker thread, or (inline) writes and lists it before returning; a
+    /// write error is kept for waitFor/finish either way.
     void push(Slot* slot) {
+        if (m_inline) {
+            std::unique_lock lock(m_mutex);
+            if (!m_error) { // after a failure nothing more is written
+                m_active.push_back(slot);
+                write(0, slot, lock);
+            }
+            return;
+        }
         {
             std::lock_guard lock(m_mutex);
             m_queue.push_back(slot);
@@ -128,7 +142,6 @@ private:
         }
     }
     void work(std::size_t workerIndex) {
-        FrameFileWriter& worker = *m_workers[workerIndex];
         std::unique_lock lock(m_mutex);
         for (;;) {
             m_changed.wait(lock, [&] { return m_closing || m_error || !m_queue.empty(); });
@@ -138,44 +151,50 @@ private:
             Slot* slot = m_queue.front();
             m_queue.pop_front();
             m_active.push_back(slot);
-            lock.unlock();
-            const ExportFrame& frame = slot->frame;
-            std::exception_ptr error;
+            write(workerIndex, slot, lock);
+        }
+    }
+    /// Writes the active `slot` with worker `workerIndex` (`lock` held on entry and exit, released
+    /// while the files are written), lists it in order, and makes it inactive.
+    void write(std::size_t workerIndex, Slot* slot, std::unique_lock<std::mutex>& lock) {
+        FrameFileWriter& worker = *m_workers[workerIndex];
+        lock.unlock();
+        const ExportFrame& frame = slot->frame;
+        std::exception_ptr error;
+        try {
+            if (!frame.external) {
+                m_writer.writeFrameFiles(worker, slot->index, frame.info, frame.surface,
+                                         frame.components);
+            }
+        } catch (...) {
+            error = std::current_exception();
+        }
+        const ExportTimings workerTimings = worker.timings();
+        lock.lock();
+        m_timings[workerIndex] = workerTimings;
+        // Frames are listed in order: wait for the earlier ones (or for their failure), also
+        // before reporting this one's failure, so that every frame before it is kept.
+        m_changed.wait(lock, [&] { return m_error || m_nextCommit == slot->index; });
+        if (!error && !m_error) {
             try {
-                if (!frame.external) {
-                    m_writer.writeFrameFiles(worker, slot->index, frame.info, frame.surface,
-                                             frame.components);
-                }
+                // An external frame's writer synced its files before it was handed over.
+                m_writer.commitFrame(slot->index, frame.info, frame.components, frame.spectrum,
+                                     frame.external);
+                ++m_nextCommit;
             } catch (...) {
                 error = std::current_exception();
             }
-            const ExportTimings workerTimings = worker.timings();
-            lock.lock();
-            m_timings[workerIndex] = workerTimings;
-            // Frames are listed in order: wait for the earlier ones (or for their failure), also
-            // before reporting this one's failure, so that every frame before it is kept.
-            m_changed.wait(lock, [&] { return m_error || m_nextCommit == slot->index; });
-            if (!error && !m_error) {
-                try {
-                    // An external frame's writer synced its files before it was handed over.
-                    m_writer.commitFrame(slot->index, frame.info, frame.components, frame.spectrum,
-                                         frame.external);
-                    ++m_nextCommit;
-                } catch (...) {
-                    error = std::current_exception();
-                }
-            } else if (!error) {
-                m_writer.discardFrameFiles(slot->index); // after a failure of an earlier frame
-            }
-            if (error && !m_error) {
-                m_error = error;
-            }
-            if (m_error) {
-                m_queue.clear();
-            }
-            m_active.erase(std::find(m_active.begin(), m_active.end(), slot));
-            m_changed.notify_all();
+        } else if (!error) {
+            m_writer.discardFrameFiles(slot->index); // after a failure of an earlier frame
         }
+        if (error && !m_error) {
+            m_error = error;
+        }
+        if (m_error) {
+            m_queue.clear();
+        }
+        m_active.erase(std::find(m_active.begin(), m_active.end(), slot));
+        m_changed.notify_all();
     }
 
     ExportWriter& m_writer;
@@ -187,6 +206,7 @@ private:
     std::vector<ExportTimings> m_timings; ///< each worker's, as of its last frame
     std::size_t m_nextCommit = 0;
     bool m_closing = false;
+    bool m_inline;
     std::exception_ptr m_error;
     std::vector<std::thread> m_threads; // last: they start after the members they use
 };
@@ -232,8 +252,8 @@ struct ParallelExport::Impl {
 };
 
 ParallelExport::ParallelExport(const ExportOptions& options, unsigned arrays, int writerThreads) {
-    if (writerThreads < 1) {
-        throw std::invalid_argument("writerThreads: expected at least 1 (got " +
+    if (writerThreads < 0) {
+        throw std::invalid_argument("writerThreads: expected at least 0 (got " +
                                     std::to_string(writerThreads) + ")");
     }
     m_impl = std::make_unique<Impl>(options, arrays, writerThreads);
@@ -259,7 +279,7 @@ ExportResult ParallelExport::run(long long frames, const FrameSource& source,
     const auto start = Clock::now();
     const auto stopRequested = [&] { return stop && stop(); };
     ExportResult result;
-    FrameWriter* liveWriter = nullptr; // while the writer threads run
+    FrameWriter* liveWriter = nullptr; // while frames are being written
     std::size_t shownFrames = 0;
     const auto report = [&](bool always) {
         const std::size_t written = d.writer.frameCount();
@@ -284,11 +304,12 @@ ExportResult ParallelExport::run(long long frames, const FrameSource& source,
         for (int i = 0; i <= d.writerThreads; ++i) {
             slots.push_back(std::make_unique<Slot>(d.arrays));
         }
-        for (int i = 0; i < d.writerThreads; ++i) {
+        // Without writer threads one file writer compresses on this thread.
+        for (int i = 0; i < std::max(d.writerThreads, 1); ++i) {
             workers.push_back(std::make_unique<FrameFileWriter>(d.options.compression,
                                                                 d.options.compressionLevel));
         }
-        FrameWriter frameWriter(d.writer, workers);
+        FrameWriter frameWriter(d.writer, workers, d.writerThreads > 0);
         liveWriter = &frameWriter;
         const auto idle = [&] {
             report(false);

@@ -1,6 +1,7 @@
 // The export driver of SeaState, shared by `seastate run` and the GUI's export: frames produced
 // on the calling thread are compressed and written by writer threads, several at once, while the
-// next frame is produced, and listed in frame order by ExportWriter (docs/export.md).
+// next frame is produced (or, with no writer thread, on the calling thread between frames), and
+// listed in frame order by ExportWriter (docs/export.md).
 #pragma once
 
 #include <seastate/vis/datasets/SurfacePolyData.h>
@@ -65,7 +66,8 @@ struct ExportProgress {
     double seconds = 0.0;          ///< wall-clock time since the export started (s)
     double produce = 0.0;          ///< time spent producing frames so far (s)
     /// Time per writing stage so far (s), as ExportResult::writing; the writer threads' file
-    /// times as of the frame each wrote last, the index's syncing time only at the end.
+    /// times (or the calling thread's, without writer threads) as of the frame each wrote last,
+    /// the index's syncing time only at the end.
     ExportTimings writing;
     /// Frames listed per second of wall-clock time (1/s); 0 before the first.
     double framesPerSecond() const;
@@ -78,7 +80,8 @@ struct ExportResult {
     double seconds = 0.0;    ///< wall-clock time of the whole export (s)
     double produce = 0.0;    ///< time spent producing frames (the FrameSource) (s)
     /// Time per writing stage (s): surface and components summed over the writer threads (they
-    /// overlap each other and production), tables and index as ExportWriter measures them.
+    /// overlap each other and production; without writer threads they are part of the calling
+    /// thread's time between frames), tables and index as ExportWriter measures them.
     ExportTimings writing;
     bool stopped = false; ///< the stop request ended it before every frame was written
     std::string failure;  ///< the first error ("out of memory", a write error); empty if none
@@ -86,9 +89,10 @@ struct ExportResult {
     double framesPerSecond() const;
 };
 
-/// Writes an export with writer threads. The output folder is opened by the constructor; run()
-/// writes the frames and finishes the series. Every frame before a failure is kept and listed, the
-/// files of later ones are removed, and no temporary is left.
+/// Writes an export with writer threads, or with none on the thread that calls run(). The output
+/// folder is opened by the constructor; run() writes the frames and finishes the series. Every
+/// frame before a failure is kept and listed, the files of later ones are removed, and no
+/// temporary is left. The files do not depend on the number of writer threads.
 class ParallelExport {
 public:
     /// Produces frame `index` into `frame` (every field), on the thread that called run(). May
@@ -97,8 +101,8 @@ public:
     /// Whether to stop; polled on run()'s thread before each frame and every 20 ms while it waits
     /// for a writer, so it may read a flag a signal handler or another thread sets.
     using StopRequest = std::function<bool()>;
-    /// Called on run()'s thread after each frame is handed over, while it waits when the count
-    /// of listed frames changes, and once at the end.
+    /// Called on run()'s thread after each frame is handed over (without writer threads: written
+    /// and listed), while it waits when the count of listed frames changes, and once at the end.
     using ProgressCallback = std::function<void(const ExportProgress&)>;
 
     /// Two writer threads compress two frames at once on the 2 cores SeaState targets, while a
@@ -106,9 +110,11 @@ public:
     static constexpr int kDefaultWriterThreads = 2;
 
     /// Opens the output folder with `options` for surfaces with the `arrays` (SurfaceArray flags);
-    /// `writerThreads` >= 1. Throws what ExportWriter's constructor throws (DirectoryNotEmpty,
-    /// ForeignFile, NotAFolder, WriteError), std::invalid_argument for writerThreads < 1,
-    /// std::bad_alloc.
+    /// `writerThreads` >= 0. With 0, run() starts no thread of its own: each frame is compressed,
+    /// written and listed on run()'s thread right after it is produced, so that an export uses one
+    /// core (ExportWriter's index syncer, with durable output, waits on the disk, not a core).
+    /// Throws what ExportWriter's constructor throws (DirectoryNotEmpty, ForeignFile, NotAFolder,
+    /// WriteError), std::invalid_argument for writerThreads < 0, std::bad_alloc.
     ParallelExport(const ExportOptions& options, unsigned arrays,
                    int writerThreads = kDefaultWriterThreads);
     ~ParallelExport();
@@ -117,7 +123,8 @@ public:
 
     /// Writes frames 0 .. frames - 1 from `source` and finishes the series. After a stop request
     /// only the frames being written are finished (queued ones are dropped), so it ends within
-    /// about one frame's time; the source's StopExport ends it the same way. Call once. Failures
+    /// about one frame's time; the source's StopExport ends it the same way. Without writer
+    /// threads the request is looked at between frames. Call once. Failures
     /// of the work (a write error, out of memory, the source's other exceptions) end in
     /// ExportResult::failure; throws nothing else but
     /// std::invalid_argument for frames < 0 or a second call.
