@@ -715,6 +715,31 @@ TEST_F(RunTest, BadGridOptionsAreUsageErrorsNamingTheOption) {
     }
 }
 
+TEST_F(RunTest, OneAndTwoThreadsWriteTheSameBytes) {
+    // One thread writes each frame itself; two have two writer threads, several frames in flight.
+    std::string err;
+    const std::string one = (scratch.path() / "one").string();
+    const std::string two = (scratch.path() / "two").string();
+    for (const auto& [folder, threads] : {std::pair{one, "1"}, std::pair{two, "2"}}) {
+        ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", folder, "--frames", "8",
+                       "--threads", threads},
+                      &err),
+                  0)
+            << err;
+    }
+    std::size_t files = 0;
+    for (const auto& entry : fs::directory_iterator(two)) {
+        ++files;
+        const fs::path same = fs::path(one) / entry.path().filename();
+        ASSERT_TRUE(fs::exists(same)) << same;
+        EXPECT_EQ(fileBytes(entry.path()), fileBytes(same)) << entry.path().filename();
+    }
+    EXPECT_EQ(static_cast<std::size_t>(
+                  std::distance(fs::directory_iterator(one), fs::directory_iterator())),
+              files);
+    EXPECT_EQ(files, 2U * 8U + 4U); // 8 surface and component files, 2 indexes, 2 tables
+}
+
 TEST_F(RunTest, OneThreadWritesTheSameBytes) {
     std::string err;
     ASSERT_EQ(run({"run", "--scenario", scenarioPath, "--out", out, "--frames", "3"}, &err), 0)

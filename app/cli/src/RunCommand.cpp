@@ -21,8 +21,8 @@
 #include <seastate/vis/datasets/SurfaceArrays.h>
 #include <seastate/vis/export/ExportWriter.h>
 #include <seastate/vis/export/ParallelExport.h>
+#include <seastate/vis/export/VtkThreads.h>
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <csignal>
@@ -273,10 +273,17 @@ vis::ExportOptions exportOptions(const RunOptions& o, const core::Scenario& scen
 }
 
 /// The writer threads of a run (ParallelExport's default: two on the 2 cores SeaState targets,
-/// while a third frame is evaluated); --threads N gives min(N, 2).
+/// while a third frame is evaluated); --threads 1 gives none, --threads N >= 2 min(N, 2).
 int writerThreads(const RunOptions& o) {
-    constexpr int kDefault = vis::ParallelExport::kDefaultWriterThreads;
-    return std::min(runWriterThreads(o.grid, kDefault), kDefault);
+    return runWriterThreads(o.grid, vis::ParallelExport::kDefaultWriterThreads);
+}
+
+/// With --threads 1 the run's one thread also runs VTK's own parallel loops, which would otherwise
+/// start a thread pool (vis::runVtkLoopsOnCallingThread). Call before anything is written.
+void keepVtkOnOneThread(const RunOptions& o) {
+    if (o.grid.threads == 1) {
+        vis::runVtkLoopsOnCallingThread();
+    }
 }
 
 /// The output folder's refusals (a file, a non-empty folder without --force, a foreign entry)
@@ -416,6 +423,7 @@ void runOverMpi(const RunOptions& o) {
             error = std::current_exception();
         }
         agreeOnErrors(world, error);
+        keepVtkOnOneThread(o);
         const StopSignals signals;
         std::unique_ptr<vis::ParallelExport> exporter;
         if (world.rank() == 0) {
@@ -492,6 +500,7 @@ void run(const RunOptions& o) {
     const std::unique_ptr<SeaRun> sea = makeSeaRun(o, p);
     // The writers and the export's index syncer are still to start.
     checkAddressSpace(p.estimate.bytes - core::kBaseBytes, p.writers + 1);
+    keepVtkOnOneThread(o);
 
     const StopSignals signals;
     const std::unique_ptr<vis::ParallelExport> exporter =

@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <string>
 
 namespace seastate::app {
@@ -43,8 +44,10 @@ void addRunGridOptions(CLI::App& command, RunGridOptions& options) {
                      "its path, and keep one automatic spacing (fine enough for every wind) "
                      "instead of following the sea, so that probes of the series stay in place");
     command.add_option("--threads", options.threads,
-                       "Threads per process (>= 1): N evaluator threads and min(N, 2) writer "
-                       "threads; default: one evaluator thread per core and two writers");
+                       "Threads per process (>= 1): 1 = one thread that evaluates, compresses "
+                       "and writes each frame in turn (one MPI rank per core); N >= 2 = N "
+                       "evaluator threads and 2 writer threads; default: one evaluator thread "
+                       "per core and two writers");
     command
         .add_option("--split", options.split,
                     "Under mpirun: how the ranks share the run: time (each rank writes whole "
@@ -88,8 +91,11 @@ core::SessionParams runSessionParams(const RunGridOptions& options) {
     return params;
 }
 
-int runWriterThreads(const RunGridOptions& options, int fallback) {
-    return options.threads.value_or(fallback);
+int runWriterThreads(const RunGridOptions& options, int most) {
+    if (!options.threads) {
+        return most;
+    }
+    return *options.threads == 1 ? 0 : std::min(*options.threads, most);
 }
 
 bool spaceSplit(const RunGridOptions& options, int ranks) {

@@ -18,7 +18,7 @@ struct RunGridOptions {
     std::optional<int> levels;     ///< L; none = the scenario's grid.levels
     std::optional<double> spacing; ///< (m), 0 = automatic; none = the scenario's grid.spacing
     bool fixedGrid = false;        ///< the grid stays at the initial viewpoint
-    std::optional<int> threads;    ///< evaluator and writer threads; none = the defaults
+    std::optional<int> threads;    ///< threads per process; none = the defaults
     std::string split = "time";    ///< how MPI ranks share a run: "time" or "space"
 };
 
@@ -34,8 +34,10 @@ core::Scenario applyRunGridOptions(const RunGridOptions& options, core::Scenario
 /// UsageError for a count outside core::limits::kEvaluatorThreads or 0.
 core::SessionParams runSessionParams(const RunGridOptions& options);
 
-/// Writer threads of the export for --threads (`fallback` when none).
-int runWriterThreads(const RunGridOptions& options, int fallback);
+/// Writer threads of the export for --threads: none for 1 (each frame is compressed and written
+/// on the thread that evaluated it, so the process uses one core), min(N, `most`) for N >= 2,
+/// `most` without --threads. Expects a count runSessionParams accepts.
+int runWriterThreads(const RunGridOptions& options, int most);
 
 /// Whether --split space asks for a space-parallel run. Throws UsageError when it does without
 /// --fixed-grid, or when `ranks` (the MPI world's size) is below 2.
