@@ -112,7 +112,8 @@ public:
     /// Opens the output folder with `options` for surfaces with the `arrays` (SurfaceArray flags);
     /// `writerThreads` >= 0. With 0, run() starts no thread of its own: each frame is compressed,
     /// written and listed on run()'s thread right after it is produced, so that an export uses one
-    /// core (ExportWriter's index syncer, with durable output, waits on the disk, not a core).
+    /// core (ExportWriter's index syncer, with durable output, waits on the disk, not a core; VTK's
+    /// own loops stay on the thread after runVtkLoopsOnCallingThread, VtkThreads.h).
     /// Throws what ExportWriter's constructor throws (DirectoryNotEmpty, ForeignFile, NotAFolder,
     /// WriteError), std::invalid_argument for writerThreads < 0, std::bad_alloc.
     ParallelExport(const ExportOptions& options, unsigned arrays,
