@@ -179,21 +179,25 @@ void NufftLevel::writeBlock(const GridBlock& g, const float* fade, unsigned fiel
 // Cost model. Constants from bench_evaluate's denseSea cases on the reference machine (2-core AMD
 // EPYC Zen 5, default x86-64-v3 build with the run-time AVX-512 product kernel, one thread;
 // docs/evaluator.md, "The NUFFT path"):
-//  - direct: 1.44 ms for K = 336 and 8 fields on 41 473 vertices (1.3e-11 s per
-//    component-vertex-field), rising to 2.5-3.7e-11 at K = 2688 as the tables outgrow the caches
-//    (the 1 + K / 3000 factor);
+//  - direct: 1.3-1.4e-11 s per component-vertex-field for K = 336 to 2688 on 128 and 256 cells
+//    (displacement and all fields alike), 1.9-2.5e-11 at K = 21 504 as the tables outgrow the
+//    caches (the 1 + K / 40000 factor);
 //  - NUFFT, one level's transform timed alone with 21 504 sources and 2 planes: spreading 90,
 //    124, 129 and 151 ns a source for w = 8, 9, 10 and 11 (the x taps padded to the unrolled
 //    width: 8, 10, 10, 12), 4.65e-9 s per tap per dimension (kernel fit, indices) plus 4.1e-10 s
-//    per tap^2 and plane; the FFT with its deconvolution 0.26, 0.42, 0.48 and 0.69 ms for 180^2,
-//    240^2, 256^2 and 300^2 (2.3-2.6e-10 s per cell, log2(cells) and plane);
+//    per tap^2 and plane; the FFT (FFTW_NO_BUFFERING, 2 planes) 0.26, 0.39, 0.66 ms for 180^2,
+//    240^2, 300^2 and 1.0-1.2, 2.5, 3.7-4.0 ms for 360^2-400^2, 450^2-512^2,
+//    576^2-640^2: 2.1-2.6e-10 s per cell, log2(cells) and plane up to 300^2, 2.1-3.5e-10 above as
+//    the planes outgrow the caches (the 1 + cells / 4e5 factor, which errs high there rather than
+//    low);
 //  - writing a vertex from the lattice (normals normalised): 8e-9 s.
 namespace {
 constexpr double kDirectPerTerm = 1.3e-11;
-constexpr double kDirectCacheComponents = 3000.0;
+constexpr double kDirectCacheComponents = 40000.0;
 constexpr double kSpreadPerComponentTap = 4.65e-9;
 constexpr double kSpreadPerTapPlane = 4.1e-10;
-constexpr double kFftPerCellLog = 2.35e-10;
+constexpr double kFftPerCellLog = 2.0e-10;
+constexpr double kFftCacheCells = 4e5;
 constexpr double kWritePerVertex = 8e-9;
 } // namespace
 
@@ -211,7 +215,8 @@ double nufftCost(int components, int modes, std::size_t vertices, int fieldCount
     const int transforms = fades ? 2 : 1;
     return components * (kSpreadPerComponentTap * width +
                          kSpreadPerTapPlane * width * spread::unrolledWidth(width) * planes) +
-           transforms * planes * kFftPerCellLog * cells * std::log2(cells) +
+           transforms * planes * kFftPerCellLog * (1.0 + cells / kFftCacheCells) * cells *
+               std::log2(cells) +
            kWritePerVertex * static_cast<double>(vertices);
 }
 
