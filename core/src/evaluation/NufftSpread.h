@@ -75,7 +75,7 @@ void unrolled(std::complex<double>* data, int nf, int w, const double* tapZ, con
         double* row = reinterpret_cast<double*>(data) +
                       (static_cast<std::size_t>(indexZ[jz]) * nf + firstX) * kCell;
         for (int j = 0; j < W; ++j) {
-            double* cell = row + Step * j * kCell;
+            double* cell = row + static_cast<std::ptrdiff_t>(Step * kCell) * j;
             if constexpr (Count == 1) {
                 _mm_storeu_pd(cell, _mm_fmadd_pd(_mm256_castpd256_pd128(tx[j]),
                                                  _mm256_castpd256_pd128(a), _mm_loadu_pd(cell)));
