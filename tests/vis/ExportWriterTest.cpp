@@ -1,6 +1,7 @@
 // Tests the export folder: frames read back with VTK's XML readers, the .pvd lists every frame with
 // its time, the tables hold one block of rows per frame, and failures leave a valid series.
 #include "ExportTestUtil.h"
+#include "FileSizeLimit.h"
 #include "TestMesh.h"
 
 #include <seastate/core/common/Compass.h>
@@ -13,11 +14,9 @@
 #include <vtkPolyData.h>
 #include <vtkXMLPolyDataReader.h>
 
-#include <csignal>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 namespace seastate::vis {
@@ -70,33 +69,20 @@ void writeRun(const std::string& dir, int frames, Compression compression,
     EXPECT_EQ(writer.frameCount(), static_cast<std::size_t>(frames));
 }
 
-/// Runs `write` in a child process whose files may not grow past `bytes` (writes past it fail
-/// with EFBIG, like a full disk), so that the limit does not touch the test runner. Returns the
-/// child's exit status: 3 when `write` threw WriteError, 0 when it returned; -1 when the child
-/// could not start or did not exit.
+/// Runs `write` in a child process whose files may not grow past `bytes` (FileSizeLimit.h).
+/// Returns the child's exit status: 3 when `write` threw WriteError, 0 when it returned; -1 when
+/// the child could not start or did not exit.
 template <typename Write>
 int exitStatusUnderFileSizeLimit(rlim_t bytes, Write write) {
-    const pid_t child = ::fork();
-    if (child < 0) {
-        return -1;
-    }
-    if (child == 0) {
-        std::signal(SIGXFSZ, SIG_IGN);
-        const rlimit limit{bytes, bytes};
-        ::setrlimit(RLIMIT_FSIZE, &limit);
+    return test::exitStatusUnderFileSizeLimit(bytes, [&] {
         try {
             write();
         } catch (const WriteError& error) {
             std::fprintf(stderr, "%s\n", error.what());
-            std::_Exit(3);
+            return 3;
         }
-        std::_Exit(0);
-    }
-    int status = 0;
-    if (::waitpid(child, &status, 0) != child || !WIFEXITED(status)) {
-        return -1;
-    }
-    return WEXITSTATUS(status);
+        return 0;
+    });
 }
 
 class ExportWriterCompression : public ::testing::TestWithParam<Compression> {};

@@ -2,6 +2,7 @@
 // frame listed in order, the same files either way, real timings and progress, a stop request
 // ends it with a valid series, and a failure keeps every frame before it.
 #include "ExportTestUtil.h"
+#include "FileSizeLimit.h"
 #include "TestMesh.h"
 
 #include <seastate/core/common/Limits.h>
@@ -13,14 +14,11 @@
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <stdexcept>
-#include <sys/resource.h>
-#include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
 
@@ -275,36 +273,27 @@ TEST_P(ParallelExportWriters, WritesTheSeriesOnce) {
 INSTANTIATE_TEST_SUITE_P(WriterThreads, ParallelExportWriters, ::testing::Values(0, 1, 2));
 
 /// Exports up to 200 frames into `dir` with `writerThreads` writer threads in a child process
-/// whose files may not grow past `bytes` (writes past it fail with EFBIG, like a full disk), so
-/// that the limit does not touch the test runner. Returns the frames the child listed, -1 when it
-/// did not exit; its failure message is in `failure`.
+/// whose files may not grow past `bytes` (FileSizeLimit.h). Returns the frames the child listed,
+/// -1 when it did not exit; its failure message is in `failure`.
 long long framesUnderFileSizeLimit(const fs::path& dir, int writerThreads, rlim_t bytes,
                                    std::string& failure) {
     const fs::path message = dir.string() + ".failure";
-    const pid_t child = ::fork();
-    if (child < 0) {
-        return -1;
-    }
-    if (child == 0) {
-        std::signal(SIGXFSZ, SIG_IGN);
-        const rlimit limit{bytes, bytes};
-        ::setrlimit(RLIMIT_FSIZE, &limit);
+    const int status = test::exitStatusUnderFileSizeLimit(bytes, [&] {
         try {
             ParallelExport exporter(parallelOptions(dir), kArrayHeight, writerThreads);
             const ExportResult result = exporter.run(200, TestSource());
             std::ofstream(message) << result.failure << '\n';
-            std::_Exit(static_cast<int>(result.frames));
+            return static_cast<int>(result.frames);
         } catch (...) {
-            std::_Exit(255); // the folder could not be opened
+            return 255; // the folder could not be opened
         }
-    }
-    int status = 0;
-    if (::waitpid(child, &status, 0) != child || !WIFEXITED(status)) {
+    });
+    if (status < 0) {
         return -1;
     }
     const std::vector<std::string> lines = test::readLines(message);
     failure = lines.empty() ? std::string() : lines.front();
-    return WEXITSTATUS(status) == 255 ? -1 : WEXITSTATUS(status);
+    return status == 255 ? -1 : status;
 }
 
 TEST(ParallelExport, AWriteErrorEndsTheRunAtTheSameFrameWithOrWithoutWriterThreads) {
