@@ -111,6 +111,22 @@ void expectAgreement(const ComponentSet& set, const ViewGridParams& params,
     }
 }
 
+// The 10 m/s, 16-direction sea prepared at t = 0 on the one level of an M-cell grid, and that
+// level's lattice: what a NufftLevel is given.
+struct OneLevel {
+    explicit OneLevel(int cells)
+        : set(sea(10.0, 16)), grid({cells, 1}, set.band.wMax, set.params.gravity) {
+        prep.prepare(set.components, 0.0, 1.0);
+        lattice = detail::latticeOf(grid.blocks(), 0);
+        kAll = static_cast<int>(prep.size());
+    }
+    ComponentSet set;
+    ViewGrid grid;
+    detail::PreparedComponents prep;
+    detail::LevelLattice lattice;
+    int kAll = 0;
+};
+
 // A finest spacing (m) with which the 10 m/s sea's levels fade (SurfaceEvaluatorTest).
 constexpr double kFadingSpacing = 3.0;
 
@@ -171,16 +187,14 @@ TEST(NufftGrid, ChooserPicksTheNufftForDenseSeasAndTheDirectSumForSparseOnes) {
 TEST(NufftGrid, ATooNarrowKernelFailsTheComparison) {
     // Negative control: the transform with 3 taps instead of the rule's 8 against the direct sum
     // on one level's lattice must miss the displacement tolerance.
-    const ComponentSet set = sea(10.0, 16);
-    const ViewGrid grid({128, 1}, set.band.wMax, set.params.gravity);
-    detail::PreparedComponents prep;
-    prep.prepare(set.components, 0.0, 1.0);
-    const detail::LevelLattice lattice = detail::latticeOf(grid.blocks(), 0);
+    const OneLevel one(128);
+    const ComponentSet& set = one.set;
+    const ViewGrid& grid = one.grid;
     const detail::FieldSet fields = detail::activeFields(kDisplacement);
-    const auto kAll = static_cast<int>(prep.size());
     const auto worst = [&](double relativeTolerance, double sigma = 2.0) {
         detail::NufftLevel level;
-        level.evaluate(prep, lattice, kAll, kAll, fields, {relativeTolerance, sigma});
+        level.evaluate(one.prep, one.lattice, one.kAll, one.kAll, fields,
+                       {relativeTolerance, sigma});
         Fields fast(grid.vertexCount()), exact(grid.vertexCount());
         level.writeBlock(grid.blocks()[0], nullptr, kDisplacement, fast.output());
         SurfaceEvaluator direct(EvaluatorParams{1, 1.0, false, true, GridPath::direct});
@@ -218,21 +232,17 @@ TEST(NufftGrid, ScatteredBlocksStayOnTheDirectSum) {
 }
 
 TEST(NufftGrid, SwitchingOversamplingsReusesTheirPlans) {
-    // A sea whose component count wanders about the cost model's switch between sigma = 2 and
-    // 1.25 alternates between two shapes: each is planned once, then reused.
-    const ComponentSet set = sea(10.0, 16);
-    const ViewGrid grid({64, 1}, set.band.wMax, set.params.gravity);
-    detail::PreparedComponents prep;
-    prep.prepare(set.components, 0.0, 1.0);
-    const detail::LevelLattice lattice = detail::latticeOf(grid.blocks(), 0);
-    const auto kAll = static_cast<int>(prep.size());
+    // A level switching between two oversamplings (2 and the smallest, 1.25) alternates between
+    // two shapes: each is planned once, then reused.
+    const OneLevel one(64);
     detail::NufftLevel level;
     for (int i = 0; i < 4; ++i) {
-        level.evaluate(prep, lattice, kAll, kAll, detail::activeFields(kDisplacement),
-                       {1e-7, i % 2 == 0 ? 2.0 : 1.25});
+        level.evaluate(one.prep, one.lattice, one.kAll, one.kAll,
+                       detail::activeFields(kDisplacement), {1e-7, i % 2 == 0 ? 2.0 : 1.25});
     }
     EXPECT_EQ(level.shapeCount(), 2U);
-    level.evaluate(prep, lattice, kAll, kAll, detail::activeFields(kAllFields), {1e-7, 2.0});
+    level.evaluate(one.prep, one.lattice, one.kAll, one.kAll, detail::activeFields(kAllFields),
+                   {1e-7, 2.0});
     EXPECT_EQ(level.shapeCount(), 3U); // another plane count is another shape
 }
 
